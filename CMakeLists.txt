@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(VolFocus VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(VOLFOCUS_WERROR "Treat compiler warnings as errors" ON)
+option(VOLFOCUS_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(VOLFOCUS_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+# One place for the warning set, applied to every target of the project.
+add_library(volfocus_warnings INTERFACE)
+target_compile_options(volfocus_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion
+  -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wnull-dereference
+  $<$<BOOL:${VOLFOCUS_WERROR}>:-Werror>)
+
+find_package(glm REQUIRED)
+
+# Layers, bottom up. Each folder is one library; dependencies point down only
+# (see docs/LAYERS.md).
+add_subdirectory(src/core)
+foreach(layer src/io src/render input kiosk)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
+
+if(VOLFOCUS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(VOLFOCUS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

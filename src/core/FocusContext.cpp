@@ -1,0 +1,81 @@
+#include "core/FocusContext.h"
+
+#include "core/Format.h"
+
+#include <glm/common.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace volfocus {
+
+Result<void> setGaze(FocusContext& context, glm::dvec3 focusToViewerMm) {
+    for (int a = 0; a < 3; ++a) {
+        if (!std::isfinite(focusToViewerMm[a])) {
+            return Error{"The direction from the focus to the viewer is not finite."};
+        }
+    }
+    const double length = glm::length(focusToViewerMm);
+    context.gaze = length > 0.0 ? focusToViewerMm / length : glm::dvec3(0.0);
+    return success();
+}
+
+Result<FocusContext> makeFocusContext(const FocusContextParams& params, const NormalizedFocus& focus,
+                                      glm::dvec3 focusToViewerMm) {
+    if (auto v = validateAttenuationParams(params.attenuation); !v) return v.error();
+    if (auto v = validateHighlightParams(params.highlight); !v) return v.error();
+    FocusContext context;
+    context.params = params;
+    for (int a = 0; a < 3; ++a) {
+        auto mapping = makeAxisMapping(params.mapping, focus.axis[a]);
+        if (!mapping) return mapping.error();
+        context.axes[a] = *mapping;
+    }
+    if (auto v = setGaze(context, focusToViewerMm); !v) return v.error();
+    return context;
+}
+
+template <typename Real>
+EffectTexel<Real> evaluateAxis(const FocusContext& context, int axis, Real x) {
+    const AxisMapping& m = context.axes[axis];
+    const Real lo = static_cast<Real>(m.displayedMin);
+    const Real hi = static_cast<Real>(m.displayedMax);
+    EffectTexel<Real> t;
+    t.offset = mappingOffset(m, x);
+    t.mask = mappingMask(m, x);
+    t.attenuation =
+        attenuation(context.params.attenuation, lo, hi, static_cast<Real>(context.gaze[axis]), x);
+    t.highlight = highlight(context.params.highlight, static_cast<Real>(m.centre), lo, hi, x);
+    return t;
+}
+
+template <typename Real>
+EffectSample<Real> combineAxes(const EffectTexel<Real> (&t)[3], glm::vec<3, Real> displayed) {
+    const glm::vec<3, Real> disp(t[0].offset * t[1].mask * t[2].mask,
+                                 t[1].offset * t[0].mask * t[2].mask,
+                                 t[2].offset * t[0].mask * t[1].mask);
+    EffectSample<Real> s;
+    s.original = glm::clamp(displayed - disp, glm::vec<3, Real>(0), glm::vec<3, Real>(1));
+    s.attenuation = t[0].attenuation * t[1].attenuation * t[2].attenuation;
+    s.highlight = t[0].highlight * t[1].highlight * t[2].highlight;
+    return s;
+}
+
+template <typename Real>
+EffectSample<Real> evaluateEffects(const FocusContext& context, glm::vec<3, Real> displayed) {
+    const EffectTexel<Real> t[3] = {evaluateAxis(context, 0, displayed.x),
+                                    evaluateAxis(context, 1, displayed.y),
+                                    evaluateAxis(context, 2, displayed.z)};
+    return combineAxes(t, displayed);
+}
+
+template EffectTexel<float> evaluateAxis<float>(const FocusContext&, int, float);
+template EffectTexel<double> evaluateAxis<double>(const FocusContext&, int, double);
+template EffectSample<float> combineAxes<float>(const EffectTexel<float> (&)[3], glm::vec3);
+template EffectSample<double> combineAxes<double>(const EffectTexel<double> (&)[3], glm::dvec3);
+template EffectSample<float> evaluateEffects<float>(const FocusContext&, glm::vec3);
+template EffectSample<double> evaluateEffects<double>(const FocusContext&, glm::dvec3);
+
+} // namespace volfocus

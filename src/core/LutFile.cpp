@@ -1,0 +1,121 @@
+#include "core/LutFile.h"
+
+#include "core/AtomicFile.h"
+#include "core/Format.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace volfocus {
+
+namespace {
+
+// Splits on spaces and tabs.
+std::vector<std::string_view> words(std::string_view line) {
+    std::vector<std::string_view> out;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+        std::size_t j = i;
+        while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
+        if (j > i) out.push_back(line.substr(i, j - i));
+        i = j;
+    }
+    return out;
+}
+
+bool parseInt(std::string_view word, long& value) {
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+    return ec == std::errc() && end == word.data() + word.size();
+}
+
+} // namespace
+
+Result<std::vector<glm::vec4>> parseLut(std::string_view text, std::string_view source) {
+    static constexpr const char* kComponent[] = {"red", "green", "blue", "alpha"};
+    std::vector<glm::vec4> entries;
+    long expected = -1;
+    int lineNumber = 0;
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string_view::npos) end = text.size();
+        std::string_view line = text.substr(pos, end - pos);
+        pos = end + 1;
+        ++lineNumber;
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        const auto w = words(line);
+        if (w.empty()) continue;
+        if (expected < 0) {
+            if (w.size() != 1 || !parseInt(w[0], expected)) {
+                return Error{format("'{}' line {}: expected the number of entries, found '{}'.", source,
+                                    lineNumber, line)};
+            }
+            if (expected < 1 || expected > kMaxLutEntries) {
+                return Error{format("'{}' line {}: a colour map has 1 to {} entries, not {}.", source,
+                                    lineNumber, kMaxLutEntries, expected)};
+            }
+            entries.reserve(static_cast<std::size_t>(expected));
+            continue;
+        }
+        if (static_cast<long>(entries.size()) == expected) {
+            return Error{format("'{}' line {}: the file declares {} entries but has more.", source,
+                                lineNumber, expected)};
+        }
+        if (w.size() != 4) {
+            return Error{format("'{}' line {}: an entry has 4 components (R G B A), this line has {}.",
+                                source, lineNumber, w.size())};
+        }
+        glm::vec4 entry;
+        for (int c = 0; c < 4; ++c) {
+            long v = 0;
+            if (!parseInt(w[static_cast<std::size_t>(c)], v)) {
+                return Error{format("'{}' line {}: the {} component '{}' is not a whole number.", source,
+                                    lineNumber, kComponent[c], w[static_cast<std::size_t>(c)])};
+            }
+            if (v < 0 || v > 255) {
+                return Error{format("'{}' line {}: the {} component is {}; it must be 0 to 255.", source,
+                                    lineNumber, kComponent[c], v)};
+            }
+            entry[c] = static_cast<float>(v) / 255.0f;
+        }
+        entries.push_back(entry);
+    }
+    if (expected < 0) {
+        return Error{format("'{}' is empty; a colour map starts with its number of entries.", source)};
+    }
+    if (static_cast<long>(entries.size()) != expected) {
+        return Error{format("'{}' declares {} entries but has {}.", source, expected, entries.size())};
+    }
+    return entries;
+}
+
+std::string formatLut(const std::vector<glm::vec4>& entries) {
+    std::string out = std::to_string(entries.size()) + "\n";
+    for (const auto& e : entries) {
+        for (int c = 0; c < 4; ++c) {
+            const long v = std::lround(std::clamp(e[c], 0.0f, 1.0f) * 255.0f);
+            out += std::to_string(v);
+            out += c < 3 ? ' ' : '\n';
+        }
+    }
+    return out;
+}
+
+Result<std::vector<glm::vec4>> readLutFile(const std::filesystem::path& path) {
+    // 65536 lines of "255 255 255 255" with CRLF, with room for spacing.
+    auto text = readFile(path, 4u << 20);
+    if (!text) return text.error();
+    return parseLut(*text, path.string());
+}
+
+Result<void> writeLutFile(const std::filesystem::path& path, const std::vector<glm::vec4>& entries) {
+    if (entries.empty() || entries.size() > static_cast<std::size_t>(kMaxLutEntries)) {
+        return Error{format("Cannot write '{}': a colour map has 1 to {} entries, not {}.", path.string(),
+                            kMaxLutEntries, entries.size())};
+    }
+    return writeFileAtomically(path, formatLut(entries));
+}
+
+} // namespace volfocus

@@ -1,0 +1,14 @@
+volfocus_add_test(CoreTest pure
+  SOURCES
+    AttenuationTest.cpp
+    AxisMappingTest.cpp
+    EffectLutTest.cpp
+    FocusContextTest.cpp
+    FocusRegionTest.cpp
+    HalfTest.cpp
+    HighlightingTest.cpp
+    LutFileTest.cpp
+    MappingPropertyTest.cpp
+    TransferFunctionTest.cpp
+    VolumeTest.cpp
+  LIBS volfocus::core)
