@@ -3,6 +3,7 @@ add_library(volfocus_core
   AtomicFile.cpp
   Attenuation.cpp
   AxisMapping.cpp
+  CtaPhantom.cpp
   EffectLut.cpp
   FocusContext.cpp
   FocusRegion.cpp

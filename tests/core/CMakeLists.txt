@@ -2,6 +2,7 @@ volfocus_add_test(CoreTest pure
   SOURCES
     AttenuationTest.cpp
     AxisMappingTest.cpp
+    CtaPhantomTest.cpp
     EffectLutTest.cpp
     FocusContextTest.cpp
     FocusRegionTest.cpp
