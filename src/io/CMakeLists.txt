@@ -1,2 +1,9 @@
 # src/io: files and formats on disk (DICOM through DCMTK, PNG, the case
 # library). May use src/core; never GL, SDL or input.
+find_package(PNG REQUIRED)
+
+add_library(volfocus_io
+  PngImage.cpp
+)
+add_library(volfocus::io ALIAS volfocus_io)
+target_link_libraries(volfocus_io PUBLIC volfocus::core PRIVATE PNG::PNG volfocus_warnings)

@@ -1,0 +1,4 @@
+volfocus_add_test(IoTest pure
+  SOURCES
+    PngImageTest.cpp
+  LIBS volfocus::io)
