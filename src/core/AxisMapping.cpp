@@ -104,8 +104,13 @@ double fisheyeForward(double xf, double d, double x) {
 // never squeezed. The thesis lays the transition zone inside that region
 // (Delta_T = trans * Delta_L), which compresses the rim of the boxed
 // structure; here the ring lies outside it, from m s to m s (1 + trans).
-// Across the ring the weight w = 1 - lambda^2 blends magnified and identity
-// exactly as the thesis' x = lambda^2 x' + (1 - lambda^2) x.
+// Across the ring a weight w(lambda) blends magnified and identity,
+// x = x' - w (x' - x_mag). The thesis' blend is w = 1 - lambda^2, whose slope
+// jumps by 2 (1 - 1/m) / trans at the lens edge: a crease in the image, and
+// an error of about that jump times a quarter texel in a LUT. Squaring it,
+// w = (1 - lambda^2)^2, keeps the thesis' shape near the magnified region and
+// meets the identity with zero slope. Any w falling from 1 to 0 keeps the
+// inverse monotonic, since x_mag has slope 1/m > 0.
 template <typename Real>
 Real lensWeight(const AxisMapping& m, Real x) {
     const Real c = static_cast<Real>(m.centre);
@@ -121,7 +126,8 @@ Real lensWeight(const AxisMapping& m, Real x) {
         return Real(0);
     }
     const Real lambda = fromInner / ring;
-    return Real(1) - lambda * lambda;
+    const Real w = Real(1) - lambda * lambda;
+    return w * w;
 }
 
 template <typename Real>
@@ -204,15 +210,18 @@ Result<AxisMapping> makeAxisMapping(const MappingParams& params, AxisFocus focus
         m.displayedMin = std::max(0.0, m.centre - m.magnificationMinus * halfMinus);
         m.displayedMax = std::min(1.0, m.centre + m.magnificationPlus * halfPlus);
     } else {
-        m.displayedMin = forwardMap(m, m.focusMin);
-        m.displayedMax = forwardMap(m, m.focusMax);
+        m.displayedMin = std::min(forwardMap(m, m.focusMin), m.centre);
+        m.displayedMax = std::max(forwardMap(m, m.focusMax), m.centre);
     }
     return m;
 }
 
 template <typename Real>
 Real inverseMap(const AxisMapping& m, Real x) {
-    x = std::clamp(x, Real(0), Real(1));
+    // The faces of the volume are fixed points of every mapping (5.3.1); a
+    // lens ring reaching an edge must not move them by a rounding error.
+    if (!(x > Real(0))) return Real(0);
+    if (!(x < Real(1))) return Real(1);
     Real result = x;
     switch (m.kind) {
     case MappingKind::None:
@@ -246,14 +255,27 @@ double forwardMap(const AxisMapping& m, double x) {
     case MappingKind::Fisheye:
         return std::clamp(fisheyeForward(m.centre, m.distortion, x), 0.0, 1.0);
     case MappingKind::VolumeLens: {
-        // The inverse is continuous and monotonic; bisection is exact to
-        // double precision and this is never on a per-sample path.
-        double lo = 0.0, hi = 1.0;
+        const double c = m.centre;
+        const bool low = x < c;
+        const double inner = low ? m.focusMin : m.focusMax;  // original edges of the region
+        const double outer = low ? m.lensMin : m.lensMax;    // and of the lens
+        const double mag = low ? m.magnificationMinus : m.magnificationPlus;
+        if (low ? x >= inner : x <= inner) {
+            return std::clamp(c + (x - c) * mag, 0.0, 1.0);
+        }
+        if (low ? x <= outer : x >= outer) {
+            return x;
+        }
+        // In the ring the inverse is continuous and strictly increasing;
+        // bisection between its displayed edges is exact to double precision
+        // and this is never on a per-sample path.
+        double lo = std::max(0.0, low ? outer : m.displayedMax);
+        double hi = std::min(1.0, low ? m.displayedMin : outer);
         for (int i = 0; i < 64 && hi - lo > 0.0; ++i) {
             const double mid = 0.5 * (lo + hi);
             (inverseMap(m, mid) < x ? lo : hi) = mid;
         }
-        return 0.5 * (lo + hi);
+        return std::abs(inverseMap(m, lo) - x) <= std::abs(inverseMap(m, hi) - x) ? lo : hi;
     }
     }
     return x;

@@ -66,7 +66,7 @@ Real inverseMap(const AxisMapping& mapping, Real displayed);
 double forwardMap(const AxisMapping& mapping, double original);
 
 // The lens weight of 6.8's mask channel: 1 in the magnified region, falling
-// smoothly to 0 across the transition ring, 0 outside. 1 for the other kinds,
+// smoothly (C1) to 0 across the transition ring, 0 outside. 1 for the other kinds,
 // which apply everywhere.
 template <typename Real>
 Real mappingMask(const AxisMapping& mapping, Real displayed);

@@ -29,9 +29,13 @@ enum class LutFormat {
 
 const char* toString(LutFormat format);
 
-// The default, chosen from bench/EffectLutBench's table (see bench/README.md):
-// float32 at 1024 texels keeps the bifocal mapping within 0.25 voxel of a
-// 512-voxel axis; float16 cannot (its offset step near 0.5 is 1/4 voxel).
+// The default, chosen from bench/EffectLutBench's table (bench/README.md):
+// at 1024 float32 texels the mapping read through the LUT stays within 0.07
+// voxel of a 512-voxel axis for every mapping (bifocal 0.02, fisheye 0.001),
+// the three rows build in about 60 us, and 1024 is under ES 3.0's guaranteed
+// 2048 texture width. Float16 has an error floor that no size removes (0.03
+// voxel for the fisheye, whose offsets are largest); it is the fallback
+// where float textures cannot be filtered (no OES_texture_float_linear).
 inline constexpr int kDefaultEffectLutSize = 1024;
 inline constexpr LutFormat kDefaultEffectLutFormat = LutFormat::Float32;
 inline constexpr int kMaxEffectLutSize = 16384;
