@@ -4,6 +4,7 @@ find_package(PNG REQUIRED)
 
 add_library(volfocus_io
   PngImage.cpp
+  SliceImage.cpp
 )
 add_library(volfocus::io ALIAS volfocus_io)
 target_link_libraries(volfocus_io PUBLIC volfocus::core PRIVATE PNG::PNG volfocus_warnings)

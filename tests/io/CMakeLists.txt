@@ -1,4 +1,5 @@
 volfocus_add_test(IoTest pure
   SOURCES
     PngImageTest.cpp
+    SliceImageTest.cpp
   LIBS volfocus::io)
