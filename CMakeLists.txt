@@ -23,7 +23,7 @@ target_compile_options(volfocus_warnings INTERFACE
 find_package(glm REQUIRED)
 
 # Layers, bottom up. Each folder is one library; dependencies point down only
-# (see docs/LAYERS.md).
+# (README.md, "Layers").
 add_subdirectory(src/core)
 foreach(layer src/io src/render input kiosk)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${layer}/CMakeLists.txt)
