@@ -76,6 +76,17 @@ Errors mappingErrors(const FocusContext& c, const EffectLut& lut) {
     return e;
 }
 
+// The alternative to a LUT: the shader evaluates the mapping in highp float.
+double directFloatMaxError(const FocusContext& c) {
+    double worst = 0;
+    for (int i = 0; i <= kErrorSamples; ++i) {
+        const auto x = static_cast<float>(static_cast<double>(i) / kErrorSamples);
+        const double exact = inverseMap(c.axes[0], static_cast<double>(x));
+        worst = std::max(worst, std::abs(static_cast<double>(inverseMap(c.axes[0], x)) - exact));
+    }
+    return worst * kAxisVoxels;
+}
+
 } // namespace
 
 int main() {
@@ -93,6 +104,8 @@ int main() {
     for (const auto& s : scenarios) {
         const FocusContext c = makeContext(s.mapping);
         const double baseline = medianBuildMicroseconds(c, 1024, LutFormat::Float32);
+        std::printf("| %s | direct | float (shader math) | - | - | %.1e | - | - |\n", s.name,
+                    directFloatMaxError(c));
         for (int size : sizes) {
             for (LutFormat format : formats) {
                 const double us = medianBuildMicroseconds(c, size, format);

@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
 # Mutation check of the framework tests: breaks one formula of src/core at a
 # time in a scratch copy of the tree and reports how many core tests fail.
-# Every line must report at least one failing test. Takes a few minutes.
+# Every line must report at least one failing test. Takes a few minutes;
+# it checks the committed tree (HEAD).
 set -u
 root="$(cd "$(dirname "$0")/.." && pwd)"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-src=$work/src; bld=$work/build
-mkdir -p $src
-(cd "$root" && git ls-files -z src/core tests/core bench CMakeLists.txt tests/CMakeLists.txt | xargs -0 cp --parents -t $src)
+src=$work/src; bld=$work/build; pristine=$work/pristine
+mkdir -p $src $pristine
+# The committed tree, so that work in progress elsewhere cannot break it.
+(cd "$root" && git archive HEAD CMakeLists.txt src/core tests/CMakeLists.txt tests/core) | tar -x -C $pristine
+cp -a $pristine/. $src/
 cmake -S $src -B $bld -G Ninja -DVOLFOCUS_BUILD_BENCH=OFF >/dev/null
 ninja -C $bld -j2 CoreTest >/dev/null || { echo "baseline build failed"; exit 1; }
 run() { # name file from to
-  cp "$root/$2" $src/$2
+  cp $pristine/$2 $src/$2
   python3 - "$src/$2" "$3" "$4" <<'PY'
 import sys
 p,a,b=sys.argv[1:]
@@ -20,10 +23,10 @@ s=open(p).read()
 assert a in s, "pattern not found: "+a
 open(p,'w').write(s.replace(a,b,1))
 PY
-  ninja -C $bld -j2 CoreTest >/dev/null 2>&1 || { echo "$1: build failed"; cp "$root/$2" $src/$2; return; }
+  ninja -C $bld -j2 CoreTest >/dev/null 2>&1 || { echo "$1: build failed"; cp $pristine/$2 $src/$2; return; }
   fails=$($bld/tests/core/CoreTest 2>/dev/null | grep -c '^\[  FAILED  \].*\.' )
   echo "$1: $fails failing tests"
-  cp "$root/$2" $src/$2
+  cp $pristine/$2 $src/$2
 }
 run "bifocal context clamp removed" src/core/AxisMapping.cpp "const double limit = (room - reserved) / half;" "const double limit = 1e9 + 0 * (room - reserved) / half;"
 run "fisheye (1+d) -> (1+2d)" src/core/AxisMapping.cpp "return den > Real(0) ? xf * x * (Real(1) + d) / den : x;" "return den > Real(0) ? xf * x * (Real(1) + d + d) / den : x;"
