@@ -3,6 +3,8 @@
 find_package(PNG REQUIRED)
 
 add_library(volfocus_io
+  Checksum.cpp
+  Json.cpp
   PngImage.cpp
   SliceImage.cpp
 )
