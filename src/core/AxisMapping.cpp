@@ -288,6 +288,9 @@ Real mappingMask(const AxisMapping& m, Real x) {
 
 template <typename Real>
 Real mappingOffset(const AxisMapping& m, Real x) {
+    if (!(x > Real(0) && x < Real(1))) {
+        return Real(0);  // the faces stay fixed, see inverseMap
+    }
     if (m.kind == MappingKind::VolumeLens) {
         return lensWeight(m, x) * lensMagnifiedOffset(m, x);
     }

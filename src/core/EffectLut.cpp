@@ -87,6 +87,7 @@ double lutTextureCoordinate(int size, double displayed) {
 
 glm::dvec4 sampleLut(const EffectLut& lut, int axis, double u, int subtexelBits) {
     const auto& row = lut.texels[axis];
+    u = u > 0.0 ? std::min(u, 1.0) : 0.0;  // CLAMP_TO_EDGE; NaN reads texel 0
     const double t = u * lut.size - 0.5;
     const double base = std::floor(t);
     double frac = t - base;

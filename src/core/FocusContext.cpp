@@ -37,8 +37,18 @@ Result<FocusContext> makeFocusContext(const FocusContextParams& params, const No
     return context;
 }
 
+namespace {
+// Outside [0,1] (a ray sample past the crop box) reads as the nearest face,
+// as a clamped texture does; NaN reads as 0.
+template <typename Real>
+Real insideVolume(Real x) {
+    return x > Real(0) ? std::min(x, Real(1)) : Real(0);
+}
+} // namespace
+
 template <typename Real>
 EffectTexel<Real> evaluateAxis(const FocusContext& context, int axis, Real x) {
+    x = insideVolume(x);
     const AxisMapping& m = context.axes[axis];
     const Real lo = static_cast<Real>(m.displayedMin);
     const Real hi = static_cast<Real>(m.displayedMax);
@@ -56,6 +66,7 @@ EffectSample<Real> combineAxes(const EffectTexel<Real> (&t)[3], glm::vec<3, Real
     const glm::vec<3, Real> disp(t[0].offset * t[1].mask * t[2].mask,
                                  t[1].offset * t[0].mask * t[2].mask,
                                  t[2].offset * t[0].mask * t[1].mask);
+    for (int a = 0; a < 3; ++a) displayed[a] = insideVolume(displayed[a]);
     EffectSample<Real> s;
     s.original = glm::clamp(displayed - disp, glm::vec<3, Real>(0), glm::vec<3, Real>(1));
     s.attenuation = t[0].attenuation * t[1].attenuation * t[2].attenuation;

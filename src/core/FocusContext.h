@@ -60,7 +60,8 @@ struct EffectSample {
 template <typename Real>
 EffectSample<Real> combineAxes(const EffectTexel<Real> (&texels)[3], glm::vec<3, Real> displayed);
 
-// The exact (analytic) effect at a displayed point.
+// The exact (analytic) effect at a displayed point. Coordinates outside
+// [0,1] read as the nearest face, NaN as 0: the result is always finite.
 template <typename Real>
 EffectSample<Real> evaluateEffects(const FocusContext& context, glm::vec<3, Real> displayed);
 

@@ -59,6 +59,7 @@ public:
     std::span<const int16_t> voxels() const { return voxels_; }
     HuRange huRange() const { return range_; }
 
+    // Unchecked: i, j, k must lie inside the dimensions.
     std::size_t index(int i, int j, int k) const;
     int16_t at(int i, int j, int k) const { return voxels_[index(i, j, k)]; }
 

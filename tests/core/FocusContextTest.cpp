@@ -1,3 +1,4 @@
+#include "core/EffectLut.h"
 #include "core/FocusContext.h"
 
 #include <gtest/gtest.h>
@@ -97,6 +98,84 @@ TEST(FocusContextTest, RejectsBadParametersOfAnyEffect) {
     EXPECT_FALSE(makeFocusContext(p, cubeFocus({0.5, 0.5, 0.5}, 0.1), {0, 0, 1}).ok());
     FocusContextParams q;
     EXPECT_FALSE(makeFocusContext(q, cubeFocus({0.5, 0.5, 0.5}, 0.1), {NAN, 0, 1}).ok());
+}
+
+} // namespace
+} // namespace volfocus
+
+namespace volfocus {
+namespace {
+
+// The hard volumes of DESIGN.md: 1, 2 and 3 voxels along an axis, with
+// 0.45 x 0.45 x 5 mm voxels, focus regions set in millimetres at voxel
+// centres, faces and a fraction of a voxel inside; every mapping, with every
+// effect on, exact and through the LUT.
+TEST(FocusContextTest, ThinAnisotropicVolumesGiveFiniteMonotonicEffects) {
+    const glm::dvec3 spacing(0.45, 0.45, 5.0);
+    const MappingParams mappings[] = {{MappingKind::None, 1, 0, 0.25},
+                                      {MappingKind::Bifocal, 10, 0, 0.25},
+                                      {MappingKind::Fisheye, 1, 20, 0.25},
+                                      {MappingKind::VolumeLens, 50, 0, 0.05}};
+    int checked = 0;
+    for (int slices : {1, 2, 3}) {
+        const auto g = makeAxisAlignedGeometry({64, 64, slices}, spacing);
+        const double depth = slices * spacing.z;
+        for (double zMm : {0.0, 0.3 * 5.0, depth / 2, depth - 0.3 * 5.0, depth}) {
+            for (double halfMm : {0.0, 1.0, 5.0, 50.0}) {
+                auto focus = normalizeFocus({{14.4, 14.4, zMm}, glm::dvec3(halfMm)}, g);
+                ASSERT_TRUE(focus.ok()) << focus.error().message;
+                for (const auto& mapping : mappings) {
+                    FocusContextParams p;
+                    p.mapping = mapping;
+                    p.attenuation = {AttenuationMode::Viewpoint, EffectFunction::Linear, 30.0, 0.9};
+                    p.highlight = {true, EffectFunction::Cubic, false, {1, 0, 0}};
+                    auto ctx = makeFocusContext(p, *focus, {0.0, 0.0, -1.0});
+                    ASSERT_TRUE(ctx.ok()) << ctx.error().message;
+                    auto lut = buildEffectLut(*ctx, kDefaultEffectLutSize);
+                    ASSERT_TRUE(lut.ok());
+                    double previousZ = -1.0;
+                    for (int i = 0; i <= 1000; ++i) {
+                        const double z = i / 1000.0;
+                        const glm::dvec3 at(0.5, 0.5, z);
+                        for (const auto& s : {evaluateEffects(*ctx, at), evaluateFromLut(*lut, at, 8)}) {
+                            for (double v : {s.original.x, s.original.y, s.original.z, s.attenuation,
+                                             s.highlight}) {
+                                ASSERT_TRUE(std::isfinite(v));
+                                ASSERT_GE(v, 0.0);
+                                ASSERT_LE(v, 1.0);
+                            }
+                        }
+                        const double oz = evaluateEffects(*ctx, at).original.z;
+                        ASSERT_GE(oz, previousZ) << slices << " slices, z = " << z;
+                        previousZ = oz;
+                    }
+                    EXPECT_EQ(evaluateEffects(*ctx, glm::dvec3(0.5, 0.5, 0.0)).original.z, 0.0);
+                    EXPECT_EQ(evaluateEffects(*ctx, glm::dvec3(0.5, 0.5, 1.0)).original.z, 1.0);
+                    ++checked;
+                }
+            }
+        }
+    }
+    EXPECT_EQ(checked, 3 * 5 * 4 * 4);
+}
+
+TEST(FocusContextTest, NonFiniteCoordinatesGiveFiniteEffects) {
+    FocusContextParams p;
+    p.mapping = {MappingKind::Fisheye, 1, 3, 0.25};
+    p.attenuation = {AttenuationMode::Distance, EffectFunction::Linear, 8, 0.0};
+    NormalizedFocus f;
+    for (auto& a : f.axis) a = {0.5, 0.1};
+    const auto ctx = makeFocusContext(p, f, {1, 0, 0});
+    ASSERT_TRUE(ctx.ok());
+    const auto lut = buildEffectLut(*ctx, 64);
+    ASSERT_TRUE(lut.ok());
+    for (double bad : {double(NAN), double(INFINITY), -double(INFINITY), -3.0, 7.0}) {
+        const glm::dvec3 at(bad, 0.5, bad);
+        for (const auto& s : {evaluateEffects(*ctx, at), evaluateFromLut(*lut, at)}) {
+            EXPECT_TRUE(std::isfinite(s.original.x) && std::isfinite(s.original.z)) << bad;
+            EXPECT_TRUE(std::isfinite(s.attenuation) && std::isfinite(s.highlight)) << bad;
+        }
+    }
 }
 
 } // namespace
