@@ -3,6 +3,7 @@ add_library(volfocus_core
   AtomicFile.cpp
   Attenuation.cpp
   AxisMapping.cpp
+  Camera.cpp
   CtaPhantom.cpp
   EffectLut.cpp
   FocusContext.cpp
@@ -10,6 +11,7 @@ add_library(volfocus_core
   Half.cpp
   Highlighting.cpp
   LutFile.cpp
+  ReferenceRenderer.cpp
   TransferFunction.cpp
   Volume.cpp
 )

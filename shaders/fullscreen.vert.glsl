@@ -1,0 +1,9 @@
+#version 300 es
+// One triangle covering the viewport; the fragment shaders build their rays
+// and slice points from gl_FragCoord, so no attributes are needed.
+precision highp float;
+
+void main() {
+    vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+    gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}

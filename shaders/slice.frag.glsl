@@ -1,0 +1,66 @@
+#version 300 es
+// A slice (MPR) view: each fragment is a point of the slice plane in patient
+// millimetres, taken to texture space, moved by the mapping of the effect
+// LUTs (6.8, the same texels as the 3D view) and shown through the colour
+// ramp as a window. Points outside the volume are black.
+//
+// Variants: VF_EFFECTS, VF_VOLUME_HALF as in raycast.frag.glsl.
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+precision highp sampler3D;
+
+uniform sampler3D uVolume;
+uniform sampler2D uColourLut;
+uniform sampler2D uEffectX;
+uniform sampler2D uEffectY;
+uniform sampler2D uEffectZ;
+
+uniform vec2 uViewport;
+uniform vec3 uCentre;     // patient point at the image centre
+uniform vec3 uRight;      // mm per pixel toward screen right
+uniform vec3 uUp;         // mm per pixel toward screen top
+uniform mat4 uLpsToTexture;
+uniform vec2 uHuToLut;
+uniform float uColourLutSize;
+uniform float uEffectLutSize;
+uniform vec4 uEffectScale[3];
+uniform vec4 uEffectBias[3];
+uniform vec3 uHighlightColour;
+
+out vec4 fragColour;
+
+float lutCoordinate(float x, float n) {
+    return (x * (n - 1.0) + 0.5) / n;
+}
+
+float huAt(vec3 t) {
+#ifdef VF_VOLUME_HALF
+    return texture(uVolume, t).r;
+#else
+    return texture(uVolume, t).r * 32767.0;
+#endif
+}
+
+void main() {
+    vec2 fromCentre = gl_FragCoord.xy - 0.5 * uViewport;
+    vec3 p = uCentre + uRight * fromCentre.x + uUp * fromCentre.y;
+    vec3 x = (uLpsToTexture * vec4(p, 1.0)).xyz;
+    if (any(lessThan(x, vec3(0.0))) || any(greaterThan(x, vec3(1.0)))) {
+        fragColour = vec4(0.0, 0.0, 0.0, 1.0);
+        return;
+    }
+    vec3 original = x;
+    float amount = 0.0;
+#ifdef VF_EFFECTS
+    vec4 ex = texture(uEffectX, vec2(lutCoordinate(x.x, uEffectLutSize), 0.5)) * uEffectScale[0] + uEffectBias[0];
+    vec4 ey = texture(uEffectY, vec2(lutCoordinate(x.y, uEffectLutSize), 0.5)) * uEffectScale[1] + uEffectBias[1];
+    vec4 ez = texture(uEffectZ, vec2(lutCoordinate(x.z, uEffectLutSize), 0.5)) * uEffectScale[2] + uEffectBias[2];
+    vec3 disp = vec3(ex.r * ey.g * ez.g, ey.r * ex.g * ez.g, ez.r * ex.g * ey.g);
+    original = clamp(x - disp, 0.0, 1.0);
+    amount = clamp(ex.a * ey.a * ez.a, 0.0, 1.0);
+#endif
+    float u = clamp(huAt(original) * uHuToLut.x + uHuToLut.y, 0.0, 1.0);
+    float grey = texture(uColourLut, vec2(lutCoordinate(u, uColourLutSize), 0.5)).r;
+    fragColour = vec4(max(vec3(grey) - (1.0 - uHighlightColour) * amount, vec3(0.0)), 1.0);
+}

@@ -1,0 +1,225 @@
+#include "core/ReferenceRenderer.h"
+
+#include "core/Format.h"
+#include "core/Highlighting.h"
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace volfocus {
+
+const char* toString(CompositeMode mode) { return mode == CompositeMode::Mip ? "mip" : "composite"; }
+
+double opacityUnitMm(const VolumeGeometry& g) {
+    return std::min({g.spacingMm.x, g.spacingMm.y, g.spacingMm.z});
+}
+
+double stepMm(const VolumeGeometry& g, double stepVoxels) { return stepVoxels * opacityUnitMm(g); }
+
+double sampleTrilinear(const Volume& volume, glm::dvec3 t) {
+    const glm::ivec3 n = volume.dimensions();
+    int i0[3], i1[3];
+    double f[3];
+    for (int a = 0; a < 3; ++a) {
+        const double p = std::clamp(t[a] * n[a] - 0.5, 0.0, static_cast<double>(n[a] - 1));
+        const double base = std::floor(p);
+        i0[a] = static_cast<int>(base);
+        i1[a] = std::min(i0[a] + 1, n[a] - 1);
+        f[a] = p - base;
+    }
+    double result = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const bool hx = corner & 1, hy = corner & 2, hz = corner & 4;
+        const double w = (hx ? f[0] : 1.0 - f[0]) * (hy ? f[1] : 1.0 - f[1]) * (hz ? f[2] : 1.0 - f[2]);
+        if (w == 0.0) continue;
+        result += w * volume.at(hx ? i1[0] : i0[0], hy ? i1[1] : i0[1], hz ? i1[2] : i0[2]);
+    }
+    return result;
+}
+
+namespace {
+
+struct Effect {
+    glm::dvec3 original{0.0};
+    double attenuation = 1.0;
+    double highlight = 0.0;
+};
+
+Effect effectAt(const std::optional<FocusContext>& effects, glm::dvec3 displayed) {
+    if (!effects) return {displayed, 1.0, 0.0};
+    const EffectSample<double> s = evaluateEffects(*effects, displayed);
+    return {s.original, s.attenuation, s.highlight};
+}
+
+// Slab test of the ray against the box: the parameter interval inside it.
+bool clipRay(glm::dvec3 origin, glm::dvec3 direction, glm::dvec3 lo, glm::dvec3 hi, double& tEnter,
+             double& tExit) {
+    tEnter = 0.0;
+    tExit = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        if (direction[a] == 0.0) {
+            if (origin[a] < lo[a] || origin[a] > hi[a]) return false;
+            continue;
+        }
+        double t0 = (lo[a] - origin[a]) / direction[a];
+        double t1 = (hi[a] - origin[a]) / direction[a];
+        if (t0 > t1) std::swap(t0, t1);
+        tEnter = std::max(tEnter, t0);
+        tExit = std::min(tExit, t1);
+    }
+    return tExit > tEnter;
+}
+
+int adaptiveUnits(double stretch) {
+    int units = kAdaptiveSubdivision;
+    // 1% slack: rounding must not halve the step of an unmapped ray.
+    while (units > 1 && stretch > 1.01 * (kAdaptiveSubdivision / units)) units /= 2;
+    return units;
+}
+
+Result<void> validateCrop(const CropBox& crop) {
+    for (int a = 0; a < 3; ++a) {
+        if (!(crop.min[a] >= 0.0 && crop.max[a] <= 1.0 && crop.min[a] < crop.max[a])) {
+            return Error{format("The crop box runs from {} to {} along axis {}; it needs 0 <= min < max <= 1.",
+                                crop.min[a], crop.max[a], a)};
+        }
+    }
+    return success();
+}
+
+} // namespace
+
+Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRenderParams& params, int width,
+                                        int height, ReferenceQuality quality) {
+    if (width < 1 || height < 1) {
+        return Error{format("A reference image of {} x {} pixels cannot be rendered.", width, height)};
+    }
+    if (auto v = validateTransferFunction(params.transfer); !v) return v.error();
+    if (auto v = validateCrop(params.raycast.crop); !v) return v.error();
+    if (!(quality.stepVoxels > 0.0)) {
+        return Error{format("The reference step is {} voxels; it must be positive.", quality.stepVoxels)};
+    }
+    const VolumeGeometry& g = volume.geometry();
+    const glm::dmat4 toTexture = lpsToTexture(g);
+    const glm::dmat3 toMm(textureToLps(g));
+    const double unit = opacityUnitMm(g);
+    const double step = stepMm(g, quality.stepVoxels);
+    const bool mip = params.raycast.mode == CompositeMode::Mip;
+    const glm::dvec3 highlightColour =
+        params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0);
+
+    RgbaImage image{width, height, std::vector<glm::dvec4>(static_cast<std::size_t>(width) *
+                                                           static_cast<std::size_t>(height))};
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const Ray ray = pixelRay(params.camera, width, height, {x + 0.5, y + 0.5});
+            const glm::dvec3 o = glm::dvec3(toTexture * glm::dvec4(ray.origin, 1.0));
+            const glm::dvec3 d = glm::dmat3(toTexture) * ray.direction;
+            double tEnter = 0.0, tExit = 0.0;
+            glm::dvec4 out(0.0);
+            if (!clipRay(o, d, params.raycast.crop.min, params.raycast.crop.max, tEnter, tExit)) {
+                image.at(x, y) = out;
+                continue;
+            }
+            glm::dvec3 colour(0.0);
+            double alpha = 0.0;
+            double brightest = 0.0;
+            // Positions on a grid of step / kAdaptiveSubdivision from the entry,
+            // kept as integers so that two renderers with equal steps take
+            // equal samples whenever they choose equal levels.
+            long long n = 0;
+            int units = kAdaptiveSubdivision;
+            const double unitLength = step / kAdaptiveSubdivision;
+            double t = tEnter;
+            Effect e0 = effectAt(params.effects, o + d * t);
+            while (t < tExit) {
+                const long long n1 = (n / units + 1) * units;
+                const double t1 = std::min(tEnter + static_cast<double>(n1) * unitLength, tExit);
+                const double hd = t1 - t;
+                const Effect e1 = effectAt(params.effects, o + d * t1);
+                const glm::dvec3 m = 0.5 * (e0.original + e1.original);
+                const double length = glm::length(toMm * (e1.original - e0.original));
+                const double att = 0.5 * (e0.attenuation + e1.attenuation);
+                const double hu = sampleTrilinear(volume, m);
+                const double grey = rampValue(params.transfer.colour, hu);
+                if (mip) {
+                    brightest = std::max(brightest, grey * att);
+                } else {
+                    const double a = rampValue(params.transfer.opacity, hu) * att;
+                    const double aSeg = 1.0 - std::pow(1.0 - a, length / unit);
+                    const glm::dvec3 c =
+                        colourise(glm::dvec3(grey), highlightColour, 0.5 * (e0.highlight + e1.highlight));
+                    colour += (1.0 - alpha) * aSeg * c;
+                    alpha += (1.0 - alpha) * aSeg;
+                    if (alpha >= 1.0) break;
+                }
+                if (quality.adaptiveStep) units = adaptiveUnits(hd > 0.0 ? length / hd : 1.0);
+                e0 = e1;
+                t = t1;
+                n = n1;
+            }
+            out = mip ? glm::dvec4(glm::dvec3(brightest), 1.0) : glm::dvec4(colour, alpha);
+            image.at(x, y) = out;
+        }
+    }
+    return image;
+}
+
+Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderParams& params, int width,
+                                       int height) {
+    if (width < 1 || height < 1) {
+        return Error{format("A reference slice of {} x {} pixels cannot be rendered.", width, height)};
+    }
+    if (auto v = validateTransferFunction(params.transfer); !v) return v.error();
+    const glm::dmat4 toTexture = lpsToTexture(volume.geometry());
+    const glm::dvec3 highlightColour =
+        params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0);
+    RgbaImage image{width, height, std::vector<glm::dvec4>(static_cast<std::size_t>(width) *
+                                                           static_cast<std::size_t>(height))};
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const glm::dvec3 p = slicePoint(params.view, width, height, {x + 0.5, y + 0.5});
+            const glm::dvec3 t = glm::dvec3(toTexture * glm::dvec4(p, 1.0));
+            if (glm::any(glm::lessThan(t, glm::dvec3(0.0))) || glm::any(glm::greaterThan(t, glm::dvec3(1.0)))) {
+                image.at(x, y) = glm::dvec4(0.0, 0.0, 0.0, 1.0);
+                continue;
+            }
+            const Effect e = effectAt(params.effects, t);
+            const double grey = rampValue(params.transfer.colour, sampleTrilinear(volume, e.original));
+            image.at(x, y) = glm::dvec4(colourise(glm::dvec3(grey), highlightColour, e.highlight), 1.0);
+        }
+    }
+    return image;
+}
+
+Result<ImageError> compareImages(const RgbaImage& actual, const RgbaImage& reference) {
+    if (actual.width != reference.width || actual.height != reference.height) {
+        return Error{format("The image is {} x {} pixels but its reference is {} x {}.", actual.width,
+                            actual.height, reference.width, reference.height)};
+    }
+    ImageError e;
+    double sum = 0.0;
+    for (int y = 0; y < actual.height; ++y) {
+        for (int x = 0; x < actual.width; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                const double shown = std::round(std::clamp(reference.at(x, y)[c], 0.0, 1.0) * 255.0) / 255.0;
+                const double diff = std::abs(actual.at(x, y)[c] - shown);
+                sum += diff * diff;
+                if (diff > e.maxAbs) {
+                    e.maxAbs = diff;
+                    e.worstPixel = {x, y};
+                }
+            }
+        }
+    }
+    const double count = 3.0 * actual.width * actual.height;
+    e.rmse = count > 0.0 ? std::sqrt(sum / count) : 0.0;
+    e.psnr = e.rmse > 0.0 ? 20.0 * std::log10(1.0 / e.rmse) : std::numeric_limits<double>::infinity();
+    return e;
+}
+
+} // namespace volfocus

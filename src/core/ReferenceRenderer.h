@@ -1,0 +1,131 @@
+#pragma once
+// The CPU reference renderer: the oracle for the GPU renderer's tests and
+// benchmarks. It renders the same scene in double precision with a fine
+// step, the exact (analytic) effects of evaluateEffects and the exact
+// transfer function ramps, and so defines what the GPU must approximate.
+//
+// The image model, shared by both renderers:
+//  * A ray (pixelRay) is clipped to the crop box in displayed texture
+//    coordinates and cut into segments of `step` millimetres (the last one
+//    shorter). The effects are evaluated at the segment ends, giving the
+//    original (sampled) points o_k, attenuation and highlight (6.8).
+//  * A segment is sampled at the midpoint of its original ends,
+//    (o_k + o_k+1) / 2, with the mean attenuation and highlight of its ends.
+//  * Opacity under magnification: opacity is a property of the tissue, so a
+//    segment's opacity follows its length in the ORIGINAL volume,
+//    l = |o_k+1 - o_k| in mm: alpha_seg = 1 - (1 - alpha * att)^(l / unit).
+//    A magnified vessel therefore keeps its opacity (it is shown larger, not
+//    thicker), and context squeezed by the mapping keeps its optical depth;
+//    with mag = 1 the image is the unmagnified one. The alternative (opacity
+//    per displayed length) would make the focus opaque and the context
+//    faint whenever the magnification changes.
+//  * Adaptive step: the segment ends lie on a grid of step / 16 from the
+//    ray's entry. Where the last segment was stretched by the mapping
+//    (s = l / its displayed length > 1, squeezed context) the next one is
+//    step / 2^ceil(log2 s) long, down to step / 16 (kMinContextScale allows
+//    a stretch of 10), so squeezed context is sampled about as densely in
+//    the original volume as the rest; magnified focus (s < 1) keeps the full
+//    step and so is sampled finer in the original volume (the refinement of
+//    the taxonomy). Power-of-two levels on a fixed grid make two renderers
+//    with the same step take the same samples unless a level differs.
+//  * Composite: front to back (eq. 2.3) over black; colour = the grey of the
+//    colour ramp, tinted by eq. 5.5 with the highlight amount.
+//    MIP: the largest grey * attenuation along the ray (attenuation lets a
+//    MIP see past the skull as well); highlight does not apply.
+
+#include "core/Camera.h"
+#include "core/FocusContext.h"
+#include "core/Result.h"
+#include "core/TransferFunction.h"
+#include "core/Volume.h"
+
+#include <glm/vec4.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace volfocus {
+
+inline constexpr int kAdaptiveSubdivision = 16;
+
+enum class CompositeMode { Composite, Mip };
+
+const char* toString(CompositeMode mode);
+
+// In normalized texture coordinates of the volume, min < max per axis.
+struct CropBox {
+    glm::dvec3 min{0.0};
+    glm::dvec3 max{1.0};
+};
+
+struct RaycastSettings {
+    CompositeMode mode = CompositeMode::Composite;
+    double stepVoxels = 0.5;   // in units of the smallest voxel spacing
+    bool adaptiveStep = true;
+    // Rays stop once the accumulated opacity reaches this; 1 never stops early.
+    double earlyTerminationAlpha = 1.0 - 1.0 / 1024.0;
+    CropBox crop;
+};
+
+struct VolumeRenderParams {
+    Camera camera;
+    TransferFunction transfer;
+    std::optional<FocusContext> effects;  // none: the plain renderer
+    RaycastSettings raycast;
+};
+
+// The opacity of the transfer function is per this length: the smallest
+// voxel spacing, so opacities mean the same on any scan.
+double opacityUnitMm(const VolumeGeometry& geometry);
+double stepMm(const VolumeGeometry& geometry, double stepVoxels);
+
+struct SliceRenderParams {
+    SliceView view;
+    TransferFunction transfer;            // the colour ramp is the window
+    std::optional<FocusContext> effects;  // mapping and highlight apply
+};
+
+// Linear RGBA in [0, 1], row 0 at the top.
+struct RgbaImage {
+    int width = 0;
+    int height = 0;
+    std::vector<glm::dvec4> pixels;
+
+    glm::dvec4& at(int x, int y) {
+        return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                      static_cast<std::size_t>(x)];
+    }
+    const glm::dvec4& at(int x, int y) const {
+        return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                      static_cast<std::size_t>(x)];
+    }
+};
+
+struct ReferenceQuality {
+    double stepVoxels = 0.125;
+    // Off only to check a GPU path with the same switch off.
+    bool adaptiveStep = true;
+};
+
+Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRenderParams& params, int width,
+                                        int height, ReferenceQuality quality = {});
+
+Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderParams& params, int width,
+                                       int height);
+
+// Trilinear interpolation at a normalized texture coordinate, clamped to the
+// edge texels, as GL_LINEAR with CLAMP_TO_EDGE samples a 3D texture.
+double sampleTrilinear(const Volume& volume, glm::dvec3 texture);
+
+// The error of a displayed image against the reference, over R, G and B of
+// the reference rounded to 8 bits as a display would show it.
+struct ImageError {
+    double rmse = 0.0;    // in units of full scale (1.0)
+    double maxAbs = 0.0;  // largest channel difference
+    double psnr = 0.0;    // dB, 20 log10(1 / rmse); infinite for identical images
+    glm::ivec2 worstPixel{0};
+};
+
+Result<ImageError> compareImages(const RgbaImage& actual, const RgbaImage& reference);
+
+} // namespace volfocus

@@ -1,0 +1,34 @@
+# src/render: OpenGL ES 3.0 through EGL. May use src/core (and src/io for
+# PNG read-back); never SDL or input.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(VOLFOCUS_EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(VOLFOCUS_GLES REQUIRED IMPORTED_TARGET glesv2)
+
+# Every shaders/*.glsl is embedded as a string; the generated file is rebuilt
+# whenever a shader changes.
+file(GLOB VOLFOCUS_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+set(VOLFOCUS_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp)
+add_custom_command(
+  OUTPUT ${VOLFOCUS_SHADER_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${VOLFOCUS_SHADER_CPP} "-DINPUTS=${VOLFOCUS_SHADER_FILES}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedShaders.cmake
+  DEPENDS ${VOLFOCUS_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedShaders.cmake
+  COMMENT "Embedding shaders/*.glsl"
+  VERBATIM)
+
+add_library(volfocus_render
+  EglContext.cpp
+  GlObjects.cpp
+  ShaderProgram.cpp
+  ShaderSources.cpp
+  GpuVolume.cpp
+  VolumeRenderer.cpp
+  SliceRenderer.cpp
+  RenderTarget.cpp
+  ${VOLFOCUS_SHADER_CPP}
+)
+add_library(volfocus::render ALIAS volfocus_render)
+target_include_directories(volfocus_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(volfocus_render
+  PUBLIC volfocus::core volfocus::io PkgConfig::VOLFOCUS_EGL PkgConfig::VOLFOCUS_GLES
+  PRIVATE volfocus_warnings)

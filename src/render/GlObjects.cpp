@@ -1,0 +1,63 @@
+#include "render/GlObjects.h"
+
+namespace volfocus::render {
+
+void deleteGlObject(GlKind kind, GLuint id) {
+    switch (kind) {
+    case GlKind::Texture: glDeleteTextures(1, &id); break;
+    case GlKind::Buffer: glDeleteBuffers(1, &id); break;
+    case GlKind::Framebuffer: glDeleteFramebuffers(1, &id); break;
+    case GlKind::Renderbuffer: glDeleteRenderbuffers(1, &id); break;
+    case GlKind::VertexArray: glDeleteVertexArrays(1, &id); break;
+    case GlKind::Shader: glDeleteShader(id); break;
+    case GlKind::Program: glDeleteProgram(id); break;
+    }
+}
+
+Texture makeTexture() {
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    return Texture(id);
+}
+
+Buffer makeBuffer() {
+    GLuint id = 0;
+    glGenBuffers(1, &id);
+    return Buffer(id);
+}
+
+Framebuffer makeFramebuffer() {
+    GLuint id = 0;
+    glGenFramebuffers(1, &id);
+    return Framebuffer(id);
+}
+
+Renderbuffer makeRenderbuffer() {
+    GLuint id = 0;
+    glGenRenderbuffers(1, &id);
+    return Renderbuffer(id);
+}
+
+VertexArray makeVertexArray() {
+    GLuint id = 0;
+    glGenVertexArrays(1, &id);
+    return VertexArray(id);
+}
+
+const char* takeGlError() {
+    const char* first = nullptr;
+    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError()) {
+        if (first != nullptr) continue;
+        switch (e) {
+        case GL_INVALID_ENUM: first = "GL_INVALID_ENUM"; break;
+        case GL_INVALID_VALUE: first = "GL_INVALID_VALUE"; break;
+        case GL_INVALID_OPERATION: first = "GL_INVALID_OPERATION"; break;
+        case GL_INVALID_FRAMEBUFFER_OPERATION: first = "GL_INVALID_FRAMEBUFFER_OPERATION"; break;
+        case GL_OUT_OF_MEMORY: first = "GL_OUT_OF_MEMORY"; break;
+        default: first = "an unknown GL error"; break;
+        }
+    }
+    return first;
+}
+
+} // namespace volfocus::render

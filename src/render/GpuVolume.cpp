@@ -1,0 +1,169 @@
+#include "render/GpuVolume.h"
+
+#include "core/Format.h"
+#include "core/Half.h"
+
+#include <GLES3/gl3ext.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#ifndef GL_R16_SNORM_EXT
+#define GL_R16_SNORM_EXT 0x8F98
+#endif
+
+namespace volfocus::render {
+
+const char* toString(VolumeEncoding encoding) {
+    return encoding == VolumeEncoding::Snorm16 ? "snorm16" : "half16";
+}
+
+VolumeEncoding bestVolumeEncoding(const GlInfo& info) {
+    return info.hasExtension("GL_EXT_texture_norm16") ? VolumeEncoding::Snorm16 : VolumeEncoding::Half16;
+}
+
+LutFormat supportedLutFormat(const GlInfo& info, LutFormat wanted) {
+    if (wanted == LutFormat::Float32 && !info.hasExtension("GL_OES_texture_float_linear")) {
+        return LutFormat::Float16;
+    }
+    return wanted;
+}
+
+namespace {
+
+void lutParameters() {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+// Uploads RGBA texels to an N x 1 texture in the given format; float data
+// goes up as float (GL converts to half for RGBA16F).
+void uploadRgba(GLuint texture, LutFormat format, const std::vector<glm::vec4>& texels,
+                const glm::vec4& scale, const glm::vec4& bias) {
+    const auto n = static_cast<GLsizei>(texels.size());
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (format == LutFormat::Unorm8) {
+        std::vector<std::uint8_t> bytes(texels.size() * 4);
+        for (std::size_t i = 0; i < texels.size(); ++i) {
+            for (int c = 0; c < 4; ++c) {
+                const float v = (texels[i][c] - bias[c]) / scale[c] * 255.0f;
+                bytes[i * 4 + static_cast<std::size_t>(c)] =
+                    static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+            }
+        }
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, n, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+    } else {
+        const GLint internal = format == LutFormat::Float32 ? GL_RGBA32F : GL_RGBA16F;
+        glTexImage2D(GL_TEXTURE_2D, 0, internal, n, 1, 0, GL_RGBA, GL_FLOAT, texels.data());
+    }
+    lutParameters();
+}
+
+} // namespace
+
+Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, GpuVolumeOptions options) {
+    GpuVolume g;
+    g.volume_ = volume;
+    g.encoding_ = options.encoding.value_or(bestVolumeEncoding(info));
+    if (g.encoding_ == VolumeEncoding::Snorm16 && !info.hasExtension("GL_EXT_texture_norm16")) {
+        return Error{"The 16-bit volume texture needs GL_EXT_texture_norm16, which this GL lacks."};
+    }
+    g.floatLinear_ = info.hasExtension("GL_OES_texture_float_linear");
+    if (options.effectFormat == LutFormat::Float32 && !g.floatLinear_) {
+        return Error{"Float32 effect LUTs need GL_OES_texture_float_linear, which this GL lacks; use float16."};
+    }
+    if (options.effectLutSize < 2 || options.effectLutSize > kMaxEffectLutSize) {
+        return Error{format("An effect LUT of {} texels was asked for; it needs 2 to {}.", options.effectLutSize,
+                            kMaxEffectLutSize)};
+    }
+    g.effectFormat_ = options.effectFormat;
+    g.effectLutSize_ = options.effectLutSize;
+
+    const glm::ivec3 n = volume.dimensions();
+    GLint max3d = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
+    if (n.x > max3d || n.y > max3d || n.z > max3d) {
+        return Error{format("The volume of {} x {} x {} voxels exceeds this GL's 3D texture limit of {}.", n.x, n.y,
+                            n.z, max3d)};
+    }
+    g.volumeTexture_ = makeTexture();
+    glBindTexture(GL_TEXTURE_3D, g.volumeTexture_.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const auto voxels = volume.voxels();
+    if (g.encoding_ == VolumeEncoding::Snorm16) {
+        glTexImage3D(GL_TEXTURE_3D, 0, GL_R16_SNORM_EXT, n.x, n.y, n.z, 0, GL_RED, GL_SHORT, voxels.data());
+    } else {
+        std::vector<std::uint16_t> halves(voxels.size());
+        for (std::size_t i = 0; i < voxels.size(); ++i) halves[i] = floatToHalf(static_cast<float>(voxels[i]));
+        glTexImage3D(GL_TEXTURE_3D, 0, GL_R16F, n.x, n.y, n.z, 0, GL_RED, GL_HALF_FLOAT, halves.data());
+    }
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+    if (const char* e = takeGlError()) {
+        return Error{format("Uploading the {} x {} x {} volume as {} raised {}.", n.x, n.y, n.z,
+                            toString(g.encoding_), e)};
+    }
+    const HuRange range = volume.huRange();
+    g.huMin_ = range.min;
+    g.huMax_ = range.max > range.min ? range.max : range.min + 1.0;
+    g.colourLut_ = makeTexture();
+    for (auto& t : g.effectTextures_) t = makeTexture();
+    return g;
+}
+
+Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
+    if (lastTransfer_ && lastTransfer_->colour.centre == tf.colour.centre &&
+        lastTransfer_->colour.width == tf.colour.width && lastTransfer_->opacity.centre == tf.opacity.centre &&
+        lastTransfer_->opacity.width == tf.opacity.width) {
+        return success();
+    }
+    auto lut = buildColourLut(tf, huMin_, huMax_, kColourLutSize);
+    if (!lut) return lut.error();
+    uploadRgba(colourLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut->entries,
+               glm::vec4(1.0f), glm::vec4(0.0f));
+    if (const char* e = takeGlError()) return Error{format("Uploading the colour LUT raised {}.", e)};
+    lastTransfer_ = tf;
+    return success();
+}
+
+Result<void> GpuVolume::setEffects(const std::optional<FocusContext>& effects) {
+    hasEffects_ = effects.has_value();
+    if (!effects) return success();
+    // Building 3 x N texels costs microseconds (6.8: "a negligible impact"),
+    // less than comparing every parameter and the gaze would save.
+    auto lut = buildEffectLut(*effects, effectLutSize_, effectFormat_);
+    if (!lut) return lut.error();
+    effectLut_ = std::move(*lut);
+    for (int a = 0; a < 3; ++a) {
+        uploadRgba(effectTextures_[a].id(), effectFormat_, effectLut_.texels[a], effectLut_.scale[a],
+                   effectLut_.bias[a]);
+    }
+    if (const char* e = takeGlError()) return Error{format("Uploading the effect LUTs raised {}.", e)};
+    return success();
+}
+
+void GpuVolume::bind() const {
+    glActiveTexture(GL_TEXTURE0 + kVolumeUnit);
+    glBindTexture(GL_TEXTURE_3D, volumeTexture_.id());
+    glActiveTexture(GL_TEXTURE0 + kColourLutUnit);
+    glBindTexture(GL_TEXTURE_2D, colourLut_.id());
+    for (int a = 0; a < 3; ++a) {
+        glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kEffectUnit + a));
+        glBindTexture(GL_TEXTURE_2D, effectTextures_[a].id());
+    }
+    glActiveTexture(GL_TEXTURE0);
+}
+
+glm::vec2 GpuVolume::huToLut() const {
+    const double scale = 1.0 / (huMax_ - huMin_);
+    return {static_cast<float>(scale), static_cast<float>(-huMin_ * scale)};
+}
+
+} // namespace volfocus::render

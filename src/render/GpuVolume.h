@@ -1,0 +1,84 @@
+#pragma once
+// The textures a frame samples: the volume as a 3D texture (16-bit HU kept
+// 16-bit), the colour LUT of the transfer function and the three effect
+// LUTs of 6.8, each an N x 1 RGBA 2D texture read at texel centres.
+
+#include "core/EffectLut.h"
+#include "core/FocusContext.h"
+#include "core/Result.h"
+#include "core/TransferFunction.h"
+#include "core/Volume.h"
+#include "render/EglContext.h"
+#include "render/GlObjects.h"
+
+#include <optional>
+
+namespace volfocus::render {
+
+enum class VolumeEncoding {
+    Snorm16,     // R16_SNORM, EXT_texture_norm16: HU / 32767, filterable
+    Half16,      // ES 3.0 core fallback: R16F, filterable everywhere; HU from
+                 // -2048 to 2048 exact, to 4096 within 1 HU (the CT range).
+                 // Splitting HU into two RG8 bytes was measured and dropped:
+                 // llvmpipe rounds filtered 8-bit texels to 8 bits, which puts
+                 // up to 256 HU of error into the high byte.
+};
+
+const char* toString(VolumeEncoding encoding);
+
+// Snorm16 where the GL has EXT_texture_norm16, Half16 otherwise.
+VolumeEncoding bestVolumeEncoding(const GlInfo& info);
+// Float32 LUTs filter only with OES_texture_float_linear; Float16 otherwise.
+LutFormat supportedLutFormat(const GlInfo& info, LutFormat wanted);
+
+inline constexpr int kColourLutSize = 4096;
+
+// Texture units the shaders are bound to.
+inline constexpr int kVolumeUnit = 0;
+inline constexpr int kColourLutUnit = 1;
+inline constexpr int kEffectUnit = 2;  // x, y, z on 2, 3, 4
+
+struct GpuVolumeOptions {
+    std::optional<VolumeEncoding> encoding;  // default: bestVolumeEncoding
+    LutFormat effectFormat = kDefaultEffectLutFormat;
+    int effectLutSize = kDefaultEffectLutSize;
+};
+
+class GpuVolume {
+public:
+    static Result<GpuVolume> create(const GlInfo& info, const Volume& volume, GpuVolumeOptions options = {});
+
+    // Rebuild a LUT only when its inputs differ from the last upload.
+    Result<void> setTransferFunction(const TransferFunction& tf);
+    Result<void> setEffects(const std::optional<FocusContext>& effects);
+
+    void bind() const;
+
+    const Volume& volume() const { return *volume_; }
+    VolumeEncoding encoding() const { return encoding_; }
+    LutFormat effectFormat() const { return effectFormat_; }
+    int effectLutSize() const { return effectLutSize_; }
+    const EffectLut& effectLut() const { return effectLut_; }
+    bool hasEffects() const { return hasEffects_; }
+    // hu -> colour LUT coordinate: u = hu * x + y
+    glm::vec2 huToLut() const;
+
+private:
+    GpuVolume() = default;
+
+    std::optional<Volume> volume_;
+    VolumeEncoding encoding_ = VolumeEncoding::Snorm16;
+    LutFormat effectFormat_ = LutFormat::Float32;
+    bool floatLinear_ = false;
+    int effectLutSize_ = 0;
+    Texture volumeTexture_;
+    Texture colourLut_;
+    Texture effectTextures_[3];
+    std::optional<TransferFunction> lastTransfer_;
+    double huMin_ = 0.0;
+    double huMax_ = 1.0;
+    EffectLut effectLut_;
+    bool hasEffects_ = false;
+};
+
+} // namespace volfocus::render

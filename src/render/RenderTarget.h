@@ -1,0 +1,38 @@
+#pragma once
+// An offscreen RGBA8 framebuffer (there is no window surface in a
+// surfaceless context) and its read-back, top row first.
+
+#include "core/ReferenceRenderer.h"
+#include "core/Result.h"
+#include "io/PngImage.h"
+#include "render/GlObjects.h"
+
+
+namespace volfocus::render {
+
+class RenderTarget {
+public:
+    static Result<RenderTarget> create(int width, int height);
+
+    // Binds the framebuffer and sets the viewport to all of it.
+    void bind() const;
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+    // RGBA, 4 channels, top row first.
+    Result<Image> read() const;
+
+private:
+    RenderTarget() = default;
+    Texture colour_;
+    Framebuffer framebuffer_;
+    int width_ = 0;
+    int height_ = 0;
+};
+
+// 8-bit display image <-> linear [0,1] image, for comparisons with the
+// reference renderer and for writing the reference as a PNG.
+RgbaImage toRgbaImage(const Image& image);
+Image toImage(const RgbaImage& image);
+
+} // namespace volfocus::render

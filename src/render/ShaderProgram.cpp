@@ -1,0 +1,91 @@
+#include "render/ShaderProgram.h"
+
+#include "core/Format.h"
+#include "render/ShaderSources.h"
+
+namespace volfocus::render {
+
+namespace {
+std::string shaderLog(GLuint shader) {
+    GLint length = 0;
+    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+    glGetShaderInfoLog(shader, length, nullptr, log.data());
+    return log.c_str();
+}
+
+std::string programLog(GLuint program) {
+    GLint length = 0;
+    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+    glGetProgramInfoLog(program, length, nullptr, log.data());
+    return log.c_str();
+}
+} // namespace
+
+Result<Shader> compileShader(GLenum stage, const std::string& name, const std::string& source) {
+    Shader shader(glCreateShader(stage));
+    if (!shader) return Error{format("glCreateShader failed for {}.", name)};
+    const char* text = source.c_str();
+    glShaderSource(shader.id(), 1, &text, nullptr);
+    glCompileShader(shader.id());
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        return Error{format("The shader {} does not compile: {}", name, shaderLog(shader.id()))};
+    }
+    return shader;
+}
+
+Result<Program> buildProgram(const std::string& vertexName, const std::string& fragmentName,
+                             const std::vector<std::string>& defines) {
+    auto vertexSource = shaderWithDefines(vertexName, defines);
+    if (!vertexSource) return vertexSource.error();
+    auto fragmentSource = shaderWithDefines(fragmentName, defines);
+    if (!fragmentSource) return fragmentSource.error();
+    auto vertex = compileShader(GL_VERTEX_SHADER, vertexName, *vertexSource);
+    if (!vertex) return vertex.error();
+    auto fragment = compileShader(GL_FRAGMENT_SHADER, fragmentName, *fragmentSource);
+    if (!fragment) return fragment.error();
+    Program program(glCreateProgram());
+    glAttachShader(program.id(), vertex->id());
+    glAttachShader(program.id(), fragment->id());
+    glLinkProgram(program.id());
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        return Error{format("The program {} + {} does not link: {}", vertexName, fragmentName,
+                            programLog(program.id()))};
+    }
+    return program;
+}
+
+std::vector<std::string> raycastDefines(bool effects, bool mip, bool halfVolume, bool limit) {
+    std::vector<std::string> d;
+    if (effects) d.emplace_back("VF_EFFECTS 1");
+    if (mip) d.emplace_back("VF_MIP 1");
+    if (halfVolume) d.emplace_back("VF_VOLUME_HALF 1");
+    if (limit) d.emplace_back("VF_LIMIT 1");
+    return d;
+}
+
+std::vector<std::string> sliceDefines(bool effects, bool halfVolume) {
+    std::vector<std::string> d;
+    if (effects) d.emplace_back("VF_EFFECTS 1");
+    if (halfVolume) d.emplace_back("VF_VOLUME_HALF 1");
+    return d;
+}
+
+std::vector<ShaderVariant> allShaderVariants() {
+    std::vector<ShaderVariant> v;
+    for (int bits = 0; bits < 16; ++bits) {
+        v.push_back({"fullscreen.vert.glsl", "raycast.frag.glsl",
+                     raycastDefines(bits & 1, bits & 2, bits & 4, bits & 8)});
+    }
+    for (int bits = 0; bits < 4; ++bits) {
+        v.push_back({"fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(bits & 1, bits & 2)});
+    }
+    return v;
+}
+
+} // namespace volfocus::render

@@ -1,0 +1,77 @@
+#include "render/SliceRenderer.h"
+
+#include "core/Format.h"
+#include "render/ShaderProgram.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace volfocus::render {
+
+Result<SliceRenderer> SliceRenderer::create() {
+    SliceRenderer r;
+    r.vertexArray_ = makeVertexArray();
+    return r;
+}
+
+Result<GLuint> SliceRenderer::program(bool effects, bool halfVolume) {
+    const int key = (effects ? 1 : 0) | (halfVolume ? 2 : 0);
+    if (auto it = programs_.find(key); it != programs_.end()) return it->second.id();
+    auto p = buildProgram("fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(effects, halfVolume));
+    if (!p) return p.error();
+    const GLuint id = p->id();
+    programs_.emplace(key, std::move(*p));
+    return id;
+}
+
+namespace {
+GLint at(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
+void setVec3(GLuint p, const char* name, glm::dvec3 v) {
+    glUniform3f(at(p, name), static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
+}
+} // namespace
+
+Result<void> SliceRenderer::render(GpuVolume& gpu, const SliceRenderParams& params, const RenderTarget& target) {
+    if (!(params.view.viewHeightMm > 0.0)) {
+        return Error{format("The slice view is {} mm high; it must be positive.", params.view.viewHeightMm)};
+    }
+    if (auto v = gpu.setTransferFunction(params.transfer); !v) return v;
+    if (auto v = gpu.setEffects(params.effects); !v) return v;
+    auto program = this->program(gpu.hasEffects(), gpu.encoding() == VolumeEncoding::Half16);
+    if (!program) return program.error();
+    const GLuint p = *program;
+
+    target.bind();
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(p);
+    gpu.bind();
+    glUniform1i(at(p, "uVolume"), kVolumeUnit);
+    glUniform1i(at(p, "uColourLut"), kColourLutUnit);
+    glUniform1i(at(p, "uEffectX"), kEffectUnit);
+    glUniform1i(at(p, "uEffectY"), kEffectUnit + 1);
+    glUniform1i(at(p, "uEffectZ"), kEffectUnit + 2);
+    const SliceBasis basis = sliceBasis(params.view.orientation);
+    const double mmPerPixel = params.view.viewHeightMm / target.height();
+    glUniform2f(at(p, "uViewport"), static_cast<float>(target.width()), static_cast<float>(target.height()));
+    setVec3(p, "uCentre", params.view.centreLps);
+    setVec3(p, "uRight", basis.right * mmPerPixel);
+    setVec3(p, "uUp", basis.up * mmPerPixel);
+    const glm::mat4 toTexture(lpsToTexture(gpu.volume().geometry()));
+    glUniformMatrix4fv(at(p, "uLpsToTexture"), 1, GL_FALSE, glm::value_ptr(toTexture));
+    const glm::vec2 huToLut = gpu.huToLut();
+    glUniform2f(at(p, "uHuToLut"), huToLut.x, huToLut.y);
+    glUniform1f(at(p, "uColourLutSize"), static_cast<float>(kColourLutSize));
+    glUniform1f(at(p, "uEffectLutSize"), static_cast<float>(gpu.effectLutSize()));
+    const EffectLut& lut = gpu.effectLut();
+    glUniform4fv(at(p, "uEffectScale"), 3, glm::value_ptr(lut.scale[0]));
+    glUniform4fv(at(p, "uEffectBias"), 3, glm::value_ptr(lut.bias[0]));
+    setVec3(p, "uHighlightColour", params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0));
+    glBindVertexArray(vertexArray_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    if (const char* e = takeGlError()) return Error{format("Drawing the {} slice raised {}.",
+                                                           toString(params.view.orientation), e)};
+    return success();
+}
+
+} // namespace volfocus::render

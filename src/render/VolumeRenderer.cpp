@@ -1,0 +1,169 @@
+#include "render/VolumeRenderer.h"
+
+#include "core/Format.h"
+#include "render/ShaderProgram.h"
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace volfocus::render {
+
+std::optional<CropBox> occupiedBox(const Volume& volume, const TransferFunction& tf) {
+    // rampValue(opacity, hu) > 0 exactly when hu > start (TransferFunction.cpp).
+    const double w = std::max(tf.opacity.width, 1.0);
+    const double start = w <= 1.0 ? tf.opacity.centre - 0.5 : tf.opacity.centre - 0.5 - 0.5 * (w - 1.0);
+    const glm::ivec3 n = volume.dimensions();
+    glm::ivec3 lo(n), hi(-1);
+    const auto voxels = volume.voxels();
+    std::size_t index = 0;
+    for (int k = 0; k < n.z; ++k) {
+        for (int j = 0; j < n.y; ++j) {
+            for (int i = 0; i < n.x; ++i, ++index) {
+                if (voxels[index] > start) {
+                    lo = glm::min(lo, glm::ivec3(i, j, k));
+                    hi = glm::max(hi, glm::ivec3(i, j, k));
+                }
+            }
+        }
+    }
+    if (hi.x < 0) return std::nullopt;
+    CropBox box;
+    for (int a = 0; a < 3; ++a) {
+        // A sample sees voxels i and i + 1 between texel centres i and i + 1.
+        box.min[a] = std::clamp((lo[a] - 1 + 0.5) / n[a], 0.0, 1.0);
+        box.max[a] = std::clamp((hi[a] + 1 + 0.5) / n[a], 0.0, 1.0);
+    }
+    return box;
+}
+
+CropBox displayedBox(const CropBox& original, const std::optional<FocusContext>& effects) {
+    if (!effects || effects->params.mapping.kind == MappingKind::None) return original;
+    CropBox box;
+    for (int a = 0; a < 3; ++a) {
+        const AxisMapping& m = effects->axes[a];
+        box.min[a] = std::min(original.min[a], forwardMap(m, original.min[a]));
+        box.max[a] = std::max(original.max[a], forwardMap(m, original.max[a]));
+    }
+    return box;
+}
+
+Result<VolumeRenderer> VolumeRenderer::create() {
+    VolumeRenderer r;
+    r.vertexArray_ = makeVertexArray();
+    return r;
+}
+
+Result<GLuint> VolumeRenderer::program(bool effects, bool mip, bool halfVolume, bool limit) {
+    const int key = (effects ? 1 : 0) | (mip ? 2 : 0) | (halfVolume ? 4 : 0) | (limit ? 8 : 0);
+    if (auto it = programs_.find(key); it != programs_.end()) return it->second.id();
+    auto p = buildProgram("fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(effects, mip, halfVolume, limit));
+    if (!p) return p.error();
+    const GLuint id = p->id();
+    programs_.emplace(key, std::move(*p));
+    return id;
+}
+
+namespace {
+GLint at(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
+void setVec3(GLuint p, const char* name, glm::dvec3 v) {
+    glUniform3f(at(p, name), static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
+}
+} // namespace
+
+Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& params, const RenderTarget& target,
+                                    const GpuRaycastOptions& options) {
+    const VolumeGeometry& g = gpu.volume().geometry();
+    const RaycastSettings& rs = params.raycast;
+    for (int a = 0; a < 3; ++a) {
+        if (!(rs.crop.min[a] >= 0.0 && rs.crop.max[a] <= 1.0 && rs.crop.min[a] < rs.crop.max[a])) {
+            return Error{format("The crop box runs from {} to {} along axis {}; it needs 0 <= min < max <= 1.",
+                                rs.crop.min[a], rs.crop.max[a], a)};
+        }
+    }
+    if (!(rs.stepVoxels > 0.0) || !std::isfinite(rs.stepVoxels)) {
+        return Error{format("The ray step is {} voxels; it must be a positive number.", rs.stepVoxels)};
+    }
+    if (auto v = gpu.setTransferFunction(params.transfer); !v) return v;
+    if (auto v = gpu.setEffects(params.effects); !v) return v;
+    const bool mip = rs.mode == CompositeMode::Mip;
+
+    // The visible part: the crop box, and within it what can be non-transparent.
+    CropBox visible = rs.crop;
+    bool nothingVisible = false;
+    if (options.emptySpaceSkipping && !mip) {
+        if (skipVolume_ != &gpu.volume() || skipRamp_.centre != params.transfer.opacity.centre ||
+            skipRamp_.width != params.transfer.opacity.width) {
+            skipBox_ = occupiedBox(gpu.volume(), params.transfer);
+            skipVolume_ = &gpu.volume();
+            skipRamp_ = params.transfer.opacity;
+        }
+        if (!skipBox_) {
+            nothingVisible = true;
+        } else {
+            const CropBox shown = displayedBox(*skipBox_, params.effects);
+            visible.min = glm::max(visible.min, shown.min);
+            visible.max = glm::min(visible.max, shown.max);
+            nothingVisible = glm::any(glm::greaterThanEqual(visible.min, visible.max));
+        }
+    }
+
+    target.bind();
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    if (nothingVisible) return success();
+
+    auto program = this->program(gpu.hasEffects(), mip, gpu.encoding() == VolumeEncoding::Half16,
+                                 options.limitShader);
+    if (!program) return program.error();
+    const GLuint p = *program;
+    glUseProgram(p);
+    gpu.bind();
+    glUniform1i(at(p, "uVolume"), kVolumeUnit);
+    glUniform1i(at(p, "uColourLut"), kColourLutUnit);
+    glUniform1i(at(p, "uEffectX"), kEffectUnit);
+    glUniform1i(at(p, "uEffectY"), kEffectUnit + 1);
+    glUniform1i(at(p, "uEffectZ"), kEffectUnit + 2);
+
+    const CameraFrame frame = cameraFrame(params.camera);
+    const glm::dvec2 half = imagePlaneHalfExtent(params.camera, target.width(), target.height());
+    glUniform2f(at(p, "uViewport"), static_cast<float>(target.width()), static_cast<float>(target.height()));
+    glUniform1i(at(p, "uPerspective"), params.camera.projection == Projection::Perspective ? 1 : 0);
+    setVec3(p, "uEye", frame.eye);
+    setVec3(p, "uForward", frame.forward);
+    setVec3(p, "uRight", frame.right * half.x);
+    setVec3(p, "uUp", frame.up * half.y);
+    const glm::mat4 toTexture(lpsToTexture(g));
+    const glm::mat3 toMm(glm::dmat3(textureToLps(g)));
+    glUniformMatrix4fv(at(p, "uLpsToTexture"), 1, GL_FALSE, glm::value_ptr(toTexture));
+    glUniformMatrix3fv(at(p, "uTextureToMm"), 1, GL_FALSE, glm::value_ptr(toMm));
+    setVec3(p, "uCropMin", rs.crop.min);
+    setVec3(p, "uCropMax", rs.crop.max);
+    setVec3(p, "uVisibleMin", visible.min);
+    setVec3(p, "uVisibleMax", visible.max);
+    glUniform1f(at(p, "uStepMm"), static_cast<float>(stepMm(g, rs.stepVoxels)));
+    glUniform1f(at(p, "uOpacityUnitMm"), static_cast<float>(opacityUnitMm(g)));
+    glUniform1f(at(p, "uEarlyTermination"), static_cast<float>(rs.earlyTerminationAlpha));
+    glUniform1i(at(p, "uAdaptiveStep"), rs.adaptiveStep ? 1 : 0);
+    glUniform1i(at(p, "uGridUnits"), kAdaptiveSubdivision);
+    const glm::vec2 huToLut = gpu.huToLut();
+    glUniform2f(at(p, "uHuToLut"), huToLut.x, huToLut.y);
+    glUniform1f(at(p, "uColourLutSize"), static_cast<float>(kColourLutSize));
+    glUniform1f(at(p, "uEffectLutSize"), static_cast<float>(gpu.effectLutSize()));
+    const EffectLut& lut = gpu.effectLut();
+    glUniform4fv(at(p, "uEffectScale"), 3, glm::value_ptr(lut.scale[0]));
+    glUniform4fv(at(p, "uEffectBias"), 3, glm::value_ptr(lut.bias[0]));
+    setVec3(p, "uHighlightColour", params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0));
+
+    glBindVertexArray(vertexArray_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    if (const char* e = takeGlError()) return Error{format("Drawing the volume raised {}.", e)};
+    return success();
+}
+
+} // namespace volfocus::render

@@ -1,0 +1,16 @@
+# Render tests: real OpenGL ES 3 through EGL surfaceless (label gl), and the
+# GLSL ES validation of every embedded shader variant with glslangValidator.
+find_program(VOLFOCUS_GLSLANG glslangValidator REQUIRED)
+
+volfocus_add_test(RenderGLTest gl
+  SOURCES
+    EglContextGLTest.cpp
+    VolumeRendererGLTest.cpp
+    SliceRendererGLTest.cpp
+    RenderTestSupport.cpp
+  LIBS volfocus::render volfocus::io)
+
+volfocus_add_test(ShaderValidationTest pure
+  SOURCES ShaderValidationTest.cpp
+  LIBS volfocus::render)
+target_compile_definitions(ShaderValidationTest PRIVATE VOLFOCUS_GLSLANG="${VOLFOCUS_GLSLANG}")

@@ -1,0 +1,41 @@
+#pragma once
+// What the render tests share: one headless context per process, the test
+// volumes, and the comparison with the CPU reference that writes the
+// actual, expected and difference PNGs when it fails.
+
+#include "core/ReferenceRenderer.h"
+#include "core/Volume.h"
+#include "io/PngImage.h"
+#include "render/EglContext.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+namespace volfocus::test {
+
+// Created on first use; a test fails (not skips) when EGL cannot give one.
+render::EglContext& glContext();
+
+// Where images go: $VOLFOCUS_TEST_OUTPUT or ./render-test-output.
+std::filesystem::path outputDirectory();
+
+void writeImage(const std::string& name, const Image& image);
+
+// Tolerance against the reference, with the reason for its size.
+struct Tolerance {
+    double maxRmse = 0.0;    // full scale 1
+    double maxAbs = 1.0;     // largest channel difference
+    const char* reason = "";
+};
+
+// Compares, and on failure writes NAME-actual.png, NAME-expected.png and
+// NAME-diff.png (absolute difference, times 4) to outputDirectory().
+::testing::AssertionResult matchesReference(const std::string& name, const Image& actual,
+                                            const RgbaImage& reference, const Tolerance& tolerance);
+
+// A 1-slice volume: a disc of bone in soft tissue.
+Volume makeOneSliceVolume();
+
+} // namespace volfocus::test

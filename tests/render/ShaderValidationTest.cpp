@@ -1,0 +1,97 @@
+// Every shader variant the renderers compile goes through glslangValidator,
+// which checks GLSL ES 3.00 strictly where Mesa's compiler forgives.
+#include "render/ShaderProgram.h"
+#include "render/ShaderSources.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace volfocus::render {
+namespace {
+
+struct Validation {
+    int exitCode = -1;
+    std::string output;
+};
+
+Validation validate(const std::string& text, const std::string& stage, const std::string& label) {
+    const auto dir = std::filesystem::temp_directory_path() / "volfocus-glslang";
+    std::filesystem::create_directories(dir);
+    const auto path = dir / (label + "." + stage);
+    {
+        std::ofstream out(path);
+        out << text;
+    }
+    const std::string command =
+        std::string(VOLFOCUS_GLSLANG) + " -S " + stage + " '" + path.string() + "' 2>&1";
+    Validation v;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (pipe == nullptr) return v;
+    char buffer[512];
+    while (fgets(buffer, sizeof buffer, pipe) != nullptr) v.output += buffer;
+    const int status = pclose(pipe);
+    v.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return v;
+}
+
+std::string variantLabel(const std::string& file, const std::vector<std::string>& defines) {
+    std::string label = file;
+    for (const auto& d : defines) label += "-" + d.substr(0, d.find(' '));
+    return label;
+}
+
+TEST(ShaderValidationTest, EveryVariantIsValidGlslEs300) {
+    const auto variants = allShaderVariants();
+    ASSERT_GE(variants.size(), 20u);
+    for (const ShaderVariant& variant : variants) {
+        for (const auto& [file, stage] : {std::pair{variant.vertex, std::string("vert")},
+                                          std::pair{variant.fragment, std::string("frag")}}) {
+            auto text = shaderWithDefines(file, variant.defines);
+            ASSERT_TRUE(text.ok()) << text.error().message;
+            EXPECT_EQ(text->rfind("#version 300 es\n", 0), 0u) << file << " must be GLSL ES 3.00";
+            const Validation v = validate(*text, stage, variantLabel(file, variant.defines));
+            EXPECT_EQ(v.exitCode, 0) << variantLabel(file, variant.defines) << ":\n" << v.output;
+        }
+    }
+}
+
+TEST(ShaderValidationTest, ValidatorRejectsWhatLlvmpipeWouldForgive) {
+    // A desktop-GLSL builtin and an implicit int-to-float conversion: both
+    // compile on some drivers, neither is GLSL ES 3.00.
+    const std::string broken = "#version 300 es\nprecision highp float;\nuniform sampler3D v;\nout vec4 c;\n"
+                               "void main() { float x = 1; c = texture3D(v, vec3(x)); }\n";
+    const Validation v = validate(broken, "frag", "broken");
+    EXPECT_NE(v.exitCode, 0) << v.output;
+}
+
+TEST(ShaderValidationTest, EveryFileInShadersIsEmbeddedVerbatim) {
+    std::set<std::string> onDisk;
+    for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(VOLFOCUS_SOURCE_DIR) / "shaders")) {
+        if (entry.path().extension() != ".glsl") continue;
+        const std::string name = entry.path().filename().string();
+        onDisk.insert(name);
+        std::ifstream in(entry.path());
+        std::stringstream text;
+        text << in.rdbuf();
+        auto embedded = findShader(name);
+        ASSERT_TRUE(embedded.ok()) << embedded.error().message;
+        EXPECT_EQ(std::string(*embedded), text.str()) << name << " is embedded out of date";
+    }
+    EXPECT_EQ(onDisk.size(), embeddedShaders().size());
+}
+
+TEST(ShaderValidationTest, DefinesFollowTheVersionLineAndKeepLineNumbers) {
+    auto text = shaderWithDefines("raycast.frag.glsl", {"VF_MIP 1"});
+    ASSERT_TRUE(text.ok());
+    EXPECT_EQ(text->rfind("#version 300 es\n#define VF_MIP 1\n#line 2\n", 0), 0u);
+    EXPECT_FALSE(shaderWithDefines("missing.frag.glsl", {}).ok());
+}
+
+} // namespace
+} // namespace volfocus::render

@@ -1,0 +1,322 @@
+// The GPU ray caster against the CPU reference (core/ReferenceRenderer.h)
+// for every effect, mode and option, on the tiny CTA phantom.
+#include "RenderTestSupport.h"
+
+#include "core/CtaPhantom.h"
+#include "render/RenderTarget.h"
+#include "render/VolumeRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <memory>
+
+namespace volfocus::test {
+namespace {
+
+using namespace volfocus::render;
+
+constexpr int kWidth = 64;
+constexpr int kHeight = 64;
+
+const CtaPhantom& phantom() {
+    static const auto p = std::make_unique<CtaPhantom>(std::move(*makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny))));
+    return *p;
+}
+
+// Vessels and bone: brain and scalp (about 40 HU) are transparent.
+TransferFunction angioTransfer() { return {{400.0, 1000.0}, {300.0, 300.0}}; }
+
+struct SceneSetup {
+    FocusContextParams effects;
+    bool withEffects = false;
+    VolumeRenderParams params;
+};
+
+using SceneEdit = std::function<void(SceneSetup&)>;
+
+Result<VolumeRenderParams> makeParams(const Volume& volume, const FocusRegion& focus, const SceneEdit& setup) {
+    SceneSetup s;
+    s.params.camera = frameVolume(volume.geometry(), Projection::Perspective);
+    s.params.transfer = angioTransfer();
+    setup(s);
+    if (s.withEffects) {
+        auto normalized = normalizeFocus(focus, volume.geometry());
+        if (!normalized) return normalized.error();
+        const glm::dvec3 centreLps =
+            glm::dvec3(textureToLps(volume.geometry()) * glm::dvec4(focus.centreMm / volume.geometry().extentMm(), 1.0));
+        auto context = makeFocusContext(s.effects, *normalized,
+                                        viewerDirectionInVolume(volume.geometry(), s.params.camera, centreLps));
+        if (!context) return context.error();
+        s.params.effects = *context;
+    }
+    return s.params;
+}
+
+
+Result<Image> renderGpu(const Volume& volume, const VolumeRenderParams& params, GpuVolumeOptions volumeOptions = {},
+                        GpuRaycastOptions options = {}, int width = kWidth, int height = kHeight) {
+    const GlInfo& info = glContext().info();
+    auto gpu = GpuVolume::create(info, volume, volumeOptions);
+    if (!gpu) return gpu.error();
+    auto renderer = VolumeRenderer::create();
+    if (!renderer) return renderer.error();
+    auto target = RenderTarget::create(width, height);
+    if (!target) return target.error();
+    if (auto r = renderer->render(*gpu, params, *target, options); !r) return r.error();
+    return target->read();
+}
+
+struct VolumeCase {
+    const char* name;
+    SceneEdit setup;
+    Tolerance tolerance;
+};
+
+// Both renderers step 0.25 voxel, so they take the same samples: what is
+// left is float32 against double, the 1024-texel effect LUTs against the
+// analytic effects and the 4096-entry colour LUT against the exact ramps.
+constexpr double kStepVoxels = 0.25;
+// Measured on llvmpipe: RMSE <= 0.0011, max <= 0.03 (fisheye, whose
+// continuous stretch puts a few adaptive-step choices on either side of a
+// level); everything else RMSE <= 0.0006, max <= 0.02.
+const Tolerance kStepTolerance{0.002, 0.04, "same samples; float32 rays and LUT effects against double"};
+
+const VolumeCase kCases[] = {
+    {"NoEffect", [](SceneSetup&) {}, kStepTolerance},
+    {"Bifocal", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Bifocal; },
+     kStepTolerance},
+    {"Fisheye", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Fisheye; },
+     kStepTolerance},
+    {"VolumeLens", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::VolumeLens; },
+     kStepTolerance},
+    {"DistanceAttenuation",
+     [](SceneSetup& s) {
+         s.withEffects = true;
+         s.effects.attenuation.mode = AttenuationMode::Distance;
+     },
+     kStepTolerance},
+    {"ViewpointAttenuation",
+     [](SceneSetup& s) {
+         s.withEffects = true;
+         s.effects.attenuation.mode = AttenuationMode::Viewpoint;
+     },
+     kStepTolerance},
+    {"Highlight",
+     [](SceneSetup& s) {
+         s.withEffects = true;
+         s.effects.highlight.enabled = true;
+     },
+     kStepTolerance},
+    {"AllCombined",
+     [](SceneSetup& s) {
+         s.withEffects = true;
+         s.effects.mapping.kind = MappingKind::VolumeLens;
+         s.effects.attenuation.mode = AttenuationMode::Viewpoint;
+         s.effects.highlight.enabled = true;
+     },
+     kStepTolerance},
+    {"Mip", [](SceneSetup& s) { s.params.raycast.mode = CompositeMode::Mip; }, kStepTolerance},
+    {"MipBifocal",
+     [](SceneSetup& s) {
+         s.params.raycast.mode = CompositeMode::Mip;
+         s.withEffects = true;
+         s.effects.mapping.kind = MappingKind::Bifocal;
+     },
+     kStepTolerance},
+    {"CropBox",
+     [](SceneSetup& s) {
+         s.params.raycast.crop.min = {0.2, 0.0, 0.3};
+         s.params.raycast.crop.max = {0.7, 0.6, 1.0};
+     },
+     kStepTolerance},
+    {"Orthographic", [](SceneSetup& s) { s.params.camera.projection = Projection::Orthographic; }, kStepTolerance},
+    {"RotatedZoomed",
+     [](SceneSetup& s) {
+         s.params.camera = zoom(trackball(s.params.camera, {0.0, 0.0}, {0.5, 0.3}), 1.6);
+     },
+     kStepTolerance},
+};
+
+class VolumeRendererGLTest : public ::testing::TestWithParam<VolumeCase> {};
+
+TEST_P(VolumeRendererGLTest, MatchesTheCpuReference) {
+    const VolumeCase& c = GetParam();
+    const CtaPhantom& p = phantom();
+    auto params = makeParams(p.volume, p.defaultFocus, c.setup);
+    ASSERT_TRUE(params.ok()) << params.error().message;
+    params->raycast.stepVoxels = kStepVoxels;
+    auto gpu = renderGpu(p.volume, *params);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, {kStepVoxels});
+    ASSERT_TRUE(reference.ok()) << reference.error().message;
+    writeImage(std::string("volume-") + c.name, *gpu);
+    EXPECT_TRUE(matchesReference(std::string("volume-") + c.name, *gpu, *reference, c.tolerance));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, VolumeRendererGLTest, ::testing::ValuesIn(kCases),
+                         [](const auto& testInfo) { return std::string(testInfo.param.name); });
+
+const SceneEdit kAllEffects = [](SceneSetup& s) {
+    s.withEffects = true;
+    s.effects.mapping.kind = MappingKind::VolumeLens;
+    s.effects.attenuation.mode = AttenuationMode::Viewpoint;
+    s.effects.highlight.enabled = true;
+};
+
+TEST(VolumeOptionsGLTest, FullQualityStepConvergesOnTheFineReference) {
+    const CtaPhantom& p = phantom();
+    auto params = makeParams(p.volume, p.defaultFocus, kAllEffects);
+    ASSERT_TRUE(params.ok()) << params.error().message;
+    auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, {0.125});
+    ASSERT_TRUE(reference.ok());
+    double previousRmse = 1.0;
+    for (const double step : {1.0, 0.5, 0.25}) {
+        params->raycast.stepVoxels = step;
+        auto gpu = renderGpu(p.volume, *params);
+        ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+        auto e = compareImages(render::toRgbaImage(*gpu), *reference);
+        ASSERT_TRUE(e.ok());
+        std::cout << "step " << step << " voxel: RMSE " << e->rmse << ", PSNR " << e->psnr << " dB\n";
+        EXPECT_LT(e->rmse, previousRmse) << "a finer step must come closer to the reference";
+        previousRmse = e->rmse;
+    }
+    // 0.25 voxel against 0.125: bone edges still move by a fraction of a step.
+    EXPECT_LT(previousRmse, 0.01);
+}
+
+TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelByMoreThanOneLevel) {
+    const CtaPhantom& p = phantom();
+    for (const auto& [name, setup] : {std::pair<const char*, SceneEdit>{"plain", [](SceneSetup&) {}},
+                                      std::pair<const char*, SceneEdit>{"all effects", kAllEffects}}) {
+        auto params = makeParams(p.volume, p.defaultFocus, setup);
+        ASSERT_TRUE(params.ok());
+        // A transfer function that leaves the scalp transparent, so there is space to skip.
+        params->transfer.opacity = {900.0, 400.0};
+        auto skipped = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = true});
+        auto full = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = false});
+        ASSERT_TRUE(skipped.ok() && full.ok());
+        auto e = compareImages(render::toRgbaImage(*skipped), render::toRgbaImage(*full));
+        ASSERT_TRUE(e.ok());
+        EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9) << name;
+    }
+    auto box = occupiedBox(p.volume, {{400.0, 1000.0}, {900.0, 400.0}});
+    ASSERT_TRUE(box.has_value());
+    EXPECT_GT(box->min.x, 0.0);
+    EXPECT_LT(box->max.x, 1.0);
+    EXPECT_FALSE(occupiedBox(p.volume, {{400.0, 1000.0}, {30000.0, 10.0}}).has_value());
+}
+
+TEST(VolumeOptionsGLTest, HalfFloatFallbackMatchesTheNorm16Volume) {
+    const CtaPhantom& p = phantom();
+    if (!glContext().info().hasExtension("GL_EXT_texture_norm16")) GTEST_SKIP() << "no EXT_texture_norm16 to compare with";
+    auto params = makeParams(p.volume, p.defaultFocus, kAllEffects);
+    ASSERT_TRUE(params.ok());
+    auto norm16 = renderGpu(p.volume, *params, {.encoding = VolumeEncoding::Snorm16});
+    auto half = renderGpu(p.volume, *params, {.encoding = VolumeEncoding::Half16});
+    ASSERT_TRUE(norm16.ok() && half.ok()) << (norm16.ok() ? half.error().message : norm16.error().message);
+    auto e = compareImages(render::toRgbaImage(*half), render::toRgbaImage(*norm16));
+    ASSERT_TRUE(e.ok());
+    // Half floats hold the phantom's HU within 1 HU (bone up to 1750 HU).
+    EXPECT_LE(e->maxAbs, 2.0 / 255.0 + 1e-9);
+    EXPECT_LT(e->rmse, 0.001);
+}
+
+TEST(VolumeOptionsGLTest, EveryEffectLutFormatStaysCloseToTheReference) {
+    const CtaPhantom& p = phantom();
+    auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) {
+        s.withEffects = true;
+        s.effects.mapping.kind = MappingKind::Bifocal;
+        s.effects.attenuation.mode = AttenuationMode::Viewpoint;
+        s.effects.highlight.enabled = true;
+    });
+    ASSERT_TRUE(params.ok());
+    params->raycast.stepVoxels = kStepVoxels;
+    auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, {kStepVoxels});
+    ASSERT_TRUE(reference.ok());
+    struct FormatCase {
+        LutFormat format;
+        int size;
+        Tolerance tolerance;
+    };
+    // 8-bit offsets quantize the mapping to 1/255 of its range, which moves
+    // bone edges by a voxel; float16 is exact to 1/2048 near 0.5.
+    const FormatCase cases[] = {
+        {LutFormat::Float32, 1024, kStepTolerance},
+        {LutFormat::Float16, 1024, {0.004, 0.1, "float16 offsets"}},
+        {LutFormat::Unorm8, 1024, {0.02, 0.3, "8-bit offsets move bone edges by up to a voxel"}},
+        {LutFormat::Float32, 64, {0.02, 0.3, "64 texels cannot follow the bifocal knee"}},
+    };
+    for (const FormatCase& c : cases) {
+        auto gpu = renderGpu(p.volume, *params, {.encoding = std::nullopt, .effectFormat = supportedLutFormat(glContext().info(), c.format),
+                                                 .effectLutSize = c.size});
+        ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+        EXPECT_TRUE(matchesReference(std::string("lut-") + toString(c.format) + "-" + std::to_string(c.size), *gpu,
+                                     *reference, c.tolerance));
+    }
+}
+
+// Opacity under magnification (core/ReferenceRenderer.h): opacity follows
+// the length in the original volume, so magnifying a homogeneous block
+// changes nothing a viewer could see along axis-aligned rays.
+TEST(VolumeOptionsGLTest, MagnificationKeepsTheOpacityOfTissue) {
+    const glm::ivec3 n(32, 32, 32);
+    auto volume = Volume::create(makeAxisAlignedGeometry(n, glm::dvec3(1.0)),
+                                 std::vector<int16_t>(static_cast<std::size_t>(n.x * n.y * n.z), 300));
+    ASSERT_TRUE(volume.ok());
+    VolumeRenderParams plain;
+    plain.camera = frameVolume(volume->geometry(), Projection::Orthographic);
+    // 300 HU: opacity 0.05 per voxel, so a ray through 32 voxels is far from opaque.
+    plain.transfer = {{300.0, 200.0}, {750.5, 1001.0}};
+    plain.raycast.earlyTerminationAlpha = 1.0;
+    VolumeRenderParams magnified = plain;
+    FocusContextParams fp;
+    fp.mapping.kind = MappingKind::Bifocal;
+    fp.mapping.magnification = 3.0;
+    NormalizedFocus focus;
+    for (auto& a : focus.axis) a = {0.5, 0.1};
+    auto context = makeFocusContext(fp, focus, glm::dvec3(0.0, -1.0, 0.0));
+    ASSERT_TRUE(context.ok()) << context.error().message;
+    magnified.effects = *context;
+    auto a = renderGpu(*volume, plain);
+    auto b = renderGpu(*volume, magnified);
+    ASSERT_TRUE(a.ok() && b.ok());
+    const std::uint8_t* centre = a->row(kHeight / 2) + (kWidth / 2) * 4;
+    EXPECT_GT(centre[3], 20) << "the block must be visible";
+    EXPECT_LT(centre[3], 240) << "and not opaque";
+    auto e = compareImages(render::toRgbaImage(*b), render::toRgbaImage(*a));
+    ASSERT_TRUE(e.ok());
+    EXPECT_LE(e->maxAbs, 2.0 / 255.0 + 1e-9) << "magnification changed the opacity at pixel (" << e->worstPixel.x
+                                             << ", " << e->worstPixel.y << ")";
+}
+
+TEST(VolumeOptionsGLTest, OneSliceVolumeMatchesTheReference) {
+    const Volume volume = makeOneSliceVolume();
+    VolumeRenderParams params;
+    params.camera = frameVolume(volume.geometry(), Projection::Perspective);
+    params.transfer = {{400.0, 1000.0}, {300.0, 300.0}};
+    params.raycast.stepVoxels = kStepVoxels;
+    auto gpu = renderGpu(volume, params);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    auto reference = renderReferenceVolume(volume, params, kWidth, kHeight, {kStepVoxels});
+    ASSERT_TRUE(reference.ok());
+    writeImage("volume-OneSlice", *gpu);
+    EXPECT_TRUE(matchesReference("volume-OneSlice", *gpu, *reference, kStepTolerance));
+}
+
+TEST(VolumeOptionsGLTest, RejectsAnEmptyCropBoxWithAClearMessage) {
+    const CtaPhantom& p = phantom();
+    auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) {
+        s.params.raycast.crop.min = {0.5, 0.0, 0.0};
+        s.params.raycast.crop.max = {0.5, 1.0, 1.0};
+    });
+    ASSERT_TRUE(params.ok());
+    auto gpu = renderGpu(p.volume, *params);
+    ASSERT_FALSE(gpu.ok());
+    EXPECT_NE(gpu.error().message.find("crop box"), std::string::npos) << gpu.error().message;
+}
+
+} // namespace
+} // namespace volfocus::test
