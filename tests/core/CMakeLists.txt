@@ -2,6 +2,7 @@ volfocus_add_test(CoreTest pure
   SOURCES
     AttenuationTest.cpp
     AxisMappingTest.cpp
+    CameraTest.cpp
     CtaPhantomTest.cpp
     EffectLutTest.cpp
     FocusContextTest.cpp
@@ -10,6 +11,7 @@ volfocus_add_test(CoreTest pure
     HighlightingTest.cpp
     LutFileTest.cpp
     MappingPropertyTest.cpp
+    ReferenceRendererTest.cpp
     TransferFunctionTest.cpp
     VolumeTest.cpp
   LIBS volfocus::core)
