@@ -9,7 +9,8 @@ packages=(
   libglm-dev libpng-dev
   libdcmtk-dev
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri glslang-tools
-  libsdl2-dev libevdev-dev
+  libsdl2-dev libsdl2-ttf-dev fonts-dejavu-core libevdev-dev
+  clang libclang-rt-14-dev systemd
 )
 
 missing=()
