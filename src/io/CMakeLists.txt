@@ -1,12 +1,22 @@
 # src/io: files and formats on disk (DICOM through DCMTK, PNG, the case
 # library). May use src/core; never GL, SDL or input.
 find_package(PNG REQUIRED)
+find_package(DCMTK REQUIRED)
 
 add_library(volfocus_io
+  CaseFile.cpp
   Checksum.cpp
+  DicomCodecs.cpp
+  DicomExport.cpp
+  DicomImport.cpp
+  DicomScan.cpp
   Json.cpp
   PngImage.cpp
   SliceImage.cpp
 )
 add_library(volfocus::io ALIAS volfocus_io)
-target_link_libraries(volfocus_io PUBLIC volfocus::core PRIVATE PNG::PNG volfocus_warnings)
+target_link_libraries(volfocus_io PUBLIC volfocus::core PRIVATE PNG::PNG DCMTK::dcmdata DCMTK::dcmimgle DCMTK::dcmjpeg DCMTK::dcmjpls
+  volfocus_warnings)
+
+add_executable(volfocus-import cli/ImportMain.cpp)
+target_link_libraries(volfocus-import PRIVATE volfocus::io volfocus_warnings)

@@ -16,6 +16,13 @@ Json& Json::operator[](std::string_view key) {
     return it->second;
 }
 
+Json Json::numbers(std::initializer_list<double> values) {
+    Array array;
+    array.reserve(values.size());
+    for (const double v : values) array.emplace_back(v);
+    return Json(std::move(array));
+}
+
 const Json* Json::find(std::string_view key) const {
     if (!isObject()) return nullptr;
     const Object& object = asObject();
@@ -53,6 +60,7 @@ void dumpNumber(std::string& out, double d) {
         out += "null";  // JSON has no NaN or infinity
         return;
     }
+    if (d == 0.0) d = 0.0;  // no "-0"
     char buf[32];
     if (d == std::trunc(d) && std::abs(d) < 9.007199254740992e15) {
         std::snprintf(buf, sizeof buf, "%.0f", d);

@@ -6,6 +6,7 @@
 #include "core/Result.h"
 
 #include <cstdint>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <string>
@@ -55,6 +56,10 @@ public:
     Json& operator[](std::string_view key);
     // nullptr when this is not an object or has no such key.
     const Json* find(std::string_view key) const;
+
+    // An array of numbers (vectors, matrix rows). Prefer it to an
+    // initializer list of Json values, on which GCC 12 warns falsely.
+    static Json numbers(std::initializer_list<double> values);
 
     // Two-space indentation, sorted keys, numbers as integers where exact.
     std::string dump() const;

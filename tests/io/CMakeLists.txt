@@ -1,7 +1,14 @@
 volfocus_add_test(IoTest pure
   SOURCES
     ChecksumTest.cpp
+    DicomImportTest.cpp
     JsonTest.cpp
     PngImageTest.cpp
     SliceImageTest.cpp
   LIBS volfocus::io)
+
+# The DICOM tests edit files and run the real importer binary.
+find_package(DCMTK REQUIRED)
+target_link_libraries(IoTest PRIVATE DCMTK::dcmdata)
+target_compile_definitions(IoTest PRIVATE VOLFOCUS_IMPORT_EXE="$<TARGET_FILE:volfocus-import>")
+add_dependencies(IoTest volfocus-import)

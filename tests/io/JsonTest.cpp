@@ -8,8 +8,8 @@ namespace {
 TEST(JsonTest, WritesSortedIndentedAndReadsBack) {
     Json doc;
     doc["name"] = "Doe^John \"JD\"";
-    doc["dimensions"] = Json::Array{512, 512, 183};
-    doc["spacing_mm"] = Json::Array{0.48242, 0.48242, 2.5};
+    doc["dimensions"] = Json::numbers({512, 512, 183});
+    doc["spacing_mm"] = Json::numbers({0.48242, 0.48242, 2.5});
     doc["resampled"] = true;
     doc["warnings"] = Json::Array{};
     doc["nested"]["x"] = -1.5e-7;

@@ -1,0 +1,205 @@
+#include "io/CaseFile.h"
+
+#include "core/AtomicFile.h"
+#include "core/Format.h"
+#include "io/Checksum.h"
+#include "io/SliceImage.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace volfocus {
+
+namespace fs = std::filesystem;
+
+static_assert(std::endian::native == std::endian::little,
+              "volume.raw is little endian; a big-endian build must swap bytes on write and load");
+
+namespace {
+
+Json vec3(glm::dvec3 v) { return Json::numbers({v.x, v.y, v.z}); }
+
+// Removes a temporary folder unless released.
+struct TemporaryDir {
+    fs::path path;
+    ~TemporaryDir() {
+        if (!path.empty()) {
+            std::error_code ec;
+            fs::remove_all(path, ec);
+        }
+    }
+};
+
+Result<void> syncDirectory(const fs::path& dir) {
+    const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+    if (fd < 0) return Error{format("Cannot open '{}' to flush it: {}.", dir.string(), std::strerror(errno))};
+    const int rc = ::fsync(fd);
+    const int err = errno;
+    ::close(fd);
+    if (rc != 0) return Error{format("Cannot flush '{}' to disk: {}.", dir.string(), std::strerror(err))};
+    return success();
+}
+
+// The thumbnail's window: the first DICOM preset, or the 1st to 99th
+// percentile of the values so that any modality shows something.
+WindowRamp thumbnailWindow(const Volume& volume, const CaseInfo& info) {
+    if (!info.windows.empty()) return {info.windows.front().centre, std::max(1.0, info.windows.front().width)};
+    std::vector<std::size_t> histogram(65536, 0);
+    for (const int16_t v : volume.voxels()) ++histogram[static_cast<std::size_t>(v + 32768)];
+    const std::size_t total = volume.voxels().size();
+    std::size_t seen = 0;
+    double low = volume.huRange().min;
+    double high = volume.huRange().max;
+    bool haveLow = false;
+    for (std::size_t b = 0; b < histogram.size(); ++b) {
+        seen += histogram[b];
+        if (!haveLow && seen * 100 >= total) {
+            low = static_cast<double>(b) - 32768.0;
+            haveLow = true;
+        }
+        if (seen * 100 >= total * 99) {
+            high = static_cast<double>(b) - 32768.0;
+            break;
+        }
+    }
+    return {0.5 * (low + high), std::max(1.0, high - low)};
+}
+
+} // namespace
+
+std::span<const std::byte> volumeBytes(const Volume& volume) { return std::as_bytes(volume.voxels()); }
+
+Json caseJson(const Volume& volume, const CaseInfo& info, const std::string& checksum) {
+    const VolumeGeometry& g = volume.geometry();
+    Json doc;
+    doc["schema_version"] = kCaseSchemaVersion;
+    doc["dimensions"] = Json::numbers({static_cast<double>(g.dimensions.x), static_cast<double>(g.dimensions.y),
+                                       static_cast<double>(g.dimensions.z)});
+    doc["spacing_mm"] = vec3(g.spacingMm);
+    Json::Array rows;
+    for (int r = 0; r < 4; ++r) {
+        rows.push_back(Json::numbers({g.voxelToLps[0][r], g.voxelToLps[1][r], g.voxelToLps[2][r], g.voxelToLps[3][r]}));
+    }
+    doc["voxel_to_lps"] = std::move(rows);
+    doc["hu_range"] = Json::numbers({static_cast<double>(volume.huRange().min), static_cast<double>(volume.huRange().max)});
+    doc["patient"]["name"] = info.patientName;
+    doc["patient"]["id"] = info.patientId;
+    doc["study"]["date"] = info.studyDate;
+    doc["study"]["description"] = info.studyDescription;
+    doc["study"]["uid"] = info.studyUid;
+    doc["series"]["uid"] = info.seriesUid;
+    doc["series"]["description"] = info.seriesDescription;
+    doc["series"]["modality"] = info.modality;
+    doc["series"]["number"] = info.seriesNumber;
+    Json::Array windows;
+    for (const WindowPreset& w : info.windows) {
+        Json preset;
+        preset["name"] = w.name;
+        preset["centre"] = w.centre;
+        preset["width"] = w.width;
+        windows.push_back(std::move(preset));
+    }
+    doc["window_presets"] = std::move(windows);
+    doc["resampled"] = info.resampled;
+    Json::Array warnings;
+    for (const std::string& w : info.warnings) warnings.emplace_back(w);
+    doc["warnings"] = std::move(warnings);
+    doc["source"]["kind"] = info.sourceKind;
+    doc["source"]["path"] = info.source;
+    doc["source"]["files"] = info.sourceFiles;
+    doc["volume"]["file"] = kVolumeRawName;
+    doc["volume"]["format"] = "int16le";
+    doc["volume"]["bytes"] = volume.voxels().size_bytes();
+    doc["volume"]["checksum"] = checksum;
+    doc["thumbnail"] = kThumbnailName;
+    if (info.aneurysmCentreVoxel) {
+        doc["aneurysm"]["centre_voxel"] = vec3(*info.aneurysmCentreVoxel);
+        if (info.aneurysmRadiusMm) doc["aneurysm"]["radius_mm"] = *info.aneurysmRadiusMm;
+    }
+    if (info.defaultFocus) {
+        doc["default_focus"]["centre_mm"] = vec3(info.defaultFocus->centreMm);
+        doc["default_focus"]["half_size_mm"] = vec3(info.defaultFocus->halfSizeMm);
+    }
+    return doc;
+}
+
+Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const CaseInfo& info,
+                       const WriteCaseOptions& options) {
+    const fs::path target = fs::absolute(caseDir).lexically_normal();
+    const fs::path name = target.filename().empty() ? target.parent_path().filename() : target.filename();
+    const fs::path parent = target.filename().empty() ? target.parent_path().parent_path() : target.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(parent, ec)) {
+        return Error{format("Cannot write the case '{}': the folder '{}' does not exist.", caseDir.string(),
+                            parent.string())};
+    }
+    const fs::path finalPath = parent / name;
+    const bool exists = fs::exists(finalPath, ec);
+    if (exists && !options.replace) {
+        return Error{format("'{}' already exists; choose another case folder or replace it (--force).",
+                            finalPath.string())};
+    }
+    if (exists && !fs::exists(finalPath / kCaseJsonName, ec) && !fs::is_empty(finalPath, ec)) {
+        return Error{format("'{}' exists and is not a case folder; it is left alone.", finalPath.string())};
+    }
+
+    TemporaryDir tmp;
+    std::string pattern = (parent / ("." + name.string() + ".tmp-XXXXXX")).string();
+    if (!::mkdtemp(pattern.data())) {
+        return Error{format("Cannot write the case '{}': cannot create a folder in '{}': {}.", caseDir.string(),
+                            parent.string(), std::strerror(errno))};
+    }
+    tmp.path = pattern;
+
+    const auto bytes = volumeBytes(volume);
+    const std::string checksum = volumeChecksum(bytes);
+    if (auto ok = writeFileAtomically(tmp.path / kVolumeRawName,
+                                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+        !ok)
+        return ok.error();
+
+    const glm::ivec3 n = volume.dimensions();
+    double position = 0.5;
+    if (info.aneurysmCentreVoxel) position = (info.aneurysmCentreVoxel->z + 0.5) / n.z;
+    const Image thumb = renderThumbnail(volume, SlicePlane::Axial, position, thumbnailWindow(volume, info),
+                                        kThumbnailSide);
+    if (auto ok = writePng(tmp.path / kThumbnailName, thumb); !ok) return ok.error();
+
+    Json doc = caseJson(volume, info, checksum);
+    if (auto ok = writeFileAtomically(tmp.path / kCaseJsonName, doc.dump()); !ok) return ok.error();
+    // mkdtemp and mkstemp make private files; a case is read by the kiosk's
+    // own user, so it is world-readable like any other installed data.
+    fs::permissions(tmp.path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                  fs::perms::others_read | fs::perms::others_exec, ec);
+    for (const char* file : {kVolumeRawName, kThumbnailName, kCaseJsonName}) {
+        fs::permissions(tmp.path / file, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+                                             fs::perms::others_read, ec);
+    }
+    if (auto ok = syncDirectory(tmp.path); !ok) return ok.error();
+
+    TemporaryDir old;
+    if (exists) {
+        std::string oldPattern = (parent / ("." + name.string() + ".old-XXXXXX")).string();
+        if (!::mkdtemp(oldPattern.data()) || ::rename(finalPath.c_str(), oldPattern.c_str()) != 0) {
+            return Error{format("Cannot move the old case '{}' aside: {}.", finalPath.string(), std::strerror(errno))};
+        }
+        old.path = oldPattern;
+    }
+    if (::rename(tmp.path.c_str(), finalPath.c_str()) != 0) {
+        const std::string why = std::strerror(errno);
+        if (!old.path.empty() && ::rename(old.path.c_str(), finalPath.c_str()) == 0) old.path.clear();
+        return Error{format("Cannot move the new case into '{}': {}.", finalPath.string(), why)};
+    }
+    tmp.path.clear();
+    if (auto ok = syncDirectory(parent); !ok) return ok.error();
+    return doc;
+}
+
+} // namespace volfocus

@@ -1,0 +1,43 @@
+#pragma once
+// A case on disk: a folder holding
+//   case.json      what the case is (schema below, kCaseSchemaVersion)
+//   volume.raw     int16 little endian, x fastest, then y, then z
+//   thumbnail.png  a small axial picture for the case selector
+// written into a temporary folder beside the target and renamed into place,
+// so that a crash or a bad input never leaves half a case behind.
+//
+// case.json keys other tools rely on: dimensions [nx, ny, nz], spacing_mm
+// [sx, sy, sz], voxel_to_lps (4 rows of 4: voxel (i, j, k, 1) to LPS mm),
+// hu_range [min, max], patient {name, id}, series {uid, description,
+// modality}, resampled, warnings [strings]; and volume {file, format, bytes,
+// checksum} for the loader.
+
+#include "core/Result.h"
+#include "core/Volume.h"
+#include "io/CaseInfo.h"
+#include "io/Json.h"
+
+#include <filesystem>
+
+namespace volfocus {
+
+inline constexpr const char* kCaseJsonName = "case.json";
+inline constexpr const char* kVolumeRawName = "volume.raw";
+inline constexpr const char* kThumbnailName = "thumbnail.png";
+inline constexpr int kThumbnailSide = 128;
+
+// The case.json document for a volume whose volume.raw has `checksum`.
+Json caseJson(const Volume& volume, const CaseInfo& info, const std::string& checksum);
+
+struct WriteCaseOptions {
+    bool replace = false;  // replace an existing case folder of that name
+};
+
+// The summary JSON of what was written (the contents of case.json).
+Result<Json> writeCase(const std::filesystem::path& caseDir, const Volume& volume, const CaseInfo& info,
+                       const WriteCaseOptions& options = {});
+
+// The volume's bytes as volume.raw holds them (little endian).
+std::span<const std::byte> volumeBytes(const Volume& volume);
+
+} // namespace volfocus

@@ -1,0 +1,49 @@
+#pragma once
+// Everything case.json says about a case besides the voxels: who and what
+// it is, where it came from, how it was made regular, and what the importer
+// warned about. The volume's own geometry and value range come from the
+// Volume (core/Volume.h) and are written beside these.
+
+#include "core/FocusRegion.h"
+
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace volfocus {
+
+inline constexpr int kCaseSchemaVersion = 1;
+
+struct WindowPreset {
+    std::string name;  // Window Center & Width Explanation (0028,1055), may be empty
+    double centre = 0.0;
+    double width = 1.0;
+};
+
+struct CaseInfo {
+    std::string patientName;       // (0010,0010)
+    std::string patientId;         // (0010,0020)
+    std::string studyDate;         // (0008,0020), YYYYMMDD
+    std::string studyDescription;  // (0008,1030)
+    std::string studyUid;          // (0020,000D)
+    std::string seriesUid;         // (0020,000E)
+    std::string seriesDescription; // (0008,103E)
+    std::string modality;          // (0008,0060)
+    int seriesNumber = 0;          // (0020,0011)
+    std::vector<WindowPreset> windows;
+    // True when the slices were resampled onto a regular grid (gantry tilt,
+    // variable spacing).
+    bool resampled = false;
+    std::vector<std::string> warnings;
+    std::string sourceKind;  // "dicom", "phantom", "vol", "image-set"
+    std::string source;      // the path imported, or the phantom's size
+    int sourceFiles = 0;
+    // Where the case should open: the phantom knows its aneurysm.
+    std::optional<glm::dvec3> aneurysmCentreVoxel;
+    std::optional<double> aneurysmRadiusMm;
+    std::optional<FocusRegion> defaultFocus;
+};
+
+} // namespace volfocus

@@ -1,0 +1,239 @@
+// volfocus-import: makes a case folder from what a hospital hands over.
+//
+//   volfocus-import [--series UID|NUMBER] [--json] [--force] SRC CASE_DIR
+//   volfocus-import --list SRC
+//   volfocus-import --phantom tiny|small|full [--seed N] [--noise HU] CASE_DIR
+//   volfocus-import --phantom tiny|small|full --export-dicom DIR
+//
+// SRC is a folder (searched recursively), a DICOMDIR or one DICOM file.
+// Exit codes (sysexits.h): 0 done, 64 wrong command line, 65 bad input data,
+// 66 SRC missing, 70 internal error, 73 the case cannot be written.
+
+#include "core/CtaPhantom.h"
+#include "core/Format.h"
+#include "io/CaseFile.h"
+#include "io/DicomExport.h"
+#include "io/DicomImport.h"
+#include "io/DicomScan.h"
+
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace volfocus;
+namespace fs = std::filesystem;
+
+enum Exit : int {
+    kOk = 0,
+    kUsage = 64,
+    kDataError = 65,
+    kNoInput = 66,
+    kSoftware = 70,
+    kCannotCreate = 73,
+};
+
+constexpr const char* kUsageText =
+    "usage: volfocus-import [--series UID|NUMBER] [--json] [--force] [--max-memory-mb N] SRC CASE_DIR\n"
+    "       volfocus-import --list SRC\n"
+    "       volfocus-import --phantom tiny|small|full [--seed N] [--noise HU] [--json] [--force] CASE_DIR\n"
+    "       volfocus-import --phantom tiny|small|full [--seed N] [--noise HU] --export-dicom DIR\n"
+    "SRC: a folder of DICOM files (searched recursively), a DICOMDIR, or one DICOM file.\n"
+    "Exit codes: 0 done, 64 wrong command line, 65 bad input, 66 SRC missing, 70 internal error,\n"
+    "73 the case cannot be written.\n";
+
+struct Options {
+    std::vector<std::string> positional;
+    std::optional<std::string> series;
+    std::optional<std::string> phantom;
+    std::optional<std::string> exportDicom;
+    std::uint64_t seed = 1;
+    std::optional<double> noise;
+    std::size_t maxMemoryMb = 4096;
+    bool list = false;
+    bool json = false;
+    bool force = false;
+    bool help = false;
+};
+
+int usage(const std::string& why) {
+    std::cerr << "volfocus-import: " << why << "\n" << kUsageText;
+    return kUsage;
+}
+
+template <typename T>
+bool parseNumber(const std::string& text, T& value) {
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return ec == std::errc() && end == text.data() + text.size();
+}
+
+std::optional<std::string> parseArgs(int argc, char** argv, Options& o) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        const auto value = [&](const char* name) -> std::optional<std::string> {
+            if (i + 1 >= argc) return std::nullopt;
+            (void)name;
+            return std::string(argv[++i]);
+        };
+        if (a == "--help" || a == "-h") {
+            o.help = true;
+        } else if (a == "--list") {
+            o.list = true;
+        } else if (a == "--json") {
+            o.json = true;
+        } else if (a == "--force") {
+            o.force = true;
+        } else if (a == "--series" || a == "--phantom" || a == "--export-dicom" || a == "--seed" ||
+                   a == "--noise" || a == "--max-memory-mb") {
+            auto v = value(a.c_str());
+            if (!v) return format("{} needs a value.", a);
+            if (a == "--series") o.series = *v;
+            if (a == "--phantom") o.phantom = *v;
+            if (a == "--export-dicom") o.exportDicom = *v;
+            if (a == "--seed" && !parseNumber(*v, o.seed)) return format("--seed takes a whole number, not '{}'.", *v);
+            if (a == "--noise") {
+                double n = 0;
+                if (!parseNumber(*v, n)) return format("--noise takes a number of HU, not '{}'.", *v);
+                o.noise = n;
+            }
+            if (a == "--max-memory-mb" && (!parseNumber(*v, o.maxMemoryMb) || o.maxMemoryMb == 0))
+                return format("--max-memory-mb takes a positive whole number, not '{}'.", *v);
+        } else if (a.size() > 1 && a[0] == '-' ) {
+            return format("unknown option '{}'.", a);
+        } else {
+            o.positional.push_back(a);
+        }
+    }
+    return std::nullopt;
+}
+
+void printNotes(const std::vector<std::string>& notes, const char* kind) {
+    for (const std::string& n : notes) std::cerr << kind << ": " << n << "\n";
+}
+
+int writeAndReport(const fs::path& caseDir, const Volume& volume, const CaseInfo& info, const Options& o) {
+    auto written = writeCase(caseDir, volume, info, {o.force});
+    if (!written) {
+        std::cerr << "volfocus-import: " << written.error().message << "\n";
+        return kCannotCreate;
+    }
+    printNotes(info.warnings, "warning");
+    if (o.json) {
+        Json summary = written.value();
+        summary["case_dir"] = fs::absolute(caseDir).lexically_normal().string();
+        std::cout << summary.dump();
+    } else {
+        const glm::ivec3 n = volume.dimensions();
+        std::cerr << format("Wrote '{}': {} x {} x {} voxels, {} to {} HU{}.\n", caseDir.string(), n.x, n.y, n.z,
+                            volume.huRange().min, volume.huRange().max, info.resampled ? ", resampled" : "");
+    }
+    return kOk;
+}
+
+int runPhantom(const Options& o) {
+    auto size = parseCtaPhantomSize(*o.phantom);
+    if (!size) return usage(size.error().message);
+    if (o.positional.size() != (o.exportDicom ? 0u : 1u)) {
+        return usage(o.exportDicom ? "--export-dicom takes the folder; no other arguments."
+                                   : "--phantom needs exactly one CASE_DIR.");
+    }
+    CtaPhantomParams params = ctaPhantomParams(*size);
+    params.seed = o.seed;
+    if (o.noise) params.noiseHu = *o.noise;
+    auto phantom = makeCtaPhantom(params);
+    if (!phantom) {
+        std::cerr << "volfocus-import: " << phantom.error().message << "\n";
+        return kUsage;
+    }
+    CaseInfo info;
+    info.patientName = "PHANTOM^CTA";
+    info.patientId = format("VF-PHANTOM-{}-{}", *o.phantom, o.seed);
+    info.studyDescription = "Synthetic CT angiography of the head";
+    info.seriesDescription = format("CTA phantom ({}, seed {})", *o.phantom, o.seed);
+    info.modality = "CT";
+    info.seriesNumber = 1;
+    info.windows = {{"VESSELS", 300.0, 800.0}, {"BONE", 600.0, 2800.0}, {"BRAIN", 40.0, 80.0}};
+    info.sourceKind = "phantom";
+    info.source = *o.phantom;
+    info.aneurysmCentreVoxel = phantom->aneurysmCentreVoxel;
+    info.aneurysmRadiusMm = phantom->aneurysmRadiusMm;
+    info.defaultFocus = phantom->defaultFocus;
+    if (o.exportDicom) {
+        auto written = writeDicomSeries(*o.exportDicom, phantom->volume, info);
+        if (!written) {
+            std::cerr << "volfocus-import: " << written.error().message << "\n";
+            return kCannotCreate;
+        }
+        std::cerr << format("Wrote {} DICOM slices into '{}'.\n", written.value(), *o.exportDicom);
+        return kOk;
+    }
+    return writeAndReport(o.positional[0], phantom->volume, info, o);
+}
+
+int run(int argc, char** argv) {
+    Options o;
+    if (auto bad = parseArgs(argc, argv, o)) return usage(*bad);
+    if (o.help) {
+        std::cout << kUsageText;
+        return kOk;
+    }
+    if (o.phantom) return runPhantom(o);
+    if (o.list ? o.positional.size() != 1 : o.positional.size() != 2) {
+        return usage(o.list ? "--list needs exactly one SRC." : "give SRC and CASE_DIR.");
+    }
+    const fs::path source = o.positional[0];
+    std::error_code ec;
+    if (!fs::exists(source, ec)) {
+        std::cerr << "volfocus-import: '" << source.string() << "' does not exist.\n";
+        return kNoInput;
+    }
+    auto scan = scanDicom(source);
+    if (!scan) {
+        std::cerr << "volfocus-import: " << scan.error().message << "\n";
+        return kDataError;
+    }
+    printNotes(scan->notes, "note");
+    if (o.list) {
+        std::cout << "number\tmodality\tdescription\tslices\tsize\tuid\n" << describeSeries(*scan);
+        return scan->series.empty() ? kDataError : kOk;
+    }
+    std::vector<std::string> notes;
+    auto chosen = chooseSeries(*scan, o.series, notes);
+    if (!chosen) {
+        std::cerr << "volfocus-import: " << chosen.error().message << "\n";
+        return kDataError;
+    }
+    printNotes(notes, "note");
+    ImportLimits limits;
+    limits.maxBytes = o.maxMemoryMb << 20;
+    auto imported = importDicomSeries(*chosen.value(), limits);
+    if (!imported) {
+        std::cerr << "volfocus-import: " << imported.error().message << "\n";
+        return kDataError;
+    }
+    CaseInfo& info = imported->info;
+    info.source = fs::absolute(source).lexically_normal().string();
+    info.warnings.insert(info.warnings.begin(), notes.begin(), notes.end());
+    return writeAndReport(o.positional[1], imported->volume, info, o);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "volfocus-import: out of memory.\n";
+        return kSoftware;
+    } catch (const std::exception& e) {
+        std::cerr << "volfocus-import: internal error: " << e.what() << "\n";
+        return kSoftware;
+    }
+}

@@ -1,0 +1,340 @@
+#include "io/DicomImport.h"
+
+#include "DicomTestSupport.h"
+#include "core/CtaPhantom.h"
+#include "core/Format.h"
+#include "io/DicomExport.h"
+#include "io/DicomScan.h"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace volfocus {
+namespace {
+
+using testing::dicomData;
+using testing::TempDir;
+using testing::trailingWords;
+
+bool mentions(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+Result<ImportedCase> importPath(const std::filesystem::path& source, std::vector<std::string>* notes = nullptr) {
+    auto scan = scanDicom(source);
+    if (!scan) return scan.error();
+    std::vector<std::string> chosenNotes;
+    auto series = chooseSeries(*scan, std::nullopt, chosenNotes);
+    if (!series) return series.error();
+    if (notes) {
+        *notes = scan->notes;
+        notes->insert(notes->end(), chosenNotes.begin(), chosenNotes.end());
+    }
+    return importDicomSeries(*series.value());
+}
+
+// ../shared/data/dicom/ts: one slice in nine transfer syntaxes; 2 to 8 must
+// decode to exactly the pixels of 1 (explicit VR little endian), 9 (JPEG
+// 2000) is refused by name.
+TEST(DicomImportTest, EveryTransferSyntaxDecodesToThePixelsOfTheUncompressedSlice) {
+    auto reference = importPath(dicomData("ts/1.dcm"));
+    ASSERT_TRUE(reference.ok()) << reference.error().message;
+    const Volume& ref = reference->volume;
+    EXPECT_EQ(ref.dimensions(), glm::ivec3(384, 384, 1));
+    // 1.dcm's own pixel words, read straight from the end of the file:
+    // 12 bits stored, unsigned, no rescale.
+    const auto words = trailingWords(dicomData("ts/1.dcm"), 384 * 384);
+    for (std::size_t p = 0; p < words.size(); ++p) {
+        ASSERT_EQ(ref.voxels()[p], words[p] & 0x0FFF) << "pixel " << p;
+    }
+    EXPECT_GT(ref.huRange().max, 1000);
+
+    struct Row {
+        const char* file;
+        const char* syntax;
+    };
+    const Row rows[] = {
+        {"ts/2.dcm", "implicit VR little endian"}, {"ts/3.dcm", "explicit VR big endian"},
+        {"ts/4.dcm", "RLE lossless"},              {"ts/5.dcm", "JPEG lossless, first-order prediction"},
+        {"ts/6.dcm", "JPEG lossless"},             {"ts/7.dcm", "JPEG-LS lossless"},
+        {"ts/8.dcm", "JPEG-LS lossless (dcmcjpls)"},
+    };
+    for (const Row& row : rows) {
+        SCOPED_TRACE(row.syntax);
+        auto imported = importPath(dicomData(row.file));
+        ASSERT_TRUE(imported.ok()) << imported.error().message;
+        EXPECT_EQ(imported->volume.dimensions(), ref.dimensions());
+        EXPECT_TRUE(std::ranges::equal(imported->volume.voxels(), ref.voxels()));
+        EXPECT_EQ(imported->volume.geometry().voxelToLps, ref.geometry().voxelToLps);
+    }
+
+    auto jpeg2000 = importPath(dicomData("ts/9.dcm"));
+    ASSERT_FALSE(jpeg2000.ok());
+    EXPECT_TRUE(mentions(jpeg2000.error().message, "unsupported transfer syntax")) << jpeg2000.error().message;
+    EXPECT_TRUE(mentions(jpeg2000.error().message, "9.dcm"));
+    EXPECT_TRUE(mentions(jpeg2000.error().message, "JPEG 2000"));
+}
+
+// ../shared/data/dicom/12bit (see its README): the unused high bits hold
+// junk that must be masked; stripes of 0x0F0F and 0xFFFF read 3855 and 4095
+// unsigned, -241 and -1 signed (sign bit at High Bit 11).
+TEST(DicomImportTest, TwelveBitPixelsAreMaskedAndSignExtendedAtHighBit) {
+    auto plain = importPath(dicomData("12bit/12bitUnsigned.dcm"));
+    auto striped = importPath(dicomData("12bit/12bitUnsigned_0x0F0F.dcm"));
+    auto signedStriped = importPath(dicomData("12bit/12bitSigned_0x0F0F.dcm"));
+    ASSERT_TRUE(plain.ok() && striped.ok() && signedStriped.ok());
+    const auto u = plain->volume.voxels();
+    const auto s = striped->volume.voxels();
+    const auto sg = signedStriped->volume.voxels();
+    ASSERT_EQ(u.size(), s.size());
+    std::size_t stripes = 0;
+    std::size_t negative = 0;
+    for (std::size_t p = 0; p < u.size(); ++p) {
+        ASSERT_GE(u[p], 0);
+        ASSERT_LE(u[p], 4095);
+        if (s[p] != u[p]) {
+            ++stripes;
+            ASSERT_TRUE(s[p] == 3855 || s[p] == 4095) << "pixel " << p << " is " << s[p];
+        }
+        // The same stored bits read as 12-bit two's complement.
+        const int expected = s[p] >= 2048 ? s[p] - 4096 : s[p];
+        ASSERT_EQ(sg[p], expected) << "pixel " << p;
+        negative += sg[p] < 0 ? 1u : 0u;
+    }
+    EXPECT_GT(stripes, 100u);
+    EXPECT_EQ(std::count(sg.begin(), sg.end(), int16_t{-241}), std::count(s.begin(), s.end(), int16_t{3855}));
+    EXPECT_GT(negative, stripes);  // the bright regions above 2047 turn negative too
+    // 42 words of the plain file have junk in bit 12: masking keeps them in range.
+    const auto words = trailingWords(dicomData("12bit/12bitUnsigned.dcm"), u.size());
+    EXPECT_GT(std::count_if(words.begin(), words.end(), [](std::uint16_t w) { return w > 0x0FFF; }), 0);
+}
+
+// ../shared/data/dicom/phantom-tilt: 54 slices named I10 ... I540 (name
+// order is not slice order), a DIRFILE that is not an image, and an 18.5
+// degree gantry tilt in Image Orientation (Patient).
+TEST(DicomImportTest, TiltedPhantomIsSortedByPositionAndResampledOntoARegularGrid) {
+    std::vector<std::string> notes;
+    auto imported = importPath(dicomData("phantom-tilt"), &notes);
+    ASSERT_TRUE(imported.ok()) << imported.error().message;
+    EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
+        return mentions(n, "DIRFILE") && mentions(n, "not an image");
+    }));
+    const Volume& v = imported->volume;
+    const CaseInfo& info = imported->info;
+    EXPECT_TRUE(info.resampled);
+    EXPECT_EQ(info.patientName, "HEAD");
+    EXPECT_EQ(info.patientId, "PLASTIC");
+    EXPECT_EQ(info.modality, "CT");
+    EXPECT_EQ(info.sourceFiles, 54);
+    EXPECT_TRUE(std::any_of(info.warnings.begin(), info.warnings.end(),
+                            [](const std::string& w) { return mentions(w, "18.5 degrees"); }));
+
+    // The DICOM geometry: rows along +x, columns along (0, 0.948, -0.317),
+    // slices 2.5 mm apart in z, so 2.5 cos(18.5 deg) mm along the normal and
+    // 1.6443 pixels sideways per slice.
+    const glm::dvec3 column{0.0, 0.9483237, -0.3173047};
+    const double pixel = 0.482421875;
+    const double shiftPerSlice = 2.5 * column.z / pixel;
+    EXPECT_EQ(v.dimensions(), glm::ivec3(512, 512 + 88, 54));
+    EXPECT_DOUBLE_EQ(v.spacingMm().x, pixel);
+    EXPECT_DOUBLE_EQ(v.spacingMm().y, pixel);
+    EXPECT_NEAR(v.spacingMm().z, 2.5 * 0.9483237, 1e-6);
+    EXPECT_TRUE(validateGeometry(v.geometry()).ok());
+
+    // Image Position (Patient) of the first (I10) and last (I540) slice lie
+    // on slice 0 and slice 53 of the grid.
+    const glm::dmat4 lpsToVoxel = glm::inverse(v.geometry().voxelToLps);
+    const glm::dvec3 first(lpsToVoxel * glm::dvec4(-123.5, -15.64097, 742.345191756896, 1.0));
+    const glm::dvec3 last(lpsToVoxel * glm::dvec4(-123.5, -15.64097, 874.845191756896, 1.0));
+    EXPECT_NEAR(first.x, 0.0, 1e-6);
+    EXPECT_NEAR(first.y, 88.0, 1e-4);
+    EXPECT_NEAR(first.z, 0.0, 1e-6);
+    EXPECT_NEAR(last.x, 0.0, 1e-6);
+    EXPECT_NEAR(last.y, 88.0 + 53 * shiftPerSlice, 1e-3);
+    EXPECT_NEAR(last.z, 53.0, 1e-4);
+
+    // Each output slice k holds the file of the k-th position, I{10 (k + 1)}:
+    // its rows, shifted by the tilt and interpolated between neighbours.
+    const std::size_t rowPixels = 512;
+    for (const int k : {0, 1, 9, 30, 53}) {
+        SCOPED_TRACE(k);
+        const auto words = trailingWords(dicomData("phantom-tilt/I" + std::to_string(10 * (k + 1))), 512 * 512);
+        const auto source = [&](int x, int y) {
+            return static_cast<double>(words[static_cast<std::size_t>(y) * rowPixels + static_cast<std::size_t>(x)] &
+                                       0x0FFF) -
+                   1024.0;
+        };
+        double worst = 0.0;
+        for (int j = 0; j < v.dimensions().y; ++j) {
+            const double y = j - 88.0 - k * shiftPerSlice;
+            if (y < 0.0 || y > 511.0) continue;
+            const int y0 = std::min(static_cast<int>(y), 510);
+            const double f = y - y0;
+            for (int i = 0; i < 512; i += 3) {
+                const double expected = (1 - f) * source(i, y0) + f * source(i, y0 + 1);
+                worst = std::max(worst, std::abs(v.at(i, j, k) - expected));
+            }
+        }
+        // Rounding to whole HU, plus the 7-digit direction cosines of the
+        // DICOM text over edges of up to ~1000 HU per pixel.
+        EXPECT_LE(worst, 1.0);
+    }
+}
+
+TEST(DicomImportTest, PhantomRoundTripsThroughADicomSeriesWithIdenticalVoxelsAndGeometry) {
+    TempDir dir;
+    auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Small));
+    ASSERT_TRUE(phantom.ok());
+    CaseInfo info;
+    info.patientName = "PHANTOM^CTA";
+    info.patientId = "RT-1";
+    info.modality = "CT";
+    auto written = writeDicomSeries(dir / "series", phantom->volume, info);
+    ASSERT_TRUE(written.ok()) << written.error().message;
+    EXPECT_EQ(written.value(), 96);
+    auto imported = importPath(dir / "series");
+    ASSERT_TRUE(imported.ok()) << imported.error().message;
+    EXPECT_FALSE(imported->info.resampled);
+    EXPECT_EQ(imported->info.patientId, "RT-1");
+    EXPECT_EQ(imported->volume.dimensions(), phantom->volume.dimensions());
+    EXPECT_TRUE(std::ranges::equal(imported->volume.voxels(), phantom->volume.voxels()));
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            EXPECT_NEAR(imported->volume.geometry().voxelToLps[c][r], phantom->volume.geometry().voxelToLps[c][r],
+                        1e-6);
+}
+
+// Series edited into the shapes a real archive produces.
+class BrokenSeriesTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        CtaPhantomParams p = ctaPhantomParams(CtaPhantomSize::Tiny);
+        p.dimensions = {32, 32, 12};
+        p.extentMm = {230.0, 230.0, 60.0};
+        auto phantom = makeCtaPhantom(p);
+        ASSERT_TRUE(phantom.ok()) << phantom.error().message;
+        volume_ = std::make_unique<Volume>(std::move(phantom->volume));
+        info_.modality = "CT";
+        info_.seriesUid = "1.2.826.0.1.3680043.10.1234.1";
+        info_.seriesNumber = 1;
+        ASSERT_TRUE(writeDicomSeries(series(), *volume_, info_).ok());
+    }
+    std::filesystem::path series() const { return dir_ / "series"; }
+    std::filesystem::path slice(int n) const { return series() / ("IM" + std::to_string(n)); }
+
+    TempDir dir_;
+    std::unique_ptr<Volume> volume_;
+    CaseInfo info_;
+};
+
+TEST_F(BrokenSeriesTest, AMissingSliceIsRefusedWithTheGap) {
+    std::filesystem::remove(slice(6));
+    auto imported = importPath(series());
+    ASSERT_FALSE(imported.ok());
+    EXPECT_TRUE(mentions(imported.error().message, "Slice 6 ("));
+    EXPECT_TRUE(mentions(imported.error().message, "IM7"));
+    EXPECT_TRUE(mentions(imported.error().message, "10 mm from slice 5")) << imported.error().message;
+    EXPECT_TRUE(mentions(imported.error().message, "spacing is 5 mm"));
+}
+
+TEST_F(BrokenSeriesTest, ACopiedFileIsIgnoredButTwoImagesInOnePlaceAreRefused) {
+    std::filesystem::copy_file(slice(3), series() / "copy-of-IM3");
+    auto withCopy = importPath(series());
+    ASSERT_TRUE(withCopy.ok()) << withCopy.error().message;
+    EXPECT_EQ(withCopy->volume.dimensions().z, 12);
+    EXPECT_TRUE(std::any_of(withCopy->info.warnings.begin(), withCopy->info.warnings.end(),
+                            [](const std::string& w) { return mentions(w, "copy-of-IM3"); }));
+
+    testing::editDicom(series() / "copy-of-IM3", DCM_SOPInstanceUID, "1.2.826.0.1.3680043.10.1234.99");
+    auto clash = importPath(series());
+    ASSERT_FALSE(clash.ok());
+    EXPECT_TRUE(mentions(clash.error().message, "two different slices in one place")) << clash.error().message;
+}
+
+TEST_F(BrokenSeriesTest, UnevenSpacingIsResampledAndSaysSo) {
+    // Slice 7 moved 1 mm up: gaps of 6 and 4 mm around it.
+    const glm::dvec3 p(volume_->geometry().voxelToLps * glm::dvec4(0, 0, 6, 1));
+    testing::editDicom(slice(7), DCM_ImagePositionPatient,
+                       format("{}\\{}\\{}", p.x, p.y, p.z + 1.0));
+    auto imported = importPath(series());
+    ASSERT_TRUE(imported.ok()) << imported.error().message;
+    EXPECT_TRUE(imported->info.resampled);
+    EXPECT_EQ(imported->volume.dimensions().z, 12);
+    EXPECT_TRUE(std::any_of(imported->info.warnings.begin(), imported->info.warnings.end(),
+                            [](const std::string& w) { return mentions(w, "spacing varies"); }));
+    // Slice 6 of the grid lies 1/6 of the way from the moved slice's
+    // predecessor to it.
+    const Volume& v = imported->volume;
+    const int i = 16, j = 16;
+    const double expected = volume_->at(i, j, 5) + (volume_->at(i, j, 6) - volume_->at(i, j, 5)) * (5.0 / 6.0);
+    EXPECT_NEAR(v.at(i, j, 6), expected, 0.5 + 1e-9);
+}
+
+TEST_F(BrokenSeriesTest, MixedSizesAndOrientationsAreRefused) {
+    testing::editDicom(slice(4), DCM_ImageOrientationPatient, "1\\0\\0\\0\\0.8\\-0.6");
+    auto tilted = importPath(series());
+    ASSERT_FALSE(tilted.ok());
+    EXPECT_TRUE(mentions(tilted.error().message, "oriented differently")) << tilted.error().message;
+    EXPECT_TRUE(mentions(tilted.error().message, "IM4"));
+
+    std::filesystem::remove(slice(4));
+    CtaPhantomParams p = ctaPhantomParams(CtaPhantomSize::Tiny);
+    p.dimensions = {16, 16, 12};
+    p.extentMm = {230.0, 230.0, 60.0};
+    auto other = makeCtaPhantom(p);
+    ASSERT_TRUE(other.ok());
+    ASSERT_TRUE(writeDicomSeries(dir_ / "other", other->volume, info_).ok());
+    std::filesystem::copy_file(dir_ / "other" / "IM4", slice(4));
+    auto mixed = importPath(series());
+    ASSERT_FALSE(mixed.ok());
+    EXPECT_TRUE(mentions(mixed.error().message, "16 x 16 pixels")) << mixed.error().message;
+    EXPECT_TRUE(mentions(mixed.error().message, "one size"));
+}
+
+TEST_F(BrokenSeriesTest, ASeriesOverTheMemoryCapIsRefusedBeforeLoading) {
+    auto scan = scanDicom(series());
+    ASSERT_TRUE(scan.ok());
+    ImportLimits limits;
+    limits.maxBytes = 10000;  // the series needs 32 x 32 x 12 x 2 = 24576 bytes
+    auto imported = importDicomSeries(scan->series.front(), limits);
+    ASSERT_FALSE(imported.ok());
+    EXPECT_TRUE(mentions(imported.error().message, "import limit")) << imported.error().message;
+}
+
+TEST_F(BrokenSeriesTest, TwoSeriesAreListedAndTheChoiceIsHonoured) {
+    CaseInfo second = info_;
+    second.seriesUid = "1.2.826.0.1.3680043.10.1234.2";
+    second.seriesNumber = 2;
+    second.seriesDescription = "second";
+    ASSERT_TRUE(writeDicomSeries(series() / "more", *volume_, second).ok());
+    auto scan = scanDicom(series());
+    ASSERT_TRUE(scan.ok());
+    ASSERT_EQ(scan->series.size(), 2u);
+    EXPECT_TRUE(mentions(describeSeries(*scan), "second"));
+    std::vector<std::string> notes;
+    auto tie = chooseSeries(*scan, std::nullopt, notes);
+    ASSERT_FALSE(tie.ok());
+    EXPECT_TRUE(mentions(tie.error().message, "no single largest")) << tie.error().message;
+    auto byNumber = chooseSeries(*scan, std::string("2"), notes);
+    ASSERT_TRUE(byNumber.ok());
+    EXPECT_EQ(byNumber.value()->uid, second.seriesUid);
+    auto byUid = chooseSeries(*scan, info_.seriesUid, notes);
+    ASSERT_TRUE(byUid.ok());
+    EXPECT_EQ(byUid.value()->number, 1);
+    auto missing = chooseSeries(*scan, std::string("7"), notes);
+    ASSERT_FALSE(missing.ok());
+    EXPECT_TRUE(mentions(missing.error().message, "no series '7'"));
+
+    // One slice fewer in series 2: series 1 is the largest and is taken.
+    std::filesystem::remove(series() / "more" / "IM12");
+    scan = scanDicom(series());
+    ASSERT_TRUE(scan.ok());
+    auto largest = chooseSeries(*scan, std::nullopt, notes);
+    ASSERT_TRUE(largest.ok());
+    EXPECT_EQ(largest.value()->number, 1);
+    EXPECT_TRUE(mentions(notes.back(), "largest CT series")) << notes.back();
+}
+
+} // namespace
+} // namespace volfocus
