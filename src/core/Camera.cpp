@@ -156,6 +156,14 @@ Camera roll(const Camera& camera, double angleRadians) {
     return c;
 }
 
+Camera orbit(const Camera& camera, glm::dvec3 axis, double angleRadians) {
+    const double length = glm::length(axis);
+    if (!(length > 0.0)) return camera;
+    Camera c = camera;
+    c.orientation = glm::normalize(glm::angleAxis(angleRadians, axis / length) * camera.orientation);
+    return c;
+}
+
 std::string directionLetters(glm::dvec3 d) {
     static constexpr char kPositive[] = {'L', 'P', 'S'};
     static constexpr char kNegative[] = {'R', 'A', 'I'};

@@ -77,6 +77,10 @@ Camera zoom(const Camera& camera, double factor);
 // Rotates about the viewing axis, counter-clockwise on screen for angle > 0.
 Camera roll(const Camera& camera, double angleRadians);
 
+// Turns the camera about the world axis `axis` through the target (a
+// turntable orbit for benchmarks and playback: the patient's superior axis).
+Camera orbit(const Camera& camera, glm::dvec3 axis, double angleRadians);
+
 // Letters naming the patient direction of a world vector: "L", "P", "S",
 // or combinations such as "LA" for oblique vectors (dominant first).
 std::string directionLetters(glm::dvec3 directionLps);

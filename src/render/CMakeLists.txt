@@ -25,6 +25,7 @@ add_library(volfocus_render
   VolumeRenderer.cpp
   SliceRenderer.cpp
   RenderTarget.cpp
+  SceneSetup.cpp
   ${VOLFOCUS_SHADER_CPP}
 )
 add_library(volfocus::render ALIAS volfocus_render)
@@ -32,3 +33,6 @@ target_include_directories(volfocus_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(volfocus_render
   PUBLIC volfocus::core volfocus::io PkgConfig::VOLFOCUS_EGL PkgConfig::VOLFOCUS_GLES
   PRIVATE volfocus_warnings)
+
+add_executable(volfocus-render RenderMain.cpp)
+target_link_libraries(volfocus-render PRIVATE volfocus::render volfocus_warnings)

@@ -41,6 +41,18 @@ void RenderTarget::bind() const {
     glViewport(0, 0, width_, height_);
 }
 
+Result<void> RenderTarget::blitTo(const RenderTarget& to) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to.framebuffer_.id());
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, to.width_, to.height_, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (const char* e = takeGlError()) {
+        return Error{format("Scaling a {} x {} picture to {} x {} raised {}.", width_, height_, to.width_,
+                            to.height_, e)};
+    }
+    return success();
+}
+
 Result<Image> RenderTarget::read() const {
     Image image = Image::blank(width_, height_, 4);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());

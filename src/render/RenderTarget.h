@@ -19,6 +19,10 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
 
+    // Scales this target's picture onto all of `to` with linear filtering
+    // (the interactive quality level renders small and is shown large).
+    Result<void> blitTo(const RenderTarget& to) const;
+
     // RGBA, 4 channels, top row first.
     Result<Image> read() const;
 

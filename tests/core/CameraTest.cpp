@@ -144,3 +144,22 @@ TEST(CameraTest, ViewerDirectionIsInMillimetresAlongTheVolumeAxes) {
 
 } // namespace
 } // namespace volfocus
+
+namespace volfocus {
+namespace {
+
+TEST(CameraTest, OrbitTurnsAboutTheWorldAxisThroughTheTarget) {
+    const Camera c = frameVolume(makeAxisAlignedGeometry({8, 8, 8}, glm::dvec3(1.0)), Projection::Perspective);
+    const Camera quarter = orbit(c, {0.0, 0.0, 1.0}, 0.5 * 3.14159265358979323846);
+    const CameraFrame f = cameraFrame(quarter);
+    EXPECT_NEAR(f.up.z, 1.0, 1e-9);
+    EXPECT_NEAR(glm::length(f.eye - c.target), eyeDistanceMm(c), 1e-9);
+    // A quarter turn about +z (right-hand rule) takes the eye from anterior
+    // (-y) to the patient's left (+x), looking toward the right.
+    EXPECT_GT(f.eye.x, c.target.x + 1.0);
+    EXPECT_NEAR(f.forward.x, -1.0, 1e-9);
+    EXPECT_EQ(orbit(c, glm::dvec3(0.0), 1.0).orientation, c.orientation);
+}
+
+} // namespace
+} // namespace volfocus

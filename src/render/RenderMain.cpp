@@ -1,0 +1,247 @@
+// volfocus-render: renders a case headless (EGL surfaceless) to a PNG and
+// prints the GL renderer, the frame time and, with --reference, the error
+// against the CPU reference renderer.
+#include "core/CtaPhantom.h"
+#include "core/Format.h"
+#include "core/ReferenceRenderer.h"
+#include "io/PngImage.h"
+#include "render/EglContext.h"
+#include "render/RenderTarget.h"
+#include "render/SceneSetup.h"
+#include "render/SliceRenderer.h"
+#include "render/VolumeRenderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace volfocus;
+using namespace volfocus::render;
+
+constexpr const char* kUsage =
+    "usage: volfocus-render --phantom tiny|small|full --view 3d|axial|coronal|sagittal|quad\n"
+    "                       [--size WxH] --out FILE.png [--reference] [--frames N]\n"
+    "                       [--mapping none|bifocal|fisheye|lens] [--magnification M]\n"
+    "                       [--attenuation off|distance|viewpoint] [--power P] [--highlight]\n"
+    "                       [--mip] [--step VOXELS] [--orthographic] [--turn DEGREES]\n"
+    "                       [--quality full|interactive]\n";
+
+struct Options {
+    std::string phantom = "small";
+    std::string view = "3d";
+    int width = 640;
+    int height = 480;
+    std::string out;
+    bool reference = false;
+    int frames = 5;
+    FocusContextParams effects;
+    bool anyEffect = false;
+    bool mip = false;
+    std::optional<double> step;
+    bool orthographic = false;
+    double turnDegrees = 0.0;
+    Quality quality = Quality::Full;
+};
+
+[[noreturn]] void fail(const std::string& message) {
+    std::cerr << "volfocus-render: " << message << "\n";
+    std::exit(1);
+}
+
+double number(const std::string& option, const std::string& text) {
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size()) return v;
+    } catch (const std::exception&) {
+    }
+    fail(format("{} needs a number, not \"{}\".", option, text));
+}
+
+Options parse(int argc, char** argv) {
+    Options o;
+    std::vector<std::string> args(argv + 1, argv + argc);
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= args.size()) fail(format("{} needs a value.\n{}", a, kUsage));
+            return args[++i];
+        };
+        if (a == "--phantom") o.phantom = value();
+        else if (a == "--view") o.view = value();
+        else if (a == "--size") {
+            const std::string s = value();
+            const auto x = s.find('x');
+            if (x == std::string::npos) fail(format("--size takes WxH such as 640x480, not \"{}\".", s));
+            o.width = static_cast<int>(number("--size", s.substr(0, x)));
+            o.height = static_cast<int>(number("--size", s.substr(x + 1)));
+        } else if (a == "--out") o.out = value();
+        else if (a == "--reference") o.reference = true;
+        else if (a == "--frames") o.frames = std::max(1, static_cast<int>(number(a, value())));
+        else if (a == "--mapping") {
+            const std::string m = value();
+            o.anyEffect = true;
+            if (m == "none") o.effects.mapping.kind = MappingKind::None;
+            else if (m == "bifocal") o.effects.mapping.kind = MappingKind::Bifocal;
+            else if (m == "fisheye") o.effects.mapping.kind = MappingKind::Fisheye;
+            else if (m == "lens") o.effects.mapping.kind = MappingKind::VolumeLens;
+            else fail(format("--mapping is none, bifocal, fisheye or lens, not \"{}\".", m));
+        } else if (a == "--magnification") o.effects.mapping.magnification = number(a, value());
+        else if (a == "--attenuation") {
+            const std::string m = value();
+            o.anyEffect = true;
+            if (m == "off") o.effects.attenuation.mode = AttenuationMode::Off;
+            else if (m == "distance") o.effects.attenuation.mode = AttenuationMode::Distance;
+            else if (m == "viewpoint") o.effects.attenuation.mode = AttenuationMode::Viewpoint;
+            else fail(format("--attenuation is off, distance or viewpoint, not \"{}\".", m));
+        } else if (a == "--power") o.effects.attenuation.viewpointPower = number(a, value());
+        else if (a == "--highlight") {
+            o.anyEffect = true;
+            o.effects.highlight.enabled = true;
+        } else if (a == "--mip") o.mip = true;
+        else if (a == "--step") o.step = number(a, value());
+        else if (a == "--orthographic") o.orthographic = true;
+        else if (a == "--turn") o.turnDegrees = number(a, value());
+        else if (a == "--quality") {
+            const std::string q = value();
+            if (q == "full") o.quality = Quality::Full;
+            else if (q == "interactive") o.quality = Quality::Interactive;
+            else fail(format("--quality is full or interactive, not \"{}\".", q));
+        } else if (a == "--help" || a == "-h") {
+            std::cout << kUsage;
+            std::exit(0);
+        } else fail(format("unknown option \"{}\".\n{}", a, kUsage));
+    }
+    if (o.out.empty()) fail(format("--out FILE.png is required.\n{}", kUsage));
+    if (o.width < 2 || o.height < 2 || o.width > 8192 || o.height > 8192) {
+        fail(format("--size {}x{} is outside 2x2 to 8192x8192.", o.width, o.height));
+    }
+    return o;
+}
+
+template <typename T>
+T orFail(Result<T> r) {
+    if (!r) fail(r.error().message);
+    return std::move(r.value());
+}
+
+void orFail(Result<void> r) {
+    if (!r) fail(r.error().message);
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+struct Pane {
+    std::string view;
+    int x, y, width, height;
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const Options o = parse(argc, argv);
+    auto size = parseCtaPhantomSize(o.phantom);
+    if (!size) fail(size.error().message);
+    const CtaPhantom phantom = orFail(makeCtaPhantom(ctaPhantomParams(*size)));
+    const Volume& volume = phantom.volume;
+    const VolumeGeometry& g = volume.geometry();
+
+    EglContext context = orFail(EglContext::create());
+    std::cout << "GL renderer: " << context.info().renderer << " (" << context.info().version << ")\n";
+    GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
+    VolumeRenderer volumeRenderer = orFail(VolumeRenderer::create());
+    SliceRenderer sliceRenderer = orFail(SliceRenderer::create());
+
+    std::vector<Pane> panes;
+    if (o.view == "quad") {
+        const int w = o.width / 2, h = o.height / 2;
+        panes = {{"axial", 0, 0, w, h}, {"coronal", w, 0, o.width - w, h},
+                 {"sagittal", 0, h, w, o.height - h}, {"3d", w, h, o.width - w, o.height - h}};
+    } else if (o.view == "3d" || o.view == "axial" || o.view == "coronal" || o.view == "sagittal") {
+        panes = {{o.view, 0, 0, o.width, o.height}};
+    } else {
+        fail(format("--view is 3d, axial, coronal, sagittal or quad, not \"{}\".", o.view));
+    }
+
+    Camera camera = frameVolume(g, o.orthographic ? Projection::Orthographic : Projection::Perspective);
+    camera = orbit(camera, {0.0, 0.0, 1.0}, o.turnDegrees * 3.14159265358979323846 / 180.0);
+    const QualityLevel level = qualityLevel(o.quality);
+    const TransferFunction transfer{{400.0, 1000.0}, {300.0, 300.0}};
+    std::optional<FocusContext> effects;
+    if (o.anyEffect) effects = orFail(focusContextForCamera(g, phantom.defaultFocus, o.effects, camera));
+
+    Image out = Image::blank(o.width, o.height, 4);
+    bool anyReference = false;
+    RgbaImage reference{o.width, o.height,
+                        std::vector<glm::dvec4>(static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.height))};
+    for (const Pane& pane : panes) {
+        RenderTarget target = orFail(RenderTarget::create(pane.width, pane.height));
+        std::vector<double> times;
+        std::optional<RgbaImage> paneReference;
+        if (pane.view == "3d") {
+            VolumeRenderParams params;
+            params.camera = camera;
+            params.transfer = transfer;
+            params.effects = effects;
+            params.raycast.mode = o.mip ? CompositeMode::Mip : CompositeMode::Composite;
+            params.raycast.stepVoxels = o.step.value_or(level.stepVoxels);
+            const int d = level.pixelDivisor;
+            RenderTarget small = orFail(RenderTarget::create(std::max(1, pane.width / d), std::max(1, pane.height / d)));
+            for (int f = 0; f < o.frames; ++f) {
+                const auto start = std::chrono::steady_clock::now();
+                orFail(volumeRenderer.render(gpu, params, d > 1 ? small : target));
+                if (d > 1) orFail(small.blitTo(target));
+                glFinish();
+                times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            }
+            if (o.reference) paneReference = orFail(renderReferenceVolume(volume, params, pane.width, pane.height));
+        } else {
+            SliceRenderParams params;
+            const SliceOrientation orientation = pane.view == "axial"     ? SliceOrientation::Axial
+                                                 : pane.view == "coronal" ? SliceOrientation::Coronal
+                                                                          : SliceOrientation::Sagittal;
+            // Slices locked to the focus centre, the thesis users' request.
+            params.view = frameSlice(g, orientation, focusCentreLps(g, phantom.defaultFocus));
+            params.transfer = transfer;
+            params.effects = effects;
+            for (int f = 0; f < o.frames; ++f) {
+                const auto start = std::chrono::steady_clock::now();
+                orFail(sliceRenderer.render(gpu, params, target));
+                glFinish();
+                times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            }
+            const EdgeLetters letters = sliceEdgeLetters(orientation);
+            std::cout << pane.view << " edges: left " << letters.left << ", right " << letters.right << ", top "
+                      << letters.top << ", bottom " << letters.bottom << "\n";
+            if (o.reference) paneReference = orFail(renderReferenceSlice(volume, params, pane.width, pane.height));
+        }
+        const Image image = orFail(target.read());
+        for (int y = 0; y < pane.height; ++y) {
+            std::copy(image.row(y), image.row(y) + image.rowBytes(), out.row(pane.y + y) + pane.x * 4);
+            if (paneReference) {
+                for (int x = 0; x < pane.width; ++x) reference.at(pane.x + x, pane.y + y) = paneReference->at(x, y);
+            }
+        }
+        anyReference = anyReference || paneReference.has_value();
+        std::cout << pane.view << ": " << pane.width << "x" << pane.height << ", median " << median(times)
+                  << " ms over " << times.size() << " frames (" << toString(o.quality) << " quality)\n";
+    }
+    orFail(writePng(o.out, out));
+    std::cout << "wrote " << o.out << "\n";
+    if (anyReference) {
+        const ImageError e = orFail(compareImages(toRgbaImage(out), reference));
+        std::cout << "error against the CPU reference: RMSE " << e.rmse << ", max " << e.maxAbs << ", PSNR " << e.psnr
+                  << " dB\n";
+    }
+    return 0;
+}
