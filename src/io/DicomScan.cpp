@@ -162,6 +162,12 @@ Result<std::vector<fs::path>> filesOfDicomDir(const fs::path& dicomdir, DcmDatas
 struct Scanner {
     DicomScan scan;
     std::map<std::string, std::size_t> seriesIndex;
+    std::string lastSkipReason;
+
+    void skip(const std::string& name, const std::string& reason) {
+        lastSkipReason = reason;
+        scan.notes.push_back(format("Skipped '{}': {}", name, reason));
+    }
 
     DicomSeries& seriesFor(const std::string& uid, DcmDataset& ds) {
         auto it = seriesIndex.find(uid);
@@ -203,10 +209,8 @@ struct Scanner {
         ++scan.filesExamined;
         const std::string name = path.string();
         switch (sniff(path)) {
-        case FileKind::Empty: scan.notes.push_back(format("Skipped '{}': the file is empty.", name)); return;
-        case FileKind::NotDicom:
-            scan.notes.push_back(format("Skipped '{}': it is not a DICOM file.", name));
-            return;
+        case FileKind::Empty: skip(name, "the file is empty."); return;
+        case FileKind::NotDicom: skip(name, "it is not a DICOM file."); return;
         case FileKind::Dicom: break;
         }
         DcmFileFormat file;
@@ -214,23 +218,23 @@ struct Scanner {
         DcmDataset& ds = *file.getDataset();
         const std::string seriesUid = getString(ds, DCM_SeriesInstanceUID);
         if (loaded.bad()) {
-            const std::string why = format("'{}' is damaged: {}.", name, loaded.text());
+            const std::string why =
+                format("the file is truncated or damaged (DCMTK: {}).", loaded.text());
             if (!seriesUid.empty() && ds.tagExists(DCM_Rows)) {
-                seriesFor(seriesUid, ds).damaged.push_back(why);
+                seriesFor(seriesUid, ds).damaged.push_back(format("'{}': {}", name, why));
             }
-            scan.notes.push_back("Skipped " + why);
+            skip(name, why);
             return;
         }
         if (!ds.tagExists(DCM_PixelData)) {
             const std::string sopClass = getString(*file.getMetaInfo(), DCM_MediaStorageSOPClassUID);
             const char* what = sopClass == UID_MediaStorageDirectoryStorage ? "a DICOM directory"
                                                                             : "a DICOM file without pixel data";
-            scan.notes.push_back(format("Skipped '{}': it is {}, not an image.", name, what));
+            skip(name, format("it is {}, not an image.", what));
             return;
         }
         if (seriesUid.empty()) {
-            scan.notes.push_back(
-                format("Skipped '{}': it has no Series Instance UID (0020,000E).", name));
+            skip(name, "it has no Series Instance UID (0020,000E).");
             return;
         }
         DicomPixelFormat fmt;
@@ -298,6 +302,7 @@ Result<DicomScan> scanDicom(const fs::path& source) {
     }
     Scanner scanner;
     std::vector<fs::path> files;
+    bool singleFile = false;
     if (fs::is_directory(status)) {
         collectFiles(source, files, scanner.scan.notes);
     } else {
@@ -314,16 +319,22 @@ Result<DicomScan> scanDicom(const fs::path& source) {
             }
         } else {
             files.push_back(source);
+            singleFile = true;
         }
     }
+    std::size_t missing = 0;
     for (const fs::path& file : files) {
         std::error_code exists;
         if (!fs::exists(file, exists)) {
-            scanner.scan.notes.push_back(format("Skipped '{}': the DICOMDIR refers to it, but it is missing.",
-                                                file.string()));
+            scanner.skip(file.string(), "the DICOMDIR refers to it, but it is missing.");
+            ++missing;
             continue;
         }
         scanner.addFile(file);
+    }
+    if (missing > 0 && missing == files.size()) {
+        return Error{format("The DICOMDIR '{}' refers to {} files, and none of them exists beside it.",
+                            source.string(), missing)};
     }
     for (DicomSeries& s : scanner.scan.series) {
         std::sort(s.files.begin(), s.files.end(),
@@ -331,6 +342,9 @@ Result<DicomScan> scanDicom(const fs::path& source) {
     }
     // A series whose every file was damaged has no frames.
     std::erase_if(scanner.scan.series, [](const DicomSeries& s) { return s.frames.empty(); });
+    if (singleFile && scanner.scan.series.empty()) {
+        return Error{format("Cannot import '{}': {}", source.string(), scanner.lastSkipReason)};
+    }
     return std::move(scanner.scan);
 }
 

@@ -2,6 +2,7 @@ volfocus_add_test(IoTest pure
   SOURCES
     ChecksumTest.cpp
     DicomImportTest.cpp
+    ImportCliTest.cpp
     JsonTest.cpp
     PngImageTest.cpp
     SliceImageTest.cpp

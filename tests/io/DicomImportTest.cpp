@@ -238,6 +238,15 @@ TEST_F(BrokenSeriesTest, AMissingSliceIsRefusedWithTheGap) {
     EXPECT_TRUE(mentions(imported.error().message, "spacing is 5 mm"));
 }
 
+TEST_F(BrokenSeriesTest, ATruncatedSliceFailsTheImportNamingTheFile) {
+    const auto size = std::filesystem::file_size(slice(5));
+    std::filesystem::resize_file(slice(5), size - 700);
+    auto imported = importPath(series());
+    ASSERT_FALSE(imported.ok());
+    EXPECT_TRUE(mentions(imported.error().message, "IM5")) << imported.error().message;
+    EXPECT_TRUE(mentions(imported.error().message, "truncated")) << imported.error().message;
+}
+
 TEST_F(BrokenSeriesTest, ACopiedFileIsIgnoredButTwoImagesInOnePlaceAreRefused) {
     std::filesystem::copy_file(slice(3), series() / "copy-of-IM3");
     auto withCopy = importPath(series());

@@ -114,8 +114,11 @@ std::optional<std::string> parseArgs(int argc, char** argv, Options& o) {
     return std::nullopt;
 }
 
+// At most 20 lines, so a CD full of unrelated files does not bury the result.
 void printNotes(const std::vector<std::string>& notes, const char* kind) {
-    for (const std::string& n : notes) std::cerr << kind << ": " << n << "\n";
+    constexpr std::size_t kMax = 20;
+    for (std::size_t i = 0; i < notes.size() && i < kMax; ++i) std::cerr << kind << ": " << notes[i] << "\n";
+    if (notes.size() > kMax) std::cerr << kind << ": ... and " << notes.size() - kMax << " more.\n";
 }
 
 int writeAndReport(const fs::path& caseDir, const Volume& volume, const CaseInfo& info, const Options& o) {

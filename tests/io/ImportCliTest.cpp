@@ -1,0 +1,250 @@
+// The real volfocus-import binary, run as a radiographer would run it.
+
+#include "DicomTestSupport.h"
+#include "core/AtomicFile.h"
+#include "io/Checksum.h"
+#include "io/Json.h"
+#include "io/PngImage.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+namespace volfocus {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::dicomData;
+using testing::runImport;
+using testing::TempDir;
+
+bool mentions(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// Nothing of a case named `name` is left in `parent`: no folder, no
+// temporary folder beside it.
+void expectNoCaseLeft(const fs::path& parent, const std::string& name) {
+    EXPECT_FALSE(fs::exists(parent / name));
+    for (const auto& entry : fs::directory_iterator(parent)) {
+        EXPECT_FALSE(mentions(entry.path().filename().string(), name + ".tmp")) << entry.path();
+    }
+}
+
+Json readJson(const fs::path& path) {
+    auto text = readFile(path, 1 << 20);
+    EXPECT_TRUE(text.ok());
+    auto json = parseJson(text.ok() ? text.value() : "", path.string());
+    EXPECT_TRUE(json.ok()) << (json.ok() ? "" : json.error().message);
+    return json.ok() ? json.value() : Json();
+}
+
+TEST(ImportCliTest, BadInputsGiveAClearMessageExitCode65AndNoCase) {
+    struct Row {
+        const char* what;
+        std::function<fs::path(const fs::path&)> makeSource;  // in a scratch folder
+        const char* mentions;
+        const char* names;  // the file the message must name
+    };
+    const auto copyFromTs = [](const fs::path& dir, const std::string& name) {
+        fs::copy_file(dicomData("ts/1.dcm"), dir / name);
+        return dir / name;
+    };
+    const Row rows[] = {
+        {"empty file",
+         [](const fs::path& d) {
+             std::ofstream(d / "empty.dcm");
+             return d / "empty.dcm";
+         },
+         "the file is empty", "empty.dcm"},
+        {"truncated file",
+         [](const fs::path& d) {
+             auto text = readFile(dicomData("ts/1.dcm"), 1 << 20);
+             std::ofstream(d / "cut.dcm", std::ios::binary) << text->substr(0, 200000);
+             return d / "cut.dcm";
+         },
+         "truncated or damaged", "cut.dcm"},
+        {"not DICOM but named .dcm",
+         [](const fs::path& d) {
+             std::ofstream(d / "notes.dcm") << "Patient seen on Monday.\n";
+             return d / "notes.dcm";
+         },
+         "not a DICOM file", "notes.dcm"},
+        {"DICOM without pixel data",
+         [&](const fs::path& d) {
+             const fs::path f = copyFromTs(d, "nopixels.dcm");
+             DcmFileFormat ff;
+             EXPECT_TRUE(ff.loadFile(f.string().c_str()).good());
+             delete ff.getDataset()->remove(DCM_PixelData);
+             EXPECT_TRUE(ff.saveFile(f.string().c_str(), EXS_LittleEndianExplicit).good());
+             return f;
+         },
+         "without pixel data", "nopixels.dcm"},
+        {"huge declared size",
+         [&](const fs::path& d) {
+             const fs::path f = copyFromTs(d, "huge.dcm");
+             testing::editDicomUint16(f, DCM_Rows, 60000);
+             testing::editDicomUint16(f, DCM_Columns, 60000);
+             return f;
+         },
+         "declares 60000 x 60000 pixels", "huge.dcm"},
+        {"folder without images",
+         [](const fs::path& d) {
+             fs::create_directory(d / "docs");
+             std::ofstream(d / "docs" / "README.txt") << "no images here\n";
+             return d / "docs";
+         },
+         "No DICOM images were found", "README.txt"},
+        {"two series of equal size",
+         [&](const fs::path& d) {
+             fs::create_directories(d / "two" / "a");
+             fs::create_directories(d / "two" / "b");
+             copyFromTs(d / "two" / "a", "x.dcm");
+             const fs::path other = copyFromTs(d / "two" / "b", "y.dcm");
+             testing::editDicom(other, DCM_SeriesInstanceUID, "1.2.826.0.1.3680043.10.1234.77");
+             return d / "two";
+         },
+         "no single largest one", "1.2.826.0.1.3680043.10.1234.77"},
+        {"JPEG 2000",
+         [](const fs::path&) { return dicomData("ts/9.dcm"); },
+         "unsupported transfer syntax", "9.dcm"},
+    };
+    for (const Row& row : rows) {
+        SCOPED_TRACE(row.what);
+        TempDir dir;
+        const fs::path source = row.makeSource(dir.path());
+        const auto result = runImport({source.string(), (dir / "case").string()}, dir);
+        EXPECT_EQ(result.exitCode, 65) << result.err;
+        EXPECT_TRUE(mentions(result.err, row.mentions)) << result.err;
+        EXPECT_TRUE(mentions(result.err, row.names)) << result.err;
+        expectNoCaseLeft(dir.path(), "case");
+    }
+}
+
+TEST(ImportCliTest, AMemoryCapRefusesTheSeriesBeforeLoadingIt) {
+    TempDir dir;
+    const auto result =
+        runImport({"--max-memory-mb", "16", dicomData("phantom-tilt").string(), (dir / "case").string()}, dir);
+    EXPECT_EQ(result.exitCode, 65);
+    EXPECT_TRUE(mentions(result.err, "the import limit is 16 MB")) << result.err;
+    expectNoCaseLeft(dir.path(), "case");
+}
+
+TEST(ImportCliTest, ACaseThatCannotBeWrittenExits73AndAnExistingCaseIsKept) {
+    TempDir dir;
+    std::ofstream(dir / "plainfile") << "x";
+    const std::string src = dicomData("ts/1.dcm").string();
+    auto underFile = runImport({src, (dir / "plainfile" / "case").string()}, dir);
+    EXPECT_EQ(underFile.exitCode, 73);
+    EXPECT_TRUE(mentions(underFile.err, "plainfile")) << underFile.err;
+    auto nowhere = runImport({src, (dir / "no" / "such" / "case").string()}, dir);
+    EXPECT_EQ(nowhere.exitCode, 73);
+    EXPECT_TRUE(mentions(nowhere.err, "does not exist")) << nowhere.err;
+
+    ASSERT_EQ(runImport({src, (dir / "case").string()}, dir).exitCode, 0);
+    const std::string before = readFile(dir / "case" / "case.json", 1 << 20).value();
+    auto again = runImport({dicomData("ts/4.dcm").string(), (dir / "case").string()}, dir);
+    EXPECT_EQ(again.exitCode, 73);
+    EXPECT_TRUE(mentions(again.err, "already exists")) << again.err;
+    EXPECT_EQ(readFile(dir / "case" / "case.json", 1 << 20).value(), before);
+    auto forced = runImport({"--force", dicomData("ts/4.dcm").string(), (dir / "case").string()}, dir);
+    EXPECT_EQ(forced.exitCode, 0) << forced.err;
+    EXPECT_NE(readFile(dir / "case" / "case.json", 1 << 20).value(), before);
+    int entries = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
+    EXPECT_EQ(entries, 3);  // plainfile, case, stderr.txt: no old or temporary folders
+}
+
+TEST(ImportCliTest, UsageErrorsAndAMissingSourceHaveTheirOwnExitCodes) {
+    TempDir dir;
+    EXPECT_EQ(runImport({"--bogus"}, dir).exitCode, 64);
+    EXPECT_EQ(runImport({"only-one-argument"}, dir).exitCode, 64);
+    EXPECT_EQ(runImport({"--phantom", "enormous", (dir / "c").string()}, dir).exitCode, 64);
+    const auto missing = runImport({(dir / "nothing-here").string(), (dir / "case").string()}, dir);
+    EXPECT_EQ(missing.exitCode, 66);
+    EXPECT_TRUE(mentions(missing.err, "nothing-here"));
+    EXPECT_EQ(runImport({"--help"}, dir).exitCode, 0);
+}
+
+TEST(ImportCliTest, JsonSummaryAndCaseJsonCarryTheKeysOtherToolsRelyOn) {
+    TempDir dir;
+    const auto result = runImport({"--json", dicomData("phantom-tilt").string(), (dir / "tilt").string()}, dir);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_TRUE(mentions(result.err, "DIRFILE")) << result.err;  // the skipped file is noted
+    auto parsed = parseJson(result.out, "stdout");
+    ASSERT_TRUE(parsed.ok()) << parsed.error().message;
+    const Json& s = parsed.value();
+    const auto numbers = [](const Json* j) {
+        std::vector<double> out;
+        if (j && j->isArray())
+            for (const Json& v : j->asArray()) out.push_back(v.isNumber() ? v.asNumber() : std::nan(""));
+        return out;
+    };
+    EXPECT_EQ(numbers(s.find("dimensions")), (std::vector<double>{512, 600, 54}));
+    const auto spacing = numbers(s.find("spacing_mm"));
+    ASSERT_EQ(spacing.size(), 3u);
+    EXPECT_DOUBLE_EQ(spacing[0], 0.482421875);
+    ASSERT_TRUE(s.find("voxel_to_lps") && s.find("voxel_to_lps")->isArray());
+    const auto& rows = s.find("voxel_to_lps")->asArray();
+    ASSERT_EQ(rows.size(), 4u);
+    EXPECT_EQ(numbers(&rows[3]), (std::vector<double>{0, 0, 0, 1}));
+    EXPECT_DOUBLE_EQ(numbers(&rows[0])[3], -123.5);  // x of the first slice's position
+    EXPECT_EQ(numbers(s.find("hu_range")).size(), 2u);
+    EXPECT_EQ(s.find("patient")->find("name")->asString(), "HEAD");
+    EXPECT_EQ(s.find("patient")->find("id")->asString(), "PLASTIC");
+    EXPECT_EQ(s.find("series")->find("uid")->asString(),
+              "1.3.46.670589.33.1.7303547162003802183.31761132431540865648");
+    EXPECT_EQ(s.find("series")->find("description")->asString(), "STEREOTAXIS");
+    EXPECT_EQ(s.find("series")->find("modality")->asString(), "CT");
+    EXPECT_TRUE(s.find("resampled")->asBool());
+    ASSERT_TRUE(s.find("warnings")->isArray());
+    EXPECT_FALSE(s.find("warnings")->asArray().empty());
+
+    // case.json is the same document; volume.raw matches its size and checksum.
+    Json onDisk = readJson(dir / "tilt" / "case.json");
+    Json withoutDir = s;
+    withoutDir.asObject().erase("case_dir");
+    EXPECT_EQ(onDisk.dump(), withoutDir.dump());
+    auto raw = readFile(dir / "tilt" / "volume.raw", std::size_t{1} << 30);
+    ASSERT_TRUE(raw.ok());
+    EXPECT_EQ(static_cast<double>(raw->size()), onDisk.find("volume")->find("bytes")->asNumber());
+    EXPECT_EQ(raw->size(), std::size_t{512} * 600 * 54 * 2);
+    EXPECT_EQ(volumeChecksum(std::as_bytes(std::span(raw->data(), raw->size()))),
+              onDisk.find("volume")->find("checksum")->asString());
+    auto thumb = readPng(dir / "tilt" / "thumbnail.png");
+    ASSERT_TRUE(thumb.ok()) << thumb.error().message;
+    EXPECT_EQ(std::max(thumb->width, thumb->height), 128);
+}
+
+TEST(ImportCliTest, ListPrintsEachSeries) {
+    TempDir dir;
+    const auto result = runImport({"--list", dicomData("phantom-tilt").string()}, dir);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_TRUE(mentions(result.out, "201\tCT\tSTEREOTAXIS\t54 slices\t512 x 512")) << result.out;
+}
+
+TEST(ImportCliTest, PhantomCasesCarryTheAneurysmAndRoundTripThroughDicom) {
+    TempDir dir;
+    ASSERT_EQ(runImport({"--phantom", "tiny", (dir / "direct").string()}, dir).exitCode, 0);
+    const Json direct = readJson(dir / "direct" / "case.json");
+    ASSERT_NE(direct.find("aneurysm"), nullptr);
+    EXPECT_EQ(direct.find("aneurysm")->find("centre_voxel")->asArray().size(), 3u);
+    ASSERT_NE(direct.find("default_focus"), nullptr);
+    EXPECT_EQ(direct.find("source")->find("kind")->asString(), "phantom");
+
+    const auto exported = runImport({"--phantom", "tiny", "--export-dicom", (dir / "dicom").string()}, dir);
+    ASSERT_EQ(exported.exitCode, 0) << exported.err;
+    const auto imported = runImport({(dir / "dicom").string(), (dir / "viaDicom").string()}, dir);
+    ASSERT_EQ(imported.exitCode, 0) << imported.err;
+    const Json via = readJson(dir / "viaDicom" / "case.json");
+    EXPECT_EQ(via.find("volume")->find("checksum")->asString(), direct.find("volume")->find("checksum")->asString());
+    // Decimal Strings (VR DS) hold at most 16 characters: the geometry
+    // survives to 10 significant digits.
+    for (std::size_t r = 0; r < 4; ++r)
+        for (std::size_t c = 0; c < 4; ++c)
+            EXPECT_NEAR(via.find("voxel_to_lps")->asArray()[r].asArray()[c].asNumber(),
+                        direct.find("voxel_to_lps")->asArray()[r].asArray()[c].asNumber(), 1e-7);
+    EXPECT_FALSE(via.find("resampled")->asBool());
+}
+
+} // namespace
+} // namespace volfocus
