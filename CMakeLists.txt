@@ -12,6 +12,14 @@ endif()
 option(VOLFOCUS_WERROR "Treat compiler warnings as errors" ON)
 option(VOLFOCUS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VOLFOCUS_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(VOLFOCUS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VOLFOCUS_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+
+if(VOLFOCUS_SANITIZE OR VOLFOCUS_FUZZ)
+  # Any UB report fails the test that caused it instead of scrolling past.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 # One place for the warning set, applied to every target of the project.
 add_library(volfocus_warnings INTERFACE)

@@ -1,8 +1,29 @@
 #!/usr/bin/env bash
-# The README's test command: installs dependencies, builds, runs every test.
+# The README's test command: installs dependencies, then
+#   1. a short fuzz pass over every parser (scripts/fuzz.sh, FUZZ_SECONDS each),
+#   2. the whole suite built with AddressSanitizer and UBSan (build-asan/),
+#   3. the whole suite in the normal build (build/), whose summary ends the run.
+# VOLFOCUS_QUICK=1 runs step 3 only, for a fast local check.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
+jobs="$(nproc)"
+
+if [ "${VOLFOCUS_QUICK:-0}" != 1 ]; then
+  echo "== fuzz pass (${FUZZ_SECONDS:-10} s per target)"
+  "$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-10}"
+
+  echo "== sanitizer suite (ASan + UBSan)"
+  BUILD_DIR="$root/build-asan" CMAKE_ARGS="-DVOLFOCUS_SANITIZE=ON -DVOLFOCUS_BUILD_BENCH=OFF" \
+    "$root/scripts/build.sh"
+  (cd "$root/build-asan" &&
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+    LSAN_OPTIONS=suppressions="$root/tests/sanitizer/lsan.supp":print_suppressions=0 \
+    UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --output-on-failure --parallel "$jobs")
+fi
+
+echo "== test suite"
 "$root/scripts/build.sh"
 cd "$build"
-ctest --output-on-failure --parallel "$(nproc)"
+ctest --output-on-failure --parallel "$jobs"

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of tests/fuzz with clang (ASan + UBSan) and
+# runs each for SECONDS (default 60), seeded from tests/fuzz/corpus and the
+# real DICOM files of ../shared/data. Prints a markdown table per target:
+# executions, corpus size, crashes. Exits 1 if any target crashed; the
+# crashing inputs are left in build-fuzz/artifacts/ to become regressions
+# (tests/fuzz/regressions/<target>/).
+set -euo pipefail
+seconds="${1:-60}"
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
+shared="$root/../shared/data"
+"$root/scripts/install-deps.sh"
+CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DVOLFOCUS_FUZZ=ON -DVOLFOCUS_WERROR=OFF -DVOLFOCUS_BUILD_BENCH=OFF >/dev/null
+targets=$(ninja -C "$build" -t targets all | sed -n 's|^tests/fuzz/\([a-z0-9_]*\)-fuzzer: .*|\1|p' | sort -u)
+ninja -C "$build" $(for t in $targets; do echo "$t-fuzzer"; done) >/dev/null
+
+echo "| target | seconds | executions | corpus files | crashes |"
+echo "|---|---:|---:|---:|---:|"
+failed=0
+for t in $targets; do
+  corpus="$build/corpus/$t"
+  artifacts="$build/artifacts/$t"
+  mkdir -p "$corpus" "$artifacts"
+  cp -r "$root/tests/fuzz/corpus/$t/." "$corpus/" 2>/dev/null || true
+  seeds=()
+  [ -d "$root/tests/fuzz/regressions/$t" ] && seeds+=("$root/tests/fuzz/regressions/$t")
+  case "$t" in dicom*) [ -d "$shared/dicom" ] && seeds+=("$shared/dicom") ;; esac
+  log="$build/$t.log"
+  set +e
+  ASAN_OPTIONS=detect_leaks=1 "$build/tests/fuzz/$t-fuzzer" "$corpus" "${seeds[@]}" \
+    -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=1536 -timeout=10 \
+    -artifact_prefix="$artifacts/" >"$log" 2>&1
+  rc=$?
+  set -e
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  crashes=$(find "$artifacts" -type f | wc -l)
+  echo "| $t | $seconds | ${execs:-?} | $(find "$corpus" -type f | wc -l) | $crashes |"
+  if [ "$rc" -ne 0 ] || [ "$crashes" -ne 0 ]; then
+    failed=1
+    echo "fuzz: $t failed (exit $rc); see $log and $artifacts" >&2
+  fi
+done
+exit "$failed"

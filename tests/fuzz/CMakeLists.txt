@@ -1,0 +1,28 @@
+# One fuzz target per parser. With VOLFOCUS_FUZZ (clang) each becomes a
+# libFuzzer binary `<name>-fuzzer` for scripts/fuzz.sh. In every other build
+# each becomes `<name>-replay`, which ctest runs over the target's seed corpus
+# and its regressions (every crash the fuzzer found), so they stay fixed.
+#
+# volfocus_add_fuzz_target(NAME SOURCE LIBS... [DATA dirs...])
+function(volfocus_add_fuzz_target name source)
+  cmake_parse_arguments(ARG "" "" "LIBS;DATA" ${ARGN})
+  if(VOLFOCUS_FUZZ)
+    add_executable(${name}-fuzzer ${source})
+    target_compile_options(${name}-fuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_options(${name}-fuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${name}-fuzzer PRIVATE ${ARG_LIBS})
+  else()
+    add_executable(${name}-replay ${source} FuzzReplayMain.cpp)
+    target_link_libraries(${name}-replay PRIVATE ${ARG_LIBS} volfocus_warnings)
+    add_test(NAME FuzzReplayTest.${name}
+             COMMAND ${name}-replay
+                     ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} ${ARG_DATA})
+    set_tests_properties(FuzzReplayTest.${name} PROPERTIES LABELS pure)
+  endif()
+endfunction()
+
+volfocus_add_fuzz_target(lut LutFuzz.cpp LIBS volfocus::core)
+if(TARGET volfocus::io)
+  volfocus_add_fuzz_target(json JsonFuzz.cpp LIBS volfocus::io)
+endif()
