@@ -5,12 +5,14 @@ find_package(DCMTK REQUIRED)
 
 add_library(volfocus_io
   CaseFile.cpp
+  CaseLibrary.cpp
   Checksum.cpp
   DicomCodecs.cpp
   DicomExport.cpp
   DicomImport.cpp
   DicomScan.cpp
   Json.cpp
+  MappedFile.cpp
   PngImage.cpp
   SliceImage.cpp
 )

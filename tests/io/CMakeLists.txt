@@ -1,5 +1,6 @@
 volfocus_add_test(IoTest pure
   SOURCES
+    CaseLibraryTest.cpp
     ChecksumTest.cpp
     DicomImportTest.cpp
     ImportCliTest.cpp

@@ -1,0 +1,282 @@
+#include "io/CaseLibrary.h"
+
+#include "core/AtomicFile.h"
+#include "core/Format.h"
+#include "io/CaseFile.h"
+#include "io/Checksum.h"
+#include "io/Json.h"
+#include "io/MappedFile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace volfocus {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::size_t kMaxCaseJsonBytes = 1 << 20;
+
+// Reads the fields of case.json, each missing or mistyped one a sentence.
+class CaseReader {
+public:
+    CaseReader(const Json& doc, std::string source) : doc_(doc), source_(std::move(source)) {}
+
+    const std::string& problem() const { return problem_; }
+    bool ok() const { return problem_.empty(); }
+
+    const Json* at(std::string_view path) const {
+        const Json* node = &doc_;
+        std::size_t start = 0;
+        while (node && start <= path.size()) {
+            const std::size_t dot = path.find('.', start);
+            node = node->find(path.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
+            if (dot == std::string_view::npos) break;
+            start = dot + 1;
+        }
+        return node;
+    }
+
+    std::string text(std::string_view path) {
+        const Json* v = at(path);
+        if (v && v->isString()) return v->asString();
+        if (v && !v->isNull()) fail(format("'{}' is not a string", path));
+        return {};
+    }
+
+    double number(std::string_view path, bool required = true) {
+        const Json* v = at(path);
+        if (v && v->isNumber()) return v->asNumber();
+        if (required || (v && !v->isNull())) fail(format("'{}' is missing or not a number", path));
+        return 0.0;
+    }
+
+    std::vector<double> numbers(std::string_view path, std::size_t count, const Json* node = nullptr) {
+        const Json* v = node ? node : at(path);
+        std::vector<double> out;
+        if (v && v->isArray() && v->asArray().size() == count) {
+            for (const Json& e : v->asArray()) {
+                if (!e.isNumber()) break;
+                out.push_back(e.asNumber());
+            }
+        }
+        if (out.size() != count) {
+            fail(format("'{}' is not a list of {} numbers", path, count));
+            out.assign(count, 0.0);
+        }
+        return out;
+    }
+
+    void fail(const std::string& what) {
+        if (problem_.empty()) problem_ = format("'{}' is not a valid case description: {}.", source_, what);
+    }
+
+private:
+    const Json& doc_;
+    std::string source_;
+    std::string problem_;
+};
+
+void readSummary(CaseSummary& s, const Json& doc, const std::string& source) {
+    CaseReader r(doc, source);
+    const double version = r.number("schema_version");
+    if (r.ok() && version != kCaseSchemaVersion) {
+        s.broken = true;
+        s.problem = format("'{}' has schema version {}; this VolFocus reads version {}.", source, version,
+                           kCaseSchemaVersion);
+        return;
+    }
+    const auto dims = r.numbers("dimensions", 3);
+    const auto spacing = r.numbers("spacing_mm", 3);
+    s.geometry.dimensions = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
+    if (dims[0] != std::floor(dims[0]) || dims[1] != std::floor(dims[1]) || dims[2] != std::floor(dims[2]))
+        r.fail("'dimensions' are not whole numbers");
+    s.geometry.spacingMm = {spacing[0], spacing[1], spacing[2]};
+    const Json* rows = r.at("voxel_to_lps");
+    if (!rows || !rows->isArray() || rows->asArray().size() != 4) {
+        r.fail("'voxel_to_lps' is not 4 rows of 4 numbers");
+    } else {
+        for (int row = 0; row < 4; ++row) {
+            const auto values = r.numbers("voxel_to_lps", 4, &rows->asArray()[static_cast<std::size_t>(row)]);
+            for (int c = 0; c < 4; ++c) s.geometry.voxelToLps[c][row] = values[static_cast<std::size_t>(c)];
+        }
+    }
+    const auto range = r.numbers("hu_range", 2);
+    s.huRange = {static_cast<int16_t>(std::clamp(range[0], -32768.0, 32767.0)),
+                 static_cast<int16_t>(std::clamp(range[1], -32768.0, 32767.0))};
+    CaseInfo& info = s.info;
+    info.patientName = r.text("patient.name");
+    info.patientId = r.text("patient.id");
+    info.studyDate = r.text("study.date");
+    info.studyDescription = r.text("study.description");
+    info.studyUid = r.text("study.uid");
+    info.seriesUid = r.text("series.uid");
+    info.seriesDescription = r.text("series.description");
+    info.modality = r.text("series.modality");
+    info.seriesNumber = static_cast<int>(r.number("series.number", false));
+    if (const Json* resampled = r.at("resampled"); resampled && resampled->isBool()) {
+        info.resampled = resampled->asBool();
+    } else {
+        r.fail("'resampled' is not true or false");
+    }
+    if (const Json* warnings = r.at("warnings"); warnings && warnings->isArray()) {
+        for (const Json& w : warnings->asArray())
+            if (w.isString()) info.warnings.push_back(w.asString());
+    }
+    if (const Json* presets = r.at("window_presets"); presets && presets->isArray()) {
+        for (const Json& p : presets->asArray()) {
+            const Json* centre = p.find("centre");
+            const Json* width = p.find("width");
+            const Json* name = p.find("name");
+            if (centre && centre->isNumber() && width && width->isNumber())
+                info.windows.push_back({name && name->isString() ? name->asString() : "", centre->asNumber(),
+                                        width->asNumber()});
+        }
+    }
+    info.sourceKind = r.text("source.kind");
+    info.source = r.text("source.path");
+    if (r.at("aneurysm.centre_voxel")) {
+        const auto c = r.numbers("aneurysm.centre_voxel", 3);
+        info.aneurysmCentreVoxel = glm::dvec3(c[0], c[1], c[2]);
+        if (r.at("aneurysm.radius_mm")) info.aneurysmRadiusMm = r.number("aneurysm.radius_mm");
+    }
+    if (r.at("default_focus")) {
+        const auto c = r.numbers("default_focus.centre_mm", 3);
+        const auto h = r.numbers("default_focus.half_size_mm", 3);
+        info.defaultFocus = FocusRegion{{c[0], c[1], c[2]}, {h[0], h[1], h[2]}};
+    }
+    const std::string file = r.text("volume.file");
+    const std::string fmt = r.text("volume.format");
+    const double bytes = r.number("volume.bytes");
+    s.checksum = r.text("volume.checksum");
+    if (r.ok() && file != kVolumeRawName) r.fail(format("the volume file is '{}', not '{}'", file, kVolumeRawName));
+    if (r.ok() && fmt != "int16le") r.fail(format("the volume format is '{}', not 'int16le'", fmt));
+    if (r.ok() && s.checksum.rfind("xxh64:", 0) != 0) r.fail("the volume checksum is not an xxh64 checksum");
+    s.volumeBytes = static_cast<std::uint64_t>(std::max(0.0, bytes));
+    if (!r.ok()) {
+        s.broken = true;
+        s.problem = r.problem();
+        return;
+    }
+    if (auto valid = validateGeometry(s.geometry); !valid) {
+        s.broken = true;
+        s.problem = format("'{}' describes an impossible volume: {}", source, valid.error().message);
+        return;
+    }
+    if (s.volumeBytes != s.geometry.voxelCount() * sizeof(int16_t)) {
+        s.broken = true;
+        s.problem = format("'{}' says the volume has {} bytes, but {} x {} x {} voxels need {}.", source,
+                           s.volumeBytes, s.geometry.dimensions.x, s.geometry.dimensions.y, s.geometry.dimensions.z,
+                           s.geometry.voxelCount() * sizeof(int16_t));
+    }
+}
+
+bool checkVolumeFile(CaseSummary& s) {
+    const fs::path raw = s.dir / kVolumeRawName;
+    std::error_code ec;
+    const auto size = fs::file_size(raw, ec);
+    if (ec) {
+        s.broken = true;
+        s.problem = format("'{}' cannot be read: {}.", raw.string(), ec.message());
+        return false;
+    }
+    if (size != s.volumeBytes) {
+        s.broken = true;
+        s.problem = format("'{}' has {} bytes, but case.json expects {}: the volume is truncated or replaced.",
+                           raw.string(), size, s.volumeBytes);
+        return false;
+    }
+    return true;
+}
+
+bool checkChecksum(CaseSummary& s, std::span<const std::byte> bytes) {
+    const std::string actual = volumeChecksum(bytes);
+    if (actual != s.checksum) {
+        s.broken = true;
+        s.problem = format("'{}' is damaged: its checksum is {}, but case.json records {}.",
+                           (s.dir / kVolumeRawName).string(), actual, s.checksum);
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+fs::path caseLibraryPath(const std::optional<fs::path>& option) {
+    if (option && !option->empty()) return *option;
+    if (const char* env = std::getenv(kCaseLibraryEnv); env && *env) return env;
+    return kDefaultCaseLibrary;
+}
+
+CaseSummary summarizeCase(const fs::path& caseDir, bool verifyChecksum) {
+    CaseSummary s;
+    s.dir = caseDir;
+    s.id = caseDir.filename().empty() ? caseDir.parent_path().filename().string() : caseDir.filename().string();
+    const fs::path jsonPath = caseDir / kCaseJsonName;
+    auto text = readFile(jsonPath, kMaxCaseJsonBytes);
+    if (!text) {
+        s.broken = true;
+        s.problem = text.error().message;
+        return s;
+    }
+    auto doc = parseJson(*text, jsonPath.string());
+    if (!doc) {
+        s.broken = true;
+        s.problem = doc.error().message;
+        return s;
+    }
+    readSummary(s, *doc, jsonPath.string());
+    if (s.broken || !checkVolumeFile(s)) return s;
+    std::error_code ec;
+    if (fs::is_regular_file(caseDir / kThumbnailName, ec)) s.thumbnail = caseDir / kThumbnailName;
+    if (verifyChecksum) {
+        auto mapped = MappedFile::open(caseDir / kVolumeRawName);
+        if (!mapped) {
+            s.broken = true;
+            s.problem = mapped.error().message;
+            return s;
+        }
+        checkChecksum(s, mapped.value()->bytes());
+    }
+    return s;
+}
+
+Result<std::vector<CaseSummary>> listCases(const fs::path& library, bool verifyChecksums) {
+    std::error_code ec;
+    if (!fs::is_directory(library, ec)) {
+        return Error{format("The case library '{}' is not a folder{}.", library.string(),
+                            fs::exists(library, ec) ? "" : " (it does not exist)")};
+    }
+    std::vector<CaseSummary> cases;
+    fs::directory_iterator it(library, ec);
+    if (ec) return Error{format("Cannot read the case library '{}': {}.", library.string(), ec.message())};
+    for (const auto& entry : it) {
+        const std::string name = entry.path().filename().string();
+        std::error_code typeEc;
+        if (name.empty() || name[0] == '.' || !entry.is_directory(typeEc)) continue;
+        cases.push_back(summarizeCase(entry.path(), verifyChecksums));
+    }
+    std::sort(cases.begin(), cases.end(), [](const CaseSummary& a, const CaseSummary& b) { return a.id < b.id; });
+    return cases;
+}
+
+Result<LoadedCase> loadCase(const fs::path& caseDir) {
+    CaseSummary summary = summarizeCase(caseDir, false);
+    if (summary.broken) return Error{format("The case '{}' is broken: {}", summary.id, summary.problem)};
+    auto mapped = MappedFile::open(caseDir / kVolumeRawName);
+    if (!mapped) return Error{format("The case '{}' is broken: {}", summary.id, mapped.error().message)};
+    const std::shared_ptr<const MappedFile> file = std::move(mapped).value();
+    if (!checkChecksum(summary, file->bytes())) {
+        return Error{format("The case '{}' is broken: {}", summary.id, summary.problem)};
+    }
+    const auto bytes = file->bytes();
+    const std::span<const int16_t> voxels(reinterpret_cast<const int16_t*>(bytes.data()),
+                                          bytes.size() / sizeof(int16_t));
+    auto volume = Volume::wrap(summary.geometry, voxels, file);
+    if (!volume) return Error{format("The case '{}' is broken: {}", summary.id, volume.error().message)};
+    return LoadedCase{std::move(summary), std::move(volume).value()};
+}
+
+} // namespace volfocus
