@@ -25,4 +25,6 @@ endfunction()
 volfocus_add_fuzz_target(lut LutFuzz.cpp LIBS volfocus::core)
 if(TARGET volfocus::io)
   volfocus_add_fuzz_target(json JsonFuzz.cpp LIBS volfocus::io)
+  volfocus_add_fuzz_target(dicom DicomFuzz.cpp LIBS volfocus::io
+                           DATA ${PROJECT_SOURCE_DIR}/../shared/data/dicom)
 endif()
