@@ -15,6 +15,7 @@ add_library(volfocus_io
   MappedFile.cpp
   PngImage.cpp
   SliceImage.cpp
+  VolFile.cpp
 )
 add_library(volfocus::io ALIAS volfocus_io)
 target_link_libraries(volfocus_io PUBLIC volfocus::core PRIVATE PNG::PNG DCMTK::dcmdata DCMTK::dcmimgle DCMTK::dcmjpeg DCMTK::dcmjpls

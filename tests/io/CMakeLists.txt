@@ -7,6 +7,7 @@ volfocus_add_test(IoTest pure
     JsonTest.cpp
     PngImageTest.cpp
     SliceImageTest.cpp
+    VolFileTest.cpp
   LIBS volfocus::io)
 
 # The DICOM tests edit files and run the real importer binary.

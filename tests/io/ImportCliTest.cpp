@@ -248,3 +248,38 @@ TEST(ImportCliTest, PhantomCasesCarryTheAneurysmAndRoundTripThroughDicom) {
 
 } // namespace
 } // namespace volfocus
+
+namespace volfocus {
+namespace {
+
+TEST(ImportCliTest, AThesisVolFileBecomesACaseWithTheGivenSpacing) {
+    TempDir dir;
+    std::string raw;
+    for (int i = 0; i < 4 * 3 * 2; ++i) {
+        raw += static_cast<char>(i * 10);
+        raw += '\0';
+    }
+    std::ofstream(dir / "head.raw", std::ios::binary) << raw;
+    std::ofstream(dir / "head.vol") << "\\raw 0 4 3 2 1 2 0\nhead.raw\n";
+    const auto result =
+        runImport({"--json", "--spacing", "0.5,0.5,2", (dir / "head.vol").string(), (dir / "case").string()}, dir);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    auto summary = parseJson(result.out, "stdout");
+    ASSERT_TRUE(summary.ok());
+    EXPECT_EQ(summary->find("dimensions")->dump(), "[4, 3, 2]\n");
+    EXPECT_EQ(summary->find("spacing_mm")->dump(), "[0.5, 0.5, 2]\n");
+    EXPECT_EQ(summary->find("hu_range")->dump(), "[0, 230]\n");
+    EXPECT_EQ(summary->find("source")->find("kind")->asString(), "vol");
+
+    const auto badSpacing = runImport({"--spacing", "0.5,0", (dir / "head.vol").string(), (dir / "c2").string()}, dir);
+    EXPECT_EQ(badSpacing.exitCode, 64);
+    std::ofstream(dir / "broken.vol") << "\\raw 0 4 3 2 1 2 0\nhead.raw\n" << "";
+    std::filesystem::resize_file(dir / "head.raw", 10);
+    const auto truncated = runImport({(dir / "broken.vol").string(), (dir / "c3").string()}, dir);
+    EXPECT_EQ(truncated.exitCode, 65);
+    EXPECT_TRUE(mentions(truncated.err, "head.raw")) << truncated.err;
+    expectNoCaseLeft(dir.path(), "c3");
+}
+
+} // namespace
+} // namespace volfocus

@@ -1,6 +1,7 @@
 // volfocus-import: makes a case folder from what a hospital hands over.
 //
 //   volfocus-import [--series UID|NUMBER] [--json] [--force] SRC CASE_DIR
+//   volfocus-import [--spacing SX,SY,SZ] VOLUME.vol CASE_DIR   (the thesis' format)
 //   volfocus-import --list SRC
 //   volfocus-import --phantom tiny|small|full [--seed N] [--noise HU] CASE_DIR
 //   volfocus-import --phantom tiny|small|full --export-dicom DIR
@@ -15,6 +16,7 @@
 #include "io/DicomExport.h"
 #include "io/DicomImport.h"
 #include "io/DicomScan.h"
+#include "io/VolFile.h"
 
 #include <charconv>
 #include <cstdio>
@@ -42,6 +44,7 @@ enum Exit : int {
 
 constexpr const char* kUsageText =
     "usage: volfocus-import [--series UID|NUMBER] [--json] [--force] [--max-memory-mb N] SRC CASE_DIR\n"
+    "       volfocus-import [--spacing SX,SY,SZ] [--unsigned] VOLUME.vol CASE_DIR\n"
     "       volfocus-import --list SRC\n"
     "       volfocus-import --phantom tiny|small|full [--seed N] [--noise HU] [--json] [--force] CASE_DIR\n"
     "       volfocus-import --phantom tiny|small|full [--seed N] [--noise HU] --export-dicom DIR\n"
@@ -57,6 +60,8 @@ struct Options {
     std::uint64_t seed = 1;
     std::optional<double> noise;
     std::size_t maxMemoryMb = 4096;
+    std::optional<glm::dvec3> spacing;
+    bool unsignedData = false;
     bool list = false;
     bool json = false;
     bool force = false;
@@ -90,8 +95,10 @@ std::optional<std::string> parseArgs(int argc, char** argv, Options& o) {
             o.json = true;
         } else if (a == "--force") {
             o.force = true;
+        } else if (a == "--unsigned") {
+            o.unsignedData = true;
         } else if (a == "--series" || a == "--phantom" || a == "--export-dicom" || a == "--seed" ||
-                   a == "--noise" || a == "--max-memory-mb") {
+                   a == "--noise" || a == "--max-memory-mb" || a == "--spacing") {
             auto v = value(a.c_str());
             if (!v) return format("{} needs a value.", a);
             if (a == "--series") o.series = *v;
@@ -102,6 +109,23 @@ std::optional<std::string> parseArgs(int argc, char** argv, Options& o) {
                 double n = 0;
                 if (!parseNumber(*v, n)) return format("--noise takes a number of HU, not '{}'.", *v);
                 o.noise = n;
+            }
+            if (a == "--spacing") {
+                glm::dvec3 sp{0.0};
+                std::size_t start = 0;
+                int axis = 0;
+                for (; axis < 3; ++axis) {
+                    const std::size_t comma = v->find(',', start);
+                    const std::string part = v->substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+                    if (!parseNumber(part, sp[axis]) || !(sp[axis] > 0.0)) break;
+                    if (comma == std::string::npos) {
+                        ++axis;
+                        break;
+                    }
+                    start = comma + 1;
+                }
+                if (axis != 3) return format("--spacing takes three positive millimetre values, as 0.5,0.5,1.25; not '{}'.", *v);
+                o.spacing = sp;
             }
             if (a == "--max-memory-mb" && (!parseNumber(*v, o.maxMemoryMb) || o.maxMemoryMb == 0))
                 return format("--max-memory-mb takes a positive whole number, not '{}'.", *v);
@@ -196,6 +220,25 @@ int run(int argc, char** argv) {
     if (!fs::exists(source, ec)) {
         std::cerr << "volfocus-import: '" << source.string() << "' does not exist.\n";
         return kNoInput;
+    }
+    if (!o.list && source.extension() == ".vol") {
+        VolReadOptions options;
+        options.spacingGiven = o.spacing.has_value();
+        options.spacingMm = o.spacing.value_or(glm::dvec3(1.0));
+        options.signed16 = !o.unsignedData;
+        options.maxBytes = o.maxMemoryMb << 20;
+        auto read = readVolFile(source, options);
+        if (!read) {
+            std::cerr << "volfocus-import: " << read.error().message << "\n";
+            return kDataError;
+        }
+        CaseInfo info;
+        info.seriesDescription = source.stem().string();
+        info.sourceKind = "vol";
+        info.source = fs::absolute(source).lexically_normal().string();
+        info.sourceFiles = 2;
+        info.warnings = read->warnings;
+        return writeAndReport(o.positional[1], read->volume, info, o);
     }
     auto scan = scanDicom(source);
     if (!scan) {
