@@ -15,6 +15,7 @@ add_library(volfocus_io
   MappedFile.cpp
   PngImage.cpp
   SliceImage.cpp
+  SnapshotFile.cpp
   VolFile.cpp
 )
 add_library(volfocus::io ALIAS volfocus_io)

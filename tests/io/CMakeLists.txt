@@ -7,6 +7,7 @@ volfocus_add_test(IoTest pure
     JsonTest.cpp
     PngImageTest.cpp
     SliceImageTest.cpp
+    SnapshotFileTest.cpp
     VolFileTest.cpp
   LIBS volfocus::io)
 
