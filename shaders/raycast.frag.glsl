@@ -37,7 +37,9 @@ uniform float uStepMm;
 uniform float uOpacityUnitMm;
 uniform float uEarlyTermination;
 uniform bool uAdaptiveStep;
-uniform int uGridUnits;         // kAdaptiveSubdivision: segment ends lie on step / uGridUnits
+uniform int uGridUnits;
+uniform float uRefineOpacity;   // segments more opaque than this are refined; > 1: never
+uniform int uRefinePieces;      // 1 to 16         // kAdaptiveSubdivision: segment ends lie on step / uGridUnits
 uniform vec2 uHuToLut;          // lut coordinate = hu * x + y
 uniform float uColourLutSize;
 uniform float uEffectLutSize;
@@ -160,17 +162,27 @@ void main() {
         brightest = max(brightest, c.r * att);
 #else
         // Opacity correction by the segment's length in the original volume.
-        float a = c.a * att;
-        float aSeg = 1.0 - exp2(len / uOpacityUnitMm * log2(max(1.0 - a, 1e-30)));
+        // A segment that turns out opaque enough is resampled in uRefinePieces
+        // pieces along its original chord, so that surfaces are found to a
+        // fraction of the step (pieces == 1 is the segment's own sample).
+        float aMid = 1.0 - exp2(len / uOpacityUnitMm * log2(max(1.0 - c.a * att, 1e-30)));
+        int pieces = aMid > uRefineOpacity ? uRefinePieces : 1;
+        for (int j = 0; j < 16; ++j) {
+            if (j >= pieces || alpha >= uEarlyTermination) break;
+            float t = (float(j) + 0.5) / float(pieces);
+            vec4 cj = pieces == 1 ? c : classify(huAt(mix(e0.original, e1.original, t)));
+            float a = cj.a * mix(e0.attenuation, e1.attenuation, t);
+            float aSeg = 1.0 - exp2(len / (float(pieces) * uOpacityUnitMm) * log2(max(1.0 - a, 1e-30)));
 #ifdef VF_EFFECTS
-        // Eq. 5.5: V = max(V - (1 - H) h, 0).
-        vec3 rgb = max(c.rgb - (1.0 - uHighlightColour) * clamp(0.5 * (e0.highlight + e1.highlight), 0.0, 1.0),
-                       vec3(0.0));
+            // Eq. 5.5: V = max(V - (1 - H) h, 0).
+            vec3 rgb = max(cj.rgb - (1.0 - uHighlightColour) * clamp(mix(e0.highlight, e1.highlight, t), 0.0, 1.0),
+                           vec3(0.0));
 #else
-        vec3 rgb = c.rgb;
+            vec3 rgb = cj.rgb;
 #endif
-        colour += (1.0 - alpha) * aSeg * rgb;
-        alpha += (1.0 - alpha) * aSeg;
+            colour += (1.0 - alpha) * aSeg * rgb;
+            alpha += (1.0 - alpha) * aSeg;
+        }
         if (alpha >= uEarlyTermination) break;
 #endif
         if (uAdaptiveStep) {

@@ -149,12 +149,22 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
                 if (mip) {
                     brightest = std::max(brightest, grey * att);
                 } else {
-                    const double a = rampValue(params.transfer.opacity, hu) * att;
-                    const double aSeg = 1.0 - std::pow(1.0 - a, length / unit);
-                    const glm::dvec3 c =
-                        colourise(glm::dvec3(grey), highlightColour, 0.5 * (e0.highlight + e1.highlight));
-                    colour += (1.0 - alpha) * aSeg * c;
-                    alpha += (1.0 - alpha) * aSeg;
+                    const double aMid =
+                        1.0 - std::pow(1.0 - rampValue(params.transfer.opacity, hu) * att, length / unit);
+                    const int pieces = aMid > quality.refineOpacity ? std::max(1, quality.refinePieces) : 1;
+                    for (int j = 0; j < pieces && alpha < 1.0; ++j) {
+                        const double f = (j + 0.5) / pieces;
+                        const double huJ =
+                            pieces == 1 ? hu : sampleTrilinear(volume, glm::mix(e0.original, e1.original, f));
+                        const double greyJ = pieces == 1 ? grey : rampValue(params.transfer.colour, huJ);
+                        const double a = rampValue(params.transfer.opacity, huJ) *
+                                         glm::mix(e0.attenuation, e1.attenuation, f);
+                        const double aSeg = 1.0 - std::pow(1.0 - a, length / (pieces * unit));
+                        const glm::dvec3 c = colourise(glm::dvec3(greyJ), highlightColour,
+                                                       glm::mix(e0.highlight, e1.highlight, f));
+                        colour += (1.0 - alpha) * aSeg * c;
+                        alpha += (1.0 - alpha) * aSeg;
+                    }
                     if (alpha >= 1.0) break;
                 }
                 if (quality.adaptiveStep) units = adaptiveUnits(hd > 0.0 ? length / hd : 1.0);

@@ -10,7 +10,8 @@
 //    shorter). The effects are evaluated at the segment ends, giving the
 //    original (sampled) points o_k, attenuation and highlight (6.8).
 //  * A segment is sampled at the midpoint of its original ends,
-//    (o_k + o_k+1) / 2, with the mean attenuation and highlight of its ends.
+//    (o_k + o_k+1) / 2, with the mean attenuation and highlight of its ends;
+//    an opaque one may be refined into pieces (RaycastSettings).
 //  * Opacity under magnification: opacity is a property of the tissue, so a
 //    segment's opacity follows its length in the ORIGINAL volume,
 //    l = |o_k+1 - o_k| in mm: alpha_seg = 1 - (1 - alpha * att)^(l / unit).
@@ -62,6 +63,12 @@ struct RaycastSettings {
     CompositeMode mode = CompositeMode::Composite;
     double stepVoxels = 0.5;   // in units of the smallest voxel spacing
     bool adaptiveStep = true;
+    // A segment whose own opacity exceeds refineOpacity is resampled in
+    // refinePieces pieces along its original chord (attenuation and highlight
+    // interpolated), finding surfaces to a fraction of the step where it
+    // matters and nowhere else. refinePieces = 1 turns it off.
+    double refineOpacity = 0.1;
+    int refinePieces = 4;
     // Rays stop once the accumulated opacity reaches this; 1 never stops early.
     double earlyTerminationAlpha = 1.0 - 1.0 / 1024.0;
     CropBox crop;
@@ -105,6 +112,11 @@ struct ReferenceQuality {
     double stepVoxels = 0.125;
     // Off only to check a GPU path with the same switch off.
     bool adaptiveStep = true;
+    // The oracle refines as the GPU does by default, on its finer step;
+    // tests set the GPU's settings here to check that both take the same
+    // samples.
+    int refinePieces = 4;
+    double refineOpacity = 0.1;
 };
 
 Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRenderParams& params, int width,

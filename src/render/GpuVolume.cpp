@@ -149,6 +149,19 @@ Result<void> GpuVolume::setEffects(const std::optional<FocusContext>& effects) {
     return success();
 }
 
+Result<void> GpuVolume::setEffectLutFormat(LutFormat format, int size) {
+    if (format == LutFormat::Float32 && !floatLinear_) {
+        return Error{"Float32 effect LUTs need GL_OES_texture_float_linear, which this GL lacks; use float16."};
+    }
+    if (size < 2 || size > kMaxEffectLutSize) {
+        return Error{volfocus::format("An effect LUT of {} texels was asked for; it needs 2 to {}.", size,
+                                     kMaxEffectLutSize)};
+    }
+    effectFormat_ = format;
+    effectLutSize_ = size;
+    return success();
+}
+
 void GpuVolume::bind() const {
     glActiveTexture(GL_TEXTURE0 + kVolumeUnit);
     glBindTexture(GL_TEXTURE_3D, volumeTexture_.id());

@@ -52,6 +52,9 @@ public:
     Result<void> setTransferFunction(const TransferFunction& tf);
     Result<void> setEffects(const std::optional<FocusContext>& effects);
 
+    // Changes the effect LUTs' storage; they are rebuilt at the next setEffects.
+    Result<void> setEffectLutFormat(LutFormat format, int size);
+
     void bind() const;
 
     const Volume& volume() const { return *volume_; }

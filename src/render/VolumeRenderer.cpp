@@ -150,6 +150,8 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     glUniform1f(at(p, "uEarlyTermination"), static_cast<float>(rs.earlyTerminationAlpha));
     glUniform1i(at(p, "uAdaptiveStep"), rs.adaptiveStep ? 1 : 0);
     glUniform1i(at(p, "uGridUnits"), kAdaptiveSubdivision);
+    glUniform1f(at(p, "uRefineOpacity"), static_cast<float>(rs.refineOpacity));
+    glUniform1i(at(p, "uRefinePieces"), std::clamp(rs.refinePieces, 1, 16));
     const glm::vec2 huToLut = gpu.huToLut();
     glUniform2f(at(p, "uHuToLut"), huToLut.x, huToLut.y);
     glUniform1f(at(p, "uColourLutSize"), static_cast<float>(kColourLutSize));

@@ -69,6 +69,11 @@ Result<Image> renderGpu(const Volume& volume, const VolumeRenderParams& params, 
     return target->read();
 }
 
+// The reference taking the GPU's samples: same step, same refinement.
+ReferenceQuality sameSamples(const VolumeRenderParams& p) {
+    return {p.raycast.stepVoxels, p.raycast.adaptiveStep, p.raycast.refinePieces, p.raycast.refineOpacity};
+}
+
 struct VolumeCase {
     const char* name;
     SceneEdit setup;
@@ -150,7 +155,7 @@ TEST_P(VolumeRendererGLTest, MatchesTheCpuReference) {
     params->raycast.stepVoxels = kStepVoxels;
     auto gpu = renderGpu(p.volume, *params);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
-    auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, {kStepVoxels});
+    auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, sameSamples(*params));
     ASSERT_TRUE(reference.ok()) << reference.error().message;
     writeImage(std::string("volume-") + c.name, *gpu);
     EXPECT_TRUE(matchesReference(std::string("volume-") + c.name, *gpu, *reference, c.tolerance));
@@ -180,11 +185,33 @@ TEST(VolumeOptionsGLTest, FullQualityStepConvergesOnTheFineReference) {
         auto e = compareImages(render::toRgbaImage(*gpu), *reference);
         ASSERT_TRUE(e.ok());
         std::cout << "step " << step << " voxel: RMSE " << e->rmse << ", PSNR " << e->psnr << " dB\n";
-        EXPECT_LT(e->rmse, previousRmse) << "a finer step must come closer to the reference";
+        if (step < 1.0) {
+            // Full quality (0.5) and finer: the 40 dB.
+            EXPECT_GE(e->psnr, 40.0) << "step " << step;
+        }
+        EXPECT_LT(e->rmse, std::max(previousRmse, 0.002)) << "a finer step must not move away from the reference";
         previousRmse = e->rmse;
     }
-    // 0.25 voxel against 0.125: bone edges still move by a fraction of a step.
-    EXPECT_LT(previousRmse, 0.01);
+}
+
+TEST(VolumeOptionsGLTest, RefiningOpaqueSegmentsBringsACoarseStepCloserToTheFineReference) {
+    const CtaPhantom& p = phantom();
+    auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup&) {});
+    ASSERT_TRUE(params.ok());
+    params->raycast.stepVoxels = 0.5;
+    auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, {0.125});
+    ASSERT_TRUE(reference.ok());
+    double rmse[2] = {0.0, 0.0};
+    for (const int pieces : {1, 4}) {
+        params->raycast.refinePieces = pieces;
+        auto gpu = renderGpu(p.volume, *params);
+        ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+        auto e = compareImages(render::toRgbaImage(*gpu), *reference);
+        ASSERT_TRUE(e.ok());
+        std::cout << "step 0.5, " << pieces << " pieces: RMSE " << e->rmse << ", PSNR " << e->psnr << " dB\n";
+        rmse[pieces == 1 ? 0 : 1] = e->rmse;
+    }
+    EXPECT_LT(rmse[1], 0.7 * rmse[0]) << "refinement must find the skull's surface closer to where it is";
 }
 
 TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelByMoreThanOneLevel) {
@@ -234,7 +261,7 @@ TEST(VolumeOptionsGLTest, EveryEffectLutFormatStaysCloseToTheReference) {
     });
     ASSERT_TRUE(params.ok());
     params->raycast.stepVoxels = kStepVoxels;
-    auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, {kStepVoxels});
+    auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, sameSamples(*params));
     ASSERT_TRUE(reference.ok());
     struct FormatCase {
         LutFormat format;
@@ -300,7 +327,7 @@ TEST(VolumeOptionsGLTest, OneSliceVolumeMatchesTheReference) {
     params.raycast.stepVoxels = kStepVoxels;
     auto gpu = renderGpu(volume, params);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
-    auto reference = renderReferenceVolume(volume, params, kWidth, kHeight, {kStepVoxels});
+    auto reference = renderReferenceVolume(volume, params, kWidth, kHeight, sameSamples(params));
     ASSERT_TRUE(reference.ok());
     writeImage("volume-OneSlice", *gpu);
     EXPECT_TRUE(matchesReference("volume-OneSlice", *gpu, *reference, kStepTolerance));

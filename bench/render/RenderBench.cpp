@@ -1,0 +1,334 @@
+// volfocus-bench-render: the renderer's speed against its error. Every row
+// is a rendering configuration: median milliseconds per frame over an
+// orbiting camera, and RMSE / max error / PSNR of its first frame against
+// the CPU reference renderer (double precision, 0.125-voxel step, exact
+// effects), plus the largest mapping error of the effect LUT in voxels.
+// Writes report.md, results.csv and one Pareto plot per case and size.
+#include "ParetoPlot.h"
+
+#include "core/CtaPhantom.h"
+#include "core/EffectLut.h"
+#include "core/Format.h"
+#include "core/ReferenceRenderer.h"
+#include "io/PngImage.h"
+#include "render/EglContext.h"
+#include "render/RenderTarget.h"
+#include "render/SceneSetup.h"
+#include "render/VolumeRenderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace volfocus;
+using namespace volfocus::render;
+
+[[noreturn]] void fail(const std::string& message) {
+    std::cerr << "volfocus-bench-render: " << message << "\n";
+    std::exit(1);
+}
+
+template <typename T>
+T orFail(Result<T> r) {
+    if (!r) fail(r.error().message);
+    return std::move(r.value());
+}
+void orFail(Result<void> r) {
+    if (!r) fail(r.error().message);
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+    std::vector<std::string> out;
+    std::stringstream in(s);
+    std::string part;
+    while (std::getline(in, part, sep)) out.push_back(part);
+    return out;
+}
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+enum Group { PlainStep, EffectsStep, LutChoice, Switches, Limit, Interaction, Mip, GroupCount };
+const char* const kGroupNames[] = {"plain renderer, by step", "all effects, by step",
+                                   "all effects, LUT format and size", "all effects, skipping / adaptive off",
+                                   "limit: volume fetches only", "interaction levels (all effects)",
+                                   "MIP with bifocal mapping"};
+
+struct Row {
+    std::string caseName, size;
+    Group group;
+    std::string config;
+    double ms = 0.0;
+    double rmse = kNaN, maxAbs = kNaN, psnr = kNaN;
+    double mappingVoxels = kNaN;
+};
+
+struct Config {
+    Group group;
+    std::string name;
+    bool effects = true;
+    bool mip = false;
+    double step = 0.5;
+    bool skipping = true;
+    bool adaptive = true;
+    bool limit = false;
+    LutFormat lutFormat = kDefaultEffectLutFormat;
+    int lutSize = kDefaultEffectLutSize;
+    int divisor = 1;
+};
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+// Largest distance between the original point read from the LUT (as a GPU
+// filters it, 8-bit subtexel weights) and the exact one, in voxels.
+double mappingErrorVoxels(const FocusContext& context, const EffectLut& lut, glm::ivec3 dims) {
+    double worst = 0.0;
+    constexpr int n = 40;
+    for (int k = 0; k <= n; ++k)
+        for (int j = 0; j <= n; ++j)
+            for (int i = 0; i <= n; ++i) {
+                const glm::dvec3 x(i / double(n), j / double(n), k / double(n));
+                const glm::dvec3 exact = evaluateEffects(context, x).original;
+                const glm::dvec3 fromLut = evaluateFromLut(lut, x, 8).original;
+                worst = std::max(worst, glm::length((fromLut - exact) * glm::dvec3(dims)));
+            }
+    return worst;
+}
+
+std::string fixed(double v, int digits) {
+    if (std::isnan(v)) return "-";
+    if (std::isinf(v)) return "inf";
+    std::ostringstream out;
+    out.setf(std::ios::fixed);
+    out.precision(digits);
+    out << v;
+    return out.str();
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::string cases = "small", sizes = "640x480", outDir = "bench-render";
+    int frames = 5;
+    double referenceStep = 0.125;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) fail(a + " needs a value.");
+            return argv[++i];
+        };
+        if (a == "--cases") cases = value();
+        else if (a == "--sizes") sizes = value();
+        else if (a == "--out") outDir = value();
+        else if (a == "--frames") frames = std::max(5, std::atoi(value().c_str()));
+        else if (a == "--reference-step") referenceStep = std::atof(value().c_str());
+        else fail("usage: volfocus-bench-render [--cases small,full] [--sizes 640x480,1920x1080] [--frames N>=5] "
+                  "[--out DIR] [--reference-step VOXELS]");
+    }
+    std::filesystem::create_directories(outDir);
+    EglContext context = orFail(EglContext::create());
+    const std::string renderer = context.info().renderer + " (" + context.info().version + ")";
+    std::cout << "GL renderer: " << renderer << "\n";
+
+    std::vector<Config> configs;
+    for (double s : {0.25, 0.5, 1.0, 2.0}) configs.push_back({PlainStep, format("step {}", s), false, false, s});
+    for (double s : {0.25, 0.5, 1.0, 2.0}) configs.push_back({EffectsStep, format("step {}", s), true, false, s});
+    for (LutFormat f : {LutFormat::Float32, LutFormat::Float16, LutFormat::Unorm8})
+        for (int n : {64, 256, 1024, 4096}) {
+            Config c{LutChoice, format("{} x {}", toString(f), n)};
+            c.lutFormat = supportedLutFormat(context.info(), f);
+            c.lutSize = n;
+            configs.push_back(c);
+        }
+    {
+        Config c{Switches, "no empty space skipping"};
+        c.skipping = false;
+        configs.push_back(c);
+        c = {Switches, "no adaptive step"};
+        c.adaptive = false;
+        configs.push_back(c);
+        c = {Limit, "limit, step 0.5"};
+        c.limit = true;
+        configs.push_back(c);
+    }
+    for (auto [d, s] : {std::pair{2, 1.0}, std::pair{2, 2.0}, std::pair{3, 1.0}, std::pair{4, 2.0}}) {
+        Config c{Interaction, format("1/{} pixels, step {}", d, s)};
+        c.divisor = d;
+        c.step = s;
+        configs.push_back(c);
+    }
+    {
+        Config c{Mip, "MIP step 0.5"};
+        c.mip = true;
+        configs.push_back(c);
+    }
+
+    std::vector<Row> rows;
+    std::ostringstream summary;
+    for (const std::string& caseName : split(cases, ',')) {
+        const CtaPhantom phantom = orFail(makeCtaPhantom(ctaPhantomParams(orFail(parseCtaPhantomSize(caseName)))));
+        const Volume& volume = phantom.volume;
+        const VolumeGeometry& g = volume.geometry();
+        GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
+        VolumeRenderer vr = orFail(VolumeRenderer::create());
+        for (const std::string& size : split(sizes, ',')) {
+            const auto x = size.find('x');
+            if (x == std::string::npos) fail("sizes are WxH, such as 640x480.");
+            const int width = std::atoi(size.substr(0, x).c_str()), height = std::atoi(size.substr(x + 1).c_str());
+            const std::string label = caseName + "-" + size;
+            std::cout << "case " << caseName << " (" << g.dimensions.x << "x" << g.dimensions.y << "x"
+                      << g.dimensions.z << "), " << size << "\n";
+            const Camera camera0 = zoom(frameVolume(g, Projection::Perspective), 1.3);
+            FocusContextParams fp;
+            fp.mapping.kind = MappingKind::Bifocal;
+            fp.attenuation.mode = AttenuationMode::Viewpoint;
+            fp.highlight.enabled = true;
+            FocusContextParams mipEffects;
+            mipEffects.mapping.kind = MappingKind::Bifocal;
+            auto paramsFor = [&](const Config& c, int frame) {
+                VolumeRenderParams p;
+                p.camera = orbit(camera0, {0.0, 0.0, 1.0}, frame * 3.0 * kPi / 180.0);
+                p.transfer = {{400.0, 1000.0}, {300.0, 300.0}};
+                if (c.effects || c.mip) {
+                    p.effects = orFail(focusContextForCamera(g, phantom.defaultFocus, c.mip ? mipEffects : fp, p.camera));
+                }
+                p.raycast.mode = c.mip ? CompositeMode::Mip : CompositeMode::Composite;
+                p.raycast.stepVoxels = c.step;
+                p.raycast.adaptiveStep = c.adaptive;
+                return p;
+            };
+            // One reference per scene kind, for frame 0.
+            std::map<int, RgbaImage> references;
+            auto referenceFor = [&](const Config& c) -> const RgbaImage& {
+                const int key = c.mip ? 2 : (c.effects ? 1 : 0);
+                auto it = references.find(key);
+                if (it != references.end()) return it->second;
+                const auto start = std::chrono::steady_clock::now();
+                RgbaImage r = orFail(renderReferenceVolume(volume, paramsFor(c, 0), width, height, {referenceStep}));
+                std::cout << "  reference " << key << ": "
+                          << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+                orFail(writePng(std::filesystem::path(outDir) / format("{}-reference-{}.png", label, key), toImage(r)));
+                return references.emplace(key, std::move(r)).first->second;
+            };
+            RenderTarget target = orFail(RenderTarget::create(width, height));
+            std::map<std::string, Image> firstFrames;
+            std::vector<bench::PlotPoint> points;
+            for (const Config& c : configs) {
+                orFail(gpu.setEffectLutFormat(c.lutFormat, c.lutSize));
+                RenderTarget small = orFail(RenderTarget::create(std::max(1, width / c.divisor), std::max(1, height / c.divisor)));
+                GpuRaycastOptions options;
+                options.emptySpaceSkipping = c.skipping;
+                options.limitShader = c.limit;
+                auto draw = [&](int frame) {
+                    orFail(vr.render(gpu, paramsFor(c, frame), c.divisor > 1 ? small : target, options));
+                    if (c.divisor > 1) orFail(small.blitTo(target));
+                    glFinish();
+                };
+                draw(0);  // compiles the program, warms the caches
+                Image first = orFail(target.read());
+                std::vector<double> times;
+                for (int f = 0; f < frames; ++f) {
+                    const auto start = std::chrono::steady_clock::now();
+                    draw(f);
+                    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+                }
+                Row row{caseName, size, c.group, c.name, median(times)};
+                if (!c.limit) {
+                    const ImageError e = orFail(compareImages(toRgbaImage(first), referenceFor(c)));
+                    row.rmse = e.rmse;
+                    row.maxAbs = e.maxAbs;
+                    row.psnr = e.psnr;
+                    points.push_back({row.ms, row.rmse, c.group});
+                }
+                if (c.effects && !c.limit) {
+                    const VolumeRenderParams p0 = paramsFor(c, 0);
+                    const EffectLut lut = orFail(buildEffectLut(*p0.effects, c.lutSize, c.lutFormat));
+                    row.mappingVoxels = mappingErrorVoxels(*p0.effects, lut, g.dimensions);
+                }
+                std::cout << "  " << kGroupNames[c.group] << " / " << c.name << ": " << fixed(row.ms, 1) << " ms, PSNR "
+                          << fixed(row.psnr, 1) << " dB\n";
+                firstFrames.emplace(format("{}/{}", static_cast<int>(c.group), c.name), std::move(first));
+                rows.push_back(row);
+            }
+            bench::PlotRanges ranges{};
+            const Image plot = bench::paretoPlot(points, 640, 400, ranges);
+            orFail(writePng(std::filesystem::path(outDir) / ("pareto-" + label + ".png"), plot));
+
+            auto find = [&](Group gr, const std::string& name) -> const Row& {
+                for (const Row& r : rows)
+                    if (r.caseName == caseName && r.size == size && r.group == gr && r.config == name) return r;
+                fail("internal: row " + name + " missing");
+            };
+            const Row& plain = find(PlainStep, "step 0.5");
+            const Row& full = find(EffectsStep, "step 0.5");
+            const Row& interactive = find(Interaction, "1/2 pixels, step 1");
+            const Row& noSkip = find(Switches, "no empty space skipping");
+            const Row& limit = find(Limit, "limit, step 0.5");
+            const ImageError skipChange = orFail(compareImages(
+                toRgbaImage(firstFrames.at(format("{}/step 0.5", static_cast<int>(EffectsStep)))),
+                toRgbaImage(firstFrames.at(format("{}/no empty space skipping", static_cast<int>(Switches))))));
+            const double overhead = full.ms / plain.ms - 1.0;
+            const double speedup = full.ms / interactive.ms;
+            summary << "### " << caseName << " phantom (" << g.dimensions.x << " x " << g.dimensions.y << " x "
+                    << g.dimensions.z << "), " << size << "\n\n"
+                    << "| measure | value | target |\n|---|---|---|\n"
+                    << "| all effects over the plain renderer, step 0.5 | " << fixed(100.0 * overhead, 1) << " % | <= 5 % "
+                    << (overhead <= 0.05 ? "(met)" : "(not met)") << " |\n"
+                    << "| interaction level (1/2 pixels, step 1) speed-up over full quality | " << fixed(speedup, 2)
+                    << "x at " << fixed(interactive.psnr, 1) << " dB | >= 5x at >= 30 dB "
+                    << (speedup >= 5.0 && interactive.psnr >= 30.0 ? "(met)" : "(not met)") << " |\n"
+                    << "| full quality (step 0.5, all effects) PSNR | " << fixed(full.psnr, 1) << " dB | >= 40 dB "
+                    << (full.psnr >= 40.0 ? "(met)" : "(not met)") << " |\n"
+                    << "| empty space skipping: time with / without | " << fixed(full.ms / noSkip.ms, 2)
+                    << ", largest pixel change " << fixed(skipChange.maxAbs * 255.0, 1) << "/255 | pays for itself, <= 1/255 "
+                    << (full.ms < noSkip.ms && skipChange.maxAbs <= 1.0 / 255.0 + 1e-9 ? "(met)" : "(not met)") << " |\n"
+                    << "| full quality against the limit shader | " << fixed(full.ms / limit.ms, 2) << "x the time of "
+                    << "fetching the volume only | - |\n\n"
+                    << "Pareto plot: `pareto-" << label << ".png`, x = ms per frame from " << ranges.msMin << " to "
+                    << ranges.msMax << " (log), y = RMSE from " << ranges.errorMin << " to " << ranges.errorMax
+                    << " (log); the grey line is the Pareto front. Colours:";
+            for (int gr = 0; gr < GroupCount; ++gr) summary << " " << bench::groupColour(gr) << " " << kGroupNames[gr] << ";";
+            summary << "\n\n";
+        }
+    }
+
+    std::ofstream csv(std::filesystem::path(outDir) / "results.csv");
+    csv << "case,size,group,config,median_ms,rmse,max_abs,psnr_db,mapping_error_voxels\n";
+    std::ostringstream table;
+    table << "| case | size | group | configuration | median ms | RMSE | max | PSNR dB | mapping error (voxels) |\n"
+          << "|---|---|---|---|---|---|---|---|---|\n";
+    for (const Row& r : rows) {
+        csv << r.caseName << "," << r.size << ",\"" << kGroupNames[r.group] << "\",\"" << r.config << "\"," << r.ms << ","
+            << r.rmse << "," << r.maxAbs << "," << r.psnr << "," << r.mappingVoxels << "\n";
+        table << "| " << r.caseName << " | " << r.size << " | " << kGroupNames[r.group] << " | " << r.config << " | "
+              << fixed(r.ms, 1) << " | " << fixed(r.rmse, 4) << " | " << fixed(r.maxAbs, 3) << " | " << fixed(r.psnr, 1)
+              << " | " << fixed(r.mappingVoxels, 3) << " |\n";
+    }
+    std::ofstream md(std::filesystem::path(outDir) / "report.md");
+    md << "# Renderer: speed against error\n\n"
+       << "GL renderer: **" << renderer << "**. Median of " << frames
+       << " frames of a camera orbiting 3 degrees per frame about the patient's superior axis (the effect LUTs are "
+          "rebuilt every frame, as viewpoint attenuation needs); errors of the first frame against the CPU reference "
+          "(double precision, step "
+       << referenceStep << " voxel, exact effects), over RGB of the 8-bit image. Scene: bone and contrast-filled "
+          "vessels (colour window 400/1000 HU, opacity 300/300 HU); all effects = bifocal mapping (x2.5) around the "
+          "aneurysm, viewpoint attenuation (power 8) and highlighting. Mapping error: largest distance, in voxels, "
+          "between the point the LUT samples (8-bit subtexel filtering) and the exact one.\n\n"
+       << summary.str() << "## All rows\n\n" << table.str();
+    std::cout << "wrote " << outDir << "/report.md, results.csv and the Pareto plots\n";
+    return 0;
+}
