@@ -7,6 +7,7 @@ volfocus_add_test(RenderGLTest gl
     EglContextGLTest.cpp
     VolumeRendererGLTest.cpp
     SliceRendererGLTest.cpp
+    TiltedPhantomGLTest.cpp
     RenderTestSupport.cpp
   LIBS volfocus::render volfocus::io)
 
