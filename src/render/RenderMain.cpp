@@ -4,7 +4,9 @@
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
 #include "core/ReferenceRenderer.h"
+#include "io/CaseLibrary.h"
 #include "io/PngImage.h"
+#include "io/SnapshotFile.h"
 #include "render/EglContext.h"
 #include "render/RenderTarget.h"
 #include "render/SceneSetup.h"
@@ -26,16 +28,19 @@ using namespace volfocus;
 using namespace volfocus::render;
 
 constexpr const char* kUsage =
-    "usage: volfocus-render --phantom tiny|small|full --view 3d|axial|coronal|sagittal|quad\n"
-    "                       [--size WxH] --out FILE.png [--reference] [--frames N]\n"
+    "usage: volfocus-render (--case DIR | --phantom tiny|small|full) [--snapshot FILE.sna]\n"
+    "                       [--view 3d|axial|coronal|sagittal|quad] [--size WxH] --out FILE.png\n"
+    "                       [--reference] [--frames N]\n"
     "                       [--mapping none|bifocal|fisheye|lens] [--magnification M]\n"
     "                       [--attenuation off|distance|viewpoint] [--power P] [--highlight]\n"
     "                       [--mip] [--step VOXELS] [--orthographic] [--turn DEGREES]\n"
     "                       [--quality full|interactive]\n";
 
 struct Options {
-    std::string phantom = "small";
-    std::string view = "3d";
+    std::string phantom;
+    std::string caseDir;
+    std::string snapshot;
+    std::string view;
     int width = 640;
     int height = 480;
     std::string out;
@@ -75,6 +80,8 @@ Options parse(int argc, char** argv) {
             return args[++i];
         };
         if (a == "--phantom") o.phantom = value();
+        else if (a == "--case") o.caseDir = value();
+        else if (a == "--snapshot") o.snapshot = value();
         else if (a == "--view") o.view = value();
         else if (a == "--size") {
             const std::string s = value();
@@ -120,6 +127,7 @@ Options parse(int argc, char** argv) {
         } else fail(format("unknown option \"{}\".\n{}", a, kUsage));
     }
     if (o.out.empty()) fail(format("--out FILE.png is required.\n{}", kUsage));
+    if (o.phantom.empty() == o.caseDir.empty()) fail(format("give one of --case DIR and --phantom SIZE.\n{}", kUsage));
     if (o.width < 2 || o.height < 2 || o.width > 8192 || o.height > 8192) {
         fail(format("--size {}x{} is outside 2x2 to 8192x8192.", o.width, o.height));
     }
@@ -149,12 +157,50 @@ struct Pane {
 } // namespace
 
 int main(int argc, char** argv) {
-    const Options o = parse(argc, argv);
-    auto size = parseCtaPhantomSize(o.phantom);
-    if (!size) fail(size.error().message);
-    const CtaPhantom phantom = orFail(makeCtaPhantom(ctaPhantomParams(*size)));
-    const Volume& volume = phantom.volume;
+    Options o = parse(argc, argv);
+    std::optional<CtaPhantom> phantom;
+    std::optional<LoadedCase> loaded;
+    FocusRegion focus;
+    if (!o.phantom.empty()) {
+        auto size = parseCtaPhantomSize(o.phantom);
+        if (!size) fail(size.error().message);
+        phantom = orFail(makeCtaPhantom(ctaPhantomParams(*size)));
+        focus = phantom->defaultFocus;
+    } else {
+        loaded = orFail(loadCase(o.caseDir));
+        const CaseInfo& info = loaded->summary.info;
+        std::cout << "case " << loaded->summary.id << ": " << info.patientName << " (" << info.patientId << "), "
+                  << info.seriesDescription << "\n";
+        // Without a stored focus: 15 mm around the volume's centre.
+        focus = info.defaultFocus.value_or(
+            FocusRegion{0.5 * loaded->volume.geometry().extentMm(), glm::dvec3(15.0)});
+    }
+    const Volume& volume = phantom ? phantom->volume : loaded->volume;
     const VolumeGeometry& g = volume.geometry();
+
+    TransferFunction transfer{{400.0, 1000.0}, {300.0, 300.0}};
+    if (!o.snapshot.empty()) {
+        const SnapshotRead read = orFail(readSnapshotFile(o.snapshot));
+        for (const std::string& w : read.warnings) std::cout << "snapshot: " << w << "\n";
+        const Snapshot& sna = read.snapshot;
+        transfer = sna.transfer;
+        o.mip = sna.rendering == RenderMode::Mip;
+        if (sna.effectsEnabled) {
+            o.effects = sna.effects;
+            o.anyEffect = true;
+        }
+        if (sna.roi != std::array<int, 6>{0, 0, 0, 0, 0, 0}) focus = focusFromRoi(sna.roi, g);
+        if (o.view.empty()) {
+            switch (sna.layout) {
+            case ViewLayout::FourViews: o.view = "quad"; break;
+            case ViewLayout::Axial: o.view = "axial"; break;
+            case ViewLayout::Sagittal: o.view = "sagittal"; break;
+            case ViewLayout::Coronal: o.view = "coronal"; break;
+            case ViewLayout::Volume: o.view = "3d"; break;
+            }
+        }
+    }
+    if (o.view.empty()) o.view = "3d";
 
     EglContext context = orFail(EglContext::create());
     std::cout << "GL renderer: " << context.info().renderer << " (" << context.info().version << ")\n";
@@ -176,9 +222,8 @@ int main(int argc, char** argv) {
     Camera camera = frameVolume(g, o.orthographic ? Projection::Orthographic : Projection::Perspective);
     camera = orbit(camera, {0.0, 0.0, 1.0}, o.turnDegrees * 3.14159265358979323846 / 180.0);
     const QualityLevel level = qualityLevel(o.quality);
-    const TransferFunction transfer{{400.0, 1000.0}, {300.0, 300.0}};
     std::optional<FocusContext> effects;
-    if (o.anyEffect) effects = orFail(focusContextForCamera(g, phantom.defaultFocus, o.effects, camera));
+    if (o.anyEffect) effects = orFail(focusContextForCamera(g, focus, o.effects, camera));
 
     Image out = Image::blank(o.width, o.height, 4);
     bool anyReference = false;
@@ -197,6 +242,9 @@ int main(int argc, char** argv) {
             params.raycast.stepVoxels = o.step.value_or(level.stepVoxels);
             const int d = level.pixelDivisor;
             RenderTarget small = orFail(RenderTarget::create(std::max(1, pane.width / d), std::max(1, pane.height / d)));
+            // The first frame compiles the program; it is not timed.
+            orFail(volumeRenderer.render(gpu, params, d > 1 ? small : target));
+            glFinish();
             for (int f = 0; f < o.frames; ++f) {
                 const auto start = std::chrono::steady_clock::now();
                 orFail(volumeRenderer.render(gpu, params, d > 1 ? small : target));
@@ -211,9 +259,11 @@ int main(int argc, char** argv) {
                                                  : pane.view == "coronal" ? SliceOrientation::Coronal
                                                                           : SliceOrientation::Sagittal;
             // Slices locked to the focus centre, the thesis users' request.
-            params.view = frameSlice(g, orientation, focusCentreLps(g, phantom.defaultFocus));
+            params.view = frameSlice(g, orientation, focusCentreLps(g, focus));
             params.transfer = transfer;
             params.effects = effects;
+            orFail(sliceRenderer.render(gpu, params, target));
+            glFinish();
             for (int f = 0; f < o.frames; ++f) {
                 const auto start = std::chrono::steady_clock::now();
                 orFail(sliceRenderer.render(gpu, params, target));
