@@ -4,18 +4,25 @@ find_package(SDL2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(VOLFOCUS_EVDEV REQUIRED IMPORTED_TARGET GLOBAL libevdev)
 
-add_library(volfocus_input
+# The vocabulary alone, without SDL or libevdev: what the UI state machine
+# (kiosk/ui) sees of the devices.
+add_library(volfocus_input_event
   AxisResponse.cpp
+  InputEvent.cpp
+)
+add_library(volfocus::input_event ALIAS volfocus_input_event)
+target_include_directories(volfocus_input_event PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(volfocus_input_event PUBLIC volfocus::core PRIVATE volfocus_warnings)
+
+add_library(volfocus_input
   EvdevDevice.cpp
   EvdevRecording.cpp
-  InputEvent.cpp
   SdlInput.cpp
   SpaceMouse.cpp
 )
 add_library(volfocus::input ALIAS volfocus_input)
-target_include_directories(volfocus_input PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(volfocus_input
-  PUBLIC volfocus::core SDL2::SDL2 PkgConfig::VOLFOCUS_EVDEV
+  PUBLIC volfocus::input_event SDL2::SDL2 PkgConfig::VOLFOCUS_EVDEV
   PRIVATE volfocus_warnings)
 
 # Captures a real device's stream in the recording format, for tests.

@@ -1,0 +1,274 @@
+#include "kiosk/ui/Command.h"
+#include "kiosk/ui/Scene.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace volfocus::ui {
+
+namespace {
+constexpr double kMinFocusHalfMm = 2.0;
+constexpr double kMaxMagnification = 8.0;   // beyond this the context is a thin rim
+constexpr double kMaxDistortion = 20.0;
+constexpr double kMinCropSpan = 0.05;
+
+glm::dvec3 axisDirection(const VolumeGeometry& g, int axis) {
+    return glm::normalize(glm::dvec3(g.voxelToLps[axis]));
+}
+
+void followFocus(Scene& scene) {
+    if (scene.slicesLockedToFocus) scene.sliceCentreLps = focusCentreLps(scene);
+}
+
+void clampFocus(Scene& scene) {
+    const glm::dvec3 extent = scene.geometry.extentMm();
+    for (int a = 0; a < 3; ++a) {
+        // Strictly inside: normalizeFocus wants the centre within the volume.
+        scene.focus.centreMm[a] = std::clamp(scene.focus.centreMm[a], 0.0, extent[a] * (1.0 - 1e-9));
+        scene.focus.halfSizeMm[a] = std::clamp(scene.focus.halfSizeMm[a], kMinFocusHalfMm, 0.5 * extent[a]);
+    }
+}
+
+template <typename Enum>
+Enum next(Enum value, int count) {
+    return static_cast<Enum>((static_cast<int>(value) + 1) % count);
+}
+} // namespace
+
+const char* toString(Pane pane) {
+    switch (pane) {
+    case Pane::Axial: return "axial";
+    case Pane::Coronal: return "coronal";
+    case Pane::Sagittal: return "sagittal";
+    case Pane::Volume: return "3D";
+    }
+    return "?";
+}
+
+SliceOrientation sliceOrientation(Pane pane) {
+    switch (pane) {
+    case Pane::Coronal: return SliceOrientation::Coronal;
+    case Pane::Sagittal: return SliceOrientation::Sagittal;
+    default: return SliceOrientation::Axial;
+    }
+}
+
+glm::dvec3 focusCentreLps(const Scene& scene) {
+    // centreMm is measured from the outer edge of voxel 0: voxel index = mm / spacing - 0.5.
+    const glm::dvec3 voxel = scene.focus.centreMm / scene.geometry.spacingMm - 0.5;
+    return glm::dvec3(scene.geometry.voxelToLps * glm::dvec4(voxel, 1.0));
+}
+
+glm::dvec3 lpsToVolumeDirection(const VolumeGeometry& geometry, glm::dvec3 lps) {
+    return {glm::dot(lps, axisDirection(geometry, 0)), glm::dot(lps, axisDirection(geometry, 1)),
+            glm::dot(lps, axisDirection(geometry, 2))};
+}
+
+SliceView sliceView(const Scene& scene, Pane pane) {
+    const int i = static_cast<int>(sliceOrientation(pane));
+    SliceView view = frameSlice(scene.geometry, sliceOrientation(pane), scene.sliceCentreLps);
+    const SliceBasis basis = sliceBasis(view.orientation);
+    view.viewHeightMm = scene.sliceViewHeightMm[static_cast<std::size_t>(i)];
+    const glm::dvec2 pan = scene.slicePanMm[static_cast<std::size_t>(i)];
+    view.centreLps += basis.right * pan.x + basis.up * pan.y;
+    return view;
+}
+
+bool isDistorted(const Scene& scene) {
+    const auto& m = scene.effects.mapping;
+    switch (m.kind) {
+    case MappingKind::None: return false;
+    case MappingKind::Fisheye: return m.distortion > 0.0;
+    default: return m.magnification > 1.0;
+    }
+}
+
+Scene makeScene(const std::string& caseId, const VolumeGeometry& geometry, const FocusRegion& defaultFocus) {
+    Scene scene;
+    scene.caseId = caseId;
+    scene.geometry = geometry;
+    scene.defaultFocus = defaultFocus;
+    scene.focus = defaultFocus;
+    clampFocus(scene);
+    resetView(scene);
+    return scene;
+}
+
+void resetView(Scene& scene) {
+    scene.camera = frameVolume(scene.geometry, Projection::Perspective);
+    scene.effects.mapping = MappingParams{};
+    scene.effects.attenuation = AttenuationParams{};
+    scene.effects.highlight.enabled = false;
+    scene.effects.highlight.restrictToFocus = false;
+    scene.compositeMode = CompositeMode::Composite;
+    scene.crop = CropBox{};
+    const double height = std::max({scene.geometry.extentMm().x, scene.geometry.extentMm().y,
+                                    scene.geometry.extentMm().z});
+    scene.sliceViewHeightMm = {height, height, height};
+    scene.slicePanMm = {};
+    scene.slicesLockedToFocus = true;
+    scene.sliceCentreLps = focusCentreLps(scene);
+    scene.layout.maximised.reset();
+}
+
+const char* toString(CommandKind kind) {
+    switch (kind) {
+    case CommandKind::Orbit: return "orbit";
+    case CommandKind::Roll: return "roll";
+    case CommandKind::Zoom: return "zoom";
+    case CommandKind::Pan: return "pan";
+    case CommandKind::MoveFocus: return "move-focus";
+    case CommandKind::ScaleFocus: return "scale-focus";
+    case CommandKind::AdjustMapping: return "adjust-mapping";
+    case CommandKind::CycleMapping: return "cycle-mapping";
+    case CommandKind::CycleAttenuation: return "cycle-attenuation";
+    case CommandKind::AdjustAttenuation: return "adjust-attenuation";
+    case CommandKind::CycleHighlight: return "cycle-highlight";
+    case CommandKind::MoveSlice: return "move-slice";
+    case CommandKind::ToggleSliceLock: return "toggle-slice-lock";
+    case CommandKind::ZoomSlice: return "zoom-slice";
+    case CommandKind::PanSlice: return "pan-slice";
+    case CommandKind::AdjustWindow: return "adjust-window";
+    case CommandKind::AdjustCrop: return "adjust-crop";
+    case CommandKind::ToggleComposite: return "toggle-composite";
+    case CommandKind::SelectPane: return "select-pane";
+    case CommandKind::ToggleMaximise: return "toggle-maximise";
+    case CommandKind::Reset: return "reset";
+    case CommandKind::OpenCase: return "open-case";
+    case CommandKind::CloseCase: return "close-case";
+    case CommandKind::SaveSnapshot: return "save-snapshot";
+    case CommandKind::RestoreSnapshot: return "restore-snapshot";
+    }
+    return "?";
+}
+
+bool isSceneCommand(CommandKind kind) {
+    return kind != CommandKind::OpenCase && kind != CommandKind::CloseCase && kind != CommandKind::SaveSnapshot &&
+           kind != CommandKind::RestoreSnapshot;
+}
+
+void applyCommand(Scene& scene, const Command& c) {
+    auto& mapping = scene.effects.mapping;
+    auto& attenuation = scene.effects.attenuation;
+    auto& highlight = scene.effects.highlight;
+    const std::size_t slice = static_cast<std::size_t>(sliceOrientation(c.pane));
+    switch (c.kind) {
+    case CommandKind::Orbit: {
+        // Yaw about the patient's superior axis (a turntable, so the head
+        // stays upright), pitch about the camera's right axis.
+        scene.camera = orbit(scene.camera, glm::dvec3(0.0, 0.0, 1.0), c.value.x);
+        scene.camera = orbit(scene.camera, cameraFrame(scene.camera).right, c.value.y);
+        break;
+    }
+    case CommandKind::Roll: scene.camera = roll(scene.camera, c.value.x); break;
+    case CommandKind::Zoom:
+        if (c.value.x > 0.0 && std::isfinite(c.value.x)) {
+            scene.camera = zoom(scene.camera, c.value.x);
+            scene.camera.viewHeightMm = std::clamp(scene.camera.viewHeightMm, 10.0, 4.0 * scene.camera.sceneRadiusMm);
+        }
+        break;
+    case CommandKind::Pan: scene.camera = pan(scene.camera, glm::dvec2(c.value), 1.0); break;
+    case CommandKind::MoveFocus:
+        scene.focus.centreMm += lpsToVolumeDirection(scene.geometry, c.value);
+        clampFocus(scene);
+        followFocus(scene);
+        break;
+    case CommandKind::ScaleFocus:
+        if (c.value.x > 0.0 && std::isfinite(c.value.x)) scene.focus.halfSizeMm *= c.value.x;
+        clampFocus(scene);
+        break;
+    case CommandKind::AdjustMapping:
+        if (mapping.kind == MappingKind::Fisheye)
+            mapping.distortion = std::clamp(mapping.distortion + c.value.x, 0.0, kMaxDistortion);
+        else
+            mapping.magnification = std::clamp(mapping.magnification + c.value.x, 1.0, kMaxMagnification);
+        break;
+    case CommandKind::CycleMapping: mapping.kind = next(mapping.kind, 4); break;
+    case CommandKind::CycleAttenuation:
+        if (attenuation.mode == AttenuationMode::Off) {
+            attenuation.mode = AttenuationMode::Distance;
+            attenuation.function = EffectFunction::Linear;
+        } else if (attenuation.mode == AttenuationMode::Distance && attenuation.function != EffectFunction::Cubic) {
+            attenuation.function = static_cast<EffectFunction>(static_cast<int>(attenuation.function) + 1);
+        } else if (attenuation.mode == AttenuationMode::Distance) {
+            attenuation.mode = AttenuationMode::Viewpoint;
+        } else {
+            attenuation.mode = AttenuationMode::Off;
+        }
+        break;
+    case CommandKind::AdjustAttenuation:
+        attenuation.viewpointPower = std::clamp(attenuation.viewpointPower + c.value.x, 1.0, 64.0);
+        attenuation.regionFraction = std::clamp(attenuation.regionFraction + c.value.y, 0.0, 0.95);
+        break;
+    case CommandKind::CycleHighlight:
+        if (!highlight.enabled) {
+            highlight.enabled = true;
+            highlight.restrictToFocus = false;
+            highlight.function = EffectFunction::Linear;
+        } else if (highlight.restrictToFocus) {
+            highlight.enabled = false;
+            highlight.restrictToFocus = false;
+        } else if (highlight.function != EffectFunction::Cubic) {
+            highlight.function = static_cast<EffectFunction>(static_cast<int>(highlight.function) + 1);
+        } else {
+            highlight.restrictToFocus = true;
+        }
+        break;
+    case CommandKind::MoveSlice: {
+        const glm::dvec3 normal = sliceBasis(sliceOrientation(c.pane)).normal * c.value.x;
+        if (scene.slicesLockedToFocus) {
+            // Locked: paging a slice moves the focus, and all views follow it.
+            applyCommand(scene, Command{CommandKind::MoveFocus, c.pane, 0, normal, {}});
+        } else {
+            scene.sliceCentreLps += normal;
+            const glm::dmat4 toTexture = lpsToTexture(scene.geometry);
+            glm::dvec3 t = glm::dvec3(toTexture * glm::dvec4(scene.sliceCentreLps, 1.0));
+            t = glm::clamp(t, glm::dvec3(0.0), glm::dvec3(1.0));
+            scene.sliceCentreLps = glm::dvec3(textureToLps(scene.geometry) * glm::dvec4(t, 1.0));
+        }
+        break;
+    }
+    case CommandKind::ToggleSliceLock:
+        scene.slicesLockedToFocus = !scene.slicesLockedToFocus;
+        followFocus(scene);
+        break;
+    case CommandKind::ZoomSlice:
+        if (c.value.x > 0.0 && std::isfinite(c.value.x))
+            scene.sliceViewHeightMm[slice] = std::clamp(scene.sliceViewHeightMm[slice] / c.value.x, 10.0, 1000.0);
+        break;
+    case CommandKind::PanSlice: scene.slicePanMm[slice] += glm::dvec2(c.value); break;
+    case CommandKind::AdjustWindow: {
+        WindowRamp& ramp = c.index == 0 ? scene.transfer.colour : scene.transfer.opacity;
+        ramp.centre = std::clamp(ramp.centre + c.value.x, -1024.0, 3071.0);
+        ramp.width = std::clamp(ramp.width + c.value.y, 1.0, 4096.0);
+        break;
+    }
+    case CommandKind::AdjustCrop: {
+        const int a = std::clamp(c.index, 0, 2);
+        double& lo = scene.crop.min[a];
+        double& hi = scene.crop.max[a];
+        lo = std::clamp(lo + c.value.x, 0.0, hi - kMinCropSpan);
+        hi = std::clamp(hi + c.value.y, lo + kMinCropSpan, 1.0);
+        break;
+    }
+    case CommandKind::ToggleComposite:
+        scene.compositeMode =
+            scene.compositeMode == CompositeMode::Composite ? CompositeMode::Mip : CompositeMode::Composite;
+        break;
+    case CommandKind::SelectPane: scene.layout.active = c.pane; break;
+    case CommandKind::ToggleMaximise:
+        if (scene.layout.maximised) scene.layout.maximised.reset();
+        else scene.layout.maximised = scene.layout.active;
+        break;
+    case CommandKind::Reset: resetView(scene); break;
+    case CommandKind::OpenCase:
+    case CommandKind::CloseCase:
+    case CommandKind::SaveSnapshot:
+    case CommandKind::RestoreSnapshot: break;
+    }
+}
+
+} // namespace volfocus::ui

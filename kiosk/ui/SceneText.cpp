@@ -1,0 +1,214 @@
+#include "kiosk/ui/SceneText.h"
+
+#include "core/Format.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace volfocus::ui {
+
+namespace {
+std::string num(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return buffer;
+}
+std::string vec(glm::dvec3 v) { return num(v.x) + " " + num(v.y) + " " + num(v.z); }
+
+const char* mappingName(MappingKind k) {
+    constexpr const char* names[] = {"none", "bifocal", "fisheye", "lens"};
+    return names[static_cast<int>(k)];
+}
+const char* attenuationName(AttenuationMode m) {
+    constexpr const char* names[] = {"off", "distance", "viewpoint"};
+    return names[static_cast<int>(m)];
+}
+} // namespace
+
+std::string viewStateText(const Scene& s) {
+    const auto& c = s.camera;
+    const auto& fx = s.effects;
+    std::string out = "volfocus-view 1\n";
+    out += "case " + s.caseId + "\n";
+    out += volfocus::format("camera {} {} {} {} {} {} {} {} {}\n",
+                            c.projection == Projection::Perspective ? "perspective" : "orthographic", vec(c.target),
+                            num(c.orientation.w), num(c.orientation.x), num(c.orientation.y), num(c.orientation.z),
+                            num(c.viewHeightMm), num(c.fieldOfViewY), num(c.sceneRadiusMm));
+    out += "focus " + vec(s.focus.centreMm) + " " + vec(s.focus.halfSizeMm) + "\n";
+    out += volfocus::format("mapping {} {} {} {}\n", mappingName(fx.mapping.kind), num(fx.mapping.magnification),
+                            num(fx.mapping.distortion), num(fx.mapping.lensTransition));
+    out += volfocus::format("attenuation {} {} {} {}\n", attenuationName(fx.attenuation.mode),
+                            static_cast<int>(fx.attenuation.function), num(fx.attenuation.viewpointPower),
+                            num(fx.attenuation.regionFraction));
+    out += volfocus::format("highlight {} {} {} {}\n", fx.highlight.enabled ? 1 : 0,
+                            static_cast<int>(fx.highlight.function), fx.highlight.restrictToFocus ? 1 : 0,
+                            vec(fx.highlight.colour));
+    out += "colour " + num(s.transfer.colour.centre) + " " + num(s.transfer.colour.width) + "\n";
+    out += "opacity " + num(s.transfer.opacity.centre) + " " + num(s.transfer.opacity.width) + "\n";
+    out += std::string("render ") + (s.compositeMode == CompositeMode::Mip ? "mip" : "composite") + "\n";
+    out += "crop " + vec(s.crop.min) + " " + vec(s.crop.max) + "\n";
+    out += "slices " + vec(s.sliceCentreLps) + (s.slicesLockedToFocus ? " 1" : " 0");
+    for (double h : s.sliceViewHeightMm) out += " " + num(h);
+    for (const auto& p : s.slicePanMm) out += " " + num(p.x) + " " + num(p.y);
+    out += "\n";
+    out += volfocus::format("layout {} {}\n", static_cast<int>(s.layout.active),
+                            s.layout.maximised ? static_cast<int>(*s.layout.maximised) : -1);
+    return out;
+}
+
+bool sameView(const Scene& a, const Scene& b) { return viewStateText(a) == viewStateText(b); }
+
+Result<void> applyViewState(Scene& scene, std::string_view text, std::string_view source) {
+    std::map<std::string, std::vector<std::string>> fields;
+    std::map<std::string, int> lineOf;
+    std::istringstream in{std::string(text)};
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+        ++n;
+        std::istringstream words(line);
+        std::string key;
+        if (!(words >> key)) continue;
+        if (n == 1) {
+            if (line.rfind("volfocus-view 1", 0) != 0)
+                return Error{volfocus::format("{} is not a view state: it must start with \"volfocus-view 1\".", source)};
+            continue;
+        }
+        std::vector<std::string> values;
+        for (std::string w; words >> w;) values.push_back(w);
+        if (fields.count(key))
+            return Error{volfocus::format("{} line {}: \"{}\" appears twice (first on line {}).", source, n, key,
+                                          lineOf[key])};
+        fields[key] = values;
+        lineOf[key] = n;
+    }
+    if (n == 0) return Error{volfocus::format("{} is empty; a view state starts with \"volfocus-view 1\".", source)};
+
+    Scene s = scene;
+    std::string problem;
+    auto numbers = [&](const std::string& key, std::size_t first, std::size_t count) -> std::vector<double> {
+        std::vector<double> out;
+        if (!problem.empty()) return out;
+        auto it = fields.find(key);
+        if (it == fields.end()) {
+            problem = volfocus::format("{} has no \"{}\" line.", source, key);
+            return out;
+        }
+        if (it->second.size() < first + count) {
+            problem = volfocus::format("{} line {}: \"{}\" needs {} values.", source, lineOf[key], key, first + count);
+            return out;
+        }
+        for (std::size_t i = first; i < first + count; ++i) {
+            char* end = nullptr;
+            const double v = std::strtod(it->second[i].c_str(), &end);
+            if (*end != '\0' || !std::isfinite(v)) {
+                problem = volfocus::format("{} line {}: \"{}\" is not a finite number.", source, lineOf[key],
+                                           it->second[i]);
+                return {};
+            }
+            out.push_back(v);
+        }
+        return out;
+    };
+    auto word = [&](const std::string& key, std::size_t i) -> std::string {
+        auto it = fields.find(key);
+        return it != fields.end() && it->second.size() > i ? it->second[i] : std::string();
+    };
+
+    if (word("case", 0) != scene.caseId)
+        return Error{volfocus::format("{} is the view of case \"{}\", not of \"{}\".", source, word("case", 0),
+                                      scene.caseId)};
+    const std::string projection = word("camera", 0);
+    if (projection != "perspective" && projection != "orthographic")
+        problem = volfocus::format("{}: the camera projection \"{}\" is neither perspective nor orthographic.", source,
+                                   projection);
+    auto cam = numbers("camera", 1, 10);
+    auto focus = numbers("focus", 0, 6);
+    auto mapping = numbers("mapping", 1, 3);
+    auto att = numbers("attenuation", 1, 3);
+    auto hl = numbers("highlight", 0, 6);
+    auto colour = numbers("colour", 0, 2);
+    auto opacity = numbers("opacity", 0, 2);
+    auto crop = numbers("crop", 0, 6);
+    auto slices = numbers("slices", 0, 13);
+    auto layout = numbers("layout", 0, 2);
+    if (!problem.empty()) return Error{problem};
+
+    s.camera.projection = projection == "perspective" ? Projection::Perspective : Projection::Orthographic;
+    s.camera.target = {cam[0], cam[1], cam[2]};
+    s.camera.orientation = glm::dquat(cam[3], cam[4], cam[5], cam[6]);
+    s.camera.viewHeightMm = cam[7];
+    s.camera.fieldOfViewY = cam[8];
+    s.camera.sceneRadiusMm = cam[9];
+    s.focus.centreMm = {focus[0], focus[1], focus[2]};
+    s.focus.halfSizeMm = {focus[3], focus[4], focus[5]};
+    const std::string kind = word("mapping", 0);
+    const char* kinds[] = {"none", "bifocal", "fisheye", "lens"};
+    int k = -1;
+    for (int i = 0; i < 4; ++i)
+        if (kind == kinds[i]) k = i;
+    if (k < 0) return Error{volfocus::format("{} line {}: unknown mapping \"{}\".", source, lineOf["mapping"], kind)};
+    s.effects.mapping.kind = static_cast<MappingKind>(k);
+    s.effects.mapping.magnification = mapping[0];
+    s.effects.mapping.distortion = mapping[1];
+    s.effects.mapping.lensTransition = mapping[2];
+    const std::string mode = word("attenuation", 0);
+    const char* modes[] = {"off", "distance", "viewpoint"};
+    int a = -1;
+    for (int i = 0; i < 3; ++i)
+        if (mode == modes[i]) a = i;
+    const int fn = std::atoi(word("attenuation", 1).c_str());
+    const int hfn = static_cast<int>(hl[1]);
+    if (a < 0 || fn < 1 || fn > 3 || hfn < 1 || hfn > 3)
+        return Error{volfocus::format("{}: the attenuation \"{} {}\" or highlight function {} is unknown.", source, mode,
+                                      fn, hfn)};
+    s.effects.attenuation.mode = static_cast<AttenuationMode>(a);
+    s.effects.attenuation.function = static_cast<EffectFunction>(fn);
+    s.effects.attenuation.viewpointPower = att[1];
+    s.effects.attenuation.regionFraction = att[2];
+    s.effects.highlight.enabled = hl[0] != 0.0;
+    s.effects.highlight.function = static_cast<EffectFunction>(hfn);
+    s.effects.highlight.restrictToFocus = hl[2] != 0.0;
+    s.effects.highlight.colour = {hl[3], hl[4], hl[5]};
+    s.transfer.colour = {colour[0], colour[1]};
+    s.transfer.opacity = {opacity[0], opacity[1]};
+    s.compositeMode = word("render", 0) == "mip" ? CompositeMode::Mip : CompositeMode::Composite;
+    s.crop.min = {crop[0], crop[1], crop[2]};
+    s.crop.max = {crop[3], crop[4], crop[5]};
+    s.sliceCentreLps = {slices[0], slices[1], slices[2]};
+    s.slicesLockedToFocus = slices[3] != 0.0;
+    for (std::size_t i = 0; i < 3; ++i) {
+        s.sliceViewHeightMm[i] = slices[4 + i];
+        s.slicePanMm[i] = {slices[7 + 2 * i], slices[8 + 2 * i]};
+    }
+    const int active = static_cast<int>(layout[0]), maximised = static_cast<int>(layout[1]);
+    if (active < 0 || active >= kPaneCount || maximised < -1 || maximised >= kPaneCount)
+        return Error{volfocus::format("{} line {}: pane numbers are 0 to 3 (and -1 for none).", source, lineOf["layout"])};
+    s.layout.active = static_cast<Pane>(active);
+    s.layout.maximised = maximised < 0 ? std::nullopt : std::optional<Pane>(static_cast<Pane>(maximised));
+
+    // The framework's own checks, and ours.
+    if (auto r = validateMappingParams(s.effects.mapping); !r) return Error{volfocus::format("{}: {}", source, r.error().message)};
+    if (auto r = validateAttenuationParams(s.effects.attenuation); !r)
+        return Error{volfocus::format("{}: {}", source, r.error().message)};
+    if (auto r = validateTransferFunction(s.transfer); !r) return Error{volfocus::format("{}: {}", source, r.error().message)};
+    if (auto r = normalizeFocus(s.focus, s.geometry); !r) return Error{volfocus::format("{}: {}", source, r.error().message)};
+    for (int i = 0; i < 3; ++i) {
+        if (!(s.crop.min[i] >= 0.0 && s.crop.min[i] < s.crop.max[i] && s.crop.max[i] <= 1.0))
+            return Error{volfocus::format("{}: the crop box {} to {} on axis {} is not inside 0 to 1.", source,
+                                          s.crop.min[i], s.crop.max[i], i)};
+    }
+    if (!(s.camera.viewHeightMm > 0.0) || !(s.camera.sceneRadiusMm > 0.0) || !(s.camera.fieldOfViewY > 0.0 && s.camera.fieldOfViewY < 3.0))
+        return Error{volfocus::format("{}: the camera's view height {} mm, scene radius {} mm or field of view {} is not positive.",
+                                      source, s.camera.viewHeightMm, s.camera.sceneRadiusMm, s.camera.fieldOfViewY)};
+    if (glm::length(s.camera.orientation) < 1e-6)
+        return Error{volfocus::format("{}: the camera orientation is a zero quaternion.", source)};
+    s.camera.orientation = glm::normalize(s.camera.orientation);
+    scene = s;
+    return success();
+}
+
+} // namespace volfocus::ui

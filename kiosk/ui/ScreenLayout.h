@@ -1,0 +1,75 @@
+#pragma once
+// Where things are on the screen, as pure arithmetic on the window size:
+// the header (patient name, ID, study date), the four panes (or one
+// maximised), the toolbar of on-screen buttons and the case tiles. Text,
+// bars and hit targets grow with the display so that the state is readable
+// from 3 m on a wall display: sizes are set for 1080 lines and scaled.
+// The same rectangles are used to draw and to hit-test, so what is drawn is
+// what a click reaches.
+
+#include "kiosk/ui/Scene.h"
+
+#include <glm/vec2.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace volfocus::ui {
+
+struct Rect {
+    double x = 0, y = 0, w = 0, h = 0;  // window pixels, y down
+    bool contains(glm::dvec2 p) const { return p.x >= x && p.x < x + w && p.y >= y && p.y < y + h; }
+    glm::dvec2 centre() const { return {x + 0.5 * w, y + 0.5 * h}; }
+    bool operator==(const Rect&) const = default;
+};
+
+enum class Mode { Rotate, FocusMove, FocusSize, Magnify, Attenuate, Highlight, Slice, Window, Crop, View, Snapshot };
+inline constexpr int kModeCount = 11;
+const char* toString(Mode mode);
+
+enum class ButtonKind { Mode, Option, Maximise, Reset, Close };
+
+struct ScreenButton {
+    ButtonKind kind = ButtonKind::Mode;
+    Mode mode = Mode::Rotate;  // for ButtonKind::Mode
+    Rect rect;
+};
+
+struct ScreenLayout {
+    int width = 0, height = 0;
+    double scale = 1.0;     // 1 at 1080 lines
+    double textPx = 34.0;   // cap height-ish of the main text
+    Rect header;            // patient name, ID, study date, state
+    Rect toolbar;           // buttons, mode and parameter values
+    std::array<std::optional<Rect>, kPaneCount> panes;
+    std::vector<ScreenButton> buttons;
+};
+
+ScreenLayout computeLayout(int width, int height, const Layout& layout);
+
+// Pane under a point, if any.
+std::optional<Pane> paneAt(const ScreenLayout& layout, glm::dvec2 point);
+const ScreenButton* buttonAt(const ScreenLayout& layout, glm::dvec2 point);
+
+// The case select screen: tiles in a grid below the header.
+struct TileGrid {
+    int columns = 1;
+    std::vector<Rect> tiles;
+};
+TileGrid caseTiles(const ScreenLayout& layout, int count);
+
+// The focus region as drawn in a pane: centre and half extents on screen,
+// grown by the magnification when a bifocal or lens mapping shows it larger.
+struct FocusOnScreen {
+    glm::dvec2 centre{0.0};
+    glm::dvec2 halfSize{0.0};
+    bool visible = false;
+    bool contains(glm::dvec2 p) const;
+};
+FocusOnScreen focusOnScreen(const Scene& scene, Pane pane, const Rect& rect);
+
+// Millimetres per pixel of a slice pane and the screen position of an LPS point.
+double sliceMmPerPixel(const Scene& scene, Pane pane, const Rect& rect);
+glm::dvec2 sliceScreenPoint(const Scene& scene, Pane pane, const Rect& rect, glm::dvec3 lps);
+
+} // namespace volfocus::ui

@@ -1,0 +1,649 @@
+#include "kiosk/ui/UiMachine.h"
+
+#include "core/Format.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace volfocus::ui {
+
+namespace {
+// Speeds at full deflection (rate control), per second.
+constexpr double kRotateRadians = 0.5 * std::numbers::pi;
+constexpr double kFocusMm = 40.0;
+constexpr double kSliceMm = 30.0;
+constexpr double kMagnification = 2.0;
+constexpr double kDistortion = 3.0;
+constexpr double kPower = 12.0;
+constexpr double kRegionFraction = 0.4;
+constexpr double kWindowCentreHu = 300.0;
+constexpr double kWindowWidthHu = 600.0;
+constexpr double kCrop = 0.3;
+constexpr double kStepThreshold = 0.5;   // deflection that makes a stepped axis step
+constexpr double kStepRepeatSeconds = 0.4;
+
+bool isSliceMode(Mode m) { return m == Mode::Rotate || m == Mode::FocusMove || m == Mode::Slice; }
+} // namespace
+
+const char* toString(State state) {
+    constexpr const char* names[] = {"case-select", "loading", "explore", "playback", "error"};
+    return names[static_cast<int>(state)];
+}
+
+const char* toString(Role role) {
+    constexpr const char* names[] = {"primary", "secondary", "back", "pane", "reset-button", "close-button"};
+    return names[static_cast<int>(role)];
+}
+
+const char* toString(EventKind kind) {
+    constexpr const char* names[] = {"tick",        "press",       "release",    "rates",        "motion6",
+                                     "pointer-down", "pointer-move", "pointer-up", "wheel",        "case-loaded",
+                                     "load-failed", "load-progress", "play-requested", "playback-finished"};
+    return names[static_cast<int>(kind)];
+}
+
+// The guards and actions the table names.
+struct UiMachine::Impl {
+    using M = UiMachine;
+    using E = UiEvent;
+
+    // What a held role does when the hold completes, per state.
+    enum class HoldAction { None, Reset, Close };
+    static HoldAction holdAction(const M& m, Role role) {
+        if (m.state_ == State::Explore || m.state_ == State::Playback) {
+            if (role == Role::Primary || role == Role::ResetButton) return HoldAction::Reset;
+            if (role == Role::Secondary || role == Role::CloseButton) return HoldAction::Close;
+        }
+        if (m.state_ == State::Loading && (role == Role::Secondary || role == Role::CloseButton))
+            return HoldAction::Close;
+        return HoldAction::None;
+    }
+
+    // Guards.
+    static bool tapOf(const M& m, const E& e, Role role) {
+        return e.role == role && m.hold_ && m.hold_->role == role && !m.hold_->fired &&
+               m.hold_->seconds < kTapSeconds;
+    }
+    static bool tapPrimary(const M& m, const E& e) { return tapOf(m, e, Role::Primary); }
+    static bool tapSecondary(const M& m, const E& e) { return tapOf(m, e, Role::Secondary); }
+    static bool tapBack(const M& m, const E& e) { return tapOf(m, e, Role::Back); }
+    static bool tapPane(const M& m, const E& e) { return tapOf(m, e, Role::Pane); }
+    static bool anyTap(const M& m, const E& e) {
+        return m.hold_ && m.hold_->role == e.role && !m.hold_->fired && m.hold_->seconds < kTapSeconds;
+    }
+    static bool holdDue(const M& m, const E& e, HoldAction action) {
+        return m.hold_ && !m.hold_->fired && holdAction(m, m.hold_->role) == action &&
+               m.hold_->seconds + e.dt >= kHoldSeconds;
+    }
+    static bool resetDue(const M& m, const E& e) { return holdDue(m, e, HoldAction::Reset); }
+    static bool closeDue(const M& m, const E& e) { return holdDue(m, e, HoldAction::Close); }
+    static const CaseTile* selected(const M& m) {
+        if (m.selected_ < 0 || m.selected_ >= static_cast<int>(m.cases_.size())) return nullptr;
+        return &m.cases_[static_cast<std::size_t>(m.selected_)];
+    }
+    static bool selectedOpenable(const M& m, const E& e) {
+        return tapPrimary(m, e) && selected(m) && !selected(m)->broken;
+    }
+    static bool selectedBroken(const M& m, const E& e) { return tapPrimary(m, e) && selected(m) && selected(m)->broken; }
+    static bool selectedPlayable(const M& m, const E& e) {
+        return tapSecondary(m, e) && selected(m) && !selected(m)->broken && selected(m)->hasSession;
+    }
+    static std::optional<int> tileAt(const M& m, glm::dvec2 p) {
+        const TileGrid grid = caseTiles(m.layout_, static_cast<int>(m.cases_.size()));
+        for (std::size_t i = 0; i < grid.tiles.size(); ++i)
+            if (grid.tiles[i].contains(p)) return static_cast<int>(i);
+        return std::nullopt;
+    }
+    static bool clickOpenable(const M& m, const E& e) {
+        const auto t = tileAt(m, e.point);
+        return e.button == 0 && t && !m.cases_[static_cast<std::size_t>(*t)].broken;
+    }
+    static bool clickBroken(const M& m, const E& e) {
+        const auto t = tileAt(m, e.point);
+        return e.button == 0 && t && m.cases_[static_cast<std::size_t>(*t)].broken;
+    }
+    static bool hasScene(const M&, const E& e) { return e.scene.has_value(); }
+    static bool loadedForPlayback(const M& m, const E& e) { return e.scene.has_value() && m.playAfterLoad_; }
+    static bool onCloseButton(const M& m, const E& e) {
+        const ScreenButton* b = buttonAt(m.layout_, e.point);
+        return e.button == 0 && b && b->kind == ButtonKind::Close;
+    }
+    static bool pointerHoldReleased(const M& m, const E&) { return m.pointerHold_.has_value(); }
+    static bool replayed(const M&, const E& e) { return e.replayed; }
+    static bool live(const M&, const E& e) { return !e.replayed; }
+    static bool errorTimedOut(const M& m, const E& e) { return m.errorSeconds_ + e.dt >= kErrorTimeoutSeconds; }
+
+    // Actions.
+    static void press(M& m, const E& e) { m.hold_ = Hold{e.role, 0.0, false}; }
+    static void release(M& m, const E& e) {
+        if (m.hold_ && m.hold_->role == e.role) m.hold_.reset();
+    }
+    static void advanceHold(M& m, const E& e) {
+        if (m.hold_) m.hold_->seconds += e.dt;
+    }
+    static void nextMode(M& m, const E& e) {
+        m.mode_ = static_cast<Mode>((static_cast<int>(m.mode_) + 1) % kModeCount);
+        release(m, e);
+    }
+    static void previousMode(M& m, const E& e) {
+        m.mode_ = static_cast<Mode>((static_cast<int>(m.mode_) + kModeCount - 1) % kModeCount);
+        release(m, e);
+    }
+    static void nextPane(M& m, const E& e) {
+        m.emit({CommandKind::SelectPane, static_cast<Pane>((static_cast<int>(m.scene_.layout.active) + 1) % kPaneCount)});
+        release(m, e);
+    }
+    static void option(M& m, const E& e) {
+        release(m, e);
+        switch (m.mode_) {
+        case Mode::Rotate: m.emit({CommandKind::ToggleComposite}); break;
+        case Mode::FocusMove: m.focusDepth_ = !m.focusDepth_; break;
+        case Mode::FocusSize: {
+            // Back to the case's own focus size, centre kept.
+            const double factor = m.scene_.defaultFocus.halfSizeMm.x / std::max(m.scene_.focus.halfSizeMm.x, 1e-9);
+            m.emit({CommandKind::ScaleFocus, Pane::Volume, 0, glm::dvec3(factor, 0, 0)});
+            break;
+        }
+        case Mode::Magnify: m.emit({CommandKind::CycleMapping}); break;
+        case Mode::Attenuate: m.emit({CommandKind::CycleAttenuation}); break;
+        case Mode::Highlight: m.emit({CommandKind::CycleHighlight}); break;
+        case Mode::Slice: m.emit({CommandKind::ToggleSliceLock}); break;
+        case Mode::Window: m.rampIndex_ = 1 - m.rampIndex_; break;
+        case Mode::Crop: m.cropAxis_ = (m.cropAxis_ + 1) % 3; break;
+        case Mode::View: m.emit({CommandKind::ToggleMaximise}); break;
+        case Mode::Snapshot: m.emit({CommandKind::SaveSnapshot, Pane::Volume, 0, {}, m.scene_.caseId}); break;
+        }
+    }
+    static void reset(M& m, const E& e) {
+        advanceHold(m, e);
+        m.hold_->fired = true;
+        m.emit({CommandKind::Reset});
+    }
+    static void closeCase(M& m, const E& e) {
+        advanceHold(m, e);
+        m.hold_.reset();
+        m.pointerHold_.reset();
+        m.emit({CommandKind::CloseCase, Pane::Volume, 0, {}, m.scene_.caseId});
+        m.hasScene_ = false;
+        m.mode_ = Mode::Rotate;
+        m.rates_ = glm::dvec2(0.0);
+        m.translation_ = m.rotation_ = glm::dvec3(0.0);
+        m.drag_ = Drag::None;
+    }
+    static void setRates(M& m, const E& e) { m.rates_ = glm::clamp(glm::dvec2(e.value), -1.0, 1.0); }
+    static void setMotion(M& m, const E& e) {
+        m.translation_ = glm::clamp(e.value, -1.0, 1.0);
+        m.rotation_ = glm::clamp(e.value2, -1.0, 1.0);
+    }
+    // Stepped axes: one step when the deflection passes the threshold, then
+    // one more every kStepRepeatSeconds while it is held.
+    static glm::ivec2 steps(M& m, const E& e, glm::dvec2 axes) {
+        glm::ivec2 out(0);
+        for (int a = 0; a < 2; ++a) {
+            const int sign = axes[a] > kStepThreshold ? 1 : axes[a] < -kStepThreshold ? -1 : 0;
+            if (sign == 0) {
+                m.stepSign_[a] = 0;
+                m.stepCharge_[a] = 0.0;
+                continue;
+            }
+            if (sign != m.stepSign_[a]) {
+                m.stepSign_[a] = sign;
+                m.stepCharge_[a] = 0.0;
+                out[a] = sign;
+                continue;
+            }
+            m.stepCharge_[a] += e.dt;
+            if (m.stepCharge_[a] >= kStepRepeatSeconds) {
+                m.stepCharge_[a] -= kStepRepeatSeconds;
+                out[a] = sign;
+            }
+        }
+        return out;
+    }
+    static void caseSelectTick(M& m, const E& e) {
+        advanceHold(m, e);
+        const glm::dvec2 axes = m.rates_ + glm::dvec2(m.translation_.x, -m.translation_.z);
+        const glm::ivec2 s = steps(m, e, axes);
+        const int count = static_cast<int>(m.cases_.size());
+        if (count == 0) return;
+        const int columns = caseTiles(m.layout_, count).columns;
+        m.selected_ = std::clamp(m.selected_ + s.x - s.y * columns, 0, count - 1);
+    }
+    static void exploreTick(M& m, const E& e) {
+        advanceHold(m, e);
+        if (m.mode_ == Mode::View || m.mode_ == Mode::Snapshot) {
+            const glm::ivec2 s = steps(m, e, m.rates_ + glm::dvec2(m.translation_.x, -m.translation_.z));
+            if (m.mode_ == Mode::View && s.x != 0) {
+                const int p = (static_cast<int>(m.scene_.layout.active) + s.x + kPaneCount) % kPaneCount;
+                m.emit({CommandKind::SelectPane, static_cast<Pane>(p)});
+            }
+            if (m.mode_ == Mode::Snapshot && s.y < 0)
+                m.emit({CommandKind::RestoreSnapshot, Pane::Volume, 0, {}, m.scene_.caseId});
+        } else if (m.rates_ != glm::dvec2(0.0)) {
+            m.applyParams(m.rates_ * e.dt);
+        }
+        if (m.translation_ != glm::dvec3(0.0) || m.rotation_ != glm::dvec3(0.0))
+            m.applyMotion(m.translation_, m.rotation_, e.dt);
+    }
+    static void openSelected(M& m, const E& e) {
+        release(m, e);
+        m.playAfterLoad_ = false;
+        m.progress_ = 0.0;
+        m.emit({CommandKind::OpenCase, Pane::Volume, 0, {}, m.cases_.at(static_cast<std::size_t>(m.selected_)).id});
+    }
+    static void playSelected(M& m, const E& e) {
+        openSelected(m, e);
+        m.playAfterLoad_ = true;
+        m.out_.back().index = 1;
+    }
+    static void showBroken(M& m, const E& e) {
+        release(m, e);
+        const CaseTile& t = m.cases_.at(static_cast<std::size_t>(m.selected_));
+        m.message_ = volfocus::format("Case {} cannot be opened: {}", t.id, t.problem);
+        m.errorSeconds_ = 0.0;
+    }
+    static void clickTile(M& m, const E& e) {
+        m.selected_ = *tileAt(m, e.point);
+        m.playAfterLoad_ = false;
+        m.progress_ = 0.0;
+        m.emit({CommandKind::OpenCase, Pane::Volume, 0, {}, m.cases_.at(static_cast<std::size_t>(m.selected_)).id});
+    }
+    static void clickBrokenTile(M& m, const E& e) {
+        m.selected_ = *tileAt(m, e.point);
+        showBroken(m, e);
+    }
+    static void adopt(M& m, const E& e) {
+        m.scene_ = *e.scene;
+        m.hasScene_ = true;
+        m.mode_ = Mode::Rotate;
+        m.hold_.reset();
+        m.layout_ = computeLayout(m.layout_.width, m.layout_.height, m.scene_.layout);
+    }
+    static void progress(M& m, const E& e) { m.progress_ = std::clamp(e.value.x, 0.0, 1.0); }
+    static void loadFailed(M& m, const E& e) {
+        m.message_ = e.text;
+        m.errorSeconds_ = 0.0;
+        m.hold_.reset();
+    }
+    static void cancelLoad(M& m, const E& e) {
+        closeCase(m, e);
+        m.message_ = "Loading was cancelled.";
+    }
+    static void leaveError(M& m, const E& e) {
+        release(m, e);
+        m.hold_.reset();
+    }
+    static void errorTick(M& m, const E& e) { m.errorSeconds_ += e.dt; advanceHold(m, e); }
+    static void pressCloseButton(M& m, const E&) {
+        m.pointerHold_ = Role::CloseButton;
+        m.hold_ = Hold{Role::CloseButton, 0.0, false};
+    }
+    static void releasePointerHold(M& m, const E&) {
+        m.pointerHold_.reset();
+        m.hold_.reset();
+        m.drag_ = Drag::None;
+    }
+    static void pointerDown(M& m, const E& e) {
+        if (const ScreenButton* b = buttonAt(m.layout_, e.point)) {
+            m.drag_ = Drag::Toolbar;
+            if (e.button != 0) return;
+            switch (b->kind) {
+            case ButtonKind::Mode: m.mode_ = b->mode; break;
+            case ButtonKind::Option: option(m, e); break;
+            case ButtonKind::Maximise: m.emit({CommandKind::ToggleMaximise}); break;
+            case ButtonKind::Reset:
+                m.pointerHold_ = Role::ResetButton;
+                m.hold_ = Hold{Role::ResetButton, 0.0, false};
+                break;
+            case ButtonKind::Close:
+                m.pointerHold_ = Role::CloseButton;
+                m.hold_ = Hold{Role::CloseButton, 0.0, false};
+                break;
+            }
+            return;
+        }
+        const auto pane = paneAt(m.layout_, e.point);
+        if (!pane) return;
+        if (m.scene_.layout.active != *pane) m.emit({CommandKind::SelectPane, *pane});
+        m.dragPane_ = *pane;
+        const Rect rect = *m.layout_.panes[static_cast<std::size_t>(*pane)];
+        const bool inFocus = focusOnScreen(m.scene_, *pane, rect).contains(e.point);
+        if (e.button == 0 && inFocus) m.drag_ = Drag::Focus;
+        else if (e.button == 2 && inFocus) m.drag_ = Drag::Magnify;
+        else if (e.button == 1) m.drag_ = Drag::Pan;
+        else if (e.button == 2) m.drag_ = Drag::ZoomRoll;
+        else if (!isSliceMode(m.mode_)) m.drag_ = Drag::Params;
+        else m.drag_ = *pane == Pane::Volume ? Drag::Rotate : Drag::Slice;
+    }
+    static void pointerMove(M& m, const E& e) {
+        if (m.drag_ == Drag::None || m.drag_ == Drag::Toolbar) return;
+        const auto& rectOpt = m.layout_.panes[static_cast<std::size_t>(m.dragPane_)];
+        if (!rectOpt) return;
+        const Rect rect = *rectOpt;
+        const glm::dvec2 d = e.delta;
+        const bool volume = m.dragPane_ == Pane::Volume;
+        switch (m.drag_) {
+        case Drag::Rotate:
+            m.emit({CommandKind::Orbit, m.dragPane_, 0,
+                    glm::dvec3(-d.x / rect.w * std::numbers::pi, -d.y / rect.h * std::numbers::pi, 0)});
+            break;
+        case Drag::Pan:
+            if (volume) m.emit({CommandKind::Pan, m.dragPane_, 0, glm::dvec3(2 * d.x / rect.w, -2 * d.y / rect.h, 0)});
+            else {
+                const double mm = sliceMmPerPixel(m.scene_, m.dragPane_, rect);
+                m.emit({CommandKind::PanSlice, m.dragPane_, 0, glm::dvec3(-d.x * mm, d.y * mm, 0)});
+            }
+            break;
+        case Drag::ZoomRoll: {
+            const double factor = std::exp(-2.0 * d.y / rect.h);
+            m.emit({volume ? CommandKind::Zoom : CommandKind::ZoomSlice, m.dragPane_, 0, glm::dvec3(factor, 0, 0)});
+            if (volume && d.x != 0.0)
+                m.emit({CommandKind::Roll, m.dragPane_, 0, glm::dvec3(-d.x / rect.w * std::numbers::pi, 0, 0)});
+            break;
+        }
+        case Drag::Focus: {
+            glm::dvec3 right, up;
+            double mmPerPx;
+            if (volume) {
+                const CameraFrame f = cameraFrame(m.scene_.camera);
+                right = f.right;
+                up = f.up;
+                mmPerPx = m.scene_.camera.viewHeightMm / rect.h;
+            } else {
+                const SliceBasis b = sliceBasis(sliceOrientation(m.dragPane_));
+                right = b.right;
+                up = b.up;
+                mmPerPx = sliceMmPerPixel(m.scene_, m.dragPane_, rect);
+            }
+            m.emit({CommandKind::MoveFocus, m.dragPane_, 0, (right * d.x - up * d.y) * mmPerPx});
+            break;
+        }
+        case Drag::Magnify:
+            m.emit({CommandKind::AdjustMapping, m.dragPane_, 0, glm::dvec3(-4.0 * d.y / rect.h, 0, 0)});
+            break;
+        case Drag::Slice: {
+            const double mm = sliceMmPerPixel(m.scene_, m.dragPane_, rect);
+            m.emit({CommandKind::MoveSlice, m.dragPane_, 0, glm::dvec3(-d.y * mm, 0, 0)});
+            break;
+        }
+        case Drag::Params: m.applyParams(glm::dvec2(d.x, -d.y) / (0.5 * rect.h)); break;
+        default: break;
+        }
+    }
+    static void pointerUp(M& m, const E&) { m.drag_ = Drag::None; }
+    static void wheel(M& m, const E& e) {
+        const auto pane = paneAt(m.layout_, e.point);
+        const Pane p = pane.value_or(m.scene_.layout.active);
+        if (p == Pane::Volume) {
+            // 7.2.1: the wheel sets the viewpoint attenuation's power.
+            if (m.scene_.effects.attenuation.mode == AttenuationMode::Viewpoint)
+                m.emit({CommandKind::AdjustAttenuation, p, 0, glm::dvec3(e.delta.y, 0, 0)});
+            else
+                m.emit({CommandKind::Zoom, p, 0, glm::dvec3(std::pow(1.1, e.delta.y), 0, 0)});
+        } else {
+            const double spacing = std::min({m.scene_.geometry.spacingMm.x, m.scene_.geometry.spacingMm.y,
+                                             m.scene_.geometry.spacingMm.z});
+            m.emit({CommandKind::MoveSlice, p, 0, glm::dvec3(e.delta.y * spacing, 0, 0)});
+        }
+    }
+    static void startPlayback(M& m, const E&) {
+        m.hold_.reset();
+        m.rates_ = glm::dvec2(0.0);
+        m.translation_ = m.rotation_ = glm::dvec3(0.0);
+        m.drag_ = Drag::None;
+    }
+    static void stopPlayback(M& m, const E& e) {
+        startPlayback(m, e);
+        m.message_ = "Playback stopped.";
+    }
+    // A recorded event replays through the Explore rows; where they lead
+    // elsewhere (the recording closed the case), the machine follows.
+    static void replay(M& m, const E& e) {
+        m.state_ = State::Explore;
+        E inner = e;
+        inner.replayed = false;
+        const bool handled = m.handle(inner);
+        m.redirect_ = (handled && m.state_ != State::Explore) ? m.state_ : State::Playback;
+    }
+};
+
+const std::vector<UiMachine::Transition>& UiMachine::transitions() {
+    using I = UiMachine::Impl;
+    using S = State;
+    using K = EventKind;
+    static const std::vector<Transition> table = {
+        // Case select: tiles chosen with the axes or a click; open, or play the case's session.
+        {S::CaseSelect, K::Press, nullptr, I::press, S::CaseSelect, "press"},
+        {S::CaseSelect, K::Release, I::selectedOpenable, I::openSelected, S::Loading, "open case"},
+        {S::CaseSelect, K::Release, I::selectedBroken, I::showBroken, S::Error, "broken case"},
+        {S::CaseSelect, K::Release, I::selectedPlayable, I::playSelected, S::Loading, "play session"},
+        {S::CaseSelect, K::Release, nullptr, I::release, S::CaseSelect, "release"},
+        {S::CaseSelect, K::Rates, nullptr, I::setRates, S::CaseSelect, "choose tile"},
+        {S::CaseSelect, K::Motion6, nullptr, I::setMotion, S::CaseSelect, "choose tile"},
+        {S::CaseSelect, K::Tick, nullptr, I::caseSelectTick, S::CaseSelect, "step tiles"},
+        {S::CaseSelect, K::PointerDown, I::clickOpenable, I::clickTile, S::Loading, "open clicked case"},
+        {S::CaseSelect, K::PointerDown, I::clickBroken, I::clickBrokenTile, S::Error, "broken clicked case"},
+        // Loading never blocks: progress arrives, a hold on Close cancels.
+        {S::Loading, K::LoadProgress, nullptr, I::progress, S::Loading, "progress"},
+        {S::Loading, K::CaseLoaded, I::loadedForPlayback, I::adopt, S::Playback, "loaded for playback"},
+        {S::Loading, K::CaseLoaded, I::hasScene, I::adopt, S::Explore, "loaded"},
+        {S::Loading, K::LoadFailed, nullptr, I::loadFailed, S::Error, "load failed"},
+        {S::Loading, K::Press, nullptr, I::press, S::Loading, "press"},
+        {S::Loading, K::Release, nullptr, I::release, S::Loading, "release"},
+        {S::Loading, K::PointerDown, I::onCloseButton, I::pressCloseButton, S::Loading, "press close"},
+        {S::Loading, K::PointerUp, I::pointerHoldReleased, I::releasePointerHold, S::Loading, "release close"},
+        {S::Loading, K::Tick, I::closeDue, I::cancelLoad, S::CaseSelect, "cancel loading"},
+        {S::Loading, K::Tick, nullptr, I::advanceHold, S::Loading, "wait"},
+        // Explore.
+        {S::Explore, K::Press, nullptr, I::press, S::Explore, "press"},
+        {S::Explore, K::Release, I::tapPrimary, I::nextMode, S::Explore, "next mode"},
+        {S::Explore, K::Release, I::tapSecondary, I::option, S::Explore, "mode option"},
+        {S::Explore, K::Release, I::tapBack, I::previousMode, S::Explore, "previous mode"},
+        {S::Explore, K::Release, I::tapPane, I::nextPane, S::Explore, "next pane"},
+        {S::Explore, K::Release, nullptr, I::release, S::Explore, "release"},
+        {S::Explore, K::Tick, I::resetDue, I::reset, S::Explore, "reset (held)"},
+        {S::Explore, K::Tick, I::closeDue, I::closeCase, S::CaseSelect, "close case (held)"},
+        {S::Explore, K::Tick, nullptr, I::exploreTick, S::Explore, "rates"},
+        {S::Explore, K::Rates, nullptr, I::setRates, S::Explore, "set rates"},
+        {S::Explore, K::Motion6, nullptr, I::setMotion, S::Explore, "set motion"},
+        {S::Explore, K::PointerUp, I::pointerHoldReleased, I::releasePointerHold, S::Explore, "release button"},
+        {S::Explore, K::PointerDown, nullptr, I::pointerDown, S::Explore, "click or drag"},
+        {S::Explore, K::PointerMove, nullptr, I::pointerMove, S::Explore, "drag"},
+        {S::Explore, K::PointerUp, nullptr, I::pointerUp, S::Explore, "end drag"},
+        {S::Explore, K::Wheel, nullptr, I::wheel, S::Explore, "wheel"},
+        {S::Explore, K::PlayRequested, nullptr, I::startPlayback, S::Playback, "play"},
+        // Playback: recorded events drive the scene; a live press or click takes over.
+        {S::Playback, K::PlaybackFinished, nullptr, I::startPlayback, S::Explore, "playback finished"},
+        {S::Playback, K::Press, I::live, I::stopPlayback, S::Explore, "take over"},
+        {S::Playback, K::PointerDown, I::live, I::stopPlayback, S::Explore, "take over"},
+        {S::Playback, K::Press, I::replayed, I::replay, S::Playback, "replay"},
+        {S::Playback, K::Release, I::replayed, I::replay, S::Playback, "replay"},
+        {S::Playback, K::Rates, I::replayed, I::replay, S::Playback, "replay"},
+        {S::Playback, K::Motion6, I::replayed, I::replay, S::Playback, "replay"},
+        {S::Playback, K::Tick, I::replayed, I::replay, S::Playback, "replay"},
+        {S::Playback, K::PointerDown, I::replayed, I::replay, S::Playback, "replay"},
+        {S::Playback, K::PointerMove, I::replayed, I::replay, S::Playback, "replay"},
+        {S::Playback, K::PointerUp, I::replayed, I::replay, S::Playback, "replay"},
+        {S::Playback, K::Wheel, I::replayed, I::replay, S::Playback, "replay"},
+        // Errors always lead back to case select.
+        {S::Error, K::Press, nullptr, I::press, S::Error, "press"},
+        {S::Error, K::Release, I::anyTap, I::leaveError, S::CaseSelect, "acknowledge"},
+        {S::Error, K::Release, nullptr, I::release, S::Error, "release"},
+        {S::Error, K::PointerDown, nullptr, I::leaveError, S::CaseSelect, "acknowledge"},
+        {S::Error, K::Tick, I::errorTimedOut, I::leaveError, S::CaseSelect, "time out"},
+        {S::Error, K::Tick, nullptr, I::errorTick, S::Error, "wait"},
+    };
+    return table;
+}
+
+UiMachine::UiMachine(std::vector<CaseTile> cases, int width, int height) : cases_(std::move(cases)) {
+    layout_ = computeLayout(width, height, scene_.layout);
+}
+
+void UiMachine::setCases(std::vector<CaseTile> cases) {
+    cases_ = std::move(cases);
+    selected_ = std::clamp(selected_, 0, std::max(0, static_cast<int>(cases_.size()) - 1));
+}
+
+void UiMachine::resize(int width, int height) { layout_ = computeLayout(width, height, scene_.layout); }
+
+bool UiMachine::handle(const UiEvent& event) {
+    const auto& table = transitions();
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        const Transition& t = table[i];
+        if (t.from != state_ || t.on != event.kind) continue;
+        if (t.guard && !t.guard(*this, event)) continue;
+        lastTransition_ = static_cast<int>(i);
+        rowCounts_.resize(table.size());
+        ++rowCounts_[i];
+        redirect_.reset();
+        if (t.action) t.action(*this, event);
+        state_ = redirect_.value_or(t.to);
+        redirect_.reset();
+        return true;
+    }
+    return false;
+}
+
+std::vector<Command> UiMachine::takeCommands() { return std::exchange(out_, {}); }
+
+void UiMachine::emit(Command command) {
+    if (isSceneCommand(command.kind)) {
+        applyCommand(scene_, command);
+        if (command.kind == CommandKind::ToggleMaximise || command.kind == CommandKind::Reset)
+            layout_ = computeLayout(layout_.width, layout_.height, scene_.layout);
+    }
+    out_.push_back(std::move(command));
+}
+
+std::optional<double> UiMachine::holdProgress() const {
+    if (!hold_ || hold_->fired || Impl::holdAction(*this, hold_->role) == Impl::HoldAction::None) return std::nullopt;
+    return std::min(hold_->seconds / kHoldSeconds, 1.0);
+}
+
+void UiMachine::applyParams(glm::dvec2 a) {
+    const Pane pane = scene_.layout.active;
+    switch (mode_) {
+    case Mode::Rotate:
+        emit({CommandKind::Orbit, pane, 0, glm::dvec3(-a.x * kRotateRadians, a.y * kRotateRadians, 0)});
+        break;
+    case Mode::FocusMove: {
+        glm::dvec3 right, up, toward;
+        if (pane == Pane::Volume) {
+            const CameraFrame f = cameraFrame(scene_.camera);
+            right = f.right;
+            up = f.up;
+            toward = -f.forward;
+        } else {
+            const SliceBasis b = sliceBasis(sliceOrientation(pane));
+            right = b.right;
+            up = b.up;
+            toward = b.normal;
+        }
+        const glm::dvec3 move = right * a.x + (focusDepth_ ? toward : up) * a.y;
+        emit({CommandKind::MoveFocus, pane, 0, move * kFocusMm});
+        break;
+    }
+    case Mode::FocusSize:
+        emit({CommandKind::ScaleFocus, pane, 0, glm::dvec3(std::exp2(a.y), 0, 0)});
+        break;
+    case Mode::Magnify:
+        emit({CommandKind::AdjustMapping, pane, 0,
+              glm::dvec3(a.y * (scene_.effects.mapping.kind == MappingKind::Fisheye ? kDistortion : kMagnification),
+                         0, 0)});
+        break;
+    case Mode::Attenuate:
+        emit({CommandKind::AdjustAttenuation, pane, 0, glm::dvec3(a.y * kPower, a.x * kRegionFraction, 0)});
+        break;
+    case Mode::Slice:
+        emit({CommandKind::MoveSlice, pane == Pane::Volume ? Pane::Axial : pane, 0, glm::dvec3(a.y * kSliceMm, 0, 0)});
+        break;
+    case Mode::Window:
+        emit({CommandKind::AdjustWindow, pane, rampIndex_, glm::dvec3(a.x * kWindowCentreHu, a.y * kWindowWidthHu, 0)});
+        break;
+    case Mode::Crop: emit({CommandKind::AdjustCrop, pane, cropAxis_, glm::dvec3(a.x * kCrop, a.y * kCrop, 0)}); break;
+    case Mode::Highlight:
+    case Mode::View:
+    case Mode::Snapshot: break;
+    }
+}
+
+void UiMachine::applyMotion(glm::dvec3 t, glm::dvec3 r, double dt) {
+    // Rotation always turns the volume: twist (rz) yaws, tilt (rx) pitches, roll (ry) rolls.
+    if (r != glm::dvec3(0.0)) {
+        emit({CommandKind::Orbit, Pane::Volume, 0, glm::dvec3(-r.z, -r.x, 0) * (kRotateRadians * dt)});
+        if (r.y != 0.0) emit({CommandKind::Roll, Pane::Volume, 0, glm::dvec3(-r.y * kRotateRadians * dt, 0, 0)});
+    }
+    if (t == glm::dvec3(0.0)) return;
+    if (mode_ == Mode::Rotate || mode_ == Mode::FocusMove) {
+        // Translation moves the focus in 3D, in the camera's frame: right,
+        // push away (ty > 0 forward), lift (tz < 0 is up on these devices).
+        const CameraFrame f = cameraFrame(scene_.camera);
+        const glm::dvec3 move = f.right * t.x + f.forward * t.y - f.up * t.z;
+        emit({CommandKind::MoveFocus, Pane::Volume, 0, move * (kFocusMm * dt)});
+    } else {
+        applyParams(glm::dvec2(t.x, -t.z) * dt);
+    }
+}
+
+std::string UiMachine::optionLabel() const {
+    const auto& fx = scene_.effects;
+    switch (mode_) {
+    case Mode::Rotate: return scene_.compositeMode == CompositeMode::Mip ? "Set composite" : "Set MIP";
+    case Mode::FocusMove: return focusDepth_ ? "Move across" : "Move in depth";
+    case Mode::FocusSize: return "Default size";
+    case Mode::Magnify: return "Next mapping";
+    case Mode::Attenuate: return "Next attenuation";
+    case Mode::Highlight: return "Next highlight";
+    case Mode::Slice: return scene_.slicesLockedToFocus ? "Unlock slices" : "Lock slices to focus";
+    case Mode::Window: return rampIndex_ == 0 ? "Edit opacity" : "Edit colour";
+    case Mode::Crop: return volfocus::format("Crop axis {}", "XYZ"[(cropAxis_ + 1) % 3]);
+    case Mode::View: return scene_.layout.maximised ? "Show four panes" : "Maximise pane";
+    case Mode::Snapshot: return "Save snapshot";
+    }
+    (void)fx;
+    return "";
+}
+
+std::string UiMachine::modeValues() const {
+    const auto& fx = scene_.effects;
+    switch (mode_) {
+    case Mode::Rotate: return volfocus::format("{} rendering", toString(scene_.compositeMode));
+    case Mode::FocusMove:
+    case Mode::FocusSize:
+        return volfocus::format("focus {} x {} x {} mm", std::round(2 * scene_.focus.halfSizeMm.x),
+                                std::round(2 * scene_.focus.halfSizeMm.y), std::round(2 * scene_.focus.halfSizeMm.z));
+    case Mode::Magnify:
+        if (fx.mapping.kind == MappingKind::Fisheye)
+            return volfocus::format("fisheye d = {}", std::round(fx.mapping.distortion * 10) / 10);
+        return volfocus::format("{} x{}", toString(fx.mapping.kind), std::round(fx.mapping.magnification * 10) / 10);
+    case Mode::Attenuate:
+        if (fx.attenuation.mode == AttenuationMode::Viewpoint)
+            return volfocus::format("viewpoint, power {}", std::round(fx.attenuation.viewpointPower * 10) / 10);
+        if (fx.attenuation.mode == AttenuationMode::Distance)
+            return volfocus::format("distance, {}, region {}%", toString(fx.attenuation.function),
+                                    std::round(fx.attenuation.regionFraction * 100));
+        return "attenuation off";
+    case Mode::Highlight:
+        if (!fx.highlight.enabled) return "highlight off";
+        return fx.highlight.restrictToFocus ? "highlight focus region"
+                                            : volfocus::format("highlight {}", toString(fx.highlight.function));
+    case Mode::Slice: return scene_.slicesLockedToFocus ? "slices locked to focus" : "slices free";
+    case Mode::Window: {
+        const WindowRamp& r = rampIndex_ == 0 ? scene_.transfer.colour : scene_.transfer.opacity;
+        return volfocus::format("{} C {} W {}", rampIndex_ == 0 ? "colour" : "opacity", std::round(r.centre),
+                                std::round(r.width));
+    }
+    case Mode::Crop:
+        return volfocus::format("crop {}: {}-{}%", "XYZ"[cropAxis_], std::round(scene_.crop.min[cropAxis_] * 100),
+                                std::round(scene_.crop.max[cropAxis_] * 100));
+    case Mode::View: return volfocus::format("active: {}", toString(scene_.layout.active));
+    case Mode::Snapshot: return "pull back: restore snapshot";
+    }
+    return "";
+}
+
+} // namespace volfocus::ui

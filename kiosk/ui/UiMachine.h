@@ -1,0 +1,191 @@
+#pragma once
+// The kiosk's UI as a state machine written as data: a table of
+// transitions (state, event, guard, action, next state), looked up in order;
+// an event with no row in the current state is refused and changes nothing.
+//
+//   CaseSelect --open--> Loading --loaded--> Explore <--> Playback
+//        ^                  |  \--failed--> Error --any press / 30 s--> CaseSelect
+//        |                  \--hold Close (cancel)--> CaseSelect
+//        \--------- hold Close (close case) ---------/
+//
+// Explore has modes (rotate, focus move and size, magnify, attenuate,
+// highlight, slice, window, crop, view, snapshot). Every device class reaches
+// every action with the same few logical inputs (DeviceBinding.h):
+//   Primary   tap: next mode (case select: open)     hold 1.5 s: reset view, magnification, effects
+//   Secondary tap: the mode's option (one step)      hold 1.5 s: close the case
+//   Back      tap: previous mode                     (joystick button 3)
+//   Pane      tap: next pane                         (joystick button 4)
+//   Rates     two axes drive the mode's two parameters (rate control)
+//   Motion6   3D mouse: rotation turns the volume, translation moves the
+//             focus (rotate / focus modes) or drives the two parameters
+//   Pointer   the thesis' mouse scheme (7.2.2, 7.2.3) and the toolbar
+// Destructive or disorienting actions (reset, close case) need the hold:
+// a tap never triggers them, and the toolbar's Reset and Close buttons must
+// be held as well.
+
+#include "kiosk/ui/Command.h"
+#include "kiosk/ui/Scene.h"
+#include "kiosk/ui/ScreenLayout.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace volfocus::ui {
+
+enum class State { CaseSelect, Loading, Explore, Playback, Error };
+inline constexpr int kStateCount = 5;
+const char* toString(State state);
+
+enum class Role { Primary, Secondary, Back, Pane, ResetButton, CloseButton };
+const char* toString(Role role);
+
+enum class EventKind {
+    Tick,            // dt seconds of time passed (the frame clock)
+    Press,           // role
+    Release,         // role
+    Rates,           // value.xy in [-1, 1]: the two parameter axes, held
+    Motion6,         // value = translation, value2 = rotation, [-1, 1], held
+    PointerDown,     // button 0 left, 1 middle, 2 right; point
+    PointerMove,     // point, delta
+    PointerUp,       // button, point
+    Wheel,           // delta.y notches
+    CaseLoaded,      // scene
+    LoadFailed,      // text
+    LoadProgress,    // value.x in [0, 1]
+    PlayRequested,   // the app starts playing a session of the open case
+    PlaybackFinished,
+};
+inline constexpr int kEventKindCount = 14;
+const char* toString(EventKind kind);
+
+struct UiEvent {
+    EventKind kind = EventKind::Tick;
+    Role role = Role::Primary;
+    int button = 0;
+    double dt = 0.0;
+    glm::dvec2 point{0.0};
+    glm::dvec2 delta{0.0};
+    glm::dvec3 value{0.0};
+    glm::dvec3 value2{0.0};
+    std::string text;
+    std::optional<Scene> scene;
+    // Played back from a session: drives the scene during Playback, while a
+    // live press or click stops the playback.
+    bool replayed = false;
+};
+
+// A case as the case select screen shows it.
+struct CaseTile {
+    std::string id;
+    std::string patientName, patientId, studyDate, description;
+    bool broken = false;        // cannot be opened; `problem` says why
+    std::string problem;
+    bool hasSession = false;    // a recorded session can be played
+};
+
+inline constexpr double kHoldSeconds = 1.5;
+inline constexpr double kTapSeconds = 0.6;   // a longer press is not a tap
+inline constexpr double kErrorTimeoutSeconds = 30.0;
+
+class UiMachine {
+public:
+    explicit UiMachine(std::vector<CaseTile> cases = {}, int width = 1920, int height = 1080);
+
+    // Handles one event; returns false (and changes nothing) when the current
+    // state has no transition for it.
+    bool handle(const UiEvent& event);
+
+    // Scene commands already applied, requests for the app (OpenCase,
+    // CloseCase, SaveSnapshot, RestoreSnapshot) to carry out: taken once.
+    std::vector<Command> takeCommands();
+
+    State state() const { return state_; }
+    Mode mode() const { return mode_; }
+    const Scene& scene() const { return scene_; }
+    Scene& scene() { return scene_; }
+    const std::vector<CaseTile>& cases() const { return cases_; }
+    void setCases(std::vector<CaseTile> cases);
+    int selectedCase() const { return selected_; }
+    const ScreenLayout& layout() const { return layout_; }
+    void resize(int width, int height);
+
+    // For the overlays.
+    struct Hold {
+        Role role = Role::Primary;
+        double seconds = 0.0;
+        bool fired = false;
+    };
+    const std::optional<Hold>& hold() const { return hold_; }
+    // 0..1 towards the hold's action, if the held role has one in this state.
+    std::optional<double> holdProgress() const;
+    const std::string& message() const { return message_; }  // error or last notice
+    double loadProgress() const { return progress_; }
+    int windowRamp() const { return rampIndex_; }   // 0 colour, 1 opacity
+    int cropAxis() const { return cropAxis_; }
+    bool focusDepth() const { return focusDepth_; }
+    // What the Option button does in the current mode, and the mode's values.
+    std::string optionLabel() const;
+    std::string modeValues() const;
+
+    // Index in transitions() of the row the last accepted event took.
+    int lastTransition() const { return lastTransition_; }
+    // How often each row was taken (replayed events count their Playback
+    // row and the Explore row they replay through).
+    const std::vector<int>& rowCounts() const { return rowCounts_; }
+
+    // The transition table, for tests and documentation.
+    struct Transition;
+    static const std::vector<Transition>& transitions();
+
+    // Implementation of the actions (public so that the table can name them).
+    struct Impl;
+
+private:
+    friend struct Impl;
+    void emit(Command command);
+    void applyParams(glm::dvec2 amount);
+    void applyMotion(glm::dvec3 translation, glm::dvec3 rotation, double dt);
+
+    State state_ = State::CaseSelect;
+    std::optional<State> redirect_;
+    int lastTransition_ = -1;
+    std::vector<int> rowCounts_;
+    Mode mode_ = Mode::Rotate;
+    Scene scene_;
+    bool hasScene_ = false;
+    std::vector<CaseTile> cases_;
+    int selected_ = 0;
+    ScreenLayout layout_;
+    std::vector<Command> out_;
+    std::optional<Hold> hold_;
+    glm::dvec2 rates_{0.0};
+    glm::dvec3 translation_{0.0}, rotation_{0.0};
+    glm::dvec2 stepCharge_{0.0};   // stepped axes (tiles, panes): time held past the threshold
+    glm::ivec2 stepSign_{0};
+    std::string message_;
+    double errorSeconds_ = 0.0;
+    double progress_ = 0.0;
+    bool playAfterLoad_ = false;
+    int rampIndex_ = 0;
+    int cropAxis_ = 0;
+    bool focusDepth_ = false;
+    enum class Drag { None, Rotate, Pan, ZoomRoll, Focus, Magnify, Slice, Params, Toolbar };
+    Drag drag_ = Drag::None;
+    Pane dragPane_ = Pane::Volume;
+    std::optional<Role> pointerHold_;
+};
+
+struct UiMachine::Transition {
+    State from;
+    EventKind on;
+    bool (*guard)(const UiMachine&, const UiEvent&);  // nullptr: always
+    void (*action)(UiMachine&, const UiEvent&);       // nullptr: nothing
+    State to;
+    const char* name;
+};
+
+} // namespace volfocus::ui

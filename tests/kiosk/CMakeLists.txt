@@ -1,0 +1,3 @@
+volfocus_add_test(UiTest pure
+  SOURCES UiMachineTest.cpp DeviceReachabilityTest.cpp SceneTextTest.cpp
+  LIBS volfocus::ui)

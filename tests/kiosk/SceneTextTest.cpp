@@ -1,0 +1,69 @@
+#include "UiTestSupport.h"
+#include "kiosk/ui/SceneText.h"
+
+#include <gtest/gtest.h>
+
+using namespace volfocus;
+using namespace volfocus::ui;
+using namespace volfocus::ui::test;
+
+TEST(SceneTextTest, ViewStateRoundTripsExactly) {
+    Scene s = loadedScene();
+    applyCommand(s, Command(CommandKind::Orbit, Pane::Volume, 0, glm::dvec3(0.3, -0.2, 0)));
+    applyCommand(s, Command(CommandKind::CycleMapping));
+    applyCommand(s, Command(CommandKind::AdjustMapping, Pane::Volume, 0, glm::dvec3(1.0 / 3.0, 0, 0)));
+    applyCommand(s, Command(CommandKind::CycleAttenuation));
+    applyCommand(s, Command(CommandKind::CycleHighlight));
+    applyCommand(s, Command(CommandKind::AdjustCrop, Pane::Volume, 2, glm::dvec3(0.1, -0.2, 0)));
+    applyCommand(s, Command(CommandKind::ToggleSliceLock));
+    applyCommand(s, Command(CommandKind::PanSlice, Pane::Coronal, 0, glm::dvec3(3, 4, 0)));
+    applyCommand(s, Command(CommandKind::SelectPane, Pane::Sagittal));
+    applyCommand(s, Command(CommandKind::ToggleMaximise));
+    Scene restored = loadedScene();
+    ASSERT_FALSE(sameView(s, restored));
+    auto r = applyViewState(restored, viewStateText(s), "view.txt");
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(viewStateText(restored), viewStateText(s));
+    EXPECT_EQ(restored.camera.orientation, s.camera.orientation);
+    EXPECT_EQ(restored.layout.maximised, Pane::Sagittal);
+}
+
+struct BadView {
+    const char* name;
+    const char* from;
+    const char* to;
+    const char* expected;
+};
+
+class SceneTextErrors : public testing::TestWithParam<BadView> {};
+
+TEST_P(SceneTextErrors, RefusedWithTheFileAndReasonAndSceneUnchanged) {
+    const Scene original = loadedScene();
+    std::string text = viewStateText(original);
+    const auto at = text.find(GetParam().from);
+    ASSERT_NE(at, std::string::npos) << GetParam().from;
+    text.replace(at, std::string(GetParam().from).size(), GetParam().to);
+    Scene s = loadedScene();
+    applyCommand(s, Command(CommandKind::CycleMapping));
+    const std::string before = viewStateText(s);
+    auto r = applyViewState(s, text, "state/view.txt");
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("state/view.txt"), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().message.find(GetParam().expected), std::string::npos) << r.error().message;
+    EXPECT_EQ(viewStateText(s), before);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SceneTextErrors,
+    testing::Values(BadView{"Magic", "volfocus-view 1", "volfocus-vue 1", "is not a view state"},
+                    BadView{"OtherCase", "case phantom", "case other", "\"other\""},
+                    BadView{"NotANumber", "colour 300", "colour abc", "not a finite number"},
+                    BadView{"Infinite", "colour 300", "colour inf", "not a finite number"},
+                    BadView{"Magnification", "mapping none 2.5", "mapping bifocal 0.5", "magnification"},
+                    BadView{"Mapping", "mapping none", "mapping swirl", "unknown mapping"},
+                    BadView{"FocusOutside", "focus 125", "focus 9999", "focus"},
+                    BadView{"Crop", "crop 0 0 0 1 1 1", "crop 0.5 0 0 0.2 1 1", "crop box"},
+                    BadView{"Pane", "layout 3 -1", "layout 7 -1", "pane numbers"},
+                    BadView{"Truncated", "crop 0 0 0 1 1 1", "crop 0 0", "needs 6 values"},
+                    BadView{"Twice", "render composite\n", "render composite\ncrop 0 0 0 1 1 1\n", "appears twice"}),
+    [](const auto& param) { return std::string(param.param.name); });
