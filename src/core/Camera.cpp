@@ -109,6 +109,30 @@ Ray pixelRay(const Camera& c, int width, int height, glm::dvec2 point) {
     return r;
 }
 
+std::optional<glm::dvec2> projectToScreen(const Camera& c, int width, int height, glm::dvec3 p) {
+    const CameraFrame f = cameraFrame(c);
+    const glm::dvec2 half = imagePlaneHalfExtent(c, width, height);
+    const glm::dvec3 v = p - f.eye;
+    const double depth = glm::dot(v, f.forward);
+    double sx = 0.0, sy = 0.0;
+    if (c.projection == Projection::Perspective) {
+        if (!(depth > 1e-9)) return std::nullopt;
+        sx = glm::dot(v, f.right) / depth / half.x;
+        sy = glm::dot(v, f.up) / depth / half.y;
+    } else {
+        sx = glm::dot(v, f.right) / half.x;
+        sy = glm::dot(v, f.up) / half.y;
+    }
+    return glm::dvec2((sx + 1.0) * 0.5 * width, (1.0 - sy) * 0.5 * height);
+}
+
+glm::dvec2 sliceScreenPoint(const SliceView& view, int width, int height, glm::dvec3 p) {
+    const SliceBasis b = sliceBasis(view.orientation);
+    const double pixelsPerMm = height / view.viewHeightMm;
+    const glm::dvec3 d = p - view.centreLps;
+    return {0.5 * width + glm::dot(d, b.right) * pixelsPerMm, 0.5 * height - glm::dot(d, b.up) * pixelsPerMm};
+}
+
 namespace {
 // Shoemake's arcball: a screen point on the unit sphere (or its rim).
 glm::dvec3 arcballPoint(glm::dvec2 p) {

@@ -14,6 +14,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <optional>
 #include <string>
 
 namespace volfocus {
@@ -61,6 +62,10 @@ double eyeDistanceMm(const Camera& camera);
 // Ray through the screen point (x, y) of a width x height image; (0, 0) is
 // the top-left corner of the top-left pixel, so pixel centres are at +0.5.
 Ray pixelRay(const Camera& camera, int width, int height, glm::dvec2 point);
+
+// The screen point (pixels, (0, 0) top-left) where a world point appears:
+// the inverse of pixelRay. Empty for points at or behind the eye.
+std::optional<glm::dvec2> projectToScreen(const Camera& camera, int width, int height, glm::dvec3 pointLps);
 
 // Half extents of the image plane at unit distance (perspective) or in mm
 // (orthographic): what the shader multiplies its normalized device
@@ -119,6 +124,10 @@ SliceView frameSlice(const VolumeGeometry& geometry, SliceOrientation orientatio
 
 // The patient point under screen point (x, y), pixel centres at +0.5.
 glm::dvec3 slicePoint(const SliceView& view, int width, int height, glm::dvec2 point);
+
+// The screen point of a patient point on a slice view (its component along
+// the slice normal is ignored): the inverse of slicePoint.
+glm::dvec2 sliceScreenPoint(const SliceView& view, int width, int height, glm::dvec3 pointLps);
 
 EdgeLetters sliceEdgeLetters(SliceOrientation orientation);
 

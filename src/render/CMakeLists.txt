@@ -26,6 +26,7 @@ add_library(volfocus_render
   SliceRenderer.cpp
   RenderTarget.cpp
   SceneSetup.cpp
+  Overlay.cpp
   ${VOLFOCUS_SHADER_CPP}
 )
 add_library(volfocus::render ALIAS volfocus_render)

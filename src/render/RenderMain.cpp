@@ -8,6 +8,7 @@
 #include "io/PngImage.h"
 #include "io/SnapshotFile.h"
 #include "render/EglContext.h"
+#include "render/Overlay.h"
 #include "render/RenderTarget.h"
 #include "render/SceneSetup.h"
 #include "render/SliceRenderer.h"
@@ -34,7 +35,9 @@ constexpr const char* kUsage =
     "                       [--mapping none|bifocal|fisheye|lens] [--magnification M]\n"
     "                       [--attenuation off|distance|viewpoint] [--power P] [--highlight]\n"
     "                       [--mip] [--step VOXELS] [--orthographic] [--turn DEGREES]\n"
-    "                       [--quality full|interactive]\n";
+    "                       [--quality full|interactive] [--overlays]\n"
+    "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
+    "then compares the picture without them.\n";
 
 struct Options {
     std::string phantom;
@@ -53,6 +56,7 @@ struct Options {
     bool orthographic = false;
     double turnDegrees = 0.0;
     Quality quality = Quality::Full;
+    bool overlays = false;
 };
 
 [[noreturn]] void fail(const std::string& message) {
@@ -115,6 +119,7 @@ Options parse(int argc, char** argv) {
         } else if (a == "--mip") o.mip = true;
         else if (a == "--step") o.step = number(a, value());
         else if (a == "--orthographic") o.orthographic = true;
+        else if (a == "--overlays") o.overlays = true;
         else if (a == "--turn") o.turnDegrees = number(a, value());
         else if (a == "--quality") {
             const std::string q = value();
@@ -207,6 +212,7 @@ int main(int argc, char** argv) {
     GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
     VolumeRenderer volumeRenderer = orFail(VolumeRenderer::create());
     SliceRenderer sliceRenderer = orFail(SliceRenderer::create());
+    OverlayRenderer overlayRenderer = orFail(OverlayRenderer::create());
 
     std::vector<Pane> panes;
     if (o.view == "quad") {
@@ -233,6 +239,7 @@ int main(int argc, char** argv) {
         RenderTarget target = orFail(RenderTarget::create(pane.width, pane.height));
         std::vector<double> times;
         std::optional<RgbaImage> paneReference;
+        std::vector<OverlayLine> overlay;
         if (pane.view == "3d") {
             VolumeRenderParams params;
             params.camera = camera;
@@ -253,6 +260,7 @@ int main(int argc, char** argv) {
                 times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
             }
             if (o.reference) paneReference = orFail(renderReferenceVolume(volume, params, pane.width, pane.height));
+            if (o.overlays && effects) overlay = focusBoxLines(camera, g, *effects, pane.width, pane.height);
         } else {
             SliceRenderParams params;
             const SliceOrientation orientation = pane.view == "axial"     ? SliceOrientation::Axial
@@ -274,8 +282,21 @@ int main(int argc, char** argv) {
             std::cout << pane.view << " edges: left " << letters.left << ", right " << letters.right << ", top "
                       << letters.top << ", bottom " << letters.bottom << "\n";
             if (o.reference) paneReference = orFail(renderReferenceSlice(volume, params, pane.width, pane.height));
+            if (o.overlays) {
+                overlay = sliceOverlayLines(params.view, g, effects, focusCentreLps(g, focus), pane.width, pane.height);
+            }
         }
-        const Image image = orFail(target.read());
+        Image image = orFail(target.read());
+        if (!overlay.empty()) {
+            // The error is measured on the picture itself, before the overlay.
+            if (paneReference) {
+                const ImageError e = orFail(compareImages(toRgbaImage(image), *paneReference));
+                std::cout << pane.view << " error before overlays: PSNR " << e.psnr << " dB\n";
+            }
+            orFail(overlayRenderer.draw(overlay, target));
+            image = orFail(target.read());
+            if (paneReference) paneReference = toRgbaImage(image);
+        }
         for (int y = 0; y < pane.height; ++y) {
             std::copy(image.row(y), image.row(y) + image.rowBytes(), out.row(pane.y + y) + pane.x * 4);
             if (paneReference) {

@@ -85,6 +85,7 @@ std::vector<ShaderVariant> allShaderVariants() {
     for (int bits = 0; bits < 4; ++bits) {
         v.push_back({"fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(bits & 1, bits & 2)});
     }
+    v.push_back({"overlay.vert.glsl", "overlay.frag.glsl", {}});
     return v;
 }
 

@@ -163,3 +163,30 @@ TEST(CameraTest, OrbitTurnsAboutTheWorldAxisThroughTheTarget) {
 
 } // namespace
 } // namespace volfocus
+
+namespace volfocus {
+namespace {
+
+TEST(CameraTest, ProjectionIsTheInverseOfThePixelRays) {
+    const VolumeGeometry g = makeAxisAlignedGeometry({30, 20, 10}, {1.0, 1.5, 3.0});
+    for (const Projection p : {Projection::Perspective, Projection::Orthographic}) {
+        const Camera c = zoom(trackball(frameVolume(g, p), {0.1, 0.0}, {0.4, 0.3}), 1.5);
+        for (const glm::dvec2 pixel : {glm::dvec2(3.5, 7.25), glm::dvec2(60.0, 1.0), glm::dvec2(32.0, 24.0)}) {
+            const Ray r = pixelRay(c, 64, 48, pixel);
+            const auto back = projectToScreen(c, 64, 48, r.origin + r.direction * 250.0);
+            ASSERT_TRUE(back.has_value());
+            EXPECT_NEAR(back->x, pixel.x, 1e-9);
+            EXPECT_NEAR(back->y, pixel.y, 1e-9);
+        }
+    }
+    const Camera c = frameVolume(g, Projection::Perspective);
+    EXPECT_FALSE(projectToScreen(c, 64, 48, cameraFrame(c).eye - cameraFrame(c).forward).has_value());
+    const SliceView v = frameSlice(g, SliceOrientation::Coronal, volumeCentreLps(g));
+    const glm::dvec3 p = slicePoint(v, 40, 30, {12.5, 3.5});
+    const glm::dvec2 s = sliceScreenPoint(v, 40, 30, p + sliceBasis(v.orientation).normal * 7.0);
+    EXPECT_NEAR(s.x, 12.5, 1e-9);
+    EXPECT_NEAR(s.y, 3.5, 1e-9);
+}
+
+} // namespace
+} // namespace volfocus

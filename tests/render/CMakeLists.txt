@@ -8,6 +8,7 @@ volfocus_add_test(RenderGLTest gl
     VolumeRendererGLTest.cpp
     SliceRendererGLTest.cpp
     TiltedPhantomGLTest.cpp
+    OverlayGLTest.cpp
     RenderTestSupport.cpp
   LIBS volfocus::render volfocus::io)
 
