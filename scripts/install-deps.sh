@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libgtest-dev libgmock-dev libbenchmark-dev
-  libglm-dev libpng-dev
+  libglm-dev libpng-dev libjpeg-dev
   libdcmtk-dev
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri glslang-tools
   libsdl2-dev libsdl2-ttf-dev fonts-dejavu-core libevdev-dev

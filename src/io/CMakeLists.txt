@@ -2,6 +2,7 @@
 # library). May use src/core; never GL, SDL or input.
 find_package(PNG REQUIRED)
 find_package(DCMTK REQUIRED)
+find_package(JPEG REQUIRED)
 
 add_library(volfocus_io
   CaseFile.cpp
@@ -11,6 +12,8 @@ add_library(volfocus_io
   DicomExport.cpp
   DicomImport.cpp
   DicomScan.cpp
+  ImageSet.cpp
+  JpegImage.cpp
   Json.cpp
   MappedFile.cpp
   PngImage.cpp
@@ -19,7 +22,7 @@ add_library(volfocus_io
   VolFile.cpp
 )
 add_library(volfocus::io ALIAS volfocus_io)
-target_link_libraries(volfocus_io PUBLIC volfocus::core PRIVATE PNG::PNG DCMTK::dcmdata DCMTK::dcmimgle DCMTK::dcmjpeg DCMTK::dcmjpls
+target_link_libraries(volfocus_io PUBLIC volfocus::core PRIVATE PNG::PNG JPEG::JPEG DCMTK::dcmdata DCMTK::dcmimgle DCMTK::dcmjpeg DCMTK::dcmjpls
   volfocus_warnings)
 
 add_executable(volfocus-import cli/ImportMain.cpp)

@@ -3,6 +3,7 @@ volfocus_add_test(IoTest pure
     CaseLibraryTest.cpp
     ChecksumTest.cpp
     DicomImportTest.cpp
+    ImageSetTest.cpp
     ImportCliTest.cpp
     JsonTest.cpp
     PngImageTest.cpp

@@ -283,3 +283,27 @@ TEST(ImportCliTest, AThesisVolFileBecomesACaseWithTheGivenSpacing) {
 
 } // namespace
 } // namespace volfocus
+
+namespace volfocus {
+namespace {
+
+TEST(ImportCliTest, ANumberedImageSetBecomesACase) {
+    TempDir dir;
+    for (int n = 0; n < 5; ++n) {
+        Image image = Image::blank(8, 6, 1);
+        for (auto& p : image.pixels) p = static_cast<std::uint8_t>(40 * n);
+        ASSERT_TRUE(writePng(dir / ("img_00" + std::to_string(n) + ".png"), image).ok());
+    }
+    const auto result =
+        runImport({"--json", "--spacing", "0.8,0.8,1.5", (dir / "img_002.png").string(), (dir / "case").string()}, dir);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    auto summary = parseJson(result.out, "stdout");
+    ASSERT_TRUE(summary.ok());
+    EXPECT_EQ(summary->find("dimensions")->dump(), "[8, 6, 5]\n");
+    EXPECT_EQ(summary->find("hu_range")->dump(), "[0, 160]\n");
+    EXPECT_EQ(summary->find("source")->find("kind")->asString(), "image-set");
+    EXPECT_EQ(summary->find("source")->find("files")->asNumber(), 5.0);
+}
+
+} // namespace
+} // namespace volfocus

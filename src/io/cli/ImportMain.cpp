@@ -2,6 +2,7 @@
 //
 //   volfocus-import [--series UID|NUMBER] [--json] [--force] SRC CASE_DIR
 //   volfocus-import [--spacing SX,SY,SZ] VOLUME.vol CASE_DIR   (the thesis' format)
+//   volfocus-import [--spacing SX,SY,SZ] IMAGE_000.png CASE_DIR  (a numbered set, 7.2.1)
 //   volfocus-import --list SRC
 //   volfocus-import --phantom tiny|small|full [--seed N] [--noise HU] CASE_DIR
 //   volfocus-import --phantom tiny|small|full --export-dicom DIR
@@ -16,6 +17,7 @@
 #include "io/DicomExport.h"
 #include "io/DicomImport.h"
 #include "io/DicomScan.h"
+#include "io/ImageSet.h"
 #include "io/VolFile.h"
 
 #include <charconv>
@@ -45,6 +47,7 @@ enum Exit : int {
 constexpr const char* kUsageText =
     "usage: volfocus-import [--series UID|NUMBER] [--json] [--force] [--max-memory-mb N] SRC CASE_DIR\n"
     "       volfocus-import [--spacing SX,SY,SZ] [--unsigned] VOLUME.vol CASE_DIR\n"
+    "       volfocus-import [--spacing SX,SY,SZ] IMAGE_000.png|.jpg CASE_DIR   (a numbered image set)\n"
     "       volfocus-import --list SRC\n"
     "       volfocus-import --phantom tiny|small|full [--seed N] [--noise HU] [--json] [--force] CASE_DIR\n"
     "       volfocus-import --phantom tiny|small|full [--seed N] [--noise HU] --export-dicom DIR\n"
@@ -237,6 +240,24 @@ int run(int argc, char** argv) {
         info.sourceKind = "vol";
         info.source = fs::absolute(source).lexically_normal().string();
         info.sourceFiles = 2;
+        info.warnings = read->warnings;
+        return writeAndReport(o.positional[1], read->volume, info, o);
+    }
+    if (!o.list && isImageSetFile(source)) {
+        ImageSetOptions options;
+        options.spacingGiven = o.spacing.has_value();
+        options.spacingMm = o.spacing.value_or(glm::dvec3(1.0));
+        options.maxBytes = o.maxMemoryMb << 20;
+        auto read = readImageSet(source, options);
+        if (!read) {
+            std::cerr << "volfocus-import: " << read.error().message << "\n";
+            return kDataError;
+        }
+        CaseInfo info;
+        info.seriesDescription = read->set.base + "*" + read->set.suffix;
+        info.sourceKind = "image-set";
+        info.source = fs::absolute(source).lexically_normal().string();
+        info.sourceFiles = read->set.last - read->set.first + 1;
         info.warnings = read->warnings;
         return writeAndReport(o.positional[1], read->volume, info, o);
     }
