@@ -6,6 +6,8 @@
 #include "io/DicomExport.h"
 #include "io/DicomScan.h"
 
+#include <dcmtk/dcmdata/dcddirif.h>
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -203,6 +205,100 @@ TEST(DicomImportTest, PhantomRoundTripsThroughADicomSeriesWithIdenticalVoxelsAnd
         for (int r = 0; r < 4; ++r)
             EXPECT_NEAR(imported->volume.geometry().voxelToLps[c][r], phantom->volume.geometry().voxelToLps[c][r],
                         1e-6);
+}
+
+// A CD: images in a sub-folder with short names, found through the DICOMDIR
+// (0004,1220), which also decides what belongs: a stray file is not read.
+TEST(DicomImportTest, ADicomDirLeadsToItsImages) {
+    TempDir dir;
+    CtaPhantomParams p = ctaPhantomParams(CtaPhantomSize::Tiny);
+    p.dimensions = {32, 32, 10};
+    p.extentMm = {230.0, 230.0, 60.0};
+    auto phantom = makeCtaPhantom(p);
+    ASSERT_TRUE(phantom.ok());
+    CaseInfo info;
+    info.modality = "CT";
+    info.patientId = "CD-1";
+    info.patientName = "CD^PATIENT";
+    info.studyDate = "20260102";
+    ASSERT_TRUE(writeDicomSeries(dir / "DICOM", phantom->volume, info).ok());
+    DicomDirInterface dicomdir;
+    dicomdir.enableInventMode(OFTrue);  // invent what the General Purpose profile needs
+    ASSERT_TRUE(dicomdir.createNewDicomDir(DicomDirInterface::AP_GeneralPurpose, (dir / "DICOMDIR").string().c_str())
+                    .good());
+    for (int k = 1; k <= 10; ++k) {
+        const std::string id = "DICOM/IM" + std::to_string(k);
+        ASSERT_TRUE(dicomdir.addDicomFile(id.c_str(), dir.path().string().c_str()).good()) << id;
+    }
+    ASSERT_TRUE(dicomdir.writeDicomDir().good());
+    std::filesystem::copy_file(dicomData("ts/1.dcm"), dir / "DICOM" / "STRAY");
+
+    auto scan = scanDicom(dir / "DICOMDIR");
+    ASSERT_TRUE(scan.ok()) << scan.error().message;
+    EXPECT_EQ(scan->filesExamined, 10);
+    ASSERT_EQ(scan->series.size(), 1u);
+    auto imported = importDicomSeries(scan->series.front());
+    ASSERT_TRUE(imported.ok()) << imported.error().message;
+    EXPECT_TRUE(std::ranges::equal(imported->volume.voxels(), phantom->volume.voxels()));
+}
+
+// An enhanced multi-frame CT: one file, frames in any order, geometry in
+// the functional groups (PS3.3 C.7.6.16).
+TEST(DicomImportTest, AMultiFrameImageIsSortedByItsPerFramePositions) {
+    TempDir dir;
+    CtaPhantomParams p = ctaPhantomParams(CtaPhantomSize::Tiny);
+    p.dimensions = {24, 20, 8};
+    p.extentMm = {230.0, 230.0, 60.0};
+    auto phantom = makeCtaPhantom(p);
+    ASSERT_TRUE(phantom.ok());
+    const Volume& v = phantom->volume;
+    const glm::ivec3 n = v.dimensions();
+    DcmFileFormat file;
+    DcmDataset& ds = *file.getDataset();
+    ds.putAndInsertString(DCM_SOPClassUID, UID_EnhancedCTImageStorage);
+    ds.putAndInsertString(DCM_SOPInstanceUID, "1.2.826.0.1.3680043.10.1234.500");
+    ds.putAndInsertString(DCM_SeriesInstanceUID, "1.2.826.0.1.3680043.10.1234.501");
+    ds.putAndInsertString(DCM_Modality, "CT");
+    ds.putAndInsertString(DCM_NumberOfFrames, std::to_string(n.z).c_str());
+    ds.putAndInsertUint16(DCM_Rows, static_cast<Uint16>(n.y));
+    ds.putAndInsertUint16(DCM_Columns, static_cast<Uint16>(n.x));
+    ds.putAndInsertUint16(DCM_SamplesPerPixel, 1);
+    ds.putAndInsertString(DCM_PhotometricInterpretation, "MONOCHROME2");
+    ds.putAndInsertUint16(DCM_BitsAllocated, 16);
+    ds.putAndInsertUint16(DCM_BitsStored, 16);
+    ds.putAndInsertUint16(DCM_HighBit, 15);
+    ds.putAndInsertUint16(DCM_PixelRepresentation, 1);
+    DcmItem* shared = nullptr;
+    ASSERT_TRUE(ds.findOrCreateSequenceItem(DCM_SharedFunctionalGroupsSequence, shared, 0).good());
+    DcmItem* item = nullptr;
+    shared->findOrCreateSequenceItem(DCM_PlaneOrientationSequence, item, 0);
+    item->putAndInsertString(DCM_ImageOrientationPatient, "1\\0\\0\\0\\1\\0");
+    shared->findOrCreateSequenceItem(DCM_PixelMeasuresSequence, item, 0);
+    item->putAndInsertString(DCM_PixelSpacing, format("{}\\{}", v.spacingMm().y, v.spacingMm().x).c_str());
+    shared->findOrCreateSequenceItem(DCM_PixelValueTransformationSequence, item, 0);
+    item->putAndInsertString(DCM_RescaleIntercept, "0");
+    item->putAndInsertString(DCM_RescaleSlope, "1");
+    // Frames stored top down: frame f holds slice n.z - 1 - f.
+    std::vector<Uint16> pixels;
+    for (int f = 0; f < n.z; ++f) {
+        const int k = n.z - 1 - f;
+        DcmItem* perFrame = nullptr;
+        ASSERT_TRUE(ds.findOrCreateSequenceItem(DCM_PerFrameFunctionalGroupsSequence, perFrame, f).good());
+        perFrame->findOrCreateSequenceItem(DCM_PlanePositionSequence, item, 0);
+        const glm::dvec3 pos(v.geometry().voxelToLps * glm::dvec4(0, 0, k, 1));
+        item->putAndInsertString(DCM_ImagePositionPatient, format("{}\\{}\\{}", pos.x, pos.y, pos.z).c_str());
+        for (int j = 0; j < n.y; ++j)
+            for (int i = 0; i < n.x; ++i) pixels.push_back(static_cast<Uint16>(v.at(i, j, k)));
+    }
+    ds.putAndInsertUint16Array(DCM_PixelData, pixels.data(), static_cast<unsigned long>(pixels.size()));
+    ASSERT_TRUE(file.saveFile((dir / "enhanced.dcm").string().c_str(), EXS_LittleEndianExplicit).good());
+
+    auto imported = importPath(dir / "enhanced.dcm");
+    ASSERT_TRUE(imported.ok()) << imported.error().message;
+    EXPECT_EQ(imported->volume.dimensions(), n);
+    EXPECT_FALSE(imported->info.resampled);
+    EXPECT_TRUE(std::ranges::equal(imported->volume.voxels(), v.voxels()));
+    EXPECT_NEAR(imported->volume.spacingMm().z, v.spacingMm().z, 1e-4);
 }
 
 // Series edited into the shapes a real archive produces.
