@@ -27,3 +27,6 @@ target_link_libraries(volfocus_io PUBLIC volfocus::core PRIVATE PNG::PNG JPEG::J
 
 add_executable(volfocus-import cli/ImportMain.cpp)
 target_link_libraries(volfocus-import PRIVATE volfocus::io volfocus_warnings)
+
+add_executable(volfocus-cases cli/CasesMain.cpp)
+target_link_libraries(volfocus-cases PRIVATE volfocus::io volfocus_warnings)

@@ -307,3 +307,46 @@ TEST(ImportCliTest, ANumberedImageSetBecomesACase) {
 
 } // namespace
 } // namespace volfocus
+
+namespace volfocus {
+namespace {
+
+TEST(ImportCliTest, CasesToolListsTheLibraryAndFlagsABrokenCase) {
+    TempDir lib;
+    ASSERT_EQ(runImport({"--phantom", "tiny", (lib / "phantom").string()}, lib).exitCode, 0);
+    ASSERT_EQ(runImport({dicomData("ts/1.dcm").string(), (lib / "slice").string()}, lib).exitCode, 0);
+    const std::string list = testing::quoted(VOLFOCUS_CASES_EXE) + " --cases " + testing::quoted(lib.path().string());
+    const auto run = [&](const std::string& extra) {
+        testing::CommandResult r;
+        FILE* pipe = ::popen((list + extra + " 2>/dev/null").c_str(), "r");
+        char buf[4096];
+        std::size_t n;
+        while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+        const int status = ::pclose(pipe);
+        r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        return r;
+    };
+    auto ok = run(" --verify");
+    EXPECT_EQ(ok.exitCode, 0);
+    EXPECT_TRUE(mentions(ok.out, "phantom\tPHANTOM^CTA")) << ok.out;
+    EXPECT_TRUE(mentions(ok.out, "slice\t")) << ok.out;
+
+    {
+        std::fstream f(lib / "slice" / "volume.raw", std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(4);
+        f.put('\x55');
+    }
+    EXPECT_EQ(run("").exitCode, 0);  // the quick listing checks sizes only
+    auto verified = run(" --verify --json");
+    EXPECT_EQ(verified.exitCode, 1);
+    auto doc = parseJson(verified.out, "stdout");
+    ASSERT_TRUE(doc.ok()) << verified.out;
+    const auto& cases = doc->find("cases")->asArray();
+    ASSERT_EQ(cases.size(), 2u);
+    EXPECT_FALSE(cases[0].find("broken")->asBool());
+    EXPECT_TRUE(cases[1].find("broken")->asBool());
+    EXPECT_TRUE(mentions(cases[1].find("problem")->asString(), "checksum"));
+}
+
+} // namespace
+} // namespace volfocus
