@@ -1,0 +1,213 @@
+#include "kiosk/Overlay.h"
+
+#include "core/Format.h"
+#include "render/ShaderProgram.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace volfocus::kiosk {
+
+extern const char* const kiosk_overlay_vert_glsl;
+extern const char* const kiosk_overlay_frag_glsl;
+
+namespace {
+constexpr int kTextCacheFrames = 120;
+}
+
+Result<Overlay> Overlay::create(const std::string& fontPath, const std::string& boldFontPath) {
+    if (!TTF_WasInit() && TTF_Init() != 0) return Error{volfocus::format("SDL_ttf does not start: {}.", TTF_GetError())};
+    Overlay o;
+    o.fontPath_ = fontPath;
+    o.boldPath_ = boldFontPath;
+    if (!o.font(20, false)) return Error{volfocus::format("Cannot open the font {}: {}.", fontPath, TTF_GetError())};
+    auto vs = render::compileShader(GL_VERTEX_SHADER, "kiosk-overlay.vert.glsl", kiosk_overlay_vert_glsl);
+    if (!vs) return vs.error();
+    auto fs = render::compileShader(GL_FRAGMENT_SHADER, "kiosk-overlay.frag.glsl", kiosk_overlay_frag_glsl);
+    if (!fs) return fs.error();
+    o.program_ = render::Program(glCreateProgram());
+    glAttachShader(o.program_.id(), vs->id());
+    glAttachShader(o.program_.id(), fs->id());
+    glBindAttribLocation(o.program_.id(), 0, "aPosition");
+    glBindAttribLocation(o.program_.id(), 1, "aTexCoord");
+    glLinkProgram(o.program_.id());
+    GLint linked = 0;
+    glGetProgramiv(o.program_.id(), GL_LINK_STATUS, &linked);
+    if (!linked) {
+        char log[1024] = {};
+        glGetProgramInfoLog(o.program_.id(), sizeof log, nullptr, log);
+        return Error{volfocus::format("The kiosk overlay shaders do not link: {}", log)};
+    }
+    o.viewportLoc_ = glGetUniformLocation(o.program_.id(), "uViewport");
+    o.colourLoc_ = glGetUniformLocation(o.program_.id(), "uColour");
+    o.texturedLoc_ = glGetUniformLocation(o.program_.id(), "uTextured");
+    o.textureLoc_ = glGetUniformLocation(o.program_.id(), "uTexture");
+    o.vao_ = render::makeVertexArray();
+    o.vbo_ = render::makeBuffer();
+    glBindVertexArray(o.vao_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, o.vbo_.id());
+    glBufferData(GL_ARRAY_BUFFER, sizeof(float) * 16, nullptr, GL_DYNAMIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
+                          reinterpret_cast<const void*>(2 * sizeof(float)));  // GL's offset-as-pointer convention
+    glBindVertexArray(0);
+    return o;
+}
+
+Overlay::Overlay(Overlay&& other) noexcept { *this = std::move(other); }
+
+Overlay& Overlay::operator=(Overlay&& other) noexcept {
+    if (this != &other) {
+        release();
+        program_ = std::move(other.program_);
+        vao_ = std::move(other.vao_);
+        vbo_ = std::move(other.vbo_);
+        viewportLoc_ = other.viewportLoc_;
+        colourLoc_ = other.colourLoc_;
+        texturedLoc_ = other.texturedLoc_;
+        textureLoc_ = other.textureLoc_;
+        fontPath_ = std::move(other.fontPath_);
+        boldPath_ = std::move(other.boldPath_);
+        fonts_ = std::exchange(other.fonts_, {});
+        texts_ = std::move(other.texts_);
+        frame_ = other.frame_;
+    }
+    return *this;
+}
+
+Overlay::~Overlay() { release(); }
+
+void Overlay::release() {
+    for (auto& [key, f] : fonts_) TTF_CloseFont(f);
+    fonts_.clear();
+}
+
+TTF_Font* Overlay::font(int px, bool bold) {
+    const auto key = std::make_pair(px, bold);
+    auto it = fonts_.find(key);
+    if (it != fonts_.end()) return it->second;
+    TTF_Font* f = TTF_OpenFont((bold ? boldPath_ : fontPath_).c_str(), px);
+    if (!f && bold) f = TTF_OpenFont(fontPath_.c_str(), px);
+    if (f) fonts_[key] = f;
+    return f;
+}
+
+Overlay::CachedText* Overlay::cached(const std::string& s, int px, bool bold) {
+    const auto key = std::make_tuple(s, px, bold);
+    auto it = texts_.find(key);
+    if (it != texts_.end()) {
+        it->second.lastFrame = frame_;
+        return &it->second;
+    }
+    TTF_Font* f = font(px, bold);
+    if (!f || s.empty()) return nullptr;
+    SDL_Surface* rendered = TTF_RenderUTF8_Blended(f, s.c_str(), SDL_Color{255, 255, 255, 255});
+    if (!rendered) return nullptr;
+    SDL_Surface* rgba = SDL_ConvertSurfaceFormat(rendered, SDL_PIXELFORMAT_ABGR8888, 0);
+    SDL_FreeSurface(rendered);
+    if (!rgba) return nullptr;
+    CachedText t;
+    t.texture = render::makeTexture();
+    t.width = rgba->w;
+    t.height = rgba->h;
+    t.lastFrame = frame_;
+    glBindTexture(GL_TEXTURE_2D, t.texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, rgba->pitch / 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba->w, rgba->h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba->pixels);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    SDL_FreeSurface(rgba);
+    return &texts_.emplace(key, std::move(t)).first->second;
+}
+
+void Overlay::begin(int width, int height) {
+    width_ = std::max(width, 1);
+    height_ = std::max(height, 1);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width_, height_);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glUseProgram(program_.id());
+    glUniform2f(viewportLoc_, static_cast<float>(width_), static_cast<float>(height_));
+    glUniform1i(textureLoc_, 0);
+    glBindVertexArray(vao_.id());
+}
+
+void Overlay::quad(const Rect& r, glm::vec4 colour, GLuint texture) {
+    const float x0 = static_cast<float>(r.x), y0 = static_cast<float>(r.y);
+    const float x1 = static_cast<float>(r.x + r.w), y1 = static_cast<float>(r.y + r.h);
+    const float v[16] = {x0, y0, 0, 0, x1, y0, 1, 0, x0, y1, 0, 1, x1, y1, 1, 1};
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
+    glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof v, v);
+    glUniform4f(colourLoc_, colour.r, colour.g, colour.b, colour.a);
+    glUniform1i(texturedLoc_, texture ? 1 : 0);
+    if (texture) {
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, texture);
+    }
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
+void Overlay::fill(const Rect& r, glm::vec4 colour) { quad(r, colour, 0); }
+
+void Overlay::outline(const Rect& r, glm::vec4 colour, double t) {
+    fill({r.x, r.y, r.w, t}, colour);
+    fill({r.x, r.y + r.h - t, r.w, t}, colour);
+    fill({r.x, r.y + t, t, r.h - 2 * t}, colour);
+    fill({r.x + r.w - t, r.y + t, t, r.h - 2 * t}, colour);
+}
+
+void Overlay::line(glm::dvec2 a, glm::dvec2 b, glm::vec4 colour, double t) {
+    // Axis-aligned lines are what the overlays need (slice axes); others are
+    // drawn as a run of small squares.
+    if (std::abs(a.x - b.x) < 0.5 || std::abs(a.y - b.y) < 0.5) {
+        const double x = std::min(a.x, b.x) - 0.5 * t * (std::abs(a.x - b.x) < 0.5);
+        const double y = std::min(a.y, b.y) - 0.5 * t * (std::abs(a.y - b.y) < 0.5);
+        fill({x, y, std::max(std::abs(a.x - b.x), t), std::max(std::abs(a.y - b.y), t)}, colour);
+        return;
+    }
+    const double length = glm::distance(a, b);
+    const int n = static_cast<int>(std::ceil(length / std::max(t, 1.0)));
+    for (int i = 0; i <= n; ++i) {
+        const glm::dvec2 p = a + (b - a) * (static_cast<double>(i) / n);
+        fill({p.x - 0.5 * t, p.y - 0.5 * t, t, t}, colour);
+    }
+}
+
+void Overlay::texture(GLuint tex, const Rect& r, glm::vec4 tint) { quad(r, tint, tex); }
+
+double Overlay::textWidth(const std::string& s, double px, bool bold) {
+    const CachedText* t = cached(s, std::max(6, static_cast<int>(std::lround(px))), bold);
+    return t ? t->width : 0.0;
+}
+
+double Overlay::text(const std::string& s, double x, double y, double px, glm::vec4 colour, Align align, bool bold,
+                     bool backdrop) {
+    const CachedText* t = cached(s, std::max(6, static_cast<int>(std::lround(px))), bold);
+    if (!t) return 0.0;
+    double left = x;
+    if (align == Align::Centre) left = x - 0.5 * t->width;
+    if (align == Align::Right) left = x - t->width;
+    const Rect r{std::round(left), std::round(y), double(t->width), double(t->height)};
+    if (backdrop) fill({r.x - 3, r.y, r.w + 6, r.h}, glm::vec4(0, 0, 0, 0.6f));
+    quad(r, colour, t->texture.id());
+    return t->width;
+}
+
+void Overlay::endFrame() {
+    ++frame_;
+    for (auto it = texts_.begin(); it != texts_.end();) {
+        it = frame_ - it->second.lastFrame > kTextCacheFrames ? texts_.erase(it) : std::next(it);
+    }
+}
+
+} // namespace volfocus::kiosk
