@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace volfocus {
 namespace {
@@ -110,6 +111,41 @@ TEST(DicomImportTest, TwelveBitPixelsAreMaskedAndSignExtendedAtHighBit) {
     // 42 words of the plain file have junk in bit 12: masking keeps them in range.
     const auto words = trailingWords(dicomData("12bit/12bitUnsigned.dcm"), u.size());
     EXPECT_GT(std::count_if(words.begin(), words.end(), [](std::uint16_t w) { return w > 0x0FFF; }), 0);
+}
+
+// Modality LUT and polarity: (0028,1052/1053) and MONOCHROME1, applied on a
+// copy of 1.dcm (MR, 12 bits unsigned).
+TEST(DicomImportTest, RescaleAndMonochrome1AreApplied) {
+    TempDir dir;
+    auto reference = importPath(dicomData("ts/1.dcm"));
+    ASSERT_TRUE(reference.ok());
+    const auto ref = reference->volume.voxels();
+    struct Row {
+        const char* what;
+        std::vector<std::pair<DcmTagKey, std::string>> edits;
+        std::function<int(int)> expected;
+        const char* warning;
+    };
+    const Row rows[] = {
+        {"rescale", {{DCM_RescaleSlope, "2"}, {DCM_RescaleIntercept, "-100"}}, [](int v) { return 2 * v - 100; }, ""},
+        {"MONOCHROME1", {{DCM_PhotometricInterpretation, "MONOCHROME1"}}, [](int v) { return 4095 - v; }, "inverted"},
+        {"overflow", {{DCM_RescaleSlope, "20"}, {DCM_RescaleIntercept, "0"}},
+         [](int v) { return std::min(20 * v, 32767); }, "clamped"},
+    };
+    for (const Row& row : rows) {
+        SCOPED_TRACE(row.what);
+        const auto file = dir / (std::string(row.what) + ".dcm");
+        std::filesystem::copy_file(dicomData("ts/1.dcm"), file);
+        for (const auto& [tag, value] : row.edits) testing::editDicom(file, tag, value);
+        auto imported = importPath(file);
+        ASSERT_TRUE(imported.ok()) << imported.error().message;
+        const auto v = imported->volume.voxels();
+        for (std::size_t p = 0; p < v.size(); ++p) ASSERT_EQ(v[p], row.expected(ref[p])) << "pixel " << p;
+        if (*row.warning) {
+            EXPECT_TRUE(std::any_of(imported->info.warnings.begin(), imported->info.warnings.end(),
+                                    [&](const std::string& w) { return mentions(w, row.warning); }));
+        }
+    }
 }
 
 // ../shared/data/dicom/phantom-tilt: 54 slices named I10 ... I540 (name

@@ -161,8 +161,9 @@ int writeAndReport(const fs::path& caseDir, const Volume& volume, const CaseInfo
         std::cout << summary.dump();
     } else {
         const glm::ivec3 n = volume.dimensions();
-        std::cerr << format("Wrote '{}': {} x {} x {} voxels, {} to {} HU{}.\n", caseDir.string(), n.x, n.y, n.z,
-                            volume.huRange().min, volume.huRange().max, info.resampled ? ", resampled" : "");
+        std::cerr << format("Wrote '{}': {} x {} x {} voxels, values {} to {}{}{}.\n", caseDir.string(), n.x, n.y,
+                            n.z, volume.huRange().min, volume.huRange().max, info.modality == "CT" ? " HU" : "",
+                            info.resampled ? ", resampled onto a regular grid" : "");
     }
     return kOk;
 }
