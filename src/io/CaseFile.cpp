@@ -132,10 +132,11 @@ Json caseJson(const Volume& volume, const CaseInfo& info, const std::string& che
 
 Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const CaseInfo& info,
                        const WriteCaseOptions& options) {
-    const fs::path target = fs::absolute(caseDir).lexically_normal();
+    std::error_code ec;
+    const fs::path target = fs::absolute(caseDir, ec).lexically_normal();
+    if (ec) return Error{format("Cannot write the case '{}': {}.", caseDir.string(), ec.message())};
     const fs::path name = target.filename().empty() ? target.parent_path().filename() : target.filename();
     const fs::path parent = target.filename().empty() ? target.parent_path().parent_path() : target.parent_path();
-    std::error_code ec;
     if (!fs::is_directory(parent, ec)) {
         return Error{format("Cannot write the case '{}': the folder '{}' does not exist.", caseDir.string(),
                             parent.string())};

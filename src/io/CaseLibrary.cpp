@@ -252,12 +252,14 @@ Result<std::vector<CaseSummary>> listCases(const fs::path& library, bool verifyC
     std::vector<CaseSummary> cases;
     fs::directory_iterator it(library, ec);
     if (ec) return Error{format("Cannot read the case library '{}': {}.", library.string(), ec.message())};
-    for (const auto& entry : it) {
-        const std::string name = entry.path().filename().string();
+    for (; it != fs::directory_iterator(); it.increment(ec)) {
+        if (ec) return Error{format("Cannot read the case library '{}': {}.", library.string(), ec.message())};
+        const std::string name = it->path().filename().string();
         std::error_code typeEc;
-        if (name.empty() || name[0] == '.' || !entry.is_directory(typeEc)) continue;
-        cases.push_back(summarizeCase(entry.path(), verifyChecksums));
+        if (name.empty() || name[0] == '.' || !it->is_directory(typeEc)) continue;
+        cases.push_back(summarizeCase(it->path(), verifyChecksums));
     }
+    if (ec) return Error{format("Cannot read the case library '{}': {}.", library.string(), ec.message())};
     std::sort(cases.begin(), cases.end(), [](const CaseSummary& a, const CaseSummary& b) { return a.id < b.id; });
     return cases;
 }
