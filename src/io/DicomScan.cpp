@@ -150,7 +150,14 @@ Result<std::vector<fs::path>> filesOfDicomDir(const fs::path& dicomdir, DcmDatas
             std::transform(lower.begin() + static_cast<std::ptrdiff_t>(base.string().size()), lower.end(),
                            lower.begin() + static_cast<std::ptrdiff_t>(base.string().size()),
                            [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-            if (fs::exists(lower, ec)) file = lower;
+            // A CD copied without its folders keeps the files beside the
+            // DICOMDIR under their last name.
+            const fs::path flat = base / file.filename();
+            if (fs::exists(lower, ec)) {
+                file = lower;
+            } else if (fs::exists(flat, ec)) {
+                file = flat;
+            }
         }
         files.push_back(file);
     }

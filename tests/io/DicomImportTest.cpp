@@ -220,6 +220,17 @@ TEST(DicomImportTest, TiltedPhantomIsSortedByPositionAndResampledOntoARegularGri
     }
 }
 
+// The tilt set's DIRFILE is a DICOMDIR whose records point into folders
+// (S21610\S2010\I420) that were flattened away: the files beside it are used.
+TEST(DicomImportTest, AFlattenedCdIsFoundThroughItsDicomDir) {
+    auto scan = scanDicom(dicomData("phantom-tilt/DIRFILE"));
+    ASSERT_TRUE(scan.ok()) << scan.error().message;
+    EXPECT_EQ(scan->filesExamined, 54);
+    ASSERT_EQ(scan->series.size(), 1u);
+    EXPECT_EQ(scan->series.front().frames.size(), 54u);
+    EXPECT_TRUE(scan->notes.empty());  // LICENSE is not listed, so not even looked at
+}
+
 TEST(DicomImportTest, PhantomRoundTripsThroughADicomSeriesWithIdenticalVoxelsAndGeometry) {
     TempDir dir;
     auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Small));
