@@ -6,8 +6,10 @@
 #include "io/Checksum.h"
 #include "io/Json.h"
 #include "io/MappedFile.h"
+#include "io/SnapshotFile.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 
@@ -279,6 +281,39 @@ Result<LoadedCase> loadCase(const fs::path& caseDir) {
     auto volume = Volume::wrap(summary.geometry, voxels, file);
     if (!volume) return Error{format("The case '{}' is broken: {}", summary.id, volume.error().message)};
     return LoadedCase{std::move(summary), std::move(volume).value()};
+}
+
+Result<fs::path> saveCaseSnapshot(const fs::path& caseDir, const std::string& name, const Snapshot& snapshot) {
+    const bool valid = !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+    });
+    if (!valid) {
+        return Error{format("'{}' cannot name a snapshot; use 1 to 64 letters, digits, '-' or '_'.", name)};
+    }
+    std::error_code ec;
+    if (!fs::is_regular_file(caseDir / kCaseJsonName, ec)) {
+        return Error{format("'{}' is not a case folder: it has no {}.", caseDir.string(), kCaseJsonName)};
+    }
+    const fs::path folder = caseDir / "snapshots";
+    fs::create_directory(folder, ec);
+    if (ec) return Error{format("Cannot create '{}': {}.", folder.string(), ec.message())};
+    const fs::path path = folder / (name + ".sna");
+    if (auto ok = writeSnapshotFile(path, snapshot); !ok) return ok.error();
+    fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+                              fs::perms::others_read, ec);
+    return path;
+}
+
+std::vector<std::string> listCaseSnapshots(const fs::path& caseDir) {
+    std::vector<std::string> names;
+    std::error_code ec;
+    fs::directory_iterator it(caseDir / "snapshots", ec);
+    for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+        if (it->path().extension() == ".sna" && it->path().filename().string()[0] != '.')
+            names.push_back(it->path().stem().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
 }
 
 } // namespace volfocus

@@ -57,4 +57,14 @@ struct LoadedCase {
 // Maps volume.raw, verifies its checksum and wraps it in a Volume.
 Result<LoadedCase> loadCase(const std::filesystem::path& caseDir);
 
+struct Snapshot;
+
+// Viewer states saved with a case (planning: "save a snapshot into the
+// case"), as thesis .sna files in CASE_DIR/snapshots/. Names are letters,
+// digits, '-' and '_' (at most 64), so a name can never leave the folder.
+Result<std::filesystem::path> saveCaseSnapshot(const std::filesystem::path& caseDir, const std::string& name,
+                                               const Snapshot& snapshot);
+// The saved names, sorted.
+std::vector<std::string> listCaseSnapshots(const std::filesystem::path& caseDir);
+
 } // namespace volfocus

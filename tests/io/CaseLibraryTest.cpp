@@ -4,6 +4,7 @@
 #include "core/AtomicFile.h"
 #include "core/CtaPhantom.h"
 #include "io/CaseFile.h"
+#include "io/SnapshotFile.h"
 
 #include <gtest/gtest.h>
 
@@ -151,6 +152,31 @@ TEST(CaseLibraryTest, BrokenCasesAreListedWithTheirReasonAndNeverLoaded) {
         EXPECT_TRUE(mentions(loaded.error().message, "The case 'case' is broken")) << loaded.error().message;
         EXPECT_TRUE(mentions(loaded.error().message, row.mentions)) << loaded.error().message;
     }
+}
+
+TEST(CaseLibraryTest, SnapshotsAreSavedIntoTheCaseAndLeaveItIntact) {
+    TempDir lib;
+    writePhantomCase(lib / "case");
+    Snapshot s;
+    s.effectsEnabled = true;
+    s.effects.mapping.kind = MappingKind::VolumeLens;
+    s.roi = {10, 20, 10, 20, 5, 9};
+    auto saved = saveCaseSnapshot(lib / "case", "before-clipping", s);
+    ASSERT_TRUE(saved.ok()) << saved.error().message;
+    ASSERT_TRUE(saveCaseSnapshot(lib / "case", "approach_2", s).ok());
+    EXPECT_EQ(listCaseSnapshots(lib / "case"), (std::vector<std::string>{"approach_2", "before-clipping"}));
+    auto read = readSnapshotFile(saved.value());
+    ASSERT_TRUE(read.ok());
+    EXPECT_EQ(read->snapshot.roi, s.roi);
+    EXPECT_EQ(read->snapshot.effects.mapping.kind, MappingKind::VolumeLens);
+    EXPECT_FALSE(summarizeCase(lib / "case", true).broken);
+
+    for (const char* bad : {"", "../escape", "a/b", "name with spaces"}) {
+        auto refused = saveCaseSnapshot(lib / "case", bad, s);
+        ASSERT_FALSE(refused.ok()) << bad;
+        EXPECT_TRUE(mentions(refused.error().message, "cannot name a snapshot"));
+    }
+    EXPECT_FALSE(saveCaseSnapshot(lib.path(), "x", s).ok());  // not a case folder
 }
 
 TEST(CaseLibraryTest, AMissingLibraryIsAnErrorNamingIt) {
