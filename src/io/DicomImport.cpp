@@ -130,15 +130,22 @@ Result<Layout> layoutFromGeometry(const DicomSeries& series, std::vector<std::st
         layout.normal = glm::normalize(glm::cross(layout.row, glm::normalize(first.columnDirection)));
         layout.column = glm::cross(layout.normal, layout.row);
         for (const DicomFrame& f : series.frames) {
-            const double dr = glm::length(glm::normalize(f.rowDirection) - layout.row);
-            const double dc = glm::length(glm::normalize(f.columnDirection) - layout.column);
-            if (dr > 2e-3 || dc > 2e-3) {
+            const double fr = glm::length(f.rowDirection);
+            const double fc = glm::length(f.columnDirection);
+            if (!(fr > 0.5 && fr < 1.5 && fc > 0.5 && fc < 1.5) || !std::isfinite(glm::dot(f.position, f.position))) {
+                return Error{format("{} has an Image Position or Orientation (Patient) (0020,0032/0037) that is not "
+                                    "a valid position and pair of unit vectors.",
+                                    describe(f))};
+            }
+            const double dr = glm::length(f.rowDirection / fr - layout.row);
+            const double dc = glm::length(f.columnDirection / fc - layout.column);
+            if (!(dr <= 2e-3 && dc <= 2e-3)) {
                 return Error{format("{} is oriented differently from {}; a series must have one slice "
                                     "orientation.",
                                     describe(f), describe(first))};
             }
-            if (std::abs(f.pixelSpacing[0] - first.pixelSpacing[0]) > 1e-4 * first.pixelSpacing[0] ||
-                std::abs(f.pixelSpacing[1] - first.pixelSpacing[1]) > 1e-4 * first.pixelSpacing[1]) {
+            if (!(std::abs(f.pixelSpacing[0] - first.pixelSpacing[0]) <= 1e-4 * first.pixelSpacing[0]) ||
+                !(std::abs(f.pixelSpacing[1] - first.pixelSpacing[1]) <= 1e-4 * first.pixelSpacing[1])) {
                 return Error{format("{} has a pixel spacing of {} \\ {} mm but {} has {} \\ {} mm; a series "
                                     "must have one pixel spacing.",
                                     describe(f), f.pixelSpacing[0], f.pixelSpacing[1], describe(first),
