@@ -785,8 +785,17 @@ Result<void> Kiosk::writeFrame(long frame) {
 void Kiosk::writeStatus(long frame) {
     std::string text = volfocus::format("frame {}\nstate {}\nmode {}\n", frame, toString(machine_.state()),
                                         toString(machine_.mode()));
-    if (machine_.state() == State::Explore || machine_.state() == State::Playback)
+    if (machine_.state() == State::Explore || machine_.state() == State::Playback) {
+        // Where the focus region is drawn in each pane, for pixel checks.
+        for (int p = 0; p < kPaneCount; ++p) {
+            const auto& rect = machine_.layout().panes[static_cast<std::size_t>(p)];
+            if (!rect) continue;
+            const FocusOnScreen f = focusOnScreen(machine_.scene(), static_cast<Pane>(p), *rect);
+            text += volfocus::format("focus-on-screen-{} {} {} {} {}\n", p, f.centre.x, f.centre.y, f.halfSize.x,
+                                     f.halfSize.y);
+        }
         text += viewStateText(machine_.scene());
+    }
     (void)writeFileAtomically(o_.status, text);
 }
 
@@ -900,6 +909,9 @@ int main(int argc, char** argv) {
     }
     std::signal(SIGTERM, onSignal);
     std::signal(SIGINT, onSignal);
+    // A kiosk takes the joystick whether or not its window has the focus
+    // (on KMS there is no window manager to give it).
+    SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
     if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_JOYSTICK | SDL_INIT_GAMECONTROLLER) != 0) {
         std::fprintf(stderr, "volfocus-kiosk: SDL does not start: %s.\n", SDL_GetError());
         return 1;

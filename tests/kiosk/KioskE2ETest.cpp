@@ -1,0 +1,266 @@
+// The real volfocus-kiosk binary on SDL's offscreen video driver (a GLES 3
+// context through EGL on Mesa llvmpipe), driven by virtual SDL joysticks
+// and recorded 3D-mouse streams; the test reads the state it reports after
+// every frame (--status) and the frames it writes (--frames-out).
+#include "core/AtomicFile.h"
+#include "io/PngImage.h"
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include <csignal>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace volfocus;
+
+namespace {
+
+const std::string kKiosk = VOLFOCUS_KIOSK_BINARY;
+const fs::path kData = fs::path(VOLFOCUS_SOURCE_DIR) / "tests/kiosk/data";
+
+fs::path freshDir(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("volfocus-e2e-" + name + "-" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+int runKiosk(const std::string& args, const fs::path& log) {
+    const std::string command = "SDL_VIDEODRIVER=offscreen " + kKiosk + " --windowed 320x240 --no-evdev " + args +
+                                " > " + log.string() + " 2>&1";
+    const int rc = std::system(command.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string slurp(const fs::path& p) {
+    auto text = readFile(p, 1 << 24);
+    return text ? *text : std::string();
+}
+
+// The --status file: "frame", "state", "mode" and the view-state lines.
+struct Status {
+    std::map<std::string, std::string> lines;
+    std::string view;  // from "volfocus-view 1" on
+
+    std::vector<double> values(const std::string& key) const {
+        std::vector<double> out;
+        auto it = lines.find(key);
+        if (it == lines.end()) return out;
+        std::istringstream in(it->second);
+        for (std::string w; in >> w;) out.push_back(std::strtod(w.c_str(), nullptr));
+        return out;
+    }
+    std::string word(const std::string& key) const {
+        auto it = lines.find(key);
+        if (it == lines.end()) return "";
+        return it->second.substr(0, it->second.find(' '));
+    }
+};
+
+Status readStatus(const fs::path& p) {
+    Status s;
+    const std::string text = slurp(p);
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        const auto space = line.find(' ');
+        if (space == std::string::npos) continue;
+        s.lines[line.substr(0, space)] = line.substr(space + 1);
+    }
+    const auto at = text.find("volfocus-view 1");
+    if (at != std::string::npos) s.view = text.substr(at);
+    return s;
+}
+
+std::string writeScript(const fs::path& dir, const std::string& text) {
+    const fs::path p = dir / "joystick.script";
+    std::ofstream(p) << text;
+    return p.string();
+}
+
+// Mean colour of a box of a frame.
+glm::dvec3 meanColour(const Image& image, int x0, int y0, int x1, int y1) {
+    glm::dvec3 sum(0.0);
+    int n = 0;
+    for (int y = std::max(0, y0); y < std::min(image.height, y1); ++y)
+        for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x) {
+            const std::uint8_t* p = image.row(y) + 4 * x;
+            sum += glm::dvec3(p[0], p[1], p[2]);
+            ++n;
+        }
+    return n ? sum / double(n) : sum;
+}
+
+// Spread of the green channel in a box: an opaque surface is flat, vessels
+// seen through a cleared skull are not.
+double greenSpread(const Image& image, int x0, int y0, int x1, int y1) {
+    double sum = 0, sum2 = 0;
+    int n = 0;
+    for (int y = std::max(0, y0); y < std::min(image.height, y1); ++y)
+        for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x) {
+            const double g = image.row(y)[4 * x + 1];
+            sum += g;
+            sum2 += g * g;
+            ++n;
+        }
+    if (n == 0) return 0;
+    const double mean = sum / n;
+    return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
+std::string frameName(long frame) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame-%05ld.png", frame);
+    return name;
+}
+
+// Taps of button b at time t ms (down for 100 ms).
+std::string tap(int t, int b) {
+    return std::to_string(t) + " button " + std::to_string(b) + " 1\n" + std::to_string(t + 100) + " button " +
+           std::to_string(b) + " 0\n";
+}
+
+// The state right after opening phantom-small, nothing touched.
+Status baseline() {
+    static const Status status = [] {
+        const fs::path dir = freshDir("baseline");
+        const std::string args = "--case phantom-small --frames 2 --frames-out " + (dir / "frames").string() +
+                                 " --status " + (dir / "status").string();
+        EXPECT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
+        return readStatus(dir / "status");
+    }();
+    return status;
+}
+
+} // namespace
+
+TEST(KioskE2ETest, VirtualJoystickDrivesEveryModeAndSurvivesUnplugging) {
+    const fs::path dir = freshDir("modes");
+    std::string script = "0 attach\n" + tap(100, 0);  // open the first case
+    int t = 600;
+    auto deflect = [&](int axis, int value, int ms) {
+        script += std::to_string(t) + " axis " + std::to_string(axis) + " " + std::to_string(value) + "\n";
+        script += std::to_string(t + ms) + " axis " + std::to_string(axis) + " 0\n";
+        t += ms + 100;
+    };
+    auto press = [&](int b) {
+        script += tap(t, b);
+        t += 250;
+    };
+    deflect(0, 20000, 400);  // rotate
+    press(1);                // MIP
+    press(0);                // -> focus move
+    deflect(0, 30000, 500);
+    press(0);                // -> focus size
+    deflect(1, -30000, 400); // stick forward: bigger
+    press(0);                // -> magnify
+    press(1);                // bifocal
+    deflect(1, -30000, 400);
+    // Unplugged and plugged back in mid-session.
+    script += std::to_string(t) + " detach\n" + std::to_string(t + 300) + " attach\n";
+    t += 600;
+    press(0);                // -> attenuate
+    press(1);                // distance linear
+    press(0);                // -> highlight
+    press(1);                // linear highlight
+    press(0);                // -> slice
+    press(1);                // unlock
+    deflect(1, -30000, 300);
+    press(0);                // -> window
+    deflect(0, 30000, 300);
+    press(0);                // -> crop
+    deflect(0, 30000, 300);
+    press(0);                // -> view
+    press(3);                // next pane (button 4)
+    press(0);                // -> snapshot
+    press(1);                // save snapshot
+    const int frames = t / 33 + 10;
+    const std::string args = "--joystick-script " + writeScript(dir, script) + " --status " + (dir / "status").string() +
+                             " --state-dir " + (dir / "state").string() + " --frames-out " + (dir / "frames").string() +
+                             " --frames " + std::to_string(frames);
+    ASSERT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
+    const Status s = readStatus(dir / "status");
+    ASSERT_EQ(s.word("state"), "explore") << slurp(dir / "status");
+    EXPECT_EQ(s.lines.at("mode"), "Snapshot");
+    EXPECT_EQ(s.word("render"), "mip");
+    EXPECT_EQ(s.word("mapping"), "bifocal");
+    EXPECT_GT(s.values("mapping")[1], 2.5) << "magnified with the stick";
+    EXPECT_EQ(s.word("attenuation"), "distance");
+    EXPECT_EQ(s.values("highlight")[0], 1.0);
+    const Status fresh = baseline();
+    EXPECT_GT(s.values("focus")[0], fresh.values("focus")[0] + 5.0) << "the focus moved to the patient's left";
+    EXPECT_GT(s.values("focus")[3], fresh.values("focus")[3] * 1.2) << "the focus grew";
+    const auto colour = s.values("colour");
+    EXPECT_GT(colour[0], 300.0) << "window centre moved";
+    EXPECT_GT(s.values("crop")[0], 0.0) << "crop after the joystick came back";
+    EXPECT_EQ(s.values("slices")[3], 0.0) << "slices unlocked";
+    EXPECT_EQ(s.values("layout")[0], 0.0) << "pane after 3D is axial";
+    EXPECT_TRUE(fs::exists(dir / "state/snapshots/phantom-small.view"));
+    const std::string log = slurp(dir / "log");
+    EXPECT_NE(log.find("was unplugged"), std::string::npos) << log;
+    EXPECT_TRUE(fs::exists(dir / "frames" / frameName(frames - 1)));
+}
+
+TEST(KioskE2ETest, HighlightColoursTheFocusAndAttenuationRevealsTheAneurysm) {
+    const fs::path dir = freshDir("pixels");
+    // Rotate -> ... -> Highlight is five taps of button 1; Attenuate is one back (button 3).
+    std::string script = "0 attach\n";
+    int t = 100;
+    for (int i = 0; i < 5; ++i, t += 250) script += tap(t, 0);
+    const int beforeHighlight = t / 33;         // frame showing the plain volume
+    script += tap(t + 200, 1);                  // highlight on (linear)
+    t += 700;
+    const int highlighted = t / 33;
+    script += tap(t, 2);                        // back to Attenuate
+    script += tap(t + 300, 1);                  // distance linear
+    script += tap(t + 600, 1);                  // quadratic
+    script += tap(t + 900, 1);                  // cubic
+    script += tap(t + 1200, 1);                 // viewpoint
+    t += 1800;
+    const int attenuated = t / 33;
+    const std::string args = "--case phantom-small --joystick-script " + writeScript(dir, script) + " --status " +
+                             (dir / "status").string() + " --frames-out " + (dir / "frames").string() + " --frames " +
+                             std::to_string(attenuated + 2);
+    ASSERT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
+    const Status s = readStatus(dir / "status");
+    ASSERT_EQ(s.word("attenuation"), "viewpoint") << slurp(dir / "status");
+    ASSERT_EQ(s.values("highlight")[0], 1.0);
+    const auto f = s.values("focus-on-screen-3");
+    ASSERT_EQ(f.size(), 4u);
+    const int x0 = int(f[0] - 0.5 * f[2]), x1 = int(f[0] + 0.5 * f[2]), y0 = int(f[1] - 0.5 * f[3]),
+              y1 = int(f[1] + 0.5 * f[3]);
+    auto frame = [&](int n) {
+        auto image = readPng(dir / "frames" / frameName(n), 4);
+        EXPECT_TRUE(image.ok()) << frameName(n);
+        return image.ok() ? *image : Image::blank(1, 1, 4);
+    };
+    const glm::dvec3 plain = meanColour(frame(beforeHighlight), x0, y0, x1, y1);
+    const glm::dvec3 green = meanColour(frame(highlighted), x0, y0, x1, y1);
+    const glm::dvec3 revealed = meanColour(frame(attenuated), x0, y0, x1, y1);
+    std::printf("focus box mean RGB: plain %.1f %.1f %.1f, highlighted %.1f %.1f %.1f, attenuated %.1f %.1f %.1f\n",
+                plain.r, plain.g, plain.b, green.r, green.g, green.b, revealed.r, revealed.g, revealed.b);
+    // Grey before; the highlight (eq. 5.5 towards green) takes red and blue away.
+    EXPECT_NEAR(plain.r, plain.g, 3.0);
+    EXPECT_GT(green.g - green.r, 10.0);
+    EXPECT_GT(green.g - green.b, 10.0);
+    // The skull in front is cleared: the focus box no longer shows a flat
+    // bone surface but the vessels and the aneurysm inside it.
+    const double flat = greenSpread(frame(highlighted), x0, y0, x1, y1);
+    const double inside = greenSpread(frame(attenuated), x0, y0, x1, y1);
+    std::printf("green spread in the focus box: highlighted %.1f, attenuated %.1f\n", flat, inside);
+    EXPECT_LT(flat, 8.0);
+    EXPECT_GT(inside, 2.5 * flat);
+    EXPECT_GT(inside, 10.0);
+    EXPECT_GT(glm::length(revealed - green), 10.0);
+}
