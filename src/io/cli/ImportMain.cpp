@@ -85,9 +85,8 @@ bool parseNumber(const std::string& text, T& value) {
 std::optional<std::string> parseArgs(int argc, char** argv, Options& o) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        const auto value = [&](const char* name) -> std::optional<std::string> {
+        const auto value = [&]() -> std::optional<std::string> {
             if (i + 1 >= argc) return std::nullopt;
-            (void)name;
             return std::string(argv[++i]);
         };
         if (a == "--help" || a == "-h") {
@@ -102,7 +101,7 @@ std::optional<std::string> parseArgs(int argc, char** argv, Options& o) {
             o.unsignedData = true;
         } else if (a == "--series" || a == "--phantom" || a == "--export-dicom" || a == "--seed" ||
                    a == "--noise" || a == "--max-memory-mb" || a == "--spacing") {
-            auto v = value(a.c_str());
+            auto v = value();
             if (!v) return format("{} needs a value.", a);
             if (a == "--series") o.series = *v;
             if (a == "--phantom") o.phantom = *v;
@@ -132,7 +131,7 @@ std::optional<std::string> parseArgs(int argc, char** argv, Options& o) {
             }
             if (a == "--max-memory-mb" && (!parseNumber(*v, o.maxMemoryMb) || o.maxMemoryMb == 0))
                 return format("--max-memory-mb takes a positive whole number, not '{}'.", *v);
-        } else if (a.size() > 1 && a[0] == '-' ) {
+        } else if (a.size() > 1 && a[0] == '-') {
             return format("unknown option '{}'.", a);
         } else {
             o.positional.push_back(a);
