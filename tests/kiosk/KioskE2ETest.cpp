@@ -264,3 +264,91 @@ TEST(KioskE2ETest, HighlightColoursTheFocusAndAttenuationRevealsTheAneurysm) {
     EXPECT_GT(inside, 10.0);
     EXPECT_GT(glm::length(revealed - green), 10.0);
 }
+
+TEST(KioskE2ETest, RecordedSpaceMouseStreamMovesTheFocusRegion) {
+    const fs::path dir = freshDir("spacemouse");
+    const std::string args = "--case phantom-small --evdev-replay " + (kData / "spacemouse-push-right.evdev").string() +
+                             " --status " + (dir / "status").string() + " --frames-out " + (dir / "frames").string() +
+                             " --frames 60";
+    ASSERT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
+    const Status s = readStatus(dir / "status");
+    const Status fresh = baseline();
+    ASSERT_EQ(s.word("state"), "explore");
+    // Held right for a second at full deflection (40 mm/s), seen from the
+    // front: toward the patient's left, along the volume's +x.
+    EXPECT_GT(s.values("focus")[0], fresh.values("focus")[0] + 25.0);
+    EXPECT_NEAR(s.values("focus")[1], fresh.values("focus")[1], 1e-6);
+    EXPECT_NEAR(s.values("focus")[2], fresh.values("focus")[2], 1e-6);
+    EXPECT_EQ(s.lines.at("camera"), fresh.lines.at("camera")) << "translation does not turn the volume";
+    // Slices follow the focus centre.
+    EXPECT_NE(s.values("slices")[0], fresh.values("slices")[0]);
+}
+
+TEST(KioskE2ETest, RecordedSessionPlaysBackToTheSameViewAndFrames) {
+    const fs::path dir = freshDir("session");
+    std::string script = "0 attach\n300 axis 0 25000\n800 axis 0 0\n" + tap(1000, 0) + tap(1300, 0) + tap(1600, 0) +
+                         tap(1900, 1) + "2200 axis 1 -30000\n2600 axis 1 0\n";
+    const std::string record = "--case phantom-small --joystick-script " + writeScript(dir, script) + " --record " +
+                               (dir / "session.txt").string() + " --status " + (dir / "status1").string() +
+                               " --frames-out " + (dir / "frames1").string() + " --frames 100";
+    ASSERT_EQ(runKiosk(record, dir / "log1"), 0) << slurp(dir / "log1");
+    const Status recorded = readStatus(dir / "status1");
+    ASSERT_EQ(recorded.word("mapping"), "bifocal") << slurp(dir / "status1");
+    const std::string play = "--play " + (dir / "session.txt").string() + " --status " + (dir / "status2").string() +
+                             " --frames-out " + (dir / "frames2").string();
+    ASSERT_EQ(runKiosk(play, dir / "log2"), 0) << slurp(dir / "log2");
+    const Status played = readStatus(dir / "status2");
+    EXPECT_EQ(played.lines.at("frame"), recorded.lines.at("frame")) << "frame for frame";
+    EXPECT_EQ(played.view, recorded.view);
+    // The last frames show the same picture.
+    auto a = readPng(dir / "frames1" / frameName(99), 4);
+    auto b = readPng(dir / "frames2" / frameName(99), 4);
+    ASSERT_TRUE(a.ok() && b.ok());
+    EXPECT_TRUE(a->pixels == b->pixels);
+}
+
+TEST(KioskE2ETest, RestartAfterAKillResumesTheSameCaseAndView) {
+    const fs::path dir = freshDir("restart");
+    std::string script = "0 attach\n" + tap(100, 0) + tap(600, 0) + tap(900, 0) + tap(1200, 0) + tap(1500, 1) +
+                         "1800 axis 1 -30000\n2200 axis 1 0\n";
+    const std::string scriptPath = writeScript(dir, script);
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        setenv("SDL_VIDEODRIVER", "offscreen", 1);
+        const std::string status = (dir / "status").string(), state = (dir / "state").string(),
+                          frames = (dir / "frames").string(), log = (dir / "log").string();
+        if (!freopen(log.c_str(), "w", stderr)) _exit(3);
+        execl(kKiosk.c_str(), kKiosk.c_str(), "--windowed", "320x240", "--no-evdev", "--joystick-script",
+              scriptPath.c_str(), "--state-dir", state.c_str(), "--status", status.c_str(), "--frames-out",
+              frames.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // Wait until it has shown the magnified case for a while (the view state
+    // is at most a second behind), then pull the plug.
+    bool shown = false;
+    for (int i = 0; i < 600 && !shown; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        const Status s = readStatus(dir / "status");
+        const auto frame = s.values("frame");
+        shown = !frame.empty() && frame[0] > 140 && s.word("mapping") == "bifocal";
+    }
+    kill(pid, SIGKILL);
+    int wstatus = 0;
+    waitpid(pid, &wstatus, 0);
+    ASSERT_TRUE(shown) << slurp(dir / "log");
+    const Status before = readStatus(dir / "status");
+    const std::string persisted = slurp(dir / "state/view-state.txt");
+    ASSERT_NE(persisted.find("bifocal"), std::string::npos) << persisted;
+
+    // Restarted with no case named: it comes back into the same case and view.
+    const auto start = std::chrono::steady_clock::now();
+    const std::string args = "--state-dir " + (dir / "state").string() + " --status " + (dir / "status2").string() +
+                             " --frames-out " + (dir / "frames2").string() + " --frames 2";
+    ASSERT_EQ(runKiosk(args, dir / "log2"), 0) << slurp(dir / "log2");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("restart to the resumed view (2 frames, 320x240, phantom-small): %.2f s\n", seconds);
+    const Status after = readStatus(dir / "status2");
+    EXPECT_EQ(after.word("state"), "explore") << slurp(dir / "log2");
+    EXPECT_EQ(after.view, before.view);
+}
