@@ -246,11 +246,6 @@ TEST(ImportCliTest, PhantomCasesCarryTheAneurysmAndRoundTripThroughDicom) {
     EXPECT_FALSE(via.find("resampled")->asBool());
 }
 
-} // namespace
-} // namespace volfocus
-
-namespace volfocus {
-namespace {
 
 TEST(ImportCliTest, AThesisVolFileBecomesACaseWithTheGivenSpacing) {
     TempDir dir;
@@ -281,11 +276,6 @@ TEST(ImportCliTest, AThesisVolFileBecomesACaseWithTheGivenSpacing) {
     expectNoCaseLeft(dir.path(), "c3");
 }
 
-} // namespace
-} // namespace volfocus
-
-namespace volfocus {
-namespace {
 
 TEST(ImportCliTest, ANumberedImageSetBecomesACase) {
     TempDir dir;
@@ -305,11 +295,6 @@ TEST(ImportCliTest, ANumberedImageSetBecomesACase) {
     EXPECT_EQ(summary->find("source")->find("files")->asNumber(), 5.0);
 }
 
-} // namespace
-} // namespace volfocus
-
-namespace volfocus {
-namespace {
 
 TEST(ImportCliTest, CasesToolListsTheLibraryAndFlagsABrokenCase) {
     TempDir lib;
