@@ -34,3 +34,9 @@ add_executable(volfocus-kiosk
 target_link_libraries(volfocus-kiosk PRIVATE
   volfocus::ui volfocus::input volfocus::render volfocus::io SDL2::SDL2 SDL2_ttf::SDL2_ttf volfocus_warnings)
 install(TARGETS volfocus-kiosk RUNTIME DESTINATION bin)
+
+# systemd integration: the service, its user and the udev rule for the input
+# devices (systemd/).
+install(FILES ${PROJECT_SOURCE_DIR}/systemd/volfocus-kiosk.service DESTINATION lib/systemd/system)
+install(FILES ${PROJECT_SOURCE_DIR}/systemd/volfocus.sysusers.conf DESTINATION lib/sysusers.d RENAME volfocus.conf)
+install(FILES ${PROJECT_SOURCE_DIR}/systemd/70-volfocus-input.rules DESTINATION lib/udev/rules.d)

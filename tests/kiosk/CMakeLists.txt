@@ -8,3 +8,9 @@ volfocus_add_test(KioskE2ETest e2e
   LIBS volfocus::io)
 target_compile_definitions(KioskE2ETest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>")
 add_dependencies(KioskE2ETest volfocus-kiosk)
+
+volfocus_add_test(SystemdUnitTest pure
+  SOURCES SystemdUnitTest.cpp
+  LIBS volfocus::core)
+target_compile_definitions(SystemdUnitTest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>")
+add_dependencies(SystemdUnitTest volfocus-kiosk)

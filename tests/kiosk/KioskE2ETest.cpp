@@ -19,6 +19,9 @@
 #include <thread>
 
 #include <csignal>
+#include <sys/socket.h>
+#include <sys/time.h>
+#include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -351,4 +354,78 @@ TEST(KioskE2ETest, RestartAfterAKillResumesTheSameCaseAndView) {
     const Status after = readStatus(dir / "status2");
     EXPECT_EQ(after.word("state"), "explore") << slurp(dir / "log2");
     EXPECT_EQ(after.view, before.view);
+}
+
+// What systemd sees (Type=notify): READY=1 after the first frame, WATCHDOG=1
+// from the loop, and on SIGTERM a clean end with STOPPING=1.
+TEST(KioskE2ETest, NotifiesSystemdAndStopsCleanlyOnSigterm) {
+    const fs::path dir = freshDir("notify");
+    const fs::path socketPath = dir / "notify.sock";
+    const int fd = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    ASSERT_GE(fd, 0);
+    sockaddr_un address{};
+    address.sun_family = AF_UNIX;
+    std::snprintf(address.sun_path, sizeof address.sun_path, "%s", socketPath.c_str());
+    ASSERT_EQ(bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);  // the sockets API's cast
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        setenv("SDL_VIDEODRIVER", "offscreen", 1);
+        setenv("NOTIFY_SOCKET", socketPath.c_str(), 1);
+        const std::string state = (dir / "state").string(), log = (dir / "log").string();
+        if (!freopen(log.c_str(), "w", stderr)) _exit(3);
+        execl(kKiosk.c_str(), kKiosk.c_str(), "--windowed", "320x240", "--no-evdev", "--kiosk", "--allow-root",
+              "--case", "phantom-tiny", "--state-dir", state.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    std::string received;
+    timeval timeout{0, 200'000};
+    setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+    // Two watchdog pings: the loop runs, and the case has had a second to open.
+    auto pings = [&] {
+        int n = 0;
+        for (auto at = received.find("WATCHDOG=1"); at != std::string::npos; at = received.find("WATCHDOG=1", at + 1)) ++n;
+        return n;
+    };
+    for (int i = 0; i < 300 && pings() < 2; ++i) {
+        char buffer[512];
+        const ssize_t n = recv(fd, buffer, sizeof buffer, 0);
+        if (n > 0) received.append(buffer, static_cast<std::size_t>(n)).append("\n");
+    }
+    kill(pid, SIGTERM);
+    int wstatus = 0;
+    waitpid(pid, &wstatus, 0);
+    for (int i = 0; i < 5; ++i) {
+        char buffer[512];
+        const ssize_t n = recv(fd, buffer, sizeof buffer, 0);
+        if (n > 0) received.append(buffer, static_cast<std::size_t>(n)).append("\n");
+    }
+    close(fd);
+    EXPECT_NE(received.find("READY=1"), std::string::npos) << received;
+    EXPECT_NE(received.find("WATCHDOG=1"), std::string::npos) << received;
+    EXPECT_NE(received.find("STOPPING=1"), std::string::npos) << received;
+    ASSERT_TRUE(WIFEXITED(wstatus)) << slurp(dir / "log");
+    EXPECT_EQ(WEXITSTATUS(wstatus), 0) << slurp(dir / "log");
+    // The view was written on the way out.
+    EXPECT_NE(slurp(dir / "state/view-state.txt").find("case phantom-tiny"), std::string::npos);
+}
+
+TEST(KioskE2ETest, KioskModeRefusesRootUnlessAllowed) {
+    if (geteuid() != 0) GTEST_SKIP() << "needs root to check the refusal";
+    const fs::path dir = freshDir("root");
+    EXPECT_EQ(runKiosk("--kiosk --frames 1", dir / "log"), 2);
+    EXPECT_NE(slurp(dir / "log").find("refusing to run as root"), std::string::npos) << slurp(dir / "log");
+    EXPECT_EQ(runKiosk("--kiosk --allow-root --frames 1 --frames-out " + (dir / "frames").string(), dir / "log2"), 0)
+        << slurp(dir / "log2");
+}
+
+TEST(KioskE2ETest, BadOptionsAndFilesAreRefusedWithTheirNames) {
+    const fs::path dir = freshDir("bad");
+    EXPECT_EQ(runKiosk("--windowed 10x10", dir / "log"), 2);
+    EXPECT_NE(slurp(dir / "log").find("\"10x10\""), std::string::npos) << slurp(dir / "log");
+    std::ofstream(dir / "bad.session") << "volfocus-session 1\ncase phantom-small\nview\nend\ntick -5\n";
+    EXPECT_EQ(runKiosk("--frames 1 --play " + (dir / "bad.session").string(), dir / "log2"), 1);
+    EXPECT_NE(slurp(dir / "log2").find("bad.session line 5"), std::string::npos) << slurp(dir / "log2");
+    EXPECT_EQ(runKiosk("--frames 1 --joystick-script " + (dir / "missing.script").string(), dir / "log3"), 1);
+    EXPECT_NE(slurp(dir / "log3").find("missing.script"), std::string::npos) << slurp(dir / "log3");
 }
