@@ -372,23 +372,40 @@ Result<long> decodeFile(const fs::path& path, const DicomPixelFormat& fmt, bool 
     return clamped;
 }
 
-// Bilinear sample of one source slice at (x, y) pixels; `outside` beyond it.
-double sampleSlice(const int16_t* slice, int columns, int rows, double x, double y, double outside) {
+// Adds `weight` times one row of bilinear samples of a source slice to
+// `acc`: output column i samples the slice at (i + ox, y), and `outside`
+// beyond its edges. ox and y are the same along the row, so the weights are
+// too, and the loop is a plain weighted sum.
+void accumulateRow(const int16_t* slice, int columns, int rows, double y, double ox, double weight, double outside,
+                   double* acc, int count) {
     constexpr double kEdge = 1e-6;
-    if (x < -kEdge || y < -kEdge || x > columns - 1 + kEdge || y > rows - 1 + kEdge) return outside;
-    x = std::clamp(x, 0.0, static_cast<double>(columns - 1));
+    if (y < -kEdge || y > rows - 1 + kEdge) {
+        for (int i = 0; i < count; ++i) acc[i] += weight * outside;
+        return;
+    }
     y = std::clamp(y, 0.0, static_cast<double>(rows - 1));
-    const int x0 = std::min(static_cast<int>(x), std::max(columns - 2, 0));
     const int y0 = std::min(static_cast<int>(y), std::max(rows - 2, 0));
-    const int x1 = std::min(x0 + 1, columns - 1);
     const int y1 = std::min(y0 + 1, rows - 1);
-    const double fx = x - x0;
     const double fy = y - y0;
-    const auto at = [&](int i, int j) {
-        return static_cast<double>(slice[static_cast<std::size_t>(j) * static_cast<std::size_t>(columns) +
-                                         static_cast<std::size_t>(i)]);
-    };
-    return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x1, y0)) + fy * ((1 - fx) * at(x0, y1) + fx * at(x1, y1));
+    const int16_t* r0 = slice + static_cast<std::size_t>(y0) * static_cast<std::size_t>(columns);
+    const int16_t* r1 = slice + static_cast<std::size_t>(y1) * static_cast<std::size_t>(columns);
+    // Columns whose x lies on the slice.
+    const int first = std::clamp(static_cast<int>(std::ceil(-kEdge - ox)), 0, count);
+    const int last = std::clamp(static_cast<int>(std::floor(columns - 1 + kEdge - ox)) + 1, first, count);
+    for (int i = 0; i < first; ++i) acc[i] += weight * outside;
+    for (int i = last; i < count; ++i) acc[i] += weight * outside;
+    const double shift = std::floor(ox);
+    const double fx = ox - shift;
+    const int base = static_cast<int>(shift);
+    const double w00 = weight * (1 - fx) * (1 - fy);
+    const double w10 = weight * fx * (1 - fy);
+    const double w01 = weight * (1 - fx) * fy;
+    const double w11 = weight * fx * fy;
+    for (int i = first; i < last; ++i) {
+        const int x0 = std::clamp(i + base, 0, columns - 1);
+        const int x1 = std::min(x0 + 1, columns - 1);
+        acc[i] += w00 * r0[x0] + w10 * r0[x1] + w01 * r1[x0] + w11 * r1[x1];
+    }
 }
 
 std::vector<int16_t> resampleStack(const Layout& layout, const std::vector<int16_t>& source) {
@@ -399,6 +416,7 @@ std::vector<int16_t> resampleStack(const Layout& layout, const std::vector<int16
     const double outside = static_cast<double>(*std::min_element(source.begin(), source.end()));
     std::vector<int16_t> voxels(static_cast<std::size_t>(out.x) * static_cast<std::size_t>(out.y) *
                                 static_cast<std::size_t>(out.z));
+    std::vector<double> acc(static_cast<std::size_t>(out.x));
     const double first = layout.planes.front().along;
     std::size_t m = 0;
     for (int k = 0; k < out.z; ++k) {
@@ -406,7 +424,10 @@ std::vector<int16_t> resampleStack(const Layout& layout, const std::vector<int16
         while (m + 2 < layout.planes.size() && layout.planes[m + 1].along <= along) ++m;
         const std::size_t m1 = std::min(m + 1, layout.planes.size() - 1);
         const double span = layout.planes[m1].along - layout.planes[m].along;
-        const double t = span > 0.0 ? std::clamp((along - layout.planes[m].along) / span, 0.0, 1.0) : 0.0;
+        double t = span > 0.0 ? std::clamp((along - layout.planes[m].along) / span, 0.0, 1.0) : 0.0;
+        // An output slice on a source slice (up to rounding) samples only it.
+        if (t < 1e-9) t = 0.0;
+        if (t > 1.0 - 1e-9) t = 1.0;
         const int16_t* a = source.data() + m * slicePixels;
         const int16_t* b = source.data() + m1 * slicePixels;
         const glm::dvec2 oa = layout.offsets[m];
@@ -414,12 +435,11 @@ std::vector<int16_t> resampleStack(const Layout& layout, const std::vector<int16
         int16_t* dst = voxels.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(out.x) *
                                            static_cast<std::size_t>(out.y);
         for (int j = 0; j < out.y; ++j) {
-            for (int i = 0; i < out.x; ++i) {
-                double v = sampleSlice(a, columns, rows, i + oa.x, j + oa.y, outside);
-                if (t > 0.0) v = (1 - t) * v + t * sampleSlice(b, columns, rows, i + ob.x, j + ob.y, outside);
-                dst[static_cast<std::size_t>(j) * static_cast<std::size_t>(out.x) + static_cast<std::size_t>(i)] =
-                    static_cast<int16_t>(std::lround(v));
-            }
+            std::fill(acc.begin(), acc.end(), 0.0);
+            if (t < 1.0) accumulateRow(a, columns, rows, j + oa.y, oa.x, 1.0 - t, outside, acc.data(), out.x);
+            if (t > 0.0) accumulateRow(b, columns, rows, j + ob.y, ob.x, t, outside, acc.data(), out.x);
+            int16_t* row = dst + static_cast<std::size_t>(j) * static_cast<std::size_t>(out.x);
+            for (int i = 0; i < out.x; ++i) row[i] = static_cast<int16_t>(std::lround(acc[static_cast<std::size_t>(i)]));
         }
     }
     return voxels;
