@@ -28,10 +28,9 @@ constexpr double kMaxMagnification = 1000.0;
 constexpr double kMaxDistortion = 1000.0;
 constexpr double kMaxLensTransition = 10.0;
 
-// Largest magnification >= 1 for which a focus half `half` at distance
-// `room` from the volume edge, with `context` of original context beside
-// it, leaves that context at least kMinContextScale of its size:
-//   room - m * half >= kMinContextScale * context.
+// Largest magnification >= 1 (and at most the one requested) for which a
+// focus half `half` at distance `room` from the volume edge leaves
+// `reserved` of that room free:  room - m * half >= reserved.
 // Eq. 5.3.1.1 has no such bound: its scale factor Delta'/Delta goes to zero
 // and then negative once mag * s passes the edge.
 double fittingMagnification(double requested, double room, double half, double reserved) {
@@ -181,6 +180,7 @@ Result<AxisMapping> makeAxisMapping(const MappingParams& params, AxisFocus focus
     case MappingKind::None:
         break;
     case MappingKind::Bifocal:
+        // The context beside the focus keeps kMinContextScale of its length.
         m.magnificationMinus = fittingMagnification(params.magnification, roomMinus, halfMinus,
                                                     kMinContextScale * m.focusMin);
         m.magnificationPlus = fittingMagnification(params.magnification, roomPlus, halfPlus,
@@ -194,13 +194,9 @@ Result<AxisMapping> makeAxisMapping(const MappingParams& params, AxisFocus focus
         // the faces stay fixed: m s (1 + trans) <= room.
         const double ring = 1.0 + params.lensTransition;
         m.magnificationMinus =
-            halfMinus > 0.0 ? std::clamp(params.magnification, 1.0,
-                                         std::max(1.0, roomMinus / (halfMinus * ring)))
-                            : params.magnification;
+            fittingMagnification(params.magnification, roomMinus, halfMinus * ring, 0.0);
         m.magnificationPlus =
-            halfPlus > 0.0 ? std::clamp(params.magnification, 1.0,
-                                        std::max(1.0, roomPlus / (halfPlus * ring)))
-                           : params.magnification;
+            fittingMagnification(params.magnification, roomPlus, halfPlus * ring, 0.0);
         m.lensMin = m.centre - m.magnificationMinus * halfMinus * ring;
         m.lensMax = m.centre + m.magnificationPlus * halfPlus * ring;
         break;
