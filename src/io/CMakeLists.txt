@@ -30,3 +30,6 @@ target_link_libraries(volfocus-import PRIVATE volfocus::io volfocus_warnings)
 
 add_executable(volfocus-cases cli/CasesMain.cpp)
 target_link_libraries(volfocus-cases PRIVATE volfocus::io volfocus_warnings)
+
+include(GNUInstallDirs)
+install(TARGETS volfocus-import volfocus-cases RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
