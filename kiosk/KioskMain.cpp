@@ -588,8 +588,8 @@ void Kiosk::drawColourEditor(const Rect& pane) {
     // window centre and width, shown over the volume view.
     Overlay& o = *overlay_;
     const ScreenLayout& l = machine_.layout();
-    const Rect box{pane.x + 0.05 * pane.w, pane.y + pane.h - 0.42 * pane.h, 0.9 * pane.w, 0.38 * pane.h};
-    o.fill(box, glm::vec4(0, 0, 0, 0.7f));
+    const Rect box{pane.x + 0.05 * pane.w, pane.y + pane.h - 0.3 * pane.h, 0.9 * pane.w, 0.28 * pane.h};
+    o.fill(box, glm::vec4(0, 0, 0, 0.55f));
     const double huMin = -1024, huMax = 3071;
     const TransferFunction& tf = machine_.scene().transfer;
     for (int ramp = 0; ramp < 2; ++ramp) {
@@ -600,8 +600,14 @@ void Kiosk::drawColourEditor(const Rect& pane) {
             const double hu = huMin + (huMax - huMin) * (i + 0.5) / n;
             const float v = static_cast<float>(rampValue(r, hu));
             const glm::vec4 c = ramp == 0 ? glm::vec4(v, v, v, 1) : glm::vec4(1, 1, 1, v);
-            if (ramp == 1 && ((i / 4) % 2 == 0)) o.fill({bar.x + bar.w * i / n, bar.y, bar.w / n + 1, bar.h}, glm::vec4(0.3f, 0.3f, 0.3f, 1));
-            o.fill({bar.x + bar.w * i / n, bar.y, bar.w / n + 1, bar.h}, c);
+            const Rect cell{bar.x + bar.w * i / n, bar.y, bar.w / n + 1, bar.h};
+            if (ramp == 1) {
+                // The usual checkerboard under transparency (fig. 7.15).
+                const glm::vec4 light(0.45f, 0.45f, 0.45f, 1), dark(0.2f, 0.2f, 0.2f, 1);
+                o.fill({cell.x, cell.y, cell.w, 0.5 * cell.h}, (i / 2) % 2 ? light : dark);
+                o.fill({cell.x, cell.y + 0.5 * cell.h, cell.w, 0.5 * cell.h}, (i / 2) % 2 ? dark : light);
+            }
+            o.fill(cell, c);
         }
         auto xOf = [&](double hu) { return bar.x + bar.w * (hu - huMin) / (huMax - huMin); };
         const bool editing = machine_.windowRamp() == ramp;
