@@ -231,9 +231,13 @@ TEST(DicomImportTest, AFlattenedCdIsFoundThroughItsDicomDir) {
     EXPECT_TRUE(scan->notes.empty());  // LICENSE is not listed, so not even looked at
 }
 
-TEST(DicomImportTest, PhantomRoundTripsThroughADicomSeriesWithIdenticalVoxelsAndGeometry) {
+// Small and full size (512 x 512 x 183, 96 MB: the end-to-end case of the
+// issue); the full one takes a few seconds.
+class PhantomRoundTripTest : public ::testing::TestWithParam<CtaPhantomSize> {};
+
+TEST_P(PhantomRoundTripTest, ThroughADicomSeriesWithIdenticalVoxelsAndGeometry) {
     TempDir dir;
-    auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Small));
+    auto phantom = makeCtaPhantom(ctaPhantomParams(GetParam()));
     ASSERT_TRUE(phantom.ok());
     CaseInfo info;
     info.patientName = "PHANTOM^CTA";
@@ -241,7 +245,7 @@ TEST(DicomImportTest, PhantomRoundTripsThroughADicomSeriesWithIdenticalVoxelsAnd
     info.modality = "CT";
     auto written = writeDicomSeries(dir / "series", phantom->volume, info);
     ASSERT_TRUE(written.ok()) << written.error().message;
-    EXPECT_EQ(written.value(), 96);
+    EXPECT_EQ(written.value(), phantom->volume.dimensions().z);
     auto imported = importPath(dir / "series");
     ASSERT_TRUE(imported.ok()) << imported.error().message;
     EXPECT_FALSE(imported->info.resampled);
@@ -253,6 +257,11 @@ TEST(DicomImportTest, PhantomRoundTripsThroughADicomSeriesWithIdenticalVoxelsAnd
             EXPECT_NEAR(imported->volume.geometry().voxelToLps[c][r], phantom->volume.geometry().voxelToLps[c][r],
                         1e-6);
 }
+
+INSTANTIATE_TEST_SUITE_P(Sizes, PhantomRoundTripTest, ::testing::Values(CtaPhantomSize::Small, CtaPhantomSize::Full),
+                         [](const ::testing::TestParamInfo<CtaPhantomSize>& size) {
+                             return size.param == CtaPhantomSize::Full ? std::string("Full") : std::string("Small");
+                         });
 
 // A CD: images in a sub-folder with short names, found through the DICOMDIR
 // (0004,1220), which also decides what belongs: a stray file is not read.
