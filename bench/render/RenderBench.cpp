@@ -59,11 +59,12 @@ std::vector<std::string> split(const std::string& s, char sep) {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-enum Group { PlainStep, EffectsStep, LutChoice, Switches, Limit, Interaction, Mip, GroupCount };
+enum Group { PlainStep, EffectsStep, LutChoice, Switches, Limit, Interaction, Mip, Neutral, GroupCount };
 const char* const kGroupNames[] = {"plain renderer, by step", "all effects, by step",
                                    "all effects, LUT format and size", "all effects, skipping / adaptive off",
                                    "limit: volume fetches only", "interaction levels (all effects)",
-                                   "MIP with bifocal mapping"};
+                                   "MIP with bifocal mapping",
+                                   "effects path, neutral parameters (same image as plain)"};
 
 struct Row {
     std::string caseName, size;
@@ -86,6 +87,7 @@ struct Config {
     LutFormat lutFormat = kDefaultEffectLutFormat;
     int lutSize = kDefaultEffectLutSize;
     int divisor = 1;
+    bool neutral = false;  // the effects shader with identity effects
 };
 
 double median(std::vector<double> v) {
@@ -106,6 +108,17 @@ double mappingErrorVoxels(const FocusContext& context, const EffectLut& lut, glm
                 const glm::dvec3 fromLut = evaluateFromLut(lut, x, 8).original;
                 worst = std::max(worst, glm::length((fromLut - exact) * glm::dvec3(dims)));
             }
+    // The LUT errs most at the mapping's knees, between texels: sweep each
+    // axis densely through the focus centre as well.
+    for (int a = 0; a < 3; ++a) {
+        for (int i = 0; i <= 20000; ++i) {
+            glm::dvec3 x(context.axes[0].centre, context.axes[1].centre, context.axes[2].centre);
+            x[a] = i / 20000.0;
+            const glm::dvec3 exact = evaluateEffects(context, x).original;
+            const glm::dvec3 fromLut = evaluateFromLut(lut, x, 8).original;
+            worst = std::max(worst, glm::length((fromLut - exact) * glm::dvec3(dims)));
+        }
+    }
     return worst;
 }
 
@@ -143,6 +156,13 @@ int main(int argc, char** argv) {
     EglContext context = orFail(EglContext::create());
     const std::string renderer = context.info().renderer + " (" + context.info().version + ")";
     std::cout << "GL renderer: " << renderer << "\n";
+    auto loadAverage = [] {
+        std::ifstream in("/proc/loadavg");
+        std::string one;
+        in >> one;
+        return one.empty() ? std::string("unknown") : one;
+    };
+    const std::string loadBefore = loadAverage();
 
     std::vector<Config> configs;
     for (double s : {0.25, 0.5, 1.0, 2.0}) configs.push_back({PlainStep, format("step {}", s), false, false, s});
@@ -172,6 +192,11 @@ int main(int argc, char** argv) {
         configs.push_back(c);
     }
     {
+        Config c{Neutral, "step 0.5"};
+        c.neutral = true;
+        configs.push_back(c);
+    }
+    {
         Config c{Mip, "MIP step 0.5"};
         c.mip = true;
         configs.push_back(c);
@@ -197,6 +222,7 @@ int main(int argc, char** argv) {
             fp.mapping.kind = MappingKind::Bifocal;
             fp.attenuation.mode = AttenuationMode::Viewpoint;
             fp.highlight.enabled = true;
+            const FocusContextParams neutral;
             FocusContextParams mipEffects;
             mipEffects.mapping.kind = MappingKind::Bifocal;
             auto paramsFor = [&](const Config& c, int frame) {
@@ -204,7 +230,8 @@ int main(int argc, char** argv) {
                 p.camera = orbit(camera0, {0.0, 0.0, 1.0}, frame * 3.0 * kPi / 180.0);
                 p.transfer = {{400.0, 1000.0}, {300.0, 300.0}};
                 if (c.effects || c.mip) {
-                    p.effects = orFail(focusContextForCamera(g, phantom.defaultFocus, c.mip ? mipEffects : fp, p.camera));
+                    const FocusContextParams& chosen = c.mip ? mipEffects : (c.neutral ? neutral : fp);
+                    p.effects = orFail(focusContextForCamera(g, phantom.defaultFocus, chosen, p.camera));
                 }
                 p.raycast.mode = c.mip ? CompositeMode::Mip : CompositeMode::Composite;
                 p.raycast.stepVoxels = c.step;
@@ -214,55 +241,73 @@ int main(int argc, char** argv) {
             // One reference per scene kind, for frame 0.
             std::map<int, RgbaImage> references;
             auto referenceFor = [&](const Config& c) -> const RgbaImage& {
-                const int key = c.mip ? 2 : (c.effects ? 1 : 0);
+                const int key = c.mip ? 2 : (c.effects && !c.neutral ? 1 : 0);
                 auto it = references.find(key);
                 if (it != references.end()) return it->second;
                 const auto start = std::chrono::steady_clock::now();
                 RgbaImage r = orFail(renderReferenceVolume(volume, paramsFor(c, 0), width, height, {referenceStep}));
                 std::cout << "  reference " << key << ": "
-                          << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+                          << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s" << std::endl;
                 orFail(writePng(std::filesystem::path(outDir) / format("{}-reference-{}.png", label, key), toImage(r)));
                 return references.emplace(key, std::move(r)).first->second;
             };
             RenderTarget target = orFail(RenderTarget::create(width, height));
             std::map<std::string, Image> firstFrames;
             std::vector<bench::PlotPoint> points;
+            // Round robin: every configuration renders frame f before any
+            // renders frame f + 1, so a load change on the machine (two cores,
+            // shared) hits all rows alike and the ratios stay fair.
+            std::vector<RenderTarget> smallTargets;
             for (const Config& c : configs) {
+                smallTargets.push_back(
+                    orFail(RenderTarget::create(std::max(1, width / c.divisor), std::max(1, height / c.divisor))));
+            }
+            auto draw = [&](std::size_t index, int frame) {
+                const Config& c = configs[index];
                 orFail(gpu.setEffectLutFormat(c.lutFormat, c.lutSize));
-                RenderTarget small = orFail(RenderTarget::create(std::max(1, width / c.divisor), std::max(1, height / c.divisor)));
                 GpuRaycastOptions options;
                 options.emptySpaceSkipping = c.skipping;
                 options.limitShader = c.limit;
-                auto draw = [&](int frame) {
-                    orFail(vr.render(gpu, paramsFor(c, frame), c.divisor > 1 ? small : target, options));
-                    if (c.divisor > 1) orFail(small.blitTo(target));
-                    glFinish();
-                };
-                draw(0);  // compiles the program, warms the caches
+                const RenderTarget& into = c.divisor > 1 ? smallTargets[index] : target;
+                orFail(vr.render(gpu, paramsFor(c, frame), into, options));
+                if (c.divisor > 1) orFail(smallTargets[index].blitTo(target));
+                glFinish();
+            };
+            std::vector<std::vector<double>> times(configs.size());
+            for (std::size_t i = 0; i < configs.size(); ++i) {
+                const Config& c = configs[i];
+                draw(i, 0);  // compiles the program, warms the caches
                 Image first = orFail(target.read());
-                std::vector<double> times;
-                for (int f = 0; f < frames; ++f) {
-                    const auto start = std::chrono::steady_clock::now();
-                    draw(f);
-                    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-                }
-                Row row{caseName, size, c.group, c.name, median(times)};
+                Row row{caseName, size, c.group, c.name};
                 if (!c.limit) {
                     const ImageError e = orFail(compareImages(toRgbaImage(first), referenceFor(c)));
                     row.rmse = e.rmse;
                     row.maxAbs = e.maxAbs;
                     row.psnr = e.psnr;
-                    points.push_back({row.ms, row.rmse, c.group});
                 }
-                if (c.effects && !c.limit) {
+                if (c.effects && !c.limit && !c.neutral) {
                     const VolumeRenderParams p0 = paramsFor(c, 0);
                     const EffectLut lut = orFail(buildEffectLut(*p0.effects, c.lutSize, c.lutFormat));
                     row.mappingVoxels = mappingErrorVoxels(*p0.effects, lut, g.dimensions);
                 }
-                std::cout << "  " << kGroupNames[c.group] << " / " << c.name << ": " << fixed(row.ms, 1) << " ms, PSNR "
-                          << fixed(row.psnr, 1) << " dB\n";
                 firstFrames.emplace(format("{}/{}", static_cast<int>(c.group), c.name), std::move(first));
                 rows.push_back(row);
+            }
+            for (int f = 0; f < frames; ++f) {
+                for (std::size_t i = 0; i < configs.size(); ++i) {
+                    const auto start = std::chrono::steady_clock::now();
+                    draw(i, f);
+                    times[i].push_back(
+                        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+                }
+                std::cout << "  frame " << f + 1 << " of " << frames << " done" << std::endl;
+            }
+            for (std::size_t i = 0; i < configs.size(); ++i) {
+                Row& row = rows[rows.size() - configs.size() + i];
+                row.ms = median(times[i]);
+                if (!configs[i].limit) points.push_back({row.ms, row.rmse, configs[i].group});
+                std::cout << "  " << kGroupNames[row.group] << " / " << row.config << ": " << fixed(row.ms, 1)
+                          << " ms, PSNR " << fixed(row.psnr, 1) << " dB" << std::endl;
             }
             bench::PlotRanges ranges{};
             const Image plot = bench::paretoPlot(points, 640, 400, ranges);
@@ -278,6 +323,7 @@ int main(int argc, char** argv) {
             const Row& interactive = find(Interaction, "1/2 pixels, step 1");
             const Row& noSkip = find(Switches, "no empty space skipping");
             const Row& limit = find(Limit, "limit, step 0.5");
+            const Row& neutralRow = find(Neutral, "step 0.5");
             const ImageError skipChange = orFail(compareImages(
                 toRgbaImage(firstFrames.at(format("{}/step 0.5", static_cast<int>(EffectsStep)))),
                 toRgbaImage(firstFrames.at(format("{}/no empty space skipping", static_cast<int>(Switches))))));
@@ -286,8 +332,11 @@ int main(int argc, char** argv) {
             summary << "### " << caseName << " phantom (" << g.dimensions.x << " x " << g.dimensions.y << " x "
                     << g.dimensions.z << "), " << size << "\n\n"
                     << "| measure | value | target |\n|---|---|---|\n"
-                    << "| all effects over the plain renderer, step 0.5 | " << fixed(100.0 * overhead, 1) << " % | <= 5 % "
+                    << "| all effects over the plain renderer, step 0.5 (more samples: attenuation opens the skull) | " << fixed(100.0 * overhead, 1) << " % | <= 5 % "
                     << (overhead <= 0.05 ? "(met)" : "(not met)") << " |\n"
+                    << "| effects path with neutral parameters over the plain renderer (equal samples) | "
+                    << fixed(100.0 * (neutralRow.ms / plain.ms - 1.0), 1) << " % | <= 5 % "
+                    << (neutralRow.ms <= 1.05 * plain.ms ? "(met)" : "(not met)") << " |\n"
                     << "| interaction level (1/2 pixels, step 1) speed-up over full quality | " << fixed(speedup, 2)
                     << "x at " << fixed(interactive.psnr, 1) << " dB | >= 5x at >= 30 dB "
                     << (speedup >= 5.0 && interactive.psnr >= 30.0 ? "(met)" : "(not met)") << " |\n"
@@ -328,6 +377,9 @@ int main(int argc, char** argv) {
           "vessels (colour window 400/1000 HU, opacity 300/300 HU); all effects = bifocal mapping (x2.5) around the "
           "aneurysm, viewpoint attenuation (power 8) and highlighting. Mapping error: largest distance, in voxels, "
           "between the point the LUT samples (8-bit subtexel filtering) and the exact one.\n\n"
+       << "Rows are measured round robin (frame f of every row before frame f + 1 of any) so that load on "
+          "the shared machine hits all rows alike; the 1-minute load average was "
+       << loadBefore << " at the start and " << loadAverage() << " at the end.\n\n"
        << summary.str() << "## All rows\n\n" << table.str();
     std::cout << "wrote " << outDir << "/report.md, results.csv and the Pareto plots\n";
     return 0;

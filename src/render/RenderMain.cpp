@@ -34,7 +34,7 @@ constexpr const char* kUsage =
     "                       [--reference] [--frames N]\n"
     "                       [--mapping none|bifocal|fisheye|lens] [--magnification M]\n"
     "                       [--attenuation off|distance|viewpoint] [--power P] [--highlight]\n"
-    "                       [--mip] [--step VOXELS] [--orthographic] [--turn DEGREES]\n"
+    "                       [--mip] [--step VOXELS] [--orthographic] [--turn DEGREES] [--zoom F]\n"
     "                       [--quality full|interactive] [--overlays]\n"
     "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
     "then compares the picture without them.\n";
@@ -55,6 +55,7 @@ struct Options {
     std::optional<double> step;
     bool orthographic = false;
     double turnDegrees = 0.0;
+    double zoom = 1.0;
     Quality quality = Quality::Full;
     bool overlays = false;
 };
@@ -121,6 +122,7 @@ Options parse(int argc, char** argv) {
         else if (a == "--orthographic") o.orthographic = true;
         else if (a == "--overlays") o.overlays = true;
         else if (a == "--turn") o.turnDegrees = number(a, value());
+        else if (a == "--zoom") o.zoom = number(a, value());
         else if (a == "--quality") {
             const std::string q = value();
             if (q == "full") o.quality = Quality::Full;
@@ -226,7 +228,7 @@ int main(int argc, char** argv) {
     }
 
     Camera camera = frameVolume(g, o.orthographic ? Projection::Orthographic : Projection::Perspective);
-    camera = orbit(camera, {0.0, 0.0, 1.0}, o.turnDegrees * 3.14159265358979323846 / 180.0);
+    camera = zoom(orbit(camera, {0.0, 0.0, 1.0}, o.turnDegrees * 3.14159265358979323846 / 180.0), o.zoom);
     const QualityLevel level = qualityLevel(o.quality);
     std::optional<FocusContext> effects;
     if (o.anyEffect) effects = orFail(focusContextForCamera(g, focus, o.effects, camera));
@@ -307,6 +309,9 @@ int main(int argc, char** argv) {
         std::cout << pane.view << ": " << pane.width << "x" << pane.height << ", median " << median(times)
                   << " ms over " << times.size() << " frames (" << toString(o.quality) << " quality)\n";
     }
+    // The 3D view is composited over black: the picture is opaque.
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) out.row(y)[x * 4 + 3] = 255;
     orFail(writePng(o.out, out));
     std::cout << "wrote " << o.out << "\n";
     if (anyReference) {
