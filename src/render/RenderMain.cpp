@@ -263,6 +263,9 @@ int main(int argc, char** argv) {
             }
             if (o.reference) paneReference = orFail(renderReferenceVolume(volume, params, pane.width, pane.height));
             if (o.overlays && effects) overlay = focusBoxLines(camera, g, *effects, pane.width, pane.height);
+            if (const auto c = projectToScreen(camera, pane.width, pane.height, focusCentreLps(g, focus))) {
+                std::cout << "3d: the focus centre is at pixel (" << c->x << ", " << c->y << ") of the pane\n";
+            }
         } else {
             SliceRenderParams params;
             const SliceOrientation orientation = pane.view == "axial"     ? SliceOrientation::Axial
