@@ -16,6 +16,7 @@
 //   --kiosk                production mode: refuses to run as root
 //   --allow-root           ... unless this is given (desks, tests)
 //   --status FILE          write the machine state and scene after every frame (tests)
+//   --timing               print frame time and input-to-swap latency medians at exit
 
 #include "core/AtomicFile.h"
 #include "core/CtaPhantom.h"
@@ -48,6 +49,7 @@
 #include <future>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 
@@ -69,7 +71,7 @@ struct Options {
     fs::path stateDir;
     fs::path record, play, framesOut, joystickScript, evdevReplay, status;
     bool evdev = true;
-    bool kioskMode = false, allowRoot = false;
+    bool kioskMode = false, allowRoot = false, timing = false;
     long frames = -1;
 };
 
@@ -111,6 +113,7 @@ std::optional<Options> parseOptions(int argc, char** argv) {
             }
         } else if (a == "--no-evdev") o.evdev = false;
         else if (a == "--kiosk") o.kioskMode = true;
+        else if (a == "--timing") o.timing = true;
         else if (a == "--allow-root") o.allowRoot = true;
         else {
             std::fprintf(stderr, "volfocus-kiosk: unknown option \"%s\" (see the comment at the top of KioskMain.cpp).\n",
@@ -219,7 +222,17 @@ private:
     std::string notice_;
     std::int64_t noticeUntilUs_ = 0;
     std::int64_t nowUs_ = 0;
+    // --timing: per frame the work time, and for frames that consumed
+    // input the time from the input's arrival to the end of the swap.
+    std::optional<std::int64_t> inputArrivalUs_;  // steady clock
+    std::vector<double> frameMs_, latencyMs_;
 };
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
 
 Result<void> Kiosk::setUp() {
     SDL_GL_GetDrawableSize(window_, &width_, &height_);
@@ -466,6 +479,7 @@ void Kiosk::driveJoystick(std::int64_t nowMs) {
 
 void Kiosk::frameInputs(std::int64_t nowUs) {
     std::vector<input::InputEvent> events;
+    const std::int64_t pollUs = steadyUs();
     SDL_PumpEvents();
     SDL_Event ev;
     while (SDL_PollEvent(&ev)) {
@@ -476,8 +490,19 @@ void Kiosk::frameInputs(std::int64_t nowUs) {
         }
         sdlInput_.translate(ev, nowUs, events, log_);
     }
-    if (hub_) hub_->poll(nowUs, events, log_);
-    if (evdevReplay_) evdevReplay_->poll(nowUs, events);
+    // SDL events are stamped when they are taken from the queue (a lower
+    // bound of their latency); evdev events carry the kernel's
+    // CLOCK_MONOTONIC time, which the hub's axis timeouts are measured on.
+    if (!events.empty()) inputArrivalUs_ = pollUs;
+    const std::size_t sdlCount = events.size();
+    if (hub_) hub_->poll(steadyUs(), events, log_);
+    for (std::size_t i = sdlCount; i < events.size(); ++i)
+        inputArrivalUs_ = std::min(inputArrivalUs_.value_or(events[i].timeUs), events[i].timeUs);
+    if (evdevReplay_) {
+        const std::size_t before = events.size();
+        evdevReplay_->poll(nowUs, events);
+        if (events.size() > before) inputArrivalUs_ = std::min(inputArrivalUs_.value_or(pollUs), pollUs);
+    }
     for (const auto& e : events) {
         if (e.type == input::InputType::DeviceAdded || e.type == input::InputType::DeviceRemoved) {
             notice_ = volfocus::format("{} {} {}.", input::toString(e.device), e.deviceId,
@@ -516,6 +541,14 @@ Result<void> Kiosk::renderPanes() {
     const Scene& scene = machine_.scene();
     const ScreenLayout& l = machine_.layout();
     const std::string sceneKey = viewStateText(scene);
+    std::string sliceKey;
+    {
+        std::istringstream lines(sceneKey);
+        for (std::string line; std::getline(lines, line);)
+            if (line.rfind("camera ", 0) != 0 && line.rfind("attenuation ", 0) != 0 && line.rfind("render ", 0) != 0 &&
+                line.rfind("crop ", 0) != 0)
+                sliceKey += line + "\n";
+    }
     std::optional<FocusContext> effects;
     if (anyEffect(scene)) {
         auto fc = render::focusContextForCamera(scene.geometry, scene.focus, scene.effects, scene.camera);
@@ -525,7 +558,13 @@ Result<void> Kiosk::renderPanes() {
     for (int p = 0; p < kPaneCount; ++p) {
         const auto& rect = l.panes[static_cast<std::size_t>(p)];
         if (!rect) continue;
-        const int w = std::max(1, static_cast<int>(rect->w)), h = std::max(1, static_cast<int>(rect->h));
+        // While the user moves, the 3D view drops to the interactive level
+        // (fewer pixels, larger step) and refines when input stops.
+        const bool coarse = static_cast<Pane>(p) == Pane::Volume && machine_.moving();
+        const render::QualityLevel quality =
+            render::qualityLevel(coarse ? render::Quality::Interactive : render::Quality::Full);
+        const int w = std::max(1, static_cast<int>(rect->w) / quality.pixelDivisor);
+        const int h = std::max(1, static_cast<int>(rect->h) / quality.pixelDivisor);
         auto it = targets_.find(p);
         if (it == targets_.end() || it->second.width() != w || it->second.height() != h) {
             auto t = render::RenderTarget::create(w, h);
@@ -534,8 +573,10 @@ Result<void> Kiosk::renderPanes() {
             it = targets_.emplace(p, std::move(t.value())).first;
             renderedKey_.erase(p);
         }
-        // Panes are re-rendered only when what they show changed.
-        const std::string key = volfocus::format("{}x{}\n", w, h) + sceneKey;
+        // Panes are re-rendered only when what they show changed; slices do
+        // not depend on the camera (nor on attenuation, which follows it).
+        const std::string key = volfocus::format("{}x{}\n", w, h) +
+                                (static_cast<Pane>(p) == Pane::Volume ? sceneKey : sliceKey);
         if (renderedKey_[p] == key) continue;
         if (auto r = gpu_->setTransferFunction(scene.transfer); !r) return r;
         if (auto r = gpu_->setEffects(effects); !r) return r;
@@ -546,7 +587,7 @@ Result<void> Kiosk::renderPanes() {
             params.effects = effects;
             params.raycast.mode = scene.compositeMode;
             params.raycast.crop = scene.crop;
-            params.raycast.stepVoxels = render::qualityLevel(render::Quality::Full).stepVoxels;
+            params.raycast.stepVoxels = quality.stepVoxels;
             if (auto r = volumeRenderer_->render(*gpu_, params, it->second); !r) return r;
         } else {
             SliceRenderParams params;
@@ -638,8 +679,10 @@ void Kiosk::drawExplore(const ScreenLayout& l) {
             glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(fbo));
             glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
             const GLint x0 = static_cast<GLint>(rect->x), y0 = static_cast<GLint>(height_ - rect->y - rect->h);
-            glBlitFramebuffer(0, 0, it->second.width(), it->second.height(), x0, y0, x0 + it->second.width(),
-                              y0 + it->second.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            const GLint w = static_cast<GLint>(rect->w), h = static_cast<GLint>(rect->h);
+            const bool scaled = it->second.width() != w || it->second.height() != h;
+            glBlitFramebuffer(0, 0, it->second.width(), it->second.height(), x0, y0, x0 + w, y0 + h,
+                              GL_COLOR_BUFFER_BIT, scaled ? GL_LINEAR : GL_NEAREST);
             o.begin(width_, height_);
         }
         // Slice axes: where the other views cut this one.
@@ -827,6 +870,8 @@ int Kiosk::run() {
     bool ready = false;
     std::int64_t lastWatchdogUs = -10'000'000;
     for (long frame = 0; !gStop; ++frame) {
+        const std::int64_t frameStartUs = steadyUs();
+        inputArrivalUs_.reset();
         nowUs_ = fixedClock ? frame * kFrameUs : steadyUs() - startUs;
         driveJoystick(nowUs_ / 1000);
         frameInputs(nowUs_);
@@ -872,6 +917,12 @@ int Kiosk::run() {
         }
         draw();
         SDL_GL_SwapWindow(window_);
+        if (o_.timing) {
+            glFinish();
+            const std::int64_t doneUs = steadyUs();
+            frameMs_.push_back(static_cast<double>(doneUs - frameStartUs) * 1e-3);
+            if (inputArrivalUs_) latencyMs_.push_back(static_cast<double>(doneUs - *inputArrivalUs_) * 1e-3);
+        }
         if (fixedClock) {
             if (auto r = writeFrame(frame); !r) {
                 std::fprintf(stderr, "volfocus-kiosk: %s\n", r.error().message.c_str());
@@ -900,6 +951,12 @@ int Kiosk::run() {
             std::fprintf(stderr, "volfocus-kiosk: %s\n", w.error().message.c_str());
     }
     if (!o_.framesOut.empty()) std::printf("Frames written to %s\n", o_.framesOut.string().c_str());
+    if (o_.timing) {
+        std::printf("%zu frames at %dx%d on %s: median frame %.1f ms; %zu frames with input: median input-to-swap "
+                    "%.1f ms\n",
+                    frameMs_.size(), width_, height_, gl_.renderer.c_str(), median(frameMs_), latencyMs_.size(),
+                    median(latencyMs_));
+    }
     return 0;
 }
 

@@ -589,6 +589,12 @@ void UiMachine::applyMotion(glm::dvec3 t, glm::dvec3 r, double dt) {
     }
 }
 
+bool UiMachine::moving() const {
+    return (state_ == State::Explore || state_ == State::Playback) &&
+           (rates_ != glm::dvec2(0.0) || translation_ != glm::dvec3(0.0) || rotation_ != glm::dvec3(0.0) ||
+            (drag_ != Drag::None && drag_ != Drag::Toolbar));
+}
+
 std::string UiMachine::optionLabel() const {
     const auto& fx = scene_.effects;
     switch (mode_) {

@@ -129,6 +129,9 @@ public:
     bool focusDepth() const { return focusDepth_; }
     // What the Option button does in the current mode, and the mode's values.
     std::string optionLabel() const;
+    // Something is being moved right now (stick deflected, puck pushed,
+    // mouse dragging): the renderer may draw coarser until it stops.
+    bool moving() const;
     std::string modeValues() const;
 
     // Index in transitions() of the row the last accepted event took.
