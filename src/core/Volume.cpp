@@ -67,6 +67,20 @@ Result<void> validateGeometry(const VolumeGeometry& g) {
     return success();
 }
 
+namespace {
+// Written so that it vectorizes (see CMakeLists.txt): the 96 MB of a
+// 512 x 512 x 183 case scan in a few milliseconds, where
+// std::minmax_element's branchy walk took about 200 ms of every case load.
+HuRange scanRange(std::span<const int16_t> v) {
+    int16_t lo = v[0], hi = v[0];
+    for (const int16_t x : v) {
+        lo = x < lo ? x : lo;
+        hi = x > hi ? x : hi;
+    }
+    return {lo, hi};
+}
+} // namespace
+
 Result<Volume> Volume::create(const VolumeGeometry& geometry, std::vector<int16_t> voxels) {
     auto owned = std::make_shared<std::vector<int16_t>>(std::move(voxels));
     std::span<const int16_t> view(*owned);
@@ -90,8 +104,7 @@ Result<Volume> Volume::wrap(const VolumeGeometry& geometry, std::span<const int1
 Volume::Volume(const VolumeGeometry& geometry, std::span<const int16_t> voxels,
                std::shared_ptr<const void> owner)
     : geometry_(geometry), owner_(std::move(owner)), voxels_(voxels) {
-    const auto [lo, hi] = std::minmax_element(voxels_.begin(), voxels_.end());
-    range_ = {*lo, *hi};
+    range_ = scanRange(voxels_);
 }
 
 std::size_t Volume::index(int i, int j, int k) const {
