@@ -10,6 +10,7 @@
 #include "core/EffectLut.h"
 #include "core/Format.h"
 #include "core/ReferenceRenderer.h"
+#include "io/CaseLibrary.h"
 #include "io/PngImage.h"
 #include "render/EglContext.h"
 #include "render/RenderTarget.h"
@@ -25,6 +26,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -205,8 +207,22 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     std::ostringstream summary;
     for (const std::string& caseName : split(cases, ',')) {
-        const CtaPhantom phantom = orFail(makeCtaPhantom(ctaPhantomParams(orFail(parseCtaPhantomSize(caseName)))));
-        const Volume& volume = phantom.volume;
+        // A phantom size, or the folder of a case (volfocus-import makes one
+        // of ../shared/data/dicom/phantom-tilt).
+        std::optional<CtaPhantom> phantomCase;
+        std::optional<LoadedCase> loadedCase;
+        FocusRegion focusRegion;
+        if (parseCtaPhantomSize(caseName).ok()) {
+            phantomCase = orFail(makeCtaPhantom(ctaPhantomParams(*parseCtaPhantomSize(caseName))));
+            focusRegion = phantomCase->defaultFocus;
+        } else {
+            loadedCase = orFail(loadCase(caseName));
+            focusRegion = loadedCase->summary.info.defaultFocus.value_or(
+                FocusRegion{0.5 * loadedCase->volume.geometry().extentMm(), glm::dvec3(15.0)});
+        }
+        const Volume& volume = phantomCase ? phantomCase->volume : loadedCase->volume;
+        const std::string shortName = std::filesystem::path(caseName).filename().string();
+        const std::string caseTitle = phantomCase ? caseName + " phantom" : "case " + shortName;
         const VolumeGeometry& g = volume.geometry();
         GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
         VolumeRenderer vr = orFail(VolumeRenderer::create());
@@ -214,7 +230,7 @@ int main(int argc, char** argv) {
             const auto x = size.find('x');
             if (x == std::string::npos) fail("sizes are WxH, such as 640x480.");
             const int width = std::atoi(size.substr(0, x).c_str()), height = std::atoi(size.substr(x + 1).c_str());
-            const std::string label = caseName + "-" + size;
+            const std::string label = shortName + "-" + size;
             std::cout << "case " << caseName << " (" << g.dimensions.x << "x" << g.dimensions.y << "x"
                       << g.dimensions.z << "), " << size << "\n";
             const Camera camera0 = zoom(frameVolume(g, Projection::Perspective), 1.3);
@@ -231,7 +247,7 @@ int main(int argc, char** argv) {
                 p.transfer = {{400.0, 1000.0}, {300.0, 300.0}};
                 if (c.effects || c.mip) {
                     const FocusContextParams& chosen = c.mip ? mipEffects : (c.neutral ? neutral : fp);
-                    p.effects = orFail(focusContextForCamera(g, phantom.defaultFocus, chosen, p.camera));
+                    p.effects = orFail(focusContextForCamera(g, focusRegion, chosen, p.camera));
                 }
                 p.raycast.mode = c.mip ? CompositeMode::Mip : CompositeMode::Composite;
                 p.raycast.stepVoxels = c.step;
@@ -278,7 +294,7 @@ int main(int argc, char** argv) {
                 const Config& c = configs[i];
                 draw(i, 0);  // compiles the program, warms the caches
                 Image first = orFail(target.read());
-                Row row{caseName, size, c.group, c.name};
+                Row row{shortName, size, c.group, c.name};
                 if (!c.limit) {
                     const ImageError e = orFail(compareImages(toRgbaImage(first), referenceFor(c)));
                     row.rmse = e.rmse;
@@ -315,7 +331,7 @@ int main(int argc, char** argv) {
 
             auto find = [&](Group gr, const std::string& name) -> const Row& {
                 for (const Row& r : rows)
-                    if (r.caseName == caseName && r.size == size && r.group == gr && r.config == name) return r;
+                    if (r.caseName == shortName && r.size == size && r.group == gr && r.config == name) return r;
                 fail("internal: row " + name + " missing");
             };
             const Row& plain = find(PlainStep, "step 0.5");
@@ -329,7 +345,7 @@ int main(int argc, char** argv) {
                 toRgbaImage(firstFrames.at(format("{}/no empty space skipping", static_cast<int>(Switches))))));
             const double overhead = full.ms / plain.ms - 1.0;
             const double speedup = full.ms / interactive.ms;
-            summary << "### " << caseName << " phantom (" << g.dimensions.x << " x " << g.dimensions.y << " x "
+            summary << "### " << caseTitle << " (" << g.dimensions.x << " x " << g.dimensions.y << " x "
                     << g.dimensions.z << "), " << size << "\n\n"
                     << "| measure | value | target |\n|---|---|---|\n"
                     << "| all effects over the plain renderer, step 0.5 (more samples: attenuation opens the skull) | " << fixed(100.0 * overhead, 1) << " % | <= 5 % "
