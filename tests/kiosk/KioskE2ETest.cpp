@@ -429,3 +429,17 @@ TEST(KioskE2ETest, BadOptionsAndFilesAreRefusedWithTheirNames) {
     EXPECT_EQ(runKiosk("--frames 1 --joystick-script " + (dir / "missing.script").string(), dir / "log3"), 1);
     EXPECT_NE(slurp(dir / "log3").find("missing.script"), std::string::npos) << slurp(dir / "log3");
 }
+
+TEST(KioskE2ETest, BundledDemoSessionPlaysHeadless) {
+    const fs::path dir = freshDir("demo");
+    const std::string args = "--play " + (fs::path(VOLFOCUS_SOURCE_DIR) / "kiosk/demo/demo-session.txt").string() +
+                             " --status " + (dir / "status").string() + " --frames-out " + (dir / "frames").string();
+    ASSERT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
+    const Status s = readStatus(dir / "status");
+    EXPECT_EQ(s.values("frame")[0], 419.0);
+    EXPECT_EQ(s.word("state"), "explore") << "the playback ended";
+    EXPECT_EQ(s.word("mapping"), "bifocal");
+    EXPECT_EQ(s.word("attenuation"), "viewpoint");
+    EXPECT_TRUE(fs::exists(dir / "frames" / frameName(419)));
+    EXPECT_NE(slurp(dir / "log").find("Frames written to"), std::string::npos);
+}
