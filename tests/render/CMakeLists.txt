@@ -16,3 +16,9 @@ volfocus_add_test(ShaderValidationTest pure
   SOURCES ShaderValidationTest.cpp
   LIBS volfocus::render)
 target_compile_definitions(ShaderValidationTest PRIVATE VOLFOCUS_GLSLANG="${VOLFOCUS_GLSLANG}")
+
+volfocus_add_test(RenderCliGLTest gl
+  SOURCES RenderCliGLTest.cpp RenderTestSupport.cpp
+  LIBS volfocus::render volfocus::io)
+target_compile_definitions(RenderCliGLTest PRIVATE VOLFOCUS_RENDER_CLI="$<TARGET_FILE:volfocus-render>")
+add_dependencies(RenderCliGLTest volfocus-render)

@@ -1,0 +1,84 @@
+// The volfocus-render command line, run as a user runs it.
+#include "RenderTestSupport.h"
+
+#include "io/SnapshotFile.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace volfocus::test {
+namespace {
+
+struct CliRun {
+    int exitCode = -1;
+    std::string output;
+};
+
+CliRun run(const std::string& arguments) {
+    const std::string command = std::string(VOLFOCUS_RENDER_CLI) + " " + arguments + " 2>&1";
+    CliRun r;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (pipe == nullptr) return r;
+    char buffer[512];
+    while (fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
+    const int status = pclose(pipe);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+TEST(RenderCliGLTest, RendersTheQuadViewAndReportsRendererTimeAndError) {
+    const auto out = outputDirectory() / "cli-quad.png";
+    std::filesystem::remove(out);
+    const CliRun r = run("--phantom tiny --view quad --size 96x64 --frames 1 --mapping bifocal --attenuation viewpoint "
+                      "--overlays --reference --out '" + out.string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("GL renderer: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("3d: 48x32, median "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("axial edges: left R, right L, top A, bottom P"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("error against the CPU reference: RMSE "), std::string::npos) << r.output;
+    auto image = readPng(out);
+    ASSERT_TRUE(image.ok()) << image.error().message;
+    EXPECT_EQ(image->width, 96);
+    EXPECT_EQ(image->height, 64);
+}
+
+TEST(RenderCliGLTest, AppliesASnapshot) {
+    Snapshot sna;
+    sna.layout = ViewLayout::Axial;
+    sna.rendering = RenderMode::Mip;
+    const auto snaPath = outputDirectory() / "cli.sna";
+    ASSERT_TRUE(writeSnapshotFile(snaPath, sna).ok());
+    const auto out = outputDirectory() / "cli-snapshot.png";
+    const CliRun r = run("--phantom tiny --snapshot '" + snaPath.string() + "' --size 40x40 --frames 1 --out '" +
+                      out.string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    // The snapshot's layout chose the axial view.
+    EXPECT_NE(r.output.find("axial: 40x40"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("3d:"), std::string::npos) << r.output;
+}
+
+TEST(RenderCliGLTest, BadInputGetsASentenceAndExitCodeOne) {
+    struct Case {
+        const char* arguments;
+        const char* message;
+    };
+    const Case cases[] = {
+        {"--phantom tiny --out x.png --view diagonal", "--view is 3d, axial, coronal, sagittal or quad"},
+        {"--phantom tiny --out x.png --size 10", "--size takes WxH"},
+        {"--phantom tiny --view 3d", "--out FILE.png is required"},
+        {"--case /nonexistent/case --out x.png", "/nonexistent/case"},
+        {"--phantom huge --out x.png", "huge"},
+        {"--phantom tiny --case /tmp --out x.png", "give one of --case DIR and --phantom SIZE"},
+    };
+    for (const Case& c : cases) {
+        const CliRun r = run(c.arguments);
+        EXPECT_EQ(r.exitCode, 1) << c.arguments << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
+    }
+}
+
+} // namespace
+} // namespace volfocus::test
