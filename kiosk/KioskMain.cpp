@@ -917,7 +917,7 @@ int Kiosk::run() {
         }
         draw();
         SDL_GL_SwapWindow(window_);
-        if (o_.timing) {
+        if (o_.timing && (machine_.state() == State::Explore || machine_.state() == State::Playback)) {
             glFinish();
             const std::int64_t doneUs = steadyUs();
             frameMs_.push_back(static_cast<double>(doneUs - frameStartUs) * 1e-3);
@@ -952,8 +952,8 @@ int Kiosk::run() {
     }
     if (!o_.framesOut.empty()) std::printf("Frames written to %s\n", o_.framesOut.string().c_str());
     if (o_.timing) {
-        std::printf("%zu frames at %dx%d on %s: median frame %.1f ms; %zu frames with input: median input-to-swap "
-                    "%.1f ms\n",
+        std::printf("%zu frames showing the case at %dx%d on %s: median frame %.1f ms; %zu frames with new input: "
+                    "median input-to-swap %.1f ms\n",
                     frameMs_.size(), width_, height_, gl_.renderer.c_str(), median(frameMs_), latencyMs_.size(),
                     median(latencyMs_));
     }
