@@ -63,6 +63,37 @@ void uploadRgba(GLuint texture, LutFormat format, const std::vector<glm::vec4>& 
     lutParameters();
 }
 
+bool sameMapping(const AxisMapping& a, const AxisMapping& b) {
+    return a.kind == b.kind && a.centre == b.centre && a.focusMin == b.focusMin && a.focusMax == b.focusMax &&
+           a.displayedMin == b.displayedMin && a.displayedMax == b.displayedMax &&
+           a.magnificationMinus == b.magnificationMinus && a.magnificationPlus == b.magnificationPlus &&
+           a.distortion == b.distortion && a.lensMin == b.lensMin && a.lensMax == b.lensMax;
+}
+
+// Everything of a FocusContext but the gaze. (core's structs have no
+// operator==; a field added there must be added here.)
+bool sameExceptGaze(const FocusContext& a, const FocusContext& b) {
+    const FocusContextParams& p = a.params;
+    const FocusContextParams& q = b.params;
+    if (p.mapping.kind != q.mapping.kind || p.mapping.magnification != q.mapping.magnification ||
+        p.mapping.distortion != q.mapping.distortion || p.mapping.lensTransition != q.mapping.lensTransition) {
+        return false;
+    }
+    if (p.attenuation.mode != q.attenuation.mode || p.attenuation.function != q.attenuation.function ||
+        p.attenuation.viewpointPower != q.attenuation.viewpointPower ||
+        p.attenuation.regionFraction != q.attenuation.regionFraction) {
+        return false;
+    }
+    if (p.highlight.enabled != q.highlight.enabled || p.highlight.function != q.highlight.function ||
+        p.highlight.restrictToFocus != q.highlight.restrictToFocus || p.highlight.colour != q.highlight.colour) {
+        return false;
+    }
+    for (int i = 0; i < 3; ++i) {
+        if (!sameMapping(a.axes[i], b.axes[i])) return false;
+    }
+    return true;
+}
+
 } // namespace
 
 Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, GpuVolumeOptions options) {
@@ -136,11 +167,21 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
 Result<void> GpuVolume::setEffects(const std::optional<FocusContext>& effects) {
     hasEffects_ = effects.has_value();
     if (!effects) return success();
-    // Building 3 x N texels costs microseconds (6.8: "a negligible impact"),
-    // less than comparing every parameter and the gaze would save.
-    auto lut = buildEffectLut(*effects, effectLutSize_, effectFormat_);
-    if (!lut) return lut.error();
-    effectLut_ = std::move(*lut);
+    const bool sameStorage = effectLut_.size == effectLutSize_ && effectLut_.format == effectFormat_;
+    if (sameStorage && lastEffects_ && sameExceptGaze(*lastEffects_, *effects)) {
+        if (lastEffects_->gaze == effects->gaze) return success();
+        // A camera turn: only viewpoint attenuation depends on the gaze.
+        lastEffects_->gaze = effects->gaze;
+        if (effects->params.attenuation.mode != AttenuationMode::Viewpoint) return success();
+        refreshAttenuation(effectLut_, *effects);
+        ++attenuationRefreshes_;
+    } else {
+        auto lut = buildEffectLut(*effects, effectLutSize_, effectFormat_);
+        if (!lut) return lut.error();
+        effectLut_ = std::move(*lut);
+        lastEffects_ = effects;
+        ++effectLutBuilds_;
+    }
     for (int a = 0; a < 3; ++a) {
         uploadRgba(effectTextures_[a].id(), effectFormat_, effectLut_.texels[a], effectLut_.scale[a],
                    effectLut_.bias[a]);

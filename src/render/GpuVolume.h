@@ -63,6 +63,11 @@ public:
     int effectLutSize() const { return effectLutSize_; }
     const EffectLut& effectLut() const { return effectLut_; }
     bool hasEffects() const { return hasEffects_; }
+    // How often the effect LUTs were built whole, and how often only their
+    // attenuation channel was refreshed (a camera turn under viewpoint
+    // attenuation): what the tests check "rebuilt only when changed" by.
+    int effectLutBuilds() const { return effectLutBuilds_; }
+    int attenuationRefreshes() const { return attenuationRefreshes_; }
     // hu -> colour LUT coordinate: u = hu * x + y
     glm::vec2 huToLut() const;
 
@@ -81,7 +86,10 @@ private:
     double huMin_ = 0.0;
     double huMax_ = 1.0;
     EffectLut effectLut_;
+    std::optional<FocusContext> lastEffects_;
     bool hasEffects_ = false;
+    int effectLutBuilds_ = 0;
+    int attenuationRefreshes_ = 0;
 };
 
 } // namespace volfocus::render

@@ -4,6 +4,7 @@
 
 #include "core/CtaPhantom.h"
 #include "render/RenderTarget.h"
+#include "render/SceneSetup.h"
 #include "render/VolumeRenderer.h"
 
 #include <gtest/gtest.h>
@@ -317,6 +318,41 @@ TEST(VolumeOptionsGLTest, MagnificationKeepsTheOpacityOfTissue) {
     ASSERT_TRUE(e.ok());
     EXPECT_LE(e->maxAbs, 2.0 / 255.0 + 1e-9) << "magnification changed the opacity at pixel (" << e->worstPixel.x
                                              << ", " << e->worstPixel.y << ")";
+}
+
+TEST(VolumeOptionsGLTest, EffectLutsAreRebuiltOnlyWhenTheirParametersChange) {
+    const CtaPhantom& p = phantom();
+    auto params = makeParams(p.volume, p.defaultFocus, kAllEffects);
+    ASSERT_TRUE(params.ok());
+    auto gpu = GpuVolume::create(glContext().info(), p.volume);
+    auto renderer = VolumeRenderer::create();
+    auto target = RenderTarget::create(kWidth, kHeight);
+    ASSERT_TRUE(gpu.ok() && renderer.ok() && target.ok());
+    ASSERT_TRUE(renderer->render(*gpu, *params, *target).ok());
+    ASSERT_TRUE(renderer->render(*gpu, *params, *target).ok());
+    EXPECT_EQ(gpu->effectLutBuilds(), 1);
+    EXPECT_EQ(gpu->attenuationRefreshes(), 0);
+    // A camera turn changes only the gaze: the attenuation channel is redone.
+    VolumeRenderParams turned = *params;
+    turned.camera = orbit(params->camera, {0.0, 0.0, 1.0}, 0.4);
+    FocusContextParams fp = params->effects->params;
+    auto turnedContext = focusContextForCamera(p.volume.geometry(), p.defaultFocus, fp, turned.camera);
+    ASSERT_TRUE(turnedContext.ok());
+    turned.effects = *turnedContext;
+    ASSERT_TRUE(renderer->render(*gpu, turned, *target).ok());
+    EXPECT_EQ(gpu->effectLutBuilds(), 1);
+    EXPECT_EQ(gpu->attenuationRefreshes(), 1);
+    auto refreshed = target->read();
+    auto fresh = renderGpu(p.volume, turned);
+    ASSERT_TRUE(refreshed.ok() && fresh.ok());
+    EXPECT_EQ(refreshed->pixels, fresh->pixels) << "a refreshed LUT must give the image of a fresh one";
+    // Any other parameter rebuilds.
+    fp.mapping.magnification = 3.0;
+    auto magnified = focusContextForCamera(p.volume.geometry(), p.defaultFocus, fp, turned.camera);
+    ASSERT_TRUE(magnified.ok());
+    turned.effects = *magnified;
+    ASSERT_TRUE(renderer->render(*gpu, turned, *target).ok());
+    EXPECT_EQ(gpu->effectLutBuilds(), 2);
 }
 
 TEST(VolumeOptionsGLTest, OneSliceVolumeMatchesTheReference) {
