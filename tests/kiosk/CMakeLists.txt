@@ -1,5 +1,5 @@
 volfocus_add_test(UiTest pure
-  SOURCES UiMachineTest.cpp DeviceReachabilityTest.cpp SceneTextTest.cpp
+  SOURCES UiMachineTest.cpp DeviceReachabilityTest.cpp SceneTextTest.cpp SessionFileTest.cpp
   LIBS volfocus::ui)
 
 # Runs the real kiosk binary (SDL offscreen driver, EGL, llvmpipe).
