@@ -4,7 +4,8 @@
 // read per sample from the three effect LUTs (6.8). The image model is the
 // one of src/core/ReferenceRenderer.h, which renders the same in double.
 //
-// Variants (#defines): VF_EFFECTS reads the effect LUTs, VF_MIP makes a MIP,
+// Variants (#defines): VF_EFFECTS reads the effect LUTs, VF_EFFECTS_DIRECT
+// evaluates the effects' formulas per sample instead, VF_MIP makes a MIP,
 // VF_VOLUME_HALF reads the R16F fallback volume, VF_LIMIT only
 // fetches the volume along the same rays (the benchmark's "limit" row).
 //
@@ -47,6 +48,23 @@ uniform vec4 uEffectScale[3];   // range scaling of 8-bit LUTs; 1 and 0 otherwis
 uniform vec4 uEffectBias[3];
 uniform vec3 uHighlightColour;
 
+#ifdef VF_EFFECTS_DIRECT
+// The effects evaluated per sample from their formulas (core/AxisMapping.cpp,
+// Attenuation.cpp, Highlighting.cpp) instead of the LUTs: the benchmark's
+// "direct" rows, and the LUTs' accuracy check. Per axis:
+uniform int uMappingKind;        // 0 none, 1 bifocal, 2 fisheye, 3 volume lens
+uniform vec4 uAxisFocus[3];      // centre, focusMin, focusMax, fisheye distortion
+uniform vec4 uAxisDisplayed[3];  // displayedMin, displayedMax, magnificationMinus, magnificationPlus
+uniform vec2 uAxisLens[3];       // lensMin, lensMax
+uniform int uAttenuationMode;    // 0 off, 1 distance, 2 viewpoint
+uniform int uAttenuationPower;   // 1 linear, 2 quadratic, 3 cubic
+uniform float uViewpointPower;
+uniform float uRegionFraction;
+uniform vec3 uGaze;
+uniform int uHighlightMode;      // 0 off, 1 fall-off, 2 restricted to the focus
+uniform int uHighlightPower;
+#endif
+
 out vec4 fragColour;
 
 // Texel i of an N-texel LUT holds x = i / (N - 1): x = 0 and 1 sit on the
@@ -69,8 +87,107 @@ struct Effect {
     float highlight;
 };
 
+#ifdef VF_EFFECTS_DIRECT
+float segmentMap(float x, float d0, float d1, float o0, float o1) {
+    return o0 + clamp((x - d0) / (d1 - d0), 0.0, 1.0) * (o1 - o0);
+}
+
+float bifocalInverse(int a, float x) {
+    float c = uAxisFocus[a].x;
+    float dMin = uAxisDisplayed[a].x;
+    float dMax = uAxisDisplayed[a].y;
+    // Knots (0,0) (dMin,fMin) (c,c) (dMax,fMax) (1,1); empty segments skipped.
+    if (x <= dMin && dMin > 0.0) return segmentMap(x, 0.0, dMin, 0.0, uAxisFocus[a].y);
+    if (x <= c && c > dMin) return segmentMap(x, dMin, c, uAxisFocus[a].y, c);
+    if (x <= dMax && dMax > c) return segmentMap(x, c, dMax, c, uAxisFocus[a].z);
+    if (1.0 > dMax) return segmentMap(x, dMax, 1.0, uAxisFocus[a].z, 1.0);
+    return 1.0;
+}
+
+float fisheyeInverse(int a, float x) {
+    float xf = uAxisFocus[a].x;
+    float d = uAxisFocus[a].w;
+    if (x <= xf) {
+        float den = xf + d * x;
+        return den > 0.0 ? xf * x * (1.0 + d) / den : x;
+    }
+    float u = 1.0 - x;
+    float uf = 1.0 - xf;
+    float den = uf + d * u;
+    return den > 0.0 ? 1.0 - uf * u * (1.0 + d) / den : x;
+}
+
+float lensWeight(int a, float x) {
+    bool low = x < uAxisFocus[a].x;
+    float inner = low ? uAxisDisplayed[a].x : uAxisDisplayed[a].y;
+    float outer = low ? uAxisLens[a].x : uAxisLens[a].y;
+    float fromInner = low ? inner - x : x - inner;
+    if (fromInner <= 0.0) return 1.0;
+    float ring = low ? inner - outer : outer - inner;
+    if (fromInner >= ring) return 0.0;
+    float lambda = fromInner / ring;
+    float w = 1.0 - lambda * lambda;
+    return w * w;
+}
+
+vec2 offsetAndMask(int a, float x) {
+    if (uMappingKind == 0 || !(x > 0.0 && x < 1.0)) return vec2(0.0, uMappingKind == 3 ? lensWeight(a, x) : 1.0);
+    if (uMappingKind == 3) {
+        float c = uAxisFocus[a].x;
+        float mag = x < c ? uAxisDisplayed[a].z : uAxisDisplayed[a].w;
+        float w = lensWeight(a, x);
+        return vec2(w * (x - c) * (1.0 - 1.0 / mag), w);
+    }
+    float inverse = uMappingKind == 1 ? bifocalInverse(a, x) : fisheyeInverse(a, x);
+    return vec2(x - clamp(inverse, 0.0, 1.0), 1.0);
+}
+
+float attenuationRamp(float fromEdge, float edgeToFocus) {
+    float span = (1.0 - uRegionFraction) * edgeToFocus;
+    if (!(span > 0.0)) return fromEdge < edgeToFocus ? 0.0 : 1.0;
+    return clamp((fromEdge - uRegionFraction * edgeToFocus) / span, 0.0, 1.0);
+}
+
+float axisAttenuation(int a, float x) {
+    float lo = uAxisDisplayed[a].x;
+    float hi = uAxisDisplayed[a].y;
+    if (uAttenuationMode == 0 || (x >= lo && x <= hi)) return 1.0;
+    bool low = x < lo;
+    float r = low ? attenuationRamp(x, lo) : attenuationRamp(1.0 - x, 1.0 - hi);
+    if (uAttenuationMode == 1) {
+        float v = r;
+        for (int i = 1; i < 3; ++i) if (i < uAttenuationPower) v *= r;
+        return v;
+    }
+    float gaze = uGaze[a];
+    bool facesViewer = low ? gaze < 0.0 : gaze > 0.0;
+    if (!facesViewer) return 1.0;
+    float g = min(abs(gaze), 1.0);
+    return clamp(pow(max((1.0 - g) + r * g, 0.0), uViewpointPower), 0.0, 1.0);
+}
+
+float axisHighlight(int a, float x) {
+    if (uHighlightMode == 0) return 0.0;
+    float lo = uAxisDisplayed[a].x;
+    float hi = uAxisDisplayed[a].y;
+    if (uHighlightMode == 2) return (x >= lo && x <= hi && hi > lo) ? 1.0 : 0.0;
+    float base = max(1.0 - 2.0 * abs(uAxisFocus[a].x - x), 0.0);
+    float v = base;
+    for (int i = 1; i < 3; ++i) if (i < uHighlightPower) v *= base;
+    return v;
+}
+#endif
+
 Effect effectAt(vec3 x) {
-#ifdef VF_EFFECTS
+#if defined(VF_EFFECTS_DIRECT)
+    vec2 mx = offsetAndMask(0, x.x);
+    vec2 my = offsetAndMask(1, x.y);
+    vec2 mz = offsetAndMask(2, x.z);
+    vec3 disp = vec3(mx.x * my.y * mz.y, my.x * mx.y * mz.y, mz.x * mx.y * my.y);
+    float attenuation = axisAttenuation(0, x.x) * axisAttenuation(1, x.y) * axisAttenuation(2, x.z);
+    float highlight = axisHighlight(0, x.x) * axisHighlight(1, x.y) * axisHighlight(2, x.z);
+    return Effect(clamp(x - disp, 0.0, 1.0), attenuation, highlight);
+#elif defined(VF_EFFECTS)
     // 6.8 steps 1-6.
     vec4 ex = texture(uEffectX, vec2(lutCoordinate(x.x, uEffectLutSize), 0.5)) * uEffectScale[0] + uEffectBias[0];
     vec4 ey = texture(uEffectY, vec2(lutCoordinate(x.y, uEffectLutSize), 0.5)) * uEffectScale[1] + uEffectBias[1];
@@ -173,7 +290,7 @@ void main() {
             vec4 cj = pieces == 1 ? c : classify(huAt(mix(e0.original, e1.original, t)));
             float a = cj.a * mix(e0.attenuation, e1.attenuation, t);
             float aSeg = 1.0 - exp2(len / (float(pieces) * uOpacityUnitMm) * log2(max(1.0 - a, 1e-30)));
-#ifdef VF_EFFECTS
+#if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
             // Eq. 5.5: V = max(V - (1 - H) h, 0).
             vec3 rgb = max(cj.rgb - (1.0 - uHighlightColour) * clamp(mix(e0.highlight, e1.highlight, t), 0.0, 1.0),
                            vec3(0.0));

@@ -90,6 +90,7 @@ struct Config {
     int lutSize = kDefaultEffectLutSize;
     int divisor = 1;
     bool neutral = false;  // the effects shader with identity effects
+    bool direct = false;   // the effects' formulas in the shader, no LUTs
 };
 
 double median(std::vector<double> v) {
@@ -176,6 +177,11 @@ int main(int argc, char** argv) {
             c.lutSize = n;
             configs.push_back(c);
         }
+    {
+        Config c{LutChoice, "direct in the shader (no LUT)"};
+        c.direct = true;
+        configs.push_back(c);
+    }
     {
         Config c{Switches, "no empty space skipping"};
         c.skipping = false;
@@ -284,6 +290,7 @@ int main(int argc, char** argv) {
                 GpuRaycastOptions options;
                 options.emptySpaceSkipping = c.skipping;
                 options.limitShader = c.limit;
+                options.directEffects = c.direct;
                 const RenderTarget& into = c.divisor > 1 ? smallTargets[index] : target;
                 orFail(vr.render(gpu, paramsFor(c, frame), into, options));
                 if (c.divisor > 1) orFail(smallTargets[index].blitTo(target));
@@ -301,7 +308,7 @@ int main(int argc, char** argv) {
                     row.maxAbs = e.maxAbs;
                     row.psnr = e.psnr;
                 }
-                if (c.effects && !c.limit && !c.neutral) {
+                if (c.effects && !c.limit && !c.neutral && !c.direct) {
                     const VolumeRenderParams p0 = paramsFor(c, 0);
                     const EffectLut lut = orFail(buildEffectLut(*p0.effects, c.lutSize, c.lutFormat));
                     row.mappingVoxels = mappingErrorVoxels(*p0.effects, lut, g.dimensions);

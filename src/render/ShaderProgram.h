@@ -18,7 +18,9 @@ Result<Program> buildProgram(const std::string& vertexName, const std::string& f
 
 // The variants the renderers compile, named by their defines; the shader
 // validation test runs glslangValidator on every one of them.
-std::vector<std::string> raycastDefines(bool effects, bool mip, bool halfVolume, bool limit);
+// `direct` evaluates the effects' formulas in the shader instead of reading
+// the LUTs (only with `effects`).
+std::vector<std::string> raycastDefines(bool effects, bool mip, bool halfVolume, bool limit, bool direct = false);
 std::vector<std::string> sliceDefines(bool effects, bool halfVolume);
 
 struct ShaderVariant {

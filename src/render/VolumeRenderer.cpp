@@ -56,10 +56,10 @@ Result<VolumeRenderer> VolumeRenderer::create() {
     return r;
 }
 
-Result<GLuint> VolumeRenderer::program(bool effects, bool mip, bool halfVolume, bool limit) {
-    const int key = (effects ? 1 : 0) | (mip ? 2 : 0) | (halfVolume ? 4 : 0) | (limit ? 8 : 0);
+Result<GLuint> VolumeRenderer::program(bool effects, bool mip, bool halfVolume, bool limit, bool direct) {
+    const int key = (effects ? 1 : 0) | (mip ? 2 : 0) | (halfVolume ? 4 : 0) | (limit ? 8 : 0) | (direct ? 16 : 0);
     if (auto it = programs_.find(key); it != programs_.end()) return it->second.id();
-    auto p = buildProgram("fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(effects, mip, halfVolume, limit));
+    auto p = buildProgram("fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(effects, mip, halfVolume, limit, direct));
     if (!p) return p.error();
     const GLuint id = p->id();
     programs_.emplace(key, std::move(*p));
@@ -71,6 +71,42 @@ GLint at(GLuint program, const char* name) { return glGetUniformLocation(program
 void setVec3(GLuint p, const char* name, glm::dvec3 v) {
     glUniform3f(at(p, name), static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
 }
+void setDirectEffectUniforms(GLuint p, const FocusContext& c) {
+    int kind = 0;
+    switch (c.params.mapping.kind) {
+    case MappingKind::None: kind = 0; break;
+    case MappingKind::Bifocal: kind = 1; break;
+    case MappingKind::Fisheye: kind = 2; break;
+    case MappingKind::VolumeLens: kind = 3; break;
+    }
+    glUniform1i(at(p, "uMappingKind"), kind);
+    float focus[12], displayed[12], lens[6];
+    for (int a = 0; a < 3; ++a) {
+        const AxisMapping& m = c.axes[a];
+        const double f[4] = {m.centre, m.focusMin, m.focusMax, m.distortion};
+        const double d[4] = {m.displayedMin, m.displayedMax, m.magnificationMinus, m.magnificationPlus};
+        for (int i = 0; i < 4; ++i) {
+            focus[a * 4 + i] = static_cast<float>(f[i]);
+            displayed[a * 4 + i] = static_cast<float>(d[i]);
+        }
+        lens[a * 2] = static_cast<float>(m.lensMin);
+        lens[a * 2 + 1] = static_cast<float>(m.lensMax);
+    }
+    glUniform4fv(at(p, "uAxisFocus"), 3, focus);
+    glUniform4fv(at(p, "uAxisDisplayed"), 3, displayed);
+    glUniform2fv(at(p, "uAxisLens"), 3, lens);
+    const AttenuationParams& att = c.params.attenuation;
+    glUniform1i(at(p, "uAttenuationMode"),
+                att.mode == AttenuationMode::Off ? 0 : (att.mode == AttenuationMode::Distance ? 1 : 2));
+    glUniform1i(at(p, "uAttenuationPower"), static_cast<int>(att.function));
+    glUniform1f(at(p, "uViewpointPower"), static_cast<float>(att.viewpointPower));
+    glUniform1f(at(p, "uRegionFraction"), static_cast<float>(att.regionFraction));
+    setVec3(p, "uGaze", c.gaze);
+    const HighlightParams& h = c.params.highlight;
+    glUniform1i(at(p, "uHighlightMode"), !h.enabled ? 0 : (h.restrictToFocus ? 2 : 1));
+    glUniform1i(at(p, "uHighlightPower"), static_cast<int>(h.function));
+}
+
 } // namespace
 
 Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& params, const RenderTarget& target,
@@ -117,8 +153,9 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     glClear(GL_COLOR_BUFFER_BIT);
     if (nothingVisible) return success();
 
+    const bool direct = options.directEffects && params.effects.has_value();
     auto program = this->program(gpu.hasEffects(), mip, gpu.encoding() == VolumeEncoding::Half16,
-                                 options.limitShader);
+                                 options.limitShader, direct);
     if (!program) return program.error();
     const GLuint p = *program;
     glUseProgram(p);
@@ -160,6 +197,8 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     glUniform4fv(at(p, "uEffectScale"), 3, glm::value_ptr(lut.scale[0]));
     glUniform4fv(at(p, "uEffectBias"), 3, glm::value_ptr(lut.bias[0]));
     setVec3(p, "uHighlightColour", params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0));
+
+    if (direct) setDirectEffectUniforms(p, *params.effects);
 
     glBindVertexArray(vertexArray_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -19,6 +19,9 @@ struct GpuRaycastOptions {
     bool emptySpaceSkipping = true;
     // Benchmark only: the same rays fetching the volume and nothing else.
     bool limitShader = false;
+    // Evaluate the effects' formulas per sample instead of reading the LUTs
+    // (the benchmark's comparison; the LUTs are the product's path).
+    bool directEffects = false;
 };
 
 // The texture box outside which every sample is transparent under `tf`:
@@ -42,7 +45,7 @@ public:
 
 private:
     VolumeRenderer() = default;
-    Result<GLuint> program(bool effects, bool mip, bool halfVolume, bool limit);
+    Result<GLuint> program(bool effects, bool mip, bool halfVolume, bool limit, bool direct);
 
     VertexArray vertexArray_;
     std::map<int, Program> programs_;

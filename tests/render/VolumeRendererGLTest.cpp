@@ -195,6 +195,25 @@ TEST(VolumeOptionsGLTest, FullQualityStepConvergesOnTheFineReference) {
     }
 }
 
+// The effects' formulas evaluated in the shader (the benchmark's "direct"
+// rows) match the reference as closely as the LUTs do.
+TEST(VolumeOptionsGLTest, DirectEffectsMatchTheCpuReference) {
+    const CtaPhantom& p = phantom();
+    for (const VolumeCase& c : kCases) {
+        auto params = makeParams(p.volume, p.defaultFocus, c.setup);
+        ASSERT_TRUE(params.ok());
+        if (!params->effects) continue;
+        params->raycast.stepVoxels = kStepVoxels;
+        GpuRaycastOptions options;
+        options.directEffects = true;
+        auto gpu = renderGpu(p.volume, *params, {}, options);
+        ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+        auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, sameSamples(*params));
+        ASSERT_TRUE(reference.ok());
+        EXPECT_TRUE(matchesReference(std::string("direct-") + c.name, *gpu, *reference, kStepTolerance));
+    }
+}
+
 TEST(VolumeOptionsGLTest, RefiningOpaqueSegmentsBringsACoarseStepCloserToTheFineReference) {
     const CtaPhantom& p = phantom();
     auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup&) {});
