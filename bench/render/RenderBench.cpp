@@ -212,6 +212,35 @@ int main(int argc, char** argv) {
 
     std::vector<Row> rows;
     std::ostringstream summary;
+    // Written after every case and size, so a long run leaves what it has.
+    auto writeReport = [&] {
+        std::ofstream csv(std::filesystem::path(outDir) / "results.csv");
+        csv << "case,size,group,config,median_ms,rmse,max_abs,psnr_db,mapping_error_voxels\n";
+        std::ostringstream table;
+        table << "| case | size | group | configuration | median ms | RMSE | max | PSNR dB | mapping error (voxels) |\n"
+              << "|---|---|---|---|---|---|---|---|---|\n";
+        for (const Row& r : rows) {
+            csv << r.caseName << "," << r.size << ",\"" << kGroupNames[r.group] << "\",\"" << r.config << "\"," << r.ms << ","
+                << r.rmse << "," << r.maxAbs << "," << r.psnr << "," << r.mappingVoxels << "\n";
+            table << "| " << r.caseName << " | " << r.size << " | " << kGroupNames[r.group] << " | " << r.config << " | "
+                  << fixed(r.ms, 1) << " | " << fixed(r.rmse, 4) << " | " << fixed(r.maxAbs, 3) << " | " << fixed(r.psnr, 1)
+                  << " | " << fixed(r.mappingVoxels, 3) << " |\n";
+        }
+        std::ofstream md(std::filesystem::path(outDir) / "report.md");
+        md << "# Renderer: speed against error\n\n"
+           << "GL renderer: **" << renderer << "**. Median of " << frames
+           << " frames of a camera orbiting 3 degrees per frame about the patient's superior axis (the effect LUTs are "
+              "rebuilt every frame, as viewpoint attenuation needs); errors of the first frame against the CPU reference "
+              "(double precision, step "
+           << referenceStep << " voxel, exact effects), over RGB of the 8-bit image. Scene: bone and contrast-filled "
+              "vessels (colour window 400/1000 HU, opacity 300/300 HU); all effects = bifocal mapping (x2.5) around the "
+              "aneurysm, viewpoint attenuation (power 8) and highlighting. Mapping error: largest distance, in voxels, "
+              "between the point the LUT samples (8-bit subtexel filtering) and the exact one.\n\n"
+           << "Rows are measured round robin (frame f of every row before frame f + 1 of any) so that load on "
+              "the shared machine hits all rows alike; the 1-minute load average was "
+           << loadBefore << " at the start and " << loadAverage() << " at the end.\n\n"
+           << summary.str() << "## All rows\n\n" << table.str();
+    };
     for (const std::string& caseName : split(cases, ',')) {
         // A phantom size, or the folder of a case (volfocus-import makes one
         // of ../shared/data/dicom/phantom-tilt).
@@ -375,35 +404,11 @@ int main(int argc, char** argv) {
                     << " (log); the grey line is the Pareto front. Colours:";
             for (int gr = 0; gr < GroupCount; ++gr) summary << " " << bench::groupColour(gr) << " " << kGroupNames[gr] << ";";
             summary << "\n\n";
+            writeReport();
         }
     }
 
-    std::ofstream csv(std::filesystem::path(outDir) / "results.csv");
-    csv << "case,size,group,config,median_ms,rmse,max_abs,psnr_db,mapping_error_voxels\n";
-    std::ostringstream table;
-    table << "| case | size | group | configuration | median ms | RMSE | max | PSNR dB | mapping error (voxels) |\n"
-          << "|---|---|---|---|---|---|---|---|---|\n";
-    for (const Row& r : rows) {
-        csv << r.caseName << "," << r.size << ",\"" << kGroupNames[r.group] << "\",\"" << r.config << "\"," << r.ms << ","
-            << r.rmse << "," << r.maxAbs << "," << r.psnr << "," << r.mappingVoxels << "\n";
-        table << "| " << r.caseName << " | " << r.size << " | " << kGroupNames[r.group] << " | " << r.config << " | "
-              << fixed(r.ms, 1) << " | " << fixed(r.rmse, 4) << " | " << fixed(r.maxAbs, 3) << " | " << fixed(r.psnr, 1)
-              << " | " << fixed(r.mappingVoxels, 3) << " |\n";
-    }
-    std::ofstream md(std::filesystem::path(outDir) / "report.md");
-    md << "# Renderer: speed against error\n\n"
-       << "GL renderer: **" << renderer << "**. Median of " << frames
-       << " frames of a camera orbiting 3 degrees per frame about the patient's superior axis (the effect LUTs are "
-          "rebuilt every frame, as viewpoint attenuation needs); errors of the first frame against the CPU reference "
-          "(double precision, step "
-       << referenceStep << " voxel, exact effects), over RGB of the 8-bit image. Scene: bone and contrast-filled "
-          "vessels (colour window 400/1000 HU, opacity 300/300 HU); all effects = bifocal mapping (x2.5) around the "
-          "aneurysm, viewpoint attenuation (power 8) and highlighting. Mapping error: largest distance, in voxels, "
-          "between the point the LUT samples (8-bit subtexel filtering) and the exact one.\n\n"
-       << "Rows are measured round robin (frame f of every row before frame f + 1 of any) so that load on "
-          "the shared machine hits all rows alike; the 1-minute load average was "
-       << loadBefore << " at the start and " << loadAverage() << " at the end.\n\n"
-       << summary.str() << "## All rows\n\n" << table.str();
+    writeReport();
     std::cout << "wrote " << outDir << "/report.md, results.csv and the Pareto plots\n";
     return 0;
 }
