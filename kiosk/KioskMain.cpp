@@ -438,7 +438,6 @@ void Kiosk::feed(const input::InputEvent& e, bool replayed) {
         l.event = e;
         recording_->lines.push_back(l);
     }
-    if (playing_ && playStarted_ && !replayed && machine_.state() != State::Playback) return;
     std::vector<UiEvent> events;
     binding_.translate(e, replayed, events);
     for (const auto& u : events) {
@@ -877,8 +876,10 @@ int Kiosk::run() {
         frameInputs(nowUs_);
         pollLoading();
         handleCommands();
+        // A live press or click took over from the playback.
+        if (playStarted_ && machine_.state() != State::Playback) playStarted_ = false;
         // The frame clock: live, or the recorded ticks when playing.
-        if (playing_ && playStarted_ && machine_.state() == State::Playback) {
+        if (playing_ && playStarted_) {
             bool ticked = false;
             while (playCursor_ < playing_->lines.size() && !ticked) {
                 const SessionLine& l = playing_->lines[playCursor_++];

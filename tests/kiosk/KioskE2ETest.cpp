@@ -443,3 +443,22 @@ TEST(KioskE2ETest, BundledDemoSessionPlaysHeadless) {
     EXPECT_TRUE(fs::exists(dir / "frames" / frameName(419)));
     EXPECT_NE(slurp(dir / "log").find("Frames written to"), std::string::npos);
 }
+
+TEST(KioskE2ETest, ALivePressTakesOverFromAPlaybackAndTheJoystickThenWorks) {
+    const fs::path dir = freshDir("takeover");
+    const std::string session = (fs::path(VOLFOCUS_SOURCE_DIR) / "kiosk/demo/demo-session.txt").string();
+    auto run = [&](const std::string& name, const std::string& script) {
+        const std::string args = "--play " + session + " --joystick-script " + writeScript(dir / "", script) +
+                                 " --status " + (dir / name).string() + " --frames-out " + (dir / (name + "-frames")).string() +
+                                 " --frames 120";
+        EXPECT_EQ(runKiosk(args, dir / (name + ".log")), 0) << slurp(dir / (name + ".log"));
+        return readStatus(dir / name);
+    };
+    const std::string takeOver = "0 attach\n" + tap(1500, 1);
+    const Status still = run("still", takeOver);
+    const Status turned = run("turned", takeOver + "2200 axis 0 30000\n3200 axis 0 0\n");
+    EXPECT_EQ(still.word("state"), "explore") << "the 420-frame session was stopped";
+    EXPECT_EQ(turned.word("state"), "explore");
+    EXPECT_NE(turned.lines.at("camera"), still.lines.at("camera")) << "the live joystick turns the volume";
+    EXPECT_EQ(turned.lines.at("mapping"), still.lines.at("mapping"));
+}
