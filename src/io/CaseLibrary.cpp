@@ -204,7 +204,41 @@ bool checkChecksum(CaseSummary& s, std::span<const std::byte> bytes) {
     return true;
 }
 
+// The id as a log may print it: bytes outside printable ASCII as \xNN.
+std::string printable(std::string_view text) {
+    std::string out;
+    for (const char c : text.substr(0, 2 * kMaxCaseIdBytes)) {
+        const auto b = static_cast<unsigned char>(c);
+        if (b >= 0x20 && b < 0x7f && c != '\\') out += c;
+        else out += std::string("\\x") + "0123456789abcdef"[b >> 4] + "0123456789abcdef"[b & 15];
+    }
+    if (text.size() > 2 * kMaxCaseIdBytes) out += "...";
+    return out;
+}
+
 } // namespace
+
+Result<fs::path> caseDirectory(const fs::path& library, std::string_view caseId) {
+    const std::string shown = printable(caseId);
+    auto refuse = [&](const std::string& why) -> Result<fs::path> {
+        return Error{format("The case name \"{}\" is refused: {}; a case name is one folder of the case library "
+                            "'{}'.",
+                            shown, why, library.string())};
+    };
+    if (caseId.empty()) return refuse("it is empty");
+    if (caseId.size() > kMaxCaseIdBytes)
+        return refuse(format("it is {} bytes long, more than {}", caseId.size(), kMaxCaseIdBytes));
+    if (caseId == "." || caseId == "..") return refuse("it names a folder outside the cases");
+    if (caseId.front() == '.') return refuse("it starts with '.' (a hidden folder, such as a case being written)");
+    if (caseId.find('/') != std::string_view::npos || caseId.find('\\') != std::string_view::npos)
+        return refuse("it contains a path separator");
+    for (const char c : caseId) {
+        const auto b = static_cast<unsigned char>(c);
+        if (b < 0x20 || b >= 0x7f) return refuse("it contains a character that is not printable ASCII");
+    }
+    if (caseId.front() == ' ' || caseId.back() == ' ') return refuse("it starts or ends with a space");
+    return library / fs::path(std::string(caseId));
+}
 
 fs::path caseLibraryPath(const std::optional<fs::path>& option) {
     if (option && !option->empty()) return *option;
@@ -234,13 +268,13 @@ CaseSummary summarizeCase(const fs::path& caseDir, bool verifyChecksum) {
     std::error_code ec;
     if (fs::is_regular_file(caseDir / kThumbnailName, ec)) s.thumbnail = caseDir / kThumbnailName;
     if (verifyChecksum) {
-        auto mapped = MappedFile::open(caseDir / kVolumeRawName);
-        if (!mapped) {
+        auto copy = MappedFile::copyOf(caseDir / kVolumeRawName, s.volumeBytes);
+        if (!copy) {
             s.broken = true;
-            s.problem = mapped.error().message;
+            s.problem = copy.error().message;
             return s;
         }
-        checkChecksum(s, mapped.value()->bytes());
+        checkChecksum(s, copy.value()->bytes());
     }
     return s;
 }
@@ -269,9 +303,11 @@ Result<std::vector<CaseSummary>> listCases(const fs::path& library, bool verifyC
 Result<LoadedCase> loadCase(const fs::path& caseDir) {
     CaseSummary summary = summarizeCase(caseDir, false);
     if (summary.broken) return Error{format("The case '{}' is broken: {}", summary.id, summary.problem)};
-    auto mapped = MappedFile::open(caseDir / kVolumeRawName);
-    if (!mapped) return Error{format("The case '{}' is broken: {}", summary.id, mapped.error().message)};
-    const std::shared_ptr<const MappedFile> file = std::move(mapped).value();
+    // A copy, not a mapping of the file (see the header); its checksum is
+    // taken of the copy, so what is shown is what was checked.
+    auto copied = MappedFile::copyOf(caseDir / kVolumeRawName, summary.volumeBytes);
+    if (!copied) return Error{format("The case '{}' is broken: {}", summary.id, copied.error().message)};
+    const std::shared_ptr<const MappedFile> file = std::move(copied).value();
     if (!checkChecksum(summary, file->bytes())) {
         return Error{format("The case '{}' is broken: {}", summary.id, summary.problem)};
     }
@@ -281,6 +317,12 @@ Result<LoadedCase> loadCase(const fs::path& caseDir) {
     auto volume = Volume::wrap(summary.geometry, voxels, file);
     if (!volume) return Error{format("The case '{}' is broken: {}", summary.id, volume.error().message)};
     return LoadedCase{std::move(summary), std::move(volume).value()};
+}
+
+Result<LoadedCase> loadCase(const fs::path& library, std::string_view caseId) {
+    auto dir = caseDirectory(library, caseId);
+    if (!dir) return dir.error();
+    return loadCase(*dir);
 }
 
 Result<fs::path> saveCaseSnapshot(const fs::path& caseDir, const std::string& name, const Snapshot& snapshot) {

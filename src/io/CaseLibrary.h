@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace volfocus {
@@ -44,6 +45,21 @@ struct CaseSummary {
 // (cheap); `verifyChecksum` also reads the whole volume.
 CaseSummary summarizeCase(const std::filesystem::path& caseDir, bool verifyChecksum = false);
 
+inline constexpr std::size_t kMaxCaseIdBytes = 128;
+
+// The folder of the case `caseId` in `library`, for a case id that comes
+// from outside (a command line, a session recording, a persisted view
+// state): the id names exactly one folder of the library, so it is refused
+// when it is empty, longer than kMaxCaseIdBytes, "." or "..", hidden
+// (starts with '.', as the temporary folders of cases being written do),
+// contains '/' or a backslash, starts or ends with a space, or holds any byte
+// outside printable ASCII (control characters, DEL, UTF-8). The message
+// names the id with such bytes escaped (\xNN) so that it can be logged.
+// Only the name is checked: whether the folder exists is loadCase's
+// business, and a case folder that an administrator made a symbolic link is
+// followed.
+Result<std::filesystem::path> caseDirectory(const std::filesystem::path& library, std::string_view caseId);
+
 // Every sub-folder of the library, sorted by id. Fails only when the library
 // folder itself cannot be read; hidden folders (temporary cases being
 // written) are not cases.
@@ -51,11 +67,20 @@ Result<std::vector<CaseSummary>> listCases(const std::filesystem::path& library,
 
 struct LoadedCase {
     CaseSummary summary;
-    Volume volume;  // views the memory-mapped volume.raw
+    Volume volume;  // owns its voxels: a copy, independent of the file
 };
 
-// Maps volume.raw, verifies its checksum and wraps it in a Volume.
+// Reads volume.raw into memory the Volume owns (MappedFile::copyOf),
+// verifies the copy's checksum and wraps it. Once loaded, the case no longer
+// depends on its folder: it may be removed, replaced, truncated or rewritten
+// in place while the viewer shows it, and the voxels stay the ones that were
+// verified. A mapping of the file would not survive that: reading a page of
+// a mapped file that was truncated raises SIGBUS and kills the kiosk, and a
+// file rewritten in place changes under a private mapping (io/MappedFile.h).
+// The copy costs one read of the file; bench/ImportBench's "open case" row.
 Result<LoadedCase> loadCase(const std::filesystem::path& caseDir);
+// loadCase(caseDirectory(library, caseId)).
+Result<LoadedCase> loadCase(const std::filesystem::path& library, std::string_view caseId);
 
 struct Snapshot;
 

@@ -1,6 +1,13 @@
 #pragma once
-// A file mapped read-only into memory for as long as the object lives: how
-// a case's volume.raw is opened without copying it.
+// A file mapped read-only into memory for as long as the object lives.
+//
+// Only for files nobody changes while they are mapped. Reading a page of a
+// mapping whose file was truncated (by another process, a full disk being
+// cleaned up, a USB stick pulled) raises SIGBUS, which kills the process,
+// and a file rewritten in place changes under the mapping even with
+// MAP_PRIVATE. That is why the case library does not map volume.raw but
+// reads it into memory of its own (io/CaseLibrary.h, loadCase); the
+// MappedFileTest shows the SIGBUS.
 
 #include "core/Result.h"
 
@@ -13,7 +20,16 @@ namespace volfocus {
 
 class MappedFile {
 public:
+    // Maps the file itself (see above for when that is safe).
     static Result<std::shared_ptr<const MappedFile>> open(const std::filesystem::path& path);
+    // Reads the file's first `bytes` bytes with read(2) into private
+    // anonymous memory, made read-only once filled: afterwards nothing the
+    // file undergoes (truncation, removal, rewriting) reaches the copy. A
+    // file shorter than `bytes`, or one that shrinks while it is read, is an
+    // error that names it; the copy never reads past its end. The memory is
+    // populated in one call rather than page by page (MAP_POPULATE), which
+    // matters where page faults are dear.
+    static Result<std::shared_ptr<const MappedFile>> copyOf(const std::filesystem::path& path, std::size_t bytes);
     ~MappedFile();
     MappedFile(const MappedFile&) = delete;
     MappedFile& operator=(const MappedFile&) = delete;

@@ -4,13 +4,21 @@
 #include "core/AtomicFile.h"
 #include "core/CtaPhantom.h"
 #include "io/CaseFile.h"
+#include "io/Checksum.h"
+#include "io/MappedFile.h"
 #include "io/SnapshotFile.h"
 
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <string_view>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace volfocus {
 namespace {
@@ -184,6 +192,189 @@ TEST(CaseLibraryTest, AMissingLibraryIsAnErrorNamingIt) {
     ASSERT_FALSE(cases.ok());
     EXPECT_TRUE(mentions(cases.error().message, "/nonexistent/volfocus/cases"));
     EXPECT_TRUE(mentions(cases.error().message, "does not exist"));
+}
+
+TEST(CaseLibraryTest, CaseNamesThatTryToLeaveTheLibraryAreRefusedWithTheReason) {
+    using namespace std::string_view_literals;
+    const fs::path library = "/var/lib/volfocus/cases";
+    struct Row {
+        const char* what;
+        std::string_view id;
+        const char* reason;  // empty: accepted
+    };
+    const std::string longest(kMaxCaseIdBytes, 'a');
+    const std::string tooLong(kMaxCaseIdBytes + 1, 'a');
+    const Row rows[] = {
+        {"plain id", "phantom-small", ""},
+        {"spaces, dots and brackets inside", "2026-01-01 CTA (head) v1.2", ""},
+        {"two dots inside a name", "a..b", ""},
+        {"the longest name", longest, ""},
+        {"empty", "", "it is empty"},
+        {"current folder", ".", "outside the cases"},
+        {"parent folder", "..", "outside the cases"},
+        {"parent then a sibling", "../etc", "starts with '.'"},
+        {"deep traversal", "../../../etc/passwd", "starts with '.'"},
+        {"traversal after a name", "case/../../etc", "path separator"},
+        {"absolute path", "/etc/passwd", "path separator"},
+        {"sub-folder", "case/snapshots", "path separator"},
+        {"backslash", "case\\..\\x", "path separator"},
+        {"trailing separator", "case/", "path separator"},
+        {"hidden folder", ".hidden", "hidden folder"},
+        {"a case being written", ".case.tmp-abc123", "case being written"},
+        {"three dots", "...", "starts with '.'"},
+        {"newline (log injection)", "case\nvolfocus-kiosk: fake line", "not printable ASCII"},
+        {"tab", "case\tone", "not printable ASCII"},
+        {"NUL byte", "case\0/../../etc"sv, "path separator"},
+        {"NUL byte alone", "case\0"sv, "not printable ASCII"},
+        {"escape sequence", "\x1b[2Jcase", "not printable ASCII"},
+        {"DEL", "case\x7f", "not printable ASCII"},
+        {"UTF-8", "caf\xc3\xa9", "not printable ASCII"},
+        {"one byte too long", tooLong, "129 bytes long, more than 128"},
+        {"leading space", " case", "starts or ends with a space"},
+        {"trailing space", "case ", "starts or ends with a space"},
+    };
+    for (const Row& row : rows) {
+        SCOPED_TRACE(row.what);
+        auto dir = caseDirectory(library, row.id);
+        if (*row.reason == '\0') {
+            ASSERT_TRUE(dir.ok()) << dir.error().message;
+            EXPECT_EQ(*dir, library / std::string(row.id));
+            EXPECT_EQ(dir->parent_path(), library);
+            continue;
+        }
+        ASSERT_FALSE(dir.ok()) << dir->string();
+        const std::string& message = dir.error().message;
+        EXPECT_TRUE(mentions(message, row.reason)) << message;
+        EXPECT_TRUE(mentions(message, "is refused")) << message;
+        EXPECT_TRUE(mentions(message, library.string())) << message;
+        // The message can go to a log: no control or non-ASCII bytes in it.
+        for (const char c : message) {
+            const auto b = static_cast<unsigned char>(c);
+            EXPECT_TRUE(b >= 0x20 && b < 0x7f) << "byte " << int(b) << " in: " << message;
+        }
+    }
+    EXPECT_TRUE(mentions(caseDirectory(library, "case\n").error().message, "\"case\\x0a\""));
+}
+
+TEST(CaseLibraryTest, ACaseOutsideTheLibraryIsNotLoadedByName) {
+    TempDir root;
+    fs::create_directory(root / "cases");
+    const Written inside = writePhantomCase(root / "cases" / "inside", 1);
+    writePhantomCase(root / "outside", 2);  // a valid case, one folder up
+    auto loaded = loadCase(root / "cases", "inside");
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded->summary.info.patientId, "LIB-1");
+    for (const char* id : {"../outside", "/tmp/../outside", ".."}) {
+        auto refused = loadCase(root / "cases", id);
+        ASSERT_FALSE(refused.ok()) << id;
+        EXPECT_TRUE(mentions(refused.error().message, "is refused")) << refused.error().message;
+    }
+    auto missing = loadCase(root / "cases", "no-such-case");
+    ASSERT_FALSE(missing.ok());
+    EXPECT_TRUE(mentions(missing.error().message, "no-such-case")) << missing.error().message;
+}
+
+// What happens to volume.raw after the case was loaded, while the kiosk
+// shows it. Each row runs in a child process, because with a memory-mapped
+// volume the truncation rows kill the reader with SIGBUS.
+TEST(CaseLibraryTest, ALoadedCaseSurvivesItsFilesBeingTruncatedRewrittenOrRemoved) {
+    struct Row {
+        const char* what;
+        std::function<void(const fs::path& caseDir)> damage;
+    };
+    const auto truncateTo = [](double fraction) {
+        return [fraction](const fs::path& d) {
+            const auto size = fs::file_size(d / kVolumeRawName);
+            fs::resize_file(d / kVolumeRawName, static_cast<std::uintmax_t>(fraction * static_cast<double>(size)));
+        };
+    };
+    const Row rows[] = {
+        {"volume.raw truncated to nothing", truncateTo(0.0)},
+        {"volume.raw truncated to half", truncateTo(0.5)},
+        {"volume.raw truncated by one page", [](const fs::path& d) {
+             fs::resize_file(d / kVolumeRawName, fs::file_size(d / kVolumeRawName) - 4096);
+         }},
+        {"volume.raw rewritten in place with zeros", [](const fs::path& d) {
+             const auto size = fs::file_size(d / kVolumeRawName);
+             std::fstream f(d / kVolumeRawName, std::ios::in | std::ios::out | std::ios::binary);
+             const std::string zeros(static_cast<std::size_t>(size), '\0');
+             f.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
+         }},
+        {"the case folder removed", [](const fs::path& d) { fs::remove_all(d); }},
+        {"the case folder replaced by another case", [](const fs::path& d) {
+             fs::remove_all(d);
+             writePhantomCase(d, 7);
+         }},
+    };
+    for (const Row& row : rows) {
+        SCOPED_TRACE(row.what);
+        TempDir lib;
+        const Written written = writePhantomCase(lib / "case");
+        const std::string expected = volumeChecksum(volumeBytes(written.volume));
+        EXPECT_EXIT(
+            {
+                auto loaded = loadCase(lib / "case");
+                if (!loaded) {
+                    std::fprintf(stderr, "%s\n", loaded.error().message.c_str());
+                    std::_Exit(2);
+                }
+                row.damage(lib / "case");
+                // Everything the viewer may read later: every voxel.
+                const std::string now = volumeChecksum(volumeBytes(loaded->volume));
+                if (now != expected) {
+                    std::fprintf(stderr, "the voxels changed: %s, not %s\n", now.c_str(), expected.c_str());
+                    std::_Exit(3);
+                }
+                std::_Exit(0);
+            },
+            ::testing::ExitedWithCode(0), "");
+    }
+    // Afterwards the library says what happened to the file.
+    TempDir lib;
+    writePhantomCase(lib / "case");
+    fs::resize_file(lib / "case" / kVolumeRawName, 100);
+    auto loaded = loadCase(lib / "case");
+    ASSERT_FALSE(loaded.ok());
+    EXPECT_TRUE(mentions(loaded.error().message, "truncated")) << loaded.error().message;
+}
+
+TEST(MappedFileTest, ACopyOfAFileShorterThanExpectedIsAnErrorNamingIt) {
+    TempDir dir;
+    ASSERT_TRUE(writeFileAtomically(dir / "volume.raw", std::string(1000, 'v')).ok());
+    auto whole = MappedFile::copyOf(dir / "volume.raw", 1000);
+    ASSERT_TRUE(whole.ok()) << whole.error().message;
+    EXPECT_EQ(static_cast<char>(whole.value()->bytes()[999]), 'v');
+    auto shorter = MappedFile::copyOf(dir / "volume.raw", 1002);
+    ASSERT_FALSE(shorter.ok());
+    EXPECT_TRUE(mentions(shorter.error().message, "volume.raw' ended after 1000 of 1002 bytes"))
+        << shorter.error().message;
+    auto missing = MappedFile::copyOf(dir / "none.raw", 10);
+    ASSERT_FALSE(missing.ok());
+    EXPECT_TRUE(mentions(missing.error().message, "none.raw")) << missing.error().message;
+}
+
+// Why loadCase copies: a mapping of a truncated file kills its reader.
+TEST(MappedFileTest, ReadingAMappingWhoseFileWasTruncatedRaisesSigbus) {
+    TempDir dir;
+    const std::string bytes(1 << 20, 'v');
+    ASSERT_TRUE(writeFileAtomically(dir / "volume.raw", bytes).ok());
+    auto mapped = MappedFile::open(dir / "volume.raw");
+    ASSERT_TRUE(mapped.ok()) << mapped.error().message;
+    const std::span<const std::byte> view = mapped.value()->bytes();
+    ASSERT_EQ(view.size(), bytes.size());
+    EXPECT_EQ(static_cast<char>(view[view.size() - 1]), 'v');
+    // Under AddressSanitizer the SIGBUS becomes a report and exit code 1.
+    const auto killedByTheTruncation = [](int status) {
+        return (WIFSIGNALED(status) && WTERMSIG(status) == SIGBUS) || (WIFEXITED(status) && WEXITSTATUS(status) == 1);
+    };
+    EXPECT_EXIT(
+        {
+            fs::resize_file(dir / "volume.raw", 0);
+            volatile std::byte last = view[view.size() - 1];
+            (void)last;
+            std::_Exit(0);
+        },
+        killedByTheTruncation, "");
 }
 
 } // namespace
