@@ -27,7 +27,10 @@ add_custom_command(
   VERBATIM)
 
 add_executable(volfocus-kiosk
+  Kiosk.cpp
   KioskMain.cpp
+  KioskOptions.cpp
+  KioskScreens.cpp
   Overlay.cpp
   SystemdNotify.cpp
   ${VOLFOCUS_KIOSK_SHADER_CPP})

@@ -41,7 +41,8 @@ const char* toString(Role role) {
 const char* toString(EventKind kind) {
     constexpr const char* names[] = {"tick",        "press",       "release",    "rates",        "motion6",
                                      "pointer-down", "pointer-move", "pointer-up", "wheel",        "case-loaded",
-                                     "load-failed", "load-progress", "play-requested", "playback-finished"};
+                                     "load-failed", "load-progress", "play-requested", "playback-finished",
+                                     "open-requested"};
     return names[static_cast<int>(kind)];
 }
 
@@ -262,6 +263,13 @@ struct UiMachine::Impl {
         m.hold_.reset();
         m.layout_ = computeLayout(m.layout_.width, m.layout_.height, m.scene_.layout);
     }
+    static void openRequested(M& m, const E& e) {
+        for (std::size_t i = 0; i < m.cases_.size(); ++i)
+            if (m.cases_[i].id == e.text) m.selected_ = static_cast<int>(i);
+        m.playAfterLoad_ = false;
+        m.progress_ = 0.0;
+        m.hold_.reset();
+    }
     static void progress(M& m, const E& e) { m.progress_ = std::clamp(e.value.x, 0.0, 1.0); }
     static void loadFailed(M& m, const E& e) {
         m.message_ = e.text;
@@ -426,6 +434,7 @@ const std::vector<UiMachine::Transition>& UiMachine::transitions() {
         {S::CaseSelect, K::Tick, nullptr, I::caseSelectTick, S::CaseSelect, "step tiles"},
         {S::CaseSelect, K::PointerDown, I::clickOpenable, I::clickTile, S::Loading, "open clicked case"},
         {S::CaseSelect, K::PointerDown, I::clickBroken, I::clickBrokenTile, S::Error, "broken clicked case"},
+        {S::CaseSelect, K::OpenRequested, nullptr, I::openRequested, S::Loading, "open by the app"},
         // Loading never blocks: progress arrives, a hold on Close cancels.
         {S::Loading, K::LoadProgress, nullptr, I::progress, S::Loading, "progress"},
         {S::Loading, K::CaseLoaded, I::loadedForPlayback, I::adopt, S::Playback, "loaded for playback"},

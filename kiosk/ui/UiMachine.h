@@ -58,8 +58,9 @@ enum class EventKind {
     LoadProgress,    // value.x in [0, 1]
     PlayRequested,   // the app starts playing a session of the open case
     PlaybackFinished,
+    OpenRequested,   // the app opens case `text` by itself (command line, resume after a crash)
 };
-inline constexpr int kEventKindCount = 14;
+inline constexpr int kEventKindCount = 15;
 const char* toString(EventKind kind);
 
 struct UiEvent {

@@ -74,26 +74,27 @@ TEST_P(UiMachineInvalid, EventsWithoutATransitionChangeNothing) {
         break;
     case State::Loading:
         for (auto k : {EventKind::Rates, EventKind::Motion6, EventKind::PointerMove, EventKind::Wheel,
-                       EventKind::PlayRequested, EventKind::PlaybackFinished, EventKind::PointerUp})
+                       EventKind::PlayRequested, EventKind::PlaybackFinished, EventKind::PointerUp,
+                       EventKind::OpenRequested})
             add(k);
         add(EventKind::CaseLoaded);  // without a scene
         add(EventKind::PointerDown); // not on the Close button
         break;
     case State::Explore:
         for (auto k : {EventKind::CaseLoaded, EventKind::LoadFailed, EventKind::LoadProgress,
-                       EventKind::PlaybackFinished})
+                       EventKind::PlaybackFinished, EventKind::OpenRequested})
             add(k);
         break;
     case State::Playback:
         for (auto k : {EventKind::CaseLoaded, EventKind::LoadFailed, EventKind::LoadProgress, EventKind::PlayRequested,
                        EventKind::Tick, EventKind::Rates, EventKind::Motion6, EventKind::PointerMove,
-                       EventKind::PointerUp, EventKind::Wheel, EventKind::Release})
+                       EventKind::PointerUp, EventKind::Wheel, EventKind::Release, EventKind::OpenRequested})
             add(k);  // live events other than a press or click do not disturb a playback
         break;
     case State::Error:
         for (auto k : {EventKind::Rates, EventKind::Motion6, EventKind::PointerMove, EventKind::PointerUp,
                        EventKind::Wheel, EventKind::CaseLoaded, EventKind::LoadFailed, EventKind::LoadProgress,
-                       EventKind::PlayRequested, EventKind::PlaybackFinished})
+                       EventKind::PlayRequested, EventKind::PlaybackFinished, EventKind::OpenRequested})
             add(k);
         break;
     }
@@ -458,6 +459,15 @@ TEST(UiMachineTest, EveryTransitionIsExercised) {
         Driver(s, Device::Joystick).tapButton(1);
         s.handle(loaded(loadedScene()));
         collect(s);
+        UiMachine req(testCases());
+        UiEvent open = event(EventKind::OpenRequested);
+        open.text = "no-such-case";
+        req.handle(open);
+        UiEvent failed = event(EventKind::LoadFailed);
+        failed.text = "There is no case \"no-such-case\".";
+        req.handle(failed);
+        EXPECT_EQ(req.state(), State::Error);
+        collect(req);
         UiMachine fin = machineIn(State::Playback);
         fin.handle(event(EventKind::PlaybackFinished));
         collect(fin);

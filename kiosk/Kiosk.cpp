@@ -1,0 +1,542 @@
+#include "kiosk/Kiosk.h"
+
+#include "core/AtomicFile.h"
+#include "core/Format.h"
+#include "io/PngImage.h"
+#include "kiosk/SystemdNotify.h"
+#include "kiosk/ui/SceneText.h"
+#include "render/SceneSetup.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+namespace volfocus::kiosk {
+
+namespace fs = std::filesystem;
+using namespace volfocus::ui;
+
+std::atomic<bool>& stopRequested() {
+    static std::atomic<bool> flag{false};
+    return flag;
+}
+
+namespace {
+std::int64_t steadyUs() {
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+} // namespace
+
+std::vector<CaseEntry> builtInCases() {
+    std::vector<CaseEntry> cases;
+    for (auto [id, size, description] :
+         {std::tuple{"phantom-small", CtaPhantomSize::Small, "CTA head phantom 128x128x96"},
+          std::tuple{"phantom-full", CtaPhantomSize::Full, "CTA head phantom 512x512x183"},
+          std::tuple{"phantom-tiny", CtaPhantomSize::Tiny, "CTA head phantom 64x64x48"}}) {
+        CaseTile t{id, "PHANTOM^CTA", "VF-PH-0001", "20260101", description, false, "", false};
+        cases.push_back({t, size});
+    }
+    return cases;
+}
+
+Result<void> Kiosk::setUp() {
+    SDL_GL_GetDrawableSize(window_, &width_, &height_);
+    auto str = [](GLenum e) {
+        const auto* s = glGetString(e);
+        return s ? std::string(reinterpret_cast<const char*>(s)) : std::string();  // GL returns GLubyte*
+    };
+    gl_.vendor = str(GL_VENDOR);
+    gl_.renderer = str(GL_RENDERER);
+    gl_.version = str(GL_VERSION);
+    gl_.extensions = str(GL_EXTENSIONS);
+    auto overlay = Overlay::create(kiosk::kDefaultFont, kiosk::kDefaultBoldFont);
+    if (!overlay) return overlay.error();
+    overlay_.emplace(std::move(overlay.value()));
+    auto vr = render::VolumeRenderer::create();
+    if (!vr) return vr.error();
+    volumeRenderer_.emplace(std::move(vr.value()));
+    auto sr = render::SliceRenderer::create();
+    if (!sr) return sr.error();
+    sliceRenderer_.emplace(std::move(sr.value()));
+    std::vector<CaseTile> tiles;
+    for (const auto& c : cases_) tiles.push_back(c.tile);
+    machine_ = UiMachine(tiles, width_, height_);
+    if (o_.evdev) hub_.emplace("/dev/input", true);
+    if (!o_.evdevReplay.empty()) {
+        auto rec = input::readEvdevRecording(o_.evdevReplay);
+        if (!rec) return rec.error();
+        evdevReplay_.emplace(std::move(rec.value()), 100, nowUs_);
+    }
+    if (!o_.joystickScript.empty()) {
+        auto script = readJoystickScript(o_.joystickScript);
+        if (!script) return script.error();
+        script_ = std::move(script.value());
+    }
+    if (!o_.play.empty()) {
+        auto session = readSession(o_.play);
+        if (!session) return session.error();
+        playing_ = std::move(session.value());
+        pendingView_ = playing_->initialView;
+        startLoading(playing_->caseId, true);
+    } else if (!o_.openCase.empty()) {
+        startLoading(o_.openCase, false);
+    } else if (!o_.stateDir.empty()) {
+        // Resume where the kiosk was (crash, power cut).
+        auto text = readFile(o_.stateDir / "view-state.txt", 1 << 20);
+        if (text) {
+            const auto start = text->find("case ");
+            const auto end = text->find('\n', start);
+            if (start != std::string::npos && end != std::string::npos) {
+                const std::string id = text->substr(start + 5, end - start - 5);
+                pendingView_ = *text;
+                startLoading(id, false);
+                log_.push_back(volfocus::format("Resuming case {} from {}.", id, (o_.stateDir / "view-state.txt").string()));
+            }
+        }
+    }
+    return success();
+}
+
+void Kiosk::startLoading(const std::string& id, bool forPlayback) {
+    const CaseEntry* entry = nullptr;
+    for (const auto& c : cases_)
+        if (c.tile.id == id) entry = &c;
+    // A case asked for by the app (command line, resume) enters Loading
+    // through the machine's own transition; a case it cannot find then
+    // fails there and shows the error screen, which leads back.
+    if (machine_.state() == State::CaseSelect) {
+        UiEvent open;
+        open.kind = EventKind::OpenRequested;
+        open.text = id;
+        machine_.handle(open);
+    }
+    loadingId_ = id;
+    loadingForPlayback_ = forPlayback;
+    loadStartUs_ = nowUs_;
+    if (!entry) {
+        std::promise<Result<CtaPhantom>> p;
+        p.set_value(Error{volfocus::format("There is no case \"{}\"; the cases are phantom-small, phantom-full and "
+                                           "phantom-tiny.",
+                                           id)});
+        loading_ = p.get_future();
+        return;
+    }
+    const CtaPhantomParams params = ctaPhantomParams(entry->size);
+    loading_ = std::async(std::launch::async, [params] { return makeCtaPhantom(params); });
+}
+
+void Kiosk::pollLoading() {
+    if (!loading_.valid()) return;
+    // Headless runs are deterministic: they wait for the load in one frame.
+    if (o_.framesOut.empty() && loading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    auto result = loading_.get();
+    if (machine_.state() != State::Loading) return;  // cancelled meanwhile
+    UiEvent e;
+    if (!result) {
+        e.kind = EventKind::LoadFailed;
+        e.text = result.error().message;
+        machine_.handle(e);
+        return;
+    }
+    phantom_.emplace(std::move(result.value()));
+    gpu_.reset();
+    auto gpu = render::GpuVolume::create(gl_, phantom_->volume);
+    if (!gpu) {
+        e.kind = EventKind::LoadFailed;
+        e.text = volfocus::format("Case {} cannot be shown: {}", loadingId_, gpu.error().message);
+        machine_.handle(e);
+        return;
+    }
+    gpu_.emplace(std::move(gpu.value()));
+    Scene scene = makeScene(loadingId_, phantom_->volume.geometry(), phantom_->defaultFocus);
+    if (pendingView_) {
+        // A persisted or recorded view: the body after its first line(s).
+        std::string text = *pendingView_;
+        const auto at = text.find("volfocus-view 1");
+        if (at != std::string::npos) text = text.substr(at);
+        if (auto r = applyViewState(scene, text, "the saved view"); !r) log_.push_back(r.error().message);
+        pendingView_.reset();
+    }
+    targets_.clear();
+    renderedKey_.clear();
+    e.kind = EventKind::CaseLoaded;
+    e.scene = scene;
+    machine_.handle(e);
+    if (loadingForPlayback_ && playing_) {
+        UiEvent play;
+        play.kind = EventKind::PlayRequested;
+        machine_.handle(play);
+        playStarted_ = true;
+    }
+    if (!o_.record.empty() && !playing_) {
+        recording_ = Session{loadingId_, viewStateText(machine_.scene()), {}};
+    }
+}
+
+void Kiosk::handleCommands() {
+    for (const auto& c : machine_.takeCommands()) {
+        switch (c.kind) {
+        case CommandKind::OpenCase: startLoading(c.text, c.index == 1); break;
+        case CommandKind::CloseCase:
+            if (recording_) (void)writeFileAtomically(o_.record, toText(*recording_));
+            recording_.reset();
+            gpu_.reset();
+            phantom_.reset();
+            loading_ = {};
+            if (!o_.stateDir.empty()) {
+                std::error_code ec;
+                fs::remove(o_.stateDir / "view-state.txt", ec);
+                persistedText_.clear();
+            }
+            break;
+        case CommandKind::SaveSnapshot:
+            if (o_.stateDir.empty()) {
+                notice_ = "No state directory: the snapshot cannot be saved.";
+            } else {
+                std::error_code ec;
+                fs::create_directories(snapshotPath(c.text).parent_path(), ec);
+                auto w = writeFileAtomically(snapshotPath(c.text), viewStateText(machine_.scene()));
+                notice_ = w ? "Snapshot saved." : w.error().message;
+            }
+            noticeUntilUs_ = nowUs_ + 3'000'000;
+            break;
+        case CommandKind::RestoreSnapshot: {
+            auto text = readFile(snapshotPath(c.text), 1 << 20);
+            Scene s = machine_.scene();
+            if (!text) notice_ = "No snapshot saved for this case yet.";
+            else if (auto r = applyViewState(s, *text, snapshotPath(c.text).string()); !r) notice_ = r.error().message;
+            else {
+                machine_.scene() = s;
+                machine_.resize(width_, height_);
+                notice_ = "Snapshot restored.";
+            }
+            noticeUntilUs_ = nowUs_ + 3'000'000;
+            break;
+        }
+        default: break;
+        }
+    }
+}
+
+void Kiosk::feed(const input::InputEvent& e, bool replayed) {
+    if (recording_ && !replayed && machine_.state() == State::Explore) {
+        SessionLine l;
+        l.event = e;
+        recording_->lines.push_back(l);
+    }
+    std::vector<UiEvent> events;
+    binding_.translate(e, replayed, events);
+    for (const auto& u : events) {
+        machine_.handle(u);
+        handleCommands();
+    }
+}
+
+void Kiosk::driveJoystick(std::int64_t nowMs) {
+    while (scriptCursor_ < script_.size() && script_[scriptCursor_].timeMs <= nowMs) {
+        const auto& s = script_[scriptCursor_++];
+        switch (s.kind) {
+        case JoystickScriptStep::Kind::Attach:
+            if (!virtualStick_) {
+                virtualIndex_ = SDL_JoystickAttachVirtual(SDL_JOYSTICK_TYPE_UNKNOWN, 2, 4, 0);
+                virtualStick_ = virtualIndex_ >= 0 ? SDL_JoystickOpen(virtualIndex_) : nullptr;
+                if (!virtualStick_) log_.push_back(volfocus::format("The virtual joystick fails: {}.", SDL_GetError()));
+            }
+            break;
+        case JoystickScriptStep::Kind::Detach:
+            if (virtualStick_) {
+                const SDL_JoystickID id = SDL_JoystickInstanceID(virtualStick_);
+                SDL_JoystickClose(virtualStick_);
+                virtualStick_ = nullptr;
+                for (int i = 0; i < SDL_NumJoysticks(); ++i)
+                    if (SDL_JoystickGetDeviceInstanceID(i) == id) SDL_JoystickDetachVirtual(i);
+            }
+            break;
+        case JoystickScriptStep::Kind::Axis:
+            if (virtualStick_) SDL_JoystickSetVirtualAxis(virtualStick_, s.index, static_cast<Sint16>(s.value));
+            break;
+        case JoystickScriptStep::Kind::Button:
+            if (virtualStick_) SDL_JoystickSetVirtualButton(virtualStick_, s.index, static_cast<Uint8>(s.value));
+            break;
+        }
+    }
+}
+
+void Kiosk::frameInputs(std::int64_t nowUs) {
+    std::vector<input::InputEvent> events;
+    const std::int64_t pollUs = steadyUs();
+    SDL_PumpEvents();
+    SDL_Event ev;
+    while (SDL_PollEvent(&ev)) {
+        if (ev.type == SDL_QUIT) stopRequested() = true;
+        if (ev.type == SDL_WINDOWEVENT && ev.window.event == SDL_WINDOWEVENT_SIZE_CHANGED) {
+            SDL_GL_GetDrawableSize(window_, &width_, &height_);
+            machine_.resize(width_, height_);
+        }
+        sdlInput_.translate(ev, nowUs, events, log_);
+    }
+    // SDL events are stamped when they are taken from the queue (a lower
+    // bound of their latency); evdev events carry the kernel's
+    // CLOCK_MONOTONIC time, which the hub's axis timeouts are measured on.
+    if (!events.empty()) inputArrivalUs_ = pollUs;
+    const std::size_t sdlCount = events.size();
+    if (hub_) hub_->poll(steadyUs(), events, log_);
+    for (std::size_t i = sdlCount; i < events.size(); ++i)
+        inputArrivalUs_ = std::min(inputArrivalUs_.value_or(events[i].timeUs), events[i].timeUs);
+    if (evdevReplay_) {
+        const std::size_t before = events.size();
+        evdevReplay_->poll(nowUs, events);
+        if (events.size() > before) inputArrivalUs_ = std::min(inputArrivalUs_.value_or(pollUs), pollUs);
+    }
+    for (const auto& e : events) {
+        if (e.type == input::InputType::DeviceAdded || e.type == input::InputType::DeviceRemoved) {
+            notice_ = volfocus::format("{} {} {}.", input::toString(e.device), e.deviceId,
+                                       e.type == input::InputType::DeviceAdded ? "connected" : "disconnected");
+            noticeUntilUs_ = nowUs + 3'000'000;
+        }
+        feed(e, false);
+    }
+}
+
+void Kiosk::persist(std::int64_t nowUs, bool force) {
+    if (o_.stateDir.empty() || (machine_.state() != State::Explore && machine_.state() != State::Playback)) return;
+    // Debounced: written when it changed and the last write is a second old,
+    // so the file is at most a second behind the screen.
+    if (!force && nowUs - lastPersistUs_ < 1'000'000) return;
+    const std::string text = "volfocus-kiosk-state 1\ncase " + machine_.scene().caseId + "\n" +
+                             viewStateText(machine_.scene());
+    if (text == persistedText_) return;
+    std::error_code ec;
+    fs::create_directories(o_.stateDir, ec);
+    if (auto w = writeFileAtomically(o_.stateDir / "view-state.txt", text); !w) {
+        log_.push_back(w.error().message);
+        return;
+    }
+    persistedText_ = text;
+    lastPersistUs_ = nowUs;
+}
+
+bool anyEffect(const Scene& s) {
+    return s.effects.mapping.kind != MappingKind::None || s.effects.attenuation.mode != AttenuationMode::Off ||
+           s.effects.highlight.enabled;
+}
+
+Result<void> Kiosk::renderPanes() {
+    if (!gpu_) return success();
+    const Scene& scene = machine_.scene();
+    const ScreenLayout& l = machine_.layout();
+    const std::string sceneKey = viewStateText(scene);
+    std::string sliceKey;
+    {
+        std::istringstream lines(sceneKey);
+        for (std::string line; std::getline(lines, line);)
+            if (line.rfind("camera ", 0) != 0 && line.rfind("attenuation ", 0) != 0 && line.rfind("render ", 0) != 0 &&
+                line.rfind("crop ", 0) != 0)
+                sliceKey += line + "\n";
+    }
+    std::optional<FocusContext> effects;
+    if (anyEffect(scene)) {
+        auto fc = render::focusContextForCamera(scene.geometry, scene.focus, scene.effects, scene.camera);
+        if (!fc) return fc.error();
+        effects = fc.value();
+    }
+    for (int p = 0; p < kPaneCount; ++p) {
+        const auto& rect = l.panes[static_cast<std::size_t>(p)];
+        if (!rect) continue;
+        // While the user moves, the 3D view drops to the interactive level
+        // (fewer pixels, larger step) and refines when input stops.
+        const bool coarse = static_cast<Pane>(p) == Pane::Volume && machine_.moving();
+        const render::QualityLevel quality =
+            render::qualityLevel(coarse ? render::Quality::Interactive : render::Quality::Full);
+        const int w = std::max(1, static_cast<int>(rect->w) / quality.pixelDivisor);
+        const int h = std::max(1, static_cast<int>(rect->h) / quality.pixelDivisor);
+        auto it = targets_.find(p);
+        if (it == targets_.end() || it->second.width() != w || it->second.height() != h) {
+            auto t = render::RenderTarget::create(w, h);
+            if (!t) return t.error();
+            targets_.erase(p);
+            it = targets_.emplace(p, std::move(t.value())).first;
+            renderedKey_.erase(p);
+        }
+        // Panes are re-rendered only when what they show changed; slices do
+        // not depend on the camera (nor on attenuation, which follows it).
+        const std::string key = volfocus::format("{}x{}\n", w, h) +
+                                (static_cast<Pane>(p) == Pane::Volume ? sceneKey : sliceKey);
+        if (renderedKey_[p] == key) continue;
+        if (auto r = gpu_->setTransferFunction(scene.transfer); !r) return r;
+        if (auto r = gpu_->setEffects(effects); !r) return r;
+        if (static_cast<Pane>(p) == Pane::Volume) {
+            VolumeRenderParams params;
+            params.camera = scene.camera;
+            params.transfer = scene.transfer;
+            params.effects = effects;
+            params.raycast.mode = scene.compositeMode;
+            params.raycast.crop = scene.crop;
+            params.raycast.stepVoxels = quality.stepVoxels;
+            if (auto r = volumeRenderer_->render(*gpu_, params, it->second); !r) return r;
+        } else {
+            SliceRenderParams params;
+            params.view = sliceView(scene, static_cast<Pane>(p));
+            params.transfer = scene.transfer;
+            params.effects = effects;
+            if (auto r = sliceRenderer_->render(*gpu_, params, it->second); !r) return r;
+        }
+        renderedKey_[p] = key;
+    }
+    return success();
+}
+
+Result<void> Kiosk::writeFrame(long frame) {
+    Image image = Image::blank(width_, height_, 4);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    Image flipped = Image::blank(width_, height_, 4);
+    for (int y = 0; y < height_; ++y)
+        std::copy(image.row(height_ - 1 - y), image.row(height_ - 1 - y) + image.rowBytes(), flipped.row(y));
+    char name[32];
+    std::snprintf(name, sizeof name, "frame-%05ld.png", frame);
+    return writePng(o_.framesOut / name, flipped);
+}
+
+void Kiosk::writeStatus(long frame) {
+    std::string text = volfocus::format("frame {}\nstate {}\nmode {}\n", frame, toString(machine_.state()),
+                                        toString(machine_.mode()));
+    if (machine_.state() == State::Explore || machine_.state() == State::Playback) {
+        // Where the focus region is drawn in each pane, for pixel checks.
+        for (int p = 0; p < kPaneCount; ++p) {
+            const auto& rect = machine_.layout().panes[static_cast<std::size_t>(p)];
+            if (!rect) continue;
+            const FocusOnScreen f = focusOnScreen(machine_.scene(), static_cast<Pane>(p), *rect);
+            text += volfocus::format("focus-on-screen-{} {} {} {} {}\n", p, f.centre.x, f.centre.y, f.halfSize.x,
+                                     f.halfSize.y);
+        }
+        text += viewStateText(machine_.scene());
+    }
+    (void)writeFileAtomically(o_.status, text);
+}
+
+int Kiosk::run() {
+    nowUs_ = 0;
+    const bool fixedClock = !o_.framesOut.empty();
+    const std::int64_t startUs = steadyUs();
+    if (auto r = setUp(); !r) {
+        std::fprintf(stderr, "volfocus-kiosk: %s\n", r.error().message.c_str());
+        return 1;
+    }
+    if (fixedClock) {
+        std::error_code ec;
+        fs::create_directories(o_.framesOut, ec);
+        if (ec) {
+            std::fprintf(stderr, "volfocus-kiosk: cannot create %s: %s.\n", o_.framesOut.string().c_str(),
+                         ec.message().c_str());
+            return 1;
+        }
+    }
+    constexpr std::int64_t kFrameUs = 33'333;
+    std::int64_t lastUs = 0;
+    bool ready = false;
+    std::int64_t lastWatchdogUs = -10'000'000;
+    for (long frame = 0; !stopRequested(); ++frame) {
+        const std::int64_t frameStartUs = steadyUs();
+        inputArrivalUs_.reset();
+        nowUs_ = fixedClock ? frame * kFrameUs : steadyUs() - startUs;
+        driveJoystick(nowUs_ / 1000);
+        frameInputs(nowUs_);
+        pollLoading();
+        handleCommands();
+        // A live press or click took over from the playback.
+        if (playStarted_ && machine_.state() != State::Playback) playStarted_ = false;
+        // The frame clock: live, or the recorded ticks when playing.
+        if (playing_ && playStarted_) {
+            bool ticked = false;
+            while (playCursor_ < playing_->lines.size() && !ticked) {
+                const SessionLine& l = playing_->lines[playCursor_++];
+                if (l.tick) {
+                    UiEvent t;
+                    t.kind = EventKind::Tick;
+                    t.dt = static_cast<double>(l.dtUs) * 1e-6;
+                    t.replayed = true;
+                    machine_.handle(t);
+                    ticked = true;
+                } else {
+                    feed(l.event, true);
+                }
+                handleCommands();
+            }
+            if (playCursor_ >= playing_->lines.size()) {
+                UiEvent finished;
+                finished.kind = EventKind::PlaybackFinished;
+                machine_.handle(finished);
+                playStarted_ = false;
+                if (fixedClock && o_.frames < 0) stopRequested() = true;  // headless playback ends with the session
+            }
+        } else {
+            const std::int64_t dtUs = frame == 0 ? 0 : nowUs_ - lastUs;
+            UiEvent t;
+            t.kind = EventKind::Tick;
+            t.dt = static_cast<double>(dtUs) * 1e-6;
+            machine_.handle(t);
+            handleCommands();
+            if (recording_ && machine_.state() == State::Explore) recording_->lines.push_back({true, dtUs, {}});
+        }
+        lastUs = nowUs_;
+        if (auto r = renderPanes(); !r) {
+            std::fprintf(stderr, "volfocus-kiosk: %s\n", r.error().message.c_str());
+            return 1;
+        }
+        draw();
+        SDL_GL_SwapWindow(window_);
+        if (o_.timing && (machine_.state() == State::Explore || machine_.state() == State::Playback)) {
+            glFinish();
+            const std::int64_t doneUs = steadyUs();
+            frameMs_.push_back(static_cast<double>(doneUs - frameStartUs) * 1e-3);
+            if (inputArrivalUs_) latencyMs_.push_back(static_cast<double>(doneUs - *inputArrivalUs_) * 1e-3);
+        }
+        if (fixedClock) {
+            if (auto r = writeFrame(frame); !r) {
+                std::fprintf(stderr, "volfocus-kiosk: %s\n", r.error().message.c_str());
+                return 1;
+            }
+        }
+        if (!o_.status.empty()) writeStatus(frame);
+        persist(nowUs_, false);
+        if (!ready) {
+            kiosk::notifySystemd("READY=1\nSTATUS=Showing the case selection");
+            ready = true;
+        }
+        const std::int64_t wallUs = steadyUs();
+        if (wallUs - lastWatchdogUs >= 1'000'000) {
+            kiosk::notifySystemd("WATCHDOG=1");
+            lastWatchdogUs = wallUs;
+        }
+        for (const auto& line : log_) std::fprintf(stderr, "volfocus-kiosk: %s\n", line.c_str());
+        log_.clear();
+        if (o_.frames > 0 && frame + 1 >= o_.frames) break;
+    }
+    kiosk::notifySystemd("STOPPING=1");
+    persist(nowUs_, true);
+    if (recording_) {
+        if (auto w = writeFileAtomically(o_.record, toText(*recording_)); !w)
+            std::fprintf(stderr, "volfocus-kiosk: %s\n", w.error().message.c_str());
+    }
+    if (!o_.framesOut.empty()) std::printf("Frames written to %s\n", o_.framesOut.string().c_str());
+    if (o_.timing) {
+        std::printf("%zu frames showing the case at %dx%d on %s: median frame %.1f ms; %zu frames with new input: "
+                    "median input-to-swap %.1f ms\n",
+                    frameMs_.size(), width_, height_, gl_.renderer.c_str(), median(frameMs_), latencyMs_.size(),
+                    median(latencyMs_));
+    }
+    return 0;
+}
+
+} // namespace volfocus::kiosk

@@ -1,0 +1,121 @@
+#pragma once
+// The kiosk app: owns the window's GL resources, the devices, the UI state
+// machine and the loaded case, and runs the frame loop.
+
+#include "core/CtaPhantom.h"
+#include "input/EvdevDevice.h"
+#include "input/SdlInput.h"
+#include "kiosk/KioskOptions.h"
+#include "kiosk/Overlay.h"
+#include "kiosk/ui/DeviceBinding.h"
+#include "kiosk/ui/JoystickScript.h"
+#include "kiosk/ui/SessionFile.h"
+#include "kiosk/ui/UiMachine.h"
+#include "render/GpuVolume.h"
+#include "render/RenderTarget.h"
+#include "render/SliceRenderer.h"
+#include "render/VolumeRenderer.h"
+
+#include <SDL.h>
+
+#include <atomic>
+#include <filesystem>
+#include <future>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace volfocus::kiosk {
+
+using ui::CaseTile;
+using ui::DeviceBinding;
+using ui::JoystickScriptStep;
+using ui::ScreenLayout;
+using ui::Session;
+using ui::UiMachine;
+
+// Set by SIGTERM / SIGINT: the loop ends after the frame, cleanly.
+std::atomic<bool>& stopRequested();
+
+struct CaseEntry {
+    CaseTile tile;
+    CtaPhantomSize size;
+};
+
+std::vector<CaseEntry> builtInCases();
+
+class Kiosk {
+public:
+    Kiosk(Options options, SDL_Window* window) : o_(std::move(options)), window_(window) {}
+    int run();
+
+private:
+    Result<void> setUp();
+    void startLoading(const std::string& id, bool forPlayback);
+    void pollLoading();
+    void handleCommands();
+    void feed(const input::InputEvent& e, bool replayed);
+    void frameInputs(std::int64_t nowUs);
+    void driveJoystick(std::int64_t nowMs);
+    void persist(std::int64_t nowUs, bool force);
+    Result<void> renderPanes();
+    void draw();
+    void drawHeader(const ScreenLayout& l);
+    void drawExplore(const ScreenLayout& l);
+    void drawColourEditor(const Rect& r);
+    void drawCaseSelect(const ScreenLayout& l);
+    void drawCentred(const ScreenLayout& l, const std::string& title, const std::string& detail, double progress);
+    Result<void> writeFrame(long frame);
+    void writeStatus(long frame);
+    std::filesystem::path snapshotPath(const std::string& caseId) const { return o_.stateDir / "snapshots" / (caseId + ".view"); }
+
+    Options o_;
+    SDL_Window* window_;
+    int width_ = 0, height_ = 0;
+    render::GlInfo gl_;
+    std::optional<Overlay> overlay_;
+    std::optional<render::VolumeRenderer> volumeRenderer_;
+    std::optional<render::SliceRenderer> sliceRenderer_;
+    std::vector<CaseEntry> cases_ = builtInCases();
+    UiMachine machine_;
+    DeviceBinding binding_;
+    input::SdlInput sdlInput_;
+    std::optional<input::SpaceMouseHub> hub_;
+    std::optional<input::EvdevReplay> evdevReplay_;
+    std::vector<std::string> log_;
+
+    // Loading runs on a worker thread; the GPU upload on this one.
+    std::future<Result<CtaPhantom>> loading_;
+    std::string loadingId_;
+    bool loadingForPlayback_ = false;
+    std::int64_t loadStartUs_ = 0;
+    std::optional<CtaPhantom> phantom_;
+    std::optional<render::GpuVolume> gpu_;
+    std::optional<std::string> pendingView_;  // to apply when the case is loaded
+
+    std::map<int, render::RenderTarget> targets_;
+    std::map<int, std::string> renderedKey_;
+
+    std::optional<Session> recording_;
+    std::optional<Session> playing_;
+    std::size_t playCursor_ = 0;
+    bool playStarted_ = false;
+
+    std::vector<JoystickScriptStep> script_;
+    std::size_t scriptCursor_ = 0;
+    int virtualIndex_ = -1;
+    SDL_Joystick* virtualStick_ = nullptr;
+
+    std::string persistedText_;
+    std::int64_t lastPersistUs_ = 0;
+    std::string notice_;
+    std::int64_t noticeUntilUs_ = 0;
+    std::int64_t nowUs_ = 0;
+    // --timing: per frame the work time, and for frames that consumed
+    // input the time from the input's arrival to the end of the swap.
+    std::optional<std::int64_t> inputArrivalUs_;  // steady clock
+    std::vector<double> frameMs_, latencyMs_;
+};
+
+} // namespace volfocus::kiosk

@@ -1,0 +1,23 @@
+#pragma once
+// The kiosk's command line (see KioskMain.cpp for the list).
+
+#include <filesystem>
+#include <optional>
+
+namespace volfocus::kiosk {
+
+struct Options {
+    bool fullscreen = true;
+    int width = 1280, height = 720;
+    std::string openCase;
+    std::filesystem::path stateDir;
+    std::filesystem::path record, play, framesOut, joystickScript, evdevReplay, status;
+    bool evdev = true;
+    bool kioskMode = false, allowRoot = false, timing = false;
+    long frames = -1;
+};
+
+// Prints a sentence naming the bad option to stderr and returns nothing.
+std::optional<Options> parseOptions(int argc, char** argv);
+
+} // namespace volfocus::kiosk

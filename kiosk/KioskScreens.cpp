@@ -1,0 +1,242 @@
+// The kiosk's screens, drawn with the Overlay over the rendered panes:
+// case select, loading, error, and the explore view with its overlays.
+#include "kiosk/Kiosk.h"
+
+#include "core/Format.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace volfocus::kiosk {
+
+using namespace volfocus::ui;
+
+namespace {
+std::string prettyDate(const std::string& d) {
+    return d.size() == 8 ? d.substr(0, 4) + "-" + d.substr(4, 2) + "-" + d.substr(6, 2) : d;
+}
+
+const glm::vec4 kWhite{1, 1, 1, 1}, kGrey{0.7f, 0.7f, 0.7f, 1}, kYellow{1, 0.85f, 0.1f, 1}, kRed{1, 0.2f, 0.15f, 1},
+    kCyan{0.2f, 0.8f, 1, 0.8f}, kBar{0.08f, 0.09f, 0.11f, 0.92f}, kButton{0.2f, 0.22f, 0.26f, 1},
+    kActive{0.1f, 0.45f, 0.85f, 1};
+
+} // namespace
+
+void Kiosk::drawHeader(const ScreenLayout& l) {
+    Overlay& o = *overlay_;
+    o.fill(l.header, kBar);
+    const double px = l.textPx * 0.8, y = l.header.y + 0.5 * (l.header.h - px * 1.2);
+    const State s = machine_.state();
+    if (s == State::Explore || s == State::Playback) {
+        const CaseTile* tile = nullptr;
+        for (const auto& c : cases_)
+            if (c.tile.id == machine_.scene().caseId) tile = &c.tile;
+        if (tile) {
+            o.text(volfocus::format("{}   ID {}   {}   {}", tile->patientName, tile->patientId, prettyDate(tile->studyDate),
+                                    tile->description),
+                   l.scale * 16, y, px, kWhite, Align::Left, true);
+        }
+        if (isDistorted(machine_.scene()))
+            o.text("DISTORTED - NOT TO SCALE", l.width - l.scale * 16, y, px, kRed, Align::Right, true);
+        else if (s == State::Playback)
+            o.text("PLAYBACK", l.width - l.scale * 16, y, px, kYellow, Align::Right, true);
+    } else {
+        o.text("VolFocus", l.scale * 16, y, px, kWhite, Align::Left, true);
+    }
+}
+
+void Kiosk::drawColourEditor(const Rect& pane) {
+    // 7.2.5: separate colour (top) and opacity (bottom) ramps, each set by
+    // window centre and width, shown over the volume view.
+    Overlay& o = *overlay_;
+    const ScreenLayout& l = machine_.layout();
+    const Rect box{pane.x + 0.05 * pane.w, pane.y + pane.h - 0.3 * pane.h, 0.9 * pane.w, 0.28 * pane.h};
+    o.fill(box, glm::vec4(0, 0, 0, 0.55f));
+    const double huMin = -1024, huMax = 3071;
+    const TransferFunction& tf = machine_.scene().transfer;
+    for (int ramp = 0; ramp < 2; ++ramp) {
+        const WindowRamp& r = ramp == 0 ? tf.colour : tf.opacity;
+        const Rect bar{box.x + 0.04 * box.w, box.y + box.h * (0.12 + 0.45 * ramp), 0.92 * box.w, box.h * 0.25};
+        const int n = 96;
+        for (int i = 0; i < n; ++i) {
+            const double hu = huMin + (huMax - huMin) * (i + 0.5) / n;
+            const float v = static_cast<float>(rampValue(r, hu));
+            const glm::vec4 c = ramp == 0 ? glm::vec4(v, v, v, 1) : glm::vec4(1, 1, 1, v);
+            const Rect cell{bar.x + bar.w * i / n, bar.y, bar.w / n + 1, bar.h};
+            if (ramp == 1) {
+                // The usual checkerboard under transparency (fig. 7.15).
+                const glm::vec4 light(0.45f, 0.45f, 0.45f, 1), dark(0.2f, 0.2f, 0.2f, 1);
+                o.fill({cell.x, cell.y, cell.w, 0.5 * cell.h}, (i / 2) % 2 ? light : dark);
+                o.fill({cell.x, cell.y + 0.5 * cell.h, cell.w, 0.5 * cell.h}, (i / 2) % 2 ? dark : light);
+            }
+            o.fill(cell, c);
+        }
+        auto xOf = [&](double hu) { return bar.x + bar.w * (hu - huMin) / (huMax - huMin); };
+        const bool editing = machine_.windowRamp() == ramp;
+        const glm::vec4 mark = editing ? kYellow : kGrey;
+        o.line({xOf(r.centre), bar.y - 4}, {xOf(r.centre), bar.y + bar.h + 4}, mark, 3 * l.scale + 1);
+        o.line({xOf(r.centre - 0.5 * r.width), bar.y}, {xOf(r.centre - 0.5 * r.width), bar.y + bar.h}, mark, l.scale + 1);
+        o.line({xOf(r.centre + 0.5 * r.width), bar.y}, {xOf(r.centre + 0.5 * r.width), bar.y + bar.h}, mark, l.scale + 1);
+        o.text(volfocus::format("{}  C {}  W {}", ramp == 0 ? "colour" : "opacity", std::round(r.centre),
+                                std::round(r.width)),
+               bar.x, bar.y + bar.h + 1, l.textPx * 0.55, mark);
+    }
+}
+
+void Kiosk::drawExplore(const ScreenLayout& l) {
+    Overlay& o = *overlay_;
+    const Scene& scene = machine_.scene();
+    const double px = l.textPx * 0.7;
+    for (int p = 0; p < kPaneCount; ++p) {
+        const auto& rect = l.panes[static_cast<std::size_t>(p)];
+        if (!rect) continue;
+        const Pane pane = static_cast<Pane>(p);
+        auto it = targets_.find(p);
+        if (it != targets_.end()) {
+            // The pane's framebuffer, blitted into the window (GL's rows run bottom up).
+            it->second.bind();
+            GLint fbo = 0;
+            glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fbo);
+            glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(fbo));
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+            const GLint x0 = static_cast<GLint>(rect->x), y0 = static_cast<GLint>(height_ - rect->y - rect->h);
+            const GLint w = static_cast<GLint>(rect->w), h = static_cast<GLint>(rect->h);
+            const bool scaled = it->second.width() != w || it->second.height() != h;
+            glBlitFramebuffer(0, 0, it->second.width(), it->second.height(), x0, y0, x0 + w, y0 + h,
+                              GL_COLOR_BUFFER_BIT, scaled ? GL_LINEAR : GL_NEAREST);
+            o.begin(width_, height_);
+        }
+        // Slice axes: where the other views cut this one.
+        if (pane != Pane::Volume) {
+            const glm::dvec2 c = sliceScreenPoint(scene, pane, *rect, scene.sliceCentreLps);
+            if (rect->contains({c.x, rect->y + 1})) o.line({c.x, rect->y}, {c.x, rect->y + rect->h}, kCyan, 1);
+            if (rect->contains({rect->x + 1, c.y})) o.line({rect->x, c.y}, {rect->x + rect->w, c.y}, kCyan, 1);
+        }
+        // The focus region, in every view including 3D (9.6.3).
+        const FocusOnScreen f = focusOnScreen(scene, pane, *rect);
+        if (f.visible) {
+            Rect fr{f.centre.x - f.halfSize.x, f.centre.y - f.halfSize.y, 2 * f.halfSize.x, 2 * f.halfSize.y};
+            const double x0 = std::max(fr.x, rect->x), y0 = std::max(fr.y, rect->y);
+            const double x1 = std::min(fr.x + fr.w, rect->x + rect->w), y1 = std::min(fr.y + fr.h, rect->y + rect->h);
+            if (x1 > x0 && y1 > y0) o.outline({x0, y0, x1 - x0, y1 - y0}, kYellow, std::max(1.0, 2 * l.scale));
+        }
+        // Orientation letters on every view.
+        EdgeLetters letters;
+        if (pane == Pane::Volume) {
+            const CameraFrame frame = cameraFrame(scene.camera);
+            letters = edgeLetters(frame.right, frame.up);
+        } else {
+            letters = sliceEdgeLetters(sliceOrientation(pane));
+        }
+        const double lp = l.textPx * 0.75;
+        o.text(letters.left, rect->x + 4, rect->y + 0.5 * rect->h - 0.6 * lp, lp, kYellow, Align::Left, true, true);
+        o.text(letters.right, rect->x + rect->w - 4, rect->y + 0.5 * rect->h - 0.6 * lp, lp, kYellow, Align::Right, true, true);
+        o.text(letters.top, rect->x + 0.5 * rect->w, rect->y + 2, lp, kYellow, Align::Centre, true, true);
+        o.text(letters.bottom, rect->x + 0.5 * rect->w, rect->y + rect->h - 1.25 * lp, lp, kYellow, Align::Centre, true, true);
+        o.text(toString(pane), rect->x + 4, rect->y + 2, px, kWhite, Align::Left, false, true);
+        if (isDistorted(scene))
+            o.text("DISTORTED", rect->x + rect->w - 4, rect->y + 2, px * 0.8, kRed, Align::Right, true, true);
+        o.outline(*rect, scene.layout.active == pane ? kActive : glm::vec4(0.25f, 0.25f, 0.25f, 1),
+                  scene.layout.active == pane ? std::max(2.0, 3 * l.scale) : 1.0);
+        if (pane == Pane::Volume && machine_.mode() == Mode::Window) drawColourEditor(*rect);
+    }
+    // Toolbar: the mode and its values above, buttons below.
+    o.fill(l.toolbar, kBar);
+    const double ty = l.toolbar.y + 0.04 * l.toolbar.h;
+    o.text(volfocus::format("{}:  {}", toString(machine_.mode()), machine_.modeValues()), l.scale * 16, ty, l.textPx * 0.8,
+           kWhite, Align::Left, true);
+    if (nowUs_ < noticeUntilUs_)
+        o.text(notice_, l.width - l.scale * 16, ty, l.textPx * 0.7, kYellow, Align::Right);
+    for (const auto& b : l.buttons) {
+        const bool current = b.kind == ButtonKind::Mode && b.mode == machine_.mode();
+        const Rect r{b.rect.x + 1, b.rect.y + 1, b.rect.w - 2, b.rect.h - 2};
+        o.fill(r, current ? kActive : kButton);
+        std::string label;
+        switch (b.kind) {
+        case ButtonKind::Mode: label = toString(b.mode); break;
+        case ButtonKind::Option: label = machine_.optionLabel(); break;
+        case ButtonKind::Maximise: label = scene.layout.maximised ? "Four panes" : "Maximise"; break;
+        case ButtonKind::Reset: label = "Hold: Reset"; break;
+        case ButtonKind::Close: label = "Hold: Close"; break;
+        }
+        double lpx = l.textPx * 0.55;
+        const double w = o.textWidth(label, lpx);
+        if (w > r.w - 4 && w > 0) lpx *= (r.w - 4) / w;
+        o.text(label, r.x + 0.5 * r.w, r.y + 0.5 * r.h - 0.6 * lpx, lpx, kWhite, Align::Centre);
+    }
+    if (auto progress = machine_.holdProgress()) {
+        const Rect bar{0, l.toolbar.y - 10 * l.scale - 2, l.width * *progress, 10 * l.scale + 2};
+        o.fill(bar, kRed);
+        const bool close = machine_.hold()->role == Role::Secondary || machine_.hold()->role == Role::CloseButton;
+        o.text(close ? "Keep holding to close the case" : "Keep holding to reset view and effects", l.width * 0.5,
+               bar.y - l.textPx * 1.3, l.textPx, kWhite, Align::Centre, true, true);
+    }
+}
+
+void Kiosk::drawCaseSelect(const ScreenLayout& l) {
+    Overlay& o = *overlay_;
+    const TileGrid grid = caseTiles(l, static_cast<int>(machine_.cases().size()));
+    for (std::size_t i = 0; i < grid.tiles.size(); ++i) {
+        const Rect& r = grid.tiles[i];
+        const CaseTile& t = machine_.cases()[i];
+        const bool selected = static_cast<int>(i) == machine_.selectedCase();
+        o.fill(r, selected ? glm::vec4(0.12f, 0.25f, 0.45f, 1) : kButton);
+        o.outline(r, selected ? kYellow : glm::vec4(0.4f, 0.4f, 0.4f, 1), selected ? std::max(2.0, 4 * l.scale) : 1.0);
+        const double px = l.textPx * 0.8;
+        double y = r.y + 0.08 * r.h;
+        o.text(t.patientName, r.x + 0.05 * r.w, y, px, kWhite, Align::Left, true);
+        y += px * 1.4;
+        o.text("ID " + t.patientId + "   " + prettyDate(t.studyDate), r.x + 0.05 * r.w, y, px * 0.8, kGrey);
+        y += px * 1.2;
+        o.text(t.description, r.x + 0.05 * r.w, y, px * 0.8, kGrey);
+        y += px * 1.2;
+        if (t.broken) o.text("BROKEN: " + t.problem, r.x + 0.05 * r.w, y, px * 0.7, kRed, Align::Left, true);
+        else if (t.hasSession) o.text("session recorded", r.x + 0.05 * r.w, y, px * 0.7, kCyan);
+    }
+    o.fill(l.toolbar, kBar);
+    o.text("Choose a case: joystick or 3D mouse left/right, button 1 (or click) opens it", l.width * 0.5,
+           l.toolbar.y + 0.25 * l.toolbar.h, l.textPx * 0.7, kWhite, Align::Centre);
+}
+
+void Kiosk::drawCentred(const ScreenLayout& l, const std::string& title, const std::string& detail, double progress) {
+    Overlay& o = *overlay_;
+    o.text(title, l.width * 0.5, l.height * 0.35, l.textPx * 1.3, kWhite, Align::Centre, true);
+    if (!detail.empty()) o.text(detail, l.width * 0.5, l.height * 0.35 + l.textPx * 2.0, l.textPx * 0.7, kGrey, Align::Centre);
+    if (progress >= 0) {
+        const Rect bar{l.width * 0.2, l.height * 0.6, l.width * 0.6, l.textPx * 0.6};
+        o.outline(bar, kGrey, 2);
+        o.fill({bar.x + 2, bar.y + 2, (bar.w - 4) * std::clamp(progress, 0.0, 1.0), bar.h - 4}, kActive);
+    }
+}
+
+void Kiosk::draw() {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width_, height_);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    Overlay& o = *overlay_;
+    o.begin(width_, height_);
+    const ScreenLayout& l = machine_.layout();
+    switch (machine_.state()) {
+    case State::CaseSelect: drawCaseSelect(l); break;
+    case State::Loading: {
+        // No progress from the generator: an estimate that never claims done.
+        const double seconds = static_cast<double>(nowUs_ - loadStartUs_) * 1e-6;
+        drawCentred(l, "Loading " + loadingId_, "Hold button 2 (or Close) to cancel", 1.0 - std::exp(-seconds / 3.0));
+        o.fill(l.toolbar, kBar);
+        for (const auto& b : l.buttons)
+            if (b.kind == ButtonKind::Close) {
+                o.fill(b.rect, kButton);
+                o.text("Hold: Close", b.rect.x + 0.5 * b.rect.w, b.rect.y + 0.2 * b.rect.h, l.textPx * 0.5, kWhite, Align::Centre);
+            }
+        break;
+    }
+    case State::Error: drawCentred(l, "This case cannot be opened", machine_.message(), -1); break;
+    case State::Explore:
+    case State::Playback: drawExplore(l); break;
+    }
+    drawHeader(l);
+    o.endFrame();
+}
+
+} // namespace volfocus::kiosk
