@@ -3,6 +3,7 @@
 #include "core/AtomicFile.h"
 #include "core/Format.h"
 #include "io/PngImage.h"
+#include "io/CaseLibrary.h"
 #include "kiosk/SystemdNotify.h"
 #include "kiosk/ui/SceneText.h"
 #include "render/SceneSetup.h"
@@ -43,7 +44,7 @@ std::vector<CaseEntry> builtInCases() {
           std::tuple{"phantom-full", CtaPhantomSize::Full, "CTA head phantom 512x512x183"},
           std::tuple{"phantom-tiny", CtaPhantomSize::Tiny, "CTA head phantom 64x64x48"}}) {
         CaseTile t{id, "PHANTOM^CTA", "VF-PH-0001", "20260101", description, false, "", false};
-        cases.push_back({t, size});
+        cases.push_back({t, size, {}});
     }
     return cases;
 }
@@ -67,6 +68,21 @@ Result<void> Kiosk::setUp() {
     auto sr = render::SliceRenderer::create();
     if (!sr) return sr.error();
     sliceRenderer_.emplace(std::move(sr.value()));
+    // The case library first, the built-in phantoms after it.
+    const std::filesystem::path library = caseLibraryPath(o_.cases);
+    if (auto listed = listCases(library)) {
+        std::vector<CaseEntry> entries;
+        for (const auto& c : *listed) {
+            CaseTile t{c.id, c.info.patientName, c.info.patientId, c.info.studyDate,
+                       c.info.studyDescription.empty() ? c.info.seriesDescription : c.info.studyDescription,
+                       c.broken, c.problem, false};
+            entries.push_back({t, std::nullopt, c.dir});
+        }
+        cases_.insert(cases_.begin(), entries.begin(), entries.end());
+        log_.push_back(volfocus::format("{} cases in the library {}.", listed->size(), library.string()));
+    } else {
+        log_.push_back(listed.error().message);
+    }
     std::vector<CaseTile> tiles;
     for (const auto& c : cases_) tiles.push_back(c.tile);
     machine_ = UiMachine(tiles, width_, height_);
@@ -123,15 +139,32 @@ void Kiosk::startLoading(const std::string& id, bool forPlayback) {
     loadingForPlayback_ = forPlayback;
     loadStartUs_ = nowUs_;
     if (!entry) {
-        std::promise<Result<CtaPhantom>> p;
-        p.set_value(Error{volfocus::format("There is no case \"{}\"; the cases are phantom-small, phantom-full and "
-                                           "phantom-tiny.",
-                                           id)});
+        std::promise<Result<LoadedVolume>> p;
+        p.set_value(Error{volfocus::format("There is no case \"{}\" in the case library {} nor among the built-in "
+                                           "phantoms (phantom-small, phantom-full, phantom-tiny).",
+                                           id, caseLibraryPath(o_.cases).string())});
         loading_ = p.get_future();
         return;
     }
-    const CtaPhantomParams params = ctaPhantomParams(entry->size);
-    loading_ = std::async(std::launch::async, [params] { return makeCtaPhantom(params); });
+    if (entry->phantom) {
+        const CtaPhantomParams params = ctaPhantomParams(*entry->phantom);
+        loading_ = std::async(std::launch::async, [params]() -> Result<LoadedVolume> {
+            auto phantom = makeCtaPhantom(params);
+            if (!phantom) return phantom.error();
+            return LoadedVolume{std::move(phantom->volume), phantom->defaultFocus};
+        });
+        return;
+    }
+    const std::filesystem::path dir = entry->dir;
+    loading_ = std::async(std::launch::async, [dir]() -> Result<LoadedVolume> {
+        auto loaded = loadCase(dir);
+        if (!loaded) return loaded.error();
+        const VolumeGeometry& g = loaded->volume.geometry();
+        // The case's own focus if its importer knew one, else the middle.
+        const FocusRegion focus = loaded->summary.info.defaultFocus.value_or(
+            focusAroundVoxel(g, (glm::dvec3(g.dimensions) - 1.0) * 0.5, 20.0));
+        return LoadedVolume{std::move(loaded->volume), focus};
+    });
 }
 
 void Kiosk::pollLoading() {
@@ -147,9 +180,9 @@ void Kiosk::pollLoading() {
         machine_.handle(e);
         return;
     }
-    phantom_.emplace(std::move(result.value()));
+    loaded_.emplace(std::move(result.value()));
     gpu_.reset();
-    auto gpu = render::GpuVolume::create(gl_, phantom_->volume);
+    auto gpu = render::GpuVolume::create(gl_, loaded_->volume);
     if (!gpu) {
         e.kind = EventKind::LoadFailed;
         e.text = volfocus::format("Case {} cannot be shown: {}", loadingId_, gpu.error().message);
@@ -157,7 +190,7 @@ void Kiosk::pollLoading() {
         return;
     }
     gpu_.emplace(std::move(gpu.value()));
-    Scene scene = makeScene(loadingId_, phantom_->volume.geometry(), phantom_->defaultFocus);
+    Scene scene = makeScene(loadingId_, loaded_->volume.geometry(), loaded_->defaultFocus);
     if (pendingView_) {
         // A persisted or recorded view: the body after its first line(s).
         std::string text = *pendingView_;
@@ -190,7 +223,7 @@ void Kiosk::handleCommands() {
             if (recording_) (void)writeFileAtomically(o_.record, toText(*recording_));
             recording_.reset();
             gpu_.reset();
-            phantom_.reset();
+            loaded_.reset();
             loading_ = {};
             if (!o_.stateDir.empty()) {
                 std::error_code ec;

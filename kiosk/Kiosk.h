@@ -3,6 +3,8 @@
 // machine and the loaded case, and runs the frame loop.
 
 #include "core/CtaPhantom.h"
+#include "core/FocusRegion.h"
+#include "core/Volume.h"
 #include "input/EvdevDevice.h"
 #include "input/SdlInput.h"
 #include "kiosk/KioskOptions.h"
@@ -38,9 +40,18 @@ using ui::UiMachine;
 // Set by SIGTERM / SIGINT: the loop ends after the frame, cleanly.
 std::atomic<bool>& stopRequested();
 
+// A case the kiosk can open: from the case library (src/io), or one of the
+// built-in CTA phantoms (generated on demand, always there).
 struct CaseEntry {
     CaseTile tile;
-    CtaPhantomSize size;
+    std::optional<CtaPhantomSize> phantom;   // built in
+    std::filesystem::path dir;               // library case folder
+};
+
+// What a load hands to the main thread: the voxels and where the focus starts.
+struct LoadedVolume {
+    Volume volume;
+    FocusRegion defaultFocus;
 };
 
 std::vector<CaseEntry> builtInCases();
@@ -86,11 +97,11 @@ private:
     std::vector<std::string> log_;
 
     // Loading runs on a worker thread; the GPU upload on this one.
-    std::future<Result<CtaPhantom>> loading_;
+    std::future<Result<LoadedVolume>> loading_;
     std::string loadingId_;
     bool loadingForPlayback_ = false;
     std::int64_t loadStartUs_ = 0;
-    std::optional<CtaPhantom> phantom_;
+    std::optional<LoadedVolume> loaded_;
     std::optional<render::GpuVolume> gpu_;
     std::optional<std::string> pendingView_;  // to apply when the case is loaded
 

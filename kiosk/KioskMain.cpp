@@ -4,7 +4,8 @@
 //
 // Usage: volfocus-kiosk [options]
 //   --windowed WxH         a window of that size instead of fullscreen
-//   --case ID              open this case at start (phantom-tiny, phantom-small, phantom-full)
+//   --cases DIR            the case library (default $VOLFOCUS_CASES, else /var/lib/volfocus/cases)
+//   --case ID              open this case at start (a library case, or phantom-tiny, -small, -full)
 //   --state-dir DIR        persist the view (resume after a crash) and snapshots here
 //   --record FILE          record the session of the opened case
 //   --play FILE            play a recorded session

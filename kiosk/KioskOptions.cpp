@@ -28,6 +28,7 @@ std::optional<Options> parseOptions(int argc, char** argv) {
             }
             o.fullscreen = false;
         } else if (a == "--case") { if (!(v = value())) return std::nullopt; o.openCase = *v; }
+        else if (a == "--cases") { if (!(v = value())) return std::nullopt; o.cases = *v; }
         else if (a == "--state-dir") { if (!(v = value())) return std::nullopt; o.stateDir = *v; }
         else if (a == "--record") { if (!(v = value())) return std::nullopt; o.record = *v; }
         else if (a == "--play") { if (!(v = value())) return std::nullopt; o.play = *v; }

@@ -7,6 +7,7 @@
 namespace volfocus::kiosk {
 
 struct Options {
+    std::optional<std::filesystem::path> cases;  // the case library (io/CaseLibrary.h)
     bool fullscreen = true;
     int width = 1280, height = 720;
     std::string openCase;

@@ -184,13 +184,31 @@ void Kiosk::drawCaseSelect(const ScreenLayout& l) {
         o.outline(r, selected ? kYellow : glm::vec4(0.4f, 0.4f, 0.4f, 1), selected ? std::max(2.0, 4 * l.scale) : 1.0);
         const double px = l.textPx * 0.8;
         double y = r.y + 0.08 * r.h;
-        o.text(t.patientName, r.x + 0.05 * r.w, y, px, kWhite, Align::Left, true);
+        // Text is shrunk (to 60 %) and then cut to stay inside its tile.
+        auto fit = [&](std::string text, double size, bool bold) {
+            const double room = 0.9 * r.w;
+            double w = o.textWidth(text, size, bold);
+            if (w > room) size = std::max(0.6 * size, size * room / w);
+            while (text.size() > 4 && o.textWidth(text, size, bold) > room) text = text.substr(0, text.size() - 4) + "...";
+            return std::pair{text, size};
+        };
+        auto [title, titlePx] = fit(t.patientName.empty() ? t.id : t.patientName, px, true);
+        o.text(title, r.x + 0.05 * r.w, y, titlePx, kWhite, Align::Left, true);
         y += px * 1.4;
         o.text("ID " + t.patientId + "   " + prettyDate(t.studyDate), r.x + 0.05 * r.w, y, px * 0.8, kGrey);
         y += px * 1.2;
         o.text(t.description, r.x + 0.05 * r.w, y, px * 0.8, kGrey);
         y += px * 1.2;
-        if (t.broken) o.text("BROKEN: " + t.problem, r.x + 0.05 * r.w, y, px * 0.7, kRed, Align::Left, true);
+        if (t.broken) {
+            // The reason, over as many lines as the tile holds.
+            std::string rest = "BROKEN: " + t.problem;
+            for (int line = 0; line < 4 && !rest.empty(); ++line, y += px * 0.9) {
+                std::size_t n = rest.size();
+                while (n > 8 && o.textWidth(rest.substr(0, n), px * 0.7, true) > 0.9 * r.w) n -= 4;
+                o.text(rest.substr(0, n), r.x + 0.05 * r.w, y, px * 0.7, kRed, Align::Left, true);
+                rest = rest.substr(n);
+            }
+        }
         else if (t.hasSession) o.text("session recorded", r.x + 0.05 * r.w, y, px * 0.7, kCyan);
     }
     o.fill(l.toolbar, kBar);

@@ -3,6 +3,8 @@
 // and recorded 3D-mouse streams; the test reads the state it reports after
 // every frame (--status) and the frames it writes (--frames-out).
 #include "core/AtomicFile.h"
+#include "core/CtaPhantom.h"
+#include "io/CaseFile.h"
 #include "io/PngImage.h"
 
 #include <gtest/gtest.h>
@@ -461,4 +463,31 @@ TEST(KioskE2ETest, ALivePressTakesOverFromAPlaybackAndTheJoystickThenWorks) {
     EXPECT_EQ(turned.word("state"), "explore");
     EXPECT_NE(turned.lines.at("camera"), still.lines.at("camera")) << "the live joystick turns the volume";
     EXPECT_EQ(turned.lines.at("mapping"), still.lines.at("mapping"));
+}
+
+TEST(KioskE2ETest, CasesComeFromTheCaseLibraryAndBrokenOnesLeadToTheErrorScreen) {
+    const fs::path dir = freshDir("library");
+    auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny));
+    ASSERT_TRUE(phantom.ok());
+    CaseInfo info;
+    info.patientName = "DOE^JOHN";
+    info.patientId = "LIB-7";
+    info.studyDate = "20251224";
+    info.studyDescription = "CTA circle of Willis";
+    info.defaultFocus = phantom->defaultFocus;
+    fs::create_directories(dir / "cases");
+    auto written = writeCase(dir / "cases" / "doe-cta", phantom->volume, info);
+    ASSERT_TRUE(written.ok()) << written.error().message;
+    fs::create_directories(dir / "cases" / "bad-case");
+    std::ofstream(dir / "cases" / "bad-case" / "case.json") << "{";
+    const std::string common = " --cases " + (dir / "cases").string() + " --frames-out " + (dir / "frames").string() +
+                               " --frames 2 --status " + (dir / "status").string();
+    ASSERT_EQ(runKiosk("--case doe-cta" + common, dir / "log"), 0) << slurp(dir / "log");
+    Status s = readStatus(dir / "status");
+    EXPECT_EQ(s.word("state"), "explore") << slurp(dir / "log");
+    EXPECT_EQ(s.word("case"), "doe-cta");
+    EXPECT_NE(slurp(dir / "log").find("2 cases in the library"), std::string::npos) << slurp(dir / "log");
+    ASSERT_EQ(runKiosk("--case bad-case" + common, dir / "log2"), 0) << slurp(dir / "log2");
+    s = readStatus(dir / "status");
+    EXPECT_EQ(s.word("state"), "error");
 }
