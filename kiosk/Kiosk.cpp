@@ -43,7 +43,7 @@ std::vector<CaseEntry> builtInCases() {
          {std::tuple{"phantom-small", CtaPhantomSize::Small, "CTA head phantom 128x128x96"},
           std::tuple{"phantom-full", CtaPhantomSize::Full, "CTA head phantom 512x512x183"},
           std::tuple{"phantom-tiny", CtaPhantomSize::Tiny, "CTA head phantom 64x64x48"}}) {
-        CaseTile t{id, "PHANTOM^CTA", "VF-PH-0001", "20260101", description, false, "", false};
+        CaseTile t{id, "PHANTOM^CTA", "VF-PH-0001", "20260101", description, false, "", false, ""};
         cases.push_back({t, size, {}});
     }
     return cases;
@@ -75,7 +75,7 @@ Result<void> Kiosk::setUp() {
         for (const auto& c : *listed) {
             CaseTile t{c.id, c.info.patientName, c.info.patientId, c.info.studyDate,
                        c.info.studyDescription.empty() ? c.info.seriesDescription : c.info.studyDescription,
-                       c.broken, c.problem, false};
+                       c.broken, c.problem, false, c.thumbnail.string()};
             entries.push_back({t, std::nullopt, c.dir});
         }
         cases_.insert(cases_.begin(), entries.begin(), entries.end());

@@ -184,9 +184,12 @@ void Kiosk::drawCaseSelect(const ScreenLayout& l) {
         o.outline(r, selected ? kYellow : glm::vec4(0.4f, 0.4f, 0.4f, 1), selected ? std::max(2.0, 4 * l.scale) : 1.0);
         const double px = l.textPx * 0.8;
         double y = r.y + 0.08 * r.h;
+        // The thumbnail on the right of the tile, the text on the left.
+        if (!t.thumbnail.empty()) o.image(t.thumbnail, {r.x + 0.62 * r.w, r.y + 0.3 * r.h, 0.34 * r.w, 0.64 * r.h});
         // Text is shrunk (to 60 %) and then cut to stay inside its tile.
-        auto fit = [&](std::string text, double size, bool bold) {
-            const double room = 0.9 * r.w;
+        const double textRoom = t.thumbnail.empty() ? 0.9 : 0.55;
+        auto fit = [&](std::string text, double size, bool bold, double fraction = 0.9) {
+            const double room = fraction * r.w;
             double w = o.textWidth(text, size, bold);
             if (w > room) size = std::max(0.6 * size, size * room / w);
             while (text.size() > 4 && o.textWidth(text, size, bold) > room) text = text.substr(0, text.size() - 4) + "...";
@@ -195,9 +198,11 @@ void Kiosk::drawCaseSelect(const ScreenLayout& l) {
         auto [title, titlePx] = fit(t.patientName.empty() ? t.id : t.patientName, px, true);
         o.text(title, r.x + 0.05 * r.w, y, titlePx, kWhite, Align::Left, true);
         y += px * 1.4;
-        o.text("ID " + t.patientId + "   " + prettyDate(t.studyDate), r.x + 0.05 * r.w, y, px * 0.8, kGrey);
+        auto [idLine, idPx] = fit("ID " + t.patientId + "   " + prettyDate(t.studyDate), px * 0.8, false, textRoom);
+        o.text(idLine, r.x + 0.05 * r.w, y, idPx, kGrey);
         y += px * 1.2;
-        o.text(t.description, r.x + 0.05 * r.w, y, px * 0.8, kGrey);
+        auto [description, descriptionPx] = fit(t.description, px * 0.8, false, textRoom);
+        o.text(description, r.x + 0.05 * r.w, y, descriptionPx, kGrey);
         y += px * 1.2;
         if (t.broken) {
             // The reason, over as many lines as the tile holds.

@@ -1,6 +1,7 @@
 #include "kiosk/Overlay.h"
 
 #include "core/Format.h"
+#include "io/PngImage.h"
 #include "render/ShaderProgram.h"
 
 #include <glm/geometric.hpp>
@@ -184,6 +185,36 @@ void Overlay::line(glm::dvec2 a, glm::dvec2 b, glm::vec4 colour, double t) {
 }
 
 void Overlay::texture(GLuint tex, const Rect& r, glm::vec4 tint) { quad(r, tint, tex); }
+
+bool Overlay::image(const std::string& path, const Rect& r) {
+    auto it = images_.find(path);
+    if (it == images_.end()) {
+        CachedText t;
+        if (auto png = readPng(path, 4)) {
+            t.texture = render::makeTexture();
+            t.width = png->width;
+            t.height = png->height;
+            glBindTexture(GL_TEXTURE_2D, t.texture.id());
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, png->width, png->height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                         png->pixels.data());
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        }
+        it = images_.emplace(path, std::move(t)).first;
+    }
+    if (!it->second.texture || it->second.height == 0) return false;
+    const double aspect = double(it->second.width) / it->second.height;
+    double w = r.w, h = r.w / aspect;
+    if (h > r.h) {
+        h = r.h;
+        w = r.h * aspect;
+    }
+    quad({r.x + 0.5 * (r.w - w), r.y + 0.5 * (r.h - h), w, h}, glm::vec4(1.0f), it->second.texture.id());
+    return true;
+}
 
 double Overlay::textWidth(const std::string& s, double px, bool bold) {
     const CachedText* t = cached(s, std::max(6, static_cast<int>(std::lround(px))), bold);

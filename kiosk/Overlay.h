@@ -36,6 +36,9 @@ public:
     void outline(const Rect& r, glm::vec4 colour, double thickness);
     void line(glm::dvec2 a, glm::dvec2 b, glm::vec4 colour, double thickness);
     void texture(GLuint texture, const Rect& r, glm::vec4 tint = glm::vec4(1.0f));
+    // A PNG file (a case thumbnail) drawn into `r` keeping its aspect;
+    // false when it cannot be read. Loaded once and kept.
+    bool image(const std::string& path, const Rect& r);
     // Text of the given pixel height; anchored at (x, y) top, aligned
     // horizontally. Returns its width. A dark backdrop keeps it readable
     // over any image.
@@ -63,6 +66,7 @@ private:
     std::string fontPath_, boldPath_;
     std::map<std::pair<int, bool>, TTF_Font*> fonts_;
     std::map<std::tuple<std::string, int, bool>, CachedText> texts_;
+    std::map<std::string, CachedText> images_;  // by path; a failed read is kept as an empty texture
     int frame_ = 0;
     int width_ = 1, height_ = 1;
 };

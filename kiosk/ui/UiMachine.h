@@ -86,6 +86,7 @@ struct CaseTile {
     bool broken = false;        // cannot be opened; `problem` says why
     std::string problem;
     bool hasSession = false;    // a recorded session can be played
+    std::string thumbnail;      // a PNG file, empty when the case has none
 };
 
 inline constexpr double kHoldSeconds = 1.5;

@@ -23,8 +23,8 @@ inline FocusRegion testFocus() {
 }
 
 inline std::vector<CaseTile> testCases() {
-    return {{"phantom", "PHANTOM^CTA", "VF0001", "20260101", "CTA head", false, "", true},
-            {"broken", "DOE^JANE", "VF0002", "20260102", "CTA head", true, "volume.raw is missing", false}};
+    return {{"phantom", "PHANTOM^CTA", "VF0001", "20260101", "CTA head", false, "", true, ""},
+            {"broken", "DOE^JANE", "VF0002", "20260102", "CTA head", true, "volume.raw is missing", false, ""}};
 }
 
 inline Scene loadedScene(const std::string& id = "phantom") { return makeScene(id, testGeometry(), testFocus()); }
