@@ -12,7 +12,7 @@ function(volfocus_add_test name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(suite core io render input kiosk fuzz)
+foreach(suite core io render input kiosk fuzz reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

@@ -1,0 +1,171 @@
+// Faults of the storage the kiosk writes (its state directory: the
+// persisted view, snapshots) and the importer writes (the case library).
+//
+// Defined behaviour, for every row: the write fails with a sentence that
+// names the file and the system's reason, the file it would have replaced
+// is intact, and no temporary file or folder is left behind.
+//
+// The disk is made full with RLIMIT_FSIZE (write(2) fails with EFBIG part
+// way, as with ENOSPC; no mount is needed), and read-only with paths that
+// refuse writes even to root: a file where the folder should be, /proc, and
+// a folder only root may write, written by the kiosk's unprivileged user
+// (uid 65534 in a child process). Each fault runs in a child process so
+// that the limit or the user does not leak into the other tests.
+#include "TempDir.h"
+#include "core/AtomicFile.h"
+#include "core/CtaPhantom.h"
+#include "core/Format.h"
+#include "io/CaseFile.h"
+#include "io/CaseLibrary.h"
+#include "io/SnapshotFile.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <grp.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+namespace volfocus {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TempDir;
+
+constexpr uid_t kKioskUser = 65534;  // "nobody": no right on root's folders
+
+std::vector<std::string> entries(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+// In a child: files may grow to `bytes`, larger writes fail with EFBIG
+// (SIGXFSZ, which would kill the writer, is ignored as a daemon would).
+void limitFileSize(rlim_t bytes) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{bytes, bytes};
+    if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) std::_Exit(10);
+}
+
+// In a child: drop root for the kiosk's user (or stay who we are when the
+// tests do not run as root; then the folder's mode is what refuses).
+void becomeKioskUser() {
+    if (::geteuid() != 0) return;
+    if (::setgroups(0, nullptr) != 0 || ::setgid(kKioskUser) != 0 || ::setuid(kKioskUser) != 0) std::_Exit(11);
+}
+
+// The child's verdict: its message on stderr (matched by the parent), exit
+// code 0 when the failure was the defined one.
+[[noreturn]] void verdict(const Result<void>& result, bool intact) {
+    std::fprintf(stderr, "%s\n", result.ok() ? "the write succeeded" : result.error().message.c_str());
+    std::_Exit(!result.ok() && intact ? 0 : 1);
+}
+
+TEST(StorageFaultTest, AFullStateDirectoryFailsTheWriteAndKeepsTheSavedView) {
+    TempDir state;
+    const fs::path file = state / "view-state.txt";
+    const std::string saved = "volfocus-kiosk-state 1\ncase phantom-small\nthe last saved view\n";
+    ASSERT_TRUE(writeFileAtomically(file, saved).ok());
+    EXPECT_EXIT(
+        {
+            limitFileSize(16 * 1024);
+            // Larger than what is left: the first write(2) is short, the next fails.
+            const auto result = writeFileAtomically(file, std::string(64 * 1024, 'v'));
+            const auto now = readFile(file, 1 << 20);
+            verdict(result, now.ok() && *now == saved && entries(state.path()).size() == 1);
+        },
+        ::testing::ExitedWithCode(0), "Cannot write '.*view-state.txt': File too large\\.");
+}
+
+TEST(StorageFaultTest, AFullCaseLibraryLeavesNoHalfCase) {
+    TempDir library;
+    auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny));
+    ASSERT_TRUE(phantom.ok());
+    CaseInfo info;
+    info.patientName = "PHANTOM^CTA";
+    info.sourceKind = "phantom";
+    ASSERT_GT(volumeBytes(phantom->volume).size(), 100u * 1024);
+    EXPECT_EXIT(
+        {
+            limitFileSize(100 * 1024);
+            auto written = writeCase(library / "case", phantom->volume, info);
+            const bool nothingLeft = entries(library.path()).empty();
+            verdict(written ? success() : Result<void>(written.error()), nothingLeft);
+        },
+        ::testing::ExitedWithCode(0), "Cannot write '.*volume.raw': File too large\\.");
+}
+
+TEST(StorageFaultTest, AReadOnlyStateDirectoryFailsTheWriteWithItsReason) {
+    TempDir tmp;
+    // A folder only root may write, as a wrong StateDirectory= would give.
+    const fs::path rootOnly = tmp / "root-only";
+    fs::create_directory(rootOnly);
+    fs::permissions(rootOnly, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                  fs::perms::others_read | fs::perms::others_exec);
+    fs::permissions(tmp.path(), fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                    fs::perms::others_read | fs::perms::others_exec);
+    if (::geteuid() != 0) fs::permissions(rootOnly, fs::perms::owner_write, fs::perm_options::remove);
+    std::ofstream(tmp / "not-a-folder") << "a file where the state folder should be";
+    struct Row {
+        const char* what;
+        fs::path file;
+        const char* message;  // regex
+        bool asKioskUser = false;
+    };
+    const Row rows[] = {
+        {"a file where the folder should be", tmp / "not-a-folder" / "view-state.txt",
+         "Cannot create a temporary file beside '.*not-a-folder/view-state.txt': Not a directory\\."},
+        {"/proc", "/proc/volfocus-view-state.txt",
+         "Cannot create a temporary file beside '/proc/volfocus-view-state.txt': "},
+        {"a folder the kiosk's user may not write", rootOnly / "view-state.txt",
+         "Cannot create a temporary file beside '.*root-only/view-state.txt': Permission denied\\.", true},
+    };
+    for (const Row& row : rows) {
+        SCOPED_TRACE(row.what);
+        EXPECT_EXIT(
+            {
+                if (row.asKioskUser) becomeKioskUser();
+                const auto result = writeFileAtomically(row.file, "volfocus-kiosk-state 1\n");
+                verdict(result, !fs::exists(row.file));
+            },
+            ::testing::ExitedWithCode(0), row.message);
+    }
+    EXPECT_TRUE(entries(rootOnly).empty());
+    EXPECT_EQ(readFile(tmp / "not-a-folder", 1024).value(), "a file where the state folder should be");
+}
+
+TEST(StorageFaultTest, ASnapshotIntoAReadOnlyCaseIsRefusedAndTheCaseStaysIntact) {
+    // The service reads cases read-only (ReadOnlyPaths= in the unit).
+    TempDir library;
+    auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny));
+    ASSERT_TRUE(phantom.ok());
+    CaseInfo info;
+    info.sourceKind = "phantom";
+    ASSERT_TRUE(writeCase(library / "case", phantom->volume, info).ok());
+    fs::permissions(library.path(), fs::perms::others_read | fs::perms::others_exec, fs::perm_options::add);
+    if (::geteuid() != 0) fs::permissions(library / "case", fs::perms::owner_write, fs::perm_options::remove);
+    EXPECT_EXIT(
+        {
+            becomeKioskUser();
+            auto saved = saveCaseSnapshot(library / "case", "approach", Snapshot{});
+            verdict(saved ? success() : Result<void>(saved.error()), true);
+        },
+        ::testing::ExitedWithCode(0), "Cannot create '.*case/snapshots': Permission denied\\.");
+    if (::geteuid() != 0) fs::permissions(library / "case", fs::perms::owner_write, fs::perm_options::add);
+    const CaseSummary after = summarizeCase(library / "case", true);
+    EXPECT_FALSE(after.broken) << after.problem;
+    EXPECT_FALSE(fs::exists(library / "case" / "snapshots"));
+}
+
+} // namespace
+} // namespace volfocus
