@@ -22,13 +22,12 @@ class MappedFile {
 public:
     // Maps the file itself (see above for when that is safe).
     static Result<std::shared_ptr<const MappedFile>> open(const std::filesystem::path& path);
-    // Reads the file's first `bytes` bytes with read(2) into private
-    // anonymous memory, made read-only once filled: afterwards nothing the
-    // file undergoes (truncation, removal, rewriting) reaches the copy. A
-    // file shorter than `bytes`, or one that shrinks while it is read, is an
-    // error that names it; the copy never reads past its end. The memory is
-    // populated in one call rather than page by page (MAP_POPULATE), which
-    // matters where page faults are dear.
+    // Copies the file's first `bytes` bytes into memory of this process
+    // (a sealed memfd filled by sendfile(2); where that is refused, read(2)
+    // into anonymous memory), mapped read-only: afterwards nothing the file
+    // undergoes (truncation, removal, rewriting) reaches the copy. A file
+    // shorter than `bytes`, or one that shrinks while it is copied, is an
+    // error that names it; the copy never reads past its end.
     static Result<std::shared_ptr<const MappedFile>> copyOf(const std::filesystem::path& path, std::size_t bytes);
     ~MappedFile();
     MappedFile(const MappedFile&) = delete;
