@@ -206,7 +206,9 @@ Result<void> applyViewState(Scene& scene, std::string_view text, std::string_vie
                                       source, s.camera.viewHeightMm, s.camera.sceneRadiusMm, s.camera.fieldOfViewY)};
     if (glm::length(s.camera.orientation) < 1e-6)
         return Error{volfocus::format("{}: the camera orientation is a zero quaternion.", source)};
-    s.camera.orientation = glm::normalize(s.camera.orientation);
+    // Normalised only when it is not already, so that a stored view applies
+    // and writes back to exactly the same text.
+    if (std::abs(glm::length(s.camera.orientation) - 1.0) > 1e-12) s.camera.orientation = glm::normalize(s.camera.orientation);
     scene = s;
     return success();
 }
