@@ -24,6 +24,8 @@ struct AttenuationParams {
     // 1 puts the attenuation region's start on the focus edge, which makes
     // everything outside the focus transparent.
     double regionFraction = 0.0;
+
+    bool operator==(const AttenuationParams&) const = default;
 };
 
 Result<void> validateAttenuationParams(const AttenuationParams& params);

@@ -25,6 +25,8 @@ struct MappingParams {
     // outside the magnified focus region; > 0, since a zero-width ring would
     // tear the image (see AxisMapping.cpp).
     double lensTransition = 0.25;
+
+    bool operator==(const MappingParams&) const = default;
 };
 
 // No context is ever squeezed to less than this fraction of its size: it
@@ -50,6 +52,8 @@ struct AxisMapping {
     double lensMax = 0.5;
 
     bool magnificationClamped(double requested) const;
+
+    bool operator==(const AxisMapping&) const = default;
 };
 
 // Rejects non-finite or out-of-range parameters with a sentence naming them.

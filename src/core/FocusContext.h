@@ -17,6 +17,8 @@ struct FocusContextParams {
     MappingParams mapping;
     AttenuationParams attenuation;
     HighlightParams highlight;
+
+    bool operator==(const FocusContextParams&) const = default;
 };
 
 // Everything derived from the parameters, computed once per change.

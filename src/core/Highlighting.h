@@ -17,6 +17,8 @@ struct HighlightParams {
     // and 0 outside, instead of the fall-off around the centre.
     bool restrictToFocus = false;
     glm::dvec3 colour{0.0, 1.0, 0.0};  // normalized RGB
+
+    bool operator==(const HighlightParams&) const = default;
 };
 
 Result<void> validateHighlightParams(const HighlightParams& params);

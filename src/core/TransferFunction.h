@@ -19,11 +19,15 @@ namespace volfocus {
 struct WindowRamp {
     double centre = 0.0;   // HU mapped to half grey / half opacity
     double width = 1.0;    // HU from the ramp's start to its end, >= 1
+
+    bool operator==(const WindowRamp&) const = default;
 };
 
 struct TransferFunction {
     WindowRamp colour{300.0, 800.0};
     WindowRamp opacity{250.0, 500.0};
+
+    bool operator==(const TransferFunction&) const = default;
 };
 
 Result<void> validateTransferFunction(const TransferFunction& tf);

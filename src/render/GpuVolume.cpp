@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <vector>
 
 #ifndef GL_R16_SNORM_EXT
@@ -63,35 +64,9 @@ void uploadRgba(GLuint texture, LutFormat format, const std::vector<glm::vec4>& 
     lutParameters();
 }
 
-bool sameMapping(const AxisMapping& a, const AxisMapping& b) {
-    return a.kind == b.kind && a.centre == b.centre && a.focusMin == b.focusMin && a.focusMax == b.focusMax &&
-           a.displayedMin == b.displayedMin && a.displayedMax == b.displayedMax &&
-           a.magnificationMinus == b.magnificationMinus && a.magnificationPlus == b.magnificationPlus &&
-           a.distortion == b.distortion && a.lensMin == b.lensMin && a.lensMax == b.lensMax;
-}
-
-// Everything of a FocusContext but the gaze. (core's structs have no
-// operator==; a field added there must be added here.)
+// Everything of a FocusContext but the gaze, which a camera turn changes.
 bool sameExceptGaze(const FocusContext& a, const FocusContext& b) {
-    const FocusContextParams& p = a.params;
-    const FocusContextParams& q = b.params;
-    if (p.mapping.kind != q.mapping.kind || p.mapping.magnification != q.mapping.magnification ||
-        p.mapping.distortion != q.mapping.distortion || p.mapping.lensTransition != q.mapping.lensTransition) {
-        return false;
-    }
-    if (p.attenuation.mode != q.attenuation.mode || p.attenuation.function != q.attenuation.function ||
-        p.attenuation.viewpointPower != q.attenuation.viewpointPower ||
-        p.attenuation.regionFraction != q.attenuation.regionFraction) {
-        return false;
-    }
-    if (p.highlight.enabled != q.highlight.enabled || p.highlight.function != q.highlight.function ||
-        p.highlight.restrictToFocus != q.highlight.restrictToFocus || p.highlight.colour != q.highlight.colour) {
-        return false;
-    }
-    for (int i = 0; i < 3; ++i) {
-        if (!sameMapping(a.axes[i], b.axes[i])) return false;
-    }
-    return true;
+    return a.params == b.params && std::equal(std::begin(a.axes), std::end(a.axes), std::begin(b.axes));
 }
 
 } // namespace
@@ -150,9 +125,7 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Gp
 }
 
 Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
-    if (lastTransfer_ && lastTransfer_->colour.centre == tf.colour.centre &&
-        lastTransfer_->colour.width == tf.colour.width && lastTransfer_->opacity.centre == tf.opacity.centre &&
-        lastTransfer_->opacity.width == tf.opacity.width) {
+    if (lastTransfer_ && *lastTransfer_ == tf) {
         return success();
     }
     auto lut = buildColourLut(tf, huMin_, huMax_, kColourLutSize);
