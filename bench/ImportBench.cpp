@@ -1,7 +1,7 @@
 // Import and load speed of cases (issue 3): DICOM series to a Volume for the
 // 54-slice tilted head phantom of ../shared/data and for the full-size CTA
 // phantom exported as DICOM, and opening the full phantom's case folder
-// (mmap + checksum + Volume) against a plain read of its volume.raw measured
+// (copy into sealed memory + checksum + Volume) against a plain read of its volume.raw measured
 // in the same run. Medians; prints markdown.
 //
 //   volfocus-bench-import [SHARED_DATA_DIR]
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
     });
     const double mb = static_cast<double>(fs::file_size(caseDir / "volume.raw")) / 1e6;
     std::printf("| plain read of volume.raw (baseline) | %.0f MB | %.0f ms | 1.00 | |\n", mb, plainMs);
-    std::printf("| open case (mmap, checksum, Volume) | %.0f MB | %.0f ms | %.2f | < 150 ms |\n", mb, loadMs,
+    std::printf("| open case (copy into sealed memory, checksum, Volume) | %.0f MB | %.0f ms | %.2f | < 150 ms |\n", mb, loadMs,
                 loadMs / plainMs);
     fs::remove_all(work);
     return 0;
