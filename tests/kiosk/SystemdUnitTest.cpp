@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -36,6 +37,23 @@ TEST(SystemdUnitTest, ServiceVerifiesAndCarriesTheKioskPromises) {
     const std::string command = "systemd-analyze verify " + copy.string() + " > " + copy.string() + ".log 2>&1";
     EXPECT_EQ(std::system(command.c_str()), 0) << slurp(copy.string() + ".log");
     EXPECT_EQ(slurp(copy.string() + ".log"), "");
+}
+
+// Issue 6: systemd's own rating of the unit's exposure, at most 2.0. Offline,
+// as systemd does not run here; on an installed system the same figure comes
+// from `systemd-analyze security volfocus-kiosk.service`.
+TEST(SystemdUnitTest, ExposureIsAtMostTwo) {
+    if (std::system("command -v systemd-analyze > /dev/null") != 0) GTEST_SKIP() << "no systemd-analyze";
+    const fs::path log = fs::temp_directory_path() / "volfocus-kiosk-security.log";
+    const std::string command = "systemd-analyze security --offline=true " +
+                                (kSystemd / "volfocus-kiosk.service").string() + " > " + log.string() + " 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << slurp(log);
+    std::smatch m;
+    const std::string out = slurp(log);
+    ASSERT_TRUE(std::regex_search(out, m, std::regex("Overall exposure level for [^:]*: ([0-9.]+)"))) << out;
+    const double exposure = std::stod(m[1]);
+    std::printf("systemd-analyze security --offline=true: exposure %.1f\n", exposure);
+    EXPECT_LE(exposure, 2.0) << out;
 }
 
 TEST(SystemdUnitTest, SysusersCreatesTheKioskUser) {
