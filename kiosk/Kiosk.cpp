@@ -350,12 +350,16 @@ void Kiosk::persist(std::int64_t nowUs, bool force) {
     if (text == persistedText_) return;
     std::error_code ec;
     fs::create_directories(o_.stateDir, ec);
+    // A failing write (disk full, read-only) is retried a second later, not
+    // every frame, and logged once until it succeeds or fails differently.
+    lastPersistUs_ = nowUs;
     if (auto w = writeFileAtomically(o_.stateDir / "view-state.txt", text); !w) {
-        log_.push_back(w.error().message);
+        if (w.error().message != persistError_) log_.push_back(w.error().message);
+        persistError_ = w.error().message;
         return;
     }
+    persistError_.clear();
     persistedText_ = text;
-    lastPersistUs_ = nowUs;
 }
 
 bool anyEffect(const Scene& s) {

@@ -119,6 +119,7 @@ private:
     SDL_Joystick* virtualStick_ = nullptr;
 
     std::string persistedText_;
+    std::string persistError_;  // the last failed write, logged once
     std::int64_t lastPersistUs_ = 0;
     std::string notice_;
     std::int64_t noticeUntilUs_ = 0;
