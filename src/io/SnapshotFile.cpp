@@ -112,11 +112,18 @@ Result<SnapshotRead> parseSnapshot(std::string_view text, std::string_view sourc
         }
         std::string_view key;
         std::string_view value;
-        if (const auto eq = line.find('='); eq != std::string_view::npos) {
+        constexpr std::string_view kColourMap = "colourmap";
+        if (line.starts_with(kColourMap) && line.size() > kColourMap.size() &&
+            (line[kColourMap.size()] == ' ' || line[kColourMap.size()] == '\t')) {
+            // "colourmap file" is written without '=' in B.3.3; "colourmap =
+            // file" is read too, so a file name may itself contain '='.
+            key = kColourMap;
+            value = trim(line.substr(kColourMap.size()));
+            if (value.starts_with('=')) value = trim(value.substr(1));
+        } else if (const auto eq = line.find('='); eq != std::string_view::npos) {
             key = trim(line.substr(0, eq));
             value = trim(line.substr(eq + 1));
         } else {
-            // "colourmap file" is written without '=' in B.3.3.
             const auto space = line.find_first_of(" \t");
             key = line.substr(0, space);
             value = space == std::string_view::npos ? std::string_view() : trim(line.substr(space));
@@ -249,7 +256,9 @@ std::string formatSnapshot(const Snapshot& s) {
     out << "attendist = " << std::clamp(static_cast<int>(std::lround(a.regionFraction * 10.0)), 0, 9) << "\n";
     out << "viewatten = " << (a.mode == AttenuationMode::Viewpoint ? number(a.viewpointPower) : std::string("0")) << "\n";
     out << "ramps = " << rampLimits(s.transfer.colour) << " " << rampLimits(s.transfer.opacity) << "\n";
-    out << "colourmap " << s.colourMapFile << "\n";
+    // A name that starts with '=' gets the '=' form, or reading it back
+    // would take that '=' for the separator.
+    out << "colourmap " << (s.colourMapFile.starts_with('=') ? "= " : "") << s.colourMapFile << "\n";
     return out.str();
 }
 
