@@ -4,7 +4,9 @@
 # real DICOM files of ../shared/data. Prints a markdown table per target:
 # executions, corpus size, crashes. Exits 1 if any target crashed; the
 # crashing inputs are left in build-fuzz/artifacts/ to become regressions
-# (tests/fuzz/regressions/<target>/).
+# (tests/fuzz/regressions/<target>/). FUZZ_SEED (default 1) fixes libFuzzer's
+# seed so that a CI run explores the same inputs each time; set it to 0 for
+# a fresh random seed when hunting.
 set -euo pipefail
 seconds="${1:-60}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -30,7 +32,7 @@ for t in $targets; do
   log="$build/$t.log"
   set +e
   ASAN_OPTIONS=detect_leaks=1 "$build/tests/fuzz/$t-fuzzer" "$corpus" "${seeds[@]}" \
-    -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=1536 -timeout=10 \
+    -max_total_time="$seconds" -seed="${FUZZ_SEED:-1}" -print_final_stats=1 -rss_limit_mb=1536 -timeout=10 \
     -artifact_prefix="$artifacts/" >"$log" 2>&1
   rc=$?
   set -e
