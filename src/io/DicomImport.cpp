@@ -447,7 +447,23 @@ std::vector<int16_t> resampleStack(const Layout& layout, const std::vector<int16
 
 } // namespace
 
+namespace {
+Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const ImportLimits& limits);
+} // namespace
+
+// DCMTK may throw on damaged pixel data; nothing escapes the layer.
 Result<ImportedCase> importDicomSeries(const DicomSeries& series, const ImportLimits& limits) {
+    try {
+        return importDicomSeriesUnguarded(series, limits);
+    } catch (const std::exception& e) {
+        return Error{format("Importing the series {} failed inside DCMTK: {}.", series.uid, e.what())};
+    } catch (...) {
+        return Error{format("Importing the series {} failed inside DCMTK.", series.uid)};
+    }
+}
+
+namespace {
+Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const ImportLimits& limits) {
     ensureDicomCodecs();
     if (series.frames.empty()) return Error{format("The series {} has no images.", series.uid)};
     if (!series.damaged.empty()) {
@@ -528,5 +544,6 @@ Result<ImportedCase> importDicomSeries(const DicomSeries& series, const ImportLi
     if (!volume) return volume.error();
     return ImportedCase{std::move(volume).value(), std::move(info)};
 }
+} // namespace
 
 } // namespace volfocus

@@ -212,7 +212,20 @@ struct Scanner {
         return scan.series.back();
     }
 
+    // DCMTK throws on some damaged files (std::out_of_range from a corrupt
+    // DICOMDIR record, for one, found by tests/fuzz): such a file is skipped
+    // with a note like any other unreadable one; nothing escapes the layer.
     void addFile(const fs::path& path) {
+        try {
+            addFileUnguarded(path);
+        } catch (const std::exception& e) {
+            skip(path.string(), format("DCMTK failed while reading it ({}).", e.what()));
+        } catch (...) {
+            skip(path.string(), "DCMTK failed while reading it.");
+        }
+    }
+
+    void addFileUnguarded(const fs::path& path) {
         ++scan.filesExamined;
         const std::string name = path.string();
         switch (sniff(path)) {
@@ -300,7 +313,22 @@ std::string seriesLabel(const DicomSeries& s) {
 
 } // namespace
 
+namespace {
+Result<DicomScan> scanDicomUnguarded(const fs::path& source);
+} // namespace
+
 Result<DicomScan> scanDicom(const fs::path& source) {
+    try {
+        return scanDicomUnguarded(source);
+    } catch (const std::exception& e) {
+        return Error{format("Reading '{}' failed inside DCMTK: {}.", source.string(), e.what())};
+    } catch (...) {
+        return Error{format("Reading '{}' failed inside DCMTK.", source.string())};
+    }
+}
+
+namespace {
+Result<DicomScan> scanDicomUnguarded(const fs::path& source) {
     ensureDicomCodecs();
     std::error_code ec;
     const fs::file_status status = fs::status(source, ec);
@@ -354,6 +382,7 @@ Result<DicomScan> scanDicom(const fs::path& source) {
     }
     return std::move(scanner.scan);
 }
+} // namespace
 
 Result<const DicomSeries*> chooseSeries(const DicomScan& scan, const std::optional<std::string>& choice,
                                         std::vector<std::string>& notes) {
