@@ -31,7 +31,8 @@ for t in $targets; do
   case "$t" in dicom*) [ -d "$shared/dicom" ] && seeds+=("$shared/dicom") ;; esac
   log="$build/$t.log"
   set +e
-  ASAN_OPTIONS=detect_leaks=1 "$build/tests/fuzz/$t-fuzzer" "$corpus" "${seeds[@]}" \
+  ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$root/tests/sanitizer/lsan.supp":print_suppressions=0 \
+    "$build/tests/fuzz/$t-fuzzer" "$corpus" "${seeds[@]}" \
     -max_total_time="$seconds" -seed="${FUZZ_SEED:-1}" -print_final_stats=1 -rss_limit_mb=1536 -timeout=10 \
     -artifact_prefix="$artifacts/" >"$log" 2>&1
   rc=$?

@@ -92,9 +92,15 @@ void readSummary(CaseSummary& s, const Json& doc, const std::string& source) {
     }
     const auto dims = r.numbers("dimensions", 3);
     const auto spacing = r.numbers("spacing_mm", 3);
-    s.geometry.dimensions = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
-    if (dims[0] != std::floor(dims[0]) || dims[1] != std::floor(dims[1]) || dims[2] != std::floor(dims[2]))
-        r.fail("'dimensions' are not whole numbers");
+    // Checked before the conversion to int, which is undefined for values
+    // out of its range (found by tests/fuzz).
+    for (int a = 0; a < 3; ++a) {
+        if (dims[a] != std::floor(dims[a]) || dims[a] < 1 || dims[a] > kMaxVolumeDimension) {
+            r.fail(format("'dimensions' must be whole numbers from 1 to {}", kMaxVolumeDimension));
+            break;
+        }
+        s.geometry.dimensions[a] = static_cast<int>(dims[a]);
+    }
     s.geometry.spacingMm = {spacing[0], spacing[1], spacing[2]};
     const Json* rows = r.at("voxel_to_lps");
     if (!rows || !rows->isArray() || rows->asArray().size() != 4) {
@@ -117,7 +123,7 @@ void readSummary(CaseSummary& s, const Json& doc, const std::string& source) {
     info.seriesUid = r.text("series.uid");
     info.seriesDescription = r.text("series.description");
     info.modality = r.text("series.modality");
-    info.seriesNumber = static_cast<int>(r.number("series.number", false));
+    info.seriesNumber = static_cast<int>(std::clamp(r.number("series.number", false), -2147483648.0, 2147483647.0));
     if (const Json* resampled = r.at("resampled"); resampled && resampled->isBool()) {
         info.resampled = resampled->asBool();
     } else {
@@ -156,7 +162,7 @@ void readSummary(CaseSummary& s, const Json& doc, const std::string& source) {
     if (r.ok() && file != kVolumeRawName) r.fail(format("the volume file is '{}', not '{}'", file, kVolumeRawName));
     if (r.ok() && fmt != "int16le") r.fail(format("the volume format is '{}', not 'int16le'", fmt));
     if (r.ok() && s.checksum.rfind("xxh64:", 0) != 0) r.fail("the volume checksum is not an xxh64 checksum");
-    s.volumeBytes = static_cast<std::uint64_t>(std::max(0.0, bytes));
+    s.volumeBytes = static_cast<std::uint64_t>(std::clamp(bytes, 0.0, 1.8e19));
     if (!r.ok()) {
         s.broken = true;
         s.problem = r.problem();
