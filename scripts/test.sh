@@ -20,7 +20,9 @@ if [ "${VOLFOCUS_QUICK:-0}" != 1 ]; then
   "$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-10}"
 
   echo "== sanitizer suite (ASan + UBSan)"
-  BUILD_DIR="$root/build-asan" CMAKE_ARGS="-DVOLFOCUS_SANITIZE=ON -DVOLFOCUS_BUILD_BENCH=OFF" \
+  # Warnings are errors in the normal build only: GCC 12 reports false
+  # -Wmaybe-uninitialized inside <regex> when the sanitizers instrument it.
+  BUILD_DIR="$root/build-asan" CMAKE_ARGS="-DVOLFOCUS_SANITIZE=ON -DVOLFOCUS_BUILD_BENCH=OFF -DVOLFOCUS_WERROR=OFF" \
     "$root/scripts/build.sh"
   (cd "$root/build-asan" &&
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
