@@ -363,10 +363,18 @@ TEST(MappedFileTest, ReadingAMappingWhoseFileWasTruncatedRaisesSigbus) {
     const std::span<const std::byte> view = mapped.value()->bytes();
     ASSERT_EQ(view.size(), bytes.size());
     EXPECT_EQ(static_cast<char>(view[view.size() - 1]), 'v');
-    // Under AddressSanitizer the SIGBUS becomes a report and exit code 1.
+    // AddressSanitizer catches the SIGBUS itself, reports it and then exits 1 or, with
+    // abort_on_error=1 as scripts/test.sh sets, aborts; its report must name the BUS.
+#if defined(__SANITIZE_ADDRESS__)
     const auto killedByTheTruncation = [](int status) {
-        return (WIFSIGNALED(status) && WTERMSIG(status) == SIGBUS) || (WIFEXITED(status) && WEXITSTATUS(status) == 1);
+        return (WIFSIGNALED(status) && (WTERMSIG(status) == SIGBUS || WTERMSIG(status) == SIGABRT)) ||
+               (WIFEXITED(status) && WEXITSTATUS(status) == 1);
     };
+    const char* const report = "AddressSanitizer: BUS";
+#else
+    const auto killedByTheTruncation = [](int status) { return WIFSIGNALED(status) && WTERMSIG(status) == SIGBUS; };
+    const char* const report = "";
+#endif
     EXPECT_EXIT(
         {
             fs::resize_file(dir / "volume.raw", 0);
@@ -374,7 +382,7 @@ TEST(MappedFileTest, ReadingAMappingWhoseFileWasTruncatedRaisesSigbus) {
             (void)last;
             std::_Exit(0);
         },
-        killedByTheTruncation, "");
+        killedByTheTruncation, report);
 }
 
 } // namespace
