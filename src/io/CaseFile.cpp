@@ -130,26 +130,39 @@ Json caseJson(const Volume& volume, const CaseInfo& info, const std::string& che
     return doc;
 }
 
-Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const CaseInfo& info,
-                       const WriteCaseOptions& options) {
+Result<CaseDestination> checkCaseDestination(const fs::path& caseDir, const WriteCaseOptions& options) {
     std::error_code ec;
     const fs::path target = fs::absolute(caseDir, ec).lexically_normal();
     if (ec) return Error{format("Cannot write the case '{}': {}.", caseDir.string(), ec.message())};
-    const fs::path name = target.filename().empty() ? target.parent_path().filename() : target.filename();
-    const fs::path parent = target.filename().empty() ? target.parent_path().parent_path() : target.parent_path();
-    if (!fs::is_directory(parent, ec)) {
+    CaseDestination d;
+    d.name = target.filename().empty() ? target.parent_path().filename() : target.filename();
+    d.parent = target.filename().empty() ? target.parent_path().parent_path() : target.parent_path();
+    if (!fs::is_directory(d.parent, ec)) {
         return Error{format("Cannot write the case '{}': the folder '{}' does not exist.", caseDir.string(),
-                            parent.string())};
+                            d.parent.string())};
     }
-    const fs::path finalPath = parent / name;
-    const bool exists = fs::exists(finalPath, ec);
-    if (exists && !options.replace) {
+    if (::access(d.parent.c_str(), W_OK | X_OK) != 0) {
+        return Error{format("Cannot write the case '{}': the folder '{}' is not writable ({}).", caseDir.string(),
+                            d.parent.string(), std::strerror(errno))};
+    }
+    d.finalPath = d.parent / d.name;
+    d.exists = fs::exists(d.finalPath, ec);
+    if (d.exists && !options.replace) {
         return Error{format("'{}' already exists; choose another case folder or replace it (--force).",
-                            finalPath.string())};
+                            d.finalPath.string())};
     }
-    if (exists && !fs::exists(finalPath / kCaseJsonName, ec) && !fs::is_empty(finalPath, ec)) {
-        return Error{format("'{}' exists and is not a case folder; it is left alone.", finalPath.string())};
+    if (d.exists && !fs::exists(d.finalPath / kCaseJsonName, ec) && !fs::is_empty(d.finalPath, ec)) {
+        return Error{format("'{}' exists and is not a case folder; it is left alone.", d.finalPath.string())};
     }
+    return d;
+}
+
+Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const CaseInfo& info,
+                       const WriteCaseOptions& options) {
+    auto destination = checkCaseDestination(caseDir, options);
+    if (!destination) return destination.error();
+    const auto& [parent, name, finalPath, exists] = destination.value();
+    std::error_code ec;
 
     TemporaryDir tmp;
     std::string pattern = (parent / ("." + name.string() + ".tmp-XXXXXX")).string();

@@ -33,6 +33,18 @@ struct WriteCaseOptions {
     bool replace = false;  // replace an existing case folder of that name
 };
 
+// Where writeCase will put a case, checked before any work is done: the
+// parent folder exists and is writable, and the target is free (or a case
+// that `replace` allows to overwrite). The importer asks first so that a
+// mistyped destination fails before a long scan, not after it.
+struct CaseDestination {
+    std::filesystem::path parent;
+    std::filesystem::path name;
+    std::filesystem::path finalPath;
+    bool exists = false;
+};
+Result<CaseDestination> checkCaseDestination(const std::filesystem::path& caseDir, const WriteCaseOptions& options = {});
+
 // The summary JSON of what was written (the contents of case.json).
 Result<Json> writeCase(const std::filesystem::path& caseDir, const Volume& volume, const CaseInfo& info,
                        const WriteCaseOptions& options = {});

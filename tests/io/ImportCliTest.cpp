@@ -154,6 +154,19 @@ TEST(ImportCliTest, ACaseThatCannotBeWrittenExits73AndAnExistingCaseIsKept) {
     EXPECT_EQ(entries, 3);  // plainfile, case, stderr.txt: no old or temporary folders
 }
 
+// A mistyped destination must not cost a whole scan of a CD first: the
+// tilted phantom's folder would print notes for the files it skips.
+TEST(ImportCliTest, AnUnwritableDestinationIsRefusedBeforeTheSourceIsRead) {
+    TempDir dir;
+    const auto result = runImport({dicomData("phantom-tilt").string(), (dir / "no" / "case").string()}, dir);
+    EXPECT_EQ(result.exitCode, 73);
+    EXPECT_TRUE(mentions(result.err, "does not exist")) << result.err;
+    EXPECT_FALSE(mentions(result.err, "note:")) << result.err;
+    const auto phantom = runImport({"--phantom", "tiny", (dir / "no" / "case").string()}, dir);
+    EXPECT_EQ(phantom.exitCode, 73);
+    EXPECT_TRUE(mentions(phantom.err, "does not exist")) << phantom.err;
+}
+
 TEST(ImportCliTest, UsageErrorsAndAMissingSourceHaveTheirOwnExitCodes) {
     TempDir dir;
     EXPECT_EQ(runImport({"--bogus"}, dir).exitCode, 64);

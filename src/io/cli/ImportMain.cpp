@@ -167,12 +167,23 @@ int writeAndReport(const fs::path& caseDir, const Volume& volume, const CaseInfo
     return kOk;
 }
 
+// Asked before any slow work, so that a mistyped CASE_DIR fails in a blink.
+int checkDestination(const fs::path& caseDir, const Options& o) {
+    auto destination = checkCaseDestination(caseDir, {o.force});
+    if (destination) return kOk;
+    std::cerr << "volfocus-import: " << destination.error().message << "\n";
+    return kCannotCreate;
+}
+
 int runPhantom(const Options& o) {
     auto size = parseCtaPhantomSize(*o.phantom);
     if (!size) return usage(size.error().message);
     if (o.positional.size() != (o.exportDicom ? 0u : 1u)) {
         return usage(o.exportDicom ? "--export-dicom takes the folder; no other arguments."
                                    : "--phantom needs exactly one CASE_DIR.");
+    }
+    if (!o.exportDicom) {
+        if (int bad = checkDestination(o.positional[0], o)) return bad;
     }
     CtaPhantomParams params = ctaPhantomParams(*size);
     params.seed = o.seed;
@@ -223,6 +234,9 @@ int run(int argc, char** argv) {
     if (!fs::exists(source, ec)) {
         std::cerr << "volfocus-import: '" << source.string() << "' does not exist.\n";
         return kNoInput;
+    }
+    if (!o.list) {
+        if (int bad = checkDestination(o.positional[1], o)) return bad;
     }
     if (!o.list && source.extension() == ".vol") {
         VolReadOptions options;
