@@ -39,6 +39,7 @@ uniform float uOpacityUnitMm;
 uniform float uEarlyTermination;
 uniform bool uAdaptiveStep;
 uniform int uGridUnits;
+uniform bool uJitter;           // per-pixel start of the sample grid (rayStartJitter)
 uniform float uRefineOpacity;   // segments more opaque than this are refined; > 1: never
 uniform int uRefinePieces;      // 1 to 16         // kAdaptiveSubdivision: segment ends lie on step / uGridUnits
 uniform vec2 uHuToLut;          // lut coordinate = hu * x + y
@@ -205,6 +206,15 @@ vec4 classify(float hu) {
     return texture(uColourLut, vec2(lutCoordinate(u, uColourLutSize), 0.5));
 }
 
+// core/ReferenceRenderer.h, rayStartJitter: interleaved gradient noise in
+// 24-bit fixed point; uint arithmetic wraps modulo 2^32 as the C++ does, so
+// both renderers move the same ray by the same, exactly representable amount.
+float rayStartJitter() {
+    uvec2 p = uvec2(gl_FragCoord.xy);
+    uint m = (p.x * 1125906u + p.y * 97930u) & 0xFFFFFFu;
+    return float((m * 13564u) >> 8u) / 16777216.0;
+}
+
 float nonZero(float v) {
     return abs(v) < 1e-12 ? 1e-12 : v;
 }
@@ -242,10 +252,13 @@ void main() {
         fragColour = vec4(0.0);
         return;
     }
-    int nStart = int(floor((vEnter - sEnter) / uStepMm)) * uGridUnits;
+    // The sample grid starts a per-pixel fraction of a step before the
+    // entry (the first segment is shorter), against wood-grain rings.
+    float sGrid = uJitter ? sEnter - rayStartJitter() * uStepMm : sEnter;
+    int nStart = int(floor((vEnter - sGrid) / uStepMm)) * uGridUnits;
     float unitLength = uStepMm / float(uGridUnits);
-    float sStart = sEnter + float(nStart) * unitLength;
-    sExit = min(sEnter + ceil((vExit - sEnter) / uStepMm) * uStepMm, sExit);
+    float sStart = max(sGrid + float(nStart) * unitLength, sEnter);
+    sExit = min(sGrid + ceil((vExit - sGrid) / uStepMm) * uStepMm, sExit);
 
 #ifdef VF_LIMIT
     float sum = 0.0;
@@ -259,7 +272,7 @@ void main() {
     vec3 colour = vec3(0.0);
     float alpha = 0.0;
     float brightest = 0.0;
-    // Segment ends on integer multiples of unitLength from the entry, as in
+    // Segment ends on integer multiples of unitLength from sGrid, as in
     // the reference renderer, so equal steps give equal samples.
     int n = nStart;
     int units = uGridUnits;
@@ -268,7 +281,7 @@ void main() {
     for (int i = 0; i < 65536; ++i) {
         if (s >= sExit) break;
         int n1 = (n / units + 1) * units;
-        float s1 = min(sEnter + float(n1) * unitLength, sExit);
+        float s1 = min(sGrid + float(n1) * unitLength, sExit);
         float hd = s1 - s;
         Effect e1 = effectAt(o + d * s1);
         float len = length(uTextureToMm * (e1.original - e0.original));

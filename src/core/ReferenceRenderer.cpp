@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace volfocus {
@@ -19,6 +20,15 @@ double opacityUnitMm(const VolumeGeometry& g) {
 }
 
 double stepMm(const VolumeGeometry& g, double stepVoxels) { return stepVoxels * opacityUnitMm(g); }
+
+double rayStartJitter(int x, int y) {
+    // 0.06711056 * 2^24 and 0.00583715 * 2^24: m / 2^24 = fract(a x + b y).
+    const std::uint32_t m =
+        (static_cast<std::uint32_t>(x) * 1125906u + static_cast<std::uint32_t>(y) * 97930u) & 0xFFFFFFu;
+    // 13564 / 2^8 = 52.984: the product's low 32 bits, shifted by 8, are
+    // fract(52.984 m / 2^24) in 24 bits.
+    return static_cast<double>((m * 13564u) >> 8) / 16777216.0;
+}
 
 double sampleTrilinear(const Volume& volume, glm::dvec3 t) {
     const glm::ivec3 n = volume.dimensions();
@@ -134,11 +144,13 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
             long long n = 0;
             int units = kAdaptiveSubdivision;
             const double unitLength = step / kAdaptiveSubdivision;
+            const double tGrid =
+                params.raycast.jitter ? tEnter - rayStartJitter(x, height - 1 - y) * step : tEnter;
             double t = tEnter;
             Effect e0 = effectAt(params.effects, o + d * t);
             while (t < tExit) {
                 const long long n1 = (n / units + 1) * units;
-                const double t1 = std::min(tEnter + static_cast<double>(n1) * unitLength, tExit);
+                const double t1 = std::min(tGrid + static_cast<double>(n1) * unitLength, tExit);
                 const double hd = t1 - t;
                 const Effect e1 = effectAt(params.effects, o + d * t1);
                 const glm::dvec3 m = 0.5 * (e0.original + e1.original);

@@ -29,6 +29,13 @@
 //    step and so is sampled finer in the original volume (the refinement of
 //    the taxonomy). Power-of-two levels on a fixed grid make two renderers
 //    with the same step take the same samples unless a level differs.
+//  * Jitter: with RaycastSettings::jitter the grid of every ray starts
+//    rayStartJitter(pixel) of a step before its entry (the first segment is
+//    shorter). Rays that all start on the crop box's face sample an unshaded
+//    surface at equal depths, which shows as concentric wood-grain rings;
+//    a per-pixel offset turns them into fine noise. The offset is a function
+//    of the pixel alone, computed in integers, so the GPU and this renderer
+//    move the same ray by the same amount and still take equal samples.
 //  * Composite: front to back (eq. 2.3) over black; colour = the grey of the
 //    colour ramp, tinted by eq. 5.5 with the highlight amount.
 //    MIP: the largest grey * attenuation along the ray (attenuation lets a
@@ -71,6 +78,8 @@ struct RaycastSettings {
     int refinePieces = 4;
     // Rays stop once the accumulated opacity reaches this; 1 never stops early.
     double earlyTerminationAlpha = 1.0 - 1.0 / 1024.0;
+    // Per-pixel ray start offset (rayStartJitter) against wood-grain rings.
+    bool jitter = true;
     CropBox crop;
 };
 
@@ -80,6 +89,15 @@ struct VolumeRenderParams {
     std::optional<FocusContext> effects;  // none: the plain renderer
     RaycastSettings raycast;
 };
+
+// The fraction of a step, in [0, 1), by which the sample grid of the ray
+// through pixel (x, y) starts before the ray's entry; (x, y) counted from
+// the bottom-left pixel, as GL's gl_FragCoord. Interleaved gradient noise
+// (Jimenez 2014: fract(52.98 fract(0.0671 x + 0.00584 y))) in 24-bit fixed
+// point with 32-bit unsigned wrap-around, exactly as shaders/raycast.frag.glsl
+// computes it: neighbouring pixels get well spread offsets, so the rings
+// become noise that a 3 x 3 neighbourhood averages out.
+double rayStartJitter(int x, int y);
 
 // The opacity of the transfer function is per this length: the smallest
 // voxel spacing, so opacities mean the same on any scan.

@@ -31,13 +31,14 @@ using namespace volfocus::render;
 constexpr const char* kUsage =
     "usage: volfocus-render (--case DIR | --phantom tiny|small|full) [--snapshot FILE.sna]\n"
     "                       [--view 3d|axial|coronal|sagittal|quad] [--size WxH] --out FILE.png\n"
-    "                       [--reference] [--frames N]\n"
+    "                       [--reference [--reference-out FILE.png]] [--frames N]\n"
     "                       [--mapping none|bifocal|fisheye|lens] [--magnification M]\n"
     "                       [--attenuation off|distance|viewpoint] [--power P] [--highlight]\n"
     "                       [--mip] [--step VOXELS] [--orthographic] [--turn DEGREES] [--zoom F]\n"
-    "                       [--quality full|interactive] [--overlays]\n"
+    "                       [--quality full|interactive] [--overlays] [--no-jitter]\n"
     "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
-    "then compares the picture without them.\n";
+    "then compares the picture without them. --no-jitter starts every ray's samples on\n"
+    "the volume's face (the wood-grain rings the per-pixel ray start jitter removes).\n";
 
 struct Options {
     std::string phantom;
@@ -48,6 +49,7 @@ struct Options {
     int height = 480;
     std::string out;
     bool reference = false;
+    std::string referenceOut;
     int frames = 5;
     FocusContextParams effects;
     bool anyEffect = false;
@@ -58,6 +60,7 @@ struct Options {
     double zoom = 1.0;
     Quality quality = Quality::Full;
     bool overlays = false;
+    bool jitter = true;
 };
 
 [[noreturn]] void fail(const std::string& message) {
@@ -96,6 +99,7 @@ Options parse(int argc, char** argv) {
             o.height = static_cast<int>(number("--size", s.substr(x + 1)));
         } else if (a == "--out") o.out = value();
         else if (a == "--reference") o.reference = true;
+        else if (a == "--reference-out") o.referenceOut = value();
         else if (a == "--frames") o.frames = std::max(1, static_cast<int>(number(a, value())));
         else if (a == "--mapping") {
             const std::string m = value();
@@ -121,6 +125,7 @@ Options parse(int argc, char** argv) {
         else if (a == "--step") o.step = number(a, value());
         else if (a == "--orthographic") o.orthographic = true;
         else if (a == "--overlays") o.overlays = true;
+        else if (a == "--no-jitter") o.jitter = false;
         else if (a == "--turn") o.turnDegrees = number(a, value());
         else if (a == "--zoom") o.zoom = number(a, value());
         else if (a == "--quality") {
@@ -249,6 +254,7 @@ int main(int argc, char** argv) {
             params.effects = effects;
             params.raycast.mode = o.mip ? CompositeMode::Mip : CompositeMode::Composite;
             params.raycast.stepVoxels = o.step.value_or(level.stepVoxels);
+            params.raycast.jitter = o.jitter;
             const int d = level.pixelDivisor;
             RenderTarget small = orFail(RenderTarget::create(std::max(1, pane.width / d), std::max(1, pane.height / d)));
             // The first frame compiles the program; it is not timed.
@@ -321,6 +327,13 @@ int main(int argc, char** argv) {
         const ImageError e = orFail(compareImages(toRgbaImage(out), reference));
         std::cout << "error against the CPU reference: RMSE " << e.rmse << ", max " << e.maxAbs << ", PSNR " << e.psnr
                   << " dB\n";
+        if (!o.referenceOut.empty()) {
+            Image r = toImage(reference);
+            for (int y = 0; y < r.height; ++y)
+                for (int x = 0; x < r.width; ++x) r.row(y)[x * 4 + 3] = 255;
+            orFail(writePng(o.referenceOut, r));
+            std::cout << "wrote the reference " << o.referenceOut << "\n";
+        }
     }
     return 0;
 }

@@ -187,6 +187,7 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     glUniform1f(at(p, "uEarlyTermination"), static_cast<float>(rs.earlyTerminationAlpha));
     glUniform1i(at(p, "uAdaptiveStep"), rs.adaptiveStep ? 1 : 0);
     glUniform1i(at(p, "uGridUnits"), kAdaptiveSubdivision);
+    glUniform1i(at(p, "uJitter"), rs.jitter ? 1 : 0);
     glUniform1f(at(p, "uRefineOpacity"), static_cast<float>(rs.refineOpacity));
     glUniform1i(at(p, "uRefinePieces"), std::clamp(rs.refinePieces, 1, 16));
     const glm::vec2 huToLut = gpu.huToLut();
