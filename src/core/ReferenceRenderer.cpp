@@ -225,11 +225,15 @@ Result<ImageError> compareImages(const RgbaImage& actual, const RgbaImage& refer
     }
     ImageError e;
     double sum = 0.0;
+    const std::size_t w = static_cast<std::size_t>(actual.width);
+    std::vector<glm::dvec3> signedDiff(w * static_cast<std::size_t>(actual.height));
     for (int y = 0; y < actual.height; ++y) {
         for (int x = 0; x < actual.width; ++x) {
             for (int c = 0; c < 3; ++c) {
                 const double shown = std::round(std::clamp(reference.at(x, y)[c], 0.0, 1.0) * 255.0) / 255.0;
-                const double diff = std::abs(actual.at(x, y)[c] - shown);
+                const double d = actual.at(x, y)[c] - shown;
+                signedDiff[static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x)][c] = d;
+                const double diff = std::abs(d);
                 sum += diff * diff;
                 if (diff > e.maxAbs) {
                     e.maxAbs = diff;
@@ -240,6 +244,25 @@ Result<ImageError> compareImages(const RgbaImage& actual, const RgbaImage& refer
     }
     const double count = 3.0 * actual.width * actual.height;
     e.rmse = count > 0.0 ? std::sqrt(sum / count) : 0.0;
+    glm::dvec3 meanDiff(0.0);
+    for (const glm::dvec3& d : signedDiff) meanDiff += d;
+    meanDiff /= static_cast<double>(std::max<std::size_t>(signedDiff.size(), 1));
+    e.meanDiff = (meanDiff.x + meanDiff.y + meanDiff.z) / 3.0;
+    double lowSum = 0.0;
+    for (int y = 0; y < actual.height; ++y) {
+        for (int x = 0; x < actual.width; ++x) {
+            glm::dvec3 mean(0.0);
+            int n = 0;
+            for (int v = std::max(0, y - 2); v <= std::min(actual.height - 1, y + 2); ++v) {
+                for (int u = std::max(0, x - 2); u <= std::min(actual.width - 1, x + 2); ++u, ++n) {
+                    mean += signedDiff[static_cast<std::size_t>(v) * w + static_cast<std::size_t>(u)];
+                }
+            }
+            mean = mean / static_cast<double>(n) - meanDiff;
+            lowSum += glm::dot(mean, mean);
+        }
+    }
+    e.structureRmse = count > 0.0 ? std::sqrt(lowSum / count) : 0.0;
     e.psnr = e.rmse > 0.0 ? 20.0 * std::log10(1.0 / e.rmse) : std::numeric_limits<double>::infinity();
     return e;
 }

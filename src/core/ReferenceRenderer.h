@@ -154,6 +154,12 @@ struct ImageError {
     double maxAbs = 0.0;  // largest channel difference
     double psnr = 0.0;    // dB, 20 log10(1 / rmse); infinite for identical images
     glm::ivec2 worstPixel{0};
+    double meanDiff = 0.0;  // signed mean difference over R, G, B: a uniform offset
+    // RMS of the difference less meanDiff after a 5 x 5 box filter: the
+    // error of the image's structures (rings, bands, shifted edges) that a
+    // viewer sees at a distance, where pixel noise such as the ray start
+    // jitter's averages out and a uniform offset is no structure.
+    double structureRmse = 0.0;
 };
 
 Result<ImageError> compareImages(const RgbaImage& actual, const RgbaImage& reference);

@@ -22,3 +22,7 @@ volfocus_add_test(RenderCliGLTest gl
   LIBS volfocus::render volfocus::io)
 target_compile_definitions(RenderCliGLTest PRIVATE VOLFOCUS_RENDER_CLI="$<TARGET_FILE:volfocus-render>")
 add_dependencies(RenderCliGLTest volfocus-render)
+
+volfocus_add_test(RayJitterTest pure
+  SOURCES RayJitterTest.cpp
+  LIBS volfocus::core)

@@ -3,6 +3,7 @@
 #include "RenderTestSupport.h"
 
 #include "core/CtaPhantom.h"
+#include "core/Format.h"
 #include "render/RenderTarget.h"
 #include "render/SceneSetup.h"
 #include "render/VolumeRenderer.h"
@@ -139,6 +140,7 @@ const VolumeCase kCases[] = {
      },
      kStepTolerance},
     {"Orthographic", [](SceneSetup& s) { s.params.camera.projection = Projection::Orthographic; }, kStepTolerance},
+    {"NoJitter", [](SceneSetup& s) { s.params.raycast.jitter = false; }, kStepTolerance},
     {"RotatedZoomed",
      [](SceneSetup& s) {
          s.params.camera = zoom(trackball(s.params.camera, {0.0, 0.0}, {0.5, 0.3}), 1.6);
@@ -211,6 +213,51 @@ TEST(VolumeOptionsGLTest, DirectEffectsMatchTheCpuReference) {
         auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, sameSamples(*params));
         ASSERT_TRUE(reference.ok());
         EXPECT_TRUE(matchesReference(std::string("direct-") + c.name, *gpu, *reference, kStepTolerance));
+    }
+}
+
+// The 3D view is composited over black: the picture a viewer sees.
+Image opaque(Image image) {
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) image.row(y)[x * 4 + 3] = 255;
+    return image;
+}
+
+// Wood grain: rays that all start on the volume's face sample the unshaded
+// skull at equal depths, so the error against the fine reference is a set of
+// concentric rings. The ray start jitter turns them into pixel noise: the
+// error of the image's structures (5 x 5 low-pass, uniform offset removed)
+// drops, and the plain RMSE does not grow by much. Zoomed in so that the
+// rings are wider than the filter, as they are on the kiosk's screen.
+TEST(VolumeOptionsGLTest, RayStartJitterTurnsTheWoodGrainRingsIntoNoise) {
+    const CtaPhantom& p = phantom();
+    auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) {
+        s.params.camera = zoom(s.params.camera, 6.0);
+    });
+    ASSERT_TRUE(params.ok());
+    constexpr int kSize = 96;
+    auto reference = renderReferenceVolume(p.volume, *params, kSize, kSize, {0.125});
+    ASSERT_TRUE(reference.ok());
+    writeImage("jitter-reference", opaque(toImage(*reference)));
+    // Measured on llvmpipe: structure RMSE 0.0070 -> 0.0038 (step 0.5) and
+    // 0.046 -> 0.011 (step 1); RMSE 0.026 -> 0.028 and 0.089 -> 0.072.
+    for (const double step : {0.5, 1.0}) {
+        ImageError e[2];
+        for (const bool jitter : {false, true}) {
+            params->raycast.stepVoxels = step;
+            params->raycast.jitter = jitter;
+            auto gpu = renderGpu(p.volume, *params, {}, {}, kSize, kSize);
+            ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+            const std::string name = format("jitter-{}-step-{}", jitter ? "on" : "off", step);
+            writeImage(name, opaque(*gpu));
+            auto error = compareImages(render::toRgbaImage(*gpu), *reference);
+            ASSERT_TRUE(error.ok());
+            e[jitter ? 1 : 0] = *error;
+            std::cout << name << ": RMSE " << error->rmse << ", structure RMSE " << error->structureRmse
+                      << ", mean difference " << error->meanDiff << ", PSNR " << error->psnr << " dB\n";
+        }
+        EXPECT_LT(e[1].structureRmse, 0.7 * e[0].structureRmse) << "step " << step << ": the rings stay";
+        EXPECT_LT(e[1].rmse, 1.2 * e[0].rmse) << "step " << step << ": the jitter's noise costs too much";
     }
 }
 
