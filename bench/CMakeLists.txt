@@ -7,3 +7,4 @@ add_executable(volfocus-bench-import ImportBench.cpp)
 target_link_libraries(volfocus-bench-import PRIVATE volfocus::io volfocus_warnings)
 target_compile_definitions(volfocus-bench-import PRIVATE
   VOLFOCUS_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+add_subdirectory(vtk)

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages VolFocus builds and tests with.
 # Idempotent: does nothing when every package is already installed.
+#   scripts/install-deps.sh          what the build, the tests and the demo need
+#   scripts/install-deps.sh --bench  also VTK 9 and Xvfb for bench/vtk (not CI)
 set -euo pipefail
 
 packages=(
@@ -12,6 +14,12 @@ packages=(
   libsdl2-dev libsdl2-ttf-dev fonts-dejavu-core libevdev-dev
   clang libclang-rt-14-dev systemd
 )
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(python3-vtk9 xvfb xauth)
+elif [ $# -gt 0 ]; then
+  echo "install-deps: the only option is --bench, not '$1'." >&2
+  exit 64
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,211 @@
+// volfocus-bench-vtk-scene: our side of the comparison with VTK 9
+// (bench/vtk/README.md). It writes the scene of the plain 3D view as data a
+// VTK script can rebuild exactly (volume geometry, camera, the transfer
+// function's ramps as points, the opacity unit length, the step), renders
+// the CPU reference and our GPU image of it, times ours, and compares any
+// image against the reference with the same measure as the render bench.
+//
+//   volfocus-bench-vtk-scene --case DIR --size WxH --step VOXELS --frames N --out DIR
+//   volfocus-bench-vtk-scene --compare IMAGE.png REFERENCE.png
+
+#include "core/AtomicFile.h"
+#include "core/Camera.h"
+#include "core/Format.h"
+#include "core/ReferenceRenderer.h"
+#include "io/CaseFile.h"
+#include "io/CaseLibrary.h"
+#include "io/Json.h"
+#include "io/PngImage.h"
+#include "render/EglContext.h"
+#include "render/GpuVolume.h"
+#include "render/RenderTarget.h"
+#include "render/SceneSetup.h"
+#include "render/VolumeRenderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace volfocus;
+using namespace volfocus::render;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: volfocus-bench-vtk-scene --case DIR [--size WxH] [--step VOXELS] [--frames N] --out DIR\n"
+    "           [--interactive-too]   also time the kiosk's interaction level (render/SceneSetup.h)\n"
+    "       volfocus-bench-vtk-scene --compare IMAGE.png REFERENCE.png\n";
+
+[[noreturn]] void fail(const std::string& message) {
+    std::cerr << "volfocus-bench-vtk-scene: " << message << "\n";
+    std::exit(1);
+}
+
+template <typename T>
+T orFail(Result<T> r) {
+    if (!r) fail(r.error().message);
+    return std::move(r.value());
+}
+
+void orFail(Result<void> r) {
+    if (!r) fail(r.error().message);
+}
+
+Json vec3(glm::dvec3 v) { return Json::numbers({v.x, v.y, v.z}); }
+
+// The two knots of a DICOM linear ramp (TransferFunction.h): 0 at its start,
+// 1 at its end; VTK's piecewise-linear functions clamp outside them, as
+// rampValue does.
+Json rampKnots(const WindowRamp& ramp) {
+    const double start = ramp.centre - 0.5 - (ramp.width - 1.0) / 2.0;
+    const double end = ramp.centre - 0.5 + (ramp.width - 1.0) / 2.0;
+    return Json::numbers({start, 0.0, end, 1.0});
+}
+
+int compare(const fs::path& imagePath, const fs::path& referencePath) {
+    const Image image = orFail(readPng(imagePath, 4));
+    const Image reference = orFail(readPng(referencePath, 4));
+    if (image.width != reference.width || image.height != reference.height) {
+        fail(format("'{}' is {}x{} and '{}' is {}x{}; the images must be the same size.", imagePath.string(),
+                    image.width, image.height, referencePath.string(), reference.width, reference.height));
+    }
+    const ImageError e = orFail(compareImages(toRgbaImage(image), toRgbaImage(reference)));
+    Json out;
+    out["rmse"] = e.rmse;
+    out["max"] = e.maxAbs;
+    out["psnr"] = e.psnr;
+    std::cout << out.dump() << "\n";
+    return 0;
+}
+
+// Both pictures are composited over black; as PNGs they are opaque, as a
+// viewer and VTK's window show them.
+Image opaque(Image image) {
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) image.row(y)[x * 4 + 3] = 255;
+    return image;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.size() == 3 && args[0] == "--compare") return compare(args[1], args[2]);
+    fs::path caseDir, outDir;
+    int width = 640, height = 480, frames = 5;
+    double step = 0.5;
+    bool interactiveToo = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        auto value = [&]() -> std::string {
+            if (i + 1 >= args.size()) fail(format("{} needs a value.\n{}", args[i], kUsage));
+            return args[++i];
+        };
+        const std::string& a = args[i];
+        if (a == "--case") caseDir = value();
+        else if (a == "--out") outDir = value();
+        else if (a == "--size") {
+            const std::string s = value();
+            if (std::sscanf(s.c_str(), "%dx%d", &width, &height) != 2 || width < 2 || height < 2)
+                fail(format("--size takes WxH such as 640x480, not \"{}\".", s));
+        } else if (a == "--step") step = std::atof(value().c_str());
+        else if (a == "--frames") frames = std::max(1, std::atoi(value().c_str()));
+        else if (a == "--interactive-too") interactiveToo = true;
+        else fail(format("unknown option \"{}\".\n{}", a, kUsage));
+    }
+    if (caseDir.empty() || outDir.empty()) fail(kUsage);
+    if (!(step > 0.0)) fail("--step takes a positive number of voxels.");
+    std::error_code ec;
+    fs::create_directories(outDir, ec);
+    if (ec) fail(format("Cannot create '{}': {}.", outDir.string(), ec.message()));
+
+    const LoadedCase loaded = orFail(loadCase(caseDir));
+    const Volume& volume = loaded.volume;
+    const VolumeGeometry& g = volume.geometry();
+
+    // The render bench's plain scene (bench/render/RenderBench.cpp), frame 0.
+    VolumeRenderParams params;
+    params.camera = zoom(frameVolume(g, Projection::Perspective), 1.3);
+    params.transfer = {{400.0, 1000.0}, {300.0, 300.0}};
+    params.raycast.stepVoxels = step;
+
+    EglContext context = orFail(EglContext::create());
+    GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
+    VolumeRenderer renderer = orFail(VolumeRenderer::create());
+    RenderTarget target = orFail(RenderTarget::create(width, height));
+    const RgbaImage reference = orFail(renderReferenceVolume(volume, params, width, height));
+    orFail(writePng(outDir / "reference.png", opaque(toImage(reference))));
+
+    // Median time of `frames` frames after one untimed one (which compiles
+    // the program), the picture and its error against the reference.
+    auto measure = [&](const VolumeRenderParams& p, int pixelDivisor, const char* png) {
+        RenderTarget small =
+            orFail(RenderTarget::create(std::max(1, width / pixelDivisor), std::max(1, height / pixelDivisor)));
+        const RenderTarget& drawn = pixelDivisor > 1 ? small : target;
+        auto frame = [&] {
+            orFail(renderer.render(gpu, p, drawn));
+            if (pixelDivisor > 1) orFail(small.blitTo(target));
+            glFinish();
+        };
+        frame();
+        std::vector<double> times;
+        for (int f = 0; f < frames; ++f) {
+            const auto start = std::chrono::steady_clock::now();
+            frame();
+            times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+        const Image picture = opaque(orFail(target.read()));
+        orFail(writePng(outDir / png, picture));
+        const ImageError error = orFail(compareImages(toRgbaImage(picture), reference));
+        Json result;
+        result["median_ms"] = median(times);
+        result["frames"] = frames;
+        result["rmse"] = error.rmse;
+        result["max"] = error.maxAbs;
+        result["psnr"] = error.psnr;
+        result["step_voxels"] = p.raycast.stepVoxels;
+        result["pixel_divisor"] = pixelDivisor;
+        return result;
+    };
+    Json scene;
+    scene["renderer"] = context.info().renderer;
+    scene["volfocus"] = measure(params, 1, "volfocus.png");
+    if (interactiveToo) {
+        const QualityLevel level = qualityLevel(Quality::Interactive);
+        VolumeRenderParams moving = params;
+        moving.raycast.stepVoxels = level.stepVoxels;
+        scene["volfocus_interactive"] = measure(moving, level.pixelDivisor, "volfocus-interactive.png");
+    }
+
+    const CameraFrame frame = cameraFrame(params.camera);
+    scene["volume_raw"] = fs::absolute(caseDir / kVolumeRawName).string();
+    scene["dimensions"] = Json::numbers({double(g.dimensions.x), double(g.dimensions.y), double(g.dimensions.z)});
+    scene["spacing_mm"] = vec3(g.spacingMm);
+    Json::Array rows;
+    for (int r = 0; r < 4; ++r) {
+        rows.push_back(Json::numbers({g.voxelToLps[0][r], g.voxelToLps[1][r], g.voxelToLps[2][r], g.voxelToLps[3][r]}));
+    }
+    scene["voxel_to_lps"] = Json(rows);
+    scene["size"] = Json::numbers({double(width), double(height)});
+    scene["camera"]["eye"] = vec3(frame.eye);
+    scene["camera"]["target"] = vec3(params.camera.target);
+    scene["camera"]["up"] = vec3(frame.up);
+    scene["camera"]["field_of_view_y_degrees"] = params.camera.fieldOfViewY * 180.0 / 3.14159265358979323846;
+    scene["colour_knots"] = rampKnots(params.transfer.colour);
+    scene["opacity_knots"] = rampKnots(params.transfer.opacity);
+    scene["opacity_unit_mm"] = opacityUnitMm(g);
+    scene["step_mm"] = stepMm(g, step);
+    scene["step_voxels"] = step;
+    orFail(writeFileAtomically(outDir / "scene.json", scene.dump()));
+    std::cout << scene.dump() << "\n";
+    return 0;
+}
