@@ -48,6 +48,15 @@ uniform float uEffectLutSize;
 uniform vec4 uEffectScale[3];   // range scaling of 8-bit LUTs; 1 and 0 otherwise
 uniform vec4 uEffectBias[3];
 uniform vec3 uHighlightColour;
+// render/VolumeRenderer.h, EffectSupport: outside the mapping's and the
+// highlight's boxes and inside the unattenuated one the LUTs read the
+// identity, and a sample skips its three fetches.
+uniform vec3 uMappingMin;
+uniform vec3 uMappingMax;
+uniform vec3 uHighlightMin;
+uniform vec3 uHighlightMax;
+uniform vec3 uUnattenuatedMin;
+uniform vec3 uUnattenuatedMax;
 
 #ifdef VF_EFFECTS_DIRECT
 // The effects evaluated per sample from their formulas (core/AxisMapping.cpp,
@@ -179,7 +188,16 @@ float axisHighlight(int a, float x) {
 }
 #endif
 
-Effect effectAt(vec3 x) {
+// The ray's parameter intervals inside the support boxes, set per ray.
+vec2 gMappingSpan;
+vec2 gHighlightSpan;
+vec2 gUnattenuatedSpan;
+
+bool inSpan(float s, vec2 span) {
+    return s >= span.x && s <= span.y;
+}
+
+Effect effectAt(vec3 x, float s) {
 #if defined(VF_EFFECTS_DIRECT)
     vec2 mx = offsetAndMask(0, x.x);
     vec2 my = offsetAndMask(1, x.y);
@@ -189,6 +207,9 @@ Effect effectAt(vec3 x) {
     float highlight = axisHighlight(0, x.x) * axisHighlight(1, x.y) * axisHighlight(2, x.z);
     return Effect(clamp(x - disp, 0.0, 1.0), attenuation, highlight);
 #elif defined(VF_EFFECTS)
+    if (!inSpan(s, gMappingSpan) && !inSpan(s, gHighlightSpan) && inSpan(s, gUnattenuatedSpan)) {
+        return Effect(clamp(x, 0.0, 1.0), 1.0, 0.0);
+    }
     // 6.8 steps 1-6.
     vec4 ex = texture(uEffectX, vec2(lutCoordinate(x.x, uEffectLutSize), 0.5)) * uEffectScale[0] + uEffectBias[0];
     vec4 ey = texture(uEffectY, vec2(lutCoordinate(x.y, uEffectLutSize), 0.5)) * uEffectScale[1] + uEffectBias[1];
@@ -217,6 +238,17 @@ float rayStartJitter() {
 
 float nonZero(float v) {
     return abs(v) < 1e-12 ? 1e-12 : v;
+}
+
+// The parameter interval of the ray t = o + d s inside a box (slab test);
+// empty (x > y) when it misses or the box is empty.
+vec2 boxSpan(vec3 o, vec3 inverse, vec3 lo, vec3 hi) {
+    vec3 a = (lo - o) * inverse;
+    vec3 b = (hi - o) * inverse;
+    vec3 near = min(a, b);
+    vec3 far = max(a, b);
+    if (any(greaterThan(lo, hi))) return vec2(1.0, -1.0);
+    return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
 }
 
 void main() {
@@ -277,13 +309,18 @@ void main() {
     int n = nStart;
     int units = uGridUnits;
     float s = sStart;
-    Effect e0 = effectAt(o + d * s);
+#ifdef VF_EFFECTS
+    gMappingSpan = boxSpan(o, inverse, uMappingMin, uMappingMax);
+    gHighlightSpan = boxSpan(o, inverse, uHighlightMin, uHighlightMax);
+    gUnattenuatedSpan = boxSpan(o, inverse, uUnattenuatedMin, uUnattenuatedMax);
+#endif
+    Effect e0 = effectAt(o + d * s, s);
     for (int i = 0; i < 65536; ++i) {
         if (s >= sExit) break;
         int n1 = (n / units + 1) * units;
         float s1 = min(sGrid + float(n1) * unitLength, sExit);
         float hd = s1 - s;
-        Effect e1 = effectAt(o + d * s1);
+        Effect e1 = effectAt(o + d * s1, s1);
         float len = length(uTextureToMm * (e1.original - e0.original));
         float hu = huAt(0.5 * (e0.original + e1.original));
         float att = 0.5 * (e0.attenuation + e1.attenuation);

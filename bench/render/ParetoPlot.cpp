@@ -8,7 +8,8 @@ namespace volfocus::bench {
 
 namespace {
 constexpr unsigned char kColours[][3] = {{230, 25, 75},  {60, 180, 75},  {0, 130, 200}, {245, 130, 48},
-                                         {145, 30, 180}, {70, 240, 240}, {240, 50, 230}, {128, 128, 0}};
+                                         {145, 30, 180}, {70, 240, 240}, {240, 50, 230}, {128, 128, 0},
+                                         {0, 0, 0}};
 
 void put(Image& image, int x, int y, const unsigned char* rgb) {
     if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;

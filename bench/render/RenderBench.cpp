@@ -29,6 +29,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -61,12 +62,16 @@ std::vector<std::string> split(const std::string& s, char sep) {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-enum Group { PlainStep, EffectsStep, LutChoice, Switches, Limit, Interaction, Mip, Neutral, GroupCount };
+enum Group { PlainStep, EffectsStep, LutChoice, Switches, Limit, Interaction, Mip, Neutral, NoJitter, GroupCount };
 const char* const kGroupNames[] = {"plain renderer, by step", "all effects, by step",
                                    "all effects, LUT format and size", "all effects, skipping / adaptive off",
                                    "limit: volume fetches only", "interaction levels (all effects)",
                                    "MIP with bifocal mapping",
-                                   "effects path, neutral parameters (same image as plain)"};
+                                   "effects path, neutral parameters (same image as plain)",
+                                   "without the ray start jitter"};
+// Short names for --groups.
+const char* const kGroupKeys[] = {"plain", "effects", "lut", "switches", "limit", "interaction", "mip", "neutral",
+                                  "nojitter"};
 
 struct Row {
     std::string caseName, size;
@@ -74,6 +79,7 @@ struct Row {
     std::string config;
     double ms = 0.0;
     double rmse = kNaN, maxAbs = kNaN, psnr = kNaN;
+    double structureRmse = kNaN;
     double mappingVoxels = kNaN;
 };
 
@@ -91,6 +97,8 @@ struct Config {
     int divisor = 1;
     bool neutral = false;  // the effects shader with identity effects
     bool direct = false;   // the effects' formulas in the shader, no LUTs
+    bool jitter = true;    // the ray start jitter (RaycastSettings::jitter)
+    bool supportSkipping = true;  // GpuRaycastOptions::effectSupportSkipping
 };
 
 double median(std::vector<double> v) {
@@ -141,6 +149,7 @@ int main(int argc, char** argv) {
     std::string cases = "small", sizes = "640x480", outDir = "bench-render";
     int frames = 5;
     double referenceStep = 0.125;
+    std::vector<std::string> groups;  // empty: all
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&]() -> std::string {
@@ -152,8 +161,10 @@ int main(int argc, char** argv) {
         else if (a == "--out") outDir = value();
         else if (a == "--frames") frames = std::max(5, std::atoi(value().c_str()));
         else if (a == "--reference-step") referenceStep = std::atof(value().c_str());
+        else if (a == "--groups") groups = split(value(), ',');
         else fail("usage: volfocus-bench-render [--cases small,full] [--sizes 640x480,1920x1080] [--frames N>=5] "
-                  "[--out DIR] [--reference-step VOXELS]");
+                  "[--out DIR] [--reference-step VOXELS] [--groups plain,effects,lut,switches,limit,interaction,mip,"
+                  "neutral,nojitter]");
     }
     std::filesystem::create_directories(outDir);
     EglContext context = orFail(EglContext::create());
@@ -203,6 +214,12 @@ int main(int argc, char** argv) {
         Config c{Neutral, "step 0.5"};
         c.neutral = true;
         configs.push_back(c);
+        // The LUTs read at every sample although they hold the identity:
+        // what evaluating the effects costs per sample.
+        c = {Neutral, "step 0.5, LUTs read at every sample"};
+        c.neutral = true;
+        c.supportSkipping = false;
+        configs.push_back(c);
     }
     {
         Config c{Mip, "MIP step 0.5"};
@@ -210,21 +227,40 @@ int main(int argc, char** argv) {
         configs.push_back(c);
     }
 
+    for (double s : {0.5, 1.0}) {
+        Config c{NoJitter, format("plain, step {}", s), false, false, s};
+        c.jitter = false;
+        configs.push_back(c);
+        c = {NoJitter, format("all effects, step {}", s), true, false, s};
+        c.jitter = false;
+        configs.push_back(c);
+    }
+    if (!groups.empty()) {
+        for (const std::string& g : groups) {
+            if (std::find(std::begin(kGroupKeys), std::end(kGroupKeys), g) == std::end(kGroupKeys)) {
+                fail(format("--groups has no group \"{}\".", g));
+            }
+        }
+        std::erase_if(configs, [&](const Config& c) {
+            return std::find(groups.begin(), groups.end(), kGroupKeys[c.group]) == groups.end();
+        });
+    }
+
     std::vector<Row> rows;
     std::ostringstream summary;
     // Written after every case and size, so a long run leaves what it has.
     auto writeReport = [&] {
         std::ofstream csv(std::filesystem::path(outDir) / "results.csv");
-        csv << "case,size,group,config,median_ms,rmse,max_abs,psnr_db,mapping_error_voxels\n";
+        csv << "case,size,group,config,median_ms,rmse,max_abs,psnr_db,structure_rmse,mapping_error_voxels\n";
         std::ostringstream table;
-        table << "| case | size | group | configuration | median ms | RMSE | max | PSNR dB | mapping error (voxels) |\n"
-              << "|---|---|---|---|---|---|---|---|---|\n";
+        table << "| case | size | group | configuration | median ms | RMSE | max | PSNR dB | structure RMSE | mapping error (voxels) |\n"
+              << "|---|---|---|---|---|---|---|---|---|---|\n";
         for (const Row& r : rows) {
             csv << r.caseName << "," << r.size << ",\"" << kGroupNames[r.group] << "\",\"" << r.config << "\"," << r.ms << ","
-                << r.rmse << "," << r.maxAbs << "," << r.psnr << "," << r.mappingVoxels << "\n";
+                << r.rmse << "," << r.maxAbs << "," << r.psnr << "," << r.structureRmse << "," << r.mappingVoxels << "\n";
             table << "| " << r.caseName << " | " << r.size << " | " << kGroupNames[r.group] << " | " << r.config << " | "
                   << fixed(r.ms, 1) << " | " << fixed(r.rmse, 4) << " | " << fixed(r.maxAbs, 3) << " | " << fixed(r.psnr, 1)
-                  << " | " << fixed(r.mappingVoxels, 3) << " |\n";
+                  << " | " << fixed(r.structureRmse, 4) << " | " << fixed(r.mappingVoxels, 3) << " |\n";
         }
         std::ofstream md(std::filesystem::path(outDir) / "report.md");
         md << "# Renderer: speed against error\n\n"
@@ -235,7 +271,9 @@ int main(int argc, char** argv) {
            << referenceStep << " voxel, exact effects), over RGB of the 8-bit image. Scene: bone and contrast-filled "
               "vessels (colour window 400/1000 HU, opacity 300/300 HU); all effects = bifocal mapping (x2.5) around the "
               "aneurysm, viewpoint attenuation (power 8) and highlighting. Mapping error: largest distance, in voxels, "
-              "between the point the LUT samples (8-bit subtexel filtering) and the exact one.\n\n"
+              "between the point the LUT samples (8-bit subtexel filtering) and the exact one. Structure RMSE: the "
+              "error after a 5 x 5 box filter, its mean removed (rings and bands; not pixel noise). Every row but "
+              "\"without the ray start jitter\" jitters, and so does the reference.\n\n"
            << "Rows are measured round robin (frame f of every row before frame f + 1 of any) so that load on "
               "the shared machine hits all rows alike; the 1-minute load average was "
            << loadBefore << " at the start and " << loadAverage() << " at the end.\n\n"
@@ -287,6 +325,7 @@ int main(int argc, char** argv) {
                 p.raycast.mode = c.mip ? CompositeMode::Mip : CompositeMode::Composite;
                 p.raycast.stepVoxels = c.step;
                 p.raycast.adaptiveStep = c.adaptive;
+                p.raycast.jitter = c.jitter;
                 return p;
             };
             // One reference per scene kind, for frame 0.
@@ -296,7 +335,9 @@ int main(int argc, char** argv) {
                 auto it = references.find(key);
                 if (it != references.end()) return it->second;
                 const auto start = std::chrono::steady_clock::now();
-                RgbaImage r = orFail(renderReferenceVolume(volume, paramsFor(c, 0), width, height, {referenceStep}));
+                VolumeRenderParams referenceParams = paramsFor(c, 0);
+                referenceParams.raycast.jitter = true;  // one reference for rows with and without
+                RgbaImage r = orFail(renderReferenceVolume(volume, referenceParams, width, height, {referenceStep}));
                 std::cout << "  reference " << key << ": "
                           << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s" << std::endl;
                 orFail(writePng(std::filesystem::path(outDir) / format("{}-reference-{}.png", label, key), toImage(r)));
@@ -320,6 +361,7 @@ int main(int argc, char** argv) {
                 options.emptySpaceSkipping = c.skipping;
                 options.limitShader = c.limit;
                 options.directEffects = c.direct;
+                options.effectSupportSkipping = c.supportSkipping;
                 const RenderTarget& into = c.divisor > 1 ? smallTargets[index] : target;
                 orFail(vr.render(gpu, paramsFor(c, frame), into, options));
                 if (c.divisor > 1) orFail(smallTargets[index].blitTo(target));
@@ -336,6 +378,7 @@ int main(int argc, char** argv) {
                     row.rmse = e.rmse;
                     row.maxAbs = e.maxAbs;
                     row.psnr = e.psnr;
+                    row.structureRmse = e.structureRmse;
                 }
                 if (c.effects && !c.limit && !c.neutral && !c.direct) {
                     const VolumeRenderParams p0 = paramsFor(c, 0);
@@ -365,40 +408,74 @@ int main(int argc, char** argv) {
             const Image plot = bench::paretoPlot(points, 640, 400, ranges);
             orFail(writePng(std::filesystem::path(outDir) / ("pareto-" + label + ".png"), plot));
 
-            auto find = [&](Group gr, const std::string& name) -> const Row& {
+            auto find = [&](Group gr, const std::string& name) -> const Row* {
                 for (const Row& r : rows)
-                    if (r.caseName == shortName && r.size == size && r.group == gr && r.config == name) return r;
-                fail("internal: row " + name + " missing");
+                    if (r.caseName == shortName && r.size == size && r.group == gr && r.config == name) return &r;
+                return nullptr;  // left out by --groups
             };
-            const Row& plain = find(PlainStep, "step 0.5");
-            const Row& full = find(EffectsStep, "step 0.5");
-            const Row& interactive = find(Interaction, "1/2 pixels, step 1");
-            const Row& noSkip = find(Switches, "no empty space skipping");
-            const Row& limit = find(Limit, "limit, step 0.5");
-            const Row& neutralRow = find(Neutral, "step 0.5");
-            const ImageError skipChange = orFail(compareImages(
-                toRgbaImage(firstFrames.at(format("{}/step 0.5", static_cast<int>(EffectsStep)))),
-                toRgbaImage(firstFrames.at(format("{}/no empty space skipping", static_cast<int>(Switches))))));
-            const double overhead = full.ms / plain.ms - 1.0;
-            const double speedup = full.ms / interactive.ms;
+            auto frameOf = [&](Group gr, const std::string& name) -> const Image& {
+                return firstFrames.at(format("{}/{}", static_cast<int>(gr), name));
+            };
+            const Row* plain = find(PlainStep, "step 0.5");
+            const Row* full = find(EffectsStep, "step 0.5");
+            const Row* interactive = find(Interaction, "1/2 pixels, step 1");
+            const Row* noSkip = find(Switches, "no empty space skipping");
+            const Row* limit = find(Limit, "limit, step 0.5");
+            const Row* neutralRow = find(Neutral, "step 0.5");
             summary << "### " << caseTitle << " (" << g.dimensions.x << " x " << g.dimensions.y << " x "
                     << g.dimensions.z << "), " << size << "\n\n"
-                    << "| measure | value | target |\n|---|---|---|\n"
-                    << "| all effects over the plain renderer, step 0.5 (more samples: attenuation opens the skull) | " << fixed(100.0 * overhead, 1) << " % | <= 5 % "
-                    << (overhead <= 0.05 ? "(met)" : "(not met)") << " |\n"
-                    << "| effects path with neutral parameters over the plain renderer (equal samples) | "
-                    << fixed(100.0 * (neutralRow.ms / plain.ms - 1.0), 1) << " % | <= 5 % "
-                    << (neutralRow.ms <= 1.05 * plain.ms ? "(met)" : "(not met)") << " |\n"
-                    << "| interaction level (1/2 pixels, step 1) speed-up over full quality | " << fixed(speedup, 2)
-                    << "x at " << fixed(interactive.psnr, 1) << " dB | >= 5x at >= 30 dB "
-                    << (speedup >= 5.0 && interactive.psnr >= 30.0 ? "(met)" : "(not met)") << " |\n"
-                    << "| full quality (step 0.5, all effects) PSNR | " << fixed(full.psnr, 1) << " dB | >= 40 dB "
-                    << (full.psnr >= 40.0 ? "(met)" : "(not met)") << " |\n"
-                    << "| empty space skipping: time with / without | " << fixed(full.ms / noSkip.ms, 2)
-                    << ", largest pixel change " << fixed(skipChange.maxAbs * 255.0, 1) << "/255 | pays for itself, <= 1/255 "
-                    << (full.ms < noSkip.ms && skipChange.maxAbs <= 1.0 / 255.0 + 1e-9 ? "(met)" : "(not met)") << " |\n"
-                    << "| full quality against the limit shader | " << fixed(full.ms / limit.ms, 2) << "x the time of "
-                    << "fetching the volume only | - |\n\n"
+                    << "| measure | value | target |\n|---|---|---|\n";
+            if (full && plain) {
+                const double overhead = full->ms / plain->ms - 1.0;
+                summary << "| all effects over the plain renderer, step 0.5 (more samples: attenuation opens the skull) | "
+                        << fixed(100.0 * overhead, 1) << " % | <= 5 % " << (overhead <= 0.05 ? "(met)" : "(not met)")
+                        << " |\n";
+            }
+            if (neutralRow && plain) {
+                summary << "| effects path with neutral parameters over the plain renderer (equal samples) | "
+                        << fixed(100.0 * (neutralRow->ms / plain->ms - 1.0), 1) << " % | <= 5 % "
+                        << (neutralRow->ms <= 1.05 * plain->ms ? "(met)" : "(not met)") << " |\n";
+            }
+            if (const Row* forced = find(Neutral, "step 0.5, LUTs read at every sample"); forced && plain) {
+                summary << "| the same with the three LUTs read at every sample (the cost of evaluating the effects) | "
+                        << fixed(100.0 * (forced->ms / plain->ms - 1.0), 1) << " % | <= 5 % "
+                        << (forced->ms <= 1.05 * plain->ms ? "(met)" : "(not met)") << " |\n";
+            }
+            if (full && interactive) {
+                const double speedup = full->ms / interactive->ms;
+                summary << "| interaction level (1/2 pixels, step 1) speed-up over full quality | " << fixed(speedup, 2)
+                        << "x at " << fixed(interactive->psnr, 1) << " dB | >= 5x at >= 30 dB "
+                        << (speedup >= 5.0 && interactive->psnr >= 30.0 ? "(met)" : "(not met)") << " |\n";
+            }
+            if (full) {
+                summary << "| full quality (step 0.5, all effects) PSNR | " << fixed(full->psnr, 1) << " dB | >= 40 dB "
+                        << (full->psnr >= 40.0 ? "(met)" : "(not met)") << " |\n";
+            }
+            if (full && noSkip) {
+                const ImageError skipChange = orFail(compareImages(toRgbaImage(frameOf(EffectsStep, "step 0.5")),
+                                                                   toRgbaImage(frameOf(Switches, "no empty space skipping"))));
+                summary << "| empty space skipping: time with / without | " << fixed(full->ms / noSkip->ms, 2)
+                        << ", largest pixel change " << fixed(skipChange.maxAbs * 255.0, 1) << "/255 | pays for itself, <= 1/255 "
+                        << (full->ms < noSkip->ms && skipChange.maxAbs <= 1.0 / 255.0 + 1e-9 ? "(met)" : "(not met)")
+                        << " |\n";
+            }
+            if (full && limit) {
+                summary << "| full quality against the limit shader | " << fixed(full->ms / limit->ms, 2)
+                        << "x the time of fetching the volume only | - |\n";
+            }
+            for (const auto& [gr, withJitter, without] :
+                 {std::tuple{PlainStep, "step 0.5", "plain, step 0.5"}, std::tuple{PlainStep, "step 1", "plain, step 1"},
+                  std::tuple{EffectsStep, "step 0.5", "all effects, step 0.5"},
+                  std::tuple{EffectsStep, "step 1", "all effects, step 1"}}) {
+                const Row* on = find(gr, withJitter);
+                const Row* off = find(NoJitter, without);
+                if (!on || !off) continue;
+                summary << "| ray start jitter, " << without << ": PSNR / structure RMSE without -> with | "
+                        << fixed(off->psnr, 1) << " -> " << fixed(on->psnr, 1) << " dB, " << fixed(off->structureRmse, 4)
+                        << " -> " << fixed(on->structureRmse, 4) << " (" << fixed(on->ms / off->ms, 2)
+                        << "x the time) | PSNR kept |\n";
+            }
+            summary << "\n"
                     << "Pareto plot: `pareto-" << label << ".png`, x = ms per frame from " << ranges.msMin << " to "
                     << ranges.msMax << " (log), y = RMSE from " << ranges.errorMin << " to " << ranges.errorMax
                     << " (log); the grey line is the Pareto front. Colours:";

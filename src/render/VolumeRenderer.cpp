@@ -50,6 +50,53 @@ CropBox displayedBox(const CropBox& original, const std::optional<FocusContext>&
     return box;
 }
 
+EffectSupport effectSupport(const EffectLut& lut) {
+    EffectSupport support;
+    const int n = lut.size;
+    if (n < 2) return support;
+    const double texel = 1.0 / (n - 1);
+    // Texel i sits at i / (n - 1); beyond the first and last the filter
+    // clamps to the edge, so an interval reaching an end reaches past it.
+    auto below = [&](int i) { return i - 2 <= 0 ? -1.0 : (i - 2) * texel; };
+    auto above = [&](int i) { return i + 2 >= n - 1 ? 2.0 : (i + 2) * texel; };
+    bool anyOffset = false;
+    bool anyHighlight[3] = {false, false, false};
+    for (int a = 0; a < 3; ++a) {
+        const auto& row = lut.texels[a];
+        int m0 = n, m1 = -1, h0 = n, h1 = -1;
+        // The longest run of texels with attenuation exactly 1.
+        int run0 = 0, best0 = 0, best1 = -1;
+        for (int i = 0; i < n; ++i) {
+            const glm::vec4 t = row[static_cast<std::size_t>(i)];
+            if (t.x != 0.0f) anyOffset = true;
+            if (t.x != 0.0f || t.y != 0.0f) m0 = std::min(m0, i), m1 = std::max(m1, i);
+            if (t.w != 0.0f) h0 = std::min(h0, i), h1 = std::max(h1, i);
+            if (t.z != 1.0f) {
+                run0 = i + 1;
+            } else if (i - run0 > best1 - best0) {
+                best0 = run0;
+                best1 = i;
+            }
+        }
+        anyHighlight[a] = h1 >= 0;
+        if (m1 >= 0) {
+            support.mapping.min[a] = below(m0);
+            support.mapping.max[a] = above(m1);
+        }
+        if (h1 >= 0) {
+            support.highlight.min[a] = below(h0);
+            support.highlight.max[a] = above(h1);
+        }
+        if (best1 >= 0) {
+            support.unattenuated.min[a] = best0 == 0 ? -1.0 : (best0 + 2) * texel;
+            support.unattenuated.max[a] = best1 == n - 1 ? 2.0 : (best1 - 2) * texel;
+        }
+    }
+    if (!anyOffset) support.mapping = {};
+    if (!(anyHighlight[0] && anyHighlight[1] && anyHighlight[2])) support.highlight = {};
+    return support;
+}
+
 Result<VolumeRenderer> VolumeRenderer::create() {
     VolumeRenderer r;
     r.vertexArray_ = makeVertexArray();
@@ -154,8 +201,13 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     if (nothingVisible) return success();
 
     const bool direct = options.directEffects && params.effects.has_value();
-    auto program = this->program(gpu.hasEffects(), mip, gpu.encoding() == VolumeEncoding::Half16,
-                                 options.limitShader, direct);
+    EffectSupport support;
+    if (!options.effectSupportSkipping) support.mapping = {glm::dvec3(-1.0), glm::dvec3(2.0)};
+    else if (gpu.hasEffects()) support = effectSupport(gpu.effectLut());
+    // Effects that are the identity everywhere draw the plain image: the
+    // plain ray caster draws it without reading the LUTs.
+    const bool effects = gpu.hasEffects() && (direct || !support.none());
+    auto program = this->program(effects, mip, gpu.encoding() == VolumeEncoding::Half16, options.limitShader, direct);
     if (!program) return program.error();
     const GLuint p = *program;
     glUseProgram(p);
@@ -199,6 +251,12 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     glUniform4fv(at(p, "uEffectBias"), 3, glm::value_ptr(lut.bias[0]));
     setVec3(p, "uHighlightColour", params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0));
 
+    setVec3(p, "uMappingMin", support.mapping.min);
+    setVec3(p, "uMappingMax", support.mapping.max);
+    setVec3(p, "uHighlightMin", support.highlight.min);
+    setVec3(p, "uHighlightMax", support.highlight.max);
+    setVec3(p, "uUnattenuatedMin", support.unattenuated.min);
+    setVec3(p, "uUnattenuatedMax", support.unattenuated.max);
     if (direct) setDirectEffectUniforms(p, *params.effects);
 
     glBindVertexArray(vertexArray_.id());

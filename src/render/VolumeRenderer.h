@@ -8,6 +8,8 @@
 #include "render/GpuVolume.h"
 #include "render/RenderTarget.h"
 
+#include <glm/vector_relational.hpp>
+
 #include <map>
 #include <optional>
 
@@ -22,7 +24,37 @@ struct GpuRaycastOptions {
     // Evaluate the effects' formulas per sample instead of reading the LUTs
     // (the benchmark's comparison; the LUTs are the product's path).
     bool directEffects = false;
+    // Skip the LUT fetches of samples where the LUTs read the identity
+    // (effectSupport); off only to measure what the fetches cost.
+    bool effectSupportSkipping = true;
 };
+
+// A box in displayed texture coordinates; min > max on an axis: empty.
+struct SupportBox {
+    glm::dvec3 min{1.0};
+    glm::dvec3 max{0.0};
+    bool empty() const { return glm::any(glm::greaterThan(min, max)); }
+};
+
+// Where the effect LUTs can read anything but the identity (no
+// displacement, attenuation 1, highlight 0), from their texels as the GPU
+// filters them, widened by two texels for the linear filter and float
+// rounding. A sample outside `mapping` and `highlight` and inside
+// `unattenuated` reads exactly the identity, so the shader need not fetch
+// the three LUTs there: the volume lens, distance attenuation inside the
+// focus region and restricted highlighting leave most of a volume alone.
+struct EffectSupport {
+    SupportBox mapping;       // the displacement can be non-zero (6.8: offset x masks)
+    SupportBox highlight;     // all three highlight factors can be non-zero
+    SupportBox unattenuated;  // all three attenuation factors are 1
+    // Identity everywhere: the plain ray caster gives the same image.
+    bool none() const {
+        return mapping.empty() && highlight.empty() && glm::all(glm::lessThanEqual(unattenuated.min, glm::dvec3(0.0))) &&
+               glm::all(glm::greaterThanEqual(unattenuated.max, glm::dvec3(1.0)));
+    }
+};
+
+EffectSupport effectSupport(const EffectLut& lut);
 
 // The texture box outside which every sample is transparent under `tf`:
 // voxels whose HU the opacity ramp maps to 0 cannot contribute, and a

@@ -303,6 +303,101 @@ TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelByMoreThanOneLevel) {
     EXPECT_FALSE(occupiedBox(p.volume, {{400.0, 1000.0}, {30000.0, 10.0}}).has_value());
 }
 
+// Samples where the LUTs hold the identity skip their fetches
+// (EffectSupport); the image must not change, for every effect whose support
+// leaves part of the volume alone, and the boxes must really leave it.
+TEST(VolumeOptionsGLTest, SkippingTheIdentityOfTheEffectLutsChangesNoPixel) {
+    const CtaPhantom& p = phantom();
+    struct SupportCase {
+        const char* name;
+        SceneEdit setup;
+    };
+    const SupportCase cases[] = {
+        {"volume lens", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::VolumeLens; }},
+        {"distance attenuation",
+         [](SceneSetup& s) { s.withEffects = true; s.effects.attenuation.mode = AttenuationMode::Distance; }},
+        {"viewpoint attenuation",
+         [](SceneSetup& s) { s.withEffects = true; s.effects.attenuation.mode = AttenuationMode::Viewpoint; }},
+        {"restricted highlight",
+         [](SceneSetup& s) {
+             s.withEffects = true;
+             s.effects.highlight.enabled = true;
+             s.effects.highlight.restrictToFocus = true;
+         }},
+        {"lens and highlight",
+         [](SceneSetup& s) {
+             s.withEffects = true;
+             s.effects.mapping.kind = MappingKind::VolumeLens;
+             s.effects.highlight.enabled = true;
+         }},
+        {"all effects", kAllEffects},
+    };
+    for (const SupportCase& c : cases) {
+        auto params = makeParams(p.volume, p.defaultFocus, c.setup);
+        ASSERT_TRUE(params.ok());
+        auto skipped = renderGpu(p.volume, *params, {}, {.effectSupportSkipping = true});
+        auto fetched = renderGpu(p.volume, *params, {}, {.effectSupportSkipping = false});
+        ASSERT_TRUE(skipped.ok() && fetched.ok());
+        auto e = compareImages(render::toRgbaImage(*skipped), render::toRgbaImage(*fetched));
+        ASSERT_TRUE(e.ok());
+        EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9) << c.name << " at pixel (" << e->worstPixel.x << ", "
+                                                 << e->worstPixel.y << ")";
+    }
+}
+
+TEST(VolumeOptionsGLTest, EffectSupportCoversWhereTheLutsDifferFromTheIdentity) {
+    const CtaPhantom& p = phantom();
+    auto supportOf = [&](const SceneEdit& setup) {
+        auto params = makeParams(p.volume, p.defaultFocus, setup);
+        EXPECT_TRUE(params.ok());
+        return effectSupport(*buildEffectLut(*params->effects, kDefaultEffectLutSize));
+    };
+    // Neutral parameters: identity everywhere, drawn by the plain shader.
+    EXPECT_TRUE(supportOf([](SceneSetup& s) { s.withEffects = true; }).none());
+    // The volume lens moves only the lens box; the bifocal mapping all of it.
+    const EffectSupport lens = supportOf([](SceneSetup& s) {
+        s.withEffects = true;
+        s.effects.mapping.kind = MappingKind::VolumeLens;
+    });
+    EXPECT_FALSE(lens.mapping.empty());
+    EXPECT_TRUE(lens.highlight.empty());
+    double lensVolume = 1.0;
+    for (int a = 0; a < 3; ++a) {
+        std::cout << "lens box axis " << a << ": " << lens.mapping.min[a] << " to " << lens.mapping.max[a] << "\n";
+        lensVolume *= std::clamp(lens.mapping.max[a], 0.0, 1.0) - std::clamp(lens.mapping.min[a], 0.0, 1.0);
+        EXPECT_LE(lens.unattenuated.min[a], 0.0);
+        EXPECT_GE(lens.unattenuated.max[a], 1.0);
+    }
+    EXPECT_LT(lensVolume, 0.5) << "the lens leaves most of the volume alone";
+    const EffectSupport bifocal = supportOf([](SceneSetup& s) {
+        s.withEffects = true;
+        s.effects.mapping.kind = MappingKind::Bifocal;
+    });
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_LE(bifocal.mapping.min[a], 0.0);
+        EXPECT_GE(bifocal.mapping.max[a], 1.0);
+    }
+    // Distance attenuation leaves only the focus region unattenuated, and
+    // every LUT texel outside the box must be the identity, inside it may not.
+    auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) {
+        s.withEffects = true;
+        s.effects.attenuation.mode = AttenuationMode::Distance;
+    });
+    ASSERT_TRUE(params.ok());
+    const EffectLut lut = *buildEffectLut(*params->effects, kDefaultEffectLutSize);
+    const EffectSupport distance = effectSupport(lut);
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_GT(distance.unattenuated.min[a], 0.05) << a;
+        EXPECT_LT(distance.unattenuated.max[a], 0.95) << a;
+        for (int i = 0; i < lut.size; ++i) {
+            const double x = i / double(lut.size - 1);
+            if (x >= distance.unattenuated.min[a] && x <= distance.unattenuated.max[a]) {
+                EXPECT_EQ(lut.texels[a][static_cast<std::size_t>(i)].z, 1.0f) << "axis " << a << ", texel " << i;
+            }
+        }
+    }
+}
+
 TEST(VolumeOptionsGLTest, HalfFloatFallbackMatchesTheNorm16Volume) {
     const CtaPhantom& p = phantom();
     if (!glContext().info().hasExtension("GL_EXT_texture_norm16")) GTEST_SKIP() << "no EXT_texture_norm16 to compare with";
