@@ -5,7 +5,8 @@
 // one of src/core/ReferenceRenderer.h, which renders the same in double.
 //
 // Variants (#defines): VF_EFFECTS reads the effect LUTs, VF_EFFECTS_DIRECT
-// evaluates the effects' formulas per sample instead, VF_MIP makes a MIP,
+// evaluates the effects' formulas per sample instead, VF_HIGHLIGHT (with
+// either) tints by the highlight, VF_MIP makes a MIP,
 // VF_VOLUME_HALF reads the R16F fallback volume, VF_LIMIT only
 // fetches the volume along the same rays (the benchmark's "limit" row).
 //
@@ -340,7 +341,7 @@ void main() {
             vec4 cj = pieces == 1 ? c : classify(huAt(mix(e0.original, e1.original, t)));
             float a = cj.a * mix(e0.attenuation, e1.attenuation, t);
             float aSeg = 1.0 - exp2(len / (float(pieces) * uOpacityUnitMm) * log2(max(1.0 - a, 1e-30)));
-#if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
+#ifdef VF_HIGHLIGHT
             // Eq. 5.5: V = max(V - (1 - H) h, 0).
             vec3 rgb = max(cj.rgb - (1.0 - uHighlightColour) * clamp(mix(e0.highlight, e1.highlight, t), 0.0, 1.0),
                            vec3(0.0));

@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -78,6 +79,7 @@ struct Row {
     Group group;
     std::string config;
     double ms = 0.0;
+    double cpuMs = 0.0;  // CPU time of the process (llvmpipe's threads): steadier under load
     double rmse = kNaN, maxAbs = kNaN, psnr = kNaN;
     double structureRmse = kNaN;
     double mappingVoxels = kNaN;
@@ -100,6 +102,14 @@ struct Config {
     bool jitter = true;    // the ray start jitter (RaycastSettings::jitter)
     bool supportSkipping = true;  // GpuRaycastOptions::effectSupportSkipping
 };
+
+// llvmpipe rasterizes on the process's own threads, so on a shared machine
+// their CPU time is a steadier measure of the work than wall time.
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -251,15 +261,15 @@ int main(int argc, char** argv) {
     // Written after every case and size, so a long run leaves what it has.
     auto writeReport = [&] {
         std::ofstream csv(std::filesystem::path(outDir) / "results.csv");
-        csv << "case,size,group,config,median_ms,rmse,max_abs,psnr_db,structure_rmse,mapping_error_voxels\n";
+        csv << "case,size,group,config,median_ms,median_cpu_ms,rmse,max_abs,psnr_db,structure_rmse,mapping_error_voxels\n";
         std::ostringstream table;
-        table << "| case | size | group | configuration | median ms | RMSE | max | PSNR dB | structure RMSE | mapping error (voxels) |\n"
-              << "|---|---|---|---|---|---|---|---|---|---|\n";
+        table << "| case | size | group | configuration | median ms | CPU ms | RMSE | max | PSNR dB | structure RMSE | mapping error (voxels) |\n"
+              << "|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const Row& r : rows) {
-            csv << r.caseName << "," << r.size << ",\"" << kGroupNames[r.group] << "\",\"" << r.config << "\"," << r.ms << ","
+            csv << r.caseName << "," << r.size << ",\"" << kGroupNames[r.group] << "\",\"" << r.config << "\"," << r.ms << "," << r.cpuMs << ","
                 << r.rmse << "," << r.maxAbs << "," << r.psnr << "," << r.structureRmse << "," << r.mappingVoxels << "\n";
             table << "| " << r.caseName << " | " << r.size << " | " << kGroupNames[r.group] << " | " << r.config << " | "
-                  << fixed(r.ms, 1) << " | " << fixed(r.rmse, 4) << " | " << fixed(r.maxAbs, 3) << " | " << fixed(r.psnr, 1)
+                  << fixed(r.ms, 1) << " | " << fixed(r.cpuMs, 1) << " | " << fixed(r.rmse, 4) << " | " << fixed(r.maxAbs, 3) << " | " << fixed(r.psnr, 1)
                   << " | " << fixed(r.structureRmse, 4) << " | " << fixed(r.mappingVoxels, 3) << " |\n";
         }
         std::ofstream md(std::filesystem::path(outDir) / "report.md");
@@ -388,21 +398,26 @@ int main(int argc, char** argv) {
                 firstFrames.emplace(format("{}/{}", static_cast<int>(c.group), c.name), std::move(first));
                 rows.push_back(row);
             }
+            std::vector<std::vector<double>> cpuTimes(configs.size());
             for (int f = 0; f < frames; ++f) {
                 for (std::size_t i = 0; i < configs.size(); ++i) {
                     const auto start = std::chrono::steady_clock::now();
+                    const double cpuStart = processCpuMs();
                     draw(i, f);
                     times[i].push_back(
                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+                    cpuTimes[i].push_back(processCpuMs() - cpuStart);
                 }
                 std::cout << "  frame " << f + 1 << " of " << frames << " done" << std::endl;
             }
             for (std::size_t i = 0; i < configs.size(); ++i) {
                 Row& row = rows[rows.size() - configs.size() + i];
                 row.ms = median(times[i]);
+                row.cpuMs = median(cpuTimes[i]);
                 if (!configs[i].limit) points.push_back({row.ms, row.rmse, configs[i].group});
                 std::cout << "  " << kGroupNames[row.group] << " / " << row.config << ": " << fixed(row.ms, 1)
-                          << " ms, PSNR " << fixed(row.psnr, 1) << " dB" << std::endl;
+                          << " ms (CPU " << fixed(row.cpuMs, 1) << " ms), PSNR " << fixed(row.psnr, 1) << " dB"
+                          << std::endl;
             }
             bench::PlotRanges ranges{};
             const Image plot = bench::paretoPlot(points, 640, 400, ranges);

@@ -60,9 +60,11 @@ Result<Program> buildProgram(const std::string& vertexName, const std::string& f
     return program;
 }
 
-std::vector<std::string> raycastDefines(bool effects, bool mip, bool halfVolume, bool limit, bool direct) {
+std::vector<std::string> raycastDefines(bool effects, bool mip, bool halfVolume, bool limit, bool direct,
+                                        bool highlight) {
     std::vector<std::string> d;
     if (effects) d.emplace_back(direct ? "VF_EFFECTS_DIRECT 1" : "VF_EFFECTS 1");
+    if (effects && highlight) d.emplace_back("VF_HIGHLIGHT 1");
     if (mip) d.emplace_back("VF_MIP 1");
     if (halfVolume) d.emplace_back("VF_VOLUME_HALF 1");
     if (limit) d.emplace_back("VF_LIMIT 1");
@@ -78,10 +80,10 @@ std::vector<std::string> sliceDefines(bool effects, bool halfVolume) {
 
 std::vector<ShaderVariant> allShaderVariants() {
     std::vector<ShaderVariant> v;
-    for (int bits = 0; bits < 32; ++bits) {
-        if ((bits & 16) && !(bits & 1)) continue;  // direct needs effects
+    for (int bits = 0; bits < 64; ++bits) {
+        if ((bits & 48) && !(bits & 1)) continue;  // direct and no-highlight need effects
         v.push_back({"fullscreen.vert.glsl", "raycast.frag.glsl",
-                     raycastDefines(bits & 1, bits & 2, bits & 4, bits & 8, bits & 16)});
+                     raycastDefines(bits & 1, bits & 2, bits & 4, bits & 8, bits & 16, !(bits & 32))});
     }
     for (int bits = 0; bits < 4; ++bits) {
         v.push_back({"fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(bits & 1, bits & 2)});

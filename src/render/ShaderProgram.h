@@ -20,7 +20,10 @@ Result<Program> buildProgram(const std::string& vertexName, const std::string& f
 // validation test runs glslangValidator on every one of them.
 // `direct` evaluates the effects' formulas in the shader instead of reading
 // the LUTs (only with `effects`).
-std::vector<std::string> raycastDefines(bool effects, bool mip, bool halfVolume, bool limit, bool direct = false);
+// `highlight` (only with `effects`) tints by eq. 5.5; without it the
+// highlight channel is known to be 0 and the tint is left out.
+std::vector<std::string> raycastDefines(bool effects, bool mip, bool halfVolume, bool limit, bool direct = false,
+                                        bool highlight = true);
 std::vector<std::string> sliceDefines(bool effects, bool halfVolume);
 
 struct ShaderVariant {

@@ -103,10 +103,13 @@ Result<VolumeRenderer> VolumeRenderer::create() {
     return r;
 }
 
-Result<GLuint> VolumeRenderer::program(bool effects, bool mip, bool halfVolume, bool limit, bool direct) {
-    const int key = (effects ? 1 : 0) | (mip ? 2 : 0) | (halfVolume ? 4 : 0) | (limit ? 8 : 0) | (direct ? 16 : 0);
+Result<GLuint> VolumeRenderer::program(bool effects, bool mip, bool halfVolume, bool limit, bool direct,
+                                       bool highlight) {
+    const int key = (effects ? 1 : 0) | (mip ? 2 : 0) | (halfVolume ? 4 : 0) | (limit ? 8 : 0) | (direct ? 16 : 0) |
+                    (effects && highlight ? 32 : 0);
     if (auto it = programs_.find(key); it != programs_.end()) return it->second.id();
-    auto p = buildProgram("fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(effects, mip, halfVolume, limit, direct));
+    auto p = buildProgram("fullscreen.vert.glsl", "raycast.frag.glsl",
+                          raycastDefines(effects, mip, halfVolume, limit, direct, highlight));
     if (!p) return p.error();
     const GLuint id = p->id();
     programs_.emplace(key, std::move(*p));
@@ -207,7 +210,11 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     // Effects that are the identity everywhere draw the plain image: the
     // plain ray caster draws it without reading the LUTs.
     const bool effects = gpu.hasEffects() && (direct || !support.none());
-    auto program = this->program(effects, mip, gpu.encoding() == VolumeEncoding::Half16, options.limitShader, direct);
+    // Without highlighting anywhere the tint of eq. 5.5 is the identity.
+    const bool highlight = direct ? params.effects && params.effects->params.highlight.enabled
+                                  : !options.effectSupportSkipping || !support.highlight.empty();
+    auto program = this->program(effects, mip, gpu.encoding() == VolumeEncoding::Half16, options.limitShader, direct,
+                                 highlight);
     if (!program) return program.error();
     const GLuint p = *program;
     glUseProgram(p);

@@ -77,7 +77,7 @@ public:
 
 private:
     VolumeRenderer() = default;
-    Result<GLuint> program(bool effects, bool mip, bool halfVolume, bool limit, bool direct);
+    Result<GLuint> program(bool effects, bool mip, bool halfVolume, bool limit, bool direct, bool highlight);
 
     VertexArray vertexArray_;
     std::map<int, Program> programs_;
