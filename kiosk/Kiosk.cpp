@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 
 namespace volfocus::kiosk {
@@ -35,7 +36,32 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
+// Open descriptors and resident memory of this process, from /proc/self.
+long openDescriptors() {
+    std::error_code ec;
+    long n = 0;
+    for (fs::directory_iterator it("/proc/self/fd", ec), end; !ec && it != end; it.increment(ec)) ++n;
+    return ec ? -1 : n - 1;  // less the one the listing itself holds open
+}
+
+long residentKb() {
+    std::ifstream in("/proc/self/status");
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("VmRSS:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
+    return -1;
+}
+
 } // namespace
+
+std::string Kiosk::resourceLine(long frame) {
+    const render::GlObjectCounts gl = render::liveGlObjects();
+    std::string objects;
+    for (int k = 0; k < render::kGlKindCount; ++k)
+        objects += volfocus::format("{}{} {}", k == 0 ? "" : ", ", gl.live[k], render::toString(static_cast<render::GlKind>(k)));
+    return volfocus::format("Frame {}: live GL objects {} ({} cached text textures); {} open file descriptors; {} kB "
+                            "resident.",
+                            frame, objects, overlay_ ? overlay_->cachedTexts() : 0, openDescriptors(), residentKb());
+}
 
 std::vector<CaseEntry> builtInCases() {
     std::vector<CaseEntry> cases;
@@ -483,7 +509,9 @@ int Kiosk::run() {
     std::int64_t lastUs = 0;
     bool ready = false;
     std::int64_t lastWatchdogUs = -10'000'000;
+    long framesRun = 0;
     for (long frame = 0; !stopRequested(); ++frame) {
+        framesRun = frame + 1;
         const std::int64_t frameStartUs = steadyUs();
         inputArrivalUs_.reset();
         nowUs_ = fixedClock ? frame * kFrameUs : steadyUs() - startUs;
@@ -556,11 +584,14 @@ int Kiosk::run() {
             kiosk::notifySystemd("WATCHDOG=1");
             lastWatchdogUs = wallUs;
         }
+        if (o_.resourceReport > 0 && (frame + 1) % o_.resourceReport == 0) log_.push_back(resourceLine(frame + 1));
         for (const auto& line : log_) std::fprintf(stderr, "volfocus-kiosk: %s\n", line.c_str());
         log_.clear();
         if (o_.frames > 0 && frame + 1 >= o_.frames) break;
     }
     kiosk::notifySystemd("STOPPING=1");
+    if (o_.resourceReport > 0 && framesRun % o_.resourceReport != 0)
+        std::fprintf(stderr, "volfocus-kiosk: %s\n", resourceLine(framesRun).c_str());
     persist(nowUs_, true);
     if (recording_) {
         if (auto w = writeFileAtomically(o_.record, toText(*recording_)); !w)

@@ -79,6 +79,7 @@ private:
     void drawCentred(const ScreenLayout& l, const std::string& title, const std::string& detail, double progress);
     Result<void> writeFrame(long frame);
     void writeStatus(long frame);
+    std::string resourceLine(long frame);
     std::filesystem::path snapshotPath(const std::string& caseId) const { return o_.stateDir / "snapshots" / (caseId + ".view"); }
 
     Options o_;

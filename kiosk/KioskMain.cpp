@@ -18,6 +18,8 @@
 //   --allow-root           ... unless this is given (desks, tests)
 //   --status FILE          write the machine state and scene after every frame (tests)
 //   --timing               print frame time and input-to-swap latency medians at exit
+//   --resource-report N    every N frames (and at exit) log the live GL objects per kind, open file
+//                          descriptors and resident memory: leaks show in the journal (soak test)
 
 #include "kiosk/Kiosk.h"
 

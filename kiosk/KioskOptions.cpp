@@ -43,6 +43,14 @@ std::optional<Options> parseOptions(int argc, char** argv) {
                 std::fprintf(stderr, "volfocus-kiosk: --frames takes a positive count, not \"%s\".\n", v->c_str());
                 return std::nullopt;
             }
+        } else if (a == "--resource-report") {
+            if (!(v = value())) return std::nullopt;
+            o.resourceReport = std::strtol(v->c_str(), nullptr, 10);
+            if (o.resourceReport <= 0) {
+                std::fprintf(stderr, "volfocus-kiosk: --resource-report takes a positive frame count, not \"%s\".\n",
+                             v->c_str());
+                return std::nullopt;
+            }
         } else if (a == "--no-evdev") o.evdev = false;
         else if (a == "--kiosk") o.kioskMode = true;
         else if (a == "--timing") o.timing = true;

@@ -16,6 +16,7 @@ struct Options {
     bool evdev = true;
     bool kioskMode = false, allowRoot = false, timing = false;
     long frames = -1;
+    long resourceReport = 0;  // every N frames a line of live GL objects, descriptors, memory; 0: never
 };
 
 // Prints a sentence naming the bad option to stderr and returns nothing.

@@ -93,7 +93,9 @@ void Kiosk::drawExplore(const ScreenLayout& l) {
         const Pane pane = static_cast<Pane>(p);
         auto it = targets_.find(p);
         if (it != targets_.end()) {
-            // The pane's framebuffer, blitted into the window (GL's rows run bottom up).
+            // The pane's framebuffer, blitted into the window (GL's rows run
+            // bottom up) after what is batched above it.
+            o.flush();
             it->second.bind();
             GLint fbo = 0;
             glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fbo);

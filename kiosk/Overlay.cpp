@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace volfocus::kiosk {
 
@@ -33,6 +34,7 @@ Result<Overlay> Overlay::create(const std::string& fontPath, const std::string& 
     glAttachShader(o.program_.id(), fs->id());
     glBindAttribLocation(o.program_.id(), 0, "aPosition");
     glBindAttribLocation(o.program_.id(), 1, "aTexCoord");
+    glBindAttribLocation(o.program_.id(), 2, "aColour");
     glLinkProgram(o.program_.id());
     GLint linked = 0;
     glGetProgramiv(o.program_.id(), GL_LINK_STATUS, &linked);
@@ -42,58 +44,31 @@ Result<Overlay> Overlay::create(const std::string& fontPath, const std::string& 
         return Error{volfocus::format("The kiosk overlay shaders do not link: {}", log)};
     }
     o.viewportLoc_ = glGetUniformLocation(o.program_.id(), "uViewport");
-    o.colourLoc_ = glGetUniformLocation(o.program_.id(), "uColour");
-    o.texturedLoc_ = glGetUniformLocation(o.program_.id(), "uTextured");
     o.textureLoc_ = glGetUniformLocation(o.program_.id(), "uTexture");
     o.vao_ = render::makeVertexArray();
     o.vbo_ = render::makeBuffer();
     glBindVertexArray(o.vao_.id());
     glBindBuffer(GL_ARRAY_BUFFER, o.vbo_.id());
-    glBufferData(GL_ARRAY_BUFFER, sizeof(float) * 16, nullptr, GL_DYNAMIC_DRAW);
+    constexpr auto stride = static_cast<GLsizei>(sizeof(Vertex));
+    // GL's offset-as-pointer convention for the attribute offsets.
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, x)));
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
-                          reinterpret_cast<const void*>(2 * sizeof(float)));  // GL's offset-as-pointer convention
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, u)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, r)));
     glBindVertexArray(0);
+    o.batch_.reserve(6 * 1024);
     return o;
-}
-
-Overlay::Overlay(Overlay&& other) noexcept { *this = std::move(other); }
-
-Overlay& Overlay::operator=(Overlay&& other) noexcept {
-    if (this != &other) {
-        release();
-        program_ = std::move(other.program_);
-        vao_ = std::move(other.vao_);
-        vbo_ = std::move(other.vbo_);
-        viewportLoc_ = other.viewportLoc_;
-        colourLoc_ = other.colourLoc_;
-        texturedLoc_ = other.texturedLoc_;
-        textureLoc_ = other.textureLoc_;
-        fontPath_ = std::move(other.fontPath_);
-        boldPath_ = std::move(other.boldPath_);
-        fonts_ = std::exchange(other.fonts_, {});
-        texts_ = std::move(other.texts_);
-        frame_ = other.frame_;
-    }
-    return *this;
-}
-
-Overlay::~Overlay() { release(); }
-
-void Overlay::release() {
-    for (auto& [key, f] : fonts_) TTF_CloseFont(f);
-    fonts_.clear();
 }
 
 TTF_Font* Overlay::font(int px, bool bold) {
     const auto key = std::make_pair(px, bold);
     auto it = fonts_.find(key);
-    if (it != fonts_.end()) return it->second;
+    if (it != fonts_.end()) return it->second.get();
     TTF_Font* f = TTF_OpenFont((bold ? boldPath_ : fontPath_).c_str(), px);
     if (!f && bold) f = TTF_OpenFont(fontPath_.c_str(), px);
-    if (f) fonts_[key] = f;
+    if (f) fonts_[key].reset(f);
     return f;
 }
 
@@ -130,8 +105,30 @@ Overlay::CachedText* Overlay::cached(const std::string& s, int px, bool bold) {
 }
 
 void Overlay::begin(int width, int height) {
+    flush();
     width_ = std::max(width, 1);
     height_ = std::max(height, 1);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width_, height_);
+}
+
+void Overlay::quad(const Rect& r, glm::vec4 colour, GLuint texture) {
+    // A textured quad of another texture than the batch's ends the batch;
+    // flat quads join any batch.
+    if (texture != 0 && batchTexture_ != 0 && texture != batchTexture_) flush();
+    if (texture != 0) batchTexture_ = texture;
+    const float x0 = static_cast<float>(r.x), y0 = static_cast<float>(r.y);
+    const float x1 = static_cast<float>(r.x + r.w), y1 = static_cast<float>(r.y + r.h);
+    const float t = texture != 0 ? 1.0f : 0.0f;
+    auto vertex = [&](float x, float y, float u, float v) {
+        batch_.push_back({x, y, u, v, t, colour.r, colour.g, colour.b, colour.a});
+    };
+    vertex(x0, y0, 0, 0), vertex(x1, y0, 1, 0), vertex(x0, y1, 0, 1);
+    vertex(x0, y1, 0, 1), vertex(x1, y0, 1, 0), vertex(x1, y1, 1, 1);
+}
+
+void Overlay::flush() {
+    if (batch_.empty()) return;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width_, height_);
     glDisable(GL_DEPTH_TEST);
@@ -140,22 +137,19 @@ void Overlay::begin(int width, int height) {
     glUseProgram(program_.id());
     glUniform2f(viewportLoc_, static_cast<float>(width_), static_cast<float>(height_));
     glUniform1i(textureLoc_, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, batchTexture_);
     glBindVertexArray(vao_.id());
-}
-
-void Overlay::quad(const Rect& r, glm::vec4 colour, GLuint texture) {
-    const float x0 = static_cast<float>(r.x), y0 = static_cast<float>(r.y);
-    const float x1 = static_cast<float>(r.x + r.w), y1 = static_cast<float>(r.y + r.h);
-    const float v[16] = {x0, y0, 0, 0, x1, y0, 1, 0, x0, y1, 0, 1, x1, y1, 1, 1};
     glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
-    glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof v, v);
-    glUniform4f(colourLoc_, colour.r, colour.g, colour.b, colour.a);
-    glUniform1i(texturedLoc_, texture ? 1 : 0);
-    if (texture) {
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, texture);
-    }
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    // The whole storage is given anew (orphaned) each batch, so GL never
+    // waits for, nor flushes, a draw that still reads the previous one.
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(batch_.capacity() * sizeof(Vertex)), nullptr,
+                 GL_STREAM_DRAW);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(batch_.size() * sizeof(Vertex)), batch_.data());
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(batch_.size()));
+    glBindVertexArray(0);
+    batch_.clear();
+    batchTexture_ = 0;
 }
 
 void Overlay::fill(const Rect& r, glm::vec4 colour) { quad(r, colour, 0); }
@@ -235,9 +229,19 @@ double Overlay::text(const std::string& s, double x, double y, double px, glm::v
 }
 
 void Overlay::endFrame() {
+    flush();
     ++frame_;
     for (auto it = texts_.begin(); it != texts_.end();) {
         it = frame_ - it->second.lastFrame > kTextCacheFrames ? texts_.erase(it) : std::next(it);
+    }
+    // A frame that shows many new strings (a value changing every frame, a
+    // long list) must not grow the cache without bound: the least recently
+    // used go first.
+    while (texts_.size() > kMaxCachedTexts) {
+        auto oldest = texts_.begin();
+        for (auto it = texts_.begin(); it != texts_.end(); ++it)
+            if (it->second.lastFrame < oldest->second.lastFrame) oldest = it;
+        texts_.erase(oldest);
     }
 }
 

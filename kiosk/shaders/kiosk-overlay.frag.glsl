@@ -3,14 +3,15 @@
 // tinted by it; premultiplied output for GL_ONE, GL_ONE_MINUS_SRC_ALPHA.
 precision highp float;
 
-uniform vec4 uColour;
 uniform sampler2D uTexture;
-uniform int uTextured;
-in vec2 vTexCoord;
+in vec3 vTexCoord;
+in vec4 vColour;
 out vec4 fragColour;
 
 void main() {
-    vec4 c = uColour;
-    if (uTextured == 1) c *= texture(uTexture, vTexCoord);
+    // Sampled in uniform control flow; flat quads share the batch's
+    // texture unit and ignore what it holds.
+    vec4 t = texture(uTexture, vTexCoord.xy);
+    vec4 c = vTexCoord.z > 0.5 ? vColour * t : vColour;
     fragColour = vec4(c.rgb * c.a, c.a);
 }

@@ -1,15 +1,18 @@
 #version 300 es
 // 2D overlays of the kiosk (bars, buttons, outlines, text) in window pixels,
-// (0, 0) at the top-left corner.
+// (0, 0) at the top-left corner; a batch of quads, colour per vertex.
 precision highp float;
 
 uniform vec2 uViewport;
 in vec2 aPosition;
-in vec2 aTexCoord;
-out vec2 vTexCoord;
+in vec3 aTexCoord;  // z: 1 for a textured quad, 0 for a flat one
+in vec4 aColour;
+out vec3 vTexCoord;
+out vec4 vColour;
 
 void main() {
     vec2 ndc = aPosition / uViewport * 2.0 - 1.0;
     gl_Position = vec4(ndc.x, -ndc.y, 0.0, 1.0);
     vTexCoord = aTexCoord;
+    vColour = aColour;
 }

@@ -1,8 +1,36 @@
 #include "render/GlObjects.h"
 
+#include <atomic>
+
 namespace volfocus::render {
 
+namespace {
+std::atomic<long> live[kGlKindCount];
+}
+
+const char* toString(GlKind kind) {
+    switch (kind) {
+    case GlKind::Texture: return "textures";
+    case GlKind::Buffer: return "buffers";
+    case GlKind::Framebuffer: return "framebuffers";
+    case GlKind::Renderbuffer: return "renderbuffers";
+    case GlKind::VertexArray: return "vertex arrays";
+    case GlKind::Shader: return "shaders";
+    case GlKind::Program: return "programs";
+    }
+    return "?";
+}
+
+void countGlObjectCreated(GlKind kind) { live[static_cast<int>(kind)].fetch_add(1, std::memory_order_relaxed); }
+
+GlObjectCounts liveGlObjects() {
+    GlObjectCounts c;
+    for (int k = 0; k < kGlKindCount; ++k) c.live[k] = live[k].load(std::memory_order_relaxed);
+    return c;
+}
+
 void deleteGlObject(GlKind kind, GLuint id) {
+    live[static_cast<int>(kind)].fetch_sub(1, std::memory_order_relaxed);
     switch (kind) {
     case GlKind::Texture: glDeleteTextures(1, &id); break;
     case GlKind::Buffer: glDeleteBuffers(1, &id); break;

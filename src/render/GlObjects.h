@@ -1,7 +1,8 @@
 #pragma once
 // RAII for every OpenGL ES object: one move-only owner per name, deleted
 // when the owner goes. The context must be current when an owner is
-// created or destroyed.
+// created or destroyed. Every owner counts itself in liveGlObjects(), so
+// that a long run can show that it does not leak GL names (the soak test).
 
 #include <GLES3/gl3.h>
 
@@ -11,13 +12,26 @@ namespace volfocus::render {
 
 enum class GlKind { Texture, Buffer, Framebuffer, Renderbuffer, VertexArray, Shader, Program };
 
+inline constexpr int kGlKindCount = 7;
+const char* toString(GlKind kind);  // "textures", "buffers", ...
+
 void deleteGlObject(GlKind kind, GLuint id);
+void countGlObjectCreated(GlKind kind);
+
+// Names owned right now, per kind (indexed by GlKind), over all contexts.
+struct GlObjectCounts {
+    long live[kGlKindCount] = {};
+    long operator[](GlKind kind) const { return live[static_cast<int>(kind)]; }
+};
+GlObjectCounts liveGlObjects();
 
 template <GlKind K>
 class GlObject {
 public:
     GlObject() = default;
-    explicit GlObject(GLuint id) : id_(id) {}
+    explicit GlObject(GLuint id) : id_(id) {
+        if (id_ != 0) countGlObjectCreated(K);
+    }
     GlObject(GlObject&& other) noexcept : id_(std::exchange(other.id_, 0)) {}
     GlObject& operator=(GlObject&& other) noexcept {
         if (this != &other) {

@@ -11,12 +11,12 @@
 // Measured from outside, in /proc/PID: resident memory (VmRSS) and open
 // file descriptors, sampled five times a second. After the warm-up (the
 // first fifth of the run) the floor of resident memory must rise by less
-// than 2 MB and that of the descriptor count not at all. The test prints the
-// figures.
-//
-// Not measured: live GL objects. The kiosk has no way to report them
-// (textures, framebuffers, buffers, programs); leaks of GL objects on
-// llvmpipe show up in resident memory only.
+// than 2 MB and that of the descriptor count not at all. From inside: the
+// kiosk's --resource-report line every 1000 frames gives the GL names its
+// RAII owners hold, per kind (render/GlObjects.h). After the warm-up no
+// kind may rise above its warm-up count, except the text textures, which
+// the overlay caches and drops; the textures that are not text must stay
+// exactly as many. The test prints the figures.
 #include "KioskProcess.h"
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
@@ -27,9 +27,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -115,6 +117,34 @@ long fdCount(pid_t pid) {
     return ec ? -1 : n;
 }
 
+// One --resource-report line: "Frame F: live GL objects T textures, B
+// buffers, F framebuffers, R renderbuffers, V vertex arrays, S shaders, P
+// programs (C cached text textures); D open file descriptors; K kB resident."
+struct Report {
+    long frame = 0;
+    std::array<long, 7> gl{};  // in the order of render::GlKind
+    long texts = 0, fds = 0;
+};
+constexpr std::array<const char*, 7> kGlKinds{"textures", "buffers", "framebuffers", "renderbuffers",
+                                              "vertex arrays", "shaders", "programs"};
+
+std::vector<Report> resourceReports(const std::string& log) {
+    static const std::regex line(
+        "Frame ([0-9]+): live GL objects ([0-9]+) textures, ([0-9]+) buffers, ([0-9]+) framebuffers, ([0-9]+) "
+        "renderbuffers, ([0-9]+) vertex arrays, ([0-9]+) shaders, ([0-9]+) programs \\(([0-9]+) cached text "
+        "textures\\); ([0-9]+) open file descriptors");
+    std::vector<Report> out;
+    for (std::sregex_iterator it(log.begin(), log.end(), line), end; it != end; ++it) {
+        Report r;
+        r.frame = std::stol((*it)[1]);
+        for (std::size_t k = 0; k < r.gl.size(); ++k) r.gl[k] = std::stol((*it)[2 + k]);
+        r.texts = std::stol((*it)[9]);
+        r.fds = std::stol((*it)[10]);
+        out.push_back(r);
+    }
+    return out;
+}
+
 TEST(SoakE2ETest, HundredThousandFramesLeakNeitherMemoryNorFileDescriptors) {
     const fs::path dir = freshDir("soak");
     ASSERT_TRUE(writeFileAtomically(dir / "soak-session.txt", ui::toText(soakSession())).ok());
@@ -125,7 +155,8 @@ TEST(SoakE2ETest, HundredThousandFramesLeakNeitherMemoryNorFileDescriptors) {
     {
         // A few frames more than the session: the load comes first.
         KioskProcess kiosk({"--windowed", "64x64", "--no-evdev", "--timing", "--state-dir", (dir / "state").string(),
-                            "--play", (dir / "soak-session.txt").string(), "--frames", std::to_string(kFrames + 300)},
+                            "--play", (dir / "soak-session.txt").string(), "--frames", std::to_string(kFrames + 300),
+                            "--resource-report", "1000"},
                            dir / "log");
         while (!kiosk.ended()) {
             const Sample s{std::chrono::duration<double>(Clock::now() - start).count(), rssKb(kiosk.pid()),
@@ -182,9 +213,38 @@ TEST(SoakE2ETest, HundredThousandFramesLeakNeitherMemoryNorFileDescriptors) {
                 trend.c_str(), endRss - warmRss, peakRss);
     std::printf("soak: open file descriptors after warm-up %ld, highest floor later %ld, transient peak %ld\n", warmFds,
                 endFds, peakFds);
-    std::printf("soak: live GL objects not measured (the kiosk does not report them)\n");
     EXPECT_LT(endRss - warmRss, 2048) << "resident memory grew";
     EXPECT_LE(endFds, warmFds) << "file descriptors leaked";
+
+    // Live GL objects, as the kiosk's owners count them: the highest count
+    // of the warm-up (its first fifth) against the highest later.
+    const std::vector<Report> reports = resourceReports(log);
+    ASSERT_GE(reports.size(), static_cast<std::size_t>(kFrames / 1000)) << log;
+    const long warmUpEnd = reports.back().frame / 5;
+    std::array<long, 7> warmGl{}, laterGl{};
+    long warmOther = -1, texts = 0, warmFdsInside = 0, laterFdsInside = 0;
+    std::string otherChanges;
+    for (const Report& r : reports) {
+        auto& gl = r.frame <= warmUpEnd ? warmGl : laterGl;
+        for (std::size_t k = 0; k < gl.size(); ++k) gl[k] = std::max(gl[k], r.gl[k]);
+        texts = std::max(texts, r.texts);
+        long& fds = r.frame <= warmUpEnd ? warmFdsInside : laterFdsInside;
+        fds = std::max(fds, r.fds);
+        const long other = r.gl[0] - r.texts;  // textures that are not text: volume, LUTs, pane targets
+        if (r.frame <= warmUpEnd) warmOther = other;
+        else if (other != warmOther) otherChanges += volfocus::format(" frame {}: {};", r.frame, other);
+    }
+    std::string figures;
+    for (std::size_t k = 0; k < kGlKinds.size(); ++k)
+        figures += volfocus::format("{}{} {} -> {}", k == 0 ? "" : ", ", kGlKinds[k], warmGl[k], laterGl[k]);
+    std::printf("soak: live GL objects, highest in the warm-up -> highest later (%zu reports): %s; at most %ld "
+                "cached text textures; %ld other textures after warm-up%s; descriptors %ld -> %ld\n",
+                reports.size(), figures.c_str(), texts, warmOther, otherChanges.empty() ? ", unchanged" : "",
+                warmFdsInside, laterFdsInside);
+    for (std::size_t k = 0; k < kGlKinds.size(); ++k)
+        EXPECT_LE(laterGl[k], warmGl[k]) << "GL " << kGlKinds[k] << " leaked";
+    EXPECT_TRUE(otherChanges.empty()) << "textures other than text changed in number:" << otherChanges;
+    EXPECT_LE(laterFdsInside, warmFdsInside) << "file descriptors leaked (the kiosk's own count)";
 
     // It played the case to the end and saved a view of it.
     const std::string state = slurp(dir / "state" / "view-state.txt");
