@@ -4,7 +4,9 @@
 // LUTs (6.8, the same texels as the 3D view) and shown through the colour
 // ramp as a window. Points outside the volume are black.
 //
-// Variants: VF_EFFECTS, VF_VOLUME_HALF as in raycast.frag.glsl.
+// Variants: VF_EFFECTS, VF_VOLUME_HALF as in raycast.frag.glsl;
+// VF_COLOUR_MAP blends the window's grey toward the colour map
+// (core/ReferenceRenderer.h, SliceRenderParams::colourMap).
 precision highp float;
 precision highp int;
 precision highp sampler2D;
@@ -27,6 +29,10 @@ uniform float uEffectLutSize;
 uniform vec4 uEffectScale[3];
 uniform vec4 uEffectBias[3];
 uniform vec3 uHighlightColour;
+#ifdef VF_COLOUR_MAP
+uniform sampler2D uColourMap;  // N x 1 RGBA over the colour LUT's value range
+uniform float uColourMapSize;
+#endif
 
 out vec4 fragColour;
 
@@ -61,6 +67,11 @@ void main() {
     amount = clamp(ex.a * ey.a * ez.a, 0.0, 1.0);
 #endif
     float u = clamp(huAt(original) * uHuToLut.x + uHuToLut.y, 0.0, 1.0);
-    float grey = texture(uColourLut, vec2(lutCoordinate(u, uColourLutSize), 0.5)).r;
-    fragColour = vec4(max(vec3(grey) - (1.0 - uHighlightColour) * amount, vec3(0.0)), 1.0);
+    vec3 colour = vec3(texture(uColourLut, vec2(lutCoordinate(u, uColourLutSize), 0.5)).r);
+#ifdef VF_COLOUR_MAP
+    vec4 mapped = texture(uColourMap, vec2(lutCoordinate(u, uColourMapSize), 0.5));
+    colour = mix(colour, mapped.rgb, mapped.a);
+#endif
+    // Eq. 5.5.
+    fragColour = vec4(max(colour - (1.0 - uHighlightColour) * amount, vec3(0.0)), 1.0);
 }

@@ -191,6 +191,15 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
     return image;
 }
 
+glm::dvec4 colourMapAt(const std::vector<glm::vec4>& entries, double huMin, double huMax, double hu) {
+    if (entries.empty()) return glm::dvec4(0.0);
+    const double u = std::clamp((hu - huMin) / (huMax - huMin), 0.0, 1.0);
+    const double p = u * static_cast<double>(entries.size() - 1);
+    const std::size_t i = std::min(static_cast<std::size_t>(p), entries.size() - 1);
+    const std::size_t j = std::min(i + 1, entries.size() - 1);
+    return glm::mix(glm::dvec4(entries[i]), glm::dvec4(entries[j]), p - static_cast<double>(i));
+}
+
 Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderParams& params, int width,
                                        int height) {
     if (width < 1 || height < 1) {
@@ -200,6 +209,9 @@ Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderPa
     const glm::dmat4 toTexture = lpsToTexture(volume.geometry());
     const glm::dvec3 highlightColour =
         params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0);
+    // The value range the colour map spans (a constant volume: one HU wide).
+    const HuRange range = volume.huRange();
+    const double huMax = range.max > range.min ? range.max : range.min + 1.0;
     RgbaImage image{width, height, std::vector<glm::dvec4>(static_cast<std::size_t>(width) *
                                                            static_cast<std::size_t>(height))};
     for (int y = 0; y < height; ++y) {
@@ -211,8 +223,13 @@ Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderPa
                 continue;
             }
             const Effect e = effectAt(params.effects, t);
-            const double grey = rampValue(params.transfer.colour, sampleTrilinear(volume, e.original));
-            image.at(x, y) = glm::dvec4(colourise(glm::dvec3(grey), highlightColour, e.highlight), 1.0);
+            const double hu = sampleTrilinear(volume, e.original);
+            glm::dvec3 colour(rampValue(params.transfer.colour, hu));
+            if (!params.colourMap.empty()) {
+                const glm::dvec4 m = colourMapAt(params.colourMap, range.min, huMax, hu);
+                colour = glm::mix(colour, glm::dvec3(m), m.a);
+            }
+            image.at(x, y) = glm::dvec4(colourise(colour, highlightColour, e.highlight), 1.0);
         }
     }
     return image;

@@ -108,7 +108,17 @@ struct SliceRenderParams {
     SliceView view;
     TransferFunction transfer;            // the colour ramp is the window
     std::optional<FocusContext> effects;  // mapping and highlight apply
+    // Optional colour map: the entries of a .lut file (core/LutFile.h),
+    // spanning the volume's value range evenly, linearly interpolated. The
+    // slice shows the grey of the window blended toward the map's colour by
+    // the map's alpha, mix(grey, rgb, a): tissue the map leaves transparent
+    // in 3D stays grey, tissue it shows gets its 3D colour. Empty: grey.
+    std::vector<glm::vec4> colourMap;
 };
+
+// The colour map's entry at `hu`, linearly interpolated, over the value
+// range [huMin, huMax] (huMax > huMin) that the entries span.
+glm::dvec4 colourMapAt(const std::vector<glm::vec4>& entries, double huMin, double huMax, double hu);
 
 // Linear RGBA in [0, 1], row 0 at the top.
 struct RgbaImage {

@@ -2,6 +2,7 @@
 
 #include "core/Format.h"
 #include "core/Half.h"
+#include "core/ReferenceRenderer.h"
 
 #include <GLES3/gl3ext.h>
 
@@ -120,6 +121,7 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Gp
     g.huMin_ = range.min;
     g.huMax_ = range.max > range.min ? range.max : range.min + 1.0;
     g.colourLut_ = makeTexture();
+    g.colourMap_ = makeTexture();
     for (auto& t : g.effectTextures_) t = makeTexture();
     return g;
 }
@@ -134,6 +136,29 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
                glm::vec4(1.0f), glm::vec4(0.0f));
     if (const char* e = takeGlError()) return Error{format("Uploading the colour LUT raised {}.", e)};
     lastTransfer_ = tf;
+    return success();
+}
+
+Result<void> GpuVolume::setColourMap(const std::vector<glm::vec4>& entries) {
+    if (entries.empty()) return Error{"A colour map needs at least one entry."};
+    if (entries == lastColourMap_) return success();
+    std::vector<glm::vec4> texels = entries;
+    if (texels.size() == 1) texels.push_back(texels[0]);
+    if (texels.size() > static_cast<std::size_t>(kMaxColourMapTexels)) {
+        // Resampled at the texel positions, as the reference interpolates.
+        texels.resize(static_cast<std::size_t>(kMaxColourMapTexels));
+        for (int i = 0; i < kMaxColourMapTexels; ++i) {
+            const double hu = huMin_ + (huMax_ - huMin_) * i / (kMaxColourMapTexels - 1);
+            texels[static_cast<std::size_t>(i)] = glm::vec4(colourMapAt(entries, huMin_, huMax_, hu));
+        }
+    }
+    uploadRgba(colourMap_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, texels, glm::vec4(1.0f),
+               glm::vec4(0.0f));
+    if (const char* e = takeGlError()) {
+        return Error{format("Uploading the colour map of {} entries raised {}.", entries.size(), e)};
+    }
+    lastColourMap_ = entries;
+    colourMapSize_ = static_cast<int>(texels.size());
     return success();
 }
 
@@ -185,6 +210,8 @@ void GpuVolume::bind() const {
         glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kEffectUnit + a));
         glBindTexture(GL_TEXTURE_2D, effectTextures_[a].id());
     }
+    glActiveTexture(GL_TEXTURE0 + kColourMapUnit);
+    glBindTexture(GL_TEXTURE_2D, colourMap_.id());
     glActiveTexture(GL_TEXTURE0);
 }
 

@@ -12,6 +12,7 @@
 #include "render/GlObjects.h"
 
 #include <optional>
+#include <vector>
 
 namespace volfocus::render {
 
@@ -37,6 +38,9 @@ inline constexpr int kColourLutSize = 4096;
 inline constexpr int kVolumeUnit = 0;
 inline constexpr int kColourLutUnit = 1;
 inline constexpr int kEffectUnit = 2;  // x, y, z on 2, 3, 4
+inline constexpr int kColourMapUnit = 5;
+// ES 3.0 guarantees 2048 texels of width; longer colour maps are resampled.
+inline constexpr int kMaxColourMapTexels = 2048;
 
 struct GpuVolumeOptions {
     std::optional<VolumeEncoding> encoding;  // default: bestVolumeEncoding
@@ -51,6 +55,12 @@ public:
     // Rebuild a LUT only when its inputs differ from the last upload.
     Result<void> setTransferFunction(const TransferFunction& tf);
     Result<void> setEffects(const std::optional<FocusContext>& effects);
+
+    // The slices' optional colour map (SliceRenderParams::colourMap), an
+    // N x 1 RGBA texture over the same value range as the colour LUT
+    // (huToLut); uploaded only when it changes. Not empty.
+    Result<void> setColourMap(const std::vector<glm::vec4>& entries);
+    int colourMapSize() const { return colourMapSize_; }
 
     // Changes the effect LUTs' storage; they are rebuilt at the next setEffects.
     Result<void> setEffectLutFormat(LutFormat format, int size);
@@ -82,6 +92,9 @@ private:
     Texture volumeTexture_;
     Texture colourLut_;
     Texture effectTextures_[3];
+    Texture colourMap_;
+    std::vector<glm::vec4> lastColourMap_;
+    int colourMapSize_ = 0;
     std::optional<TransferFunction> lastTransfer_;
     double huMin_ = 0.0;
     double huMax_ = 1.0;

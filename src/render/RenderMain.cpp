@@ -3,6 +3,7 @@
 // against the CPU reference renderer.
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
+#include "core/LutFile.h"
 #include "core/ReferenceRenderer.h"
 #include "io/CaseLibrary.h"
 #include "io/PngImage.h"
@@ -36,9 +37,12 @@ constexpr const char* kUsage =
     "                       [--attenuation off|distance|viewpoint] [--power P] [--highlight]\n"
     "                       [--mip] [--step VOXELS] [--orthographic] [--turn DEGREES] [--zoom F]\n"
     "                       [--quality full|interactive] [--overlays] [--no-jitter]\n"
+    "                       [--colour-map FILE.lut]\n"
     "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
     "then compares the picture without them. --no-jitter starts every ray's samples on\n"
-    "the volume's face (the wood-grain rings the per-pixel ray start jitter removes).\n";
+    "the volume's face (the wood-grain rings the per-pixel ray start jitter removes).\n"
+    "--colour-map tints the slices by a .lut colour map: the window's grey blended toward\n"
+    "the map's colour by its alpha.\n";
 
 struct Options {
     std::string phantom;
@@ -61,6 +65,7 @@ struct Options {
     Quality quality = Quality::Full;
     bool overlays = false;
     bool jitter = true;
+    std::string colourMap;
 };
 
 [[noreturn]] void fail(const std::string& message) {
@@ -126,6 +131,7 @@ Options parse(int argc, char** argv) {
         else if (a == "--orthographic") o.orthographic = true;
         else if (a == "--overlays") o.overlays = true;
         else if (a == "--no-jitter") o.jitter = false;
+        else if (a == "--colour-map") o.colourMap = value();
         else if (a == "--turn") o.turnDegrees = number(a, value());
         else if (a == "--zoom") o.zoom = number(a, value());
         else if (a == "--quality") {
@@ -213,6 +219,8 @@ int main(int argc, char** argv) {
         }
     }
     if (o.view.empty()) o.view = "3d";
+    std::vector<glm::vec4> colourMap;
+    if (!o.colourMap.empty()) colourMap = orFail(readLutFile(o.colourMap));
 
     EglContext context = orFail(EglContext::create());
     std::cout << "GL renderer: " << context.info().renderer << " (" << context.info().version << ")\n";
@@ -281,6 +289,7 @@ int main(int argc, char** argv) {
             params.view = frameSlice(g, orientation, focusCentreLps(g, focus));
             params.transfer = transfer;
             params.effects = effects;
+            params.colourMap = colourMap;
             orFail(sliceRenderer.render(gpu, params, target));
             glFinish();
             for (int f = 0; f < o.frames; ++f) {

@@ -71,10 +71,11 @@ std::vector<std::string> raycastDefines(bool effects, bool mip, bool halfVolume,
     return d;
 }
 
-std::vector<std::string> sliceDefines(bool effects, bool halfVolume) {
+std::vector<std::string> sliceDefines(bool effects, bool halfVolume, bool colourMap) {
     std::vector<std::string> d;
     if (effects) d.emplace_back("VF_EFFECTS 1");
     if (halfVolume) d.emplace_back("VF_VOLUME_HALF 1");
+    if (colourMap) d.emplace_back("VF_COLOUR_MAP 1");
     return d;
 }
 
@@ -85,8 +86,8 @@ std::vector<ShaderVariant> allShaderVariants() {
         v.push_back({"fullscreen.vert.glsl", "raycast.frag.glsl",
                      raycastDefines(bits & 1, bits & 2, bits & 4, bits & 8, bits & 16, !(bits & 32))});
     }
-    for (int bits = 0; bits < 4; ++bits) {
-        v.push_back({"fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(bits & 1, bits & 2)});
+    for (int bits = 0; bits < 8; ++bits) {
+        v.push_back({"fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(bits & 1, bits & 2, bits & 4)});
     }
     v.push_back({"overlay.vert.glsl", "overlay.frag.glsl", {}});
     return v;

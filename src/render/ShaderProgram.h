@@ -24,7 +24,7 @@ Result<Program> buildProgram(const std::string& vertexName, const std::string& f
 // highlight channel is known to be 0 and the tint is left out.
 std::vector<std::string> raycastDefines(bool effects, bool mip, bool halfVolume, bool limit, bool direct = false,
                                         bool highlight = true);
-std::vector<std::string> sliceDefines(bool effects, bool halfVolume);
+std::vector<std::string> sliceDefines(bool effects, bool halfVolume, bool colourMap = false);
 
 struct ShaderVariant {
     std::string vertex;

@@ -13,10 +13,10 @@ Result<SliceRenderer> SliceRenderer::create() {
     return r;
 }
 
-Result<GLuint> SliceRenderer::program(bool effects, bool halfVolume) {
-    const int key = (effects ? 1 : 0) | (halfVolume ? 2 : 0);
+Result<GLuint> SliceRenderer::program(bool effects, bool halfVolume, bool colourMap) {
+    const int key = (effects ? 1 : 0) | (halfVolume ? 2 : 0) | (colourMap ? 4 : 0);
     if (auto it = programs_.find(key); it != programs_.end()) return it->second.id();
-    auto p = buildProgram("fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(effects, halfVolume));
+    auto p = buildProgram("fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(effects, halfVolume, colourMap));
     if (!p) return p.error();
     const GLuint id = p->id();
     programs_.emplace(key, std::move(*p));
@@ -36,7 +36,11 @@ Result<void> SliceRenderer::render(GpuVolume& gpu, const SliceRenderParams& para
     }
     if (auto v = gpu.setTransferFunction(params.transfer); !v) return v;
     if (auto v = gpu.setEffects(params.effects); !v) return v;
-    auto program = this->program(gpu.hasEffects(), gpu.encoding() == VolumeEncoding::Half16);
+    const bool colourMap = !params.colourMap.empty();
+    if (colourMap) {
+        if (auto v = gpu.setColourMap(params.colourMap); !v) return v;
+    }
+    auto program = this->program(gpu.hasEffects(), gpu.encoding() == VolumeEncoding::Half16, colourMap);
     if (!program) return program.error();
     const GLuint p = *program;
 
@@ -66,6 +70,10 @@ Result<void> SliceRenderer::render(GpuVolume& gpu, const SliceRenderParams& para
     glUniform4fv(at(p, "uEffectScale"), 3, glm::value_ptr(lut.scale[0]));
     glUniform4fv(at(p, "uEffectBias"), 3, glm::value_ptr(lut.bias[0]));
     setVec3(p, "uHighlightColour", params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0));
+    if (colourMap) {
+        glUniform1i(at(p, "uColourMap"), kColourMapUnit);
+        glUniform1f(at(p, "uColourMapSize"), static_cast<float>(gpu.colourMapSize()));
+    }
     glBindVertexArray(vertexArray_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);

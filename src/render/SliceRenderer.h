@@ -20,7 +20,7 @@ public:
 
 private:
     SliceRenderer() = default;
-    Result<GLuint> program(bool effects, bool halfVolume);
+    Result<GLuint> program(bool effects, bool halfVolume, bool colourMap);
 
     VertexArray vertexArray_;
     std::map<int, Program> programs_;

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace volfocus::test {
 namespace {
@@ -81,6 +83,69 @@ TEST_P(SliceRendererGLTest, MatchesTheCpuReference) {
 
 INSTANTIATE_TEST_SUITE_P(Views, SliceRendererGLTest, ::testing::ValuesIn(kCases),
                          [](const auto& testInfo) { return std::string(testInfo.param.name); });
+
+// A colour map in the thesis' .lut form over the volume's value range:
+// transparent below 300 HU, bone and contrast red and opaque above.
+std::vector<glm::vec4> redAbove300Hu(const Volume& volume) {
+    const HuRange range = volume.huRange();
+    std::vector<glm::vec4> entries(256);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const double hu = range.min + (range.max - range.min) * static_cast<double>(i) / 255.0;
+        entries[i] = hu > 300.0 ? glm::vec4(1.0f, 0.2f, 0.1f, 1.0f) : glm::vec4(0.0f, 0.0f, 0.0f, 0.0f);
+    }
+    return entries;
+}
+
+TEST(SliceColourMapGLTest, MatchesTheCpuReference) {
+    const CtaPhantom& p = phantom();
+    for (const bool effects : {false, true}) {
+        SliceRenderParams params;
+        params.view = frameSlice(p.volume.geometry(), SliceOrientation::Axial, p.aneurysmCentreLps);
+        params.transfer.colour = {100.0, 700.0};
+        params.colourMap = redAbove300Hu(p.volume);
+        if (effects) {
+            params.effects = lensAroundAneurysm(true);
+            ASSERT_TRUE(params.effects.has_value());
+        }
+        auto gpu = renderGpu(p.volume, params);
+        ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+        auto reference = renderReferenceSlice(p.volume, params, kSize, kSize);
+        ASSERT_TRUE(reference.ok()) << reference.error().message;
+        const std::string name = effects ? "slice-colour-map-bifocal" : "slice-colour-map";
+        writeImage(name, *gpu);
+        EXPECT_TRUE(matchesReference(name, *gpu, *reference,
+                                     {0.006, 0.1, "float32 and LUTs against double; the map's edge at 300 HU is sharp"}));
+    }
+}
+
+// What a user checks: bone turns the map's red, the soft tissue the map
+// leaves transparent keeps the grey of the window.
+TEST(SliceColourMapGLTest, ColoursWhatTheMapShowsAndLeavesTheRestGrey) {
+    const CtaPhantom& p = phantom();
+    SliceRenderParams params;
+    params.view = frameSlice(p.volume.geometry(), SliceOrientation::Axial, p.aneurysmCentreLps);
+    params.transfer.colour = {100.0, 700.0};  // 300 HU shows as grey 0.79
+    auto grey = renderGpu(p.volume, params);
+    params.colourMap = redAbove300Hu(p.volume);
+    auto mapped = renderGpu(p.volume, params);
+    ASSERT_TRUE(grey.ok() && mapped.ok());
+    int red = 0, bone = 0;
+    for (int y = 0; y < kSize; ++y) {
+        for (int x = 0; x < kSize; ++x) {
+            const std::uint8_t* g = grey->row(y) + x * 4;
+            const std::uint8_t* m = mapped->row(y) + x * 4;
+            if (g[0] < 170) {
+                for (int c = 0; c < 3; ++c) EXPECT_NEAR(m[c], g[c], 2) << "soft tissue at (" << x << ", " << y << ")";
+            } else if (g[0] > 235) {
+                ++bone;
+                EXPECT_GT(m[0] - m[1], 150) << "bone at (" << x << ", " << y << ") is not red";
+            }
+            if (m[0] - m[1] > 150) ++red;
+        }
+    }
+    EXPECT_GT(bone, 20) << "the slice must cut bone";
+    EXPECT_GE(red, bone);
+}
 
 // The phantom's left half gets a bright marker; in axial and coronal views
 // it must appear on screen right, in sagittal views anterior on screen left.
