@@ -446,15 +446,19 @@ int main(int argc, char** argv) {
                         << fixed(100.0 * overhead, 1) << " % | <= 5 % " << (overhead <= 0.05 ? "(met)" : "(not met)")
                         << " |\n";
             }
+            // Wall and CPU time; on the shared machine the CPU time is the steadier.
+            auto overheadOf = [&](const Row& r) {
+                const double cpu = r.cpuMs / plain->cpuMs - 1.0;
+                return format("{} % (wall {} %) | <= 5 % {}", fixed(100.0 * cpu, 1),
+                              fixed(100.0 * (r.ms / plain->ms - 1.0), 1), cpu <= 0.05 ? "(met)" : "(not met)");
+            };
             if (neutralRow && plain) {
-                summary << "| effects path with neutral parameters over the plain renderer (equal samples) | "
-                        << fixed(100.0 * (neutralRow->ms / plain->ms - 1.0), 1) << " % | <= 5 % "
-                        << (neutralRow->ms <= 1.05 * plain->ms ? "(met)" : "(not met)") << " |\n";
+                summary << "| effects path with neutral parameters over the plain renderer (equal samples), CPU time | "
+                        << overheadOf(*neutralRow) << " |\n";
             }
             if (const Row* forced = find(Neutral, "step 0.5, LUTs read at every sample"); forced && plain) {
                 summary << "| the same with the three LUTs read at every sample (the cost of evaluating the effects) | "
-                        << fixed(100.0 * (forced->ms / plain->ms - 1.0), 1) << " % | <= 5 % "
-                        << (forced->ms <= 1.05 * plain->ms ? "(met)" : "(not met)") << " |\n";
+                        << overheadOf(*forced) << " |\n";
             }
             if (full && interactive) {
                 const double speedup = full->ms / interactive->ms;
@@ -487,8 +491,8 @@ int main(int argc, char** argv) {
                 if (!on || !off) continue;
                 summary << "| ray start jitter, " << without << ": PSNR / structure RMSE without -> with | "
                         << fixed(off->psnr, 1) << " -> " << fixed(on->psnr, 1) << " dB, " << fixed(off->structureRmse, 4)
-                        << " -> " << fixed(on->structureRmse, 4) << " (" << fixed(on->ms / off->ms, 2)
-                        << "x the time) | PSNR kept |\n";
+                        << " -> " << fixed(on->structureRmse, 4) << " (" << fixed(on->cpuMs / off->cpuMs, 2)
+                        << "x the CPU time) | PSNR kept |\n";
             }
             summary << "\n"
                     << "Pareto plot: `pareto-" << label << ".png`, x = ms per frame from " << ranges.msMin << " to "
