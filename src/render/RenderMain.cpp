@@ -275,7 +275,12 @@ int main(int argc, char** argv) {
                 glFinish();
                 times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
             }
-            if (o.reference) paneReference = orFail(renderReferenceVolume(volume, params, pane.width, pane.height));
+            if (o.reference) {
+                // One oracle with and without --no-jitter: the fine step's own jitter is on.
+                VolumeRenderParams referenceParams = params;
+                referenceParams.raycast.jitter = true;
+                paneReference = orFail(renderReferenceVolume(volume, referenceParams, pane.width, pane.height));
+            }
             if (o.overlays && effects) overlay = focusBoxLines(camera, g, *effects, pane.width, pane.height);
             if (const auto c = projectToScreen(camera, pane.width, pane.height, focusCentreLps(g, focus))) {
                 std::cout << "3d: the focus centre is at pixel (" << c->x << ", " << c->y << ") of the pane\n";
@@ -335,7 +340,7 @@ int main(int argc, char** argv) {
     if (anyReference) {
         const ImageError e = orFail(compareImages(toRgbaImage(out), reference));
         std::cout << "error against the CPU reference: RMSE " << e.rmse << ", max " << e.maxAbs << ", PSNR " << e.psnr
-                  << " dB\n";
+                  << " dB, structure RMSE " << e.structureRmse << "\n";
         if (!o.referenceOut.empty()) {
             Image r = toImage(reference);
             for (int y = 0; y < r.height; ++y)
