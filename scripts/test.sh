@@ -7,9 +7,11 @@
 # The soak test (label soak, about 150 s) is left out of both suites while it
 # fails: the kiosk's resident memory grows by 24-77 MB over 100,000 frames
 # (issue 6, open). Run it by hand: ctest -L soak.
-# The sanitizer suite also leaves out the e2e label (the real kiosk binary
-# under SDL and Mesa) until a clean run of it under ASan has been seen; the
-# normal suite runs every e2e test.
+# The sanitizer suite runs the e2e tests (the real kiosk binary under SDL and
+# Mesa) with leak detection off: at exit SDL and EGL dlclose Mesa's driver,
+# whose 112 bytes of process-lifetime allocations LSan then reports from an
+# "<unknown module>" that no suppression can name. Memory errors and UB are
+# still fatal there; the kiosk's own growth is the soak's to measure.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
@@ -28,7 +30,10 @@ if [ "${VOLFOCUS_QUICK:-0}" != 1 ]; then
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     LSAN_OPTIONS=suppressions="$root/tests/sanitizer/lsan.supp":print_suppressions=0 \
     UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --output-on-failure --parallel "$jobs" -LE "soak|e2e")
+    ctest --output-on-failure --parallel "$jobs" -LE "soak|e2e" &&
+    ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+    UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --output-on-failure --parallel "$jobs" -L e2e -LE soak)
 fi
 
 echo "== test suite"
