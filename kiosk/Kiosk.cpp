@@ -10,9 +10,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <malloc.h>
 #include <sstream>
+#include <unistd.h>
 
 namespace volfocus::kiosk {
 
@@ -30,11 +33,6 @@ std::int64_t steadyUs() {
         .count();
 }
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
 
 // Open descriptors and resident memory of this process, from /proc/self.
 long openDescriptors() {
@@ -53,14 +51,36 @@ long residentKb() {
 
 } // namespace
 
+void DurationHistogram::add(double ms) {
+    const double bin = std::floor(std::log(std::max(ms, kMinMs) / kMinMs) / std::log(kStep));
+    ++bins_[static_cast<std::size_t>(std::min(bin, double(kBins - 1)))];
+    ++count_;
+}
+
+double DurationHistogram::median() const {
+    if (count_ == 0) return 0.0;
+    long seen = 0;
+    for (int i = 0; i < kBins; ++i) {
+        seen += bins_[static_cast<std::size_t>(i)];
+        // The upper median, the element n / 2 of the sorted times.
+        if (seen > count_ / 2) return kMinMs * std::pow(kStep, i + 0.5);
+    }
+    return kMinMs * std::pow(kStep, kBins);
+}
+
 std::string Kiosk::resourceLine(long frame) {
     const render::GlObjectCounts gl = render::liveGlObjects();
     std::string objects;
     for (int k = 0; k < render::kGlKindCount; ++k)
         objects += volfocus::format("{}{} {}", k == 0 ? "" : ", ", gl.live[k], render::toString(static_cast<render::GlKind>(k)));
+    // glibc's view of the heap: bytes in use against bytes held (sbrk
+    // arenas and mmapped blocks); held growing while in use does not is
+    // fragmentation, not a leak.
+    const struct mallinfo2 heap = mallinfo2();
     return volfocus::format("Frame {}: live GL objects {} ({} cached text textures); {} open file descriptors; {} kB "
-                            "resident.",
-                            frame, objects, overlay_ ? overlay_->cachedTexts() : 0, openDescriptors(), residentKb());
+                            "resident; malloc {} kB in use of {} kB held.",
+                            frame, objects, overlay_ ? overlay_->cachedTexts() : 0, openDescriptors(), residentKb(),
+                            (heap.uordblks + heap.hblkhd) / 1024, (heap.arena + heap.hblkhd) / 1024);
 }
 
 std::vector<CaseEntry> builtInCases() {
@@ -555,6 +575,16 @@ int Kiosk::run() {
             if (recording_ && machine_.state() == State::Explore) recording_->lines.push_back({true, dtUs, {}});
         }
         lastUs = nowUs_;
+        if (o_.debugHangAfterSeconds >= 0.0 &&
+            static_cast<double>(steadyUs() - startUs) * 1e-6 >= o_.debugHangAfterSeconds) {
+            // A frame that never ends, in the middle of the loop: no swap,
+            // no watchdog ping, no reaction to SIGTERM (a driver stuck in
+            // the kernel would not react either); only SIGKILL ends it.
+            std::fprintf(stderr, "volfocus-kiosk: --debug-hang-after %g: frame %ld hangs now, on purpose.\n",
+                         o_.debugHangAfterSeconds, frame);
+            std::fflush(stderr);
+            for (;;) pause();
+        }
         if (auto r = renderPanes(); !r) {
             std::fprintf(stderr, "volfocus-kiosk: %s\n", r.error().message.c_str());
             return 1;
@@ -564,8 +594,8 @@ int Kiosk::run() {
         if (o_.timing && (machine_.state() == State::Explore || machine_.state() == State::Playback)) {
             glFinish();
             const std::int64_t doneUs = steadyUs();
-            frameMs_.push_back(static_cast<double>(doneUs - frameStartUs) * 1e-3);
-            if (inputArrivalUs_) latencyMs_.push_back(static_cast<double>(doneUs - *inputArrivalUs_) * 1e-3);
+            frameMs_.add(static_cast<double>(doneUs - frameStartUs) * 1e-3);
+            if (inputArrivalUs_) latencyMs_.add(static_cast<double>(doneUs - *inputArrivalUs_) * 1e-3);
         }
         if (fixedClock) {
             if (auto r = writeFrame(frame); !r) {
@@ -599,10 +629,10 @@ int Kiosk::run() {
     }
     if (!o_.framesOut.empty()) std::printf("Frames written to %s\n", o_.framesOut.string().c_str());
     if (o_.timing) {
-        std::printf("%zu frames showing the case at %dx%d on %s: median frame %.1f ms; %zu frames with new input: "
+        std::printf("%ld frames showing the case at %dx%d on %s: median frame %.1f ms; %ld frames with new input: "
                     "median input-to-swap %.1f ms\n",
-                    frameMs_.size(), width_, height_, gl_.renderer.c_str(), median(frameMs_), latencyMs_.size(),
-                    median(latencyMs_));
+                    frameMs_.count(), width_, height_, gl_.renderer.c_str(), frameMs_.median(), latencyMs_.count(),
+                    latencyMs_.median());
     }
     return 0;
 }

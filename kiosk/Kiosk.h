@@ -56,6 +56,22 @@ struct LoadedVolume {
 
 std::vector<CaseEntry> builtInCases();
 
+// Durations counted in 1 % bins from 1 us to 100 s: the median of a run
+// without keeping every frame's time (8 bytes a frame grew the kiosk by
+// 20 MB a day of --timing).
+class DurationHistogram {
+public:
+    void add(double ms);
+    long count() const { return count_; }
+    double median() const;  // ms, within 1 %; 0 when empty
+
+private:
+    static constexpr double kMinMs = 1e-3, kStep = 1.01;
+    static constexpr int kBins = 1852;  // log(1e8) / log(1.01)
+    std::vector<long> bins_ = std::vector<long>(kBins, 0);
+    long count_ = 0;
+};
+
 class Kiosk {
 public:
     Kiosk(Options options, SDL_Window* window) : o_(std::move(options)), window_(window) {}
@@ -128,7 +144,7 @@ private:
     // --timing: per frame the work time, and for frames that consumed
     // input the time from the input's arrival to the end of the swap.
     std::optional<std::int64_t> inputArrivalUs_;  // steady clock
-    std::vector<double> frameMs_, latencyMs_;
+    DurationHistogram frameMs_, latencyMs_;
 };
 
 } // namespace volfocus::kiosk

@@ -20,6 +20,8 @@
 //   --timing               print frame time and input-to-swap latency medians at exit
 //   --resource-report N    every N frames (and at exit) log the live GL objects per kind, open file
 //                          descriptors and resident memory: leaks show in the journal (soak test)
+//   --debug-hang-after S   TEST ONLY: the render loop hangs for good S seconds after the start, so that
+//                          a test sees the systemd watchdog pings stop (never in the service unit)
 
 #include "kiosk/Kiosk.h"
 

@@ -51,6 +51,15 @@ std::optional<Options> parseOptions(int argc, char** argv) {
                              v->c_str());
                 return std::nullopt;
             }
+        } else if (a == "--debug-hang-after") {
+            if (!(v = value())) return std::nullopt;
+            char* end = nullptr;
+            o.debugHangAfterSeconds = std::strtod(v->c_str(), &end);
+            if (end == v->c_str() || *end != '\0' || !(o.debugHangAfterSeconds >= 0.0)) {
+                std::fprintf(stderr, "volfocus-kiosk: --debug-hang-after takes seconds (0 or more), not \"%s\".\n",
+                             v->c_str());
+                return std::nullopt;
+            }
         } else if (a == "--no-evdev") o.evdev = false;
         else if (a == "--kiosk") o.kioskMode = true;
         else if (a == "--timing") o.timing = true;

@@ -16,6 +16,10 @@ struct Options {
     bool evdev = true;
     bool kioskMode = false, allowRoot = false, timing = false;
     long frames = -1;
+    // Test only (tests/reliability/WatchdogE2ETest.cpp): after this many
+    // seconds the render loop hangs for good, as a driver that never
+    // returns would; systemd's watchdog must then see no more pings.
+    double debugHangAfterSeconds = -1.0;
     long resourceReport = 0;  // every N frames a line of live GL objects, descriptors, memory; 0: never
 };
 

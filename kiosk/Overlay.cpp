@@ -141,11 +141,12 @@ void Overlay::flush() {
     glBindTexture(GL_TEXTURE_2D, batchTexture_);
     glBindVertexArray(vao_.id());
     glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
-    // The whole storage is given anew (orphaned) each batch, so GL never
-    // waits for, nor flushes, a draw that still reads the previous one.
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(batch_.capacity() * sizeof(Vertex)), nullptr,
+    // New storage of just the batch's size each batch (orphaning), so GL
+    // never waits for, nor flushes, a draw that still reads the previous
+    // one; the old storage lives until that draw is done, so it is kept
+    // small (a batch's capacity was 220 kB: 6 MB a frame in flight).
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(batch_.size() * sizeof(Vertex)), batch_.data(),
                  GL_STREAM_DRAW);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(batch_.size() * sizeof(Vertex)), batch_.data());
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(batch_.size()));
     glBindVertexArray(0);
     batch_.clear();

@@ -19,6 +19,13 @@ volfocus_add_test(CrashRecoveryE2ETest e2e
 target_compile_definitions(CrashRecoveryE2ETest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>")
 add_dependencies(CrashRecoveryE2ETest volfocus-kiosk)
 
+# The systemd watchdog: a hung frame stops the pings (real notify socket).
+volfocus_add_test(WatchdogE2ETest e2e
+  SOURCES WatchdogE2ETest.cpp
+  LIBS volfocus::core)
+target_compile_definitions(WatchdogE2ETest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>")
+add_dependencies(WatchdogE2ETest volfocus-kiosk)
+
 # The soak is one long test, labelled e2e and soak so that CI can pick it
 # (ctest -L soak) or leave it out (ctest -LE soak).
 add_executable(SoakE2ETest SoakE2ETest.cpp)
