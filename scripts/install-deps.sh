@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages VolFocus builds and tests with.
 # Idempotent: does nothing when every package is already installed.
 #   scripts/install-deps.sh          what the build, the tests and the demo need
-#   scripts/install-deps.sh --bench  also VTK 9 and Xvfb for bench/vtk (not CI)
+#   scripts/install-deps.sh --bench  also VTK 9, Xvfb and xdotool for bench/vtk and bench/kiosk (not CI)
 set -euo pipefail
 
 packages=(
@@ -15,7 +15,7 @@ packages=(
   clang libclang-rt-14-dev systemd
 )
 if [ "${1:-}" = "--bench" ]; then
-  packages+=(python3-vtk9 xvfb xauth)
+  packages+=(python3-vtk9 xvfb xauth xdotool)
 elif [ $# -gt 0 ]; then
   echo "install-deps: the only option is --bench, not '$1'." >&2
   exit 64
