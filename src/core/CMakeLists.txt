@@ -11,6 +11,7 @@ add_library(volfocus_core
   Half.cpp
   Highlighting.cpp
   LutFile.cpp
+  TextWords.cpp
   ReferenceRenderer.cpp
   TransferFunction.cpp
   Volume.cpp

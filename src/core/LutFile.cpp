@@ -2,6 +2,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Format.h"
+#include "core/TextWords.h"
 
 #include <algorithm>
 #include <charconv>
@@ -10,20 +11,6 @@
 namespace volfocus {
 
 namespace {
-
-// Splits on spaces and tabs.
-std::vector<std::string_view> words(std::string_view line) {
-    std::vector<std::string_view> out;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-        std::size_t j = i;
-        while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
-        if (j > i) out.push_back(line.substr(i, j - i));
-        i = j;
-    }
-    return out;
-}
 
 bool parseInt(std::string_view word, long& value) {
     const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
@@ -45,7 +32,7 @@ Result<std::vector<glm::vec4>> parseLut(std::string_view text, std::string_view 
         pos = end + 1;
         ++lineNumber;
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        const auto w = words(line);
+        const auto w = splitWords(line);
         if (w.empty()) continue;
         if (expected < 0) {
             if (w.size() != 1 || !parseInt(w[0], expected)) {

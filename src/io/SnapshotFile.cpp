@@ -2,6 +2,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Format.h"
+#include "core/TextWords.h"
 
 #include <algorithm>
 #include <charconv>
@@ -21,19 +22,6 @@ std::string_view trim(std::string_view s) {
     return s;
 }
 
-std::vector<std::string_view> words(std::string_view s) {
-    std::vector<std::string_view> out;
-    std::size_t i = 0;
-    while (i < s.size()) {
-        while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-        std::size_t j = i;
-        while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
-        if (j > i) out.push_back(s.substr(i, j - i));
-        i = j;
-    }
-    return out;
-}
-
 bool toDouble(std::string_view w, double& v) {
     const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
     return ec == std::errc() && end == w.data() + w.size() && std::isfinite(v);
@@ -47,7 +35,7 @@ public:
 
     // `count` numbers, or nothing (with a warning).
     bool numbers(std::string_view key, std::string_view value, std::size_t count, double* v) {
-        const auto w = words(value);
+        const auto w = splitWords(value);
         bool ok = w.size() == count;
         for (std::size_t i = 0; ok && i < count; ++i) ok = toDouble(w[i], v[i]);
         if (!ok) warn(format("'{}' needs {} number{}, not '{}'; it was ignored.", key, count, count > 1 ? "s" : "", value));

@@ -12,6 +12,7 @@ volfocus_add_test(CoreTest pure
     LutFileTest.cpp
     MappingPropertyTest.cpp
     ReferenceRendererTest.cpp
+    TextWordsTest.cpp
     TransferFunctionTest.cpp
     VolumeTest.cpp
   LIBS volfocus::core)

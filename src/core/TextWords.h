@@ -1,0 +1,13 @@
+#pragma once
+// The line-oriented text formats (.lut B.3.2, .sna B.3.3) separate their
+// fields by runs of spaces and tabs.
+
+#include <string_view>
+#include <vector>
+
+namespace volfocus {
+
+// The fields of `line`, split on runs of spaces and tabs; none are empty.
+std::vector<std::string_view> splitWords(std::string_view line);
+
+} // namespace volfocus

@@ -1,0 +1,35 @@
+#include "core/TextWords.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace volfocus {
+namespace {
+
+TEST(TextWordsTest, SplitsOnRunsOfSpacesAndTabsOnly) {
+    struct Row {
+        const char* what;
+        std::string line;
+        std::vector<std::string> words;
+    };
+    const std::vector<Row> rows = {
+        {"empty", "", {}},
+        {"blank", " \t  ", {}},
+        {"one word", "lut", {"lut"}},
+        {"leading and trailing", "  a b\t", {"a", "b"}},
+        {"mixed runs", "0\t \t255  128", {"0", "255", "128"}},
+        {"a carriage return is part of a word", "a b\r", {"a", "b\r"}},
+        {"other punctuation stays", "=x,y;z", {"=x,y;z"}},
+    };
+    for (const Row& row : rows) {
+        SCOPED_TRACE(row.what);
+        std::vector<std::string> got;
+        for (const auto w : splitWords(row.line)) got.emplace_back(w);
+        EXPECT_EQ(got, row.words);
+    }
+}
+
+} // namespace
+} // namespace volfocus
