@@ -318,7 +318,9 @@ void main() {
     Effect e0 = effectAt(o + d * s, s);
     for (int i = 0; i < 65536; ++i) {
         if (s >= sExit) break;
-        int n1 = (n / units + 1) * units;
+        // (n / units + 1) * units with units a power of two and n >= 0:
+        // llvmpipe has no vector integer division and runs it lane by lane.
+        int n1 = (n & ~(units - 1)) + units;
         float s1 = min(sGrid + float(n1) * unitLength, sExit);
         float hd = s1 - s;
         Effect e1 = effectAt(o + d * s1, s1);
@@ -355,10 +357,16 @@ void main() {
 #endif
         if (uAdaptiveStep) {
             // Squeezed context (stretch > 1) gets step / 2^ceil(log2 stretch).
+            // coarseness = uGridUnits / units, kept in float (exact powers
+            // of two) instead of an integer division per iteration.
             float stretch = len / max(hd, 1e-6);
             units = uGridUnits;
+            float coarseness = 1.0;
             for (int k = 0; k < 8; ++k) {
-                if (units > 1 && stretch > 1.01 * float(uGridUnits / units)) units /= 2;
+                if (units > 1 && stretch > 1.01 * coarseness) {
+                    units >>= 1;
+                    coarseness *= 2.0;
+                }
             }
         }
         e0 = e1;
