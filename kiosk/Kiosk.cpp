@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <malloc.h>
@@ -81,6 +83,65 @@ std::string Kiosk::resourceLine(long frame) {
                             "resident; malloc {} kB in use of {} kB held.",
                             frame, objects, overlay_ ? overlay_->cachedTexts() : 0, openDescriptors(), residentKb(),
                             (heap.uordblks + heap.hblkhd) / 1024, (heap.arena + heap.hblkhd) / 1024);
+}
+
+std::string caseAlias(const std::string& caseId) {
+    std::uint32_t h = 2166136261u;  // FNV-1a
+    for (unsigned char c : caseId) h = (h ^ c) * 16777619u;
+    char text[16];
+    std::snprintf(text, sizeof text, "case #%08x", h);
+    return text;
+}
+
+std::string Kiosk::logName(const std::string& caseId) {
+    for (const auto& c : builtInCases())
+        if (c.tile.id == caseId) return caseId;
+    if (std::find(caseNamesSeen_.begin(), caseNamesSeen_.end(), caseId) == caseNamesSeen_.end())
+        caseNamesSeen_.push_back(caseId);
+    return caseAlias(caseId);
+}
+
+std::string Kiosk::redacted(std::string line) const {
+    // What must not show, and what shows instead; the longest first, so
+    // that a name holding an ID is replaced whole. Matched without regard
+    // to ASCII case (a folder "doe_john" for "DOE^JOHN").
+    std::vector<std::pair<std::string, std::string>> hidden;
+    auto hide = [&](const std::string& what, const std::string& instead) {
+        if (what.size() >= 3) hidden.emplace_back(what, instead);  // shorter ones would hide ordinary words
+    };
+    for (const auto& c : cases_) {
+        if (c.phantom) continue;
+        hide(c.tile.id, caseAlias(c.tile.id));
+        for (const auto& [name, instead] : {std::pair{c.tile.patientName, "[patient name]"},
+                                            std::pair{c.tile.patientId, "[patient ID]"}}) {
+            hide(name, instead);
+            // DICOM's person name "FAMILY^GIVEN" as folder and file names spell it.
+            for (char separator : {' ', '_', '-', '.'}) {
+                std::string variant = name;
+                std::replace(variant.begin(), variant.end(), '^', separator);
+                if (variant != name) hide(variant, instead);
+            }
+        }
+    }
+    for (const auto& id : caseNamesSeen_) hide(id, caseAlias(id));
+    std::sort(hidden.begin(), hidden.end(), [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+    auto lower = [](std::string t) {
+        for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        return t;
+    };
+    for (const auto& [what, instead] : hidden) {
+        const std::string needle = lower(what);
+        std::string haystack = lower(line);
+        for (auto at = haystack.find(needle); at != std::string::npos; at = haystack.find(needle, at + instead.size())) {
+            line.replace(at, what.size(), instead);
+            haystack.replace(at, what.size(), lower(instead));
+        }
+    }
+    return line;
+}
+
+void Kiosk::logLine(const std::string& line) const {
+    std::fprintf(stderr, "volfocus-kiosk: %s\n", redacted(line).c_str());
 }
 
 std::vector<CaseEntry> builtInCases() {
@@ -161,7 +222,8 @@ Result<void> Kiosk::setUp() {
                 const std::string id = text->substr(start + 5, end - start - 5);
                 pendingView_ = *text;
                 startLoading(id, false);
-                log_.push_back(volfocus::format("Resuming case {} from {}.", id, (o_.stateDir / "view-state.txt").string()));
+                log_.push_back(volfocus::format("Resuming {} from {}.", logName(id),
+                                                (o_.stateDir / "view-state.txt").string()));
             }
         }
     }
@@ -169,6 +231,7 @@ Result<void> Kiosk::setUp() {
 }
 
 void Kiosk::startLoading(const std::string& id, bool forPlayback) {
+    (void)logName(id);  // hidden from the log from now on
     const CaseEntry* entry = nullptr;
     for (const auto& c : cases_)
         if (c.tile.id == id) entry = &c;
@@ -242,7 +305,11 @@ void Kiosk::pollLoading() {
         std::string text = *pendingView_;
         const auto at = text.find("volfocus-view 1");
         if (at != std::string::npos) text = text.substr(at);
-        if (auto r = applyViewState(scene, text, "the saved view"); !r) log_.push_back(r.error().message);
+        // The view names its case; a wrong one goes to the log by alias too.
+        if (const auto c = text.find("\ncase "); c != std::string::npos)
+            (void)logName(text.substr(c + 6, text.find('\n', c + 6) - c - 6));
+        if (auto r = applyViewState(scene, text, "the saved view of " + logName(loadingId_)); !r)
+            log_.push_back(r.error().message);
         pendingView_.reset();
     }
     targets_.clear();
@@ -513,7 +580,7 @@ int Kiosk::run() {
     const bool fixedClock = !o_.framesOut.empty();
     const std::int64_t startUs = steadyUs();
     if (auto r = setUp(); !r) {
-        std::fprintf(stderr, "volfocus-kiosk: %s\n", r.error().message.c_str());
+        logLine(r.error().message);
         return 1;
     }
     if (fixedClock) {
@@ -586,7 +653,7 @@ int Kiosk::run() {
             for (;;) pause();
         }
         if (auto r = renderPanes(); !r) {
-            std::fprintf(stderr, "volfocus-kiosk: %s\n", r.error().message.c_str());
+            logLine(r.error().message);
             return 1;
         }
         draw();
@@ -599,7 +666,7 @@ int Kiosk::run() {
         }
         if (fixedClock) {
             if (auto r = writeFrame(frame); !r) {
-                std::fprintf(stderr, "volfocus-kiosk: %s\n", r.error().message.c_str());
+                logLine(r.error().message);
                 return 1;
             }
         }
@@ -615,17 +682,17 @@ int Kiosk::run() {
             lastWatchdogUs = wallUs;
         }
         if (o_.resourceReport > 0 && (frame + 1) % o_.resourceReport == 0) log_.push_back(resourceLine(frame + 1));
-        for (const auto& line : log_) std::fprintf(stderr, "volfocus-kiosk: %s\n", line.c_str());
+        for (const auto& line : log_) logLine(line);
         log_.clear();
         if (o_.frames > 0 && frame + 1 >= o_.frames) break;
     }
     kiosk::notifySystemd("STOPPING=1");
     if (o_.resourceReport > 0 && framesRun % o_.resourceReport != 0)
-        std::fprintf(stderr, "volfocus-kiosk: %s\n", resourceLine(framesRun).c_str());
+        logLine(resourceLine(framesRun));
     persist(nowUs_, true);
     if (recording_) {
         if (auto w = writeFileAtomically(o_.record, toText(*recording_)); !w)
-            std::fprintf(stderr, "volfocus-kiosk: %s\n", w.error().message.c_str());
+            logLine(w.error().message);
     }
     if (!o_.framesOut.empty()) std::printf("Frames written to %s\n", o_.framesOut.string().c_str());
     if (o_.timing) {

@@ -56,6 +56,13 @@ struct LoadedVolume {
 
 std::vector<CaseEntry> builtInCases();
 
+// How the log names a library case: "case #" and 8 hex digits of a hash of
+// its folder name, the same in every run. The log (stderr, the journal)
+// never carries patient names or IDs in clear text, nor library case names,
+// which the radiographer who imports a case chooses and which are often a
+// patient's name or number; the screen shows them, the log does not.
+std::string caseAlias(const std::string& caseId);
+
 // Durations counted in 1 % bins from 1 us to 100 s: the median of a run
 // without keeping every frame's time (8 bytes a frame grew the kiosk by
 // 20 MB a day of --timing).
@@ -96,6 +103,10 @@ private:
     Result<void> writeFrame(long frame);
     void writeStatus(long frame);
     std::string resourceLine(long frame);
+    // Every line for the log goes through these two (see caseAlias).
+    void logLine(const std::string& line) const;
+    std::string redacted(std::string line) const;
+    std::string logName(const std::string& caseId);  // an alias unless a built-in phantom; remembered for redacted()
     std::filesystem::path snapshotPath(const std::string& caseId) const { return o_.stateDir / "snapshots" / (caseId + ".view"); }
 
     Options o_;
@@ -112,6 +123,7 @@ private:
     std::optional<input::SpaceMouseHub> hub_;
     std::optional<input::EvdevReplay> evdevReplay_;
     std::vector<std::string> log_;
+    std::vector<std::string> caseNamesSeen_;  // case ids met outside the library (resume, command line, sessions)
 
     // Loading runs on a worker thread; the GPU upload on this one.
     std::future<Result<LoadedVolume>> loading_;

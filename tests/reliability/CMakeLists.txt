@@ -26,6 +26,13 @@ volfocus_add_test(WatchdogE2ETest e2e
 target_compile_definitions(WatchdogE2ETest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>")
 add_dependencies(WatchdogE2ETest volfocus-kiosk)
 
+# Patient names and IDs never reach the log (the kiosk's stderr, the journal).
+volfocus_add_test(LogPrivacyE2ETest e2e
+  SOURCES LogPrivacyE2ETest.cpp
+  LIBS volfocus::ui volfocus::io)
+target_compile_definitions(LogPrivacyE2ETest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>")
+add_dependencies(LogPrivacyE2ETest volfocus-kiosk)
+
 # The soak is one long test, labelled e2e and soak so that CI can pick it
 # (ctest -L soak) or leave it out (ctest -LE soak).
 add_executable(SoakE2ETest SoakE2ETest.cpp)

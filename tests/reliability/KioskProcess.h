@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -39,7 +40,11 @@ public:
         pid_ = ::fork();
         if (pid_ != 0) return;
         ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
-        if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) std::_Exit(126);
+        // Both appending: stdout at its own offset would overwrite what
+        // stderr wrote before it.
+        std::FILE* created = std::fopen(log.c_str(), "w");
+        if (!created || std::fclose(created) != 0) std::_Exit(126);
+        if (!std::freopen(log.c_str(), "a", stdout) || !std::freopen(log.c_str(), "a", stderr)) std::_Exit(126);
         std::vector<char*> argv{const_cast<char*>(kKiosk.c_str())};
         for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
         argv.push_back(nullptr);
