@@ -252,6 +252,19 @@ vec2 boxSpan(vec3 o, vec3 inverse, vec3 lo, vec3 hi) {
     return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
 }
 
+// Front to back (eq. 2.3), one piece of opacity aSeg and colour c.rgb,
+// tinted by the highlight h under VF_HIGHLIGHT.
+void composite(vec4 c, float aSeg, float h, inout vec3 colour, inout float alpha) {
+#ifdef VF_HIGHLIGHT
+    // Eq. 5.5: V = max(V - (1 - H) h, 0).
+    vec3 rgb = max(c.rgb - (1.0 - uHighlightColour) * clamp(h, 0.0, 1.0), vec3(0.0));
+#else
+    vec3 rgb = c.rgb;
+#endif
+    colour += (1.0 - alpha) * aSeg * rgb;
+    alpha += (1.0 - alpha) * aSeg;
+}
+
 void main() {
     vec2 ndc = gl_FragCoord.xy / uViewport * 2.0 - 1.0;
     vec3 origin;
@@ -336,22 +349,20 @@ void main() {
         // pieces along its original chord, so that surfaces are found to a
         // fraction of the step (pieces == 1 is the segment's own sample).
         float aMid = 1.0 - exp2(len / uOpacityUnitMm * log2(max(1.0 - c.a * att, 1e-30)));
-        int pieces = aMid > uRefineOpacity ? uRefinePieces : 1;
-        for (int j = 0; j < 16; ++j) {
-            if (j >= pieces || alpha >= uEarlyTermination) break;
-            float t = (float(j) + 0.5) / float(pieces);
-            vec4 cj = pieces == 1 ? c : classify(huAt(mix(e0.original, e1.original, t)));
-            float a = cj.a * mix(e0.attenuation, e1.attenuation, t);
-            float aSeg = 1.0 - exp2(len / (float(pieces) * uOpacityUnitMm) * log2(max(1.0 - a, 1e-30)));
-#ifdef VF_HIGHLIGHT
-            // Eq. 5.5: V = max(V - (1 - H) h, 0).
-            vec3 rgb = max(cj.rgb - (1.0 - uHighlightColour) * clamp(mix(e0.highlight, e1.highlight, t), 0.0, 1.0),
-                           vec3(0.0));
-#else
-            vec3 rgb = cj.rgb;
-#endif
-            colour += (1.0 - alpha) * aSeg * rgb;
-            alpha += (1.0 - alpha) * aSeg;
+        if (!(aMid > uRefineOpacity)) {
+            // Unrefined (pieces == 1): the segment's own sample, whose
+            // corrected opacity aMid already is; no second exp2 and log2.
+            composite(c, aMid, 0.5 * (e0.highlight + e1.highlight), colour, alpha);
+        } else {
+            int pieces = uRefinePieces;
+            for (int j = 0; j < 16; ++j) {
+                if (j >= pieces || alpha >= uEarlyTermination) break;
+                float t = (float(j) + 0.5) / float(pieces);
+                vec4 cj = pieces == 1 ? c : classify(huAt(mix(e0.original, e1.original, t)));
+                float a = cj.a * mix(e0.attenuation, e1.attenuation, t);
+                float aSeg = 1.0 - exp2(len / (float(pieces) * uOpacityUnitMm) * log2(max(1.0 - a, 1e-30)));
+                composite(cj, aSeg, mix(e0.highlight, e1.highlight, t), colour, alpha);
+            }
         }
         if (alpha >= uEarlyTermination) break;
 #endif
