@@ -337,7 +337,13 @@ void main() {
         float s1 = min(sGrid + float(n1) * unitLength, sExit);
         float hd = s1 - s;
         Effect e1 = effectAt(o + d * s1, s1);
+#if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
         float len = length(uTextureToMm * (e1.original - e0.original));
+#else
+        // Without a mapping the original chord is the ray's own: len == hd,
+        // so the stretch is 1 and the adaptive step keeps uGridUnits.
+        float len = hd;
+#endif
         float hu = huAt(0.5 * (e0.original + e1.original));
         float att = 0.5 * (e0.attenuation + e1.attenuation);
         vec4 c = classify(hu);
@@ -366,6 +372,7 @@ void main() {
         }
         if (alpha >= uEarlyTermination) break;
 #endif
+#if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
         if (uAdaptiveStep) {
             // Squeezed context (stretch > 1) gets step / 2^ceil(log2 stretch).
             // coarseness = uGridUnits / units, kept in float (exact powers
@@ -380,6 +387,7 @@ void main() {
                 }
             }
         }
+#endif
         e0 = e1;
         s = s1;
         n = n1;
