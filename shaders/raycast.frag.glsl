@@ -329,48 +329,60 @@ void main() {
     gUnattenuatedSpan = boxSpan(o, inverse, uUnattenuatedMin, uUnattenuatedMax);
 #endif
     Effect e0 = effectAt(o + d * s, s);
-    for (int i = 0; i < 65536; ++i) {
-        if (s >= sExit) break;
-        // (n / units + 1) * units with units a power of two and n >= 0:
-        // llvmpipe has no vector integer division and runs it lane by lane.
-        int n1 = (n & ~(units - 1)) + units;
-        float s1 = min(sGrid + float(n1) * unitLength, sExit);
-        float hd = s1 - s;
-        Effect e1 = effectAt(o + d * s1, s1);
+    Effect e1 = e0;
+    int n1 = n;
+    float sEnd = s;
+    float hd = 0.0;
+    float len = 0.0;
+    // A segment that turns out opaque enough is resampled in uRefinePieces
+    // pieces along its original chord, so that surfaces are found to a
+    // fraction of the step. The pieces are iterations of this loop, not an
+    // inner loop: every iteration takes one sample, so SIMD lanes that do not
+    // refine do not run a masked inner loop (on llvmpipe that loop cost as
+    // much as all the rest). piece >= 0: this iteration takes that piece of
+    // the segment [s, sEnd]; -1: it starts the next segment.
+    int piece = -1;
+    for (int i = 0; i < 65536 * 17; ++i) {
+        bool refining = piece >= 0;
+        if (!refining) {
+            if (s >= sExit) break;
+            // (n / units + 1) * units with units a power of two and n >= 0:
+            // llvmpipe has no vector integer division and runs it lane by lane.
+            n1 = (n & ~(units - 1)) + units;
+            sEnd = min(sGrid + float(n1) * unitLength, sExit);
+            hd = sEnd - s;
+            e1 = effectAt(o + d * sEnd, sEnd);
 #if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
-        float len = length(uTextureToMm * (e1.original - e0.original));
+            len = length(uTextureToMm * (e1.original - e0.original));
 #else
-        // Without a mapping the original chord is the ray's own: len == hd,
-        // so the stretch is 1 and the adaptive step keeps uGridUnits.
-        float len = hd;
+            // Without a mapping the original chord is the ray's own: len == hd,
+            // so the stretch is 1 and the adaptive step keeps uGridUnits.
+            len = hd;
 #endif
-        float hu = huAt(0.5 * (e0.original + e1.original));
-        float att = 0.5 * (e0.attenuation + e1.attenuation);
-        vec4 c = classify(hu);
+        }
+        float t = refining ? (float(piece) + 0.5) / float(uRefinePieces) : 0.5;
+        vec3 x = refining ? mix(e0.original, e1.original, t) : 0.5 * (e0.original + e1.original);
+        float att = refining ? mix(e0.attenuation, e1.attenuation, t) : 0.5 * (e0.attenuation + e1.attenuation);
+        vec4 c = classify(huAt(x));
 #ifdef VF_MIP
         brightest = max(brightest, c.r * att);
 #else
-        // Opacity correction by the segment's length in the original volume.
-        // A segment that turns out opaque enough is resampled in uRefinePieces
-        // pieces along its original chord, so that surfaces are found to a
-        // fraction of the step (pieces == 1 is the segment's own sample).
-        float aMid = 1.0 - exp2(len / uOpacityUnitMm * log2(max(1.0 - c.a * att, 1e-30)));
-        if (!(aMid > uRefineOpacity)) {
-            // Unrefined (pieces == 1): the segment's own sample, whose
-            // corrected opacity aMid already is; no second exp2 and log2.
-            composite(c, aMid, 0.5 * (e0.highlight + e1.highlight), colour, alpha);
-        } else {
-            int pieces = uRefinePieces;
-            for (int j = 0; j < 16; ++j) {
-                if (j >= pieces || alpha >= uEarlyTermination) break;
-                float t = (float(j) + 0.5) / float(pieces);
-                vec4 cj = pieces == 1 ? c : classify(huAt(mix(e0.original, e1.original, t)));
-                float a = cj.a * mix(e0.attenuation, e1.attenuation, t);
-                float aSeg = 1.0 - exp2(len / (float(pieces) * uOpacityUnitMm) * log2(max(1.0 - a, 1e-30)));
-                composite(cj, aSeg, mix(e0.highlight, e1.highlight, t), colour, alpha);
-            }
+        // Opacity correction by the length (of the segment or the piece) in
+        // the original volume.
+        float exponent = refining ? len / (float(uRefinePieces) * uOpacityUnitMm) : len / uOpacityUnitMm;
+        float aSeg = 1.0 - exp2(exponent * log2(max(1.0 - c.a * att, 1e-30)));
+        if (!refining && uRefinePieces > 1 && aSeg > uRefineOpacity) {
+            piece = 0;
+            continue;
         }
+        composite(c, aSeg, refining ? mix(e0.highlight, e1.highlight, t) : 0.5 * (e0.highlight + e1.highlight),
+                  colour, alpha);
         if (alpha >= uEarlyTermination) break;
+        if (refining) {
+            ++piece;
+            if (piece < uRefinePieces) continue;
+            piece = -1;
+        }
 #endif
 #if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
         if (uAdaptiveStep) {
@@ -389,7 +401,7 @@ void main() {
         }
 #endif
         e0 = e1;
-        s = s1;
+        s = sEnd;
         n = n1;
     }
 #ifdef VF_MIP
