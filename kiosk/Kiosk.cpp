@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <malloc.h>
 #include <sstream>
@@ -596,6 +597,11 @@ int Kiosk::run() {
     std::int64_t lastUs = 0;
     bool ready = false;
     std::int64_t lastWatchdogUs = -10'000'000;
+    // A ping a second, or twice per WatchdogSec= where systemd asks for a
+    // shorter one (sd_watchdog_enabled(3): WATCHDOG_USEC).
+    std::int64_t watchdogEveryUs = 1'000'000;
+    if (const char* w = std::getenv("WATCHDOG_USEC"); w && std::strtoll(w, nullptr, 10) > 0)
+        watchdogEveryUs = std::min<std::int64_t>(watchdogEveryUs, std::strtoll(w, nullptr, 10) / 2);
     long framesRun = 0;
     for (long frame = 0; !stopRequested(); ++frame) {
         framesRun = frame + 1;
@@ -677,7 +683,7 @@ int Kiosk::run() {
             ready = true;
         }
         const std::int64_t wallUs = steadyUs();
-        if (wallUs - lastWatchdogUs >= 1'000'000) {
+        if (wallUs - lastWatchdogUs >= watchdogEveryUs) {
             kiosk::notifySystemd("WATCHDOG=1");
             lastWatchdogUs = wallUs;
         }

@@ -14,9 +14,19 @@
 // than 2 MB and that of the descriptor count not at all. From inside: the
 // kiosk's --resource-report line every 1000 frames gives the GL names its
 // RAII owners hold, per kind (render/GlObjects.h). After the warm-up no
-// kind may rise above its warm-up count, except the text textures, which
-// the overlay caches and drops; the textures that are not text must stay
-// exactly as many. The test prints the figures.
+// kind may rise above the highest count of the warm-up, the textures that
+// are not text must stay exactly as many, and those of text (they come and
+// go with the overlay's cache) within the cache's bound. The test prints
+// the figures.
+//
+// What it found (heaptrack, /proc/PID/smaps, mallinfo2): resident memory
+// grew by 24-77 MB in the malloc heap ([heap]; not Mesa's mapped JIT code,
+// and llvmpipe compiled no new shaders after the first cycles), while the
+// bytes in use stayed flat: the overlay wrote its one vertex buffer and drew
+// once per quad, some 600 times a frame, so llvmpipe flushed a binning scene
+// per quad, and their churn on its rasterizer threads kept raising the
+// heap's high-water mark. Batched (kiosk/Overlay.h), the peak fell from 243
+// to 134 MB and the growth after warm-up to under 0.5 MB.
 #include "KioskProcess.h"
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
@@ -241,8 +251,13 @@ TEST(SoakE2ETest, HundredThousandFramesLeakNeitherMemoryNorFileDescriptors) {
                 "cached text textures; %ld other textures after warm-up%s; descriptors %ld -> %ld\n",
                 reports.size(), figures.c_str(), texts, warmOther, otherChanges.empty() ? ", unchanged" : "",
                 warmFdsInside, laterFdsInside);
-    for (std::size_t k = 0; k < kGlKinds.size(); ++k)
+    // Textures: those of text are bounded by the overlay's cache and its
+    // spares (kiosk/Overlay.h: 256 + 64); how many strings a frame shows
+    // depends on timing (a notice stays 3 s of wall time), so their count
+    // is held to that bound, and every other texture to an exact count.
+    for (std::size_t k = 1; k < kGlKinds.size(); ++k)
         EXPECT_LE(laterGl[k], warmGl[k]) << "GL " << kGlKinds[k] << " leaked";
+    EXPECT_LE(texts, 256 + 64) << "the overlay's text textures are not bounded";
     EXPECT_TRUE(otherChanges.empty()) << "textures other than text changed in number:" << otherChanges;
     EXPECT_LE(laterFdsInside, warmFdsInside) << "file descriptors leaked (the kiosk's own count)";
 

@@ -68,48 +68,77 @@ int count(const std::vector<std::string>& messages, const std::string& what) {
     return n;
 }
 
-TEST(WatchdogE2ETest, AFrameThatHangsStopsTheWatchdogPingsWhileTheProcessLives) {
-    const fs::path dir = freshDir("watchdog");
+// What the notify socket received from a kiosk whose loop hangs after
+// `hangAfterSeconds`: before the hang and in `quietMs` after it.
+struct HangRun {
+    std::vector<std::string> before, after;
+    double liveSeconds = 0;
+    bool hung = false, alive = false;
+    std::string log;
+};
+
+HangRun runUntilHung(const std::string& name, double hangAfterSeconds, const char* watchdogUsec, int quietMs) {
+    HangRun run;
+    const fs::path dir = freshDir("watchdog-" + name);
     NotifySocket notify(dir / "notify.sock");
-    ASSERT_TRUE(notify.bound()) << dir / "notify.sock";
-    constexpr double kHangAfterSeconds = 3.5;
+    EXPECT_TRUE(notify.bound()) << dir / "notify.sock";
     ::setenv("NOTIFY_SOCKET", (dir / "notify.sock").c_str(), 1);
+    if (watchdogUsec) ::setenv("WATCHDOG_USEC", watchdogUsec, 1);
     KioskProcess kiosk({"--windowed", "160x120", "--no-evdev", "--case", "phantom-tiny", "--state-dir",
-                        (dir / "state").string(), "--debug-hang-after", std::to_string(kHangAfterSeconds)},
+                        (dir / "state").string(), "--debug-hang-after", std::to_string(hangAfterSeconds)},
                        dir / "log");
     ::unsetenv("NOTIFY_SOCKET");
+    ::unsetenv("WATCHDOG_USEC");
 
     // Until the kiosk says its frame hangs: the messages of the live loop.
-    std::vector<std::string> before;
     const auto start = Clock::now();
-    bool hung = false;
-    while (!hung && Clock::now() - start < std::chrono::seconds(60) && !kiosk.ended()) {
-        for (auto& m : notify.receive(std::chrono::milliseconds(100))) before.push_back(std::move(m));
-        hung = slurp(dir / "log").find("hangs now, on purpose") != std::string::npos;
+    while (!run.hung && Clock::now() - start < std::chrono::seconds(60) && !kiosk.ended()) {
+        for (auto& m : notify.receive(std::chrono::milliseconds(100))) run.before.push_back(std::move(m));
+        run.hung = slurp(dir / "log").find("hangs now, on purpose") != std::string::npos;
     }
-    ASSERT_TRUE(hung) << "the kiosk did not reach its hang: " << slurp(dir / "log");
-    const double liveSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-    // A ping sent by the frame before the hang may still be queued.
-    for (auto& m : notify.receive(std::chrono::milliseconds(50))) before.push_back(std::move(m));
-
-    // Four ping intervals of the hung loop.
-    const std::vector<std::string> after = notify.receive(std::chrono::milliseconds(4000));
-    const bool alive = !kiosk.ended();
+    run.liveSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+    if (run.hung) {
+        // A ping sent by the frame before the hang may still be queued.
+        for (auto& m : notify.receive(std::chrono::milliseconds(50))) run.before.push_back(std::move(m));
+        run.after = notify.receive(std::chrono::milliseconds(quietMs));
+        run.alive = !kiosk.ended();
+    }
     kiosk.kill(SIGKILL);
+    run.log = slurp(dir / "log");
+    fs::remove_all(dir);
+    return run;
+}
 
-    const int pingsBefore = count(before, "WATCHDOG=1"), pingsAfter = count(after, "WATCHDOG=1");
+TEST(WatchdogE2ETest, AFrameThatHangsStopsTheWatchdogPingsWhileTheProcessLives) {
+    const HangRun run = runUntilHung("1s", 3.5, nullptr, 4000);
+    ASSERT_TRUE(run.hung) << "the kiosk did not reach its hang: " << run.log;
+    const int pingsBefore = count(run.before, "WATCHDOG=1"), pingsAfter = count(run.after, "WATCHDOG=1");
     std::printf("watchdog: %d pings in the %.1f s of the live loop, %d in the 4 s after its frame hung "
                 "(process still running: %s)\n",
-                pingsBefore, liveSeconds, pingsAfter, alive ? "yes" : "no");
-    EXPECT_EQ(count(before, "READY=1"), 1);
+                pingsBefore, run.liveSeconds, pingsAfter, run.alive ? "yes" : "no");
+    EXPECT_EQ(count(run.before, "READY=1"), 1);
     // About one a second while the loop runs (the first with the first frame).
     EXPECT_GE(pingsBefore, 3) << "the live loop pinged too rarely";
-    EXPECT_LE(pingsBefore, static_cast<int>(liveSeconds) + 2) << "the live loop pinged more than once a second";
+    EXPECT_LE(pingsBefore, static_cast<int>(run.liveSeconds) + 2) << "the live loop pinged more than once a second";
     // Then nothing, though the process is there: systemd's watchdog fires.
-    EXPECT_TRUE(alive) << "the kiosk ended instead of hanging: " << slurp(dir / "log");
+    EXPECT_TRUE(run.alive) << "the kiosk ended instead of hanging: " << run.log;
     EXPECT_EQ(pingsAfter, 0) << "the kiosk kept pinging the watchdog while its frame hung";
-    EXPECT_EQ(count(after, "STOPPING=1"), 0);
-    fs::remove_all(dir);
+    EXPECT_EQ(count(run.after, "STOPPING=1"), 0);
+}
+
+// WatchdogSec=0.4s (WATCHDOG_USEC=400000): a ping every 0.2 s at least,
+// and still none once the frame hangs.
+TEST(WatchdogE2ETest, AShortWatchdogIntervalIsPingedTwicePerIntervalUntilTheHang) {
+    const HangRun run = runUntilHung("short", 2.5, "400000", 1600);
+    ASSERT_TRUE(run.hung) << "the kiosk did not reach its hang: " << run.log;
+    const int pingsBefore = count(run.before, "WATCHDOG=1"), pingsAfter = count(run.after, "WATCHDOG=1");
+    std::printf("watchdog (WATCHDOG_USEC=400000): %d pings in the %.1f s of the live loop, %d in the 1.6 s after "
+                "its frame hung\n",
+                pingsBefore, run.liveSeconds, pingsAfter);
+    // The case opens in the first frames; from then on at 30 Hz or faster.
+    EXPECT_GE(pingsBefore, 8) << "fewer than two pings per 0.4 s interval";
+    EXPECT_TRUE(run.alive) << run.log;
+    EXPECT_EQ(pingsAfter, 0) << "the kiosk kept pinging the watchdog while its frame hung";
 }
 
 } // namespace
