@@ -687,6 +687,13 @@ int Kiosk::run() {
             kiosk::notifySystemd("WATCHDOG=1");
             lastWatchdogUs = wallUs;
         }
+        // Every 30 s at 30 Hz the pages malloc holds free go back to the
+        // system. Mesa's llvmpipe allocates and frees in the main heap
+        // from its rasterizer threads; its top then only rises, in rare
+        // steps (in the soak: +2.4 MB over 235,000 frames with the bytes
+        // in use flat, --resource-report's "in use of ... held"). The
+        // walk costs a few milliseconds; a leak (bytes in use) still shows.
+        if ((frame + 1) % 900 == 0) malloc_trim(0);
         if (o_.resourceReport > 0 && (frame + 1) % o_.resourceReport == 0) log_.push_back(resourceLine(frame + 1));
         for (const auto& line : log_) logLine(line);
         log_.clear();

@@ -26,7 +26,11 @@
 // once per quad, some 600 times a frame, so llvmpipe flushed a binning scene
 // per quad, and their churn on its rasterizer threads kept raising the
 // heap's high-water mark. Batched (kiosk/Overlay.h), the peak fell from 243
-// to 134 MB and the growth after warm-up to under 0.5 MB.
+// to 134 MB and the growth after warm-up to 0.3-1.8 MB: the heap's top
+// still rose in rare steps (+2.4 MB over 235,000 frames, bytes in use
+// flat). The kiosk now hands malloc's free pages back every 900 frames
+// (kiosk/Kiosk.cpp), and the growth is 0 kB; a leak of 72 bytes a frame,
+// injected to check this test, showed as +6.4 MB and failed it.
 #include "KioskProcess.h"
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
