@@ -39,4 +39,4 @@ fi
 echo "== test suite"
 "$root/scripts/build.sh"
 cd "$build"
-ctest --output-on-failure --parallel "$jobs" -LE soak
+ctest --output-on-failure --parallel "$jobs"
