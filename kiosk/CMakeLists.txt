@@ -16,24 +16,14 @@ target_link_libraries(volfocus_ui PUBLIC volfocus::core volfocus::input_event PR
 # The app. SDL2 with a GLES 3 context, SDL2_ttf for text.
 find_package(SDL2 REQUIRED)
 find_package(SDL2_ttf REQUIRED)
-file(GLOB VOLFOCUS_KIOSK_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
-set(VOLFOCUS_KIOSK_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/KioskShaders.cpp)
-add_custom_command(
-  OUTPUT ${VOLFOCUS_KIOSK_SHADER_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${VOLFOCUS_KIOSK_SHADER_CPP} "-DINPUTS=${VOLFOCUS_KIOSK_SHADERS}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedText.cmake
-  DEPENDS ${VOLFOCUS_KIOSK_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedText.cmake
-  COMMENT "Embedding kiosk/shaders/*.glsl"
-  VERBATIM)
-
+# Its overlay shaders are shaders/kiosk-overlay.*, embedded by src/render.
 add_executable(volfocus-kiosk
   Kiosk.cpp
   KioskMain.cpp
   KioskOptions.cpp
   KioskScreens.cpp
   Overlay.cpp
-  SystemdNotify.cpp
-  ${VOLFOCUS_KIOSK_SHADER_CPP})
+  SystemdNotify.cpp)
 target_link_libraries(volfocus-kiosk PRIVATE
   volfocus::ui volfocus::input volfocus::render volfocus::io SDL2::SDL2 SDL2_ttf::SDL2_ttf volfocus_warnings)
 install(TARGETS volfocus-kiosk RUNTIME DESTINATION bin)

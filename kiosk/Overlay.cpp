@@ -12,9 +12,6 @@
 
 namespace volfocus::kiosk {
 
-extern const char* const kiosk_overlay_vert_glsl;
-extern const char* const kiosk_overlay_frag_glsl;
-
 namespace {
 constexpr int kTextCacheFrames = 120;
 }
@@ -25,24 +22,9 @@ Result<Overlay> Overlay::create(const std::string& fontPath, const std::string& 
     o.fontPath_ = fontPath;
     o.boldPath_ = boldFontPath;
     if (!o.font(20, false)) return Error{volfocus::format("Cannot open the font {}: {}.", fontPath, TTF_GetError())};
-    auto vs = render::compileShader(GL_VERTEX_SHADER, "kiosk-overlay.vert.glsl", kiosk_overlay_vert_glsl);
-    if (!vs) return vs.error();
-    auto fs = render::compileShader(GL_FRAGMENT_SHADER, "kiosk-overlay.frag.glsl", kiosk_overlay_frag_glsl);
-    if (!fs) return fs.error();
-    o.program_ = render::Program(glCreateProgram());
-    glAttachShader(o.program_.id(), vs->id());
-    glAttachShader(o.program_.id(), fs->id());
-    glBindAttribLocation(o.program_.id(), 0, "aPosition");
-    glBindAttribLocation(o.program_.id(), 1, "aTexCoord");
-    glBindAttribLocation(o.program_.id(), 2, "aColour");
-    glLinkProgram(o.program_.id());
-    GLint linked = 0;
-    glGetProgramiv(o.program_.id(), GL_LINK_STATUS, &linked);
-    if (!linked) {
-        char log[1024] = {};
-        glGetProgramInfoLog(o.program_.id(), sizeof log, nullptr, log);
-        return Error{volfocus::format("The kiosk overlay shaders do not link: {}", log)};
-    }
+    auto program = render::buildProgram("kiosk-overlay.vert.glsl", "kiosk-overlay.frag.glsl", {});
+    if (!program) return program.error();
+    o.program_ = std::move(program.value());
     o.viewportLoc_ = glGetUniformLocation(o.program_.id(), "uViewport");
     o.textureLoc_ = glGetUniformLocation(o.program_.id(), "uTexture");
     o.vao_ = render::makeVertexArray();

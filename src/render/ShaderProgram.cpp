@@ -90,6 +90,7 @@ std::vector<ShaderVariant> allShaderVariants() {
         v.push_back({"fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(bits & 1, bits & 2, bits & 4)});
     }
     v.push_back({"overlay.vert.glsl", "overlay.frag.glsl", {}});
+    v.push_back({"kiosk-overlay.vert.glsl", "kiosk-overlay.frag.glsl", {}});  // kiosk/Overlay.cpp
     return v;
 }
 

@@ -82,15 +82,3 @@ TEST(SystemdUnitTest, UdevRulesGiveTheInputDevicesToTheKioskUser) {
         EXPECT_NE(line.find("GROUP=\"volfocus\""), std::string::npos) << line;
     }
 }
-
-// The kiosk's own overlay shaders, checked as GLSL ES strictly as
-// glslangValidator does (llvmpipe forgives more than embedded drivers).
-TEST(SystemdUnitTest, KioskOverlayShadersValidateAsGlslEs) {
-    if (std::system("command -v glslangValidator > /dev/null") != 0) GTEST_SKIP() << "no glslangValidator";
-    for (const char* name : {"kiosk-overlay.vert.glsl", "kiosk-overlay.frag.glsl"}) {
-        const fs::path shader = fs::path(VOLFOCUS_SOURCE_DIR) / "kiosk/shaders" / name;
-        const fs::path log = fs::temp_directory_path() / (std::string(name) + ".log");
-        const std::string command = "glslangValidator " + shader.string() + " > " + log.string() + " 2>&1";
-        EXPECT_EQ(std::system(command.c_str()), 0) << slurp(log);
-    }
-}

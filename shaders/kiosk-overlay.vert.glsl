@@ -4,9 +4,10 @@
 precision highp float;
 
 uniform vec2 uViewport;
-in vec2 aPosition;
-in vec3 aTexCoord;  // z: 1 for a textured quad, 0 for a flat one
-in vec4 aColour;
+// Locations fixed here, so the kiosk's vertex layout needs no lookup.
+layout(location = 0) in vec2 aPosition;
+layout(location = 1) in vec3 aTexCoord;  // z: 1 for a textured quad, 0 for a flat one
+layout(location = 2) in vec4 aColour;
 out vec3 vTexCoord;
 out vec4 vColour;
 
