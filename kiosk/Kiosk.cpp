@@ -58,15 +58,17 @@ void DurationHistogram::add(double ms) {
     const double bin = std::floor(std::log(std::max(ms, kMinMs) / kMinMs) / std::log(kStep));
     ++bins_[static_cast<std::size_t>(std::min(bin, double(kBins - 1)))];
     ++count_;
+    maxMs_ = std::max(maxMs_, ms);
 }
 
-double DurationHistogram::median() const {
+double DurationHistogram::quantile(double q) const {
     if (count_ == 0) return 0.0;
+    // For q = 0.5 the upper median, the element n / 2 of the sorted times.
+    const long rank = std::min(count_ - 1, static_cast<long>(q * static_cast<double>(count_)));
     long seen = 0;
     for (int i = 0; i < kBins; ++i) {
         seen += bins_[static_cast<std::size_t>(i)];
-        // The upper median, the element n / 2 of the sorted times.
-        if (seen > count_ / 2) return kMinMs * std::pow(kStep, i + 0.5);
+        if (seen > rank) return kMinMs * std::pow(kStep, i + 0.5);
     }
     return kMinMs * std::pow(kStep, kBins);
 }
@@ -667,8 +669,12 @@ int Kiosk::run() {
         if (o_.timing && (machine_.state() == State::Explore || machine_.state() == State::Playback)) {
             glFinish();
             const std::int64_t doneUs = steadyUs();
-            frameMs_.add(static_cast<double>(doneUs - frameStartUs) * 1e-3);
-            if (inputArrivalUs_) latencyMs_.add(static_cast<double>(doneUs - *inputArrivalUs_) * 1e-3);
+            const double frameMs = static_cast<double>(doneUs - frameStartUs) * 1e-3;
+            frameMs_.add(frameMs);
+            if (inputArrivalUs_) {
+                inputFrameMs_.add(frameMs);
+                latencyMs_.add(static_cast<double>(doneUs - *inputArrivalUs_) * 1e-3);
+            }
         }
         if (fixedClock) {
             if (auto r = writeFrame(frame); !r) {
@@ -710,9 +716,11 @@ int Kiosk::run() {
     if (!o_.framesOut.empty()) std::printf("Frames written to %s\n", o_.framesOut.string().c_str());
     if (o_.timing) {
         std::printf("%ld frames showing the case at %dx%d on %s: median frame %.1f ms; %ld frames with new input: "
-                    "median input-to-swap %.1f ms\n",
+                    "median input-to-swap %.1f ms, p95 %.1f ms, max %.1f ms\n",
                     frameMs_.count(), width_, height_, gl_.renderer.c_str(), frameMs_.median(), latencyMs_.count(),
-                    latencyMs_.median());
+                    latencyMs_.median(), latencyMs_.quantile(0.95), latencyMs_.max());
+        std::printf("Frame pacing with new input: median frame %.1f ms, p95 %.1f ms, max %.1f ms\n",
+                    inputFrameMs_.median(), inputFrameMs_.quantile(0.95), inputFrameMs_.max());
     }
     return 0;
 }

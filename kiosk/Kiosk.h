@@ -70,13 +70,17 @@ class DurationHistogram {
 public:
     void add(double ms);
     long count() const { return count_; }
-    double median() const;  // ms, within 1 %; 0 when empty
+    // The element floor(q n) of the sorted times, ms, within 1 %; 0 when empty.
+    double quantile(double q) const;
+    double median() const { return quantile(0.5); }
+    double max() const { return maxMs_; }
 
 private:
     static constexpr double kMinMs = 1e-3, kStep = 1.01;
     static constexpr int kBins = 1852;  // log(1e8) / log(1.01)
     std::vector<long> bins_ = std::vector<long>(kBins, 0);
     long count_ = 0;
+    double maxMs_ = 0.0;
 };
 
 class Kiosk {
@@ -156,7 +160,9 @@ private:
     // --timing: per frame the work time, and for frames that consumed
     // input the time from the input's arrival to the end of the swap.
     std::optional<std::int64_t> inputArrivalUs_;  // steady clock
-    DurationHistogram frameMs_, latencyMs_;
+    // --timing: every frame showing the case, the frames with new input
+    // (the frame pacing a moving user sees) and their input-to-swap latency.
+    DurationHistogram frameMs_, inputFrameMs_, latencyMs_;
 };
 
 } // namespace volfocus::kiosk

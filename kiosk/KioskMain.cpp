@@ -17,7 +17,7 @@
 //   --kiosk                production mode: refuses to run as root
 //   --allow-root           ... unless this is given (desks, tests)
 //   --status FILE          write the machine state and scene after every frame (tests)
-//   --timing               print frame time and input-to-swap latency medians at exit
+//   --timing               print frame times and input-to-swap latency (median, p95, max) at exit
 //   --resource-report N    every N frames (and at exit) log the live GL objects per kind, open file
 //                          descriptors and resident memory: leaks show in the journal (soak test)
 //   --debug-hang-after S   TEST ONLY: the render loop hangs for good S seconds after the start, so that

@@ -15,7 +15,8 @@ driving it the way a user does while turning the head in the 3D view:
 and reports, per device, the kiosk's own measurements (monotonic clock):
 input-to-swap latency (from the moment the event is taken, or from the
 kernel's timestamp for evdev, to glFinish after the buffer swap) and the
-frame time while moving, as medians and 95th percentiles. The baseline
+frame time of the frames with new input (the pacing a moving user sees),
+as median, 95th percentile and maximum. The baseline
 of each ratio is the same device on the small phantom in the same run.
 
     bench/kiosk/latency_bench.py [--build build] [--out bench-kiosk]
@@ -34,9 +35,11 @@ import time
 
 TIMING = re.compile(
     r"(?P<frames>\d+) frames showing the case at (?P<size>\d+x\d+) on (?P<renderer>.+?): "
-    r"median frame (?P<frame_ms>[\d.]+) ms(?:, p95 (?P<frame_p95>[\d.]+) ms, max (?P<frame_max>[\d.]+) ms)?; "
-    r"(?P<input_frames>\d+) frames with new input: median input-to-swap (?P<latency_ms>[\d.]+) ms"
-    r"(?:, p95 (?P<latency_p95>[\d.]+) ms)?")
+    r"median frame (?P<all_frame_ms>[\d.]+) ms; "
+    r"(?P<input_frames>\d+) frames with new input: median input-to-swap (?P<latency_ms>[\d.]+) ms, "
+    r"p95 (?P<latency_p95>[\d.]+) ms, max (?P<latency_max>[\d.]+) ms\n"
+    r"Frame pacing with new input: median frame (?P<frame_ms>[\d.]+) ms, p95 (?P<frame_p95>[\d.]+) ms, "
+    r"max (?P<frame_max>[\d.]+) ms")
 
 # The case loads from the library first and its first frame is drawn at
 # full quality (seconds at 1920x1080 on llvmpipe); input starts after this
@@ -124,7 +127,7 @@ def run_kiosk(kiosk, library, case, size, seconds, device, work):
     if not match:
         sys.exit(f"latency_bench.py: the kiosk printed no timing line for {device} on {case}:\n{text}\n"
                  f"{(work / 'err.txt').read_text()}")
-    row = {k: v for k, v in match.groupdict().items() if v is not None}
+    row = match.groupdict()
     if int(row["input_frames"]) < 10:
         sys.exit(f"latency_bench.py: only {row['input_frames']} frames had new input for {device} on {case}; "
                  f"the case loaded late or the input did not arrive (raise --seconds).\n{text}")
@@ -163,14 +166,14 @@ def main():
              f"while moving) on {rows[0]['renderer']}, {args.seconds:.0f} s per run with input after "
              f"{LOAD_SECONDS:.0f} s; ratios against {cases[-1]} with the same device in this run. "
              f"Load average {load_before:.1f} at the start, {os.getloadavg()[0]:.1f} at the end.", "",
-             "| device | case | frames with input | input-to-swap median ms | p95 ms | x baseline | "
+             "| device | case | frames with input | input-to-swap median ms | p95 ms | max ms | x baseline | "
              "frame median ms | frame p95 ms | frame max ms |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         ratio = float(r["latency_ms"]) / max(float(baseline[r["device"]]["latency_ms"]), 1e-9)
         lines.append(f"| {r['device']} | {r['case']} | {r['input_frames']} | {r['latency_ms']} | "
-                     f"{r.get('latency_p95', '-')} | {ratio:.2f} | {r['frame_ms']} | {r.get('frame_p95', '-')} | "
-                     f"{r.get('frame_max', '-')} |")
+                     f"{r['latency_p95']} | {r['latency_max']} | {ratio:.2f} | {r['frame_ms']} | {r['frame_p95']} | "
+                     f"{r['frame_max']} |")
     (out / "report.md.tmp").write_text("\n".join(lines) + "\n")
     os.replace(out / "report.md.tmp", out / "report.md")
     print("\n".join(lines))
