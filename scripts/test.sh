@@ -4,9 +4,9 @@
 #   2. the whole suite built with AddressSanitizer and UBSan (build-asan/),
 #   3. the whole suite in the normal build (build/), whose summary ends the run.
 # VOLFOCUS_QUICK=1 runs step 3 only, for a fast local check.
-# The soak test (label soak, about 150 s) is left out of both suites while it
-# fails: the kiosk's resident memory grows by 24-77 MB over 100,000 frames
-# (issue 6, open). Run it by hand: ctest -L soak.
+# The soak test (label soak: 100,000 frames of the kiosk, 60-160 s) runs in
+# the normal suite only: under the sanitizers' allocator and quarantine,
+# resident memory is no measure of the kiosk's.
 # The sanitizer suite runs the e2e tests (the real kiosk binary under SDL and
 # Mesa) with leak detection off: at exit SDL and EGL dlclose Mesa's driver,
 # whose 112 bytes of process-lifetime allocations LSan then reports from an
