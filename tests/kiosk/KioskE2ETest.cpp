@@ -432,18 +432,23 @@ TEST(KioskE2ETest, BadOptionsAndFilesAreRefusedWithTheirNames) {
     EXPECT_NE(slurp(dir / "log3").find("missing.script"), std::string::npos) << slurp(dir / "log3");
 }
 
-TEST(KioskE2ETest, BundledDemoSessionPlaysHeadless) {
-    const fs::path dir = freshDir("demo");
-    const std::string args = "--play " + (fs::path(VOLFOCUS_SOURCE_DIR) / "kiosk/demo/demo-session.txt").string() +
-                             " --status " + (dir / "status").string() + " --frames-out " + (dir / "frames").string();
-    ASSERT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
-    const Status s = readStatus(dir / "status");
-    EXPECT_EQ(s.values("frame")[0], 419.0);
-    EXPECT_EQ(s.word("state"), "explore") << "the playback ended";
-    EXPECT_EQ(s.word("mapping"), "bifocal");
-    EXPECT_EQ(s.word("attenuation"), "viewpoint");
-    EXPECT_TRUE(fs::exists(dir / "frames" / frameName(419)));
-    EXPECT_NE(slurp(dir / "log").find("Frames written to"), std::string::npos);
+// Both bundled sessions: the tests' (small phantom) and the README main
+// job's (full phantom) end with every effect on.
+TEST(KioskE2ETest, BundledDemoSessionsPlayHeadless) {
+    for (const char* session : {"demo-session.txt", "demo-session-full.txt"}) {
+        SCOPED_TRACE(session);
+        const fs::path dir = freshDir("demo");
+        const std::string args = "--play " + (fs::path(VOLFOCUS_SOURCE_DIR) / "kiosk/demo" / session).string() +
+                                 " --status " + (dir / "status").string() + " --frames-out " + (dir / "frames").string();
+        ASSERT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
+        const Status s = readStatus(dir / "status");
+        EXPECT_EQ(s.values("frame")[0], 419.0);
+        EXPECT_EQ(s.word("state"), "explore") << "the playback ended";
+        EXPECT_EQ(s.word("mapping"), "bifocal");
+        EXPECT_EQ(s.word("attenuation"), "viewpoint");
+        EXPECT_TRUE(fs::exists(dir / "frames" / frameName(419)));
+        EXPECT_NE(slurp(dir / "log").find("Frames written to"), std::string::npos);
+    }
 }
 
 TEST(KioskE2ETest, ALivePressTakesOverFromAPlaybackAndTheJoystickThenWorks) {
