@@ -27,6 +27,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -148,12 +149,12 @@ int main(int argc, char** argv) {
     // Median time of `frames` frames after one untimed one (which compiles
     // the program), the picture and its error against the reference.
     auto measure = [&](const VolumeRenderParams& p, int pixelDivisor, const char* png) {
-        RenderTarget small =
-            orFail(RenderTarget::create(std::max(1, width / pixelDivisor), std::max(1, height / pixelDivisor)));
-        const RenderTarget& drawn = pixelDivisor > 1 ? small : target;
+        // Fewer pixels are drawn into their own target and scaled up, as the kiosk does.
+        std::optional<RenderTarget> small;
+        if (pixelDivisor > 1) small = orFail(RenderTarget::create(width / pixelDivisor, height / pixelDivisor));
         auto frame = [&] {
-            orFail(renderer.render(gpu, p, drawn));
-            if (pixelDivisor > 1) orFail(small.blitTo(target));
+            orFail(renderer.render(gpu, p, small ? *small : target));
+            if (small) orFail(small->blitTo(target));
             glFinish();
         };
         frame();
