@@ -6,6 +6,7 @@ add_library(volfocus_core
   Camera.cpp
   CtaPhantom.cpp
   EffectLut.cpp
+  EmptySpaceMap.cpp
   FocusContext.cpp
   FocusRegion.cpp
   Half.cpp

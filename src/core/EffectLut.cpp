@@ -113,4 +113,28 @@ EffectSample<double> evaluateFromLut(const EffectLut& lut, glm::dvec3 displayed,
     return combineAxes(t, displayed);
 }
 
+glm::dmat3 originalSpeedBound(const EffectLut& lut) {
+    glm::dmat3 bound(1.0);
+    if (lut.size < 2) return bound;
+    const double perX = lut.size - 1.0;  // texels per unit of x'
+    double offsetMax[3] = {0.0, 0.0, 0.0};
+    double maskSlope[3] = {0.0, 0.0, 0.0};
+    for (int a = 0; a < 3; ++a) {
+        const auto& row = lut.texels[a];
+        for (std::size_t i = 0; i < row.size(); ++i) {
+            offsetMax[a] = std::max(offsetMax[a], std::abs(double(row[i].x)));
+            if (i == 0) continue;
+            const double offsetSlope = (double(row[i].x) - double(row[i - 1].x)) * perX;
+            bound[a][a] = std::max(bound[a][a], std::abs(1.0 - offsetSlope));
+            maskSlope[a] = std::max(maskSlope[a], std::abs(double(row[i].y) - double(row[i - 1].y)) * perX);
+        }
+    }
+    for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) {
+            if (b != a) bound[b][a] = offsetMax[a] * maskSlope[b];
+        }
+    }
+    return bound;
+}
+
 } // namespace volfocus

@@ -14,6 +14,7 @@
 #include "core/FocusContext.h"
 #include "core/Result.h"
 
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -68,5 +69,16 @@ glm::dvec4 sampleLut(const EffectLut& lut, int axis, double u, int subtexelBits 
 // The effect at a displayed point, read from the LUT as the shader does.
 EffectSample<double> evaluateFromLut(const EffectLut& lut, glm::dvec3 displayed,
                                      int subtexelBits = 0);
+
+// A bound on how fast the original (sampled) point moves with the displayed
+// one through the LUT: column b, row a bounds |d original_a / d displayed_b|
+// in normalized coordinates. Per 6.8, original_a = x'_a - offset_a(x'_a)
+// mask_b(x'_b) mask_c(x'_c) with masks in [0, 1], so the diagonal is
+// max(1, |1 - offset_a'|) and the rest max|offset_a| |mask_b'|, with the
+// slopes taken between neighbouring texels (the filter is linear between
+// them). Only the volume lens has masks that vary, so only it has terms off
+// the diagonal. Empty space skipping turns a distance in the original volume
+// into a safe distance along the displayed ray with it.
+glm::dmat3 originalSpeedBound(const EffectLut& lut);
 
 } // namespace volfocus

@@ -5,6 +5,7 @@ volfocus_add_test(CoreTest pure
     CameraTest.cpp
     CtaPhantomTest.cpp
     EffectLutTest.cpp
+    EmptySpaceMapTest.cpp
     FocusContextTest.cpp
     FocusRegionTest.cpp
     HalfTest.cpp

@@ -130,5 +130,45 @@ TEST(EffectLutTest, RejectsSizesOutsideTheSupportedRange) {
     }
 }
 
+// Empty space skipping leaps along a ray by a distance in the original volume
+// divided by this bound: it must hold between any two displayed points, for
+// every mapping and format, as the GPU's 8-bit filter weights read the LUT.
+TEST(EffectLutTest, OriginalSpeedBoundHoldsBetweenAnyTwoDisplayedPoints) {
+    struct Case {
+        const char* name;
+        MappingKind kind;
+        LutFormat format;
+        bool diagonal;
+    };
+    const Case cases[] = {
+        {"none", MappingKind::None, LutFormat::Float32, true},
+        {"bifocal", MappingKind::Bifocal, LutFormat::Float32, true},
+        {"fisheye", MappingKind::Fisheye, LutFormat::Float16, true},
+        {"volume lens", MappingKind::VolumeLens, LutFormat::Float32, false},
+        {"volume lens, 8-bit", MappingKind::VolumeLens, LutFormat::Unorm8, false},
+    };
+    for (const Case& c : cases) {
+        const EffectLut lut = build(context(c.kind), 1024, c.format);
+        const glm::dmat3 bound = originalSpeedBound(lut);
+        EXPECT_EQ(bound[0][1] == 0.0 && bound[1][0] == 0.0 && bound[2][0] == 0.0, c.diagonal) << c.name;
+        if (c.kind == MappingKind::Bifocal) {
+            EXPECT_GT(bound[0][0], 1.2) << "the squeezed context moves faster than the ray";
+        }
+        unsigned seed = 11;
+        auto next = [&] { return (seed = seed * 1103515245u + 12345u) / 4294967296.0; };
+        double worstExcess = -1.0;
+        for (int trial = 0; trial < 20000; ++trial) {
+            const glm::dvec3 p(next(), next(), next());
+            const glm::dvec3 q = glm::clamp(p + (glm::dvec3(next(), next(), next()) - 0.5) * 0.1, 0.0, 1.0);
+            const glm::dvec3 moved =
+                glm::abs(evaluateFromLut(lut, p, 8).original - evaluateFromLut(lut, q, 8).original);
+            const glm::dvec3 allowed = bound * glm::abs(p - q);
+            for (int a = 0; a < 3; ++a) worstExcess = std::max(worstExcess, moved[a] - allowed[a]);
+        }
+        // What the 8-bit weights add: a step of 1/256 texel at the steepest slope.
+        EXPECT_LT(worstExcess, 12.0 / (256.0 * 1023.0)) << c.name;
+    }
+}
+
 } // namespace
 } // namespace volfocus

@@ -1,0 +1,59 @@
+#pragma once
+// Empty space skipping inside the volume: the volume cut into blocks of
+// kEmptySpaceBlockVoxels^3 voxels, each with the HU range a trilinear sample
+// taken inside it can read, and, for a transfer function, the Chebyshev
+// distance (in blocks) from every block to the nearest one that can show
+// anything. A ray at a point of a block at distance D >= 1 crosses only
+// transparent samples until it leaves the cube of (2D - 1)^3 blocks centred
+// on that block, so it may leap to the cube's face without changing a pixel.
+//
+// The ranges depend on the volume only and are computed once per case; the
+// distances on the opacity ramp only, and take a few milliseconds.
+
+#include "core/Volume.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace volfocus {
+
+// 8 voxels: on a 512 x 512 x 183 case 64 x 64 x 23 blocks (94 k bytes of
+// distances); smaller blocks find more empty space around thin vessels, but
+// each check then leaps less far.
+inline constexpr int kEmptySpaceBlockVoxels = 8;
+
+struct BlockRanges {
+    int blockVoxels = kEmptySpaceBlockVoxels;
+    glm::ivec3 voxels{0};  // the volume's dimensions
+    glm::ivec3 blocks{0};  // ceil(voxels / blockVoxels)
+    // Per block, x fastest: the smallest and largest HU of the voxels a
+    // trilinear sample at a point inside the block can read, which are the
+    // block's own voxels and one more on each side.
+    std::vector<std::int16_t> min;
+    std::vector<std::int16_t> max;
+};
+
+BlockRanges computeBlockRanges(const Volume& volume, int blockVoxels = kEmptySpaceBlockVoxels);
+
+struct EmptySpaceMap {
+    int blockVoxels = kEmptySpaceBlockVoxels;
+    glm::ivec3 voxels{0};
+    glm::ivec3 blocks{0};
+    // Per block, x fastest: 0 where a sample can be visible, otherwise the
+    // Chebyshev distance in blocks to the nearest such block, at most 255.
+    std::vector<std::uint8_t> distance;
+    // The voxel box (min inclusive, max exclusive, in voxel units from the
+    // volume's corner) of the blocks at distance 0; none when nothing shows.
+    std::optional<std::pair<glm::ivec3, glm::ivec3>> occupiedVoxels;
+};
+
+// Blocks whose largest HU is at most `transparentUpToHu` are empty: the
+// caller gives the largest HU that the transfer function as sampled maps
+// to opacity exactly 0, less any rounding of the volume texture.
+EmptySpaceMap buildEmptySpaceMap(const BlockRanges& ranges, double transparentUpToHu);
+
+} // namespace volfocus

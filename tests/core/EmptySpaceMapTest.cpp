@@ -1,0 +1,126 @@
+#include "core/EmptySpaceMap.h"
+
+#include "core/ReferenceRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <random>
+
+namespace volfocus {
+namespace {
+
+// A volume of soft tissue (40 HU) with a few bright voxels (1000 HU), on
+// dimensions that are not multiples of the block size.
+Volume tissueWithSpots(glm::ivec3 n, std::vector<glm::ivec3> spots) {
+    std::vector<std::int16_t> voxels(static_cast<std::size_t>(n.x * n.y * n.z), 40);
+    for (const glm::ivec3 s : spots) voxels[static_cast<std::size_t>((s.z * n.y + s.y) * n.x + s.x)] = 1000;
+    auto v = Volume::create(makeAxisAlignedGeometry(n, glm::dvec3(0.5, 0.5, 1.25)), std::move(voxels));
+    EXPECT_TRUE(v.ok());
+    return std::move(*v);
+}
+
+int chebyshev(glm::ivec3 a, glm::ivec3 b) {
+    const glm::ivec3 d = glm::abs(a - b);
+    return std::max({d.x, d.y, d.z});
+}
+
+struct SpotCase {
+    const char* name;
+    glm::ivec3 dimensions;
+    std::vector<glm::ivec3> spots;
+};
+
+const SpotCase kSpotCases[] = {
+    {"one spot inside", {37, 29, 19}, {{20, 14, 9}}},
+    {"spots on the corners", {37, 29, 19}, {{0, 0, 0}, {36, 28, 18}}},
+    {"spot on a block border", {24, 24, 24}, {{8, 15, 16}}},
+    {"one slice", {33, 21, 1}, {{5, 5, 0}}},
+};
+
+TEST(EmptySpaceMapTest, BlockRangesHoldEveryVoxelATrilinearSampleInTheBlockReads) {
+    for (const SpotCase& c : kSpotCases) {
+        const Volume v = tissueWithSpots(c.dimensions, c.spots);
+        const BlockRanges r = computeBlockRanges(v);
+        ASSERT_EQ(r.blocks, (c.dimensions + kEmptySpaceBlockVoxels - 1) / kEmptySpaceBlockVoxels) << c.name;
+        for (int bz = 0; bz < r.blocks.z; ++bz)
+            for (int by = 0; by < r.blocks.y; ++by)
+                for (int bx = 0; bx < r.blocks.x; ++bx) {
+                    const glm::ivec3 b(bx, by, bz);
+                    // Brute force: voxels within one of the block's own.
+                    const glm::ivec3 lo = glm::max(b * kEmptySpaceBlockVoxels - 1, glm::ivec3(0));
+                    const glm::ivec3 hi = glm::min((b + 1) * kEmptySpaceBlockVoxels, c.dimensions - 1);
+                    bool bright = false;
+                    for (const glm::ivec3 s : c.spots) bright |= glm::all(glm::greaterThanEqual(s, lo)) &&
+                                                             glm::all(glm::lessThanEqual(s, hi));
+                    const std::size_t i = static_cast<std::size_t>((bz * r.blocks.y + by) * r.blocks.x + bx);
+                    EXPECT_EQ(r.max[i], bright ? 1000 : 40) << c.name << " block " << bx << " " << by << " " << bz;
+                    EXPECT_EQ(r.min[i], 40) << c.name;
+                }
+    }
+}
+
+TEST(EmptySpaceMapTest, DistancesAreChebyshevBlocksToTheNearestVisibleBlock) {
+    for (const SpotCase& c : kSpotCases) {
+        const BlockRanges r = computeBlockRanges(tissueWithSpots(c.dimensions, c.spots));
+        const EmptySpaceMap map = buildEmptySpaceMap(r, 500.0);
+        std::vector<glm::ivec3> visible;
+        for (int bz = 0; bz < r.blocks.z; ++bz)
+            for (int by = 0; by < r.blocks.y; ++by)
+                for (int bx = 0; bx < r.blocks.x; ++bx)
+                    if (r.max[static_cast<std::size_t>((bz * r.blocks.y + by) * r.blocks.x + bx)] > 500)
+                        visible.push_back({bx, by, bz});
+        ASSERT_FALSE(visible.empty());
+        for (int bz = 0; bz < r.blocks.z; ++bz)
+            for (int by = 0; by < r.blocks.y; ++by)
+                for (int bx = 0; bx < r.blocks.x; ++bx) {
+                    int expected = 255;
+                    for (const glm::ivec3 o : visible) expected = std::min(expected, chebyshev({bx, by, bz}, o));
+                    EXPECT_EQ(map.distance[static_cast<std::size_t>((bz * r.blocks.y + by) * r.blocks.x + bx)],
+                              expected)
+                        << c.name << " block " << bx << " " << by << " " << bz;
+                }
+        ASSERT_TRUE(map.occupiedVoxels.has_value());
+        for (const glm::ivec3 s : c.spots) {
+            EXPECT_TRUE(glm::all(glm::greaterThanEqual(s, map.occupiedVoxels->first)) &&
+                        glm::all(glm::lessThan(s, map.occupiedVoxels->second)))
+                << c.name;
+        }
+    }
+}
+
+// What the ray caster relies on: from any point of a block at distance D,
+// every trilinear sample in the cube of blocks within D - 1 reads tissue only.
+TEST(EmptySpaceMapTest, NoSampleInsideTheEmptyCubeAroundAPointReadsAVisibleValue) {
+    const SpotCase& c = kSpotCases[0];
+    const Volume v = tissueWithSpots(c.dimensions, c.spots);
+    const EmptySpaceMap map = buildEmptySpaceMap(computeBlockRanges(v), 500.0);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const glm::dvec3 n(c.dimensions);
+    int checked = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const glm::dvec3 p = glm::dvec3(unit(random), unit(random), unit(random)) * n;
+        const glm::ivec3 b = glm::min(glm::ivec3(p / double(kEmptySpaceBlockVoxels)), map.blocks - 1);
+        const int d = map.distance[static_cast<std::size_t>((b.z * map.blocks.y + b.y) * map.blocks.x + b.x)];
+        if (d == 0) continue;
+        const glm::dvec3 lo = glm::dvec3(b - (d - 1)) * double(kEmptySpaceBlockVoxels);
+        const glm::dvec3 hi = glm::dvec3(b + d) * double(kEmptySpaceBlockVoxels);
+        const glm::dvec3 q = glm::clamp(lo + glm::dvec3(unit(random), unit(random), unit(random)) * (hi - lo),
+                                        glm::dvec3(0.0), n);
+        EXPECT_LE(sampleTrilinear(v, q / n), 40.0 + 1e-9) << "from " << p.x << " " << p.y << " " << p.z;
+        ++checked;
+    }
+    EXPECT_GT(checked, 10000);
+}
+
+TEST(EmptySpaceMapTest, AVolumeWithNothingVisibleHasNoOccupiedBox) {
+    const BlockRanges r = computeBlockRanges(tissueWithSpots({17, 9, 30}, {{3, 3, 3}}));
+    const EmptySpaceMap map = buildEmptySpaceMap(r, 1000.0);
+    EXPECT_FALSE(map.occupiedVoxels.has_value());
+    EXPECT_TRUE(std::all_of(map.distance.begin(), map.distance.end(), [](std::uint8_t d) { return d == 255; }));
+}
+
+} // namespace
+} // namespace volfocus
