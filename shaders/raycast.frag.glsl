@@ -8,7 +8,9 @@
 // evaluates the effects' formulas per sample instead, VF_HIGHLIGHT (with
 // either) tints by the highlight, VF_MIP makes a MIP,
 // VF_VOLUME_HALF reads the R16F fallback volume, VF_LIMIT only
-// fetches the volume along the same rays (the benchmark's "limit" row).
+// fetches the volume along the same rays (the benchmark's "limit" row),
+// VF_COUNT_SAMPLES writes the number of samples each ray took instead of
+// its colour (r + 256 g + 65536 b, for tests and the benchmark).
 //
 // Everything that addresses a texture or accumulates is highp: mediump is
 // fp16 on embedded GPUs, 1/1024 of a 512-voxel axis is half a voxel.
@@ -58,6 +60,21 @@ uniform vec3 uHighlightMin;
 uniform vec3 uHighlightMax;
 uniform vec3 uUnattenuatedMin;
 uniform vec3 uUnattenuatedMax;
+// core/EmptySpaceMap.h: per block of uBlockVoxels^3 voxels the Chebyshev
+// distance in blocks to the nearest block that can show anything. From a
+// block at distance D the ray leaps over the full steps whose samples stay
+// in the cube of blocks within D - 1 of it, which are all transparent.
+uniform bool uLeap;
+uniform highp usampler3D uEmptySpace;
+uniform ivec3 uBlocks;
+uniform float uBlockVoxels;
+uniform vec3 uVoxels;
+// core/EffectLut.h, originalSpeedBound: how fast the original point can move
+// per unit of displayed motion (the identity without a mapping); with it
+// diagonal, each original axis moves the ray's way (the mappings are
+// monotone) and the leap may use the room ahead only.
+uniform mat3 uLeapSpeed;
+uniform bool uLeapAhead;
 
 #ifdef VF_EFFECTS_DIRECT
 // The effects evaluated per sample from their formulas (core/AxisMapping.cpp,
@@ -300,7 +317,8 @@ void main() {
     }
     // The sample grid starts a per-pixel fraction of a step before the
     // entry (the first segment is shorter), against wood-grain rings.
-    float sGrid = uJitter ? sEnter - rayStartJitter() * uStepMm : sEnter;
+    float jitter = uJitter ? rayStartJitter() : 0.0;
+    float sGrid = sEnter - jitter * uStepMm;
     int nStart = int(floor((vEnter - sGrid) / uStepMm)) * uGridUnits;
     float unitLength = uStepMm / float(uGridUnits);
     float sStart = max(sGrid + float(nStart) * unitLength, sEnter);
@@ -319,9 +337,10 @@ void main() {
     float alpha = 0.0;
     float brightest = 0.0;
     // Segment ends on integer multiples of unitLength from sGrid, as in
-    // the reference renderer, so equal steps give equal samples.
-    int n = nStart;
+    // the reference renderer, so equal steps give equal samples. The entry
+    // lies in grid unit floor(jitter * units) (exact: a 24-bit fraction).
     int units = uGridUnits;
+    int n = nStart > 0 ? nStart : int(floor(jitter * float(units)));
     float s = sStart;
 #ifdef VF_EFFECTS
     gMappingSpan = boxSpan(o, inverse, uMappingMin, uMappingMax);
@@ -330,6 +349,11 @@ void main() {
 #endif
     Effect e0 = effectAt(o + d * s, s);
     Effect e1 = e0;
+    // The current full step ends at grid unit nFull; n >= nFull starts one.
+    int nFull = n;
+    float sFull = s;
+    Effect eFull = e0;
+    ivec3 checkedBlock = ivec3(-1);
     int n1 = n;
     float sEnd = s;
     float hd = 0.0;
@@ -342,21 +366,75 @@ void main() {
     // much as all the rest). piece >= 0: this iteration takes that piece of
     // the segment [s, sEnd]; -1: it starts the next segment.
     int piece = -1;
+#ifdef VF_COUNT_SAMPLES
+    int samples = 0;
+#endif
     for (int i = 0; i < 65536 * 17; ++i) {
         bool refining = piece >= 0;
         if (!refining) {
             if (s >= sExit) break;
-            // (n / units + 1) * units with units a power of two and n >= 0:
-            // llvmpipe has no vector integer division and runs it lane by lane.
-            n1 = (n & ~(units - 1)) + units;
-            sEnd = min(sGrid + float(n1) * unitLength, sExit);
+            if (n >= nFull) {
+                if (uLeap) {
+                    // Once per block the ray enters at a full step's start.
+                    vec3 p = e0.original * uVoxels;
+                    ivec3 b = clamp(ivec3(p / uBlockVoxels), ivec3(0), uBlocks - 1);
+                    if (b != checkedBlock) {
+                        checkedBlock = b;
+                        float dist = float(texelFetch(uEmptySpace, b, 0).r);
+                        if (dist > 0.0) {
+                            vec3 lo = (vec3(b) - (dist - 1.0)) * uBlockVoxels;
+                            vec3 hi = (vec3(b) + dist) * uBlockVoxels;
+                            vec3 both = min(p - lo, hi - p);
+                            vec3 room = uLeapAhead ? mix(p - lo, hi - p, step(0.0, d)) : both;
+                            // Half a voxel for the LUT's 8-bit filter weights
+                            // and float rounding.
+                            vec3 reach = max(room - 0.5, 0.0) / max((uLeapSpeed * abs(d)) * uVoxels, 1e-9);
+                            float safe = min(min(reach.x, reach.y), min(reach.z, sExit - s + uStepMm));
+                            int nLand = int(floor((s + safe - sGrid) / uStepMm)) * uGridUnits;
+                            if (nLand > n) {
+                                n = nLand;
+                                s = min(sGrid + float(n) * unitLength, sExit);
+                                e0 = effectAt(o + d * s, s);
+                                continue;
+                            }
+                        }
+                    }
+                }
+                nFull = (n & ~(uGridUnits - 1)) + uGridUnits;
+                sFull = min(sGrid + float(nFull) * unitLength, sExit);
+                eFull = effectAt(o + d * sFull, sFull);
+#if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
+                if (uAdaptiveStep) {
+                    // A full step whose original chord is stretched (squeezed
+                    // context) is cut into 2^ceil(log2 stretch) segments;
+                    // coarseness = uGridUnits / units, kept in float (exact
+                    // powers of two): llvmpipe has no vector integer division.
+                    float stretch = length(uTextureToMm * (eFull.original - e0.original)) / max(sFull - s, 1e-6);
+                    units = uGridUnits;
+                    float coarseness = 1.0;
+                    for (int k = 0; k < 8; ++k) {
+                        if (units > 1 && stretch > 1.01 * coarseness) {
+                            units >>= 1;
+                            coarseness *= 2.0;
+                        }
+                    }
+                }
+#endif
+            }
+            // (n / units + 1) * units with units a power of two and n >= 0.
+            n1 = min((n & ~(units - 1)) + units, nFull);
+            if (n1 == nFull) {
+                sEnd = sFull;
+                e1 = eFull;
+            } else {
+                sEnd = min(sGrid + float(n1) * unitLength, sExit);
+                e1 = effectAt(o + d * sEnd, sEnd);
+            }
             hd = sEnd - s;
-            e1 = effectAt(o + d * sEnd, sEnd);
 #if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
             len = length(uTextureToMm * (e1.original - e0.original));
 #else
-            // Without a mapping the original chord is the ray's own: len == hd,
-            // so the stretch is 1 and the adaptive step keeps uGridUnits.
+            // Without a mapping the original chord is the ray's own.
             len = hd;
 #endif
         }
@@ -364,6 +442,9 @@ void main() {
         vec3 x = refining ? mix(e0.original, e1.original, t) : 0.5 * (e0.original + e1.original);
         float att = refining ? mix(e0.attenuation, e1.attenuation, t) : 0.5 * (e0.attenuation + e1.attenuation);
         vec4 c = classify(huAt(x));
+#ifdef VF_COUNT_SAMPLES
+        ++samples;
+#endif
 #ifdef VF_MIP
         brightest = max(brightest, c.r * att);
 #else
@@ -384,22 +465,6 @@ void main() {
             piece = -1;
         }
 #endif
-#if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
-        if (uAdaptiveStep) {
-            // Squeezed context (stretch > 1) gets step / 2^ceil(log2 stretch).
-            // coarseness = uGridUnits / units, kept in float (exact powers
-            // of two) instead of an integer division per iteration.
-            float stretch = len / max(hd, 1e-6);
-            units = uGridUnits;
-            float coarseness = 1.0;
-            for (int k = 0; k < 8; ++k) {
-                if (units > 1 && stretch > 1.01 * coarseness) {
-                    units >>= 1;
-                    coarseness *= 2.0;
-                }
-            }
-        }
-#endif
         e0 = e1;
         s = sEnd;
         n = n1;
@@ -408,6 +473,9 @@ void main() {
     fragColour = vec4(vec3(brightest), 1.0);
 #else
     fragColour = vec4(colour, alpha);
+#endif
+#ifdef VF_COUNT_SAMPLES
+    fragColour = vec4(vec3(ivec3(samples, samples >> 8, samples >> 16) & 255) / 255.0, 1.0);
 #endif
 #endif
 }

@@ -141,18 +141,35 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
             // Positions on a grid of step / kAdaptiveSubdivision from the entry,
             // kept as integers so that two renderers with equal steps take
             // equal samples whenever they choose equal levels.
-            long long n = 0;
-            int units = kAdaptiveSubdivision;
+            const double jitter = params.raycast.jitter ? rayStartJitter(x, height - 1 - y) : 0.0;
             const double unitLength = step / kAdaptiveSubdivision;
-            const double tGrid =
-                params.raycast.jitter ? tEnter - rayStartJitter(x, height - 1 - y) * step : tEnter;
+            const double tGrid = tEnter - jitter * step;
+            // The entry lies in unit n of the grid (jitter is a 24-bit
+            // fraction, so jitter * 16 is exact in float as in double).
+            long long n = static_cast<long long>(std::floor(jitter * kAdaptiveSubdivision));
+            int units = kAdaptiveSubdivision;
+            long long nFull = n;  // the end of the current full step
+            double tFull = tEnter;
             double t = tEnter;
             Effect e0 = effectAt(params.effects, o + d * t);
+            Effect eFull = e0;
             while (t < tExit) {
-                const long long n1 = (n / units + 1) * units;
-                const double t1 = std::min(tGrid + static_cast<double>(n1) * unitLength, tExit);
-                const double hd = t1 - t;
-                const Effect e1 = effectAt(params.effects, o + d * t1);
+                if (n >= nFull) {
+                    // A full step starts: its level comes from its own chord,
+                    // so the samples depend on where they are and not on the
+                    // ray's history, and a renderer that leaps over empty
+                    // full steps still takes the samples of one that does not.
+                    nFull = (n / kAdaptiveSubdivision + 1) * kAdaptiveSubdivision;
+                    tFull = std::min(tGrid + static_cast<double>(nFull) * unitLength, tExit);
+                    eFull = effectAt(params.effects, o + d * tFull);
+                    if (quality.adaptiveStep) {
+                        const double chord = glm::length(toMm * (eFull.original - e0.original));
+                        units = adaptiveUnits(tFull > t ? chord / (tFull - t) : 1.0);
+                    }
+                }
+                const long long n1 = std::min((n / units + 1) * units, nFull);
+                const double t1 = n1 == nFull ? tFull : std::min(tGrid + static_cast<double>(n1) * unitLength, tExit);
+                const Effect e1 = n1 == nFull ? eFull : effectAt(params.effects, o + d * t1);
                 const glm::dvec3 m = 0.5 * (e0.original + e1.original);
                 const double length = glm::length(toMm * (e1.original - e0.original));
                 const double att = 0.5 * (e0.attenuation + e1.attenuation);
@@ -179,7 +196,6 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
                     }
                     if (alpha >= 1.0) break;
                 }
-                if (quality.adaptiveStep) units = adaptiveUnits(hd > 0.0 ? length / hd : 1.0);
                 e0 = e1;
                 t = t1;
                 n = n1;

@@ -21,14 +21,16 @@
 //    per displayed length) would make the focus opaque and the context
 //    faint whenever the magnification changes.
 //  * Adaptive step: the segment ends lie on a grid of step / 16 from the
-//    ray's entry. Where the last segment was stretched by the mapping
-//    (s = l / its displayed length > 1, squeezed context) the next one is
-//    step / 2^ceil(log2 s) long, down to step / 16 (kMinContextScale allows
-//    a stretch of 10), so squeezed context is sampled about as densely in
-//    the original volume as the rest; magnified focus (s < 1) keeps the full
-//    step and so is sampled finer in the original volume (the refinement of
-//    the taxonomy). Power-of-two levels on a fixed grid make two renderers
-//    with the same step take the same samples unless a level differs.
+//    ray's grid start. A full step whose original chord is stretched by the
+//    mapping (s = chord / displayed length > 1, squeezed context) is cut
+//    into 2^ceil(log2 s) segments, down to step / 16 (kMinContextScale
+//    allows a stretch of 10), so squeezed context is sampled about as
+//    densely in the original volume as the rest; magnified focus (s < 1)
+//    keeps the full step and so is sampled finer in the original volume (the
+//    refinement of the taxonomy). Power-of-two levels on a fixed grid make
+//    two renderers with the same step take the same samples unless a level
+//    differs, and the level of a full step depends on that step alone, so a
+//    renderer that leaps over empty full steps takes the same samples too.
 //  * Jitter: with RaycastSettings::jitter the grid of every ray starts
 //    rayStartJitter(pixel) of a step before its entry (the first segment is
 //    shorter). Rays that all start on the crop box's face sample an unshaded

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <vector>
 
 #ifndef GL_R16_SNORM_EXT
@@ -63,6 +64,21 @@ void uploadRgba(GLuint texture, LutFormat format, const std::vector<glm::vec4>& 
         glTexImage2D(GL_TEXTURE_2D, 0, internal, n, 1, 0, GL_RGBA, GL_FLOAT, texels.data());
     }
     lutParameters();
+}
+
+// The largest HU that the colour LUT, filtered as the GPU filters it, maps
+// to opacity exactly 0: a sample lands between texels i and i + 1, so one
+// below the last texel of the leading transparent run keeps both of them in
+// it; less the rounding of the volume texture (R16F: 1 HU in 1024).
+double transparentUpToHu(const ColourLut& lut) {
+    const auto& e = lut.entries;
+    std::size_t run = 0;
+    while (run < e.size() && e[run].a == 0.0f) ++run;
+    if (run == e.size()) return std::numeric_limits<double>::infinity();
+    if (run < 2) return -std::numeric_limits<double>::infinity();
+    const double hu = lut.huMin + (lut.huMax - lut.huMin) * static_cast<double>(run - 2) /
+                                      static_cast<double>(e.size() - 1);
+    return hu - 1.0 - std::abs(hu) / 1024.0;
 }
 
 // Everything of a FocusContext but the gaze, which a camera turn changes.
@@ -123,6 +139,8 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Gp
     g.colourLut_ = makeTexture();
     g.colourMap_ = makeTexture();
     for (auto& t : g.effectTextures_) t = makeTexture();
+    g.blockRanges_ = computeBlockRanges(volume);
+    g.emptySpaceTexture_ = makeTexture();
     return g;
 }
 
@@ -135,6 +153,18 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
     uploadRgba(colourLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut->entries,
                glm::vec4(1.0f), glm::vec4(0.0f));
     if (const char* e = takeGlError()) return Error{format("Uploading the colour LUT raised {}.", e)};
+    emptySpace_ = buildEmptySpaceMap(blockRanges_, transparentUpToHu(*lut));
+    const glm::ivec3 b = emptySpace_.blocks;
+    glBindTexture(GL_TEXTURE_3D, emptySpaceTexture_.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_R8UI, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
+                 emptySpace_.distance.data());
+    // Integer textures are complete only with nearest filtering.
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    if (const char* e = takeGlError()) {
+        return Error{format("Uploading the empty space map of {} x {} x {} blocks raised {}.", b.x, b.y, b.z, e)};
+    }
     lastTransfer_ = tf;
     return success();
 }
@@ -212,6 +242,8 @@ void GpuVolume::bind() const {
     }
     glActiveTexture(GL_TEXTURE0 + kColourMapUnit);
     glBindTexture(GL_TEXTURE_2D, colourMap_.id());
+    glActiveTexture(GL_TEXTURE0 + kEmptySpaceUnit);
+    glBindTexture(GL_TEXTURE_3D, emptySpaceTexture_.id());
     glActiveTexture(GL_TEXTURE0);
 }
 

@@ -4,6 +4,7 @@
 // LUTs of 6.8, each an N x 1 RGBA 2D texture read at texel centres.
 
 #include "core/EffectLut.h"
+#include "core/EmptySpaceMap.h"
 #include "core/FocusContext.h"
 #include "core/Result.h"
 #include "core/TransferFunction.h"
@@ -39,6 +40,7 @@ inline constexpr int kVolumeUnit = 0;
 inline constexpr int kColourLutUnit = 1;
 inline constexpr int kEffectUnit = 2;  // x, y, z on 2, 3, 4
 inline constexpr int kColourMapUnit = 5;
+inline constexpr int kEmptySpaceUnit = 6;
 // ES 3.0 guarantees 2048 texels of width; longer colour maps are resampled.
 inline constexpr int kMaxColourMapTexels = 2048;
 
@@ -52,7 +54,8 @@ class GpuVolume {
 public:
     static Result<GpuVolume> create(const GlInfo& info, const Volume& volume, GpuVolumeOptions options = {});
 
-    // Rebuild a LUT only when its inputs differ from the last upload.
+    // Rebuild a LUT only when its inputs differ from the last upload. The
+    // transfer function's LUT also rebuilds the empty space map.
     Result<void> setTransferFunction(const TransferFunction& tf);
     Result<void> setEffects(const std::optional<FocusContext>& effects);
 
@@ -72,6 +75,9 @@ public:
     LutFormat effectFormat() const { return effectFormat_; }
     int effectLutSize() const { return effectLutSize_; }
     const EffectLut& effectLut() const { return effectLut_; }
+    // For the last transfer function, as the colour LUT filters it; bound
+    // as an R8UI 3D texture of distances to kEmptySpaceUnit.
+    const EmptySpaceMap& emptySpace() const { return emptySpace_; }
     bool hasEffects() const { return hasEffects_; }
     // How often the effect LUTs were built whole, and how often only their
     // attenuation channel was refreshed (a camera turn under viewpoint
@@ -93,6 +99,9 @@ private:
     Texture colourLut_;
     Texture effectTextures_[3];
     Texture colourMap_;
+    BlockRanges blockRanges_;
+    EmptySpaceMap emptySpace_;
+    Texture emptySpaceTexture_;
     std::vector<glm::vec4> lastColourMap_;
     int colourMapSize_ = 0;
     std::optional<TransferFunction> lastTransfer_;

@@ -60,14 +60,14 @@ Result<Program> buildProgram(const std::string& vertexName, const std::string& f
     return program;
 }
 
-std::vector<std::string> raycastDefines(bool effects, bool mip, bool halfVolume, bool limit, bool direct,
-                                        bool highlight) {
+std::vector<std::string> raycastDefines(const RaycastVariant& v) {
     std::vector<std::string> d;
-    if (effects) d.emplace_back(direct ? "VF_EFFECTS_DIRECT 1" : "VF_EFFECTS 1");
-    if (effects && highlight) d.emplace_back("VF_HIGHLIGHT 1");
-    if (mip) d.emplace_back("VF_MIP 1");
-    if (halfVolume) d.emplace_back("VF_VOLUME_HALF 1");
-    if (limit) d.emplace_back("VF_LIMIT 1");
+    if (v.effects) d.emplace_back(v.direct ? "VF_EFFECTS_DIRECT 1" : "VF_EFFECTS 1");
+    if (v.effects && v.highlight) d.emplace_back("VF_HIGHLIGHT 1");
+    if (v.mip) d.emplace_back("VF_MIP 1");
+    if (v.halfVolume) d.emplace_back("VF_VOLUME_HALF 1");
+    if (v.limit) d.emplace_back("VF_LIMIT 1");
+    if (v.countSamples) d.emplace_back("VF_COUNT_SAMPLES 1");
     return d;
 }
 
@@ -81,10 +81,16 @@ std::vector<std::string> sliceDefines(bool effects, bool halfVolume, bool colour
 
 std::vector<ShaderVariant> allShaderVariants() {
     std::vector<ShaderVariant> v;
-    for (int bits = 0; bits < 64; ++bits) {
+    for (int bits = 0; bits < 128; ++bits) {
         if ((bits & 48) && !(bits & 1)) continue;  // direct and no-highlight need effects
-        v.push_back({"fullscreen.vert.glsl", "raycast.frag.glsl",
-                     raycastDefines(bits & 1, bits & 2, bits & 4, bits & 8, bits & 16, !(bits & 32))});
+        const RaycastVariant r{.effects = (bits & 1) != 0,
+                               .direct = (bits & 16) != 0,
+                               .highlight = !(bits & 32),
+                               .mip = (bits & 2) != 0,
+                               .halfVolume = (bits & 4) != 0,
+                               .limit = (bits & 8) != 0,
+                               .countSamples = (bits & 64) != 0};
+        v.push_back({"fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(r)});
     }
     for (int bits = 0; bits < 8; ++bits) {
         v.push_back({"fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(bits & 1, bits & 2, bits & 4)});

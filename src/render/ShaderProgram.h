@@ -18,12 +18,17 @@ Result<Program> buildProgram(const std::string& vertexName, const std::string& f
 
 // The variants the renderers compile, named by their defines; the shader
 // validation test runs glslangValidator on every one of them.
-// `direct` evaluates the effects' formulas in the shader instead of reading
-// the LUTs (only with `effects`).
-// `highlight` (only with `effects`) tints by eq. 5.5; without it the
-// highlight channel is known to be 0 and the tint is left out.
-std::vector<std::string> raycastDefines(bool effects, bool mip, bool halfVolume, bool limit, bool direct = false,
-                                        bool highlight = true);
+struct RaycastVariant {
+    bool effects = false;     // read the effect LUTs (VF_EFFECTS)
+    bool direct = false;      // with effects: evaluate their formulas instead
+    bool highlight = true;    // with effects: tint by eq. 5.5; without it the
+                              // highlight channel is known to be 0
+    bool mip = false;
+    bool halfVolume = false;  // the R16F fallback volume
+    bool limit = false;       // the benchmark's fetch-only shader
+    bool countSamples = false;  // the image holds the samples per ray (tests, bench)
+};
+std::vector<std::string> raycastDefines(const RaycastVariant& variant);
 std::vector<std::string> sliceDefines(bool effects, bool halfVolume, bool colourMap = false);
 
 struct ShaderVariant {

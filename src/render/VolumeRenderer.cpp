@@ -11,32 +11,13 @@
 
 namespace volfocus::render {
 
-std::optional<CropBox> occupiedBox(const Volume& volume, const TransferFunction& tf) {
-    // rampValue(opacity, hu) > 0 exactly when hu > start (TransferFunction.cpp).
-    const double w = std::max(tf.opacity.width, 1.0);
-    const double start = w <= 1.0 ? tf.opacity.centre - 0.5 : tf.opacity.centre - 0.5 - 0.5 * (w - 1.0);
-    const glm::ivec3 n = volume.dimensions();
-    glm::ivec3 lo(n), hi(-1);
-    const auto voxels = volume.voxels();
-    std::size_t index = 0;
-    for (int k = 0; k < n.z; ++k) {
-        for (int j = 0; j < n.y; ++j) {
-            for (int i = 0; i < n.x; ++i, ++index) {
-                if (voxels[index] > start) {
-                    lo = glm::min(lo, glm::ivec3(i, j, k));
-                    hi = glm::max(hi, glm::ivec3(i, j, k));
-                }
-            }
-        }
+long long samplesPerImage(const Image& counts) {
+    long long total = 0;
+    if (counts.channels != 4) return 0;
+    for (std::size_t i = 0; i + 4 <= counts.pixels.size(); i += 4) {
+        total += counts.pixels[i] + 256LL * counts.pixels[i + 1] + 65536LL * counts.pixels[i + 2];
     }
-    if (hi.x < 0) return std::nullopt;
-    CropBox box;
-    for (int a = 0; a < 3; ++a) {
-        // A sample sees voxels i and i + 1 between texel centres i and i + 1.
-        box.min[a] = std::clamp((lo[a] - 1 + 0.5) / n[a], 0.0, 1.0);
-        box.max[a] = std::clamp((hi[a] + 1 + 0.5) / n[a], 0.0, 1.0);
-    }
-    return box;
+    return total;
 }
 
 CropBox displayedBox(const CropBox& original, const std::optional<FocusContext>& effects) {
@@ -103,13 +84,11 @@ Result<VolumeRenderer> VolumeRenderer::create() {
     return r;
 }
 
-Result<GLuint> VolumeRenderer::program(bool effects, bool mip, bool halfVolume, bool limit, bool direct,
-                                       bool highlight) {
-    const int key = (effects ? 1 : 0) | (mip ? 2 : 0) | (halfVolume ? 4 : 0) | (limit ? 8 : 0) | (direct ? 16 : 0) |
-                    (effects && highlight ? 32 : 0);
+Result<GLuint> VolumeRenderer::program(const RaycastVariant& v) {
+    const int key = (v.effects ? 1 : 0) | (v.mip ? 2 : 0) | (v.halfVolume ? 4 : 0) | (v.limit ? 8 : 0) |
+                    (v.direct ? 16 : 0) | (v.highlight ? 32 : 0) | (v.countSamples ? 64 : 0);
     if (auto it = programs_.find(key); it != programs_.end()) return it->second.id();
-    auto p = buildProgram("fullscreen.vert.glsl", "raycast.frag.glsl",
-                          raycastDefines(effects, mip, halfVolume, limit, direct, highlight));
+    auto p = buildProgram("fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(v));
     if (!p) return p.error();
     const GLuint id = p->id();
     programs_.emplace(key, std::move(*p));
@@ -177,19 +156,18 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     const bool mip = rs.mode == CompositeMode::Mip;
 
     // The visible part: the crop box, and within it what can be non-transparent.
+    const EmptySpaceMap& emptySpace = gpu.emptySpace();
+    const bool skipping = options.emptySpaceSkipping && !mip && !options.limitShader;
     CropBox visible = rs.crop;
     bool nothingVisible = false;
-    if (options.emptySpaceSkipping && !mip) {
-        if (skipVolume_ != &gpu.volume() || skipRamp_.centre != params.transfer.opacity.centre ||
-            skipRamp_.width != params.transfer.opacity.width) {
-            skipBox_ = occupiedBox(gpu.volume(), params.transfer);
-            skipVolume_ = &gpu.volume();
-            skipRamp_ = params.transfer.opacity;
-        }
-        if (!skipBox_) {
+    if (skipping) {
+        if (!emptySpace.occupiedVoxels) {
             nothingVisible = true;
         } else {
-            const CropBox shown = displayedBox(*skipBox_, params.effects);
+            const glm::dvec3 n(emptySpace.voxels);
+            const CropBox occupied{glm::dvec3(emptySpace.occupiedVoxels->first) / n,
+                                   glm::dvec3(emptySpace.occupiedVoxels->second) / n};
+            const CropBox shown = displayedBox(occupied, params.effects);
             visible.min = glm::max(visible.min, shown.min);
             visible.max = glm::min(visible.max, shown.max);
             nothingVisible = glm::any(glm::greaterThanEqual(visible.min, visible.max));
@@ -213,8 +191,13 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     // Without highlighting anywhere the tint of eq. 5.5 is the identity.
     const bool highlight = direct ? params.effects && params.effects->params.highlight.enabled
                                   : !options.effectSupportSkipping || !support.highlight.empty();
-    auto program = this->program(effects, mip, gpu.encoding() == VolumeEncoding::Half16, options.limitShader, direct,
-                                 highlight);
+    auto program = this->program({.effects = effects,
+                                  .direct = direct,
+                                  .highlight = effects && highlight,
+                                  .mip = mip,
+                                  .halfVolume = gpu.encoding() == VolumeEncoding::Half16,
+                                  .limit = options.limitShader,
+                                  .countSamples = options.countSamples});
     if (!program) return program.error();
     const GLuint p = *program;
     glUseProgram(p);
@@ -265,6 +248,17 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     setVec3(p, "uUnattenuatedMin", support.unattenuated.min);
     setVec3(p, "uUnattenuatedMax", support.unattenuated.max);
     if (direct) setDirectEffectUniforms(p, *params.effects);
+
+    glUniform1i(at(p, "uLeap"), skipping ? 1 : 0);
+    glUniform1i(at(p, "uEmptySpace"), kEmptySpaceUnit);
+    glUniform3i(at(p, "uBlocks"), emptySpace.blocks.x, emptySpace.blocks.y, emptySpace.blocks.z);
+    glUniform1f(at(p, "uBlockVoxels"), static_cast<float>(emptySpace.blockVoxels));
+    setVec3(p, "uVoxels", glm::dvec3(emptySpace.voxels));
+    const glm::mat3 speed(effects ? originalSpeedBound(gpu.effectLut()) : glm::dmat3(1.0));
+    glUniformMatrix3fv(at(p, "uLeapSpeed"), 1, GL_FALSE, glm::value_ptr(speed));
+    const bool diagonal = speed[0][1] == 0.0f && speed[0][2] == 0.0f && speed[1][0] == 0.0f &&
+                          speed[1][2] == 0.0f && speed[2][0] == 0.0f && speed[2][1] == 0.0f;
+    glUniform1i(at(p, "uLeapAhead"), diagonal ? 1 : 0);
 
     glBindVertexArray(vertexArray_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -7,6 +7,7 @@
 #include "core/Result.h"
 #include "render/GpuVolume.h"
 #include "render/RenderTarget.h"
+#include "render/ShaderProgram.h"
 
 #include <glm/vector_relational.hpp>
 
@@ -17,7 +18,8 @@ namespace volfocus::render {
 
 struct GpuRaycastOptions {
     // Clip rays to the part of the volume the transfer function can show
-    // (occupiedBox), carried through the mapping (displayedBox).
+    // (EmptySpaceMap::occupiedVoxels, carried through the mapping by
+    // displayedBox) and leap over empty blocks inside it (composite only).
     bool emptySpaceSkipping = true;
     // Benchmark only: the same rays fetching the volume and nothing else.
     bool limitShader = false;
@@ -27,6 +29,9 @@ struct GpuRaycastOptions {
     // Skip the LUT fetches of samples where the LUTs read the identity
     // (effectSupport); off only to measure what the fetches cost.
     bool effectSupportSkipping = true;
+    // Tests and benchmark: each pixel holds the number of samples its ray
+    // took, r + 256 g + 65536 b of the 8-bit image (samplesPerRay).
+    bool countSamples = false;
 };
 
 // A box in displayed texture coordinates; min > max on an axis: empty.
@@ -56,16 +61,14 @@ struct EffectSupport {
 
 EffectSupport effectSupport(const EffectLut& lut);
 
-// The texture box outside which every sample is transparent under `tf`:
-// voxels whose HU the opacity ramp maps to 0 cannot contribute, and a
-// trilinear sample only sees the voxels of its cell. Empty when nothing is
-// visible.
-std::optional<CropBox> occupiedBox(const Volume& volume, const TransferFunction& tf);
-
 // Where in displayed coordinates an original box can appear: per axis the
 // displayed point x' samples between x' and inverseMap(x') (the lens mask
 // blends the two), so the box grows to its forward image.
 CropBox displayedBox(const CropBox& original, const std::optional<FocusContext>& effects);
+
+// The total of the samples that the rays of an image rendered with
+// GpuRaycastOptions::countSamples took (r + 256 g + 65536 b per pixel).
+long long samplesPerImage(const Image& counts);
 
 class VolumeRenderer {
 public:
@@ -77,14 +80,10 @@ public:
 
 private:
     VolumeRenderer() = default;
-    Result<GLuint> program(bool effects, bool mip, bool halfVolume, bool limit, bool direct, bool highlight);
+    Result<GLuint> program(const RaycastVariant& variant);
 
     VertexArray vertexArray_;
     std::map<int, Program> programs_;
-    // occupiedBox scans the whole volume; it is kept per opacity ramp.
-    const Volume* skipVolume_ = nullptr;
-    WindowRamp skipRamp_{};
-    std::optional<CropBox> skipBox_;
 };
 
 } // namespace volfocus::render

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -281,26 +282,57 @@ TEST(VolumeOptionsGLTest, RefiningOpaqueSegmentsBringsACoarseStepCloserToTheFine
     EXPECT_LT(rmse[1], 0.7 * rmse[0]) << "refinement must find the skull's surface closer to where it is";
 }
 
-TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelByMoreThanOneLevel) {
+// Skipping clips rays to the blocks that can show anything and leaps over
+// empty blocks inside them; it must change no pixel by more than one level
+// (it takes exactly the samples that matter, so it changes none) and must
+// really take fewer samples, for every kind of ray: unmapped, through each
+// mapping (the volume lens moves original points across axes), cropped.
+TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelAndTakesFewerSamples) {
     const CtaPhantom& p = phantom();
-    for (const auto& [name, setup] : {std::pair<const char*, SceneEdit>{"plain", [](SceneSetup&) {}},
-                                      std::pair<const char*, SceneEdit>{"all effects", kAllEffects}}) {
+    const std::pair<const char*, SceneEdit> scenes[] = {
+        {"plain", [](SceneSetup&) {}},
+        {"orthographic", [](SceneSetup& s) { s.params.camera.projection = Projection::Orthographic; }},
+        {"crop box",
+         [](SceneSetup& s) {
+             s.params.raycast.crop.min = {0.2, 0.0, 0.3};
+             s.params.raycast.crop.max = {0.7, 0.6, 1.0};
+         }},
+        {"bifocal", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Bifocal; }},
+        {"fisheye", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Fisheye; }},
+        {"volume lens", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::VolumeLens; }},
+        {"all effects", kAllEffects},
+    };
+    for (const auto& [name, setup] : scenes) {
         auto params = makeParams(p.volume, p.defaultFocus, setup);
         ASSERT_TRUE(params.ok());
-        // A transfer function that leaves the scalp transparent, so there is space to skip.
-        params->transfer.opacity = {900.0, 400.0};
         auto skipped = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = true});
         auto full = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = false});
         ASSERT_TRUE(skipped.ok() && full.ok());
         auto e = compareImages(render::toRgbaImage(*skipped), render::toRgbaImage(*full));
         ASSERT_TRUE(e.ok());
         EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9) << name;
+        auto skippedCount = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = true, .countSamples = true});
+        auto fullCount = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = false, .countSamples = true});
+        ASSERT_TRUE(skippedCount.ok() && fullCount.ok());
+        const long long taken = samplesPerImage(*skippedCount);
+        const long long all = samplesPerImage(*fullCount);
+        std::cout << name << ": " << taken << " of " << all << " samples, largest change " << e->maxAbs * 255.0
+                  << "/255\n";
+        EXPECT_GT(taken, 0) << name;
+        EXPECT_LT(double(taken), 0.8 * double(all)) << name << ": the brain and the air around the head are empty";
     }
-    auto box = occupiedBox(p.volume, {{400.0, 1000.0}, {900.0, 400.0}});
-    ASSERT_TRUE(box.has_value());
-    EXPECT_GT(box->min.x, 0.0);
-    EXPECT_LT(box->max.x, 1.0);
-    EXPECT_FALSE(occupiedBox(p.volume, {{400.0, 1000.0}, {30000.0, 10.0}}).has_value());
+}
+
+TEST(VolumeOptionsGLTest, ATransferFunctionThatShowsNothingDrawsBlackWithoutSampling) {
+    const CtaPhantom& p = phantom();
+    auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) { s.params.transfer.opacity = {30000.0, 10.0}; });
+    ASSERT_TRUE(params.ok());
+    auto counts = renderGpu(p.volume, *params, {}, {.countSamples = true});
+    ASSERT_TRUE(counts.ok());
+    EXPECT_EQ(samplesPerImage(*counts), 0);
+    auto image = renderGpu(p.volume, *params);
+    ASSERT_TRUE(image.ok());
+    EXPECT_TRUE(std::all_of(image->pixels.begin(), image->pixels.end(), [](std::uint8_t v) { return v == 0; }));
 }
 
 // Samples where the LUTs hold the identity skip their fetches
