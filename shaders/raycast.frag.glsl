@@ -12,6 +12,10 @@
 // VF_COUNT_SAMPLES writes the number of samples each ray took instead of
 // its colour (r + 256 g + 65536 b, for tests and the benchmark).
 //
+// Textures are read with textureLod at level 0: none has mipmaps, and
+// llvmpipe then skips the derivatives that texture() computes per fetch
+// (5 % of the plain renderer's time).
+//
 // Everything that addresses a texture or accumulates is highp: mediump is
 // fp16 on embedded GPUs, 1/1024 of a 512-voxel axis is half a voxel.
 precision highp float;
@@ -103,9 +107,9 @@ float lutCoordinate(float x, float n) {
 
 float huAt(vec3 t) {
 #ifdef VF_VOLUME_HALF
-    return texture(uVolume, t).r;  // R16F holds HU itself
+    return textureLod(uVolume, t, 0.0).r;  // R16F holds HU itself
 #else
-    return texture(uVolume, t).r * 32767.0;
+    return textureLod(uVolume, t, 0.0).r * 32767.0;
 #endif
 }
 
@@ -229,9 +233,9 @@ Effect effectAt(vec3 x, float s) {
         return Effect(clamp(x, 0.0, 1.0), 1.0, 0.0);
     }
     // 6.8 steps 1-6.
-    vec4 ex = texture(uEffectX, vec2(lutCoordinate(x.x, uEffectLutSize), 0.5)) * uEffectScale[0] + uEffectBias[0];
-    vec4 ey = texture(uEffectY, vec2(lutCoordinate(x.y, uEffectLutSize), 0.5)) * uEffectScale[1] + uEffectBias[1];
-    vec4 ez = texture(uEffectZ, vec2(lutCoordinate(x.z, uEffectLutSize), 0.5)) * uEffectScale[2] + uEffectBias[2];
+    vec4 ex = textureLod(uEffectX, vec2(lutCoordinate(x.x, uEffectLutSize), 0.5), 0.0) * uEffectScale[0] + uEffectBias[0];
+    vec4 ey = textureLod(uEffectY, vec2(lutCoordinate(x.y, uEffectLutSize), 0.5), 0.0) * uEffectScale[1] + uEffectBias[1];
+    vec4 ez = textureLod(uEffectZ, vec2(lutCoordinate(x.z, uEffectLutSize), 0.5), 0.0) * uEffectScale[2] + uEffectBias[2];
     vec3 disp = vec3(ex.r * ey.g * ez.g, ey.r * ex.g * ez.g, ez.r * ex.g * ey.g);
     vec2 attenuationHighlight = ex.ba * ey.ba * ez.ba;
     return Effect(clamp(x - disp, 0.0, 1.0), attenuationHighlight.x, attenuationHighlight.y);
@@ -242,7 +246,7 @@ Effect effectAt(vec3 x, float s) {
 
 vec4 classify(float hu) {
     float u = clamp(hu * uHuToLut.x + uHuToLut.y, 0.0, 1.0);
-    return texture(uColourLut, vec2(lutCoordinate(u, uColourLutSize), 0.5));
+    return textureLod(uColourLut, vec2(lutCoordinate(u, uColourLutSize), 0.5), 0.0);
 }
 
 // core/ReferenceRenderer.h, rayStartJitter: interleaved gradient noise in
@@ -352,7 +356,6 @@ void main() {
     // The current full step ends at grid unit nFull; n >= nFull starts one.
     int nFull = n;
     float sFull = s;
-    Effect eFull = e0;
     ivec3 checkedBlock = ivec3(-1);
     int n1 = n;
     float sEnd = s;
@@ -369,13 +372,22 @@ void main() {
 #ifdef VF_COUNT_SAMPLES
     int samples = 0;
 #endif
+    // An iteration that is not refining reads the effects at one point, sq,
+    // from one call site: llvmpipe runs every branch that any of its SIMD
+    // lanes takes, so lanes wanting the effects at points of different roles
+    // still cost one evaluation. The roles: 0 the end of a segment, 1 the end
+    // of a full step (its level; the step is sampled at once when it is one
+    // segment), 2 where a leap lands.
     for (int i = 0; i < 65536 * 17; ++i) {
         bool refining = piece >= 0;
         if (!refining) {
+            float sq = s;
+            int role = 0;
             if (s >= sExit) break;
             if (n >= nFull) {
+                role = 1;
                 if (uLeap) {
-                    // Once per block the ray enters at a full step's start.
+                    // Once per block the ray is in at a full step's start.
                     vec3 p = e0.original * uVoxels;
                     ivec3 b = clamp(ivec3(p / uBlockVoxels), ivec3(0), uBlocks - 1);
                     if (b != checkedBlock) {
@@ -384,32 +396,46 @@ void main() {
                         if (dist > 0.0) {
                             vec3 lo = (vec3(b) - (dist - 1.0)) * uBlockVoxels;
                             vec3 hi = (vec3(b) + dist) * uBlockVoxels;
-                            vec3 both = min(p - lo, hi - p);
-                            vec3 room = uLeapAhead ? mix(p - lo, hi - p, step(0.0, d)) : both;
+                            vec3 room = uLeapAhead ? mix(p - lo, hi - p, step(0.0, d)) : min(p - lo, hi - p);
                             // Half a voxel for the LUT's 8-bit filter weights
                             // and float rounding.
                             vec3 reach = max(room - 0.5, 0.0) / max((uLeapSpeed * abs(d)) * uVoxels, 1e-9);
                             float safe = min(min(reach.x, reach.y), min(reach.z, sExit - s + uStepMm));
                             int nLand = int(floor((s + safe - sGrid) / uStepMm)) * uGridUnits;
                             if (nLand > n) {
+                                role = 2;
                                 n = nLand;
                                 s = min(sGrid + float(n) * unitLength, sExit);
-                                e0 = effectAt(o + d * s, s);
-                                continue;
+                                sq = s;
                             }
                         }
                     }
                 }
-                nFull = (n & ~(uGridUnits - 1)) + uGridUnits;
-                sFull = min(sGrid + float(nFull) * unitLength, sExit);
-                eFull = effectAt(o + d * sFull, sFull);
+                if (role == 1) {
+                    nFull = (n & ~(uGridUnits - 1)) + uGridUnits;
+                    sFull = min(sGrid + float(nFull) * unitLength, sExit);
+                    sq = sFull;
+                }
+            } else {
+                // (n / units + 1) * units with units a power of two and n >= 0.
+                n1 = min((n & ~(units - 1)) + units, nFull);
+                sEnd = min(sGrid + float(n1) * unitLength, sExit);
+                sq = sEnd;
+            }
+            Effect eq = effectAt(o + d * sq, sq);
+            if (role == 2) {
+                e0 = eq;
+                continue;
+            }
+            if (role == 1) {
 #if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
                 if (uAdaptiveStep) {
                     // A full step whose original chord is stretched (squeezed
                     // context) is cut into 2^ceil(log2 stretch) segments;
                     // coarseness = uGridUnits / units, kept in float (exact
                     // powers of two): llvmpipe has no vector integer division.
-                    float stretch = length(uTextureToMm * (eFull.original - e0.original)) / max(sFull - s, 1e-6);
+                    len = length(uTextureToMm * (eq.original - e0.original));
+                    float stretch = len / max(sFull - s, 1e-6);
                     units = uGridUnits;
                     float coarseness = 1.0;
                     for (int k = 0; k < 8; ++k) {
@@ -420,19 +446,16 @@ void main() {
                     }
                 }
 #endif
-            }
-            // (n / units + 1) * units with units a power of two and n >= 0.
-            n1 = min((n & ~(units - 1)) + units, nFull);
-            if (n1 == nFull) {
+                n1 = min((n & ~(units - 1)) + units, nFull);
+                // Cut into segments: the next iteration reads the first end.
+                if (n1 != nFull) continue;
                 sEnd = sFull;
-                e1 = eFull;
-            } else {
-                sEnd = min(sGrid + float(n1) * unitLength, sExit);
-                e1 = effectAt(o + d * sEnd, sEnd);
             }
+            e1 = eq;
             hd = sEnd - s;
 #if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
-            len = length(uTextureToMm * (e1.original - e0.original));
+            // A full step in one segment has its chord from its level.
+            if (role == 0 || !uAdaptiveStep) len = length(uTextureToMm * (e1.original - e0.original));
 #else
             // Without a mapping the original chord is the ray's own.
             len = hd;

@@ -83,6 +83,7 @@ struct Row {
     double rmse = kNaN, maxAbs = kNaN, psnr = kNaN;
     double structureRmse = kNaN;
     double mappingVoxels = kNaN;
+    double samplesPerPixel = kNaN;  // of the first frame (GpuRaycastOptions::countSamples)
 };
 
 struct Config {
@@ -92,6 +93,7 @@ struct Config {
     bool mip = false;
     double step = 0.5;
     bool skipping = true;
+    bool leaping = true;   // GpuRaycastOptions::blockLeaping
     bool adaptive = true;
     bool limit = false;
     LutFormat lutFormat = kDefaultEffectLutFormat;
@@ -207,6 +209,17 @@ int main(int argc, char** argv) {
         Config c{Switches, "no empty space skipping"};
         c.skipping = false;
         configs.push_back(c);
+        c = {Switches, "occupied box only, no leaps inside it"};
+        c.leaping = false;
+        configs.push_back(c);
+        c = {Switches, "plain, no empty space skipping"};
+        c.effects = false;
+        c.skipping = false;
+        configs.push_back(c);
+        c = {Switches, "plain, occupied box only"};
+        c.effects = false;
+        c.leaping = false;
+        configs.push_back(c);
         c = {Switches, "no adaptive step"};
         c.adaptive = false;
         configs.push_back(c);
@@ -261,16 +274,18 @@ int main(int argc, char** argv) {
     // Written after every case and size, so a long run leaves what it has.
     auto writeReport = [&] {
         std::ofstream csv(std::filesystem::path(outDir) / "results.csv");
-        csv << "case,size,group,config,median_ms,median_cpu_ms,rmse,max_abs,psnr_db,structure_rmse,mapping_error_voxels\n";
+        csv << "case,size,group,config,median_ms,median_cpu_ms,rmse,max_abs,psnr_db,structure_rmse,mapping_error_voxels,samples_per_pixel\n";
         std::ostringstream table;
-        table << "| case | size | group | configuration | median ms | CPU ms | RMSE | max | PSNR dB | structure RMSE | mapping error (voxels) |\n"
-              << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+        table << "| case | size | group | configuration | median ms | CPU ms | RMSE | max | PSNR dB | structure RMSE | mapping error (voxels) | samples per pixel |\n"
+              << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const Row& r : rows) {
             csv << r.caseName << "," << r.size << ",\"" << kGroupNames[r.group] << "\",\"" << r.config << "\"," << r.ms << "," << r.cpuMs << ","
-                << r.rmse << "," << r.maxAbs << "," << r.psnr << "," << r.structureRmse << "," << r.mappingVoxels << "\n";
+                << r.rmse << "," << r.maxAbs << "," << r.psnr << "," << r.structureRmse << "," << r.mappingVoxels << ","
+                << r.samplesPerPixel << "\n";
             table << "| " << r.caseName << " | " << r.size << " | " << kGroupNames[r.group] << " | " << r.config << " | "
                   << fixed(r.ms, 1) << " | " << fixed(r.cpuMs, 1) << " | " << fixed(r.rmse, 4) << " | " << fixed(r.maxAbs, 3) << " | " << fixed(r.psnr, 1)
-                  << " | " << fixed(r.structureRmse, 4) << " | " << fixed(r.mappingVoxels, 3) << " |\n";
+                  << " | " << fixed(r.structureRmse, 4) << " | " << fixed(r.mappingVoxels, 3) << " | "
+                  << fixed(r.samplesPerPixel, 1) << " |\n";
         }
         std::ofstream md(std::filesystem::path(outDir) / "report.md");
         md << "# Renderer: speed against error\n\n"
@@ -364,17 +379,19 @@ int main(int argc, char** argv) {
                 smallTargets.push_back(
                     orFail(RenderTarget::create(std::max(1, width / c.divisor), std::max(1, height / c.divisor))));
             }
-            auto draw = [&](std::size_t index, int frame) {
+            auto draw = [&](std::size_t index, int frame, bool countSamples = false) {
                 const Config& c = configs[index];
                 orFail(gpu.setEffectLutFormat(c.lutFormat, c.lutSize));
                 GpuRaycastOptions options;
                 options.emptySpaceSkipping = c.skipping;
+                options.blockLeaping = c.leaping;
                 options.limitShader = c.limit;
                 options.directEffects = c.direct;
                 options.effectSupportSkipping = c.supportSkipping;
+                options.countSamples = countSamples;
                 const RenderTarget& into = c.divisor > 1 ? smallTargets[index] : target;
                 orFail(vr.render(gpu, paramsFor(c, frame), into, options));
-                if (c.divisor > 1) orFail(smallTargets[index].blitTo(target));
+                if (c.divisor > 1 && !countSamples) orFail(smallTargets[index].blitTo(target));
                 glFinish();
             };
             std::vector<std::vector<double>> times(configs.size());
@@ -394,6 +411,12 @@ int main(int argc, char** argv) {
                     const VolumeRenderParams p0 = paramsFor(c, 0);
                     const EffectLut lut = orFail(buildEffectLut(*p0.effects, c.lutSize, c.lutFormat));
                     row.mappingVoxels = mappingErrorVoxels(*p0.effects, lut, g.dimensions);
+                }
+                if (!c.limit) {
+                    draw(i, 0, true);
+                    const RenderTarget& counted = c.divisor > 1 ? smallTargets[i] : target;
+                    row.samplesPerPixel = static_cast<double>(samplesPerImage(orFail(counted.read()))) /
+                                          (static_cast<double>(counted.width()) * counted.height());
                 }
                 firstFrames.emplace(format("{}/{}", static_cast<int>(c.group), c.name), std::move(first));
                 rows.push_back(row);
@@ -434,7 +457,6 @@ int main(int argc, char** argv) {
             const Row* plain = find(PlainStep, "step 0.5");
             const Row* full = find(EffectsStep, "step 0.5");
             const Row* interactive = find(Interaction, "1/2 pixels, step 1");
-            const Row* noSkip = find(Switches, "no empty space skipping");
             const Row* limit = find(Limit, "limit, step 0.5");
             const Row* neutralRow = find(Neutral, "step 0.5");
             summary << "### " << caseTitle << " (" << g.dimensions.x << " x " << g.dimensions.y << " x "
@@ -470,14 +492,25 @@ int main(int argc, char** argv) {
                 summary << "| full quality (step 0.5, all effects) PSNR | " << fixed(full->psnr, 1) << " dB | >= 40 dB "
                         << (full->psnr >= 40.0 ? "(met)" : "(not met)") << " |\n";
             }
-            if (full && noSkip) {
-                const ImageError skipChange = orFail(compareImages(toRgbaImage(frameOf(EffectsStep, "step 0.5")),
-                                                                   toRgbaImage(frameOf(Switches, "no empty space skipping"))));
-                summary << "| empty space skipping: time with / without | " << fixed(full->ms / noSkip->ms, 2)
-                        << ", largest pixel change " << fixed(skipChange.maxAbs * 255.0, 1) << "/255 | pays for itself, <= 1/255 "
-                        << (full->ms < noSkip->ms && skipChange.maxAbs <= 1.0 / 255.0 + 1e-9 ? "(met)" : "(not met)")
+            // Empty space skipping, CPU time against the same renderer without it.
+            auto skippingLine = [&](const char* what, Group withGroup, const Row* with, const char* boxName,
+                                    const char* offName) {
+                const Row* box = find(Switches, boxName);
+                const Row* off = find(Switches, offName);
+                if (!with || !off) return;
+                const ImageError change = orFail(compareImages(toRgbaImage(frameOf(withGroup, "step 0.5")),
+                                                               toRgbaImage(frameOf(Switches, offName))));
+                summary << "| empty space skipping, " << what << ": CPU time with / without (occupied box only) | "
+                        << fixed(with->cpuMs / off->cpuMs, 2) << " (" << (box ? fixed(box->cpuMs / off->cpuMs, 2) : "-")
+                        << "), samples per pixel " << fixed(off->samplesPerPixel, 1) << " -> "
+                        << fixed(with->samplesPerPixel, 1) << ", largest pixel change " << fixed(change.maxAbs * 255.0, 1)
+                        << "/255 | pays for itself, <= 1/255 "
+                        << (with->cpuMs < off->cpuMs && change.maxAbs <= 1.0 / 255.0 + 1e-9 ? "(met)" : "(not met)")
                         << " |\n";
-            }
+            };
+            skippingLine("plain, step 0.5", PlainStep, plain, "plain, occupied box only", "plain, no empty space skipping");
+            skippingLine("all effects, step 0.5", EffectsStep, full, "occupied box only, no leaps inside it",
+                         "no empty space skipping");
             if (full && limit) {
                 summary << "| full quality against the limit shader | " << fixed(full->ms / limit->ms, 2)
                         << "x the time of fetching the volume only | - |\n";

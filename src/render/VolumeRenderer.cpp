@@ -249,7 +249,7 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     setVec3(p, "uUnattenuatedMax", support.unattenuated.max);
     if (direct) setDirectEffectUniforms(p, *params.effects);
 
-    glUniform1i(at(p, "uLeap"), skipping ? 1 : 0);
+    glUniform1i(at(p, "uLeap"), skipping && options.blockLeaping ? 1 : 0);
     glUniform1i(at(p, "uEmptySpace"), kEmptySpaceUnit);
     glUniform3i(at(p, "uBlocks"), emptySpace.blocks.x, emptySpace.blocks.y, emptySpace.blocks.z);
     glUniform1f(at(p, "uBlockVoxels"), static_cast<float>(emptySpace.blockVoxels));

@@ -21,6 +21,8 @@ struct GpuRaycastOptions {
     // (EmptySpaceMap::occupiedVoxels, carried through the mapping by
     // displayedBox) and leap over empty blocks inside it (composite only).
     bool emptySpaceSkipping = true;
+    // Off (benchmark only): the clip to the occupied box without the leaps.
+    bool blockLeaping = true;
     // Benchmark only: the same rays fetching the volume and nothing else.
     bool limitShader = false;
     // Evaluate the effects' formulas per sample instead of reading the LUTs
