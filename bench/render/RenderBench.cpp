@@ -8,6 +8,7 @@
 
 #include "core/CtaPhantom.h"
 #include "core/EffectLut.h"
+#include "core/EmptySpaceMap.h"
 #include "core/Format.h"
 #include "core/ReferenceRenderer.h"
 #include "io/CaseLibrary.h"
@@ -323,6 +324,25 @@ int main(int argc, char** argv) {
         const std::string caseTitle = phantomCase ? caseName + " phantom" : "case " + shortName;
         const VolumeGeometry& g = volume.geometry();
         GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
+        // What the empty space map costs: its block ranges once per case (at
+        // GpuVolume::create), its distances at every transfer function change.
+        {
+            std::vector<double> rangesMs, distancesMs;
+            BlockRanges ranges;
+            for (int i = 0; i < 5; ++i) {
+                const auto t0 = std::chrono::steady_clock::now();
+                ranges = computeBlockRanges(volume);
+                const auto t1 = std::chrono::steady_clock::now();
+                const EmptySpaceMap map = buildEmptySpaceMap(ranges, 150.0 + 10.0 * i);
+                const auto t2 = std::chrono::steady_clock::now();
+                rangesMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+                distancesMs.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+            }
+            summary << "Empty space map of " << caseTitle << ": " << ranges.blocks.x << " x " << ranges.blocks.y << " x "
+                    << ranges.blocks.z << " blocks of " << ranges.blockVoxels << "^3 voxels; block ranges "
+                    << fixed(median(rangesMs), 1) << " ms once per case, distances " << fixed(median(distancesMs), 1)
+                    << " ms per transfer function change (medians of 5).\n\n";
+        }
         VolumeRenderer vr = orFail(VolumeRenderer::create());
         for (const std::string& size : split(sizes, ',')) {
             const auto x = size.find('x');

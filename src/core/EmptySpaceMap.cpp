@@ -20,15 +20,22 @@ int firstBlockHolding(int v, int blockVoxels) { return std::max(0, (v + blockVox
 int lastBlockHolding(int v, int blockVoxels, int blocks) { return std::min(blocks - 1, (v + 1) / blockVoxels); }
 
 // One pass of the separable Chebyshev distance transform along a line of
-// `count` values `stride` apart: d(i) = min_j max(|i - j|, d(j)).
+// `count` values `stride` apart: d(i) = min_j max(|i - j|, d(j)). The search
+// runs outward from i and stops once |i - j| reaches the best so far, so a
+// pass costs the line's length times the distances in it.
 void chebyshevPass(std::uint16_t* line, int count, std::size_t stride, std::vector<std::uint16_t>& scratch) {
     scratch.resize(static_cast<std::size_t>(count));
-    for (int i = 0; i < count; ++i) scratch[static_cast<std::size_t>(i)] = line[static_cast<std::size_t>(i) * stride];
+    std::uint16_t lowest = std::numeric_limits<std::uint16_t>::max();
     for (int i = 0; i < count; ++i) {
-        int best = std::numeric_limits<std::uint16_t>::max();
-        for (int j = 0; j < count; ++j) {
-            const int gap = i > j ? i - j : j - i;
-            best = std::min(best, std::max(gap, static_cast<int>(scratch[static_cast<std::size_t>(j)])));
+        scratch[static_cast<std::size_t>(i)] = line[static_cast<std::size_t>(i) * stride];
+        lowest = std::min(lowest, scratch[static_cast<std::size_t>(i)]);
+    }
+    if (lowest == std::numeric_limits<std::uint16_t>::max()) return;  // nothing visible on this line
+    for (int i = 0; i < count; ++i) {
+        int best = scratch[static_cast<std::size_t>(i)];
+        for (int r = 1; r < best && (i - r >= 0 || i + r < count); ++r) {
+            if (i - r >= 0) best = std::min(best, std::max(r, int(scratch[static_cast<std::size_t>(i - r)])));
+            if (i + r < count) best = std::min(best, std::max(r, int(scratch[static_cast<std::size_t>(i + r)])));
         }
         line[static_cast<std::size_t>(i) * stride] = static_cast<std::uint16_t>(best);
     }

@@ -21,10 +21,10 @@
 
 namespace volfocus {
 
-// 8 voxels: on a 512 x 512 x 183 case 64 x 64 x 23 blocks (94 k bytes of
-// distances); smaller blocks find more empty space around thin vessels, but
-// each check then leaps less far.
-inline constexpr int kEmptySpaceBlockVoxels = 8;
+// 4 voxels (bench/render: on the small phantom 7.8 samples per pixel
+// against 10.9 with 8 and 6.0 with 2, 0.78x and 0.75x the time of 8): a
+// 512 x 512 x 183 case has 128 x 128 x 46 blocks, 750 k bytes of distances.
+inline constexpr int kEmptySpaceBlockVoxels = 4;
 
 struct BlockRanges {
     int blockVoxels = kEmptySpaceBlockVoxels;

@@ -37,6 +37,7 @@ const SpotCase kSpotCases[] = {
     {"spots on the corners", {37, 29, 19}, {{0, 0, 0}, {36, 28, 18}}},
     {"spot on a block border", {24, 24, 24}, {{8, 15, 16}}},
     {"one slice", {33, 21, 1}, {{5, 5, 0}}},
+    {"scattered spots", {61, 47, 33}, {{3, 40, 2}, {30, 5, 30}, {60, 46, 0}, {17, 17, 17}, {45, 30, 9}, {8, 2, 25}}},
 };
 
 TEST(EmptySpaceMapTest, BlockRangesHoldEveryVoxelATrilinearSampleInTheBlockReads) {
