@@ -492,13 +492,14 @@ Result<void> Kiosk::renderPanes() {
     {
         std::istringstream lines(sceneKey);
         for (std::string line; std::getline(lines, line);)
+            // The crop box is the effects' domain, so it moves the slices' mapping.
             if (line.rfind("camera ", 0) != 0 && line.rfind("attenuation ", 0) != 0 && line.rfind("render ", 0) != 0 &&
-                line.rfind("crop ", 0) != 0)
+                (line.rfind("crop ", 0) != 0 || anyEffect(scene)))
                 sliceKey += line + "\n";
     }
     std::optional<FocusContext> effects;
     if (anyEffect(scene)) {
-        auto fc = render::focusContextForCamera(scene.geometry, scene.focus, scene.effects, scene.camera);
+        auto fc = render::focusContextForCamera(scene.geometry, scene.focus, scene.effects, scene.camera, scene.crop);
         if (!fc) return fc.error();
         effects = fc.value();
     }

@@ -52,6 +52,10 @@ uniform int uRefinePieces;      // 1 to 16         // kAdaptiveSubdivision: segm
 uniform vec2 uHuToLut;          // lut coordinate = hu * x + y
 uniform float uColourLutSize;
 uniform float uEffectLutSize;
+// core/FocusContext.h: the effects' [0,1] spans the crop box (domain), so
+// LUTs are read at (x - uEffectMin) / uEffectSize and offsets scale back.
+uniform vec3 uEffectMin;
+uniform vec3 uEffectSize;
 uniform vec4 uEffectScale[3];   // range scaling of 8-bit LUTs; 1 and 0 otherwise
 uniform vec4 uEffectBias[3];
 uniform vec3 uHighlightColour;
@@ -221,24 +225,27 @@ bool inSpan(float s, vec2 span) {
 
 Effect effectAt(vec3 x, float s) {
 #if defined(VF_EFFECTS_DIRECT)
-    vec2 mx = offsetAndMask(0, x.x);
-    vec2 my = offsetAndMask(1, x.y);
-    vec2 mz = offsetAndMask(2, x.z);
+    vec3 xd = (x - uEffectMin) / uEffectSize;
+    vec2 mx = offsetAndMask(0, xd.x);
+    vec2 my = offsetAndMask(1, xd.y);
+    vec2 mz = offsetAndMask(2, xd.z);
     vec3 disp = vec3(mx.x * my.y * mz.y, my.x * mx.y * mz.y, mz.x * mx.y * my.y);
-    float attenuation = axisAttenuation(0, x.x) * axisAttenuation(1, x.y) * axisAttenuation(2, x.z);
-    float highlight = axisHighlight(0, x.x) * axisHighlight(1, x.y) * axisHighlight(2, x.z);
-    return Effect(clamp(x - disp, 0.0, 1.0), attenuation, highlight);
+    float attenuation = axisAttenuation(0, xd.x) * axisAttenuation(1, xd.y) * axisAttenuation(2, xd.z);
+    float highlight = axisHighlight(0, xd.x) * axisHighlight(1, xd.y) * axisHighlight(2, xd.z);
+    return Effect(clamp(x - disp * uEffectSize, uEffectMin, uEffectMin + uEffectSize), attenuation, highlight);
 #elif defined(VF_EFFECTS)
     if (!inSpan(s, gMappingSpan) && !inSpan(s, gHighlightSpan) && inSpan(s, gUnattenuatedSpan)) {
         return Effect(clamp(x, 0.0, 1.0), 1.0, 0.0);
     }
     // 6.8 steps 1-6.
-    vec4 ex = textureLod(uEffectX, vec2(lutCoordinate(x.x, uEffectLutSize), 0.5), 0.0) * uEffectScale[0] + uEffectBias[0];
-    vec4 ey = textureLod(uEffectY, vec2(lutCoordinate(x.y, uEffectLutSize), 0.5), 0.0) * uEffectScale[1] + uEffectBias[1];
-    vec4 ez = textureLod(uEffectZ, vec2(lutCoordinate(x.z, uEffectLutSize), 0.5), 0.0) * uEffectScale[2] + uEffectBias[2];
+    vec3 xd = (x - uEffectMin) / uEffectSize;
+    vec4 ex = textureLod(uEffectX, vec2(lutCoordinate(xd.x, uEffectLutSize), 0.5), 0.0) * uEffectScale[0] + uEffectBias[0];
+    vec4 ey = textureLod(uEffectY, vec2(lutCoordinate(xd.y, uEffectLutSize), 0.5), 0.0) * uEffectScale[1] + uEffectBias[1];
+    vec4 ez = textureLod(uEffectZ, vec2(lutCoordinate(xd.z, uEffectLutSize), 0.5), 0.0) * uEffectScale[2] + uEffectBias[2];
     vec3 disp = vec3(ex.r * ey.g * ez.g, ey.r * ex.g * ez.g, ez.r * ex.g * ey.g);
     vec2 attenuationHighlight = ex.ba * ey.ba * ez.ba;
-    return Effect(clamp(x - disp, 0.0, 1.0), attenuationHighlight.x, attenuationHighlight.y);
+    return Effect(clamp(x - disp * uEffectSize, uEffectMin, uEffectMin + uEffectSize), attenuationHighlight.x,
+                  attenuationHighlight.y);
 #else
     return Effect(x, 1.0, 0.0);
 #endif

@@ -26,6 +26,8 @@ uniform mat4 uLpsToTexture;
 uniform vec2 uHuToLut;
 uniform float uColourLutSize;
 uniform float uEffectLutSize;
+uniform vec3 uEffectMin;   // the effects' domain (raycast.frag.glsl)
+uniform vec3 uEffectSize;
 uniform vec4 uEffectScale[3];
 uniform vec4 uEffectBias[3];
 uniform vec3 uHighlightColour;
@@ -59,12 +61,16 @@ void main() {
     vec3 original = x;
     float amount = 0.0;
 #ifdef VF_EFFECTS
-    vec4 ex = texture(uEffectX, vec2(lutCoordinate(x.x, uEffectLutSize), 0.5)) * uEffectScale[0] + uEffectBias[0];
-    vec4 ey = texture(uEffectY, vec2(lutCoordinate(x.y, uEffectLutSize), 0.5)) * uEffectScale[1] + uEffectBias[1];
-    vec4 ez = texture(uEffectZ, vec2(lutCoordinate(x.z, uEffectLutSize), 0.5)) * uEffectScale[2] + uEffectBias[2];
-    vec3 disp = vec3(ex.r * ey.g * ez.g, ey.r * ex.g * ez.g, ez.r * ex.g * ey.g);
-    original = clamp(x - disp, 0.0, 1.0);
-    amount = clamp(ex.a * ey.a * ez.a, 0.0, 1.0);
+    // Outside the effects' domain (the crop box) the effects are the identity.
+    vec3 xd = (x - uEffectMin) / uEffectSize;
+    if (all(greaterThanEqual(xd, vec3(0.0))) && all(lessThanEqual(xd, vec3(1.0)))) {
+        vec4 ex = texture(uEffectX, vec2(lutCoordinate(xd.x, uEffectLutSize), 0.5)) * uEffectScale[0] + uEffectBias[0];
+        vec4 ey = texture(uEffectY, vec2(lutCoordinate(xd.y, uEffectLutSize), 0.5)) * uEffectScale[1] + uEffectBias[1];
+        vec4 ez = texture(uEffectZ, vec2(lutCoordinate(xd.z, uEffectLutSize), 0.5)) * uEffectScale[2] + uEffectBias[2];
+        vec3 disp = vec3(ex.r * ey.g * ez.g, ey.r * ex.g * ez.g, ez.r * ex.g * ey.g);
+        original = clamp(x - disp * uEffectSize, uEffectMin, uEffectMin + uEffectSize);
+        amount = clamp(ex.a * ey.a * ez.a, 0.0, 1.0);
+    }
 #endif
     float u = clamp(huAt(original) * uHuToLut.x + uHuToLut.y, 0.0, 1.0);
     vec3 colour = vec3(texture(uColourLut, vec2(lutCoordinate(u, uColourLutSize), 0.5)).r);

@@ -23,13 +23,23 @@ Result<void> setGaze(FocusContext& context, glm::dvec3 focusToViewerMm) {
 }
 
 Result<FocusContext> makeFocusContext(const FocusContextParams& params, const NormalizedFocus& focus,
-                                      glm::dvec3 focusToViewerMm) {
+                                      glm::dvec3 focusToViewerMm, const CropBox& domain) {
     if (auto v = validateAttenuationParams(params.attenuation); !v) return v.error();
     if (auto v = validateHighlightParams(params.highlight); !v) return v.error();
+    for (int a = 0; a < 3; ++a) {
+        if (!(domain.min[a] >= 0.0 && domain.max[a] <= 1.0 && domain.min[a] < domain.max[a])) {
+            return Error{format("The effects' domain runs from {} to {} along axis {}; it needs 0 <= min < max <= 1.",
+                                domain.min[a], domain.max[a], a)};
+        }
+    }
     FocusContext context;
     context.params = params;
+    context.domain = domain;
+    const glm::dvec3 size = domain.size();
     for (int a = 0; a < 3; ++a) {
-        auto mapping = makeAxisMapping(params.mapping, focus.axis[a]);
+        const AxisFocus inDomain{std::clamp((focus.axis[a].centre - domain.min[a]) / size[a], 0.0, 1.0),
+                                 focus.axis[a].halfSize / size[a]};
+        auto mapping = makeAxisMapping(params.mapping, inDomain);
         if (!mapping) return mapping.error();
         context.axes[a] = *mapping;
     }
@@ -80,6 +90,16 @@ EffectSample<Real> evaluateEffects(const FocusContext& context, glm::vec<3, Real
                                     evaluateAxis(context, 1, displayed.y),
                                     evaluateAxis(context, 2, displayed.z)};
     return combineAxes(t, displayed);
+}
+
+EffectSample<double> evaluateEffectsInVolume(const FocusContext& context, glm::dvec3 displayed) {
+    const glm::dvec3 inDomain = toBox(context.domain, displayed);
+    for (int a = 0; a < 3; ++a) {
+        if (!(inDomain[a] >= 0.0 && inDomain[a] <= 1.0)) return {displayed, 1.0, 0.0};
+    }
+    EffectSample<double> s = evaluateEffects(context, inDomain);
+    s.original = fromBox(context.domain, s.original);
+    return s;
 }
 
 template EffectTexel<float> evaluateAxis<float>(const FocusContext&, int, float);

@@ -5,6 +5,7 @@
 
 #include "core/Attenuation.h"
 #include "core/AxisMapping.h"
+#include "core/CropBox.h"
 #include "core/FocusRegion.h"
 #include "core/Highlighting.h"
 #include "core/Result.h"
@@ -21,9 +22,13 @@ struct FocusContextParams {
     bool operator==(const FocusContextParams&) const = default;
 };
 
-// Everything derived from the parameters, computed once per change.
+// Everything derived from the parameters, computed once per change. The
+// effects live in normalized coordinates of `domain`, the crop box (DESIGN:
+// "[0,1] of the (cropped) volume"): axes, LUTs and evaluateEffects take and
+// give points of the domain; evaluateEffectsInVolume those of the volume.
 struct FocusContext {
     FocusContextParams params;
+    CropBox domain;
     AxisMapping axes[3];
     // Unit vector from the focus centre to the viewer, taken in millimetres so
     // that anisotropic voxels do not tilt it; zero when the viewer sits on the
@@ -31,8 +36,10 @@ struct FocusContext {
     glm::dvec3 gaze{0.0};
 };
 
+// `focus` in normalized coordinates of the volume; it is taken into the
+// domain, its centre clamped into it (a focus cropped away sits on the face).
 Result<FocusContext> makeFocusContext(const FocusContextParams& params, const NormalizedFocus& focus,
-                                      glm::dvec3 focusToViewerMm);
+                                      glm::dvec3 focusToViewerMm, const CropBox& domain = {});
 
 // Only the gaze changed (the camera turned): the mappings stay.
 Result<void> setGaze(FocusContext& context, glm::dvec3 focusToViewerMm);
@@ -66,5 +73,11 @@ EffectSample<Real> combineAxes(const EffectTexel<Real> (&texels)[3], glm::vec<3,
 // [0,1] read as the nearest face, NaN as 0: the result is always finite.
 template <typename Real>
 EffectSample<Real> evaluateEffects(const FocusContext& context, glm::vec<3, Real> displayed);
+
+// The same for a displayed point in the volume's texture coordinates, the
+// original point in them too: what the renderers sample. Outside the domain
+// the effects are the identity (a slice shows the cropped-away tissue
+// where it is, unmapped).
+EffectSample<double> evaluateEffectsInVolume(const FocusContext& context, glm::dvec3 displayed);
 
 } // namespace volfocus

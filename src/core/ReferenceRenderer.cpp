@@ -61,7 +61,7 @@ struct Effect {
 
 Effect effectAt(const std::optional<FocusContext>& effects, glm::dvec3 displayed) {
     if (!effects) return {displayed, 1.0, 0.0};
-    const EffectSample<double> s = evaluateEffects(*effects, displayed);
+    const EffectSample<double> s = evaluateEffectsInVolume(*effects, displayed);
     return {s.original, s.attenuation, s.highlight};
 }
 

@@ -44,6 +44,7 @@
 //    MIP see past the skull as well); highlight does not apply.
 
 #include "core/Camera.h"
+#include "core/CropBox.h"
 #include "core/FocusContext.h"
 #include "core/Result.h"
 #include "core/TransferFunction.h"
@@ -61,12 +62,6 @@ inline constexpr int kAdaptiveSubdivision = 16;
 enum class CompositeMode { Composite, Mip };
 
 const char* toString(CompositeMode mode);
-
-// In normalized texture coordinates of the volume, min < max per axis.
-struct CropBox {
-    glm::dvec3 min{0.0};
-    glm::dvec3 max{1.0};
-};
 
 struct RaycastSettings {
     CompositeMode mode = CompositeMode::Composite;

@@ -15,6 +15,8 @@ void displayedFocusBox(const FocusContext& context, glm::dvec3& min, glm::dvec3&
         min[a] = context.axes[a].displayedMin;
         max[a] = context.axes[a].displayedMax;
     }
+    min = fromBox(context.domain, min);
+    max = fromBox(context.domain, max);
 }
 
 namespace {

@@ -28,7 +28,7 @@ struct OverlayLine {
 inline constexpr glm::vec4 kFocusColour{1.0f, 0.85f, 0.0f, 1.0f};
 
 // The displayed focus box: per axis the forward image of the focus interval
-// (AxisMapping::displayedMin/Max), in texture coordinates.
+// (AxisMapping::displayedMin/Max), in the volume's texture coordinates.
 void displayedFocusBox(const FocusContext& context, glm::dvec3& min, glm::dvec3& max);
 
 // The 12 edges of the displayed focus box seen by `camera` (edges with an

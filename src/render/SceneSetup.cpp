@@ -7,11 +7,12 @@ glm::dvec3 focusCentreLps(const VolumeGeometry& g, const FocusRegion& focus) {
 }
 
 Result<FocusContext> focusContextForCamera(const VolumeGeometry& geometry, const FocusRegion& focus,
-                                           const FocusContextParams& params, const Camera& camera) {
+                                           const FocusContextParams& params, const Camera& camera,
+                                           const CropBox& crop) {
     auto normalized = normalizeFocus(focus, geometry);
     if (!normalized) return normalized.error();
     return makeFocusContext(params, *normalized,
-                            viewerDirectionInVolume(geometry, camera, focusCentreLps(geometry, focus)));
+                            viewerDirectionInVolume(geometry, camera, focusCentreLps(geometry, focus)), crop);
 }
 
 const char* toString(Quality quality) { return quality == Quality::Full ? "full" : "interactive"; }

@@ -13,8 +13,10 @@ namespace volfocus::render {
 
 glm::dvec3 focusCentreLps(const VolumeGeometry& geometry, const FocusRegion& focus);
 
+// The effects span `crop` (FocusContext::domain): pass the 3D view's crop box.
 Result<FocusContext> focusContextForCamera(const VolumeGeometry& geometry, const FocusRegion& focus,
-                                           const FocusContextParams& params, const Camera& camera);
+                                           const FocusContextParams& params, const Camera& camera,
+                                           const CropBox& crop = {});
 
 // While the user moves, the 3D view drops to a fixed, coarser level (fewer
 // pixels, larger step) and refines when input stops; fixed levels rather

@@ -70,6 +70,9 @@ Result<void> SliceRenderer::render(GpuVolume& gpu, const SliceRenderParams& para
     glUniform4fv(at(p, "uEffectScale"), 3, glm::value_ptr(lut.scale[0]));
     glUniform4fv(at(p, "uEffectBias"), 3, glm::value_ptr(lut.bias[0]));
     setVec3(p, "uHighlightColour", params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0));
+    const CropBox domain = params.effects ? params.effects->domain : CropBox{};
+    setVec3(p, "uEffectMin", domain.min);
+    setVec3(p, "uEffectSize", domain.size());
     if (colourMap) {
         glUniform1i(at(p, "uColourMap"), kColourMapUnit);
         glUniform1f(at(p, "uColourMapSize"), static_cast<float>(gpu.colourMapSize()));

@@ -22,11 +22,15 @@ long long samplesPerImage(const Image& counts) {
 
 CropBox displayedBox(const CropBox& original, const std::optional<FocusContext>& effects) {
     if (!effects || effects->params.mapping.kind == MappingKind::None) return original;
+    const CropBox& domain = effects->domain;
+    // In the domain's coordinates, clamped to it: outside it nothing moves.
+    const glm::dvec3 lo = glm::clamp(toBox(domain, original.min), 0.0, 1.0);
+    const glm::dvec3 hi = glm::clamp(toBox(domain, original.max), 0.0, 1.0);
     CropBox box;
     for (int a = 0; a < 3; ++a) {
         const AxisMapping& m = effects->axes[a];
-        box.min[a] = std::min(original.min[a], forwardMap(m, original.min[a]));
-        box.max[a] = std::max(original.max[a], forwardMap(m, original.max[a]));
+        box.min[a] = std::min(original.min[a], fromBox(domain, glm::dvec3(forwardMap(m, lo[a])))[a]);
+        box.max[a] = std::max(original.max[a], fromBox(domain, glm::dvec3(forwardMap(m, hi[a])))[a]);
     }
     return box;
 }
@@ -241,12 +245,16 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     glUniform4fv(at(p, "uEffectBias"), 3, glm::value_ptr(lut.bias[0]));
     setVec3(p, "uHighlightColour", params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0));
 
-    setVec3(p, "uMappingMin", support.mapping.min);
-    setVec3(p, "uMappingMax", support.mapping.max);
-    setVec3(p, "uHighlightMin", support.highlight.min);
-    setVec3(p, "uHighlightMax", support.highlight.max);
-    setVec3(p, "uUnattenuatedMin", support.unattenuated.min);
-    setVec3(p, "uUnattenuatedMax", support.unattenuated.max);
+    // The LUTs span the effects' domain; the shader tests volume coordinates.
+    const CropBox domain = params.effects ? params.effects->domain : CropBox{};
+    setVec3(p, "uEffectMin", domain.min);
+    setVec3(p, "uEffectSize", domain.size());
+    setVec3(p, "uMappingMin", fromBox(domain, support.mapping.min));
+    setVec3(p, "uMappingMax", fromBox(domain, support.mapping.max));
+    setVec3(p, "uHighlightMin", fromBox(domain, support.highlight.min));
+    setVec3(p, "uHighlightMax", fromBox(domain, support.highlight.max));
+    setVec3(p, "uUnattenuatedMin", fromBox(domain, support.unattenuated.min));
+    setVec3(p, "uUnattenuatedMax", fromBox(domain, support.unattenuated.max));
     if (direct) setDirectEffectUniforms(p, *params.effects);
 
     glUniform1i(at(p, "uLeap"), skipping && options.blockLeaping ? 1 : 0);
@@ -254,7 +262,15 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     glUniform3i(at(p, "uBlocks"), emptySpace.blocks.x, emptySpace.blocks.y, emptySpace.blocks.z);
     glUniform1f(at(p, "uBlockVoxels"), static_cast<float>(emptySpace.blockVoxels));
     setVec3(p, "uVoxels", glm::dvec3(emptySpace.voxels));
-    const glm::mat3 speed(effects ? originalSpeedBound(gpu.effectLut()) : glm::dmat3(1.0));
+    // d original_a / d displayed_b in volume coordinates: the domain's
+    // bound scaled by size_a / size_b.
+    glm::dmat3 speedInVolume(1.0);
+    if (effects) {
+        const glm::dmat3 bound = originalSpeedBound(gpu.effectLut());
+        for (int b = 0; b < 3; ++b)
+            for (int a = 0; a < 3; ++a) speedInVolume[b][a] = bound[b][a] * domain.size()[a] / domain.size()[b];
+    }
+    const glm::mat3 speed(speedInVolume);
     glUniformMatrix3fv(at(p, "uLeapSpeed"), 1, GL_FALSE, glm::value_ptr(speed));
     const bool diagonal = speed[0][1] == 0.0f && speed[0][2] == 0.0f && speed[1][0] == 0.0f &&
                           speed[1][2] == 0.0f && speed[2][0] == 0.0f && speed[2][1] == 0.0f;

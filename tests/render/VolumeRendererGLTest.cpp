@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -51,7 +52,8 @@ Result<VolumeRenderParams> makeParams(const Volume& volume, const FocusRegion& f
         const glm::dvec3 centreLps =
             glm::dvec3(textureToLps(volume.geometry()) * glm::dvec4(focus.centreMm / volume.geometry().extentMm(), 1.0));
         auto context = makeFocusContext(s.effects, *normalized,
-                                        viewerDirectionInVolume(volume.geometry(), s.params.camera, centreLps));
+                                        viewerDirectionInVolume(volume.geometry(), s.params.camera, centreLps),
+                                        s.params.raycast.crop);
         if (!context) return context.error();
         s.params.effects = *context;
     }
@@ -138,6 +140,14 @@ const VolumeCase kCases[] = {
      [](SceneSetup& s) {
          s.params.raycast.crop.min = {0.2, 0.0, 0.3};
          s.params.raycast.crop.max = {0.7, 0.6, 1.0};
+     },
+     kStepTolerance},
+    {"CropBoxBifocal",
+     [](SceneSetup& s) {
+         s.params.raycast.crop.min = {0.2, 0.0, 0.3};
+         s.params.raycast.crop.max = {0.7, 0.6, 1.0};
+         s.withEffects = true;
+         s.effects.mapping.kind = MappingKind::Bifocal;
      },
      kStepTolerance},
     {"Orthographic", [](SceneSetup& s) { s.params.camera.projection = Projection::Orthographic; }, kStepTolerance},
@@ -320,6 +330,67 @@ TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelAndTakesFewerSamples) 
                   << "/255\n";
         EXPECT_GT(taken, 0) << name;
         EXPECT_LT(double(taken), 0.8 * double(all)) << name << ": the brain and the air around the head are empty";
+    }
+}
+
+// The crop box is the effects' domain: a mapping magnifies within what is
+// kept, keeps all of it in view and never moves cropped-away tissue into
+// it. Removing that tissue from the volume (all but the voxel layer a sample
+// at the box's face reads) must change no pixel, whatever the mapping, and
+// a wall of bone just inside the box's face must still show (with the
+// effects spanning the whole volume the magnification pushed it out of the
+// box, where the crop cut it away).
+TEST(VolumeOptionsGLTest, MappingsKeepTheCropBoxWholeAndWhatIsCroppedAway) {
+    const CtaPhantom& p = phantom();
+    const CropBox crop{{0.25, 0.0, 0.2}, {0.8, 0.7, 1.0}};
+    const glm::ivec3 n = p.volume.dimensions();
+    std::vector<std::int16_t> voxels(p.volume.voxels().begin(), p.volume.voxels().end());
+    std::size_t removed = 0;
+    for (int k = 0; k < n.z; ++k)
+        for (int j = 0; j < n.y; ++j)
+            for (int i = 0; i < n.x; ++i) {
+                const glm::dvec3 voxel = glm::dvec3(i, j, k) + 0.5;
+                if (glm::all(glm::greaterThan(voxel, crop.min * glm::dvec3(n) - 1.0)) &&
+                    glm::all(glm::lessThan(voxel, crop.max * glm::dvec3(n) + 1.0)))
+                    continue;
+                std::int16_t& v = voxels[static_cast<std::size_t>((k * n.y + j) * n.x + i)];
+                removed += v > 150 ? 1 : 0;
+                v = -1000;
+            }
+    ASSERT_GT(removed, 1000u) << "bone and vessels must lie outside the box";
+    // The same value range, so that the colour LUT's texels stay where they were.
+    const HuRange range = p.volume.huRange();
+    voxels[0] = static_cast<std::int16_t>(range.max);
+    voxels[1] = static_cast<std::int16_t>(range.min);
+    std::vector<std::int16_t> walled = voxels;
+    const int faceX = static_cast<int>(std::ceil(crop.min.x * n.x));
+    for (int k = 0; k < n.z; ++k)
+        for (int j = 0; j < n.y; ++j)
+            for (int i = faceX + 1; i < faceX + 3; ++i) walled[static_cast<std::size_t>((k * n.y + j) * n.x + i)] = 1000;
+    auto croppedVolume = Volume::create(p.volume.geometry(), std::move(voxels));
+    auto walledVolume = Volume::create(p.volume.geometry(), std::move(walled));
+    ASSERT_TRUE(croppedVolume.ok() && walledVolume.ok());
+    for (const MappingKind kind : {MappingKind::Bifocal, MappingKind::Fisheye, MappingKind::VolumeLens}) {
+        auto params = makeParams(p.volume, p.defaultFocus, [&](SceneSetup& s) {
+            s.params.raycast.crop = crop;
+            s.withEffects = true;
+            s.effects.mapping.kind = kind;
+            s.effects.mapping.magnification = 3.0;
+        });
+        ASSERT_TRUE(params.ok()) << params.error().message;
+        auto whole = renderGpu(p.volume, *params);
+        auto without = renderGpu(*croppedVolume, *params);
+        ASSERT_TRUE(whole.ok() && without.ok());
+        auto e = compareImages(render::toRgbaImage(*whole), render::toRgbaImage(*without));
+        ASSERT_TRUE(e.ok());
+        EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9) << toString(kind) << ": cropped-away tissue shows";
+        auto wall = renderGpu(*walledVolume, *params);
+        ASSERT_TRUE(wall.ok());
+        auto shown = compareImages(render::toRgbaImage(*wall), render::toRgbaImage(*without));
+        ASSERT_TRUE(shown.ok());
+        EXPECT_GT(shown->maxAbs, 0.3) << toString(kind) << ": the wall inside the crop box's face is gone";
+        writeImage(std::string("crop-") + toString(kind), *whole);
+        writeImage(std::string("crop-wall-") + toString(kind), *wall);
     }
 }
 
