@@ -72,8 +72,11 @@ uniform vec3 uUnattenuatedMax;
 // distance in blocks to the nearest block that can show anything. From a
 // block at distance D the ray leaps over the full steps whose samples stay
 // in the cube of blocks within D - 1 of it, which are all transparent.
+// A MIP leaps over a block (D = 1) whose largest HU (uBlockMax) classifies
+// no brighter than the brightest sample so far.
 uniform bool uLeap;
 uniform highp usampler3D uEmptySpace;
+uniform highp isampler3D uBlockMax;
 uniform ivec3 uBlocks;
 uniform float uBlockVoxels;
 uniform vec3 uVoxels;
@@ -399,7 +402,14 @@ void main() {
                     ivec3 b = clamp(ivec3(p / uBlockVoxels), ivec3(0), uBlocks - 1);
                     if (b != checkedBlock) {
                         checkedBlock = b;
+#ifdef VF_MIP
+                        // Trilinear samples stay within the block's range;
+                        // the margin covers the R16F fallback's rounding.
+                        float top = float(texelFetch(uBlockMax, b, 0).r);
+                        float dist = classify(top + 1.0 + abs(top) / 1024.0).r <= brightest ? 1.0 : 0.0;
+#else
                         float dist = float(texelFetch(uEmptySpace, b, 0).r);
+#endif
                         if (dist > 0.0) {
                             vec3 lo = (vec3(b) - (dist - 1.0)) * uBlockVoxels;
                             vec3 hi = (vec3(b) + dist) * uBlockVoxels;

@@ -19,28 +19,6 @@ std::size_t indexOf(glm::ivec3 b, glm::ivec3 n) {
 int firstBlockHolding(int v, int blockVoxels) { return std::max(0, (v + blockVoxels - 1) / blockVoxels - 1); }
 int lastBlockHolding(int v, int blockVoxels, int blocks) { return std::min(blocks - 1, (v + 1) / blockVoxels); }
 
-// One pass of the separable Chebyshev distance transform along a line of
-// `count` values `stride` apart: d(i) = min_j max(|i - j|, d(j)). The search
-// runs outward from i and stops once |i - j| reaches the best so far, so a
-// pass costs the line's length times the distances in it.
-void chebyshevPass(std::uint16_t* line, int count, std::size_t stride, std::vector<std::uint16_t>& scratch) {
-    scratch.resize(static_cast<std::size_t>(count));
-    std::uint16_t lowest = std::numeric_limits<std::uint16_t>::max();
-    for (int i = 0; i < count; ++i) {
-        scratch[static_cast<std::size_t>(i)] = line[static_cast<std::size_t>(i) * stride];
-        lowest = std::min(lowest, scratch[static_cast<std::size_t>(i)]);
-    }
-    if (lowest == std::numeric_limits<std::uint16_t>::max()) return;  // nothing visible on this line
-    for (int i = 0; i < count; ++i) {
-        int best = scratch[static_cast<std::size_t>(i)];
-        for (int r = 1; r < best && (i - r >= 0 || i + r < count); ++r) {
-            if (i - r >= 0) best = std::min(best, std::max(r, int(scratch[static_cast<std::size_t>(i - r)])));
-            if (i + r < count) best = std::min(best, std::max(r, int(scratch[static_cast<std::size_t>(i + r)])));
-        }
-        line[static_cast<std::size_t>(i) * stride] = static_cast<std::uint16_t>(best);
-    }
-}
-
 } // namespace
 
 BlockRanges computeBlockRanges(const Volume& volume, int blockVoxels) {
@@ -94,37 +72,58 @@ EmptySpaceMap buildEmptySpaceMap(const BlockRanges& ranges, double transparentUp
     map.blocks = ranges.blocks;
     map.voxels = ranges.voxels;
     const glm::ivec3 nb = ranges.blocks;
-    constexpr std::uint16_t kFar = std::numeric_limits<std::uint16_t>::max();
-    std::vector<std::uint16_t> d(ranges.max.size());
+    // Chessboard distance by two raster passes over the 26-neighbourhood
+    // (Rosenfeld and Pfaltz's sequential transform, exact for this metric),
+    // on a grid padded by one block of "far" so no neighbour needs a bounds
+    // check: each pass takes the 13 neighbours already visited.
+    constexpr int kFar = 1 << 20;
+    const glm::ivec3 np = nb + 2;
+    const auto padded = [&](int x, int y, int z) {
+        return (static_cast<std::size_t>(z) * static_cast<std::size_t>(np.y) + static_cast<std::size_t>(y)) *
+                   static_cast<std::size_t>(np.x) +
+               static_cast<std::size_t>(x);
+    };
+    std::vector<int> d(static_cast<std::size_t>(np.x) * static_cast<std::size_t>(np.y) * static_cast<std::size_t>(np.z),
+                       kFar);
     glm::ivec3 lo(std::numeric_limits<int>::max()), hi(-1);
     for (int bz = 0; bz < nb.z; ++bz) {
         for (int by = 0; by < nb.y; ++by) {
             for (int bx = 0; bx < nb.x; ++bx) {
-                const std::size_t i = indexOf({bx, by, bz}, nb);
-                const bool visible = ranges.max[i] > transparentUpToHu;
-                d[i] = visible ? 0 : kFar;
-                if (visible) {
+                if (ranges.max[indexOf({bx, by, bz}, nb)] > transparentUpToHu) {
+                    d[padded(bx + 1, by + 1, bz + 1)] = 0;
                     lo = glm::min(lo, glm::ivec3(bx, by, bz));
                     hi = glm::max(hi, glm::ivec3(bx, by, bz));
                 }
             }
         }
     }
-    if (hi.x >= 0) {
-        map.occupiedVoxels = std::pair{lo * ranges.blockVoxels, glm::min((hi + 1) * ranges.blockVoxels, ranges.voxels)};
-        // D(b) = min over visible o of max_a |b_a - o_a|, one axis at a time.
-        std::vector<std::uint16_t> scratch;
-        const std::size_t sx = 1, sy = static_cast<std::size_t>(nb.x),
-                          sz = static_cast<std::size_t>(nb.x) * static_cast<std::size_t>(nb.y);
-        for (int bz = 0; bz < nb.z; ++bz)
-            for (int by = 0; by < nb.y; ++by) chebyshevPass(&d[indexOf({0, by, bz}, nb)], nb.x, sx, scratch);
-        for (int bz = 0; bz < nb.z; ++bz)
-            for (int bx = 0; bx < nb.x; ++bx) chebyshevPass(&d[indexOf({bx, 0, bz}, nb)], nb.y, sy, scratch);
-        for (int by = 0; by < nb.y; ++by)
-            for (int bx = 0; bx < nb.x; ++bx) chebyshevPass(&d[indexOf({bx, by, 0}, nb)], nb.z, sz, scratch);
-    }
-    map.distance.resize(d.size());
-    for (std::size_t i = 0; i < d.size(); ++i) map.distance[i] = static_cast<std::uint8_t>(std::min<int>(d[i], 255));
+    map.distance.assign(ranges.max.size(), 255);
+    if (hi.x < 0) return map;
+    map.occupiedVoxels = std::pair{lo * ranges.blockVoxels, glm::min((hi + 1) * ranges.blockVoxels, ranges.voxels)};
+    // Offsets of the 13 neighbours before a block in raster order.
+    std::vector<std::ptrdiff_t> before;
+    for (int dz = -1; dz <= 0; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+                if (dz < 0 || (dz == 0 && (dy < 0 || (dy == 0 && dx < 0))))
+                    before.push_back((static_cast<std::ptrdiff_t>(dz) * np.y + dy) * np.x + dx);
+    for (int bz = 1; bz <= nb.z; ++bz)
+        for (int by = 1; by <= nb.y; ++by)
+            for (int bx = 1; bx <= nb.x; ++bx) {
+                const std::size_t i = padded(bx, by, bz);
+                int best = d[i];
+                for (const std::ptrdiff_t o : before) best = std::min(best, d[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + o)] + 1);
+                d[i] = best;
+            }
+    for (int bz = nb.z; bz >= 1; --bz)
+        for (int by = nb.y; by >= 1; --by)
+            for (int bx = nb.x; bx >= 1; --bx) {
+                const std::size_t i = padded(bx, by, bz);
+                int best = d[i];
+                for (const std::ptrdiff_t o : before) best = std::min(best, d[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) - o)] + 1);
+                d[i] = best;
+                map.distance[indexOf({bx - 1, by - 1, bz - 1}, nb)] = static_cast<std::uint8_t>(std::min(best, 255));
+            }
     return map;
 }
 

@@ -141,6 +141,16 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Gp
     for (auto& t : g.effectTextures_) t = makeTexture();
     g.blockRanges_ = computeBlockRanges(volume);
     g.emptySpaceTexture_ = makeTexture();
+    g.blockMaxTexture_ = makeTexture();
+    const glm::ivec3 b = g.blockRanges_.blocks;
+    glBindTexture(GL_TEXTURE_3D, g.blockMaxTexture_.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_R16I, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_SHORT, g.blockRanges_.max.data());
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    if (const char* e = takeGlError()) {
+        return Error{format("Uploading the largest HU of {} x {} x {} blocks raised {}.", b.x, b.y, b.z, e)};
+    }
     return g;
 }
 
@@ -244,6 +254,8 @@ void GpuVolume::bind() const {
     glBindTexture(GL_TEXTURE_2D, colourMap_.id());
     glActiveTexture(GL_TEXTURE0 + kEmptySpaceUnit);
     glBindTexture(GL_TEXTURE_3D, emptySpaceTexture_.id());
+    glActiveTexture(GL_TEXTURE0 + kBlockMaxUnit);
+    glBindTexture(GL_TEXTURE_3D, blockMaxTexture_.id());
     glActiveTexture(GL_TEXTURE0);
 }
 

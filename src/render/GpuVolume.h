@@ -41,6 +41,7 @@ inline constexpr int kColourLutUnit = 1;
 inline constexpr int kEffectUnit = 2;  // x, y, z on 2, 3, 4
 inline constexpr int kColourMapUnit = 5;
 inline constexpr int kEmptySpaceUnit = 6;
+inline constexpr int kBlockMaxUnit = 7;
 // ES 3.0 guarantees 2048 texels of width; longer colour maps are resampled.
 inline constexpr int kMaxColourMapTexels = 2048;
 
@@ -78,6 +79,9 @@ public:
     // For the last transfer function, as the colour LUT filters it; bound
     // as an R8UI 3D texture of distances to kEmptySpaceUnit.
     const EmptySpaceMap& emptySpace() const { return emptySpace_; }
+    // The largest HU of every block (BlockRanges::max) as an R16I 3D texture
+    // on kBlockMaxUnit, for MIP's skipping: uploaded once.
+    const BlockRanges& blockRanges() const { return blockRanges_; }
     bool hasEffects() const { return hasEffects_; }
     // How often the effect LUTs were built whole, and how often only their
     // attenuation channel was refreshed (a camera turn under viewpoint
@@ -102,6 +106,7 @@ private:
     BlockRanges blockRanges_;
     EmptySpaceMap emptySpace_;
     Texture emptySpaceTexture_;
+    Texture blockMaxTexture_;
     std::vector<glm::vec4> lastColourMap_;
     int colourMapSize_ = 0;
     std::optional<TransferFunction> lastTransfer_;

@@ -161,7 +161,10 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
 
     // The visible part: the crop box, and within it what can be non-transparent.
     const EmptySpaceMap& emptySpace = gpu.emptySpace();
+    // A MIP shows transparent tissue too: no clip to the occupied box, but
+    // leaps over blocks that cannot outshine what the ray has seen.
     const bool skipping = options.emptySpaceSkipping && !mip && !options.limitShader;
+    const bool leaping = options.emptySpaceSkipping && options.blockLeaping && !options.limitShader;
     CropBox visible = rs.crop;
     bool nothingVisible = false;
     if (skipping) {
@@ -257,8 +260,9 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     setVec3(p, "uUnattenuatedMax", fromBox(domain, support.unattenuated.max));
     if (direct) setDirectEffectUniforms(p, *params.effects);
 
-    glUniform1i(at(p, "uLeap"), skipping && options.blockLeaping ? 1 : 0);
+    glUniform1i(at(p, "uLeap"), leaping ? 1 : 0);
     glUniform1i(at(p, "uEmptySpace"), kEmptySpaceUnit);
+    glUniform1i(at(p, "uBlockMax"), kBlockMaxUnit);
     glUniform3i(at(p, "uBlocks"), emptySpace.blocks.x, emptySpace.blocks.y, emptySpace.blocks.z);
     glUniform1f(at(p, "uBlockVoxels"), static_cast<float>(emptySpace.blockVoxels));
     setVec3(p, "uVoxels", glm::dvec3(emptySpace.voxels));

@@ -32,12 +32,22 @@ struct SpotCase {
     std::vector<glm::ivec3> spots;
 };
 
+// Spots spread by a fixed linear congruential sequence.
+std::vector<glm::ivec3> scatteredSpots(glm::ivec3 n, int count) {
+    std::vector<glm::ivec3> spots;
+    unsigned seed = 12345;
+    auto next = [&](int range) { return static_cast<int>((seed = seed * 1103515245u + 12345u) >> 8) % range; };
+    for (int i = 0; i < count; ++i) spots.push_back({next(n.x), next(n.y), next(n.z)});
+    return spots;
+}
+
 const SpotCase kSpotCases[] = {
     {"one spot inside", {37, 29, 19}, {{20, 14, 9}}},
     {"spots on the corners", {37, 29, 19}, {{0, 0, 0}, {36, 28, 18}}},
     {"spot on a block border", {24, 24, 24}, {{8, 15, 16}}},
     {"one slice", {33, 21, 1}, {{5, 5, 0}}},
     {"scattered spots", {61, 47, 33}, {{3, 40, 2}, {30, 5, 30}, {60, 46, 0}, {17, 17, 17}, {45, 30, 9}, {8, 2, 25}}},
+    {"forty random spots", {83, 71, 52}, scatteredSpots({83, 71, 52}, 40)},
 };
 
 TEST(EmptySpaceMapTest, BlockRangesHoldEveryVoxelATrilinearSampleInTheBlockReads) {

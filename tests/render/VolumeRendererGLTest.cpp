@@ -293,10 +293,11 @@ TEST(VolumeOptionsGLTest, RefiningOpaqueSegmentsBringsACoarseStepCloserToTheFine
 }
 
 // Skipping clips rays to the blocks that can show anything and leaps over
-// empty blocks inside them; it must change no pixel by more than one level
-// (it takes exactly the samples that matter, so it changes none) and must
-// really take fewer samples, for every kind of ray: unmapped, through each
-// mapping (the volume lens moves original points across axes), cropped.
+// empty blocks inside them (a MIP over blocks no brighter than its maximum
+// so far); it must change no pixel by more than one level (it takes exactly
+// the samples that matter, so it changes none) and must really take fewer
+// samples, for every kind of ray: unmapped, through each mapping (the
+// volume lens moves original points across axes), cropped, MIP.
 TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelAndTakesFewerSamples) {
     const CtaPhantom& p = phantom();
     const std::pair<const char*, SceneEdit> scenes[] = {
@@ -311,6 +312,13 @@ TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelAndTakesFewerSamples) 
         {"fisheye", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Fisheye; }},
         {"volume lens", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::VolumeLens; }},
         {"all effects", kAllEffects},
+        {"MIP", [](SceneSetup& s) { s.params.raycast.mode = CompositeMode::Mip; }},
+        {"MIP, bifocal",
+         [](SceneSetup& s) {
+             s.params.raycast.mode = CompositeMode::Mip;
+             s.withEffects = true;
+             s.effects.mapping.kind = MappingKind::Bifocal;
+         }},
     };
     for (const auto& [name, setup] : scenes) {
         auto params = makeParams(p.volume, p.defaultFocus, setup);
