@@ -249,6 +249,10 @@ int main(int argc, char** argv) {
         Config c{Mip, "MIP step 0.5"};
         c.mip = true;
         configs.push_back(c);
+        c = {Mip, "MIP step 0.5, no empty space skipping"};
+        c.mip = true;
+        c.skipping = false;
+        configs.push_back(c);
     }
 
     for (double s : {0.5, 1.0}) {
@@ -512,14 +516,16 @@ int main(int argc, char** argv) {
                 summary << "| full quality (step 0.5, all effects) PSNR | " << fixed(full->psnr, 1) << " dB | >= 40 dB "
                         << (full->psnr >= 40.0 ? "(met)" : "(not met)") << " |\n";
             }
-            // Empty space skipping, CPU time against the same renderer without it.
-            auto skippingLine = [&](const char* what, Group withGroup, const Row* with, const char* boxName,
-                                    const char* offName) {
+            // Empty space skipping, CPU time against the same renderer without it
+            // (and with the occupied box only, where there is such a row).
+            auto skippingLine = [&](const char* what, Group withGroup, const char* withName, const char* boxName,
+                                    Group offGroup, const char* offName) {
+                const Row* with = find(withGroup, withName);
                 const Row* box = find(Switches, boxName);
-                const Row* off = find(Switches, offName);
+                const Row* off = find(offGroup, offName);
                 if (!with || !off) return;
-                const ImageError change = orFail(compareImages(toRgbaImage(frameOf(withGroup, "step 0.5")),
-                                                               toRgbaImage(frameOf(Switches, offName))));
+                const ImageError change = orFail(compareImages(toRgbaImage(frameOf(withGroup, withName)),
+                                                               toRgbaImage(frameOf(offGroup, offName))));
                 summary << "| empty space skipping, " << what << ": CPU time with / without (occupied box only) | "
                         << fixed(with->cpuMs / off->cpuMs, 2) << " (" << (box ? fixed(box->cpuMs / off->cpuMs, 2) : "-")
                         << "), samples per pixel " << fixed(off->samplesPerPixel, 1) << " -> "
@@ -528,9 +534,12 @@ int main(int argc, char** argv) {
                         << (with->cpuMs < off->cpuMs && change.maxAbs <= 1.0 / 255.0 + 1e-9 ? "(met)" : "(not met)")
                         << " |\n";
             };
-            skippingLine("plain, step 0.5", PlainStep, plain, "plain, occupied box only", "plain, no empty space skipping");
-            skippingLine("all effects, step 0.5", EffectsStep, full, "occupied box only, no leaps inside it",
-                         "no empty space skipping");
+            skippingLine("plain, step 0.5", PlainStep, "step 0.5", "plain, occupied box only", Switches,
+                         "plain, no empty space skipping");
+            skippingLine("all effects, step 0.5", EffectsStep, "step 0.5", "occupied box only, no leaps inside it",
+                         Switches, "no empty space skipping");
+            skippingLine("MIP with bifocal mapping, step 0.5", Mip, "MIP step 0.5", "", Mip,
+                         "MIP step 0.5, no empty space skipping");
             if (full && limit) {
                 summary << "| full quality against the limit shader | " << fixed(full->ms / limit->ms, 2)
                         << "x the time of fetching the volume only | - |\n";

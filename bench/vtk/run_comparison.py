@@ -25,8 +25,11 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 TILT = ROOT.parent / "shared" / "data" / "dicom" / "phantom-tilt"
 
 
-def run(command, **kwargs):
-    result = subprocess.run(command, capture_output=True, text=True, **kwargs)
+def run(command, attempts=1, **kwargs):
+    for attempt in range(attempts):
+        result = subprocess.run(command, capture_output=True, text=True, **kwargs)
+        if result.returncode == 0:
+            break
     if result.returncode != 0:
         sys.exit(f"run_comparison.py: {' '.join(map(str, command))} failed ({result.returncode}):\n"
                  f"{result.stderr}{result.stdout}")
@@ -73,8 +76,11 @@ def main():
                 scene = json.loads(run([build / "bench/vtk/volfocus-bench-vtk-scene", "--case", case, "--size", size,
                                         "--step", step, "--frames", str(args.frames), "--interactive-too",
                                         "--out", scene_dir]))
+                # xvfb-run -a now and then hands VTK a display whose server is
+                # not up yet ("bad X server connection"); a second start works.
                 vtk = json.loads(run(["xvfb-run", "-a", "-s", "-screen 0 1920x1080x24",
-                                      str(ROOT / "bench/vtk/vtk_render.py"), scene_dir, str(args.frames)]))
+                                      str(ROOT / "bench/vtk/vtk_render.py"), scene_dir, str(args.frames)],
+                                     attempts=3))
                 ours = scene["volfocus"]
                 base_ms = vtk["fixed-point"]["median_ms"]
                 moving = scene["volfocus_interactive"]
