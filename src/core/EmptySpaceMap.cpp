@@ -30,10 +30,8 @@ BlockRanges computeBlockRanges(const Volume& volume, int blockVoxels) {
     r.blocks = (n + bv - 1) / bv;
     const std::size_t count = static_cast<std::size_t>(r.blocks.x) * static_cast<std::size_t>(r.blocks.y) *
                               static_cast<std::size_t>(r.blocks.z);
-    r.min.assign(count, std::numeric_limits<std::int16_t>::max());
     r.max.assign(count, std::numeric_limits<std::int16_t>::min());
     const auto voxels = volume.voxels();
-    std::vector<std::int16_t> rowMin(static_cast<std::size_t>(r.blocks.x));
     std::vector<std::int16_t> rowMax(static_cast<std::size_t>(r.blocks.x));
     for (int z = 0; z < n.z; ++z) {
         for (int y = 0; y < n.y; ++y) {
@@ -43,12 +41,8 @@ BlockRanges computeBlockRanges(const Volume& volume, int blockVoxels) {
             for (int bx = 0; bx < r.blocks.x; ++bx) {
                 const int x0 = std::max(0, bx * bv - 1);
                 const int x1 = std::min(n.x - 1, (bx + 1) * bv);
-                std::int16_t lo = row[x0], hi = row[x0];
-                for (int x = x0 + 1; x <= x1; ++x) {
-                    lo = std::min(lo, row[x]);
-                    hi = std::max(hi, row[x]);
-                }
-                rowMin[static_cast<std::size_t>(bx)] = lo;
+                std::int16_t hi = row[x0];
+                for (int x = x0 + 1; x <= x1; ++x) hi = std::max(hi, row[x]);
                 rowMax[static_cast<std::size_t>(bx)] = hi;
             }
             for (int bz = firstBlockHolding(z, bv); bz <= lastBlockHolding(z, bv, r.blocks.z); ++bz) {
@@ -56,7 +50,6 @@ BlockRanges computeBlockRanges(const Volume& volume, int blockVoxels) {
                     const std::size_t base = indexOf({0, by, bz}, r.blocks);
                     for (int bx = 0; bx < r.blocks.x; ++bx) {
                         const std::size_t i = base + static_cast<std::size_t>(bx);
-                        r.min[i] = std::min(r.min[i], rowMin[static_cast<std::size_t>(bx)]);
                         r.max[i] = std::max(r.max[i], rowMax[static_cast<std::size_t>(bx)]);
                     }
                 }
@@ -110,19 +103,15 @@ EmptySpaceMap buildEmptySpaceMap(const BlockRanges& ranges, double transparentUp
     for (int bz = 1; bz <= nb.z; ++bz)
         for (int by = 1; by <= nb.y; ++by)
             for (int bx = 1; bx <= nb.x; ++bx) {
-                const std::size_t i = padded(bx, by, bz);
-                int best = d[i];
-                for (const std::ptrdiff_t o : before) best = std::min(best, d[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + o)] + 1);
-                d[i] = best;
+                int* at = d.data() + padded(bx, by, bz);
+                for (const std::ptrdiff_t o : before) *at = std::min(*at, at[o] + 1);
             }
     for (int bz = nb.z; bz >= 1; --bz)
         for (int by = nb.y; by >= 1; --by)
             for (int bx = nb.x; bx >= 1; --bx) {
-                const std::size_t i = padded(bx, by, bz);
-                int best = d[i];
-                for (const std::ptrdiff_t o : before) best = std::min(best, d[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) - o)] + 1);
-                d[i] = best;
-                map.distance[indexOf({bx - 1, by - 1, bz - 1}, nb)] = static_cast<std::uint8_t>(std::min(best, 255));
+                int* at = d.data() + padded(bx, by, bz);
+                for (const std::ptrdiff_t o : before) *at = std::min(*at, at[-o] + 1);
+                map.distance[indexOf({bx - 1, by - 1, bz - 1}, nb)] = static_cast<std::uint8_t>(std::min(*at, 255));
             }
     return map;
 }

@@ -67,7 +67,6 @@ TEST(EmptySpaceMapTest, BlockRangesHoldEveryVoxelATrilinearSampleInTheBlockReads
                                                              glm::all(glm::lessThanEqual(s, hi));
                     const std::size_t i = static_cast<std::size_t>((bz * r.blocks.y + by) * r.blocks.x + bx);
                     EXPECT_EQ(r.max[i], bright ? 1000 : 40) << c.name << " block " << bx << " " << by << " " << bz;
-                    EXPECT_EQ(r.min[i], 40) << c.name;
                 }
     }
 }
