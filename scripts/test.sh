@@ -26,18 +26,19 @@ if [ "${VOLFOCUS_QUICK:-0}" != 1 ]; then
   # -Wmaybe-uninitialized inside <regex> when the sanitizers instrument it.
   BUILD_DIR="$root/build-asan" CMAKE_ARGS="-DVOLFOCUS_SANITIZE=ON -DVOLFOCUS_BUILD_BENCH=OFF -DVOLFOCUS_WERROR=OFF" \
     "$root/scripts/build.sh"
-  leak_env=(ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
-            LSAN_OPTIONS=suppressions="$root/tests/sanitizer/lsan.supp":print_suppressions=0
+  # intercept_tls_get_addr=0: LSan's walk of dynamic TLS (which Mesa's
+  # dlopened driver uses) crashed its stop-the-world tracer in one GL test
+  # under ctest every time ("Tracer caught signal 11", google/sanitizers#1322).
+  leak_env=(ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0
+            LSAN_OPTIONS=suppressions="$root/tests/sanitizer/lsan.supp":print_suppressions=0:intercept_tls_get_addr=0
             UBSAN_OPTIONS=print_stacktrace=1)
   (cd "$root/build-asan" &&
     if ! env "${leak_env[@]}" ctest --output-on-failure --parallel "$jobs" -LE "soak|e2e" 2>&1 |
         tee leak-check.log; then
-      # LeakSanitizer's stop-the-world tracer now and then segfaults at the
-      # exit of a process whose tests all passed ("Tracer caught signal 11",
-      # google/sanitizers#1353; seen once here, in a GL test with llvmpipe's
-      # threads alive). Only then do the failed tests run once more; a leak
-      # report or a failing test fails again, and the normal suite below runs
-      # every test anyway.
+      # The tracer is also known to crash now and then at the exit of a
+      # process whose tests all passed (google/sanitizers#1353). Only then do
+      # the failed tests run once more; a leak report or a failing test fails
+      # again, and the normal suite below runs every test anyway.
       grep -q "Tracer caught signal" leak-check.log &&
         env "${leak_env[@]}" ctest --output-on-failure --rerun-failed
     fi &&
