@@ -3,8 +3,10 @@
 #include "core/Format.h"
 #include "core/Half.h"
 #include "core/ReferenceRenderer.h"
+#include "render/ShaderProgram.h"
 
 #include <GLES3/gl3ext.h>
+#include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -241,7 +243,29 @@ Result<void> GpuVolume::setEffectLutFormat(LutFormat format, int size) {
     return success();
 }
 
-void GpuVolume::bind() const {
+void GpuVolume::bind(GLuint program, const std::optional<FocusContext>& effects) const {
+    const auto at = [&](const char* name) { return glGetUniformLocation(program, name); };
+    glUniform1i(at("uVolume"), kVolumeUnit);
+    glUniform1i(at("uColourLut"), kColourLutUnit);
+    glUniform1i(at("uEffectX"), kEffectUnit);
+    glUniform1i(at("uEffectY"), kEffectUnit + 1);
+    glUniform1i(at("uEffectZ"), kEffectUnit + 2);
+    glUniform1i(at("uColourMap"), kColourMapUnit);
+    glUniform1i(at("uEmptySpace"), kEmptySpaceUnit);
+    glUniform1i(at("uBlockMax"), kBlockMaxUnit);
+    const glm::vec2 lut = huToLut();
+    glUniform2f(at("uHuToLut"), lut.x, lut.y);
+    glUniform1f(at("uColourLutSize"), static_cast<float>(kColourLutSize));
+    glUniform1f(at("uEffectLutSize"), static_cast<float>(effectLutSize_));
+    glUniform4fv(at("uEffectScale"), 3, glm::value_ptr(effectLut_.scale[0]));
+    glUniform4fv(at("uEffectBias"), 3, glm::value_ptr(effectLut_.bias[0]));
+    // The LUTs span the effects' domain: the shaders read them at
+    // (x - uEffectMin) / uEffectSize.
+    const CropBox domain = effects ? effects->domain : CropBox{};
+    setUniform(program, "uEffectMin", domain.min);
+    setUniform(program, "uEffectSize", domain.size());
+    setUniform(program, "uHighlightColour", effects ? effects->params.highlight.colour : glm::dvec3(0.0));
+
     glActiveTexture(GL_TEXTURE0 + kVolumeUnit);
     glBindTexture(GL_TEXTURE_3D, volumeTexture_.id());
     glActiveTexture(GL_TEXTURE0 + kColourLutUnit);

@@ -69,7 +69,11 @@ public:
     // Changes the effect LUTs' storage; they are rebuilt at the next setEffects.
     Result<void> setEffectLutFormat(LutFormat format, int size);
 
-    void bind() const;
+    // Binds the textures to their units for `program` (in use) and sets
+    // the uniforms both the ray caster and the slices read them with: the
+    // samplers, the colour LUT's HU scale and size, the effect LUTs' size,
+    // range scaling and domain (`effects`' crop box) and the highlight colour.
+    void bind(GLuint program, const std::optional<FocusContext>& effects) const;
 
     const Volume& volume() const { return *volume_; }
     VolumeEncoding encoding() const { return encoding_; }

@@ -60,6 +60,11 @@ Result<Program> buildProgram(const std::string& vertexName, const std::string& f
     return program;
 }
 
+void setUniform(GLuint program, const char* name, glm::dvec3 v) {
+    glUniform3f(glGetUniformLocation(program, name), static_cast<float>(v.x), static_cast<float>(v.y),
+                static_cast<float>(v.z));
+}
+
 std::vector<std::string> raycastDefines(const RaycastVariant& v) {
     std::vector<std::string> d;
     if (v.effects) d.emplace_back(v.direct ? "VF_EFFECTS_DIRECT 1" : "VF_EFFECTS 1");

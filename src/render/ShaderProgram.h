@@ -5,12 +5,18 @@
 #include "core/Result.h"
 #include "render/GlObjects.h"
 
+#include <glm/vec3.hpp>
+
 #include <string>
 #include <vector>
 
 namespace volfocus::render {
 
 Result<Shader> compileShader(GLenum stage, const std::string& name, const std::string& source);
+
+// A vec3 uniform of the program in use, from doubles; a name the program
+// lacks (a variant that leaves it out) is ignored, as GL ignores location -1.
+void setUniform(GLuint program, const char* name, glm::dvec3 value);
 
 // Both shaders come from shaders/ by file name, with the same defines.
 Result<Program> buildProgram(const std::string& vertexName, const std::string& fragmentName,

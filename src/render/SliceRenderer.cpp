@@ -25,9 +25,6 @@ Result<GLuint> SliceRenderer::program(bool effects, bool halfVolume, bool colour
 
 namespace {
 GLint at(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
-void setVec3(GLuint p, const char* name, glm::dvec3 v) {
-    glUniform3f(at(p, name), static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
-}
 } // namespace
 
 Result<void> SliceRenderer::render(GpuVolume& gpu, const SliceRenderParams& params, const RenderTarget& target) {
@@ -48,35 +45,16 @@ Result<void> SliceRenderer::render(GpuVolume& gpu, const SliceRenderParams& para
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
     glUseProgram(p);
-    gpu.bind();
-    glUniform1i(at(p, "uVolume"), kVolumeUnit);
-    glUniform1i(at(p, "uColourLut"), kColourLutUnit);
-    glUniform1i(at(p, "uEffectX"), kEffectUnit);
-    glUniform1i(at(p, "uEffectY"), kEffectUnit + 1);
-    glUniform1i(at(p, "uEffectZ"), kEffectUnit + 2);
+    gpu.bind(p, params.effects);
     const SliceBasis basis = sliceBasis(params.view.orientation);
     const double mmPerPixel = params.view.viewHeightMm / target.height();
     glUniform2f(at(p, "uViewport"), static_cast<float>(target.width()), static_cast<float>(target.height()));
-    setVec3(p, "uCentre", params.view.centreLps);
-    setVec3(p, "uRight", basis.right * mmPerPixel);
-    setVec3(p, "uUp", basis.up * mmPerPixel);
+    setUniform(p, "uCentre", params.view.centreLps);
+    setUniform(p, "uRight", basis.right * mmPerPixel);
+    setUniform(p, "uUp", basis.up * mmPerPixel);
     const glm::mat4 toTexture(lpsToTexture(gpu.volume().geometry()));
     glUniformMatrix4fv(at(p, "uLpsToTexture"), 1, GL_FALSE, glm::value_ptr(toTexture));
-    const glm::vec2 huToLut = gpu.huToLut();
-    glUniform2f(at(p, "uHuToLut"), huToLut.x, huToLut.y);
-    glUniform1f(at(p, "uColourLutSize"), static_cast<float>(kColourLutSize));
-    glUniform1f(at(p, "uEffectLutSize"), static_cast<float>(gpu.effectLutSize()));
-    const EffectLut& lut = gpu.effectLut();
-    glUniform4fv(at(p, "uEffectScale"), 3, glm::value_ptr(lut.scale[0]));
-    glUniform4fv(at(p, "uEffectBias"), 3, glm::value_ptr(lut.bias[0]));
-    setVec3(p, "uHighlightColour", params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0));
-    const CropBox domain = params.effects ? params.effects->domain : CropBox{};
-    setVec3(p, "uEffectMin", domain.min);
-    setVec3(p, "uEffectSize", domain.size());
-    if (colourMap) {
-        glUniform1i(at(p, "uColourMap"), kColourMapUnit);
-        glUniform1f(at(p, "uColourMapSize"), static_cast<float>(gpu.colourMapSize()));
-    }
+    if (colourMap) glUniform1f(at(p, "uColourMapSize"), static_cast<float>(gpu.colourMapSize()));
     glBindVertexArray(vertexArray_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);

@@ -101,9 +101,6 @@ Result<GLuint> VolumeRenderer::program(const RaycastVariant& v) {
 
 namespace {
 GLint at(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
-void setVec3(GLuint p, const char* name, glm::dvec3 v) {
-    glUniform3f(at(p, name), static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
-}
 void setDirectEffectUniforms(GLuint p, const FocusContext& c) {
     int kind = 0;
     switch (c.params.mapping.kind) {
@@ -134,7 +131,7 @@ void setDirectEffectUniforms(GLuint p, const FocusContext& c) {
     glUniform1i(at(p, "uAttenuationPower"), static_cast<int>(att.function));
     glUniform1f(at(p, "uViewpointPower"), static_cast<float>(att.viewpointPower));
     glUniform1f(at(p, "uRegionFraction"), static_cast<float>(att.regionFraction));
-    setVec3(p, "uGaze", c.gaze);
+    setUniform(p, "uGaze", c.gaze);
     const HighlightParams& h = c.params.highlight;
     glUniform1i(at(p, "uHighlightMode"), !h.enabled ? 0 : (h.restrictToFocus ? 2 : 1));
     glUniform1i(at(p, "uHighlightPower"), static_cast<int>(h.function));
@@ -208,29 +205,24 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     if (!program) return program.error();
     const GLuint p = *program;
     glUseProgram(p);
-    gpu.bind();
-    glUniform1i(at(p, "uVolume"), kVolumeUnit);
-    glUniform1i(at(p, "uColourLut"), kColourLutUnit);
-    glUniform1i(at(p, "uEffectX"), kEffectUnit);
-    glUniform1i(at(p, "uEffectY"), kEffectUnit + 1);
-    glUniform1i(at(p, "uEffectZ"), kEffectUnit + 2);
+    gpu.bind(p, params.effects);
 
     const CameraFrame frame = cameraFrame(params.camera);
     const glm::dvec2 half = imagePlaneHalfExtent(params.camera, target.width(), target.height());
     glUniform2f(at(p, "uViewport"), static_cast<float>(target.width()), static_cast<float>(target.height()));
     glUniform1i(at(p, "uPerspective"), params.camera.projection == Projection::Perspective ? 1 : 0);
-    setVec3(p, "uEye", frame.eye);
-    setVec3(p, "uForward", frame.forward);
-    setVec3(p, "uRight", frame.right * half.x);
-    setVec3(p, "uUp", frame.up * half.y);
+    setUniform(p, "uEye", frame.eye);
+    setUniform(p, "uForward", frame.forward);
+    setUniform(p, "uRight", frame.right * half.x);
+    setUniform(p, "uUp", frame.up * half.y);
     const glm::mat4 toTexture(lpsToTexture(g));
     const glm::mat3 toMm(glm::dmat3(textureToLps(g)));
     glUniformMatrix4fv(at(p, "uLpsToTexture"), 1, GL_FALSE, glm::value_ptr(toTexture));
     glUniformMatrix3fv(at(p, "uTextureToMm"), 1, GL_FALSE, glm::value_ptr(toMm));
-    setVec3(p, "uCropMin", rs.crop.min);
-    setVec3(p, "uCropMax", rs.crop.max);
-    setVec3(p, "uVisibleMin", visible.min);
-    setVec3(p, "uVisibleMax", visible.max);
+    setUniform(p, "uCropMin", rs.crop.min);
+    setUniform(p, "uCropMax", rs.crop.max);
+    setUniform(p, "uVisibleMin", visible.min);
+    setUniform(p, "uVisibleMax", visible.max);
     glUniform1f(at(p, "uStepMm"), static_cast<float>(stepMm(g, rs.stepVoxels)));
     glUniform1f(at(p, "uOpacityUnitMm"), static_cast<float>(opacityUnitMm(g)));
     glUniform1f(at(p, "uEarlyTermination"), static_cast<float>(rs.earlyTerminationAlpha));
@@ -239,33 +231,20 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     glUniform1i(at(p, "uJitter"), rs.jitter ? 1 : 0);
     glUniform1f(at(p, "uRefineOpacity"), static_cast<float>(rs.refineOpacity));
     glUniform1i(at(p, "uRefinePieces"), std::clamp(rs.refinePieces, 1, 16));
-    const glm::vec2 huToLut = gpu.huToLut();
-    glUniform2f(at(p, "uHuToLut"), huToLut.x, huToLut.y);
-    glUniform1f(at(p, "uColourLutSize"), static_cast<float>(kColourLutSize));
-    glUniform1f(at(p, "uEffectLutSize"), static_cast<float>(gpu.effectLutSize()));
-    const EffectLut& lut = gpu.effectLut();
-    glUniform4fv(at(p, "uEffectScale"), 3, glm::value_ptr(lut.scale[0]));
-    glUniform4fv(at(p, "uEffectBias"), 3, glm::value_ptr(lut.bias[0]));
-    setVec3(p, "uHighlightColour", params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0));
-
-    // The LUTs span the effects' domain; the shader tests volume coordinates.
+    // The support boxes are in the effects' domain; the shader tests volume coordinates.
     const CropBox domain = params.effects ? params.effects->domain : CropBox{};
-    setVec3(p, "uEffectMin", domain.min);
-    setVec3(p, "uEffectSize", domain.size());
-    setVec3(p, "uMappingMin", fromBox(domain, support.mapping.min));
-    setVec3(p, "uMappingMax", fromBox(domain, support.mapping.max));
-    setVec3(p, "uHighlightMin", fromBox(domain, support.highlight.min));
-    setVec3(p, "uHighlightMax", fromBox(domain, support.highlight.max));
-    setVec3(p, "uUnattenuatedMin", fromBox(domain, support.unattenuated.min));
-    setVec3(p, "uUnattenuatedMax", fromBox(domain, support.unattenuated.max));
+    setUniform(p, "uMappingMin", fromBox(domain, support.mapping.min));
+    setUniform(p, "uMappingMax", fromBox(domain, support.mapping.max));
+    setUniform(p, "uHighlightMin", fromBox(domain, support.highlight.min));
+    setUniform(p, "uHighlightMax", fromBox(domain, support.highlight.max));
+    setUniform(p, "uUnattenuatedMin", fromBox(domain, support.unattenuated.min));
+    setUniform(p, "uUnattenuatedMax", fromBox(domain, support.unattenuated.max));
     if (direct) setDirectEffectUniforms(p, *params.effects);
 
     glUniform1i(at(p, "uLeap"), leaping ? 1 : 0);
-    glUniform1i(at(p, "uEmptySpace"), kEmptySpaceUnit);
-    glUniform1i(at(p, "uBlockMax"), kBlockMaxUnit);
     glUniform3i(at(p, "uBlocks"), emptySpace.blocks.x, emptySpace.blocks.y, emptySpace.blocks.z);
     glUniform1f(at(p, "uBlockVoxels"), static_cast<float>(emptySpace.blockVoxels));
-    setVec3(p, "uVoxels", glm::dvec3(emptySpace.voxels));
+    setUniform(p, "uVoxels", glm::dvec3(emptySpace.voxels));
     // d original_a / d displayed_b in volume coordinates: the domain's
     // bound scaled by size_a / size_b.
     glm::dmat3 speedInVolume(1.0);
