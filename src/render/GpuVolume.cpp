@@ -165,7 +165,14 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
     uploadRgba(colourLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut->entries,
                glm::vec4(1.0f), glm::vec4(0.0f));
     if (const char* e = takeGlError()) return Error{format("Uploading the colour LUT raised {}.", e)};
-    emptySpace_ = buildEmptySpaceMap(blockRanges_, transparentUpToHu(*lut));
+    // The map depends on the opacity alone: a change of the colour window
+    // leaves it as it is.
+    const double transparentUpTo = transparentUpToHu(*lut);
+    if (emptySpaceThreshold_ && *emptySpaceThreshold_ == transparentUpTo) {
+        lastTransfer_ = tf;
+        return success();
+    }
+    emptySpace_ = buildEmptySpaceMap(blockRanges_, transparentUpTo);
     const glm::ivec3 b = emptySpace_.blocks;
     glBindTexture(GL_TEXTURE_3D, emptySpaceTexture_.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -177,6 +184,7 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
     if (const char* e = takeGlError()) {
         return Error{format("Uploading the empty space map of {} x {} x {} blocks raised {}.", b.x, b.y, b.z, e)};
     }
+    emptySpaceThreshold_ = transparentUpTo;
     lastTransfer_ = tf;
     return success();
 }

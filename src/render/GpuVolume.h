@@ -109,6 +109,7 @@ private:
     Texture colourMap_;
     BlockRanges blockRanges_;
     EmptySpaceMap emptySpace_;
+    std::optional<double> emptySpaceThreshold_;  // transparentUpToHu it was built for
     Texture emptySpaceTexture_;
     Texture blockMaxTexture_;
     std::vector<glm::vec4> lastColourMap_;
