@@ -86,6 +86,15 @@ uniform vec3 uVoxels;
 // monotone) and the leap may use the room ahead only.
 uniform mat3 uLeapSpeed;
 uniform bool uLeapAhead;
+const float kLeapSlackVoxels = 0.5 - 1.0 / 64.0;
+#if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
+// A full step may be cut into segments whose samples lie anywhere in it.
+const float kLeapMidpoint = 0.0;
+#else
+// A full step is one segment, sampled at its midpoint only: a leap may skip
+// every step whose midpoint is within reach.
+const float kLeapMidpoint = 0.5;
+#endif
 
 #ifdef VF_EFFECTS_DIRECT
 // The effects evaluated per sample from their formulas (core/AxisMapping.cpp,
@@ -367,6 +376,7 @@ void main() {
     int nFull = n;
     float sFull = s;
     ivec3 checkedBlock = ivec3(-1);
+    vec3 leapSpeed = max((uLeapSpeed * abs(d)) * uVoxels, 1e-9);
     int n1 = n;
     float sEnd = s;
     float hd = 0.0;
@@ -414,11 +424,21 @@ void main() {
                             vec3 lo = (vec3(b) - (dist - 1.0)) * uBlockVoxels;
                             vec3 hi = (vec3(b) + dist) * uBlockVoxels;
                             vec3 room = uLeapAhead ? mix(p - lo, hi - p, step(0.0, d)) : min(p - lo, hi - p);
-                            // Half a voxel for the LUT's 8-bit filter weights
-                            // and float rounding.
-                            vec3 reach = max(room - 0.5, 0.0) / max((uLeapSpeed * abs(d)) * uVoxels, 1e-9);
+                            // A block's range holds every voxel a trilinear
+                            // sample within half a voxel of the block reads,
+                            // so the ray may go that far past the cube, less
+                            // 1/64 voxel for 8-bit subtexel positions and
+                            // float rounding.
+                            vec3 reach = (room + kLeapSlackVoxels) / leapSpeed;
                             float safe = min(min(reach.x, reach.y), min(reach.z, sExit - s + uStepMm));
-                            int nLand = int(floor((s + safe - sGrid) / uStepMm)) * uGridUnits;
+                            int nLand = int(floor((s + safe + kLeapMidpoint * uStepMm - sGrid) / uStepMm)) * uGridUnits;
+#if !defined(VF_EFFECTS) && !defined(VF_EFFECTS_DIRECT)
+                            // The last step leapt over must have its sample,
+                            // at its midpoint, within reach; only the first
+                            // step of a ray can be shorter than uStepMm.
+                            float sLand = sGrid + float(nLand) * unitLength;
+                            if (0.5 * (max(sLand - uStepMm, s) + min(sLand, sExit)) > s + safe) nLand -= uGridUnits;
+#endif
                             if (nLand > n) {
                                 role = 2;
                                 n = nLand;

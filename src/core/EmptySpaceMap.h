@@ -4,8 +4,9 @@
 // sample taken inside it can read, and, for a transfer function, the Chebyshev
 // distance (in blocks) from every block to the nearest one that can show
 // anything. A ray at a point of a block at distance D >= 1 crosses only
-// transparent samples until it leaves the cube of (2D - 1)^3 blocks centred
-// on that block, so it may leap to the cube's face without changing a pixel.
+// transparent samples until it is half a voxel outside the cube of
+// (2D - 1)^3 blocks centred on that block (the ranges hold each block's
+// trilinear neighbourhood), so it may leap that far without changing a pixel.
 //
 // The ranges depend on the volume only and are computed once per case (45 ms
 // for 512 x 512 x 183 voxels); the distances on the opacity ramp only (15 ms).
