@@ -68,7 +68,7 @@ uniform vec3 uHighlightMin;
 uniform vec3 uHighlightMax;
 uniform vec3 uUnattenuatedMin;
 uniform vec3 uUnattenuatedMax;
-// core/EmptySpaceMap.h: per block of uBlockVoxels^3 voxels the Chebyshev
+// core/EmptySpaceMap.h: per block of uBlockVoxels voxels the Chebyshev
 // distance in blocks to the nearest block that can show anything. From a
 // block at distance D the ray leaps over the full steps whose samples stay
 // in the cube of blocks within D - 1 of it, which are all transparent.
@@ -78,7 +78,7 @@ uniform bool uLeap;
 uniform highp usampler3D uEmptySpace;
 uniform highp isampler3D uBlockMax;
 uniform ivec3 uBlocks;
-uniform float uBlockVoxels;
+uniform vec3 uBlockVoxels;
 uniform vec3 uVoxels;
 // core/EffectLut.h, originalSpeedBound: how fast the original point can move
 // per unit of displayed motion (the identity without a mapping); with it

@@ -343,7 +343,8 @@ int main(int argc, char** argv) {
                 distancesMs.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
             }
             summary << "Empty space map of " << caseTitle << ": " << ranges.blocks.x << " x " << ranges.blocks.y << " x "
-                    << ranges.blocks.z << " blocks of " << ranges.blockVoxels << "^3 voxels; block ranges "
+                    << ranges.blocks.z << " blocks of " << ranges.blockVoxels.x << " x " << ranges.blockVoxels.y << " x "
+                    << ranges.blockVoxels.z << " voxels; block ranges "
                     << fixed(median(rangesMs), 1) << " ms once per case, distances " << fixed(median(distancesMs), 1)
                     << " ms per transfer function change (medians of 5).\n\n";
         }

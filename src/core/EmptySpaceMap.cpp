@@ -1,6 +1,7 @@
 #include "core/EmptySpaceMap.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 
@@ -21,10 +22,20 @@ int lastBlockHolding(int v, int blockVoxels, int blocks) { return std::min(block
 
 } // namespace
 
-BlockRanges computeBlockRanges(const Volume& volume, int blockVoxels) {
+glm::ivec3 emptySpaceBlockVoxels(glm::dvec3 spacingMm) {
+    const double finest = std::min({spacingMm.x, spacingMm.y, spacingMm.z});
+    glm::ivec3 b;
+    for (int a = 0; a < 3; ++a) {
+        b[a] = std::clamp(static_cast<int>(std::lround(kEmptySpaceBlockVoxels * finest / spacingMm[a])), 1,
+                          kEmptySpaceBlockVoxels);
+    }
+    return b;
+}
+
+BlockRanges computeBlockRanges(const Volume& volume, std::optional<glm::ivec3> blockVoxels) {
     BlockRanges r;
-    r.blockVoxels = std::max(1, blockVoxels);
-    const int bv = r.blockVoxels;
+    r.blockVoxels = glm::max(blockVoxels.value_or(emptySpaceBlockVoxels(volume.spacingMm())), glm::ivec3(1));
+    const glm::ivec3 bv = r.blockVoxels;
     const glm::ivec3 n = volume.dimensions();
     r.voxels = n;
     r.blocks = (n + bv - 1) / bv;
@@ -39,14 +50,14 @@ BlockRanges computeBlockRanges(const Volume& volume, int blockVoxels) {
                 voxels.data() + (static_cast<std::size_t>(z) * static_cast<std::size_t>(n.y) +
                                  static_cast<std::size_t>(y)) * static_cast<std::size_t>(n.x);
             for (int bx = 0; bx < r.blocks.x; ++bx) {
-                const int x0 = std::max(0, bx * bv - 1);
-                const int x1 = std::min(n.x - 1, (bx + 1) * bv);
+                const int x0 = std::max(0, bx * bv.x - 1);
+                const int x1 = std::min(n.x - 1, (bx + 1) * bv.x);
                 std::int16_t hi = row[x0];
                 for (int x = x0 + 1; x <= x1; ++x) hi = std::max(hi, row[x]);
                 rowMax[static_cast<std::size_t>(bx)] = hi;
             }
-            for (int bz = firstBlockHolding(z, bv); bz <= lastBlockHolding(z, bv, r.blocks.z); ++bz) {
-                for (int by = firstBlockHolding(y, bv); by <= lastBlockHolding(y, bv, r.blocks.y); ++by) {
+            for (int bz = firstBlockHolding(z, bv.z); bz <= lastBlockHolding(z, bv.z, r.blocks.z); ++bz) {
+                for (int by = firstBlockHolding(y, bv.y); by <= lastBlockHolding(y, bv.y, r.blocks.y); ++by) {
                     const std::size_t base = indexOf({0, by, bz}, r.blocks);
                     for (int bx = 0; bx < r.blocks.x; ++bx) {
                         const std::size_t i = base + static_cast<std::size_t>(bx);

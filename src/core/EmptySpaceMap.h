@@ -1,6 +1,6 @@
 #pragma once
-// Empty space skipping inside the volume: the volume cut into blocks of
-// kEmptySpaceBlockVoxels^3 voxels, each with the largest HU a trilinear
+// Empty space skipping inside the volume: the volume cut into blocks of a
+// few voxels (emptySpaceBlockVoxels), each with the largest HU a trilinear
 // sample taken inside it can read, and, for a transfer function, the Chebyshev
 // distance (in blocks) from every block to the nearest one that can show
 // anything. A ray at a point of a block at distance D >= 1 crosses only
@@ -22,13 +22,20 @@
 
 namespace volfocus {
 
-// 4 voxels (bench/render: on the small phantom 7.8 samples per pixel
-// against 10.9 with 8 and 6.0 with 2, 0.78x and 0.75x the time of 8): a
+// Blocks about 4 voxels of the finest axis wide in millimetres on every
+// axis: kEmptySpaceBlockVoxels voxels along the finest, fewer (at least one)
+// along coarser axes. A ray crosses a block that can show something sample by
+// sample, so a block as long as 4 thick slices (9.5 mm on the 2.4 mm slices
+// of phantom-tilt, 39 samples at step 0.5) costs what 20 thin ones do.
+// 4 voxels (bench/render: on the small phantom 7.8 samples per pixel against
+// 10.9 with 8 and 6.0 with 2, 0.78x and 0.75x the time of 8): a
 // 512 x 512 x 183 case has 128 x 128 x 46 blocks, 750 k bytes of distances.
 inline constexpr int kEmptySpaceBlockVoxels = 4;
 
+glm::ivec3 emptySpaceBlockVoxels(glm::dvec3 spacingMm);
+
 struct BlockRanges {
-    int blockVoxels = kEmptySpaceBlockVoxels;
+    glm::ivec3 blockVoxels{kEmptySpaceBlockVoxels};
     glm::ivec3 voxels{0};  // the volume's dimensions
     glm::ivec3 blocks{0};  // ceil(voxels / blockVoxels)
     // Per block, x fastest: the largest HU of the voxels a trilinear sample
@@ -38,10 +45,11 @@ struct BlockRanges {
     std::vector<std::int16_t> max;
 };
 
-BlockRanges computeBlockRanges(const Volume& volume, int blockVoxels = kEmptySpaceBlockVoxels);
+// Blocks of emptySpaceBlockVoxels(volume's spacing) unless given.
+BlockRanges computeBlockRanges(const Volume& volume, std::optional<glm::ivec3> blockVoxels = std::nullopt);
 
 struct EmptySpaceMap {
-    int blockVoxels = kEmptySpaceBlockVoxels;
+    glm::ivec3 blockVoxels{kEmptySpaceBlockVoxels};
     glm::ivec3 voxels{0};
     glm::ivec3 blocks{0};
     // Per block, x fastest: 0 where a sample can be visible, otherwise the

@@ -243,7 +243,7 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
 
     glUniform1i(at(p, "uLeap"), leaping ? 1 : 0);
     glUniform3i(at(p, "uBlocks"), emptySpace.blocks.x, emptySpace.blocks.y, emptySpace.blocks.z);
-    glUniform1f(at(p, "uBlockVoxels"), static_cast<float>(emptySpace.blockVoxels));
+    setUniform(p, "uBlockVoxels", glm::dvec3(emptySpace.blockVoxels));
     setUniform(p, "uVoxels", glm::dvec3(emptySpace.voxels));
     // d original_a / d displayed_b in volume coordinates: the domain's
     // bound scaled by size_a / size_b.

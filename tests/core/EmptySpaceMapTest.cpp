@@ -13,10 +13,10 @@ namespace {
 
 // A volume of soft tissue (40 HU) with a few bright voxels (1000 HU), on
 // dimensions that are not multiples of the block size.
-Volume tissueWithSpots(glm::ivec3 n, std::vector<glm::ivec3> spots) {
+Volume tissueWithSpots(glm::ivec3 n, std::vector<glm::ivec3> spots, glm::dvec3 spacingMm = {0.5, 0.5, 1.25}) {
     std::vector<std::int16_t> voxels(static_cast<std::size_t>(n.x * n.y * n.z), 40);
     for (const glm::ivec3 s : spots) voxels[static_cast<std::size_t>((s.z * n.y + s.y) * n.x + s.x)] = 1000;
-    auto v = Volume::create(makeAxisAlignedGeometry(n, glm::dvec3(0.5, 0.5, 1.25)), std::move(voxels));
+    auto v = Volume::create(makeAxisAlignedGeometry(n, spacingMm), std::move(voxels));
     EXPECT_TRUE(v.ok());
     return std::move(*v);
 }
@@ -30,7 +30,12 @@ struct SpotCase {
     const char* name;
     glm::ivec3 dimensions;
     std::vector<glm::ivec3> spots;
+    glm::dvec3 spacingMm;  // decides the blocks' shape
 };
+
+constexpr glm::dvec3 kIsotropic{0.7, 0.7, 0.7};     // blocks of 4 x 4 x 4 voxels
+constexpr glm::dvec3 kThinSlices{0.5, 0.5, 1.25};   // 4 x 4 x 2
+constexpr glm::dvec3 kThickSlices{0.48, 0.48, 2.37}; // 4 x 4 x 1, as phantom-tilt
 
 // Spots spread by a fixed linear congruential sequence.
 std::vector<glm::ivec3> scatteredSpots(glm::ivec3 n, int count) {
@@ -42,26 +47,50 @@ std::vector<glm::ivec3> scatteredSpots(glm::ivec3 n, int count) {
 }
 
 const SpotCase kSpotCases[] = {
-    {"one spot inside", {37, 29, 19}, {{20, 14, 9}}},
-    {"spots on the corners", {37, 29, 19}, {{0, 0, 0}, {36, 28, 18}}},
-    {"spot on a block border", {24, 24, 24}, {{8, 15, 16}}},
-    {"one slice", {33, 21, 1}, {{5, 5, 0}}},
-    {"scattered spots", {61, 47, 33}, {{3, 40, 2}, {30, 5, 30}, {60, 46, 0}, {17, 17, 17}, {45, 30, 9}, {8, 2, 25}}},
-    {"forty random spots", {83, 71, 52}, scatteredSpots({83, 71, 52}, 40)},
+    {"one spot inside", {37, 29, 19}, {{20, 14, 9}}, kIsotropic},
+    {"one spot inside, thin slices", {37, 29, 19}, {{20, 14, 9}}, kThinSlices},
+    {"spots on the corners", {37, 29, 19}, {{0, 0, 0}, {36, 28, 18}}, kThinSlices},
+    {"spot on a block border", {24, 24, 24}, {{8, 15, 16}}, kIsotropic},
+    {"one slice", {33, 21, 1}, {{5, 5, 0}}, kThinSlices},
+    {"scattered spots", {61, 47, 33}, {{3, 40, 2}, {30, 5, 30}, {60, 46, 0}, {17, 17, 17}, {45, 30, 9}, {8, 2, 25}},
+     kThickSlices},
+    {"forty random spots", {83, 71, 52}, scatteredSpots({83, 71, 52}, 40), kIsotropic},
+    {"forty random spots, thick slices", {83, 71, 52}, scatteredSpots({83, 71, 52}, 40), kThickSlices},
 };
+
+struct BlockShapeCase {
+    const char* name;
+    glm::dvec3 spacingMm;
+    glm::ivec3 blockVoxels;
+};
+
+const BlockShapeCase kBlockShapeCases[] = {
+    {"isotropic", {0.7, 0.7, 0.7}, {4, 4, 4}},
+    {"thin slices", {0.5, 0.5, 1.25}, {4, 4, 2}},
+    {"phantom-tilt, 2.4 mm slices", {0.482421875, 0.482421875, 2.370809116495252}, {4, 4, 1}},
+    {"slices thicker than four pixels", {0.4, 0.4, 5.0}, {4, 4, 1}},
+    {"coarse rows", {0.5, 1.0, 0.5}, {4, 2, 4}},
+};
+
+TEST(EmptySpaceMapTest, BlocksAreAboutAsLongInMillimetresOnEveryAxis) {
+    for (const BlockShapeCase& c : kBlockShapeCases) {
+        EXPECT_EQ(emptySpaceBlockVoxels(c.spacingMm), c.blockVoxels) << c.name;
+    }
+}
 
 TEST(EmptySpaceMapTest, BlockRangesHoldEveryVoxelATrilinearSampleInTheBlockReads) {
     for (const SpotCase& c : kSpotCases) {
-        const Volume v = tissueWithSpots(c.dimensions, c.spots);
+        const Volume v = tissueWithSpots(c.dimensions, c.spots, c.spacingMm);
         const BlockRanges r = computeBlockRanges(v);
-        ASSERT_EQ(r.blocks, (c.dimensions + kEmptySpaceBlockVoxels - 1) / kEmptySpaceBlockVoxels) << c.name;
+        ASSERT_EQ(r.blockVoxels, emptySpaceBlockVoxels(c.spacingMm)) << c.name;
+        ASSERT_EQ(r.blocks, (c.dimensions + r.blockVoxels - 1) / r.blockVoxels) << c.name;
         for (int bz = 0; bz < r.blocks.z; ++bz)
             for (int by = 0; by < r.blocks.y; ++by)
                 for (int bx = 0; bx < r.blocks.x; ++bx) {
                     const glm::ivec3 b(bx, by, bz);
                     // Brute force: voxels within one of the block's own.
-                    const glm::ivec3 lo = glm::max(b * kEmptySpaceBlockVoxels - 1, glm::ivec3(0));
-                    const glm::ivec3 hi = glm::min((b + 1) * kEmptySpaceBlockVoxels, c.dimensions - 1);
+                    const glm::ivec3 lo = glm::max(b * r.blockVoxels - 1, glm::ivec3(0));
+                    const glm::ivec3 hi = glm::min((b + 1) * r.blockVoxels, c.dimensions - 1);
                     bool bright = false;
                     for (const glm::ivec3 s : c.spots) bright |= glm::all(glm::greaterThanEqual(s, lo)) &&
                                                              glm::all(glm::lessThanEqual(s, hi));
@@ -73,7 +102,7 @@ TEST(EmptySpaceMapTest, BlockRangesHoldEveryVoxelATrilinearSampleInTheBlockReads
 
 TEST(EmptySpaceMapTest, DistancesAreChebyshevBlocksToTheNearestVisibleBlock) {
     for (const SpotCase& c : kSpotCases) {
-        const BlockRanges r = computeBlockRanges(tissueWithSpots(c.dimensions, c.spots));
+        const BlockRanges r = computeBlockRanges(tissueWithSpots(c.dimensions, c.spots, c.spacingMm));
         const EmptySpaceMap map = buildEmptySpaceMap(r, 500.0);
         std::vector<glm::ivec3> visible;
         for (int bz = 0; bz < r.blocks.z; ++bz)
@@ -101,28 +130,34 @@ TEST(EmptySpaceMapTest, DistancesAreChebyshevBlocksToTheNearestVisibleBlock) {
 }
 
 // What the ray caster relies on: from any point of a block at distance D,
-// every trilinear sample in the cube of blocks within D - 1 reads tissue only.
-TEST(EmptySpaceMapTest, NoSampleInsideTheEmptyCubeAroundAPointReadsAVisibleValue) {
-    const SpotCase& c = kSpotCases[0];
-    const Volume v = tissueWithSpots(c.dimensions, c.spots);
-    const EmptySpaceMap map = buildEmptySpaceMap(computeBlockRanges(v), 500.0);
-    std::mt19937 random(7);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const glm::dvec3 n(c.dimensions);
-    int checked = 0;
-    for (int trial = 0; trial < 20000; ++trial) {
-        const glm::dvec3 p = glm::dvec3(unit(random), unit(random), unit(random)) * n;
-        const glm::ivec3 b = glm::min(glm::ivec3(p / double(kEmptySpaceBlockVoxels)), map.blocks - 1);
-        const int d = map.distance[static_cast<std::size_t>((b.z * map.blocks.y + b.y) * map.blocks.x + b.x)];
-        if (d == 0) continue;
-        const glm::dvec3 lo = glm::dvec3(b - (d - 1)) * double(kEmptySpaceBlockVoxels);
-        const glm::dvec3 hi = glm::dvec3(b + d) * double(kEmptySpaceBlockVoxels);
-        const glm::dvec3 q = glm::clamp(lo + glm::dvec3(unit(random), unit(random), unit(random)) * (hi - lo),
-                                        glm::dvec3(0.0), n);
-        EXPECT_LE(sampleTrilinear(v, q / n), 40.0 + 1e-9) << "from " << p.x << " " << p.y << " " << p.z;
-        ++checked;
+// every trilinear sample in the cube of blocks within D - 1, widened by just
+// under half a voxel, reads tissue only.
+TEST(EmptySpaceMapTest, NoSampleNearTheEmptyCubeAroundAPointReadsAVisibleValue) {
+    for (const SpotCase& c : kSpotCases) {
+        const Volume v = tissueWithSpots(c.dimensions, c.spots, c.spacingMm);
+        const EmptySpaceMap map = buildEmptySpaceMap(computeBlockRanges(v), 500.0);
+        std::mt19937 random(7);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        const glm::dvec3 n(c.dimensions);
+        const glm::dvec3 bv(map.blockVoxels);
+        int checked = 0;
+        for (int trial = 0; trial < 4000; ++trial) {
+            const glm::dvec3 p = glm::dvec3(unit(random), unit(random), unit(random)) * n;
+            const glm::ivec3 b = glm::min(glm::ivec3(p / bv), map.blocks - 1);
+            const int d = map.distance[static_cast<std::size_t>((b.z * map.blocks.y + b.y) * map.blocks.x + b.x)];
+            if (d == 0) continue;
+            const glm::dvec3 lo = glm::dvec3(b - (d - 1)) * bv - 0.4999;
+            const glm::dvec3 hi = glm::dvec3(b + d) * bv + 0.4999;
+            // Half the trials on the widened cube's faces, where it matters.
+            glm::dvec3 f(unit(random), unit(random), unit(random));
+            if (trial % 2 == 0) f[trial / 2 % 3] = trial % 4 == 0 ? 0.0 : 1.0;
+            const glm::dvec3 q = glm::clamp(lo + f * (hi - lo), glm::dvec3(0.0), n);
+            EXPECT_LE(sampleTrilinear(v, q / n), 40.0 + 1e-9)
+                << c.name << " from " << p.x << " " << p.y << " " << p.z << " at " << q.x << " " << q.y << " " << q.z;
+            ++checked;
+        }
+        EXPECT_GT(checked, 1000) << c.name;
     }
-    EXPECT_GT(checked, 10000);
 }
 
 TEST(EmptySpaceMapTest, AVolumeWithNothingVisibleHasNoOccupiedBox) {
