@@ -116,10 +116,17 @@ uniform int uHighlightPower;
 out vec4 fragColour;
 
 // Texel i of an N-texel LUT holds x = i / (N - 1): x = 0 and 1 sit on the
-// first and last texel centres (core/EffectLut.h, lutTextureCoordinate).
-float lutCoordinate(float x, float n) {
-    return (x * (n - 1.0) + 0.5) / n;
+// first and last texel centres (core/EffectLut.h, lutTextureCoordinate):
+// the coordinate is x * (N - 1) / N + 0.5 / N.
+vec2 lutCoordinateMap(float n) {
+    return vec2((n - 1.0) / n, 0.5 / n);
 }
+
+// Loop invariants that the loop would otherwise recompute per sample (the
+// compiler does not hoist them): set once per fragment in main().
+vec2 gColourLutMap;
+vec2 gEffectLutMap;
+vec3 gEffectInverseSize;
 
 float huAt(vec3 t) {
 #ifdef VF_VOLUME_HALF
@@ -250,10 +257,10 @@ Effect effectAt(vec3 x, float s) {
         return Effect(clamp(x, 0.0, 1.0), 1.0, 0.0);
     }
     // 6.8 steps 1-6.
-    vec3 xd = (x - uEffectMin) / uEffectSize;
-    vec4 ex = textureLod(uEffectX, vec2(lutCoordinate(xd.x, uEffectLutSize), 0.5), 0.0) * uEffectScale[0] + uEffectBias[0];
-    vec4 ey = textureLod(uEffectY, vec2(lutCoordinate(xd.y, uEffectLutSize), 0.5), 0.0) * uEffectScale[1] + uEffectBias[1];
-    vec4 ez = textureLod(uEffectZ, vec2(lutCoordinate(xd.z, uEffectLutSize), 0.5), 0.0) * uEffectScale[2] + uEffectBias[2];
+    vec3 u = (x - uEffectMin) * gEffectInverseSize * gEffectLutMap.x + gEffectLutMap.y;
+    vec4 ex = textureLod(uEffectX, vec2(u.x, 0.5), 0.0) * uEffectScale[0] + uEffectBias[0];
+    vec4 ey = textureLod(uEffectY, vec2(u.y, 0.5), 0.0) * uEffectScale[1] + uEffectBias[1];
+    vec4 ez = textureLod(uEffectZ, vec2(u.z, 0.5), 0.0) * uEffectScale[2] + uEffectBias[2];
     vec3 disp = vec3(ex.r * ey.g * ez.g, ey.r * ex.g * ez.g, ez.r * ex.g * ey.g);
     vec2 attenuationHighlight = ex.ba * ey.ba * ez.ba;
     return Effect(clamp(x - disp * uEffectSize, uEffectMin, uEffectMin + uEffectSize), attenuationHighlight.x,
@@ -265,7 +272,7 @@ Effect effectAt(vec3 x, float s) {
 
 vec4 classify(float hu) {
     float u = clamp(hu * uHuToLut.x + uHuToLut.y, 0.0, 1.0);
-    return textureLod(uColourLut, vec2(lutCoordinate(u, uColourLutSize), 0.5), 0.0);
+    return textureLod(uColourLut, vec2(u * gColourLutMap.x + gColourLutMap.y, 0.5), 0.0);
 }
 
 // core/ReferenceRenderer.h, rayStartJitter: interleaved gradient noise in
@@ -306,6 +313,9 @@ void composite(vec4 c, float aSeg, float h, inout vec3 colour, inout float alpha
 }
 
 void main() {
+    gColourLutMap = lutCoordinateMap(uColourLutSize);
+    gEffectLutMap = lutCoordinateMap(uEffectLutSize);
+    gEffectInverseSize = 1.0 / uEffectSize;
     vec2 ndc = gl_FragCoord.xy / uViewport * 2.0 - 1.0;
     vec3 origin;
     vec3 direction;
@@ -376,7 +386,11 @@ void main() {
     int nFull = n;
     float sFull = s;
     ivec3 checkedBlock = ivec3(-1);
-    vec3 leapSpeed = max((uLeapSpeed * abs(d)) * uVoxels, 1e-9);
+    vec3 inverseLeapSpeed = 1.0 / max((uLeapSpeed * abs(d)) * uVoxels, 1e-9);
+    vec3 inverseBlockVoxels = 1.0 / uBlockVoxels;
+    float inverseStep = 1.0 / uStepMm;
+    float inverseOpacityUnit = 1.0 / uOpacityUnitMm;
+    float inversePieces = 1.0 / float(uRefinePieces);
     int n1 = n;
     float sEnd = s;
     float hd = 0.0;
@@ -409,7 +423,7 @@ void main() {
                 if (uLeap) {
                     // Once per block the ray is in at a full step's start.
                     vec3 p = e0.original * uVoxels;
-                    ivec3 b = clamp(ivec3(p / uBlockVoxels), ivec3(0), uBlocks - 1);
+                    ivec3 b = clamp(ivec3(p * inverseBlockVoxels), ivec3(0), uBlocks - 1);
                     if (b != checkedBlock) {
                         checkedBlock = b;
 #ifdef VF_MIP
@@ -429,9 +443,9 @@ void main() {
                             // so the ray may go that far past the cube, less
                             // 1/64 voxel for 8-bit subtexel positions and
                             // float rounding.
-                            vec3 reach = (room + kLeapSlackVoxels) / leapSpeed;
+                            vec3 reach = (room + kLeapSlackVoxels) * inverseLeapSpeed;
                             float safe = min(min(reach.x, reach.y), min(reach.z, sExit - s + uStepMm));
-                            int nLand = int(floor((s + safe + kLeapMidpoint * uStepMm - sGrid) / uStepMm)) * uGridUnits;
+                            int nLand = int(floor((s + safe - sGrid) * inverseStep + kLeapMidpoint)) * uGridUnits;
 #if !defined(VF_EFFECTS) && !defined(VF_EFFECTS_DIRECT)
                             // The last step leapt over must have its sample,
                             // at its midpoint, within reach; only the first
@@ -498,7 +512,7 @@ void main() {
             len = hd;
 #endif
         }
-        float t = refining ? (float(piece) + 0.5) / float(uRefinePieces) : 0.5;
+        float t = refining ? (float(piece) + 0.5) * inversePieces : 0.5;
         vec3 x = refining ? mix(e0.original, e1.original, t) : 0.5 * (e0.original + e1.original);
         float att = refining ? mix(e0.attenuation, e1.attenuation, t) : 0.5 * (e0.attenuation + e1.attenuation);
         vec4 c = classify(huAt(x));
@@ -510,7 +524,7 @@ void main() {
 #else
         // Opacity correction by the length (of the segment or the piece) in
         // the original volume.
-        float exponent = refining ? len / (float(uRefinePieces) * uOpacityUnitMm) : len / uOpacityUnitMm;
+        float exponent = len * inverseOpacityUnit * (refining ? inversePieces : 1.0);
         float aSeg = 1.0 - exp2(exponent * log2(max(1.0 - c.a * att, 1e-30)));
         if (!refining && uRefinePieces > 1 && aSeg > uRefineOpacity) {
             piece = 0;
