@@ -68,10 +68,12 @@ uniform vec3 uHighlightMin;
 uniform vec3 uHighlightMax;
 uniform vec3 uUnattenuatedMin;
 uniform vec3 uUnattenuatedMax;
-// core/EmptySpaceMap.h: per block of uBlockVoxels voxels the Chebyshev
-// distance in blocks to the nearest block that can show anything. From a
-// block at distance D the ray leaps over the full steps whose samples stay
-// in the cube of blocks within D - 1 of it, which are all transparent.
+// core/EmptySpaceMap.h, subBlockLeapCodes: per sub-block of uSubBlockVoxels
+// voxels, 0 if it can show anything, 1 if it cannot but its block (of
+// uBlockVoxels) can, 1 + D if its block is D >= 1 blocks (Chebyshev) from
+// the nearest block that can. The ray leaps over the full steps whose
+// samples stay in the sub-block, or in the cube of blocks within D - 1 of
+// its block, which are all transparent.
 // A MIP leaps over a block (D = 1) whose largest HU (uBlockMax) classifies
 // no brighter than the brightest sample so far.
 uniform bool uLeap;
@@ -79,6 +81,8 @@ uniform highp usampler3D uEmptySpace;
 uniform highp isampler3D uBlockMax;
 uniform ivec3 uBlocks;
 uniform vec3 uBlockVoxels;
+uniform ivec3 uSubBlocks;
+uniform vec3 uSubBlockVoxels;
 uniform vec3 uVoxels;
 // core/EffectLut.h, originalSpeedBound: how fast the original point can move
 // per unit of displayed motion (the identity without a mapping); with it
@@ -388,6 +392,7 @@ void main() {
     ivec3 checkedBlock = ivec3(-1);
     vec3 inverseLeapSpeed = 1.0 / max((uLeapSpeed * abs(d)) * uVoxels, 1e-9);
     vec3 inverseBlockVoxels = 1.0 / uBlockVoxels;
+    vec3 inverseSubBlockVoxels = 1.0 / uSubBlockVoxels;
     float inverseStep = 1.0 / uStepMm;
     float inverseOpacityUnit = 1.0 / uOpacityUnitMm;
     float inversePieces = 1.0 / float(uRefinePieces);
@@ -424,19 +429,33 @@ void main() {
                     // Once per block the ray is in at a full step's start.
                     vec3 p = e0.original * uVoxels;
                     ivec3 b = clamp(ivec3(p * inverseBlockVoxels), ivec3(0), uBlocks - 1);
-                    if (b != checkedBlock) {
-                        checkedBlock = b;
+#ifdef VF_MIP
+                    ivec3 checking = b;
+#else
+                    ivec3 checking = clamp(ivec3(p * inverseSubBlockVoxels), ivec3(0), uSubBlocks - 1);
+#endif
+                    if (checking != checkedBlock) {
+                        checkedBlock = checking;
+                        // The empty region: the cube of `size` blocks
+                        // within dist - 1 of block `corner`.
+                        vec3 corner = vec3(b);
+                        vec3 size = uBlockVoxels;
 #ifdef VF_MIP
                         // Trilinear samples stay within the block's range;
                         // the margin covers the R16F fallback's rounding.
                         float top = float(texelFetch(uBlockMax, b, 0).r);
                         float dist = classify(top + 1.0 + abs(top) / 1024.0).r <= brightest ? 1.0 : 0.0;
 #else
-                        float dist = float(texelFetch(uEmptySpace, b, 0).r);
+                        float dist = float(texelFetch(uEmptySpace, checking, 0).r) - 1.0;
+                        if (dist == 0.0) {
+                            dist = 1.0;
+                            corner = vec3(checking);
+                            size = uSubBlockVoxels;
+                        }
 #endif
                         if (dist > 0.0) {
-                            vec3 lo = (vec3(b) - (dist - 1.0)) * uBlockVoxels;
-                            vec3 hi = (vec3(b) + dist) * uBlockVoxels;
+                            vec3 lo = (corner - (dist - 1.0)) * size;
+                            vec3 hi = (corner + dist) * size;
                             vec3 room = uLeapAhead ? mix(p - lo, hi - p, step(0.0, d)) : min(p - lo, hi - p);
                             // A block's range holds every voxel a trilinear
                             // sample within half a voxel of the block reads,

@@ -328,25 +328,30 @@ int main(int argc, char** argv) {
         const std::string caseTitle = phantomCase ? caseName + " phantom" : "case " + shortName;
         const VolumeGeometry& g = volume.geometry();
         GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
-        // What the empty space map costs: its block ranges once per case (at
-        // GpuVolume::create), its distances at every transfer function change.
+        // What the empty space map costs: its ranges once per case (at
+        // GpuVolume::create), its distances and the sub-blocks' leap codes at
+        // every transfer function change.
         {
             std::vector<double> rangesMs, distancesMs;
-            BlockRanges ranges;
+            EmptySpaceRanges ranges;
             for (int i = 0; i < 5; ++i) {
                 const auto t0 = std::chrono::steady_clock::now();
-                ranges = computeBlockRanges(volume);
+                ranges = computeEmptySpaceRanges(volume);
                 const auto t1 = std::chrono::steady_clock::now();
-                const EmptySpaceMap map = buildEmptySpaceMap(ranges, 150.0 + 10.0 * i);
+                const EmptySpaceMap map = buildEmptySpaceMap(ranges.blocks, 150.0 + 10.0 * i);
+                const std::vector<std::uint8_t> codes = subBlockLeapCodes(map, ranges.subBlocks);
                 const auto t2 = std::chrono::steady_clock::now();
                 rangesMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
                 distancesMs.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
             }
-            summary << "Empty space map of " << caseTitle << ": " << ranges.blocks.x << " x " << ranges.blocks.y << " x "
-                    << ranges.blocks.z << " blocks of " << ranges.blockVoxels.x << " x " << ranges.blockVoxels.y << " x "
-                    << ranges.blockVoxels.z << " voxels; block ranges "
-                    << fixed(median(rangesMs), 1) << " ms once per case, distances " << fixed(median(distancesMs), 1)
-                    << " ms per transfer function change (medians of 5).\n\n";
+            const auto dims = [](glm::ivec3 v) {
+                return std::to_string(v.x) + " x " + std::to_string(v.y) + " x " + std::to_string(v.z);
+            };
+            summary << "Empty space map of " << caseTitle << ": " << dims(ranges.blocks.blocks) << " blocks of "
+                    << dims(ranges.blocks.blockVoxels) << " voxels, " << dims(ranges.subBlocks.blocks)
+                    << " sub-blocks of " << dims(ranges.subBlocks.blockVoxels) << "; ranges "
+                    << fixed(median(rangesMs), 1) << " ms once per case, distances and leap codes "
+                    << fixed(median(distancesMs), 1) << " ms per transfer function change (medians of 5).\n\n";
         }
         VolumeRenderer vr = orFail(VolumeRenderer::create());
         for (const std::string& size : split(sizes, ',')) {

@@ -70,8 +70,57 @@ BlockRanges computeBlockRanges(const Volume& volume, std::optional<glm::ivec3> b
     return r;
 }
 
+glm::ivec3 subBlockVoxels(glm::ivec3 blockVoxels) { return glm::max(blockVoxels / 2, glm::ivec3(1)); }
+
+BlockRanges coarsenBlockRanges(const BlockRanges& fine, glm::ivec3 factor) {
+    BlockRanges r;
+    r.blockVoxels = fine.blockVoxels * factor;
+    r.voxels = fine.voxels;
+    r.blocks = (fine.blocks + factor - 1) / factor;
+    r.max.assign(static_cast<std::size_t>(r.blocks.x) * static_cast<std::size_t>(r.blocks.y) *
+                     static_cast<std::size_t>(r.blocks.z),
+                 std::numeric_limits<std::int16_t>::min());
+    for (int z = 0; z < fine.blocks.z; ++z)
+        for (int y = 0; y < fine.blocks.y; ++y)
+            for (int x = 0; x < fine.blocks.x; ++x) {
+                std::int16_t& m = r.max[indexOf(glm::ivec3(x, y, z) / factor, r.blocks)];
+                m = std::max(m, fine.max[indexOf({x, y, z}, fine.blocks)]);
+            }
+    return r;
+}
+
+EmptySpaceRanges computeEmptySpaceRanges(const Volume& volume) {
+    const glm::ivec3 blockVoxels = emptySpaceBlockVoxels(volume.spacingMm());
+    const glm::ivec3 subVoxels = subBlockVoxels(blockVoxels);
+    EmptySpaceRanges r;
+    r.subBlocks = computeBlockRanges(volume, subVoxels);
+    r.blocks = coarsenBlockRanges(r.subBlocks, blockVoxels / subVoxels);
+    return r;
+}
+
+std::vector<std::uint8_t> subBlockLeapCodes(const EmptySpaceMap& map, const BlockRanges& subBlocks) {
+    const glm::ivec3 factor = map.blockVoxels / subBlocks.blockVoxels;
+    const glm::ivec3 n = subBlocks.blocks;
+    std::vector<std::uint8_t> codes(subBlocks.max.size());
+    std::vector<int> blockOfX(static_cast<std::size_t>(n.x));
+    for (int x = 0; x < n.x; ++x) blockOfX[static_cast<std::size_t>(x)] = x / factor.x;
+    for (int z = 0; z < n.z; ++z)
+        for (int y = 0; y < n.y; ++y) {
+            const std::size_t row = indexOf({0, y, z}, n);
+            const std::uint8_t* distances = map.distance.data() + indexOf({0, y / factor.y, z / factor.z}, map.blocks);
+            for (int x = 0; x < n.x; ++x) {
+                const std::size_t i = row + static_cast<std::size_t>(x);
+                const int d = distances[blockOfX[static_cast<std::size_t>(x)]];
+                codes[i] = d > 0 ? static_cast<std::uint8_t>(std::min(d + 1, 255))
+                                 : static_cast<std::uint8_t>(subBlocks.max[i] > map.transparentUpToHu ? 0 : 1);
+            }
+        }
+    return codes;
+}
+
 EmptySpaceMap buildEmptySpaceMap(const BlockRanges& ranges, double transparentUpToHu) {
     EmptySpaceMap map;
+    map.transparentUpToHu = transparentUpToHu;
     map.blockVoxels = ranges.blockVoxels;
     map.blocks = ranges.blocks;
     map.voxels = ranges.voxels;

@@ -8,8 +8,9 @@
 // (2D - 1)^3 blocks centred on that block (the ranges hold each block's
 // trilinear neighbourhood), so it may leap that far without changing a pixel.
 //
-// The ranges depend on the volume only and are computed once per case (45 ms
-// for 512 x 512 x 183 voxels); the distances on the opacity ramp only (15 ms).
+// The ranges depend on the volume only and are computed once per case (120 ms
+// for 512 x 512 x 183 voxels, sub-blocks included); the distances and leap
+// codes on the opacity ramp only (60 ms).
 
 #include "core/Volume.h"
 
@@ -48,6 +49,25 @@ struct BlockRanges {
 // Blocks of emptySpaceBlockVoxels(volume's spacing) unless given.
 BlockRanges computeBlockRanges(const Volume& volume, std::optional<glm::ivec3> blockVoxels = std::nullopt);
 
+// Sub-blocks: half a block (at least one voxel) along every axis. Inside a
+// block that can show something, the ray caster leaps over the sub-blocks
+// that cannot, instead of sampling the skin and air around a skull.
+glm::ivec3 subBlockVoxels(glm::ivec3 blockVoxels);
+
+// The ranges of blocks `factor` times as large (per axis), from finer ones:
+// a block's trilinear neighbourhood is the union of its sub-blocks', so this
+// equals computeBlockRanges with the larger blocks.
+BlockRanges coarsenBlockRanges(const BlockRanges& fine, glm::ivec3 factor);
+
+// Both levels of a volume, once per case: its sub-blocks, and its blocks
+// (emptySpaceBlockVoxels of its spacing) coarsened from them.
+struct EmptySpaceRanges {
+    BlockRanges blocks;
+    BlockRanges subBlocks;
+};
+
+EmptySpaceRanges computeEmptySpaceRanges(const Volume& volume);
+
 struct EmptySpaceMap {
     glm::ivec3 blockVoxels{kEmptySpaceBlockVoxels};
     glm::ivec3 voxels{0};
@@ -55,6 +75,8 @@ struct EmptySpaceMap {
     // Per block, x fastest: 0 where a sample can be visible, otherwise the
     // Chebyshev distance in blocks to the nearest such block, at most 255.
     std::vector<std::uint8_t> distance;
+    // The threshold it was built for.
+    double transparentUpToHu = 0.0;
     // The voxel box (min inclusive, max exclusive, in voxel units from the
     // volume's corner) of the blocks at distance 0; none when nothing shows.
     std::optional<std::pair<glm::ivec3, glm::ivec3>> occupiedVoxels;
@@ -64,5 +86,13 @@ struct EmptySpaceMap {
 // caller gives the largest HU that the transfer function as sampled maps
 // to opacity exactly 0, less any rounding of the volume texture.
 EmptySpaceMap buildEmptySpaceMap(const BlockRanges& ranges, double transparentUpToHu);
+
+// What the ray caster reads, one code per sub-block (`subBlocks`, the ranges
+// of subBlockVoxels(map.blockVoxels)), x fastest: 0 where the sub-block can
+// show something; 1 where it cannot but its block can (leap over the
+// sub-block); 1 + D where its block is at distance D >= 1 (leap over the
+// cube of blocks), at most 255. One texture fetch per sub-block then serves
+// both levels.
+std::vector<std::uint8_t> subBlockLeapCodes(const EmptySpaceMap& map, const BlockRanges& subBlocks);
 
 } // namespace volfocus

@@ -141,13 +141,13 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Gp
     g.colourLut_ = makeTexture();
     g.colourMap_ = makeTexture();
     for (auto& t : g.effectTextures_) t = makeTexture();
-    g.blockRanges_ = computeBlockRanges(volume);
+    g.ranges_ = computeEmptySpaceRanges(volume);
     g.emptySpaceTexture_ = makeTexture();
     g.blockMaxTexture_ = makeTexture();
-    const glm::ivec3 b = g.blockRanges_.blocks;
+    const glm::ivec3 b = g.ranges_.blocks.blocks;
     glBindTexture(GL_TEXTURE_3D, g.blockMaxTexture_.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
-    glTexImage3D(GL_TEXTURE_3D, 0, GL_R16I, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_SHORT, g.blockRanges_.max.data());
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_R16I, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_SHORT, g.ranges_.blocks.max.data());
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     if (const char* e = takeGlError()) {
@@ -172,17 +172,17 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
         lastTransfer_ = tf;
         return success();
     }
-    emptySpace_ = buildEmptySpaceMap(blockRanges_, transparentUpTo);
-    const glm::ivec3 b = emptySpace_.blocks;
+    emptySpace_ = buildEmptySpaceMap(ranges_.blocks, transparentUpTo);
+    const std::vector<std::uint8_t> codes = subBlockLeapCodes(emptySpace_, ranges_.subBlocks);
+    const glm::ivec3 b = ranges_.subBlocks.blocks;
     glBindTexture(GL_TEXTURE_3D, emptySpaceTexture_.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage3D(GL_TEXTURE_3D, 0, GL_R8UI, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
-                 emptySpace_.distance.data());
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_R8UI, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, codes.data());
     // Integer textures are complete only with nearest filtering.
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     if (const char* e = takeGlError()) {
-        return Error{format("Uploading the empty space map of {} x {} x {} blocks raised {}.", b.x, b.y, b.z, e)};
+        return Error{format("Uploading the empty space map of {} x {} x {} sub-blocks raised {}.", b.x, b.y, b.z, e)};
     }
     emptySpaceThreshold_ = transparentUpTo;
     lastTransfer_ = tf;

@@ -81,11 +81,11 @@ public:
     int effectLutSize() const { return effectLutSize_; }
     const EffectLut& effectLut() const { return effectLut_; }
     // For the last transfer function, as the colour LUT filters it; bound
-    // as an R8UI 3D texture of distances to kEmptySpaceUnit.
+    // as an R8UI 3D texture of its subBlockLeapCodes to kEmptySpaceUnit.
     const EmptySpaceMap& emptySpace() const { return emptySpace_; }
-    // The largest HU of every block (BlockRanges::max) as an R16I 3D texture
-    // on kBlockMaxUnit, for MIP's skipping: uploaded once.
-    const BlockRanges& blockRanges() const { return blockRanges_; }
+    // Computed at upload. The largest HU of every block as an R16I 3D
+    // texture on kBlockMaxUnit, for MIP's skipping: uploaded once.
+    const EmptySpaceRanges& emptySpaceRanges() const { return ranges_; }
     bool hasEffects() const { return hasEffects_; }
     // How often the effect LUTs were built whole, and how often only their
     // attenuation channel was refreshed (a camera turn under viewpoint
@@ -107,7 +107,7 @@ private:
     Texture colourLut_;
     Texture effectTextures_[3];
     Texture colourMap_;
-    BlockRanges blockRanges_;
+    EmptySpaceRanges ranges_;
     EmptySpaceMap emptySpace_;
     std::optional<double> emptySpaceThreshold_;  // transparentUpToHu it was built for
     Texture emptySpaceTexture_;

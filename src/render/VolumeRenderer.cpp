@@ -244,6 +244,9 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     glUniform1i(at(p, "uLeap"), leaping ? 1 : 0);
     glUniform3i(at(p, "uBlocks"), emptySpace.blocks.x, emptySpace.blocks.y, emptySpace.blocks.z);
     setUniform(p, "uBlockVoxels", glm::dvec3(emptySpace.blockVoxels));
+    const BlockRanges& sub = gpu.emptySpaceRanges().subBlocks;
+    glUniform3i(at(p, "uSubBlocks"), sub.blocks.x, sub.blocks.y, sub.blocks.z);
+    setUniform(p, "uSubBlockVoxels", glm::dvec3(sub.blockVoxels));
     setUniform(p, "uVoxels", glm::dvec3(emptySpace.voxels));
     // d original_a / d displayed_b in volume coordinates: the domain's
     // bound scaled by size_a / size_b.

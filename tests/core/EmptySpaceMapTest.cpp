@@ -129,34 +129,73 @@ TEST(EmptySpaceMapTest, DistancesAreChebyshevBlocksToTheNearestVisibleBlock) {
     }
 }
 
-// What the ray caster relies on: from any point of a block at distance D,
-// every trilinear sample in the cube of blocks within D - 1, widened by just
-// under half a voxel, reads tissue only.
-TEST(EmptySpaceMapTest, NoSampleNearTheEmptyCubeAroundAPointReadsAVisibleValue) {
+TEST(EmptySpaceMapTest, BlocksCoarsenedFromSubBlocksHaveTheRangesOfBlocksComputedWhole) {
     for (const SpotCase& c : kSpotCases) {
         const Volume v = tissueWithSpots(c.dimensions, c.spots, c.spacingMm);
-        const EmptySpaceMap map = buildEmptySpaceMap(computeBlockRanges(v), 500.0);
+        const EmptySpaceRanges r = computeEmptySpaceRanges(v);
+        const glm::ivec3 blockVoxels = emptySpaceBlockVoxels(c.spacingMm);
+        EXPECT_EQ(r.subBlocks.blockVoxels, subBlockVoxels(blockVoxels)) << c.name;
+        const BlockRanges whole = computeBlockRanges(v, blockVoxels);
+        EXPECT_EQ(r.blocks.blockVoxels, whole.blockVoxels) << c.name;
+        EXPECT_EQ(r.blocks.blocks, whole.blocks) << c.name;
+        EXPECT_EQ(r.blocks.max, whole.max) << c.name;
+    }
+}
+
+TEST(EmptySpaceMapTest, LeapCodesNameTheSubBlockOrTheBlockDistance) {
+    for (const SpotCase& c : kSpotCases) {
+        const EmptySpaceRanges r = computeEmptySpaceRanges(tissueWithSpots(c.dimensions, c.spots, c.spacingMm));
+        const EmptySpaceMap map = buildEmptySpaceMap(r.blocks, 500.0);
+        const std::vector<std::uint8_t> codes = subBlockLeapCodes(map, r.subBlocks);
+        const glm::ivec3 n = r.subBlocks.blocks;
+        ASSERT_EQ(codes.size(), r.subBlocks.max.size());
+        for (int z = 0; z < n.z; ++z)
+            for (int y = 0; y < n.y; ++y)
+                for (int x = 0; x < n.x; ++x) {
+                    const std::size_t i = static_cast<std::size_t>((z * n.y + y) * n.x + x);
+                    // The block holding the sub-block, from voxel positions.
+                    const glm::ivec3 b = glm::ivec3(x, y, z) * r.subBlocks.blockVoxels / r.blocks.blockVoxels;
+                    const int d = map.distance[static_cast<std::size_t>((b.z * map.blocks.y + b.y) * map.blocks.x + b.x)];
+                    const int expected = d > 0 ? d + 1 : (r.subBlocks.max[i] > 500 ? 0 : 1);
+                    EXPECT_EQ(codes[i], expected) << c.name << " sub-block " << x << " " << y << " " << z;
+                }
+    }
+}
+
+// What the ray caster relies on: from any point of a sub-block with code 1,
+// every trilinear sample in the sub-block, and from one with code 1 + D,
+// every sample in the cube of blocks within D - 1 of its block, both widened
+// by just under half a voxel, reads tissue only.
+TEST(EmptySpaceMapTest, NoSampleNearTheEmptyRegionAroundAPointReadsAVisibleValue) {
+    for (const SpotCase& c : kSpotCases) {
+        const Volume v = tissueWithSpots(c.dimensions, c.spots, c.spacingMm);
+        const EmptySpaceRanges r = computeEmptySpaceRanges(v);
+        const EmptySpaceMap map = buildEmptySpaceMap(r.blocks, 500.0);
+        const std::vector<std::uint8_t> codes = subBlockLeapCodes(map, r.subBlocks);
         std::mt19937 random(7);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
         const glm::dvec3 n(c.dimensions);
-        const glm::dvec3 bv(map.blockVoxels);
-        int checked = 0;
-        for (int trial = 0; trial < 4000; ++trial) {
+        int checked[2] = {0, 0};
+        for (int trial = 0; trial < 8000; ++trial) {
             const glm::dvec3 p = glm::dvec3(unit(random), unit(random), unit(random)) * n;
-            const glm::ivec3 b = glm::min(glm::ivec3(p / bv), map.blocks - 1);
-            const int d = map.distance[static_cast<std::size_t>((b.z * map.blocks.y + b.y) * map.blocks.x + b.x)];
-            if (d == 0) continue;
-            const glm::dvec3 lo = glm::dvec3(b - (d - 1)) * bv - 0.4999;
-            const glm::dvec3 hi = glm::dvec3(b + d) * bv + 0.4999;
-            // Half the trials on the widened cube's faces, where it matters.
+            const glm::ivec3 s = glm::min(glm::ivec3(p / glm::dvec3(r.subBlocks.blockVoxels)), r.subBlocks.blocks - 1);
+            const int code = codes[static_cast<std::size_t>((s.z * r.subBlocks.blocks.y + s.y) * r.subBlocks.blocks.x + s.x)];
+            if (code == 0) continue;
+            const bool sub = code == 1;
+            const glm::dvec3 size(sub ? r.subBlocks.blockVoxels : r.blocks.blockVoxels);
+            const glm::dvec3 corner = sub ? glm::dvec3(s) : glm::floor(p / size);
+            const double d = sub ? 1.0 : code - 1.0;
+            const glm::dvec3 lo = (corner - (d - 1.0)) * size - 0.4999;
+            const glm::dvec3 hi = (corner + d) * size + 0.4999;
+            // Half the trials on the widened region's faces, where it matters.
             glm::dvec3 f(unit(random), unit(random), unit(random));
             if (trial % 2 == 0) f[trial / 2 % 3] = trial % 4 == 0 ? 0.0 : 1.0;
             const glm::dvec3 q = glm::clamp(lo + f * (hi - lo), glm::dvec3(0.0), n);
             EXPECT_LE(sampleTrilinear(v, q / n), 40.0 + 1e-9)
                 << c.name << " from " << p.x << " " << p.y << " " << p.z << " at " << q.x << " " << q.y << " " << q.z;
-            ++checked;
+            ++checked[sub ? 0 : 1];
         }
-        EXPECT_GT(checked, 1000) << c.name;
+        EXPECT_GT(checked[1], 500) << c.name;
     }
 }
 
