@@ -337,12 +337,14 @@ int main(int argc, char** argv) {
             for (int i = 0; i < 5; ++i) {
                 const auto t0 = std::chrono::steady_clock::now();
                 ranges = computeEmptySpaceRanges(volume);
+                rangesMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+            }
+            std::vector<std::uint8_t> codes;  // reused, as GpuVolume does
+            for (int i = 0; i < 5; ++i) {
                 const auto t1 = std::chrono::steady_clock::now();
                 const EmptySpaceMap map = buildEmptySpaceMap(ranges.blocks, 150.0 + 10.0 * i);
-                const std::vector<std::uint8_t> codes = subBlockLeapCodes(map, ranges.subBlocks);
-                const auto t2 = std::chrono::steady_clock::now();
-                rangesMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-                distancesMs.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+                subBlockLeapCodes(map, ranges.subBlocks, codes);
+                distancesMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
             }
             const auto dims = [](glm::ivec3 v) {
                 return std::to_string(v.x) + " x " + std::to_string(v.y) + " x " + std::to_string(v.z);

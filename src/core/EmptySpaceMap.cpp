@@ -98,10 +98,10 @@ EmptySpaceRanges computeEmptySpaceRanges(const Volume& volume) {
     return r;
 }
 
-std::vector<std::uint8_t> subBlockLeapCodes(const EmptySpaceMap& map, const BlockRanges& subBlocks) {
+void subBlockLeapCodes(const EmptySpaceMap& map, const BlockRanges& subBlocks, std::vector<std::uint8_t>& codes) {
     const glm::ivec3 factor = map.blockVoxels / subBlocks.blockVoxels;
     const glm::ivec3 n = subBlocks.blocks;
-    std::vector<std::uint8_t> codes(subBlocks.max.size());
+    codes.resize(subBlocks.max.size());
     std::vector<int> blockOfX(static_cast<std::size_t>(n.x));
     for (int x = 0; x < n.x; ++x) blockOfX[static_cast<std::size_t>(x)] = x / factor.x;
     for (int z = 0; z < n.z; ++z)
@@ -115,7 +115,6 @@ std::vector<std::uint8_t> subBlockLeapCodes(const EmptySpaceMap& map, const Bloc
                                  : static_cast<std::uint8_t>(subBlocks.max[i] > map.transparentUpToHu ? 0 : 1);
             }
         }
-    return codes;
 }
 
 EmptySpaceMap buildEmptySpaceMap(const BlockRanges& ranges, double transparentUpToHu) {

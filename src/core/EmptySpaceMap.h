@@ -10,7 +10,7 @@
 //
 // The ranges depend on the volume only and are computed once per case (120 ms
 // for 512 x 512 x 183 voxels, sub-blocks included); the distances and leap
-// codes on the opacity ramp only (60 ms).
+// codes on the opacity ramp only (40 ms).
 
 #include "core/Volume.h"
 
@@ -92,7 +92,9 @@ EmptySpaceMap buildEmptySpaceMap(const BlockRanges& ranges, double transparentUp
 // show something; 1 where it cannot but its block can (leap over the
 // sub-block); 1 + D where its block is at distance D >= 1 (leap over the
 // cube of blocks), at most 255. One texture fetch per sub-block then serves
-// both levels.
-std::vector<std::uint8_t> subBlockLeapCodes(const EmptySpaceMap& map, const BlockRanges& subBlocks);
+// both levels. `codes` is resized and keeps its storage: at every opacity
+// change a fresh 12 MB buffer (full phantom) cost 3x the codes themselves in
+// page faults.
+void subBlockLeapCodes(const EmptySpaceMap& map, const BlockRanges& subBlocks, std::vector<std::uint8_t>& codes);
 
 } // namespace volfocus

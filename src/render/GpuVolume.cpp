@@ -173,11 +173,11 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
         return success();
     }
     emptySpace_ = buildEmptySpaceMap(ranges_.blocks, transparentUpTo);
-    const std::vector<std::uint8_t> codes = subBlockLeapCodes(emptySpace_, ranges_.subBlocks);
+    subBlockLeapCodes(emptySpace_, ranges_.subBlocks, leapCodes_);
     const glm::ivec3 b = ranges_.subBlocks.blocks;
     glBindTexture(GL_TEXTURE_3D, emptySpaceTexture_.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage3D(GL_TEXTURE_3D, 0, GL_R8UI, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, codes.data());
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_R8UI, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, leapCodes_.data());
     // Integer textures are complete only with nearest filtering.
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);

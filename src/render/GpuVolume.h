@@ -108,6 +108,7 @@ private:
     Texture effectTextures_[3];
     Texture colourMap_;
     EmptySpaceRanges ranges_;
+    std::vector<std::uint8_t> leapCodes_;
     EmptySpaceMap emptySpace_;
     std::optional<double> emptySpaceThreshold_;  // transparentUpToHu it was built for
     Texture emptySpaceTexture_;

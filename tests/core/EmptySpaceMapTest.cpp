@@ -146,7 +146,8 @@ TEST(EmptySpaceMapTest, LeapCodesNameTheSubBlockOrTheBlockDistance) {
     for (const SpotCase& c : kSpotCases) {
         const EmptySpaceRanges r = computeEmptySpaceRanges(tissueWithSpots(c.dimensions, c.spots, c.spacingMm));
         const EmptySpaceMap map = buildEmptySpaceMap(r.blocks, 500.0);
-        const std::vector<std::uint8_t> codes = subBlockLeapCodes(map, r.subBlocks);
+        std::vector<std::uint8_t> codes(3, 7);  // storage reused, contents replaced
+        subBlockLeapCodes(map, r.subBlocks, codes);
         const glm::ivec3 n = r.subBlocks.blocks;
         ASSERT_EQ(codes.size(), r.subBlocks.max.size());
         for (int z = 0; z < n.z; ++z)
@@ -171,7 +172,8 @@ TEST(EmptySpaceMapTest, NoSampleNearTheEmptyRegionAroundAPointReadsAVisibleValue
         const Volume v = tissueWithSpots(c.dimensions, c.spots, c.spacingMm);
         const EmptySpaceRanges r = computeEmptySpaceRanges(v);
         const EmptySpaceMap map = buildEmptySpaceMap(r.blocks, 500.0);
-        const std::vector<std::uint8_t> codes = subBlockLeapCodes(map, r.subBlocks);
+        std::vector<std::uint8_t> codes;
+        subBlockLeapCodes(map, r.subBlocks, codes);
         std::mt19937 random(7);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
         const glm::dvec3 n(c.dimensions);
