@@ -1,8 +1,12 @@
 #include "ParetoPlot.h"
 
+#include <SDL_ttf.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <sstream>
 
 namespace volfocus::bench {
 
@@ -27,6 +31,59 @@ void line(Image& image, int x0, int y0, int x1, int y1, const unsigned char* rgb
             rgb);
     }
 }
+
+// SDL_ttf for the plot's text, closed with it.
+class PlotFont {
+public:
+    explicit PlotFont(int px) {
+        if (TTF_Init() != 0) return;
+        initialised_ = true;
+        font_ = TTF_OpenFont(kPlotFont, px);
+    }
+    ~PlotFont() {
+        if (font_) TTF_CloseFont(font_);
+        if (initialised_) TTF_Quit();
+    }
+    PlotFont(const PlotFont&) = delete;
+    PlotFont& operator=(const PlotFont&) = delete;
+
+    bool ok() const { return font_ != nullptr; }
+
+    // Draws `text` in black with its top-left corner at (x, y), or, with
+    // alignRight, its top-right corner; returns its width in pixels.
+    int draw(Image& image, int x, int y, const std::string& text, bool alignRight = false) const {
+        if (!font_ || text.empty()) return 0;
+        SDL_Surface* s = TTF_RenderUTF8_Blended(font_, text.c_str(), SDL_Color{0, 0, 0, 255});
+        if (!s) return 0;
+        std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)> surface(s, SDL_FreeSurface);
+        if (alignRight) x -= s->w;
+        SDL_LockSurface(s);
+        for (int sy = 0; sy < s->h; ++sy) {
+            const auto* row = reinterpret_cast<const Uint32*>(static_cast<const Uint8*>(s->pixels) + sy * s->pitch);
+            for (int sx = 0; sx < s->w; ++sx) {
+                Uint8 r, g, b, a;
+                SDL_GetRGBA(row[sx], s->format, &r, &g, &b, &a);
+                const int px = x + sx, py = y + sy;
+                if (a == 0 || px < 0 || py < 0 || px >= image.width || py >= image.height) continue;
+                unsigned char* p = image.row(py) + px * 3;
+                const Uint8 ink[3] = {r, g, b};
+                for (int c = 0; c < 3; ++c) p[c] = static_cast<unsigned char>((p[c] * (255 - a) + ink[c] * a) / 255);
+            }
+        }
+        SDL_UnlockSurface(s);
+        return s->w;
+    }
+
+private:
+    bool initialised_ = false;
+    TTF_Font* font_ = nullptr;
+};
+
+std::string decade(double v) {
+    std::ostringstream text;
+    text << v;
+    return text.str();
+}
 } // namespace
 
 std::string groupColour(int group) {
@@ -36,8 +93,11 @@ std::string groupColour(int group) {
     return text;
 }
 
-Image paretoPlot(const std::vector<PlotPoint>& points, int width, int height, PlotRanges& ranges) {
-    Image image = Image::blank(width, height, 3);
+ParetoPlot paretoPlot(const std::vector<PlotPoint>& points, const PlotLabels& labels, int width, int height) {
+    ParetoPlot plot;
+    Image& image = plot.image;
+    PlotRanges& ranges = plot.ranges;
+    image = Image::blank(width, height, 3);
     std::fill(image.pixels.begin(), image.pixels.end(), static_cast<std::uint8_t>(255));
     ranges = {1e30, 0.0, 1e30, 0.0};
     for (const PlotPoint& p : points) {
@@ -52,7 +112,10 @@ Image paretoPlot(const std::vector<PlotPoint>& points, int width, int height, Pl
     ranges.msMax = std::pow(10.0, std::ceil(std::log10(std::max(ranges.msMax, ranges.msMin * 10.0))));
     ranges.errorMin = std::pow(10.0, std::floor(std::log10(ranges.errorMin)));
     ranges.errorMax = std::pow(10.0, std::ceil(std::log10(std::max(ranges.errorMax, ranges.errorMin * 10.0))));
-    const int left = 40, right = width - 20, top = 20, bottom = height - 40;
+    const PlotFont font(13);
+    plot.labelled = font.ok();
+    // The legend takes the right third.
+    const int left = 70, right = width * 2 / 3 - 10, top = 40, bottom = height - 50;
     auto px = [&](double ms) {
         const double t = std::log10(ms / ranges.msMin) / std::log10(ranges.msMax / ranges.msMin);
         return static_cast<int>(std::lround(left + t * (right - left)));
@@ -62,10 +125,20 @@ Image paretoPlot(const std::vector<PlotPoint>& points, int width, int height, Pl
         return static_cast<int>(std::lround(bottom - t * (bottom - top)));
     };
     const unsigned char grid[3] = {220, 220, 220}, axis[3] = {0, 0, 0};
-    for (double d = ranges.msMin; d <= ranges.msMax * 1.0001; d *= 10.0) line(image, px(d), top, px(d), bottom, grid);
-    for (double d = ranges.errorMin; d <= ranges.errorMax * 1.0001; d *= 10.0) line(image, left, py(d), right, py(d), grid);
+    for (double d = ranges.msMin; d <= ranges.msMax * 1.0001; d *= 10.0) {
+        line(image, px(d), top, px(d), bottom, grid);
+        const std::string text = decade(d);
+        font.draw(image, px(d) - 4 * static_cast<int>(text.size()), bottom + 6, text);
+    }
+    for (double d = ranges.errorMin; d <= ranges.errorMax * 1.0001; d *= 10.0) {
+        line(image, left, py(d), right, py(d), grid);
+        font.draw(image, left - 6, py(d) - 8, decade(d), true);
+    }
     line(image, left, bottom, right, bottom, axis);
     line(image, left, top, left, bottom, axis);
+    font.draw(image, left, 8, labels.title);
+    font.draw(image, left, top - 18, "RMSE against the CPU reference (log)");
+    font.draw(image, left, bottom + 26, "median ms per frame (log)");
     // Pareto front: sorted by time, each point better than all faster ones.
     std::vector<PlotPoint> sorted = points;
     std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.ms < b.ms; });
@@ -80,12 +153,24 @@ Image paretoPlot(const std::vector<PlotPoint>& points, int width, int height, Pl
             lastY = py(p.error);
         }
     }
-    for (const PlotPoint& p : points) {
-        const auto& c = kColours[static_cast<std::size_t>(p.group) % std::size(kColours)];
+    auto square = [&](int x, int y, int group) {
+        const auto& c = kColours[static_cast<std::size_t>(group) % std::size(kColours)];
         for (int dy = -3; dy <= 3; ++dy)
-            for (int dx = -3; dx <= 3; ++dx) put(image, px(p.ms) + dx, py(p.error) + dy, c);
+            for (int dx = -3; dx <= 3; ++dx) put(image, x + dx, y + dy, c);
+    };
+    for (const PlotPoint& p : points) square(px(p.ms), py(p.error), p.group);
+    // Legend: the groups that have points, then the front.
+    int y = top + 6;
+    const int legendX = right + 24;
+    for (std::size_t g = 0; g < labels.groupNames.size(); ++g) {
+        if (std::none_of(points.begin(), points.end(), [&](const PlotPoint& p) { return p.group == int(g); })) continue;
+        square(legendX, y, static_cast<int>(g));
+        font.draw(image, legendX + 10, y - 8, labels.groupNames[g]);
+        y += 20;
     }
-    return image;
+    line(image, legendX - 4, y, legendX + 4, y, frontColour);
+    font.draw(image, legendX + 10, y - 8, "Pareto front");
+    return plot;
 }
 
 } // namespace volfocus::bench

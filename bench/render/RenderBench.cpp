@@ -474,9 +474,15 @@ int main(int argc, char** argv) {
                           << " ms (CPU " << fixed(row.cpuMs, 1) << " ms), PSNR " << fixed(row.psnr, 1) << " dB"
                           << std::endl;
             }
-            bench::PlotRanges ranges{};
-            const Image plot = bench::paretoPlot(points, 640, 400, ranges);
-            orFail(writePng(std::filesystem::path(outDir) / ("pareto-" + label + ".png"), plot));
+            const bench::ParetoPlot plot = bench::paretoPlot(
+                points, {caseTitle + ", " + size + ", " + context.info().renderer,
+                         std::vector<std::string>(std::begin(kGroupNames), std::end(kGroupNames))},
+                960, 480);
+            const bench::PlotRanges& ranges = plot.ranges;
+            if (!plot.labelled) {
+                std::cerr << "The Pareto plot has no labels: the font " << bench::kPlotFont << " cannot be opened.\n";
+            }
+            orFail(writePng(std::filesystem::path(outDir) / ("pareto-" + label + ".png"), plot.image));
 
             auto find = [&](Group gr, const std::string& name) -> const Row* {
                 for (const Row& r : rows)
