@@ -151,7 +151,14 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
             long long nFull = n;  // the end of the current full step
             double tFull = tEnter;
             double t = tEnter;
-            Effect e0 = effectAt(params.effects, o + d * t);
+            // The ray's points lie in the crop box; rounding may put its ends
+            // a hair outside, where the effects are the identity (a jump of
+            // the whole displacement: one sample 18 mm long on phantom-tilt).
+            const CropBox& crop = params.raycast.crop;
+            const auto effectOnRay = [&](double at) {
+                return effectAt(params.effects, glm::clamp(o + d * at, crop.min, crop.max));
+            };
+            Effect e0 = effectOnRay(t);
             Effect eFull = e0;
             while (t < tExit) {
                 if (n >= nFull) {
@@ -161,7 +168,7 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
                     // full steps still takes the samples of one that does not.
                     nFull = (n / kAdaptiveSubdivision + 1) * kAdaptiveSubdivision;
                     tFull = std::min(tGrid + static_cast<double>(nFull) * unitLength, tExit);
-                    eFull = effectAt(params.effects, o + d * tFull);
+                    eFull = effectOnRay(tFull);
                     if (quality.adaptiveStep) {
                         const double chord = glm::length(toMm * (eFull.original - e0.original));
                         units = adaptiveUnits(tFull > t ? chord / (tFull - t) : 1.0);
@@ -169,7 +176,7 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
                 }
                 const long long n1 = std::min((n / units + 1) * units, nFull);
                 const double t1 = n1 == nFull ? tFull : std::min(tGrid + static_cast<double>(n1) * unitLength, tExit);
-                const Effect e1 = n1 == nFull ? eFull : effectAt(params.effects, o + d * t1);
+                const Effect e1 = n1 == nFull ? eFull : effectOnRay(t1);
                 const glm::dvec3 m = 0.5 * (e0.original + e1.original);
                 const double length = glm::length(toMm * (e1.original - e0.original));
                 const double att = 0.5 * (e0.attenuation + e1.attenuation);

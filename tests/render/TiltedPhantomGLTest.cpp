@@ -6,6 +6,7 @@
 #include "io/DicomImport.h"
 #include "io/DicomScan.h"
 #include "render/RenderTarget.h"
+#include "render/SceneSetup.h"
 #include "render/SliceRenderer.h"
 #include "render/VolumeRenderer.h"
 
@@ -69,6 +70,51 @@ TEST(TiltedPhantomGLTest, VolumeViewMatchesTheReference) {
     EXPECT_GT(covered, w * h / 10);
     EXPECT_TRUE(matchesReference("tilt-volume", *image, *reference,
                                  {0.003, 0.06, "same samples; float32 rays through a 512-voxel volume"}));
+}
+
+struct MappedCase {
+    const char* name;
+    MappingKind mapping;
+};
+
+const MappedCase kMappedCases[] = {
+    {"tilt-volume-bifocal", MappingKind::Bifocal},
+    {"tilt-volume-fisheye", MappingKind::Fisheye},
+};
+
+// The bifocal and fisheye mappings displace every axis, so a ray must take
+// the mapped point where it enters: the rotated geometry of a tilted series
+// puts ray ends a rounding error outside the effects' domain, where the CPU
+// reference took the unmapped point and drew bone that is not there.
+TEST(TiltedPhantomGLTest, MappedVolumeViewsMatchTheReference) {
+    const Volume& v = tiltedPhantom();
+    auto gpu = GpuVolume::create(glContext().info(), v);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    auto renderer = VolumeRenderer::create();
+    constexpr int w = 128, h = 96;
+    auto target = RenderTarget::create(w, h);
+    ASSERT_TRUE(renderer.ok() && target.ok());
+    for (const MappedCase& c : kMappedCases) {
+        VolumeRenderParams params;
+        params.camera = zoom(frameVolume(v.geometry(), Projection::Perspective), 1.3);
+        params.transfer = {{400.0, 1000.0}, {300.0, 300.0}};
+        FocusContextParams fp;
+        fp.mapping.kind = c.mapping;
+        auto effects = focusContextForCamera(v.geometry(), {0.5 * v.geometry().extentMm(), glm::dvec3(15.0)}, fp,
+                                             params.camera);
+        ASSERT_TRUE(effects.ok()) << effects.error().message;
+        params.effects = *effects;
+        ASSERT_TRUE(renderer->render(*gpu, params, *target).ok()) << c.name;
+        auto image = target->read();
+        ASSERT_TRUE(image.ok());
+        auto reference = renderReferenceVolume(v, params, w, h,
+                                               {params.raycast.stepVoxels, true, params.raycast.refinePieces,
+                                                params.raycast.refineOpacity});
+        ASSERT_TRUE(reference.ok()) << reference.error().message;
+        writeImage(c.name, *image);
+        EXPECT_TRUE(matchesReference(c.name, *image, *reference,
+                                     {0.003, 0.06, "same samples; float32 rays and LUT, double exact mapping"}));
+    }
 }
 
 TEST(TiltedPhantomGLTest, SliceViewsMatchTheReference) {
