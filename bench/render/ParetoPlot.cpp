@@ -49,6 +49,12 @@ public:
 
     bool ok() const { return font_ != nullptr; }
 
+    int width(const std::string& text) const {
+        int w = 0, h = 0;
+        if (font_ && TTF_SizeUTF8(font_, text.c_str(), &w, &h) != 0) w = 0;
+        return w;
+    }
+
     // Draws `text` in black with its top-left corner at (x, y), or, with
     // alignRight, its top-right corner; returns its width in pixels.
     int draw(Image& image, int x, int y, const std::string& text, bool alignRight = false) const {
@@ -114,8 +120,10 @@ ParetoPlot paretoPlot(const std::vector<PlotPoint>& points, const PlotLabels& la
     ranges.errorMax = std::pow(10.0, std::ceil(std::log10(std::max(ranges.errorMax, ranges.errorMin * 10.0))));
     const PlotFont font(13);
     plot.labelled = font.ok();
-    // The legend takes the right third.
-    const int left = 70, right = width * 2 / 3 - 10, top = 40, bottom = height - 50;
+    // The legend takes what its longest name needs on the right.
+    int legendWidth = 0;
+    for (const std::string& name : labels.groupNames) legendWidth = std::max(legendWidth, font.width(name));
+    const int left = 70, right = width - std::max(legendWidth, 120) - 50, top = 40, bottom = height - 50;
     auto px = [&](double ms) {
         const double t = std::log10(ms / ranges.msMin) / std::log10(ranges.msMax / ranges.msMin);
         return static_cast<int>(std::lround(left + t * (right - left)));
