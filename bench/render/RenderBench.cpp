@@ -494,7 +494,7 @@ int main(int argc, char** argv) {
             };
             const Row* plain = find(PlainStep, "step 0.5");
             const Row* full = find(EffectsStep, "step 0.5");
-            const Row* interactive = find(Interaction, "1/2 pixels, step 2");
+            const Row* interactive = find(Interaction, "1/3 pixels, step 1");
             const Row* limit = find(Limit, "limit, step 0.5");
             const Row* neutralRow = find(Neutral, "step 0.5");
             summary << "### " << caseTitle << " (" << g.dimensions.x << " x " << g.dimensions.y << " x "
@@ -522,7 +522,7 @@ int main(int argc, char** argv) {
             }
             if (full && interactive) {
                 const double speedup = full->ms / interactive->ms;
-                summary << "| interaction level (1/2 pixels, step 2) speed-up over full quality | " << fixed(speedup, 2)
+                summary << "| interaction level (1/3 pixels, step 1) speed-up over full quality | " << fixed(speedup, 2)
                         << "x at " << fixed(interactive->psnr, 1) << " dB | >= 5x at >= 30 dB "
                         << (speedup >= 5.0 && interactive->psnr >= 30.0 ? "(met)" : "(not met)") << " |\n";
             }

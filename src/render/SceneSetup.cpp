@@ -18,11 +18,12 @@ Result<FocusContext> focusContextForCamera(const VolumeGeometry& geometry, const
 const char* toString(Quality quality) { return quality == Quality::Full ? "full" : "interactive"; }
 
 QualityLevel qualityLevel(Quality quality) {
-    // Chosen from bench/render's table (bench/render/README.md): half the
-    // pixels and step 2 is 6.4-7.2x faster than full quality at 32.5-38.4 dB;
-    // step 1 fell under 5x (4.6-5.2x) once empty space skipping made full
-    // quality cheaper than the fixed per-pixel work of the coarse image.
-    if (quality == Quality::Interactive) return {2, 2.0};
+    // Chosen from bench/render's table (bench/render/README.md): a third of
+    // the pixels per axis at step 1 is 9.0-9.5x faster than full quality, at
+    // 32.6-36.3 dB with all effects and 31.3-35.0 dB without. Half the pixels
+    // at step 1 fell to 4.6-5.2x once empty space skipping made full quality
+    // cheaper; at step 2 the plain small phantom fell to 26.7 dB.
+    if (quality == Quality::Interactive) return {3, 1.0};
     return {1, 0.5};
 }
 
