@@ -81,4 +81,8 @@ Volume makeOneSliceVolume() {
     return std::move(*v);
 }
 
+ReferenceQuality sameSamples(const VolumeRenderParams& p) {
+    return {p.raycast.stepVoxels, p.raycast.adaptiveStep, p.raycast.refinePieces, p.raycast.refineOpacity};
+}
+
 } // namespace volfocus::test

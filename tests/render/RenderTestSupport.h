@@ -35,6 +35,9 @@ struct Tolerance {
 ::testing::AssertionResult matchesReference(const std::string& name, const Image& actual,
                                             const RgbaImage& reference, const Tolerance& tolerance);
 
+// The reference taking the GPU's samples: same step, same refinement.
+ReferenceQuality sameSamples(const VolumeRenderParams& params);
+
 // A 1-slice volume: a disc of bone in soft tissue.
 Volume makeOneSliceVolume();
 

@@ -58,9 +58,7 @@ TEST(TiltedPhantomGLTest, VolumeViewMatchesTheReference) {
     ASSERT_TRUE(renderer->render(*gpu, params, *target).ok());
     auto image = target->read();
     ASSERT_TRUE(image.ok());
-    auto reference = renderReferenceVolume(v, params, w, h,
-                                           {params.raycast.stepVoxels, true, params.raycast.refinePieces,
-                                            params.raycast.refineOpacity});
+    auto reference = renderReferenceVolume(v, params, w, h, sameSamples(params));
     ASSERT_TRUE(reference.ok()) << reference.error().message;
     writeImage("tilt-volume", *image);
     // The head must be there: a tenth of the picture or more is not black.
@@ -107,9 +105,7 @@ TEST(TiltedPhantomGLTest, MappedVolumeViewsMatchTheReference) {
         ASSERT_TRUE(renderer->render(*gpu, params, *target).ok()) << c.name;
         auto image = target->read();
         ASSERT_TRUE(image.ok());
-        auto reference = renderReferenceVolume(v, params, w, h,
-                                               {params.raycast.stepVoxels, true, params.raycast.refinePieces,
-                                                params.raycast.refineOpacity});
+        auto reference = renderReferenceVolume(v, params, w, h, sameSamples(params));
         ASSERT_TRUE(reference.ok()) << reference.error().message;
         writeImage(c.name, *image);
         EXPECT_TRUE(matchesReference(c.name, *image, *reference,

@@ -74,11 +74,6 @@ Result<Image> renderGpu(const Volume& volume, const VolumeRenderParams& params, 
     return target->read();
 }
 
-// The reference taking the GPU's samples: same step, same refinement.
-ReferenceQuality sameSamples(const VolumeRenderParams& p) {
-    return {p.raycast.stepVoxels, p.raycast.adaptiveStep, p.raycast.refinePieces, p.raycast.refineOpacity};
-}
-
 struct VolumeCase {
     const char* name;
     SceneEdit setup;
