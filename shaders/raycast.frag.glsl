@@ -61,7 +61,8 @@ uniform vec4 uEffectBias[3];
 uniform vec3 uHighlightColour;
 // render/VolumeRenderer.h, EffectSupport: outside the mapping's and the
 // highlight's boxes and inside the unattenuated one the LUTs read the
-// identity, and a sample skips its three fetches.
+// identity, and a sample skips its three fetches (on a GPU: llvmpipe runs
+// every branch of the loop, taken or not; bench/render/README.md).
 uniform vec3 uMappingMin;
 uniform vec3 uMappingMax;
 uniform vec3 uHighlightMin;
@@ -426,7 +427,8 @@ void main() {
             if (n >= nFull) {
                 role = 1;
                 if (uLeap) {
-                    // Once per block the ray is in at a full step's start.
+                    // Once per sub-block (MIP: block) the ray is in, at a
+                    // full step's start.
                     vec3 p = e0.original * uVoxels;
                     ivec3 b = clamp(ivec3(p * inverseBlockVoxels), ivec3(0), uBlocks - 1);
 #ifdef VF_MIP

@@ -29,8 +29,10 @@ namespace volfocus {
 // sample, so a block as long as 4 thick slices (9.5 mm on the 2.4 mm slices
 // of phantom-tilt, 39 samples at step 0.5) costs what 20 thin ones do.
 // 4 voxels (bench/render: on the small phantom 7.8 samples per pixel against
-// 10.9 with 8 and 6.0 with 2, 0.78x and 0.75x the time of 8): a
-// 512 x 512 x 183 case has 128 x 128 x 46 blocks, 750 k bytes of distances.
+// 10.9 with 8 and 6.0 with 2, 0.78x and 0.75x the time of 8, before
+// sub-blocks): the full phantom (0.45 x 0.45 x 0.70 mm) has 128 x 128 x 61
+// blocks of 4 x 4 x 3 voxels and 256 x 256 x 183 sub-blocks, 12 M bytes of
+// leap codes.
 inline constexpr int kEmptySpaceBlockVoxels = 4;
 
 glm::ivec3 emptySpaceBlockVoxels(glm::dvec3 spacingMm);

@@ -168,7 +168,7 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
     // The map depends on the opacity alone: a change of the colour window
     // leaves it as it is.
     const double transparentUpTo = transparentUpToHu(*lut);
-    if (emptySpaceThreshold_ && *emptySpaceThreshold_ == transparentUpTo) {
+    if (!leapCodes_.empty() && emptySpace_.transparentUpToHu == transparentUpTo) {
         lastTransfer_ = tf;
         return success();
     }
@@ -182,9 +182,9 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     if (const char* e = takeGlError()) {
+        leapCodes_.clear();  // not uploaded: the next call tries again
         return Error{format("Uploading the empty space map of {} x {} x {} sub-blocks raised {}.", b.x, b.y, b.z, e)};
     }
-    emptySpaceThreshold_ = transparentUpTo;
     lastTransfer_ = tf;
     return success();
 }

@@ -110,7 +110,6 @@ private:
     EmptySpaceRanges ranges_;
     std::vector<std::uint8_t> leapCodes_;
     EmptySpaceMap emptySpace_;
-    std::optional<double> emptySpaceThreshold_;  // transparentUpToHu it was built for
     Texture emptySpaceTexture_;
     Texture blockMaxTexture_;
     std::vector<glm::vec4> lastColourMap_;
