@@ -227,6 +227,8 @@ Result<void> GpuVolume::setEffects(const std::optional<FocusContext>& effects) {
         auto lut = buildEffectLut(*effects, effectLutSize_, effectFormat_);
         if (!lut) return lut.error();
         effectLut_ = std::move(*lut);
+        // The mapping's channels only: a refreshed attenuation keeps it.
+        originalSpeedBound_ = volfocus::originalSpeedBound(effectLut_);
         lastEffects_ = effects;
         ++effectLutBuilds_;
     }

@@ -80,6 +80,8 @@ public:
     LutFormat effectFormat() const { return effectFormat_; }
     int effectLutSize() const { return effectLutSize_; }
     const EffectLut& effectLut() const { return effectLut_; }
+    // core/EffectLut.h's originalSpeedBound of effectLut(), kept with it.
+    const glm::dmat3& originalSpeedBound() const { return originalSpeedBound_; }
     // For the last transfer function, as the colour LUT filters it; bound
     // as an R8UI 3D texture of its subBlockLeapCodes to kEmptySpaceUnit.
     const EmptySpaceMap& emptySpace() const { return emptySpace_; }
@@ -118,6 +120,7 @@ private:
     double huMin_ = 0.0;
     double huMax_ = 1.0;
     EffectLut effectLut_;
+    glm::dmat3 originalSpeedBound_{1.0};
     std::optional<FocusContext> lastEffects_;
     bool hasEffects_ = false;
     int effectLutBuilds_ = 0;

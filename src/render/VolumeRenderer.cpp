@@ -252,7 +252,7 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     // bound scaled by size_a / size_b.
     glm::dmat3 speedInVolume(1.0);
     if (effects) {
-        const glm::dmat3 bound = originalSpeedBound(gpu.effectLut());
+        const glm::dmat3& bound = gpu.originalSpeedBound();
         for (int b = 0; b < 3; ++b)
             for (int a = 0; a < 3; ++a) speedInVolume[b][a] = bound[b][a] * domain.size()[a] / domain.size()[b];
     }
