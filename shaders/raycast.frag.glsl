@@ -499,6 +499,11 @@ void main() {
                 e0 = eq;
                 continue;
             }
+#if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
+            // The original chord from e0 to eq: of the full step (role 1),
+            // which sets its level, or of the segment.
+            float chord = length(uTextureToMm * (eq.original - e0.original));
+#endif
             if (role == 1) {
 #if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
                 if (uAdaptiveStep) {
@@ -506,8 +511,7 @@ void main() {
                     // context) is cut into 2^ceil(log2 stretch) segments;
                     // coarseness = uGridUnits / units, kept in float (exact
                     // powers of two): llvmpipe has no vector integer division.
-                    len = length(uTextureToMm * (eq.original - e0.original));
-                    float stretch = len / max(sFull - s, 1e-6);
+                    float stretch = chord / max(sFull - s, 1e-6);
                     units = uGridUnits;
                     float coarseness = 1.0;
                     for (int k = 0; k < 8; ++k) {
@@ -526,8 +530,7 @@ void main() {
             e1 = eq;
             hd = sEnd - s;
 #if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
-            // A full step in one segment has its chord from its level.
-            if (role == 0 || !uAdaptiveStep) len = length(uTextureToMm * (e1.original - e0.original));
+            len = chord;
 #else
             // Without a mapping the original chord is the ray's own.
             len = hd;
