@@ -263,7 +263,8 @@ void Kiosk::startLoading(const std::string& id, bool forPlayback) {
         loading_ = std::async(std::launch::async, [params]() -> Result<LoadedVolume> {
             auto phantom = makeCtaPhantom(params);
             if (!phantom) return phantom.error();
-            return LoadedVolume{std::move(phantom->volume), phantom->defaultFocus};
+            EmptySpaceRanges ranges = computeEmptySpaceRanges(phantom->volume);
+            return LoadedVolume{std::move(phantom->volume), phantom->defaultFocus, std::move(ranges)};
         });
         return;
     }
@@ -275,7 +276,8 @@ void Kiosk::startLoading(const std::string& id, bool forPlayback) {
         // The case's own focus if its importer knew one, else the middle.
         const FocusRegion focus = loaded->summary.info.defaultFocus.value_or(
             focusAroundVoxel(g, (glm::dvec3(g.dimensions) - 1.0) * 0.5, 20.0));
-        return LoadedVolume{std::move(loaded->volume), focus};
+        EmptySpaceRanges ranges = computeEmptySpaceRanges(loaded->volume);
+        return LoadedVolume{std::move(loaded->volume), focus, std::move(ranges)};
     });
 }
 
@@ -294,7 +296,7 @@ void Kiosk::pollLoading() {
     }
     loaded_.emplace(std::move(result.value()));
     gpu_.reset();
-    auto gpu = render::GpuVolume::create(gl_, loaded_->volume);
+    auto gpu = render::GpuVolume::create(gl_, loaded_->volume, std::move(loaded_->emptySpace));
     if (!gpu) {
         e.kind = EventKind::LoadFailed;
         e.text = volfocus::format("Case {} cannot be shown: {}", loadingId_, gpu.error().message);

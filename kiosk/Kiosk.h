@@ -3,6 +3,7 @@
 // machine and the loaded case, and runs the frame loop.
 
 #include "core/CtaPhantom.h"
+#include "core/EmptySpaceMap.h"
 #include "core/FocusRegion.h"
 #include "core/Volume.h"
 #include "input/EvdevDevice.h"
@@ -49,9 +50,13 @@ struct CaseEntry {
 };
 
 // What a load hands to the main thread: the voxels and where the focus starts.
+// What the loading thread hands the render thread: the volume, where to
+// look first, and the volume's empty space ranges, computed there too so the
+// render thread (which only uploads them) keeps drawing the loading screen.
 struct LoadedVolume {
     Volume volume;
     FocusRegion defaultFocus;
+    EmptySpaceRanges emptySpace;
 };
 
 std::vector<CaseEntry> builtInCases();

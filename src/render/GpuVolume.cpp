@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -91,6 +92,22 @@ bool sameExceptGaze(const FocusContext& a, const FocusContext& b) {
 } // namespace
 
 Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, GpuVolumeOptions options) {
+    return create(info, volume, computeEmptySpaceRanges(volume), options);
+}
+
+Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, EmptySpaceRanges ranges,
+                                    GpuVolumeOptions options) {
+    const glm::ivec3 n = volume.dimensions();
+    const glm::ivec3 blockVoxels = emptySpaceBlockVoxels(volume.spacingMm());
+    if (ranges.blocks.voxels != n || ranges.subBlocks.voxels != n || ranges.blocks.blockVoxels != blockVoxels ||
+        ranges.subBlocks.blockVoxels != subBlockVoxels(blockVoxels)) {
+        const glm::ivec3 v = ranges.blocks.voxels;
+        const glm::ivec3 b = ranges.blocks.blockVoxels;
+        return Error{format("The empty space ranges given are of a volume of {} x {} x {} voxels in blocks of "
+                            "{} x {} x {}; this volume has {} x {} x {} voxels in blocks of {} x {} x {}.",
+                            v.x, v.y, v.z, b.x, b.y, b.z, n.x, n.y, n.z, blockVoxels.x, blockVoxels.y,
+                            blockVoxels.z)};
+    }
     GpuVolume g;
     g.volume_ = volume;
     g.encoding_ = options.encoding.value_or(bestVolumeEncoding(info));
@@ -108,7 +125,6 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Gp
     g.effectFormat_ = options.effectFormat;
     g.effectLutSize_ = options.effectLutSize;
 
-    const glm::ivec3 n = volume.dimensions();
     GLint max3d = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
     if (n.x > max3d || n.y > max3d || n.z > max3d) {
@@ -141,7 +157,7 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Gp
     g.colourLut_ = makeTexture();
     g.colourMap_ = makeTexture();
     for (auto& t : g.effectTextures_) t = makeTexture();
-    g.ranges_ = computeEmptySpaceRanges(volume);
+    g.ranges_ = std::move(ranges);
     g.emptySpaceTexture_ = makeTexture();
     g.blockMaxTexture_ = makeTexture();
     const glm::ivec3 b = g.ranges_.blocks.blocks;

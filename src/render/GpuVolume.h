@@ -54,6 +54,11 @@ struct GpuVolumeOptions {
 class GpuVolume {
 public:
     static Result<GpuVolume> create(const GlInfo& info, const Volume& volume, GpuVolumeOptions options = {});
+    // With the volume's computeEmptySpaceRanges done beforehand (120-235 ms
+    // for 512 x 512 x 183 voxels), off the thread that owns the GL context;
+    // ranges of another volume are an error.
+    static Result<GpuVolume> create(const GlInfo& info, const Volume& volume, EmptySpaceRanges ranges,
+                                    GpuVolumeOptions options = {});
 
     // Rebuild a LUT only when its inputs differ from the last upload. The
     // transfer function's LUT also rebuilds the empty space map.

@@ -622,6 +622,31 @@ TEST(VolumeOptionsGLTest, EffectLutsAreRebuiltOnlyWhenTheirParametersChange) {
     EXPECT_EQ(gpu->effectLutBuilds(), 2);
 }
 
+TEST(VolumeOptionsGLTest, EmptySpaceRangesComputedBeforehandDrawTheSameImage) {
+    // The kiosk computes the ranges on its loading thread.
+    const CtaPhantom& p = phantom();
+    auto params = makeParams(p.volume, p.defaultFocus, kAllEffects);
+    ASSERT_TRUE(params.ok());
+    auto gpu = GpuVolume::create(glContext().info(), p.volume, computeEmptySpaceRanges(p.volume));
+    auto renderer = VolumeRenderer::create();
+    auto target = RenderTarget::create(kWidth, kHeight);
+    ASSERT_TRUE(gpu.ok() && renderer.ok() && target.ok()) << (gpu.ok() ? "" : gpu.error().message);
+    ASSERT_TRUE(renderer->render(*gpu, *params, *target).ok());
+    auto given = target->read();
+    auto computed = renderGpu(p.volume, *params);
+    ASSERT_TRUE(given.ok() && computed.ok());
+    EXPECT_EQ(given->pixels, computed->pixels);
+
+    // Ranges of another volume would skip what this one shows.
+    const Volume other = makeOneSliceVolume();
+    auto wrong = GpuVolume::create(glContext().info(), p.volume, computeEmptySpaceRanges(other));
+    ASSERT_FALSE(wrong.ok());
+    const glm::ivec3 n = p.volume.dimensions();
+    EXPECT_NE(wrong.error().message.find(format("this volume has {} x {} x {} voxels", n.x, n.y, n.z)),
+              std::string::npos)
+        << wrong.error().message;
+}
+
 TEST(VolumeOptionsGLTest, OneSliceVolumeMatchesTheReference) {
     const Volume volume = makeOneSliceVolume();
     VolumeRenderParams params;
