@@ -409,6 +409,13 @@ void main() {
     // much as all the rest). piece >= 0: this iteration takes that piece of
     // the segment [s, sEnd]; -1: it starts the next segment.
     int piece = -1;
+    // With an odd count the middle piece is centred where the segment was
+    // sampled: that sample is kept and composited after the piece before it,
+    // so refining costs uRefinePieces - 1 iterations.
+    int midPiece = (uRefinePieces & 1) == 1 ? uRefinePieces / 2 : -1;
+    vec4 midColour = vec4(0.0);
+    float midOpacity = 0.0;
+    float midHighlight = 0.0;
 #ifdef VF_COUNT_SAMPLES
     int samples = 0;
 #endif
@@ -549,16 +556,24 @@ void main() {
         // Opacity correction by the length (of the segment or the piece) in
         // the original volume.
         float exponent = len * inverseOpacityUnit * (refining ? inversePieces : 1.0);
-        float aSeg = 1.0 - exp2(exponent * log2(max(1.0 - c.a * att, 1e-30)));
+        float transmittance = log2(max(1.0 - c.a * att, 1e-30));
+        float aSeg = 1.0 - exp2(exponent * transmittance);
+        float h = refining ? mix(e0.highlight, e1.highlight, t) : 0.5 * (e0.highlight + e1.highlight);
         if (!refining && uRefinePieces > 1 && aSeg > uRefineOpacity) {
+            midColour = c;
+            midOpacity = 1.0 - exp2(exponent * inversePieces * transmittance);
+            midHighlight = h;
             piece = 0;
             continue;
         }
-        composite(c, aSeg, refining ? mix(e0.highlight, e1.highlight, t) : 0.5 * (e0.highlight + e1.highlight),
-                  colour, alpha);
+        composite(c, aSeg, h, colour, alpha);
+        if (refining) {
+            bool midNext = piece + 1 == midPiece;
+            composite(midColour, midNext && alpha < uEarlyTermination ? midOpacity : 0.0, midHighlight, colour, alpha);
+            piece += midNext ? 2 : 1;
+        }
         if (alpha >= uEarlyTermination) break;
         if (refining) {
-            ++piece;
             if (piece < uRefinePieces) continue;
             piece = -1;
         }

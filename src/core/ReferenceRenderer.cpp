@@ -190,9 +190,11 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
                     const int pieces = aMid > quality.refineOpacity ? std::max(1, quality.refinePieces) : 1;
                     for (int j = 0; j < pieces && alpha < 1.0; ++j) {
                         const double f = (j + 0.5) / pieces;
+                        // The middle piece of an odd count is centred on m.
+                        const bool atMid = 2 * j + 1 == pieces;
                         const double huJ =
-                            pieces == 1 ? hu : sampleTrilinear(volume, glm::mix(e0.original, e1.original, f));
-                        const double greyJ = pieces == 1 ? grey : rampValue(params.transfer.colour, huJ);
+                            atMid ? hu : sampleTrilinear(volume, glm::mix(e0.original, e1.original, f));
+                        const double greyJ = atMid ? grey : rampValue(params.transfer.colour, huJ);
                         const double a = rampValue(params.transfer.opacity, huJ) *
                                          glm::mix(e0.attenuation, e1.attenuation, f);
                         const double aSeg = 1.0 - std::pow(1.0 - a, length / (pieces * unit));

@@ -70,9 +70,12 @@ struct RaycastSettings {
     // A segment whose own opacity exceeds refineOpacity is resampled in
     // refinePieces pieces along its original chord (attenuation and highlight
     // interpolated), finding surfaces to a fraction of the step where it
-    // matters and nowhere else. refinePieces = 1 turns it off.
+    // matters and nowhere else. refinePieces = 1 turns it off. An odd count
+    // has its middle piece centred on the segment's own sample, which is kept:
+    // 5 pieces take the 4 new samples that 4 pieces took (bench/render:
+    // +2.0 dB on the plain small phantom at step 0.5, +1.4 dB with all effects).
     double refineOpacity = 0.1;
-    int refinePieces = 4;
+    int refinePieces = 5;
     // Rays stop once the accumulated opacity reaches this; 1 never stops early.
     double earlyTerminationAlpha = 1.0 - 1.0 / 1024.0;
     // Per-pixel ray start offset (rayStartJitter) against wood-grain rings.
@@ -140,7 +143,7 @@ struct ReferenceQuality {
     // The oracle refines as the GPU does by default, on its finer step;
     // tests set the GPU's settings here to check that both take the same
     // samples.
-    int refinePieces = 4;
+    int refinePieces = 5;
     double refineOpacity = 0.1;
 };
 
