@@ -49,7 +49,6 @@ struct CaseEntry {
     std::filesystem::path dir;               // library case folder
 };
 
-// What a load hands to the main thread: the voxels and where the focus starts.
 // What the loading thread hands the render thread: the volume, where to
 // look first, and the volume's empty space ranges, computed there too so the
 // render thread (which only uploads them) keeps drawing the loading screen.

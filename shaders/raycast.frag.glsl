@@ -569,7 +569,8 @@ void main() {
         composite(c, aSeg, h, colour, alpha);
         if (refining) {
             bool midNext = piece + 1 == midPiece;
-            composite(midColour, midNext && alpha < uEarlyTermination ? midOpacity : 0.0, midHighlight, colour, alpha);
+            float midA = midNext && alpha < uEarlyTermination ? midOpacity : 0.0;
+            composite(midColour, midA, midHighlight, colour, alpha);
             piece += midNext ? 2 : 1;
         }
         if (alpha >= uEarlyTermination) break;

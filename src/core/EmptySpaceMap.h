@@ -9,8 +9,9 @@
 // trilinear neighbourhood), so it may leap that far without changing a pixel.
 //
 // The ranges depend on the volume only and are computed once per case (120 ms
-// for 512 x 512 x 183 voxels, sub-blocks included); the distances and leap
-// codes on the opacity ramp only (40 ms).
+// for 512 x 512 x 183 voxels, sub-blocks included; the kiosk does it on its
+// loading thread); the distances and leap codes on the opacity ramp only
+// (30-40 ms, on the thread that draws).
 
 #include "core/Volume.h"
 

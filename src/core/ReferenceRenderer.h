@@ -72,8 +72,9 @@ struct RaycastSettings {
     // interpolated), finding surfaces to a fraction of the step where it
     // matters and nowhere else. refinePieces = 1 turns it off. An odd count
     // has its middle piece centred on the segment's own sample, which is kept:
-    // 5 pieces take the 4 new samples that 4 pieces took (bench/render:
-    // +2.0 dB on the plain small phantom at step 0.5, +1.4 dB with all effects).
+    // 5 pieces take the 4 new samples that 4 pieces took (bench/render: on
+    // the small phantom at step 0.5, +1.6-2.0 dB plain, +1.1-1.4 dB with all
+    // effects, in the same time).
     double refineOpacity = 0.1;
     int refinePieces = 5;
     // Rays stop once the accumulated opacity reaches this; 1 never stops early.

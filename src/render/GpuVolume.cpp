@@ -9,10 +9,10 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
-#include <utility>
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #ifndef GL_R16_SNORM_EXT
