@@ -180,6 +180,11 @@ int main(int argc, char** argv) {
     Json scene;
     scene["renderer"] = context.info().renderer;
     scene["volfocus"] = measure(params, 1, "volfocus.png");
+    // Without refinement (RaycastSettings::refinePieces): one sample per
+    // segment, as VTK takes; the reference still refines.
+    VolumeRenderParams unrefined = params;
+    unrefined.raycast.refinePieces = 1;
+    scene["volfocus_unrefined"] = measure(unrefined, 1, "volfocus-unrefined.png");
     if (interactiveToo) {
         const QualityLevel level = qualityLevel(Quality::Interactive);
         VolumeRenderParams moving = params;

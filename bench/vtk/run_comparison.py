@@ -10,7 +10,7 @@ Writes OUT/report.md and OUT/results.csv; the baseline of every ratio is
 VTK's fixed-point mapper measured in the same run.
 
     bench/vtk/run_comparison.py [--build build] [--out bench-vtk]
-        [--cases small,tilt,DIR...] [--sizes 640x480] [--steps 0.5,1] [--frames 5]
+        [--cases small,tilt,DIR...] [--sizes 640x480] [--steps 0.5,1,2] [--frames 5]
 """
 
 import argparse
@@ -53,13 +53,40 @@ def compare(build, image, reference):
     return json.loads(run([build / "bench/vtk/volfocus-bench-vtk-scene", "--compare", image, reference]))
 
 
+def equal_psnr_lines(rows):
+    """The target read at equal or better PSNR: for every VTK image, the
+    fastest image of our full-quality renderer (all pixels, with or without
+    refinement, any step of the run) whose PSNR against the reference is at
+    least VTK's. Equal steps alone compare images of different error."""
+    lines = ["", "## At equal or better PSNR", "",
+             "For every VTK image, the fastest VolFocus full-quality image (all pixels, with or without "
+             "refinement, any step of this run) whose PSNR is at least VTK's; the ratio is its time over VTK's.", "",
+             "| case | size | VTK mapper, step | VTK ms | VTK PSNR dB | VolFocus image, step | VolFocus ms "
+             "| VolFocus PSNR dB | ratio |", "|---|---|---|---|---|---|---|---|---|"]
+    for vtk in rows:
+        if not vtk["renderer"].startswith("VTK"):
+            continue
+        ours = [r for r in rows if r["renderer"].startswith("VolFocus, full quality") and r["case"] == vtk["case"]
+                and r["size"] == vtk["size"] and r["psnr_db"] >= vtk["psnr_db"]]
+        mapper = f"{vtk['renderer'].removeprefix('VTK ')}, {vtk['step_voxels']}"
+        if not ours:
+            lines.append(f"| {vtk['case']} | {vtk['size']} | {mapper} | {vtk['median_ms']} | {vtk['psnr_db']} "
+                         "| none of this run's steps | - | - | - |")
+            continue
+        best = min(ours, key=lambda r: r["median_ms"])
+        lines.append(f"| {vtk['case']} | {vtk['size']} | {mapper} | {vtk['median_ms']} | {vtk['psnr_db']} "
+                     f"| {best['renderer'].removeprefix('VolFocus, ')}, {best['step_voxels']} | {best['median_ms']} "
+                     f"| {best['psnr_db']} | {best['median_ms'] / vtk['median_ms']:.2f} |")
+    return lines
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--build", default="build")
     parser.add_argument("--out", default="bench-vtk")
     parser.add_argument("--cases", default="small,tilt")
     parser.add_argument("--sizes", default="640x480")
-    parser.add_argument("--steps", default="0.5,1")
+    parser.add_argument("--steps", default="0.5,1,2")
     parser.add_argument("--frames", type=int, default=5)
     args = parser.parse_args()
     build = pathlib.Path(args.build).resolve()
@@ -84,7 +111,10 @@ def main():
                 ours = scene["volfocus"]
                 base_ms = vtk["fixed-point"]["median_ms"]
                 moving = scene["volfocus_interactive"]
+                unrefined = scene["volfocus_unrefined"]
                 entries = [("VolFocus, full quality", ours["median_ms"], ours, "volfocus.png"),
+                           ("VolFocus, full quality without refinement", unrefined["median_ms"], unrefined,
+                            "volfocus-unrefined.png"),
                            (f"VolFocus, interaction level (1/{moving['pixel_divisor']} pixels, step "
                             f"{moving['step_voxels']})", moving["median_ms"], moving, "volfocus-interactive.png")]
                 for mapper, title in (("fixed-point", "VTK vtkFixedPointVolumeRayCastMapper"),
@@ -113,6 +143,7 @@ def main():
     for r in rows:
         lines.append(f"| {r['case']} | {r['size']} | {r['step_voxels']} | {r['renderer']} | {r['median_ms']} | "
                      f"{r['ratio_to_vtk_fixed_point']} | {r['psnr_db']} | {r['rmse']} | {r['max']} |")
+    lines += equal_psnr_lines(rows)
     (out / "report.md.tmp").write_text("\n".join(lines) + "\n")
     os.replace(out / "report.md.tmp", out / "report.md")
     print("\n".join(lines))
