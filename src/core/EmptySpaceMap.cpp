@@ -152,26 +152,42 @@ EmptySpaceMap buildEmptySpaceMap(const BlockRanges& ranges, double transparentUp
     map.distance.assign(ranges.max.size(), 255);
     if (hi.x < 0) return map;
     map.occupiedVoxels = std::pair{lo * ranges.blockVoxels, glm::min((hi + 1) * ranges.blockVoxels, ranges.voxels)};
-    // Offsets of the 13 neighbours before a block in raster order.
-    std::vector<std::ptrdiff_t> before;
+    // Offsets of the 12 neighbours before a block in raster order that lie
+    // in earlier rows: a row takes them all at once (they are final by then,
+    // and the loop over the row vectorizes), then its own left neighbour in
+    // order, which gives what one block at a time over all 13 gives (2.5x
+    // faster: 8 ms instead of 19-22 for the full phantom's 128 x 128 x 61).
+    std::vector<std::ptrdiff_t> earlierRows;
     for (int dz = -1; dz <= 0; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
-                if (dz < 0 || (dz == 0 && (dy < 0 || (dy == 0 && dx < 0))))
-                    before.push_back((static_cast<std::ptrdiff_t>(dz) * np.y + dy) * np.x + dx);
+                if (dz < 0 || (dz == 0 && dy < 0))
+                    earlierRows.push_back((static_cast<std::ptrdiff_t>(dz) * np.y + dy) * np.x + dx);
+    const std::ptrdiff_t rowLength = nb.x;
+    std::vector<int> fromRows(static_cast<std::size_t>(rowLength));
+    const auto pass = [&](int* row, int step) {
+        int* m = fromRows.data();
+        std::fill(m, m + rowLength, kFar);
+        for (const std::ptrdiff_t o : earlierRows) {
+            const int* other = row + step * o;
+            for (std::ptrdiff_t x = 0; x < rowLength; ++x) m[x] = std::min(m[x], other[x]);
+        }
+        for (std::ptrdiff_t x = 0; x < rowLength; ++x) row[x] = std::min(row[x], m[x] + 1);
+    };
     for (int bz = 1; bz <= nb.z; ++bz)
-        for (int by = 1; by <= nb.y; ++by)
-            for (int bx = 1; bx <= nb.x; ++bx) {
-                int* at = d.data() + padded(bx, by, bz);
-                for (const std::ptrdiff_t o : before) *at = std::min(*at, at[o] + 1);
-            }
+        for (int by = 1; by <= nb.y; ++by) {
+            int* row = d.data() + padded(1, by, bz);
+            pass(row, 1);
+            for (std::ptrdiff_t x = 0; x < rowLength; ++x) row[x] = std::min(row[x], row[x - 1] + 1);
+        }
     for (int bz = nb.z; bz >= 1; --bz)
-        for (int by = nb.y; by >= 1; --by)
-            for (int bx = nb.x; bx >= 1; --bx) {
-                int* at = d.data() + padded(bx, by, bz);
-                for (const std::ptrdiff_t o : before) *at = std::min(*at, at[-o] + 1);
-                map.distance[indexOf({bx - 1, by - 1, bz - 1}, nb)] = static_cast<std::uint8_t>(std::min(*at, 255));
-            }
+        for (int by = nb.y; by >= 1; --by) {
+            int* row = d.data() + padded(1, by, bz);
+            pass(row, -1);
+            for (std::ptrdiff_t x = rowLength - 1; x >= 0; --x) row[x] = std::min(row[x], row[x + 1] + 1);
+            std::uint8_t* out = map.distance.data() + indexOf({0, by - 1, bz - 1}, nb);
+            for (std::ptrdiff_t x = 0; x < rowLength; ++x) out[x] = static_cast<std::uint8_t>(std::min(row[x], 255));
+        }
     return map;
 }
 

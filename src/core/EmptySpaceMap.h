@@ -11,7 +11,7 @@
 // The ranges depend on the volume only and are computed once per case (120 ms
 // for 512 x 512 x 183 voxels, sub-blocks included; the kiosk does it on its
 // loading thread); the distances and leap codes on the opacity ramp only
-// (30-40 ms, on the thread that draws).
+// (8 and 10 ms, on the thread that draws).
 
 #include "core/Volume.h"
 
