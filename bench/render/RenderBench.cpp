@@ -494,7 +494,10 @@ int main(int argc, char** argv) {
             };
             const Row* plain = find(PlainStep, "step 0.5");
             const Row* full = find(EffectsStep, "step 0.5");
-            const Row* interactive = find(Interaction, "1/3 pixels, step 1");
+            // The kiosk's own level (render/SceneSetup.h), one of the rows.
+            const QualityLevel moving = qualityLevel(Quality::Interactive);
+            const std::string movingName = format("1/{} pixels, step {}", moving.pixelDivisor, moving.stepVoxels);
+            const Row* interactive = find(Interaction, movingName);
             const Row* limit = find(Limit, "limit, step 0.5");
             const Row* neutralRow = find(Neutral, "step 0.5");
             summary << "### " << caseTitle << " (" << g.dimensions.x << " x " << g.dimensions.y << " x "
@@ -522,8 +525,8 @@ int main(int argc, char** argv) {
             }
             if (full && interactive) {
                 const double speedup = full->ms / interactive->ms;
-                summary << "| interaction level (1/3 pixels, step 1) speed-up over full quality | " << fixed(speedup, 2)
-                        << "x at " << fixed(interactive->psnr, 1) << " dB | >= 5x at >= 30 dB "
+                summary << "| interaction level (" << movingName << ") speed-up over full quality | "
+                        << fixed(speedup, 2) << "x at " << fixed(interactive->psnr, 1) << " dB | >= 5x at >= 30 dB "
                         << (speedup >= 5.0 && interactive->psnr >= 30.0 ? "(met)" : "(not met)") << " |\n";
             }
             if (full) {

@@ -19,8 +19,8 @@ const char* toString(Quality quality) { return quality == Quality::Full ? "full"
 
 QualityLevel qualityLevel(Quality quality) {
     // Chosen from bench/render's table (bench/render/README.md): a third of
-    // the pixels per axis at step 1 is 9.0-9.5x faster than full quality, at
-    // 32.6-36.3 dB with all effects and 31.3-35.0 dB without. Half the pixels
+    // the pixels per axis at step 1 is 8.4-10.5x faster than full quality, at
+    // 32.7-36.4 dB with all effects and 31.3-35.0 dB without. Half the pixels
     // at step 1 fell to 4.6-5.2x once empty space skipping made full quality
     // cheaper; at step 2 the plain small phantom fell to 26.7 dB.
     if (quality == Quality::Interactive) return {3, 1.0};
