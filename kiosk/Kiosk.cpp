@@ -536,6 +536,7 @@ Result<void> Kiosk::renderPanes() {
             params.transfer = scene.transfer;
             params.effects = effects;
             params.raycast.mode = scene.compositeMode;
+            if (scene.shaded) params.lighting = Lighting{};
             params.raycast.crop = scene.crop;
             params.raycast.stepVoxels = quality.stepVoxels;
             if (auto r = volumeRenderer_->render(*gpu_, params, it->second); !r) return r;

@@ -6,7 +6,8 @@
 //
 // Variants (#defines): VF_EFFECTS reads the effect LUTs, VF_EFFECTS_DIRECT
 // evaluates the effects' formulas per sample instead, VF_HIGHLIGHT (with
-// either) tints by the highlight, VF_MIP makes a MIP,
+// either) tints by the highlight, VF_SHADING lights every composited sample
+// (core/Shading.h, through the mapping's Jacobian), VF_MIP makes a MIP,
 // VF_VOLUME_HALF reads the R16F fallback volume, VF_LIMIT only
 // fetches the volume along the same rays (the benchmark's "limit" row),
 // VF_COUNT_SAMPLES writes the number of samples each ray took instead of
@@ -116,6 +117,16 @@ uniform float uRegionFraction;
 uniform vec3 uGaze;
 uniform int uHighlightMode;      // 0 off, 1 fall-off, 2 restricted to the focus
 uniform int uHighlightPower;
+#endif
+
+#ifdef VF_SHADING
+// core/Shading.h: the slopes of the effect LUTs' offset and mask channels
+// (EffectLut::slopes) give the mapping's Jacobian, the lighting the rest.
+uniform sampler2D uSlopeX;
+uniform sampler2D uSlopeY;
+uniform sampler2D uSlopeZ;
+uniform vec4 uLighting;         // ambient, diffuse, specular, specular power
+uniform vec2 uShadingGate;      // HU/mm where shading starts and is full
 #endif
 
 out vec4 fragColour;
@@ -304,15 +315,78 @@ vec2 boxSpan(vec3 o, vec3 inverse, vec3 lo, vec3 hi) {
     return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
 }
 
-// Front to back (eq. 2.3), one piece of opacity aSeg and colour c.rgb,
-// tinted by the highlight h under VF_HIGHLIGHT.
-void composite(vec4 c, float aSeg, float h, inout vec3 colour, inout float alpha) {
+#ifdef VF_SHADING
+vec3 gToViewer;       // the headlight's direction, LPS
+mat3 gTextureToLpsT;  // A^T: a texture-space gradient to HU per mm
+
+// core/ReferenceRenderer.h, centralGradient: one voxel either side.
+vec3 centralGradient(vec3 t) {
+    vec3 h = 1.0 / uVoxels;
+    vec3 g = vec3(huAt(t + vec3(h.x, 0.0, 0.0)) - huAt(t - vec3(h.x, 0.0, 0.0)),
+                  huAt(t + vec3(0.0, h.y, 0.0)) - huAt(t - vec3(0.0, h.y, 0.0)),
+                  huAt(t + vec3(0.0, 0.0, h.z)) - huAt(t - vec3(0.0, 0.0, h.z)));
+    return g * 0.5 * uVoxels;
+}
+
+// core/FocusContext.h, combineJacobian, read from the LUTs at displayed x.
+mat3 mappingJacobian(vec3 x, float s) {
+    mat3 j = mat3(1.0);
+#if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
+#ifdef VF_EFFECTS
+    if (!inSpan(s, gMappingSpan)) return j;
+#endif
+    vec3 u = (x - uEffectMin) * gEffectInverseSize * gEffectLutMap.x + gEffectLutMap.y;
+    vec2 tx = (textureLod(uEffectX, vec2(u.x, 0.5), 0.0) * uEffectScale[0] + uEffectBias[0]).rg;
+    vec2 ty = (textureLod(uEffectY, vec2(u.y, 0.5), 0.0) * uEffectScale[1] + uEffectBias[1]).rg;
+    vec2 tz = (textureLod(uEffectZ, vec2(u.z, 0.5), 0.0) * uEffectScale[2] + uEffectBias[2]).rg;
+    vec2 dx = textureLod(uSlopeX, vec2(u.x, 0.5), 0.0).rg;
+    vec2 dy = textureLod(uSlopeY, vec2(u.y, 0.5), 0.0).rg;
+    vec2 dz = textureLod(uSlopeZ, vec2(u.z, 0.5), 0.0).rg;
+    vec3 offset = vec3(tx.x, ty.x, tz.x);
+    vec3 mask = vec3(tx.y, ty.y, tz.y);
+    vec3 offsetSlope = vec3(dx.x, dy.x, dz.x);
+    vec3 maskSlope = vec3(dx.y, dy.y, dz.y);
+    vec3 size = uEffectSize;
+    for (int a = 0; a < 3; ++a) {
+        int b = a == 2 ? 0 : a + 1;
+        int c = a == 0 ? 2 : a - 1;
+        j[a][a] = 1.0 - offsetSlope[a] * mask[b] * mask[c];
+        j[b][a] = -(size[a] / size[b]) * offset[a] * maskSlope[b] * mask[c];
+        j[c][a] = -(size[a] / size[c]) * offset[a] * maskSlope[c] * mask[b];
+    }
+#endif
+    return j;
+}
+
+// core/Shading.h, shade: the sample at `original`, displayed at ray
+// parameter s (point xd).
+vec3 shade(vec3 rgb, vec3 original, vec3 xd, float s) {
+    vec3 g = centralGradient(original);
+    float w = smoothstep(uShadingGate.x, uShadingGate.y, length(gTextureToLpsT * g));
+    vec3 n = gTextureToLpsT * (transpose(mappingJacobian(xd, s)) * g);
+    float len = length(n);
+    if (w == 0.0 || !(len > 0.0)) return rgb;
+    float nv = abs(dot(n, gToViewer)) / len;
+    vec3 lit = (uLighting.x + uLighting.y * nv) * rgb + vec3(uLighting.z * pow(nv, uLighting.w));
+    return mix(rgb, lit, w);
+}
+#endif
+
+// The colour a sample of colour rgb and highlight h adds: tinted by the
+// highlight under VF_HIGHLIGHT, then lit under VF_SHADING.
+vec3 sampleColour(vec3 rgb, float h, vec3 original, vec3 xd, float s) {
 #ifdef VF_HIGHLIGHT
     // Eq. 5.5: V = max(V - (1 - H) h, 0).
-    vec3 rgb = max(c.rgb - (1.0 - uHighlightColour) * clamp(h, 0.0, 1.0), vec3(0.0));
-#else
-    vec3 rgb = c.rgb;
+    rgb = max(rgb - (1.0 - uHighlightColour) * clamp(h, 0.0, 1.0), vec3(0.0));
 #endif
+#ifdef VF_SHADING
+    rgb = shade(rgb, original, xd, s);
+#endif
+    return rgb;
+}
+
+// Front to back (eq. 2.3), one piece of opacity aSeg and colour rgb.
+void composite(vec3 rgb, float aSeg, inout vec3 colour, inout float alpha) {
     colour += (1.0 - alpha) * aSeg * rgb;
     alpha += (1.0 - alpha) * aSeg;
 }
@@ -321,6 +395,9 @@ void main() {
     gColourLutMap = lutCoordinateMap(uColourLutSize);
     gEffectLutMap = lutCoordinateMap(uEffectLutSize);
     gEffectInverseSize = 1.0 / uEffectSize;
+#ifdef VF_SHADING
+    gTextureToLpsT = transpose(mat3(uLpsToTexture));
+#endif
     vec2 ndc = gl_FragCoord.xy / uViewport * 2.0 - 1.0;
     vec3 origin;
     vec3 direction;
@@ -331,6 +408,9 @@ void main() {
         origin = uEye + uRight * ndc.x + uUp * ndc.y;
         direction = uForward;
     }
+#ifdef VF_SHADING
+    gToViewer = -normalize(direction);
+#endif
     // In texture space t = o + d * s, s in millimetres along the ray.
     vec3 o = (uLpsToTexture * vec4(origin, 1.0)).xyz;
     vec3 d = mat3(uLpsToTexture) * direction;
@@ -413,9 +493,8 @@ void main() {
     // sampled: that sample is kept and composited after the piece before it,
     // so refining costs uRefinePieces - 1 iterations.
     int midPiece = (uRefinePieces & 1) == 1 ? uRefinePieces / 2 : -1;
-    vec4 midColour = vec4(0.0);
+    vec3 midColour = vec3(0.0);
     float midOpacity = 0.0;
-    float midHighlight = 0.0;
 #ifdef VF_COUNT_SAMPLES
     int samples = 0;
 #endif
@@ -559,18 +638,19 @@ void main() {
         float transmittance = log2(max(1.0 - c.a * att, 1e-30));
         float aSeg = 1.0 - exp2(exponent * transmittance);
         float h = refining ? mix(e0.highlight, e1.highlight, t) : 0.5 * (e0.highlight + e1.highlight);
+        float sAt = mix(s, sEnd, t);
+        vec3 rgb = aSeg > 0.0 ? sampleColour(c.rgb, h, x, o + d * sAt, sAt) : vec3(0.0);
         if (!refining && uRefinePieces > 1 && aSeg > uRefineOpacity) {
-            midColour = c;
+            midColour = rgb;
             midOpacity = 1.0 - exp2(exponent * inversePieces * transmittance);
-            midHighlight = h;
             piece = 0;
             continue;
         }
-        composite(c, aSeg, h, colour, alpha);
+        composite(rgb, aSeg, colour, alpha);
         if (refining) {
             bool midNext = piece + 1 == midPiece;
             float midA = midNext && alpha < uEarlyTermination ? midOpacity : 0.0;
-            composite(midColour, midA, midHighlight, colour, alpha);
+            composite(midColour, midA, colour, alpha);
             piece += midNext ? 2 : 1;
         }
         if (alpha >= uEarlyTermination) break;

@@ -64,16 +64,17 @@ std::vector<std::string> split(const std::string& s, char sep) {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-enum Group { PlainStep, EffectsStep, LutChoice, Switches, Limit, Interaction, Mip, Neutral, NoJitter, GroupCount };
+enum Group { PlainStep, EffectsStep, LutChoice, Switches, Limit, Interaction, Mip, Neutral, NoJitter, Shading, GroupCount };
 const char* const kGroupNames[] = {"plain renderer, by step", "all effects, by step",
                                    "all effects, LUT format and size", "all effects, skipping / adaptive off",
                                    "limit: volume fetches only", "interaction levels (all effects)",
                                    "MIP with bifocal mapping",
                                    "effects path, neutral parameters (same image as plain)",
-                                   "without the ray start jitter"};
+                                   "without the ray start jitter",
+                                   "shaded (core/Shading.h), gradients on the fly"};
 // Short names for --groups.
 const char* const kGroupKeys[] = {"plain", "effects", "lut", "switches", "limit", "interaction", "mip", "neutral",
-                                  "nojitter"};
+                                  "nojitter", "shading"};
 
 struct Row {
     std::string caseName, size;
@@ -104,6 +105,7 @@ struct Config {
     bool direct = false;   // the effects' formulas in the shader, no LUTs
     bool jitter = true;    // the ray start jitter (RaycastSettings::jitter)
     bool supportSkipping = true;  // GpuRaycastOptions::effectSupportSkipping
+    bool shaded = false;   // VolumeRenderParams::lighting, the default Lighting
 };
 
 // llvmpipe rasterizes on the process's own threads, so on a shared machine
@@ -177,7 +179,7 @@ int main(int argc, char** argv) {
         else if (a == "--groups") groups = split(value(), ',');
         else fail("usage: volfocus-bench-render [--cases small,full] [--sizes 640x480,1920x1080] [--frames N>=5] "
                   "[--out DIR] [--reference-step VOXELS] [--groups plain,effects,lut,switches,limit,interaction,mip,"
-                  "neutral,nojitter]");
+                  "neutral,nojitter,shading]");
     }
     std::filesystem::create_directories(outDir);
     EglContext context = orFail(EglContext::create());
@@ -261,6 +263,20 @@ int main(int argc, char** argv) {
         configs.push_back(c);
         c = {NoJitter, format("all effects, step {}", s), true, false, s};
         c.jitter = false;
+        configs.push_back(c);
+    }
+    // Shaded against unshaded at equal samples: the same rays, steps and
+    // skipping, each composited sample lit.
+    for (bool effects : {false, true}) {
+        for (double s : {0.5, 1.0}) {
+            Config c{Shading, format("{}, step {}, shaded", effects ? "all effects" : "plain", s), effects, false, s};
+            c.shaded = true;
+            configs.push_back(c);
+        }
+        Config c{Shading, format("{}, interaction level, shaded", effects ? "all effects" : "plain"), effects};
+        c.divisor = render::qualityLevel(Quality::Interactive).pixelDivisor;
+        c.step = render::qualityLevel(Quality::Interactive).stepVoxels;
+        c.shaded = true;
         configs.push_back(c);
     }
     if (!groups.empty()) {
@@ -383,12 +399,13 @@ int main(int argc, char** argv) {
                 p.raycast.stepVoxels = c.step;
                 p.raycast.adaptiveStep = c.adaptive;
                 p.raycast.jitter = c.jitter;
+                if (c.shaded) p.lighting = Lighting{};
                 return p;
             };
             // One reference per scene kind, for frame 0.
             std::map<int, RgbaImage> references;
             auto referenceFor = [&](const Config& c) -> const RgbaImage& {
-                const int key = c.mip ? 2 : (c.effects && !c.neutral ? 1 : 0);
+                const int key = (c.mip ? 2 : (c.effects && !c.neutral ? 1 : 0)) + (c.shaded ? 10 : 0);
                 auto it = references.find(key);
                 if (it != references.end()) return it->second;
                 const auto start = std::chrono::steady_clock::now();
@@ -515,6 +532,22 @@ int main(int argc, char** argv) {
                 return format("{} % (wall {} %) | <= 5 % {}", fixed(100.0 * cpu, 1),
                               fixed(100.0 * (r.ms / plain->ms - 1.0), 1), cpu <= 0.05 ? "(met)" : "(not met)");
             };
+            // Shading at equal samples: the shaded row against the unshaded
+            // one of the same group and step.
+            for (const auto& [unshadedGroup, unshadedName, shadedName] :
+                 {std::tuple{PlainStep, "step 0.5", "plain, step 0.5, shaded"},
+                  std::tuple{EffectsStep, "step 0.5", "all effects, step 0.5, shaded"},
+                  std::tuple{PlainStep, "step 1", "plain, step 1, shaded"},
+                  std::tuple{EffectsStep, "step 1", "all effects, step 1, shaded"}}) {
+                const Row* off = find(unshadedGroup, unshadedName);
+                const Row* on = find(Shading, shadedName);
+                if (!off || !on) continue;
+                const double ratio = on->cpuMs / off->cpuMs;
+                summary << "| shaded over unshaded, " << shadedName << " (CPU time; samples per pixel "
+                        << fixed(on->samplesPerPixel, 1) << " and " << fixed(off->samplesPerPixel, 1) << ") | "
+                        << fixed(ratio, 2) << "x (wall " << fixed(on->ms / off->ms, 2) << "x) | <= 1.25x "
+                        << (ratio <= 1.25 ? "(met)" : "(not met)") << " |\n";
+            }
             if (neutralRow && plain) {
                 summary << "| effects path with neutral parameters over the plain renderer (equal samples), CPU time | "
                         << overheadOf(*neutralRow) << " |\n";

@@ -32,7 +32,7 @@ enum class CommandKind {
     PanSlice,          // pane, value.xy millimetres
     AdjustWindow,      // index 0 colour ramp, 1 opacity ramp; value.x centre, value.y width (HU)
     AdjustCrop,        // index = axis; value.x added to the minimum, value.y to the maximum
-    ToggleComposite,   // composite <-> MIP
+    ToggleComposite,   // shaded -> as is (unshaded) -> MIP -> shaded
     SelectPane,        // pane
     ToggleMaximise,    // the active pane
     Reset,

@@ -97,6 +97,16 @@ Scene makeScene(const std::string& caseId, const VolumeGeometry& geometry, const
     return scene;
 }
 
+const char* renderModeName(const Scene& scene) {
+    if (scene.compositeMode == CompositeMode::Mip) return "mip";
+    return scene.shaded ? "shaded" : "composite";
+}
+
+const char* renderModeTitle(const Scene& scene) {
+    if (scene.compositeMode == CompositeMode::Mip) return "MIP";
+    return scene.shaded ? "shaded" : "as is";
+}
+
 void resetView(Scene& scene) {
     scene.camera = frameVolume(scene.geometry, Projection::Perspective);
     scene.effects.mapping = MappingParams{};
@@ -104,6 +114,7 @@ void resetView(Scene& scene) {
     scene.effects.highlight.enabled = false;
     scene.effects.highlight.restrictToFocus = false;
     scene.compositeMode = CompositeMode::Composite;
+    scene.shaded = true;
     scene.crop = CropBox{};
     const double height = std::max({scene.geometry.extentMm().x, scene.geometry.extentMm().y,
                                     scene.geometry.extentMm().z});
@@ -255,8 +266,14 @@ void applyCommand(Scene& scene, const Command& c) {
         break;
     }
     case CommandKind::ToggleComposite:
-        scene.compositeMode =
-            scene.compositeMode == CompositeMode::Composite ? CompositeMode::Mip : CompositeMode::Composite;
+        if (scene.compositeMode == CompositeMode::Mip) {
+            scene.compositeMode = CompositeMode::Composite;
+            scene.shaded = true;
+        } else if (scene.shaded) {
+            scene.shaded = false;
+        } else {
+            scene.compositeMode = CompositeMode::Mip;
+        }
         break;
     case CommandKind::SelectPane: scene.layout.active = c.pane; break;
     case CommandKind::ToggleMaximise:

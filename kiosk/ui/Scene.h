@@ -39,6 +39,9 @@ struct Scene {
     FocusContextParams effects;
     TransferFunction transfer;
     CompositeMode compositeMode = CompositeMode::Composite;
+    // Composite only: lit (core/Shading.h, the default) or the thesis'
+    // unshaded "as is" rendering, one press of Rotate's option away.
+    bool shaded = true;
     CropBox crop;                      // normalized texture coordinates
     // The slice views cross at this point; locked to the focus centre by
     // default (the "lock slice to focus region" of 7.2.1, asked for in 8.5.2).
@@ -68,5 +71,10 @@ SliceView sliceView(const Scene& scene, Pane pane);
 
 // True when a mapping distorts the picture ("DISTORTED - NOT TO SCALE").
 bool isDistorted(const Scene& scene);
+
+// The 3D view's rendering as the view state writes it (shaded, composite,
+// mip) and as the mode line shows it (shaded, as is, MIP).
+const char* renderModeName(const Scene& scene);
+const char* renderModeTitle(const Scene& scene);
 
 } // namespace volfocus::ui

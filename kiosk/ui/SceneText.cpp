@@ -48,7 +48,7 @@ std::string viewStateText(const Scene& s) {
                             vec(fx.highlight.colour));
     out += "colour " + num(s.transfer.colour.centre) + " " + num(s.transfer.colour.width) + "\n";
     out += "opacity " + num(s.transfer.opacity.centre) + " " + num(s.transfer.opacity.width) + "\n";
-    out += std::string("render ") + (s.compositeMode == CompositeMode::Mip ? "mip" : "composite") + "\n";
+    out += std::string("render ") + renderModeName(s) + "\n";
     out += "crop " + vec(s.crop.min) + " " + vec(s.crop.max) + "\n";
     out += "slices " + vec(s.sliceCentreLps) + (s.slicesLockedToFocus ? " 1" : " 0");
     for (double h : s.sliceViewHeightMm) out += " " + num(h);
@@ -175,7 +175,15 @@ Result<void> applyViewState(Scene& scene, std::string_view text, std::string_vie
     s.effects.highlight.colour = {hl[3], hl[4], hl[5]};
     s.transfer.colour = {colour[0], colour[1]};
     s.transfer.opacity = {opacity[0], opacity[1]};
-    s.compositeMode = word("render", 0) == "mip" ? CompositeMode::Mip : CompositeMode::Composite;
+    // "composite" is the unshaded rendering: every view state written
+    // before shading existed says it, and showed it.
+    const std::string render = word("render", 0);
+    if (render != "shaded" && render != "composite" && render != "mip") {
+        return Error{volfocus::format("{} line {}: unknown rendering \"{}\"; it is shaded, composite or mip.", source,
+                                      lineOf["render"], render)};
+    }
+    s.compositeMode = render == "mip" ? CompositeMode::Mip : CompositeMode::Composite;
+    s.shaded = render == "shaded";
     s.crop.min = {crop[0], crop[1], crop[2]};
     s.crop.max = {crop[3], crop[4], crop[5]};
     s.sliceCentreLps = {slices[0], slices[1], slices[2]};

@@ -14,7 +14,7 @@
 //   highlight <0|1> <1|2|3> <restrictToFocus 0|1> <r g b>
 //   colour <centre> <width>
 //   opacity <centre> <width>
-//   render <composite|mip>
+//   render <shaded|composite|mip>     (composite: unshaded, "as is")
 //   crop <min xyz> <max xyz>
 //   slices <centre xyz LPS> <locked 0|1> <3 view heights> <3 x pan xy>
 //   layout <active pane 0..3> <maximised pane 0..3 or -1>

@@ -607,7 +607,9 @@ bool UiMachine::moving() const {
 std::string UiMachine::optionLabel() const {
     const auto& fx = scene_.effects;
     switch (mode_) {
-    case Mode::Rotate: return scene_.compositeMode == CompositeMode::Mip ? "Set composite" : "Set MIP";
+    case Mode::Rotate:
+        if (scene_.compositeMode == CompositeMode::Mip) return "Set shaded";
+        return scene_.shaded ? "Set as is" : "Set MIP";
     case Mode::FocusMove: return focusDepth_ ? "Move across" : "Move in depth";
     case Mode::FocusSize: return "Default size";
     case Mode::Magnify: return "Next mapping";
@@ -626,7 +628,7 @@ std::string UiMachine::optionLabel() const {
 std::string UiMachine::modeValues() const {
     const auto& fx = scene_.effects;
     switch (mode_) {
-    case Mode::Rotate: return volfocus::format("{} rendering", toString(scene_.compositeMode));
+    case Mode::Rotate: return volfocus::format("{} rendering", renderModeTitle(scene_));
     case Mode::FocusMove:
     case Mode::FocusSize:
         return volfocus::format("focus {} x {} x {} mm", std::round(2 * scene_.focus.halfSizeMm.x),

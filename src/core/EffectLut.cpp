@@ -61,9 +61,12 @@ Result<EffectLut> buildEffectLut(const FocusContext& context, int size, LutForma
     lut.format = lutFormat;
     for (int a = 0; a < 3; ++a) {
         auto& row = lut.texels[a];
+        auto& slopes = lut.slopes[a];
         row.resize(static_cast<std::size_t>(size));
+        slopes.resize(static_cast<std::size_t>(size));
         for (int i = 0; i < size; ++i) {
             row[static_cast<std::size_t>(i)] = exactTexel(context, a, texelPosition(size, i));
+            slopes[static_cast<std::size_t>(i)] = glm::vec2(axisSlopes(context, a, texelPosition(size, i)));
         }
         applyFormat(lut, a, 0, 3);
     }

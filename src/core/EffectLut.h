@@ -15,6 +15,7 @@
 #include "core/Result.h"
 
 #include <glm/mat3x3.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -47,6 +48,10 @@ struct EffectLut {
     // texels[axis][i] = (offset, mask, attenuation, highlight) after the
     // format's rounding: the values the GPU filters.
     std::vector<glm::vec4> texels[3];
+    // slopes[axis][i] = d(offset, mask) / dx' at texel i (axisSlopes), what
+    // shading takes the mapping's Jacobian from (combineJacobian); a
+    // second N x 1 texture per axis, kept in float whatever the format.
+    std::vector<glm::vec2> slopes[3];
     // Unorm8 only: value = byte / 255 * scale + bias, per axis and channel.
     glm::vec4 scale[3]{glm::vec4(1.0f), glm::vec4(1.0f), glm::vec4(1.0f)};
     glm::vec4 bias[3]{glm::vec4(0.0f), glm::vec4(0.0f), glm::vec4(0.0f)};

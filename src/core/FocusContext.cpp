@@ -102,10 +102,51 @@ EffectSample<double> evaluateEffectsInVolume(const FocusContext& context, glm::d
     return s;
 }
 
+template <typename Real>
+glm::mat<3, 3, Real> combineJacobian(const EffectTexel<Real> (&t)[3], const glm::vec<2, Real> (&slope)[3],
+                                     glm::vec<3, Real> size) {
+    glm::mat<3, 3, Real> j(Real(1));
+    for (int a = 0; a < 3; ++a) {
+        const int b = (a + 1) % 3;
+        const int c = (a + 2) % 3;
+        j[a][a] = Real(1) - slope[a].x * t[b].mask * t[c].mask;
+        j[b][a] = -(size[a] / size[b]) * t[a].offset * slope[b].y * t[c].mask;
+        j[c][a] = -(size[a] / size[c]) * t[a].offset * slope[c].y * t[b].mask;
+    }
+    return j;
+}
+
+glm::dvec2 axisSlopes(const FocusContext& context, int axis, double x) {
+    // A step that resolves the lens ring and the bifocal's knots to well
+    // under a LUT texel (1/1023), and keeps rounding far below the slope.
+    constexpr double h = 1e-5;
+    const double lo = std::max(x - h, 0.0);
+    const double hi = std::min(x + h, 1.0);
+    const EffectTexel<double> tLo = evaluateAxis(context, axis, lo);
+    const EffectTexel<double> tHi = evaluateAxis(context, axis, hi);
+    return glm::dvec2(tHi.offset - tLo.offset, tHi.mask - tLo.mask) / (hi - lo);
+}
+
+glm::dmat3 mappingJacobianInVolume(const FocusContext& context, glm::dvec3 displayed) {
+    const glm::dvec3 inDomain = toBox(context.domain, displayed);
+    for (int a = 0; a < 3; ++a) {
+        if (!(inDomain[a] >= 0.0 && inDomain[a] <= 1.0)) return glm::dmat3(1.0);
+    }
+    EffectTexel<double> texels[3];
+    glm::dvec2 slopes[3];
+    for (int a = 0; a < 3; ++a) {
+        texels[a] = evaluateAxis(context, a, inDomain[a]);
+        slopes[a] = axisSlopes(context, a, inDomain[a]);
+    }
+    return combineJacobian(texels, slopes, context.domain.size());
+}
+
 template EffectTexel<float> evaluateAxis<float>(const FocusContext&, int, float);
 template EffectTexel<double> evaluateAxis<double>(const FocusContext&, int, double);
 template EffectSample<float> combineAxes<float>(const EffectTexel<float> (&)[3], glm::vec3);
 template EffectSample<double> combineAxes<double>(const EffectTexel<double> (&)[3], glm::dvec3);
+template glm::mat3 combineJacobian<float>(const EffectTexel<float> (&)[3], const glm::vec2 (&)[3], glm::vec3);
+template glm::dmat3 combineJacobian<double>(const EffectTexel<double> (&)[3], const glm::dvec2 (&)[3], glm::dvec3);
 template EffectSample<float> evaluateEffects<float>(const FocusContext&, glm::vec3);
 template EffectSample<double> evaluateEffects<double>(const FocusContext&, glm::dvec3);
 

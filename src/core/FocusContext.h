@@ -10,6 +10,8 @@
 #include "core/Highlighting.h"
 #include "core/Result.h"
 
+#include <glm/mat3x3.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace volfocus {
@@ -79,5 +81,29 @@ EffectSample<Real> evaluateEffects(const FocusContext& context, glm::vec<3, Real
 // the effects are the identity (a slice shows the cropped-away tissue
 // where it is, unmapped).
 EffectSample<double> evaluateEffectsInVolume(const FocusContext& context, glm::dvec3 displayed);
+
+// The inverse mapping's Jacobian, J[b][a] = d original_a / d displayed_b
+// (GLM's column b), that shading takes normals through (core/Shading.h).
+// From the three texels and the slopes of their (offset, mask) channels per
+// unit of the domain's coordinate; by 6.8's original_a = x'_a - offset_a
+// mask_b mask_c (in the domain's [0,1], which differ from the volume's by
+// the domain's size per axis):
+//   J[a][a] = 1 - offset_a' mask_b mask_c
+//   J[b][a] = -(size_a / size_b) offset_a mask_b' mask_c      (a != b)
+// Only the volume lens has masks that vary, so only it has terms off the
+// diagonal. The clamp to the domain's faces is left out: it only holds a
+// point on a face.
+template <typename Real>
+glm::mat<3, 3, Real> combineJacobian(const EffectTexel<Real> (&texels)[3], const glm::vec<2, Real> (&slopes)[3],
+                                     glm::vec<3, Real> domainSize);
+
+// The slopes of one axis' offset and mask channels at a displayed point of
+// the domain, by central differences of evaluateAxis (one-sided at 0 and 1).
+glm::dvec2 axisSlopes(const FocusContext& context, int axis, double displayed);
+
+// The exact Jacobian at a displayed point of the volume's texture
+// coordinates, the slopes by central differences of evaluateAxis; the
+// identity outside the domain, where the effects are.
+glm::dmat3 mappingJacobianInVolume(const FocusContext& context, glm::dvec3 displayed);
 
 } // namespace volfocus

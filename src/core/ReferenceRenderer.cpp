@@ -51,6 +51,17 @@ double sampleTrilinear(const Volume& volume, glm::dvec3 t) {
     return result;
 }
 
+glm::dvec3 centralGradient(const Volume& volume, glm::dvec3 t) {
+    const glm::dvec3 n(volume.dimensions());
+    glm::dvec3 g(0.0);
+    for (int a = 0; a < 3; ++a) {
+        glm::dvec3 step(0.0);
+        step[a] = 1.0 / n[a];
+        g[a] = (sampleTrilinear(volume, t + step) - sampleTrilinear(volume, t - step)) * 0.5 * n[a];
+    }
+    return g;
+}
+
 namespace {
 
 struct Effect {
@@ -110,12 +121,17 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
     }
     if (auto v = validateTransferFunction(params.transfer); !v) return v.error();
     if (auto v = validateCrop(params.raycast.crop); !v) return v.error();
+    if (params.lighting) {
+        if (auto v = validateLighting(*params.lighting); !v) return v.error();
+    }
     if (!(quality.stepVoxels > 0.0)) {
         return Error{format("The reference step is {} voxels; it must be positive.", quality.stepVoxels)};
     }
     const VolumeGeometry& g = volume.geometry();
     const glm::dmat4 toTexture = lpsToTexture(g);
     const glm::dmat3 toMm(textureToLps(g));
+    const glm::dmat3 toTextureLinear(toTexture);
+    const bool shaded = params.lighting && params.raycast.mode == CompositeMode::Composite;
     const double unit = opacityUnitMm(g);
     const double step = stepMm(g, quality.stepVoxels);
     const bool mip = params.raycast.mode == CompositeMode::Mip;
@@ -155,8 +171,20 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
             // a hair outside, where the effects are the identity (a jump of
             // the whole displacement: one sample 18 mm long on phantom-tilt).
             const CropBox& crop = params.raycast.crop;
-            const auto effectOnRay = [&](double at) {
-                return effectAt(params.effects, glm::clamp(o + d * at, crop.min, crop.max));
+            const auto displayedOnRay = [&](double at) { return glm::clamp(o + d * at, crop.min, crop.max); };
+            const auto effectOnRay = [&](double at) { return effectAt(params.effects, displayedOnRay(at)); };
+            const glm::dvec3 toViewer = -glm::normalize(ray.direction);
+            // The colour of a piece sampled at `original`, displayed at ray
+            // parameter `at`: tinted (eq. 5.5), then lit.
+            const auto pieceColour = [&](double grey, double highlight, glm::dvec3 original, double at) {
+                const glm::dvec3 c = colourise(glm::dvec3(grey), highlightColour, highlight);
+                if (!shaded) return c;
+                const glm::dvec3 gradient = centralGradient(volume, original);
+                const glm::dmat3 jacobian =
+                    params.effects ? mappingJacobianInVolume(*params.effects, displayedOnRay(at)) : glm::dmat3(1.0);
+                const double originalHuPerMm = glm::length(glm::transpose(toTextureLinear) * gradient);
+                return shade(*params.lighting, c, displayedGradient(toTextureLinear, jacobian, gradient), toViewer,
+                             originalHuPerMm);
             };
             Effect e0 = effectOnRay(t);
             Effect eFull = e0;
@@ -198,8 +226,10 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
                         const double a = rampValue(params.transfer.opacity, huJ) *
                                          glm::mix(e0.attenuation, e1.attenuation, f);
                         const double aSeg = 1.0 - std::pow(1.0 - a, length / (pieces * unit));
-                        const glm::dvec3 c = colourise(glm::dvec3(greyJ), highlightColour,
-                                                       glm::mix(e0.highlight, e1.highlight, f));
+                        if (aSeg <= 0.0) continue;
+                        const glm::dvec3 c =
+                            pieceColour(greyJ, glm::mix(e0.highlight, e1.highlight, f),
+                                        atMid ? m : glm::mix(e0.original, e1.original, f), glm::mix(t, t1, f));
                         colour += (1.0 - alpha) * aSeg * c;
                         alpha += (1.0 - alpha) * aSeg;
                     }

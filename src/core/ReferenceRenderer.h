@@ -42,11 +42,16 @@
 //    colour ramp, tinted by eq. 5.5 with the highlight amount.
 //    MIP: the largest grey * attenuation along the ray (attenuation lets a
 //    MIP see past the skull as well); highlight does not apply.
+//  * Shading (VolumeRenderParams::lighting, composite only): every piece's
+//    tinted colour is lit by core/Shading.h's shade, with the gradient by
+//    central differences of one voxel in the original volume at the piece's
+//    sample, taken through the mapping's Jacobian at its displayed point.
 
 #include "core/Camera.h"
 #include "core/CropBox.h"
 #include "core/FocusContext.h"
 #include "core/Result.h"
+#include "core/Shading.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
 
@@ -89,6 +94,7 @@ struct VolumeRenderParams {
     TransferFunction transfer;
     std::optional<FocusContext> effects;  // none: the plain renderer
     RaycastSettings raycast;
+    std::optional<Lighting> lighting;     // none: unshaded, the thesis' "as is"
 };
 
 // The fraction of a step, in [0, 1), by which the sample grid of the ray
@@ -157,6 +163,10 @@ Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderPa
 // Trilinear interpolation at a normalized texture coordinate, clamped to the
 // edge texels, as GL_LINEAR with CLAMP_TO_EDGE samples a 3D texture.
 double sampleTrilinear(const Volume& volume, glm::dvec3 texture);
+
+// The gradient the shading takes, in HU per texture unit: central
+// differences of sampleTrilinear one voxel either side along each axis.
+glm::dvec3 centralGradient(const Volume& volume, glm::dvec3 texture);
 
 // The error of a displayed image against the reference, over R, G and B of
 // the reference rounded to 8 bits as a display would show it.

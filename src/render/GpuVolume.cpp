@@ -157,6 +157,7 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Em
     g.colourLut_ = makeTexture();
     g.colourMap_ = makeTexture();
     for (auto& t : g.effectTextures_) t = makeTexture();
+    for (auto& t : g.slopeTextures_) t = makeTexture();
     g.ranges_ = std::move(ranges);
     g.emptySpaceTexture_ = makeTexture();
     g.blockMaxTexture_ = makeTexture();
@@ -247,6 +248,14 @@ Result<void> GpuVolume::setEffects(const std::optional<FocusContext>& effects) {
         originalSpeedBound_ = volfocus::originalSpeedBound(effectLut_);
         lastEffects_ = effects;
         ++effectLutBuilds_;
+        // RG16F filters everywhere in ES 3.0; 11 bits of slope are plenty
+        // for a normal.
+        for (int a = 0; a < 3; ++a) {
+            glBindTexture(GL_TEXTURE_2D, slopeTextures_[a].id());
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RG16F, effectLut_.size, 1, 0, GL_RG, GL_FLOAT,
+                         effectLut_.slopes[a].data());
+            lutParameters();
+        }
     }
     for (int a = 0; a < 3; ++a) {
         uploadRgba(effectTextures_[a].id(), effectFormat_, effectLut_.texels[a], effectLut_.scale[a],
@@ -276,6 +285,9 @@ void GpuVolume::bind(GLuint program, const std::optional<FocusContext>& effects)
     glUniform1i(at("uEffectX"), kEffectUnit);
     glUniform1i(at("uEffectY"), kEffectUnit + 1);
     glUniform1i(at("uEffectZ"), kEffectUnit + 2);
+    glUniform1i(at("uSlopeX"), kEffectSlopeUnit);
+    glUniform1i(at("uSlopeY"), kEffectSlopeUnit + 1);
+    glUniform1i(at("uSlopeZ"), kEffectSlopeUnit + 2);
     glUniform1i(at("uColourMap"), kColourMapUnit);
     glUniform1i(at("uEmptySpace"), kEmptySpaceUnit);
     glUniform1i(at("uBlockMax"), kBlockMaxUnit);
@@ -299,6 +311,8 @@ void GpuVolume::bind(GLuint program, const std::optional<FocusContext>& effects)
     for (int a = 0; a < 3; ++a) {
         glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kEffectUnit + a));
         glBindTexture(GL_TEXTURE_2D, effectTextures_[a].id());
+        glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kEffectSlopeUnit + a));
+        glBindTexture(GL_TEXTURE_2D, slopeTextures_[a].id());
     }
     glActiveTexture(GL_TEXTURE0 + kColourMapUnit);
     glBindTexture(GL_TEXTURE_2D, colourMap_.id());

@@ -42,6 +42,7 @@ inline constexpr int kEffectUnit = 2;  // x, y, z on 2, 3, 4
 inline constexpr int kColourMapUnit = 5;
 inline constexpr int kEmptySpaceUnit = 6;
 inline constexpr int kBlockMaxUnit = 7;
+inline constexpr int kEffectSlopeUnit = 8;  // x, y, z on 8, 9, 10: EffectLut::slopes
 // ES 3.0 guarantees 2048 texels of width; longer colour maps are resampled.
 inline constexpr int kMaxColourMapTexels = 2048;
 
@@ -113,6 +114,7 @@ private:
     Texture volumeTexture_;
     Texture colourLut_;
     Texture effectTextures_[3];
+    Texture slopeTextures_[3];
     Texture colourMap_;
     EmptySpaceRanges ranges_;
     std::vector<std::uint8_t> leapCodes_;

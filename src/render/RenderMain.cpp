@@ -37,12 +37,13 @@ constexpr const char* kUsage =
     "                       [--attenuation off|distance|viewpoint] [--power P] [--highlight]\n"
     "                       [--mip] [--step VOXELS] [--orthographic] [--turn DEGREES] [--zoom F]\n"
     "                       [--quality full|interactive] [--overlays] [--no-jitter]\n"
-    "                       [--colour-map FILE.lut]\n"
+    "                       [--colour-map FILE.lut] [--shading on|off]\n"
     "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
     "then compares the picture without them. --no-jitter starts every ray's samples on\n"
     "the volume's face (the wood-grain rings the per-pixel ray start jitter removes).\n"
     "--colour-map tints the slices by a .lut colour map: the window's grey blended toward\n"
-    "the map's colour by its alpha.\n";
+    "the map's colour by its alpha. --shading off renders the 3D view unshaded, as the\n"
+    "thesis did (\"as is\"); on, the default, lights it with a headlight (Blinn-Phong).\n";
 
 struct Options {
     std::string phantom;
@@ -66,6 +67,7 @@ struct Options {
     bool overlays = false;
     bool jitter = true;
     std::string colourMap;
+    bool shading = true;
 };
 
 [[noreturn]] void fail(const std::string& message) {
@@ -132,6 +134,12 @@ Options parse(int argc, char** argv) {
         else if (a == "--overlays") o.overlays = true;
         else if (a == "--no-jitter") o.jitter = false;
         else if (a == "--colour-map") o.colourMap = value();
+        else if (a == "--shading") {
+            const std::string v = value();
+            if (v == "on") o.shading = true;
+            else if (v == "off") o.shading = false;
+            else fail(format("--shading is on or off, not \"{}\".", v));
+        }
         else if (a == "--turn") o.turnDegrees = number(a, value());
         else if (a == "--zoom") o.zoom = number(a, value());
         else if (a == "--quality") {
@@ -263,6 +271,7 @@ int main(int argc, char** argv) {
             params.raycast.mode = o.mip ? CompositeMode::Mip : CompositeMode::Composite;
             params.raycast.stepVoxels = o.step.value_or(level.stepVoxels);
             params.raycast.jitter = o.jitter;
+            if (o.shading) params.lighting = Lighting{};
             const int d = level.pixelDivisor;
             RenderTarget small = orFail(RenderTarget::create(std::max(1, pane.width / d), std::max(1, pane.height / d)));
             // The first frame compiles the program; it is not timed.

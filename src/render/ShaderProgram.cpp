@@ -73,6 +73,7 @@ std::vector<std::string> raycastDefines(const RaycastVariant& v) {
     if (v.halfVolume) d.emplace_back("VF_VOLUME_HALF 1");
     if (v.limit) d.emplace_back("VF_LIMIT 1");
     if (v.countSamples) d.emplace_back("VF_COUNT_SAMPLES 1");
+    if (v.shading) d.emplace_back("VF_SHADING 1");
     return d;
 }
 
@@ -86,15 +87,17 @@ std::vector<std::string> sliceDefines(bool effects, bool halfVolume, bool colour
 
 std::vector<ShaderVariant> allShaderVariants() {
     std::vector<ShaderVariant> v;
-    for (int bits = 0; bits < 128; ++bits) {
+    for (int bits = 0; bits < 256; ++bits) {
         if ((bits & 48) && !(bits & 1)) continue;  // direct and no-highlight need effects
+        if ((bits & 128) && (bits & 10)) continue;  // a MIP and the limit shader are never lit
         const RaycastVariant r{.effects = (bits & 1) != 0,
                                .direct = (bits & 16) != 0,
                                .highlight = !(bits & 32),
                                .mip = (bits & 2) != 0,
                                .halfVolume = (bits & 4) != 0,
                                .limit = (bits & 8) != 0,
-                               .countSamples = (bits & 64) != 0};
+                               .countSamples = (bits & 64) != 0,
+                               .shading = (bits & 128) != 0};
         v.push_back({"fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(r)});
     }
     for (int bits = 0; bits < 8; ++bits) {

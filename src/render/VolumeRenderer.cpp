@@ -90,7 +90,8 @@ Result<VolumeRenderer> VolumeRenderer::create() {
 
 Result<GLuint> VolumeRenderer::program(const RaycastVariant& v) {
     const int key = (v.effects ? 1 : 0) | (v.mip ? 2 : 0) | (v.halfVolume ? 4 : 0) | (v.limit ? 8 : 0) |
-                    (v.direct ? 16 : 0) | (v.highlight ? 32 : 0) | (v.countSamples ? 64 : 0);
+                    (v.direct ? 16 : 0) | (v.highlight ? 32 : 0) | (v.countSamples ? 64 : 0) |
+                    (v.shading ? 128 : 0);
     if (auto it = programs_.find(key); it != programs_.end()) return it->second.id();
     auto p = buildProgram("fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(v));
     if (!p) return p.error();
@@ -152,9 +153,13 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     if (!(rs.stepVoxels > 0.0) || !std::isfinite(rs.stepVoxels)) {
         return Error{format("The ray step is {} voxels; it must be a positive number.", rs.stepVoxels)};
     }
+    if (params.lighting) {
+        if (auto v = validateLighting(*params.lighting); !v) return v;
+    }
     if (auto v = gpu.setTransferFunction(params.transfer); !v) return v;
     if (auto v = gpu.setEffects(params.effects); !v) return v;
     const bool mip = rs.mode == CompositeMode::Mip;
+    const bool shading = params.lighting && !mip && !options.limitShader;
 
     // The visible part: the crop box, and within it what can be non-transparent.
     const EmptySpaceMap& emptySpace = gpu.emptySpace();
@@ -201,7 +206,8 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
                                   .mip = mip,
                                   .halfVolume = gpu.encoding() == VolumeEncoding::Half16,
                                   .limit = options.limitShader,
-                                  .countSamples = options.countSamples});
+                                  .countSamples = options.countSamples,
+                                  .shading = shading});
     if (!program) return program.error();
     const GLuint p = *program;
     glUseProgram(p);
@@ -240,6 +246,13 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     setUniform(p, "uUnattenuatedMin", fromBox(domain, support.unattenuated.min));
     setUniform(p, "uUnattenuatedMax", fromBox(domain, support.unattenuated.max));
     if (direct) setDirectEffectUniforms(p, *params.effects);
+    if (shading) {
+        const Lighting& l = *params.lighting;
+        glUniform4f(at(p, "uLighting"), static_cast<float>(l.ambient), static_cast<float>(l.diffuse),
+                    static_cast<float>(l.specular), static_cast<float>(l.specularPower));
+        glUniform2f(at(p, "uShadingGate"), static_cast<float>(l.gateStartHuPerMm),
+                    static_cast<float>(l.gateFullHuPerMm));
+    }
 
     glUniform1i(at(p, "uLeap"), leaping ? 1 : 0);
     glUniform3i(at(p, "uBlocks"), emptySpace.blocks.x, emptySpace.blocks.y, emptySpace.blocks.z);

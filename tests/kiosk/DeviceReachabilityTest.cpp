@@ -36,14 +36,19 @@ TEST_P(DeviceReachability, EveryActionFromThisDeviceAlone) {
     ASSERT_EQ(m.state(), State::Explore);
     const Scene fresh = m.scene();
 
-    // Rotate, and MIP/composite.
+    // Rotate, and the rendering: shaded -> as is -> MIP -> shaded.
     d.selectMode(Mode::Rotate);
     d.params(0.8, 0.0);
     EXPECT_NE(m.scene().camera.orientation, fresh.camera.orientation) << "rotate";
+    EXPECT_TRUE(m.scene().shaded) << "shaded is the default";
+    d.option();
+    EXPECT_FALSE(m.scene().shaded) << "as is, one step away";
+    EXPECT_EQ(m.scene().compositeMode, CompositeMode::Composite);
     d.option();
     EXPECT_EQ(m.scene().compositeMode, CompositeMode::Mip) << "MIP";
     d.option();
     EXPECT_EQ(m.scene().compositeMode, CompositeMode::Composite);
+    EXPECT_TRUE(m.scene().shaded);
 
     // Focus move in the plane, and (not for the mouse, which drags in other panes) in depth.
     d.selectMode(Mode::FocusMove);

@@ -28,6 +28,21 @@ TEST(SceneTextTest, ViewStateRoundTripsExactly) {
     EXPECT_EQ(restored.layout.maximised, Pane::Sagittal);
 }
 
+// The three renderings round-trip, and a view state written before shading
+// existed ("render composite") shows what it showed then: unshaded.
+TEST(SceneTextTest, EachRenderingRoundTripsAndOldCompositeStatesStayUnshaded) {
+    Scene s = loadedScene();
+    for (const char* expected : {"shaded", "composite", "mip", "shaded"}) {
+        EXPECT_EQ(std::string(renderModeName(s)), expected);
+        Scene restored = loadedScene();
+        restored.shaded = !s.shaded;
+        ASSERT_TRUE(applyViewState(restored, viewStateText(s), "view.txt").ok());
+        EXPECT_EQ(restored.shaded, s.shaded) << expected;
+        EXPECT_EQ(restored.compositeMode, s.compositeMode) << expected;
+        applyCommand(s, Command(CommandKind::ToggleComposite));
+    }
+}
+
 struct BadView {
     const char* name;
     const char* from;
@@ -65,5 +80,6 @@ INSTANTIATE_TEST_SUITE_P(
                     BadView{"Crop", "crop 0 0 0 1 1 1", "crop 0.5 0 0 0.2 1 1", "crop box"},
                     BadView{"Pane", "layout 3 -1", "layout 7 -1", "pane numbers"},
                     BadView{"Truncated", "crop 0 0 0 1 1 1", "crop 0 0", "needs 6 values"},
-                    BadView{"Twice", "render composite\n", "render composite\ncrop 0 0 0 1 1 1\n", "appears twice"}),
+                    BadView{"Rendering", "render shaded", "render glossy", "unknown rendering"},
+                    BadView{"Twice", "render shaded\n", "render shaded\ncrop 0 0 0 1 1 1\n", "appears twice"}),
     [](const auto& param) { return std::string(param.param.name); });

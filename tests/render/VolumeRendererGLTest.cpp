@@ -170,6 +170,30 @@ TEST_P(VolumeRendererGLTest, MatchesTheCpuReference) {
     EXPECT_TRUE(matchesReference(std::string("volume-") + c.name, *gpu, *reference, c.tolerance));
 }
 
+// Lit (core/Shading.h): the same samples, each lit by its gradient through
+// the mapping's Jacobian, read from the slope LUTs on the GPU and taken
+// exactly by the reference. The target is 40 dB.
+const Tolerance kShadedTolerance{0.01, 0.25, "same samples lit; float32 gradients and LUT slopes against double"};
+
+TEST_P(VolumeRendererGLTest, ShadedMatchesTheShadedCpuReference) {
+    const VolumeCase& c = GetParam();
+    const CtaPhantom& p = phantom();
+    auto params = makeParams(p.volume, p.defaultFocus, c.setup);
+    ASSERT_TRUE(params.ok()) << params.error().message;
+    params->raycast.stepVoxels = kStepVoxels;
+    params->lighting = Lighting{};
+    auto gpu = renderGpu(p.volume, *params);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, sameSamples(*params));
+    ASSERT_TRUE(reference.ok()) << reference.error().message;
+    writeImage(std::string("shaded-") + c.name, *gpu);
+    auto e = compareImages(render::toRgbaImage(*gpu), *reference);
+    ASSERT_TRUE(e.ok());
+    std::cout << c.name << " shaded: " << e->psnr << " dB, max " << e->maxAbs << "\n";
+    EXPECT_GE(e->psnr, 40.0);
+    EXPECT_TRUE(matchesReference(std::string("shaded-") + c.name, *gpu, *reference, kShadedTolerance));
+}
+
 INSTANTIATE_TEST_SUITE_P(Cases, VolumeRendererGLTest, ::testing::ValuesIn(kCases),
                          [](const auto& testInfo) { return std::string(testInfo.param.name); });
 
