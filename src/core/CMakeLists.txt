@@ -14,6 +14,7 @@ add_library(volfocus_core
   LutFile.cpp
   TextWords.cpp
   ReferenceRenderer.cpp
+  RenderPreset.cpp
   Shading.cpp
   TransferFunction.cpp
   Volume.cpp

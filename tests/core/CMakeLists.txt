@@ -13,6 +13,7 @@ volfocus_add_test(CoreTest pure
     LutFileTest.cpp
     MappingPropertyTest.cpp
     ReferenceRendererTest.cpp
+    RenderPresetTest.cpp
     TextWordsTest.cpp
     TransferFunctionTest.cpp
     VolumeTest.cpp

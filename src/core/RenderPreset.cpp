@@ -1,0 +1,456 @@
+#include "core/RenderPreset.h"
+
+#include "core/Format.h"
+#include "core/TextWords.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace volfocus {
+
+const char* toString(ValueKind kind) { return kind == ValueKind::Unsigned8 ? "u8" : "hu"; }
+
+namespace {
+
+// The checks shared by the parser and validateRenderPreset: each returns
+// the end of a sentence ("the opacity 1.4 at 300 HU is outside [0, 1]."),
+// empty when all is well, and the caller says where.
+
+std::string at(double value, ValueKind kind) {
+    return kind == ValueKind::Hounsfield ? format("{} HU", value) : format("value {}", value);
+}
+
+std::string nameProblem(std::string_view name) {
+    const bool allowed = std::all_of(name.begin(), name.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
+    });
+    if (name.empty() || name.size() > 40 || !allowed) {
+        return format("the name '{}' needs 1 to 40 of the characters a-z, 0-9 and '-'.", name);
+    }
+    return {};
+}
+
+// A title is one label in the kiosk; '#' would start a comment in the file.
+std::string titleProblem(std::string_view title) {
+    const bool printable = std::none_of(title.begin(), title.end(), [](char c) {
+        return static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == '#';
+    });
+    if (title.empty() || title.size() > 48 || !printable || title.front() == ' ' || title.back() == ' ') {
+        return format("the title '{}' needs 1 to 48 bytes, no control characters, no '#' and no spaces "
+                      "at its ends.",
+                      title);
+    }
+    return {};
+}
+
+std::string rampProblem(const char* what, const WindowRamp& ramp, ValueKind kind) {
+    if (!std::isfinite(ramp.centre) || !std::isfinite(ramp.width) || ramp.width < 1.0) {
+        return format("the {} (centre {}, width {}) needs a finite centre and a width of at least 1{}.", what,
+                      ramp.centre, ramp.width, kind == ValueKind::Hounsfield ? " HU" : "");
+    }
+    return {};
+}
+
+std::string valueRangeProblem(const char* what, double hu, ValueKind kind) {
+    if (kind == ValueKind::Hounsfield && !(hu >= -32768.0 && hu <= 32767.0)) {
+        return format("the {} point at {} HU lies outside the volume's values, -32768 to 32767 HU.", what, hu);
+    }
+    if (kind == ValueKind::Unsigned8 && !(hu >= 0.0 && hu <= 255.0)) {
+        return format("the {} point at value {} lies outside the 8-bit values 0 to 255.", what, hu);
+    }
+    return {};
+}
+
+std::string unitProblem(const char* what, double v, double hu, ValueKind kind) {
+    if (!(v >= 0.0 && v <= 1.0)) return format("the {} {} at {} is outside [0, 1].", what, v, at(hu, kind));
+    return {};
+}
+
+std::string colourPointProblem(const ColourPoint& p, ValueKind kind) {
+    if (auto r = valueRangeProblem("colour", p.hu, kind); !r.empty()) return r;
+    static constexpr const char* kComponent[] = {"red", "green", "blue"};
+    for (int c = 0; c < 3; ++c) {
+        if (auto u = unitProblem(kComponent[c], p.rgb[c], p.hu, kind); !u.empty()) return u;
+    }
+    return {};
+}
+
+std::string opacityPointProblem(const OpacityPoint& p, ValueKind kind) {
+    if (auto r = valueRangeProblem("opacity", p.hu, kind); !r.empty()) return r;
+    return unitProblem("opacity", p.alpha, p.hu, kind);
+}
+
+// `previousWhere` places the earlier point, e.g. " on line 9".
+std::string orderProblem(const char* what, double previous, double hu, ValueKind kind,
+                         const std::string& previousWhere = {}) {
+    if (!(hu > previous)) {
+        return format("the {} point at {} does not come after the one at {}{}; points go in strictly "
+                      "increasing value.",
+                      what, at(hu, kind), at(previous, kind), previousWhere);
+    }
+    return {};
+}
+
+// validateLighting's sentence, to follow "where: ".
+std::string lightingProblem(const Lighting& lighting) {
+    const auto v = validateLighting(lighting);
+    if (v) return {};
+    std::string message = v.error().message;
+    if (!message.empty() && message.front() >= 'A' && message.front() <= 'Z') {
+        message.front() = static_cast<char>(message.front() - 'A' + 'a');
+    }
+    return message;
+}
+
+// The first point after `hu` (upper_bound), read linearly between its
+// neighbours, so that a point's own value comes back exactly.
+template <typename Point, typename Value>
+auto piecewise(const std::vector<Point>& points, double hu, Value value) {
+    const auto after = std::upper_bound(points.begin(), points.end(), hu,
+                                        [](double x, const Point& p) { return x < p.hu; });
+    if (after == points.begin()) return value(points.front());
+    if (after == points.end()) return value(points.back());
+    const Point& a = *(after - 1);
+    const Point& b = *after;
+    const double t = (hu - a.hu) / (b.hu - a.hu);
+    return value(a) + t * (value(b) - value(a));
+}
+
+double toNominal(const WindowRamp& nominal, const WindowRamp& current, double hu) {
+    if (current == nominal) return hu;  // exact, whatever the rounding below
+    return nominal.centre + (hu - current.centre) * (nominal.width / current.width);
+}
+
+} // namespace
+
+Result<void> validateRenderPreset(const RenderPreset& p) {
+    const auto fail = [&](const std::string& problem) {
+        return Error{format("Preset '{}': {}", p.name, problem)};
+    };
+    if (auto s = nameProblem(p.name); !s.empty()) return fail(s);
+    if (auto s = titleProblem(p.title); !s.empty()) return fail(s);
+    if (auto s = rampProblem("window", p.window.colour, p.values); !s.empty()) return fail(s);
+    if (auto s = rampProblem("opacity window", p.window.opacity, p.values); !s.empty()) return fail(s);
+    if (p.lighting) {
+        if (auto s = lightingProblem(*p.lighting); !s.empty()) return fail(s);
+    }
+    if (p.colour.size() > kMaxPresetPoints || p.opacity.size() > kMaxPresetPoints) {
+        return fail(format("it has {} colour and {} opacity points; at most {} each.", p.colour.size(),
+                           p.opacity.size(), kMaxPresetPoints));
+    }
+    for (std::size_t i = 0; i < p.colour.size(); ++i) {
+        if (auto s = colourPointProblem(p.colour[i], p.values); !s.empty()) return fail(s);
+        if (i > 0) {
+            if (auto s = orderProblem("colour", p.colour[i - 1].hu, p.colour[i].hu, p.values); !s.empty()) {
+                return fail(s);
+            }
+        }
+    }
+    for (std::size_t i = 0; i < p.opacity.size(); ++i) {
+        if (auto s = opacityPointProblem(p.opacity[i], p.values); !s.empty()) return fail(s);
+        if (i > 0) {
+            if (auto s = orderProblem("opacity", p.opacity[i - 1].hu, p.opacity[i].hu, p.values); !s.empty()) {
+                return fail(s);
+            }
+        }
+    }
+    return success();
+}
+
+glm::dvec4 classify(const RenderPreset& preset, const TransferFunction& current, double hu) {
+    glm::dvec3 rgb;
+    if (preset.colour.empty()) {
+        rgb = glm::dvec3(rampValue(current.colour, hu));
+    } else {
+        const double x = toNominal(preset.window.colour, current.colour, hu);
+        rgb = piecewise(preset.colour, x, [](const ColourPoint& p) { return p.rgb; });
+    }
+    double alpha;
+    if (preset.opacity.empty()) {
+        alpha = rampValue(current.opacity, hu);
+    } else {
+        const double x = toNominal(preset.window.opacity, current.opacity, hu);
+        alpha = piecewise(preset.opacity, x, [](const OpacityPoint& p) { return p.alpha; });
+    }
+    return glm::dvec4(rgb, alpha);
+}
+
+Result<ColourLut> buildColourLut(const RenderPreset& preset, const TransferFunction& current, double huMin,
+                                 double huMax, int size) {
+    if (auto v = validateRenderPreset(preset); !v) return v.error();
+    // The window ramps' LUT checks the rest and lays the entries out.
+    auto lut = buildColourLut(current, huMin, huMax, size);
+    if (!lut) return lut;
+    for (int i = 0; i < size; ++i) {
+        const double hu = huMin + (huMax - huMin) * i / (size - 1);
+        lut->entries[static_cast<std::size_t>(i)] = glm::vec4(classify(preset, current, hu));
+    }
+    return lut;
+}
+
+namespace {
+
+struct Statement {
+    int line = 0;
+    std::string_view key;
+    std::vector<std::string_view> args;  // the words after the key
+    std::string_view rest;               // the text after the key, trimmed
+};
+
+constexpr std::string_view kSingleKeys[] = {"name",    "title", "values", "mode",
+                                            "shading", "gate",  "window", "opacity-window"};
+constexpr std::string_view kRequiredKeys[] = {"name",    "title",  "values",        "mode",
+                                              "shading", "window", "opacity-window"};
+
+bool isKey(std::string_view word) {
+    return std::find(std::begin(kSingleKeys), std::end(kSingleKeys), word) != std::end(kSingleKeys) ||
+           word == "colour" || word == "opacity";
+}
+
+std::string_view trim(std::string_view s) {
+    const auto isSpace = [](char c) { return c == ' ' || c == '\t'; };
+    while (!s.empty() && isSpace(s.front())) s.remove_prefix(1);
+    while (!s.empty() && isSpace(s.back())) s.remove_suffix(1);
+    return s;
+}
+
+// from_chars: no locale, no leading '+' or spaces; inf and nan are refused.
+bool parseNumber(std::string_view word, double& value) {
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+    return ec == std::errc() && end == word.data() + word.size() && std::isfinite(value);
+}
+
+class Parser {
+public:
+    explicit Parser(std::string_view source) : source_(source) {}
+
+    Error at(const Statement& s, const std::string& problem) const {
+        return Error{format("'{}' line {}: {}", source_, s.line, problem)};
+    }
+
+    // `names` says what the numbers are, for the message: "HU red green blue".
+    Result<std::vector<double>> numbers(const Statement& s, std::size_t count, const char* names) const {
+        if (s.args.size() != count) {
+            return at(s, format("{} takes {} numbers ({}), this line has {}.", s.key, count, names,
+                                s.args.size()));
+        }
+        std::vector<double> out(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            if (!parseNumber(s.args[i], out[i])) {
+                return at(s, format("'{}' is not a finite number.", s.args[i]));
+            }
+        }
+        return out;
+    }
+
+    Result<std::string_view> oneWord(const Statement& s, const char* what) const {
+        if (s.args.size() != 1) {
+            return at(s, format("{} takes one word ({}), this line has {}.", s.key, what, s.args.size()));
+        }
+        return s.args[0];
+    }
+
+private:
+    std::string_view source_;
+};
+
+} // namespace
+
+Result<RenderPreset> parseRenderPreset(std::string_view text, std::string_view sourceName) {
+    const Parser parser(sourceName);
+    std::vector<Statement> statements;
+    int lineNumber = 0;
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string_view::npos) end = text.size();
+        std::string_view line = text.substr(pos, end - pos);
+        pos = end + 1;
+        ++lineNumber;
+        if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        auto words = splitWords(line);
+        if (words.empty()) continue;
+        Statement s{lineNumber, words[0], {words.begin() + 1, words.end()}, {}};
+        s.rest = trim(trim(line).substr(s.key.size()));
+        if (!isKey(s.key)) {
+            return parser.at(s, format("'{}' is not a preset key; the keys are name, title, values, mode, "
+                                       "shading, gate, window, opacity-window, colour and opacity.",
+                                       s.key));
+        }
+        if (s.key != "colour" && s.key != "opacity") {
+            for (const auto& earlier : statements) {
+                if (earlier.key == s.key) {
+                    return parser.at(s, format("{} is given again; line {} gave it already.", s.key,
+                                               earlier.line));
+                }
+            }
+        }
+        statements.push_back(std::move(s));
+    }
+    for (std::string_view key : kRequiredKeys) {
+        const bool present = std::any_of(statements.begin(), statements.end(),
+                                         [&](const Statement& s) { return s.key == key; });
+        if (!present) {
+            return Error{format("'{}' has no {} line; a preset gives name, title, values, mode, shading, "
+                                "window and opacity-window.",
+                                sourceName, key)};
+        }
+    }
+
+    RenderPreset preset;
+    // The value kind first: the messages about values name their unit.
+    for (const auto& s : statements) {
+        if (s.key != "values") continue;
+        auto word = parser.oneWord(s, "hu or u8");
+        if (!word) return word.error();
+        if (*word == "hu") {
+            preset.values = ValueKind::Hounsfield;
+        } else if (*word == "u8") {
+            preset.values = ValueKind::Unsigned8;
+        } else {
+            return parser.at(s, format("the values are '{}'; they are hu (Hounsfield units) or u8 (0 to 255, "
+                                       "not HU).",
+                                       *word));
+        }
+    }
+    const ValueKind kind = preset.values;
+    const Statement* shadingLine = nullptr;
+    const Statement* gateLine = nullptr;
+    const Statement* previousColour = nullptr;
+    const Statement* previousOpacity = nullptr;
+    for (const auto& s : statements) {
+        if (s.key == "name") {
+            auto word = parser.oneWord(s, "the preset's key");
+            if (!word) return word.error();
+            if (auto p = nameProblem(*word); !p.empty()) return parser.at(s, p);
+            preset.name = std::string(*word);
+        } else if (s.key == "title") {
+            if (auto p = titleProblem(s.rest); !p.empty()) return parser.at(s, p);
+            preset.title = std::string(s.rest);
+        } else if (s.key == "mode") {
+            auto word = parser.oneWord(s, "composite or mip");
+            if (!word) return word.error();
+            if (*word == toString(CompositeMode::Composite)) {
+                preset.mode = CompositeMode::Composite;
+            } else if (*word == toString(CompositeMode::Mip)) {
+                preset.mode = CompositeMode::Mip;
+            } else {
+                return parser.at(s, format("the mode is '{}'; it is composite or mip.", *word));
+            }
+        } else if (s.key == "shading") {
+            shadingLine = &s;
+            if (s.args.size() == 1 && s.args[0] == "off") continue;
+            auto n = parser.numbers(s, 4, "ambient diffuse specular power, or off");
+            if (!n) return n.error();
+            Lighting lighting;
+            lighting.ambient = (*n)[0];
+            lighting.diffuse = (*n)[1];
+            lighting.specular = (*n)[2];
+            lighting.specularPower = (*n)[3];
+            preset.lighting = lighting;
+        } else if (s.key == "gate") {
+            gateLine = &s;
+        } else if (s.key == "window" || s.key == "opacity-window") {
+            auto n = parser.numbers(s, 2, "centre width");
+            if (!n) return n.error();
+            const WindowRamp ramp{(*n)[0], (*n)[1]};
+            const bool colour = s.key == "window";
+            if (auto p = rampProblem(colour ? "window" : "opacity window", ramp, kind); !p.empty()) {
+                return parser.at(s, p);
+            }
+            (colour ? preset.window.colour : preset.window.opacity) = ramp;
+        } else if (s.key == "colour") {
+            auto n = parser.numbers(s, 4, "value red green blue");
+            if (!n) return n.error();
+            const ColourPoint point{(*n)[0], {(*n)[1], (*n)[2], (*n)[3]}};
+            if (auto p = colourPointProblem(point, kind); !p.empty()) return parser.at(s, p);
+            if (previousColour) {
+                const auto where = format(" on line {}", previousColour->line);
+                if (auto p = orderProblem("colour", preset.colour.back().hu, point.hu, kind, where); !p.empty()) {
+                    return parser.at(s, p);
+                }
+            }
+            if (preset.colour.size() == kMaxPresetPoints) {
+                return parser.at(s, format("a preset has at most {} colour points.", kMaxPresetPoints));
+            }
+            preset.colour.push_back(point);
+            previousColour = &s;
+        } else if (s.key == "opacity") {
+            auto n = parser.numbers(s, 2, "value alpha");
+            if (!n) return n.error();
+            const OpacityPoint point{(*n)[0], (*n)[1]};
+            if (auto p = opacityPointProblem(point, kind); !p.empty()) return parser.at(s, p);
+            if (previousOpacity) {
+                const auto where = format(" on line {}", previousOpacity->line);
+                if (auto p = orderProblem("opacity", preset.opacity.back().hu, point.hu, kind, where); !p.empty()) {
+                    return parser.at(s, p);
+                }
+            }
+            if (preset.opacity.size() == kMaxPresetPoints) {
+                return parser.at(s, format("a preset has at most {} opacity points.", kMaxPresetPoints));
+            }
+            preset.opacity.push_back(point);
+            previousOpacity = &s;
+        }
+    }
+    // Lighting's terms are checked on their own line, its gate on the gate's.
+    if (preset.lighting) {
+        if (auto p = lightingProblem(*preset.lighting); !p.empty()) return parser.at(*shadingLine, p);
+    }
+    if (gateLine) {
+        if (!preset.lighting) {
+            return parser.at(*gateLine, format("a gate needs shading; line {} turns it off.", shadingLine->line));
+        }
+        auto n = parser.numbers(*gateLine, 2, "start full, in value per mm");
+        if (!n) return n.error();
+        preset.lighting->gateStartHuPerMm = (*n)[0];
+        preset.lighting->gateFullHuPerMm = (*n)[1];
+        if (auto p = lightingProblem(*preset.lighting); !p.empty()) return parser.at(*gateLine, p);
+    }
+    return preset;
+}
+
+namespace {
+
+// The shortest text that reads back as the same double.
+std::string number(double v) {
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return ec == std::errc() ? std::string(buffer, end) : std::string("nan");
+}
+
+} // namespace
+
+std::string formatRenderPreset(const RenderPreset& p) {
+    std::string out;
+    const auto line = [&](std::string_view key, std::initializer_list<std::string> words) {
+        out += key;
+        for (const auto& w : words) {
+            out += ' ';
+            out += w;
+        }
+        out += '\n';
+    };
+    line("name", {p.name});
+    line("title", {p.title});
+    line("values", {toString(p.values)});
+    line("mode", {toString(p.mode)});
+    if (p.lighting) {
+        const Lighting& l = *p.lighting;
+        line("shading", {number(l.ambient), number(l.diffuse), number(l.specular), number(l.specularPower)});
+        line("gate", {number(l.gateStartHuPerMm), number(l.gateFullHuPerMm)});
+    } else {
+        line("shading", {"off"});
+    }
+    line("window", {number(p.window.colour.centre), number(p.window.colour.width)});
+    line("opacity-window", {number(p.window.opacity.centre), number(p.window.opacity.width)});
+    for (const auto& c : p.colour) {
+        line("colour", {number(c.hu), number(c.rgb.r), number(c.rgb.g), number(c.rgb.b)});
+    }
+    for (const auto& o : p.opacity) line("opacity", {number(o.hu), number(o.alpha)});
+    return out;
+}
+
+} // namespace volfocus
