@@ -1,4 +1,18 @@
 # src/core: pure C++20 and GLM. No GL, SDL or DCMTK may be included here.
+
+# Every presets/*.preset is embedded as a string, in file name order; the
+# generated file is rebuilt whenever a preset changes.
+file(GLOB VOLFOCUS_PRESET_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/presets/*.preset)
+list(SORT VOLFOCUS_PRESET_FILES)
+set(VOLFOCUS_PRESET_CPP ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedPresets.cpp)
+add_custom_command(
+  OUTPUT ${VOLFOCUS_PRESET_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${VOLFOCUS_PRESET_CPP} "-DINPUTS=${VOLFOCUS_PRESET_FILES}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedPresets.cmake
+  DEPENDS ${VOLFOCUS_PRESET_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedPresets.cmake
+  COMMENT "Embedding src/core/presets/*.preset"
+  VERBATIM)
+
 add_library(volfocus_core
   AtomicFile.cpp
   Attenuation.cpp
@@ -18,6 +32,7 @@ add_library(volfocus_core
   Shading.cpp
   TransferFunction.cpp
   Volume.cpp
+  ${VOLFOCUS_PRESET_CPP}
 )
 add_library(volfocus::core ALIAS volfocus_core)
 target_include_directories(volfocus_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

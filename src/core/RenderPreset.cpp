@@ -453,4 +453,63 @@ std::string formatRenderPreset(const RenderPreset& p) {
     return out;
 }
 
+namespace {
+
+Result<RenderPreset> parseBuiltIn(const PresetSource& source) {
+    auto preset = parseRenderPreset(source.text, source.fileName);
+    if (preset && source.fileName != preset->name + ".preset") {
+        return Error{format("'{}' holds the preset '{}'; a preset file is named after its preset.",
+                            source.fileName, preset->name)};
+    }
+    return preset;
+}
+
+} // namespace
+
+// File names are unique, so the names of the presets are too.
+Result<std::vector<RenderPreset>> loadBuiltInPresets() {
+    std::vector<RenderPreset> presets;
+    for (const auto& source : embeddedPresetSources()) {
+        auto preset = parseBuiltIn(source);
+        if (!preset) return preset.error();
+        presets.push_back(std::move(preset).value());
+    }
+    return presets;
+}
+
+std::span<const RenderPreset> builtInPresets() {
+    static const std::vector<RenderPreset> presets = [] {
+        std::vector<RenderPreset> good;
+        for (const auto& source : embeddedPresetSources()) {
+            if (auto preset = parseBuiltIn(source)) good.push_back(std::move(preset).value());
+        }
+        return good;
+    }();
+    return presets;
+}
+
+const RenderPreset* findPreset(std::string_view name) {
+    for (const auto& p : builtInPresets()) {
+        if (p.name == name) return &p;
+    }
+    return nullptr;
+}
+
+const RenderPreset& defaultPreset(std::string_view modality, double huMin, double huMax) {
+    const auto isCt = [&] {
+        return modality.size() == 2 && (modality[0] == 'C' || modality[0] == 'c') &&
+               (modality[1] == 'T' || modality[1] == 't');
+    };
+    const char* name = "mip";
+    if (huMin >= 0.0 && huMax <= 255.0) {
+        name = "angio-8bit";
+    } else if ((modality.empty() || isCt()) && huMin < -200.0) {
+        name = "ct-angio";
+    }
+    if (const RenderPreset* p = findPreset(name)) return *p;
+    static const RenderPreset plain{"window", "Window", CompositeMode::Composite, Lighting{}, {}, {}, {},
+                                    ValueKind::Hounsfield};
+    return plain;
+}
+
 } // namespace volfocus

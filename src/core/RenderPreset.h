@@ -1,6 +1,7 @@
 #pragma once
 // Render presets: what a kind of scan looks like in the 3D view (a colour
-// and opacity map, the lighting and the render mode), kept as text files.
+// and opacity map, the lighting and the render mode), kept as text files in
+// src/core/presets/ and embedded into the library at build time.
 //
 // The file format, one key per line; `#` starts a comment, blank lines are
 // ignored, numbers are plain decimals ("1e3" too; no locale):
@@ -29,6 +30,7 @@
 #include <glm/vec4.hpp>
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -96,5 +98,31 @@ Result<ColourLut> buildColourLut(const RenderPreset& preset, const TransferFunct
 Result<RenderPreset> parseRenderPreset(std::string_view text, std::string_view sourceName);
 // Numbers in their shortest exact form: parsing gives the preset back.
 std::string formatRenderPreset(const RenderPreset& preset);
+
+// The files of src/core/presets/ as built in.
+struct PresetSource {
+    std::string_view fileName;  // e.g. "ct-angio.preset"
+    std::string_view text;
+};
+std::span<const PresetSource> embeddedPresetSources();
+
+// Every built-in file parsed, each named after its preset, no name twice;
+// or the first file that is not.
+Result<std::vector<RenderPreset>> loadBuiltInPresets();
+// Parsed once, in file name order. A file that fails (which a test catches)
+// is left out rather than stopping the viewer.
+std::span<const RenderPreset> builtInPresets();
+const RenderPreset* findPreset(std::string_view name);
+
+// The preset an imported series starts with, from its DICOM modality
+// (0008,0060) and its value range:
+//   values within 0..255 (8-bit angiograms, .vol files)   -> angio-8bit
+//   CT or no modality, with air in range (min < -200 HU)  -> ct-angio
+//   anything else (MR, CT values not in HU, unknown)      -> mip, which makes
+//     no claim on what the values mean and is how angiograms of other
+//     modalities (MR TOF) are read; its grey window may need the editor.
+// Should that preset be missing, the plain window ramps of TransferFunction's
+// defaults with the default lighting.
+const RenderPreset& defaultPreset(std::string_view modality, double huMin, double huMax);
 
 } // namespace volfocus

@@ -1,9 +1,16 @@
 #include "core/RenderPreset.h"
 
+#include "core/AtomicFile.h"
+#include "core/CtaPhantom.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -277,5 +284,180 @@ TEST(RenderPresetTest, ValidateRejectsWhatTheParserRejects) {
     EXPECT_FALSE(validateRenderPreset(p).ok()) << "points at -500 HU are no 8-bit values";
 }
 
+// The built-in presets: each shows what its file says it shows, on the
+// phantom's tissues where it is a CT preset.
+
+const RenderPreset& builtIn(std::string_view name) {
+    const RenderPreset* p = findPreset(name);
+    if (!p) throw std::runtime_error("no built-in preset " + std::string(name));
+    return *p;
+}
+
+TEST(RenderPresetTest, EveryBuiltInFileParsesAndIsNamedAfterItsPreset) {
+    const auto presets = loadBuiltInPresets();
+    ASSERT_TRUE(presets.ok()) << presets.error().message;
+    EXPECT_EQ(presets->size(), embeddedPresetSources().size());
+    EXPECT_EQ(builtInPresets().size(), presets->size()) << "the viewer's list left none out";
+    std::set<std::string> names;
+    for (const auto& p : *presets) names.insert(p.name);
+    for (const char* required : {"ct-angio", "ct-bone", "ct-skin", "mip", "angio-8bit"}) {
+        EXPECT_EQ(names.count(required), 1u) << required;
+    }
+}
+
+TEST(RenderPresetTest, TheEmbeddedTextsAreThePresetFilesOfTheRepository) {
+    std::map<std::string, std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(VOLFOCUS_SOURCE_DIR "/src/core/presets")) {
+        const auto text = readFile(entry.path(), 1u << 20);
+        ASSERT_TRUE(text.ok()) << text.error().message;
+        files[entry.path().filename().string()] = *text;
+    }
+    std::map<std::string, std::string> embedded;
+    for (const auto& source : embeddedPresetSources()) embedded[std::string(source.fileName)] = source.text;
+    EXPECT_EQ(embedded, files);
+}
+
+TEST(RenderPresetTest, BuiltInPresetsAreValidAndFoundByName) {
+    for (const auto& p : builtInPresets()) {
+        EXPECT_TRUE(validateRenderPreset(p).ok()) << p.name << ": " << validateRenderPreset(p).error().message;
+        EXPECT_EQ(findPreset(p.name), &p);
+        EXPECT_FALSE(p.title.empty());
+    }
+    EXPECT_EQ(findPreset("as-is"), nullptr) << "unshaded rendering is a switch, not a preset";
+    EXPECT_EQ(findPreset(""), nullptr);
+}
+
+TEST(RenderPresetTest, CtAngioShowsThePhantomsVesselsAndAneurysmOverDimBone) {
+    const RenderPreset& p = builtIn("ct-angio");
+    EXPECT_EQ(p.values, ValueKind::Hounsfield);
+    EXPECT_EQ(p.mode, CompositeMode::Composite);
+    EXPECT_TRUE(p.lighting.has_value());
+    using H = CtaPhantomHu;
+    // The phantom's vessels lie at 380-420 HU; its noise is 8 HU.
+    for (double hu : {H::aneurysm, 400.0, 420.0}) {
+        const glm::dvec4 c = classify(p, p.window, hu);
+        EXPECT_GE(c.a, 0.7) << hu;
+        EXPECT_GT(c.r, 2.0 * c.g) << "red to orange at " << hu;
+        EXPECT_GT(c.g, c.b) << hu;
+    }
+    const double vesselAlpha = classify(p, p.window, H::aneurysm).a;
+    for (double hu : {H::diploe, H::skullBase, H::corticalBone}) {
+        const glm::dvec4 c = classify(p, p.window, hu);
+        EXPECT_LT(c.a, vesselAlpha / 8.0) << "bone at " << hu << " is fainter than the vessels";
+        EXPECT_LT(std::max({c.r, c.g, c.b}), 0.85) << "dim at " << hu;
+        EXPECT_LT(c.r - c.b, 0.2) << "ivory, not red, at " << hu;
+    }
+    for (double hu : {H::air, H::sinusAir, H::brain, H::softTissue, H::softTissue + 4 * 8.0}) {
+        EXPECT_EQ(classify(p, p.window, hu).a, 0.0) << hu;
+    }
+}
+
+// Opacity is per opacityUnitMm, the smallest voxel spacing: 230/512 mm on
+// the full phantom. Its skull is 2 mm of cortical bone, 3 mm of diploe and
+// 2 mm of cortical bone (CtaPhantom.cpp).
+TEST(RenderPresetTest, CtAngioLetsAVesselBehindThePhantomsSkullShowThrough) {
+    const RenderPreset& p = builtIn("ct-angio");
+    const double unitMm = 230.0 / 512.0;
+    const auto transmittance = [&](double hu, double mm) {
+        return std::pow(1.0 - classify(p, p.window, hu).a, mm / unitMm);
+    };
+    using H = CtaPhantomHu;
+    const double skull = transmittance(H::corticalBone, 4.0) * transmittance(H::diploe, 3.0);
+    EXPECT_GT(skull, 1.0 / 3.0);
+    EXPECT_LT(skull, 0.9) << "the skull is still there";
+    EXPECT_LT(transmittance(H::aneurysm, 1.0), 0.1) << "1 mm of contrast is a surface";
+}
+
+TEST(RenderPresetTest, CtBoneIsOpaqueBoneOverClearSoftTissue) {
+    const RenderPreset& p = builtIn("ct-bone");
+    using H = CtaPhantomHu;
+    EXPECT_GE(classify(p, p.window, H::diploe).a, 0.8);
+    EXPECT_GE(classify(p, p.window, H::corticalBone).a, 0.8);
+    EXPECT_LT(classify(p, p.window, H::aneurysm).a, 0.5);
+    EXPECT_EQ(classify(p, p.window, H::softTissue).a, 0.0);
+    const glm::dvec4 bone = classify(p, p.window, H::corticalBone);
+    EXPECT_GT(bone.b, 0.8) << "bone is light";
+}
+
+TEST(RenderPresetTest, CtSkinShowsTheAirToSkinEdgeInSkinColour) {
+    const RenderPreset& p = builtIn("ct-skin");
+    EXPECT_EQ(classify(p, p.window, -1000.0).a, 0.0);
+    EXPECT_EQ(classify(p, p.window, CtaPhantomHu::sinusAir).a, 0.0);
+    for (double hu : {-400.0, -300.0, -200.0, CtaPhantomHu::softTissue}) {
+        const glm::dvec4 c = classify(p, p.window, hu);
+        EXPECT_GT(c.a, 0.1) << hu;
+        EXPECT_LE(c.a, 0.4) << "low-ish at " << hu;
+        EXPECT_GT(c.r, c.g) << hu;
+        EXPECT_GT(c.g, c.b) << hu;
+        EXPECT_GT(c.b, 0.4) << "skin, not red, at " << hu;
+    }
+}
+
+TEST(RenderPresetTest, EveryBuiltInPresetFormatsAndParsesBack) {
+    for (const auto& p : builtInPresets()) {
+        const std::string text = formatRenderPreset(p);
+        const auto back = parseRenderPreset(text, "formatted.preset");
+        ASSERT_TRUE(back.ok()) << back.error().message << "\n" << text;
+        EXPECT_EQ(*back, p) << text;
+    }
+}
+
+TEST(RenderPresetTest, MipIsAnUnshadedGreyWindow) {
+    const RenderPreset& p = builtIn("mip");
+    EXPECT_EQ(p.mode, CompositeMode::Mip);
+    EXPECT_FALSE(p.lighting.has_value());
+    EXPECT_TRUE(p.colour.empty());
+    const double vessel = classify(p, p.window, CtaPhantomHu::aneurysm).r;
+    EXPECT_GT(vessel, 0.5);
+    EXPECT_LT(vessel, 0.9);
+    EXPECT_EQ(classify(p, p.window, CtaPhantomHu::corticalBone).r, 1.0);
+    EXPECT_LT(classify(p, p.window, CtaPhantomHu::brain).r, 0.25);
+}
+
+TEST(RenderPresetTest, Angio8BitHidesTheBackgroundAndShowsBrightVessels) {
+    const RenderPreset& p = builtIn("angio-8bit");
+    EXPECT_EQ(p.values, ValueKind::Unsigned8);
+    for (double v = 0.0; v <= 60.0; v += 1.0) EXPECT_EQ(classify(p, p.window, v).a, 0.0) << v;
+    for (double v : {160.0, 200.0, 255.0}) {
+        const glm::dvec4 c = classify(p, p.window, v);
+        EXPECT_GE(c.a, 0.8) << v;
+        EXPECT_GT(c.r, 0.9) << v;
+    }
+    // The slices' grey spans exactly the 8-bit range.
+    EXPECT_EQ(rampValue(p.window.colour, 0.0), 0.0);
+    EXPECT_EQ(rampValue(p.window.colour, 255.0), 1.0);
+}
+
+struct DefaultCase {
+    const char* name;
+    const char* modality;
+    double min;
+    double max;
+    const char* preset;
+};
+
+class RenderPresetDefaultTest : public ::testing::TestWithParam<DefaultCase> {};
+
+TEST_P(RenderPresetDefaultTest, FollowsTheModalityAndTheValueRange) {
+    const auto& c = GetParam();
+    EXPECT_EQ(defaultPreset(c.modality, c.min, c.max).name, c.preset);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RenderPresetSeries, RenderPresetDefaultTest,
+    ::testing::Values(DefaultCase{"CtAngiography", "CT", -1024.0, 3071.0, "ct-angio"},
+                      DefaultCase{"CtInLowerCase", "ct", -1000.0, 2000.0, "ct-angio"},
+                      DefaultCase{"CtWithPaddingValue", "CT", -3024.0, 2500.0, "ct-angio"},
+                      DefaultCase{"SixteenBitVolInHu", "", -1000.0, 1800.0, "ct-angio"},
+                      DefaultCase{"EightBitVol", "", 0.0, 255.0, "angio-8bit"},
+                      DefaultCase{"EightBitNarrowRange", "", 12.0, 200.0, "angio-8bit"},
+                      DefaultCase{"RotationalAngiogram", "XA", 0.0, 255.0, "angio-8bit"},
+                      DefaultCase{"MrAngiography", "MR", 0.0, 1400.0, "mip"},
+                      DefaultCase{"MrWithNegativeValues", "MR", -500.0, 1000.0, "mip"},
+                      DefaultCase{"CtValuesNotInHu", "CT", 0.0, 4095.0, "mip"},
+                      DefaultCase{"NoModalityNoAir", "", -100.0, 1500.0, "mip"},
+                      DefaultCase{"JustAboveEightBits", "", 0.0, 256.0, "mip"},
+                      DefaultCase{"UnknownModality", "PT", -1000.0, 3000.0, "mip"}),
+    [](const auto& p) { return std::string(p.param.name); });
 } // namespace
 } // namespace volfocus

@@ -1,0 +1,23 @@
+# cmake -DOUTPUT=file.cpp -DINPUTS="a.preset;b.preset" -P EmbedPresets.cmake
+# Writes one raw string literal per preset file, named after the file, in the
+# order given.
+if(NOT INPUTS)
+  message(FATAL_ERROR "No preset files to embed: src/core/presets/*.preset is empty")
+endif()
+set(body "// Generated from src/core/presets/*.preset by src/core/EmbedPresets.cmake. Do not edit.\n")
+string(APPEND body "#include \"core/RenderPreset.h\"\n\nnamespace volfocus {\nnamespace {\n")
+string(APPEND body "const PresetSource kPresets[] = {\n")
+foreach(input IN LISTS INPUTS)
+  get_filename_component(name ${input} NAME)
+  file(READ ${input} text)
+  string(FIND "${text}" ")volfocus_preset\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${input} contains the raw string delimiter )volfocus_preset\"")
+  endif()
+  string(APPEND body "    {\"${name}\", R\"volfocus_preset(${text})volfocus_preset\"},\n")
+endforeach()
+string(APPEND body "};\n} // namespace\n\n")
+string(APPEND body "std::span<const PresetSource> embeddedPresetSources() { return kPresets; }\n\n")
+string(APPEND body "} // namespace volfocus\n")
+file(WRITE ${OUTPUT}.tmp "${body}")
+file(RENAME ${OUTPUT}.tmp ${OUTPUT})
