@@ -14,8 +14,8 @@
 //   gate 20 80                   # optional: Lighting's gate, value per mm
 //   window 300 800               # colour window centre width (the slices' grey)
 //   opacity-window 250 500       # the opacity window the editor starts from
-//   colour -1000 0 0 0           # value red green blue, 0 to 1; any number
-//   opacity -1000 0              # value alpha per opacityUnitMm, 0 to 1; any number
+//   colour -1000 0 0 0           # value red green blue (0 to 1); one line a point
+//   opacity -1000 0              # value alpha (0 to 1, per opacityUnitMm); one line a point
 //
 // Every key but gate, colour and opacity appears exactly once; colour and
 // opacity points go in strictly increasing value. The values named "hu"
