@@ -25,7 +25,8 @@ precision highp sampler2D;
 precision highp sampler3D;
 
 uniform sampler3D uVolume;
-uniform sampler2D uColourLut;   // N x 1 RGBA: grey of the colour ramp, opacity
+uniform sampler2D uColourLut;   // N x 1 RGBA: grey of the colour ramp, opacity (MIP)
+uniform sampler2D uVolumeLut;   // N x 1 RGBA: colour and opacity (core/RenderPreset.h, classifyVolume)
 uniform sampler2D uEffectX;     // N x 1 RGBA: offset, mask, attenuation, highlight
 uniform sampler2D uEffectY;
 uniform sampler2D uEffectZ;
@@ -288,7 +289,11 @@ Effect effectAt(vec3 x, float s) {
 
 vec4 classify(float hu) {
     float u = clamp(hu * uHuToLut.x + uHuToLut.y, 0.0, 1.0);
+#ifdef VF_MIP
     return textureLod(uColourLut, vec2(u * gColourLutMap.x + gColourLutMap.y, 0.5), 0.0);
+#else
+    return textureLod(uVolumeLut, vec2(u * gColourLutMap.x + gColourLutMap.y, 0.5), 0.0);
+#endif
 }
 
 // core/ReferenceRenderer.h, rayStartJitter: interleaved gradient noise in

@@ -4,6 +4,8 @@
 #include "core/Format.h"
 #include "core/TextWords.h"
 
+#include <glm/common.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -103,6 +105,15 @@ Result<void> writeLutFile(const std::filesystem::path& path, const std::vector<g
                             kMaxLutEntries, entries.size())};
     }
     return writeFileAtomically(path, formatLut(entries));
+}
+
+glm::dvec4 colourMapAt(const std::vector<glm::vec4>& entries, double huMin, double huMax, double hu) {
+    if (entries.empty()) return glm::dvec4(0.0);
+    const double u = std::clamp((hu - huMin) / (huMax - huMin), 0.0, 1.0);
+    const double p = u * static_cast<double>(entries.size() - 1);
+    const std::size_t i = std::min(static_cast<std::size_t>(p), entries.size() - 1);
+    const std::size_t j = std::min(i + 1, entries.size() - 1);
+    return glm::mix(glm::dvec4(entries[i]), glm::dvec4(entries[j]), p - static_cast<double>(i));
 }
 
 } // namespace volfocus

@@ -25,6 +25,10 @@ Result<std::vector<glm::vec4>> parseLut(std::string_view text, std::string_view 
 std::string formatLut(const std::vector<glm::vec4>& entries);
 
 Result<std::vector<glm::vec4>> readLutFile(const std::filesystem::path& path);
+// The colour map's entry at `hu`, linearly interpolated, over the value
+// range [huMin, huMax] (huMax > huMin) that the entries span.
+glm::dvec4 colourMapAt(const std::vector<glm::vec4>& entries, double huMin, double huMax, double hu);
+
 Result<void> writeLutFile(const std::filesystem::path& path, const std::vector<glm::vec4>& entries);
 
 } // namespace volfocus

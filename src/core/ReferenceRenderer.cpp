@@ -2,6 +2,7 @@
 
 #include "core/Format.h"
 #include "core/Highlighting.h"
+#include "core/LutFile.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -12,8 +13,6 @@
 #include <limits>
 
 namespace volfocus {
-
-const char* toString(CompositeMode mode) { return mode == CompositeMode::Mip ? "mip" : "composite"; }
 
 double opacityUnitMm(const VolumeGeometry& g) {
     return std::min({g.spacingMm.x, g.spacingMm.y, g.spacingMm.z});
@@ -121,6 +120,9 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
     }
     if (auto v = validateTransferFunction(params.transfer); !v) return v.error();
     if (auto v = validateCrop(params.raycast.crop); !v) return v.error();
+    if (params.preset) {
+        if (auto v = validateRenderPreset(*params.preset); !v) return v.error();
+    }
     if (params.lighting) {
         if (auto v = validateLighting(*params.lighting); !v) return v.error();
     }
@@ -132,6 +134,12 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
     const glm::dmat3 toMm(textureToLps(g));
     const glm::dmat3 toTextureLinear(toTexture);
     const bool shaded = params.lighting && params.raycast.mode == CompositeMode::Composite;
+    // The value range a colour map spans, as the slices take it.
+    const HuRange range = volume.huRange();
+    const double huMax = range.max > range.min ? range.max : range.min + 1.0;
+    const auto classification = [&](double hu) {
+        return classifyVolume(params.transfer, params.preset, params.colourMap, range.min, huMax, hu);
+    };
     const double unit = opacityUnitMm(g);
     const double step = stepMm(g, quality.stepVoxels);
     const bool mip = params.raycast.mode == CompositeMode::Mip;
@@ -176,8 +184,8 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
             const glm::dvec3 toViewer = -glm::normalize(ray.direction);
             // The colour of a piece sampled at `original`, displayed at ray
             // parameter `at`: tinted (eq. 5.5), then lit.
-            const auto pieceColour = [&](double grey, double highlight, glm::dvec3 original, double at) {
-                const glm::dvec3 c = colourise(glm::dvec3(grey), highlightColour, highlight);
+            const auto pieceColour = [&](glm::dvec3 rgb, double highlight, glm::dvec3 original, double at) {
+                const glm::dvec3 c = colourise(rgb, highlightColour, highlight);
                 if (!shaded) return c;
                 const glm::dvec3 gradient = centralGradient(volume, original);
                 const glm::dmat3 jacobian =
@@ -209,12 +217,11 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
                 const double length = glm::length(toMm * (e1.original - e0.original));
                 const double att = 0.5 * (e0.attenuation + e1.attenuation);
                 const double hu = sampleTrilinear(volume, m);
-                const double grey = rampValue(params.transfer.colour, hu);
                 if (mip) {
-                    brightest = std::max(brightest, grey * att);
+                    brightest = std::max(brightest, rampValue(params.transfer.colour, hu) * att);
                 } else {
-                    const double aMid =
-                        1.0 - std::pow(1.0 - rampValue(params.transfer.opacity, hu) * att, length / unit);
+                    const glm::dvec4 rgba = classification(hu);
+                    const double aMid = 1.0 - std::pow(1.0 - rgba.a * att, length / unit);
                     const int pieces = aMid > quality.refineOpacity ? std::max(1, quality.refinePieces) : 1;
                     for (int j = 0; j < pieces && alpha < 1.0; ++j) {
                         const double f = (j + 0.5) / pieces;
@@ -222,13 +229,12 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
                         const bool atMid = 2 * j + 1 == pieces;
                         const double huJ =
                             atMid ? hu : sampleTrilinear(volume, glm::mix(e0.original, e1.original, f));
-                        const double greyJ = atMid ? grey : rampValue(params.transfer.colour, huJ);
-                        const double a = rampValue(params.transfer.opacity, huJ) *
-                                         glm::mix(e0.attenuation, e1.attenuation, f);
+                        const glm::dvec4 rgbaJ = atMid ? rgba : classification(huJ);
+                        const double a = rgbaJ.a * glm::mix(e0.attenuation, e1.attenuation, f);
                         const double aSeg = 1.0 - std::pow(1.0 - a, length / (pieces * unit));
                         if (aSeg <= 0.0) continue;
                         const glm::dvec3 c =
-                            pieceColour(greyJ, glm::mix(e0.highlight, e1.highlight, f),
+                            pieceColour(glm::dvec3(rgbaJ), glm::mix(e0.highlight, e1.highlight, f),
                                         atMid ? m : glm::mix(e0.original, e1.original, f), glm::mix(t, t1, f));
                         colour += (1.0 - alpha) * aSeg * c;
                         alpha += (1.0 - alpha) * aSeg;
@@ -244,15 +250,6 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
         }
     }
     return image;
-}
-
-glm::dvec4 colourMapAt(const std::vector<glm::vec4>& entries, double huMin, double huMax, double hu) {
-    if (entries.empty()) return glm::dvec4(0.0);
-    const double u = std::clamp((hu - huMin) / (huMax - huMin), 0.0, 1.0);
-    const double p = u * static_cast<double>(entries.size() - 1);
-    const std::size_t i = std::min(static_cast<std::size_t>(p), entries.size() - 1);
-    const std::size_t j = std::min(i + 1, entries.size() - 1);
-    return glm::mix(glm::dvec4(entries[i]), glm::dvec4(entries[j]), p - static_cast<double>(i));
 }
 
 Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderParams& params, int width,

@@ -48,8 +48,10 @@
 //    sample, taken through the mapping's Jacobian at its displayed point.
 
 #include "core/Camera.h"
+#include "core/CompositeMode.h"
 #include "core/CropBox.h"
 #include "core/FocusContext.h"
+#include "core/RenderPreset.h"
 #include "core/Result.h"
 #include "core/Shading.h"
 #include "core/TransferFunction.h"
@@ -63,10 +65,6 @@
 namespace volfocus {
 
 inline constexpr int kAdaptiveSubdivision = 16;
-
-enum class CompositeMode { Composite, Mip };
-
-const char* toString(CompositeMode mode);
 
 struct RaycastSettings {
     CompositeMode mode = CompositeMode::Composite;
@@ -95,6 +93,13 @@ struct VolumeRenderParams {
     std::optional<FocusContext> effects;  // none: the plain renderer
     RaycastSettings raycast;
     std::optional<Lighting> lighting;     // none: unshaded, the thesis' "as is"
+    // Composite: the colour and opacity of a value (classifyVolume), a
+    // preset's curves read through `transfer`'s windows (none: its grey and
+    // opacity ramps) with a .lut colour map blended in as the slices blend
+    // it. The built-in presets live for the program. A MIP shows the grey of
+    // transfer.colour.
+    const RenderPreset* preset = nullptr;
+    std::vector<glm::vec4> colourMap;
 };
 
 // The fraction of a step, in [0, 1), by which the sample grid of the ray
@@ -122,10 +127,6 @@ struct SliceRenderParams {
     // in 3D stays grey, tissue it shows gets its 3D colour. Empty: grey.
     std::vector<glm::vec4> colourMap;
 };
-
-// The colour map's entry at `hu`, linearly interpolated, over the value
-// range [huMin, huMax] (huMax > huMin) that the entries span.
-glm::dvec4 colourMapAt(const std::vector<glm::vec4>& entries, double huMin, double huMax, double hu);
 
 // Linear RGBA in [0, 1], row 0 at the top.
 struct RgbaImage {

@@ -1,6 +1,7 @@
 #include "core/RenderPreset.h"
 
 #include "core/Format.h"
+#include "core/LutFile.h"
 #include "core/TextWords.h"
 
 #include <algorithm>
@@ -185,6 +186,34 @@ Result<ColourLut> buildColourLut(const RenderPreset& preset, const TransferFunct
     for (int i = 0; i < size; ++i) {
         const double hu = huMin + (huMax - huMin) * i / (size - 1);
         lut->entries[static_cast<std::size_t>(i)] = glm::vec4(classify(preset, current, hu));
+    }
+    return lut;
+}
+
+glm::dvec4 classifyVolume(const TransferFunction& current, const RenderPreset* preset,
+                          const std::vector<glm::vec4>& colourMap, double huMin, double huMax, double hu) {
+    glm::dvec4 c = preset ? classify(*preset, current, hu)
+                          : glm::dvec4(glm::dvec3(rampValue(current.colour, hu)), rampValue(current.opacity, hu));
+    if (!colourMap.empty()) {
+        const glm::dvec4 m = colourMapAt(colourMap, huMin, huMax, hu);
+        c = glm::dvec4(glm::mix(glm::dvec3(c), glm::dvec3(m), m.a), c.a);
+    }
+    return c;
+}
+
+Result<ColourLut> buildVolumeColourLut(const TransferFunction& current, const RenderPreset* preset,
+                                       const std::vector<glm::vec4>& colourMap, double huMin, double huMax,
+                                       int size) {
+    if (preset) {
+        if (auto v = validateRenderPreset(*preset); !v) return v.error();
+    }
+    auto lut = buildColourLut(current, huMin, huMax, size);
+    if (!lut) return lut;
+    if (!preset && colourMap.empty()) return lut;
+    for (int i = 0; i < size; ++i) {
+        const double hu = huMin + (huMax - huMin) * i / (size - 1);
+        lut->entries[static_cast<std::size_t>(i)] =
+            glm::vec4(classifyVolume(current, preset, colourMap, huMin, huMax, hu));
     }
     return lut;
 }

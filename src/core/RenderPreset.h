@@ -21,7 +21,7 @@
 // opacity points go in strictly increasing value. The values named "hu"
 // below are the volume's values, HU or 8-bit ones as `values` says.
 
-#include "core/ReferenceRenderer.h"
+#include "core/CompositeMode.h"
 #include "core/Result.h"
 #include "core/Shading.h"
 #include "core/TransferFunction.h"
@@ -88,6 +88,19 @@ Result<void> validateRenderPreset(const RenderPreset& preset);
 // model: the grey rampValue(current.colour, hu), the alpha
 // rampValue(current.opacity, hu). `preset` must be valid.
 glm::dvec4 classify(const RenderPreset& preset, const TransferFunction& current, double hu);
+
+// The 3D view's colour and opacity of value `hu`: classify by the preset
+// (without one, the grey and opacity ramps of `current`), then a .lut colour
+// map (core/LutFile.h; empty: none) blended in as the slices blend it,
+// rgb = mix(rgb, map.rgb, map.a), its entries spanning [huMin, huMax].
+glm::dvec4 classifyVolume(const TransferFunction& current, const RenderPreset* preset,
+                          const std::vector<glm::vec4>& colourMap, double huMin, double huMax, double hu);
+
+// The layout of buildColourLut(TransferFunction, ...), entries from
+// classifyVolume.
+Result<ColourLut> buildVolumeColourLut(const TransferFunction& current, const RenderPreset* preset,
+                                       const std::vector<glm::vec4>& colourMap, double huMin, double huMax,
+                                       int size);
 
 // The layout of buildColourLut(TransferFunction, ...), entries from classify.
 Result<ColourLut> buildColourLut(const RenderPreset& preset, const TransferFunction& current, double huMin,

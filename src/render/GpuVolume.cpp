@@ -1,6 +1,7 @@
 #include "render/GpuVolume.h"
 
 #include "core/Format.h"
+#include "core/LutFile.h"
 #include "core/Half.h"
 #include "core/ReferenceRenderer.h"
 #include "render/ShaderProgram.h"
@@ -155,6 +156,7 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Em
     g.huMin_ = range.min;
     g.huMax_ = range.max > range.min ? range.max : range.min + 1.0;
     g.colourLut_ = makeTexture();
+    g.volumeLut_ = makeTexture();
     g.colourMap_ = makeTexture();
     for (auto& t : g.effectTextures_) t = makeTexture();
     for (auto& t : g.slopeTextures_) t = makeTexture();
@@ -182,11 +184,26 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
     uploadRgba(colourLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut->entries,
                glm::vec4(1.0f), glm::vec4(0.0f));
     if (const char* e = takeGlError()) return Error{format("Uploading the colour LUT raised {}.", e)};
+    lastTransfer_ = tf;
+    return success();
+}
+
+Result<void> GpuVolume::setClassification(const TransferFunction& tf, const RenderPreset* preset,
+                                          const std::vector<glm::vec4>& colourMap) {
+    Classification wanted{tf, preset, colourMap};
+    if (lastClassification_ && *lastClassification_ == wanted) {
+        return success();
+    }
+    auto lut = buildVolumeColourLut(tf, preset, colourMap, huMin_, huMax_, kColourLutSize);
+    if (!lut) return lut.error();
+    uploadRgba(volumeLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut->entries,
+               glm::vec4(1.0f), glm::vec4(0.0f));
+    if (const char* e = takeGlError()) return Error{format("Uploading the 3D view's colour LUT raised {}.", e)};
     // The map depends on the opacity alone: a change of the colour window
     // leaves it as it is.
     const double transparentUpTo = transparentUpToHu(*lut);
     if (!leapCodes_.empty() && emptySpace_.transparentUpToHu == transparentUpTo) {
-        lastTransfer_ = tf;
+        lastClassification_ = std::move(wanted);
         return success();
     }
     emptySpace_ = buildEmptySpaceMap(ranges_.blocks, transparentUpTo);
@@ -202,7 +219,7 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
         leapCodes_.clear();  // not uploaded: the next call tries again
         return Error{format("Uploading the empty space map of {} x {} x {} sub-blocks raised {}.", b.x, b.y, b.z, e)};
     }
-    lastTransfer_ = tf;
+    lastClassification_ = std::move(wanted);
     return success();
 }
 
@@ -282,6 +299,7 @@ void GpuVolume::bind(GLuint program, const std::optional<FocusContext>& effects)
     const auto at = [&](const char* name) { return glGetUniformLocation(program, name); };
     glUniform1i(at("uVolume"), kVolumeUnit);
     glUniform1i(at("uColourLut"), kColourLutUnit);
+    glUniform1i(at("uVolumeLut"), kVolumeLutUnit);
     glUniform1i(at("uEffectX"), kEffectUnit);
     glUniform1i(at("uEffectY"), kEffectUnit + 1);
     glUniform1i(at("uEffectZ"), kEffectUnit + 2);
@@ -308,6 +326,8 @@ void GpuVolume::bind(GLuint program, const std::optional<FocusContext>& effects)
     glBindTexture(GL_TEXTURE_3D, volumeTexture_.id());
     glActiveTexture(GL_TEXTURE0 + kColourLutUnit);
     glBindTexture(GL_TEXTURE_2D, colourLut_.id());
+    glActiveTexture(GL_TEXTURE0 + kVolumeLutUnit);
+    glBindTexture(GL_TEXTURE_2D, volumeLut_.id());
     for (int a = 0; a < 3; ++a) {
         glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kEffectUnit + a));
         glBindTexture(GL_TEXTURE_2D, effectTextures_[a].id());

@@ -1,11 +1,13 @@
 #pragma once
 // The textures a frame samples: the volume as a 3D texture (16-bit HU kept
-// 16-bit), the colour LUT of the transfer function and the three effect
-// LUTs of 6.8, each an N x 1 RGBA 2D texture read at texel centres.
+// 16-bit), the grey colour LUT of the transfer function (slices, MIP), the
+// 3D view's colour LUT (a preset's colours and opacities) and the three
+// effect LUTs of 6.8, each an N x 1 RGBA 2D texture read at texel centres.
 
 #include "core/EffectLut.h"
 #include "core/EmptySpaceMap.h"
 #include "core/FocusContext.h"
+#include "core/RenderPreset.h"
 #include "core/Result.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
@@ -43,6 +45,7 @@ inline constexpr int kColourMapUnit = 5;
 inline constexpr int kEmptySpaceUnit = 6;
 inline constexpr int kBlockMaxUnit = 7;
 inline constexpr int kEffectSlopeUnit = 8;  // x, y, z on 8, 9, 10: EffectLut::slopes
+inline constexpr int kVolumeLutUnit = 11;
 // ES 3.0 guarantees 2048 texels of width; longer colour maps are resampled.
 inline constexpr int kMaxColourMapTexels = 2048;
 
@@ -61,9 +64,13 @@ public:
     static Result<GpuVolume> create(const GlInfo& info, const Volume& volume, EmptySpaceRanges ranges,
                                     GpuVolumeOptions options = {});
 
-    // Rebuild a LUT only when its inputs differ from the last upload. The
-    // transfer function's LUT also rebuilds the empty space map.
+    // Rebuild a LUT only when its inputs differ from the last upload.
+    // The grey LUT of the window ramps, which the slices and a MIP read.
     Result<void> setTransferFunction(const TransferFunction& tf);
+    // The 3D view's LUT of classifyVolume (core/RenderPreset.h), with the
+    // empty space map of its opacity. `preset` outlives the GpuVolume.
+    Result<void> setClassification(const TransferFunction& tf, const RenderPreset* preset,
+                                   const std::vector<glm::vec4>& colourMap);
     Result<void> setEffects(const std::optional<FocusContext>& effects);
 
     // The slices' optional colour map (SliceRenderParams::colourMap), an
@@ -113,6 +120,7 @@ private:
     int effectLutSize_ = 0;
     Texture volumeTexture_;
     Texture colourLut_;
+    Texture volumeLut_;
     Texture effectTextures_[3];
     Texture slopeTextures_[3];
     Texture colourMap_;
@@ -124,6 +132,13 @@ private:
     std::vector<glm::vec4> lastColourMap_;
     int colourMapSize_ = 0;
     std::optional<TransferFunction> lastTransfer_;
+    struct Classification {
+        TransferFunction transfer;
+        const RenderPreset* preset = nullptr;
+        std::vector<glm::vec4> colourMap;
+        bool operator==(const Classification&) const = default;
+    };
+    std::optional<Classification> lastClassification_;
     double huMin_ = 0.0;
     double huMax_ = 1.0;
     EffectLut effectLut_;

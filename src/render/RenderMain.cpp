@@ -5,6 +5,7 @@
 #include "core/Format.h"
 #include "core/LutFile.h"
 #include "core/ReferenceRenderer.h"
+#include "core/RenderPreset.h"
 #include "io/CaseLibrary.h"
 #include "io/PngImage.h"
 #include "io/SnapshotFile.h"
@@ -37,13 +38,17 @@ constexpr const char* kUsage =
     "                       [--attenuation off|distance|viewpoint] [--power P] [--highlight]\n"
     "                       [--mip] [--step VOXELS] [--orthographic] [--turn DEGREES] [--zoom F]\n"
     "                       [--quality full|interactive] [--overlays] [--no-jitter]\n"
-    "                       [--colour-map FILE.lut] [--shading on|off]\n"
+    "                       [--colour-map FILE.lut] [--shading on|off] [--preset NAME]\n"
+    "       volfocus-render --list-presets\n"
     "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
     "then compares the picture without them. --no-jitter starts every ray's samples on\n"
     "the volume's face (the wood-grain rings the per-pixel ray start jitter removes).\n"
     "--colour-map tints the slices by a .lut colour map: the window's grey blended toward\n"
     "the map's colour by its alpha. --shading off renders the 3D view unshaded, as the\n"
-    "thesis did (\"as is\"); on, the default, lights it with a headlight (Blinn-Phong).\n";
+    "thesis did (\"as is\"); on, the default, lights it with a headlight (Blinn-Phong).\n"
+    "--preset picks the 3D view's colours, opacities, lighting and mode (--list-presets);\n"
+    "without it the case's modality and value range choose one, and a snapshot keeps its\n"
+    "own grey window ramps.\n";
 
 struct Options {
     std::string phantom;
@@ -68,6 +73,7 @@ struct Options {
     bool jitter = true;
     std::string colourMap;
     bool shading = true;
+    std::string preset;
 };
 
 [[noreturn]] void fail(const std::string& message) {
@@ -134,7 +140,14 @@ Options parse(int argc, char** argv) {
         else if (a == "--overlays") o.overlays = true;
         else if (a == "--no-jitter") o.jitter = false;
         else if (a == "--colour-map") o.colourMap = value();
-        else if (a == "--shading") {
+        else if (a == "--preset") o.preset = value();
+        else if (a == "--list-presets") {
+            for (const RenderPreset& p : builtInPresets()) {
+                std::cout << p.name << "\t" << p.title << " (" << toString(p.values) << ", " << toString(p.mode)
+                          << (p.lighting ? ", shaded" : ", unshaded") << ")\n";
+            }
+            std::exit(0);
+        } else if (a == "--shading") {
             const std::string v = value();
             if (v == "on") o.shading = true;
             else if (v == "off") o.shading = false;
@@ -204,7 +217,16 @@ int main(int argc, char** argv) {
     const Volume& volume = phantom ? phantom->volume : loaded->volume;
     const VolumeGeometry& g = volume.geometry();
 
-    TransferFunction transfer{{400.0, 1000.0}, {300.0, 300.0}};
+    const RenderPreset* preset = nullptr;
+    if (!o.preset.empty()) {
+        preset = findPreset(o.preset);
+        if (!preset) fail(format("There is no preset \"{}\"; --list-presets lists them.", o.preset));
+    } else if (o.snapshot.empty()) {
+        const HuRange range = volume.huRange();
+        preset = &defaultPreset(loaded ? loaded->summary.info.modality : "CT", range.min, range.max);
+    }
+    TransferFunction transfer = preset ? preset->window : TransferFunction{{400.0, 1000.0}, {300.0, 300.0}};
+    if (preset && preset->mode == CompositeMode::Mip) o.mip = true;
     if (!o.snapshot.empty()) {
         const SnapshotRead read = orFail(readSnapshotFile(o.snapshot));
         for (const std::string& w : read.warnings) std::cout << "snapshot: " << w << "\n";
@@ -271,7 +293,9 @@ int main(int argc, char** argv) {
             params.raycast.mode = o.mip ? CompositeMode::Mip : CompositeMode::Composite;
             params.raycast.stepVoxels = o.step.value_or(level.stepVoxels);
             params.raycast.jitter = o.jitter;
-            if (o.shading) params.lighting = Lighting{};
+            if (o.shading) params.lighting = preset ? preset->lighting : std::optional<Lighting>(Lighting{});
+            params.preset = preset;
+            params.colourMap = colourMap;
             const int d = level.pixelDivisor;
             RenderTarget small = orFail(RenderTarget::create(std::max(1, pane.width / d), std::max(1, pane.height / d)));
             // The first frame compiles the program; it is not timed.

@@ -157,6 +157,7 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
         if (auto v = validateLighting(*params.lighting); !v) return v;
     }
     if (auto v = gpu.setTransferFunction(params.transfer); !v) return v;
+    if (auto v = gpu.setClassification(params.transfer, params.preset, params.colourMap); !v) return v;
     if (auto v = gpu.setEffects(params.effects); !v) return v;
     const bool mip = rs.mode == CompositeMode::Mip;
     const bool shading = params.lighting && !mip && !options.limitShader;
