@@ -3,6 +3,7 @@ add_library(volfocus_core
   AtomicFile.cpp
   Attenuation.cpp
   AxisMapping.cpp
+  BodyMask.cpp
   Camera.cpp
   CtaPhantom.cpp
   EffectLut.cpp

@@ -2,6 +2,7 @@ volfocus_add_test(CoreTest pure
   SOURCES
     AttenuationTest.cpp
     AxisMappingTest.cpp
+    BodyMaskTest.cpp
     CameraTest.cpp
     CtaPhantomTest.cpp
     EffectLutTest.cpp
