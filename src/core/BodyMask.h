@@ -44,7 +44,7 @@ namespace volfocus {
 struct BodyMaskParams {
     double thresholdHu = -500.0;  // between air (-1000) and fat (-100)
     double separationMm = 20.0;
-    double reclaimMm = 30.0;
+    double reclaimMm = 80.0;  // phantom-tilt's zygomatic arches need 30 to 50
     double marginMm = 5.0;
     // The mask's resolution: the largest whole number of voxels per axis that
     // fits in cellMm (at least one). 2 mm: 1.5 M cells for 512 x 512 x 183.

@@ -1,5 +1,6 @@
 volfocus_add_test(IoTest pure
   SOURCES
+    BodyMaskDicomTest.cpp
     CaseLibraryTest.cpp
     ChecksumTest.cpp
     DicomImportTest.cpp
