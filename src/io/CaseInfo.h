@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,9 @@ struct CaseInfo {
     std::optional<glm::dvec3> aneurysmCentreVoxel;
     std::optional<double> aneurysmRadiusMm;
     std::optional<FocusRegion> defaultFocus;
+    // Voxels the body mask (core/BodyMask.h) hides in the 3D view: the
+    // table and head holder. CT only; 0 for other modalities.
+    std::int64_t outsideBodyVoxels = 0;
 };
 
 } // namespace volfocus

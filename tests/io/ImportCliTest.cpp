@@ -209,6 +209,11 @@ TEST(ImportCliTest, JsonSummaryAndCaseJsonCarryTheKeysOtherToolsRelyOn) {
     EXPECT_EQ(s.find("series")->find("description")->asString(), "STEREOTAXIS");
     EXPECT_EQ(s.find("series")->find("modality")->asString(), "CT");
     EXPECT_TRUE(s.find("resampled")->asBool());
+    // The body mask hides the head holder and the air around it: most of
+    // the 512 x 600 x 54 voxels, never the head (tests/io/BodyMaskDicomTest).
+    ASSERT_TRUE(s.find("outside_body_voxels") && s.find("outside_body_voxels")->isNumber());
+    EXPECT_GT(s.find("outside_body_voxels")->asNumber(), 0.5 * 512 * 600 * 54);
+    EXPECT_LT(s.find("outside_body_voxels")->asNumber(), 0.9 * 512 * 600 * 54);
     ASSERT_TRUE(s.find("warnings")->isArray());
     EXPECT_FALSE(s.find("warnings")->asArray().empty());
 
@@ -243,6 +248,8 @@ TEST(ImportCliTest, PhantomCasesCarryTheAneurysmAndRoundTripThroughDicom) {
     EXPECT_EQ(direct.find("aneurysm")->find("centre_voxel")->asArray().size(), 3u);
     ASSERT_NE(direct.find("default_focus"), nullptr);
     EXPECT_EQ(direct.find("source")->find("kind")->asString(), "phantom");
+    // CT: the air around the head is outside the body, and only air.
+    EXPECT_GT(direct.find("outside_body_voxels")->asNumber(), 0.0);
 
     const auto exported = runImport({"--phantom", "tiny", "--export-dicom", (dir / "dicom").string()}, dir);
     ASSERT_EQ(exported.exitCode, 0) << exported.err;
@@ -278,6 +285,7 @@ TEST(ImportCliTest, AThesisVolFileBecomesACaseWithTheGivenSpacing) {
     EXPECT_EQ(summary->find("spacing_mm")->dump(), "[0.5, 0.5, 2]\n");
     EXPECT_EQ(summary->find("hu_range")->dump(), "[0, 230]\n");
     EXPECT_EQ(summary->find("source")->find("kind")->asString(), "vol");
+    EXPECT_EQ(summary->find("outside_body_voxels")->asNumber(), 0.0);  // not known to be CT: no mask
 
     const auto badSpacing = runImport({"--spacing", "0.5,0", (dir / "head.vol").string(), (dir / "c2").string()}, dir);
     EXPECT_EQ(badSpacing.exitCode, 64);
@@ -305,6 +313,7 @@ TEST(ImportCliTest, ANumberedImageSetBecomesACase) {
     EXPECT_EQ(summary->find("dimensions")->dump(), "[8, 6, 5]\n");
     EXPECT_EQ(summary->find("hu_range")->dump(), "[0, 160]\n");
     EXPECT_EQ(summary->find("source")->find("kind")->asString(), "image-set");
+    EXPECT_EQ(summary->find("outside_body_voxels")->asNumber(), 0.0);
     EXPECT_EQ(summary->find("source")->find("files")->asNumber(), 5.0);
 }
 

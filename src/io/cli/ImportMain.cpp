@@ -11,6 +11,7 @@
 // Exit codes (sysexits.h): 0 done, 64 wrong command line, 65 bad input data,
 // 66 SRC missing, 70 internal error, 73 the case cannot be written.
 
+#include "core/BodyMask.h"
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
 #include "io/CaseFile.h"
@@ -147,7 +148,18 @@ void printNotes(const std::vector<std::string>& notes, const char* kind) {
     if (notes.size() > kMax) std::cerr << kind << ": ... and " << notes.size() - kMax << " more.\n";
 }
 
-int writeAndReport(const fs::path& caseDir, const Volume& volume, const CaseInfo& info, const Options& o) {
+int writeAndReport(const fs::path& caseDir, const Volume& volume, const CaseInfo& given, const Options& o) {
+    CaseInfo info = given;
+    // The mask's threshold is in HU, so only CT gets one; the kiosk finds the
+    // same mask again when it loads the case.
+    if (info.modality == "CT") {
+        auto mask = computeBodyMask(volume);
+        if (!mask) {
+            std::cerr << "volfocus-import: " << mask.error().message << "\n";
+            return kSoftware;
+        }
+        info.outsideBodyVoxels = mask->outsideVoxels;
+    }
     auto written = writeCase(caseDir, volume, info, {o.force});
     if (!written) {
         std::cerr << "volfocus-import: " << written.error().message << "\n";
