@@ -68,6 +68,58 @@ Camera frameVolume(const VolumeGeometry& geometry, Projection projection) {
     return c;
 }
 
+std::array<glm::dvec3, 8> voxelBoxCornersLps(const VolumeGeometry& g, glm::ivec3 lo, glm::ivec3 hi) {
+    std::array<glm::dvec3, 8> corners;
+    for (std::size_t c = 0; c < corners.size(); ++c) {
+        const glm::dvec3 v((c & 1) ? hi.x + 0.5 : lo.x - 0.5, (c & 2) ? hi.y + 0.5 : lo.y - 0.5,
+                           (c & 4) ? hi.z + 0.5 : lo.z - 0.5);
+        corners[c] = glm::dvec3(g.voxelToLps * glm::dvec4(v, 1.0));
+    }
+    return corners;
+}
+
+Camera frameBox(const Camera& camera, std::span<const glm::dvec3> points, double aspect, double margin) {
+    if (points.empty() || !(aspect > 0.0) || !std::isfinite(aspect) || !(margin >= 0.0 && margin <= 0.45))
+        return camera;
+    glm::dvec3 lo = points[0];
+    glm::dvec3 hi = points[0];
+    for (const glm::dvec3& p : points) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    Camera c = camera;
+    c.target = 0.5 * (lo + hi);
+    const CameraFrame f = cameraFrame(c);
+    // The picture's half extents (normalized device units) the points may use.
+    const double inner = 1.0 - 2.0 * margin;
+    if (camera.projection == Projection::Orthographic) {
+        double halfHeight = 0.0;
+        for (const glm::dvec3& p : points) {
+            const glm::dvec3 d = p - c.target;
+            halfHeight = std::max({halfHeight, std::abs(glm::dot(d, f.right)) / (inner * aspect),
+                                   std::abs(glm::dot(d, f.up)) / inner});
+        }
+        if (halfHeight > 0.0) c.viewHeightMm = 2.0 * halfHeight;
+        return c;
+    }
+    // A point at (x, y) across and z along the view from the target is in
+    // the picture when |x| <= inner * t * aspect * (z + eye distance), and
+    // likewise for y: each gives the least eye distance that shows it.
+    const double t = std::tan(0.5 * c.fieldOfViewY);
+    double distance = 0.0;
+    double nearest = 0.0;  // the eye must stay in front of every point
+    for (const glm::dvec3& p : points) {
+        const glm::dvec3 d = p - c.target;
+        const double z = glm::dot(d, f.forward);
+        distance = std::max({distance, std::abs(glm::dot(d, f.right)) / (inner * t * aspect) - z,
+                             std::abs(glm::dot(d, f.up)) / (inner * t) - z});
+        nearest = std::max(nearest, -z);
+    }
+    distance = std::max(distance, nearest + 1.0);
+    c.viewHeightMm = 2.0 * distance * t;
+    return c;
+}
+
 double eyeDistanceMm(const Camera& c) {
     if (c.projection == Projection::Perspective) {
         return 0.5 * c.viewHeightMm / std::tan(0.5 * c.fieldOfViewY);

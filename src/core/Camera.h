@@ -14,7 +14,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <optional>
+#include <span>
 #include <string>
 
 namespace volfocus {
@@ -51,6 +53,25 @@ Camera frameVolume(const VolumeGeometry& geometry, Projection projection);
 
 glm::dvec3 volumeCentreLps(const VolumeGeometry& geometry);
 double volumeRadiusMm(const VolumeGeometry& geometry);
+
+// The 8 corners in LPS of the voxels minVoxel..maxVoxel (inclusive indices),
+// out to the voxels' outer faces: a box that is oblique in LPS when the
+// volume is (gantry tilt, oblique slices).
+std::array<glm::dvec3, 8> voxelBoxCornersLps(const VolumeGeometry& geometry, glm::ivec3 minVoxel,
+                                             glm::ivec3 maxVoxel);
+
+// The camera aimed at the centre of the points' bounding box and zoomed so
+// that the points, as projected, fill a pane of width / height `aspect` up
+// to `marginFraction` of the pane's width and height on each side: the
+// points touch that margin along the axis that limits (both sides for an
+// orthographic camera; the nearer side may reach it first in perspective)
+// and lie inside it along the other. The view direction, projection and
+// field of view stay; viewHeightMm changes (for a perspective camera that
+// is the eye's distance). Unchanged when there are no points or the aspect
+// or margin make no pane (aspect <= 0, margin outside 0..0.45).
+// For the body mask's box (core/BodyMask.h) through voxelBoxCornersLps.
+Camera frameBox(const Camera& camera, std::span<const glm::dvec3> pointsLps, double aspect,
+                double marginFraction = 0.05);
 
 // The eye (for orthographic cameras: a point on the axis behind the whole
 // scene) and the unit axes of the camera in world space.

@@ -190,3 +190,78 @@ TEST(CameraTest, ProjectionIsTheInverseOfThePixelRays) {
 
 } // namespace
 } // namespace volfocus
+
+namespace volfocus {
+namespace {
+
+struct PaneCase {
+    const char* name;
+    int width;
+    int height;
+    char limitingAxis;  // for the box below, about as wide, deep and high
+};
+
+// The body's box of the phantom-like head: 148 x 184 x 128 mm, off the
+// volume's centre, in a volume tilted as a gantry tilt shears it.
+TEST(CameraTest, FramingABoxFillsThePaneToTheMarginAtAnyAspectAndViewDirection) {
+    VolumeGeometry g = makeAxisAlignedGeometry({200, 240, 64}, {0.8, 0.8, 2.0}, {-80.0, -90.0, -40.0});
+    g.voxelToLps[1] = glm::dvec4(0.0, 0.8 * 0.948, -0.8 * 0.317, 0.0);  // columns tilted by 18.5 degrees
+    const auto corners = voxelBoxCornersLps(g, {10, 5, 0}, {194, 234, 63});
+    const PaneCase panes[] = {
+        {"portrait 1:2", 360, 720, 'x'},
+        {"square", 500, 500, 'y'},
+        {"16:9", 1280, 720, 'y'},
+        {"4:1", 1600, 400, 'y'},
+    };
+    constexpr double kMargin = 0.05;
+    for (const Projection projection : {Projection::Orthographic, Projection::Perspective}) {
+        for (const double turn : {0.0, 0.7, 2.0}) {
+            const Camera start = orbit(orbit(frameVolume(g, projection), {0.0, 0.0, 1.0}, turn),
+                                       cameraFrame(frameVolume(g, projection)).right, 0.3 * turn);
+            for (const PaneCase& pane : panes) {
+                SCOPED_TRACE(testing::Message() << toString(projection) << ", turned " << turn << ", " << pane.name);
+                const double aspect = static_cast<double>(pane.width) / pane.height;
+                const Camera c = frameBox(start, corners, aspect, kMargin);
+                EXPECT_DOUBLE_EQ(glm::dot(cameraFrame(c).forward, cameraFrame(start).forward), 1.0);
+                glm::dvec2 lo(1e9), hi(-1e9);
+                for (const glm::dvec3& p : corners) {
+                    const auto s = projectToScreen(c, pane.width, pane.height, p);
+                    ASSERT_TRUE(s.has_value());
+                    lo = glm::min(lo, *s);
+                    hi = glm::max(hi, *s);
+                }
+                const glm::dvec2 size(pane.width, pane.height);
+                const glm::dvec2 margin = kMargin * size;
+                constexpr double kPixel = 1e-6;
+                EXPECT_GE(lo.x, margin.x - kPixel);
+                EXPECT_GE(lo.y, margin.y - kPixel);
+                EXPECT_LE(hi.x, size.x - margin.x + kPixel);
+                EXPECT_LE(hi.y, size.y - margin.y + kPixel);
+                const bool touchesX = std::abs(lo.x - margin.x) < kPixel || std::abs(hi.x - size.x + margin.x) < kPixel;
+                const bool touchesY = std::abs(lo.y - margin.y) < kPixel || std::abs(hi.y - size.y + margin.y) < kPixel;
+                EXPECT_TRUE(touchesX || touchesY);
+                if (turn == 0.0) {
+                    // Seen from the front the box is 148 mm wide and, sheared by the
+                    // tilt, 186 mm high.
+                    EXPECT_EQ(touchesX ? 'x' : 'y', pane.limitingAxis);
+                }
+                if (projection == Projection::Orthographic) {
+                    // Centred: both sides of the limiting axis touch.
+                    EXPECT_NEAR(lo.x + hi.x, size.x, 1e-6);
+                    EXPECT_NEAR(lo.y + hi.y, size.y, 1e-6);
+                }
+            }
+        }
+    }
+}
+
+TEST(CameraTest, FramingNothingOrInAPaneOfNoSizeKeepsTheCamera) {
+    const Camera c = frameVolume(headGeometry(), Projection::Perspective);
+    const std::array<glm::dvec3, 1> one{glm::dvec3(1.0)};
+    EXPECT_EQ(frameBox(c, {}, 1.0).viewHeightMm, c.viewHeightMm);
+    EXPECT_EQ(frameBox(c, one, 0.0).viewHeightMm, c.viewHeightMm);
+    EXPECT_EQ(frameBox(c, one, 1.0, 0.6).viewHeightMm, c.viewHeightMm);
+}
+
+} // namespace
+} // namespace volfocus
