@@ -30,6 +30,10 @@
 // the largest core. A cushion of tissue-like HU that the head sinks deeper
 // into, or one moulded to the head, cannot be told from the scalp and stays
 // visible; so does a thin shell near the body (within reclaimMm).
+//
+// One core, shared with other work (load 2 to 4 on 2 cores): 0.35 to 0.6 s
+// for the full phantom (512 x 512 x 183), 0.2 s for phantom-tilt; a third
+// of it reads the voxels, the rest is on the cells.
 
 #include "core/Result.h"
 #include "core/Volume.h"
