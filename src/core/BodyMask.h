@@ -32,8 +32,8 @@
 // visible; so does a thin shell near the body (within reclaimMm).
 //
 // One core, shared with other work (load 2 to 4 on 2 cores): 0.35 to 0.6 s
-// for the full phantom (512 x 512 x 183), 0.2 s for phantom-tilt; a third
-// of it reads the voxels, the rest is on the cells.
+// for the full phantom (512 x 512 x 183), 0.2 s for phantom-tilt; the
+// regrowth (step 4) is the largest part.
 
 #include "core/Result.h"
 #include "core/Volume.h"
