@@ -47,6 +47,7 @@
 //    central differences of one voxel in the original volume at the piece's
 //    sample, taken through the mapping's Jacobian at its displayed point.
 
+#include "core/BodyMask.h"
 #include "core/Camera.h"
 #include "core/CompositeMode.h"
 #include "core/CropBox.h"
@@ -100,6 +101,11 @@ struct VolumeRenderParams {
     // transfer.colour.
     const RenderPreset* preset = nullptr;
     std::vector<glm::vec4> colourMap;
+    // The patient's body (core/BodyMask.h): samples outside it are
+    // transparent, so the table and head holder do not hide the head; none:
+    // everything shows. It must outlive the render and not change under the
+    // same pointer (the GPU keeps its texture by it).
+    const BodyMask* bodyMask = nullptr;
 };
 
 // The fraction of a step, in [0, 1), by which the sample grid of the ray
