@@ -92,6 +92,11 @@ uniform vec3 uVoxels;
 // diagonal, each original axis moves the ray's way (the mappings are
 // monotone) and the leap may use the room ahead only.
 uniform mat3 uLeapSpeed;
+// core/BodyMask.h: per cell of uBodyCellVoxels voxels, 1 inside the body;
+// a sample outside it (the table, the head holder) shows nothing.
+uniform bool uBodyMask;
+uniform highp sampler3D uBody;
+uniform vec3 uBodyCellVoxels;
 uniform bool uLeapAhead;
 const float kLeapSlackVoxels = 0.5 - 1.0 / 64.0;
 #if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
@@ -285,6 +290,12 @@ Effect effectAt(vec3 x, float s) {
 #else
     return Effect(x, 1.0, 0.0);
 #endif
+}
+
+bool outsideBody(vec3 t) {
+    ivec3 cell = ivec3(floor(t * uVoxels / uBodyCellVoxels));
+    // R8 of the mask's bytes 0 and 1: 1 reads 1 / 255.
+    return texelFetch(uBody, clamp(cell, ivec3(0), textureSize(uBody, 0) - 1), 0).r < 0.5 / 255.0;
 }
 
 vec4 classify(float hu) {
@@ -631,6 +642,7 @@ void main() {
         vec3 x = refining ? mix(e0.original, e1.original, t) : 0.5 * (e0.original + e1.original);
         float att = refining ? mix(e0.attenuation, e1.attenuation, t) : 0.5 * (e0.attenuation + e1.attenuation);
         vec4 c = classify(huAt(x));
+        if (uBodyMask && (c.a > 0.0 || c.r > 0.0) && outsideBody(x)) c = vec4(0.0);
 #ifdef VF_COUNT_SAMPLES
         ++samples;
 #endif

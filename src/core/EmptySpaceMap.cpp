@@ -191,4 +191,46 @@ EmptySpaceMap buildEmptySpaceMap(const BlockRanges& ranges, double transparentUp
     return map;
 }
 
+namespace {
+
+void hideOutsideBody(BlockRanges& r, const BodyMask& mask) {
+    const glm::ivec3 cells = mask.cells;
+    const auto cellInside = [&](int x, int y, int z) {
+        return mask.inside[(static_cast<std::size_t>(z) * static_cast<std::size_t>(cells.y) +
+                            static_cast<std::size_t>(y)) *
+                               static_cast<std::size_t>(cells.x) +
+                           static_cast<std::size_t>(x)] != 0;
+    };
+    for (int bz = 0; bz < r.blocks.z; ++bz)
+        for (int by = 0; by < r.blocks.y; ++by)
+            for (int bx = 0; bx < r.blocks.x; ++bx) {
+                const glm::ivec3 b(bx, by, bz);
+                // The neighbourhood's voxels, then the cells that hold them.
+                const glm::ivec3 lo = glm::clamp(b * r.blockVoxels - 1, glm::ivec3(0), r.voxels - 1);
+                const glm::ivec3 hi = glm::clamp((b + 1) * r.blockVoxels, glm::ivec3(0), r.voxels - 1);
+                const glm::ivec3 c0 = lo / mask.cellVoxels;
+                const glm::ivec3 c1 = hi / mask.cellVoxels;
+                bool shown = false;
+                for (int z = c0.z; z <= c1.z && !shown; ++z)
+                    for (int y = c0.y; y <= c1.y && !shown; ++y)
+                        for (int x = c0.x; x <= c1.x && !shown; ++x) shown = cellInside(x, y, z);
+                if (!shown) {
+                    r.max[(static_cast<std::size_t>(bz) * static_cast<std::size_t>(r.blocks.y) +
+                           static_cast<std::size_t>(by)) *
+                              static_cast<std::size_t>(r.blocks.x) +
+                          static_cast<std::size_t>(bx)] = std::numeric_limits<std::int16_t>::min();
+                }
+            }
+}
+
+} // namespace
+
+EmptySpaceRanges hideOutsideBody(const EmptySpaceRanges& ranges, const BodyMask& mask) {
+    EmptySpaceRanges out = ranges;
+    if (mask.dimensions != ranges.blocks.voxels || !mask.bodyFound) return out;
+    hideOutsideBody(out.blocks, mask);
+    hideOutsideBody(out.subBlocks, mask);
+    return out;
+}
+
 } // namespace volfocus

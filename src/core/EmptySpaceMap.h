@@ -13,6 +13,7 @@
 // loading thread); the distances and leap codes on the opacity ramp only
 // (8 and 10 ms, on the thread that draws).
 
+#include "core/BodyMask.h"
 #include "core/Volume.h"
 
 #include <glm/vec3.hpp>
@@ -70,6 +71,12 @@ struct EmptySpaceRanges {
 };
 
 EmptySpaceRanges computeEmptySpaceRanges(const Volume& volume);
+
+// The ranges with what the body mask hides taken out: a block whose
+// trilinear neighbourhood (its voxels and one more on each side) lies in
+// hidden cells only reads nothing the 3D view shows, and its largest HU
+// becomes INT16_MIN. Once per case and mask, on the loading thread.
+EmptySpaceRanges hideOutsideBody(const EmptySpaceRanges& ranges, const BodyMask& mask);
 
 struct EmptySpaceMap {
     glm::ivec3 blockVoxels{kEmptySpaceBlockVoxels};

@@ -123,6 +123,9 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
     if (params.preset) {
         if (auto v = validateRenderPreset(*params.preset); !v) return v.error();
     }
+    if (params.bodyMask && params.bodyMask->dimensions != volume.dimensions()) {
+        return Error{"The body mask was found for a volume of other dimensions."};
+    }
     if (params.lighting) {
         if (auto v = validateLighting(*params.lighting); !v) return v.error();
     }
@@ -139,6 +142,16 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
     const double huMax = range.max > range.min ? range.max : range.min + 1.0;
     const auto classification = [&](double hu) {
         return classifyVolume(params.transfer, params.preset, params.colourMap, range.min, huMax, hu);
+    };
+    // A sample outside the body shows nothing: the cell of its voxel, as the
+    // ray caster finds it (floor(t * voxels / cellVoxels)).
+    const glm::dvec3 voxels(g.dimensions);
+    const auto outsideBody = [&](glm::dvec3 t) {
+        if (!params.bodyMask) return false;
+        const glm::dvec3 cells(params.bodyMask->cells);
+        const glm::ivec3 cell = glm::clamp(glm::ivec3(glm::floor(t * voxels / glm::dvec3(params.bodyMask->cellVoxels))),
+                                           glm::ivec3(0), glm::ivec3(cells) - 1);
+        return !params.bodyMask->insideVoxel(cell * params.bodyMask->cellVoxels);
     };
     const double unit = opacityUnitMm(g);
     const double step = stepMm(g, quality.stepVoxels);
@@ -217,10 +230,11 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
                 const double length = glm::length(toMm * (e1.original - e0.original));
                 const double att = 0.5 * (e0.attenuation + e1.attenuation);
                 const double hu = sampleTrilinear(volume, m);
+                const bool hiddenMid = outsideBody(m);
                 if (mip) {
-                    brightest = std::max(brightest, rampValue(params.transfer.colour, hu) * att);
+                    if (!hiddenMid) brightest = std::max(brightest, rampValue(params.transfer.colour, hu) * att);
                 } else {
-                    const glm::dvec4 rgba = classification(hu);
+                    const glm::dvec4 rgba = hiddenMid ? glm::dvec4(0.0) : classification(hu);
                     const double aMid = 1.0 - std::pow(1.0 - rgba.a * att, length / unit);
                     const int pieces = aMid > quality.refineOpacity ? std::max(1, quality.refinePieces) : 1;
                     for (int j = 0; j < pieces && alpha < 1.0; ++j) {
@@ -229,7 +243,8 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
                         const bool atMid = 2 * j + 1 == pieces;
                         const double huJ =
                             atMid ? hu : sampleTrilinear(volume, glm::mix(e0.original, e1.original, f));
-                        const glm::dvec4 rgbaJ = atMid ? rgba : classification(huJ);
+                        const glm::dvec3 atJ = glm::mix(e0.original, e1.original, f);
+                        const glm::dvec4 rgbaJ = atMid ? rgba : (outsideBody(atJ) ? glm::dvec4(0.0) : classification(huJ));
                         const double a = rgbaJ.a * glm::mix(e0.attenuation, e1.attenuation, f);
                         const double aSeg = 1.0 - std::pow(1.0 - a, length / (pieces * unit));
                         if (aSeg <= 0.0) continue;

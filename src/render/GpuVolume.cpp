@@ -163,15 +163,8 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Em
     g.ranges_ = std::move(ranges);
     g.emptySpaceTexture_ = makeTexture();
     g.blockMaxTexture_ = makeTexture();
-    const glm::ivec3 b = g.ranges_.blocks.blocks;
-    glBindTexture(GL_TEXTURE_3D, g.blockMaxTexture_.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
-    glTexImage3D(GL_TEXTURE_3D, 0, GL_R16I, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_SHORT, g.ranges_.blocks.max.data());
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    if (const char* e = takeGlError()) {
-        return Error{format("Uploading the largest HU of {} x {} x {} blocks raised {}.", b.x, b.y, b.z, e)};
-    }
+    g.bodyTexture_ = makeTexture();
+    if (auto r = g.uploadBlockMax(); !r) return r.error();
     return g;
 }
 
@@ -206,9 +199,10 @@ Result<void> GpuVolume::setClassification(const TransferFunction& tf, const Rend
         lastClassification_ = std::move(wanted);
         return success();
     }
-    emptySpace_ = buildEmptySpaceMap(ranges_.blocks, transparentUpTo);
-    subBlockLeapCodes(emptySpace_, ranges_.subBlocks, leapCodes_);
-    const glm::ivec3 b = ranges_.subBlocks.blocks;
+    const EmptySpaceRanges& ranges = emptySpaceRanges();
+    emptySpace_ = buildEmptySpaceMap(ranges.blocks, transparentUpTo);
+    subBlockLeapCodes(emptySpace_, ranges.subBlocks, leapCodes_);
+    const glm::ivec3 b = ranges.subBlocks.blocks;
     glBindTexture(GL_TEXTURE_3D, emptySpaceTexture_.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage3D(GL_TEXTURE_3D, 0, GL_R8UI, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, leapCodes_.data());
@@ -221,6 +215,48 @@ Result<void> GpuVolume::setClassification(const TransferFunction& tf, const Rend
     }
     lastClassification_ = std::move(wanted);
     return success();
+}
+
+Result<void> GpuVolume::uploadBlockMax() {
+    const BlockRanges& blocks = emptySpaceRanges().blocks;
+    const glm::ivec3 b = blocks.blocks;
+    glBindTexture(GL_TEXTURE_3D, blockMaxTexture_.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_R16I, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_SHORT, blocks.max.data());
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    if (const char* e = takeGlError()) {
+        return Error{format("Uploading the largest HU of {} x {} x {} blocks raised {}.", b.x, b.y, b.z, e)};
+    }
+    return success();
+}
+
+Result<void> GpuVolume::setBodyMask(const BodyMask* mask) {
+    if (mask == bodyMask_) return success();
+    if (mask && mask->dimensions != volume_->dimensions()) {
+        const glm::ivec3 m = mask->dimensions, v = volume_->dimensions();
+        return Error{format("A body mask of {} x {} x {} voxels cannot hide parts of a {} x {} x {} volume.", m.x, m.y,
+                            m.z, v.x, v.y, v.z)};
+    }
+    if (mask && mask != maskedFor_) {
+        maskedRanges_ = hideOutsideBody(ranges_, *mask);
+        const glm::ivec3 c = mask->cells;
+        glBindTexture(GL_TEXTURE_3D, bodyTexture_.id());
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, c.x, c.y, c.z, 0, GL_RED, GL_UNSIGNED_BYTE, mask->inside.data());
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        if (const char* e = takeGlError()) {
+            maskedFor_ = nullptr;
+            return Error{format("Uploading the body mask of {} x {} x {} cells raised {}.", c.x, c.y, c.z, e)};
+        }
+        maskedFor_ = mask;
+    }
+    bodyMask_ = mask;
+    // The map and the blocks' largest HU follow the ranges now in use.
+    leapCodes_.clear();
+    lastClassification_.reset();
+    return uploadBlockMax();
 }
 
 Result<void> GpuVolume::setColourMap(const std::vector<glm::vec4>& entries) {
@@ -300,6 +336,9 @@ void GpuVolume::bind(GLuint program, const std::optional<FocusContext>& effects)
     glUniform1i(at("uVolume"), kVolumeUnit);
     glUniform1i(at("uColourLut"), kColourLutUnit);
     glUniform1i(at("uVolumeLut"), kVolumeLutUnit);
+    glUniform1i(at("uBody"), kBodyMaskUnit);
+    glUniform1i(at("uBodyMask"), bodyMask_ ? 1 : 0);
+    if (bodyMask_) setUniform(program, "uBodyCellVoxels", glm::dvec3(bodyMask_->cellVoxels));
     glUniform1i(at("uEffectX"), kEffectUnit);
     glUniform1i(at("uEffectY"), kEffectUnit + 1);
     glUniform1i(at("uEffectZ"), kEffectUnit + 2);
@@ -328,6 +367,8 @@ void GpuVolume::bind(GLuint program, const std::optional<FocusContext>& effects)
     glBindTexture(GL_TEXTURE_2D, colourLut_.id());
     glActiveTexture(GL_TEXTURE0 + kVolumeLutUnit);
     glBindTexture(GL_TEXTURE_2D, volumeLut_.id());
+    glActiveTexture(GL_TEXTURE0 + kBodyMaskUnit);
+    glBindTexture(GL_TEXTURE_3D, bodyTexture_.id());
     for (int a = 0; a < 3; ++a) {
         glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kEffectUnit + a));
         glBindTexture(GL_TEXTURE_2D, effectTextures_[a].id());

@@ -46,6 +46,7 @@ inline constexpr int kEmptySpaceUnit = 6;
 inline constexpr int kBlockMaxUnit = 7;
 inline constexpr int kEffectSlopeUnit = 8;  // x, y, z on 8, 9, 10: EffectLut::slopes
 inline constexpr int kVolumeLutUnit = 11;
+inline constexpr int kBodyMaskUnit = 12;
 // ES 3.0 guarantees 2048 texels of width; longer colour maps are resampled.
 inline constexpr int kMaxColourMapTexels = 2048;
 
@@ -79,6 +80,13 @@ public:
     Result<void> setColourMap(const std::vector<glm::vec4>& entries);
     int colourMapSize() const { return colourMapSize_; }
 
+    // The body mask of the 3D view (VolumeRenderParams::bodyMask): an R8 3D
+    // texture of its cells, and the empty space ranges with what it hides
+    // taken out (hideOutsideBody), built once per mask; none shows all. The
+    // empty space map follows at the next setClassification.
+    Result<void> setBodyMask(const BodyMask* mask);
+    bool bodyMaskOn() const { return bodyMask_ != nullptr; }
+
     // Changes the effect LUTs' storage; they are rebuilt at the next setEffects.
     Result<void> setEffectLutFormat(LutFormat format, int size);
 
@@ -98,9 +106,10 @@ public:
     // For the last transfer function, as the colour LUT filters it; bound
     // as an R8UI 3D texture of its subBlockLeapCodes to kEmptySpaceUnit.
     const EmptySpaceMap& emptySpace() const { return emptySpace_; }
-    // Computed at upload. The largest HU of every block as an R16I 3D
-    // texture on kBlockMaxUnit, for MIP's skipping: uploaded once.
-    const EmptySpaceRanges& emptySpaceRanges() const { return ranges_; }
+    // Computed at upload (less what the body mask hides while it is on). The
+    // largest HU of every block as an R16I 3D texture on kBlockMaxUnit, for
+    // MIP's skipping.
+    const EmptySpaceRanges& emptySpaceRanges() const { return bodyMask_ ? maskedRanges_ : ranges_; }
     bool hasEffects() const { return hasEffects_; }
     // How often the effect LUTs were built whole, and how often only their
     // attenuation channel was refreshed (a camera turn under viewpoint
@@ -112,6 +121,7 @@ public:
 
 private:
     GpuVolume() = default;
+    Result<void> uploadBlockMax();
 
     std::optional<Volume> volume_;
     VolumeEncoding encoding_ = VolumeEncoding::Snorm16;
@@ -125,6 +135,10 @@ private:
     Texture slopeTextures_[3];
     Texture colourMap_;
     EmptySpaceRanges ranges_;
+    const BodyMask* bodyMask_ = nullptr;
+    const BodyMask* maskedFor_ = nullptr;  // the mask maskedRanges_ and bodyTexture_ hold
+    EmptySpaceRanges maskedRanges_;
+    Texture bodyTexture_;
     std::vector<std::uint8_t> leapCodes_;
     EmptySpaceMap emptySpace_;
     Texture emptySpaceTexture_;

@@ -39,6 +39,7 @@ constexpr const char* kUsage =
     "                       [--mip] [--step VOXELS] [--orthographic] [--turn DEGREES] [--zoom F]\n"
     "                       [--quality full|interactive] [--overlays] [--no-jitter]\n"
     "                       [--colour-map FILE.lut] [--shading on|off] [--preset NAME]\n"
+    "                       [--body-mask on|off]\n"
     "       volfocus-render --list-presets\n"
     "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
     "then compares the picture without them. --no-jitter starts every ray's samples on\n"
@@ -48,7 +49,8 @@ constexpr const char* kUsage =
     "thesis did (\"as is\"); on, the default, lights it with a headlight (Blinn-Phong).\n"
     "--preset picks the 3D view's colours, opacities, lighting and mode (--list-presets);\n"
     "without it the case's modality and value range choose one, and a snapshot keeps its\n"
-    "own grey window ramps.\n";
+    "own grey window ramps. --body-mask (on for CT) hides the table and head holder in the\n"
+    "3D view; the camera frames the body (or the whole volume) to fill the picture.\n";
 
 struct Options {
     std::string phantom;
@@ -74,6 +76,7 @@ struct Options {
     std::string colourMap;
     bool shading = true;
     std::string preset;
+    std::optional<bool> bodyMask;
 };
 
 [[noreturn]] void fail(const std::string& message) {
@@ -141,6 +144,12 @@ Options parse(int argc, char** argv) {
         else if (a == "--no-jitter") o.jitter = false;
         else if (a == "--colour-map") o.colourMap = value();
         else if (a == "--preset") o.preset = value();
+        else if (a == "--body-mask") {
+            const std::string v = value();
+            if (v == "on") o.bodyMask = true;
+            else if (v == "off") o.bodyMask = false;
+            else fail(format("--body-mask is on or off, not \"{}\".", v));
+        }
         else if (a == "--list-presets") {
             for (const RenderPreset& p : builtInPresets()) {
                 std::cout << p.name << "\t" << p.title << " (" << toString(p.values) << ", " << toString(p.mode)
@@ -270,7 +279,20 @@ int main(int argc, char** argv) {
         fail(format("--view is 3d, axial, coronal, sagittal or quad, not \"{}\".", o.view));
     }
 
+    // The body mask is for CT: a phantom is one, a case says so.
+    const bool ct = !loaded || loaded->summary.info.modality == "CT";
+    std::optional<BodyMask> bodyMask;
+    if (o.bodyMask.value_or(ct)) {
+        bodyMask = orFail(computeBodyMask(volume));
+        std::cout << "body mask: " << bodyMask->outsideVoxels << " voxels outside the body hidden\n";
+    }
     Camera camera = frameVolume(g, o.orthographic ? Projection::Orthographic : Projection::Perspective);
+    {
+        const bool body = bodyMask && bodyMask->bodyFound;
+        const auto corners = voxelBoxCornersLps(g, body ? bodyMask->boundsMin : glm::ivec3(0),
+                                                body ? bodyMask->boundsMax : g.dimensions - 1);
+        camera = frameBox(camera, corners, static_cast<double>(o.width) / o.height);
+    }
     camera = zoom(orbit(camera, {0.0, 0.0, 1.0}, o.turnDegrees * 3.14159265358979323846 / 180.0), o.zoom);
     const QualityLevel level = qualityLevel(o.quality);
     std::optional<FocusContext> effects;
@@ -296,6 +318,7 @@ int main(int argc, char** argv) {
             if (o.shading) params.lighting = preset ? preset->lighting : std::optional<Lighting>(Lighting{});
             params.preset = preset;
             params.colourMap = colourMap;
+            params.bodyMask = bodyMask ? &*bodyMask : nullptr;
             const int d = level.pixelDivisor;
             RenderTarget small = orFail(RenderTarget::create(std::max(1, pane.width / d), std::max(1, pane.height / d)));
             // The first frame compiles the program; it is not timed.

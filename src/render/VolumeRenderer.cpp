@@ -156,6 +156,7 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     if (params.lighting) {
         if (auto v = validateLighting(*params.lighting); !v) return v;
     }
+    if (auto v = gpu.setBodyMask(params.bodyMask); !v) return v;
     if (auto v = gpu.setTransferFunction(params.transfer); !v) return v;
     if (auto v = gpu.setClassification(params.transfer, params.preset, params.colourMap); !v) return v;
     if (auto v = gpu.setEffects(params.effects); !v) return v;
