@@ -12,6 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
 #include <memory>
 
 namespace volfocus::test {
@@ -111,6 +114,65 @@ TEST(TiltedPhantomGLTest, MappedVolumeViewsMatchTheReference) {
         EXPECT_TRUE(matchesReference(c.name, *image, *reference,
                                      {0.003, 0.06, "same samples; float32 rays and LUT, double exact mapping"}));
     }
+}
+
+// A real scanner's noise, its head holder and every effect, lit: the body
+// mask hides the holder (a U-shaped shell either side of the head) and its
+// taken-out empty space changes no pixel; the GPU's lit image is the
+// reference's.
+TEST(TiltedPhantomGLTest, LitWithTheBodyMaskTheHolderIsGoneAndTheGpuMatchesTheReference) {
+    const Volume& v = tiltedPhantom();
+    auto mask = computeBodyMask(v);
+    ASSERT_TRUE(mask.ok()) << mask.error().message;
+    ASSERT_TRUE(mask->bodyFound);
+    auto gpu = GpuVolume::create(glContext().info(), v);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    auto renderer = VolumeRenderer::create();
+    constexpr int w = 128, h = 96;
+    auto target = RenderTarget::create(w, h);
+    ASSERT_TRUE(renderer.ok() && target.ok());
+    VolumeRenderParams params;
+    params.camera = frameVolume(v.geometry(), Projection::Perspective);
+    params.transfer = {{300.0, 1200.0}, {500.0, 600.0}};
+    params.lighting = Lighting{};
+    FocusContextParams fp;
+    fp.mapping.kind = MappingKind::VolumeLens;
+    fp.attenuation.mode = AttenuationMode::Viewpoint;
+    fp.highlight.enabled = true;
+    auto effects = focusContextForCamera(v.geometry(), {0.5 * v.geometry().extentMm(), glm::dvec3(20.0)}, fp,
+                                         params.camera);
+    ASSERT_TRUE(effects.ok()) << effects.error().message;
+    params.effects = *effects;
+    const auto draw = [&](const VolumeRenderParams& p, GpuRaycastOptions options = {}) {
+        EXPECT_TRUE(renderer->render(*gpu, p, *target, options).ok());
+        auto image = target->read();
+        EXPECT_TRUE(image.ok());
+        return *image;
+    };
+    const Image all = draw(params);
+    params.bodyMask = &*mask;
+    const Image masked = draw(params);
+    GpuRaycastOptions noSkipping;
+    noSkipping.emptySpaceSkipping = false;
+    const Image maskedUnskipped = draw(params, noSkipping);
+    writeImage("tilt-lit-all", all);
+    writeImage("tilt-lit-masked", masked);
+    int hidden = 0, largest = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const std::uint8_t* a = all.row(y) + x * 4;
+            const std::uint8_t* m = masked.row(y) + x * 4;
+            const std::uint8_t* u = maskedUnskipped.row(y) + x * 4;
+            hidden += a[3] > 25 && m[3] == 0 ? 1 : 0;
+            for (int c = 0; c < 4; ++c) largest = std::max(largest, std::abs(int(m[c]) - int(u[c])));
+        }
+    // Measured: 646 of the 12,288 pixels showed the holder and nothing else.
+    EXPECT_GT(hidden, w * h / 40) << "the holder's pixels";
+    EXPECT_LE(largest, 1) << "skipping the hidden blocks moved a pixel";
+    auto reference = renderReferenceVolume(v, params, w, h, sameSamples(params));
+    ASSERT_TRUE(reference.ok()) << reference.error().message;
+    EXPECT_TRUE(matchesReference("tilt-lit-masked", masked, *reference,
+                                 {0.004, 0.1, "same samples lit; float32 gradients and LUT slopes, double exact"}));
 }
 
 TEST(TiltedPhantomGLTest, SliceViewsMatchTheReference) {
