@@ -23,6 +23,7 @@ function(volfocus_add_fuzz_target name source)
 endfunction()
 
 volfocus_add_fuzz_target(lut LutFuzz.cpp LIBS volfocus::core)
+volfocus_add_fuzz_target(preset PresetFuzz.cpp LIBS volfocus::core)
 if(TARGET volfocus::io)
   volfocus_add_fuzz_target(json JsonFuzz.cpp LIBS volfocus::io)
   volfocus_add_fuzz_target(dicom DicomFuzz.cpp LIBS volfocus::io
