@@ -263,8 +263,7 @@ void Kiosk::startLoading(const std::string& id, bool forPlayback) {
         loading_ = std::async(std::launch::async, [params]() -> Result<LoadedVolume> {
             auto phantom = makeCtaPhantom(params);
             if (!phantom) return phantom.error();
-            EmptySpaceRanges ranges = computeEmptySpaceRanges(phantom->volume);
-            return LoadedVolume{std::move(phantom->volume), phantom->defaultFocus, std::move(ranges)};
+            return prepareVolume(std::move(phantom->volume), phantom->defaultFocus, "CT");  // a CT phantom, in HU
         });
         return;
     }
@@ -276,9 +275,21 @@ void Kiosk::startLoading(const std::string& id, bool forPlayback) {
         // The case's own focus if its importer knew one, else the middle.
         const FocusRegion focus = loaded->summary.info.defaultFocus.value_or(
             focusAroundVoxel(g, (glm::dvec3(g.dimensions) - 1.0) * 0.5, 20.0));
-        EmptySpaceRanges ranges = computeEmptySpaceRanges(loaded->volume);
-        return LoadedVolume{std::move(loaded->volume), focus, std::move(ranges)};
+        return prepareVolume(std::move(loaded->volume), focus, loaded->summary.info.modality);
     });
+}
+
+Result<LoadedVolume> prepareVolume(Volume volume, const FocusRegion& focus, const std::string& modality) {
+    LoadedVolume out{std::move(volume), focus, {}, std::nullopt, {}};
+    out.emptySpace = computeEmptySpaceRanges(out.volume);
+    const HuRange range = out.volume.huRange();
+    out.preset = defaultPreset(modality, range.min, range.max).name;
+    if (modality == "CT") {
+        auto mask = computeBodyMask(out.volume);
+        if (!mask) return mask.error();
+        out.bodyMask = std::move(mask.value());
+    }
+    return out;
 }
 
 void Kiosk::pollLoading() {
@@ -304,7 +315,16 @@ void Kiosk::pollLoading() {
         return;
     }
     gpu_.emplace(std::move(gpu.value()));
-    Scene scene = makeScene(loadingId_, loaded_->volume.geometry(), loaded_->defaultFocus);
+    CaseLook look;
+    // A preset that is not built in (defaultPreset's fallback) is none.
+    if (findPreset(loaded_->preset)) look.preset = loaded_->preset;
+    if (loaded_->bodyMask) {
+        look.bodyMask = true;
+        if (loaded_->bodyMask->bodyFound)
+            look.bodyBox = std::pair{loaded_->bodyMask->boundsMin, loaded_->bodyMask->boundsMax};
+    }
+    Scene scene = makeScene(loadingId_, loaded_->volume.geometry(), loaded_->defaultFocus, look,
+                            volumePaneAspect(width_, height_, Layout{}));
     if (pendingView_) {
         // A persisted or recorded view: the body after its first line(s).
         std::string text = *pendingView_;
@@ -495,7 +515,9 @@ Result<void> Kiosk::renderPanes() {
         std::istringstream lines(sceneKey);
         for (std::string line; std::getline(lines, line);)
             // The crop box is the effects' domain, so it moves the slices' mapping.
+            // Nor on the preset and the body mask, which are the 3D view's.
             if (line.rfind("camera ", 0) != 0 && line.rfind("attenuation ", 0) != 0 && line.rfind("render ", 0) != 0 &&
+                line.rfind("preset ", 0) != 0 && line.rfind("outside-body ", 0) != 0 &&
                 (line.rfind("crop ", 0) != 0 || anyEffect(scene)))
                 sliceKey += line + "\n";
     }
@@ -536,7 +558,13 @@ Result<void> Kiosk::renderPanes() {
             params.transfer = scene.transfer;
             params.effects = effects;
             params.raycast.mode = scene.compositeMode;
-            if (scene.shaded) params.lighting = Lighting{};
+            params.preset = currentPreset(scene);
+            // The preset's lighting; "shaded" asked for on a preset without
+            // any (the user's choice in Rotate mode) gets the default one.
+            if (scene.shaded)
+                params.lighting = params.preset && params.preset->lighting ? *params.preset->lighting : Lighting{};
+            // The 3D view only: the slices always show everything.
+            params.bodyMask = scene.hideOutsideBody && loaded_ && loaded_->bodyMask ? &*loaded_->bodyMask : nullptr;
             params.raycast.crop = scene.crop;
             params.raycast.stepVoxels = quality.stepVoxels;
             if (auto r = volumeRenderer_->render(*gpu_, params, it->second); !r) return r;

@@ -2,6 +2,7 @@
 // The kiosk app: owns the window's GL resources, the devices, the UI state
 // machine and the loaded case, and runs the frame loop.
 
+#include "core/BodyMask.h"
 #include "core/CtaPhantom.h"
 #include "core/EmptySpaceMap.h"
 #include "core/FocusRegion.h"
@@ -50,13 +51,24 @@ struct CaseEntry {
 };
 
 // What the loading thread hands the render thread: the volume, where to
-// look first, and the volume's empty space ranges, computed there too so the
-// render thread (which only uploads them) keeps drawing the loading screen.
+// look first, and what takes a pass over the volume (its empty space ranges,
+// the body mask, the value range the preset is chosen by), computed there
+// too so the render thread (which only uploads them) keeps drawing the
+// loading screen.
 struct LoadedVolume {
     Volume volume;
     FocusRegion defaultFocus;
     EmptySpaceRanges emptySpace;
+    // CT only (the mask's threshold is in HU); it stays here, beside the
+    // volume, for as long as the case is open: the 3D view's renderer keeps
+    // its texture by this address.
+    std::optional<BodyMask> bodyMask;
+    std::string preset;  // defaultPreset of the modality and value range
 };
+
+// The body mask, the default preset and the empty space of a loaded volume
+// of `modality` (phantoms: "CT"); on the loading thread.
+Result<LoadedVolume> prepareVolume(Volume volume, const FocusRegion& focus, const std::string& modality);
 
 std::vector<CaseEntry> builtInCases();
 

@@ -25,21 +25,29 @@ const glm::vec4 kWhite{1, 1, 1, 1}, kGrey{0.7f, 0.7f, 0.7f, 1}, kYellow{1, 0.85f
 void Kiosk::drawHeader(const ScreenLayout& l) {
     Overlay& o = *overlay_;
     o.fill(l.header, kBar);
-    const double px = l.textPx * 0.8, y = l.header.y + 0.5 * (l.header.h - px * 1.2);
+    // The mark is read from 3 m (ScreenLayout's markPx), the patient line
+    // beside it is smaller; both sit on the mark's baseline (DejaVu's ascent
+    // is 0.93 em).
+    const double px = l.textPx * 0.8, markY = l.header.y + 0.5 * (l.header.h - l.markPx * 1.17);
+    const double y = markY + 0.93 * (l.markPx - px);
     const State s = machine_.state();
     if (s == State::Explore || s == State::Playback) {
         const CaseTile* tile = nullptr;
         for (const auto& c : cases_)
             if (c.tile.id == machine_.scene().caseId) tile = &c.tile;
-        if (tile) {
-            o.text(volfocus::format("{}   ID {}   {}   {}", tile->patientName, tile->patientId, prettyDate(tile->studyDate),
-                                    tile->description),
-                   l.scale * 16, y, px, kWhite, Align::Left, true);
-        }
+        double markWidth = 0.0;
         if (isDistorted(machine_.scene()))
-            o.text("DISTORTED - NOT TO SCALE", l.width - l.scale * 16, y, px, kRed, Align::Right, true);
+            markWidth = o.text("DISTORTED - NOT TO SCALE", l.width - l.scale * 16, markY, l.markPx, kRed, Align::Right, true);
         else if (s == State::Playback)
-            o.text("PLAYBACK", l.width - l.scale * 16, y, px, kYellow, Align::Right, true);
+            markWidth = o.text("PLAYBACK", l.width - l.scale * 16, markY, l.markPx, kYellow, Align::Right, true);
+        if (tile) {
+            // Cut, never under the mark: the name and ID come first.
+            std::string line = volfocus::format("{}   ID {}   {}   {}", tile->patientName, tile->patientId,
+                                                prettyDate(tile->studyDate), tile->description);
+            const double room = l.width - 2 * l.scale * 16 - markWidth - l.scale * 24;
+            while (line.size() > 4 && o.textWidth(line, px, true) > room) line = line.substr(0, line.size() - 4) + "...";
+            o.text(line, l.scale * 16, y, px, kWhite, Align::Left, true);
+        }
     } else {
         o.text("VolFocus", l.scale * 16, y, px, kWhite, Align::Left, true);
     }
@@ -50,7 +58,9 @@ void Kiosk::drawColourEditor(const Rect& pane) {
     // window centre and width, shown over the volume view.
     Overlay& o = *overlay_;
     const ScreenLayout& l = machine_.layout();
-    const Rect box{pane.x + 0.05 * pane.w, pane.y + pane.h - 0.3 * pane.h, 0.9 * pane.w, 0.28 * pane.h};
+    // Above the bottom orientation letter, which must stay in sight.
+    const double boxH = 0.28 * pane.h;
+    const Rect box{pane.x + 0.05 * pane.w, pane.y + pane.h - 1.3 * l.letterPx - boxH, 0.9 * pane.w, boxH};
     o.fill(box, glm::vec4(0, 0, 0, 0.55f));
     const double huMin = -1024, huMax = 3071;
     const TransferFunction& tf = machine_.scene().transfer;
@@ -130,7 +140,7 @@ void Kiosk::drawExplore(const ScreenLayout& l) {
         } else {
             letters = sliceEdgeLetters(sliceOrientation(pane));
         }
-        const double lp = l.textPx * 0.75;
+        const double lp = l.letterPx;
         o.text(letters.left, rect->x + 4, rect->y + 0.5 * rect->h - 0.6 * lp, lp, kYellow, Align::Left, true, true);
         o.text(letters.right, rect->x + rect->w - 4, rect->y + 0.5 * rect->h - 0.6 * lp, lp, kYellow, Align::Right, true, true);
         o.text(letters.top, rect->x + 0.5 * rect->w, rect->y + 2, lp, kYellow, Align::Centre, true, true);
@@ -140,15 +150,27 @@ void Kiosk::drawExplore(const ScreenLayout& l) {
             o.text("DISTORTED", rect->x + rect->w - 4, rect->y + 2, px * 0.8, kRed, Align::Right, true, true);
         o.outline(*rect, scene.layout.active == pane ? kActive : glm::vec4(0.25f, 0.25f, 0.25f, 1),
                   scene.layout.active == pane ? std::max(2.0, 3 * l.scale) : 1.0);
-        if (pane == Pane::Volume && machine_.mode() == Mode::Window) drawColourEditor(*rect);
+        if (pane == Pane::Volume && (machine_.mode() == Mode::Window || machine_.mode() == Mode::Opacity))
+            drawColourEditor(*rect);
     }
     // Toolbar: the mode and its values above, buttons below.
     o.fill(l.toolbar, kBar);
-    const double ty = l.toolbar.y + 0.04 * l.toolbar.h;
-    o.text(volfocus::format("{}:  {}", toString(machine_.mode()), machine_.modeValues()), l.scale * 16, ty, l.textPx * 0.8,
-           kWhite, Align::Left, true);
-    if (nowUs_ < noticeUntilUs_)
-        o.text(notice_, l.width - l.scale * 16, ty, l.textPx * 0.7, kYellow, Align::Right);
+    // The mode line is read from 3 m (ScreenLayout's modeLinePx); only a
+    // line too long for the screen is made smaller, rather than cut.
+    const std::string modeLine = volfocus::format("{}:  {}", toString(machine_.mode()), machine_.modeValues());
+    const double margin = l.scale * 16, room = l.width - 2 * margin;
+    double modePx = l.modeLinePx;
+    const double modeWidth = o.textWidth(modeLine, modePx, true);
+    if (modeWidth > room && modeWidth > 0) modePx *= room / modeWidth;
+    const double ty = l.modeLine.y + 0.5 * (l.modeLine.h - 1.17 * modePx);
+    const double used = o.text(modeLine, margin, ty, modePx, kWhite, Align::Left, true);
+    if (nowUs_ < noticeUntilUs_) {
+        // Beside the mode line where it fits, else just above the toolbar.
+        const double noticePx = l.textPx * 0.7;
+        const bool beside = used + margin + o.textWidth(notice_, noticePx) <= room;
+        const double ny = beside ? l.modeLine.y + 0.5 * (l.modeLine.h - 1.17 * noticePx) : l.toolbar.y - 1.3 * noticePx;
+        o.text(notice_, l.width - margin, ny, noticePx, kYellow, Align::Right, false, !beside);
+    }
     for (const auto& b : l.buttons) {
         const bool current = b.kind == ButtonKind::Mode && b.mode == machine_.mode();
         const Rect r{b.rect.x + 1, b.rect.y + 1, b.rect.w - 2, b.rect.h - 2};

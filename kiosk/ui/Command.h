@@ -31,11 +31,14 @@ enum class CommandKind {
     ZoomSlice,         // pane, value.x factor
     PanSlice,          // pane, value.xy millimetres
     AdjustWindow,      // index 0 colour ramp, 1 opacity ramp; value.x centre, value.y width (HU)
+    NextPreset,        // value.x +1 next, -1 previous, of presetChoices (wraps; from none: the case's own)
+    ToggleOutsideBody, // hide or show what lies outside the body mask (no mask: nothing)
     AdjustCrop,        // index = axis; value.x added to the minimum, value.y to the maximum
     ToggleComposite,   // shaded -> as is (unshaded) -> MIP -> shaded
     SelectPane,        // pane
-    ToggleMaximise,    // the active pane
-    Reset,
+    ToggleMaximise,    // the active pane; value.x, value.y the 3D pane's aspect before and after
+                       // (0: unknown): a camera framed for the one is framed again for the other
+    Reset,             // value.x the 3D pane's aspect to frame the body for (0: none in particular)
     // Requests for the app.
     OpenCase,          // text = case id, index 1 = then play its session
     CloseCase,

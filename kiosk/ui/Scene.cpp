@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace volfocus::ui {
 
@@ -86,15 +87,58 @@ bool isDistorted(const Scene& scene) {
     }
 }
 
-Scene makeScene(const std::string& caseId, const VolumeGeometry& geometry, const FocusRegion& defaultFocus) {
+Scene makeScene(const std::string& caseId, const VolumeGeometry& geometry, const FocusRegion& defaultFocus,
+                const CaseLook& look, double volumeAspect) {
     Scene scene;
     scene.caseId = caseId;
     scene.geometry = geometry;
     scene.defaultFocus = defaultFocus;
+    scene.look = look;
     scene.focus = defaultFocus;
     clampFocus(scene);
-    resetView(scene);
+    if (const RenderPreset* p = findPreset(look.preset)) applyPreset(scene, *p);
+    resetView(scene, volumeAspect);
     return scene;
+}
+
+Camera framedCamera(const Scene& scene, double aspect) {
+    const Camera start = frameVolume(scene.geometry, Projection::Perspective);
+    if (!(aspect > 0.0) || !std::isfinite(aspect)) return start;
+    glm::ivec3 lo(0), hi = scene.geometry.dimensions - 1;
+    if (scene.look.bodyBox) std::tie(lo, hi) = *scene.look.bodyBox;
+    const auto corners = voxelBoxCornersLps(scene.geometry, lo, hi);
+    return frameBox(start, corners, aspect, kFrameMargin);
+}
+
+bool cameraIsFramed(const Scene& scene, double aspect) {
+    const Camera f = framedCamera(scene, aspect);
+    const Camera& c = scene.camera;
+    return c.projection == f.projection && c.target == f.target && c.orientation == f.orientation &&
+           c.viewHeightMm == f.viewHeightMm && c.fieldOfViewY == f.fieldOfViewY && c.sceneRadiusMm == f.sceneRadiusMm;
+}
+
+const RenderPreset* currentPreset(const Scene& scene) {
+    return scene.preset.empty() ? nullptr : findPreset(scene.preset);
+}
+
+std::vector<const RenderPreset*> presetChoices(const Scene& scene) {
+    const RenderPreset* own = findPreset(scene.look.preset);
+    std::vector<const RenderPreset*> out;
+    for (const RenderPreset& p : builtInPresets())
+        if (!own || p.values == own->values) out.push_back(&p);
+    return out;
+}
+
+void applyPreset(Scene& scene, const RenderPreset& preset) {
+    scene.preset = preset.name;
+    scene.transfer = preset.window;
+    scene.compositeMode = preset.mode;
+    scene.shaded = preset.lighting.has_value();
+}
+
+std::string presetTitle(const Scene& scene) {
+    const RenderPreset* p = currentPreset(scene);
+    return p ? p->title : "no preset";
 }
 
 const char* renderModeName(const Scene& scene) {
@@ -107,14 +151,27 @@ const char* renderModeTitle(const Scene& scene) {
     return scene.shaded ? "shaded" : "as is";
 }
 
-void resetView(Scene& scene) {
-    scene.camera = frameVolume(scene.geometry, Projection::Perspective);
+void resetView(Scene& scene, double volumeAspect) {
+    scene.camera = framedCamera(scene, volumeAspect);
     scene.effects.mapping = MappingParams{};
     scene.effects.attenuation = AttenuationParams{};
     scene.effects.highlight.enabled = false;
     scene.effects.highlight.restrictToFocus = false;
-    scene.compositeMode = CompositeMode::Composite;
-    scene.shaded = true;
+    if (const RenderPreset* own = findPreset(scene.look.preset)) {
+        // The edited windows stay on the case's own preset; another preset's
+        // windows would stretch its curves where nobody asked for it.
+        if (scene.preset != own->name) {
+            applyPreset(scene, *own);
+        } else {
+            scene.compositeMode = own->mode;
+            scene.shaded = own->lighting.has_value();
+        }
+    } else {
+        scene.preset.clear();
+        scene.compositeMode = CompositeMode::Composite;
+        scene.shaded = true;
+    }
+    scene.hideOutsideBody = true;
     scene.crop = CropBox{};
     const double height = std::max({scene.geometry.extentMm().x, scene.geometry.extentMm().y,
                                     scene.geometry.extentMm().z});
@@ -143,6 +200,8 @@ const char* toString(CommandKind kind) {
     case CommandKind::ZoomSlice: return "zoom-slice";
     case CommandKind::PanSlice: return "pan-slice";
     case CommandKind::AdjustWindow: return "adjust-window";
+    case CommandKind::NextPreset: return "next-preset";
+    case CommandKind::ToggleOutsideBody: return "toggle-outside-body";
     case CommandKind::AdjustCrop: return "adjust-crop";
     case CommandKind::ToggleComposite: return "toggle-composite";
     case CommandKind::SelectPane: return "select-pane";
@@ -265,6 +324,25 @@ void applyCommand(Scene& scene, const Command& c) {
         hi = std::clamp(hi + c.value.y, lo + kMinCropSpan, 1.0);
         break;
     }
+    case CommandKind::NextPreset: {
+        const auto choices = presetChoices(scene);
+        if (choices.empty()) break;
+        const int n = static_cast<int>(choices.size());
+        int at = -1;
+        for (int i = 0; i < n; ++i)
+            if (choices[static_cast<std::size_t>(i)]->name == scene.preset) at = i;
+        const RenderPreset* own = findPreset(scene.look.preset);
+        const RenderPreset* to = nullptr;
+        if (at >= 0) to = choices[static_cast<std::size_t>(((at + (c.value.x < 0.0 ? -1 : 1)) % n + n) % n)];
+        else to = own ? own : choices.front();
+        applyPreset(scene, *to);
+        break;
+    }
+    case CommandKind::ToggleOutsideBody:
+        // Without a mask there is nothing to show or hide; the flag stays as
+        // it is rather than change what the screen says and not what it shows.
+        if (scene.look.bodyMask) scene.hideOutsideBody = !scene.hideOutsideBody;
+        break;
     case CommandKind::ToggleComposite:
         if (scene.compositeMode == CompositeMode::Mip) {
             scene.compositeMode = CompositeMode::Composite;
@@ -276,11 +354,16 @@ void applyCommand(Scene& scene, const Command& c) {
         }
         break;
     case CommandKind::SelectPane: scene.layout.active = c.pane; break;
-    case CommandKind::ToggleMaximise:
+    case CommandKind::ToggleMaximise: {
+        // The body stays framed through maximising and back, unless the user
+        // moved the camera since the reset (then it stays as they left it).
+        const bool framed = c.value.x > 0.0 && cameraIsFramed(scene, c.value.x);
         if (scene.layout.maximised) scene.layout.maximised.reset();
         else scene.layout.maximised = scene.layout.active;
+        if (framed && c.value.y > 0.0) scene.camera = framedCamera(scene, c.value.y);
         break;
-    case CommandKind::Reset: resetView(scene); break;
+    }
+    case CommandKind::Reset: resetView(scene, c.value.x); break;
     case CommandKind::OpenCase:
     case CommandKind::CloseCase:
     case CommandKind::SaveSnapshot:

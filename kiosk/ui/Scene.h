@@ -8,12 +8,15 @@
 #include "core/FocusContext.h"
 #include "core/FocusRegion.h"
 #include "core/ReferenceRenderer.h"
+#include "core/RenderPreset.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
 
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace volfocus::ui {
 
@@ -29,10 +32,25 @@ struct Layout {
     bool operator==(const Layout&) const = default;
 };
 
+// What a case brings besides its geometry, found when it loads; like the
+// default focus it is the case's own, and reset returns to it.
+struct CaseLook {
+    // The preset it starts with (defaultPreset of its modality and value
+    // range); empty: none, the grey ramps of the window alone.
+    std::string preset;
+    // A body mask was computed (CT only: its threshold is in HU), so the
+    // 3D view can hide the table and head holder.
+    bool bodyMask = false;
+    // The inclusive voxel box the 3D view frames: the body's where the mask
+    // found one; none: the whole volume.
+    std::optional<std::pair<glm::ivec3, glm::ivec3>> bodyBox;
+};
+
 struct Scene {
     std::string caseId;
     VolumeGeometry geometry;
     FocusRegion defaultFocus;          // the case's own, restored by nothing but reopening
+    CaseLook look;                     // the case's own, as the default focus
 
     Camera camera;
     FocusRegion focus;
@@ -42,6 +60,14 @@ struct Scene {
     // Composite only: lit (core/Shading.h, the default) or the thesis'
     // unshaded "as is" rendering, one press of Rotate's option away.
     bool shaded = true;
+    // The render preset (core/RenderPreset.h) by name: its colour and
+    // opacity curves, read through `transfer`'s windows; empty: none, the
+    // grey ramps (every view state written before presets).
+    std::string preset;
+    // Samples outside the body mask are hidden in the 3D view (the table,
+    // the head holder); the slices always show everything. Without a mask
+    // (not CT) it changes nothing.
+    bool hideOutsideBody = true;
     CropBox crop;                      // normalized texture coordinates
     // The slice views cross at this point; locked to the focus centre by
     // default (the "lock slice to focus region" of 7.2.1, asked for in 8.5.2).
@@ -52,14 +78,44 @@ struct Scene {
     Layout layout;
 };
 
-// A scene for a freshly opened case: whole volume in view from the front,
-// slices through the focus centre, no effects (7.3.2: effects start off).
-Scene makeScene(const std::string& caseId, const VolumeGeometry& geometry, const FocusRegion& defaultFocus);
+// The margin, as a fraction of the 3D pane's width and height on each side,
+// that the body keeps from the pane's edges when framed: room for the
+// orientation letters at the middle of each edge.
+inline constexpr double kFrameMargin = 0.1;
 
-// The one-press reset the evaluation asked for: view, magnification and
-// effects back to the start; the focus region and the colour map, which the
-// user set up on purpose, stay.
-void resetView(Scene& scene);
+// A scene for a freshly opened case: seen from the front, the body (or the
+// whole volume) framed to fill a 3D pane of width / height `volumeAspect`
+// (0: the volume's own framing, for no pane in particular), slices through
+// the focus centre, no effects (7.3.2: effects start off), the case's
+// preset with its windows, lighting and mode.
+Scene makeScene(const std::string& caseId, const VolumeGeometry& geometry, const FocusRegion& defaultFocus,
+                const CaseLook& look = {}, double volumeAspect = 0.0);
+
+// The one-press reset the evaluation asked for: view (framed for a 3D pane
+// of `volumeAspect`, as makeScene), magnification and effects back to the
+// start, the case's preset, the table hidden again. The focus region and the
+// windows, which the user set up on purpose, stay, unless the preset
+// changes back: its curves come with its own windows.
+void resetView(Scene& scene, double volumeAspect = 0.0);
+
+// The camera a reset gives for a 3D pane of width / height `aspect`: from the
+// front, the body's box (CaseLook::bodyBox, else the whole volume) filling
+// the pane up to kFrameMargin. Aspect 0: frameVolume's camera.
+Camera framedCamera(const Scene& scene, double aspect);
+// The camera is exactly the framed one for `aspect`: untouched since a reset.
+bool cameraIsFramed(const Scene& scene, double aspect);
+
+// The preset, or nullptr for none (or a name no built-in has).
+const RenderPreset* currentPreset(const Scene& scene);
+// The presets Window mode steps through, in file name order: the built-ins
+// for the case's kind of values (HU or 8-bit, as its own preset's), so
+// that a CT never steps into a preset for 0-255 values. All of them when the
+// case has no preset.
+std::vector<const RenderPreset*> presetChoices(const Scene& scene);
+// The preset's curves with its own windows, lighting and render mode.
+void applyPreset(Scene& scene, const RenderPreset& preset);
+// "CT angiography", or "no preset".
+std::string presetTitle(const Scene& scene);
 
 // The focus centre in patient LPS millimetres.
 glm::dvec3 focusCentreLps(const Scene& scene);

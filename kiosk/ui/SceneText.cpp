@@ -22,6 +22,11 @@ const char* mappingName(MappingKind k) {
     constexpr const char* names[] = {"none", "bifocal", "fisheye", "lens"};
     return names[static_cast<int>(k)];
 }
+std::string presetNames() {
+    std::string out;
+    for (const RenderPreset& p : builtInPresets()) out += (out.empty() ? "" : ", ") + p.name;
+    return out;
+}
 const char* attenuationName(AttenuationMode m) {
     constexpr const char* names[] = {"off", "distance", "viewpoint"};
     return names[static_cast<int>(m)];
@@ -49,6 +54,10 @@ std::string viewStateText(const Scene& s) {
     out += "colour " + num(s.transfer.colour.centre) + " " + num(s.transfer.colour.width) + "\n";
     out += "opacity " + num(s.transfer.opacity.centre) + " " + num(s.transfer.opacity.width) + "\n";
     out += std::string("render ") + renderModeName(s) + "\n";
+    // Written only when there is one, so that a view state from before
+    // presets reads and writes back to the same text.
+    if (!s.preset.empty()) out += "preset " + s.preset + "\n";
+    out += std::string("outside-body ") + (s.hideOutsideBody ? "hidden" : "shown") + "\n";
     out += "crop " + vec(s.crop.min) + " " + vec(s.crop.max) + "\n";
     out += "slices " + vec(s.sliceCentreLps) + (s.slicesLockedToFocus ? " 1" : " 0");
     for (double h : s.sliceViewHeightMm) out += " " + num(h);
@@ -184,6 +193,24 @@ Result<void> applyViewState(Scene& scene, std::string_view text, std::string_vie
     }
     s.compositeMode = render == "mip" ? CompositeMode::Mip : CompositeMode::Composite;
     s.shaded = render == "shaded";
+    // Absent in every view state written before presets: those showed no preset.
+    s.preset.clear();
+    if (fields.count("preset")) {
+        const std::string name = word("preset", 0);
+        if (fields["preset"].size() != 1 || !findPreset(name))
+            return Error{volfocus::format("{} line {}: unknown preset \"{}\"; the built-in presets are {}.", source,
+                                          lineOf["preset"], name, presetNames())};
+        s.preset = name;
+    }
+    // Absent before the body mask: hidden, the default.
+    s.hideOutsideBody = true;
+    if (fields.count("outside-body")) {
+        const std::string body = word("outside-body", 0);
+        if (body != "hidden" && body != "shown")
+            return Error{volfocus::format("{} line {}: outside-body is \"{}\"; it is hidden or shown.", source,
+                                          lineOf["outside-body"], body)};
+        s.hideOutsideBody = body == "hidden";
+    }
     s.crop.min = {crop[0], crop[1], crop[2]};
     s.crop.max = {crop[3], crop[4], crop[5]};
     s.sliceCentreLps = {slices[0], slices[1], slices[2]};

@@ -15,6 +15,8 @@
 //   colour <centre> <width>
 //   opacity <centre> <width>
 //   render <shaded|composite|mip>     (composite: unshaded, "as is")
+//   preset <name>                     (a built-in preset; absent: none, the grey ramps)
+//   outside-body <hidden|shown>       (absent: hidden)
 //   crop <min xyz> <max xyz>
 //   slices <centre xyz LPS> <locked 0|1> <3 view heights> <3 x pan xy>
 //   layout <active pane 0..3> <maximised pane 0..3 or -1>

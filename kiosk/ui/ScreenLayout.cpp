@@ -9,7 +9,7 @@ namespace volfocus::ui {
 
 const char* toString(Mode mode) {
     constexpr const char* names[] = {"Rotate", "Focus move", "Focus size", "Magnify", "Attenuate", "Highlight",
-                                     "Slice",  "Window",     "Crop",       "View",    "Snapshot"};
+                                     "Slice",  "Window",     "Opacity",    "Crop",    "View",      "Snapshot"};
     return names[static_cast<int>(mode)];
 }
 
@@ -19,9 +19,15 @@ ScreenLayout computeLayout(int width, int height, const Layout& layout) {
     s.height = height;
     s.scale = std::max(0.2, std::min(height / 1080.0, width / 1440.0));
     s.textPx = std::max(9.0, 34.0 * s.scale);
-    const double bar = std::round(std::max(s.textPx * 2.0, 1.6 * s.textPx + 8.0));
-    s.header = {0, 0, double(width), std::round(s.textPx * 1.6)};
+    s.modeLinePx = s.letterPx = s.markPx = std::max(9.0, kLegibleTextPx * s.scale);
+    // The toolbar: the mode line (a line of DejaVu is 1.17 em high) over a
+    // row of buttons.
+    const double modeRow = std::round(1.3 * s.modeLinePx);
+    const double buttonRow = std::round(std::max(1.1 * s.textPx, 0.9 * s.textPx + 6.0));
+    const double bar = modeRow + buttonRow;
+    s.header = {0, 0, double(width), std::round(std::max(s.textPx * 1.6, s.markPx * 1.3))};
     s.toolbar = {0, height - bar, double(width), bar};
+    s.modeLine = {0, s.toolbar.y, double(width), modeRow};
     const Rect area{0, s.header.h, double(width), s.toolbar.y - s.header.h};
     if (layout.maximised) {
         s.panes[static_cast<std::size_t>(*layout.maximised)] = area;
@@ -34,11 +40,10 @@ ScreenLayout computeLayout(int width, int height, const Layout& layout) {
         s.panes[static_cast<std::size_t>(Pane::Coronal)] = Rect{area.x, area.y + hh, hw, area.h - hh};
         s.panes[static_cast<std::size_t>(Pane::Sagittal)] = Rect{area.x + hw, area.y + hh, area.w - hw, area.h - hh};
     }
-    // Buttons in the lower half of the toolbar; the upper half shows the mode
-    // and its values.
+    // Buttons in the lower row of the toolbar, below the mode line.
     const int count = kModeCount + 4;
     const double bw = double(width) / count;
-    const double by = s.toolbar.y + 0.45 * bar, bh = bar * 0.55;
+    const double by = s.toolbar.y + modeRow, bh = buttonRow;
     for (int i = 0; i < count; ++i) {
         ScreenButton b;
         if (i < kModeCount) {
@@ -53,6 +58,14 @@ ScreenLayout computeLayout(int width, int height, const Layout& layout) {
         s.buttons.push_back(b);
     }
     return s;
+}
+
+double volumePaneAspect(int width, int height, const Layout& layout) {
+    Layout shown = layout;
+    if (shown.maximised && *shown.maximised != Pane::Volume) shown.maximised.reset();
+    const ScreenLayout s = computeLayout(width, height, shown);
+    const Rect r = *s.panes[static_cast<std::size_t>(Pane::Volume)];
+    return r.h > 0.0 ? r.w / r.h : 0.0;
 }
 
 std::optional<Pane> paneAt(const ScreenLayout& layout, glm::dvec2 point) {

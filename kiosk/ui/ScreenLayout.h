@@ -23,8 +23,12 @@ struct Rect {
     bool operator==(const Rect&) const = default;
 };
 
-enum class Mode { Rotate, FocusMove, FocusSize, Magnify, Attenuate, Highlight, Slice, Window, Crop, View, Snapshot };
-inline constexpr int kModeCount = 11;
+// Window edits the colour window (the slices' grey, where the 3D colours
+// sit) and Opacity the opacity window; both show the colour map editor.
+enum class Mode {
+    Rotate, FocusMove, FocusSize, Magnify, Attenuate, Highlight, Slice, Window, Opacity, Crop, View, Snapshot
+};
+inline constexpr int kModeCount = 12;
 const char* toString(Mode mode);
 
 enum class ButtonKind { Mode, Option, Maximise, Reset, Close };
@@ -35,17 +39,40 @@ struct ScreenButton {
     Rect rect;
 };
 
+// Legibility from the sterile field. What the surgeon must read from 3 m on
+// the wall display (what the joystick does now, the orientation letters,
+// DISTORTED - NOT TO SCALE) has a cap height of at least 20 arcminutes
+// there: 3000 mm x tan(20') = 17.5 mm, on a 55-inch 16:9 panel (685 mm
+// high) 2.55 % of the screen's height: 28 px at 1080 lines, 55 at 2160.
+// DejaVu Sans' cap height is 0.729 em, so the font is 39 px at 1080 lines
+// (cap 28.4 px) and grows with the scale (78 px at 2160, cap 56.9).
+inline constexpr double kReadingDistanceMm = 3000.0;
+inline constexpr double kMinCapArcminutes = 20.0;
+inline constexpr double kWallDisplayHeightMm = 685.0;  // 55 inch, 16:9
+inline constexpr double kCapHeightEm = 0.729;          // DejaVu Sans and DejaVu Sans Bold
+inline constexpr double kLegibleTextPx = 39.0;         // the font size at 1080 lines
+
 struct ScreenLayout {
     int width = 0, height = 0;
-    double scale = 1.0;     // 1 at 1080 lines
-    double textPx = 34.0;   // cap height-ish of the main text
+    double scale = 1.0;     // 1 at 1080 lines (and at least 1440 columns)
+    double textPx = 34.0;   // the font size of the main text
+    // Font sizes (em, pixels) of the texts read from 3 m (kLegibleTextPx scaled).
+    double modeLinePx = kLegibleTextPx;  // the toolbar's mode line
+    double letterPx = kLegibleTextPx;    // orientation letters
+    double markPx = kLegibleTextPx;      // DISTORTED - NOT TO SCALE
     Rect header;            // patient name, ID, study date, state
     Rect toolbar;           // buttons, mode and parameter values
+    Rect modeLine;          // the toolbar's upper row: the mode and its values
     std::array<std::optional<Rect>, kPaneCount> panes;
     std::vector<ScreenButton> buttons;
 };
 
 ScreenLayout computeLayout(int width, int height, const Layout& layout);
+
+// Width / height of the 3D pane in the layout `layout` leads to; where that
+// layout does not show it (another pane maximised), in the four panes, where
+// it shows next.
+double volumePaneAspect(int width, int height, const Layout& layout);
 
 // Pane under a point, if any.
 std::optional<Pane> paneAt(const ScreenLayout& layout, glm::dvec2 point);

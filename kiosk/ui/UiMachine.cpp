@@ -152,16 +152,19 @@ struct UiMachine::Impl {
         case Mode::Attenuate: m.emit({CommandKind::CycleAttenuation}); break;
         case Mode::Highlight: m.emit({CommandKind::CycleHighlight}); break;
         case Mode::Slice: m.emit({CommandKind::ToggleSliceLock}); break;
-        case Mode::Window: m.rampIndex_ = 1 - m.rampIndex_; break;
+        case Mode::Window: m.emit({CommandKind::NextPreset, Pane::Volume, 0, glm::dvec3(1, 0, 0)}); break;
+        case Mode::Opacity: m.emit({CommandKind::ToggleOutsideBody}); break;
         case Mode::Crop: m.cropAxis_ = (m.cropAxis_ + 1) % 3; break;
-        case Mode::View: m.emit({CommandKind::ToggleMaximise}); break;
+        case Mode::View: m.emit(m.maximiseCommand()); break;
         case Mode::Snapshot: m.emit({CommandKind::SaveSnapshot, Pane::Volume, 0, {}, m.scene_.caseId}); break;
         }
     }
     static void reset(M& m, const E& e) {
         advanceHold(m, e);
         m.hold_->fired = true;
-        m.emit({CommandKind::Reset});
+        // Framed for the four panes a reset returns to.
+        m.emit({CommandKind::Reset, Pane::Volume, 0,
+                glm::dvec3(volumePaneAspect(m.layout_.width, m.layout_.height, Layout{}), 0, 0)});
     }
     static void closeCase(M& m, const E& e) {
         advanceHold(m, e);
@@ -301,7 +304,7 @@ struct UiMachine::Impl {
             switch (b->kind) {
             case ButtonKind::Mode: m.mode_ = b->mode; break;
             case ButtonKind::Option: option(m, e); break;
-            case ButtonKind::Maximise: m.emit({CommandKind::ToggleMaximise}); break;
+            case ButtonKind::Maximise: m.emit(m.maximiseCommand()); break;
             case ButtonKind::Reset:
                 m.pointerHold_ = Role::ResetButton;
                 m.hold_ = Hold{Role::ResetButton, 0.0, false};
@@ -533,6 +536,15 @@ std::optional<double> UiMachine::holdProgress() const {
     return std::min(hold_->seconds / kHoldSeconds, 1.0);
 }
 
+Command UiMachine::maximiseCommand() const {
+    Layout next = scene_.layout;
+    if (next.maximised) next.maximised.reset();
+    else next.maximised = next.active;
+    return {CommandKind::ToggleMaximise, Pane::Volume, 0,
+            glm::dvec3(volumePaneAspect(layout_.width, layout_.height, scene_.layout),
+                       volumePaneAspect(layout_.width, layout_.height, next), 0)};
+}
+
 void UiMachine::applyParams(glm::dvec2 a) {
     const Pane pane = scene_.layout.active;
     switch (mode_) {
@@ -571,7 +583,8 @@ void UiMachine::applyParams(glm::dvec2 a) {
         emit({CommandKind::MoveSlice, pane == Pane::Volume ? Pane::Axial : pane, 0, glm::dvec3(a.y * kSliceMm, 0, 0)});
         break;
     case Mode::Window:
-        emit({CommandKind::AdjustWindow, pane, rampIndex_, glm::dvec3(a.x * kWindowCentreHu, a.y * kWindowWidthHu, 0)});
+    case Mode::Opacity:
+        emit({CommandKind::AdjustWindow, pane, windowRamp(), glm::dvec3(a.x * kWindowCentreHu, a.y * kWindowWidthHu, 0)});
         break;
     case Mode::Crop: emit({CommandKind::AdjustCrop, pane, cropAxis_, glm::dvec3(a.x * kCrop, a.y * kCrop, 0)}); break;
     case Mode::Highlight:
@@ -616,7 +629,10 @@ std::string UiMachine::optionLabel() const {
     case Mode::Attenuate: return "Next attenuation";
     case Mode::Highlight: return "Next highlight";
     case Mode::Slice: return scene_.slicesLockedToFocus ? "Unlock slices" : "Lock slices to focus";
-    case Mode::Window: return rampIndex_ == 0 ? "Edit opacity" : "Edit colour";
+    case Mode::Window: return "Next preset";
+    case Mode::Opacity:
+        if (!scene_.look.bodyMask) return "No body mask";
+        return scene_.hideOutsideBody ? "Show table" : "Hide table";
     case Mode::Crop: return volfocus::format("Crop axis {}", "XYZ"[(cropAxis_ + 1) % 3]);
     case Mode::View: return scene_.layout.maximised ? "Show four panes" : "Maximise pane";
     case Mode::Snapshot: return "Save snapshot";
@@ -649,10 +665,15 @@ std::string UiMachine::modeValues() const {
         return fx.highlight.restrictToFocus ? "highlight focus region"
                                             : volfocus::format("highlight {}", toString(fx.highlight.function));
     case Mode::Slice: return scene_.slicesLockedToFocus ? "slices locked to focus" : "slices free";
-    case Mode::Window: {
-        const WindowRamp& r = rampIndex_ == 0 ? scene_.transfer.colour : scene_.transfer.opacity;
-        return volfocus::format("{} C {} W {}", rampIndex_ == 0 ? "colour" : "opacity", std::round(r.centre),
-                                std::round(r.width));
+    case Mode::Window:
+    case Mode::Opacity: {
+        const WindowRamp& r = windowRamp() == 0 ? scene_.transfer.colour : scene_.transfer.opacity;
+        std::string values = volfocus::format("{}, {} C {} W {}", presetTitle(scene_),
+                                              windowRamp() == 0 ? "colour" : "opacity", std::round(r.centre),
+                                              std::round(r.width));
+        if (mode_ == Mode::Opacity)
+            values += !scene_.look.bodyMask ? ", no body mask" : scene_.hideOutsideBody ? ", table hidden" : ", table shown";
+        return values;
     }
     case Mode::Crop:
         return volfocus::format("crop {}: {}-{}%", "XYZ"[cropAxis_], std::round(scene_.crop.min[cropAxis_] * 100),

@@ -9,7 +9,9 @@
 //        \--------- hold Close (close case) ---------/
 //
 // Explore has modes (rotate, focus move and size, magnify, attenuate,
-// highlight, slice, window, crop, view, snapshot). Every device class reaches
+// highlight, slice, window, opacity, crop, view, snapshot). Window's option
+// steps to the next render preset, Opacity's hides or shows the table (what
+// lies outside the body mask). Every device class reaches
 // every action with the same few logical inputs (DeviceBinding.h):
 //   Primary   tap: next mode (case select: open)     hold 1.5 s: reset view, magnification, effects
 //   Secondary tap: the mode's option (one step)      hold 1.5 s: close the case
@@ -126,7 +128,7 @@ public:
     std::optional<double> holdProgress() const;
     const std::string& message() const { return message_; }  // error or last notice
     double loadProgress() const { return progress_; }
-    int windowRamp() const { return rampIndex_; }   // 0 colour, 1 opacity
+    int windowRamp() const { return mode_ == Mode::Opacity ? 1 : 0; }   // 0 colour, 1 opacity
     int cropAxis() const { return cropAxis_; }
     bool focusDepth() const { return focusDepth_; }
     // What the Option button does in the current mode, and the mode's values.
@@ -152,6 +154,8 @@ public:
 private:
     friend struct Impl;
     void emit(Command command);
+    // Maximise or back to four panes, with the 3D pane's aspects for framing.
+    Command maximiseCommand() const;
     void applyParams(glm::dvec2 amount);
     void applyMotion(glm::dvec3 translation, glm::dvec3 rotation, double dt);
 
@@ -175,7 +179,6 @@ private:
     double errorSeconds_ = 0.0;
     double progress_ = 0.0;
     bool playAfterLoad_ = false;
-    int rampIndex_ = 0;
     int cropAxis_ = 0;
     bool focusDepth_ = false;
     enum class Drag { None, Rotate, Pan, ZoomRoll, Focus, Magnify, Slice, Params, Toolbar };

@@ -1,5 +1,5 @@
 volfocus_add_test(UiTest pure
-  SOURCES UiMachineTest.cpp DeviceReachabilityTest.cpp SceneTextTest.cpp SessionFileTest.cpp
+  SOURCES UiMachineTest.cpp DeviceReachabilityTest.cpp SceneTextTest.cpp SessionFileTest.cpp FramingTest.cpp
   LIBS volfocus::ui)
 
 # Runs the real kiosk binary (SDL offscreen driver, EGL, llvmpipe).
@@ -14,3 +14,10 @@ volfocus_add_test(SystemdUnitTest pure
   LIBS volfocus::core)
 target_compile_definitions(SystemdUnitTest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>")
 add_dependencies(SystemdUnitTest volfocus-kiosk)
+
+# The font the kiosk draws with, measured through SDL_ttf (no window).
+find_package(SDL2 REQUIRED)
+find_package(SDL2_ttf REQUIRED)
+volfocus_add_test(LegibilityTest pure
+  SOURCES LegibilityTest.cpp
+  LIBS volfocus::ui SDL2_ttf::SDL2_ttf SDL2::SDL2)

@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 using namespace volfocus;
 using namespace volfocus::ui;
 using namespace volfocus::ui::test;
@@ -101,12 +104,38 @@ TEST_P(DeviceReachability, EveryActionFromThisDeviceAlone) {
 
     d.selectMode(Mode::Window);
     const TransferFunction tf = m.scene().transfer;
+    EXPECT_EQ(m.windowRamp(), 0);
     d.params(0.6, 0.6);
     EXPECT_NE(m.scene().transfer.colour.centre, tf.colour.centre) << "colour window";
-    d.option();
+    // Every preset for CT values, one press each, and round to the first.
+    const auto choices = presetChoices(m.scene());
+    ASSERT_GE(choices.size(), 3u);
+    EXPECT_EQ(m.scene().preset, "ct-angio");
+    std::vector<std::string> seen;
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+        d.option();
+        seen.push_back(m.scene().preset);
+        EXPECT_EQ(m.scene().transfer, findPreset(m.scene().preset)->window) << "a preset starts at its own windows";
+    }
+    EXPECT_EQ(seen.back(), "ct-angio") << "the presets wrap around";
+    EXPECT_EQ(std::set<std::string>(seen.begin(), seen.end()).size(), choices.size()) << "next preset";
+    EXPECT_EQ(std::find(seen.begin(), seen.end(), "angio-8bit"), seen.end()) << "no 8-bit preset for HU";
+
+    d.selectMode(Mode::Opacity);
     EXPECT_EQ(m.windowRamp(), 1);
     d.params(0.6, -0.6);
     EXPECT_NE(m.scene().transfer.opacity.width, tf.opacity.width) << "opacity window";
+    EXPECT_TRUE(m.scene().hideOutsideBody) << "the table starts hidden";
+    d.option();
+    EXPECT_FALSE(m.scene().hideOutsideBody) << "table shown";
+    EXPECT_NE(m.modeValues().find("table shown"), std::string::npos) << m.modeValues();
+    d.option();
+    EXPECT_TRUE(m.scene().hideOutsideBody) << "table hidden";
+    d.option();
+    EXPECT_FALSE(m.scene().hideOutsideBody);
+    d.selectMode(Mode::Window);
+    d.option();
+    EXPECT_NE(m.scene().preset, "ct-angio") << "a preset the reset must undo";
 
     d.selectMode(Mode::Crop);
     d.params(0.6, -0.6);
@@ -132,6 +161,10 @@ TEST_P(DeviceReachability, EveryActionFromThisDeviceAlone) {
     EXPECT_EQ(m.scene().effects.mapping.kind, MappingKind::None) << "reset";
     EXPECT_EQ(m.scene().effects.attenuation.mode, AttenuationMode::Off);
     EXPECT_EQ(m.scene().camera.orientation, fresh.camera.orientation);
+    EXPECT_TRUE(cameraIsFramed(m.scene(), volumePaneAspect(1920, 1080, Layout{}))) << "the body framed again";
+    EXPECT_EQ(m.scene().preset, "ct-angio") << "the case's own preset";
+    EXPECT_EQ(m.scene().transfer, findPreset("ct-angio")->window);
+    EXPECT_TRUE(m.scene().hideOutsideBody) << "the table hidden again";
 
     d.holdClose(kHoldSeconds + 0.1);
     EXPECT_EQ(m.state(), State::CaseSelect) << "close case";

@@ -183,7 +183,10 @@ TEST(KioskE2ETest, VirtualJoystickDrivesEveryModeAndSurvivesUnplugging) {
     press(1);                // unlock
     deflect(1, -30000, 300);
     press(0);                // -> window
+    press(1);                // next preset: ct-bone
     deflect(0, 30000, 300);
+    press(0);                // -> opacity
+    press(1);                // table shown
     press(0);                // -> crop
     deflect(0, 30000, 300);
     press(0);                // -> view
@@ -198,7 +201,7 @@ TEST(KioskE2ETest, VirtualJoystickDrivesEveryModeAndSurvivesUnplugging) {
     const Status s = readStatus(dir / "status");
     ASSERT_EQ(s.word("state"), "explore") << slurp(dir / "status");
     EXPECT_EQ(s.lines.at("mode"), "Snapshot");
-    EXPECT_EQ(s.word("render"), "mip");
+    EXPECT_EQ(s.word("render"), "shaded") << "ct-bone's lighting, over the MIP set in Rotate mode";
     EXPECT_EQ(s.word("mapping"), "bifocal");
     EXPECT_GT(s.values("mapping")[1], 2.5) << "magnified with the stick";
     EXPECT_EQ(s.word("attenuation"), "distance");
@@ -206,8 +209,9 @@ TEST(KioskE2ETest, VirtualJoystickDrivesEveryModeAndSurvivesUnplugging) {
     const Status fresh = baseline();
     EXPECT_GT(s.values("focus")[0], fresh.values("focus")[0] + 5.0) << "the focus moved to the patient's left";
     EXPECT_GT(s.values("focus")[3], fresh.values("focus")[3] * 1.2) << "the focus grew";
-    const auto colour = s.values("colour");
-    EXPECT_GT(colour[0], 300.0) << "window centre moved";
+    EXPECT_EQ(s.word("preset"), "ct-bone") << "the preset after ct-angio";
+    EXPECT_GT(s.values("colour")[0], 500.0) << "window centre moved from ct-bone's own";
+    EXPECT_EQ(s.word("outside-body"), "shown");
     EXPECT_GT(s.values("crop")[0], 0.0) << "crop after the joystick came back";
     EXPECT_EQ(s.values("slices")[3], 0.0) << "slices unlocked";
     EXPECT_EQ(s.values("layout")[0], 0.0) << "pane after 3D is axial";
@@ -255,17 +259,19 @@ TEST(KioskE2ETest, HighlightColoursTheFocusAndAttenuationRevealsTheAneurysm) {
     const glm::dvec3 revealed = meanColour(frame(attenuated), x0, y0, x1, y1);
     std::printf("focus box mean RGB: plain %.1f %.1f %.1f, highlighted %.1f %.1f %.1f, attenuated %.1f %.1f %.1f\n",
                 plain.r, plain.g, plain.b, green.r, green.g, green.b, revealed.r, revealed.g, revealed.b);
-    // Grey before; the highlight (eq. 5.5 towards green) takes red and blue away.
-    EXPECT_NEAR(plain.r, plain.g, 3.0);
-    EXPECT_GT(green.g - green.r, 10.0);
-    EXPECT_GT(green.g - green.b, 10.0);
+    // The case's preset (ct-angio) colours it; the highlight (eq. 5.5 towards
+    // green) takes red and blue away and keeps the green.
+    EXPECT_GT(plain.r - green.r, 10.0);
+    EXPECT_GT(plain.b - green.b, 10.0);
+    EXPECT_GT(green.g, plain.g - 3.0);
     // The skull in front is cleared: the focus box no longer shows a flat
-    // bone surface but the vessels and the aneurysm inside it.
+    // bone surface (lit, and by the preset's curves a little grainy) but the
+    // vessels and the aneurysm inside it.
     const double flat = greenSpread(frame(highlighted), x0, y0, x1, y1);
     const double inside = greenSpread(frame(attenuated), x0, y0, x1, y1);
     std::printf("green spread in the focus box: highlighted %.1f, attenuated %.1f\n", flat, inside);
-    EXPECT_LT(flat, 8.0);
-    EXPECT_GT(inside, 2.5 * flat);
+    EXPECT_LT(flat, 10.0);
+    EXPECT_GT(inside, 2.0 * flat);
     EXPECT_GT(inside, 10.0);
     EXPECT_GT(glm::length(revealed - green), 10.0);
 }

@@ -43,6 +43,42 @@ TEST(SceneTextTest, EachRenderingRoundTripsAndOldCompositeStatesStayUnshaded) {
     }
 }
 
+// The preset and the table round-trip; a view state written before them
+// shows what it showed then: no preset (the grey ramps), and the table is
+// hidden as it is by default.
+TEST(SceneTextTest, PresetAndTableRoundTripAndOlderStatesHaveNoPresetAndHideTheTable) {
+    Scene s = loadedScene();
+    applyCommand(s, Command(CommandKind::NextPreset, Pane::Volume, 0, glm::dvec3(1, 0, 0)));
+    applyCommand(s, Command(CommandKind::ToggleOutsideBody));
+    ASSERT_NE(s.preset, "ct-angio");
+    ASSERT_FALSE(s.hideOutsideBody);
+    const std::string text = viewStateText(s);
+    EXPECT_NE(text.find("\npreset " + s.preset + "\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("\noutside-body shown\n"), std::string::npos) << text;
+    Scene restored = loadedScene();
+    ASSERT_TRUE(applyViewState(restored, text, "view.txt").ok());
+    EXPECT_EQ(restored.preset, s.preset);
+    EXPECT_FALSE(restored.hideOutsideBody);
+    EXPECT_EQ(viewStateText(restored), text);
+
+    std::string old;
+    for (std::size_t at = 0, end; at < text.size(); at = end + 1) {
+        end = text.find('\n', at);
+        const std::string line = text.substr(at, end - at + 1);
+        if (line.rfind("preset ", 0) != 0 && line.rfind("outside-body ", 0) != 0) old += line;
+    }
+    Scene fromOld = loadedScene();
+    ASSERT_EQ(fromOld.preset, "ct-angio");
+    ASSERT_TRUE(applyViewState(fromOld, old, "old-view.txt").ok());
+    EXPECT_EQ(fromOld.preset, "") << "no preset: the grey ramps";
+    EXPECT_EQ(currentPreset(fromOld), nullptr);
+    EXPECT_TRUE(fromOld.hideOutsideBody);
+    std::string expected = text;
+    expected.erase(expected.find("preset "), std::string("preset \n").size() + s.preset.size());
+    expected.replace(expected.find("outside-body shown"), 18, "outside-body hidden");
+    EXPECT_EQ(viewStateText(fromOld), expected);
+}
+
 struct BadView {
     const char* name;
     const char* from;
@@ -81,5 +117,8 @@ INSTANTIATE_TEST_SUITE_P(
                     BadView{"Pane", "layout 3 -1", "layout 7 -1", "pane numbers"},
                     BadView{"Truncated", "crop 0 0 0 1 1 1", "crop 0 0", "needs 6 values"},
                     BadView{"Rendering", "render shaded", "render glossy", "unknown rendering"},
+                    BadView{"Preset", "preset ct-angio", "preset ct-glow", "line 11: unknown preset \"ct-glow\""},
+                    BadView{"PresetWords", "preset ct-angio", "preset ct angio", "line 11: unknown preset"},
+                    BadView{"OutsideBody", "outside-body hidden", "outside-body maybe", "line 12: outside-body"},
                     BadView{"Twice", "render shaded\n", "render shaded\ncrop 0 0 0 1 1 1\n", "appears twice"}),
     [](const auto& param) { return std::string(param.param.name); });

@@ -27,7 +27,19 @@ inline std::vector<CaseTile> testCases() {
             {"broken", "DOE^JANE", "VF0002", "20260102", "CTA head", true, "volume.raw is missing", false, ""}};
 }
 
-inline Scene loadedScene(const std::string& id = "phantom") { return makeScene(id, testGeometry(), testFocus()); }
+// A CT case: its preset, a body mask, the body a box inside the volume (the
+// table below it), framed for the 3D pane of a 1920 x 1080 screen.
+inline CaseLook testLook() {
+    CaseLook look;
+    look.preset = "ct-angio";
+    look.bodyMask = true;
+    look.bodyBox = std::pair{glm::ivec3(20, 16, 10), glm::ivec3(107, 100, 90)};
+    return look;
+}
+
+inline Scene loadedScene(const std::string& id = "phantom", int width = 1920, int height = 1080) {
+    return makeScene(id, testGeometry(), testFocus(), testLook(), volumePaneAspect(width, height, Layout{}));
+}
 
 enum class Device { Mouse, Joystick, SpaceMouse };
 inline const char* toString(Device d) {

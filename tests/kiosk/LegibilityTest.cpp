@@ -1,0 +1,98 @@
+// What the surgeon reads from the sterile field (the mode line, the
+// orientation letters, DISTORTED - NOT TO SCALE) has a cap height of at
+// least 20 arcminutes at 3 m on a 55-inch 16:9 wall display: 17.5 mm, 28 px
+// at 1080 lines, 55 px at 2160. Measured on the font the kiosk draws with
+// (SDL_ttf, DejaVu Sans Bold: the cap height of 'H' as FreeType renders it at
+// the layout's size), and checked to fit the rows the layout gives it.
+#include "kiosk/ui/ScreenLayout.h"
+
+#include <SDL_ttf.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+using namespace volfocus::ui;
+
+namespace {
+
+constexpr const char* kBoldFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
+
+struct Display {
+    int width, height;
+    int minCapPx;  // 20' at 3 m on a 55-inch 16:9 panel of this many lines
+};
+constexpr Display kWallDisplays[] = {{1920, 1080, 28}, {3840, 2160, 55}};
+
+// The font as Overlay opens it: the size rounded to whole pixels.
+struct Font {
+    explicit Font(double px) : size(static_cast<int>(std::lround(px))) {
+        if (!TTF_WasInit()) TTF_Init();
+        font = TTF_OpenFont(kBoldFont, size);
+    }
+    ~Font() {
+        if (font) TTF_CloseFont(font);
+    }
+    Font(const Font&) = delete;
+    Font& operator=(const Font&) = delete;
+    int capPx() const {
+        int minx = 0, maxx = 0, miny = 0, maxy = 0, advance = 0;
+        return TTF_GlyphMetrics(font, 'H', &minx, &maxx, &miny, &maxy, &advance) == 0 ? maxy : 0;
+    }
+    int lineHeight() const { return TTF_FontHeight(font); }
+    int size;
+    TTF_Font* font = nullptr;
+};
+
+double arcminutes(double mm) { return std::atan(mm / kReadingDistanceMm) * 180.0 / std::numbers::pi * 60.0; }
+
+} // namespace
+
+TEST(LegibilityTest, TheMinimumCapHeightIsTwentyArcminutesAtThreeMetresOnA55InchPanel) {
+    const double capMm = kReadingDistanceMm * std::tan(kMinCapArcminutes / 60.0 * std::numbers::pi / 180.0);
+    EXPECT_NEAR(capMm, 17.5, 0.05);
+    for (const Display& d : kWallDisplays)
+        EXPECT_NEAR(capMm / (kWallDisplayHeightMm / d.height), d.minCapPx, 0.6) << d.height << " lines";
+}
+
+TEST(LegibilityTest, ModeLineLettersAndDistortionMarkAreReadableFromThreeMetresAt1080pAnd4K) {
+    for (const Display& d : kWallDisplays) {
+        const ScreenLayout l = computeLayout(d.width, d.height, Layout{});
+        for (auto [what, px] : {std::pair{"mode line", l.modeLinePx}, std::pair{"orientation letters", l.letterPx},
+                                std::pair{"distortion mark", l.markPx}}) {
+            const Font f(px);
+            ASSERT_NE(f.font, nullptr) << kBoldFont << ": " << TTF_GetError();
+            const double mm = f.capPx() * kWallDisplayHeightMm / d.height;
+            EXPECT_GE(f.capPx(), d.minCapPx) << what << " at " << d.width << "x" << d.height;
+            EXPECT_GE(f.size * kCapHeightEm, d.minCapPx) << what << ": DejaVu's cap height is 0.729 em";
+            EXPECT_GE(arcminutes(mm), kMinCapArcminutes) << what;
+            std::printf("%dx%d %s: font %d px, cap %d px, %.1f mm, %.1f arcminutes at 3 m on 55 inches\n", d.width,
+                        d.height, what, f.size, f.capPx(), mm, arcminutes(mm));
+        }
+    }
+}
+
+// The bigger texts fit their rows: the mode line above the buttons, the
+// mark in the header, nothing over the panes.
+TEST(LegibilityTest, TheReadableTextsFitTheirRowsOnEverySupportedScreen) {
+    for (auto [w, h] : {std::pair{1920, 1080}, std::pair{3840, 2160}, std::pair{1280, 720}, std::pair{2560, 1440},
+                        std::pair{1920, 1200}, std::pair{1280, 1024}, std::pair{1080, 1920}, std::pair{320, 240}}) {
+        const ScreenLayout l = computeLayout(w, h, Layout{});
+        const Font mode(l.modeLinePx), mark(l.markPx);
+        EXPECT_LE(mode.lineHeight(), l.modeLine.h) << w << "x" << h;
+        EXPECT_LE(mark.lineHeight(), l.header.h) << w << "x" << h;
+        EXPECT_EQ(l.modeLine.y, l.toolbar.y);
+        for (const ScreenButton& b : l.buttons) {
+            EXPECT_GE(b.rect.y, l.modeLine.y + l.modeLine.h) << "buttons below the mode line";
+            EXPECT_LE(b.rect.y + b.rect.h, h);
+        }
+        for (const auto& pane : l.panes) {
+            ASSERT_TRUE(pane.has_value());
+            EXPECT_GE(pane->y, l.header.h);
+            EXPECT_LE(pane->y + pane->h, l.toolbar.y);
+            // The letters at the top and bottom of a pane leave it room.
+            EXPECT_LE(2 * 1.3 * l.letterPx, 0.5 * pane->h) << w << "x" << h;
+        }
+    }
+}
