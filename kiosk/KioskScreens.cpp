@@ -64,6 +64,7 @@ void Kiosk::drawColourEditor(const Rect& pane) {
     o.fill(box, glm::vec4(0, 0, 0, 0.55f));
     const double huMin = -1024, huMax = 3071;
     const TransferFunction& tf = machine_.scene().transfer;
+    const RenderPreset* preset = currentPreset(machine_.scene());
     for (int ramp = 0; ramp < 2; ++ramp) {
         const WindowRamp& r = ramp == 0 ? tf.colour : tf.opacity;
         const Rect bar{box.x + 0.04 * box.w, box.y + box.h * (0.12 + 0.45 * ramp), 0.92 * box.w, box.h * 0.25};
@@ -71,7 +72,12 @@ void Kiosk::drawColourEditor(const Rect& pane) {
         for (int i = 0; i < n; ++i) {
             const double hu = huMin + (huMax - huMin) * (i + 0.5) / n;
             const float v = static_cast<float>(rampValue(r, hu));
-            const glm::vec4 c = ramp == 0 ? glm::vec4(v, v, v, 1) : glm::vec4(1, 1, 1, v);
+            glm::vec4 c = ramp == 0 ? glm::vec4(v, v, v, 1) : glm::vec4(1, 1, 1, v);
+            // A preset's curves as the windows move and stretch them: what the 3D view shows.
+            if (preset) {
+                const glm::dvec4 k = classify(*preset, tf, hu);
+                c = ramp == 0 ? glm::vec4(glm::dvec3(k), 1.0) : glm::vec4(1, 1, 1, static_cast<float>(k.a));
+            }
             const Rect cell{bar.x + bar.w * i / n, bar.y, bar.w / n + 1, bar.h};
             if (ramp == 1) {
                 // The usual checkerboard under transparency (fig. 7.15).
