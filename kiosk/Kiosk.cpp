@@ -275,15 +275,18 @@ void Kiosk::startLoading(const std::string& id, bool forPlayback) {
         // The case's own focus if its importer knew one, else the middle.
         const FocusRegion focus = loaded->summary.info.defaultFocus.value_or(
             focusAroundVoxel(g, (glm::dvec3(g.dimensions) - 1.0) * 0.5, 20.0));
-        return prepareVolume(std::move(loaded->volume), focus, loaded->summary.info.modality);
+        return prepareVolume(std::move(loaded->volume), focus, loaded->summary.info.modality,
+                             loaded->summary.info.preset);
     });
 }
 
-Result<LoadedVolume> prepareVolume(Volume volume, const FocusRegion& focus, const std::string& modality) {
+Result<LoadedVolume> prepareVolume(Volume volume, const FocusRegion& focus, const std::string& modality,
+                                   const std::string& casePreset) {
     LoadedVolume out{std::move(volume), focus, {}, std::nullopt, {}};
     out.emptySpace = computeEmptySpaceRanges(out.volume);
     const HuRange range = out.volume.huRange();
-    out.preset = defaultPreset(modality, range.min, range.max).name;
+    // The importer's choice; a case from before presets chooses the same way.
+    out.preset = findPreset(casePreset) ? casePreset : defaultPreset(modality, range.min, range.max).name;
     if (modality == "CT") {
         auto mask = computeBodyMask(out.volume);
         if (!mask) return mask.error();

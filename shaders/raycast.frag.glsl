@@ -133,6 +133,9 @@ uniform sampler2D uSlopeY;
 uniform sampler2D uSlopeZ;
 uniform vec4 uLighting;         // ambient, diffuse, specular, specular power
 uniform vec2 uShadingGate;      // HU/mm where shading starts and is full
+#ifdef VF_GRADIENT_TEXTURE
+uniform highp sampler3D uGradient;  // core/Shading.h, packGradients: HU per voxel
+#endif
 #endif
 
 out vec4 fragColour;
@@ -335,13 +338,18 @@ vec2 boxSpan(vec3 o, vec3 inverse, vec3 lo, vec3 hi) {
 vec3 gToViewer;       // the headlight's direction, LPS
 mat3 gTextureToLpsT;  // A^T: a texture-space gradient to HU per mm
 
-// core/ReferenceRenderer.h, centralGradient: one voxel either side.
+// core/ReferenceRenderer.h, centralGradient: one voxel either side, or
+// its filtered voxel values from the precomputed texture.
 vec3 centralGradient(vec3 t) {
+#ifdef VF_GRADIENT_TEXTURE
+    return textureLod(uGradient, t, 0.0).rgb * uVoxels;
+#else
     vec3 h = 1.0 / uVoxels;
     vec3 g = vec3(huAt(t + vec3(h.x, 0.0, 0.0)) - huAt(t - vec3(h.x, 0.0, 0.0)),
                   huAt(t + vec3(0.0, h.y, 0.0)) - huAt(t - vec3(0.0, h.y, 0.0)),
                   huAt(t + vec3(0.0, 0.0, h.z)) - huAt(t - vec3(0.0, 0.0, h.z)));
     return g * 0.5 * uVoxels;
+#endif
 }
 
 // core/FocusContext.h, combineJacobian, read from the LUTs at displayed x.

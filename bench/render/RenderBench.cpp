@@ -106,6 +106,7 @@ struct Config {
     bool jitter = true;    // the ray start jitter (RaycastSettings::jitter)
     bool supportSkipping = true;  // GpuRaycastOptions::effectSupportSkipping
     bool shaded = false;   // VolumeRenderParams::lighting, the default Lighting
+    bool precomputed = false;  // shaded: gradients from GpuVolumeOptions::precomputedGradients
 };
 
 // llvmpipe rasterizes on the process's own threads, so on a shared machine
@@ -273,6 +274,10 @@ int main(int argc, char** argv) {
             c.shaded = true;
             configs.push_back(c);
         }
+        Config p{Shading, format("{}, step 0.5, shaded, precomputed gradients", effects ? "all effects" : "plain"),
+                 effects};
+        p.shaded = p.precomputed = true;
+        configs.push_back(p);
         Config c{Shading, format("{}, interaction level, shaded", effects ? "all effects" : "plain"), effects};
         c.divisor = render::qualityLevel(Quality::Interactive).pixelDivisor;
         c.step = render::qualityLevel(Quality::Interactive).stepVoxels;
@@ -344,6 +349,21 @@ int main(int argc, char** argv) {
         const std::string caseTitle = phantomCase ? caseName + " phantom" : "case " + shortName;
         const VolumeGeometry& g = volume.geometry();
         GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
+        // The precomputed gradients' rows draw from a second upload of the
+        // case that has them; made only when a row asks for it.
+        std::optional<GpuVolume> gpuWithGradients;
+        for (const Config& c : configs) {
+            if (c.precomputed && !gpuWithGradients) {
+                GpuVolumeOptions options;
+                options.precomputedGradients = true;
+                const auto t0 = std::chrono::steady_clock::now();
+                gpuWithGradients = orFail(GpuVolume::create(context.info(), volume, options));
+                summary << "Upload with precomputed gradients of " << caseTitle << ": "
+                        << fixed(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(), 0)
+                        << " ms (packGradients and the RGB16F texture of " << fixed(static_cast<double>(volume.geometry().voxelCount()) * 6.0 / 1048576.0, 0)
+                        << " MB).\n\n";
+            }
+        }
         // What the empty space map costs: its ranges once per case (at
         // GpuVolume::create), its distances and the sub-blocks' leap codes at
         // every transfer function change.
@@ -430,7 +450,8 @@ int main(int argc, char** argv) {
             }
             auto draw = [&](std::size_t index, int frame, bool countSamples = false) {
                 const Config& c = configs[index];
-                orFail(gpu.setEffectLutFormat(c.lutFormat, c.lutSize));
+                GpuVolume& drawn = c.precomputed ? *gpuWithGradients : gpu;
+                orFail(drawn.setEffectLutFormat(c.lutFormat, c.lutSize));
                 GpuRaycastOptions options;
                 options.emptySpaceSkipping = c.skipping;
                 options.blockLeaping = c.leaping;
@@ -439,7 +460,7 @@ int main(int argc, char** argv) {
                 options.effectSupportSkipping = c.supportSkipping;
                 options.countSamples = countSamples;
                 const RenderTarget& into = c.divisor > 1 ? smallTargets[index] : target;
-                orFail(vr.render(gpu, paramsFor(c, frame), into, options));
+                orFail(vr.render(drawn, paramsFor(c, frame), into, options));
                 if (c.divisor > 1 && !countSamples) orFail(smallTargets[index].blitTo(target));
                 glFinish();
             };
@@ -538,7 +559,9 @@ int main(int argc, char** argv) {
                  {std::tuple{PlainStep, "step 0.5", "plain, step 0.5, shaded"},
                   std::tuple{EffectsStep, "step 0.5", "all effects, step 0.5, shaded"},
                   std::tuple{PlainStep, "step 1", "plain, step 1, shaded"},
-                  std::tuple{EffectsStep, "step 1", "all effects, step 1, shaded"}}) {
+                  std::tuple{EffectsStep, "step 1", "all effects, step 1, shaded"},
+                  std::tuple{PlainStep, "step 0.5", "plain, step 0.5, shaded, precomputed gradients"},
+                  std::tuple{EffectsStep, "step 0.5", "all effects, step 0.5, shaded, precomputed gradients"}}) {
                 const Row* off = find(unshadedGroup, unshadedName);
                 const Row* on = find(Shading, shadedName);
                 if (!off || !on) continue;

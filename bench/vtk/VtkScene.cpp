@@ -40,6 +40,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: volfocus-bench-vtk-scene --case DIR [--size WxH] [--step VOXELS] [--frames N] --out DIR\n"
     "           [--interactive-too]   also time the kiosk's interaction level (render/SceneSetup.h)\n"
+    "           [--shading]           lit (core/Shading.h's default Lighting), the reference too\n"
     "       volfocus-bench-vtk-scene --compare IMAGE.png REFERENCE.png\n";
 
 [[noreturn]] void fail(const std::string& message) {
@@ -106,6 +107,7 @@ int main(int argc, char** argv) {
     int width = 640, height = 480, frames = 5;
     double step = 0.5;
     bool interactiveToo = false;
+    bool shading = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         auto value = [&]() -> std::string {
             if (i + 1 >= args.size()) fail(format("{} needs a value.\n{}", args[i], kUsage));
@@ -121,6 +123,7 @@ int main(int argc, char** argv) {
         } else if (a == "--step") step = std::atof(value().c_str());
         else if (a == "--frames") frames = std::max(1, std::atoi(value().c_str()));
         else if (a == "--interactive-too") interactiveToo = true;
+        else if (a == "--shading") shading = true;
         else fail(format("unknown option \"{}\".\n{}", a, kUsage));
     }
     if (caseDir.empty() || outDir.empty()) fail(kUsage);
@@ -138,6 +141,7 @@ int main(int argc, char** argv) {
     params.camera = zoom(frameVolume(g, Projection::Perspective), 1.3);
     params.transfer = {{400.0, 1000.0}, {300.0, 300.0}};
     params.raycast.stepVoxels = step;
+    if (shading) params.lighting = Lighting{};
 
     EglContext context = orFail(EglContext::create());
     GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
@@ -211,6 +215,11 @@ int main(int argc, char** argv) {
     scene["opacity_unit_mm"] = opacityUnitMm(g);
     scene["step_mm"] = stepMm(g, step);
     scene["step_voxels"] = step;
+    // VTK's headlight with the same terms; it has no gradient gate.
+    if (params.lighting) {
+        scene["shading"] = Json::numbers({params.lighting->ambient, params.lighting->diffuse,
+                                          params.lighting->specular, params.lighting->specularPower});
+    }
     orFail(writeFileAtomically(outDir / "scene.json", scene.dump()));
     std::cout << scene.dump() << "\n";
     return 0;

@@ -88,6 +88,8 @@ def main():
     parser.add_argument("--sizes", default="640x480")
     parser.add_argument("--steps", default="0.5,1,2")
     parser.add_argument("--frames", type=int, default=5)
+    parser.add_argument("--shading", action="store_true",
+                        help="both renderers lit with the same terms (ambient 0.1, diffuse 0.9, specular 0.2, power 10)")
     args = parser.parse_args()
     build = pathlib.Path(args.build).resolve()
     out = pathlib.Path(args.out).resolve()
@@ -102,7 +104,7 @@ def main():
                 print(f"{name} {size} step {step}", flush=True)
                 scene = json.loads(run([build / "bench/vtk/volfocus-bench-vtk-scene", "--case", case, "--size", size,
                                         "--step", step, "--frames", str(args.frames), "--interactive-too",
-                                        "--out", scene_dir]))
+                                        *(["--shading"] if args.shading else []), "--out", scene_dir]))
                 # xvfb-run -a now and then hands VTK a display whose server is
                 # not up yet ("bad X server connection"); a second start works.
                 vtk = json.loads(run(["xvfb-run", "-a", "-s", "-screen 0 1920x1080x24",

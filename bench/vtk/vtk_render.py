@@ -73,7 +73,16 @@ def volume_property(scene):
     prop.SetScalarOpacity(opacity)
     prop.SetScalarOpacityUnitDistance(scene["opacity_unit_mm"])
     prop.SetInterpolationTypeToLinear()
-    prop.ShadeOff()
+    if "shading" in scene:
+        # The same Blinn-Phong terms under the renderer's default headlight.
+        ambient, diffuse, specular, power = scene["shading"]
+        prop.ShadeOn()
+        prop.SetAmbient(ambient)
+        prop.SetDiffuse(diffuse)
+        prop.SetSpecular(specular)
+        prop.SetSpecularPower(power)
+    else:
+        prop.ShadeOff()
     return prop
 
 

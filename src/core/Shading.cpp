@@ -1,6 +1,7 @@
 #include "core/Shading.h"
 
 #include "core/Format.h"
+#include "core/Half.h"
 
 #include <glm/geometric.hpp>
 
@@ -45,6 +46,25 @@ glm::dvec3 shade(const Lighting& l, glm::dvec3 rgb, glm::dvec3 gradientLps, glm:
 glm::dvec3 displayedGradient(const glm::dmat3& lpsToTextureLinear, const glm::dmat3& jacobian,
                              glm::dvec3 originalGradientTexture) {
     return glm::transpose(lpsToTextureLinear) * (glm::transpose(jacobian) * originalGradientTexture);
+}
+
+std::vector<std::uint16_t> packGradients(const Volume& volume) {
+    const glm::ivec3 n = volume.dimensions();
+    std::vector<std::uint16_t> out(volume.geometry().voxelCount() * 3);
+    std::size_t o = 0;
+    for (int k = 0; k < n.z; ++k) {
+        const int k0 = std::max(k - 1, 0), k1 = std::min(k + 1, n.z - 1);
+        for (int j = 0; j < n.y; ++j) {
+            const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, n.y - 1);
+            for (int i = 0; i < n.x; ++i, o += 3) {
+                const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, n.x - 1);
+                out[o] = floatToHalf(0.5f * static_cast<float>(volume.at(i1, j, k) - volume.at(i0, j, k)));
+                out[o + 1] = floatToHalf(0.5f * static_cast<float>(volume.at(i, j1, k) - volume.at(i, j0, k)));
+                out[o + 2] = floatToHalf(0.5f * static_cast<float>(volume.at(i, j, k1) - volume.at(i, j, k0)));
+            }
+        }
+    }
+    return out;
 }
 
 } // namespace volfocus

@@ -19,9 +19,13 @@
 // VolumeRenderParams::lighting empty.
 
 #include "core/Result.h"
+#include "core/Volume.h"
 
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <vector>
 
 namespace volfocus {
 
@@ -65,5 +69,17 @@ glm::dvec3 shade(const Lighting& lighting, glm::dvec3 rgb, glm::dvec3 gradientLp
 // the linear part A of lpsToTexture: A^T J^T g.
 glm::dvec3 displayedGradient(const glm::dmat3& lpsToTextureLinear, const glm::dmat3& jacobian,
                              glm::dvec3 originalGradientTexture);
+
+// The ray caster's precomputed variant (bench/render): the gradient of every
+// voxel in HU per voxel, by central differences on the voxel grid with the
+// edge voxel repeated (what GL_CLAMP_TO_EDGE makes of the on-the-fly
+// differences), as three IEEE half floats (RGB16F, 6 bytes a voxel). Central
+// differences of a trilinear field are the trilinear interpolation of the
+// voxels' central differences, so a linear filter of these is the on-the-fly
+// gradient to within the halves' 11 bits. The encoding must stay linear: an
+// 8-bit direction with a separate magnitude (4 bytes) was measured and
+// dropped, since filtering unit directions of a vessel's two sides cancels
+// them (31-36 dB against the reference where attenuation opens the skull).
+std::vector<std::uint16_t> packGradients(const Volume& volume);
 
 } // namespace volfocus

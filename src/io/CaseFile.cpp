@@ -109,6 +109,7 @@ Json caseJson(const Volume& volume, const CaseInfo& info, const std::string& che
     doc["window_presets"] = std::move(windows);
     doc["resampled"] = info.resampled;
     doc["outside_body_voxels"] = info.outsideBodyVoxels;
+    if (!info.preset.empty()) doc["preset"] = info.preset;
     Json::Array warnings;
     for (const std::string& w : info.warnings) warnings.emplace_back(w);
     doc["warnings"] = std::move(warnings);

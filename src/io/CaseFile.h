@@ -9,7 +9,7 @@
 // case.json keys other tools rely on: dimensions [nx, ny, nz], spacing_mm
 // [sx, sy, sz], voxel_to_lps (4 rows of 4: voxel (i, j, k, 1) to LPS mm),
 // hu_range [min, max], patient {name, id}, series {uid, description,
-// modality}, resampled, outside_body_voxels, warnings [strings]; and volume {file, format, bytes,
+// modality}, resampled, outside_body_voxels, preset, warnings [strings]; and volume {file, format, bytes,
 // checksum} for the loader.
 
 #include "core/Result.h"

@@ -48,6 +48,11 @@ struct CaseInfo {
     // Voxels the body mask (core/BodyMask.h) hides in the 3D view: the
     // table and head holder. CT only; 0 for other modalities.
     std::int64_t outsideBodyVoxels = 0;
+    // The render preset the 3D view opens with (core/RenderPreset.h): the
+    // importer picks it from the modality and the value range
+    // (defaultPreset); empty in cases written before presets, which then
+    // pick it the same way when they load.
+    std::string preset;
 };
 
 } // namespace volfocus

@@ -129,6 +129,7 @@ void readSummary(CaseSummary& s, const Json& doc, const std::string& source) {
     } else {
         r.fail("'resampled' is not true or false");
     }
+    if (const Json* preset = r.at("preset"); preset && preset->isString()) info.preset = preset->asString();
     if (const Json* warnings = r.at("warnings"); warnings && warnings->isArray()) {
         for (const Json& w : warnings->asArray())
             if (w.isString()) info.warnings.push_back(w.asString());

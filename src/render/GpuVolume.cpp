@@ -164,6 +164,22 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Em
     g.emptySpaceTexture_ = makeTexture();
     g.blockMaxTexture_ = makeTexture();
     g.bodyTexture_ = makeTexture();
+    g.gradientTexture_ = makeTexture();
+    if (options.precomputedGradients) {
+        const std::vector<std::uint16_t> packed = packGradients(volume);
+        glBindTexture(GL_TEXTURE_3D, g.gradientTexture_.id());
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+        glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB16F, n.x, n.y, n.z, 0, GL_RGB, GL_HALF_FLOAT, packed.data());
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+        if (const char* e = takeGlError()) {
+            return Error{format("Uploading the gradients of {} x {} x {} voxels raised {}.", n.x, n.y, n.z, e)};
+        }
+        g.hasGradients_ = true;
+    }
     if (auto r = g.uploadBlockMax(); !r) return r.error();
     return g;
 }
@@ -337,6 +353,7 @@ void GpuVolume::bind(GLuint program, const std::optional<FocusContext>& effects)
     glUniform1i(at("uColourLut"), kColourLutUnit);
     glUniform1i(at("uVolumeLut"), kVolumeLutUnit);
     glUniform1i(at("uBody"), kBodyMaskUnit);
+    glUniform1i(at("uGradient"), kGradientUnit);
     glUniform1i(at("uBodyMask"), bodyMask_ ? 1 : 0);
     if (bodyMask_) setUniform(program, "uBodyCellVoxels", glm::dvec3(bodyMask_->cellVoxels));
     glUniform1i(at("uEffectX"), kEffectUnit);
@@ -369,6 +386,8 @@ void GpuVolume::bind(GLuint program, const std::optional<FocusContext>& effects)
     glBindTexture(GL_TEXTURE_2D, volumeLut_.id());
     glActiveTexture(GL_TEXTURE0 + kBodyMaskUnit);
     glBindTexture(GL_TEXTURE_3D, bodyTexture_.id());
+    glActiveTexture(GL_TEXTURE0 + kGradientUnit);
+    glBindTexture(GL_TEXTURE_3D, gradientTexture_.id());
     for (int a = 0; a < 3; ++a) {
         glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kEffectUnit + a));
         glBindTexture(GL_TEXTURE_2D, effectTextures_[a].id());

@@ -47,6 +47,7 @@ inline constexpr int kBlockMaxUnit = 7;
 inline constexpr int kEffectSlopeUnit = 8;  // x, y, z on 8, 9, 10: EffectLut::slopes
 inline constexpr int kVolumeLutUnit = 11;
 inline constexpr int kBodyMaskUnit = 12;
+inline constexpr int kGradientUnit = 13;
 // ES 3.0 guarantees 2048 texels of width; longer colour maps are resampled.
 inline constexpr int kMaxColourMapTexels = 2048;
 
@@ -54,6 +55,11 @@ struct GpuVolumeOptions {
     std::optional<VolumeEncoding> encoding;  // default: bestVolumeEncoding
     LutFormat effectFormat = kDefaultEffectLutFormat;
     int effectLutSize = kDefaultEffectLutSize;
+    // Lighting reads the gradients from an RGB16F 3D texture of
+    // core/Shading.h's packGradients (6 bytes a voxel beside the volume's 2)
+    // instead of 6 volume fetches per lit sample; the benchmark's
+    // "precomputed" rows (bench/render/README.md).
+    bool precomputedGradients = false;
 };
 
 class GpuVolume {
@@ -86,6 +92,7 @@ public:
     // empty space map follows at the next setClassification.
     Result<void> setBodyMask(const BodyMask* mask);
     bool bodyMaskOn() const { return bodyMask_ != nullptr; }
+    bool hasGradientTexture() const { return hasGradients_; }
 
     // Changes the effect LUTs' storage; they are rebuilt at the next setEffects.
     Result<void> setEffectLutFormat(LutFormat format, int size);
@@ -139,6 +146,8 @@ private:
     const BodyMask* maskedFor_ = nullptr;  // the mask maskedRanges_ and bodyTexture_ hold
     EmptySpaceRanges maskedRanges_;
     Texture bodyTexture_;
+    Texture gradientTexture_;
+    bool hasGradients_ = false;
     std::vector<std::uint8_t> leapCodes_;
     EmptySpaceMap emptySpace_;
     Texture emptySpaceTexture_;

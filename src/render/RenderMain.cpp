@@ -232,7 +232,8 @@ int main(int argc, char** argv) {
         if (!preset) fail(format("There is no preset \"{}\"; --list-presets lists them.", o.preset));
     } else if (o.snapshot.empty()) {
         const HuRange range = volume.huRange();
-        preset = &defaultPreset(loaded ? loaded->summary.info.modality : "CT", range.min, range.max);
+        preset = loaded ? findPreset(loaded->summary.info.preset) : nullptr;
+        if (!preset) preset = &defaultPreset(loaded ? loaded->summary.info.modality : "CT", range.min, range.max);
     }
     TransferFunction transfer = preset ? preset->window : TransferFunction{{400.0, 1000.0}, {300.0, 300.0}};
     if (preset && preset->mode == CompositeMode::Mip) o.mip = true;

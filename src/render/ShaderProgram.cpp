@@ -74,6 +74,7 @@ std::vector<std::string> raycastDefines(const RaycastVariant& v) {
     if (v.limit) d.emplace_back("VF_LIMIT 1");
     if (v.countSamples) d.emplace_back("VF_COUNT_SAMPLES 1");
     if (v.shading) d.emplace_back("VF_SHADING 1");
+    if (v.shading && v.gradientTexture) d.emplace_back("VF_GRADIENT_TEXTURE 1");
     return d;
 }
 
@@ -87,7 +88,8 @@ std::vector<std::string> sliceDefines(bool effects, bool halfVolume, bool colour
 
 std::vector<ShaderVariant> allShaderVariants() {
     std::vector<ShaderVariant> v;
-    for (int bits = 0; bits < 256; ++bits) {
+    for (int bits = 0; bits < 512; ++bits) {
+        if ((bits & 256) && !(bits & 128)) continue;  // the gradient texture is read for shading only
         if ((bits & 48) && !(bits & 1)) continue;  // direct and no-highlight need effects
         if ((bits & 128) && (bits & 10)) continue;  // a MIP and the limit shader are never lit
         const RaycastVariant r{.effects = (bits & 1) != 0,
@@ -97,7 +99,8 @@ std::vector<ShaderVariant> allShaderVariants() {
                                .halfVolume = (bits & 4) != 0,
                                .limit = (bits & 8) != 0,
                                .countSamples = (bits & 64) != 0,
-                               .shading = (bits & 128) != 0};
+                               .shading = (bits & 128) != 0,
+                               .gradientTexture = (bits & 256) != 0};
         v.push_back({"fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(r)});
     }
     for (int bits = 0; bits < 8; ++bits) {

@@ -34,6 +34,7 @@ struct RaycastVariant {
     bool limit = false;       // the benchmark's fetch-only shader
     bool countSamples = false;  // the image holds the samples per ray (tests, bench)
     bool shading = false;     // composite only: light each sample (core/Shading.h)
+    bool gradientTexture = false;  // with shading: gradients from packGradients' texture
 };
 std::vector<std::string> raycastDefines(const RaycastVariant& variant);
 std::vector<std::string> sliceDefines(bool effects, bool halfVolume, bool colourMap = false);

@@ -91,7 +91,7 @@ Result<VolumeRenderer> VolumeRenderer::create() {
 Result<GLuint> VolumeRenderer::program(const RaycastVariant& v) {
     const int key = (v.effects ? 1 : 0) | (v.mip ? 2 : 0) | (v.halfVolume ? 4 : 0) | (v.limit ? 8 : 0) |
                     (v.direct ? 16 : 0) | (v.highlight ? 32 : 0) | (v.countSamples ? 64 : 0) |
-                    (v.shading ? 128 : 0);
+                    (v.shading ? 128 : 0) | (v.gradientTexture ? 256 : 0);
     if (auto it = programs_.find(key); it != programs_.end()) return it->second.id();
     auto p = buildProgram("fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(v));
     if (!p) return p.error();
@@ -209,7 +209,8 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
                                   .halfVolume = gpu.encoding() == VolumeEncoding::Half16,
                                   .limit = options.limitShader,
                                   .countSamples = options.countSamples,
-                                  .shading = shading});
+                                  .shading = shading,
+                                  .gradientTexture = shading && gpu.hasGradientTexture()});
     if (!program) return program.error();
     const GLuint p = *program;
     glUseProgram(p);

@@ -214,6 +214,8 @@ TEST(ImportCliTest, JsonSummaryAndCaseJsonCarryTheKeysOtherToolsRelyOn) {
     ASSERT_TRUE(s.find("outside_body_voxels") && s.find("outside_body_voxels")->isNumber());
     EXPECT_GT(s.find("outside_body_voxels")->asNumber(), 0.5 * 512 * 600 * 54);
     EXPECT_LT(s.find("outside_body_voxels")->asNumber(), 0.9 * 512 * 600 * 54);
+    ASSERT_TRUE(s.find("preset") && s.find("preset")->isString());
+    EXPECT_EQ(s.find("preset")->asString(), "ct-angio") << "a CT in HU";
     ASSERT_TRUE(s.find("warnings")->isArray());
     EXPECT_FALSE(s.find("warnings")->asArray().empty());
 
@@ -286,6 +288,7 @@ TEST(ImportCliTest, AThesisVolFileBecomesACaseWithTheGivenSpacing) {
     EXPECT_EQ(summary->find("hu_range")->dump(), "[0, 230]\n");
     EXPECT_EQ(summary->find("source")->find("kind")->asString(), "vol");
     EXPECT_EQ(summary->find("outside_body_voxels")->asNumber(), 0.0);  // not known to be CT: no mask
+    EXPECT_EQ(summary->find("preset")->asString(), "angio-8bit") << "0-255 values";
 
     const auto badSpacing = runImport({"--spacing", "0.5,0", (dir / "head.vol").string(), (dir / "c2").string()}, dir);
     EXPECT_EQ(badSpacing.exitCode, 64);

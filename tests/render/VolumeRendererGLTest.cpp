@@ -194,6 +194,28 @@ TEST_P(VolumeRendererGLTest, ShadedMatchesTheShadedCpuReference) {
     EXPECT_TRUE(matchesReference(std::string("shaded-") + c.name, *gpu, *reference, kShadedTolerance));
 }
 
+// The benchmark's precomputed gradients (GpuVolumeOptions::
+// precomputedGradients): 8-bit directions and log-encoded magnitudes,
+// filtered, light the picture as the exact central differences do.
+TEST_P(VolumeRendererGLTest, PrecomputedGradientsLightAsTheShadedCpuReference) {
+    const VolumeCase& c = GetParam();
+    const CtaPhantom& p = phantom();
+    auto params = makeParams(p.volume, p.defaultFocus, c.setup);
+    ASSERT_TRUE(params.ok()) << params.error().message;
+    params->raycast.stepVoxels = kStepVoxels;
+    params->lighting = Lighting{};
+    GpuVolumeOptions withGradients;
+    withGradients.precomputedGradients = true;
+    auto gpu = renderGpu(p.volume, *params, withGradients);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, sameSamples(*params));
+    ASSERT_TRUE(reference.ok()) << reference.error().message;
+    auto e = compareImages(render::toRgbaImage(*gpu), *reference);
+    ASSERT_TRUE(e.ok());
+    std::cout << c.name << " precomputed gradients: " << e->psnr << " dB, max " << e->maxAbs << "\n";
+    EXPECT_GE(e->psnr, 40.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Cases, VolumeRendererGLTest, ::testing::ValuesIn(kCases),
                          [](const auto& testInfo) { return std::string(testInfo.param.name); });
 

@@ -14,6 +14,7 @@
 #include "core/BodyMask.h"
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
+#include "core/RenderPreset.h"
 #include "io/CaseFile.h"
 #include "io/DicomExport.h"
 #include "io/DicomImport.h"
@@ -160,6 +161,8 @@ int writeAndReport(const fs::path& caseDir, const Volume& volume, const CaseInfo
         }
         info.outsideBodyVoxels = mask->outsideVoxels;
     }
+    const HuRange range = volume.huRange();
+    info.preset = defaultPreset(info.modality, range.min, range.max).name;
     auto written = writeCase(caseDir, volume, info, {o.force});
     if (!written) {
         std::cerr << "volfocus-import: " << written.error().message << "\n";
