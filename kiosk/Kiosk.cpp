@@ -282,7 +282,7 @@ void Kiosk::startLoading(const std::string& id, bool forPlayback) {
 
 Result<LoadedVolume> prepareVolume(Volume volume, const FocusRegion& focus, const std::string& modality,
                                    const std::string& casePreset) {
-    LoadedVolume out{std::move(volume), focus, {}, std::nullopt, {}};
+    LoadedVolume out{std::move(volume), focus, {}, std::nullopt, {}, {}};
     out.emptySpace = computeEmptySpaceRanges(out.volume);
     const HuRange range = out.volume.huRange();
     // The importer's choice; a case from before presets chooses the same way.
@@ -291,6 +291,7 @@ Result<LoadedVolume> prepareVolume(Volume volume, const FocusRegion& focus, cons
         auto mask = computeBodyMask(out.volume);
         if (!mask) return mask.error();
         out.bodyMask = std::move(mask.value());
+        out.maskedEmptySpace = hideOutsideBody(out.emptySpace, *out.bodyMask);
     }
     return out;
 }
@@ -316,6 +317,14 @@ void Kiosk::pollLoading() {
         e.text = volfocus::format("Case {} cannot be shown: {}", loadingId_, gpu.error().message);
         machine_.handle(e);
         return;
+    }
+    if (loaded_->bodyMask) {
+        if (auto r = gpu->prepareBodyMask(*loaded_->bodyMask, std::move(loaded_->maskedEmptySpace)); !r) {
+            e.kind = EventKind::LoadFailed;
+            e.text = volfocus::format("Case {} cannot be shown: {}", loadingId_, r.error().message);
+            machine_.handle(e);
+            return;
+        }
     }
     gpu_.emplace(std::move(gpu.value()));
     CaseLook look;

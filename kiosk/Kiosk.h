@@ -63,10 +63,12 @@ struct LoadedVolume {
     // volume, for as long as the case is open: the 3D view's renderer keeps
     // its texture by this address.
     std::optional<BodyMask> bodyMask;
+    EmptySpaceRanges maskedEmptySpace;  // emptySpace less what bodyMask hides
     std::string preset;  // the case's (its importer's choice), else defaultPreset of modality and values
 };
 
-// The body mask, the default preset and the empty space of a loaded volume
+// The body mask, the default preset and the empty space (with and without
+// what the mask hides) of a loaded volume
 // of `modality` (phantoms: "CT"); on the loading thread.
 Result<LoadedVolume> prepareVolume(Volume volume, const FocusRegion& focus, const std::string& modality,
                                    const std::string& casePreset = {});

@@ -255,24 +255,37 @@ Result<void> GpuVolume::setBodyMask(const BodyMask* mask) {
                             m.z, v.x, v.y, v.z)};
     }
     if (mask && mask != maskedFor_) {
-        maskedRanges_ = hideOutsideBody(ranges_, *mask);
-        const glm::ivec3 c = mask->cells;
-        glBindTexture(GL_TEXTURE_3D, bodyTexture_.id());
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, c.x, c.y, c.z, 0, GL_RED, GL_UNSIGNED_BYTE, mask->inside.data());
-        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        if (const char* e = takeGlError()) {
-            maskedFor_ = nullptr;
-            return Error{format("Uploading the body mask of {} x {} x {} cells raised {}.", c.x, c.y, c.z, e)};
-        }
-        maskedFor_ = mask;
+        if (auto r = uploadBodyMask(*mask, hideOutsideBody(ranges_, *mask)); !r) return r;
     }
     bodyMask_ = mask;
     // The map and the blocks' largest HU follow the ranges now in use.
     leapCodes_.clear();
     lastClassification_.reset();
     return uploadBlockMax();
+}
+
+Result<void> GpuVolume::prepareBodyMask(const BodyMask& mask, EmptySpaceRanges masked) {
+    if (mask.dimensions != volume_->dimensions() || masked.blocks.blocks != ranges_.blocks.blocks ||
+        masked.subBlocks.blocks != ranges_.subBlocks.blocks) {
+        return Error{"A body mask or its empty space ranges belong to a volume of other dimensions."};
+    }
+    return uploadBodyMask(mask, std::move(masked));
+}
+
+Result<void> GpuVolume::uploadBodyMask(const BodyMask& mask, EmptySpaceRanges masked) {
+    maskedRanges_ = std::move(masked);
+    const glm::ivec3 c = mask.cells;
+    glBindTexture(GL_TEXTURE_3D, bodyTexture_.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, c.x, c.y, c.z, 0, GL_RED, GL_UNSIGNED_BYTE, mask.inside.data());
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    if (const char* e = takeGlError()) {
+        maskedFor_ = nullptr;
+        return Error{format("Uploading the body mask of {} x {} x {} cells raised {}.", c.x, c.y, c.z, e)};
+    }
+    maskedFor_ = &mask;
+    return success();
 }
 
 Result<void> GpuVolume::setColourMap(const std::vector<glm::vec4>& entries) {

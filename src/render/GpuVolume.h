@@ -91,6 +91,10 @@ public:
     // taken out (hideOutsideBody), built once per mask; none shows all. The
     // empty space map follows at the next setClassification.
     Result<void> setBodyMask(const BodyMask* mask);
+    // The same texture and ranges made beforehand for `mask`, whose
+    // hideOutsideBody took 200 ms on the full phantom: off the thread that
+    // owns the GL context, as the case loads. `mask` stays where it is.
+    Result<void> prepareBodyMask(const BodyMask& mask, EmptySpaceRanges masked);
     bool bodyMaskOn() const { return bodyMask_ != nullptr; }
     bool hasGradientTexture() const { return hasGradients_; }
 
@@ -129,6 +133,7 @@ public:
 private:
     GpuVolume() = default;
     Result<void> uploadBlockMax();
+    Result<void> uploadBodyMask(const BodyMask& mask, EmptySpaceRanges masked);
 
     std::optional<Volume> volume_;
     VolumeEncoding encoding_ = VolumeEncoding::Snorm16;
