@@ -39,6 +39,16 @@ LutFormat supportedLutFormat(const GlInfo& info, LutFormat wanted) {
 
 namespace {
 
+// A texture of one texel a voxel, filtered as trilinear samples of the
+// volume are (the reference's sampleTrilinear).
+void voxelTextureParameters() {
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+}
+
 void lutParameters() {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -143,11 +153,7 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Em
         for (std::size_t i = 0; i < voxels.size(); ++i) halves[i] = floatToHalf(static_cast<float>(voxels[i]));
         glTexImage3D(GL_TEXTURE_3D, 0, GL_R16F, n.x, n.y, n.z, 0, GL_RED, GL_HALF_FLOAT, halves.data());
     }
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+    voxelTextureParameters();
     if (const char* e = takeGlError()) {
         return Error{format("Uploading the {} x {} x {} volume as {} raised {}.", n.x, n.y, n.z,
                             toString(g.encoding_), e)};
@@ -170,11 +176,7 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Em
         glBindTexture(GL_TEXTURE_3D, g.gradientTexture_.id());
         glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
         glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB16F, n.x, n.y, n.z, 0, GL_RGB, GL_HALF_FLOAT, packed.data());
-        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+        voxelTextureParameters();
         if (const char* e = takeGlError()) {
             return Error{format("Uploading the gradients of {} x {} x {} voxels raised {}.", n.x, n.y, n.z, e)};
         }

@@ -172,48 +172,40 @@ TEST_P(VolumeRendererGLTest, MatchesTheCpuReference) {
 
 // Lit (core/Shading.h): the same samples, each lit by its gradient through
 // the mapping's Jacobian, read from the slope LUTs on the GPU and taken
-// exactly by the reference. The target is 40 dB.
-const Tolerance kShadedTolerance{0.01, 0.25, "same samples lit; float32 gradients and LUT slopes against double"};
+// exactly by the reference; at least 40 dB, with the gradients of either
+// source: on the fly (the product) or the benchmark's precomputed texture
+// (GpuVolumeOptions::precomputedGradients, halves of the voxels' central
+// differences, filtered). Measured: on the fly 60-79 dB, RMSE <= 0.001, max
+// <= 0.028 (the bifocal's knots); precomputed 45.7-79 dB.
+const Tolerance kShadedTolerance{0.003, 0.06, "same samples lit; float32 gradients and LUT slopes against double"};
 
-TEST_P(VolumeRendererGLTest, ShadedMatchesTheShadedCpuReference) {
-    const VolumeCase& c = GetParam();
+void expectLitLikeTheReference(const VolumeCase& c, bool precomputed) {
     const CtaPhantom& p = phantom();
     auto params = makeParams(p.volume, p.defaultFocus, c.setup);
     ASSERT_TRUE(params.ok()) << params.error().message;
     params->raycast.stepVoxels = kStepVoxels;
     params->lighting = Lighting{};
-    auto gpu = renderGpu(p.volume, *params);
+    GpuVolumeOptions volumeOptions;
+    volumeOptions.precomputedGradients = precomputed;
+    auto gpu = renderGpu(p.volume, *params, volumeOptions);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, sameSamples(*params));
     ASSERT_TRUE(reference.ok()) << reference.error().message;
-    writeImage(std::string("shaded-") + c.name, *gpu);
+    const std::string name = std::string(precomputed ? "shaded-precomputed-" : "shaded-") + c.name;
+    writeImage(name, *gpu);
     auto e = compareImages(render::toRgbaImage(*gpu), *reference);
     ASSERT_TRUE(e.ok());
-    std::cout << c.name << " shaded: " << e->psnr << " dB, max " << e->maxAbs << "\n";
+    std::cout << name << ": " << e->psnr << " dB, max " << e->maxAbs << "\n";
     EXPECT_GE(e->psnr, 40.0);
-    EXPECT_TRUE(matchesReference(std::string("shaded-") + c.name, *gpu, *reference, kShadedTolerance));
+    if (!precomputed) {
+        EXPECT_TRUE(matchesReference(name, *gpu, *reference, kShadedTolerance));
+    }
 }
 
-// The benchmark's precomputed gradients (GpuVolumeOptions::
-// precomputedGradients): 8-bit directions and log-encoded magnitudes,
-// filtered, light the picture as the exact central differences do.
+TEST_P(VolumeRendererGLTest, ShadedMatchesTheShadedCpuReference) { expectLitLikeTheReference(GetParam(), false); }
+
 TEST_P(VolumeRendererGLTest, PrecomputedGradientsLightAsTheShadedCpuReference) {
-    const VolumeCase& c = GetParam();
-    const CtaPhantom& p = phantom();
-    auto params = makeParams(p.volume, p.defaultFocus, c.setup);
-    ASSERT_TRUE(params.ok()) << params.error().message;
-    params->raycast.stepVoxels = kStepVoxels;
-    params->lighting = Lighting{};
-    GpuVolumeOptions withGradients;
-    withGradients.precomputedGradients = true;
-    auto gpu = renderGpu(p.volume, *params, withGradients);
-    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
-    auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, sameSamples(*params));
-    ASSERT_TRUE(reference.ok()) << reference.error().message;
-    auto e = compareImages(render::toRgbaImage(*gpu), *reference);
-    ASSERT_TRUE(e.ok());
-    std::cout << c.name << " precomputed gradients: " << e->psnr << " dB, max " << e->maxAbs << "\n";
-    EXPECT_GE(e->psnr, 40.0);
+    expectLitLikeTheReference(GetParam(), true);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, VolumeRendererGLTest, ::testing::ValuesIn(kCases),
