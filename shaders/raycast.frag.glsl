@@ -7,7 +7,8 @@
 // Variants (#defines): VF_EFFECTS reads the effect LUTs, VF_EFFECTS_DIRECT
 // evaluates the effects' formulas per sample instead, VF_HIGHLIGHT (with
 // either) tints by the highlight, VF_SHADING lights every composited sample
-// (core/Shading.h, through the mapping's Jacobian), VF_MIP makes a MIP,
+// (core/Shading.h, through the mapping's Jacobian; VF_GRADIENT_TEXTURE with
+// it reads the gradients from packGradients' texture), VF_MIP makes a MIP,
 // VF_VOLUME_HALF reads the R16F fallback volume, VF_LIMIT only
 // fetches the volume along the same rays (the benchmark's "limit" row),
 // VF_COUNT_SAMPLES writes the number of samples each ray took instead of
