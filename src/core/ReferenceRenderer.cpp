@@ -124,7 +124,9 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
         if (auto v = validateRenderPreset(*params.preset); !v) return v.error();
     }
     if (params.bodyMask && params.bodyMask->dimensions != volume.dimensions()) {
-        return Error{"The body mask was found for a volume of other dimensions."};
+        const glm::ivec3 m = params.bodyMask->dimensions, v = volume.dimensions();
+        return Error{format("A body mask of {} x {} x {} voxels cannot hide parts of a {} x {} x {} volume.", m.x,
+                            m.y, m.z, v.x, v.y, v.z)};
     }
     if (params.lighting) {
         if (auto v = validateLighting(*params.lighting); !v) return v.error();
@@ -148,10 +150,10 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
     const glm::dvec3 voxels(g.dimensions);
     const auto outsideBody = [&](glm::dvec3 t) {
         if (!params.bodyMask) return false;
-        const glm::dvec3 cells(params.bodyMask->cells);
-        const glm::ivec3 cell = glm::clamp(glm::ivec3(glm::floor(t * voxels / glm::dvec3(params.bodyMask->cellVoxels))),
-                                           glm::ivec3(0), glm::ivec3(cells) - 1);
-        return !params.bodyMask->insideVoxel(cell * params.bodyMask->cellVoxels);
+        const BodyMask& mask = *params.bodyMask;
+        const glm::ivec3 cell = glm::clamp(glm::ivec3(glm::floor(t * voxels / glm::dvec3(mask.cellVoxels))),
+                                           glm::ivec3(0), mask.cells - 1);
+        return !mask.insideVoxel(cell * mask.cellVoxels);
     };
     const double unit = opacityUnitMm(g);
     const double step = stepMm(g, quality.stepVoxels);

@@ -38,10 +38,15 @@
 //    a per-pixel offset turns them into fine noise. The offset is a function
 //    of the pixel alone, computed in integers, so the GPU and this renderer
 //    move the same ray by the same amount and still take equal samples.
-//  * Composite: front to back (eq. 2.3) over black; colour = the grey of the
-//    colour ramp, tinted by eq. 5.5 with the highlight amount.
+//  * Composite: front to back (eq. 2.3) over black; colour = the sample's
+//    classified colour (below), tinted by eq. 5.5 with the highlight amount.
 //    MIP: the largest grey * attenuation along the ray (attenuation lets a
 //    MIP see past the skull as well); highlight does not apply.
+//  * Classification: a sample's colour and opacity are classifyVolume's
+//    (core/RenderPreset.h: a preset's curves through the windows, a .lut
+//    colour map blended in); a MIP takes the grey of the colour window. A
+//    sample outside the body mask (core/BodyMask.h), in its cell, is
+//    transparent.
 //  * Shading (VolumeRenderParams::lighting, composite only): every piece's
 //    tinted colour is lit by core/Shading.h's shade, with the gradient by
 //    central differences of one voxel in the original volume at the piece's
