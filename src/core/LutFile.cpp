@@ -26,14 +26,8 @@ Result<std::vector<glm::vec4>> parseLut(std::string_view text, std::string_view 
     std::vector<glm::vec4> entries;
     long expected = -1;
     int lineNumber = 0;
-    std::size_t pos = 0;
-    while (pos < text.size()) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string_view::npos) end = text.size();
-        std::string_view line = text.substr(pos, end - pos);
-        pos = end + 1;
+    for (const std::string_view line : splitLines(text)) {
         ++lineNumber;
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
         const auto w = splitWords(line);
         if (w.empty()) continue;
         if (expected < 0) {

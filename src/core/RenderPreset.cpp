@@ -290,15 +290,9 @@ Result<RenderPreset> parseRenderPreset(std::string_view text, std::string_view s
     const Parser parser(sourceName);
     std::vector<Statement> statements;
     int lineNumber = 0;
-    std::size_t pos = 0;
-    while (pos < text.size()) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string_view::npos) end = text.size();
-        std::string_view line = text.substr(pos, end - pos);
-        pos = end + 1;
+    for (std::string_view line : splitLines(text)) {
         ++lineNumber;
         if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
         auto words = splitWords(line);
         if (words.empty()) continue;
         Statement s{lineNumber, words[0], {words.begin() + 1, words.end()}, {}};

@@ -10,4 +10,9 @@ namespace volfocus {
 // The fields of `line`, split on runs of spaces and tabs; none are empty.
 std::vector<std::string_view> splitWords(std::string_view line);
 
+// The lines of `text`, split on '\n', each without a trailing '\r' (files
+// written on Windows); a final '\n' ends the last line, it adds none. Line
+// i of the result is line i + 1 of the file.
+std::vector<std::string_view> splitLines(std::string_view text);
+
 } // namespace volfocus

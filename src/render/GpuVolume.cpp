@@ -49,6 +49,13 @@ void voxelTextureParameters() {
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
 }
 
+// One texel per block or cell, read by texelFetch: integer textures are
+// complete only with nearest filtering.
+void nearestParameters() {
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
 void lutParameters() {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -224,9 +231,7 @@ Result<void> GpuVolume::setClassification(const TransferFunction& tf, const Rend
     glBindTexture(GL_TEXTURE_3D, emptySpaceTexture_.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage3D(GL_TEXTURE_3D, 0, GL_R8UI, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, leapCodes_.data());
-    // Integer textures are complete only with nearest filtering.
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    nearestParameters();
     if (const char* e = takeGlError()) {
         leapCodes_.clear();  // not uploaded: the next call tries again
         return Error{format("Uploading the empty space map of {} x {} x {} sub-blocks raised {}.", b.x, b.y, b.z, e)};
@@ -241,8 +246,7 @@ Result<void> GpuVolume::uploadBlockMax() {
     glBindTexture(GL_TEXTURE_3D, blockMaxTexture_.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
     glTexImage3D(GL_TEXTURE_3D, 0, GL_R16I, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_SHORT, blocks.max.data());
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    nearestParameters();
     if (const char* e = takeGlError()) {
         return Error{format("Uploading the largest HU of {} x {} x {} blocks raised {}.", b.x, b.y, b.z, e)};
     }
@@ -269,7 +273,9 @@ Result<void> GpuVolume::setBodyMask(const BodyMask* mask) {
 Result<void> GpuVolume::prepareBodyMask(const BodyMask& mask, EmptySpaceRanges masked) {
     if (mask.dimensions != volume_->dimensions() || masked.blocks.blocks != ranges_.blocks.blocks ||
         masked.subBlocks.blocks != ranges_.subBlocks.blocks) {
-        return Error{"A body mask or its empty space ranges belong to a volume of other dimensions."};
+        const glm::ivec3 m = mask.dimensions, v = volume_->dimensions();
+        return Error{format("A body mask of {} x {} x {} voxels or its empty space ranges cannot hide parts of a "
+                            "{} x {} x {} volume.", m.x, m.y, m.z, v.x, v.y, v.z)};
     }
     return uploadBodyMask(mask, std::move(masked));
 }
@@ -280,8 +286,7 @@ Result<void> GpuVolume::uploadBodyMask(const BodyMask& mask, EmptySpaceRanges ma
     glBindTexture(GL_TEXTURE_3D, bodyTexture_.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, c.x, c.y, c.z, 0, GL_RED, GL_UNSIGNED_BYTE, mask.inside.data());
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    nearestParameters();
     if (const char* e = takeGlError()) {
         maskedFor_ = nullptr;
         return Error{format("Uploading the body mask of {} x {} x {} cells raised {}.", c.x, c.y, c.z, e)};
