@@ -39,7 +39,7 @@ constexpr const char* kUsage =
     "                       [--mip] [--step VOXELS] [--orthographic] [--turn DEGREES] [--zoom F]\n"
     "                       [--quality full|interactive] [--overlays] [--no-jitter]\n"
     "                       [--colour-map FILE.lut] [--shading on|off] [--preset NAME]\n"
-    "                       [--body-mask on|off]\n"
+    "                       [--body-mask on|off] [--count-samples]\n"
     "       volfocus-render --list-presets\n"
     "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
     "then compares the picture without them. --no-jitter starts every ray's samples on\n"
@@ -50,7 +50,8 @@ constexpr const char* kUsage =
     "--preset picks the 3D view's colours, opacities, lighting and mode (--list-presets);\n"
     "without it the case's modality and value range choose one, and a snapshot keeps its\n"
     "own grey window ramps. --body-mask (on for CT) hides the table and head holder in the\n"
-    "3D view; the camera frames the body (or the whole volume) to fill the picture.\n";
+    "3D view; the camera frames the body (or the whole volume) to fill the picture.\n"
+    "--count-samples prints how many samples the 3D view's rays took per pixel.\n";
 
 struct Options {
     std::string phantom;
@@ -77,6 +78,7 @@ struct Options {
     bool shading = true;
     std::string preset;
     std::optional<bool> bodyMask;
+    bool countSamples = false;
 };
 
 [[noreturn]] void fail(const std::string& message) {
@@ -142,6 +144,7 @@ Options parse(int argc, char** argv) {
         else if (a == "--orthographic") o.orthographic = true;
         else if (a == "--overlays") o.overlays = true;
         else if (a == "--no-jitter") o.jitter = false;
+        else if (a == "--count-samples") o.countSamples = true;
         else if (a == "--colour-map") o.colourMap = value();
         else if (a == "--preset") o.preset = value();
         else if (a == "--body-mask") {
@@ -322,6 +325,15 @@ int main(int argc, char** argv) {
             params.bodyMask = bodyMask ? &*bodyMask : nullptr;
             const int d = level.pixelDivisor;
             RenderTarget small = orFail(RenderTarget::create(std::max(1, pane.width / d), std::max(1, pane.height / d)));
+            if (o.countSamples) {
+                const RenderTarget& counted = d > 1 ? small : target;
+                orFail(volumeRenderer.render(gpu, params, counted, GpuRaycastOptions{.countSamples = true}));
+                const double pixels = static_cast<double>(counted.width()) * counted.height();
+                Image countImage = orFail(counted.read());
+                if (getenv("VF_COUNTS_PNG")) orFail(writePng(getenv("VF_COUNTS_PNG"), countImage));
+                std::cout << "3d: " << static_cast<double>(samplesPerImage(countImage)) / pixels
+                          << " samples per pixel\n";
+            }
             // The first frame compiles the program; it is not timed.
             orFail(volumeRenderer.render(gpu, params, d > 1 ? small : target));
             glFinish();
