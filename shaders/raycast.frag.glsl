@@ -93,6 +93,12 @@ uniform vec3 uVoxels;
 // diagonal, each original axis moves the ray's way (the mappings are
 // monotone) and the leap may use the room ahead only.
 uniform mat3 uLeapSpeed;
+// core/DisplayedBlockGrid.h: with a separable mapping (not the volume lens)
+// the sub-block boundaries' displayed places, (up, down) per boundary in
+// texel (k, axis); a leap then goes exactly as far as the empty cube is
+// displayed, instead of by the speed bound.
+uniform bool uLeapGrid;
+uniform highp sampler2D uLeapGridBounds;
 // core/BodyMask.h: per cell of uBodyCellVoxels voxels, 1 inside the body;
 // a sample outside it (the table, the head holder) shows nothing.
 uniform bool uBodyMask;
@@ -335,6 +341,31 @@ vec2 boxSpan(vec3 o, vec3 inverse, vec3 lo, vec3 hi) {
     return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
 }
 
+// How far along the ray (mm) from displayed point x its samples stay within
+// the empty cube [lo, hi] (voxels) of the original volume and the slack
+// past it (core/DisplayedBlockGrid.h): a block's range holds every voxel a
+// trilinear sample within half a voxel of the block reads, less 1/64 voxel
+// for 8-bit subtexel positions and float rounding. The mappings are
+// monotone, so each axis has room the ray's way only.
+float gridReach(vec3 lo, vec3 hi, vec3 x, vec3 d) {
+    vec3 ahead = step(0.0, d);
+    ivec3 k = clamp(ivec3(round(mix(lo, hi, ahead) / uSubBlockVoxels)), ivec3(0), uSubBlocks);
+    vec2 bx = texelFetch(uLeapGridBounds, ivec2(k.x, 0), 0).rg;
+    vec2 by = texelFetch(uLeapGridBounds, ivec2(k.y, 1), 0).rg;
+    vec2 bz = texelFetch(uLeapGridBounds, ivec2(k.z, 2), 0).rg;
+    vec3 room = mix(x - vec3(bx.y, by.y, bz.y), vec3(bx.x, by.x, bz.x) - x, ahead);
+    vec3 reach = room / max(abs(d), 1e-12);
+    return min(min(reach.x, reach.y), reach.z);
+}
+
+// The same from original point p (voxels) by originalSpeedBound: the volume
+// lens' masks move an original axis with all three displayed ones.
+float speedReach(vec3 lo, vec3 hi, vec3 p, vec3 d, vec3 inverseLeapSpeed) {
+    vec3 room = uLeapAhead ? mix(p - lo, hi - p, step(0.0, d)) : min(p - lo, hi - p);
+    vec3 reach = (room + kLeapSlackVoxels) * inverseLeapSpeed;
+    return min(min(reach.x, reach.y), reach.z);
+}
+
 #ifdef VF_SHADING
 vec3 gToViewer;       // the headlight's direction, LPS
 mat3 gTextureToLpsT;  // A^T: a texture-space gradient to HU per mm
@@ -569,14 +600,9 @@ void main() {
                         if (dist > 0.0) {
                             vec3 lo = (corner - (dist - 1.0)) * size;
                             vec3 hi = (corner + dist) * size;
-                            vec3 room = uLeapAhead ? mix(p - lo, hi - p, step(0.0, d)) : min(p - lo, hi - p);
-                            // A block's range holds every voxel a trilinear
-                            // sample within half a voxel of the block reads,
-                            // so the ray may go that far past the cube, less
-                            // 1/64 voxel for 8-bit subtexel positions and
-                            // float rounding.
-                            vec3 reach = (room + kLeapSlackVoxels) * inverseLeapSpeed;
-                            float safe = min(min(reach.x, reach.y), min(reach.z, sExit - s + uStepMm));
+                            float safe = uLeapGrid ? gridReach(lo, hi, o + d * s, d)
+                                                   : speedReach(lo, hi, p, d, inverseLeapSpeed);
+                            safe = min(safe, sExit - s + uStepMm);
                             int nLand = int(floor((s + safe - sGrid) * inverseStep + kLeapMidpoint)) * uGridUnits;
 #if !defined(VF_EFFECTS) && !defined(VF_EFFECTS_DIRECT)
                             // The last step leapt over must have its sample,

@@ -20,6 +20,7 @@ add_library(volfocus_core
   BodyMask.cpp
   Camera.cpp
   CtaPhantom.cpp
+  DisplayedBlockGrid.cpp
   EffectLut.cpp
   EmptySpaceMap.cpp
   FocusContext.cpp

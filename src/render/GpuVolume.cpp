@@ -49,11 +49,11 @@ void voxelTextureParameters() {
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
 }
 
-// One texel per block or cell, read by texelFetch: integer textures are
-// complete only with nearest filtering.
-void nearestParameters() {
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+// One texel per block, cell or boundary, read by texelFetch: integer and
+// 32-bit float textures are complete only with nearest filtering.
+void nearestParameters(GLenum target = GL_TEXTURE_3D) {
+    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
 }
 
 void lutParameters() {
@@ -178,6 +178,7 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Em
     g.blockMaxTexture_ = makeTexture();
     g.bodyTexture_ = makeTexture();
     g.gradientTexture_ = makeTexture();
+    g.leapGridTexture_ = makeTexture();
     if (options.precomputedGradients) {
         const std::vector<std::uint16_t> packed = packGradients(volume);
         glBindTexture(GL_TEXTURE_3D, g.gradientTexture_.id());
@@ -335,6 +336,7 @@ Result<void> GpuVolume::setEffects(const std::optional<FocusContext>& effects) {
         effectLut_ = std::move(*lut);
         // The mapping's channels only: a refreshed attenuation keeps it.
         originalSpeedBound_ = volfocus::originalSpeedBound(effectLut_);
+        if (auto v = uploadLeapGrid(effects->domain); !v) return v;
         lastEffects_ = effects;
         ++effectLutBuilds_;
         // RG16F filters everywhere in ES 3.0; 11 bits of slope are plenty
@@ -351,6 +353,21 @@ Result<void> GpuVolume::setEffects(const std::optional<FocusContext>& effects) {
                    effectLut_.bias[a]);
     }
     if (const char* e = takeGlError()) return Error{format("Uploading the effect LUTs raised {}.", e)};
+    return success();
+}
+
+Result<void> GpuVolume::uploadLeapGrid(const CropBox& domain) {
+    const glm::ivec3 subBlockVoxels = ranges_.subBlocks.blockVoxels;
+    const auto grid = displayedBlockGrid(effectLut_, domain, volume_->dimensions(), subBlockVoxels, kLeapSlackVoxels);
+    hasLeapGrid_ = grid.has_value();
+    if (!grid) return success();
+    const int width = std::max({grid->boundaries.x, grid->boundaries.y, grid->boundaries.z});
+    std::vector<glm::vec2> texels(static_cast<std::size_t>(width) * 3);
+    for (int a = 0; a < 3; ++a) std::copy(grid->bounds[a].begin(), grid->bounds[a].end(), texels.begin() + a * width);
+    glBindTexture(GL_TEXTURE_2D, leapGridTexture_.id());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, width, 3, 0, GL_RG, GL_FLOAT, texels.data());
+    nearestParameters(GL_TEXTURE_2D);
+    if (const char* e = takeGlError()) return Error{format("Uploading the displayed block grid raised {}.", e)};
     return success();
 }
 
@@ -385,6 +402,7 @@ void GpuVolume::bind(GLuint program, const std::optional<FocusContext>& effects)
     glUniform1i(at("uColourMap"), kColourMapUnit);
     glUniform1i(at("uEmptySpace"), kEmptySpaceUnit);
     glUniform1i(at("uBlockMax"), kBlockMaxUnit);
+    glUniform1i(at("uLeapGridBounds"), kLeapGridUnit);
     const glm::vec2 lut = huToLut();
     glUniform2f(at("uHuToLut"), lut.x, lut.y);
     glUniform1f(at("uColourLutSize"), static_cast<float>(kColourLutSize));
@@ -420,6 +438,8 @@ void GpuVolume::bind(GLuint program, const std::optional<FocusContext>& effects)
     glBindTexture(GL_TEXTURE_3D, emptySpaceTexture_.id());
     glActiveTexture(GL_TEXTURE0 + kBlockMaxUnit);
     glBindTexture(GL_TEXTURE_3D, blockMaxTexture_.id());
+    glActiveTexture(GL_TEXTURE0 + kLeapGridUnit);
+    glBindTexture(GL_TEXTURE_2D, leapGridTexture_.id());
     glActiveTexture(GL_TEXTURE0);
 }
 

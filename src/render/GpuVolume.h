@@ -4,6 +4,7 @@
 // 3D view's colour LUT (a preset's colours and opacities) and the three
 // effect LUTs of 6.8, each an N x 1 RGBA 2D texture read at texel centres.
 
+#include "core/DisplayedBlockGrid.h"
 #include "core/EffectLut.h"
 #include "core/EmptySpaceMap.h"
 #include "core/FocusContext.h"
@@ -48,6 +49,7 @@ inline constexpr int kEffectSlopeUnit = 8;  // x, y, z on 8, 9, 10: EffectLut::s
 inline constexpr int kVolumeLutUnit = 11;
 inline constexpr int kBodyMaskUnit = 12;
 inline constexpr int kGradientUnit = 13;
+inline constexpr int kLeapGridUnit = 14;
 // ES 3.0 guarantees 2048 texels of width; longer colour maps are resampled.
 inline constexpr int kMaxColourMapTexels = 2048;
 
@@ -114,6 +116,10 @@ public:
     const EffectLut& effectLut() const { return effectLut_; }
     // core/EffectLut.h's originalSpeedBound of effectLut(), kept with it.
     const glm::dmat3& originalSpeedBound() const { return originalSpeedBound_; }
+    // core/DisplayedBlockGrid.h of effectLut() over the empty space map's
+    // sub-blocks, as an RG32F texture (bounds per boundary, one row per
+    // axis) on kLeapGridUnit; false for the volume lens, which has none.
+    bool hasLeapGrid() const { return hasLeapGrid_; }
     // For the last transfer function, as the colour LUT filters it; bound
     // as an R8UI 3D texture of its subBlockLeapCodes to kEmptySpaceUnit.
     const EmptySpaceMap& emptySpace() const { return emptySpace_; }
@@ -133,6 +139,7 @@ public:
 private:
     GpuVolume() = default;
     Result<void> uploadBlockMax();
+    Result<void> uploadLeapGrid(const CropBox& domain);
     Result<void> uploadBodyMask(const BodyMask& mask, EmptySpaceRanges masked);
 
     std::optional<Volume> volume_;
@@ -157,6 +164,8 @@ private:
     EmptySpaceMap emptySpace_;
     Texture emptySpaceTexture_;
     Texture blockMaxTexture_;
+    Texture leapGridTexture_;
+    bool hasLeapGrid_ = false;
     std::vector<glm::vec4> lastColourMap_;
     int colourMapSize_ = 0;
     std::optional<TransferFunction> lastTransfer_;

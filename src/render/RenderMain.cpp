@@ -329,9 +329,7 @@ int main(int argc, char** argv) {
                 const RenderTarget& counted = d > 1 ? small : target;
                 orFail(volumeRenderer.render(gpu, params, counted, GpuRaycastOptions{.countSamples = true}));
                 const double pixels = static_cast<double>(counted.width()) * counted.height();
-                Image countImage = orFail(counted.read());
-                if (getenv("VF_COUNTS_PNG")) orFail(writePng(getenv("VF_COUNTS_PNG"), countImage));
-                std::cout << "3d: " << static_cast<double>(samplesPerImage(countImage)) / pixels
+                std::cout << "3d: " << static_cast<double>(samplesPerImage(orFail(counted.read()))) / pixels
                           << " samples per pixel\n";
             }
             // The first frame compiles the program; it is not timed.

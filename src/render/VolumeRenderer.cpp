@@ -277,6 +277,9 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     const bool diagonal = speed[0][1] == 0.0f && speed[0][2] == 0.0f && speed[1][0] == 0.0f &&
                           speed[1][2] == 0.0f && speed[2][0] == 0.0f && speed[2][1] == 0.0f;
     glUniform1i(at(p, "uLeapAhead"), diagonal ? 1 : 0);
+    // The grid is of the LUTs: the formulas evaluated directly differ by their rounding.
+    const bool grid = effects && !direct && options.displayedBlockGrid && gpu.hasLeapGrid();
+    glUniform1i(at(p, "uLeapGrid"), grid ? 1 : 0);
 
     glBindVertexArray(vertexArray_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

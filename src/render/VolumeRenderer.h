@@ -23,6 +23,10 @@ struct GpuRaycastOptions {
     bool emptySpaceSkipping = true;
     // Off (benchmark only): the clip to the occupied box without the leaps.
     bool blockLeaping = true;
+    // Leap through a separable mapping on its displayed block grid
+    // (core/DisplayedBlockGrid.h); off (benchmark, tests): by the speed
+    // bound, as the volume lens always does.
+    bool displayedBlockGrid = true;
     // Benchmark only: the same rays fetching the volume and nothing else.
     bool limitShader = false;
     // Evaluate the effects' formulas per sample instead of reading the LUTs

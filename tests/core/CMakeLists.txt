@@ -5,6 +5,7 @@ volfocus_add_test(CoreTest pure
     BodyMaskTest.cpp
     CameraTest.cpp
     CtaPhantomTest.cpp
+    DisplayedBlockGridTest.cpp
     EffectLutTest.cpp
     EmptySpaceMapTest.cpp
     FocusContextTest.cpp

@@ -374,6 +374,48 @@ TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelAndTakesFewerSamples) 
     }
 }
 
+// Through the bifocal and fisheye mappings a ray leaps on the displayed
+// block grid (core/DisplayedBlockGrid.h) as far as the empty cube really
+// is displayed; the speed bound leaps 1 / max|dG/dx'| of that everywhere
+// (0.4x in a 2.5x focus). Same picture, fewer samples.
+TEST(VolumeOptionsGLTest, LeapingOnTheDisplayedBlockGridTakesFewerSamplesThanTheSpeedBound) {
+    const CtaPhantom& p = phantom();
+    const std::pair<const char*, SceneEdit> scenes[] = {
+        {"bifocal", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Bifocal; }},
+        {"fisheye", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Fisheye; }},
+        {"bifocal, viewpoint attenuation, highlight",
+         [](SceneSetup& s) {
+             s.withEffects = true;
+             s.effects.mapping.kind = MappingKind::Bifocal;
+             s.effects.attenuation.mode = AttenuationMode::Viewpoint;
+             s.effects.highlight.enabled = true;
+         }},
+        {"MIP, bifocal",
+         [](SceneSetup& s) {
+             s.params.raycast.mode = CompositeMode::Mip;
+             s.withEffects = true;
+             s.effects.mapping.kind = MappingKind::Bifocal;
+         }},
+    };
+    for (const auto& [name, setup] : scenes) {
+        auto params = makeParams(p.volume, p.defaultFocus, setup);
+        ASSERT_TRUE(params.ok());
+        auto grid = renderGpu(p.volume, *params, {}, {.displayedBlockGrid = true});
+        auto speed = renderGpu(p.volume, *params, {}, {.displayedBlockGrid = false});
+        ASSERT_TRUE(grid.ok() && speed.ok());
+        auto e = compareImages(render::toRgbaImage(*grid), render::toRgbaImage(*speed));
+        ASSERT_TRUE(e.ok());
+        EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9) << name;
+        auto gridCount = renderGpu(p.volume, *params, {}, {.displayedBlockGrid = true, .countSamples = true});
+        auto speedCount = renderGpu(p.volume, *params, {}, {.displayedBlockGrid = false, .countSamples = true});
+        ASSERT_TRUE(gridCount.ok() && speedCount.ok());
+        const long long onGrid = samplesPerImage(*gridCount);
+        const long long bySpeed = samplesPerImage(*speedCount);
+        std::cout << name << ": " << onGrid << " samples on the grid, " << bySpeed << " by the speed bound\n";
+        EXPECT_LT(double(onGrid), 0.95 * double(bySpeed)) << name;
+    }
+}
+
 // The crop box is the effects' domain: a mapping magnifies within what is
 // kept, keeps all of it in view and never moves cropped-away tissue into
 // it. Removing that tissue from the volume (all but the voxel layer a sample
