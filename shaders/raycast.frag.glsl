@@ -447,13 +447,22 @@ void composite(vec3 rgb, float aSeg, inout vec3 colour, inout float alpha) {
     alpha += (1.0 - alpha) * aSeg;
 }
 
-void main() {
-    gColourLutMap = lutCoordinateMap(uColourLutSize);
-    gEffectLutMap = lutCoordinateMap(uEffectLutSize);
-    gEffectInverseSize = 1.0 / uEffectSize;
-#ifdef VF_SHADING
-    gTextureToLpsT = transpose(mat3(uLpsToTexture));
-#endif
+// The ray in texture space, t = gO + gD * s with s in millimetres along
+// it, and its sample grid: set once per fragment by rayInterval.
+vec3 gO;
+vec3 gD;
+vec3 gInverseD;
+float gSGrid;        // where the grid starts: full steps at gSGrid + k uStepMm
+float gUnitLength;   // uStepMm / uGridUnits: segment ends lie on these units
+float gSExit;
+float gJitter;
+
+// Interval: the ray of this pixel through the crop box, clipped to where
+// anything can show (empty space skipping's visible box), with its start and
+// end on the sample grid the whole ray would have, so that skipping cannot
+// move a sample. False when nothing is in view. `nStart`: the grid unit of
+// the first sample; `sStart`: its ray parameter.
+bool rayInterval(out int nStart, out float sStart) {
     vec2 ndc = gl_FragCoord.xy / uViewport * 2.0 - 1.0;
     vec3 origin;
     vec3 direction;
@@ -467,75 +476,163 @@ void main() {
 #ifdef VF_SHADING
     gToViewer = -normalize(direction);
 #endif
-    // In texture space t = o + d * s, s in millimetres along the ray.
-    vec3 o = (uLpsToTexture * vec4(origin, 1.0)).xyz;
-    vec3 d = mat3(uLpsToTexture) * direction;
-    vec3 inverse = 1.0 / vec3(nonZero(d.x), nonZero(d.y), nonZero(d.z));
-    vec3 s0 = (uCropMin - o) * inverse;
-    vec3 s1 = (uCropMax - o) * inverse;
-    vec3 sNear = min(s0, s1);
-    vec3 sFar = max(s0, s1);
-    float sEnter = max(max(sNear.x, sNear.y), max(sNear.z, 0.0));
-    float sExit = min(min(sFar.x, sFar.y), sFar.z);
-    // Empty space skipping: start and end on the sample grid the whole ray
-    // would have, so that skipping cannot move a sample.
-    vec3 v0 = (uVisibleMin - o) * inverse;
-    vec3 v1 = (uVisibleMax - o) * inverse;
-    vec3 vNear = min(v0, v1);
-    vec3 vFar = max(v0, v1);
-    float vEnter = max(max(vNear.x, vNear.y), max(vNear.z, sEnter));
-    float vExit = min(min(vFar.x, vFar.y), min(vFar.z, sExit));
-    if (!(sExit > sEnter) || !(vExit > vEnter)) {
-        fragColour = vec4(0.0);
-        return;
-    }
+    gO = (uLpsToTexture * vec4(origin, 1.0)).xyz;
+    gD = mat3(uLpsToTexture) * direction;
+    gInverseD = 1.0 / vec3(nonZero(gD.x), nonZero(gD.y), nonZero(gD.z));
+    vec2 crop = boxSpan(gO, gInverseD, uCropMin, uCropMax);
+    float sEnter = max(crop.x, 0.0);
+    vec2 visible = boxSpan(gO, gInverseD, uVisibleMin, uVisibleMax);
+    float vEnter = max(visible.x, sEnter);
+    float vExit = min(visible.y, crop.y);
+    nStart = 0;
+    sStart = 0.0;
+    if (!(crop.y > sEnter) || !(vExit > vEnter)) return false;
     // The sample grid starts a per-pixel fraction of a step before the
     // entry (the first segment is shorter), against wood-grain rings.
-    float jitter = uJitter ? rayStartJitter() : 0.0;
-    float sGrid = sEnter - jitter * uStepMm;
-    int nStart = int(floor((vEnter - sGrid) / uStepMm)) * uGridUnits;
-    float unitLength = uStepMm / float(uGridUnits);
-    float sStart = max(sGrid + float(nStart) * unitLength, sEnter);
-    sExit = min(sGrid + ceil((vExit - sGrid) / uStepMm) * uStepMm, sExit);
+    gJitter = uJitter ? rayStartJitter() : 0.0;
+    gSGrid = sEnter - gJitter * uStepMm;
+    nStart = int(floor((vEnter - gSGrid) / uStepMm)) * uGridUnits;
+    gUnitLength = uStepMm / float(uGridUnits);
+    sStart = max(gSGrid + float(nStart) * gUnitLength, sEnter);
+    gSExit = min(gSGrid + ceil((vExit - gSGrid) / uStepMm) * uStepMm, crop.y);
+    return true;
+}
 
 #ifdef VF_LIMIT
+// The benchmark's "limit": the same rays fetching only the volume.
+vec4 limitColour(float sStart) {
     float sum = 0.0;
     for (int i = 0; i < 65536; ++i) {
         float s = sStart + (float(i) + 0.5) * uStepMm;
-        if (s >= sExit) break;
-        sum += huAt(o + d * s);
+        if (s >= gSExit) break;
+        sum += huAt(gO + gD * s);
     }
-    fragColour = vec4(vec3(fract(sum * 1e-3)), 1.0);
+    return vec4(vec3(fract(sum * 1e-3)), 1.0);
+}
+#endif
+
+// Leap: at the start of a full step whose original point p (voxels) is in
+// an empty sub-block (MIP: a block that cannot outshine `brightest`), the
+// grid unit where the ray lands past the empty cube around it; n when it
+// cannot leap. Checked once per sub-block (MIP: block) the ray is in.
+ivec3 gCheckedBlock = ivec3(-1);
+vec3 gInverseLeapSpeed;
+vec3 gInverseBlockVoxels;
+vec3 gInverseSubBlockVoxels;
+
+int leapLanding(vec3 p, float s, int n, float brightest) {
+    ivec3 b = clamp(ivec3(p * gInverseBlockVoxels), ivec3(0), uBlocks - 1);
+#ifdef VF_MIP
+    ivec3 checking = b;
+#else
+    ivec3 checking = clamp(ivec3(p * gInverseSubBlockVoxels), ivec3(0), uSubBlocks - 1);
+#endif
+    if (checking == gCheckedBlock) return n;
+    gCheckedBlock = checking;
+    // The empty region: the cube of `size` blocks within dist - 1 of block
+    // `corner`.
+    vec3 corner = vec3(b);
+    vec3 size = uBlockVoxels;
+#ifdef VF_MIP
+    // Trilinear samples stay within the block's range; the margin covers
+    // the R16F fallback's rounding.
+    float top = float(texelFetch(uBlockMax, b, 0).r);
+    float dist = classify(top + 1.0 + abs(top) / 1024.0).r <= brightest ? 1.0 : 0.0;
+#else
+    float dist = float(texelFetch(uEmptySpace, checking, 0).r) - 1.0;
+    if (dist == 0.0) {
+        dist = 1.0;
+        corner = vec3(checking);
+        size = uSubBlockVoxels;
+    }
+#endif
+    if (!(dist > 0.0)) return n;
+    vec3 lo = (corner - (dist - 1.0)) * size;
+    vec3 hi = (corner + dist) * size;
+    float safe = uLeapGrid ? gridReach(lo, hi, gO + gD * s, gD) : speedReach(lo, hi, p, gD, gInverseLeapSpeed);
+    safe = min(safe, gSExit - s + uStepMm);
+    int nLand = int(floor((s + safe - gSGrid) * (1.0 / uStepMm) + kLeapMidpoint)) * uGridUnits;
+#if !defined(VF_EFFECTS) && !defined(VF_EFFECTS_DIRECT)
+    // The last step leapt over must have its sample, at its midpoint, within
+    // reach; only the first step of a ray can be shorter than uStepMm.
+    float sLand = gSGrid + float(nLand) * gUnitLength;
+    if (0.5 * (max(sLand - uStepMm, s) + min(sLand, gSExit)) > s + safe) nLand -= uGridUnits;
+#endif
+    return max(nLand, n);
+}
+
+// Segment: the grid units per segment of a full step whose original chord
+// is `chord` mm for `length` mm of ray. Where the mapping stretches the
+// original (squeezed context) the step is cut into 2^ceil(log2 stretch)
+// segments; coarseness = uGridUnits / units, kept in float (exact powers of
+// two): llvmpipe has no vector integer division.
+int segmentUnits(float chord, float length) {
+    int units = uGridUnits;
+#if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
+    if (uAdaptiveStep) {
+        float stretch = chord / max(length, 1e-6);
+        float coarseness = 1.0;
+        for (int k = 0; k < 8; ++k) {
+            if (units > 1 && stretch > 1.01 * coarseness) {
+                units >>= 1;
+                coarseness *= 2.0;
+            }
+        }
+    }
+#endif
+    return units;
+}
+
+// The colour and opacity of the original point x: classified, and nothing
+// outside the body where the body mask is on.
+vec4 classifiedSample(vec3 x) {
+    vec4 c = classify(huAt(x));
+    if (uBodyMask && (c.a > 0.0 || c.r > 0.0) && outsideBody(x)) c = vec4(0.0);
+    return c;
+}
+
+void main() {
+    gColourLutMap = lutCoordinateMap(uColourLutSize);
+    gEffectLutMap = lutCoordinateMap(uEffectLutSize);
+    gEffectInverseSize = 1.0 / uEffectSize;
+#ifdef VF_SHADING
+    gTextureToLpsT = transpose(mat3(uLpsToTexture));
+#endif
+    int nStart;
+    float sStart;
+    if (!rayInterval(nStart, sStart)) {
+        fragColour = vec4(0.0);
+        return;
+    }
+#ifdef VF_LIMIT
+    fragColour = limitColour(sStart);
 #else
     vec3 colour = vec3(0.0);
     float alpha = 0.0;
     float brightest = 0.0;
-    // Segment ends on integer multiples of unitLength from sGrid, as in
+    // Segment ends on integer multiples of gUnitLength from gSGrid, as in
     // the reference renderer, so equal steps give equal samples. The entry
     // lies in grid unit floor(jitter * units) (exact: a 24-bit fraction).
     int units = uGridUnits;
-    int n = nStart > 0 ? nStart : int(floor(jitter * float(units)));
+    int n = nStart > 0 ? nStart : int(floor(gJitter * float(units)));
     float s = sStart;
 #ifdef VF_EFFECTS
-    gMappingSpan = boxSpan(o, inverse, uMappingMin, uMappingMax);
-    gHighlightSpan = boxSpan(o, inverse, uHighlightMin, uHighlightMax);
-    gUnattenuatedSpan = boxSpan(o, inverse, uUnattenuatedMin, uUnattenuatedMax);
+    gMappingSpan = boxSpan(gO, gInverseD, uMappingMin, uMappingMax);
+    gHighlightSpan = boxSpan(gO, gInverseD, uHighlightMin, uHighlightMax);
+    gUnattenuatedSpan = boxSpan(gO, gInverseD, uUnattenuatedMin, uUnattenuatedMax);
 #endif
-    Effect e0 = effectAt(o + d * s, s);
+    Effect e0 = effectAt(gO + gD * s, s);
     Effect e1 = e0;
     // The current full step ends at grid unit nFull; n >= nFull starts one.
     int nFull = n;
     float sFull = s;
-    ivec3 checkedBlock = ivec3(-1);
-    vec3 inverseLeapSpeed = 1.0 / max((uLeapSpeed * abs(d)) * uVoxels, 1e-9);
-    vec3 inverseBlockVoxels = 1.0 / uBlockVoxels;
-    vec3 inverseSubBlockVoxels = 1.0 / uSubBlockVoxels;
-    float inverseStep = 1.0 / uStepMm;
+    gInverseLeapSpeed = 1.0 / max((uLeapSpeed * abs(gD)) * uVoxels, 1e-9);
+    gInverseBlockVoxels = 1.0 / uBlockVoxels;
+    gInverseSubBlockVoxels = 1.0 / uSubBlockVoxels;
     float inverseOpacityUnit = 1.0 / uOpacityUnitMm;
     float inversePieces = 1.0 / float(uRefinePieces);
     int n1 = n;
     float sEnd = s;
-    float hd = 0.0;
     float len = 0.0;
     // A segment that turns out opaque enough is resampled in uRefinePieces
     // pieces along its original chord, so that surfaces are found to a
@@ -565,73 +662,27 @@ void main() {
         if (!refining) {
             float sq = s;
             int role = 0;
-            if (s >= sExit) break;
+            if (s >= gSExit) break;
             if (n >= nFull) {
                 role = 1;
-                if (uLeap) {
-                    // Once per sub-block (MIP: block) the ray is in, at a
-                    // full step's start.
-                    vec3 p = e0.original * uVoxels;
-                    ivec3 b = clamp(ivec3(p * inverseBlockVoxels), ivec3(0), uBlocks - 1);
-#ifdef VF_MIP
-                    ivec3 checking = b;
-#else
-                    ivec3 checking = clamp(ivec3(p * inverseSubBlockVoxels), ivec3(0), uSubBlocks - 1);
-#endif
-                    if (checking != checkedBlock) {
-                        checkedBlock = checking;
-                        // The empty region: the cube of `size` blocks
-                        // within dist - 1 of block `corner`.
-                        vec3 corner = vec3(b);
-                        vec3 size = uBlockVoxels;
-#ifdef VF_MIP
-                        // Trilinear samples stay within the block's range;
-                        // the margin covers the R16F fallback's rounding.
-                        float top = float(texelFetch(uBlockMax, b, 0).r);
-                        float dist = classify(top + 1.0 + abs(top) / 1024.0).r <= brightest ? 1.0 : 0.0;
-#else
-                        float dist = float(texelFetch(uEmptySpace, checking, 0).r) - 1.0;
-                        if (dist == 0.0) {
-                            dist = 1.0;
-                            corner = vec3(checking);
-                            size = uSubBlockVoxels;
-                        }
-#endif
-                        if (dist > 0.0) {
-                            vec3 lo = (corner - (dist - 1.0)) * size;
-                            vec3 hi = (corner + dist) * size;
-                            float safe = uLeapGrid ? gridReach(lo, hi, o + d * s, d)
-                                                   : speedReach(lo, hi, p, d, inverseLeapSpeed);
-                            safe = min(safe, sExit - s + uStepMm);
-                            int nLand = int(floor((s + safe - sGrid) * inverseStep + kLeapMidpoint)) * uGridUnits;
-#if !defined(VF_EFFECTS) && !defined(VF_EFFECTS_DIRECT)
-                            // The last step leapt over must have its sample,
-                            // at its midpoint, within reach; only the first
-                            // step of a ray can be shorter than uStepMm.
-                            float sLand = sGrid + float(nLand) * unitLength;
-                            if (0.5 * (max(sLand - uStepMm, s) + min(sLand, sExit)) > s + safe) nLand -= uGridUnits;
-#endif
-                            if (nLand > n) {
-                                role = 2;
-                                n = nLand;
-                                s = min(sGrid + float(n) * unitLength, sExit);
-                                sq = s;
-                            }
-                        }
-                    }
-                }
-                if (role == 1) {
+                int nLand = uLeap ? leapLanding(e0.original * uVoxels, s, n, brightest) : n;
+                if (nLand > n) {
+                    role = 2;
+                    n = nLand;
+                    s = min(gSGrid + float(n) * gUnitLength, gSExit);
+                    sq = s;
+                } else {
                     nFull = (n & ~(uGridUnits - 1)) + uGridUnits;
-                    sFull = min(sGrid + float(nFull) * unitLength, sExit);
+                    sFull = min(gSGrid + float(nFull) * gUnitLength, gSExit);
                     sq = sFull;
                 }
             } else {
                 // (n / units + 1) * units with units a power of two and n >= 0.
                 n1 = min((n & ~(units - 1)) + units, nFull);
-                sEnd = min(sGrid + float(n1) * unitLength, sExit);
+                sEnd = min(gSGrid + float(n1) * gUnitLength, gSExit);
                 sq = sEnd;
             }
-            Effect eq = effectAt(o + d * sq, sq);
+            Effect eq = effectAt(gO + gD * sq, sq);
             if (role == 2) {
                 e0 = eq;
                 continue;
@@ -643,21 +694,7 @@ void main() {
 #endif
             if (role == 1) {
 #if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
-                if (uAdaptiveStep) {
-                    // A full step whose original chord is stretched (squeezed
-                    // context) is cut into 2^ceil(log2 stretch) segments;
-                    // coarseness = uGridUnits / units, kept in float (exact
-                    // powers of two): llvmpipe has no vector integer division.
-                    float stretch = chord / max(sFull - s, 1e-6);
-                    units = uGridUnits;
-                    float coarseness = 1.0;
-                    for (int k = 0; k < 8; ++k) {
-                        if (units > 1 && stretch > 1.01 * coarseness) {
-                            units >>= 1;
-                            coarseness *= 2.0;
-                        }
-                    }
-                }
+                units = segmentUnits(chord, sFull - s);
 #endif
                 n1 = min((n & ~(units - 1)) + units, nFull);
                 // Cut into segments: the next iteration reads the first end.
@@ -665,19 +702,17 @@ void main() {
                 sEnd = sFull;
             }
             e1 = eq;
-            hd = sEnd - s;
 #if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
             len = chord;
 #else
             // Without a mapping the original chord is the ray's own.
-            len = hd;
+            len = sEnd - s;
 #endif
         }
         float t = refining ? (float(piece) + 0.5) * inversePieces : 0.5;
         vec3 x = refining ? mix(e0.original, e1.original, t) : 0.5 * (e0.original + e1.original);
         float att = refining ? mix(e0.attenuation, e1.attenuation, t) : 0.5 * (e0.attenuation + e1.attenuation);
-        vec4 c = classify(huAt(x));
-        if (uBodyMask && (c.a > 0.0 || c.r > 0.0) && outsideBody(x)) c = vec4(0.0);
+        vec4 c = classifiedSample(x);
 #ifdef VF_COUNT_SAMPLES
         ++samples;
 #endif
@@ -691,7 +726,7 @@ void main() {
         float aSeg = 1.0 - exp2(exponent * transmittance);
         float h = refining ? mix(e0.highlight, e1.highlight, t) : 0.5 * (e0.highlight + e1.highlight);
         float sAt = mix(s, sEnd, t);
-        vec3 rgb = aSeg > 0.0 ? sampleColour(c.rgb, h, x, o + d * sAt, sAt) : vec3(0.0);
+        vec3 rgb = aSeg > 0.0 ? sampleColour(c.rgb, h, x, gO + gD * sAt, sAt) : vec3(0.0);
         if (!refining && uRefinePieces > 1 && aSeg > uRefineOpacity) {
             midColour = rgb;
             midOpacity = 1.0 - exp2(exponent * inversePieces * transmittance);
