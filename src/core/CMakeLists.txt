@@ -25,6 +25,7 @@ add_library(volfocus_core
   EmptySpaceMap.cpp
   FocusContext.cpp
   FocusRegion.cpp
+  Image.cpp
   Half.cpp
   Highlighting.cpp
   LutFile.cpp

@@ -57,6 +57,7 @@
 #include "core/CompositeMode.h"
 #include "core/CropBox.h"
 #include "core/FocusContext.h"
+#include "core/Image.h"
 #include "core/RenderPreset.h"
 #include "core/Result.h"
 #include "core/Shading.h"
@@ -139,21 +140,6 @@ struct SliceRenderParams {
     std::vector<glm::vec4> colourMap;
 };
 
-// Linear RGBA in [0, 1], row 0 at the top.
-struct RgbaImage {
-    int width = 0;
-    int height = 0;
-    std::vector<glm::dvec4> pixels;
-
-    glm::dvec4& at(int x, int y) {
-        return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                      static_cast<std::size_t>(x)];
-    }
-    const glm::dvec4& at(int x, int y) const {
-        return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                      static_cast<std::size_t>(x)];
-    }
-};
 
 struct ReferenceQuality {
     double stepVoxels = 0.125;
@@ -180,21 +166,5 @@ double sampleTrilinear(const Volume& volume, glm::dvec3 texture);
 // differences of sampleTrilinear one voxel either side along each axis.
 glm::dvec3 centralGradient(const Volume& volume, glm::dvec3 texture);
 
-// The error of a displayed image against the reference, over R, G and B of
-// the reference rounded to 8 bits as a display would show it.
-struct ImageError {
-    double rmse = 0.0;    // in units of full scale (1.0)
-    double maxAbs = 0.0;  // largest channel difference
-    double psnr = 0.0;    // dB, 20 log10(1 / rmse); infinite for identical images
-    glm::ivec2 worstPixel{0};
-    double meanDiff = 0.0;  // signed mean difference over R, G, B: a uniform offset
-    // RMS of the difference less meanDiff after a 5 x 5 box filter: the
-    // error of the image's structures (rings, bands, shifted edges) that a
-    // viewer sees at a distance, where pixel noise such as the ray start
-    // jitter's averages out and a uniform offset is no structure.
-    double structureRmse = 0.0;
-};
-
-Result<ImageError> compareImages(const RgbaImage& actual, const RgbaImage& reference);
 
 } // namespace volfocus

@@ -35,17 +35,6 @@ struct PngImageGuard {
 
 } // namespace
 
-Image Image::blank(int width, int height, int channels) {
-    Image image;
-    image.width = width;
-    image.height = height;
-    image.channels = channels;
-    image.pixels.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
-                            static_cast<std::size_t>(channels),
-                        0);
-    return image;
-}
-
 Result<void> validateImage(const Image& image) {
     if (image.channels < 1 || image.channels > 4) {
         return Error{format("An image has {} channels; it must have 1 to 4.", image.channels)};

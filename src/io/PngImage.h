@@ -1,8 +1,9 @@
 #pragma once
-// 8-bit PNG images: what the tests write when they look at a rendering, what
-// the kiosk writes as a case thumbnail or snapshot, and what a numbered image
-// set (7.2.1) is read from. Rows run top to bottom, channels interleaved.
+// 8-bit PNG files (core/Image.h): what the tests write when they look at a
+// rendering, what the kiosk writes as a case thumbnail or snapshot, and what a
+// numbered image set (7.2.1) is read from.
 
+#include "core/Image.h"
 #include "core/Result.h"
 
 #include <cstddef>
@@ -14,21 +15,6 @@
 
 namespace volfocus {
 
-struct Image {
-    int width = 0;
-    int height = 0;
-    int channels = 0;  // 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA
-    std::vector<std::uint8_t> pixels;  // width * height * channels
-
-    static Image blank(int width, int height, int channels);
-    std::uint8_t* row(int y) { return pixels.data() + static_cast<std::size_t>(y) * rowBytes(); }
-    const std::uint8_t* row(int y) const {
-        return pixels.data() + static_cast<std::size_t>(y) * rowBytes();
-    }
-    std::size_t rowBytes() const {
-        return static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
-    }
-};
 
 // Refuses images whose declared size exceeds this before decoding them.
 inline constexpr std::size_t kMaxPngPixels = std::size_t{1} << 28;

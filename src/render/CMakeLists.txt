@@ -1,5 +1,5 @@
-# src/render: OpenGL ES 3.0 through EGL. May use src/core (and src/io for
-# PNG read-back); never SDL or input.
+# src/render: OpenGL ES 3.0 through EGL. May use src/core only; never io, SDL
+# or input. Its CLI (cli/) reads cases and writes PNGs through src/io.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(VOLFOCUS_EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(VOLFOCUS_GLES REQUIRED IMPORTED_TARGET glesv2)
@@ -32,8 +32,8 @@ add_library(volfocus_render
 add_library(volfocus::render ALIAS volfocus_render)
 target_include_directories(volfocus_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(volfocus_render
-  PUBLIC volfocus::core volfocus::io PkgConfig::VOLFOCUS_EGL PkgConfig::VOLFOCUS_GLES
+  PUBLIC volfocus::core PkgConfig::VOLFOCUS_EGL PkgConfig::VOLFOCUS_GLES
   PRIVATE volfocus_warnings)
 
-add_executable(volfocus-render RenderMain.cpp)
-target_link_libraries(volfocus-render PRIVATE volfocus::render volfocus_warnings)
+add_executable(volfocus-render cli/RenderMain.cpp)
+target_link_libraries(volfocus-render PRIVATE volfocus::render volfocus::io volfocus_warnings)

@@ -72,36 +72,5 @@ Result<Image> RenderTarget::read() const {
     return image;
 }
 
-RgbaImage toRgbaImage(const Image& image) {
-    RgbaImage out{image.width, image.height,
-                  std::vector<glm::dvec4>(static_cast<std::size_t>(image.width) *
-                                          static_cast<std::size_t>(image.height))};
-    for (int y = 0; y < image.height; ++y) {
-        const std::uint8_t* row = image.row(y);
-        for (int x = 0; x < image.width; ++x) {
-            glm::dvec4 p(0.0, 0.0, 0.0, 1.0);
-            for (int c = 0; c < image.channels && c < 4; ++c) {
-                p[c] = row[static_cast<std::size_t>(x * image.channels + c)] / 255.0;
-            }
-            if (image.channels < 3) p = glm::dvec4(p.r, p.r, p.r, image.channels == 2 ? p.g : 1.0);
-            out.at(x, y) = p;
-        }
-    }
-    return out;
-}
-
-Image toImage(const RgbaImage& image) {
-    Image out = Image::blank(image.width, image.height, 4);
-    for (int y = 0; y < image.height; ++y) {
-        std::uint8_t* row = out.row(y);
-        for (int x = 0; x < image.width; ++x) {
-            for (int c = 0; c < 4; ++c) {
-                const double v = std::clamp(image.at(x, y)[c], 0.0, 1.0);
-                row[static_cast<std::size_t>(x * 4 + c)] = static_cast<std::uint8_t>(std::lround(v * 255.0));
-            }
-        }
-    }
-    return out;
-}
 
 } // namespace volfocus::render

@@ -2,11 +2,9 @@
 // An offscreen RGBA8 framebuffer (there is no window surface in a
 // surfaceless context) and its read-back, top row first.
 
-#include "core/ReferenceRenderer.h"
+#include "core/Image.h"
 #include "core/Result.h"
-#include "io/PngImage.h"
 #include "render/GlObjects.h"
-
 
 namespace volfocus::render {
 
@@ -33,10 +31,5 @@ private:
     int width_ = 0;
     int height_ = 0;
 };
-
-// 8-bit display image <-> linear [0,1] image, for comparisons with the
-// reference renderer and for writing the reference as a PNG.
-RgbaImage toRgbaImage(const Image& image);
-Image toImage(const RgbaImage& image);
 
 } // namespace volfocus::render

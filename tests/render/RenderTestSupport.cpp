@@ -39,7 +39,7 @@ void writeImage(const std::string& name, const Image& image) {
 
 ::testing::AssertionResult matchesReference(const std::string& name, const Image& actual,
                                             const RgbaImage& reference, const Tolerance& tolerance) {
-    const RgbaImage actualLinear = render::toRgbaImage(actual);
+    const RgbaImage actualLinear = toRgbaImage(actual);
     auto error = compareImages(actualLinear, reference);
     if (!error) return ::testing::AssertionFailure() << error.error().message;
     const bool ok = error->rmse <= tolerance.maxRmse && error->maxAbs <= tolerance.maxAbs;
@@ -47,7 +47,7 @@ void writeImage(const std::string& name, const Image& image) {
               << ", " << error->worstPixel.y << "), PSNR " << error->psnr << " dB\n";
     if (ok) return ::testing::AssertionSuccess();
     writeImage(name + "-actual", actual);
-    writeImage(name + "-expected", render::toImage(reference));
+    writeImage(name + "-expected", toImage(reference));
     Image diff = Image::blank(actual.width, actual.height, 4);
     for (int y = 0; y < actual.height; ++y) {
         for (int x = 0; x < actual.width; ++x) {

@@ -193,7 +193,7 @@ void expectLitLikeTheReference(const VolumeCase& c, bool precomputed) {
     ASSERT_TRUE(reference.ok()) << reference.error().message;
     const std::string name = std::string(precomputed ? "shaded-precomputed-" : "shaded-") + c.name;
     writeImage(name, *gpu);
-    auto e = compareImages(render::toRgbaImage(*gpu), *reference);
+    auto e = compareImages(toRgbaImage(*gpu), *reference);
     ASSERT_TRUE(e.ok());
     std::cout << name << ": " << e->psnr << " dB, max " << e->maxAbs << "\n";
     EXPECT_GE(e->psnr, 40.0);
@@ -229,7 +229,7 @@ TEST(VolumeOptionsGLTest, FullQualityStepConvergesOnTheFineReference) {
         params->raycast.stepVoxels = step;
         auto gpu = renderGpu(p.volume, *params);
         ASSERT_TRUE(gpu.ok()) << gpu.error().message;
-        auto e = compareImages(render::toRgbaImage(*gpu), *reference);
+        auto e = compareImages(toRgbaImage(*gpu), *reference);
         ASSERT_TRUE(e.ok());
         std::cout << "step " << step << " voxel: RMSE " << e->rmse << ", PSNR " << e->psnr << " dB\n";
         if (step < 1.0) {
@@ -294,7 +294,7 @@ TEST(VolumeOptionsGLTest, RayStartJitterTurnsTheWoodGrainRingsIntoNoise) {
             ASSERT_TRUE(gpu.ok()) << gpu.error().message;
             const std::string name = format("jitter-{}-step-{}", jitter ? "on" : "off", step);
             writeImage(name, opaque(*gpu));
-            auto error = compareImages(render::toRgbaImage(*gpu), *reference);
+            auto error = compareImages(toRgbaImage(*gpu), *reference);
             ASSERT_TRUE(error.ok());
             e[jitter ? 1 : 0] = *error;
             std::cout << name << ": RMSE " << error->rmse << ", structure RMSE " << error->structureRmse
@@ -317,7 +317,7 @@ TEST(VolumeOptionsGLTest, RefiningOpaqueSegmentsBringsACoarseStepCloserToTheFine
         params->raycast.refinePieces = pieces;
         auto gpu = renderGpu(p.volume, *params);
         ASSERT_TRUE(gpu.ok()) << gpu.error().message;
-        auto e = compareImages(render::toRgbaImage(*gpu), *reference);
+        auto e = compareImages(toRgbaImage(*gpu), *reference);
         ASSERT_TRUE(e.ok());
         std::cout << "step 0.5, " << pieces << " pieces: RMSE " << e->rmse << ", PSNR " << e->psnr << " dB\n";
         rmse[pieces == 1 ? 0 : 1] = e->rmse;
@@ -359,7 +359,7 @@ TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelAndTakesFewerSamples) 
         auto skipped = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = true});
         auto full = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = false});
         ASSERT_TRUE(skipped.ok() && full.ok());
-        auto e = compareImages(render::toRgbaImage(*skipped), render::toRgbaImage(*full));
+        auto e = compareImages(toRgbaImage(*skipped), toRgbaImage(*full));
         ASSERT_TRUE(e.ok());
         EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9) << name;
         auto skippedCount = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = true, .countSamples = true});
@@ -403,7 +403,7 @@ TEST(VolumeOptionsGLTest, LeapingOnTheDisplayedBlockGridTakesFewerSamplesThanThe
         auto grid = renderGpu(p.volume, *params, {}, {.displayedBlockGrid = true});
         auto speed = renderGpu(p.volume, *params, {}, {.displayedBlockGrid = false});
         ASSERT_TRUE(grid.ok() && speed.ok());
-        auto e = compareImages(render::toRgbaImage(*grid), render::toRgbaImage(*speed));
+        auto e = compareImages(toRgbaImage(*grid), toRgbaImage(*speed));
         ASSERT_TRUE(e.ok());
         EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9) << name;
         auto gridCount = renderGpu(p.volume, *params, {}, {.displayedBlockGrid = true, .countSamples = true});
@@ -464,12 +464,12 @@ TEST(VolumeOptionsGLTest, MappingsKeepTheCropBoxWholeAndWhatIsCroppedAway) {
         auto whole = renderGpu(p.volume, *params);
         auto without = renderGpu(*croppedVolume, *params);
         ASSERT_TRUE(whole.ok() && without.ok());
-        auto e = compareImages(render::toRgbaImage(*whole), render::toRgbaImage(*without));
+        auto e = compareImages(toRgbaImage(*whole), toRgbaImage(*without));
         ASSERT_TRUE(e.ok());
         EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9) << toString(kind) << ": cropped-away tissue shows";
         auto wall = renderGpu(*walledVolume, *params);
         ASSERT_TRUE(wall.ok());
-        auto shown = compareImages(render::toRgbaImage(*wall), render::toRgbaImage(*without));
+        auto shown = compareImages(toRgbaImage(*wall), toRgbaImage(*without));
         ASSERT_TRUE(shown.ok());
         EXPECT_GT(shown->maxAbs, 0.3) << toString(kind) << ": the wall inside the crop box's face is gone";
         writeImage(std::string("crop-") + toString(kind), *whole);
@@ -524,7 +524,7 @@ TEST(VolumeOptionsGLTest, SkippingTheIdentityOfTheEffectLutsChangesNoPixel) {
         auto skipped = renderGpu(p.volume, *params, {}, {.effectSupportSkipping = true});
         auto fetched = renderGpu(p.volume, *params, {}, {.effectSupportSkipping = false});
         ASSERT_TRUE(skipped.ok() && fetched.ok());
-        auto e = compareImages(render::toRgbaImage(*skipped), render::toRgbaImage(*fetched));
+        auto e = compareImages(toRgbaImage(*skipped), toRgbaImage(*fetched));
         ASSERT_TRUE(e.ok());
         EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9) << c.name << " at pixel (" << e->worstPixel.x << ", "
                                                  << e->worstPixel.y << ")";
@@ -592,7 +592,7 @@ TEST(VolumeOptionsGLTest, HalfFloatFallbackMatchesTheNorm16Volume) {
     auto norm16 = renderGpu(p.volume, *params, {.encoding = VolumeEncoding::Snorm16});
     auto half = renderGpu(p.volume, *params, {.encoding = VolumeEncoding::Half16});
     ASSERT_TRUE(norm16.ok() && half.ok()) << (norm16.ok() ? half.error().message : norm16.error().message);
-    auto e = compareImages(render::toRgbaImage(*half), render::toRgbaImage(*norm16));
+    auto e = compareImages(toRgbaImage(*half), toRgbaImage(*norm16));
     ASSERT_TRUE(e.ok());
     // Half floats hold the phantom's HU within 1 HU (bone up to 1750 HU).
     EXPECT_LE(e->maxAbs, 2.0 / 255.0 + 1e-9);
@@ -661,7 +661,7 @@ TEST(VolumeOptionsGLTest, MagnificationKeepsTheOpacityOfTissue) {
     const std::uint8_t* centre = a->row(kHeight / 2) + (kWidth / 2) * 4;
     EXPECT_GT(centre[3], 20) << "the block must be visible";
     EXPECT_LT(centre[3], 240) << "and not opaque";
-    auto e = compareImages(render::toRgbaImage(*b), render::toRgbaImage(*a));
+    auto e = compareImages(toRgbaImage(*b), toRgbaImage(*a));
     ASSERT_TRUE(e.ok());
     EXPECT_LE(e->maxAbs, 2.0 / 255.0 + 1e-9) << "magnification changed the opacity at pixel (" << e->worstPixel.x
                                              << ", " << e->worstPixel.y << ")";
