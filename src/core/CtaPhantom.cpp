@@ -151,14 +151,15 @@ double intracranial(glm::dvec3 p, glm::dvec3 spacing) {
     return value;
 }
 
-// Air, scalp, outer table, diploe, inner table and the contents, each layer
-// a step in the distance below the skin.
-double head(glm::dvec3 p, glm::dvec3 spacing) {
+// Scalp, outer table, diploe, inner table and the contents, each layer a
+// step in the distance below the skin, over what lies outside the head (air,
+// or the neck and the head holder on the couch).
+double head(glm::dvec3 p, glm::dvec3 spacing, double outside) {
     using H = CtaPhantomHu;
     const Distance skin = ellipsoidDistance(p, kHeadCentre, kHeadRadii);
     const double w = widthAlong(skin.n, spacing);
     double depth = 0.0;
-    double value = H::air;
+    double value = outside;
     const auto layer = [&](double thickness, double hu) {
         value += (hu - value) * coverage(skin.d + depth, w);
         depth += thickness;
@@ -171,6 +172,85 @@ double head(glm::dvec3 p, glm::dvec3 spacing) {
     if (inside > 0.0) {
         value += (intracranial(p, spacing) - value) * inside;
     }
+    return value;
+}
+
+// onCouch: what a supine patient's head CT holds besides the head. The
+// patient lies on the back, so the couch and the holder are posterior (+y).
+
+// The neck: an upright elliptic cylinder from the volume's inferior edge up
+// to the skull base. Below the skull base the cranium's ellipsoid narrows,
+// so the neck wraps it in soft tissue (up to 13 mm deep behind it at the
+// edge, the nape lying in the holder), and the edge cuts through tissue
+// wider than the cranium, as a scan's last slices do.
+constexpr double kNeckCentreY = 10.0;
+constexpr glm::dvec2 kNeckRadii{64.0, 84.0};
+constexpr double kNeckTopZ = -20.0;
+constexpr double kNeckFatMm = 6.0;
+
+Distance neckDistance(glm::dvec3 p) {
+    // The ellipse of the cross-section (an ellipsoid at z = 0 in its own
+    // frame), capped flat at the top.
+    const Distance side = ellipsoidDistance({p.x, p.y, 0.0}, {0.0, kNeckCentreY, 0.0},
+                                            {kNeckRadii.x, kNeckRadii.y, 1.0});
+    const double cap = p.z - kNeckTopZ;
+    return cap > side.d ? Distance{cap, {0.0, 0.0, 1.0}} : side;
+}
+
+// The holder cup: a foam pad between the back of the head (and the nape)
+// and a thin plastic shell, open anterior of kHolderRimY (the head is laid
+// into it from the front). The pad is thicker than the body mask's margin
+// (5 mm, and up to a 2 mm cell), so the shell lies outside the mask.
+constexpr double kHolderPadMm = 9.0;
+constexpr double kHolderShellMm = 2.5;
+constexpr double kHolderRimY = 20.0;
+
+// The couch: curved across the patient (radius kCouchRadiusMm, rising to the
+// sides), its top kCouchTopY behind the circle of Willis at the midline,
+// 2 mm carbon-fibre skins around a foam core. The holder's shell ends at
+// most 108.5 mm behind, so the couch clears it; the volume's posterior edge
+// (115 mm) cuts through the core, as a 230 mm field of view does.
+constexpr double kCouchTopY = 110.0;
+constexpr double kCouchRadiusMm = 350.0;
+constexpr double kCouchSkinMm = 2.0;
+constexpr double kCouchThicknessMm = 40.0;
+
+// The couch and the holder, what lies outside the patient.
+double surroundings(glm::dvec3 p, glm::dvec3 spacing) {
+    using H = CtaPhantomHu;
+    double value = H::air;
+    // Depth below the couch's top, measured along its normal (first order).
+    const double slope = p.x / kCouchRadiusMm;
+    const double norm = std::sqrt(1.0 + slope * slope);
+    const double depth = (p.y - (kCouchTopY - 0.5 * p.x * slope)) / norm;
+    const double couchWidth = widthAlong(glm::dvec3(slope, 1.0, 0.0) / norm, spacing);
+    const auto couchLayer = [&](double from, double hu) {
+        value += (hu - value) * coverage(from - depth, couchWidth);
+    };
+    couchLayer(0.0, H::couchSkin);
+    couchLayer(kCouchSkinMm, H::couchCore);
+    couchLayer(kCouchThicknessMm - kCouchSkinMm, H::couchSkin);
+    couchLayer(kCouchThicknessMm, H::air);
+
+    // The cup follows the body, head or neck, whichever is nearer.
+    const Distance head = ellipsoidDistance(p, kHeadCentre, kHeadRadii);
+    const Distance neck = neckDistance(p);
+    const Distance body = head.d < neck.d ? head : neck;
+    const double w = widthAlong(body.n, spacing);
+    const double cup = coverage(kHolderRimY - p.y, spacing.y);
+    value += (H::holderShell - value) * cup * coverage(body.d - kHolderPadMm - kHolderShellMm, w);
+    value += (H::holderFoam - value) * cup * coverage(body.d - kHolderPadMm, w);
+    return value;
+}
+
+// The neck's fat under the skin and its muscle, over the surroundings.
+double neck(glm::dvec3 p, glm::dvec3 spacing, double outside) {
+    using H = CtaPhantomHu;
+    const Distance skin = neckDistance(p);
+    const double w = widthAlong(skin.n, spacing);
+    double value = outside;
+    value += (H::fat - value) * coverage(skin.d, w);
+    value += (H::softTissue - value) * coverage(skin.d + kNeckFatMm, w);
     return value;
 }
 
@@ -255,6 +335,16 @@ CtaPhantomParams ctaPhantomParams(CtaPhantomSize size) {
     case CtaPhantomSize::Tiny: p.dimensions = {64, 64, 48}; break;
     case CtaPhantomSize::Small: p.dimensions = {128, 128, 96}; break;
     case CtaPhantomSize::Full: p.dimensions = {512, 512, 183}; break;
+    case CtaPhantomSize::Noisy:
+        p.dimensions = {512, 512, 183};
+        p.onCouch = true;
+        // A thin-slice CTA (0.45 x 0.45 x 0.7 mm, a standard kernel at a
+        // CTA's dose) has 25 to 40 HU of noise in the brain. This noise is
+        // white where a scanner's is correlated by its kernel; at equal
+        // deviation white noise widens a block's value range at least as
+        // much, so it errs on the hard side for empty-space skipping.
+        p.noiseHu = 35.0;
+        break;
     }
     return p;
 }
@@ -263,7 +353,8 @@ Result<CtaPhantomSize> parseCtaPhantomSize(std::string_view name) {
     if (name == "tiny") return CtaPhantomSize::Tiny;
     if (name == "small") return CtaPhantomSize::Small;
     if (name == "full") return CtaPhantomSize::Full;
-    return Error{format("'{}' is not a phantom size; use tiny, small or full.", name)};
+    if (name == "noisy") return CtaPhantomSize::Noisy;
+    return Error{format("'{}' is not a phantom; use tiny, small, full or noisy.", name)};
 }
 
 Result<CtaPhantom> makeCtaPhantom(const CtaPhantomParams& params) {
@@ -306,7 +397,10 @@ Result<CtaPhantom> makeCtaPhantom(const CtaPhantomParams& params) {
     for (int k = 0; k < grid.n.z; ++k) {
         for (int j = 0; j < grid.n.y; ++j) {
             for (int i = 0; i < grid.n.x; ++i) {
-                hu[grid.index(i, j, k)] = static_cast<float>(head(grid.at(i, j, k), grid.spacing));
+                const glm::dvec3 p = grid.at(i, j, k);
+                const double outside =
+                    params.onCouch ? neck(p, grid.spacing, surroundings(p, grid.spacing)) : CtaPhantomHu::air;
+                hu[grid.index(i, j, k)] = static_cast<float>(head(p, grid.spacing, outside));
             }
         }
     }

@@ -6,6 +6,9 @@
 // simplified circle of Willis, and a small saccular aneurysm at the
 // ICA-ophthalmic bifurcation a few millimetres above the clinoid bone (a
 // paraclinoid aneurysm, the hard case of the thesis: vessel next to bone).
+// With onCouch (the "noisy" phantom) the head lies as a patient's does: in a
+// foam head holder on the scanner's couch, the neck reaching the volume's
+// inferior edge, under a thin-slice CTA's noise.
 //
 // The anatomy is defined in millimetres, so every size shows the same head:
 // only the sampling changes. Edges carry partial-volume blur (each voxel
@@ -27,6 +30,10 @@ enum class CtaPhantomSize {
     Tiny,   //  64 x  64 x  48, for quick unit tests
     Small,  // 128 x 128 x  96, for tests
     Full,   // 512 x 512 x 183, like the thesis' small-aneurysm case
+    // Full on the couch with a CTA's noise: as hard as a patient's head for
+    // empty-space skipping and the body mask, which the clean phantom's
+    // empty air flatters.
+    Noisy,
 };
 
 struct CtaPhantomParams {
@@ -36,10 +43,15 @@ struct CtaPhantomParams {
     glm::dvec3 extentMm{230.0, 230.0, 128.0};
     double noiseHu = 8.0;  // standard deviation of the added noise; 0 for none
     std::uint64_t seed = 1;
+    // What a patient's CT holds besides the head: a curved carbon-fibre couch
+    // and a foam head holder cup behind the head (the patient supine), both
+    // for the body mask to hide, and the soft tissue of the neck down to the
+    // volume's inferior edge.
+    bool onCouch = false;
 };
 
 CtaPhantomParams ctaPhantomParams(CtaPhantomSize size);
-// "tiny", "small" or "full".
+// "tiny", "small", "full" or "noisy".
 Result<CtaPhantomSize> parseCtaPhantomSize(std::string_view name);
 
 // Reference values of the tissues, in HU, before noise and blur.
@@ -52,6 +64,15 @@ struct CtaPhantomHu {
     static constexpr double skullBase = 1300.0;
     static constexpr double sinusAir = -900.0;
     static constexpr double aneurysm = 380.0;
+    static constexpr double fat = -100.0;  // under the skin of the neck
+    // onCouch: the couch's carbon-fibre skins around a rigid foam core, the
+    // holder's foam pad and its plastic shell. The pad stays below the body
+    // mask's threshold (-500 HU) by more than 5 noise deviations, as real
+    // pads do, so it does not join the head to the shell.
+    static constexpr double couchSkin = 250.0;
+    static constexpr double couchCore = -900.0;
+    static constexpr double holderFoam = -750.0;
+    static constexpr double holderShell = 100.0;
 };
 
 struct CtaPhantom {

@@ -31,7 +31,7 @@ using namespace volfocus;
 using namespace volfocus::render;
 
 constexpr const char* kUsage =
-    "usage: volfocus-render (--case DIR | --phantom tiny|small|full) [--snapshot FILE.sna]\n"
+    "usage: volfocus-render (--case DIR | --phantom tiny|small|full|noisy) [--snapshot FILE.sna]\n"
     "                       [--view 3d|axial|coronal|sagittal|quad] [--size WxH] --out FILE.png\n"
     "                       [--reference [--reference-out FILE.png]] [--frames N]\n"
     "                       [--mapping none|bifocal|fisheye|lens] [--magnification M]\n"

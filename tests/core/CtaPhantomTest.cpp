@@ -1,11 +1,14 @@
 #include "core/CtaPhantom.h"
 
+#include "core/BodyMask.h"
+
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <queue>
 #include <vector>
 
@@ -54,6 +57,7 @@ TEST(CtaPhantomTest, PresetsHaveTheDocumentedSizesAndAnisotropicSpacing) {
         {CtaPhantomSize::Tiny, "tiny", {64, 64, 48}},
         {CtaPhantomSize::Small, "small", {128, 128, 96}},
         {CtaPhantomSize::Full, "full", {512, 512, 183}},
+        {CtaPhantomSize::Noisy, "noisy", {512, 512, 183}},
     };
     for (const Row& row : rows) {
         SCOPED_TRACE(row.name);
@@ -66,6 +70,9 @@ TEST(CtaPhantomTest, PresetsHaveTheDocumentedSizesAndAnisotropicSpacing) {
         ASSERT_TRUE(parsed.ok());
         EXPECT_EQ(parsed.value(), row.size);
     }
+    EXPECT_FALSE(ctaPhantomParams(CtaPhantomSize::Full).onCouch);
+    EXPECT_TRUE(ctaPhantomParams(CtaPhantomSize::Noisy).onCouch);
+    EXPECT_GE(ctaPhantomParams(CtaPhantomSize::Noisy).noiseHu, 30.0);
     auto bad = parseCtaPhantomSize("huge");
     ASSERT_FALSE(bad.ok());
     EXPECT_NE(bad.error().message.find("'huge'"), std::string::npos);
@@ -113,6 +120,130 @@ TEST(CtaPhantomTest, IsDeterministicAndTheSeedOnlyChangesTheNoise) {
     auto quiet = makeCtaPhantom(p);
     ASSERT_TRUE(quiet.ok());
     EXPECT_EQ(quiet->volume.at(0, 0, 0), -1000);
+}
+
+// FNV-1a over the voxels' bytes, for comparing whole phantoms with values
+// kept from before.
+std::uint64_t voxelHash(const Volume& volume) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (const std::int16_t v : volume.voxels()) {
+        const auto u = static_cast<std::uint16_t>(v);
+        for (int byte = 0; byte < 2; ++byte) {
+            h ^= (u >> (8 * byte)) & 0xFFu;
+            h *= 1099511628211ull;
+        }
+    }
+    return h;
+}
+
+TEST(CtaPhantomTest, CleanPhantomsAreTheSameAsBeforeTheCouch) {
+    // Hashes of the phantoms made before onCouch existed: the benchmarks'
+    // and tests' numbers stay comparable across that change.
+    auto tiny = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny));
+    ASSERT_TRUE(tiny.ok());
+    EXPECT_EQ(voxelHash(tiny->volume), 0x0db9c3e18e851fcdull);
+    EXPECT_EQ(voxelHash(smallPhantom().volume), 0x3ed3cc00b277ec6full);
+    CtaPhantomParams strip = ctaPhantomParams(CtaPhantomSize::Full);
+    strip.dimensions.y = 16;
+    strip.noiseHu = 0.0;
+    auto full = makeCtaPhantom(strip);
+    ASSERT_TRUE(full.ok());
+    EXPECT_EQ(voxelHash(full->volume), 0x4b72f3bb159dceacull);
+}
+
+TEST(CtaPhantomTest, OnTheCouchTheHeadLiesInAHolderOnACarbonFibreCouch) {
+    // The noisy phantom's 0.45 mm pixels along y, a voxel centre on the
+    // midline and at z = 10 mm, without noise: the 2.5 mm shell and the 2 mm
+    // skins are resolved, and their partial-volume edges are thin.
+    CtaPhantomParams p = ctaPhantomParams(CtaPhantomSize::Noisy);
+    p.dimensions.x = 15;
+    p.dimensions.z = 32;
+    p.noiseHu = 0.0;
+    auto made = makeCtaPhantom(p);
+    ASSERT_TRUE(made.ok()) << made.error().message;
+    const Volume& v = made->volume;
+    // Posterior (+y: the patient is supine) of the back of the head, which is
+    // at y = 97 mm here.
+    const auto huAt = [&](double y) {
+        const glm::ivec3 c = voxelAtLps(v, {0.0, y, 10.0});
+        return static_cast<double>(v.at(c.x, c.y, c.z));
+    };
+    const auto peakIn = [&](double from, double to) {
+        std::pair<double, double> best{-2000.0, 0.0};  // HU, y
+        for (double y = from; y <= to; y += 0.05) best = std::max(best, std::pair{huAt(y), y});
+        return best;
+    };
+    EXPECT_NEAR(huAt(101.5), CtaPhantomHu::holderFoam, 1.0) << "the holder's foam pad";
+    const auto [shellHu, shellY] = peakIn(104.0, 110.0);
+    EXPECT_NEAR(shellHu, CtaPhantomHu::holderShell, 5.0) << "the holder's shell";
+    EXPECT_GT(shellY, 106.0);
+    EXPECT_LT(shellY, 108.5);
+    EXPECT_EQ(huAt(109.25), CtaPhantomHu::air) << "between the holder and the couch";
+    const auto [couchHu, couchY] = peakIn(109.5, 113.0);
+    EXPECT_NEAR(couchHu, CtaPhantomHu::couchSkin, 5.0) << "the couch's top skin";
+    EXPECT_GT(couchY, 110.0);
+    EXPECT_LT(couchY, 112.0);
+    EXPECT_NEAR(huAt(114.5), CtaPhantomHu::couchCore, 1.0) << "the couch's foam core";
+}
+
+TEST(CtaPhantomTest, TheBodyMaskHidesTheCouchAndTheHolderAndKeepsTheNeck) {
+    CtaPhantomParams p = ctaPhantomParams(CtaPhantomSize::Noisy);
+    p.dimensions = {128, 128, 96};
+    auto made = makeCtaPhantom(p);
+    ASSERT_TRUE(made.ok()) << made.error().message;
+    const Volume& v = made->volume;
+    auto mask = computeBodyMask(v);
+    ASSERT_TRUE(mask.ok()) << mask.error().message;
+    ASSERT_TRUE(mask->bodyFound);
+    struct Row {
+        const char* what;
+        glm::dvec3 lps;
+        bool inside;
+        double minHu = -2000.0;  // of the 3 x 3 x 3 mean: 35 HU noise / sqrt(27) = 7 HU
+        double maxHu = 4000.0;
+    };
+    const Row rows[] = {
+        {"the holder's shell behind the head", {0.0, 107.25, 10.0}, false},
+        {"the holder's shell behind the nape", {0.0, 104.25, -30.0}, false},
+        {"the couch's top skin at the side", {-100.0, 96.7, 60.0}, false},
+        {"the couch's core at the side", {-100.0, 105.0, 60.0}, false, -930.0, -870.0},
+        {"the couch's core beside the neck", {80.0, 108.0, -30.0}, false, -930.0, -870.0},
+        // Within the mask's margin of the skin, where it is transparent.
+        {"the holder's foam behind the head", {0.0, 99.7, 10.0}, true, -780.0, -720.0},
+        {"brain", {-30.0, 20.0, 40.0}, true, 15.0, 55.0},
+        {"the nape behind the skull at the inferior edge", {0.0, 85.0, -37.0}, true, 15.0, 65.0},
+    };
+    for (const Row& row : rows) {
+        SCOPED_TRACE(row.what);
+        const glm::ivec3 c = voxelAtLps(v, row.lps);
+        const double hu = meanAround(v, c);
+        EXPECT_GE(hu, row.minHu);
+        EXPECT_LE(hu, row.maxHu);
+        EXPECT_EQ(mask->insideVoxel(c), row.inside);
+    }
+}
+
+TEST(CtaPhantomTest, NoiseInTheBrainHasTheRequestedDeviation) {
+    CtaPhantomParams p = ctaPhantomParams(CtaPhantomSize::Noisy);
+    p.dimensions = {128, 128, 96};
+    auto made = makeCtaPhantom(p);
+    ASSERT_TRUE(made.ok()) << made.error().message;
+    const Volume& v = made->volume;
+    // Uniform white matter, away from vessels and bone: 17 x 17 x 13 voxels.
+    const glm::ivec3 c = voxelAtLps(v, {-30.0, 20.0, 40.0});
+    double sum = 0.0, sumSq = 0.0, n = 0.0;
+    for (int k = c.z - 6; k <= c.z + 6; ++k)
+        for (int j = c.y - 8; j <= c.y + 8; ++j)
+            for (int i = c.x - 8; i <= c.x + 8; ++i) {
+                const double hu = v.at(i, j, k);
+                sum += hu;
+                sumSq += hu * hu;
+                n += 1.0;
+            }
+    const double mean = sum / n;
+    const double deviation = std::sqrt(sumSq / n - mean * mean);
+    EXPECT_NEAR(mean, CtaPhantomHu::brain, 3.0);
+    EXPECT_NEAR(deviation, p.noiseHu, 0.1 * p.noiseHu);
 }
 
 TEST(CtaPhantomTest, TissuesHaveTheirCtValues) {
