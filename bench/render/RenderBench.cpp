@@ -105,6 +105,7 @@ struct Config {
     bool direct = false;   // the effects' formulas in the shader, no LUTs
     bool jitter = true;    // the ray start jitter (RaycastSettings::jitter)
     bool supportSkipping = true;  // GpuRaycastOptions::effectSupportSkipping
+    bool displayedGrid = true;  // GpuRaycastOptions::displayedBlockGrid
     bool shaded = false;   // VolumeRenderParams::lighting, the default Lighting
     bool precomputed = false;  // shaded: gradients from GpuVolumeOptions::precomputedGradients
 };
@@ -178,7 +179,7 @@ int main(int argc, char** argv) {
         else if (a == "--frames") frames = std::max(5, std::atoi(value().c_str()));
         else if (a == "--reference-step") referenceStep = std::atof(value().c_str());
         else if (a == "--groups") groups = split(value(), ',');
-        else fail("usage: volfocus-bench-render [--cases small,full] [--sizes 640x480,1920x1080] [--frames N>=5] "
+        else fail("usage: volfocus-bench-render [--cases small,full,noisy,CASE_DIR] [--sizes 640x480,1920x1080] [--frames N>=5] "
                   "[--out DIR] [--reference-step VOXELS] [--groups plain,effects,lut,switches,limit,interaction,mip,"
                   "neutral,nojitter,shading]");
     }
@@ -223,6 +224,11 @@ int main(int argc, char** argv) {
         c = {Switches, "plain, occupied box only"};
         c.effects = false;
         c.leaping = false;
+        configs.push_back(c);
+        // The leaps before the displayed block grid: what leaping through
+        // the mapping on that grid gains.
+        c = {Switches, "leaps by the speed bound"};
+        c.displayedGrid = false;
         configs.push_back(c);
         c = {Switches, "no adaptive step"};
         c.adaptive = false;
@@ -313,6 +319,21 @@ int main(int argc, char** argv) {
                   << " | " << fixed(r.structureRmse, 4) << " | " << fixed(r.mappingVoxels, 3) << " | "
                   << fixed(r.samplesPerPixel, 1) << " |\n";
         }
+        // Samples per pixel side by side: how much the noisy cases' tissue
+        // everywhere (and a real scanner's noise) costs the skipping.
+        std::ostringstream perCase;
+        perCase << "## Samples per pixel by case\n\n"
+                << "| case | size | plain, step 0.5 | all effects, step 0.5 | all effects / plain |\n"
+                << "|---|---|---|---|---|\n";
+        for (const Row& r : rows) {
+            if (r.group != PlainStep || r.config != "step 0.5") continue;
+            for (const Row& e : rows)
+                if (e.caseName == r.caseName && e.size == r.size && e.group == EffectsStep && e.config == "step 0.5")
+                    perCase << "| " << r.caseName << " | " << r.size << " | " << fixed(r.samplesPerPixel, 1) << " | "
+                            << fixed(e.samplesPerPixel, 1) << " | " << fixed(e.samplesPerPixel / r.samplesPerPixel, 1)
+                            << "x |\n";
+        }
+        perCase << "\n";
         std::ofstream md(std::filesystem::path(outDir) / "report.md");
         md << "# Renderer: speed against error\n\n"
            << "GL renderer: **" << renderer << "**. Median of " << frames
@@ -328,11 +349,12 @@ int main(int argc, char** argv) {
            << "Rows are measured round robin (frame f of every row before frame f + 1 of any) so that load on "
               "the shared machine hits all rows alike; the 1-minute load average was "
            << loadBefore << " at the start and " << loadAverage() << " at the end.\n\n"
-           << summary.str() << "## All rows\n\n" << table.str();
+           << summary.str() << perCase.str() << "## All rows\n\n" << table.str();
     };
     for (const std::string& caseName : split(cases, ',')) {
-        // A phantom size, or the folder of a case (volfocus-import makes one
-        // of ../shared/data/dicom/phantom-tilt).
+        // A phantom (tiny, small, full, or noisy: full on the couch with a
+        // CTA's noise), or the folder of a case (volfocus-import makes one of
+        // ../shared/data/dicom/phantom-tilt).
         std::optional<CtaPhantom> phantomCase;
         std::optional<LoadedCase> loadedCase;
         FocusRegion focusRegion;
@@ -458,6 +480,7 @@ int main(int argc, char** argv) {
                 options.limitShader = c.limit;
                 options.directEffects = c.direct;
                 options.effectSupportSkipping = c.supportSkipping;
+                options.displayedBlockGrid = c.displayedGrid;
                 options.countSamples = countSamples;
                 const RenderTarget& into = c.divisor > 1 ? smallTargets[index] : target;
                 orFail(vr.render(drawn, paramsFor(c, frame), into, options));
@@ -589,6 +612,27 @@ int main(int argc, char** argv) {
                 summary << "| full quality (step 0.5, all effects) PSNR | " << fixed(full->psnr, 1) << " dB | >= 40 dB "
                         << (full->psnr >= 40.0 ? "(met)" : "(not met)") << " |\n";
             }
+            // The target read at equal error: a step finer than the
+            // plain renderer's may be what the effects need for its PSNR.
+            if (plain) {
+                const Row* best = nullptr;
+                for (const Row& r : rows)
+                    if (r.caseName == shortName && r.size == size && r.group == EffectsStep && r.psnr >= plain->psnr &&
+                        (!best || r.cpuMs < best->cpuMs))
+                        best = &r;
+                summary << "| all effects at equal PSNR: the fastest all-effects row at least as good as the plain "
+                           "renderer at step 0.5 ("
+                        << fixed(plain->psnr, 1) << " dB, " << fixed(plain->samplesPerPixel, 1)
+                        << " samples per pixel), CPU time over the plain renderer's | ";
+                if (best) {
+                    const double ratio = best->cpuMs / plain->cpuMs;
+                    summary << fixed(ratio, 2) << "x (wall " << fixed(best->ms / plain->ms, 2) << "x), " << best->config
+                            << ", " << fixed(best->psnr, 1) << " dB, " << fixed(best->samplesPerPixel, 1)
+                            << " samples per pixel | <= 1.5x " << (ratio <= 1.5 ? "(met)" : "(not met)") << " |\n";
+                } else {
+                    summary << "no all-effects step of this run reaches it | <= 1.5x (not met) |\n";
+                }
+            }
             // Empty space skipping, CPU time against the same renderer without it
             // (and with the occupied box only, where there is such a row).
             auto skippingLine = [&](const char* what, Group withGroup, const char* withName, const char* boxName,
@@ -613,6 +657,16 @@ int main(int argc, char** argv) {
                          Switches, "no empty space skipping");
             skippingLine("MIP with bifocal mapping, step 0.5", Mip, "MIP step 0.5", "", Mip,
                          "MIP step 0.5, no empty space skipping");
+            if (const Row* speedBound = find(Switches, "leaps by the speed bound"); speedBound && full) {
+                const ImageError change = orFail(compareImages(toRgbaImage(frameOf(EffectsStep, "step 0.5")),
+                                                               toRgbaImage(frameOf(Switches, "leaps by the speed bound"))));
+                summary << "| leaps through the mapping on the displayed block grid, all effects, step 0.5: CPU time "
+                           "against the leaps by the speed bound | "
+                        << fixed(full->cpuMs / speedBound->cpuMs, 2) << ", samples per pixel "
+                        << fixed(speedBound->samplesPerPixel, 1) << " -> " << fixed(full->samplesPerPixel, 1)
+                        << ", largest pixel change " << fixed(change.maxAbs * 255.0, 1) << "/255 | <= 1/255 "
+                        << (change.maxAbs <= 1.0 / 255.0 + 1e-9 ? "(met)" : "(not met)") << " |\n";
+            }
             if (full && limit) {
                 summary << "| full quality against the limit shader | " << fixed(full->ms / limit->ms, 2)
                         << "x the time of fetching the volume only | - |\n";
