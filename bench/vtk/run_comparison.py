@@ -10,7 +10,7 @@ Writes OUT/report.md and OUT/results.csv; the baseline of every ratio is
 VTK's fixed-point mapper measured in the same run.
 
     bench/vtk/run_comparison.py [--build build] [--out bench-vtk]
-        [--cases small,tilt,DIR...] [--sizes 640x480] [--steps 0.5,1,2] [--frames 5]
+        [--cases small,tilt,noisy,DIR...] [--sizes 640x480] [--steps 0.5,1,2] [--frames 5]
 """
 
 import argparse
@@ -37,10 +37,11 @@ def run(command, attempts=1, **kwargs):
 
 
 def case_dir(name, build, out):
-    """A phantom size or 'tilt' is imported once into OUT/cases; anything
-    else is the folder of a case."""
+    """A phantom ('noisy': the full phantom on the couch with a CTA's noise)
+    or 'tilt' is imported once into OUT/cases; anything else is the folder
+    of a case."""
     target = out / "cases" / name
-    if name in ("tiny", "small", "full", "tilt"):
+    if name in ("tiny", "small", "full", "noisy", "tilt"):
         if not (target / "case.json").exists():
             target.parent.mkdir(parents=True, exist_ok=True)
             source = ["--phantom", name] if name != "tilt" else [str(TILT)]
@@ -84,7 +85,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--build", default="build")
     parser.add_argument("--out", default="bench-vtk")
-    parser.add_argument("--cases", default="small,tilt")
+    parser.add_argument("--cases", default="small,tilt,noisy")
     parser.add_argument("--sizes", default="640x480")
     parser.add_argument("--steps", default="0.5,1,2")
     parser.add_argument("--frames", type=int, default=5)
