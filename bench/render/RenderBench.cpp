@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
                   "neutral,nojitter,shading]");
     }
     std::filesystem::create_directories(outDir);
-    EglContext context = orFail(EglContext::create());
+    EglContext context = orFail(EglContext::createFromEnvironment());
     const std::string renderer = context.info().renderer + " (" + context.info().version + ")";
     std::cout << "GL renderer: " << renderer << "\n";
     auto loadAverage = [] {

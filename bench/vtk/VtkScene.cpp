@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
     params.raycast.stepVoxels = step;
     if (shading) params.lighting = Lighting{};
 
-    EglContext context = orFail(EglContext::create());
+    EglContext context = orFail(EglContext::createFromEnvironment());
     GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
     VolumeRenderer renderer = orFail(VolumeRenderer::create());
     RenderTarget target = orFail(RenderTarget::create(width, height));

@@ -40,7 +40,7 @@ constexpr const char* kUsage =
     "                       [--quality full|interactive] [--overlays] [--no-jitter]\n"
     "                       [--colour-map FILE.lut] [--shading on|off] [--preset NAME]\n"
     "                       [--body-mask on|off] [--count-samples]\n"
-    "       volfocus-render --list-presets\n"
+    "       volfocus-render --list-presets | --list-gl-devices\n"
     "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
     "then compares the picture without them. --no-jitter starts every ray's samples on\n"
     "the volume's face (the wood-grain rings the per-pixel ray start jitter removes).\n"
@@ -51,7 +51,9 @@ constexpr const char* kUsage =
     "without it the case's modality and value range choose one, and a snapshot keeps its\n"
     "own grey window ramps. --body-mask (on for CT) hides the table and head holder in the\n"
     "3D view; the camera frames the body (or the whole volume) to fill the picture.\n"
-    "--count-samples prints how many samples the 3D view's rays took per pixel.\n";
+    "--count-samples prints how many samples the 3D view's rays took per pixel.\n"
+    "--list-gl-devices lists the EGL devices with the GL renderer each gives; VOLFOCUS_EGL_DEVICE=N\n"
+    "renders on device N (a GPU through the NVIDIA driver), unset on the surfaceless platform (llvmpipe).\n";
 
 struct Options {
     std::string phantom;
@@ -153,7 +155,20 @@ Options parse(int argc, char** argv) {
             else if (v == "off") o.bodyMask = false;
             else fail(format("--body-mask is on or off, not \"{}\".", v));
         }
-        else if (a == "--list-presets") {
+        else if (a == "--list-gl-devices") {
+            const auto devices = listEglDevices();
+            if (!devices) fail(devices.error().message);
+            for (const EglDeviceInfo& d : *devices) {
+                EglContextOptions on;
+                on.device = d.index;
+                const auto context = EglContext::create(on);
+                std::cout << d.describe() << ": "
+                          << (context ? context->info().renderer + " (" + context->info().version + ")"
+                                      : "no context: " + context.error().message)
+                          << "\n";
+            }
+            std::exit(0);
+        } else if (a == "--list-presets") {
             for (const RenderPreset& p : builtInPresets()) {
                 std::cout << p.name << "\t" << p.title << " (" << toString(p.values) << ", " << toString(p.mode)
                           << (p.lighting ? ", shaded" : ", unshaded") << ")\n";
@@ -265,7 +280,7 @@ int main(int argc, char** argv) {
     std::vector<glm::vec4> colourMap;
     if (!o.colourMap.empty()) colourMap = orFail(readLutFile(o.colourMap));
 
-    EglContext context = orFail(EglContext::create());
+    EglContext context = orFail(EglContext::createFromEnvironment());
     std::cout << "GL renderer: " << context.info().renderer << " (" << context.info().version << ")\n";
     GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
     VolumeRenderer volumeRenderer = orFail(VolumeRenderer::create());
