@@ -26,3 +26,9 @@ add_dependencies(RenderCliGLTest volfocus-render)
 volfocus_add_test(RayJitterTest pure
   SOURCES RayJitterTest.cpp
   LIBS volfocus::core)
+
+volfocus_add_test(EglDeviceGLTest gl
+  SOURCES EglDeviceGLTest.cpp RenderTestSupport.cpp
+  LIBS volfocus::render volfocus::io)
+target_compile_definitions(EglDeviceGLTest PRIVATE VOLFOCUS_RENDER_CLI="$<TARGET_FILE:volfocus-render>")
+add_dependencies(EglDeviceGLTest volfocus-render)
