@@ -4,8 +4,8 @@
 // By default on EGL_PLATFORM_SURFACELESS_MESA (Mesa llvmpipe in CI); on
 // request on one EGL device (EGL_EXT_device_enumeration and
 // EGL_EXT_platform_device), which is how the NVIDIA driver renders without
-// an X server. VOLFOCUS_EGL_DEVICE=N picks the device for the CLI, the
-// benchmarks and the tests alike (createFromEnvironment).
+// an X server. VOLFOCUS_EGL_DEVICE=N picks the device for the CLI and the
+// benchmarks (createFromEnvironment).
 
 #include "core/Result.h"
 
@@ -59,7 +59,7 @@ struct EglContextOptions {
 // refused with a sentence naming the value.
 Result<EglContextOptions> parseEglDeviceSetting(const char* value);
 
-// parseEglDeviceSetting(getenv("VOLFOCUS_EGL_DEVICE")).
+// The one reader of VOLFOCUS_EGL_DEVICE, so that every program takes it alike.
 Result<EglContextOptions> eglContextOptionsFromEnvironment();
 
 class EglContext {
