@@ -42,35 +42,23 @@ void deleteGlObject(GlKind kind, GLuint id) {
     }
 }
 
-Texture makeTexture() {
+namespace {
+
+// The glGen* functions share one signature: one factory for every kind.
+template <GlKind K>
+GlObject<K> generate(void (*glGen)(GLsizei, GLuint*)) {
     GLuint id = 0;
-    glGenTextures(1, &id);
-    return Texture(id);
+    glGen(1, &id);
+    return GlObject<K>(id);
 }
 
-Buffer makeBuffer() {
-    GLuint id = 0;
-    glGenBuffers(1, &id);
-    return Buffer(id);
-}
+} // namespace
 
-Framebuffer makeFramebuffer() {
-    GLuint id = 0;
-    glGenFramebuffers(1, &id);
-    return Framebuffer(id);
-}
-
-Renderbuffer makeRenderbuffer() {
-    GLuint id = 0;
-    glGenRenderbuffers(1, &id);
-    return Renderbuffer(id);
-}
-
-VertexArray makeVertexArray() {
-    GLuint id = 0;
-    glGenVertexArrays(1, &id);
-    return VertexArray(id);
-}
+Texture makeTexture() { return generate<GlKind::Texture>(glGenTextures); }
+Buffer makeBuffer() { return generate<GlKind::Buffer>(glGenBuffers); }
+Framebuffer makeFramebuffer() { return generate<GlKind::Framebuffer>(glGenFramebuffers); }
+Renderbuffer makeRenderbuffer() { return generate<GlKind::Renderbuffer>(glGenRenderbuffers); }
+VertexArray makeVertexArray() { return generate<GlKind::VertexArray>(glGenVertexArrays); }
 
 const char* takeGlError() {
     const char* first = nullptr;

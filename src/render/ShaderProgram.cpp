@@ -65,6 +65,15 @@ void setUniform(GLuint program, const char* name, glm::dvec3 v) {
                 static_cast<float>(v.z));
 }
 
+Result<GLuint> ProgramCache::get(const std::vector<std::string>& defines) {
+    if (auto it = programs_.find(defines); it != programs_.end()) return it->second.id();
+    auto p = buildProgram(vertexName_, fragmentName_, defines);
+    if (!p) return p.error();
+    const GLuint id = p->id();
+    programs_.emplace(defines, std::move(*p));
+    return id;
+}
+
 std::vector<std::string> raycastDefines(const RaycastVariant& v) {
     std::vector<std::string> d;
     if (v.effects) d.emplace_back(v.direct ? "VF_EFFECTS_DIRECT 1" : "VF_EFFECTS 1");

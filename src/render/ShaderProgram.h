@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,20 @@ void setUniform(GLuint program, const char* name, glm::dvec3 value);
 // Both shaders come from shaders/ by file name, with the same defines.
 Result<Program> buildProgram(const std::string& vertexName, const std::string& fragmentName,
                              const std::vector<std::string>& defines);
+
+// The programs of one vertex and fragment shader pair, built at their first
+// use per set of defines and kept while the renderer lives.
+class ProgramCache {
+public:
+    ProgramCache(std::string vertexName, std::string fragmentName)
+        : vertexName_(std::move(vertexName)), fragmentName_(std::move(fragmentName)) {}
+    Result<GLuint> get(const std::vector<std::string>& defines);
+
+private:
+    std::string vertexName_;
+    std::string fragmentName_;
+    std::map<std::vector<std::string>, Program> programs_;
+};
 
 // The variants the renderers compile, named by their defines; the shader
 // validation test runs glslangValidator on every one of them.

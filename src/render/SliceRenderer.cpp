@@ -1,6 +1,7 @@
 #include "render/SliceRenderer.h"
 
 #include "core/Format.h"
+#include "core/ReferenceRenderer.h"
 #include "render/ShaderProgram.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -11,16 +12,6 @@ Result<SliceRenderer> SliceRenderer::create() {
     SliceRenderer r;
     r.vertexArray_ = makeVertexArray();
     return r;
-}
-
-Result<GLuint> SliceRenderer::program(bool effects, bool halfVolume, bool colourMap) {
-    const int key = (effects ? 1 : 0) | (halfVolume ? 2 : 0) | (colourMap ? 4 : 0);
-    if (auto it = programs_.find(key); it != programs_.end()) return it->second.id();
-    auto p = buildProgram("fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(effects, halfVolume, colourMap));
-    if (!p) return p.error();
-    const GLuint id = p->id();
-    programs_.emplace(key, std::move(*p));
-    return id;
 }
 
 namespace {
@@ -37,7 +28,7 @@ Result<void> SliceRenderer::render(GpuVolume& gpu, const SliceRenderParams& para
     if (colourMap) {
         if (auto v = gpu.setColourMap(params.colourMap); !v) return v;
     }
-    auto program = this->program(gpu.hasEffects(), gpu.encoding() == VolumeEncoding::Half16, colourMap);
+    auto program = programs_.get(sliceDefines(gpu.hasEffects(), gpu.encoding() == VolumeEncoding::Half16, colourMap));
     if (!program) return program.error();
     const GLuint p = *program;
 

@@ -3,12 +3,11 @@
 // image core's renderReferenceSlice defines. Orientation letters for the
 // overlay come from core's sliceEdgeLetters.
 
-#include "core/ReferenceRenderer.h"
+#include "core/RenderParams.h"
 #include "core/Result.h"
 #include "render/GpuVolume.h"
 #include "render/RenderTarget.h"
-
-#include <map>
+#include "render/ShaderProgram.h"
 
 namespace volfocus::render {
 
@@ -20,10 +19,9 @@ public:
 
 private:
     SliceRenderer() = default;
-    Result<GLuint> program(bool effects, bool halfVolume, bool colourMap);
 
     VertexArray vertexArray_;
-    std::map<int, Program> programs_;
+    ProgramCache programs_{"fullscreen.vert.glsl", "slice.frag.glsl"};
 };
 
 } // namespace volfocus::render

@@ -1,6 +1,7 @@
 #include "render/VolumeRenderer.h"
 
 #include "core/Format.h"
+#include "core/ReferenceRenderer.h"
 #include "render/ShaderProgram.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -86,18 +87,6 @@ Result<VolumeRenderer> VolumeRenderer::create() {
     VolumeRenderer r;
     r.vertexArray_ = makeVertexArray();
     return r;
-}
-
-Result<GLuint> VolumeRenderer::program(const RaycastVariant& v) {
-    const int key = (v.effects ? 1 : 0) | (v.mip ? 2 : 0) | (v.halfVolume ? 4 : 0) | (v.limit ? 8 : 0) |
-                    (v.direct ? 16 : 0) | (v.highlight ? 32 : 0) | (v.countSamples ? 64 : 0) |
-                    (v.shading ? 128 : 0) | (v.gradientTexture ? 256 : 0);
-    if (auto it = programs_.find(key); it != programs_.end()) return it->second.id();
-    auto p = buildProgram("fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(v));
-    if (!p) return p.error();
-    const GLuint id = p->id();
-    programs_.emplace(key, std::move(*p));
-    return id;
 }
 
 namespace {
@@ -202,7 +191,7 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     // Without highlighting anywhere the tint of eq. 5.5 is the identity.
     const bool highlight = direct ? params.effects && params.effects->params.highlight.enabled
                                   : !options.effectSupportSkipping || !support.highlight.empty();
-    auto program = this->program({.effects = effects,
+    auto program = programs_.get(raycastDefines({.effects = effects,
                                   .direct = direct,
                                   .highlight = effects && highlight,
                                   .mip = mip,
@@ -210,7 +199,7 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
                                   .limit = options.limitShader,
                                   .countSamples = options.countSamples,
                                   .shading = shading,
-                                  .gradientTexture = shading && gpu.hasGradientTexture()});
+                                  .gradientTexture = shading && gpu.hasGradientTexture()}));
     if (!program) return program.error();
     const GLuint p = *program;
     glUseProgram(p);

@@ -3,7 +3,7 @@
 // render target, with the scene of core/ReferenceRenderer.h (which defines
 // the image it must approximate).
 
-#include "core/ReferenceRenderer.h"
+#include "core/RenderParams.h"
 #include "core/Result.h"
 #include "render/GpuVolume.h"
 #include "render/RenderTarget.h"
@@ -11,7 +11,6 @@
 
 #include <glm/vector_relational.hpp>
 
-#include <map>
 #include <optional>
 
 namespace volfocus::render {
@@ -86,10 +85,9 @@ public:
 
 private:
     VolumeRenderer() = default;
-    Result<GLuint> program(const RaycastVariant& variant);
 
     VertexArray vertexArray_;
-    std::map<int, Program> programs_;
+    ProgramCache programs_{"fullscreen.vert.glsl", "raycast.frag.glsl"};
 };
 
 } // namespace volfocus::render
