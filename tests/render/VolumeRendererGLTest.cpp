@@ -211,6 +211,41 @@ TEST_P(VolumeRendererGLTest, PrecomputedGradientsLightAsTheShadedCpuReference) {
 INSTANTIATE_TEST_SUITE_P(Cases, VolumeRendererGLTest, ::testing::ValuesIn(kCases),
                          [](const auto& testInfo) { return std::string(testInfo.param.name); });
 
+const SceneEdit kBifocal = [](SceneSetup& s) {
+    s.withEffects = true;
+    s.effects.mapping.kind = MappingKind::Bifocal;
+};
+const SceneEdit kFisheye = [](SceneSetup& s) {
+    s.withEffects = true;
+    s.effects.mapping.kind = MappingKind::Fisheye;
+};
+const SceneEdit kMipBifocal = [](SceneSetup& s) {
+    s.params.raycast.mode = CompositeMode::Mip;
+    kBifocal(s);
+};
+
+// Two renderings of one scene with other options: the largest channel
+// difference between them and the samples each took.
+struct OptionsComparison {
+    double maxAbs = 0.0;
+    long long samplesA = 0;
+    long long samplesB = 0;
+};
+
+Result<OptionsComparison> compareOptions(const Volume& volume, const VolumeRenderParams& params,
+                                         GpuRaycastOptions a, GpuRaycastOptions b) {
+    auto imageA = renderGpu(volume, params, {}, a);
+    auto imageB = renderGpu(volume, params, {}, b);
+    if (!imageA || !imageB) return Error{"A rendering failed."};
+    auto e = compareImages(toRgbaImage(*imageA), toRgbaImage(*imageB));
+    if (!e) return e.error();
+    a.countSamples = b.countSamples = true;
+    auto countA = renderGpu(volume, params, {}, a);
+    auto countB = renderGpu(volume, params, {}, b);
+    if (!countA || !countB) return Error{"A sample count failed."};
+    return OptionsComparison{e->maxAbs, samplesPerImage(*countA), samplesPerImage(*countB)};
+}
+
 const SceneEdit kAllEffects = [](SceneSetup& s) {
     s.withEffects = true;
     s.effects.mapping.kind = MappingKind::VolumeLens;
@@ -341,36 +376,24 @@ TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelAndTakesFewerSamples) 
              s.params.raycast.crop.min = {0.2, 0.0, 0.3};
              s.params.raycast.crop.max = {0.7, 0.6, 1.0};
          }},
-        {"bifocal", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Bifocal; }},
-        {"fisheye", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Fisheye; }},
+        {"bifocal", kBifocal},
+        {"fisheye", kFisheye},
         {"volume lens", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::VolumeLens; }},
         {"all effects", kAllEffects},
         {"MIP", [](SceneSetup& s) { s.params.raycast.mode = CompositeMode::Mip; }},
-        {"MIP, bifocal",
-         [](SceneSetup& s) {
-             s.params.raycast.mode = CompositeMode::Mip;
-             s.withEffects = true;
-             s.effects.mapping.kind = MappingKind::Bifocal;
-         }},
+        {"MIP, bifocal", kMipBifocal},
     };
     for (const auto& [name, setup] : scenes) {
         auto params = makeParams(p.volume, p.defaultFocus, setup);
         ASSERT_TRUE(params.ok());
-        auto skipped = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = true});
-        auto full = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = false});
-        ASSERT_TRUE(skipped.ok() && full.ok());
-        auto e = compareImages(toRgbaImage(*skipped), toRgbaImage(*full));
-        ASSERT_TRUE(e.ok());
-        EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9) << name;
-        auto skippedCount = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = true, .countSamples = true});
-        auto fullCount = renderGpu(p.volume, *params, {}, {.emptySpaceSkipping = false, .countSamples = true});
-        ASSERT_TRUE(skippedCount.ok() && fullCount.ok());
-        const long long taken = samplesPerImage(*skippedCount);
-        const long long all = samplesPerImage(*fullCount);
-        std::cout << name << ": " << taken << " of " << all << " samples, largest change " << e->maxAbs * 255.0
-                  << "/255\n";
-        EXPECT_GT(taken, 0) << name;
-        EXPECT_LT(double(taken), 0.8 * double(all)) << name << ": the brain and the air around the head are empty";
+        auto c = compareOptions(p.volume, *params, {.emptySpaceSkipping = true}, {.emptySpaceSkipping = false});
+        ASSERT_TRUE(c.ok()) << c.error().message;
+        std::cout << name << ": " << c->samplesA << " of " << c->samplesB << " samples, largest change "
+                  << c->maxAbs * 255.0 << "/255\n";
+        EXPECT_LE(c->maxAbs, 1.0 / 255.0 + 1e-9) << name;
+        EXPECT_GT(c->samplesA, 0) << name;
+        EXPECT_LT(double(c->samplesA), 0.8 * double(c->samplesB))
+            << name << ": the brain and the air around the head are empty";
     }
 }
 
@@ -381,8 +404,8 @@ TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelAndTakesFewerSamples) 
 TEST(VolumeOptionsGLTest, LeapingOnTheDisplayedBlockGridTakesFewerSamplesThanTheSpeedBound) {
     const CtaPhantom& p = phantom();
     const std::pair<const char*, SceneEdit> scenes[] = {
-        {"bifocal", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Bifocal; }},
-        {"fisheye", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Fisheye; }},
+        {"bifocal", kBifocal},
+        {"fisheye", kFisheye},
         {"bifocal, viewpoint attenuation, highlight",
          [](SceneSetup& s) {
              s.withEffects = true;
@@ -390,29 +413,16 @@ TEST(VolumeOptionsGLTest, LeapingOnTheDisplayedBlockGridTakesFewerSamplesThanThe
              s.effects.attenuation.mode = AttenuationMode::Viewpoint;
              s.effects.highlight.enabled = true;
          }},
-        {"MIP, bifocal",
-         [](SceneSetup& s) {
-             s.params.raycast.mode = CompositeMode::Mip;
-             s.withEffects = true;
-             s.effects.mapping.kind = MappingKind::Bifocal;
-         }},
+        {"MIP, bifocal", kMipBifocal},
     };
     for (const auto& [name, setup] : scenes) {
         auto params = makeParams(p.volume, p.defaultFocus, setup);
         ASSERT_TRUE(params.ok());
-        auto grid = renderGpu(p.volume, *params, {}, {.displayedBlockGrid = true});
-        auto speed = renderGpu(p.volume, *params, {}, {.displayedBlockGrid = false});
-        ASSERT_TRUE(grid.ok() && speed.ok());
-        auto e = compareImages(toRgbaImage(*grid), toRgbaImage(*speed));
-        ASSERT_TRUE(e.ok());
-        EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9) << name;
-        auto gridCount = renderGpu(p.volume, *params, {}, {.displayedBlockGrid = true, .countSamples = true});
-        auto speedCount = renderGpu(p.volume, *params, {}, {.displayedBlockGrid = false, .countSamples = true});
-        ASSERT_TRUE(gridCount.ok() && speedCount.ok());
-        const long long onGrid = samplesPerImage(*gridCount);
-        const long long bySpeed = samplesPerImage(*speedCount);
-        std::cout << name << ": " << onGrid << " samples on the grid, " << bySpeed << " by the speed bound\n";
-        EXPECT_LT(double(onGrid), 0.95 * double(bySpeed)) << name;
+        auto c = compareOptions(p.volume, *params, {.displayedBlockGrid = true}, {.displayedBlockGrid = false});
+        ASSERT_TRUE(c.ok()) << c.error().message;
+        std::cout << name << ": " << c->samplesA << " samples on the grid, " << c->samplesB << " by the speed bound\n";
+        EXPECT_LE(c->maxAbs, 1.0 / 255.0 + 1e-9) << name;
+        EXPECT_LT(double(c->samplesA), 0.95 * double(c->samplesB)) << name;
     }
 }
 
