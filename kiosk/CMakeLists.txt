@@ -13,6 +13,23 @@ add_library(volfocus::ui ALIAS volfocus_ui)
 target_include_directories(volfocus_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(volfocus_ui PUBLIC volfocus::core volfocus::input_event PRIVATE volfocus_warnings)
 
+# The app's parts that need neither SDL nor GL, each tested on its own
+# (tests/kiosk/KioskTest): case loading, log redaction, sessions played and
+# recorded, the state directory, frame timing, the systemd watchdog.
+add_library(volfocus_kiosk
+  CaseLoader.cpp
+  FrameTiming.cpp
+  LogRedactor.cpp
+  SessionPlayer.cpp
+  SessionRecorder.cpp
+  StatusFile.cpp
+  SystemdNotify.cpp
+  SystemdWatchdog.cpp
+  ViewStateStore.cpp
+)
+add_library(volfocus::kiosk ALIAS volfocus_kiosk)
+target_link_libraries(volfocus_kiosk PUBLIC volfocus::ui volfocus::io PRIVATE volfocus_warnings)
+
 # The app. SDL2 with a GLES 3 context, SDL2_ttf for text.
 find_package(SDL2 REQUIRED)
 find_package(SDL2_ttf REQUIRED)
@@ -23,9 +40,11 @@ add_executable(volfocus-kiosk
   KioskOptions.cpp
   KioskScreens.cpp
   Overlay.cpp
-  SystemdNotify.cpp)
+  PaneRenderer.cpp
+  ResourceReport.cpp
+  VirtualJoystick.cpp)
 target_link_libraries(volfocus-kiosk PRIVATE
-  volfocus::ui volfocus::input volfocus::render volfocus::io SDL2::SDL2 SDL2_ttf::SDL2_ttf volfocus_warnings)
+  volfocus::kiosk volfocus::ui volfocus::input volfocus::render volfocus::io SDL2::SDL2 SDL2_ttf::SDL2_ttf volfocus_warnings)
 install(TARGETS volfocus-kiosk RUNTIME DESTINATION bin)
 
 # systemd integration: the service, its user and the udev rule for the input

@@ -1,11 +1,14 @@
 // The kiosk's screens, drawn with the Overlay over the rendered panes:
-// case select, loading, error, and the explore view with its overlays.
+// case select, loading, error, and the explore view with its overlays; and
+// the window read back for --frames-out.
 #include "kiosk/Kiosk.h"
 
 #include "core/Format.h"
+#include "io/PngImage.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace volfocus::kiosk {
 
@@ -107,20 +110,19 @@ void Kiosk::drawExplore(const ScreenLayout& l) {
         const auto& rect = l.panes[static_cast<std::size_t>(p)];
         if (!rect) continue;
         const Pane pane = static_cast<Pane>(p);
-        auto it = targets_.find(p);
-        if (it != targets_.end()) {
+        if (render::RenderTarget* target = panes_.target(p)) {
             // The pane's framebuffer, blitted into the window (GL's rows run
             // bottom up) after what is batched above it.
             o.flush();
-            it->second.bind();
+            target->bind();
             GLint fbo = 0;
             glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fbo);
             glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(fbo));
             glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
             const GLint x0 = static_cast<GLint>(rect->x), y0 = static_cast<GLint>(height_ - rect->y - rect->h);
             const GLint w = static_cast<GLint>(rect->w), h = static_cast<GLint>(rect->h);
-            const bool scaled = it->second.width() != w || it->second.height() != h;
-            glBlitFramebuffer(0, 0, it->second.width(), it->second.height(), x0, y0, x0 + w, y0 + h,
+            const bool scaled = target->width() != w || target->height() != h;
+            glBlitFramebuffer(0, 0, target->width(), target->height(), x0, y0, x0 + w, y0 + h,
                               GL_COLOR_BUFFER_BIT, scaled ? GL_LINEAR : GL_NEAREST);
             o.begin(width_, height_);
         }
@@ -274,8 +276,8 @@ void Kiosk::draw() {
     case State::CaseSelect: drawCaseSelect(l); break;
     case State::Loading: {
         // No progress from the generator: an estimate that never claims done.
-        const double seconds = static_cast<double>(nowUs_ - loadStartUs_) * 1e-6;
-        drawCentred(l, "Loading " + loadingId_, "Hold button 2 (or Close) to cancel", 1.0 - std::exp(-seconds / 3.0));
+        const double seconds = static_cast<double>(nowUs_ - loader_.startUs()) * 1e-6;
+        drawCentred(l, "Loading " + loader_.caseId(), "Hold button 2 (or Close) to cancel", 1.0 - std::exp(-seconds / 3.0));
         o.fill(l.toolbar, kBar);
         for (const auto& b : l.buttons)
             if (b.kind == ButtonKind::Close) {
@@ -290,6 +292,19 @@ void Kiosk::draw() {
     }
     drawHeader(l);
     o.endFrame();
+}
+
+Result<void> Kiosk::writeFrame(long frame) {
+    Image image = Image::blank(width_, height_, 4);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    Image flipped = Image::blank(width_, height_, 4);
+    for (int y = 0; y < height_; ++y)
+        std::copy(image.row(height_ - 1 - y), image.row(height_ - 1 - y) + image.rowBytes(), flipped.row(y));
+    char name[32];
+    std::snprintf(name, sizeof name, "frame-%05ld.png", frame);
+    return writePng(o_.framesOut / name, flipped);
 }
 
 } // namespace volfocus::kiosk

@@ -21,3 +21,9 @@ find_package(SDL2_ttf REQUIRED)
 volfocus_add_test(LegibilityTest pure
   SOURCES LegibilityTest.cpp
   LIBS volfocus::ui SDL2_ttf::SDL2_ttf SDL2::SDL2)
+
+# The kiosk's parts without SDL or GL (kiosk/CMakeLists.txt: volfocus_kiosk).
+volfocus_add_test(KioskTest pure
+  SOURCES CaseLoaderTest.cpp FrameTimingTest.cpp LogRedactorTest.cpp SessionPlayerTest.cpp StatusFileTest.cpp
+          SystemdWatchdogTest.cpp ViewStateStoreTest.cpp
+  LIBS volfocus::kiosk)

@@ -1,0 +1,19 @@
+#pragma once
+// --status FILE: after every frame, what the kiosk shows, for tests to read
+// without looking at pixels.
+//
+//   frame <n>
+//   state <state>
+//   mode <mode>
+//   focus-on-screen-<pane> <centre x y> <half size x y>   (Explore, Playback; window pixels)
+//   volfocus-view 1 ...                                    (Explore, Playback; kiosk/ui/SceneText.h)
+
+#include "kiosk/ui/UiMachine.h"
+
+#include <string>
+
+namespace volfocus::kiosk {
+
+std::string statusText(long frame, const ui::UiMachine& machine);
+
+} // namespace volfocus::kiosk
