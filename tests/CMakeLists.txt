@@ -12,6 +12,9 @@ function(volfocus_add_test name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The README's layer table, checked on the source tree (reads files only).
+volfocus_add_test(LayerIncludeTest pure SOURCES layers/LayerIncludeTest.cpp)
+
 foreach(suite core io render input kiosk fuzz reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
