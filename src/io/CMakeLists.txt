@@ -18,6 +18,7 @@ add_library(volfocus_io
   MappedFile.cpp
   PngImage.cpp
   SliceImage.cpp
+  SliceLayout.cpp
   SnapshotFile.cpp
   VolFile.cpp
 )

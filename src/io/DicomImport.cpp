@@ -2,6 +2,7 @@
 
 #include "core/Format.h"
 #include "io/DicomCodecs.h"
+#include "io/SliceLayout.h"
 
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dctk.h>
@@ -19,41 +20,6 @@ namespace volfocus {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-// One slice of the output stack before any resampling: where it is, and
-// which frame of which file holds its pixels.
-struct Plane {
-    const DicomFrame* frame;
-    double along;  // position on the slice normal, mm
-};
-
-struct Layout {
-    glm::ivec3 sourceSize{0};  // columns, rows, slices
-    glm::dvec3 row{1, 0, 0};    // unit LPS direction along a row (+i)
-    glm::dvec3 column{0, 1, 0}; // unit direction down a column (+j)
-    glm::dvec3 normal{0, 0, 1}; // row x column (+k)
-    glm::dvec2 pixelMm{1.0};    // along a row, down a column
-    double sliceMm = 1.0;
-    std::vector<Plane> planes;  // sorted along the normal
-    bool resample = false;
-    VolumeGeometry geometry;    // of the output grid
-    // Output voxel (0,0,k) in each source plane's pixel coordinates is
-    // (offset.x, offset.y): i + offset.x is the source column.
-    std::vector<glm::dvec2> offsets;
-};
-
-std::string describe(const DicomFrame& f) {
-    if (f.frame == 0) return format("'{}'", f.file.string());
-    return format("frame {} of '{}'", f.frame + 1, f.file.string());
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 Result<void> checkPixelFormat(const DicomSeries& series) {
     const DicomPixelFormat& first = series.format;
@@ -92,188 +58,6 @@ Result<void> checkPixelFormat(const DicomSeries& series) {
         }
     }
     return success();
-}
-
-Result<Layout> layoutFromGeometry(const DicomSeries& series, std::vector<std::string>& warnings) {
-    Layout layout;
-    const DicomFrame& first = series.frames.front();
-    const bool anyGeometry = std::any_of(series.frames.begin(), series.frames.end(),
-                                         [](const DicomFrame& f) { return f.hasGeometry; });
-    const bool allGeometry = std::all_of(series.frames.begin(), series.frames.end(),
-                                         [](const DicomFrame& f) { return f.hasGeometry; });
-    if (anyGeometry && !allGeometry) {
-        const auto missing = std::find_if(series.frames.begin(), series.frames.end(),
-                                          [](const DicomFrame& f) { return !f.hasGeometry; });
-        return Error{format("{} has no Image Position or Orientation (Patient) (0020,0032/0037) while other "
-                            "slices of the series have; the slices cannot be placed.",
-                            describe(*missing))};
-    }
-    layout.pixelMm = {first.pixelSpacing[1], first.pixelSpacing[0]};
-    if (!(layout.pixelMm.x > 0.0) || !(layout.pixelMm.y > 0.0) || !std::isfinite(layout.pixelMm.x) ||
-        !std::isfinite(layout.pixelMm.y)) {
-        return Error{format("{} has a Pixel Spacing (0028,0030) of {} \\ {} mm; it must be positive.",
-                            describe(first), first.pixelSpacing[0], first.pixelSpacing[1])};
-    }
-    const double fallbackSpacing = series.spacingBetweenSlices > 0.0 ? series.spacingBetweenSlices
-                                   : series.sliceThickness > 0.0     ? series.sliceThickness
-                                                                     : 1.0;
-    if (allGeometry) {
-        const double rowLength = glm::length(first.rowDirection);
-        const double columnLength = glm::length(first.columnDirection);
-        if (!(rowLength > 0.5 && rowLength < 1.5 && columnLength > 0.5 && columnLength < 1.5) ||
-            std::abs(glm::dot(first.rowDirection, first.columnDirection)) > 1e-3 * rowLength * columnLength) {
-            return Error{format("{} has an Image Orientation (Patient) (0020,0037) whose row and column "
-                                "directions are not perpendicular unit vectors.",
-                                describe(first))};
-        }
-        layout.row = glm::normalize(first.rowDirection);
-        layout.normal = glm::normalize(glm::cross(layout.row, glm::normalize(first.columnDirection)));
-        layout.column = glm::cross(layout.normal, layout.row);
-        for (const DicomFrame& f : series.frames) {
-            const double fr = glm::length(f.rowDirection);
-            const double fc = glm::length(f.columnDirection);
-            if (!(fr > 0.5 && fr < 1.5 && fc > 0.5 && fc < 1.5) || !std::isfinite(glm::dot(f.position, f.position))) {
-                return Error{format("{} has an Image Position or Orientation (Patient) (0020,0032/0037) that is not "
-                                    "a valid position and pair of unit vectors.",
-                                    describe(f))};
-            }
-            const double dr = glm::length(f.rowDirection / fr - layout.row);
-            const double dc = glm::length(f.columnDirection / fc - layout.column);
-            if (!(dr <= 2e-3 && dc <= 2e-3)) {
-                return Error{format("{} is oriented differently from {}; a series must have one slice "
-                                    "orientation.",
-                                    describe(f), describe(first))};
-            }
-            if (!(std::abs(f.pixelSpacing[0] - first.pixelSpacing[0]) <= 1e-4 * first.pixelSpacing[0]) ||
-                !(std::abs(f.pixelSpacing[1] - first.pixelSpacing[1]) <= 1e-4 * first.pixelSpacing[1])) {
-                return Error{format("{} has a pixel spacing of {} \\ {} mm but {} has {} \\ {} mm; a series "
-                                    "must have one pixel spacing.",
-                                    describe(f), f.pixelSpacing[0], f.pixelSpacing[1], describe(first),
-                                    first.pixelSpacing[0], first.pixelSpacing[1])};
-            }
-            layout.planes.push_back({&f, glm::dot(f.position, layout.normal)});
-        }
-        std::stable_sort(layout.planes.begin(), layout.planes.end(),
-                         [](const Plane& a, const Plane& b) { return a.along < b.along; });
-    } else {
-        warnings.push_back(format("The images carry no patient position or orientation (0020,0032/0037); "
-                                  "they were stacked in Instance Number order, {} mm apart.",
-                                  fallbackSpacing));
-        for (const DicomFrame& f : series.frames) layout.planes.push_back({&f, 0.0});
-        std::stable_sort(layout.planes.begin(), layout.planes.end(), [](const Plane& a, const Plane& b) {
-            if (a.frame->instanceNumber != b.frame->instanceNumber)
-                return a.frame->instanceNumber < b.frame->instanceNumber;
-            if (a.frame->file != b.frame->file) return a.frame->file < b.frame->file;
-            return a.frame->frame < b.frame->frame;
-        });
-        for (std::size_t m = 0; m < layout.planes.size(); ++m)
-            layout.planes[m].along = static_cast<double>(m) * fallbackSpacing;
-    }
-
-    // Duplicate positions: the same instance twice is dropped, two different
-    // images in one place are refused.
-    const double duplicateMm = 1e-3 * std::min(layout.pixelMm.x, layout.pixelMm.y) + 1e-4;
-    for (std::size_t m = 1; m < layout.planes.size();) {
-        const Plane& a = layout.planes[m - 1];
-        const Plane& b = layout.planes[m];
-        if (b.along - a.along > duplicateMm) {
-            ++m;
-            continue;
-        }
-        if (!a.frame->sopInstanceUid.empty() && a.frame->sopInstanceUid == b.frame->sopInstanceUid &&
-            a.frame->frame == b.frame->frame) {
-            warnings.push_back(format("{} is a copy of {}; the copy was ignored.", describe(*b.frame),
-                                      describe(*a.frame)));
-            layout.planes.erase(layout.planes.begin() + static_cast<std::ptrdiff_t>(m));
-            continue;
-        }
-        return Error{format("{} and {} are both at {} mm along the slice normal; the series has two "
-                            "different slices in one place.",
-                            describe(*a.frame), describe(*b.frame), a.along)};
-    }
-
-    const std::size_t n = layout.planes.size();
-    layout.sourceSize = {series.format.columns, series.format.rows, static_cast<int>(n)};
-    if (n == 1) {
-        layout.sliceMm = fallbackSpacing;
-        warnings.push_back(format("The series has a single slice; it was given a thickness of {} mm.",
-                                  fallbackSpacing));
-    } else {
-        std::vector<double> gaps;
-        for (std::size_t m = 1; m < n; ++m) gaps.push_back(layout.planes[m].along - layout.planes[m - 1].along);
-        layout.sliceMm = median(gaps);
-        double worst = 0.0;
-        for (std::size_t m = 1; m < n; ++m) {
-            const double gap = gaps[m - 1];
-            // DICOM's gap rule: more than 1.5 spacings means missing slices.
-            if (gap > 1.5 * layout.sliceMm) {
-                return Error{format("Slice {} ({}) is {} mm from slice {} ({}); the series spacing is {} mm, "
-                                    "so slices are missing.",
-                                    m + 1, describe(*layout.planes[m].frame), gap, m,
-                                    describe(*layout.planes[m - 1].frame), layout.sliceMm)};
-            }
-            worst = std::max(worst, std::abs(gap - layout.sliceMm));
-        }
-        if (worst > 0.01 * layout.sliceMm) {
-            layout.resample = true;
-            warnings.push_back(format("The slice spacing varies by up to {} mm around {} mm; the slices were "
-                                      "resampled onto a regular grid.",
-                                      worst, layout.sliceMm));
-        }
-    }
-
-    // Shear: positions that step sideways within the slice plane as well as
-    // along the normal (gantry tilt, 0018,1120).
-    const glm::dvec3 origin0 = layout.planes.front().frame->position;
-    double maxShiftPixels = 0.0;
-    std::vector<glm::dvec2> inPlane;
-    for (const Plane& p : layout.planes) {
-        const glm::dvec3 d = allGeometry ? p.frame->position - origin0 : glm::dvec3(0.0);
-        const glm::dvec2 shift{glm::dot(d, layout.row) / layout.pixelMm.x,
-                               glm::dot(d, layout.column) / layout.pixelMm.y};
-        inPlane.push_back(shift);
-        maxShiftPixels = std::max({maxShiftPixels, std::abs(shift.x), std::abs(shift.y)});
-    }
-    if (maxShiftPixels > 0.05) {
-        layout.resample = true;
-        const glm::dvec3 stack = layout.planes.back().frame->position - origin0;
-        const double tilt =
-            std::acos(std::clamp(std::abs(glm::dot(glm::normalize(stack), layout.normal)), 0.0, 1.0)) * 180.0 / kPi;
-        warnings.push_back(format("The slices are sheared by {} degrees (gantry tilt); they were resampled "
-                                  "onto a regular grid perpendicular to the slices.",
-                                  std::round(tilt * 100.0) / 100.0));
-    }
-
-    glm::ivec3 outSize = layout.sourceSize;
-    glm::dvec2 low{0.0};
-    if (layout.resample) {
-        // The output grid keeps the first slice's pixel grid and grows to
-        // hold every slice's extent.
-        glm::dvec2 high{0.0};
-        for (const glm::dvec2& s : inPlane) {
-            low = glm::min(low, s);
-            high = glm::max(high, s);
-        }
-        low = glm::floor(low + 1e-6);
-        high = glm::ceil(high - 1e-6);
-        outSize.x = layout.sourceSize.x + static_cast<int>(high.x - low.x);
-        outSize.y = layout.sourceSize.y + static_cast<int>(high.y - low.y);
-        const double length = layout.planes.back().along - layout.planes.front().along;
-        outSize.z = static_cast<int>(std::lround(length / layout.sliceMm)) + 1;
-    }
-    for (const glm::dvec2& s : inPlane) layout.offsets.push_back(low - s);
-
-    VolumeGeometry& g = layout.geometry;
-    g.dimensions = outSize;
-    g.spacingMm = {layout.pixelMm.x, layout.pixelMm.y, layout.sliceMm};
-    g.voxelToLps = glm::dmat4(1.0);
-    g.voxelToLps[0] = glm::dvec4(layout.row * layout.pixelMm.x, 0.0);
-    g.voxelToLps[1] = glm::dvec4(layout.column * layout.pixelMm.y, 0.0);
-    g.voxelToLps[2] = glm::dvec4(layout.normal * layout.sliceMm, 0.0);
-    const glm::dvec3 origin = origin0 + low.x * layout.pixelMm.x * layout.row + low.y * layout.pixelMm.y * layout.column;
-    g.voxelToLps[3] = glm::dvec4(allGeometry ? origin : glm::dvec3(0.0), 1.0);
-    if (auto valid = validateGeometry(g); !valid) return valid.error();
-    return layout;
 }
 
 // Stored word -> HU for every word the file can hold: the mask and sign
@@ -408,7 +192,7 @@ void accumulateRow(const int16_t* slice, int columns, int rows, double y, double
     }
 }
 
-std::vector<int16_t> resampleStack(const Layout& layout, const std::vector<int16_t>& source) {
+std::vector<int16_t> resampleStack(const SliceLayout& layout, const std::vector<int16_t>& source) {
     const glm::ivec3 out = layout.geometry.dimensions;
     const int columns = layout.sourceSize.x;
     const int rows = layout.sourceSize.y;
@@ -487,7 +271,7 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
 
     auto layoutResult = layoutFromGeometry(series, info.warnings);
     if (!layoutResult) return layoutResult.error();
-    const Layout& layout = layoutResult.value();
+    const SliceLayout& layout = layoutResult.value();
     info.resampled = layout.resample;
 
     const std::size_t sourceBytes = static_cast<std::size_t>(layout.sourceSize.x) *

@@ -9,6 +9,7 @@ volfocus_add_test(IoTest pure
     JsonTest.cpp
     PngImageTest.cpp
     SliceImageTest.cpp
+    SliceLayoutTest.cpp
     SnapshotFileTest.cpp
     VolFileTest.cpp
   LIBS volfocus::io)
