@@ -70,9 +70,27 @@ std::string viewStateText(const Scene& s) {
 
 bool sameView(const Scene& a, const Scene& b) { return viewStateText(a) == viewStateText(b); }
 
-Result<void> applyViewState(Scene& scene, std::string_view text, std::string_view source) {
-    std::map<std::string, std::vector<std::string>> fields;
+namespace {
+
+// A view state's lines by key, each with its line number for messages.
+struct ViewFields {
+    std::string_view source;
+    std::map<std::string, std::vector<std::string>> values;
     std::map<std::string, int> lineOf;
+
+    bool has(const std::string& key) const { return values.count(key) != 0; }
+    std::string word(const std::string& key, std::size_t i) const {
+        auto it = values.find(key);
+        return it != values.end() && it->second.size() > i ? it->second[i] : std::string();
+    }
+    int line(const std::string& key) const {
+        auto it = lineOf.find(key);
+        return it == lineOf.end() ? 0 : it->second;
+    }
+};
+
+Result<ViewFields> readViewFields(std::string_view text, std::string_view source) {
+    ViewFields f{source, {}, {}};
     std::istringstream in{std::string(text)};
     std::string line;
     int n = 0;
@@ -88,33 +106,44 @@ Result<void> applyViewState(Scene& scene, std::string_view text, std::string_vie
         }
         std::vector<std::string> values;
         for (std::string w; words >> w;) values.push_back(w);
-        if (fields.count(key))
+        if (f.has(key))
             return Error{volfocus::format("{} line {}: \"{}\" appears twice (first on line {}).", source, n, key,
-                                          lineOf[key])};
-        fields[key] = values;
-        lineOf[key] = n;
+                                          f.line(key))};
+        f.values[key] = values;
+        f.lineOf[key] = n;
     }
     if (n == 0) return Error{volfocus::format("{} is empty; a view state starts with \"volfocus-view 1\".", source)};
+    return f;
+}
 
-    Scene s = scene;
-    std::string problem;
+// The numbers of the lines every view state has, each checked finite.
+struct ViewNumbers {
+    std::vector<double> camera, focus, mapping, attenuation, highlight, colour, opacity, crop, slices, layout;
+};
+
+Result<ViewNumbers> readViewNumbers(const ViewFields& f) {
+    std::string problem;  // the first one
+    const std::string projection = f.word("camera", 0);
+    if (projection != "perspective" && projection != "orthographic")
+        problem = volfocus::format("{}: the camera projection \"{}\" is neither perspective nor orthographic.",
+                                   f.source, projection);
     auto numbers = [&](const std::string& key, std::size_t first, std::size_t count) -> std::vector<double> {
         std::vector<double> out;
         if (!problem.empty()) return out;
-        auto it = fields.find(key);
-        if (it == fields.end()) {
-            problem = volfocus::format("{} has no \"{}\" line.", source, key);
+        auto it = f.values.find(key);
+        if (it == f.values.end()) {
+            problem = volfocus::format("{} has no \"{}\" line.", f.source, key);
             return out;
         }
         if (it->second.size() < first + count) {
-            problem = volfocus::format("{} line {}: \"{}\" needs {} values.", source, lineOf[key], key, first + count);
+            problem = volfocus::format("{} line {}: \"{}\" needs {} values.", f.source, f.line(key), key, first + count);
             return out;
         }
         for (std::size_t i = first; i < first + count; ++i) {
             char* end = nullptr;
             const double v = std::strtod(it->second[i].c_str(), &end);
             if (*end != '\0' || !std::isfinite(v)) {
-                problem = volfocus::format("{} line {}: \"{}\" is not a finite number.", source, lineOf[key],
+                problem = volfocus::format("{} line {}: \"{}\" is not a finite number.", f.source, f.line(key),
                                            it->second[i]);
                 return {};
             }
@@ -122,110 +151,114 @@ Result<void> applyViewState(Scene& scene, std::string_view text, std::string_vie
         }
         return out;
     };
-    auto word = [&](const std::string& key, std::size_t i) -> std::string {
-        auto it = fields.find(key);
-        return it != fields.end() && it->second.size() > i ? it->second[i] : std::string();
-    };
-
-    if (word("case", 0) != scene.caseId)
-        return Error{volfocus::format("{} is the view of case \"{}\", not of \"{}\".", source, word("case", 0),
-                                      scene.caseId)};
-    const std::string projection = word("camera", 0);
-    if (projection != "perspective" && projection != "orthographic")
-        problem = volfocus::format("{}: the camera projection \"{}\" is neither perspective nor orthographic.", source,
-                                   projection);
-    auto cam = numbers("camera", 1, 10);
-    auto focus = numbers("focus", 0, 6);
-    auto mapping = numbers("mapping", 1, 3);
-    auto att = numbers("attenuation", 1, 3);
-    auto hl = numbers("highlight", 0, 6);
-    auto colour = numbers("colour", 0, 2);
-    auto opacity = numbers("opacity", 0, 2);
-    auto crop = numbers("crop", 0, 6);
-    auto slices = numbers("slices", 0, 13);
-    auto layout = numbers("layout", 0, 2);
+    ViewNumbers v{numbers("camera", 1, 10), numbers("focus", 0, 6),   numbers("mapping", 1, 3),
+                  numbers("attenuation", 1, 3), numbers("highlight", 0, 6), numbers("colour", 0, 2),
+                  numbers("opacity", 0, 2), numbers("crop", 0, 6),     numbers("slices", 0, 13),
+                  numbers("layout", 0, 2)};
     if (!problem.empty()) return Error{problem};
+    return v;
+}
 
-    s.camera.projection = projection == "perspective" ? Projection::Perspective : Projection::Orthographic;
+void applyCameraAndFocus(Scene& s, const ViewFields& f, const ViewNumbers& v) {
+    const auto& cam = v.camera;
+    s.camera.projection = f.word("camera", 0) == "perspective" ? Projection::Perspective : Projection::Orthographic;
     s.camera.target = {cam[0], cam[1], cam[2]};
     s.camera.orientation = glm::dquat(cam[3], cam[4], cam[5], cam[6]);
     s.camera.viewHeightMm = cam[7];
     s.camera.fieldOfViewY = cam[8];
     s.camera.sceneRadiusMm = cam[9];
-    s.focus.centreMm = {focus[0], focus[1], focus[2]};
-    s.focus.halfSizeMm = {focus[3], focus[4], focus[5]};
-    const std::string kind = word("mapping", 0);
+    s.focus.centreMm = {v.focus[0], v.focus[1], v.focus[2]};
+    s.focus.halfSizeMm = {v.focus[3], v.focus[4], v.focus[5]};
+}
+
+// The mapping (5.3.1), attenuation (eq. 5.1-5.4) and highlight (5.3.3).
+Result<void> applyEffects(Scene& s, const ViewFields& f, const ViewNumbers& v) {
+    const std::string kind = f.word("mapping", 0);
     const char* kinds[] = {"none", "bifocal", "fisheye", "lens"};
     int k = -1;
     for (int i = 0; i < 4; ++i)
         if (kind == kinds[i]) k = i;
-    if (k < 0) return Error{volfocus::format("{} line {}: unknown mapping \"{}\".", source, lineOf["mapping"], kind)};
+    if (k < 0) return Error{volfocus::format("{} line {}: unknown mapping \"{}\".", f.source, f.line("mapping"), kind)};
     s.effects.mapping.kind = static_cast<MappingKind>(k);
-    s.effects.mapping.magnification = mapping[0];
-    s.effects.mapping.distortion = mapping[1];
-    s.effects.mapping.lensTransition = mapping[2];
-    const std::string mode = word("attenuation", 0);
+    s.effects.mapping.magnification = v.mapping[0];
+    s.effects.mapping.distortion = v.mapping[1];
+    s.effects.mapping.lensTransition = v.mapping[2];
+    const std::string mode = f.word("attenuation", 0);
     const char* modes[] = {"off", "distance", "viewpoint"};
     int a = -1;
     for (int i = 0; i < 3; ++i)
         if (mode == modes[i]) a = i;
-    const int fn = std::atoi(word("attenuation", 1).c_str());
-    const int hfn = static_cast<int>(hl[1]);
+    const int fn = std::atoi(f.word("attenuation", 1).c_str());
+    const int hfn = static_cast<int>(v.highlight[1]);
     if (a < 0 || fn < 1 || fn > 3 || hfn < 1 || hfn > 3)
-        return Error{volfocus::format("{}: the attenuation \"{} {}\" or highlight function {} is unknown.", source, mode,
-                                      fn, hfn)};
+        return Error{volfocus::format("{}: the attenuation \"{} {}\" or highlight function {} is unknown.", f.source,
+                                      mode, fn, hfn)};
     s.effects.attenuation.mode = static_cast<AttenuationMode>(a);
     s.effects.attenuation.function = static_cast<EffectFunction>(fn);
-    s.effects.attenuation.viewpointPower = att[1];
-    s.effects.attenuation.regionFraction = att[2];
-    s.effects.highlight.enabled = hl[0] != 0.0;
+    s.effects.attenuation.viewpointPower = v.attenuation[1];
+    s.effects.attenuation.regionFraction = v.attenuation[2];
+    s.effects.highlight.enabled = v.highlight[0] != 0.0;
     s.effects.highlight.function = static_cast<EffectFunction>(hfn);
-    s.effects.highlight.restrictToFocus = hl[2] != 0.0;
-    s.effects.highlight.colour = {hl[3], hl[4], hl[5]};
-    s.transfer.colour = {colour[0], colour[1]};
-    s.transfer.opacity = {opacity[0], opacity[1]};
+    s.effects.highlight.restrictToFocus = v.highlight[2] != 0.0;
+    s.effects.highlight.colour = {v.highlight[3], v.highlight[4], v.highlight[5]};
+    return success();
+}
+
+// The windows, the rendering, the preset and the table.
+Result<void> applyLook(Scene& s, const ViewFields& f, const ViewNumbers& v) {
+    s.transfer.colour = {v.colour[0], v.colour[1]};
+    s.transfer.opacity = {v.opacity[0], v.opacity[1]};
     // "composite" is the unshaded rendering: every view state written
     // before shading existed says it, and showed it.
-    const std::string render = word("render", 0);
+    const std::string render = f.word("render", 0);
     if (render != "shaded" && render != "composite" && render != "mip") {
-        return Error{volfocus::format("{} line {}: unknown rendering \"{}\"; it is shaded, composite or mip.", source,
-                                      lineOf["render"], render)};
+        return Error{volfocus::format("{} line {}: unknown rendering \"{}\"; it is shaded, composite or mip.",
+                                      f.source, f.line("render"), render)};
     }
     s.compositeMode = render == "mip" ? CompositeMode::Mip : CompositeMode::Composite;
     s.shaded = render == "shaded";
     // Absent in every view state written before presets: those showed no preset.
     s.preset.clear();
-    if (fields.count("preset")) {
-        const std::string name = word("preset", 0);
-        if (fields["preset"].size() != 1 || !findPreset(name))
-            return Error{volfocus::format("{} line {}: unknown preset \"{}\"; the built-in presets are {}.", source,
-                                          lineOf["preset"], name, presetNames())};
+    if (f.has("preset")) {
+        const std::string name = f.word("preset", 0);
+        if (f.values.at("preset").size() != 1 || !findPreset(name))
+            return Error{volfocus::format("{} line {}: unknown preset \"{}\"; the built-in presets are {}.", f.source,
+                                          f.line("preset"), name, presetNames())};
         s.preset = name;
     }
     // Absent before the body mask: hidden, the default.
     s.hideOutsideBody = true;
-    if (fields.count("outside-body")) {
-        const std::string body = word("outside-body", 0);
+    if (f.has("outside-body")) {
+        const std::string body = f.word("outside-body", 0);
         if (body != "hidden" && body != "shown")
-            return Error{volfocus::format("{} line {}: outside-body is \"{}\"; it is hidden or shown.", source,
-                                          lineOf["outside-body"], body)};
+            return Error{volfocus::format("{} line {}: outside-body is \"{}\"; it is hidden or shown.", f.source,
+                                          f.line("outside-body"), body)};
         s.hideOutsideBody = body == "hidden";
     }
-    s.crop.min = {crop[0], crop[1], crop[2]};
-    s.crop.max = {crop[3], crop[4], crop[5]};
-    s.sliceCentreLps = {slices[0], slices[1], slices[2]};
-    s.slicesLockedToFocus = slices[3] != 0.0;
+    return success();
+}
+
+// The crop box, the slice views and the pane layout.
+Result<void> applyPanes(Scene& s, const ViewFields& f, const ViewNumbers& v) {
+    s.crop.min = {v.crop[0], v.crop[1], v.crop[2]};
+    s.crop.max = {v.crop[3], v.crop[4], v.crop[5]};
+    s.sliceCentreLps = {v.slices[0], v.slices[1], v.slices[2]};
+    s.slicesLockedToFocus = v.slices[3] != 0.0;
     for (std::size_t i = 0; i < 3; ++i) {
-        s.sliceViewHeightMm[i] = slices[4 + i];
-        s.slicePanMm[i] = {slices[7 + 2 * i], slices[8 + 2 * i]};
+        s.sliceViewHeightMm[i] = v.slices[4 + i];
+        s.slicePanMm[i] = {v.slices[7 + 2 * i], v.slices[8 + 2 * i]};
     }
-    const int active = static_cast<int>(layout[0]), maximised = static_cast<int>(layout[1]);
+    const int active = static_cast<int>(v.layout[0]), maximised = static_cast<int>(v.layout[1]);
     if (active < 0 || active >= kPaneCount || maximised < -1 || maximised >= kPaneCount)
-        return Error{volfocus::format("{} line {}: pane numbers are 0 to 3 (and -1 for none).", source, lineOf["layout"])};
+        return Error{volfocus::format("{} line {}: pane numbers are 0 to 3 (and -1 for none).", f.source,
+                                      f.line("layout"))};
     s.layout.active = static_cast<Pane>(active);
     s.layout.maximised = maximised < 0 ? std::nullopt : std::optional<Pane>(static_cast<Pane>(maximised));
+    return success();
+}
 
-    // The framework's own checks, and ours.
+// The framework's own checks, and ours, on the scene as read.
+Result<void> checkScene(Scene& s, std::string_view source) {
     if (auto r = validateMappingParams(s.effects.mapping); !r) return Error{volfocus::format("{}: {}", source, r.error().message)};
     if (auto r = validateAttenuationParams(s.effects.attenuation); !r)
         return Error{volfocus::format("{}: {}", source, r.error().message)};
@@ -244,6 +277,25 @@ Result<void> applyViewState(Scene& scene, std::string_view text, std::string_vie
     // Normalised only when it is not already, so that a stored view applies
     // and writes back to exactly the same text.
     if (std::abs(glm::length(s.camera.orientation) - 1.0) > 1e-12) s.camera.orientation = glm::normalize(s.camera.orientation);
+    return success();
+}
+
+} // namespace
+
+Result<void> applyViewState(Scene& scene, std::string_view text, std::string_view source) {
+    auto fields = readViewFields(text, source);
+    if (!fields) return fields.error();
+    if (fields->word("case", 0) != scene.caseId)
+        return Error{volfocus::format("{} is the view of case \"{}\", not of \"{}\".", source, fields->word("case", 0),
+                                      scene.caseId)};
+    auto numbers = readViewNumbers(*fields);
+    if (!numbers) return numbers.error();
+    Scene s = scene;
+    applyCameraAndFocus(s, *fields, *numbers);
+    if (auto r = applyEffects(s, *fields, *numbers); !r) return r;
+    if (auto r = applyLook(s, *fields, *numbers); !r) return r;
+    if (auto r = applyPanes(s, *fields, *numbers); !r) return r;
+    if (auto r = checkScene(s, source); !r) return r;
     scene = s;
     return success();
 }

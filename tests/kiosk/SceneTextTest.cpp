@@ -120,5 +120,12 @@ INSTANTIATE_TEST_SUITE_P(
                     BadView{"Preset", "preset ct-angio", "preset ct-glow", "line 11: unknown preset \"ct-glow\""},
                     BadView{"PresetWords", "preset ct-angio", "preset ct angio", "line 11: unknown preset"},
                     BadView{"OutsideBody", "outside-body hidden", "outside-body maybe", "line 12: outside-body"},
-                    BadView{"Twice", "render shaded\n", "render shaded\ncrop 0 0 0 1 1 1\n", "appears twice"}),
+                    BadView{"Twice", "render shaded\n", "render shaded\ncrop 0 0 0 1 1 1\n", "appears twice"},
+                    BadView{"Missing", "opacity ", "opaque ", "has no \"opacity\" line"},
+                    BadView{"Projection", "camera perspective", "camera fisheye", "camera projection \"fisheye\""},
+                    BadView{"AttenuationFunction", "attenuation off 2", "attenuation off 4", "attenuation \"off 4\""},
+                    BadView{"AttenuationMode", "attenuation off", "attenuation fog", "attenuation \"fog 2\""},
+                    BadView{"HighlightFunction", "highlight 0 2", "highlight 0 0", "highlight function 0"},
+                    BadView{"ZeroOrientation", "camera perspective", "camera perspective 0 0 0 0 0 0 0 100 0.5 100 #",
+                            "zero quaternion"}),
     [](const auto& param) { return std::string(param.param.name); });
