@@ -73,6 +73,149 @@ WindowRamp rampBetween(double lo, double hi) { return {0.5 * (lo + hi), std::max
 
 std::string number(double v) { return format("{}", v); }
 
+// A line's key and value: "key = value", or "key value" (B.3.3 writes
+// "colourmap file" without '='; "colourmap = file" is read too, so a file
+// name may itself contain '=').
+std::pair<std::string_view, std::string_view> splitKeyValue(std::string_view line) {
+    constexpr std::string_view kColourMap = "colourmap";
+    if (line.starts_with(kColourMap) && line.size() > kColourMap.size() &&
+        (line[kColourMap.size()] == ' ' || line[kColourMap.size()] == '\t')) {
+        std::string_view value = trim(line.substr(kColourMap.size()));
+        if (value.starts_with('=')) value = trim(value.substr(1));
+        return {kColourMap, value};
+    }
+    if (const auto eq = line.find('='); eq != std::string_view::npos)
+        return {trim(line.substr(0, eq)), trim(line.substr(eq + 1))};
+    const auto space = line.find_first_of(" \t");
+    return {line.substr(0, space), space == std::string_view::npos ? std::string_view() : trim(line.substr(space))};
+}
+
+// The thesis' effect levels as a snapshot stores them (B.3.3): they become
+// the framework's parameters once every line is read (applyEffectLevels).
+struct EffectLevels {
+    int highlighting = 0;  // 0 off, 1..3 the function
+    int attenuation = 0;   // 0 off, 1..3 the function
+    int attendist = 0;     // 0..9: the focus' share of the distance, in tenths
+    double viewatten = 0.0;  // 0: distance attenuation, else the viewpoint power
+};
+
+// What the views show, and of which files: false for a key of another kind.
+bool readDisplayKey(std::string_view key, std::string_view value, Reader& r, Snapshot& s) {
+    double v[3] = {};
+    int c = 0;
+    if (key == "volume") {
+        s.volumeFile = value;
+    } else if (key == "colourmap") {
+        s.colourMapFile = value;
+    } else if (key == "multi") {
+        if (r.choice(key, value, 0, 4, c)) s.layout = static_cast<ViewLayout>(c);
+    } else if (key == "focus") {
+        if (r.choice(key, value, 0, 1, c)) s.effectsEnabled = c == 1;
+    } else if (key == "rendering") {
+        if (r.choice(key, value, 0, 1, c)) s.rendering = static_cast<RenderMode>(c);
+    } else if (key == "axis") {
+        if (r.choice(key, value, 0, 1, c)) s.showAxes = c == 1;
+    } else if (key == "planes") {
+        if (r.numbers(key, value, 3, v))
+            for (int i = 0; i < 3; ++i)
+                s.planes[i] = static_cast<int>(std::lround(r.clamp(key, v[i], 0.0, kMaxVolumeDimension - 1)));
+    } else if (key == "background") {
+        if (r.numbers(key, value, 3, v)) {
+            // The thesis does not say 0..1 or 0..255; values above 1
+            // are taken as bytes.
+            const bool bytes = v[0] > 1.0 || v[1] > 1.0 || v[2] > 1.0;
+            for (int i = 0; i < 3; ++i) s.background[i] = r.clamp(key, bytes ? v[i] / 255.0 : v[i], 0.0, 1.0);
+        }
+    } else if (key == "thickness") {
+        if (r.numbers(key, value, 1, v)) s.sliceThicknessMm = r.clamp(key, v[0], 0.01, 1000.0);
+    } else if (key == "orthocolour") {
+        if (r.choice(key, value, 0, 1, c)) s.colourInSliceViews = c == 1;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+// The roi in voxels, each axis' limits in order.
+void readRoi(std::string_view key, std::string_view value, Reader& r, Snapshot& s) {
+    double v[6] = {};
+    if (!r.numbers(key, value, 6, v)) return;
+    for (int i = 0; i < 6; ++i)
+        s.roi[static_cast<std::size_t>(i)] =
+            static_cast<int>(std::lround(r.clamp(key, v[i], 0.0, kMaxVolumeDimension - 1)));
+    for (int a = 0; a < 3; ++a) {
+        auto& lo = s.roi[static_cast<std::size_t>(2 * a)];
+        auto& hi = s.roi[static_cast<std::size_t>(2 * a + 1)];
+        if (lo > hi) {
+            r.warn(format("roi runs from {} down to {} along {}; the limits were swapped.", lo, hi, "xyz"[a]));
+            std::swap(lo, hi);
+        }
+    }
+}
+
+// The colour and opacity ramps from their limits, each in order.
+void readRamps(std::string_view key, std::string_view value, Reader& r, Snapshot& s) {
+    double v[4] = {};
+    if (!r.numbers(key, value, 4, v)) return;
+    for (int ramp = 0; ramp < 2; ++ramp) {
+        double& lo = v[2 * ramp];
+        double& hi = v[2 * ramp + 1];
+        if (hi < lo) {
+            r.warn(format("the {} ramp runs from {} down to {}; the limits were swapped.",
+                          ramp == 0 ? "colour" : "opacity", lo, hi));
+            std::swap(lo, hi);
+        }
+    }
+    s.transfer.colour = rampBetween(v[0], v[1]);
+    s.transfer.opacity = rampBetween(v[2], v[3]);
+}
+
+// The focus+context effects and the transfer function: false for a key of
+// another kind.
+bool readEffectKey(std::string_view key, std::string_view value, Reader& r, Snapshot& s, EffectLevels& levels) {
+    double v[1] = {};
+    int c = 0;
+    if (key == "distmode") {
+        if (r.choice(key, value, 0, 2, c)) {
+            static constexpr MappingKind kinds[] = {MappingKind::Bifocal, MappingKind::Fisheye,
+                                                    MappingKind::VolumeLens};
+            s.effects.mapping.kind = kinds[c];
+        }
+    } else if (key == "roi") {
+        readRoi(key, value, r, s);
+    } else if (key == "mag") {
+        if (r.numbers(key, value, 1, v)) s.effects.mapping.magnification = r.clamp(key, v[0], 1.0, kMaxMagnification);
+    } else if (key == "highlighting") {
+        r.choice(key, value, 0, 3, levels.highlighting);
+    } else if (key == "attenuation") {
+        r.choice(key, value, 0, 3, levels.attenuation);
+    } else if (key == "attendist") {
+        r.choice(key, value, 0, 9, levels.attendist);
+    } else if (key == "viewatten") {
+        if (r.numbers(key, value, 1, v)) levels.viewatten = v[0] == 0.0 ? 0.0 : r.clamp(key, v[0], 1.0, 64.0);
+    } else if (key == "ramps") {
+        readRamps(key, value, r, s);
+    } else {
+        return false;
+    }
+    return true;
+}
+
+void applyEffectLevels(const EffectLevels& levels, Snapshot& s) {
+    s.effects.highlight.enabled = levels.highlighting > 0;
+    if (levels.highlighting > 0) s.effects.highlight.function = functionFor(levels.highlighting);
+    if (levels.attenuation == 0) {
+        s.effects.attenuation.mode = AttenuationMode::Off;
+    } else {
+        s.effects.attenuation.function = functionFor(levels.attenuation);
+        s.effects.attenuation.mode = levels.viewatten > 0.0 ? AttenuationMode::Viewpoint : AttenuationMode::Distance;
+    }
+    if (levels.viewatten > 0.0) s.effects.attenuation.viewpointPower = levels.viewatten;
+    s.effects.attenuation.regionFraction = levels.attendist / 10.0;  // 0 = 0 %, ..., 9 = 90 %
+    // The fisheye's magnification at its focus is d + 1 (5.3.1.2).
+    s.effects.mapping.distortion = std::max(0.0, s.effects.mapping.magnification - 1.0);
+}
+
 } // namespace
 
 Result<SnapshotRead> parseSnapshot(std::string_view text, std::string_view source) {
@@ -81,10 +224,7 @@ Result<SnapshotRead> parseSnapshot(std::string_view text, std::string_view sourc
     Reader r(source, out);
     std::size_t pos = 0;
     bool sawHeader = false;
-    int highlighting = 0;
-    int attenuation = 0;
-    int attendist = 0;
-    double viewatten = 0.0;
+    EffectLevels levels;
     while (pos <= text.size()) {
         const std::size_t end = std::min(text.find('\n', pos), text.size());
         const std::string_view line = trim(text.substr(pos, end - pos));
@@ -98,115 +238,12 @@ Result<SnapshotRead> parseSnapshot(std::string_view text, std::string_view sourc
             sawHeader = true;
             continue;
         }
-        std::string_view key;
-        std::string_view value;
-        constexpr std::string_view kColourMap = "colourmap";
-        if (line.starts_with(kColourMap) && line.size() > kColourMap.size() &&
-            (line[kColourMap.size()] == ' ' || line[kColourMap.size()] == '\t')) {
-            // "colourmap file" is written without '=' in B.3.3; "colourmap =
-            // file" is read too, so a file name may itself contain '='.
-            key = kColourMap;
-            value = trim(line.substr(kColourMap.size()));
-            if (value.starts_with('=')) value = trim(value.substr(1));
-        } else if (const auto eq = line.find('='); eq != std::string_view::npos) {
-            key = trim(line.substr(0, eq));
-            value = trim(line.substr(eq + 1));
-        } else {
-            const auto space = line.find_first_of(" \t");
-            key = line.substr(0, space);
-            value = space == std::string_view::npos ? std::string_view() : trim(line.substr(space));
-        }
-        double v[6] = {};
-        int c = 0;
-        if (key == "volume") {
-            s.volumeFile = value;
-        } else if (key == "colourmap") {
-            s.colourMapFile = value;
-        } else if (key == "multi") {
-            if (r.choice(key, value, 0, 4, c)) s.layout = static_cast<ViewLayout>(c);
-        } else if (key == "focus") {
-            if (r.choice(key, value, 0, 1, c)) s.effectsEnabled = c == 1;
-        } else if (key == "rendering") {
-            if (r.choice(key, value, 0, 1, c)) s.rendering = static_cast<RenderMode>(c);
-        } else if (key == "distmode") {
-            if (r.choice(key, value, 0, 2, c)) {
-                static constexpr MappingKind kinds[] = {MappingKind::Bifocal, MappingKind::Fisheye,
-                                                        MappingKind::VolumeLens};
-                s.effects.mapping.kind = kinds[c];
-            }
-        } else if (key == "roi") {
-            if (r.numbers(key, value, 6, v)) {
-                for (int i = 0; i < 6; ++i) s.roi[static_cast<std::size_t>(i)] = static_cast<int>(std::lround(
-                    r.clamp(key, v[i], 0.0, kMaxVolumeDimension - 1)));
-                for (int a = 0; a < 3; ++a) {
-                    auto& lo = s.roi[static_cast<std::size_t>(2 * a)];
-                    auto& hi = s.roi[static_cast<std::size_t>(2 * a + 1)];
-                    if (lo > hi) {
-                        r.warn(format("roi runs from {} down to {} along {}; the limits were swapped.", lo, hi,
-                                      "xyz"[a]));
-                        std::swap(lo, hi);
-                    }
-                }
-            }
-        } else if (key == "mag") {
-            if (r.numbers(key, value, 1, v)) s.effects.mapping.magnification = r.clamp(key, v[0], 1.0, kMaxMagnification);
-        } else if (key == "axis") {
-            if (r.choice(key, value, 0, 1, c)) s.showAxes = c == 1;
-        } else if (key == "planes") {
-            if (r.numbers(key, value, 3, v))
-                for (int i = 0; i < 3; ++i)
-                    s.planes[i] = static_cast<int>(std::lround(r.clamp(key, v[i], 0.0, kMaxVolumeDimension - 1)));
-        } else if (key == "background") {
-            if (r.numbers(key, value, 3, v)) {
-                // The thesis does not say 0..1 or 0..255; values above 1
-                // are taken as bytes.
-                const bool bytes = v[0] > 1.0 || v[1] > 1.0 || v[2] > 1.0;
-                for (int i = 0; i < 3; ++i) s.background[i] = r.clamp(key, bytes ? v[i] / 255.0 : v[i], 0.0, 1.0);
-            }
-        } else if (key == "thickness") {
-            if (r.numbers(key, value, 1, v)) s.sliceThicknessMm = r.clamp(key, v[0], 0.01, 1000.0);
-        } else if (key == "orthocolour") {
-            if (r.choice(key, value, 0, 1, c)) s.colourInSliceViews = c == 1;
-        } else if (key == "highlighting") {
-            r.choice(key, value, 0, 3, highlighting);
-        } else if (key == "attenuation") {
-            r.choice(key, value, 0, 3, attenuation);
-        } else if (key == "attendist") {
-            r.choice(key, value, 0, 9, attendist);
-        } else if (key == "viewatten") {
-            if (r.numbers(key, value, 1, v)) viewatten = v[0] == 0.0 ? 0.0 : r.clamp(key, v[0], 1.0, 64.0);
-        } else if (key == "ramps") {
-            if (r.numbers(key, value, 4, v)) {
-                for (int ramp = 0; ramp < 2; ++ramp) {
-                    double& lo = v[2 * ramp];
-                    double& hi = v[2 * ramp + 1];
-                    if (hi < lo) {
-                        r.warn(format("the {} ramp runs from {} down to {}; the limits were swapped.",
-                                      ramp == 0 ? "colour" : "opacity", lo, hi));
-                        std::swap(lo, hi);
-                    }
-                }
-                s.transfer.colour = rampBetween(v[0], v[1]);
-                s.transfer.opacity = rampBetween(v[2], v[3]);
-            }
-        } else {
+        const auto [key, value] = splitKeyValue(line);
+        if (!readDisplayKey(key, value, r, s) && !readEffectKey(key, value, r, s, levels))
             r.warn(format("the key '{}' is not part of a snapshot; it was ignored.", key));
-        }
     }
     if (!sawHeader) return Error{format("{} is empty: a snapshot starts with the line 'SNAPSHOT'.", source)};
-
-    s.effects.highlight.enabled = highlighting > 0;
-    if (highlighting > 0) s.effects.highlight.function = functionFor(highlighting);
-    if (attenuation == 0) {
-        s.effects.attenuation.mode = AttenuationMode::Off;
-    } else {
-        s.effects.attenuation.function = functionFor(attenuation);
-        s.effects.attenuation.mode = viewatten > 0.0 ? AttenuationMode::Viewpoint : AttenuationMode::Distance;
-    }
-    if (viewatten > 0.0) s.effects.attenuation.viewpointPower = viewatten;
-    s.effects.attenuation.regionFraction = attendist / 10.0;  // 0 = 0 %, ..., 9 = 90 %
-    // The fisheye's magnification at its focus is d + 1 (5.3.1.2).
-    s.effects.mapping.distortion = std::max(0.0, s.effects.mapping.magnification - 1.0);
+    applyEffectLevels(levels, s);
     return out;
 }
 

@@ -66,6 +66,36 @@ TEST(SnapshotFileTest, ReadsTheThesisListingOntoTheFrameworkParameters) {
     EXPECT_TRUE(validateTransferFunction(s.transfer).ok());
 }
 
+TEST(SnapshotFileTest, KeysAreReadWithOrWithoutEqualsAndAColourMapNameMayHoldOne) {
+    auto read = parseSnapshot("SNAPSHOT\nmag 2\nthickness=0.5\ncolourmap = maps/a=b.lut\n", "keys.sna");
+    ASSERT_TRUE(read.ok()) << read.error().message;
+    EXPECT_TRUE(read->warnings.empty()) << read->warnings.front();
+    EXPECT_DOUBLE_EQ(read->snapshot.effects.mapping.magnification, 2.0);
+    EXPECT_DOUBLE_EQ(read->snapshot.sliceThicknessMm, 0.5);
+    EXPECT_EQ(read->snapshot.colourMapFile, "maps/a=b.lut");
+}
+
+TEST(SnapshotFileTest, TheThesisEffectLevelsBecomeTheFrameworksParameters) {
+    // Attenuation without a viewpoint power is the distance attenuation
+    // (eq. 5.1-5.2); the fisheye's distortion follows its magnification
+    // (5.3.1.2: m = d + 1).
+    auto distance = parseSnapshot("SNAPSHOT\ndistmode = 1\nmag = 4\nattenuation = 1\nattendist = 9\n", "a.sna");
+    ASSERT_TRUE(distance.ok());
+    const Snapshot& d = distance->snapshot;
+    EXPECT_EQ(d.effects.attenuation.mode, AttenuationMode::Distance);
+    EXPECT_EQ(d.effects.attenuation.function, EffectFunction::Linear);
+    EXPECT_DOUBLE_EQ(d.effects.attenuation.regionFraction, 0.9);
+    EXPECT_FALSE(d.effects.highlight.enabled);
+    EXPECT_EQ(d.effects.mapping.kind, MappingKind::Fisheye);
+    EXPECT_DOUBLE_EQ(d.effects.mapping.distortion, 3.0);
+
+    auto off = parseSnapshot("SNAPSHOT\nattenuation = 0\nviewatten = 8\nhighlighting = 3\n", "b.sna");
+    ASSERT_TRUE(off.ok());
+    EXPECT_EQ(off->snapshot.effects.attenuation.mode, AttenuationMode::Off);
+    EXPECT_DOUBLE_EQ(off->snapshot.effects.attenuation.viewpointPower, 8.0);
+    EXPECT_EQ(off->snapshot.effects.highlight.function, EffectFunction::Cubic);
+}
+
 TEST(SnapshotFileTest, WritesWhatItReadsAndReadsWhatItWrites) {
     testing::TempDir dir;
     auto first = parseSnapshot(kThesisSnapshot, "a");
