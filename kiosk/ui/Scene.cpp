@@ -220,6 +220,83 @@ bool isSceneCommand(CommandKind kind) {
            kind != CommandKind::RestoreSnapshot;
 }
 
+namespace {
+// Off, then the distance attenuation linear, quadratic, cubic (eq. 5.1-5.2),
+// then the viewpoint attenuation (eq. 5.3-5.4), then off again.
+void cycleAttenuation(AttenuationParams& attenuation) {
+    if (attenuation.mode == AttenuationMode::Off) {
+        attenuation.mode = AttenuationMode::Distance;
+        attenuation.function = EffectFunction::Linear;
+    } else if (attenuation.mode == AttenuationMode::Distance && attenuation.function != EffectFunction::Cubic) {
+        attenuation.function = static_cast<EffectFunction>(static_cast<int>(attenuation.function) + 1);
+    } else if (attenuation.mode == AttenuationMode::Distance) {
+        attenuation.mode = AttenuationMode::Viewpoint;
+    } else {
+        attenuation.mode = AttenuationMode::Off;
+    }
+}
+
+// Off, then linear, quadratic, cubic (5.3.3), then cubic restricted to the
+// focus, then off again.
+void cycleHighlight(HighlightParams& highlight) {
+    if (!highlight.enabled) {
+        highlight.enabled = true;
+        highlight.restrictToFocus = false;
+        highlight.function = EffectFunction::Linear;
+    } else if (highlight.restrictToFocus) {
+        highlight.enabled = false;
+        highlight.restrictToFocus = false;
+    } else if (highlight.function != EffectFunction::Cubic) {
+        highlight.function = static_cast<EffectFunction>(static_cast<int>(highlight.function) + 1);
+    } else {
+        highlight.restrictToFocus = true;
+    }
+}
+
+// Shaded, then unshaded ("as is"), then MIP, then shaded again.
+void cycleRendering(Scene& scene) {
+    if (scene.compositeMode == CompositeMode::Mip) {
+        scene.compositeMode = CompositeMode::Composite;
+        scene.shaded = true;
+    } else if (scene.shaded) {
+        scene.shaded = false;
+    } else {
+        scene.compositeMode = CompositeMode::Mip;
+    }
+}
+
+// The next (or, `step` -1, the previous) preset for the case's kind of
+// values; from none, the case's own preset.
+void stepPreset(Scene& scene, int step) {
+    const auto choices = presetChoices(scene);
+    if (choices.empty()) return;
+    const int n = static_cast<int>(choices.size());
+    int at = -1;
+    for (int i = 0; i < n; ++i)
+        if (choices[static_cast<std::size_t>(i)]->name == scene.preset) at = i;
+    const RenderPreset* own = findPreset(scene.look.preset);
+    const RenderPreset* to = nullptr;
+    if (at >= 0) to = choices[static_cast<std::size_t>(((at + step) % n + n) % n)];
+    else to = own ? own : choices.front();
+    applyPreset(scene, *to);
+}
+
+// Pages the pane's slice along its normal, within the volume.
+void moveSlice(Scene& scene, const Command& c) {
+    const glm::dvec3 normal = sliceBasis(sliceOrientation(c.pane)).normal * c.value.x;
+    if (scene.slicesLockedToFocus) {
+        // Locked: paging a slice moves the focus, and all views follow it.
+        applyCommand(scene, Command{CommandKind::MoveFocus, c.pane, 0, normal, {}});
+        return;
+    }
+    scene.sliceCentreLps += normal;
+    const glm::dmat4 toTexture = lpsToTexture(scene.geometry);
+    glm::dvec3 t = glm::dvec3(toTexture * glm::dvec4(scene.sliceCentreLps, 1.0));
+    t = glm::clamp(t, glm::dvec3(0.0), glm::dvec3(1.0));
+    scene.sliceCentreLps = glm::dvec3(textureToLps(scene.geometry) * glm::dvec4(t, 1.0));
+}
+} // namespace
+
 void applyCommand(Scene& scene, const Command& c) {
     auto& mapping = scene.effects.mapping;
     auto& attenuation = scene.effects.attenuation;
@@ -257,50 +334,13 @@ void applyCommand(Scene& scene, const Command& c) {
             mapping.magnification = std::clamp(mapping.magnification + c.value.x, 1.0, kMaxMagnification);
         break;
     case CommandKind::CycleMapping: mapping.kind = next(mapping.kind, 4); break;
-    case CommandKind::CycleAttenuation:
-        if (attenuation.mode == AttenuationMode::Off) {
-            attenuation.mode = AttenuationMode::Distance;
-            attenuation.function = EffectFunction::Linear;
-        } else if (attenuation.mode == AttenuationMode::Distance && attenuation.function != EffectFunction::Cubic) {
-            attenuation.function = static_cast<EffectFunction>(static_cast<int>(attenuation.function) + 1);
-        } else if (attenuation.mode == AttenuationMode::Distance) {
-            attenuation.mode = AttenuationMode::Viewpoint;
-        } else {
-            attenuation.mode = AttenuationMode::Off;
-        }
-        break;
+    case CommandKind::CycleAttenuation: cycleAttenuation(attenuation); break;
     case CommandKind::AdjustAttenuation:
         attenuation.viewpointPower = std::clamp(attenuation.viewpointPower + c.value.x, 1.0, 64.0);
         attenuation.regionFraction = std::clamp(attenuation.regionFraction + c.value.y, 0.0, 0.95);
         break;
-    case CommandKind::CycleHighlight:
-        if (!highlight.enabled) {
-            highlight.enabled = true;
-            highlight.restrictToFocus = false;
-            highlight.function = EffectFunction::Linear;
-        } else if (highlight.restrictToFocus) {
-            highlight.enabled = false;
-            highlight.restrictToFocus = false;
-        } else if (highlight.function != EffectFunction::Cubic) {
-            highlight.function = static_cast<EffectFunction>(static_cast<int>(highlight.function) + 1);
-        } else {
-            highlight.restrictToFocus = true;
-        }
-        break;
-    case CommandKind::MoveSlice: {
-        const glm::dvec3 normal = sliceBasis(sliceOrientation(c.pane)).normal * c.value.x;
-        if (scene.slicesLockedToFocus) {
-            // Locked: paging a slice moves the focus, and all views follow it.
-            applyCommand(scene, Command{CommandKind::MoveFocus, c.pane, 0, normal, {}});
-        } else {
-            scene.sliceCentreLps += normal;
-            const glm::dmat4 toTexture = lpsToTexture(scene.geometry);
-            glm::dvec3 t = glm::dvec3(toTexture * glm::dvec4(scene.sliceCentreLps, 1.0));
-            t = glm::clamp(t, glm::dvec3(0.0), glm::dvec3(1.0));
-            scene.sliceCentreLps = glm::dvec3(textureToLps(scene.geometry) * glm::dvec4(t, 1.0));
-        }
-        break;
-    }
+    case CommandKind::CycleHighlight: cycleHighlight(highlight); break;
+    case CommandKind::MoveSlice: moveSlice(scene, c); break;
     case CommandKind::ToggleSliceLock:
         scene.slicesLockedToFocus = !scene.slicesLockedToFocus;
         followFocus(scene);
@@ -324,35 +364,13 @@ void applyCommand(Scene& scene, const Command& c) {
         hi = std::clamp(hi + c.value.y, lo + kMinCropSpan, 1.0);
         break;
     }
-    case CommandKind::NextPreset: {
-        const auto choices = presetChoices(scene);
-        if (choices.empty()) break;
-        const int n = static_cast<int>(choices.size());
-        int at = -1;
-        for (int i = 0; i < n; ++i)
-            if (choices[static_cast<std::size_t>(i)]->name == scene.preset) at = i;
-        const RenderPreset* own = findPreset(scene.look.preset);
-        const RenderPreset* to = nullptr;
-        if (at >= 0) to = choices[static_cast<std::size_t>(((at + (c.value.x < 0.0 ? -1 : 1)) % n + n) % n)];
-        else to = own ? own : choices.front();
-        applyPreset(scene, *to);
-        break;
-    }
+    case CommandKind::NextPreset: stepPreset(scene, c.value.x < 0.0 ? -1 : 1); break;
     case CommandKind::ToggleOutsideBody:
         // Without a mask there is nothing to show or hide; the flag stays as
         // it is rather than change what the screen says and not what it shows.
         if (scene.look.bodyMask) scene.hideOutsideBody = !scene.hideOutsideBody;
         break;
-    case CommandKind::ToggleComposite:
-        if (scene.compositeMode == CompositeMode::Mip) {
-            scene.compositeMode = CompositeMode::Composite;
-            scene.shaded = true;
-        } else if (scene.shaded) {
-            scene.shaded = false;
-        } else {
-            scene.compositeMode = CompositeMode::Mip;
-        }
-        break;
+    case CommandKind::ToggleComposite: cycleRendering(scene); break;
     case CommandKind::SelectPane: scene.layout.active = c.pane; break;
     case CommandKind::ToggleMaximise: {
         // The body stays framed through maximising and back, unless the user
