@@ -65,6 +65,8 @@ private:
     void draw();
     void drawHeader(const ScreenLayout& l);
     void drawExplore(const ScreenLayout& l);
+    void drawPane(const ScreenLayout& l, ui::Pane pane, const Rect& rect);
+    void drawToolbar(const ScreenLayout& l);
     void drawColourEditor(const Rect& r);
     void drawCaseSelect(const ScreenLayout& l);
     void drawCentred(const ScreenLayout& l, const std::string& title, const std::string& detail, double progress);

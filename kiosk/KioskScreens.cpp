@@ -102,66 +102,75 @@ void Kiosk::drawColourEditor(const Rect& pane) {
     }
 }
 
-void Kiosk::drawExplore(const ScreenLayout& l) {
+// One pane: its rendered image, the slice axes, the focus region, the
+// orientation letters and its name, and the colour editor over the 3D view.
+void Kiosk::drawPane(const ScreenLayout& l, Pane pane, const Rect& rect) {
     Overlay& o = *overlay_;
     const Scene& scene = machine_.scene();
     const double px = l.textPx * 0.7;
-    for (int p = 0; p < kPaneCount; ++p) {
-        const auto& rect = l.panes[static_cast<std::size_t>(p)];
-        if (!rect) continue;
-        const Pane pane = static_cast<Pane>(p);
-        if (render::RenderTarget* target = panes_.target(p)) {
-            // The pane's framebuffer, blitted into the window (GL's rows run
-            // bottom up) after what is batched above it.
-            o.flush();
-            target->bind();
-            GLint fbo = 0;
-            glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fbo);
-            glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(fbo));
-            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-            const GLint x0 = static_cast<GLint>(rect->x), y0 = static_cast<GLint>(height_ - rect->y - rect->h);
-            const GLint w = static_cast<GLint>(rect->w), h = static_cast<GLint>(rect->h);
-            const bool scaled = target->width() != w || target->height() != h;
-            glBlitFramebuffer(0, 0, target->width(), target->height(), x0, y0, x0 + w, y0 + h,
-                              GL_COLOR_BUFFER_BIT, scaled ? GL_LINEAR : GL_NEAREST);
-            o.begin(width_, height_);
-        }
-        // Slice axes: where the other views cut this one.
-        if (pane != Pane::Volume) {
-            const glm::dvec2 c = sliceScreenPoint(scene, pane, *rect, scene.sliceCentreLps);
-            if (rect->contains({c.x, rect->y + 1})) o.line({c.x, rect->y}, {c.x, rect->y + rect->h}, kCyan, 1);
-            if (rect->contains({rect->x + 1, c.y})) o.line({rect->x, c.y}, {rect->x + rect->w, c.y}, kCyan, 1);
-        }
-        // The focus region, in every view including 3D (9.6.3).
-        const FocusOnScreen f = focusOnScreen(scene, pane, *rect);
-        if (f.visible) {
-            Rect fr{f.centre.x - f.halfSize.x, f.centre.y - f.halfSize.y, 2 * f.halfSize.x, 2 * f.halfSize.y};
-            const double x0 = std::max(fr.x, rect->x), y0 = std::max(fr.y, rect->y);
-            const double x1 = std::min(fr.x + fr.w, rect->x + rect->w), y1 = std::min(fr.y + fr.h, rect->y + rect->h);
-            if (x1 > x0 && y1 > y0) o.outline({x0, y0, x1 - x0, y1 - y0}, kYellow, std::max(1.0, 2 * l.scale));
-        }
-        // Orientation letters on every view.
-        EdgeLetters letters;
-        if (pane == Pane::Volume) {
-            const CameraFrame frame = cameraFrame(scene.camera);
-            letters = edgeLetters(frame.right, frame.up);
-        } else {
-            letters = sliceEdgeLetters(sliceOrientation(pane));
-        }
-        const double lp = l.letterPx;
-        o.text(letters.left, rect->x + 4, rect->y + 0.5 * rect->h - 0.6 * lp, lp, kYellow, Align::Left, true, true);
-        o.text(letters.right, rect->x + rect->w - 4, rect->y + 0.5 * rect->h - 0.6 * lp, lp, kYellow, Align::Right, true, true);
-        o.text(letters.top, rect->x + 0.5 * rect->w, rect->y + 2, lp, kYellow, Align::Centre, true, true);
-        o.text(letters.bottom, rect->x + 0.5 * rect->w, rect->y + rect->h - 1.25 * lp, lp, kYellow, Align::Centre, true, true);
-        o.text(toString(pane), rect->x + 4, rect->y + 2, px, kWhite, Align::Left, false, true);
-        if (isDistorted(scene))
-            o.text("DISTORTED", rect->x + rect->w - 4, rect->y + 2, px * 0.8, kRed, Align::Right, true, true);
-        o.outline(*rect, scene.layout.active == pane ? kActive : glm::vec4(0.25f, 0.25f, 0.25f, 1),
-                  scene.layout.active == pane ? std::max(2.0, 3 * l.scale) : 1.0);
-        if (pane == Pane::Volume && (machine_.mode() == Mode::Window || machine_.mode() == Mode::Opacity))
-            drawColourEditor(*rect);
+    const int p = static_cast<int>(pane);
+    if (render::RenderTarget* target = panes_.target(p)) {
+        // The pane's framebuffer, blitted into the window (GL's rows run
+        // bottom up) after what is batched above it.
+        o.flush();
+        target->bind();
+        GLint fbo = 0;
+        glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fbo);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(fbo));
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+        const GLint x0 = static_cast<GLint>(rect.x), y0 = static_cast<GLint>(height_ - rect.y - rect.h);
+        const GLint w = static_cast<GLint>(rect.w), h = static_cast<GLint>(rect.h);
+        const bool scaled = target->width() != w || target->height() != h;
+        glBlitFramebuffer(0, 0, target->width(), target->height(), x0, y0, x0 + w, y0 + h,
+                          GL_COLOR_BUFFER_BIT, scaled ? GL_LINEAR : GL_NEAREST);
+        o.begin(width_, height_);
     }
-    // Toolbar: the mode and its values above, buttons below.
+    // Slice axes: where the other views cut this one.
+    if (pane != Pane::Volume) {
+        const glm::dvec2 c = sliceScreenPoint(scene, pane, rect, scene.sliceCentreLps);
+        if (rect.contains({c.x, rect.y + 1})) o.line({c.x, rect.y}, {c.x, rect.y + rect.h}, kCyan, 1);
+        if (rect.contains({rect.x + 1, c.y})) o.line({rect.x, c.y}, {rect.x + rect.w, c.y}, kCyan, 1);
+    }
+    // The focus region, in every view including 3D (9.6.3).
+    const FocusOnScreen f = focusOnScreen(scene, pane, rect);
+    if (f.visible) {
+        Rect fr{f.centre.x - f.halfSize.x, f.centre.y - f.halfSize.y, 2 * f.halfSize.x, 2 * f.halfSize.y};
+        const double x0 = std::max(fr.x, rect.x), y0 = std::max(fr.y, rect.y);
+        const double x1 = std::min(fr.x + fr.w, rect.x + rect.w), y1 = std::min(fr.y + fr.h, rect.y + rect.h);
+        if (x1 > x0 && y1 > y0) o.outline({x0, y0, x1 - x0, y1 - y0}, kYellow, std::max(1.0, 2 * l.scale));
+    }
+    // Orientation letters on every view.
+    EdgeLetters letters;
+    if (pane == Pane::Volume) {
+        const CameraFrame frame = cameraFrame(scene.camera);
+        letters = edgeLetters(frame.right, frame.up);
+    } else {
+        letters = sliceEdgeLetters(sliceOrientation(pane));
+    }
+    const double lp = l.letterPx;
+    o.text(letters.left, rect.x + 4, rect.y + 0.5 * rect.h - 0.6 * lp, lp, kYellow, Align::Left, true, true);
+    o.text(letters.right, rect.x + rect.w - 4, rect.y + 0.5 * rect.h - 0.6 * lp, lp, kYellow, Align::Right, true, true);
+    o.text(letters.top, rect.x + 0.5 * rect.w, rect.y + 2, lp, kYellow, Align::Centre, true, true);
+    o.text(letters.bottom, rect.x + 0.5 * rect.w, rect.y + rect.h - 1.25 * lp, lp, kYellow, Align::Centre, true, true);
+    o.text(toString(pane), rect.x + 4, rect.y + 2, px, kWhite, Align::Left, false, true);
+    if (isDistorted(scene))
+        o.text("DISTORTED", rect.x + rect.w - 4, rect.y + 2, px * 0.8, kRed, Align::Right, true, true);
+    o.outline(rect, scene.layout.active == pane ? kActive : glm::vec4(0.25f, 0.25f, 0.25f, 1),
+              scene.layout.active == pane ? std::max(2.0, 3 * l.scale) : 1.0);
+    if (pane == Pane::Volume && (machine_.mode() == Mode::Window || machine_.mode() == Mode::Opacity))
+        drawColourEditor(rect);
+}
+
+void Kiosk::drawExplore(const ScreenLayout& l) {
+    for (int p = 0; p < kPaneCount; ++p)
+        if (const auto& rect = l.panes[static_cast<std::size_t>(p)]) drawPane(l, static_cast<Pane>(p), *rect);
+    drawToolbar(l);
+}
+
+// The mode and its values above, the buttons below, and a hold's progress.
+void Kiosk::drawToolbar(const ScreenLayout& l) {
+    Overlay& o = *overlay_;
+    const Scene& scene = machine_.scene();
     o.fill(l.toolbar, kBar);
     // The mode line is read from 3 m (ScreenLayout's modeLinePx); only a
     // line too long for the screen is made smaller, rather than cut.
