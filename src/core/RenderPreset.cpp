@@ -284,10 +284,11 @@ private:
     std::string_view source_;
 };
 
-} // namespace
-
-Result<RenderPreset> parseRenderPreset(std::string_view text, std::string_view sourceName) {
-    const Parser parser(sourceName);
+// The preset's lines as statements: comments dropped, every key known,
+// each given once (colour and opacity points apart), the required ones all
+// there.
+Result<std::vector<Statement>> readStatements(std::string_view text, std::string_view sourceName,
+                                              const Parser& parser) {
     std::vector<Statement> statements;
     int lineNumber = 0;
     for (std::string_view line : splitLines(text)) {
@@ -321,29 +322,96 @@ Result<RenderPreset> parseRenderPreset(std::string_view text, std::string_view s
                                 sourceName, key)};
         }
     }
+    return statements;
+}
 
-    RenderPreset preset;
-    // The value kind first: the messages about values name their unit.
+// The value kind, read before the rest: the messages about values name
+// their unit.
+Result<ValueKind> readValueKind(const std::vector<Statement>& statements, const Parser& parser) {
+    ValueKind kind = RenderPreset{}.values;
     for (const auto& s : statements) {
         if (s.key != "values") continue;
         auto word = parser.oneWord(s, "hu or u8");
         if (!word) return word.error();
         if (*word == "hu") {
-            preset.values = ValueKind::Hounsfield;
+            kind = ValueKind::Hounsfield;
         } else if (*word == "u8") {
-            preset.values = ValueKind::Unsigned8;
+            kind = ValueKind::Unsigned8;
         } else {
             return parser.at(s, format("the values are '{}'; they are hu (Hounsfield units) or u8 (0 to 255, "
                                        "not HU).",
                                        *word));
         }
     }
+    return kind;
+}
+
+// One colour or opacity point, in value order after the one on `previous`
+// (null for the first), at most kMaxPresetPoints of them.
+template <typename Point>
+Result<void> addPoint(const Statement& s, const Point& point, std::string problem, const char* what,
+                      const Statement*& previous, std::vector<Point>& points, ValueKind kind, const Parser& parser) {
+    if (!problem.empty()) return parser.at(s, problem);
+    if (previous) {
+        const auto where = format(" on line {}", previous->line);
+        if (auto p = orderProblem(what, points.back().hu, point.hu, kind, where); !p.empty()) return parser.at(s, p);
+    }
+    if (points.size() == kMaxPresetPoints)
+        return parser.at(s, format("a preset has at most {} {} points.", kMaxPresetPoints, what));
+    points.push_back(point);
+    previous = &s;
+    return success();
+}
+
+// Shading's terms are checked on their own line, its gate on the gate's.
+Result<void> readGate(const Statement* shadingLine, const Statement* gateLine, RenderPreset& preset,
+                      const Parser& parser) {
+    if (preset.lighting) {
+        if (auto p = lightingProblem(*preset.lighting); !p.empty()) return parser.at(*shadingLine, p);
+    }
+    if (!gateLine) return success();
+    if (!preset.lighting) {
+        return parser.at(*gateLine, format("a gate needs shading; line {} turns it off.", shadingLine->line));
+    }
+    auto n = parser.numbers(*gateLine, 2, "start full, in value per mm");
+    if (!n) return n.error();
+    preset.lighting->gateStartHuPerMm = (*n)[0];
+    preset.lighting->gateFullHuPerMm = (*n)[1];
+    if (auto p = lightingProblem(*preset.lighting); !p.empty()) return parser.at(*gateLine, p);
+    return success();
+}
+
+// "shading off", or its four terms.
+Result<void> readShading(const Statement& s, RenderPreset& preset, const Parser& parser) {
+    if (s.args.size() == 1 && s.args[0] == "off") return success();
+    auto n = parser.numbers(s, 4, "ambient diffuse specular power, or off");
+    if (!n) return n.error();
+    Lighting lighting;
+    lighting.ambient = (*n)[0];
+    lighting.diffuse = (*n)[1];
+    lighting.specular = (*n)[2];
+    lighting.specularPower = (*n)[3];
+    preset.lighting = lighting;
+    return success();
+}
+
+} // namespace
+
+Result<RenderPreset> parseRenderPreset(std::string_view text, std::string_view sourceName) {
+    const Parser parser(sourceName);
+    auto statements = readStatements(text, sourceName, parser);
+    if (!statements) return statements.error();
+    RenderPreset preset;
+    auto values = readValueKind(*statements, parser);
+    if (!values) return values.error();
+    preset.values = *values;
     const ValueKind kind = preset.values;
     const Statement* shadingLine = nullptr;
     const Statement* gateLine = nullptr;
     const Statement* previousColour = nullptr;
     const Statement* previousOpacity = nullptr;
-    for (const auto& s : statements) {
+    for (const auto& s : *statements) {
+        Result<void> read = success();
         if (s.key == "name") {
             auto word = parser.oneWord(s, "the preset's key");
             if (!word) return word.error();
@@ -364,15 +432,7 @@ Result<RenderPreset> parseRenderPreset(std::string_view text, std::string_view s
             }
         } else if (s.key == "shading") {
             shadingLine = &s;
-            if (s.args.size() == 1 && s.args[0] == "off") continue;
-            auto n = parser.numbers(s, 4, "ambient diffuse specular power, or off");
-            if (!n) return n.error();
-            Lighting lighting;
-            lighting.ambient = (*n)[0];
-            lighting.diffuse = (*n)[1];
-            lighting.specular = (*n)[2];
-            lighting.specularPower = (*n)[3];
-            preset.lighting = lighting;
+            read = readShading(s, preset, parser);
         } else if (s.key == "gate") {
             gateLine = &s;
         } else if (s.key == "window" || s.key == "opacity-window") {
@@ -388,50 +448,18 @@ Result<RenderPreset> parseRenderPreset(std::string_view text, std::string_view s
             auto n = parser.numbers(s, 4, "value red green blue");
             if (!n) return n.error();
             const ColourPoint point{(*n)[0], {(*n)[1], (*n)[2], (*n)[3]}};
-            if (auto p = colourPointProblem(point, kind); !p.empty()) return parser.at(s, p);
-            if (previousColour) {
-                const auto where = format(" on line {}", previousColour->line);
-                if (auto p = orderProblem("colour", preset.colour.back().hu, point.hu, kind, where); !p.empty()) {
-                    return parser.at(s, p);
-                }
-            }
-            if (preset.colour.size() == kMaxPresetPoints) {
-                return parser.at(s, format("a preset has at most {} colour points.", kMaxPresetPoints));
-            }
-            preset.colour.push_back(point);
-            previousColour = &s;
+            read = addPoint(s, point, colourPointProblem(point, kind), "colour", previousColour, preset.colour, kind,
+                            parser);
         } else if (s.key == "opacity") {
             auto n = parser.numbers(s, 2, "value alpha");
             if (!n) return n.error();
             const OpacityPoint point{(*n)[0], (*n)[1]};
-            if (auto p = opacityPointProblem(point, kind); !p.empty()) return parser.at(s, p);
-            if (previousOpacity) {
-                const auto where = format(" on line {}", previousOpacity->line);
-                if (auto p = orderProblem("opacity", preset.opacity.back().hu, point.hu, kind, where); !p.empty()) {
-                    return parser.at(s, p);
-                }
-            }
-            if (preset.opacity.size() == kMaxPresetPoints) {
-                return parser.at(s, format("a preset has at most {} opacity points.", kMaxPresetPoints));
-            }
-            preset.opacity.push_back(point);
-            previousOpacity = &s;
+            read = addPoint(s, point, opacityPointProblem(point, kind), "opacity", previousOpacity, preset.opacity,
+                            kind, parser);
         }
+        if (!read) return read.error();
     }
-    // Lighting's terms are checked on their own line, its gate on the gate's.
-    if (preset.lighting) {
-        if (auto p = lightingProblem(*preset.lighting); !p.empty()) return parser.at(*shadingLine, p);
-    }
-    if (gateLine) {
-        if (!preset.lighting) {
-            return parser.at(*gateLine, format("a gate needs shading; line {} turns it off.", shadingLine->line));
-        }
-        auto n = parser.numbers(*gateLine, 2, "start full, in value per mm");
-        if (!n) return n.error();
-        preset.lighting->gateStartHuPerMm = (*n)[0];
-        preset.lighting->gateFullHuPerMm = (*n)[1];
-        if (auto p = lightingProblem(*preset.lighting); !p.empty()) return parser.at(*gateLine, p);
-    }
+    if (auto gate = readGate(shadingLine, gateLine, preset, parser); !gate) return gate.error();
     return preset;
 }
 
