@@ -19,6 +19,8 @@ if(VOLFOCUS_SANITIZE OR VOLFOCUS_FUZZ)
   # Any UB report fails the test that caused it instead of scrolling past.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  # Contract checks (core/Assert.h) on, as in a debug build.
+  add_compile_definitions(VOLFOCUS_ASSERTS)
 endif()
 
 # One place for the warning set, applied to every target of the project.

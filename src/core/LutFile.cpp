@@ -1,5 +1,6 @@
 #include "core/LutFile.h"
 
+#include "core/Assert.h"
 #include "core/AtomicFile.h"
 #include "core/Format.h"
 #include "core/TextWords.h"
@@ -103,6 +104,7 @@ Result<void> writeLutFile(const std::filesystem::path& path, const std::vector<g
 
 glm::dvec4 colourMapAt(const std::vector<glm::vec4>& entries, double huMin, double huMax, double hu) {
     if (entries.empty()) return glm::dvec4(0.0);
+    VOLFOCUS_ASSERT(huMax > huMin, "the colour map spans a value range of positive width");
     const double u = std::clamp((hu - huMin) / (huMax - huMin), 0.0, 1.0);
     const double p = u * static_cast<double>(entries.size() - 1);
     const std::size_t i = std::min(static_cast<std::size_t>(p), entries.size() - 1);

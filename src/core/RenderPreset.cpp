@@ -1,5 +1,6 @@
 #include "core/RenderPreset.h"
 
+#include "core/Assert.h"
 #include "core/Format.h"
 #include "core/LutFile.h"
 #include "core/TextWords.h"
@@ -119,6 +120,7 @@ auto piecewise(const std::vector<Point>& points, double hu, Value value) {
 }
 
 double toNominal(const WindowRamp& nominal, const WindowRamp& current, double hu) {
+    VOLFOCUS_ASSERT(current.width > 0.0, "a window has a positive width (validateTransferFunction)");
     if (current == nominal) return hu;  // exact, whatever the rounding below
     return nominal.centre + (hu - current.centre) * (nominal.width / current.width);
 }

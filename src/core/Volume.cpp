@@ -1,5 +1,6 @@
 #include "core/Volume.h"
 
+#include "core/Assert.h"
 #include "core/Format.h"
 
 #include <glm/geometric.hpp>
@@ -108,6 +109,9 @@ Volume::Volume(const VolumeGeometry& geometry, std::span<const int16_t> voxels,
 }
 
 std::size_t Volume::index(int i, int j, int k) const {
+    VOLFOCUS_ASSERT(i >= 0 && j >= 0 && k >= 0 && i < geometry_.dimensions.x && j < geometry_.dimensions.y &&
+                        k < geometry_.dimensions.z,
+                    "the voxel lies outside the volume; callers clamp to the dimensions first");
     const auto nx = static_cast<std::size_t>(geometry_.dimensions.x);
     const auto ny = static_cast<std::size_t>(geometry_.dimensions.y);
     return static_cast<std::size_t>(i) +

@@ -1,5 +1,6 @@
 volfocus_add_test(CoreTest pure
   SOURCES
+    AssertTest.cpp
     AttenuationTest.cpp
     AxisMappingTest.cpp
     BodyMaskTest.cpp
