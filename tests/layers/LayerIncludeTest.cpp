@@ -56,14 +56,9 @@ struct Allowed {
     std::string_view include;
     std::string_view removedBy;
 };
-const std::vector<Allowed> kAllowed{
-    // struct Image (and PNG read-back) lives in io; it moves into core.
-    {"src/render/RenderTarget.h", "io/PngImage.h", "issue 14, part 1: an 8-bit Image in src/core"},
-    // The render CLI sits inside the library folder; it moves to src/render/cli/ (layer render-cli).
-    {"src/render/RenderMain.cpp", "io/CaseLibrary.h", "issue 14, part 1: the render CLI in src/render/cli/"},
-    {"src/render/RenderMain.cpp", "io/PngImage.h", "issue 14, part 1: the render CLI in src/render/cli/"},
-    {"src/render/RenderMain.cpp", "io/SnapshotFile.h", "issue 14, part 1: the render CLI in src/render/cli/"},
-};
+// None left: issue 14 moved Image into core and the render CLI into
+// src/render/cli/.
+const std::vector<Allowed> kAllowed{};
 
 // The deepest layer folder holding `file` (relative to the root), or null.
 const Layer* layerOfFile(const std::string& file) {
