@@ -4,8 +4,8 @@
 //   volfocus-import [--spacing SX,SY,SZ] VOLUME.vol CASE_DIR   (the thesis' format)
 //   volfocus-import [--spacing SX,SY,SZ] IMAGE_000.png CASE_DIR  (a numbered set, 7.2.1)
 //   volfocus-import --list SRC
-//   volfocus-import --phantom tiny|small|full [--seed N] [--noise HU] CASE_DIR
-//   volfocus-import --phantom tiny|small|full --export-dicom DIR
+//   volfocus-import --phantom tiny|small|full|noisy [--seed N] [--noise HU] CASE_DIR
+//   volfocus-import --phantom tiny|small|full|noisy --export-dicom DIR
 //
 // SRC is a folder (searched recursively), a DICOMDIR or one DICOM file.
 // Exit codes (sysexits.h): 0 done, 64 wrong command line, 65 bad input data,
@@ -51,8 +51,8 @@ constexpr const char* kUsageText =
     "       volfocus-import [--spacing SX,SY,SZ] [--unsigned] VOLUME.vol CASE_DIR\n"
     "       volfocus-import [--spacing SX,SY,SZ] IMAGE_000.png|.jpg CASE_DIR   (a numbered image set)\n"
     "       volfocus-import --list SRC\n"
-    "       volfocus-import --phantom tiny|small|full [--seed N] [--noise HU] [--json] [--force] CASE_DIR\n"
-    "       volfocus-import --phantom tiny|small|full [--seed N] [--noise HU] --export-dicom DIR\n"
+    "       volfocus-import --phantom tiny|small|full|noisy [--seed N] [--noise HU] [--json] [--force] CASE_DIR\n"
+    "       volfocus-import --phantom tiny|small|full|noisy [--seed N] [--noise HU] --export-dicom DIR\n"
     "SRC: a folder of DICOM files (searched recursively), a DICOMDIR, or one DICOM file.\n"
     "Exit codes: 0 done, 64 wrong command line, 65 bad input, 66 SRC missing, 70 internal error,\n"
     "73 the case cannot be written.\n";
