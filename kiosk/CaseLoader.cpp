@@ -39,6 +39,13 @@ ui::CaseLook caseLook(const LoadedVolume& volume) {
 }
 
 Result<std::vector<CaseEntry>> libraryCases(const std::filesystem::path& library) {
+    // A new machine has none yet: no fault, so the sentence says how to fill it.
+    std::error_code ignored;
+    if (!std::filesystem::exists(library, ignored)) {
+        return Error{format("No case library at {} yet, so the built-in phantoms are listed; volfocus-import "
+                            "puts prepared cases there.",
+                            library.string())};
+    }
     auto listed = listCases(library);
     if (!listed) return listed.error();
     std::vector<CaseEntry> entries;

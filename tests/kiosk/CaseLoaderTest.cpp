@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 using namespace volfocus;
 using namespace volfocus::kiosk;
 
@@ -61,8 +64,22 @@ TEST(CaseLoaderTest, TheFirstLookFramesTheBodyAndKeepsOnlyBuiltInPresets) {
     EXPECT_EQ(caseLook(unknown).preset, "");
 }
 
-TEST(CaseLoaderTest, AMissingLibraryIsASentenceNotACrash) {
+// On a new machine the README's demo finds no library: the log says so
+// calmly and how to fill one, not that a folder is wrong.
+TEST(CaseLoaderTest, AMissingLibraryIsACalmSentenceNotACrash) {
     auto cases = libraryCases("/nonexistent/volfocus-library");
     ASSERT_FALSE(cases.ok());
-    EXPECT_NE(cases.error().message.find("/nonexistent/volfocus-library"), std::string::npos);
+    const std::string& m = cases.error().message;
+    EXPECT_NE(m.find("No case library at /nonexistent/volfocus-library yet"), std::string::npos) << m;
+    EXPECT_NE(m.find("volfocus-import"), std::string::npos) << m;
+    EXPECT_EQ(m.find("not a folder"), std::string::npos) << m;
+}
+
+TEST(CaseLoaderTest, ALibraryThatIsAFileSaysSo) {
+    const std::filesystem::path file = std::filesystem::temp_directory_path() / "volfocus-library-file";
+    { std::ofstream(file) << "not a library"; }
+    auto cases = libraryCases(file);
+    std::filesystem::remove(file);
+    ASSERT_FALSE(cases.ok());
+    EXPECT_NE(cases.error().message.find("is not a folder"), std::string::npos) << cases.error().message;
 }
