@@ -10,12 +10,10 @@
 #include <EGL/eglext.h>
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <string>
-#include <sys/wait.h>
 
 namespace volfocus::test {
 namespace {
@@ -127,21 +125,8 @@ private:
     std::optional<std::string> old_;
 };
 
-struct CliRun {
-    int exitCode = -1;
-    std::string output;
-};
-
-CliRun runCli(const std::string& environment, const std::string& arguments) {
-    const std::string command = environment + " " + VOLFOCUS_RENDER_CLI + " " + arguments + " 2>&1";
-    CliRun r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return r;
-    char buffer[512];
-    while (fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+CommandRun runCli(const std::string& environment, const std::string& arguments) {
+    return runCommand(environment + " " + VOLFOCUS_RENDER_CLI + " " + arguments);
 }
 
 TEST(EglDeviceGLTest, ListsAtLeastOneDeviceAndNamesEachByItsIndex) {
@@ -258,7 +243,7 @@ TEST(EglDeviceGLTest, TheEnvironmentChoosesTheDeviceAndUnsetLeavesTheSurfaceless
 }
 
 TEST(EglDeviceGLTest, TheCliListsEachDeviceWithTheRendererItGives) {
-    const CliRun r = runCli("", "--list-gl-devices");
+    const CommandRun r = runCli("", "--list-gl-devices");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     for (const EglDeviceInfo& d : devices()) {
         auto context = EglContext::create(onDevice(d.index));
@@ -270,11 +255,11 @@ TEST(EglDeviceGLTest, TheCliListsEachDeviceWithTheRendererItGives) {
 TEST(EglDeviceGLTest, TheCliRendersOnTheDeviceTheEnvironmentNamesAndRefusesABadName) {
     const auto out = outputDirectory() / "cli-egl-device.png";
     const std::string render = "--phantom tiny --size 16x16 --frames 1 --out '" + out.string() + "'";
-    const CliRun onDevice0 = runCli("VOLFOCUS_EGL_DEVICE=0", render);
+    const CommandRun onDevice0 = runCli("VOLFOCUS_EGL_DEVICE=0", render);
     ASSERT_EQ(onDevice0.exitCode, 0) << onDevice0.output;
     EXPECT_TRUE(contains(onDevice0.output, "GL renderer: ")) << onDevice0.output;
 
-    const CliRun bad = runCli("VOLFOCUS_EGL_DEVICE=-1", render);
+    const CommandRun bad = runCli("VOLFOCUS_EGL_DEVICE=-1", render);
     EXPECT_EQ(bad.exitCode, 1) << bad.output;
     EXPECT_TRUE(contains(bad.output, "volfocus-render: VOLFOCUS_EGL_DEVICE is \"-1\"")) << bad.output;
 }

@@ -5,34 +5,18 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
 namespace volfocus::test {
 namespace {
 
-struct CliRun {
-    int exitCode = -1;
-    std::string output;
-};
-
-CliRun run(const std::string& arguments) {
-    const std::string command = std::string(VOLFOCUS_RENDER_CLI) + " " + arguments + " 2>&1";
-    CliRun r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return r;
-    char buffer[512];
-    while (fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+CommandRun run(const std::string& arguments) { return runCommand(std::string(VOLFOCUS_RENDER_CLI) + " " + arguments); }
 
 TEST(RenderCliGLTest, RendersTheQuadViewAndReportsRendererTimeAndError) {
     const auto out = outputDirectory() / "cli-quad.png";
     std::filesystem::remove(out);
-    const CliRun r = run("--phantom tiny --view quad --size 96x64 --frames 1 --mapping bifocal --attenuation viewpoint "
+    const CommandRun r = run("--phantom tiny --view quad --size 96x64 --frames 1 --mapping bifocal --attenuation viewpoint "
                       "--overlays --reference --out '" + out.string() + "'");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("GL renderer: "), std::string::npos) << r.output;
@@ -52,7 +36,7 @@ TEST(RenderCliGLTest, AppliesASnapshot) {
     const auto snaPath = outputDirectory() / "cli.sna";
     ASSERT_TRUE(writeSnapshotFile(snaPath, sna).ok());
     const auto out = outputDirectory() / "cli-snapshot.png";
-    const CliRun r = run("--phantom tiny --snapshot '" + snaPath.string() + "' --size 40x40 --frames 1 --out '" +
+    const CommandRun r = run("--phantom tiny --snapshot '" + snaPath.string() + "' --size 40x40 --frames 1 --out '" +
                       out.string() + "'");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     // The snapshot's layout chose the axial view.
@@ -74,7 +58,7 @@ TEST(RenderCliGLTest, BadInputGetsASentenceAndExitCodeOne) {
         {"--phantom tiny --case /tmp --out x.png", "give one of --case DIR and --phantom SIZE"},
     };
     for (const Case& c : cases) {
-        const CliRun r = run(c.arguments);
+        const CommandRun r = run(c.arguments);
         EXPECT_EQ(r.exitCode, 1) << c.arguments << "\n" << r.output;
         EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
     }

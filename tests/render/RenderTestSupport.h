@@ -23,6 +23,14 @@ std::filesystem::path outputDirectory();
 
 void writeImage(const std::string& name, const Image& image);
 
+// A shell command run to its end, stderr into stdout: its exit code (-1 if it
+// did not exit) and everything it printed.
+struct CommandRun {
+    int exitCode = -1;
+    std::string output;
+};
+CommandRun runCommand(const std::string& command);
+
 // Tolerance against the reference, with the reason for its size.
 struct Tolerance {
     double maxRmse = 0.0;    // full scale 1
