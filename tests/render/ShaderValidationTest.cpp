@@ -8,9 +8,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace volfocus::render {
 namespace {
@@ -20,16 +22,20 @@ struct Validation {
     std::string output;
 };
 
-Validation validate(const std::string& text, const std::string& stage, const std::string& label) {
+std::filesystem::path writeShader(const std::string& text, const std::string& stage, const std::string& label) {
     const auto dir = std::filesystem::temp_directory_path() / "volfocus-glslang";
     std::filesystem::create_directories(dir);
     const auto path = dir / (label + "." + stage);
-    {
-        std::ofstream out(path);
-        out << text;
-    }
-    const std::string command =
-        std::string(VOLFOCUS_GLSLANG) + " -S " + stage + " '" + path.string() + "' 2>&1";
+    std::ofstream(path) << text;
+    return path;
+}
+
+// One glslangValidator process checks every file it is given (its start
+// costs far more than checking a shader), and fails when any file fails.
+Validation validate(const std::vector<std::filesystem::path>& files, const std::string& stage) {
+    std::string command = std::string(VOLFOCUS_GLSLANG) + " -S " + stage;
+    for (const auto& f : files) command += " '" + f.string() + "'";
+    command += " 2>&1";
     Validation v;
     FILE* pipe = popen(command.c_str(), "r");
     if (pipe == nullptr) return v;
@@ -38,6 +44,10 @@ Validation validate(const std::string& text, const std::string& stage, const std
     const int status = pclose(pipe);
     v.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return v;
+}
+
+Validation validate(const std::string& text, const std::string& stage, const std::string& label) {
+    return validate({writeShader(text, stage, label)}, stage);
 }
 
 std::string variantLabel(const std::string& file, const std::vector<std::string>& defines) {
@@ -49,14 +59,22 @@ std::string variantLabel(const std::string& file, const std::vector<std::string>
 TEST(ShaderValidationTest, EveryVariantIsValidGlslEs300) {
     const auto variants = allShaderVariants();
     ASSERT_GE(variants.size(), 20u);
+    std::map<std::string, std::vector<std::filesystem::path>> filesByStage;
     for (const ShaderVariant& variant : variants) {
         for (const auto& [file, stage] : {std::pair{variant.vertex, std::string("vert")},
                                           std::pair{variant.fragment, std::string("frag")}}) {
             auto text = shaderWithDefines(file, variant.defines);
             ASSERT_TRUE(text.ok()) << text.error().message;
             EXPECT_EQ(text->rfind("#version 300 es\n", 0), 0u) << file << " must be GLSL ES 3.00";
-            const Validation v = validate(*text, stage, variantLabel(file, variant.defines));
-            EXPECT_EQ(v.exitCode, 0) << variantLabel(file, variant.defines) << ":\n" << v.output;
+            filesByStage[stage].push_back(writeShader(*text, stage, variantLabel(file, variant.defines)));
+        }
+    }
+    for (const auto& [stage, files] : filesByStage) {
+        if (validate(files, stage).exitCode == 0) continue;
+        // Name each variant that fails, with what the validator says of it.
+        for (const auto& file : files) {
+            const Validation v = validate({file}, stage);
+            EXPECT_EQ(v.exitCode, 0) << file.filename().string() << ":\n" << v.output;
         }
     }
 }
