@@ -9,6 +9,18 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# Debug information of the RelWithDebInfo build: line tables (-g1) give every
+# backtrace, profile and sanitizer report its file and line, and compile in
+# about two thirds of the time of full -g, which adds what a debugger shows of
+# variables and types.
+set(VOLFOCUS_DEBUG_INFO lines CACHE STRING "Debug information in RelWithDebInfo: lines (-g1) or full (-g)")
+set_property(CACHE VOLFOCUS_DEBUG_INFO PROPERTY STRINGS lines full)
+if(VOLFOCUS_DEBUG_INFO STREQUAL "lines")
+  string(REGEX REPLACE "(^| )-g( |$)" "\\1-g1\\2" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+elseif(NOT VOLFOCUS_DEBUG_INFO STREQUAL "full")
+  message(FATAL_ERROR "VOLFOCUS_DEBUG_INFO is lines or full, not '${VOLFOCUS_DEBUG_INFO}'.")
+endif()
+
 option(VOLFOCUS_WERROR "Treat compiler warnings as errors" ON)
 option(VOLFOCUS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VOLFOCUS_BUILD_BENCH "Build the benchmarks in bench/" ON)

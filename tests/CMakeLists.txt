@@ -1,15 +1,31 @@
 include(GoogleTest)
 
+# GoogleTest's header costs more to parse than most test files, so each suite
+# parses it once. With the header precompiled, GCC 12 reports std::string's
+# operator+ as writing out of bounds (-Warray-bounds, a false positive also
+# seen in canonical/mir#2987); the sanitizer suite checks the tests' bounds.
+function(volfocus_precompile_gtest name)
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
+endfunction()
+
 # volfocus_add_test(NAME LABEL SOURCES... LIBS ...): one executable per
 # suite; every test case becomes a ctest test carrying LABEL (pure, gl, e2e).
 function(volfocus_add_test name label)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main volfocus_warnings)
+  volfocus_precompile_gtest(${name})
   target_compile_definitions(${name} PRIVATE
     VOLFOCUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VOLFOCUS_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # ctest starts the costliest tests first; on a clean clone, with no timings
+  # kept yet, the kiosk's e2e tests are the ones that take seconds each.
+  set(cost 0)
+  if(label STREQUAL "e2e")
+    set(cost 10)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${cost} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # The README's layer table, checked on the source tree (reads files only).
