@@ -111,10 +111,17 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-TEST(CrashRecoveryE2ETest, FiftyKillsOfAPlayedSessionEachResumeTheLastSavedView) {
-    constexpr int kKills = 50;
-    constexpr unsigned kSeed = 20261213;
-    const fs::path dir = freshDir("crash");
+// Fifty kills in five chains of ten, each chain with its own state directory
+// and seed, so that ctest runs the chains side by side.
+constexpr int kChains = 5;
+constexpr int kKillsPerChain = 10;
+
+class CrashRecoveryChainE2ETest : public ::testing::TestWithParam<int> {};
+
+TEST_P(CrashRecoveryChainE2ETest, KillsOfAPlayedSessionEachResumeTheLastSavedView) {
+    constexpr int kKills = kKillsPerChain;
+    const unsigned kSeed = 20261213u + static_cast<unsigned>(GetParam());
+    const fs::path dir = freshDir("crash-" + std::to_string(GetParam()));
     const fs::path stateFile = dir / "state" / "view-state.txt";
     std::mt19937 random(kSeed);
     // Kill moments from the first frame (loading) to after the end of the
@@ -182,9 +189,11 @@ TEST(CrashRecoveryE2ETest, FiftyKillsOfAPlayedSessionEachResumeTheLastSavedView)
         fs::remove_all(dir / ("frames-" + std::to_string(cycle)));
         ++survived;
     }
+    // No state directory when every kill came before the first save.
     std::size_t leftovers = 0;
-    for (const auto& e : fs::directory_iterator(dir / "state"))
-        if (e.path().filename() != "view-state.txt") ++leftovers;
+    if (fs::is_directory(dir / "state"))
+        for (const auto& e : fs::directory_iterator(dir / "state"))
+            if (e.path().filename() != "view-state.txt") ++leftovers;
     std::printf("crash recovery (seed %u): %d of %d SIGKILLs survived, %d restarts resumed a saved view, %d came "
                 "back to the case selection (killed before the first save)\n",
                 kSeed, survived, kKills, resumedViews, survived - resumedViews);
@@ -197,6 +206,11 @@ TEST(CrashRecoveryE2ETest, FiftyKillsOfAPlayedSessionEachResumeTheLastSavedView)
     EXPECT_EQ(survived, kKills);
     fs::remove_all(dir);
 }
+
+INSTANTIATE_TEST_SUITE_P(FiftyKills, CrashRecoveryChainE2ETest, ::testing::Range(0, kChains),
+                         [](const ::testing::TestParamInfo<int>& chain) {
+                             return "Chain" + std::to_string(chain.param + 1) + "Of" + std::to_string(kChains);
+                         });
 
 TEST(CrashRecoveryE2ETest, ACorruptStateFileNeverStopsTheKiosk) {
     const fs::path dir = freshDir("corrupt");
