@@ -18,18 +18,13 @@ CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Re
 targets=$(ninja -C "$build" -t targets all | sed -n 's|^tests/fuzz/\([a-z0-9_]*\)-fuzzer: .*|\1|p' | sort -u)
 ninja -C "$build" $(for t in $targets; do echo "$t-fuzzer"; done) >/dev/null
 
-echo "| target | seconds | executions | corpus files | crashes |"
-echo "|---|---:|---:|---:|---:|"
-failed=0
-for t in $targets; do
-  corpus="$build/corpus/$t"
-  artifacts="$build/artifacts/$t"
+# One target per core at a time: libFuzzer runs on one thread.
+run_target() {
+  local t="$1" corpus="$build/corpus/$1" artifacts="$build/artifacts/$1" log="$build/$1.log" rc seeds=()
   mkdir -p "$corpus" "$artifacts"
   cp -r "$root/tests/fuzz/corpus/$t/." "$corpus/" 2>/dev/null || true
-  seeds=()
   [ -d "$root/tests/fuzz/regressions/$t" ] && seeds+=("$root/tests/fuzz/regressions/$t")
   case "$t" in dicom*) [ -d "$shared/dicom" ] && seeds+=("$shared/dicom") ;; esac
-  log="$build/$t.log"
   set +e
   ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$root/tests/sanitizer/lsan.supp":print_suppressions=0 \
     "$build/tests/fuzz/$t-fuzzer" "$corpus" "${seeds[@]}" \
@@ -37,12 +32,30 @@ for t in $targets; do
     -artifact_prefix="$artifacts/" >"$log" 2>&1
   rc=$?
   set -e
+  local execs crashes
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   crashes=$(find "$artifacts" -type f | wc -l)
-  echo "| $t | $seconds | ${execs:-?} | $(find "$corpus" -type f | wc -l) | $crashes |"
+  echo "| $t | $seconds | ${execs:-?} | $(find "$corpus" -type f | wc -l) | $crashes |" >"$build/$t.row"
+  rm -f "$build/$t.failed"
   if [ "$rc" -ne 0 ] || [ "$crashes" -ne 0 ]; then
+    echo "fuzz: $t failed (exit $rc); see $log and $artifacts" >"$build/$t.failed"
+  fi
+}
+
+for t in $targets; do
+  while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n || true; done
+  run_target "$t" &
+done
+wait
+
+echo "| target | seconds | executions | corpus files | crashes |"
+echo "|---|---:|---:|---:|---:|"
+failed=0
+for t in $targets; do
+  cat "$build/$t.row"
+  if [ -f "$build/$t.failed" ]; then
+    cat "$build/$t.failed" >&2
     failed=1
-    echo "fuzz: $t failed (exit $rc); see $log and $artifacts" >&2
   fi
 done
 exit "$failed"

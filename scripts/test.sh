@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# The README's test command: installs dependencies, then
-#   1. a short fuzz pass over every parser (scripts/fuzz.sh, FUZZ_SECONDS each),
-#   2. the whole suite built with AddressSanitizer and UBSan (build-asan/),
-#   3. the whole suite in the normal build (build/), whose summary ends the run.
-# VOLFOCUS_QUICK=1 runs step 3 only, for a fast local check.
+# The README's test command.
+#   scripts/test.sh         the whole suite, what CI runs:
+#     1. a short fuzz pass over every parser (scripts/fuzz.sh, FUZZ_SECONDS each),
+#     2. the whole suite built with AddressSanitizer and UBSan (build-asan/),
+#     3. the whole suite in the normal build (build/), whose summary ends the run.
+#   scripts/test.sh --fast  the loop to run while working: builds build/ and
+#                           runs the pure and gl tests (no kiosk processes).
+# VOLFOCUS_QUICK=1 runs step 3 only.
 # The soak test (label soak: 100,000 frames of the kiosk, 60-160 s) runs in
 # the normal suite only: under the sanitizers' allocator and quarantine,
 # resident memory is no measure of the kiosk's.
@@ -16,6 +19,19 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
 jobs="$(nproc)"
+
+fast=0
+case "${1:-}" in
+  "") ;;
+  --fast) fast=1 ;;
+  *) echo "test.sh: the only option is --fast, not '$1'." >&2; exit 64 ;;
+esac
+
+if [ "$fast" = 1 ]; then
+  "$root/scripts/build.sh"
+  cd "$build"
+  exec ctest --output-on-failure --parallel "$jobs" -L "pure|gl"
+fi
 
 if [ "${VOLFOCUS_QUICK:-0}" != 1 ]; then
   echo "== fuzz pass (${FUZZ_SECONDS:-10} s per target)"
