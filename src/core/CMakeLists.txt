@@ -19,6 +19,7 @@ add_library(volfocus_core
   AxisMapping.cpp
   BodyMask.cpp
   Camera.cpp
+  CommandLine.cpp
   CtaPhantom.cpp
   DisplayedBlockGrid.cpp
   EffectLut.cpp
