@@ -44,24 +44,42 @@ TEST(RenderCliGLTest, AppliesASnapshot) {
     EXPECT_EQ(r.output.find("3d:"), std::string::npos) << r.output;
 }
 
-TEST(RenderCliGLTest, BadInputGetsASentenceAndExitCodeOne) {
+TEST(RenderCliGLTest, AWrongCommandLineGetsASentenceTheUsageAndExitCode64) {
     struct Case {
         const char* arguments;
         const char* message;
     };
     const Case cases[] = {
-        {"--phantom tiny --out x.png --view diagonal", "--view is 3d, axial, coronal, sagittal or quad"},
+        {"--phantom tiny --out x.png --view diagonal",
+         "--view is 3d, axial, coronal, sagittal or quad, not \"diagonal\"."},
         {"--phantom tiny --out x.png --size 10", "--size takes WxH"},
+        {"--phantom tiny --out x.png --mapping warp", "--mapping is none, bifocal, fisheye or lens, not \"warp\"."},
+        {"--phantom tiny --out x.png --step fast", "--step needs a number, not \"fast\"."},
+        {"--phantom tiny --out", "--out needs a value."},
+        {"--phantom tiny --out x.png --bogus", "unknown option \"--bogus\"."},
         {"--phantom tiny --view 3d", "--out FILE.png is required"},
-        {"--case /nonexistent/case --out x.png", "/nonexistent/case"},
         {"--phantom huge --out x.png", "huge"},
         {"--phantom tiny --case /tmp --out x.png", "give one of --case DIR and --phantom SIZE"},
     };
     for (const Case& c : cases) {
         const CommandRun r = run(c.arguments);
-        EXPECT_EQ(r.exitCode, 1) << c.arguments << "\n" << r.output;
-        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
+        EXPECT_EQ(r.exitCode, 64) << c.arguments << "\n" << r.output;
+        EXPECT_NE(r.output.find(std::string("volfocus-render: ") + c.message), std::string::npos)
+            << c.arguments << "\n" << r.output;
+        EXPECT_NE(r.output.find("usage: volfocus-render"), std::string::npos) << c.arguments << "\n" << r.output;
     }
+}
+
+TEST(RenderCliGLTest, ACaseThatCannotBeReadGetsASentenceNamingItAndExitCodeOne) {
+    const CommandRun r = run("--case /nonexistent/case --out x.png");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("/nonexistent/case"), std::string::npos) << r.output;
+}
+
+TEST(RenderCliGLTest, HelpPrintsTheUsageAndSucceeds) {
+    const CommandRun r = run("--help");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("usage: volfocus-render"), std::string::npos) << r.output;
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // volfocus-render: renders a case headless (EGL surfaceless) to a PNG and
 // prints the GL renderer, the frame time and, with --reference, the error
 // against the CPU reference renderer.
+#include "core/CommandLine.h"
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
 #include "core/LutFile.h"
@@ -55,13 +56,17 @@ constexpr const char* kUsage =
     "--list-gl-devices lists the EGL devices with the GL renderer each gives; VOLFOCUS_EGL_DEVICE=N\n"
     "renders on device N (a GPU through the NVIDIA driver), unset on the surfaceless platform (llvmpipe).\n";
 
+constexpr const char* kProgram = "volfocus-render";
+
+enum class Action { Render, ListPresets, ListGlDevices, Help };
+
 struct Options {
+    Action action = Action::Render;
     std::string phantom;
     std::string caseDir;
     std::string snapshot;
-    std::string view;
-    int width = 640;
-    int height = 480;
+    std::optional<ViewLayout> layout;  // else the snapshot's, else the 3D view
+    PixelSize size{640, 480};
     std::string out;
     bool reference = false;
     std::string referenceOut;
@@ -83,121 +88,74 @@ struct Options {
     bool countSamples = false;
 };
 
-[[noreturn]] void fail(const std::string& message) {
-    std::cerr << "volfocus-render: " << message << "\n";
-    std::exit(1);
-}
+constexpr Choice<ViewLayout> kViews[] = {{"3d", ViewLayout::Volume},
+                                         {"axial", ViewLayout::Axial},
+                                         {"coronal", ViewLayout::Coronal},
+                                         {"sagittal", ViewLayout::Sagittal},
+                                         {"quad", ViewLayout::FourViews}};
+constexpr Choice<MappingKind> kMappings[] = {{"none", MappingKind::None},
+                                             {"bifocal", MappingKind::Bifocal},
+                                             {"fisheye", MappingKind::Fisheye},
+                                             {"lens", MappingKind::VolumeLens}};
+constexpr Choice<AttenuationMode> kAttenuations[] = {
+    {"off", AttenuationMode::Off}, {"distance", AttenuationMode::Distance}, {"viewpoint", AttenuationMode::Viewpoint}};
+constexpr Choice<Quality> kQualities[] = {{"full", Quality::Full}, {"interactive", Quality::Interactive}};
+constexpr Choice<bool> kOnOff[] = {{"on", true}, {"off", false}};
 
-double number(const std::string& option, const std::string& text) {
-    try {
-        std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size()) return v;
-    } catch (const std::exception&) {
-    }
-    fail(format("{} needs a number, not \"{}\".", option, text));
-}
-
-Options parse(int argc, char** argv) {
+Result<Options> parseOptions(CommandLine& line) {
     Options o;
-    std::vector<std::string> args(argv + 1, argv + argc);
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= args.size()) fail(format("{} needs a value.\n{}", a, kUsage));
-            return args[++i];
-        };
-        if (a == "--phantom") o.phantom = value();
-        else if (a == "--case") o.caseDir = value();
-        else if (a == "--snapshot") o.snapshot = value();
-        else if (a == "--view") o.view = value();
-        else if (a == "--size") {
-            const std::string s = value();
-            const auto x = s.find('x');
-            if (x == std::string::npos) fail(format("--size takes WxH such as 640x480, not \"{}\".", s));
-            o.width = static_cast<int>(number("--size", s.substr(0, x)));
-            o.height = static_cast<int>(number("--size", s.substr(x + 1)));
-        } else if (a == "--out") o.out = value();
-        else if (a == "--reference") o.reference = true;
-        else if (a == "--reference-out") o.referenceOut = value();
-        else if (a == "--frames") o.frames = std::max(1, static_cast<int>(number(a, value())));
-        else if (a == "--mapping") {
-            const std::string m = value();
+    while (line.next()) {
+        if (line.is("--phantom")) o.phantom = line.value();
+        else if (line.is("--case")) o.caseDir = line.value();
+        else if (line.is("--snapshot")) o.snapshot = line.value();
+        else if (line.is("--view")) o.layout = line.choice(kViews);
+        else if (line.is("--size")) o.size = line.size({2, 2}, {8192, 8192});
+        else if (line.is("--out")) o.out = line.value();
+        else if (line.is("--reference")) o.reference = true;
+        else if (line.is("--reference-out")) o.referenceOut = line.value();
+        else if (line.is("--frames")) o.frames = static_cast<int>(line.integer(1, 10000));
+        else if (line.is("--mapping")) {
+            o.effects.mapping.kind = line.choice(kMappings);
             o.anyEffect = true;
-            if (m == "none") o.effects.mapping.kind = MappingKind::None;
-            else if (m == "bifocal") o.effects.mapping.kind = MappingKind::Bifocal;
-            else if (m == "fisheye") o.effects.mapping.kind = MappingKind::Fisheye;
-            else if (m == "lens") o.effects.mapping.kind = MappingKind::VolumeLens;
-            else fail(format("--mapping is none, bifocal, fisheye or lens, not \"{}\".", m));
-        } else if (a == "--magnification") o.effects.mapping.magnification = number(a, value());
-        else if (a == "--attenuation") {
-            const std::string m = value();
+        } else if (line.is("--magnification")) o.effects.mapping.magnification = line.number();
+        else if (line.is("--attenuation")) {
+            o.effects.attenuation.mode = line.choice(kAttenuations);
             o.anyEffect = true;
-            if (m == "off") o.effects.attenuation.mode = AttenuationMode::Off;
-            else if (m == "distance") o.effects.attenuation.mode = AttenuationMode::Distance;
-            else if (m == "viewpoint") o.effects.attenuation.mode = AttenuationMode::Viewpoint;
-            else fail(format("--attenuation is off, distance or viewpoint, not \"{}\".", m));
-        } else if (a == "--power") o.effects.attenuation.viewpointPower = number(a, value());
-        else if (a == "--highlight") {
-            o.anyEffect = true;
+        } else if (line.is("--power")) o.effects.attenuation.viewpointPower = line.number();
+        else if (line.is("--highlight")) {
             o.effects.highlight.enabled = true;
-        } else if (a == "--mip") o.mip = true;
-        else if (a == "--step") o.step = number(a, value());
-        else if (a == "--orthographic") o.orthographic = true;
-        else if (a == "--overlays") o.overlays = true;
-        else if (a == "--no-jitter") o.jitter = false;
-        else if (a == "--count-samples") o.countSamples = true;
-        else if (a == "--colour-map") o.colourMap = value();
-        else if (a == "--preset") o.preset = value();
-        else if (a == "--body-mask") {
-            const std::string v = value();
-            if (v == "on") o.bodyMask = true;
-            else if (v == "off") o.bodyMask = false;
-            else fail(format("--body-mask is on or off, not \"{}\".", v));
-        }
-        else if (a == "--list-gl-devices") {
-            const auto devices = listEglDevices();
-            if (!devices) fail(devices.error().message);
-            for (const EglDeviceInfo& d : *devices) {
-                EglContextOptions on;
-                on.device = d.index;
-                const auto context = EglContext::create(on);
-                std::cout << d.describe() << ": "
-                          << (context ? context->info().renderer + " (" + context->info().version + ")"
-                                      : "no context: " + context.error().message)
-                          << "\n";
-            }
-            std::exit(0);
-        } else if (a == "--list-presets") {
-            for (const RenderPreset& p : builtInPresets()) {
-                std::cout << p.name << "\t" << p.title << " (" << toString(p.values) << ", " << toString(p.mode)
-                          << (p.lighting ? ", shaded" : ", unshaded") << ")\n";
-            }
-            std::exit(0);
-        } else if (a == "--shading") {
-            const std::string v = value();
-            if (v == "on") o.shading = true;
-            else if (v == "off") o.shading = false;
-            else fail(format("--shading is on or off, not \"{}\".", v));
-        }
-        else if (a == "--turn") o.turnDegrees = number(a, value());
-        else if (a == "--zoom") o.zoom = number(a, value());
-        else if (a == "--quality") {
-            const std::string q = value();
-            if (q == "full") o.quality = Quality::Full;
-            else if (q == "interactive") o.quality = Quality::Interactive;
-            else fail(format("--quality is full or interactive, not \"{}\".", q));
-        } else if (a == "--help" || a == "-h") {
-            std::cout << kUsage;
-            std::exit(0);
-        } else fail(format("unknown option \"{}\".\n{}", a, kUsage));
+            o.anyEffect = true;
+        } else if (line.is("--mip")) o.mip = true;
+        else if (line.is("--step")) o.step = line.number();
+        else if (line.is("--orthographic")) o.orthographic = true;
+        else if (line.is("--turn")) o.turnDegrees = line.number();
+        else if (line.is("--zoom")) o.zoom = line.number();
+        else if (line.is("--quality")) o.quality = line.choice(kQualities);
+        else if (line.is("--overlays")) o.overlays = true;
+        else if (line.is("--no-jitter")) o.jitter = false;
+        else if (line.is("--colour-map")) o.colourMap = line.value();
+        else if (line.is("--shading")) o.shading = line.choice(kOnOff);
+        else if (line.is("--preset")) o.preset = line.value();
+        else if (line.is("--body-mask")) o.bodyMask = line.choice(kOnOff);
+        else if (line.is("--count-samples")) o.countSamples = true;
+        else if (line.is("--list-presets")) o.action = Action::ListPresets;
+        else if (line.is("--list-gl-devices")) o.action = Action::ListGlDevices;
+        else if (line.isHelp()) o.action = Action::Help;
+        else line.unknown();
     }
-    if (o.out.empty()) fail(format("--out FILE.png is required.\n{}", kUsage));
-    if (o.phantom.empty() == o.caseDir.empty()) fail(format("give one of --case DIR and --phantom SIZE.\n{}", kUsage));
-    if (o.width < 2 || o.height < 2 || o.width > 8192 || o.height > 8192) {
-        fail(format("--size {}x{} is outside 2x2 to 8192x8192.", o.width, o.height));
+    if (!line.ok()) return line.error();
+    if (o.action != Action::Render) return o;
+    if (o.out.empty()) return Error{"--out FILE.png is required."};
+    if (o.phantom.empty() == o.caseDir.empty()) return Error{"give one of --case DIR and --phantom SIZE."};
+    if (!o.phantom.empty()) {
+        if (auto size = parseCtaPhantomSize(o.phantom); !size) return size.error();
     }
     return o;
+}
+
+[[noreturn]] void fail(const std::string& message) {
+    std::cerr << kProgram << ": " << message << "\n";
+    std::exit(1);
 }
 
 template <typename T>
@@ -210,75 +168,300 @@ void orFail(Result<void> r) {
     if (!r) fail(r.error().message);
 }
 
+int listGlDevices() {
+    const auto devices = orFail(listEglDevices());
+    for (const EglDeviceInfo& d : devices) {
+        EglContextOptions on;
+        on.device = d.index;
+        const auto context = EglContext::create(on);
+        std::cout << d.describe() << ": "
+                  << (context ? context->info().renderer + " (" + context->info().version + ")"
+                              : "no context: " + context.error().message)
+                  << "\n";
+    }
+    return 0;
+}
+
+int listPresets() {
+    for (const RenderPreset& p : builtInPresets()) {
+        std::cout << p.name << "\t" << p.title << " (" << toString(p.values) << ", " << toString(p.mode)
+                  << (p.lighting ? ", shaded" : ", unshaded") << ")\n";
+    }
+    return 0;
+}
+
+// The volume on show and its focus region: a phantom, or a case from the disk.
+struct Subject {
+    std::optional<CtaPhantom> phantom;
+    std::optional<LoadedCase> loaded;
+    FocusRegion focus;
+
+    const Volume& volume() const { return phantom ? phantom->volume : loaded->volume; }
+    // The body mask is for CT: a phantom is one, a case says so.
+    bool isCt() const { return !loaded || loaded->summary.info.modality == "CT"; }
+};
+
+void loadSubject(const Options& o, Subject& s) {
+    if (!o.phantom.empty()) {
+        s.phantom = orFail(makeCtaPhantom(ctaPhantomParams(orFail(parseCtaPhantomSize(o.phantom)))));
+        s.focus = s.phantom->defaultFocus;
+        return;
+    }
+    s.loaded = orFail(loadCase(o.caseDir));
+    const CaseInfo& info = s.loaded->summary.info;
+    std::cout << "case " << s.loaded->summary.id << ": " << info.patientName << " (" << info.patientId << "), "
+              << info.seriesDescription << "\n";
+    // Without a stored focus: 15 mm around the volume's centre.
+    s.focus = info.defaultFocus.value_or(FocusRegion{0.5 * s.loaded->volume.geometry().extentMm(), glm::dvec3(15.0)});
+}
+
+// What the volume looks like: the preset (none for a snapshot without
+// --preset, which keeps its own grey window ramps), the window and the
+// slices' colour map.
+struct Look {
+    const RenderPreset* preset = nullptr;
+    TransferFunction transfer{{400.0, 1000.0}, {300.0, 300.0}};
+    std::vector<glm::vec4> colourMap;
+};
+
+const RenderPreset* choosePreset(const Options& o, const Subject& s) {
+    if (!o.preset.empty()) {
+        const RenderPreset* named = findPreset(o.preset);
+        if (!named) fail(format("There is no preset \"{}\"; --list-presets lists them.", o.preset));
+        return named;
+    }
+    if (!o.snapshot.empty()) return nullptr;
+    const RenderPreset* stored = s.loaded ? findPreset(s.loaded->summary.info.preset) : nullptr;
+    if (stored) return stored;
+    const HuRange range = s.volume().huRange();
+    return &defaultPreset(s.loaded ? s.loaded->summary.info.modality : "CT", range.min, range.max);
+}
+
+// A snapshot (.sna, B.3.3) sets the window, the mode, the effects, the focus
+// and, unless --view is given, the layout.
+void applySnapshot(Options& o, Look& look, Subject& s) {
+    const SnapshotRead read = orFail(readSnapshotFile(o.snapshot));
+    for (const std::string& w : read.warnings) std::cout << "snapshot: " << w << "\n";
+    const Snapshot& sna = read.snapshot;
+    look.transfer = sna.transfer;
+    o.mip = sna.rendering == RenderMode::Mip;
+    if (sna.effectsEnabled) {
+        o.effects = sna.effects;
+        o.anyEffect = true;
+    }
+    if (sna.roi != std::array<int, 6>{0, 0, 0, 0, 0, 0}) s.focus = focusFromRoi(sna.roi, s.volume().geometry());
+    if (!o.layout) o.layout = sna.layout;
+}
+
+Look chooseLook(Options& o, Subject& s) {
+    Look look;
+    look.preset = choosePreset(o, s);
+    if (look.preset) look.transfer = look.preset->window;
+    if (look.preset && look.preset->mode == CompositeMode::Mip) o.mip = true;
+    if (!o.snapshot.empty()) applySnapshot(o, look, s);
+    if (!o.colourMap.empty()) look.colourMap = orFail(readLutFile(o.colourMap));
+    return look;
+}
+
+struct Pane {
+    std::string_view view;  // a name of kViews but quad
+    int x, y, width, height;
+};
+
+std::string_view viewName(ViewLayout layout) {
+    for (const Choice<ViewLayout>& v : kViews) {
+        if (v.value == layout) return v.name;
+    }
+    return "3d";
+}
+
+std::vector<Pane> choosePanes(ViewLayout layout, PixelSize size) {
+    if (layout != ViewLayout::FourViews) return {{viewName(layout), 0, 0, size.width, size.height}};
+    const int w = size.width / 2, h = size.height / 2;
+    return {{"axial", 0, 0, w, h},
+            {"coronal", w, 0, size.width - w, h},
+            {"sagittal", 0, h, w, size.height - h},
+            {"3d", w, h, size.width - w, size.height - h}};
+}
+
+// Framed on the body (or the whole volume) to fill the picture, then turned
+// about the patient's superior axis and zoomed.
+Camera chooseCamera(const Options& o, const VolumeGeometry& g, const std::optional<BodyMask>& bodyMask) {
+    Camera camera = frameVolume(g, o.orthographic ? Projection::Orthographic : Projection::Perspective);
+    const bool body = bodyMask && bodyMask->bodyFound;
+    const auto corners = voxelBoxCornersLps(g, body ? bodyMask->boundsMin : glm::ivec3(0),
+                                            body ? bodyMask->boundsMax : g.dimensions - 1);
+    camera = frameBox(camera, corners, static_cast<double>(o.size.width) / o.size.height);
+    return zoom(orbit(camera, {0.0, 0.0, 1.0}, o.turnDegrees * 3.14159265358979323846 / 180.0), o.zoom);
+}
+
+// What every pane shows and how.
+struct Scene {
+    const Options& options;
+    const Volume& volume;
+    const FocusRegion& focus;
+    const Look& look;
+    const Camera& camera;
+    const std::optional<FocusContext>& effects;
+    const BodyMask* bodyMask;
+};
+
+struct Renderers {
+    GpuVolume& gpu;
+    VolumeRenderer& volume;
+    SliceRenderer& slice;
+    OverlayRenderer& overlay;
+};
+
+// A pane as drawn: its frame times, the CPU reference of its picture and the
+// lines to draw over it.
+struct DrawnPane {
+    std::vector<double> times;
+    std::optional<RgbaImage> reference;
+    std::vector<OverlayLine> overlay;
+};
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
 }
 
-struct Pane {
-    std::string view;
-    int x, y, width, height;
-};
-
-} // namespace
-
-int main(int argc, char** argv) {
-    Options o = parse(argc, argv);
-    std::optional<CtaPhantom> phantom;
-    std::optional<LoadedCase> loaded;
-    FocusRegion focus;
-    if (!o.phantom.empty()) {
-        auto size = parseCtaPhantomSize(o.phantom);
-        if (!size) fail(size.error().message);
-        phantom = orFail(makeCtaPhantom(ctaPhantomParams(*size)));
-        focus = phantom->defaultFocus;
-    } else {
-        loaded = orFail(loadCase(o.caseDir));
-        const CaseInfo& info = loaded->summary.info;
-        std::cout << "case " << loaded->summary.id << ": " << info.patientName << " (" << info.patientId << "), "
-                  << info.seriesDescription << "\n";
-        // Without a stored focus: 15 mm around the volume's centre.
-        focus = info.defaultFocus.value_or(
-            FocusRegion{0.5 * loaded->volume.geometry().extentMm(), glm::dvec3(15.0)});
+// Milliseconds of each of `frames` calls of `draw`, which ends with glFinish.
+template <typename Draw>
+std::vector<double> timeFrames(int frames, const Draw& draw) {
+    std::vector<double> times;
+    for (int f = 0; f < frames; ++f) {
+        const auto start = std::chrono::steady_clock::now();
+        draw();
+        times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
-    const Volume& volume = phantom ? phantom->volume : loaded->volume;
+    return times;
+}
+
+DrawnPane drawVolumePane(const Scene& scene, const Pane& pane, Renderers& renderers, const RenderTarget& target) {
+    const Options& o = scene.options;
+    const VolumeGeometry& g = scene.volume.geometry();
+    const QualityLevel level = qualityLevel(o.quality);
+    VolumeRenderParams params;
+    params.camera = scene.camera;
+    params.transfer = scene.look.transfer;
+    params.effects = scene.effects;
+    params.raycast.mode = o.mip ? CompositeMode::Mip : CompositeMode::Composite;
+    params.raycast.stepVoxels = o.step.value_or(level.stepVoxels);
+    params.raycast.jitter = o.jitter;
+    if (o.shading) {
+        params.lighting = scene.look.preset ? scene.look.preset->lighting : std::optional<Lighting>(Lighting{});
+    }
+    params.preset = scene.look.preset;
+    params.colourMap = scene.look.colourMap;
+    params.bodyMask = scene.bodyMask;
+    // The interaction level draws fewer pixels into a target of their own and scales them up.
+    const int d = level.pixelDivisor;
+    RenderTarget small = orFail(RenderTarget::create(std::max(1, pane.width / d), std::max(1, pane.height / d)));
+    const RenderTarget& drawn = d > 1 ? small : target;
+    if (o.countSamples) {
+        orFail(renderers.volume.render(renderers.gpu, params, drawn, GpuRaycastOptions{.countSamples = true}));
+        const double pixels = static_cast<double>(drawn.width()) * drawn.height();
+        std::cout << "3d: " << static_cast<double>(samplesPerImage(orFail(drawn.read()))) / pixels
+                  << " samples per pixel\n";
+    }
+    // The first frame compiles the program; it is not timed.
+    orFail(renderers.volume.render(renderers.gpu, params, drawn));
+    glFinish();
+    DrawnPane result;
+    result.times = timeFrames(o.frames, [&] {
+        orFail(renderers.volume.render(renderers.gpu, params, drawn));
+        if (d > 1) orFail(small.blitTo(target));
+        glFinish();
+    });
+    if (o.reference) {
+        // One oracle with and without --no-jitter: the fine step's own jitter is on.
+        VolumeRenderParams referenceParams = params;
+        referenceParams.raycast.jitter = true;
+        result.reference = orFail(renderReferenceVolume(scene.volume, referenceParams, pane.width, pane.height));
+    }
+    if (o.overlays && scene.effects) {
+        result.overlay = focusBoxLines(scene.camera, g, *scene.effects, pane.width, pane.height);
+    }
+    if (const auto c = projectToScreen(scene.camera, pane.width, pane.height, focusCentreLps(g, scene.focus))) {
+        std::cout << "3d: the focus centre is at pixel (" << c->x << ", " << c->y << ") of the pane\n";
+    }
+    return result;
+}
+
+DrawnPane drawSlicePane(const Scene& scene, const Pane& pane, Renderers& renderers, const RenderTarget& target) {
+    const Options& o = scene.options;
+    const VolumeGeometry& g = scene.volume.geometry();
+    const SliceOrientation orientation = pane.view == "axial"     ? SliceOrientation::Axial
+                                         : pane.view == "coronal" ? SliceOrientation::Coronal
+                                                                  : SliceOrientation::Sagittal;
+    SliceRenderParams params;
+    // Slices locked to the focus centre, the thesis users' request.
+    params.view = frameSlice(g, orientation, focusCentreLps(g, scene.focus));
+    params.transfer = scene.look.transfer;
+    params.effects = scene.effects;
+    params.colourMap = scene.look.colourMap;
+    orFail(renderers.slice.render(renderers.gpu, params, target));
+    glFinish();
+    DrawnPane result;
+    result.times = timeFrames(o.frames, [&] {
+        orFail(renderers.slice.render(renderers.gpu, params, target));
+        glFinish();
+    });
+    const EdgeLetters letters = sliceEdgeLetters(orientation);
+    std::cout << pane.view << " edges: left " << letters.left << ", right " << letters.right << ", top "
+              << letters.top << ", bottom " << letters.bottom << "\n";
+    if (o.reference) result.reference = orFail(renderReferenceSlice(scene.volume, params, pane.width, pane.height));
+    if (o.overlays) {
+        result.overlay =
+            sliceOverlayLines(params.view, g, scene.effects, focusCentreLps(g, scene.focus), pane.width, pane.height);
+    }
+    return result;
+}
+
+// The pane's picture with its overlay drawn over it. The error is measured
+// on the picture itself, before the overlay; then the reference becomes the
+// overlaid picture, so that the overlay adds no error to the whole.
+Image overlaidPicture(const Pane& pane, DrawnPane& drawn, Renderers& renderers, RenderTarget& target) {
+    Image image = orFail(target.read());
+    if (drawn.overlay.empty()) return image;
+    if (drawn.reference) {
+        const ImageError e = orFail(compareImages(toRgbaImage(image), *drawn.reference));
+        std::cout << pane.view << " error before overlays: PSNR " << e.psnr << " dB\n";
+    }
+    orFail(renderers.overlay.draw(drawn.overlay, target));
+    image = orFail(target.read());
+    if (drawn.reference) drawn.reference = toRgbaImage(image);
+    return image;
+}
+
+// The 3D view is composited over black: the picture is opaque.
+void makeOpaque(Image& image) {
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) image.row(y)[x * 4 + 3] = 255;
+}
+
+void writeOutputs(const Options& o, Image picture, const RgbaImage* reference) {
+    makeOpaque(picture);
+    orFail(writePng(o.out, picture));
+    std::cout << "wrote " << o.out << "\n";
+    if (!reference) return;
+    const ImageError e = orFail(compareImages(toRgbaImage(picture), *reference));
+    std::cout << "error against the CPU reference: RMSE " << e.rmse << ", max " << e.maxAbs << ", PSNR " << e.psnr
+              << " dB, structure RMSE " << e.structureRmse << "\n";
+    if (o.referenceOut.empty()) return;
+    Image r = toImage(*reference);
+    makeOpaque(r);
+    orFail(writePng(o.referenceOut, r));
+    std::cout << "wrote the reference " << o.referenceOut << "\n";
+}
+
+int renderPicture(Options& o) {
+    Subject subject;
+    loadSubject(o, subject);
+    const Look look = chooseLook(o, subject);
+    const Volume& volume = subject.volume();
     const VolumeGeometry& g = volume.geometry();
-
-    const RenderPreset* preset = nullptr;
-    if (!o.preset.empty()) {
-        preset = findPreset(o.preset);
-        if (!preset) fail(format("There is no preset \"{}\"; --list-presets lists them.", o.preset));
-    } else if (o.snapshot.empty()) {
-        const HuRange range = volume.huRange();
-        preset = loaded ? findPreset(loaded->summary.info.preset) : nullptr;
-        if (!preset) preset = &defaultPreset(loaded ? loaded->summary.info.modality : "CT", range.min, range.max);
-    }
-    TransferFunction transfer = preset ? preset->window : TransferFunction{{400.0, 1000.0}, {300.0, 300.0}};
-    if (preset && preset->mode == CompositeMode::Mip) o.mip = true;
-    if (!o.snapshot.empty()) {
-        const SnapshotRead read = orFail(readSnapshotFile(o.snapshot));
-        for (const std::string& w : read.warnings) std::cout << "snapshot: " << w << "\n";
-        const Snapshot& sna = read.snapshot;
-        transfer = sna.transfer;
-        o.mip = sna.rendering == RenderMode::Mip;
-        if (sna.effectsEnabled) {
-            o.effects = sna.effects;
-            o.anyEffect = true;
-        }
-        if (sna.roi != std::array<int, 6>{0, 0, 0, 0, 0, 0}) focus = focusFromRoi(sna.roi, g);
-        if (o.view.empty()) {
-            switch (sna.layout) {
-            case ViewLayout::FourViews: o.view = "quad"; break;
-            case ViewLayout::Axial: o.view = "axial"; break;
-            case ViewLayout::Sagittal: o.view = "sagittal"; break;
-            case ViewLayout::Coronal: o.view = "coronal"; break;
-            case ViewLayout::Volume: o.view = "3d"; break;
-            }
-        }
-    }
-    if (o.view.empty()) o.view = "3d";
-    std::vector<glm::vec4> colourMap;
-    if (!o.colourMap.empty()) colourMap = orFail(readLutFile(o.colourMap));
 
     EglContext context = orFail(EglContext::createFromEnvironment());
     std::cout << "GL renderer: " << context.info().renderer << " (" << context.info().version << ")\n";
@@ -286,150 +469,54 @@ int main(int argc, char** argv) {
     VolumeRenderer volumeRenderer = orFail(VolumeRenderer::create());
     SliceRenderer sliceRenderer = orFail(SliceRenderer::create());
     OverlayRenderer overlayRenderer = orFail(OverlayRenderer::create());
+    Renderers renderers{gpu, volumeRenderer, sliceRenderer, overlayRenderer};
 
-    std::vector<Pane> panes;
-    if (o.view == "quad") {
-        const int w = o.width / 2, h = o.height / 2;
-        panes = {{"axial", 0, 0, w, h}, {"coronal", w, 0, o.width - w, h},
-                 {"sagittal", 0, h, w, o.height - h}, {"3d", w, h, o.width - w, o.height - h}};
-    } else if (o.view == "3d" || o.view == "axial" || o.view == "coronal" || o.view == "sagittal") {
-        panes = {{o.view, 0, 0, o.width, o.height}};
-    } else {
-        fail(format("--view is 3d, axial, coronal, sagittal or quad, not \"{}\".", o.view));
-    }
-
-    // The body mask is for CT: a phantom is one, a case says so.
-    const bool ct = !loaded || loaded->summary.info.modality == "CT";
+    const std::vector<Pane> panes = choosePanes(o.layout.value_or(ViewLayout::Volume), o.size);
     std::optional<BodyMask> bodyMask;
-    if (o.bodyMask.value_or(ct)) {
+    if (o.bodyMask.value_or(subject.isCt())) {
         bodyMask = orFail(computeBodyMask(volume));
         std::cout << "body mask: " << bodyMask->outsideVoxels << " voxels outside the body hidden\n";
     }
-    Camera camera = frameVolume(g, o.orthographic ? Projection::Orthographic : Projection::Perspective);
-    {
-        const bool body = bodyMask && bodyMask->bodyFound;
-        const auto corners = voxelBoxCornersLps(g, body ? bodyMask->boundsMin : glm::ivec3(0),
-                                                body ? bodyMask->boundsMax : g.dimensions - 1);
-        camera = frameBox(camera, corners, static_cast<double>(o.width) / o.height);
-    }
-    camera = zoom(orbit(camera, {0.0, 0.0, 1.0}, o.turnDegrees * 3.14159265358979323846 / 180.0), o.zoom);
-    const QualityLevel level = qualityLevel(o.quality);
+    const Camera camera = chooseCamera(o, g, bodyMask);
     std::optional<FocusContext> effects;
-    if (o.anyEffect) effects = orFail(focusContextForCamera(g, focus, o.effects, camera));
+    if (o.anyEffect) effects = orFail(focusContextForCamera(g, subject.focus, o.effects, camera));
+    const Scene scene{o, volume, subject.focus, look, camera, effects, bodyMask ? &*bodyMask : nullptr};
 
-    Image out = Image::blank(o.width, o.height, 4);
+    const int width = o.size.width, height = o.size.height;
+    Image picture = Image::blank(width, height, 4);
     bool anyReference = false;
-    RgbaImage reference{o.width, o.height,
-                        std::vector<glm::dvec4>(static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.height))};
+    RgbaImage reference{width, height,
+                        std::vector<glm::dvec4>(static_cast<std::size_t>(width) * static_cast<std::size_t>(height))};
     for (const Pane& pane : panes) {
         RenderTarget target = orFail(RenderTarget::create(pane.width, pane.height));
-        std::vector<double> times;
-        std::optional<RgbaImage> paneReference;
-        std::vector<OverlayLine> overlay;
-        if (pane.view == "3d") {
-            VolumeRenderParams params;
-            params.camera = camera;
-            params.transfer = transfer;
-            params.effects = effects;
-            params.raycast.mode = o.mip ? CompositeMode::Mip : CompositeMode::Composite;
-            params.raycast.stepVoxels = o.step.value_or(level.stepVoxels);
-            params.raycast.jitter = o.jitter;
-            if (o.shading) params.lighting = preset ? preset->lighting : std::optional<Lighting>(Lighting{});
-            params.preset = preset;
-            params.colourMap = colourMap;
-            params.bodyMask = bodyMask ? &*bodyMask : nullptr;
-            const int d = level.pixelDivisor;
-            RenderTarget small = orFail(RenderTarget::create(std::max(1, pane.width / d), std::max(1, pane.height / d)));
-            if (o.countSamples) {
-                const RenderTarget& counted = d > 1 ? small : target;
-                orFail(volumeRenderer.render(gpu, params, counted, GpuRaycastOptions{.countSamples = true}));
-                const double pixels = static_cast<double>(counted.width()) * counted.height();
-                std::cout << "3d: " << static_cast<double>(samplesPerImage(orFail(counted.read()))) / pixels
-                          << " samples per pixel\n";
-            }
-            // The first frame compiles the program; it is not timed.
-            orFail(volumeRenderer.render(gpu, params, d > 1 ? small : target));
-            glFinish();
-            for (int f = 0; f < o.frames; ++f) {
-                const auto start = std::chrono::steady_clock::now();
-                orFail(volumeRenderer.render(gpu, params, d > 1 ? small : target));
-                if (d > 1) orFail(small.blitTo(target));
-                glFinish();
-                times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-            }
-            if (o.reference) {
-                // One oracle with and without --no-jitter: the fine step's own jitter is on.
-                VolumeRenderParams referenceParams = params;
-                referenceParams.raycast.jitter = true;
-                paneReference = orFail(renderReferenceVolume(volume, referenceParams, pane.width, pane.height));
-            }
-            if (o.overlays && effects) overlay = focusBoxLines(camera, g, *effects, pane.width, pane.height);
-            if (const auto c = projectToScreen(camera, pane.width, pane.height, focusCentreLps(g, focus))) {
-                std::cout << "3d: the focus centre is at pixel (" << c->x << ", " << c->y << ") of the pane\n";
-            }
-        } else {
-            SliceRenderParams params;
-            const SliceOrientation orientation = pane.view == "axial"     ? SliceOrientation::Axial
-                                                 : pane.view == "coronal" ? SliceOrientation::Coronal
-                                                                          : SliceOrientation::Sagittal;
-            // Slices locked to the focus centre, the thesis users' request.
-            params.view = frameSlice(g, orientation, focusCentreLps(g, focus));
-            params.transfer = transfer;
-            params.effects = effects;
-            params.colourMap = colourMap;
-            orFail(sliceRenderer.render(gpu, params, target));
-            glFinish();
-            for (int f = 0; f < o.frames; ++f) {
-                const auto start = std::chrono::steady_clock::now();
-                orFail(sliceRenderer.render(gpu, params, target));
-                glFinish();
-                times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-            }
-            const EdgeLetters letters = sliceEdgeLetters(orientation);
-            std::cout << pane.view << " edges: left " << letters.left << ", right " << letters.right << ", top "
-                      << letters.top << ", bottom " << letters.bottom << "\n";
-            if (o.reference) paneReference = orFail(renderReferenceSlice(volume, params, pane.width, pane.height));
-            if (o.overlays) {
-                overlay = sliceOverlayLines(params.view, g, effects, focusCentreLps(g, focus), pane.width, pane.height);
-            }
-        }
-        Image image = orFail(target.read());
-        if (!overlay.empty()) {
-            // The error is measured on the picture itself, before the overlay.
-            if (paneReference) {
-                const ImageError e = orFail(compareImages(toRgbaImage(image), *paneReference));
-                std::cout << pane.view << " error before overlays: PSNR " << e.psnr << " dB\n";
-            }
-            orFail(overlayRenderer.draw(overlay, target));
-            image = orFail(target.read());
-            if (paneReference) paneReference = toRgbaImage(image);
-        }
+        DrawnPane drawn = pane.view == "3d" ? drawVolumePane(scene, pane, renderers, target)
+                                            : drawSlicePane(scene, pane, renderers, target);
+        const Image image = overlaidPicture(pane, drawn, renderers, target);
         for (int y = 0; y < pane.height; ++y) {
-            std::copy(image.row(y), image.row(y) + image.rowBytes(), out.row(pane.y + y) + pane.x * 4);
-            if (paneReference) {
-                for (int x = 0; x < pane.width; ++x) reference.at(pane.x + x, pane.y + y) = paneReference->at(x, y);
+            std::copy(image.row(y), image.row(y) + image.rowBytes(), picture.row(pane.y + y) + pane.x * 4);
+            if (drawn.reference) {
+                for (int x = 0; x < pane.width; ++x) reference.at(pane.x + x, pane.y + y) = drawn.reference->at(x, y);
             }
         }
-        anyReference = anyReference || paneReference.has_value();
-        std::cout << pane.view << ": " << pane.width << "x" << pane.height << ", median " << median(times)
-                  << " ms over " << times.size() << " frames (" << toString(o.quality) << " quality)\n";
+        anyReference = anyReference || drawn.reference.has_value();
+        std::cout << pane.view << ": " << pane.width << "x" << pane.height << ", median " << median(drawn.times)
+                  << " ms over " << drawn.times.size() << " frames (" << toString(o.quality) << " quality)\n";
     }
-    // The 3D view is composited over black: the picture is opaque.
-    for (int y = 0; y < out.height; ++y)
-        for (int x = 0; x < out.width; ++x) out.row(y)[x * 4 + 3] = 255;
-    orFail(writePng(o.out, out));
-    std::cout << "wrote " << o.out << "\n";
-    if (anyReference) {
-        const ImageError e = orFail(compareImages(toRgbaImage(out), reference));
-        std::cout << "error against the CPU reference: RMSE " << e.rmse << ", max " << e.maxAbs << ", PSNR " << e.psnr
-                  << " dB, structure RMSE " << e.structureRmse << "\n";
-        if (!o.referenceOut.empty()) {
-            Image r = toImage(reference);
-            for (int y = 0; y < r.height; ++y)
-                for (int x = 0; x < r.width; ++x) r.row(y)[x * 4 + 3] = 255;
-            orFail(writePng(o.referenceOut, r));
-            std::cout << "wrote the reference " << o.referenceOut << "\n";
-        }
-    }
+    writeOutputs(o, std::move(picture), anyReference ? &reference : nullptr);
     return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CommandLine line(argc, argv);
+    Result<Options> options = parseOptions(line);
+    if (!options) return usageError(kProgram, options.error().message, kUsage);
+    switch (options->action) {
+    case Action::Help: std::cout << kUsage; return 0;
+    case Action::ListPresets: return listPresets();
+    case Action::ListGlDevices: return listGlDevices();
+    case Action::Render: break;
+    }
+    return renderPicture(*options);
 }
