@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Lists the functions longer than a limit (default 100 lines) in the given
-folders (default: the product's src, input and kiosk; shaders/ and bench/ are
-not product code). A function is a definition starting in column 0 whose body
-opens with '{' at a line end and ends with '}' alone in column 0, the project's
-style; one-line definitions are skipped.
+folders (default: src, input, kiosk and bench, whose mains are read as often
+as the product's; shaders/ is GLSL). A function is a definition starting in
+column 0 whose body opens with '{' at a line end and ends with '}' alone in
+column 0, the project's style; one-line definitions are skipped.
 
     scripts/long-functions.py [--limit N] [FOLDER...]
 """
@@ -40,7 +40,7 @@ def long_functions(path, limit):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--limit", type=int, default=100)
-    parser.add_argument("folders", nargs="*", default=["src", "input", "kiosk"])
+    parser.add_argument("folders", nargs="*", default=["src", "input", "kiosk", "bench"])
     args = parser.parse_args()
     root = pathlib.Path(__file__).resolve().parent.parent
     found = []
