@@ -2,27 +2,9 @@
 // context, the main loop, and the glue between input/, kiosk/ui (the state
 // machine and the Scene), src/render (the panes) and the overlays.
 //
-// Usage: volfocus-kiosk [options]
-//   --windowed WxH         a window of that size instead of fullscreen
-//   --cases DIR            the case library (default $VOLFOCUS_CASES, else /var/lib/volfocus/cases)
-//   --case ID              open this case at start (a library case, or phantom-tiny, -small, -full)
-//   --state-dir DIR        persist the view (resume after a crash) and snapshots here
-//   --record FILE          record the session of the opened case
-//   --play FILE            play a recorded session
-//   --frames-out DIR       write every frame as PNG (headless; fixed 30 Hz clock)
-//   --frames N             stop after N frames
-//   --joystick-script FILE drive a virtual SDL joystick (tests)
-//   --evdev-replay FILE    replay a recorded 3D-mouse stream (tests, demos)
-//   --no-evdev             do not look for 3D mice in /dev/input
-//   --kiosk                production mode: refuses to run as root
-//   --allow-root           ... unless this is given (desks, tests)
-//   --status FILE          write the machine state and scene after every frame (tests)
-//   --timing               print frame times and input-to-swap latency (median, p95, max) at exit
-//   --resource-report N    every N frames (and at exit) log the live GL objects per kind, open file
-//                          descriptors and resident memory: leaks show in the journal (soak test)
-//   --debug-hang-after S   TEST ONLY: the render loop hangs for good S seconds after the start, so that
-//                          a test sees the systemd watchdog pings stop (never in the service unit)
+// Its options: volfocus-kiosk --help (kKioskUsage, kiosk/KioskOptions.cpp).
 
+#include "core/CommandLine.h"
 #include "kiosk/Kiosk.h"
 
 #include <SDL_ttf.h>
@@ -38,7 +20,11 @@ void onSignal(int) { volfocus::kiosk::stopRequested() = true; }
 int main(int argc, char** argv) {
     using namespace volfocus::kiosk;
     auto options = parseOptions(argc, argv);
-    if (!options) return 2;
+    if (!options) return volfocus::usageError("volfocus-kiosk", options.error().message, kKioskUsage);
+    if (options->help) {
+        std::fputs(kKioskUsage, stdout);
+        return 0;
+    }
     if (options->kioskMode && geteuid() == 0 && !options->allowRoot) {
         std::fprintf(stderr, "volfocus-kiosk: refusing to run as root in kiosk mode; run it as the volfocus user "
                              "(systemd/volfocus-kiosk.service) or pass --allow-root on a desk.\n");

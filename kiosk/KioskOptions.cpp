@@ -1,77 +1,68 @@
 #include "kiosk/KioskOptions.h"
 
-#include <cstdio>
-#include <cstdlib>
+#include "core/CommandLine.h"
+#include "core/Format.h"
+
 #include <string>
 
 namespace volfocus::kiosk {
 
-std::optional<Options> parseOptions(int argc, char** argv) {
+const char* const kKioskUsage =
+    "usage: volfocus-kiosk [options]\n"
+    "  --windowed WxH         a window of that size instead of fullscreen\n"
+    "  --cases DIR            the case library (default $VOLFOCUS_CASES, else /var/lib/volfocus/cases)\n"
+    "  --case ID              open this case at start (a library case, or phantom-tiny, -small, -full)\n"
+    "  --state-dir DIR        persist the view (resume after a crash) and snapshots here\n"
+    "  --record FILE          record the session of the opened case\n"
+    "  --play FILE            play a recorded session\n"
+    "  --frames-out DIR       write every frame as PNG (headless; fixed 30 Hz clock)\n"
+    "  --frames N             stop after N frames\n"
+    "  --joystick-script FILE drive a virtual SDL joystick (tests)\n"
+    "  --evdev-replay FILE    replay a recorded 3D-mouse stream (tests, demos)\n"
+    "  --no-evdev             do not look for 3D mice in /dev/input\n"
+    "  --kiosk                production mode: refuses to run as root\n"
+    "  --allow-root           ... unless this is given (desks, tests)\n"
+    "  --status FILE          write the machine state and scene after every frame (tests)\n"
+    "  --timing               print frame times and input-to-swap latency (median, p95, max) at exit\n"
+    "  --resource-report N    every N frames (and at exit) log the live GL objects per kind, open file\n"
+    "                         descriptors and resident memory: leaks show in the journal (soak test)\n"
+    "  --debug-hang-after S   TEST ONLY: the render loop hangs for good S seconds after the start, so that\n"
+    "                         a test sees the systemd watchdog pings stop (never in the service unit)\n";
+
+Result<Options> parseOptions(int argc, char** argv) {
     Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::optional<std::string> {
-            if (i + 1 >= argc) {
-                std::fprintf(stderr, "volfocus-kiosk: %s needs a value.\n", a.c_str());
-                return std::nullopt;
-            }
-            return std::string(argv[++i]);
-        };
-        std::optional<std::string> v;
-        if (a == "--windowed") {
-            if (!(v = value())) return std::nullopt;
-            if (std::sscanf(v->c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 64 || o.height < 64 ||
-                o.width > 16384 || o.height > 16384) {
-                std::fprintf(stderr, "volfocus-kiosk: --windowed takes WIDTHxHEIGHT (64 to 16384), not \"%s\".\n",
-                             v->c_str());
-                return std::nullopt;
-            }
+    CommandLine line(argc, argv);
+    while (line.next()) {
+        if (line.is("--windowed")) {
+            const PixelSize size = line.size({64, 64}, {16384, 16384});
+            o.width = size.width;
+            o.height = size.height;
             o.fullscreen = false;
-        } else if (a == "--case") { if (!(v = value())) return std::nullopt; o.openCase = *v; }
-        else if (a == "--cases") { if (!(v = value())) return std::nullopt; o.cases = *v; }
-        else if (a == "--state-dir") { if (!(v = value())) return std::nullopt; o.stateDir = *v; }
-        else if (a == "--record") { if (!(v = value())) return std::nullopt; o.record = *v; }
-        else if (a == "--play") { if (!(v = value())) return std::nullopt; o.play = *v; }
-        else if (a == "--frames-out") { if (!(v = value())) return std::nullopt; o.framesOut = *v; }
-        else if (a == "--joystick-script") { if (!(v = value())) return std::nullopt; o.joystickScript = *v; }
-        else if (a == "--evdev-replay") { if (!(v = value())) return std::nullopt; o.evdevReplay = *v; }
-        else if (a == "--status") { if (!(v = value())) return std::nullopt; o.status = *v; }
-        else if (a == "--frames") {
-            if (!(v = value())) return std::nullopt;
-            o.frames = std::strtol(v->c_str(), nullptr, 10);
-            if (o.frames <= 0) {
-                std::fprintf(stderr, "volfocus-kiosk: --frames takes a positive count, not \"%s\".\n", v->c_str());
-                return std::nullopt;
+        } else if (line.is("--case")) o.openCase = line.value();
+        else if (line.is("--cases")) o.cases = line.value();
+        else if (line.is("--state-dir")) o.stateDir = line.value();
+        else if (line.is("--record")) o.record = line.value();
+        else if (line.is("--play")) o.play = line.value();
+        else if (line.is("--frames-out")) o.framesOut = line.value();
+        else if (line.is("--joystick-script")) o.joystickScript = line.value();
+        else if (line.is("--evdev-replay")) o.evdevReplay = line.value();
+        else if (line.is("--status")) o.status = line.value();
+        else if (line.is("--frames")) o.frames = static_cast<long>(line.integer(1));
+        else if (line.is("--resource-report")) o.resourceReport = static_cast<long>(line.integer(1));
+        else if (line.is("--debug-hang-after")) {
+            o.debugHangAfterSeconds = line.number();
+            if (!(o.debugHangAfterSeconds >= 0.0)) {
+                line.reject(format("--debug-hang-after takes 0 or more seconds, not {}.", o.debugHangAfterSeconds));
             }
-        } else if (a == "--resource-report") {
-            if (!(v = value())) return std::nullopt;
-            o.resourceReport = std::strtol(v->c_str(), nullptr, 10);
-            if (o.resourceReport <= 0) {
-                std::fprintf(stderr, "volfocus-kiosk: --resource-report takes a positive frame count, not \"%s\".\n",
-                             v->c_str());
-                return std::nullopt;
-            }
-        } else if (a == "--debug-hang-after") {
-            if (!(v = value())) return std::nullopt;
-            char* end = nullptr;
-            o.debugHangAfterSeconds = std::strtod(v->c_str(), &end);
-            if (end == v->c_str() || *end != '\0' || !(o.debugHangAfterSeconds >= 0.0)) {
-                std::fprintf(stderr, "volfocus-kiosk: --debug-hang-after takes seconds (0 or more), not \"%s\".\n",
-                             v->c_str());
-                return std::nullopt;
-            }
-        } else if (a == "--no-evdev") o.evdev = false;
-        else if (a == "--kiosk") o.kioskMode = true;
-        else if (a == "--timing") o.timing = true;
-        else if (a == "--allow-root") o.allowRoot = true;
-        else {
-            std::fprintf(stderr, "volfocus-kiosk: unknown option \"%s\" (see the comment at the top of KioskMain.cpp).\n",
-                         a.c_str());
-            return std::nullopt;
-        }
+        } else if (line.is("--no-evdev")) o.evdev = false;
+        else if (line.is("--kiosk")) o.kioskMode = true;
+        else if (line.is("--timing")) o.timing = true;
+        else if (line.is("--allow-root")) o.allowRoot = true;
+        else if (line.isHelp()) o.help = true;
+        else line.unknown();
     }
+    if (!line.ok()) return line.error();
     return o;
 }
 
-// The built-in cases until the case library (src/io) lands: the CTA phantom.
 } // namespace volfocus::kiosk

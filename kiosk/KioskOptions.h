@@ -1,8 +1,11 @@
 #pragma once
-// The kiosk's command line (see KioskMain.cpp for the list).
+// The kiosk's command line: kKioskUsage lists it.
+
+#include "core/Result.h"
 
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace volfocus::kiosk {
 
@@ -21,9 +24,12 @@ struct Options {
     // returns would; systemd's watchdog must then see no more pings.
     double debugHangAfterSeconds = -1.0;
     long resourceReport = 0;  // every N frames a line of live GL objects, descriptors, memory; 0: never
+    bool help = false;
 };
 
-// Prints a sentence naming the bad option to stderr and returns nothing.
-std::optional<Options> parseOptions(int argc, char** argv);
+extern const char* const kKioskUsage;
+
+// A wrong command line is an Error naming the option and the text given.
+Result<Options> parseOptions(int argc, char** argv);
 
 } // namespace volfocus::kiosk

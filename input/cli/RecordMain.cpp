@@ -3,6 +3,8 @@
 // format of input/EvdevRecording.h, so that tests replay a real device.
 
 #include "core/AtomicFile.h"
+#include "core/CommandLine.h"
+#include "core/Format.h"
 #include "input/EvdevDevice.h"
 
 #include <chrono>
@@ -10,19 +12,58 @@
 #include <cstdlib>
 #include <string>
 #include <thread>
+#include <vector>
+
+namespace {
+
+constexpr const char* kUsage = "usage: volfocus-evdev-record DEVICE FILE [SECONDS]   (10 seconds unless given)\n";
+
+struct Options {
+    std::string device, file;
+    double seconds = 10.0;
+    bool help = false;
+};
+
+volfocus::Result<Options> parseOptions(int argc, char** argv) {
+    Options o;
+    std::vector<std::string> positional;
+    volfocus::CommandLine line(argc, argv);
+    while (line.next()) {
+        if (line.isHelp()) o.help = true;
+        else if (line.isOption()) line.unknown();
+        else positional.push_back(line.current());
+    }
+    if (!line.ok()) return line.error();
+    if (o.help) return o;
+    if (positional.size() < 2 || positional.size() > 3) {
+        return volfocus::Error{
+            volfocus::format("takes DEVICE, FILE and optionally SECONDS, not {} arguments.", positional.size())};
+    }
+    o.device = positional[0];
+    o.file = positional[1];
+    if (positional.size() == 3) {
+        char* end = nullptr;
+        o.seconds = std::strtod(positional[2].c_str(), &end);
+        if (*end != '\0' || !(o.seconds > 0.0)) {
+            return volfocus::Error{volfocus::format("The duration \"{}\" is not a positive number of seconds.",
+                                                    positional[2])};
+        }
+    }
+    return o;
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
     using namespace volfocus::input;
-    if (argc < 3 || argc > 4) {
-        std::fprintf(stderr, "usage: volfocus-evdev-record DEVICE FILE [SECONDS]\n");
-        return 2;
+    const auto options = parseOptions(argc, argv);
+    if (!options) return volfocus::usageError("volfocus-evdev-record", options.error().message, kUsage);
+    if (options->help) {
+        std::fputs(kUsage, stdout);
+        return 0;
     }
-    const double seconds = argc == 4 ? std::atof(argv[3]) : 10.0;
-    if (!(seconds > 0.0)) {
-        std::fprintf(stderr, "The duration \"%s\" is not a positive number of seconds.\n", argv[3]);
-        return 2;
-    }
-    auto device = EvdevDevice::open(argv[1], true);
+    const double seconds = options->seconds;
+    auto device = EvdevDevice::open(options->device, true);
     if (!device) {
         std::fprintf(stderr, "%s\n", device.error().message.c_str());
         return 1;
@@ -46,11 +87,11 @@ int main(int argc, char** argv) {
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
-    auto written = volfocus::writeFileAtomically(argv[2], toText(recording));
+    auto written = volfocus::writeFileAtomically(options->file, toText(recording));
     if (!written) {
         std::fprintf(stderr, "%s\n", written.error().message.c_str());
         return 1;
     }
-    std::fprintf(stderr, "Wrote %zu events to %s.\n", recording.lines.size(), argv[2]);
+    std::fprintf(stderr, "Wrote %zu events to %s.\n", recording.lines.size(), options->file.c_str());
     return 0;
 }

@@ -429,8 +429,17 @@ TEST(KioskE2ETest, KioskModeRefusesRootUnlessAllowed) {
 
 TEST(KioskE2ETest, BadOptionsAndFilesAreRefusedWithTheirNames) {
     const fs::path dir = freshDir("bad");
-    EXPECT_EQ(runKiosk("--windowed 10x10", dir / "log"), 2);
-    EXPECT_NE(slurp(dir / "log").find("\"10x10\""), std::string::npos) << slurp(dir / "log");
+    EXPECT_EQ(runKiosk("--windowed 10x10", dir / "log"), 64);
+    EXPECT_NE(slurp(dir / "log").find("--windowed takes WxH from 64x64 to 16384x16384, not \"10x10\"."),
+              std::string::npos)
+        << slurp(dir / "log");
+    EXPECT_EQ(runKiosk("--frames none", dir / "log1"), 64);
+    EXPECT_NE(slurp(dir / "log1").find("--frames needs a positive whole number, not \"none\"."), std::string::npos)
+        << slurp(dir / "log1");
+    EXPECT_EQ(runKiosk("--bogus", dir / "log1"), 64);
+    EXPECT_NE(slurp(dir / "log1").find("volfocus-kiosk: unknown option \"--bogus\".\nusage: volfocus-kiosk"),
+              std::string::npos)
+        << slurp(dir / "log1");
     std::ofstream(dir / "bad.session") << "volfocus-session 1\ncase phantom-small\nview\nend\ntick -5\n";
     EXPECT_EQ(runKiosk("--frames 1 --play " + (dir / "bad.session").string(), dir / "log2"), 1);
     EXPECT_NE(slurp(dir / "log2").find("bad.session line 5"), std::string::npos) << slurp(dir / "log2");

@@ -7,6 +7,7 @@
 // cases intact, 1 some case is broken, 64 wrong command line, 66 the library
 // cannot be read.
 
+#include "core/CommandLine.h"
 #include "core/Format.h"
 #include "io/CaseLibrary.h"
 #include "io/Json.h"
@@ -52,21 +53,19 @@ int run(int argc, char** argv) {
     std::optional<std::filesystem::path> library;
     bool verify = false;
     bool json = false;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--cases" && i + 1 < argc) {
-            library = argv[++i];
-        } else if (a == "--verify") {
-            verify = true;
-        } else if (a == "--json") {
-            json = true;
-        } else if (a == "--help" || a == "-h") {
-            std::cout << kUsage;
-            return 0;
-        } else {
-            std::cerr << "volfocus-cases: unknown argument '" << a << "'.\n" << kUsage;
-            return 64;
-        }
+    bool help = false;
+    CommandLine line(argc, argv);
+    while (line.next()) {
+        if (line.is("--cases")) library = line.value();
+        else if (line.is("--verify")) verify = true;
+        else if (line.is("--json")) json = true;
+        else if (line.isHelp()) help = true;
+        else line.unknown();
+    }
+    if (!line.ok()) return usageError("volfocus-cases", line.error().message, kUsage);
+    if (help) {
+        std::cout << kUsage;
+        return 0;
     }
     const auto path = caseLibraryPath(library);
     auto cases = listCases(path, verify);
