@@ -10,6 +10,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Camera.h"
+#include "core/CommandLine.h"
 #include "core/Format.h"
 #include "core/ReferenceRenderer.h"
 #include "io/CaseFile.h"
@@ -98,36 +99,84 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
-    std::vector<std::string> args(argv + 1, argv + argc);
-    if (args.size() == 3 && args[0] == "--compare") return compare(args[1], args[2]);
+struct Options {
     fs::path caseDir, outDir;
-    int width = 640, height = 480, frames = 5;
+    PixelSize size{640, 480};
+    int frames = 5;
     double step = 0.5;
     bool interactiveToo = false;
     bool shading = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        auto value = [&]() -> std::string {
-            if (i + 1 >= args.size()) fail(format("{} needs a value.\n{}", args[i], kUsage));
-            return args[++i];
-        };
-        const std::string& a = args[i];
-        if (a == "--case") caseDir = value();
-        else if (a == "--out") outDir = value();
-        else if (a == "--size") {
-            const std::string s = value();
-            if (std::sscanf(s.c_str(), "%dx%d", &width, &height) != 2 || width < 2 || height < 2)
-                fail(format("--size takes WxH such as 640x480, not \"{}\".", s));
-        } else if (a == "--step") step = std::atof(value().c_str());
-        else if (a == "--frames") frames = std::max(1, std::atoi(value().c_str()));
-        else if (a == "--interactive-too") interactiveToo = true;
-        else if (a == "--shading") shading = true;
-        else fail(format("unknown option \"{}\".\n{}", a, kUsage));
+    bool help = false;
+    fs::path compareImage, compareReference;  // --compare: no scene, the error of one image against another
+};
+
+Result<Options> parseOptions(CommandLine& line) {
+    Options o;
+    while (line.next()) {
+        if (line.is("--case")) o.caseDir = line.value();
+        else if (line.is("--out")) o.outDir = line.value();
+        else if (line.is("--size")) o.size = line.size({2, 2}, {8192, 8192});
+        else if (line.is("--step")) o.step = line.number();
+        else if (line.is("--frames")) o.frames = static_cast<int>(line.integer(1, 10000));
+        else if (line.is("--interactive-too")) o.interactiveToo = true;
+        else if (line.is("--shading")) o.shading = true;
+        else if (line.is("--compare")) {
+            o.compareImage = line.value();
+            o.compareReference = line.value();
+        } else if (line.isHelp()) o.help = true;
+        else line.unknown();
     }
-    if (caseDir.empty() || outDir.empty()) fail(kUsage);
-    if (!(step > 0.0)) fail("--step takes a positive number of voxels.");
+    if (!line.ok()) return line.error();
+    if (o.help || !o.compareImage.empty()) return o;
+    if (o.caseDir.empty() || o.outDir.empty()) return Error{"give --case DIR and --out DIR."};
+    if (!(o.step > 0.0)) return Error{format("--step takes a positive number of voxels, not {}.", o.step)};
+    return o;
+}
+
+// What a VTK script needs to rebuild the scene exactly: the volume's file
+// and geometry, the camera, the ramps as knots, the opacity unit and step.
+void describeSceneForVtk(Json& scene, const Options& o, const VolumeGeometry& g, const VolumeRenderParams& params) {
+    const CameraFrame frame = cameraFrame(params.camera);
+    scene["volume_raw"] = fs::absolute(o.caseDir / kVolumeRawName).string();
+    scene["dimensions"] = Json::numbers({double(g.dimensions.x), double(g.dimensions.y), double(g.dimensions.z)});
+    scene["spacing_mm"] = vec3(g.spacingMm);
+    Json::Array rows;
+    for (int r = 0; r < 4; ++r) {
+        rows.push_back(Json::numbers({g.voxelToLps[0][r], g.voxelToLps[1][r], g.voxelToLps[2][r], g.voxelToLps[3][r]}));
+    }
+    scene["voxel_to_lps"] = Json(rows);
+    scene["size"] = Json::numbers({double(o.size.width), double(o.size.height)});
+    scene["camera"]["eye"] = vec3(frame.eye);
+    scene["camera"]["target"] = vec3(params.camera.target);
+    scene["camera"]["up"] = vec3(frame.up);
+    scene["camera"]["field_of_view_y_degrees"] = params.camera.fieldOfViewY * 180.0 / 3.14159265358979323846;
+    scene["colour_knots"] = rampKnots(params.transfer.colour);
+    scene["opacity_knots"] = rampKnots(params.transfer.opacity);
+    scene["opacity_unit_mm"] = opacityUnitMm(g);
+    scene["step_mm"] = stepMm(g, o.step);
+    scene["step_voxels"] = o.step;
+    // VTK's headlight with the same terms; it has no gradient gate.
+    if (params.lighting) {
+        scene["shading"] = Json::numbers({params.lighting->ambient, params.lighting->diffuse,
+                                          params.lighting->specular, params.lighting->specularPower});
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CommandLine line(argc, argv);
+    const Result<Options> parsed = parseOptions(line);
+    if (!parsed) return usageError("volfocus-bench-vtk-scene", parsed.error().message, kUsage);
+    const Options& o = *parsed;
+    if (o.help) {
+        std::cout << kUsage;
+        return 0;
+    }
+    if (!o.compareImage.empty()) return compare(o.compareImage, o.compareReference);
+    const fs::path& caseDir = o.caseDir;
+    const fs::path& outDir = o.outDir;
+    const int width = o.size.width, height = o.size.height, frames = o.frames;
     std::error_code ec;
     fs::create_directories(outDir, ec);
     if (ec) fail(format("Cannot create '{}': {}.", outDir.string(), ec.message()));
@@ -140,8 +189,8 @@ int main(int argc, char** argv) {
     VolumeRenderParams params;
     params.camera = zoom(frameVolume(g, Projection::Perspective), 1.3);
     params.transfer = {{400.0, 1000.0}, {300.0, 300.0}};
-    params.raycast.stepVoxels = step;
-    if (shading) params.lighting = Lighting{};
+    params.raycast.stepVoxels = o.step;
+    if (o.shading) params.lighting = Lighting{};
 
     EglContext context = orFail(EglContext::createFromEnvironment());
     GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
@@ -189,37 +238,14 @@ int main(int argc, char** argv) {
     VolumeRenderParams unrefined = params;
     unrefined.raycast.refinePieces = 1;
     scene["volfocus_unrefined"] = measure(unrefined, 1, "volfocus-unrefined.png");
-    if (interactiveToo) {
+    if (o.interactiveToo) {
         const QualityLevel level = qualityLevel(Quality::Interactive);
         VolumeRenderParams moving = params;
         moving.raycast.stepVoxels = level.stepVoxels;
         scene["volfocus_interactive"] = measure(moving, level.pixelDivisor, "volfocus-interactive.png");
     }
 
-    const CameraFrame frame = cameraFrame(params.camera);
-    scene["volume_raw"] = fs::absolute(caseDir / kVolumeRawName).string();
-    scene["dimensions"] = Json::numbers({double(g.dimensions.x), double(g.dimensions.y), double(g.dimensions.z)});
-    scene["spacing_mm"] = vec3(g.spacingMm);
-    Json::Array rows;
-    for (int r = 0; r < 4; ++r) {
-        rows.push_back(Json::numbers({g.voxelToLps[0][r], g.voxelToLps[1][r], g.voxelToLps[2][r], g.voxelToLps[3][r]}));
-    }
-    scene["voxel_to_lps"] = Json(rows);
-    scene["size"] = Json::numbers({double(width), double(height)});
-    scene["camera"]["eye"] = vec3(frame.eye);
-    scene["camera"]["target"] = vec3(params.camera.target);
-    scene["camera"]["up"] = vec3(frame.up);
-    scene["camera"]["field_of_view_y_degrees"] = params.camera.fieldOfViewY * 180.0 / 3.14159265358979323846;
-    scene["colour_knots"] = rampKnots(params.transfer.colour);
-    scene["opacity_knots"] = rampKnots(params.transfer.opacity);
-    scene["opacity_unit_mm"] = opacityUnitMm(g);
-    scene["step_mm"] = stepMm(g, step);
-    scene["step_voxels"] = step;
-    // VTK's headlight with the same terms; it has no gradient gate.
-    if (params.lighting) {
-        scene["shading"] = Json::numbers({params.lighting->ambient, params.lighting->diffuse,
-                                          params.lighting->specular, params.lighting->specularPower});
-    }
+    describeSceneForVtk(scene, o, g, params);
     orFail(writeFileAtomically(outDir / "scene.json", scene.dump()));
     std::cout << scene.dump() << "\n";
     return 0;

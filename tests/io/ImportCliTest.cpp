@@ -169,7 +169,14 @@ TEST(ImportCliTest, AnUnwritableDestinationIsRefusedBeforeTheSourceIsRead) {
 
 TEST(ImportCliTest, UsageErrorsAndAMissingSourceHaveTheirOwnExitCodes) {
     TempDir dir;
-    EXPECT_EQ(runImport({"--bogus"}, dir).exitCode, 64);
+    const auto bogus = runImport({"--bogus"}, dir);
+    EXPECT_EQ(bogus.exitCode, 64);
+    EXPECT_TRUE(mentions(bogus.err, "volfocus-import: unknown option \"--bogus\".\nusage: volfocus-import"))
+        << bogus.err;
+    const auto seed = runImport({"--phantom", "tiny", "--seed", "many", (dir / "c").string()}, dir);
+    EXPECT_EQ(seed.exitCode, 64);
+    EXPECT_TRUE(mentions(seed.err, "--seed needs a whole number of at least 0, not \"many\".")) << seed.err;
+    EXPECT_EQ(runImport({"--series"}, dir).exitCode, 64);
     EXPECT_EQ(runImport({"only-one-argument"}, dir).exitCode, 64);
     EXPECT_EQ(runImport({"--phantom", "enormous", (dir / "c").string()}, dir).exitCode, 64);
     const auto missing = runImport({(dir / "nothing-here").string(), (dir / "case").string()}, dir);
@@ -292,6 +299,8 @@ TEST(ImportCliTest, AThesisVolFileBecomesACaseWithTheGivenSpacing) {
 
     const auto badSpacing = runImport({"--spacing", "0.5,0", (dir / "head.vol").string(), (dir / "c2").string()}, dir);
     EXPECT_EQ(badSpacing.exitCode, 64);
+    EXPECT_TRUE(mentions(badSpacing.err, "--spacing takes three positive millimetre values")) << badSpacing.err;
+    EXPECT_TRUE(mentions(badSpacing.err, "\"0.5,0\"")) << badSpacing.err;
     std::ofstream(dir / "broken.vol") << "\\raw 0 4 3 2 1 2 0\nhead.raw\n" << "";
     std::filesystem::resize_file(dir / "head.raw", 10);
     const auto truncated = runImport({(dir / "broken.vol").string(), (dir / "c3").string()}, dir);

@@ -58,7 +58,7 @@ TEST(RenderCliGLTest, AWrongCommandLineGetsASentenceTheUsageAndExitCode64) {
         {"--phantom tiny --out", "--out needs a value."},
         {"--phantom tiny --out x.png --bogus", "unknown option \"--bogus\"."},
         {"--phantom tiny --view 3d", "--out FILE.png is required"},
-        {"--phantom huge --out x.png", "huge"},
+        {"--phantom huge --out x.png", "'huge' is not a phantom"},
         {"--phantom tiny --case /tmp --out x.png", "give one of --case DIR and --phantom SIZE"},
     };
     for (const Case& c : cases) {

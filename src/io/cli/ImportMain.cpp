@@ -12,6 +12,7 @@
 // 66 SRC missing, 70 internal error, 73 the case cannot be written.
 
 #include "core/BodyMask.h"
+#include "core/CommandLine.h"
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
 #include "core/RenderPreset.h"
@@ -39,7 +40,7 @@ namespace fs = std::filesystem;
 
 enum Exit : int {
     kOk = 0,
-    kUsage = 64,
+    kUsage = kExitUsage,
     kDataError = 65,
     kNoInput = 66,
     kSoftware = 70,
@@ -73,73 +74,49 @@ struct Options {
     bool help = false;
 };
 
-int usage(const std::string& why) {
-    std::cerr << "volfocus-import: " << why << "\n" << kUsageText;
-    return kUsage;
-}
+int usage(const std::string& why) { return usageError("volfocus-import", why, kUsageText); }
 
-template <typename T>
-bool parseNumber(const std::string& text, T& value) {
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    return ec == std::errc() && end == text.data() + text.size();
-}
-
-std::optional<std::string> parseArgs(int argc, char** argv, Options& o) {
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        const auto value = [&]() -> std::optional<std::string> {
-            if (i + 1 >= argc) return std::nullopt;
-            return std::string(argv[++i]);
-        };
-        if (a == "--help" || a == "-h") {
-            o.help = true;
-        } else if (a == "--list") {
-            o.list = true;
-        } else if (a == "--json") {
-            o.json = true;
-        } else if (a == "--force") {
-            o.force = true;
-        } else if (a == "--unsigned") {
-            o.unsignedData = true;
-        } else if (a == "--series" || a == "--phantom" || a == "--export-dicom" || a == "--seed" ||
-                   a == "--noise" || a == "--max-memory-mb" || a == "--spacing") {
-            auto v = value();
-            if (!v) return format("{} needs a value.", a);
-            if (a == "--series") o.series = *v;
-            if (a == "--phantom") o.phantom = *v;
-            if (a == "--export-dicom") o.exportDicom = *v;
-            if (a == "--seed" && !parseNumber(*v, o.seed)) return format("--seed takes a whole number, not '{}'.", *v);
-            if (a == "--noise") {
-                double n = 0;
-                if (!parseNumber(*v, n)) return format("--noise takes a number of HU, not '{}'.", *v);
-                o.noise = n;
-            }
-            if (a == "--spacing") {
-                glm::dvec3 sp{0.0};
-                std::size_t start = 0;
-                int axis = 0;
-                for (; axis < 3; ++axis) {
-                    const std::size_t comma = v->find(',', start);
-                    const std::string part = v->substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-                    if (!parseNumber(part, sp[axis]) || !(sp[axis] > 0.0)) break;
-                    if (comma == std::string::npos) {
-                        ++axis;
-                        break;
-                    }
-                    start = comma + 1;
-                }
-                if (axis != 3) return format("--spacing takes three positive millimetre values, as 0.5,0.5,1.25; not '{}'.", *v);
-                o.spacing = sp;
-            }
-            if (a == "--max-memory-mb" && (!parseNumber(*v, o.maxMemoryMb) || o.maxMemoryMb == 0))
-                return format("--max-memory-mb takes a positive whole number, not '{}'.", *v);
-        } else if (a.size() > 1 && a[0] == '-') {
-            return format("unknown option '{}'.", a);
-        } else {
-            o.positional.push_back(a);
-        }
+// "0.5,0.5,1.25": the voxel spacing in millimetres, each positive.
+std::optional<glm::dvec3> parseSpacing(const std::string& text) {
+    glm::dvec3 spacing{0.0};
+    std::size_t start = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::size_t comma = text.find(',', start);
+        if ((comma == std::string::npos) != (axis == 2)) return std::nullopt;
+        const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), spacing[axis]);
+        if (ec != std::errc() || end != part.data() + part.size() || !(spacing[axis] > 0.0)) return std::nullopt;
+        start = comma + 1;
     }
-    return std::nullopt;
+    return spacing;
+}
+
+Result<Options> parseOptions(CommandLine& line) {
+    Options o;
+    while (line.next()) {
+        if (line.isHelp()) o.help = true;
+        else if (line.is("--list")) o.list = true;
+        else if (line.is("--json")) o.json = true;
+        else if (line.is("--force")) o.force = true;
+        else if (line.is("--unsigned")) o.unsignedData = true;
+        else if (line.is("--series")) o.series = line.value();
+        else if (line.is("--phantom")) o.phantom = line.value();
+        else if (line.is("--export-dicom")) o.exportDicom = line.value();
+        else if (line.is("--seed")) o.seed = static_cast<std::uint64_t>(line.integer(0));
+        else if (line.is("--noise")) o.noise = line.number();
+        else if (line.is("--max-memory-mb")) o.maxMemoryMb = static_cast<std::size_t>(line.integer(1));
+        else if (line.is("--spacing")) {
+            const std::string text = line.value();
+            o.spacing = parseSpacing(text);
+            if (!o.spacing) {
+                line.reject(format("--spacing takes three positive millimetre values, as 0.5,0.5,1.25; not \"{}\".",
+                                   text));
+            }
+        } else if (line.isOption()) line.unknown();
+        else o.positional.push_back(line.current());
+    }
+    if (!line.ok()) return line.error();
+    return o;
 }
 
 // At most 20 lines, so a CD full of unrelated files does not bury the result.
@@ -204,10 +181,7 @@ int runPhantom(const Options& o) {
     params.seed = o.seed;
     if (o.noise) params.noiseHu = *o.noise;
     auto phantom = makeCtaPhantom(params);
-    if (!phantom) {
-        std::cerr << "volfocus-import: " << phantom.error().message << "\n";
-        return kUsage;
-    }
+    if (!phantom) return usage(phantom.error().message);
     CaseInfo info;
     info.patientName = "PHANTOM^CTA";
     info.patientId = format("VF-PHANTOM-{}-{}", *o.phantom, o.seed);
@@ -234,8 +208,10 @@ int runPhantom(const Options& o) {
 }
 
 int run(int argc, char** argv) {
-    Options o;
-    if (auto bad = parseArgs(argc, argv, o)) return usage(*bad);
+    CommandLine line(argc, argv);
+    Result<Options> parsed = parseOptions(line);
+    if (!parsed) return usage(parsed.error().message);
+    const Options& o = *parsed;
     if (o.help) {
         std::cout << kUsageText;
         return kOk;
