@@ -2,11 +2,12 @@ include(GoogleTest)
 
 # GoogleTest's header costs more to parse than most test files, so each suite
 # parses it once. With the header precompiled, GCC 12 reports std::string's
-# operator+ as writing out of bounds (-Warray-bounds, a false positive also
-# seen in canonical/mir#2987); the sanitizer suite checks the tests' bounds.
+# operator+ as copying out of bounds (-Warray-bounds, -Wstringop-overflow:
+# false positives inside <string>, also seen in canonical/mir#2987); the
+# sanitizer suite checks the tests' bounds.
 function(volfocus_precompile_gtest name)
   target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
-  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-stringop-overflow>)
 endfunction()
 
 # volfocus_add_test(NAME LABEL SOURCES... LIBS ...): one executable per
