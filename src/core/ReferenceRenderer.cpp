@@ -61,6 +61,30 @@ glm::dvec3 centralGradient(const Volume& volume, glm::dvec3 t) {
     return g;
 }
 
+std::optional<RayInterval> clipRayToBox(glm::dvec3 origin, glm::dvec3 direction, const CropBox& box) {
+    RayInterval inside{0.0, std::numeric_limits<double>::infinity()};
+    for (int a = 0; a < 3; ++a) {
+        if (direction[a] == 0.0) {
+            if (origin[a] < box.min[a] || origin[a] > box.max[a]) return std::nullopt;
+            continue;
+        }
+        double t0 = (box.min[a] - origin[a]) / direction[a];
+        double t1 = (box.max[a] - origin[a]) / direction[a];
+        if (t0 > t1) std::swap(t0, t1);
+        inside.enter = std::max(inside.enter, t0);
+        inside.exit = std::min(inside.exit, t1);
+    }
+    if (!(inside.exit > inside.enter)) return std::nullopt;
+    return inside;
+}
+
+int adaptiveSegmentUnits(double stretch) {
+    int units = kAdaptiveSubdivision;
+    // 1% slack: rounding must not halve the step of an unmapped ray.
+    while (units > 1 && stretch > 1.01 * (kAdaptiveSubdivision / units)) units /= 2;
+    return units;
+}
+
 namespace {
 
 struct Effect {
@@ -75,32 +99,6 @@ Effect effectAt(const std::optional<FocusContext>& effects, glm::dvec3 displayed
     return {s.original, s.attenuation, s.highlight};
 }
 
-// Slab test of the ray against the box: the parameter interval inside it.
-bool clipRay(glm::dvec3 origin, glm::dvec3 direction, glm::dvec3 lo, glm::dvec3 hi, double& tEnter,
-             double& tExit) {
-    tEnter = 0.0;
-    tExit = std::numeric_limits<double>::infinity();
-    for (int a = 0; a < 3; ++a) {
-        if (direction[a] == 0.0) {
-            if (origin[a] < lo[a] || origin[a] > hi[a]) return false;
-            continue;
-        }
-        double t0 = (lo[a] - origin[a]) / direction[a];
-        double t1 = (hi[a] - origin[a]) / direction[a];
-        if (t0 > t1) std::swap(t0, t1);
-        tEnter = std::max(tEnter, t0);
-        tExit = std::min(tExit, t1);
-    }
-    return tExit > tEnter;
-}
-
-int adaptiveUnits(double stretch) {
-    int units = kAdaptiveSubdivision;
-    // 1% slack: rounding must not halve the step of an unmapped ray.
-    while (units > 1 && stretch > 1.01 * (kAdaptiveSubdivision / units)) units /= 2;
-    return units;
-}
-
 Result<void> validateCrop(const CropBox& crop) {
     for (int a = 0; a < 3; ++a) {
         if (!(crop.min[a] >= 0.0 && crop.max[a] <= 1.0 && crop.min[a] < crop.max[a])) {
@@ -111,17 +109,15 @@ Result<void> validateCrop(const CropBox& crop) {
     return success();
 }
 
-} // namespace
-
-Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRenderParams& params, int width,
-                                        int height, ReferenceQuality quality) {
+Result<void> validateReferenceScene(const Volume& volume, const VolumeRenderParams& params, int width, int height,
+                                    const ReferenceQuality& quality) {
     if (width < 1 || height < 1) {
         return Error{format("A reference image of {} x {} pixels cannot be rendered.", width, height)};
     }
-    if (auto v = validateTransferFunction(params.transfer); !v) return v.error();
-    if (auto v = validateCrop(params.raycast.crop); !v) return v.error();
+    if (auto v = validateTransferFunction(params.transfer); !v) return v;
+    if (auto v = validateCrop(params.raycast.crop); !v) return v;
     if (params.preset) {
-        if (auto v = validateRenderPreset(*params.preset); !v) return v.error();
+        if (auto v = validateRenderPreset(*params.preset); !v) return v;
     }
     if (params.bodyMask && params.bodyMask->dimensions != volume.dimensions()) {
         const glm::ivec3 m = params.bodyMask->dimensions, v = volume.dimensions();
@@ -129,141 +125,205 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
                             m.y, m.z, v.x, v.y, v.z)};
     }
     if (params.lighting) {
-        if (auto v = validateLighting(*params.lighting); !v) return v.error();
+        if (auto v = validateLighting(*params.lighting); !v) return v;
     }
     if (!(quality.stepVoxels > 0.0)) {
         return Error{format("The reference step is {} voxels; it must be positive.", quality.stepVoxels)};
     }
-    const VolumeGeometry& g = volume.geometry();
-    const glm::dmat4 toTexture = lpsToTexture(g);
-    const glm::dmat3 toMm(textureToLps(g));
-    const glm::dmat3 toTextureLinear(toTexture);
-    const bool shaded = params.lighting && params.raycast.mode == CompositeMode::Composite;
-    // The value range a colour map spans, as the slices take it.
-    const HuRange range = volume.huRange();
-    const double huMax = range.max > range.min ? range.max : range.min + 1.0;
-    const auto classification = [&](double hu) {
+    return success();
+}
+
+// What every ray of one image shares: the volume's transforms, the step,
+// the classification and the composite mode.
+struct ReferenceScene {
+    ReferenceScene(const Volume& v, const VolumeRenderParams& p, ReferenceQuality q)
+        : volume(v), params(p), quality(q), toTexture(lpsToTexture(volume.geometry())),
+          toMm(textureToLps(volume.geometry())), toTextureLinear(toTexture),
+          shaded(params.lighting && params.raycast.mode == CompositeMode::Composite),
+          mip(params.raycast.mode == CompositeMode::Mip), range(volume.huRange()),
+          huMax(range.max > range.min ? range.max : range.min + 1.0), voxels(volume.geometry().dimensions),
+          unit(opacityUnitMm(volume.geometry())), step(stepMm(volume.geometry(), quality.stepVoxels)),
+          highlightColour(params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0)) {}
+
+    glm::dvec4 classification(double hu) const {
         return classifyVolume(params.transfer, params.preset, params.colourMap, range.min, huMax, hu);
-    };
+    }
+
     // A sample outside the body shows nothing: the cell of its voxel, as the
     // ray caster finds it (floor(t * voxels / cellVoxels)).
-    const glm::dvec3 voxels(g.dimensions);
-    const auto outsideBody = [&](glm::dvec3 t) {
+    bool outsideBody(glm::dvec3 t) const {
         if (!params.bodyMask) return false;
         const BodyMask& mask = *params.bodyMask;
         const glm::ivec3 cell = glm::clamp(glm::ivec3(glm::floor(t * voxels / glm::dvec3(mask.cellVoxels))),
                                            glm::ivec3(0), mask.cells - 1);
         return !mask.insideVoxel(cell * mask.cellVoxels);
-    };
-    const double unit = opacityUnitMm(g);
-    const double step = stepMm(g, quality.stepVoxels);
-    const bool mip = params.raycast.mode == CompositeMode::Mip;
-    const glm::dvec3 highlightColour =
-        params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0);
+    }
 
+    const Volume& volume;
+    const VolumeRenderParams& params;
+    ReferenceQuality quality;
+    glm::dmat4 toTexture;
+    glm::dmat3 toMm;
+    glm::dmat3 toTextureLinear;
+    bool shaded;
+    bool mip;
+    // The value range a colour map spans, as the slices take it.
+    HuRange range;
+    double huMax;
+    glm::dvec3 voxels;
+    double unit;
+    double step;
+    glm::dvec3 highlightColour;
+};
+
+// The ray through a pixel, in displayed texture coordinates, where it
+// crosses the crop box.
+struct PixelRay {
+    glm::dvec3 origin{0.0};
+    glm::dvec3 direction{0.0};
+    glm::dvec3 toViewer{0.0};  // LPS, for the shading
+    RayInterval inCrop;
+    CropBox crop;
+
+    // The ray's points lie in the crop box; rounding may put its ends a hair
+    // outside, where the effects are the identity (a jump of the whole
+    // displacement: one sample 18 mm long on phantom-tilt).
+    glm::dvec3 displayedAt(double t) const { return glm::clamp(origin + direction * t, crop.min, crop.max); }
+};
+
+std::optional<PixelRay> rayThroughPixel(const ReferenceScene& scene, int x, int y, int width, int height) {
+    const Ray ray = pixelRay(scene.params.camera, width, height, {x + 0.5, y + 0.5});
+    const glm::dvec3 o = glm::dvec3(scene.toTexture * glm::dvec4(ray.origin, 1.0));
+    const glm::dvec3 d = glm::dmat3(scene.toTexture) * ray.direction;
+    const CropBox& crop = scene.params.raycast.crop;
+    const std::optional<RayInterval> inCrop = clipRayToBox(o, d, crop);
+    if (!inCrop) return std::nullopt;
+    return PixelRay{o, d, -glm::normalize(ray.direction), *inCrop, crop};
+}
+
+// A segment of the ray between parameters t0 and t1, with the effects at its ends.
+struct Segment {
+    double t0 = 0.0, t1 = 0.0;
+    Effect e0, e1;
+};
+
+// What a ray has gathered so far: composited front to back (eq. 2.3) over
+// black, or for a MIP the brightest sample.
+struct RayColour {
+    glm::dvec3 colour{0.0};
+    double alpha = 0.0;
+    double brightest = 0.0;
+};
+
+// The colour of a piece sampled at `original`, displayed at ray parameter
+// `at`: tinted (eq. 5.5), then lit.
+glm::dvec3 pieceColour(const ReferenceScene& s, const PixelRay& ray, glm::dvec3 rgb, double highlight,
+                       glm::dvec3 original, double at) {
+    const glm::dvec3 c = colourise(rgb, s.highlightColour, highlight);
+    if (!s.shaded) return c;
+    const glm::dvec3 gradient = centralGradient(s.volume, original);
+    const glm::dmat3 jacobian =
+        s.params.effects ? mappingJacobianInVolume(*s.params.effects, ray.displayedAt(at)) : glm::dmat3(1.0);
+    const double originalHuPerMm = glm::length(glm::transpose(s.toTextureLinear) * gradient);
+    return shade(*s.params.lighting, c, displayedGradient(s.toTextureLinear, jacobian, gradient), ray.toViewer,
+                 originalHuPerMm);
+}
+
+// A segment is sampled at the midpoint of its original ends; an opaque one
+// is refined into pieces, each with the opacity of its share of the length.
+void sampleSegment(const ReferenceScene& s, const PixelRay& ray, const Segment& segment, RayColour& gathered) {
+    const Effect& e0 = segment.e0;
+    const Effect& e1 = segment.e1;
+    const glm::dvec3 m = 0.5 * (e0.original + e1.original);
+    const double length = glm::length(s.toMm * (e1.original - e0.original));
+    const double att = 0.5 * (e0.attenuation + e1.attenuation);
+    const double hu = sampleTrilinear(s.volume, m);
+    const bool hiddenMid = s.outsideBody(m);
+    if (s.mip) {
+        if (!hiddenMid) {
+            gathered.brightest = std::max(gathered.brightest, rampValue(s.params.transfer.colour, hu) * att);
+        }
+        return;
+    }
+    const glm::dvec4 rgba = hiddenMid ? glm::dvec4(0.0) : s.classification(hu);
+    const double aMid = 1.0 - std::pow(1.0 - rgba.a * att, length / s.unit);
+    const int pieces = aMid > s.quality.refineOpacity ? std::max(1, s.quality.refinePieces) : 1;
+    for (int j = 0; j < pieces && gathered.alpha < 1.0; ++j) {
+        const double f = (j + 0.5) / pieces;
+        // The middle piece of an odd count is centred on m.
+        const bool atMid = 2 * j + 1 == pieces;
+        const double huJ = atMid ? hu : sampleTrilinear(s.volume, glm::mix(e0.original, e1.original, f));
+        const glm::dvec3 atJ = glm::mix(e0.original, e1.original, f);
+        const glm::dvec4 rgbaJ = atMid ? rgba : (s.outsideBody(atJ) ? glm::dvec4(0.0) : s.classification(huJ));
+        const double a = rgbaJ.a * glm::mix(e0.attenuation, e1.attenuation, f);
+        const double aSeg = 1.0 - std::pow(1.0 - a, length / (pieces * s.unit));
+        if (aSeg <= 0.0) continue;
+        const glm::dvec3 c = pieceColour(s, ray, glm::dvec3(rgbaJ), glm::mix(e0.highlight, e1.highlight, f),
+                                         atMid ? m : glm::mix(e0.original, e1.original, f),
+                                         glm::mix(segment.t0, segment.t1, f));
+        gathered.colour += (1.0 - gathered.alpha) * aSeg * c;
+        gathered.alpha += (1.0 - gathered.alpha) * aSeg;
+    }
+}
+
+// The ray's segments front to back: their ends lie on a grid of
+// step / kAdaptiveSubdivision that starts `jitter` of a step before the
+// entry, kept as integers so that two renderers with equal steps take equal
+// samples whenever they choose equal levels.
+glm::dvec4 castRay(const ReferenceScene& s, const PixelRay& ray, double jitter) {
+    const auto effectOnRay = [&](double at) { return effectAt(s.params.effects, ray.displayedAt(at)); };
+    const double tEnter = ray.inCrop.enter, tExit = ray.inCrop.exit;
+    const double unitLength = s.step / kAdaptiveSubdivision;
+    const double tGrid = tEnter - jitter * s.step;
+    // The entry lies in unit n of the grid (jitter is a 24-bit fraction, so
+    // jitter * 16 is exact in float as in double).
+    long long n = static_cast<long long>(std::floor(jitter * kAdaptiveSubdivision));
+    int units = kAdaptiveSubdivision;
+    long long nFull = n;  // the end of the current full step
+    double tFull = tEnter;
+    double t = tEnter;
+    Effect e0 = effectOnRay(t);
+    Effect eFull = e0;
+    RayColour gathered;
+    while (t < tExit) {
+        if (n >= nFull) {
+            // A full step starts: its level comes from its own chord, so the
+            // samples depend on where they are and not on the ray's history,
+            // and a renderer that leaps over empty full steps still takes the
+            // samples of one that does not.
+            nFull = (n / kAdaptiveSubdivision + 1) * kAdaptiveSubdivision;
+            tFull = std::min(tGrid + static_cast<double>(nFull) * unitLength, tExit);
+            eFull = effectOnRay(tFull);
+            if (s.quality.adaptiveStep) {
+                const double chord = glm::length(s.toMm * (eFull.original - e0.original));
+                units = adaptiveSegmentUnits(tFull > t ? chord / (tFull - t) : 1.0);
+            }
+        }
+        const long long n1 = std::min((n / units + 1) * units, nFull);
+        const double t1 = n1 == nFull ? tFull : std::min(tGrid + static_cast<double>(n1) * unitLength, tExit);
+        const Effect e1 = n1 == nFull ? eFull : effectOnRay(t1);
+        sampleSegment(s, ray, {t, t1, e0, e1}, gathered);
+        if (gathered.alpha >= 1.0) break;
+        e0 = e1;
+        t = t1;
+        n = n1;
+    }
+    return s.mip ? glm::dvec4(glm::dvec3(gathered.brightest), 1.0) : glm::dvec4(gathered.colour, gathered.alpha);
+}
+
+} // namespace
+
+Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRenderParams& params, int width,
+                                        int height, ReferenceQuality quality) {
+    if (auto v = validateReferenceScene(volume, params, width, height, quality); !v) return v.error();
+    const ReferenceScene scene(volume, params, quality);
     RgbaImage image{width, height, std::vector<glm::dvec4>(static_cast<std::size_t>(width) *
                                                            static_cast<std::size_t>(height))};
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
-            const Ray ray = pixelRay(params.camera, width, height, {x + 0.5, y + 0.5});
-            const glm::dvec3 o = glm::dvec3(toTexture * glm::dvec4(ray.origin, 1.0));
-            const glm::dvec3 d = glm::dmat3(toTexture) * ray.direction;
-            double tEnter = 0.0, tExit = 0.0;
-            glm::dvec4 out(0.0);
-            if (!clipRay(o, d, params.raycast.crop.min, params.raycast.crop.max, tEnter, tExit)) {
-                image.at(x, y) = out;
-                continue;
-            }
-            glm::dvec3 colour(0.0);
-            double alpha = 0.0;
-            double brightest = 0.0;
-            // Positions on a grid of step / kAdaptiveSubdivision from the entry,
-            // kept as integers so that two renderers with equal steps take
-            // equal samples whenever they choose equal levels.
+            const std::optional<PixelRay> ray = rayThroughPixel(scene, x, y, width, height);
             const double jitter = params.raycast.jitter ? rayStartJitter(x, height - 1 - y) : 0.0;
-            const double unitLength = step / kAdaptiveSubdivision;
-            const double tGrid = tEnter - jitter * step;
-            // The entry lies in unit n of the grid (jitter is a 24-bit
-            // fraction, so jitter * 16 is exact in float as in double).
-            long long n = static_cast<long long>(std::floor(jitter * kAdaptiveSubdivision));
-            int units = kAdaptiveSubdivision;
-            long long nFull = n;  // the end of the current full step
-            double tFull = tEnter;
-            double t = tEnter;
-            // The ray's points lie in the crop box; rounding may put its ends
-            // a hair outside, where the effects are the identity (a jump of
-            // the whole displacement: one sample 18 mm long on phantom-tilt).
-            const CropBox& crop = params.raycast.crop;
-            const auto displayedOnRay = [&](double at) { return glm::clamp(o + d * at, crop.min, crop.max); };
-            const auto effectOnRay = [&](double at) { return effectAt(params.effects, displayedOnRay(at)); };
-            const glm::dvec3 toViewer = -glm::normalize(ray.direction);
-            // The colour of a piece sampled at `original`, displayed at ray
-            // parameter `at`: tinted (eq. 5.5), then lit.
-            const auto pieceColour = [&](glm::dvec3 rgb, double highlight, glm::dvec3 original, double at) {
-                const glm::dvec3 c = colourise(rgb, highlightColour, highlight);
-                if (!shaded) return c;
-                const glm::dvec3 gradient = centralGradient(volume, original);
-                const glm::dmat3 jacobian =
-                    params.effects ? mappingJacobianInVolume(*params.effects, displayedOnRay(at)) : glm::dmat3(1.0);
-                const double originalHuPerMm = glm::length(glm::transpose(toTextureLinear) * gradient);
-                return shade(*params.lighting, c, displayedGradient(toTextureLinear, jacobian, gradient), toViewer,
-                             originalHuPerMm);
-            };
-            Effect e0 = effectOnRay(t);
-            Effect eFull = e0;
-            while (t < tExit) {
-                if (n >= nFull) {
-                    // A full step starts: its level comes from its own chord,
-                    // so the samples depend on where they are and not on the
-                    // ray's history, and a renderer that leaps over empty
-                    // full steps still takes the samples of one that does not.
-                    nFull = (n / kAdaptiveSubdivision + 1) * kAdaptiveSubdivision;
-                    tFull = std::min(tGrid + static_cast<double>(nFull) * unitLength, tExit);
-                    eFull = effectOnRay(tFull);
-                    if (quality.adaptiveStep) {
-                        const double chord = glm::length(toMm * (eFull.original - e0.original));
-                        units = adaptiveUnits(tFull > t ? chord / (tFull - t) : 1.0);
-                    }
-                }
-                const long long n1 = std::min((n / units + 1) * units, nFull);
-                const double t1 = n1 == nFull ? tFull : std::min(tGrid + static_cast<double>(n1) * unitLength, tExit);
-                const Effect e1 = n1 == nFull ? eFull : effectOnRay(t1);
-                const glm::dvec3 m = 0.5 * (e0.original + e1.original);
-                const double length = glm::length(toMm * (e1.original - e0.original));
-                const double att = 0.5 * (e0.attenuation + e1.attenuation);
-                const double hu = sampleTrilinear(volume, m);
-                const bool hiddenMid = outsideBody(m);
-                if (mip) {
-                    if (!hiddenMid) brightest = std::max(brightest, rampValue(params.transfer.colour, hu) * att);
-                } else {
-                    const glm::dvec4 rgba = hiddenMid ? glm::dvec4(0.0) : classification(hu);
-                    const double aMid = 1.0 - std::pow(1.0 - rgba.a * att, length / unit);
-                    const int pieces = aMid > quality.refineOpacity ? std::max(1, quality.refinePieces) : 1;
-                    for (int j = 0; j < pieces && alpha < 1.0; ++j) {
-                        const double f = (j + 0.5) / pieces;
-                        // The middle piece of an odd count is centred on m.
-                        const bool atMid = 2 * j + 1 == pieces;
-                        const double huJ =
-                            atMid ? hu : sampleTrilinear(volume, glm::mix(e0.original, e1.original, f));
-                        const glm::dvec3 atJ = glm::mix(e0.original, e1.original, f);
-                        const glm::dvec4 rgbaJ = atMid ? rgba : (outsideBody(atJ) ? glm::dvec4(0.0) : classification(huJ));
-                        const double a = rgbaJ.a * glm::mix(e0.attenuation, e1.attenuation, f);
-                        const double aSeg = 1.0 - std::pow(1.0 - a, length / (pieces * unit));
-                        if (aSeg <= 0.0) continue;
-                        const glm::dvec3 c =
-                            pieceColour(glm::dvec3(rgbaJ), glm::mix(e0.highlight, e1.highlight, f),
-                                        atMid ? m : glm::mix(e0.original, e1.original, f), glm::mix(t, t1, f));
-                        colour += (1.0 - alpha) * aSeg * c;
-                        alpha += (1.0 - alpha) * aSeg;
-                    }
-                    if (alpha >= 1.0) break;
-                }
-                e0 = e1;
-                t = t1;
-                n = n1;
-            }
-            out = mip ? glm::dvec4(glm::dvec3(brightest), 1.0) : glm::dvec4(colour, alpha);
-            image.at(x, y) = out;
+            image.at(x, y) = ray ? castRay(scene, *ray, jitter) : glm::dvec4(0.0);
         }
     }
     return image;

@@ -89,7 +89,21 @@ double rayStartJitter(int x, int y);
 double opacityUnitMm(const VolumeGeometry& geometry);
 double stepMm(const VolumeGeometry& geometry, double stepVoxels);
 
+// The part of the ray origin + t direction (texture coordinates) inside
+// `box`, by the slab test: t from `enter` (never before the origin) to
+// `exit`. None when the ray misses the box or only touches it.
+struct RayInterval {
+    double enter = 0.0;
+    double exit = 0.0;
+};
+std::optional<RayInterval> clipRayToBox(glm::dvec3 origin, glm::dvec3 direction, const CropBox& box);
 
+// The adaptive step's level (above) for a full step whose original chord is
+// `stretch` times its displayed length: the length of its segments in units
+// of step / kAdaptiveSubdivision, kAdaptiveSubdivision for no stretch,
+// halved while the segments would still be stretched (with 1% slack for
+// rounding), down to 1.
+int adaptiveSegmentUnits(double stretch);
 
 struct ReferenceQuality {
     double stepVoxels = 0.125;

@@ -39,6 +39,33 @@ TEST(ReferenceRendererTest, TrilinearSamplingHitsVoxelCentresAndClampsAtTheEdges
     EXPECT_DOUBLE_EQ(sampleTrilinear(*v, {1.0, 0.5, 0.5}), 300.0);
 }
 
+TEST(ReferenceRendererTest, RaysAreClippedToTheBoxFromTheirOriginOn) {
+    const CropBox box{glm::dvec3(0.25), glm::dvec3(0.75)};
+    const auto through = clipRayToBox({0.5, 0.5, -1.0}, {0.0, 0.0, 2.0}, box);
+    ASSERT_TRUE(through.has_value());
+    EXPECT_DOUBLE_EQ(through->enter, 0.625);
+    EXPECT_DOUBLE_EQ(through->exit, 0.875);
+    // From inside the box the ray starts at its origin, not behind it.
+    const auto inside = clipRayToBox(glm::dvec3(0.5), {1.0, 0.0, 0.0}, box);
+    ASSERT_TRUE(inside.has_value());
+    EXPECT_DOUBLE_EQ(inside->enter, 0.0);
+    EXPECT_DOUBLE_EQ(inside->exit, 0.25);
+    EXPECT_FALSE(clipRayToBox({0.5, 0.5, -1.0}, {0.0, 0.0, -1.0}, box)) << "the box is behind the ray";
+    EXPECT_FALSE(clipRayToBox({0.1, 0.5, -1.0}, {0.0, 0.0, 1.0}, box)) << "parallel to a face, outside it";
+    EXPECT_FALSE(clipRayToBox({0.5, -0.25, -0.75}, {0.0, 1.0, 1.0}, box)) << "touching an edge is no crossing";
+}
+
+TEST(ReferenceRendererTest, StretchedFullStepsAreCutIntoPowerOfTwoSegments) {
+    EXPECT_EQ(adaptiveSegmentUnits(0.25), kAdaptiveSubdivision) << "magnified focus keeps the full step";
+    EXPECT_EQ(adaptiveSegmentUnits(1.0), kAdaptiveSubdivision);
+    EXPECT_EQ(adaptiveSegmentUnits(1.005), kAdaptiveSubdivision) << "rounding must not halve an unmapped step";
+    EXPECT_EQ(adaptiveSegmentUnits(1.5), kAdaptiveSubdivision / 2);
+    EXPECT_EQ(adaptiveSegmentUnits(2.0), kAdaptiveSubdivision / 2);
+    EXPECT_EQ(adaptiveSegmentUnits(3.0), kAdaptiveSubdivision / 4);
+    EXPECT_EQ(adaptiveSegmentUnits(10.0), 1) << "kMinContextScale's stretch of 10: step / 16";
+    EXPECT_EQ(adaptiveSegmentUnits(1000.0), 1);
+}
+
 TEST(ReferenceRendererTest, OpacityFollowsTheLengthThroughTheTissueForAnyStep) {
     // Eq. 2.3 with opacity correction: a ray through L voxels of opacity a
     // per voxel ends with 1 - (1 - a)^L, whatever the step.
