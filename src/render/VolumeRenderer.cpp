@@ -83,6 +83,20 @@ EffectSupport effectSupport(const EffectLut& lut) {
     return support;
 }
 
+std::optional<CropBox> visibleCropBox(const CropBox& crop, const EmptySpaceMap& emptySpace,
+                                      const std::optional<FocusContext>& effects) {
+    if (!emptySpace.occupiedVoxels) return std::nullopt;
+    const glm::dvec3 n(emptySpace.voxels);
+    const CropBox occupied{glm::dvec3(emptySpace.occupiedVoxels->first) / n,
+                           glm::dvec3(emptySpace.occupiedVoxels->second) / n};
+    const CropBox shown = displayedBox(occupied, effects);
+    CropBox visible = crop;
+    visible.min = glm::max(visible.min, shown.min);
+    visible.max = glm::min(visible.max, shown.max);
+    if (glm::any(glm::greaterThanEqual(visible.min, visible.max))) return std::nullopt;
+    return visible;
+}
+
 Result<VolumeRenderer> VolumeRenderer::create() {
     VolumeRenderer r;
     r.vertexArray_ = makeVertexArray();
@@ -91,6 +105,93 @@ Result<VolumeRenderer> VolumeRenderer::create() {
 
 namespace {
 GLint at(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
+
+Result<void> validateRaycast(const VolumeRenderParams& params) {
+    const RaycastSettings& rs = params.raycast;
+    for (int a = 0; a < 3; ++a) {
+        if (!(rs.crop.min[a] >= 0.0 && rs.crop.max[a] <= 1.0 && rs.crop.min[a] < rs.crop.max[a])) {
+            return Error{format("The crop box runs from {} to {} along axis {}; it needs 0 <= min < max <= 1.",
+                                rs.crop.min[a], rs.crop.max[a], a)};
+        }
+    }
+    if (!(rs.stepVoxels > 0.0) || !std::isfinite(rs.stepVoxels)) {
+        return Error{format("The ray step is {} voxels; it must be a positive number.", rs.stepVoxels)};
+    }
+    if (params.lighting) {
+        if (auto v = validateLighting(*params.lighting); !v) return v;
+    }
+    return success();
+}
+
+// The textures the scene reads besides the volume: the body mask, the
+// transfer function, the classification and the effect LUTs.
+Result<void> updateSceneTextures(GpuVolume& gpu, const VolumeRenderParams& params) {
+    if (auto v = gpu.setBodyMask(params.bodyMask); !v) return v;
+    if (auto v = gpu.setTransferFunction(params.transfer); !v) return v;
+    if (auto v = gpu.setClassification(params.transfer, params.preset, params.colourMap); !v) return v;
+    return gpu.setEffects(params.effects);
+}
+
+// How the shader evaluates the effects: by their LUTs or by their formulas
+// (direct), and where the LUTs can read anything but the identity.
+struct EffectPlan {
+    // Off: effects that are the identity everywhere draw the plain image,
+    // and the plain ray caster draws it without reading the LUTs.
+    bool effects = false;
+    bool direct = false;
+    // Off: without highlighting anywhere the tint of eq. 5.5 is the identity.
+    bool highlight = false;
+    EffectSupport support;
+};
+
+EffectPlan planEffects(const GpuVolume& gpu, const VolumeRenderParams& params, const GpuRaycastOptions& options) {
+    EffectPlan plan;
+    plan.direct = options.directEffects && params.effects.has_value();
+    if (!options.effectSupportSkipping) plan.support.mapping = {glm::dvec3(-1.0), glm::dvec3(2.0)};
+    else if (gpu.hasEffects()) plan.support = effectSupport(gpu.effectLut());
+    plan.effects = gpu.hasEffects() && (plan.direct || !plan.support.none());
+    const bool highlight = plan.direct ? params.effects && params.effects->params.highlight.enabled
+                                       : !options.effectSupportSkipping || !plan.support.highlight.empty();
+    plan.highlight = plan.effects && highlight;
+    return plan;
+}
+
+// The rays' origins and directions: the eye and the image plane spanned
+// over the target.
+void setCameraUniforms(GLuint p, const Camera& camera, const RenderTarget& target) {
+    const CameraFrame frame = cameraFrame(camera);
+    const glm::dvec2 half = imagePlaneHalfExtent(camera, target.width(), target.height());
+    glUniform2f(at(p, "uViewport"), static_cast<float>(target.width()), static_cast<float>(target.height()));
+    glUniform1i(at(p, "uPerspective"), camera.projection == Projection::Perspective ? 1 : 0);
+    setUniform(p, "uEye", frame.eye);
+    setUniform(p, "uForward", frame.forward);
+    setUniform(p, "uRight", frame.right * half.x);
+    setUniform(p, "uUp", frame.up * half.y);
+}
+
+// Where the rays sample and how finely: the volume's transforms, the crop
+// and visible boxes, the step and its grid, the refinement and the early
+// termination.
+void setSamplingUniforms(GLuint p, const VolumeGeometry& g, const RaycastSettings& rs, const CropBox& visible) {
+    const glm::mat4 toTexture(lpsToTexture(g));
+    const glm::mat3 toMm(glm::dmat3(textureToLps(g)));
+    glUniformMatrix4fv(at(p, "uLpsToTexture"), 1, GL_FALSE, glm::value_ptr(toTexture));
+    glUniformMatrix3fv(at(p, "uTextureToMm"), 1, GL_FALSE, glm::value_ptr(toMm));
+    setUniform(p, "uCropMin", rs.crop.min);
+    setUniform(p, "uCropMax", rs.crop.max);
+    setUniform(p, "uVisibleMin", visible.min);
+    setUniform(p, "uVisibleMax", visible.max);
+    glUniform1f(at(p, "uStepMm"), static_cast<float>(stepMm(g, rs.stepVoxels)));
+    glUniform1f(at(p, "uOpacityUnitMm"), static_cast<float>(opacityUnitMm(g)));
+    glUniform1f(at(p, "uEarlyTermination"), static_cast<float>(rs.earlyTerminationAlpha));
+    glUniform1i(at(p, "uAdaptiveStep"), rs.adaptiveStep ? 1 : 0);
+    glUniform1i(at(p, "uGridUnits"), kAdaptiveSubdivision);
+    glUniform1i(at(p, "uJitter"), rs.jitter ? 1 : 0);
+    glUniform1f(at(p, "uRefineOpacity"), static_cast<float>(rs.refineOpacity));
+    glUniform1i(at(p, "uRefinePieces"), std::clamp(rs.refinePieces, 1, 16));
+}
+
+// The effects' formulas, for the shader that evaluates them per sample.
 void setDirectEffectUniforms(GLuint p, const FocusContext& c) {
     int kind = 0;
     switch (c.params.mapping.kind) {
@@ -127,73 +228,83 @@ void setDirectEffectUniforms(GLuint p, const FocusContext& c) {
     glUniform1i(at(p, "uHighlightPower"), static_cast<int>(h.function));
 }
 
+// The uniforms of the effects: where the LUTs need fetching, and the
+// formulas when the shader evaluates them directly.
+void setEffectUniforms(GLuint p, const std::optional<FocusContext>& effects, const EffectPlan& plan,
+                       const CropBox& domain) {
+    // The support boxes are in the effects' domain; the shader tests volume coordinates.
+    setUniform(p, "uMappingMin", fromBox(domain, plan.support.mapping.min));
+    setUniform(p, "uMappingMax", fromBox(domain, plan.support.mapping.max));
+    setUniform(p, "uHighlightMin", fromBox(domain, plan.support.highlight.min));
+    setUniform(p, "uHighlightMax", fromBox(domain, plan.support.highlight.max));
+    setUniform(p, "uUnattenuatedMin", fromBox(domain, plan.support.unattenuated.min));
+    setUniform(p, "uUnattenuatedMax", fromBox(domain, plan.support.unattenuated.max));
+    if (plan.direct) setDirectEffectUniforms(p, *effects);
+}
+
+void setShadingUniforms(GLuint p, const Lighting& l) {
+    glUniform4f(at(p, "uLighting"), static_cast<float>(l.ambient), static_cast<float>(l.diffuse),
+                static_cast<float>(l.specular), static_cast<float>(l.specularPower));
+    glUniform2f(at(p, "uShadingGate"), static_cast<float>(l.gateStartHuPerMm), static_cast<float>(l.gateFullHuPerMm));
+}
+
+// d original_a / d displayed_b in volume coordinates: the domain's bound
+// scaled by size_a / size_b.
+glm::dmat3 leapSpeedInVolume(const glm::dmat3& boundInDomain, const CropBox& domain) {
+    glm::dmat3 speed(1.0);
+    for (int b = 0; b < 3; ++b)
+        for (int a = 0; a < 3; ++a) speed[b][a] = boundInDomain[b][a] * domain.size()[a] / domain.size()[b];
+    return speed;
+}
+
+// The leaps over empty space: the block grids and how fast the mapping can
+// carry a ray's original point through them.
+void setLeapUniforms(GLuint p, const GpuVolume& gpu, const EffectPlan& plan, const CropBox& domain, bool leaping,
+                     bool displayedBlockGrid) {
+    const EmptySpaceMap& emptySpace = gpu.emptySpace();
+    glUniform1i(at(p, "uLeap"), leaping ? 1 : 0);
+    glUniform3i(at(p, "uBlocks"), emptySpace.blocks.x, emptySpace.blocks.y, emptySpace.blocks.z);
+    setUniform(p, "uBlockVoxels", glm::dvec3(emptySpace.blockVoxels));
+    const BlockRanges& sub = gpu.emptySpaceRanges().subBlocks;
+    glUniform3i(at(p, "uSubBlocks"), sub.blocks.x, sub.blocks.y, sub.blocks.z);
+    setUniform(p, "uSubBlockVoxels", glm::dvec3(sub.blockVoxels));
+    setUniform(p, "uVoxels", glm::dvec3(emptySpace.voxels));
+    const glm::mat3 speed(plan.effects ? leapSpeedInVolume(gpu.originalSpeedBound(), domain) : glm::dmat3(1.0));
+    glUniformMatrix3fv(at(p, "uLeapSpeed"), 1, GL_FALSE, glm::value_ptr(speed));
+    const bool diagonal = speed[0][1] == 0.0f && speed[0][2] == 0.0f && speed[1][0] == 0.0f &&
+                          speed[1][2] == 0.0f && speed[2][0] == 0.0f && speed[2][1] == 0.0f;
+    glUniform1i(at(p, "uLeapAhead"), diagonal ? 1 : 0);
+    // The grid is of the LUTs: the formulas evaluated directly differ by their rounding.
+    const bool grid = plan.effects && !plan.direct && displayedBlockGrid && gpu.hasLeapGrid();
+    glUniform1i(at(p, "uLeapGrid"), grid ? 1 : 0);
+}
+
 } // namespace
 
 Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& params, const RenderTarget& target,
                                     const GpuRaycastOptions& options) {
-    const VolumeGeometry& g = gpu.volume().geometry();
-    const RaycastSettings& rs = params.raycast;
-    for (int a = 0; a < 3; ++a) {
-        if (!(rs.crop.min[a] >= 0.0 && rs.crop.max[a] <= 1.0 && rs.crop.min[a] < rs.crop.max[a])) {
-            return Error{format("The crop box runs from {} to {} along axis {}; it needs 0 <= min < max <= 1.",
-                                rs.crop.min[a], rs.crop.max[a], a)};
-        }
-    }
-    if (!(rs.stepVoxels > 0.0) || !std::isfinite(rs.stepVoxels)) {
-        return Error{format("The ray step is {} voxels; it must be a positive number.", rs.stepVoxels)};
-    }
-    if (params.lighting) {
-        if (auto v = validateLighting(*params.lighting); !v) return v;
-    }
-    if (auto v = gpu.setBodyMask(params.bodyMask); !v) return v;
-    if (auto v = gpu.setTransferFunction(params.transfer); !v) return v;
-    if (auto v = gpu.setClassification(params.transfer, params.preset, params.colourMap); !v) return v;
-    if (auto v = gpu.setEffects(params.effects); !v) return v;
-    const bool mip = rs.mode == CompositeMode::Mip;
+    if (auto v = validateRaycast(params); !v) return v;
+    if (auto v = updateSceneTextures(gpu, params); !v) return v;
+    const bool mip = params.raycast.mode == CompositeMode::Mip;
     const bool shading = params.lighting && !mip && !options.limitShader;
-
-    // The visible part: the crop box, and within it what can be non-transparent.
-    const EmptySpaceMap& emptySpace = gpu.emptySpace();
     // A MIP shows transparent tissue too: no clip to the occupied box, but
     // leaps over blocks that cannot outshine what the ray has seen.
     const bool skipping = options.emptySpaceSkipping && !mip && !options.limitShader;
     const bool leaping = options.emptySpaceSkipping && options.blockLeaping && !options.limitShader;
-    CropBox visible = rs.crop;
-    bool nothingVisible = false;
-    if (skipping) {
-        if (!emptySpace.occupiedVoxels) {
-            nothingVisible = true;
-        } else {
-            const glm::dvec3 n(emptySpace.voxels);
-            const CropBox occupied{glm::dvec3(emptySpace.occupiedVoxels->first) / n,
-                                   glm::dvec3(emptySpace.occupiedVoxels->second) / n};
-            const CropBox shown = displayedBox(occupied, params.effects);
-            visible.min = glm::max(visible.min, shown.min);
-            visible.max = glm::min(visible.max, shown.max);
-            nothingVisible = glm::any(glm::greaterThanEqual(visible.min, visible.max));
-        }
-    }
+    const std::optional<CropBox> visible =
+        skipping ? visibleCropBox(params.raycast.crop, gpu.emptySpace(), params.effects) : params.raycast.crop;
 
     target.bind();
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    if (nothingVisible) return success();
+    if (!visible) return success();
 
-    const bool direct = options.directEffects && params.effects.has_value();
-    EffectSupport support;
-    if (!options.effectSupportSkipping) support.mapping = {glm::dvec3(-1.0), glm::dvec3(2.0)};
-    else if (gpu.hasEffects()) support = effectSupport(gpu.effectLut());
-    // Effects that are the identity everywhere draw the plain image: the
-    // plain ray caster draws it without reading the LUTs.
-    const bool effects = gpu.hasEffects() && (direct || !support.none());
-    // Without highlighting anywhere the tint of eq. 5.5 is the identity.
-    const bool highlight = direct ? params.effects && params.effects->params.highlight.enabled
-                                  : !options.effectSupportSkipping || !support.highlight.empty();
-    auto program = programs_.get(raycastDefines({.effects = effects,
-                                  .direct = direct,
-                                  .highlight = effects && highlight,
+    const EffectPlan plan = planEffects(gpu, params, options);
+    auto program = programs_.get(raycastDefines({.effects = plan.effects,
+                                  .direct = plan.direct,
+                                  .highlight = plan.highlight,
                                   .mip = mip,
                                   .halfVolume = gpu.encoding() == VolumeEncoding::Half16,
                                   .limit = options.limitShader,
@@ -204,71 +315,12 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     const GLuint p = *program;
     glUseProgram(p);
     gpu.bind(p, params.effects);
-
-    const CameraFrame frame = cameraFrame(params.camera);
-    const glm::dvec2 half = imagePlaneHalfExtent(params.camera, target.width(), target.height());
-    glUniform2f(at(p, "uViewport"), static_cast<float>(target.width()), static_cast<float>(target.height()));
-    glUniform1i(at(p, "uPerspective"), params.camera.projection == Projection::Perspective ? 1 : 0);
-    setUniform(p, "uEye", frame.eye);
-    setUniform(p, "uForward", frame.forward);
-    setUniform(p, "uRight", frame.right * half.x);
-    setUniform(p, "uUp", frame.up * half.y);
-    const glm::mat4 toTexture(lpsToTexture(g));
-    const glm::mat3 toMm(glm::dmat3(textureToLps(g)));
-    glUniformMatrix4fv(at(p, "uLpsToTexture"), 1, GL_FALSE, glm::value_ptr(toTexture));
-    glUniformMatrix3fv(at(p, "uTextureToMm"), 1, GL_FALSE, glm::value_ptr(toMm));
-    setUniform(p, "uCropMin", rs.crop.min);
-    setUniform(p, "uCropMax", rs.crop.max);
-    setUniform(p, "uVisibleMin", visible.min);
-    setUniform(p, "uVisibleMax", visible.max);
-    glUniform1f(at(p, "uStepMm"), static_cast<float>(stepMm(g, rs.stepVoxels)));
-    glUniform1f(at(p, "uOpacityUnitMm"), static_cast<float>(opacityUnitMm(g)));
-    glUniform1f(at(p, "uEarlyTermination"), static_cast<float>(rs.earlyTerminationAlpha));
-    glUniform1i(at(p, "uAdaptiveStep"), rs.adaptiveStep ? 1 : 0);
-    glUniform1i(at(p, "uGridUnits"), kAdaptiveSubdivision);
-    glUniform1i(at(p, "uJitter"), rs.jitter ? 1 : 0);
-    glUniform1f(at(p, "uRefineOpacity"), static_cast<float>(rs.refineOpacity));
-    glUniform1i(at(p, "uRefinePieces"), std::clamp(rs.refinePieces, 1, 16));
-    // The support boxes are in the effects' domain; the shader tests volume coordinates.
+    setCameraUniforms(p, params.camera, target);
+    setSamplingUniforms(p, gpu.volume().geometry(), params.raycast, *visible);
     const CropBox domain = params.effects ? params.effects->domain : CropBox{};
-    setUniform(p, "uMappingMin", fromBox(domain, support.mapping.min));
-    setUniform(p, "uMappingMax", fromBox(domain, support.mapping.max));
-    setUniform(p, "uHighlightMin", fromBox(domain, support.highlight.min));
-    setUniform(p, "uHighlightMax", fromBox(domain, support.highlight.max));
-    setUniform(p, "uUnattenuatedMin", fromBox(domain, support.unattenuated.min));
-    setUniform(p, "uUnattenuatedMax", fromBox(domain, support.unattenuated.max));
-    if (direct) setDirectEffectUniforms(p, *params.effects);
-    if (shading) {
-        const Lighting& l = *params.lighting;
-        glUniform4f(at(p, "uLighting"), static_cast<float>(l.ambient), static_cast<float>(l.diffuse),
-                    static_cast<float>(l.specular), static_cast<float>(l.specularPower));
-        glUniform2f(at(p, "uShadingGate"), static_cast<float>(l.gateStartHuPerMm),
-                    static_cast<float>(l.gateFullHuPerMm));
-    }
-
-    glUniform1i(at(p, "uLeap"), leaping ? 1 : 0);
-    glUniform3i(at(p, "uBlocks"), emptySpace.blocks.x, emptySpace.blocks.y, emptySpace.blocks.z);
-    setUniform(p, "uBlockVoxels", glm::dvec3(emptySpace.blockVoxels));
-    const BlockRanges& sub = gpu.emptySpaceRanges().subBlocks;
-    glUniform3i(at(p, "uSubBlocks"), sub.blocks.x, sub.blocks.y, sub.blocks.z);
-    setUniform(p, "uSubBlockVoxels", glm::dvec3(sub.blockVoxels));
-    setUniform(p, "uVoxels", glm::dvec3(emptySpace.voxels));
-    // d original_a / d displayed_b in volume coordinates: the domain's
-    // bound scaled by size_a / size_b.
-    glm::dmat3 speedInVolume(1.0);
-    if (effects) {
-        const glm::dmat3& bound = gpu.originalSpeedBound();
-        for (int b = 0; b < 3; ++b)
-            for (int a = 0; a < 3; ++a) speedInVolume[b][a] = bound[b][a] * domain.size()[a] / domain.size()[b];
-    }
-    const glm::mat3 speed(speedInVolume);
-    glUniformMatrix3fv(at(p, "uLeapSpeed"), 1, GL_FALSE, glm::value_ptr(speed));
-    const bool diagonal = speed[0][1] == 0.0f && speed[0][2] == 0.0f && speed[1][0] == 0.0f &&
-                          speed[1][2] == 0.0f && speed[2][0] == 0.0f && speed[2][1] == 0.0f;
-    glUniform1i(at(p, "uLeapAhead"), diagonal ? 1 : 0);
-    // The grid is of the LUTs: the formulas evaluated directly differ by their rounding.
-    const bool grid = effects && !direct && options.displayedBlockGrid && gpu.hasLeapGrid();
-    glUniform1i(at(p, "uLeapGrid"), grid ? 1 : 0);
+    setEffectUniforms(p, params.effects, plan, domain);
+    if (shading) setShadingUniforms(p, *params.lighting);
+    setLeapUniforms(p, gpu, plan, domain, leaping, options.displayedBlockGrid);
 
     glBindVertexArray(vertexArray_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

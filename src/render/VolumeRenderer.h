@@ -3,6 +3,7 @@
 // render target, with the scene of core/ReferenceRenderer.h (which defines
 // the image it must approximate).
 
+#include "core/EmptySpaceMap.h"
 #include "core/RenderParams.h"
 #include "core/Result.h"
 #include "render/GpuVolume.h"
@@ -70,6 +71,13 @@ EffectSupport effectSupport(const EffectLut& lut);
 // displayed point x' samples between x' and inverseMap(x') (the lens mask
 // blends the two), so the box grows to its forward image.
 CropBox displayedBox(const CropBox& original, const std::optional<FocusContext>& effects);
+
+// The part of the crop box where a composite ray can meet anything that is
+// not transparent: the crop box cut to the occupied blocks of `emptySpace`
+// (EmptySpaceMap::occupiedVoxels) where `effects` display them. None when
+// nothing can show.
+std::optional<CropBox> visibleCropBox(const CropBox& crop, const EmptySpaceMap& emptySpace,
+                                      const std::optional<FocusContext>& effects);
 
 // The total of the samples that the rays of an image rendered with
 // GpuRaycastOptions::countSamples took (r + 256 g + 65536 b per pixel).

@@ -594,6 +594,22 @@ TEST(VolumeOptionsGLTest, EffectSupportCoversWhereTheLutsDifferFromTheIdentity) 
     }
 }
 
+TEST(VolumeOptionsGLTest, TheVisiblePartIsTheCropBoxCutToTheOccupiedBlocks) {
+    EmptySpaceMap emptySpace;
+    emptySpace.voxels = {64, 64, 64};
+    emptySpace.occupiedVoxels = {{glm::ivec3(16), glm::ivec3(32, 48, 64)}};
+    const auto whole = visibleCropBox(CropBox{}, emptySpace, std::nullopt);
+    ASSERT_TRUE(whole.has_value());
+    EXPECT_EQ(*whole, (CropBox{glm::dvec3(0.25), {0.5, 0.75, 1.0}}));
+    const auto cropped = visibleCropBox(CropBox{glm::dvec3(0.4), glm::dvec3(0.9)}, emptySpace, std::nullopt);
+    ASSERT_TRUE(cropped.has_value());
+    EXPECT_EQ(*cropped, (CropBox{glm::dvec3(0.4), {0.5, 0.75, 0.9}}));
+    EXPECT_FALSE(visibleCropBox(CropBox{{0.5, 0.0, 0.0}, glm::dvec3(1.0)}, emptySpace, std::nullopt))
+        << "the crop box only touches the occupied blocks";
+    emptySpace.occupiedVoxels.reset();
+    EXPECT_FALSE(visibleCropBox(CropBox{}, emptySpace, std::nullopt)) << "no block can show anything";
+}
+
 TEST(VolumeOptionsGLTest, HalfFloatFallbackMatchesTheNorm16Volume) {
     const CtaPhantom& p = phantom();
     if (!glContext().info().hasExtension("GL_EXT_texture_norm16")) GTEST_SKIP() << "no EXT_texture_norm16 to compare with";
