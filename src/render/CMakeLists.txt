@@ -26,7 +26,7 @@ add_library(volfocus_render
   SliceRenderer.cpp
   RenderTarget.cpp
   SceneSetup.cpp
-  Overlay.cpp
+  ViewMarkers.cpp
   ${VOLFOCUS_SHADER_CPP}
 )
 add_library(volfocus::render ALIAS volfocus_render)

@@ -115,7 +115,7 @@ std::vector<ShaderVariant> allShaderVariants() {
     for (int bits = 0; bits < 8; ++bits) {
         v.push_back({"fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(bits & 1, bits & 2, bits & 4)});
     }
-    v.push_back({"overlay.vert.glsl", "overlay.frag.glsl", {}});
+    v.push_back({"view-markers.vert.glsl", "view-markers.frag.glsl", {}});
     v.push_back({"kiosk-overlay.vert.glsl", "kiosk-overlay.frag.glsl", {}});  // kiosk/Overlay.cpp
     return v;
 }

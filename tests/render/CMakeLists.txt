@@ -8,7 +8,7 @@ volfocus_add_test(RenderGLTest gl
     VolumeRendererGLTest.cpp
     SliceRendererGLTest.cpp
     TiltedPhantomGLTest.cpp
-    OverlayGLTest.cpp
+    ViewMarkersGLTest.cpp
     RenderTestSupport.cpp
   LIBS volfocus::render volfocus::io)
 

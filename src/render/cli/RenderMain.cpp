@@ -10,10 +10,10 @@
 #include "io/PngImage.h"
 #include "io/SnapshotFile.h"
 #include "render/EglContext.h"
-#include "render/Overlay.h"
 #include "render/RenderTarget.h"
 #include "render/SceneSetup.h"
 #include "render/SliceRenderer.h"
+#include "render/ViewMarkers.h"
 #include "render/VolumeRenderer.h"
 
 #include <algorithm>
@@ -285,7 +285,7 @@ int main(int argc, char** argv) {
     GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
     VolumeRenderer volumeRenderer = orFail(VolumeRenderer::create());
     SliceRenderer sliceRenderer = orFail(SliceRenderer::create());
-    OverlayRenderer overlayRenderer = orFail(OverlayRenderer::create());
+    ViewMarkerRenderer overlayRenderer = orFail(ViewMarkerRenderer::create());
 
     std::vector<Pane> panes;
     if (o.view == "quad") {
@@ -325,7 +325,7 @@ int main(int argc, char** argv) {
         RenderTarget target = orFail(RenderTarget::create(pane.width, pane.height));
         std::vector<double> times;
         std::optional<RgbaImage> paneReference;
-        std::vector<OverlayLine> overlay;
+        std::vector<ViewMarkerLine> overlay;
         if (pane.view == "3d") {
             VolumeRenderParams params;
             params.camera = camera;
@@ -390,7 +390,7 @@ int main(int argc, char** argv) {
                       << letters.top << ", bottom " << letters.bottom << "\n";
             if (o.reference) paneReference = orFail(renderReferenceSlice(volume, params, pane.width, pane.height));
             if (o.overlays) {
-                overlay = sliceOverlayLines(params.view, g, effects, focusCentreLps(g, focus), pane.width, pane.height);
+                overlay = sliceMarkerLines(params.view, g, effects, focusCentreLps(g, focus), pane.width, pane.height);
             }
         }
         Image image = orFail(target.read());

@@ -1,4 +1,4 @@
-#include "render/Overlay.h"
+#include "render/ViewMarkers.h"
 
 #include "core/Format.h"
 #include "render/ShaderProgram.h"
@@ -34,12 +34,12 @@ std::vector<std::pair<int, int>> boxEdges() {
 }
 } // namespace
 
-std::vector<OverlayLine> focusBoxLines(const Camera& camera, const VolumeGeometry& geometry,
-                                       const FocusContext& context, int width, int height, glm::vec4 colour) {
+std::vector<ViewMarkerLine> focusBoxLines(const Camera& camera, const VolumeGeometry& geometry,
+                                          const FocusContext& context, int width, int height, glm::vec4 colour) {
     glm::dvec3 lo, hi;
     displayedFocusBox(context, lo, hi);
     const glm::dmat4 toLps = textureToLps(geometry);
-    std::vector<OverlayLine> lines;
+    std::vector<ViewMarkerLine> lines;
     for (const auto& [a, b] : boxEdges()) {
         const auto pa = projectToScreen(camera, width, height, glm::dvec3(toLps * glm::dvec4(boxCorner(lo, hi, a), 1.0)));
         const auto pb = projectToScreen(camera, width, height, glm::dvec3(toLps * glm::dvec4(boxCorner(lo, hi, b), 1.0)));
@@ -48,10 +48,10 @@ std::vector<OverlayLine> focusBoxLines(const Camera& camera, const VolumeGeometr
     return lines;
 }
 
-std::vector<OverlayLine> sliceOverlayLines(const SliceView& view, const VolumeGeometry& geometry,
-                                           const std::optional<FocusContext>& context, glm::dvec3 axesCentreLps,
-                                           int width, int height) {
-    std::vector<OverlayLine> lines;
+std::vector<ViewMarkerLine> sliceMarkerLines(const SliceView& view, const VolumeGeometry& geometry,
+                                             const std::optional<FocusContext>& context, glm::dvec3 axesCentreLps,
+                                             int width, int height) {
+    std::vector<ViewMarkerLine> lines;
     // Slice axes: a vertical and a horizontal line through the centre, in the
     // colour of the plane each one is (axial blue, coronal green, sagittal red).
     const glm::dvec2 c = sliceScreenPoint(view, width, height, axesCentreLps);
@@ -89,9 +89,9 @@ std::vector<OverlayLine> sliceOverlayLines(const SliceView& view, const VolumeGe
     return lines;
 }
 
-Result<OverlayRenderer> OverlayRenderer::create() {
-    OverlayRenderer r;
-    auto program = buildProgram("overlay.vert.glsl", "overlay.frag.glsl", {});
+Result<ViewMarkerRenderer> ViewMarkerRenderer::create() {
+    ViewMarkerRenderer r;
+    auto program = buildProgram("view-markers.vert.glsl", "view-markers.frag.glsl", {});
     if (!program) return program.error();
     r.program_ = std::move(*program);
     r.vertexArray_ = makeVertexArray();
@@ -99,11 +99,11 @@ Result<OverlayRenderer> OverlayRenderer::create() {
     return r;
 }
 
-Result<void> OverlayRenderer::draw(const std::vector<OverlayLine>& lines, const RenderTarget& target) {
+Result<void> ViewMarkerRenderer::draw(const std::vector<ViewMarkerLine>& lines, const RenderTarget& target) {
     if (lines.empty()) return success();
     std::vector<float> data;
     data.reserve(lines.size() * 12);
-    for (const OverlayLine& l : lines) {
+    for (const ViewMarkerLine& l : lines) {
         for (const glm::dvec2& p : {l.from, l.to}) {
             data.insert(data.end(), {static_cast<float>(p.x), static_cast<float>(p.y), l.colour.r, l.colour.g,
                                      l.colour.b, l.colour.a});
@@ -129,7 +129,7 @@ Result<void> OverlayRenderer::draw(const std::vector<OverlayLine>& lines, const 
     glDisable(GL_BLEND);
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    if (const char* e = takeGlError()) return Error{format("Drawing {} overlay lines raised {}.", lines.size(), e)};
+    if (const char* e = takeGlError()) return Error{format("Drawing {} view marker lines raised {}.", lines.size(), e)};
     return success();
 }
 

@@ -2,8 +2,8 @@
 // geometry, and that GL draws them where the geometry says.
 #include "RenderTestSupport.h"
 
-#include "render/Overlay.h"
 #include "render/SceneSetup.h"
+#include "render/ViewMarkers.h"
 
 #include <gtest/gtest.h>
 
@@ -41,7 +41,7 @@ bool litNear(const Image& image, glm::dvec2 p) {
     return false;
 }
 
-TEST(OverlayGLTest, FocusBoxEdgesAreTheMagnifiedBoxAndAreDrawnWhereProjected) {
+TEST(ViewMarkersGLTest, FocusBoxEdgesAreTheMagnifiedBoxAndAreDrawnWhereProjected) {
     const Scene s = makeScene(MappingKind::Bifocal);
     glm::dvec3 lo, hi;
     displayedFocusBox(s.context, lo, hi);
@@ -54,24 +54,26 @@ TEST(OverlayGLTest, FocusBoxEdgesAreTheMagnifiedBoxAndAreDrawnWhereProjected) {
 
     glContext();
     auto target = RenderTarget::create(96, 72);
-    auto overlay = OverlayRenderer::create();
-    ASSERT_TRUE(target.ok() && overlay.ok()) << (overlay.ok() ? "" : overlay.error().message);
+    auto markers = ViewMarkerRenderer::create();
+    ASSERT_TRUE(target.ok() && markers.ok()) << (markers.ok() ? "" : markers.error().message);
     target->bind();
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    ASSERT_TRUE(overlay->draw(lines, *target).ok());
+    ASSERT_TRUE(markers->draw(lines, *target).ok());
     auto image = target->read();
     ASSERT_TRUE(image.ok());
-    writeImage("overlay-focus-box", *image);
-    for (const OverlayLine& l : lines) EXPECT_TRUE(litNear(*image, 0.5 * (l.from + l.to))) << "edge midpoint not drawn";
+    writeImage("view-markers-focus-box", *image);
+    for (const ViewMarkerLine& l : lines) {
+        EXPECT_TRUE(litNear(*image, 0.5 * (l.from + l.to))) << "edge midpoint not drawn";
+    }
     EXPECT_FALSE(litNear(*image, {2.0, 2.0}));
 }
 
-TEST(OverlayGLTest, SliceOutlineIsWhereTheSliceCutsTheDisplayedFocusBox) {
+TEST(ViewMarkersGLTest, SliceOutlineIsWhereTheSliceCutsTheDisplayedFocusBox) {
     const Scene s = makeScene(MappingKind::None);
     const glm::dvec3 centre = focusCentreLps(s.geometry, s.focus);
     const SliceView axial = frameSlice(s.geometry, SliceOrientation::Axial, centre);
-    const auto lines = sliceOverlayLines(axial, s.geometry, s.context, centre, 80, 80);
+    const auto lines = sliceMarkerLines(axial, s.geometry, s.context, centre, 80, 80);
     // Two slice axes and the four sides of the focus rectangle.
     ASSERT_EQ(lines.size(), 6u);
     double minX = 1e9, maxX = -1e9, minY = 1e9, maxY = -1e9;
@@ -92,7 +94,7 @@ TEST(OverlayGLTest, SliceOutlineIsWhereTheSliceCutsTheDisplayedFocusBox) {
     // A slice that misses the focus region shows only the axes.
     SliceView far = axial;
     far.centreLps.z += 30.0;
-    EXPECT_EQ(sliceOverlayLines(far, s.geometry, s.context, centre, 80, 80).size(), 2u);
+    EXPECT_EQ(sliceMarkerLines(far, s.geometry, s.context, centre, 80, 80).size(), 2u);
 }
 
 } // namespace

@@ -1,5 +1,5 @@
 #version 300 es
-// Overlay lines (focus region outline, slice axes) given in pixels with
+// View marker lines (the focus region outline, the slice axes) given in pixels with
 // (0, 0) at the top-left corner, as core's projectToScreen returns them.
 precision highp float;
 
