@@ -33,15 +33,15 @@ target_link_libraries(volfocus_kiosk PUBLIC volfocus::ui volfocus::io PRIVATE vo
 # The app. SDL2 with a GLES 3 context, SDL2_ttf for text.
 find_package(SDL2 REQUIRED)
 find_package(SDL2_ttf REQUIRED)
-# Its overlay shaders are shaders/kiosk-overlay.*, embedded by src/render.
+# Its 2D painter's shaders are shaders/ui-painter.*, embedded by src/render.
 add_executable(volfocus-kiosk
   Kiosk.cpp
   KioskMain.cpp
   KioskOptions.cpp
   KioskScreens.cpp
-  Overlay.cpp
   PaneRenderer.cpp
   ResourceReport.cpp
+  UiPainter.cpp
   VirtualJoystick.cpp)
 target_link_libraries(volfocus-kiosk PRIVATE
   volfocus::kiosk volfocus::ui volfocus::input volfocus::render volfocus::io SDL2::SDL2 SDL2_ttf::SDL2_ttf volfocus_warnings)

@@ -58,9 +58,9 @@ Result<void> Kiosk::setUp() {
     gl_.renderer = str(GL_RENDERER);
     gl_.version = str(GL_VERSION);
     gl_.extensions = str(GL_EXTENSIONS);
-    auto overlay = Overlay::create(kiosk::kDefaultFont, kiosk::kDefaultBoldFont);
-    if (!overlay) return overlay.error();
-    overlay_.emplace(std::move(overlay.value()));
+    auto painter = UiPainter::create(kiosk::kDefaultFont, kiosk::kDefaultBoldFont);
+    if (!painter) return painter.error();
+    painter_.emplace(std::move(painter.value()));
     auto vr = render::VolumeRenderer::create();
     if (!vr) return vr.error();
     volumeRenderer_.emplace(std::move(vr.value()));
@@ -346,7 +346,7 @@ bool Kiosk::housekeeping(long frame) {
     // --resource-report's "in use of ... held"). The walk costs a few
     // milliseconds; a leak (bytes in use) still shows.
     if ((frame + 1) % 900 == 0) malloc_trim(0);
-    if (o_.resourceReport > 0 && (frame + 1) % o_.resourceReport == 0) log_.push_back(resourceReport(frame + 1, overlay_ ? overlay_->cachedTexts() : 0));
+    if (o_.resourceReport > 0 && (frame + 1) % o_.resourceReport == 0) log_.push_back(resourceReport(frame + 1, painter_ ? painter_->cachedTexts() : 0));
     for (const auto& line : log_) logLine(line);
     log_.clear();
     return true;
@@ -354,7 +354,7 @@ bool Kiosk::housekeeping(long frame) {
 
 void Kiosk::finish(long framesRun) {
     watchdog_.stopping();
-    if (o_.resourceReport > 0 && framesRun % o_.resourceReport != 0) logLine(resourceReport(framesRun, overlay_ ? overlay_->cachedTexts() : 0));
+    if (o_.resourceReport > 0 && framesRun % o_.resourceReport != 0) logLine(resourceReport(framesRun, painter_ ? painter_->cachedTexts() : 0));
     if (machine_.state() == State::Explore || machine_.state() == State::Playback)
         if (auto failed = store_.persist(machine_.scene(), nowUs_, true)) log_.push_back(*failed);
     if (auto w = recorder_.finish(); !w) logLine(w.error().message);

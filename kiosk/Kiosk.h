@@ -8,11 +8,11 @@
 #include "kiosk/FrameTiming.h"
 #include "kiosk/KioskOptions.h"
 #include "kiosk/LogRedactor.h"
-#include "kiosk/Overlay.h"
 #include "kiosk/PaneRenderer.h"
 #include "kiosk/SessionPlayer.h"
 #include "kiosk/SessionRecorder.h"
 #include "kiosk/SystemdWatchdog.h"
+#include "kiosk/UiPainter.h"
 #include "kiosk/ViewStateStore.h"
 #include "kiosk/VirtualJoystick.h"
 #include "kiosk/ui/DeviceBinding.h"
@@ -78,7 +78,7 @@ private:
     SDL_Window* window_;
     int width_ = 0, height_ = 0;
     render::GlInfo gl_;
-    std::optional<Overlay> overlay_;
+    std::optional<UiPainter> painter_;
     std::optional<render::VolumeRenderer> volumeRenderer_;
     std::optional<render::SliceRenderer> sliceRenderer_;
     std::vector<CaseEntry> cases_ = builtInCases();

@@ -1,4 +1,4 @@
-// The kiosk's screens, drawn with the Overlay over the rendered panes:
+// The kiosk's screens, drawn with the UiPainter over the rendered panes:
 // case select, loading, error, and the explore view with its overlays; and
 // the window read back for --frames-out.
 #include "kiosk/Kiosk.h"
@@ -26,7 +26,7 @@ const glm::vec4 kWhite{1, 1, 1, 1}, kGrey{0.7f, 0.7f, 0.7f, 1}, kYellow{1, 0.85f
 } // namespace
 
 void Kiosk::drawHeader(const ScreenLayout& l) {
-    Overlay& o = *overlay_;
+    UiPainter& o = *painter_;
     o.fill(l.header, kBar);
     // The mark is read from 3 m (ScreenLayout's markPx), the patient line
     // beside it is smaller; both sit on the mark's baseline (DejaVu's ascent
@@ -59,7 +59,7 @@ void Kiosk::drawHeader(const ScreenLayout& l) {
 void Kiosk::drawColourEditor(const Rect& pane) {
     // 7.2.5: separate colour (top) and opacity (bottom) ramps, each set by
     // window centre and width, shown over the volume view.
-    Overlay& o = *overlay_;
+    UiPainter& o = *painter_;
     const ScreenLayout& l = machine_.layout();
     // Above the bottom orientation letter, which must stay in sight.
     const double boxH = 0.28 * pane.h;
@@ -105,7 +105,7 @@ void Kiosk::drawColourEditor(const Rect& pane) {
 // One pane: its rendered image, the slice axes, the focus region, the
 // orientation letters and its name, and the colour editor over the 3D view.
 void Kiosk::drawPane(const ScreenLayout& l, Pane pane, const Rect& rect) {
-    Overlay& o = *overlay_;
+    UiPainter& o = *painter_;
     const Scene& scene = machine_.scene();
     const double px = l.textPx * 0.7;
     const int p = static_cast<int>(pane);
@@ -169,7 +169,7 @@ void Kiosk::drawExplore(const ScreenLayout& l) {
 
 // The mode and its values above, the buttons below, and a hold's progress.
 void Kiosk::drawToolbar(const ScreenLayout& l) {
-    Overlay& o = *overlay_;
+    UiPainter& o = *painter_;
     const Scene& scene = machine_.scene();
     o.fill(l.toolbar, kBar);
     // The mode line is read from 3 m (ScreenLayout's modeLinePx); only a
@@ -215,7 +215,7 @@ void Kiosk::drawToolbar(const ScreenLayout& l) {
 }
 
 void Kiosk::drawCaseSelect(const ScreenLayout& l) {
-    Overlay& o = *overlay_;
+    UiPainter& o = *painter_;
     const TileGrid grid = caseTiles(l, static_cast<int>(machine_.cases().size()));
     for (std::size_t i = 0; i < grid.tiles.size(); ++i) {
         const Rect& r = grid.tiles[i];
@@ -263,7 +263,7 @@ void Kiosk::drawCaseSelect(const ScreenLayout& l) {
 }
 
 void Kiosk::drawCentred(const ScreenLayout& l, const std::string& title, const std::string& detail, double progress) {
-    Overlay& o = *overlay_;
+    UiPainter& o = *painter_;
     o.text(title, l.width * 0.5, l.height * 0.35, l.textPx * 1.3, kWhite, Align::Centre, true);
     if (!detail.empty()) o.text(detail, l.width * 0.5, l.height * 0.35 + l.textPx * 2.0, l.textPx * 0.7, kGrey, Align::Centre);
     if (progress >= 0) {
@@ -278,7 +278,7 @@ void Kiosk::draw() {
     glViewport(0, 0, width_, height_);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    Overlay& o = *overlay_;
+    UiPainter& o = *painter_;
     o.begin(width_, height_);
     const ScreenLayout& l = machine_.layout();
     switch (machine_.state()) {

@@ -7,7 +7,7 @@
 
 namespace volfocus::kiosk {
 
-// The live GL objects per kind, the overlay's `cachedTexts`, open file
+// The live GL objects per kind, the UI painter's `cachedTexts`, open file
 // descriptors, resident memory and the heap, after `frame` frames.
 std::string resourceReport(long frame, std::size_t cachedTexts);
 

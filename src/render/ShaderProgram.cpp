@@ -116,7 +116,7 @@ std::vector<ShaderVariant> allShaderVariants() {
         v.push_back({"fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(bits & 1, bits & 2, bits & 4)});
     }
     v.push_back({"view-markers.vert.glsl", "view-markers.frag.glsl", {}});
-    v.push_back({"kiosk-overlay.vert.glsl", "kiosk-overlay.frag.glsl", {}});  // kiosk/Overlay.cpp
+    v.push_back({"ui-painter.vert.glsl", "ui-painter.frag.glsl", {}});  // kiosk/UiPainter.cpp
     return v;
 }
 

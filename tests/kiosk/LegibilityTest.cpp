@@ -25,7 +25,7 @@ struct Display {
 };
 constexpr Display kWallDisplays[] = {{1920, 1080, 28}, {3840, 2160, 55}};
 
-// The font as Overlay opens it: the size rounded to whole pixels.
+// The font as UiPainter opens it: the size rounded to whole pixels.
 struct Font {
     explicit Font(double px) : size(static_cast<int>(std::lround(px))) {
         if (!TTF_WasInit()) TTF_Init();

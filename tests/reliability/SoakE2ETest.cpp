@@ -16,7 +16,7 @@
 // RAII owners hold, per kind (render/GlObjects.h). After the warm-up no
 // kind may rise above the highest count of the warm-up, the textures that
 // are not text must stay exactly as many, and those of text (they come and
-// go with the overlay's cache) within the cache's bound. The test prints
+// go with the UI painter's cache) within the cache's bound. The test prints
 // the figures.
 //
 // What it found (heaptrack, /proc/PID/smaps, mallinfo2): resident memory
@@ -25,7 +25,7 @@
 // bytes in use stayed flat: the overlay wrote its one vertex buffer and drew
 // once per quad, some 600 times a frame, so llvmpipe flushed a binning scene
 // per quad, and their churn on its rasterizer threads kept raising the
-// heap's high-water mark. Batched (kiosk/Overlay.h), the peak fell from 243
+// heap's high-water mark. Batched (kiosk/UiPainter.h), the peak fell from 243
 // to 134 MB and the growth after warm-up to 0.3-1.8 MB: the heap's top
 // still rose in rare steps (+2.4 MB over 235,000 frames, bytes in use
 // flat). The kiosk now hands malloc's free pages back every 900 frames
@@ -255,13 +255,13 @@ TEST(SoakE2ETest, HundredThousandFramesLeakNeitherMemoryNorFileDescriptors) {
                 "cached text textures; %ld other textures after warm-up%s; descriptors %ld -> %ld\n",
                 reports.size(), figures.c_str(), texts, warmOther, otherChanges.empty() ? ", unchanged" : "",
                 warmFdsInside, laterFdsInside);
-    // Textures: those of text are bounded by the overlay's cache and its
-    // spares (kiosk/Overlay.h: 256 + 64); how many strings a frame shows
+    // Textures: those of text are bounded by the UI painter's cache and its
+    // spares (kiosk/UiPainter.h: 256 + 64); how many strings a frame shows
     // depends on timing (a notice stays 3 s of wall time), so their count
     // is held to that bound, and every other texture to an exact count.
     for (std::size_t k = 1; k < kGlKinds.size(); ++k)
         EXPECT_LE(laterGl[k], warmGl[k]) << "GL " << kGlKinds[k] << " leaked";
-    EXPECT_LE(texts, 256 + 64) << "the overlay's text textures are not bounded";
+    EXPECT_LE(texts, 256 + 64) << "the UI painter's text textures are not bounded";
     EXPECT_TRUE(otherChanges.empty()) << "textures other than text changed in number:" << otherChanges;
     EXPECT_LE(laterFdsInside, warmFdsInside) << "file descriptors leaked (the kiosk's own count)";
 

@@ -33,9 +33,9 @@ using ui::Rect;
 
 enum class Align { Left, Centre, Right };
 
-class Overlay {
+class UiPainter {
 public:
-    static Result<Overlay> create(const std::string& fontPath, const std::string& boldFontPath);
+    static Result<UiPainter> create(const std::string& fontPath, const std::string& boldFontPath);
 
     // Starts a frame over the whole window (default framebuffer).
     void begin(int width, int height);
@@ -60,7 +60,7 @@ public:
     static constexpr std::size_t kMaxCachedTexts = 256;
 
 private:
-    Overlay() = default;
+    UiPainter() = default;
     struct FontCloser {
         void operator()(TTF_Font* f) const { TTF_CloseFont(f); }
     };

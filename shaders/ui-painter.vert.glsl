@@ -1,5 +1,5 @@
 #version 300 es
-// 2D overlays of the kiosk (bars, buttons, outlines, text) in window pixels,
+// The kiosk's 2D UI (bars, buttons, outlines, text) in window pixels,
 // (0, 0) at the top-left corner; a batch of quads, colour per vertex.
 precision highp float;
 

@@ -1,4 +1,4 @@
-#include "kiosk/Overlay.h"
+#include "kiosk/UiPainter.h"
 
 #include "core/Format.h"
 #include "io/PngImage.h"
@@ -16,13 +16,13 @@ namespace {
 constexpr int kTextCacheFrames = 120;
 }
 
-Result<Overlay> Overlay::create(const std::string& fontPath, const std::string& boldFontPath) {
+Result<UiPainter> UiPainter::create(const std::string& fontPath, const std::string& boldFontPath) {
     if (!TTF_WasInit() && TTF_Init() != 0) return Error{volfocus::format("SDL_ttf does not start: {}.", TTF_GetError())};
-    Overlay o;
+    UiPainter o;
     o.fontPath_ = fontPath;
     o.boldPath_ = boldFontPath;
     if (!o.font(20, false)) return Error{volfocus::format("Cannot open the font {}: {}.", fontPath, TTF_GetError())};
-    auto program = render::buildProgram("kiosk-overlay.vert.glsl", "kiosk-overlay.frag.glsl", {});
+    auto program = render::buildProgram("ui-painter.vert.glsl", "ui-painter.frag.glsl", {});
     if (!program) return program.error();
     o.program_ = std::move(program.value());
     o.viewportLoc_ = glGetUniformLocation(o.program_.id(), "uViewport");
@@ -44,7 +44,7 @@ Result<Overlay> Overlay::create(const std::string& fontPath, const std::string& 
     return o;
 }
 
-TTF_Font* Overlay::font(int px, bool bold) {
+TTF_Font* UiPainter::font(int px, bool bold) {
     const auto key = std::make_pair(px, bold);
     auto it = fonts_.find(key);
     if (it != fonts_.end()) return it->second.get();
@@ -54,7 +54,7 @@ TTF_Font* Overlay::font(int px, bool bold) {
     return f;
 }
 
-Overlay::CachedText* Overlay::cached(const std::string& s, int px, bool bold) {
+UiPainter::CachedText* UiPainter::cached(const std::string& s, int px, bool bold) {
     const auto key = std::make_tuple(s, px, bold);
     auto it = texts_.find(key);
     if (it != texts_.end()) {
@@ -86,7 +86,7 @@ Overlay::CachedText* Overlay::cached(const std::string& s, int px, bool bold) {
     return &texts_.emplace(key, std::move(t)).first->second;
 }
 
-void Overlay::begin(int width, int height) {
+void UiPainter::begin(int width, int height) {
     flush();
     width_ = std::max(width, 1);
     height_ = std::max(height, 1);
@@ -94,7 +94,7 @@ void Overlay::begin(int width, int height) {
     glViewport(0, 0, width_, height_);
 }
 
-void Overlay::quad(const Rect& r, glm::vec4 colour, GLuint texture) {
+void UiPainter::quad(const Rect& r, glm::vec4 colour, GLuint texture) {
     // A textured quad of another texture than the batch's ends the batch;
     // flat quads join any batch.
     if (texture != 0 && batchTexture_ != 0 && texture != batchTexture_) flush();
@@ -109,7 +109,7 @@ void Overlay::quad(const Rect& r, glm::vec4 colour, GLuint texture) {
     vertex(x0, y1, 0, 1), vertex(x1, y0, 1, 0), vertex(x1, y1, 1, 1);
 }
 
-void Overlay::flush() {
+void UiPainter::flush() {
     if (batch_.empty()) return;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width_, height_);
@@ -135,16 +135,16 @@ void Overlay::flush() {
     batchTexture_ = 0;
 }
 
-void Overlay::fill(const Rect& r, glm::vec4 colour) { quad(r, colour, 0); }
+void UiPainter::fill(const Rect& r, glm::vec4 colour) { quad(r, colour, 0); }
 
-void Overlay::outline(const Rect& r, glm::vec4 colour, double t) {
+void UiPainter::outline(const Rect& r, glm::vec4 colour, double t) {
     fill({r.x, r.y, r.w, t}, colour);
     fill({r.x, r.y + r.h - t, r.w, t}, colour);
     fill({r.x, r.y + t, t, r.h - 2 * t}, colour);
     fill({r.x + r.w - t, r.y + t, t, r.h - 2 * t}, colour);
 }
 
-void Overlay::line(glm::dvec2 a, glm::dvec2 b, glm::vec4 colour, double t) {
+void UiPainter::line(glm::dvec2 a, glm::dvec2 b, glm::vec4 colour, double t) {
     // Axis-aligned lines are what the overlays need (slice axes); others are
     // drawn as a run of small squares.
     if (std::abs(a.x - b.x) < 0.5 || std::abs(a.y - b.y) < 0.5) {
@@ -161,9 +161,9 @@ void Overlay::line(glm::dvec2 a, glm::dvec2 b, glm::vec4 colour, double t) {
     }
 }
 
-void Overlay::texture(GLuint tex, const Rect& r, glm::vec4 tint) { quad(r, tint, tex); }
+void UiPainter::texture(GLuint tex, const Rect& r, glm::vec4 tint) { quad(r, tint, tex); }
 
-bool Overlay::image(const std::string& path, const Rect& r) {
+bool UiPainter::image(const std::string& path, const Rect& r) {
     auto it = images_.find(path);
     if (it == images_.end()) {
         CachedText t;
@@ -193,12 +193,12 @@ bool Overlay::image(const std::string& path, const Rect& r) {
     return true;
 }
 
-double Overlay::textWidth(const std::string& s, double px, bool bold) {
+double UiPainter::textWidth(const std::string& s, double px, bool bold) {
     const CachedText* t = cached(s, std::max(6, static_cast<int>(std::lround(px))), bold);
     return t ? t->width : 0.0;
 }
 
-double Overlay::text(const std::string& s, double x, double y, double px, glm::vec4 colour, Align align, bool bold,
+double UiPainter::text(const std::string& s, double x, double y, double px, glm::vec4 colour, Align align, bool bold,
                      bool backdrop) {
     const CachedText* t = cached(s, std::max(6, static_cast<int>(std::lround(px))), bold);
     if (!t) return 0.0;
@@ -211,7 +211,7 @@ double Overlay::text(const std::string& s, double x, double y, double px, glm::v
     return t->width;
 }
 
-void Overlay::endFrame() {
+void UiPainter::endFrame() {
     flush();
     ++frame_;
     for (auto it = texts_.begin(); it != texts_.end();) {
