@@ -126,7 +126,8 @@ void UiPainter::flush() {
     // New storage of just the batch's size each batch (orphaning), so GL
     // never waits for, nor flushes, a draw that still reads the previous
     // one; the old storage lives until that draw is done, so it is kept
-    // small (a batch's capacity was 220 kB: 6 MB a frame in flight).
+    // small (the batch's whole capacity, 220 kB, would put 6 MB a frame in
+    // flight).
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(batch_.size() * sizeof(Vertex)), batch_.data(),
                  GL_STREAM_DRAW);
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(batch_.size()));

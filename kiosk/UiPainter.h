@@ -5,11 +5,11 @@
 //
 // Quads are batched: they collect in one vertex array (colour per vertex)
 // and go to GL in one upload and one draw when the texture changes, before
-// other GL work (flush) and at the end of the frame. One buffer update and
-// draw per quad made llvmpipe flush its binning scene every quad (a buffer
-// a queued scene still reads is written): some 600 scenes a frame, whose
-// churn on the rasterizer threads kept raising the malloc heap's high-water
-// mark in the soak (tests/reliability/SoakE2ETest.cpp).
+// other GL work (flush) and at the end of the frame. A buffer update and
+// draw per quad would make llvmpipe flush its binning scene every quad (a
+// buffer a queued scene still reads is written): some 600 scenes a frame,
+// whose churn on the rasterizer threads raises the malloc heap's high-water
+// mark (bench/README.md, the kiosk soak).
 
 #include "core/Result.h"
 #include "kiosk/ui/ScreenLayout.h"

@@ -56,8 +56,7 @@ struct Allowed {
     std::string_view include;
     std::string_view removedBy;
 };
-// None left: issue 14 moved Image into core and the render CLI into
-// src/render/cli/.
+// Empty: every include keeps to the table.
 const std::vector<Allowed> kAllowed{};
 
 // The deepest layer folder holding `file` (relative to the root), or null.

@@ -17,20 +17,7 @@
 // kind may rise above the highest count of the warm-up, the textures that
 // are not text must stay exactly as many, and those of text (they come and
 // go with the UI painter's cache) within the cache's bound. The test prints
-// the figures.
-//
-// What it found (heaptrack, /proc/PID/smaps, mallinfo2): resident memory
-// grew by 24-77 MB in the malloc heap ([heap]; not Mesa's mapped JIT code,
-// and llvmpipe compiled no new shaders after the first cycles), while the
-// bytes in use stayed flat: the overlay wrote its one vertex buffer and drew
-// once per quad, some 600 times a frame, so llvmpipe flushed a binning scene
-// per quad, and their churn on its rasterizer threads kept raising the
-// heap's high-water mark. Batched (kiosk/UiPainter.h), the peak fell from 243
-// to 134 MB and the growth after warm-up to 0.3-1.8 MB: the heap's top
-// still rose in rare steps (+2.4 MB over 235,000 frames, bytes in use
-// flat). The kiosk now hands malloc's free pages back every 900 frames
-// (kiosk/Kiosk.cpp), and the growth is 0 kB; a leak of 72 bytes a frame,
-// injected to check this test, showed as +6.4 MB and failed it.
+// the figures; what they showed over time is in bench/README.md.
 #include "KioskProcess.h"
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
