@@ -11,7 +11,7 @@
 #include "io/PngImage.h"
 #include "io/SnapshotFile.h"
 #include "render/EglContext.h"
-#include "render/Overlay.h"
+#include "render/ViewMarkers.h"
 #include "render/RenderTarget.h"
 #include "render/SceneSetup.h"
 #include "render/SliceRenderer.h"
@@ -310,7 +310,7 @@ struct Renderers {
     GpuVolume& gpu;
     VolumeRenderer& volume;
     SliceRenderer& slice;
-    OverlayRenderer& overlay;
+    ViewMarkerRenderer& markers;
 };
 
 // A pane as drawn: its frame times, the CPU reference of its picture and the
@@ -318,7 +318,7 @@ struct Renderers {
 struct DrawnPane {
     std::vector<double> times;
     std::optional<RgbaImage> reference;
-    std::vector<OverlayLine> overlay;
+    std::vector<ViewMarkerLine> markers;
 };
 
 double median(std::vector<double> v) {
@@ -381,7 +381,7 @@ DrawnPane drawVolumePane(const Scene& scene, const Pane& pane, Renderers& render
         result.reference = orFail(renderReferenceVolume(scene.volume, referenceParams, pane.width, pane.height));
     }
     if (o.overlays && scene.effects) {
-        result.overlay = focusBoxLines(scene.camera, g, *scene.effects, pane.width, pane.height);
+        result.markers = focusBoxLines(scene.camera, g, *scene.effects, pane.width, pane.height);
     }
     if (const auto c = projectToScreen(scene.camera, pane.width, pane.height, focusCentreLps(g, scene.focus))) {
         std::cout << "3d: the focus centre is at pixel (" << c->x << ", " << c->y << ") of the pane\n";
@@ -413,8 +413,8 @@ DrawnPane drawSlicePane(const Scene& scene, const Pane& pane, Renderers& rendere
               << letters.top << ", bottom " << letters.bottom << "\n";
     if (o.reference) result.reference = orFail(renderReferenceSlice(scene.volume, params, pane.width, pane.height));
     if (o.overlays) {
-        result.overlay =
-            sliceOverlayLines(params.view, g, scene.effects, focusCentreLps(g, scene.focus), pane.width, pane.height);
+        result.markers =
+            sliceMarkerLines(params.view, g, scene.effects, focusCentreLps(g, scene.focus), pane.width, pane.height);
     }
     return result;
 }
@@ -424,12 +424,12 @@ DrawnPane drawSlicePane(const Scene& scene, const Pane& pane, Renderers& rendere
 // overlaid picture, so that the overlay adds no error to the whole.
 Image overlaidPicture(const Pane& pane, DrawnPane& drawn, Renderers& renderers, RenderTarget& target) {
     Image image = orFail(target.read());
-    if (drawn.overlay.empty()) return image;
+    if (drawn.markers.empty()) return image;
     if (drawn.reference) {
         const ImageError e = orFail(compareImages(toRgbaImage(image), *drawn.reference));
         std::cout << pane.view << " error before overlays: PSNR " << e.psnr << " dB\n";
     }
-    orFail(renderers.overlay.draw(drawn.overlay, target));
+    orFail(renderers.markers.draw(drawn.markers, target));
     image = orFail(target.read());
     if (drawn.reference) drawn.reference = toRgbaImage(image);
     return image;
@@ -468,8 +468,8 @@ int renderPicture(Options& o) {
     GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
     VolumeRenderer volumeRenderer = orFail(VolumeRenderer::create());
     SliceRenderer sliceRenderer = orFail(SliceRenderer::create());
-    OverlayRenderer overlayRenderer = orFail(OverlayRenderer::create());
-    Renderers renderers{gpu, volumeRenderer, sliceRenderer, overlayRenderer};
+    ViewMarkerRenderer markerRenderer = orFail(ViewMarkerRenderer::create());
+    Renderers renderers{gpu, volumeRenderer, sliceRenderer, markerRenderer};
 
     const std::vector<Pane> panes = choosePanes(o.layout.value_or(ViewLayout::Volume), o.size);
     std::optional<BodyMask> bodyMask;

@@ -5,11 +5,11 @@
 //
 // Quads are batched: they collect in one vertex array (colour per vertex)
 // and go to GL in one upload and one draw when the texture changes, before
-// other GL work (flush) and at the end of the frame. One buffer update and
-// draw per quad made llvmpipe flush its binning scene every quad (a buffer
-// a queued scene still reads is written): some 600 scenes a frame, whose
-// churn on the rasterizer threads kept raising the malloc heap's high-water
-// mark in the soak (tests/reliability/SoakE2ETest.cpp).
+// other GL work (flush) and at the end of the frame. A buffer update and
+// draw per quad would make llvmpipe flush its binning scene every quad (a
+// buffer a queued scene still reads is written): some 600 scenes a frame,
+// whose churn on the rasterizer threads raises the malloc heap's high-water
+// mark (bench/README.md, the kiosk soak).
 
 #include "core/Result.h"
 #include "kiosk/ui/ScreenLayout.h"
@@ -33,9 +33,9 @@ using ui::Rect;
 
 enum class Align { Left, Centre, Right };
 
-class Overlay {
+class UiPainter {
 public:
-    static Result<Overlay> create(const std::string& fontPath, const std::string& boldFontPath);
+    static Result<UiPainter> create(const std::string& fontPath, const std::string& boldFontPath);
 
     // Starts a frame over the whole window (default framebuffer).
     void begin(int width, int height);
@@ -60,7 +60,7 @@ public:
     static constexpr std::size_t kMaxCachedTexts = 256;
 
 private:
-    Overlay() = default;
+    UiPainter() = default;
     struct FontCloser {
         void operator()(TTF_Font* f) const { TTF_CloseFont(f); }
     };
