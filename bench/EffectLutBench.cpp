@@ -87,7 +87,7 @@ double directFloatMaxError(const FocusContext& c) {
     return worst * kAxisVoxels;
 }
 
-} // namespace
+}  // namespace
 
 int main() {
     const Scenario scenarios[] = {
@@ -104,14 +104,13 @@ int main() {
     for (const auto& s : scenarios) {
         const FocusContext c = makeContext(s.mapping);
         const double baseline = medianBuildMicroseconds(c, 1024, LutFormat::Float32);
-        std::printf("| %s | direct | float (shader math) | - | - | %.1e | - | - |\n", s.name,
-                    directFloatMaxError(c));
+        std::printf("| %s | direct | float (shader math) | - | - | %.1e | - | - |\n", s.name, directFloatMaxError(c));
         for (int size : sizes) {
             for (LutFormat format : formats) {
                 const double us = medianBuildMicroseconds(c, size, format);
                 const Errors e = mappingErrors(c, *buildEffectLut(c, size, format));
-                std::printf("| %s | %d | %s | %.1f | %.2f | %.4f | %.5f | %.4f |\n", s.name, size,
-                            toString(format), us, us / baseline, e.max, e.mean, e.max8bit);
+                std::printf("| %s | %d | %s | %.1f | %.2f | %.4f | %.5f | %.4f |\n", s.name, size, toString(format), us,
+                            us / baseline, e.max, e.mean, e.max8bit);
             }
         }
     }

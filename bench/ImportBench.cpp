@@ -63,7 +63,7 @@ void importRow(const char* name, const fs::path& source, int runs) {
                 slices / (ms / 1000.0));
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     const fs::path shared = argc > 1 ? fs::path(argv[1]) : fs::path(VOLFOCUS_SHARED_DATA_DIR);
@@ -96,8 +96,8 @@ int main(int argc, char** argv) {
     });
     const double mb = static_cast<double>(fs::file_size(caseDir / "volume.raw")) / 1e6;
     std::printf("| plain read of volume.raw (baseline) | %.0f MB | %.0f ms | 1.00 | |\n", mb, plainMs);
-    std::printf("| open case (copy into sealed memory, checksum, Volume) | %.0f MB | %.0f ms | %.2f | < 150 ms |\n", mb, loadMs,
-                loadMs / plainMs);
+    std::printf("| open case (copy into sealed memory, checksum, Volume) | %.0f MB | %.0f ms | %.2f | < 150 ms |\n", mb,
+                loadMs, loadMs / plainMs);
     fs::remove_all(work);
     return 0;
 }

@@ -12,7 +12,7 @@ double shapeMagnitude(double magnitude, const AxisResponse& response) {
     const double t = std::min((magnitude - deadZone) / (1.0 - deadZone), 1.0);
     return std::pow(t, std::max(response.exponent, 0.1));
 }
-} // namespace
+}  // namespace
 
 double shapeAxis(double value, const AxisResponse& response) {
     if (!std::isfinite(value)) return 0.0;
@@ -27,8 +27,6 @@ glm::dvec2 shapeStick(glm::dvec2 value, const AxisResponse& response) {
     return value * (shaped / length);
 }
 
-double normalizeSdlAxis(int value) {
-    return std::clamp(static_cast<double>(value) / 32767.0, -1.0, 1.0);
-}
+double normalizeSdlAxis(int value) { return std::clamp(static_cast<double>(value) / 32767.0, -1.0, 1.0); }
 
-} // namespace volfocus::input
+}  // namespace volfocus::input

@@ -25,4 +25,4 @@ glm::dvec2 shapeStick(glm::dvec2 value, const AxisResponse& response);
 // A signed 16-bit SDL axis value to [-1, 1] (-32768 and 32767 both reach the stop).
 double normalizeSdlAxis(int value);
 
-} // namespace volfocus::input
+}  // namespace volfocus::input

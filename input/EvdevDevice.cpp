@@ -25,14 +25,14 @@ InputEvent deviceEvent(InputType type, int id, std::int64_t timeUs) {
 
 RawEvent toRaw(const input_event& ev) {
     RawEvent raw;
-    raw.timeUs = static_cast<std::int64_t>(ev.input_event_sec) * 1'000'000 +
-                 static_cast<std::int64_t>(ev.input_event_usec);
+    raw.timeUs =
+        static_cast<std::int64_t>(ev.input_event_sec) * 1'000'000 + static_cast<std::int64_t>(ev.input_event_usec);
     raw.type = ev.type;
     raw.code = ev.code;
     raw.value = ev.value;
     return raw;
 }
-} // namespace
+}  // namespace
 
 EvdevDeviceInfo describe(const libevdev* device) {
     EvdevDeviceInfo info;
@@ -44,8 +44,8 @@ EvdevDeviceInfo describe(const libevdev* device) {
         if (libevdev_has_event_code(device, EV_REL, code))
             info.axes.push_back({EV_REL, static_cast<std::uint16_t>(code), 0, 0});
         if (libevdev_has_event_code(device, EV_ABS, code)) {
-            info.axes.push_back({EV_ABS, static_cast<std::uint16_t>(code),
-                                 libevdev_get_abs_minimum(device, code), libevdev_get_abs_maximum(device, code)});
+            info.axes.push_back({EV_ABS, static_cast<std::uint16_t>(code), libevdev_get_abs_minimum(device, code),
+                                 libevdev_get_abs_maximum(device, code)});
         }
     }
     for (unsigned code = 0; code <= KEY_MAX; ++code) {
@@ -234,4 +234,4 @@ void EvdevReplay::poll(std::int64_t nowUs, std::vector<InputEvent>& out) {
     if (translator_) translator_->poll(nowUs, out);
 }
 
-} // namespace volfocus::input
+}  // namespace volfocus::input

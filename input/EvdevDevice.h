@@ -82,8 +82,8 @@ private:
     SpaceMouseSettings settings_;
     std::int64_t rescanIntervalUs_;
     std::optional<std::int64_t> lastScanUs_;
-    std::map<std::string, Open> devices_;     // by node path
-    std::set<std::string> ignored_;           // nodes that are not 3D mice
+    std::map<std::string, Open> devices_;  // by node path
+    std::set<std::string> ignored_;        // nodes that are not 3D mice
     int nextId_ = 1;
 };
 
@@ -108,4 +108,4 @@ private:
     std::optional<SpaceMouseTranslator> translator_;
 };
 
-} // namespace volfocus::input
+}  // namespace volfocus::input

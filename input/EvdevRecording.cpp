@@ -27,7 +27,7 @@ std::vector<std::string> split(std::string_view line) {
     for (std::string word; in >> word;) words.push_back(word);
     return words;
 }
-} // namespace
+}  // namespace
 
 std::string eventTypeName(std::uint16_t type) {
     const char* name = libevdev_event_type_get_name(type);
@@ -81,7 +81,8 @@ Result<EvdevRecording> parseEvdevRecording(std::string_view text, std::string_vi
         if (key == "name") {
             const auto start = content.find_first_not_of(" \t", content.find("name") + 4);
             recording.device.name = start == std::string::npos ? "" : content.substr(start);
-            while (!recording.device.name.empty() && std::isspace(static_cast<unsigned char>(recording.device.name.back())))
+            while (!recording.device.name.empty() &&
+                   std::isspace(static_cast<unsigned char>(recording.device.name.back())))
                 recording.device.name.pop_back();
         } else if (key == "id") {
             if (words.size() != 3 || !parseNumber(words[1], recording.device.vendor, 16) ||
@@ -104,7 +105,7 @@ Result<EvdevRecording> parseEvdevRecording(std::string_view text, std::string_vi
             recording.device.buttons.push_back(code);
         } else if (key == "event" || key == "unplug" || key == "plug") {
             EvdevRecordLine record;
-            record.kind = key == "event" ? EvdevRecordLine::Kind::Event
+            record.kind = key == "event"    ? EvdevRecordLine::Kind::Event
                           : key == "unplug" ? EvdevRecordLine::Kind::Unplug
                                             : EvdevRecordLine::Kind::Plug;
             const std::size_t expected = key == "event" ? 5 : 2;
@@ -159,4 +160,4 @@ std::string toText(const EvdevRecording& recording) {
     return out;
 }
 
-} // namespace volfocus::input
+}  // namespace volfocus::input

@@ -76,4 +76,4 @@ std::string eventCodeName(std::uint16_t type, std::uint16_t code);
 bool parseEventType(std::string_view name, std::uint16_t& type);
 bool parseEventCode(std::uint16_t type, std::string_view name, std::uint16_t& code);
 
-} // namespace volfocus::input
+}  // namespace volfocus::input

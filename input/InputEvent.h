@@ -36,12 +36,12 @@ inline constexpr int kMaxAxes = 6;
 struct InputEvent {
     InputType type = InputType::PointerMove;
     DeviceClass device = DeviceClass::Mouse;
-    int deviceId = 0;          // stable while plugged in; SDL instance id or evdev slot
-    std::int64_t timeUs = 0;   // monotonic microseconds
+    int deviceId = 0;         // stable while plugged in; SDL instance id or evdev slot
+    std::int64_t timeUs = 0;  // monotonic microseconds
     int button = 0;
     bool pressed = false;
-    double x = 0.0, y = 0.0;   // pointer position, window pixels
-    double dx = 0.0, dy = 0.0; // pointer motion or wheel notches
+    double x = 0.0, y = 0.0;              // pointer position, window pixels
+    double dx = 0.0, dy = 0.0;            // pointer motion or wheel notches
     std::array<double, kMaxAxes> axes{};  // [-1, 1], 0 = at rest
 
     bool operator==(const InputEvent&) const = default;
@@ -53,4 +53,4 @@ struct InputEvent {
 std::string toText(const InputEvent& event);
 Result<InputEvent> parseInputEvent(std::string_view line);
 
-} // namespace volfocus::input
+}  // namespace volfocus::input

@@ -32,7 +32,7 @@ int controllerButton(Uint8 button) {
     default: return -1;
     }
 }
-} // namespace
+}  // namespace
 
 SdlInput::SdlInput(AxisResponse stick) : stick_(stick) {}
 
@@ -179,4 +179,4 @@ void SdlInput::translate(const SDL_Event& event, std::int64_t nowUs, std::vector
     }
 }
 
-} // namespace volfocus::input
+}  // namespace volfocus::input

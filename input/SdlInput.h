@@ -50,4 +50,4 @@ private:
     std::map<SDL_JoystickID, Stick> sticks_;
 };
 
-} // namespace volfocus::input
+}  // namespace volfocus::input

@@ -112,4 +112,4 @@ void SpaceMouseTranslator::release(std::int64_t nowUs, std::vector<InputEvent>& 
     }
 }
 
-} // namespace volfocus::input
+}  // namespace volfocus::input

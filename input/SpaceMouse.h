@@ -34,7 +34,7 @@ namespace volfocus::input {
 
 struct SpaceMouseSettings {
     AxisResponse response{0.1, 1.5};
-    double relativeFullScale = 350.0;   // counts at the stop of an old SpaceNavigator
+    double relativeFullScale = 350.0;  // counts at the stop of an old SpaceNavigator
     std::int64_t relativeTimeoutUs = 120'000;
     std::int64_t absoluteTimeoutUs = 2'000'000;
 };
@@ -64,7 +64,7 @@ private:
         bool present = false;
         bool absolute = false;
         double minimum = 0.0, maximum = 0.0;
-        double raw = 0.0;            // normalised, before the dead zone
+        double raw = 0.0;  // normalised, before the dead zone
         std::int64_t lastUs = 0;
     };
     void emitAxes(std::int64_t timeUs, std::vector<InputEvent>& out);
@@ -78,4 +78,4 @@ private:
     std::array<double, kMaxAxes> sent_{};
 };
 
-} // namespace volfocus::input
+}  // namespace volfocus::input

@@ -33,7 +33,8 @@ ui::CaseLook caseLook(const LoadedVolume& volume) {
     if (findPreset(volume.preset)) look.preset = volume.preset;
     if (volume.bodyMask) {
         look.bodyMask = true;
-        if (volume.bodyMask->bodyFound) look.bodyBox = std::pair{volume.bodyMask->boundsMin, volume.bodyMask->boundsMax};
+        if (volume.bodyMask->bodyFound)
+            look.bodyBox = std::pair{volume.bodyMask->boundsMin, volume.bodyMask->boundsMax};
     }
     return look;
 }
@@ -50,9 +51,15 @@ Result<std::vector<CaseEntry>> libraryCases(const std::filesystem::path& library
     if (!listed) return listed.error();
     std::vector<CaseEntry> entries;
     for (const auto& c : *listed) {
-        ui::CaseTile t{c.id, c.info.patientName, c.info.patientId, c.info.studyDate,
+        ui::CaseTile t{c.id,
+                       c.info.patientName,
+                       c.info.patientId,
+                       c.info.studyDate,
                        c.info.studyDescription.empty() ? c.info.seriesDescription : c.info.studyDescription,
-                       c.broken, c.problem, false, c.thumbnail.string()};
+                       c.broken,
+                       c.problem,
+                       false,
+                       c.thumbnail.string()};
         entries.push_back({t, std::nullopt, c.dir});
     }
     return entries;
@@ -74,8 +81,8 @@ Result<LoadedVolume> prepareVolume(Volume volume, const FocusRegion& focus, cons
     return out;
 }
 
-void CaseLoader::start(const std::vector<CaseEntry>& cases, const std::string& id,
-                       const std::filesystem::path& library, bool forPlayback, std::int64_t nowUs) {
+void CaseLoader::start(const std::vector<CaseEntry>& cases, const std::string& id, const std::filesystem::path& library,
+                       bool forPlayback, std::int64_t nowUs) {
     const CaseEntry* entry = nullptr;
     for (const auto& c : cases)
         if (c.tile.id == id) entry = &c;
@@ -118,4 +125,4 @@ std::optional<Result<LoadedVolume>> CaseLoader::take(bool wait) {
     return future_.get();
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

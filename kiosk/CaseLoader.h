@@ -25,8 +25,8 @@ namespace volfocus::kiosk {
 // built-in CTA phantoms (generated on demand, always there).
 struct CaseEntry {
     ui::CaseTile tile;
-    std::optional<CtaPhantomSize> phantom;   // built in
-    std::filesystem::path dir;               // library case folder
+    std::optional<CtaPhantomSize> phantom;  // built in
+    std::filesystem::path dir;              // library case folder
 };
 
 // What the loading thread hands the render thread: the volume, where to
@@ -43,7 +43,7 @@ struct LoadedVolume {
     // its texture by this address.
     std::optional<BodyMask> bodyMask;
     EmptySpaceRanges maskedEmptySpace;  // emptySpace less what bodyMask hides
-    std::string preset;  // the case's (its importer's choice), else defaultPreset of modality and values
+    std::string preset;                 // the case's (its importer's choice), else defaultPreset of modality and values
 };
 
 // The body mask, the default preset and the empty space (with and without
@@ -88,4 +88,4 @@ private:
     std::int64_t startUs_ = 0;
 };
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -49,4 +49,4 @@ std::string FrameTiming::summary(int width, int height, const std::string& rende
     return text;
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -55,4 +55,4 @@ private:
     DurationHistogram frameMs_, inputFrameMs_, latencyMs_;
 };
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

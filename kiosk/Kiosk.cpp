@@ -33,7 +33,7 @@ std::int64_t steadyUs() {
         .count();
 }
 
-} // namespace
+}  // namespace
 
 Kiosk::Kiosk(Options options, SDL_Window* window)
     : o_(std::move(options)), window_(window), redactor_(builtInCaseIds()), recorder_(o_.record), store_(o_.stateDir),
@@ -346,7 +346,8 @@ bool Kiosk::housekeeping(long frame) {
     // --resource-report's "in use of ... held"). The walk costs a few
     // milliseconds; a leak (bytes in use) still shows.
     if ((frame + 1) % 900 == 0) malloc_trim(0);
-    if (o_.resourceReport > 0 && (frame + 1) % o_.resourceReport == 0) log_.push_back(resourceReport(frame + 1, painter_ ? painter_->cachedTexts() : 0));
+    if (o_.resourceReport > 0 && (frame + 1) % o_.resourceReport == 0)
+        log_.push_back(resourceReport(frame + 1, painter_ ? painter_->cachedTexts() : 0));
     for (const auto& line : log_) logLine(line);
     log_.clear();
     return true;
@@ -354,7 +355,8 @@ bool Kiosk::housekeeping(long frame) {
 
 void Kiosk::finish(long framesRun) {
     watchdog_.stopping();
-    if (o_.resourceReport > 0 && framesRun % o_.resourceReport != 0) logLine(resourceReport(framesRun, painter_ ? painter_->cachedTexts() : 0));
+    if (o_.resourceReport > 0 && framesRun % o_.resourceReport != 0)
+        logLine(resourceReport(framesRun, painter_ ? painter_->cachedTexts() : 0));
     if (machine_.state() == State::Explore || machine_.state() == State::Playback)
         if (auto failed = store_.persist(machine_.scene(), nowUs_, true)) log_.push_back(*failed);
     if (auto w = recorder_.finish(); !w) logLine(w.error().message);
@@ -395,4 +397,4 @@ int Kiosk::run() {
     return 0;
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

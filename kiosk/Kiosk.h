@@ -115,4 +115,4 @@ private:
     FrameTiming timing_;  // --timing
 };
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -15,7 +15,7 @@
 
 namespace {
 void onSignal(int) { volfocus::kiosk::stopRequested() = true; }
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace volfocus::kiosk;

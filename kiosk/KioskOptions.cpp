@@ -65,4 +65,4 @@ Result<Options> parseOptions(int argc, char** argv) {
     return o;
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -32,4 +32,4 @@ extern const char* const kKioskUsage;
 // A wrong command line is an Error naming the option and the text given.
 Result<Options> parseOptions(int argc, char** argv);
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -23,7 +23,7 @@ const glm::vec4 kWhite{1, 1, 1, 1}, kGrey{0.7f, 0.7f, 0.7f, 1}, kYellow{1, 0.85f
     kCyan{0.2f, 0.8f, 1, 0.8f}, kBar{0.08f, 0.09f, 0.11f, 0.92f}, kButton{0.2f, 0.22f, 0.26f, 1},
     kActive{0.1f, 0.45f, 0.85f, 1};
 
-} // namespace
+}  // namespace
 
 void Kiosk::drawHeader(const ScreenLayout& l) {
     UiPainter& o = *painter_;
@@ -40,7 +40,8 @@ void Kiosk::drawHeader(const ScreenLayout& l) {
             if (c.tile.id == machine_.scene().caseId) tile = &c.tile;
         double markWidth = 0.0;
         if (isDistorted(machine_.scene()))
-            markWidth = o.text("DISTORTED - NOT TO SCALE", l.width - l.scale * 16, markY, l.markPx, kRed, Align::Right, true);
+            markWidth =
+                o.text("DISTORTED - NOT TO SCALE", l.width - l.scale * 16, markY, l.markPx, kRed, Align::Right, true);
         else if (s == State::Playback)
             markWidth = o.text("PLAYBACK", l.width - l.scale * 16, markY, l.markPx, kYellow, Align::Right, true);
         if (tile) {
@@ -48,7 +49,8 @@ void Kiosk::drawHeader(const ScreenLayout& l) {
             std::string line = volfocus::format("{}   ID {}   {}   {}", tile->patientName, tile->patientId,
                                                 prettyDate(tile->studyDate), tile->description);
             const double room = l.width - 2 * l.scale * 16 - markWidth - l.scale * 24;
-            while (line.size() > 4 && o.textWidth(line, px, true) > room) line = line.substr(0, line.size() - 4) + "...";
+            while (line.size() > 4 && o.textWidth(line, px, true) > room)
+                line = line.substr(0, line.size() - 4) + "...";
             o.text(line, l.scale * 16, y, px, kWhite, Align::Left, true);
         }
     } else {
@@ -94,8 +96,10 @@ void Kiosk::drawColourEditor(const Rect& pane) {
         const bool editing = machine_.windowRamp() == ramp;
         const glm::vec4 mark = editing ? kYellow : kGrey;
         o.line({xOf(r.centre), bar.y - 4}, {xOf(r.centre), bar.y + bar.h + 4}, mark, 3 * l.scale + 1);
-        o.line({xOf(r.centre - 0.5 * r.width), bar.y}, {xOf(r.centre - 0.5 * r.width), bar.y + bar.h}, mark, l.scale + 1);
-        o.line({xOf(r.centre + 0.5 * r.width), bar.y}, {xOf(r.centre + 0.5 * r.width), bar.y + bar.h}, mark, l.scale + 1);
+        o.line({xOf(r.centre - 0.5 * r.width), bar.y}, {xOf(r.centre - 0.5 * r.width), bar.y + bar.h}, mark,
+               l.scale + 1);
+        o.line({xOf(r.centre + 0.5 * r.width), bar.y}, {xOf(r.centre + 0.5 * r.width), bar.y + bar.h}, mark,
+               l.scale + 1);
         o.text(volfocus::format("{}  C {}  W {}", ramp == 0 ? "colour" : "opacity", std::round(r.centre),
                                 std::round(r.width)),
                bar.x, bar.y + bar.h + 1, l.textPx * 0.55, mark);
@@ -121,8 +125,8 @@ void Kiosk::drawPane(const ScreenLayout& l, Pane pane, const Rect& rect) {
         const GLint x0 = static_cast<GLint>(rect.x), y0 = static_cast<GLint>(height_ - rect.y - rect.h);
         const GLint w = static_cast<GLint>(rect.w), h = static_cast<GLint>(rect.h);
         const bool scaled = target->width() != w || target->height() != h;
-        glBlitFramebuffer(0, 0, target->width(), target->height(), x0, y0, x0 + w, y0 + h,
-                          GL_COLOR_BUFFER_BIT, scaled ? GL_LINEAR : GL_NEAREST);
+        glBlitFramebuffer(0, 0, target->width(), target->height(), x0, y0, x0 + w, y0 + h, GL_COLOR_BUFFER_BIT,
+                          scaled ? GL_LINEAR : GL_NEAREST);
         o.begin(width_, height_);
     }
     // Slice axes: where the other views cut this one.
@@ -233,7 +237,8 @@ void Kiosk::drawCaseSelect(const ScreenLayout& l) {
             const double room = fraction * r.w;
             double w = o.textWidth(text, size, bold);
             if (w > room) size = std::max(0.6 * size, size * room / w);
-            while (text.size() > 4 && o.textWidth(text, size, bold) > room) text = text.substr(0, text.size() - 4) + "...";
+            while (text.size() > 4 && o.textWidth(text, size, bold) > room)
+                text = text.substr(0, text.size() - 4) + "...";
             return std::pair{text, size};
         };
         auto [title, titlePx] = fit(t.patientName.empty() ? t.id : t.patientName, px, true);
@@ -254,8 +259,7 @@ void Kiosk::drawCaseSelect(const ScreenLayout& l) {
                 o.text(rest.substr(0, n), r.x + 0.05 * r.w, y, px * 0.7, kRed, Align::Left, true);
                 rest = rest.substr(n);
             }
-        }
-        else if (t.hasSession) o.text("session recorded", r.x + 0.05 * r.w, y, px * 0.7, kCyan);
+        } else if (t.hasSession) o.text("session recorded", r.x + 0.05 * r.w, y, px * 0.7, kCyan);
     }
     o.fill(l.toolbar, kBar);
     o.text("Choose a case: joystick or 3D mouse left/right, button 1 (or click) opens it", l.width * 0.5,
@@ -265,7 +269,8 @@ void Kiosk::drawCaseSelect(const ScreenLayout& l) {
 void Kiosk::drawCentred(const ScreenLayout& l, const std::string& title, const std::string& detail, double progress) {
     UiPainter& o = *painter_;
     o.text(title, l.width * 0.5, l.height * 0.35, l.textPx * 1.3, kWhite, Align::Centre, true);
-    if (!detail.empty()) o.text(detail, l.width * 0.5, l.height * 0.35 + l.textPx * 2.0, l.textPx * 0.7, kGrey, Align::Centre);
+    if (!detail.empty())
+        o.text(detail, l.width * 0.5, l.height * 0.35 + l.textPx * 2.0, l.textPx * 0.7, kGrey, Align::Centre);
     if (progress >= 0) {
         const Rect bar{l.width * 0.2, l.height * 0.6, l.width * 0.6, l.textPx * 0.6};
         o.outline(bar, kGrey, 2);
@@ -286,12 +291,14 @@ void Kiosk::draw() {
     case State::Loading: {
         // No progress from the generator: an estimate that never claims done.
         const double seconds = static_cast<double>(nowUs_ - loader_.startUs()) * 1e-6;
-        drawCentred(l, "Loading " + loader_.caseId(), "Hold button 2 (or Close) to cancel", 1.0 - std::exp(-seconds / 3.0));
+        drawCentred(l, "Loading " + loader_.caseId(), "Hold button 2 (or Close) to cancel",
+                    1.0 - std::exp(-seconds / 3.0));
         o.fill(l.toolbar, kBar);
         for (const auto& b : l.buttons)
             if (b.kind == ButtonKind::Close) {
                 o.fill(b.rect, kButton);
-                o.text("Hold: Close", b.rect.x + 0.5 * b.rect.w, b.rect.y + 0.2 * b.rect.h, l.textPx * 0.5, kWhite, Align::Centre);
+                o.text("Hold: Close", b.rect.x + 0.5 * b.rect.w, b.rect.y + 0.2 * b.rect.h, l.textPx * 0.5, kWhite,
+                       Align::Centre);
             }
         break;
     }
@@ -316,4 +323,4 @@ Result<void> Kiosk::writeFrame(long frame) {
     return writePng(o_.framesOut / name, flipped);
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -31,8 +31,8 @@ std::string LogRedactor::redact(std::string line) const {
     };
     for (const auto& c : library_) {
         hide(c.id, caseAlias(c.id));
-        for (const auto& [name, instead] : {std::pair{c.patientName, "[patient name]"},
-                                            std::pair{c.patientId, "[patient ID]"}}) {
+        for (const auto& [name, instead] :
+             {std::pair{c.patientName, "[patient name]"}, std::pair{c.patientId, "[patient ID]"}}) {
             hide(name, instead);
             // DICOM's person name "FAMILY^GIVEN" as folder and file names spell it.
             for (char separator : {' ', '_', '-', '.'}) {
@@ -43,7 +43,8 @@ std::string LogRedactor::redact(std::string line) const {
         }
     }
     for (const auto& id : seen_) hide(id, caseAlias(id));
-    std::sort(hidden.begin(), hidden.end(), [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+    std::sort(hidden.begin(), hidden.end(),
+              [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
     auto lower = [](std::string t) {
         for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
         return t;
@@ -51,7 +52,8 @@ std::string LogRedactor::redact(std::string line) const {
     for (const auto& [what, instead] : hidden) {
         const std::string needle = lower(what);
         std::string haystack = lower(line);
-        for (auto at = haystack.find(needle); at != std::string::npos; at = haystack.find(needle, at + instead.size())) {
+        for (auto at = haystack.find(needle); at != std::string::npos;
+             at = haystack.find(needle, at + instead.size())) {
             line.replace(at, what.size(), instead);
             haystack.replace(at, what.size(), lower(instead));
         }
@@ -59,4 +61,4 @@ std::string LogRedactor::redact(std::string line) const {
     return line;
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -39,4 +39,4 @@ private:
     std::vector<std::string> seen_;
 };
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -32,7 +32,7 @@ std::string sliceKeyOf(const std::string& sceneKey, const Scene& scene) {
             sliceKey += line + "\n";
     return sliceKey;
 }
-} // namespace
+}  // namespace
 
 void PaneRenderer::clear() {
     targets_.clear();
@@ -45,8 +45,8 @@ render::RenderTarget* PaneRenderer::target(int pane) {
 }
 
 Result<void> PaneRenderer::render(render::GpuVolume& gpu, render::VolumeRenderer& volumes,
-                                  render::SliceRenderer& slices, const Scene& scene, const ScreenLayout& l,
-                                  bool moving, const BodyMask* bodyMask) {
+                                  render::SliceRenderer& slices, const Scene& scene, const ScreenLayout& l, bool moving,
+                                  const BodyMask* bodyMask) {
     const std::string sceneKey = viewStateText(scene);
     const std::string sliceKey = sliceKeyOf(sceneKey, scene);
     std::optional<FocusContext> effects;
@@ -74,8 +74,8 @@ Result<void> PaneRenderer::render(render::GpuVolume& gpu, render::VolumeRenderer
             renderedKey_.erase(p);
         }
         // Panes are re-rendered only when what they show changed.
-        const std::string key = volfocus::format("{}x{}\n", w, h) +
-                                (static_cast<Pane>(p) == Pane::Volume ? sceneKey : sliceKey);
+        const std::string key =
+            volfocus::format("{}x{}\n", w, h) + (static_cast<Pane>(p) == Pane::Volume ? sceneKey : sliceKey);
         if (renderedKey_[p] == key) continue;
         if (auto r = gpu.setTransferFunction(scene.transfer); !r) return r;
         if (auto r = gpu.setEffects(effects); !r) return r;
@@ -107,4 +107,4 @@ Result<void> PaneRenderer::render(render::GpuVolume& gpu, render::VolumeRenderer
     return success();
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -31,4 +31,4 @@ private:
     std::map<int, std::string> renderedKey_;
 };
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -25,13 +25,14 @@ long residentKb() {
         if (line.rfind("VmRSS:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
     return -1;
 }
-} // namespace
+}  // namespace
 
 std::string resourceReport(long frame, std::size_t cachedTexts) {
     const render::GlObjectCounts gl = render::liveGlObjects();
     std::string objects;
     for (int k = 0; k < render::kGlKindCount; ++k)
-        objects += volfocus::format("{}{} {}", k == 0 ? "" : ", ", gl.live[k], render::toString(static_cast<render::GlKind>(k)));
+        objects += volfocus::format("{}{} {}", k == 0 ? "" : ", ", gl.live[k],
+                                    render::toString(static_cast<render::GlKind>(k)));
     // glibc's view of the heap: bytes in use against bytes held (sbrk
     // arenas and mmapped blocks); held growing while in use does not is
     // fragmentation, not a leak.
@@ -42,4 +43,4 @@ std::string resourceReport(long frame, std::size_t cachedTexts) {
                             (heap.uordblks + heap.hblkhd) / 1024, (heap.arena + heap.hblkhd) / 1024);
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -11,4 +11,4 @@ namespace volfocus::kiosk {
 // descriptors, resident memory and the heap, after `frame` frames.
 std::string resourceReport(long frame, std::size_t cachedTexts);
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

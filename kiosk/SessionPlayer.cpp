@@ -17,4 +17,4 @@ ui::UiEvent SessionPlayer::tickEvent(const ui::SessionLine& tick) {
     return t;
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

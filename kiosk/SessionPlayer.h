@@ -36,4 +36,4 @@ private:
     bool started_ = false;
 };
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

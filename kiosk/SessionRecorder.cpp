@@ -26,4 +26,4 @@ Result<void> SessionRecorder::finish() {
     return writeFileAtomically(path_, text);
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -36,4 +36,4 @@ private:
     std::optional<ui::Session> session_;
 };
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

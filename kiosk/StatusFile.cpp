@@ -24,4 +24,4 @@ std::string statusText(long frame, const UiMachine& machine) {
     return text;
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

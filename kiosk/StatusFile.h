@@ -16,4 +16,4 @@ namespace volfocus::kiosk {
 
 std::string statusText(long frame, const ui::UiMachine& machine);
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

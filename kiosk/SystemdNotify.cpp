@@ -27,4 +27,4 @@ bool notifySystemd(const std::string& message) {
     return sent == static_cast<ssize_t>(message.size());
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

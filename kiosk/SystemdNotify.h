@@ -9,4 +9,4 @@ namespace volfocus::kiosk {
 
 bool notifySystemd(const std::string& message);
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

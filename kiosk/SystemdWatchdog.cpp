@@ -25,4 +25,4 @@ void SystemdWatchdog::frameDone(std::int64_t wallUs) {
 
 void SystemdWatchdog::stopping() { notify_("STOPPING=1"); }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

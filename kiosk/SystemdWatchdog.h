@@ -31,4 +31,4 @@ private:
     bool ready_ = false;
 };
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

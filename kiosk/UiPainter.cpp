@@ -17,7 +17,8 @@ constexpr int kTextCacheFrames = 120;
 }
 
 Result<UiPainter> UiPainter::create(const std::string& fontPath, const std::string& boldFontPath) {
-    if (!TTF_WasInit() && TTF_Init() != 0) return Error{volfocus::format("SDL_ttf does not start: {}.", TTF_GetError())};
+    if (!TTF_WasInit() && TTF_Init() != 0)
+        return Error{volfocus::format("SDL_ttf does not start: {}.", TTF_GetError())};
     UiPainter o;
     o.fontPath_ = fontPath;
     o.boldPath_ = boldFontPath;
@@ -200,7 +201,7 @@ double UiPainter::textWidth(const std::string& s, double px, bool bold) {
 }
 
 double UiPainter::text(const std::string& s, double x, double y, double px, glm::vec4 colour, Align align, bool bold,
-                     bool backdrop) {
+                       bool backdrop) {
     const CachedText* t = cached(s, std::max(6, static_cast<int>(std::lround(px))), bold);
     if (!t) return 0.0;
     double left = x;
@@ -229,4 +230,4 @@ void UiPainter::endFrame() {
     }
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

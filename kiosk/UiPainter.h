@@ -85,10 +85,10 @@ private:
     std::map<std::pair<int, bool>, std::unique_ptr<TTF_Font, FontCloser>> fonts_;
     std::map<std::tuple<std::string, int, bool>, CachedText> texts_;
     std::map<std::string, CachedText> images_;  // by path; a failed read is kept as an empty texture
-    std::vector<Vertex> batch_;   // six vertices a quad; capacity kept
-    GLuint batchTexture_ = 0;     // the texture of the batch's textured quads
+    std::vector<Vertex> batch_;                 // six vertices a quad; capacity kept
+    GLuint batchTexture_ = 0;                   // the texture of the batch's textured quads
     int frame_ = 0;
     int width_ = 1, height_ = 1;
 };
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

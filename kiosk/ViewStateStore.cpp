@@ -57,4 +57,4 @@ Result<std::string> ViewStateStore::readSnapshot(const std::string& caseId) cons
     return readFile(snapshotFile(caseId), 1 << 20);
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -63,4 +63,4 @@ private:
     std::int64_t lastPersistUs_ = 0;
 };
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

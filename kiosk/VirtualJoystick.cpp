@@ -35,4 +35,4 @@ void VirtualJoystick::drive(std::int64_t nowMs, std::vector<std::string>& log) {
     }
 }
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

@@ -26,4 +26,4 @@ private:
     SDL_Joystick* stick_ = nullptr;
 };
 
-} // namespace volfocus::kiosk
+}  // namespace volfocus::kiosk

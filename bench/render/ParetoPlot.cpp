@@ -11,9 +11,8 @@
 namespace volfocus::bench {
 
 namespace {
-constexpr unsigned char kColours[][3] = {{230, 25, 75},  {60, 180, 75},  {0, 130, 200}, {245, 130, 48},
-                                         {145, 30, 180}, {70, 240, 240}, {240, 50, 230}, {128, 128, 0},
-                                         {0, 0, 0}};
+constexpr unsigned char kColours[][3] = {{230, 25, 75},  {60, 180, 75},  {0, 130, 200}, {245, 130, 48}, {145, 30, 180},
+                                         {70, 240, 240}, {240, 50, 230}, {128, 128, 0}, {0, 0, 0}};
 
 void put(Image& image, int x, int y, const unsigned char* rgb) {
     if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
@@ -90,7 +89,7 @@ std::string decade(double v) {
     text << v;
     return text.str();
 }
-} // namespace
+}  // namespace
 
 std::string groupColour(int group) {
     const auto& c = kColours[static_cast<std::size_t>(group) % std::size(kColours)];
@@ -129,7 +128,8 @@ ParetoPlot paretoPlot(const std::vector<PlotPoint>& points, const PlotLabels& la
         return static_cast<int>(std::lround(left + t * (right - left)));
     };
     auto py = [&](double e) {
-        const double t = std::log10(std::max(e, 1e-5) / ranges.errorMin) / std::log10(ranges.errorMax / ranges.errorMin);
+        const double t =
+            std::log10(std::max(e, 1e-5) / ranges.errorMin) / std::log10(ranges.errorMax / ranges.errorMin);
         return static_cast<int>(std::lround(bottom - t * (bottom - top)));
     };
     const unsigned char grid[3] = {220, 220, 220}, axis[3] = {0, 0, 0};
@@ -181,4 +181,4 @@ ParetoPlot paretoPlot(const std::vector<PlotPoint>& points, const PlotLabels& la
     return plot;
 }
 
-} // namespace volfocus::bench
+}  // namespace volfocus::bench

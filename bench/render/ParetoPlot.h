@@ -40,4 +40,4 @@ struct ParetoPlot {
 
 ParetoPlot paretoPlot(const std::vector<PlotPoint>& points, const PlotLabels& labels, int width, int height);
 
-} // namespace volfocus::bench
+}  // namespace volfocus::bench

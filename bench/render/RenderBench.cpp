@@ -71,17 +71,28 @@ std::vector<std::string> split(const std::string& s, char sep) {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-enum Group { PlainStep, EffectsStep, LutChoice, Switches, Limit, Interaction, Mip, Neutral, NoJitter, Shading, GroupCount };
-const char* const kGroupNames[] = {"plain renderer, by step", "all effects, by step",
-                                   "all effects, LUT format and size", "all effects, skipping / adaptive off",
-                                   "limit: volume fetches only", "interaction levels (all effects)",
-                                   "MIP with bifocal mapping",
-                                   "effects path, neutral parameters (same image as plain)",
-                                   "without the ray start jitter",
-                                   "shaded (core/Shading.h), gradients on the fly"};
+enum Group {
+    PlainStep,
+    EffectsStep,
+    LutChoice,
+    Switches,
+    Limit,
+    Interaction,
+    Mip,
+    Neutral,
+    NoJitter,
+    Shading,
+    GroupCount
+};
+const char* const kGroupNames[] = {
+    "plain renderer, by step",          "all effects, by step",
+    "all effects, LUT format and size", "all effects, skipping / adaptive off",
+    "limit: volume fetches only",       "interaction levels (all effects)",
+    "MIP with bifocal mapping",         "effects path, neutral parameters (same image as plain)",
+    "without the ray start jitter",     "shaded (core/Shading.h), gradients on the fly"};
 // Short names for --groups.
-const char* const kGroupKeys[] = {"plain", "effects", "lut", "switches", "limit", "interaction", "mip", "neutral",
-                                  "nojitter", "shading"};
+const char* const kGroupKeys[] = {"plain",       "effects", "lut",     "switches", "limit",
+                                  "interaction", "mip",     "neutral", "nojitter", "shading"};
 
 struct Row {
     std::string caseName, size;
@@ -102,19 +113,19 @@ struct Config {
     bool mip = false;
     double step = 0.5;
     bool skipping = true;
-    bool leaping = true;   // GpuRaycastOptions::blockLeaping
+    bool leaping = true;  // GpuRaycastOptions::blockLeaping
     bool adaptive = true;
     bool limit = false;
     LutFormat lutFormat = kDefaultEffectLutFormat;
     int lutSize = kDefaultEffectLutSize;
     int divisor = 1;
-    bool neutral = false;  // the effects shader with identity effects
-    bool direct = false;   // the effects' formulas in the shader, no LUTs
-    bool jitter = true;    // the ray start jitter (RaycastSettings::jitter)
+    bool neutral = false;         // the effects shader with identity effects
+    bool direct = false;          // the effects' formulas in the shader, no LUTs
+    bool jitter = true;           // the ray start jitter (RaycastSettings::jitter)
     bool supportSkipping = true;  // GpuRaycastOptions::effectSupportSkipping
-    bool displayedGrid = true;  // GpuRaycastOptions::displayedBlockGrid
-    bool shaded = false;   // VolumeRenderParams::lighting, the default Lighting
-    bool precomputed = false;  // shaded: gradients from GpuVolumeOptions::precomputedGradients
+    bool displayedGrid = true;    // GpuRaycastOptions::displayedBlockGrid
+    bool shaded = false;          // VolumeRenderParams::lighting, the default Lighting
+    bool precomputed = false;     // shaded: gradients from GpuVolumeOptions::precomputedGradients
 };
 
 // llvmpipe rasterizes on the process's own threads, so on a shared machine
@@ -166,7 +177,6 @@ std::string fixed(double v, int digits) {
     out << v;
     return out.str();
 }
-
 
 struct Options {
     std::string cases = "small", sizes = "640x480", outDir = "bench-render";
@@ -346,18 +356,20 @@ void Report::write() const {
     const int frames = options.frames;
     const double referenceStep = options.referenceStep;
     std::ofstream csv(std::filesystem::path(outDir) / "results.csv");
-    csv << "case,size,group,config,median_ms,median_cpu_ms,rmse,max_abs,psnr_db,structure_rmse,mapping_error_voxels,samples_per_pixel\n";
+    csv << "case,size,group,config,median_ms,median_cpu_ms,rmse,max_abs,psnr_db,structure_rmse,mapping_error_voxels,"
+           "samples_per_pixel\n";
     std::ostringstream table;
-    table << "| case | size | group | configuration | median ms | CPU ms | RMSE | max | PSNR dB | structure RMSE | mapping error (voxels) | samples per pixel |\n"
+    table << "| case | size | group | configuration | median ms | CPU ms | RMSE | max | PSNR dB | structure RMSE | "
+             "mapping error (voxels) | samples per pixel |\n"
           << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Row& r : rows) {
-        csv << r.caseName << "," << r.size << ",\"" << kGroupNames[r.group] << "\",\"" << r.config << "\"," << r.ms << "," << r.cpuMs << ","
-            << r.rmse << "," << r.maxAbs << "," << r.psnr << "," << r.structureRmse << "," << r.mappingVoxels << ","
-            << r.samplesPerPixel << "\n";
+        csv << r.caseName << "," << r.size << ",\"" << kGroupNames[r.group] << "\",\"" << r.config << "\"," << r.ms
+            << "," << r.cpuMs << "," << r.rmse << "," << r.maxAbs << "," << r.psnr << "," << r.structureRmse << ","
+            << r.mappingVoxels << "," << r.samplesPerPixel << "\n";
         table << "| " << r.caseName << " | " << r.size << " | " << kGroupNames[r.group] << " | " << r.config << " | "
-              << fixed(r.ms, 1) << " | " << fixed(r.cpuMs, 1) << " | " << fixed(r.rmse, 4) << " | " << fixed(r.maxAbs, 3) << " | " << fixed(r.psnr, 1)
-              << " | " << fixed(r.structureRmse, 4) << " | " << fixed(r.mappingVoxels, 3) << " | "
-              << fixed(r.samplesPerPixel, 1) << " |\n";
+              << fixed(r.ms, 1) << " | " << fixed(r.cpuMs, 1) << " | " << fixed(r.rmse, 4) << " | "
+              << fixed(r.maxAbs, 3) << " | " << fixed(r.psnr, 1) << " | " << fixed(r.structureRmse, 4) << " | "
+              << fixed(r.mappingVoxels, 3) << " | " << fixed(r.samplesPerPixel, 1) << " |\n";
     }
     // Samples per pixel side by side: how much the noisy cases' tissue
     // everywhere (and a real scanner's noise) costs the skipping.
@@ -380,7 +392,8 @@ void Report::write() const {
        << " frames of a camera orbiting 3 degrees per frame about the patient's superior axis (the effect LUTs are "
           "rebuilt every frame, as viewpoint attenuation needs); errors of the first frame against the CPU reference "
           "(double precision, step "
-       << referenceStep << " voxel, exact effects), over RGB of the 8-bit image. Scene: bone and contrast-filled "
+       << referenceStep
+       << " voxel, exact effects), over RGB of the 8-bit image. Scene: bone and contrast-filled "
           "vessels (colour window 400/1000 HU, opacity 300/300 HU); all effects = bifocal mapping (x2.5) around the "
           "aneurysm, viewpoint attenuation (power 8) and highlighting. Mapping error: largest distance, in voxels, "
           "between the point the LUT samples (8-bit subtexel filtering) and the exact one. Structure RMSE: the "
@@ -389,7 +402,8 @@ void Report::write() const {
        << "Rows are measured round robin (frame f of every row before frame f + 1 of any) so that load on "
           "the shared machine hits all rows alike; the 1-minute load average was "
        << loadBefore << " at the start and " << loadAverage() << " at the end.\n\n"
-       << summary.str() << perCase.str() << "## All rows\n\n" << table.str();
+       << summary.str() << perCase.str() << "## All rows\n\n"
+       << table.str();
 }
 
 // A phantom (tiny, small, full, or noisy: full on the couch with a CTA's
@@ -419,9 +433,8 @@ void loadBenchCase(const std::string& caseName, BenchCase& c) {
 
 // The precomputed gradients' rows draw from a second upload of the case that
 // has them; made only when a row asks for it.
-std::optional<GpuVolume> uploadWithGradients(const GlInfo& gl, const std::vector<Config>& configs,
-                                             const Volume& volume, const std::string& caseTitle,
-                                             std::ostringstream& summary) {
+std::optional<GpuVolume> uploadWithGradients(const GlInfo& gl, const std::vector<Config>& configs, const Volume& volume,
+                                             const std::string& caseTitle, std::ostringstream& summary) {
     std::optional<GpuVolume> gpuWithGradients;
     for (const Config& c : configs) {
         if (c.precomputed && !gpuWithGradients) {
@@ -430,9 +443,10 @@ std::optional<GpuVolume> uploadWithGradients(const GlInfo& gl, const std::vector
             const auto t0 = std::chrono::steady_clock::now();
             gpuWithGradients = orFail(GpuVolume::create(gl, volume, options));
             summary << "Upload with precomputed gradients of " << caseTitle << ": "
-                    << fixed(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(), 0)
-                    << " ms (packGradients and the RGB16F texture of " << fixed(static_cast<double>(volume.geometry().voxelCount()) * 6.0 / 1048576.0, 0)
-                    << " MB).\n\n";
+                    << fixed(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
+                             0)
+                    << " ms (packGradients and the RGB16F texture of "
+                    << fixed(static_cast<double>(volume.geometry().voxelCount()) * 6.0 / 1048576.0, 0) << " MB).\n\n";
         }
     }
     return gpuWithGradients;
@@ -460,10 +474,10 @@ void measureEmptySpaceMap(const Volume& volume, const std::string& caseTitle, st
         return std::to_string(v.x) + " x " + std::to_string(v.y) + " x " + std::to_string(v.z);
     };
     summary << "Empty space map of " << caseTitle << ": " << dims(ranges.blocks.blocks) << " blocks of "
-            << dims(ranges.blocks.blockVoxels) << " voxels, " << dims(ranges.subBlocks.blocks)
-            << " sub-blocks of " << dims(ranges.subBlocks.blockVoxels) << "; ranges "
-            << fixed(median(rangesMs), 1) << " ms once per case, distances and leap codes "
-            << fixed(median(distancesMs), 1) << " ms per transfer function change (medians of 5).\n\n";
+            << dims(ranges.blocks.blockVoxels) << " voxels, " << dims(ranges.subBlocks.blocks) << " sub-blocks of "
+            << dims(ranges.subBlocks.blockVoxels) << "; ranges " << fixed(median(rangesMs), 1)
+            << " ms once per case, distances and leap codes " << fixed(median(distancesMs), 1)
+            << " ms per transfer function change (medians of 5).\n\n";
 }
 
 // One case at one size: every row's first frame against its reference, then
@@ -644,17 +658,17 @@ void SizeBench::timeRoundRobin() {
         row.ms = median(times[i]);
         row.cpuMs = median(cpuTimes[i]);
         if (!configs[i].limit) points.push_back({row.ms, row.rmse, configs[i].group});
-        std::cout << "  " << kGroupNames[row.group] << " / " << row.config << ": " << fixed(row.ms, 1)
-                  << " ms (CPU " << fixed(row.cpuMs, 1) << " ms), PSNR " << fixed(row.psnr, 1) << " dB"
-                  << std::endl;
+        std::cout << "  " << kGroupNames[row.group] << " / " << row.config << ": " << fixed(row.ms, 1) << " ms (CPU "
+                  << fixed(row.cpuMs, 1) << " ms), PSNR " << fixed(row.psnr, 1) << " dB" << std::endl;
     }
 }
 
 bench::PlotRanges SizeBench::plotPareto() {
-    const bench::ParetoPlot plot = bench::paretoPlot(
-        points, {caseTitle + ", " + size + ", " + glRenderer,
-                 std::vector<std::string>(std::begin(kGroupNames), std::end(kGroupNames))},
-        960, 480);
+    const bench::ParetoPlot plot =
+        bench::paretoPlot(points,
+                          {caseTitle + ", " + size + ", " + glRenderer,
+                           std::vector<std::string>(std::begin(kGroupNames), std::end(kGroupNames))},
+                          960, 480);
     if (!plot.labelled) {
         std::cerr << "The Pareto plot has no labels: the font " << bench::kPlotFont << " cannot be opened.\n";
     }
@@ -682,20 +696,19 @@ void SizeBench::summarizeSpeed() {
     const std::string movingName = format("1/{} pixels, step {}", moving.pixelDivisor, moving.stepVoxels);
     const Row* interactive = rowOf(Interaction, movingName);
     const Row* neutralRow = rowOf(Neutral, "step 0.5");
-    summary << "### " << caseTitle << " (" << g.dimensions.x << " x " << g.dimensions.y << " x "
-            << g.dimensions.z << "), " << size << "\n\n"
+    summary << "### " << caseTitle << " (" << g.dimensions.x << " x " << g.dimensions.y << " x " << g.dimensions.z
+            << "), " << size << "\n\n"
             << "| measure | value | target |\n|---|---|---|\n";
     if (full && plain) {
         const double overhead = full->ms / plain->ms - 1.0;
         summary << "| all effects over the plain renderer, step 0.5 (more samples: attenuation opens the skull) | "
-                << fixed(100.0 * overhead, 1) << " % | <= 5 % " << (overhead <= 0.05 ? "(met)" : "(not met)")
-                << " |\n";
+                << fixed(100.0 * overhead, 1) << " % | <= 5 % " << (overhead <= 0.05 ? "(met)" : "(not met)") << " |\n";
     }
     // Wall and CPU time; on the shared machine the CPU time is the steadier.
     auto overheadOf = [&](const Row& r) {
         const double cpu = r.cpuMs / plain->cpuMs - 1.0;
-        return format("{} % (wall {} %) | <= 5 % {}", fixed(100.0 * cpu, 1),
-                      fixed(100.0 * (r.ms / plain->ms - 1.0), 1), cpu <= 0.05 ? "(met)" : "(not met)");
+        return format("{} % (wall {} %) | <= 5 % {}", fixed(100.0 * cpu, 1), fixed(100.0 * (r.ms / plain->ms - 1.0), 1),
+                      cpu <= 0.05 ? "(met)" : "(not met)");
     };
     // Shading at equal samples: the shaded row against the unshaded
     // one of the same group and step.
@@ -725,8 +738,8 @@ void SizeBench::summarizeSpeed() {
     }
     if (full && interactive) {
         const double speedup = full->ms / interactive->ms;
-        summary << "| interaction level (" << movingName << ") speed-up over full quality | "
-                << fixed(speedup, 2) << "x at " << fixed(interactive->psnr, 1) << " dB | >= 5x at >= 30 dB "
+        summary << "| interaction level (" << movingName << ") speed-up over full quality | " << fixed(speedup, 2)
+                << "x at " << fixed(interactive->psnr, 1) << " dB | >= 5x at >= 30 dB "
                 << (speedup >= 5.0 && interactive->psnr >= 30.0 ? "(met)" : "(not met)") << " |\n";
     }
     if (full) {
@@ -751,8 +764,8 @@ void SizeBench::summarizeEqualError() {
                 << " samples per pixel), CPU time over the plain renderer's | ";
         if (best) {
             const double ratio = best->cpuMs / plain->cpuMs;
-            summary << fixed(ratio, 2) << "x (wall " << fixed(best->ms / plain->ms, 2) << "x), " << best->config
-                    << ", " << fixed(best->psnr, 1) << " dB, " << fixed(best->samplesPerPixel, 1)
+            summary << fixed(ratio, 2) << "x (wall " << fixed(best->ms / plain->ms, 2) << "x), " << best->config << ", "
+                    << fixed(best->psnr, 1) << " dB, " << fixed(best->samplesPerPixel, 1)
                     << " samples per pixel | <= 1.5x " << (ratio <= 1.5 ? "(met)" : "(not met)") << " |\n";
         } else {
             summary << "no all-effects step of this run reaches it | <= 1.5x (not met) |\n";
@@ -771,20 +784,19 @@ void SizeBench::summarizeSkipping() {
         const Row* box = rowOf(Switches, boxName);
         const Row* off = rowOf(offGroup, offName);
         if (!with || !off) return;
-        const ImageError change = orFail(compareImages(toRgbaImage(frameOf(withGroup, withName)),
-                                                       toRgbaImage(frameOf(offGroup, offName))));
+        const ImageError change =
+            orFail(compareImages(toRgbaImage(frameOf(withGroup, withName)), toRgbaImage(frameOf(offGroup, offName))));
         summary << "| empty space skipping, " << what << ": CPU time with / without (occupied box only) | "
                 << fixed(with->cpuMs / off->cpuMs, 2) << " (" << (box ? fixed(box->cpuMs / off->cpuMs, 2) : "-")
                 << "), samples per pixel " << fixed(off->samplesPerPixel, 1) << " -> "
                 << fixed(with->samplesPerPixel, 1) << ", largest pixel change " << fixed(change.maxAbs * 255.0, 1)
                 << "/255 | pays for itself, <= 1/255 "
-                << (with->cpuMs < off->cpuMs && change.maxAbs <= 1.0 / 255.0 + 1e-9 ? "(met)" : "(not met)")
-                << " |\n";
+                << (with->cpuMs < off->cpuMs && change.maxAbs <= 1.0 / 255.0 + 1e-9 ? "(met)" : "(not met)") << " |\n";
     };
     skippingLine("plain, step 0.5", PlainStep, "step 0.5", "plain, occupied box only", Switches,
                  "plain, no empty space skipping");
-    skippingLine("all effects, step 0.5", EffectsStep, "step 0.5", "occupied box only, no leaps inside it",
-                 Switches, "no empty space skipping");
+    skippingLine("all effects, step 0.5", EffectsStep, "step 0.5", "occupied box only, no leaps inside it", Switches,
+                 "no empty space skipping");
     skippingLine("MIP with bifocal mapping, step 0.5", Mip, "MIP step 0.5", "", Mip,
                  "MIP step 0.5, no empty space skipping");
     if (const Row* speedBound = rowOf(Switches, "leaps by the speed bound"); speedBound && full) {
@@ -842,7 +854,7 @@ void benchCase(const Options& o, const GlInfo& gl, const std::vector<Config>& co
     }
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     CommandLine line(argc, argv);

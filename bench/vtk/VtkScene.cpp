@@ -157,12 +157,12 @@ void describeSceneForVtk(Json& scene, const Options& o, const VolumeGeometry& g,
     scene["step_voxels"] = o.step;
     // VTK's headlight with the same terms; it has no gradient gate.
     if (params.lighting) {
-        scene["shading"] = Json::numbers({params.lighting->ambient, params.lighting->diffuse,
-                                          params.lighting->specular, params.lighting->specularPower});
+        scene["shading"] = Json::numbers({params.lighting->ambient, params.lighting->diffuse, params.lighting->specular,
+                                          params.lighting->specularPower});
     }
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     CommandLine line(argc, argv);
@@ -215,7 +215,8 @@ int main(int argc, char** argv) {
         for (int f = 0; f < frames; ++f) {
             const auto start = std::chrono::steady_clock::now();
             frame();
-            times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            times.push_back(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         }
         const Image picture = opaque(orFail(target.read()));
         orFail(writePng(outDir / png, picture));

@@ -45,14 +45,14 @@ volfocus::Result<Options> parseOptions(int argc, char** argv) {
         char* end = nullptr;
         o.seconds = std::strtod(positional[2].c_str(), &end);
         if (*end != '\0' || !(o.seconds > 0.0)) {
-            return volfocus::Error{volfocus::format("The duration \"{}\" is not a positive number of seconds.",
-                                                    positional[2])};
+            return volfocus::Error{
+                volfocus::format("The duration \"{}\" is not a positive number of seconds.", positional[2])};
         }
     }
     return o;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace volfocus::input;

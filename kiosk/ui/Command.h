@@ -15,32 +15,32 @@ namespace volfocus::ui {
 
 enum class CommandKind {
     // Scene changes.
-    Orbit,             // value.x yaw about the patient's superior axis, value.y pitch (radians)
-    Roll,              // value.x radians
-    Zoom,              // value.x factor, > 1 magnifies
-    Pan,               // pane, value.xy in normalized device units
-    MoveFocus,         // value = LPS millimetres
-    ScaleFocus,        // value.x factor for the half-size
-    AdjustMapping,     // value.x added to the magnification (fisheye: distortion)
-    CycleMapping,      // none -> bifocal -> fisheye -> lens -> none
-    CycleAttenuation,  // off -> linear -> quadratic -> cubic -> viewpoint -> off: effect and function in one step
-    AdjustAttenuation, // value.x viewpoint power, value.y region fraction
-    CycleHighlight,    // off -> linear -> quadratic -> cubic -> focus only -> off
-    MoveSlice,         // pane, value.x millimetres along the pane's normal
+    Orbit,              // value.x yaw about the patient's superior axis, value.y pitch (radians)
+    Roll,               // value.x radians
+    Zoom,               // value.x factor, > 1 magnifies
+    Pan,                // pane, value.xy in normalized device units
+    MoveFocus,          // value = LPS millimetres
+    ScaleFocus,         // value.x factor for the half-size
+    AdjustMapping,      // value.x added to the magnification (fisheye: distortion)
+    CycleMapping,       // none -> bifocal -> fisheye -> lens -> none
+    CycleAttenuation,   // off -> linear -> quadratic -> cubic -> viewpoint -> off: effect and function in one step
+    AdjustAttenuation,  // value.x viewpoint power, value.y region fraction
+    CycleHighlight,     // off -> linear -> quadratic -> cubic -> focus only -> off
+    MoveSlice,          // pane, value.x millimetres along the pane's normal
     ToggleSliceLock,
-    ZoomSlice,         // pane, value.x factor
-    PanSlice,          // pane, value.xy millimetres
-    AdjustWindow,      // index 0 colour ramp, 1 opacity ramp; value.x centre, value.y width (HU)
-    NextPreset,        // value.x +1 next, -1 previous, of presetChoices (wraps; from none: the case's own)
-    ToggleOutsideBody, // hide or show what lies outside the body mask (no mask: nothing)
-    AdjustCrop,        // index = axis; value.x added to the minimum, value.y to the maximum
-    ToggleComposite,   // shaded -> as is (unshaded) -> MIP -> shaded
-    SelectPane,        // pane
-    ToggleMaximise,    // the active pane; value.x, value.y the 3D pane's aspect before and after
-                       // (0: unknown): a camera framed for the one is framed again for the other
-    Reset,             // value.x the 3D pane's aspect to frame the body for (0: none in particular)
+    ZoomSlice,          // pane, value.x factor
+    PanSlice,           // pane, value.xy millimetres
+    AdjustWindow,       // index 0 colour ramp, 1 opacity ramp; value.x centre, value.y width (HU)
+    NextPreset,         // value.x +1 next, -1 previous, of presetChoices (wraps; from none: the case's own)
+    ToggleOutsideBody,  // hide or show what lies outside the body mask (no mask: nothing)
+    AdjustCrop,         // index = axis; value.x added to the minimum, value.y to the maximum
+    ToggleComposite,    // shaded -> as is (unshaded) -> MIP -> shaded
+    SelectPane,         // pane
+    ToggleMaximise,     // the active pane; value.x, value.y the 3D pane's aspect before and after
+                        // (0: unknown): a camera framed for the one is framed again for the other
+    Reset,              // value.x the 3D pane's aspect to frame the body for (0: none in particular)
     // Requests for the app.
-    OpenCase,          // text = case id, index 1 = then play its session
+    OpenCase,  // text = case id, index 1 = then play its session
     CloseCase,
     SaveSnapshot,
     RestoreSnapshot,
@@ -67,4 +67,4 @@ struct Command {
 // box non-empty, and locked slices on the focus centre.
 void applyCommand(Scene& scene, const Command& command);
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

@@ -10,15 +10,20 @@ using input::InputType;
 // 'p' and the arrows. Written as numbers so that this library needs no SDL.
 constexpr int kKeyReturn = '\r', kKeySpace = ' ', kKeyTab = '\t', kKeyBackspace = '\b', kKeyP = 'p';
 constexpr int kKeyRight = 0x4000004F, kKeyLeft = 0x40000050, kKeyDown = 0x40000051, kKeyUp = 0x40000052;
-} // namespace
+}  // namespace
 
 const std::vector<ButtonBinding>& buttonBindings() {
     static const std::vector<ButtonBinding> table = {
-        {DeviceClass::Joystick, 0, Role::Primary},     {DeviceClass::Joystick, 1, Role::Secondary},
-        {DeviceClass::Joystick, 2, Role::Back},        {DeviceClass::Joystick, 3, Role::Pane},
-        {DeviceClass::SpaceMouse, 0, Role::Primary},   {DeviceClass::SpaceMouse, 1, Role::Secondary},
-        {DeviceClass::Keyboard, kKeyReturn, Role::Primary}, {DeviceClass::Keyboard, kKeySpace, Role::Primary},
-        {DeviceClass::Keyboard, kKeyTab, Role::Secondary},  {DeviceClass::Keyboard, kKeyBackspace, Role::Back},
+        {DeviceClass::Joystick, 0, Role::Primary},
+        {DeviceClass::Joystick, 1, Role::Secondary},
+        {DeviceClass::Joystick, 2, Role::Back},
+        {DeviceClass::Joystick, 3, Role::Pane},
+        {DeviceClass::SpaceMouse, 0, Role::Primary},
+        {DeviceClass::SpaceMouse, 1, Role::Secondary},
+        {DeviceClass::Keyboard, kKeyReturn, Role::Primary},
+        {DeviceClass::Keyboard, kKeySpace, Role::Primary},
+        {DeviceClass::Keyboard, kKeyTab, Role::Secondary},
+        {DeviceClass::Keyboard, kKeyBackspace, Role::Back},
         {DeviceClass::Keyboard, kKeyP, Role::Pane},
     };
     return table;
@@ -31,8 +36,11 @@ void DeviceBinding::translate(const input::InputEvent& e, bool replayed, std::ve
     case InputType::Button:
     case InputType::Key: {
         if (e.type == InputType::Key) {
-            const int arrow = e.button == kKeyLeft ? 0 : e.button == kKeyRight ? 1 : e.button == kKeyUp ? 2
-                              : e.button == kKeyDown ? 3 : -1;
+            const int arrow = e.button == kKeyLeft    ? 0
+                              : e.button == kKeyRight ? 1
+                              : e.button == kKeyUp    ? 2
+                              : e.button == kKeyDown  ? 3
+                                                      : -1;
             if (arrow >= 0) {
                 arrows_[arrow] = e.pressed ? 1 : 0;
                 u.kind = EventKind::Rates;
@@ -86,4 +94,4 @@ void DeviceBinding::translate(const input::InputEvent& e, bool replayed, std::ve
     }
 }
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

@@ -31,4 +31,4 @@ private:
     int arrows_[4] = {0, 0, 0, 0};  // left, right, up, down held
 };
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

@@ -52,4 +52,4 @@ Result<std::vector<JoystickScriptStep>> readJoystickScript(const std::filesystem
     return parseJoystickScript(*text, path.string());
 }
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

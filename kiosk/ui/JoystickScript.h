@@ -29,4 +29,4 @@ struct JoystickScriptStep {
 Result<std::vector<JoystickScriptStep>> parseJoystickScript(std::string_view text, std::string_view source);
 Result<std::vector<JoystickScriptStep>> readJoystickScript(const std::filesystem::path& path);
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

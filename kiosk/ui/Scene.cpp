@@ -1,5 +1,5 @@
-#include "kiosk/ui/Command.h"
 #include "kiosk/ui/Scene.h"
+#include "kiosk/ui/Command.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -12,13 +12,11 @@ namespace volfocus::ui {
 
 namespace {
 constexpr double kMinFocusHalfMm = 2.0;
-constexpr double kMaxMagnification = 8.0;   // beyond this the context is a thin rim
+constexpr double kMaxMagnification = 8.0;  // beyond this the context is a thin rim
 constexpr double kMaxDistortion = 20.0;
 constexpr double kMinCropSpan = 0.05;
 
-glm::dvec3 axisDirection(const VolumeGeometry& g, int axis) {
-    return glm::normalize(glm::dvec3(g.voxelToLps[axis]));
-}
+glm::dvec3 axisDirection(const VolumeGeometry& g, int axis) { return glm::normalize(glm::dvec3(g.voxelToLps[axis])); }
 
 void followFocus(Scene& scene) {
     if (scene.slicesLockedToFocus) scene.sliceCentreLps = focusCentreLps(scene);
@@ -37,7 +35,7 @@ template <typename Enum>
 Enum next(Enum value, int count) {
     return static_cast<Enum>((static_cast<int>(value) + 1) % count);
 }
-} // namespace
+}  // namespace
 
 const char* toString(Pane pane) {
     switch (pane) {
@@ -173,8 +171,8 @@ void resetView(Scene& scene, double volumeAspect) {
     }
     scene.hideOutsideBody = true;
     scene.crop = CropBox{};
-    const double height = std::max({scene.geometry.extentMm().x, scene.geometry.extentMm().y,
-                                    scene.geometry.extentMm().z});
+    const double height =
+        std::max({scene.geometry.extentMm().x, scene.geometry.extentMm().y, scene.geometry.extentMm().z});
     scene.sliceViewHeightMm = {height, height, height};
     scene.slicePanMm = {};
     scene.slicesLockedToFocus = true;
@@ -295,7 +293,7 @@ void moveSlice(Scene& scene, const Command& c) {
     t = glm::clamp(t, glm::dvec3(0.0), glm::dvec3(1.0));
     scene.sliceCentreLps = glm::dvec3(textureToLps(scene.geometry) * glm::dvec4(t, 1.0));
 }
-} // namespace
+}  // namespace
 
 void applyCommand(Scene& scene, const Command& c) {
     auto& mapping = scene.effects.mapping;
@@ -330,8 +328,7 @@ void applyCommand(Scene& scene, const Command& c) {
     case CommandKind::AdjustMapping:
         if (mapping.kind == MappingKind::Fisheye)
             mapping.distortion = std::clamp(mapping.distortion + c.value.x, 0.0, kMaxDistortion);
-        else
-            mapping.magnification = std::clamp(mapping.magnification + c.value.x, 1.0, kMaxMagnification);
+        else mapping.magnification = std::clamp(mapping.magnification + c.value.x, 1.0, kMaxMagnification);
         break;
     case CommandKind::CycleMapping: mapping.kind = next(mapping.kind, 4); break;
     case CommandKind::CycleAttenuation: cycleAttenuation(attenuation); break;
@@ -389,4 +386,4 @@ void applyCommand(Scene& scene, const Command& c) {
     }
 }
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

@@ -27,8 +27,8 @@ const char* toString(Pane pane);
 SliceOrientation sliceOrientation(Pane pane);  // Volume reads as Axial
 
 struct Layout {
-    Pane active = Pane::Volume;       // the pane the joystick and 3D mouse act on
-    std::optional<Pane> maximised;    // one pane over the whole screen, or the quad view
+    Pane active = Pane::Volume;     // the pane the joystick and 3D mouse act on
+    std::optional<Pane> maximised;  // one pane over the whole screen, or the quad view
     bool operator==(const Layout&) const = default;
 };
 
@@ -49,8 +49,8 @@ struct CaseLook {
 struct Scene {
     std::string caseId;
     VolumeGeometry geometry;
-    FocusRegion defaultFocus;          // the case's own, restored by nothing but reopening
-    CaseLook look;                     // the case's own, as the default focus
+    FocusRegion defaultFocus;  // the case's own, restored by nothing but reopening
+    CaseLook look;             // the case's own, as the default focus
 
     Camera camera;
     FocusRegion focus;
@@ -68,7 +68,7 @@ struct Scene {
     // the head holder); the slices always show everything. Without a mask
     // (not CT) it changes nothing.
     bool hideOutsideBody = true;
-    CropBox crop;                      // normalized texture coordinates
+    CropBox crop;  // normalized texture coordinates
     // The slice views cross at this point; locked to the focus centre by
     // default (the "lock slice to focus region" of 7.2.1, asked for in 8.5.2).
     glm::dvec3 sliceCentreLps{0.0};
@@ -133,4 +133,4 @@ bool isDistorted(const Scene& scene);
 const char* renderModeName(const Scene& scene);
 const char* renderModeTitle(const Scene& scene);
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

@@ -31,7 +31,7 @@ const char* attenuationName(AttenuationMode m) {
     constexpr const char* names[] = {"off", "distance", "viewpoint"};
     return names[static_cast<int>(m)];
 }
-} // namespace
+}  // namespace
 
 std::string viewStateText(const Scene& s) {
     const auto& c = s.camera;
@@ -101,14 +101,15 @@ Result<ViewFields> readViewFields(std::string_view text, std::string_view source
         if (!(words >> key)) continue;
         if (n == 1) {
             if (line.rfind("volfocus-view 1", 0) != 0)
-                return Error{volfocus::format("{} is not a view state: it must start with \"volfocus-view 1\".", source)};
+                return Error{
+                    volfocus::format("{} is not a view state: it must start with \"volfocus-view 1\".", source)};
             continue;
         }
         std::vector<std::string> values;
         for (std::string w; words >> w;) values.push_back(w);
         if (f.has(key))
-            return Error{volfocus::format("{} line {}: \"{}\" appears twice (first on line {}).", source, n, key,
-                                          f.line(key))};
+            return Error{
+                volfocus::format("{} line {}: \"{}\" appears twice (first on line {}).", source, n, key, f.line(key))};
         f.values[key] = values;
         f.lineOf[key] = n;
     }
@@ -136,7 +137,8 @@ Result<ViewNumbers> readViewNumbers(const ViewFields& f) {
             return out;
         }
         if (it->second.size() < first + count) {
-            problem = volfocus::format("{} line {}: \"{}\" needs {} values.", f.source, f.line(key), key, first + count);
+            problem =
+                volfocus::format("{} line {}: \"{}\" needs {} values.", f.source, f.line(key), key, first + count);
             return out;
         }
         for (std::size_t i = first; i < first + count; ++i) {
@@ -151,9 +153,9 @@ Result<ViewNumbers> readViewNumbers(const ViewFields& f) {
         }
         return out;
     };
-    ViewNumbers v{numbers("camera", 1, 10), numbers("focus", 0, 6),   numbers("mapping", 1, 3),
+    ViewNumbers v{numbers("camera", 1, 10),     numbers("focus", 0, 6),     numbers("mapping", 1, 3),
                   numbers("attenuation", 1, 3), numbers("highlight", 0, 6), numbers("colour", 0, 2),
-                  numbers("opacity", 0, 2), numbers("crop", 0, 6),     numbers("slices", 0, 13),
+                  numbers("opacity", 0, 2),     numbers("crop", 0, 6),      numbers("slices", 0, 13),
                   numbers("layout", 0, 2)};
     if (!problem.empty()) return Error{problem};
     return v;
@@ -212,8 +214,8 @@ Result<void> applyLook(Scene& s, const ViewFields& f, const ViewNumbers& v) {
     // before shading existed says it, and showed it.
     const std::string render = f.word("render", 0);
     if (render != "shaded" && render != "composite" && render != "mip") {
-        return Error{volfocus::format("{} line {}: unknown rendering \"{}\"; it is shaded, composite or mip.",
-                                      f.source, f.line("render"), render)};
+        return Error{volfocus::format("{} line {}: unknown rendering \"{}\"; it is shaded, composite or mip.", f.source,
+                                      f.line("render"), render)};
     }
     s.compositeMode = render == "mip" ? CompositeMode::Mip : CompositeMode::Composite;
     s.shaded = render == "shaded";
@@ -250,8 +252,8 @@ Result<void> applyPanes(Scene& s, const ViewFields& f, const ViewNumbers& v) {
     }
     const int active = static_cast<int>(v.layout[0]), maximised = static_cast<int>(v.layout[1]);
     if (active < 0 || active >= kPaneCount || maximised < -1 || maximised >= kPaneCount)
-        return Error{volfocus::format("{} line {}: pane numbers are 0 to 3 (and -1 for none).", f.source,
-                                      f.line("layout"))};
+        return Error{
+            volfocus::format("{} line {}: pane numbers are 0 to 3 (and -1 for none).", f.source, f.line("layout"))};
     s.layout.active = static_cast<Pane>(active);
     s.layout.maximised = maximised < 0 ? std::nullopt : std::optional<Pane>(static_cast<Pane>(maximised));
     return success();
@@ -259,28 +261,34 @@ Result<void> applyPanes(Scene& s, const ViewFields& f, const ViewNumbers& v) {
 
 // The framework's own checks, and ours, on the scene as read.
 Result<void> checkScene(Scene& s, std::string_view source) {
-    if (auto r = validateMappingParams(s.effects.mapping); !r) return Error{volfocus::format("{}: {}", source, r.error().message)};
+    if (auto r = validateMappingParams(s.effects.mapping); !r)
+        return Error{volfocus::format("{}: {}", source, r.error().message)};
     if (auto r = validateAttenuationParams(s.effects.attenuation); !r)
         return Error{volfocus::format("{}: {}", source, r.error().message)};
-    if (auto r = validateTransferFunction(s.transfer); !r) return Error{volfocus::format("{}: {}", source, r.error().message)};
-    if (auto r = normalizeFocus(s.focus, s.geometry); !r) return Error{volfocus::format("{}: {}", source, r.error().message)};
+    if (auto r = validateTransferFunction(s.transfer); !r)
+        return Error{volfocus::format("{}: {}", source, r.error().message)};
+    if (auto r = normalizeFocus(s.focus, s.geometry); !r)
+        return Error{volfocus::format("{}: {}", source, r.error().message)};
     for (int i = 0; i < 3; ++i) {
         if (!(s.crop.min[i] >= 0.0 && s.crop.min[i] < s.crop.max[i] && s.crop.max[i] <= 1.0))
             return Error{volfocus::format("{}: the crop box {} to {} on axis {} is not inside 0 to 1.", source,
                                           s.crop.min[i], s.crop.max[i], i)};
     }
-    if (!(s.camera.viewHeightMm > 0.0) || !(s.camera.sceneRadiusMm > 0.0) || !(s.camera.fieldOfViewY > 0.0 && s.camera.fieldOfViewY < 3.0))
-        return Error{volfocus::format("{}: the camera's view height {} mm, scene radius {} mm or field of view {} is not positive.",
-                                      source, s.camera.viewHeightMm, s.camera.sceneRadiusMm, s.camera.fieldOfViewY)};
+    if (!(s.camera.viewHeightMm > 0.0) || !(s.camera.sceneRadiusMm > 0.0) ||
+        !(s.camera.fieldOfViewY > 0.0 && s.camera.fieldOfViewY < 3.0))
+        return Error{volfocus::format(
+            "{}: the camera's view height {} mm, scene radius {} mm or field of view {} is not positive.", source,
+            s.camera.viewHeightMm, s.camera.sceneRadiusMm, s.camera.fieldOfViewY)};
     if (glm::length(s.camera.orientation) < 1e-6)
         return Error{volfocus::format("{}: the camera orientation is a zero quaternion.", source)};
     // Normalised only when it is not already, so that a stored view applies
     // and writes back to exactly the same text.
-    if (std::abs(glm::length(s.camera.orientation) - 1.0) > 1e-12) s.camera.orientation = glm::normalize(s.camera.orientation);
+    if (std::abs(glm::length(s.camera.orientation) - 1.0) > 1e-12)
+        s.camera.orientation = glm::normalize(s.camera.orientation);
     return success();
 }
 
-} // namespace
+}  // namespace
 
 Result<void> applyViewState(Scene& scene, std::string_view text, std::string_view source) {
     auto fields = readViewFields(text, source);
@@ -300,4 +308,4 @@ Result<void> applyViewState(Scene& scene, std::string_view text, std::string_vie
     return success();
 }
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

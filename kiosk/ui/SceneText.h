@@ -39,4 +39,4 @@ Result<void> applyViewState(Scene& scene, std::string_view text, std::string_vie
 // Same view: equal texts.
 bool sameView(const Scene& a, const Scene& b);
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

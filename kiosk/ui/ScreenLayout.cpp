@@ -91,8 +91,8 @@ TileGrid caseTiles(const ScreenLayout& layout, int count) {
     const double x0 = std::max(margin, 0.5 * (layout.width - usedW));
     for (int i = 0; i < count; ++i) {
         const int row = i / grid.columns, col = i % grid.columns;
-        grid.tiles.push_back({x0 + col * (tileW + margin), layout.header.h + margin + row * (tileH + margin), tileW,
-                              tileH});
+        grid.tiles.push_back(
+            {x0 + col * (tileW + margin), layout.header.h + margin + row * (tileH + margin), tileW, tileH});
     }
     return grid;
 }
@@ -149,4 +149,4 @@ FocusOnScreen focusOnScreen(const Scene& scene, Pane pane, const Rect& rect) {
     return f;
 }
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

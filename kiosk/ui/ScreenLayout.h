@@ -26,7 +26,18 @@ struct Rect {
 // Window edits the colour window (the slices' grey, where the 3D colours
 // sit) and Opacity the opacity window; both show the colour map editor.
 enum class Mode {
-    Rotate, FocusMove, FocusSize, Magnify, Attenuate, Highlight, Slice, Window, Opacity, Crop, View, Snapshot
+    Rotate,
+    FocusMove,
+    FocusSize,
+    Magnify,
+    Attenuate,
+    Highlight,
+    Slice,
+    Window,
+    Opacity,
+    Crop,
+    View,
+    Snapshot
 };
 inline constexpr int kModeCount = 12;
 const char* toString(Mode mode);
@@ -54,15 +65,15 @@ inline constexpr double kLegibleTextPx = 39.0;         // the font size at 1080 
 
 struct ScreenLayout {
     int width = 0, height = 0;
-    double scale = 1.0;     // 1 at 1080 lines (and at least 1440 columns)
-    double textPx = 34.0;   // the font size of the main text
+    double scale = 1.0;    // 1 at 1080 lines (and at least 1440 columns)
+    double textPx = 34.0;  // the font size of the main text
     // Font sizes (em, pixels) of the texts read from 3 m (kLegibleTextPx scaled).
     double modeLinePx = kLegibleTextPx;  // the toolbar's mode line
     double letterPx = kLegibleTextPx;    // orientation letters
     double markPx = kLegibleTextPx;      // DISTORTED - NOT TO SCALE
-    Rect header;            // patient name, ID, study date, state
-    Rect toolbar;           // buttons, mode and parameter values
-    Rect modeLine;          // the toolbar's upper row: the mode and its values
+    Rect header;                         // patient name, ID, study date, state
+    Rect toolbar;                        // buttons, mode and parameter values
+    Rect modeLine;                       // the toolbar's upper row: the mode and its values
     std::array<std::optional<Rect>, kPaneCount> panes;
     std::vector<ScreenButton> buttons;
 };
@@ -99,4 +110,4 @@ FocusOnScreen focusOnScreen(const Scene& scene, Pane pane, const Rect& rect);
 double sliceMmPerPixel(const Scene& scene, Pane pane, const Rect& rect);
 glm::dvec2 sliceScreenPoint(const Scene& scene, Pane pane, const Rect& rect, glm::dvec3 lps);
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

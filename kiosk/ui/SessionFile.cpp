@@ -31,9 +31,7 @@ Result<Session> parseSession(std::string_view text, std::string_view source) {
     std::string line;
     int n = 0;
     bool inView = false, sawView = false;
-    auto fail = [&](std::string_view why) {
-        return Error{volfocus::format("{} line {}: {}.", source, n, why)};
-    };
+    auto fail = [&](std::string_view why) { return Error{volfocus::format("{} line {}: {}.", source, n, why)}; };
     while (std::getline(in, line)) {
         ++n;
         if (n == 1) {
@@ -81,4 +79,4 @@ Result<Session> readSession(const std::filesystem::path& path) {
     return parseSession(*text, path.string());
 }
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

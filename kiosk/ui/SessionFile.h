@@ -26,13 +26,13 @@ namespace volfocus::ui {
 
 struct SessionLine {
     bool tick = false;
-    std::int64_t dtUs = 0;      // tick
-    input::InputEvent event;    // input
+    std::int64_t dtUs = 0;    // tick
+    input::InputEvent event;  // input
 };
 
 struct Session {
     std::string caseId;
-    std::string initialView;    // SceneText
+    std::string initialView;  // SceneText
     std::vector<SessionLine> lines;
 
     int frameCount() const;
@@ -42,4 +42,4 @@ std::string toText(const Session& session);
 Result<Session> parseSession(std::string_view text, std::string_view source);
 Result<Session> readSession(const std::filesystem::path& path);
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

@@ -22,11 +22,11 @@ constexpr double kRegionFraction = 0.4;
 constexpr double kWindowCentreHu = 300.0;
 constexpr double kWindowWidthHu = 600.0;
 constexpr double kCrop = 0.3;
-constexpr double kStepThreshold = 0.5;   // deflection that makes a stepped axis step
+constexpr double kStepThreshold = 0.5;  // deflection that makes a stepped axis step
 constexpr double kStepRepeatSeconds = 0.4;
 
 bool isSliceMode(Mode m) { return m == Mode::Rotate || m == Mode::FocusMove || m == Mode::Slice; }
-} // namespace
+}  // namespace
 
 const char* toString(State state) {
     constexpr const char* names[] = {"case-select", "loading", "explore", "playback", "error"};
@@ -39,10 +39,10 @@ const char* toString(Role role) {
 }
 
 const char* toString(EventKind kind) {
-    constexpr const char* names[] = {"tick",        "press",       "release",    "rates",        "motion6",
-                                     "pointer-down", "pointer-move", "pointer-up", "wheel",        "case-loaded",
-                                     "load-failed", "load-progress", "play-requested", "playback-finished",
-                                     "open-requested"};
+    constexpr const char* names[] = {
+        "tick",          "press", "release",     "rates",       "motion6",       "pointer-down",   "pointer-move",
+        "pointer-up",    "wheel", "case-loaded", "load-failed", "load-progress", "play-requested", "playback-finished",
+        "open-requested"};
     return names[static_cast<int>(kind)];
 }
 
@@ -65,8 +65,7 @@ struct UiMachine::Impl {
 
     // Guards.
     static bool tapOf(const M& m, const E& e, Role role) {
-        return e.role == role && m.hold_ && m.hold_->role == role && !m.hold_->fired &&
-               m.hold_->seconds < kTapSeconds;
+        return e.role == role && m.hold_ && m.hold_->role == role && !m.hold_->fired && m.hold_->seconds < kTapSeconds;
     }
     static bool tapPrimary(const M& m, const E& e) { return tapOf(m, e, Role::Primary); }
     static bool tapSecondary(const M& m, const E& e) { return tapOf(m, e, Role::Secondary); }
@@ -88,7 +87,9 @@ struct UiMachine::Impl {
     static bool selectedOpenable(const M& m, const E& e) {
         return tapPrimary(m, e) && selected(m) && !selected(m)->broken;
     }
-    static bool selectedBroken(const M& m, const E& e) { return tapPrimary(m, e) && selected(m) && selected(m)->broken; }
+    static bool selectedBroken(const M& m, const E& e) {
+        return tapPrimary(m, e) && selected(m) && selected(m)->broken;
+    }
     static bool selectedPlayable(const M& m, const E& e) {
         return tapSecondary(m, e) && selected(m) && !selected(m)->broken && selected(m)->hasSession;
     }
@@ -134,7 +135,8 @@ struct UiMachine::Impl {
         release(m, e);
     }
     static void nextPane(M& m, const E& e) {
-        m.emit({CommandKind::SelectPane, static_cast<Pane>((static_cast<int>(m.scene_.layout.active) + 1) % kPaneCount)});
+        m.emit(
+            {CommandKind::SelectPane, static_cast<Pane>((static_cast<int>(m.scene_.layout.active) + 1) % kPaneCount)});
         release(m, e);
     }
     static void option(M& m, const E& e) {
@@ -287,7 +289,10 @@ struct UiMachine::Impl {
         release(m, e);
         m.hold_.reset();
     }
-    static void errorTick(M& m, const E& e) { m.errorSeconds_ += e.dt; advanceHold(m, e); }
+    static void errorTick(M& m, const E& e) {
+        m.errorSeconds_ += e.dt;
+        advanceHold(m, e);
+    }
     static void pressCloseButton(M& m, const E&) {
         m.pointerHold_ = Role::CloseButton;
         m.hold_ = Hold{Role::CloseButton, 0.0, false};
@@ -392,11 +397,10 @@ struct UiMachine::Impl {
             // 7.2.1: the wheel sets the viewpoint attenuation's power.
             if (m.scene_.effects.attenuation.mode == AttenuationMode::Viewpoint)
                 m.emit({CommandKind::AdjustAttenuation, p, 0, glm::dvec3(e.delta.y, 0, 0)});
-            else
-                m.emit({CommandKind::Zoom, p, 0, glm::dvec3(std::pow(1.1, e.delta.y), 0, 0)});
+            else m.emit({CommandKind::Zoom, p, 0, glm::dvec3(std::pow(1.1, e.delta.y), 0, 0)});
         } else {
-            const double spacing = std::min({m.scene_.geometry.spacingMm.x, m.scene_.geometry.spacingMm.y,
-                                             m.scene_.geometry.spacingMm.z});
+            const double spacing =
+                std::min({m.scene_.geometry.spacingMm.x, m.scene_.geometry.spacingMm.y, m.scene_.geometry.spacingMm.z});
             m.emit({CommandKind::MoveSlice, p, 0, glm::dvec3(e.delta.y * spacing, 0, 0)});
         }
     }
@@ -568,13 +572,11 @@ void UiMachine::applyParams(glm::dvec2 a) {
         emit({CommandKind::MoveFocus, pane, 0, move * kFocusMm});
         break;
     }
-    case Mode::FocusSize:
-        emit({CommandKind::ScaleFocus, pane, 0, glm::dvec3(std::exp2(a.y), 0, 0)});
-        break;
+    case Mode::FocusSize: emit({CommandKind::ScaleFocus, pane, 0, glm::dvec3(std::exp2(a.y), 0, 0)}); break;
     case Mode::Magnify:
         emit({CommandKind::AdjustMapping, pane, 0,
-              glm::dvec3(a.y * (scene_.effects.mapping.kind == MappingKind::Fisheye ? kDistortion : kMagnification),
-                         0, 0)});
+              glm::dvec3(a.y * (scene_.effects.mapping.kind == MappingKind::Fisheye ? kDistortion : kMagnification), 0,
+                         0)});
         break;
     case Mode::Attenuate:
         emit({CommandKind::AdjustAttenuation, pane, 0, glm::dvec3(a.y * kPower, a.x * kRegionFraction, 0)});
@@ -584,7 +586,8 @@ void UiMachine::applyParams(glm::dvec2 a) {
         break;
     case Mode::Window:
     case Mode::Opacity:
-        emit({CommandKind::AdjustWindow, pane, windowRamp(), glm::dvec3(a.x * kWindowCentreHu, a.y * kWindowWidthHu, 0)});
+        emit({CommandKind::AdjustWindow, pane, windowRamp(),
+              glm::dvec3(a.x * kWindowCentreHu, a.y * kWindowWidthHu, 0)});
         break;
     case Mode::Crop: emit({CommandKind::AdjustCrop, pane, cropAxis_, glm::dvec3(a.x * kCrop, a.y * kCrop, 0)}); break;
     case Mode::Highlight:
@@ -668,11 +671,13 @@ std::string UiMachine::modeValues() const {
     case Mode::Window:
     case Mode::Opacity: {
         const WindowRamp& r = windowRamp() == 0 ? scene_.transfer.colour : scene_.transfer.opacity;
-        std::string values = volfocus::format("{}, {} C {} W {}", presetTitle(scene_),
-                                              windowRamp() == 0 ? "colour" : "opacity", std::round(r.centre),
-                                              std::round(r.width));
+        std::string values =
+            volfocus::format("{}, {} C {} W {}", presetTitle(scene_), windowRamp() == 0 ? "colour" : "opacity",
+                             std::round(r.centre), std::round(r.width));
         if (mode_ == Mode::Opacity)
-            values += !scene_.look.bodyMask ? ", no body mask" : scene_.hideOutsideBody ? ", table hidden" : ", table shown";
+            values += !scene_.look.bodyMask    ? ", no body mask"
+                      : scene_.hideOutsideBody ? ", table hidden"
+                                               : ", table shown";
         return values;
     }
     case Mode::Crop:
@@ -684,4 +689,4 @@ std::string UiMachine::modeValues() const {
     return "";
 }
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

@@ -46,21 +46,21 @@ enum class Role { Primary, Secondary, Back, Pane, ResetButton, CloseButton };
 const char* toString(Role role);
 
 enum class EventKind {
-    Tick,            // dt seconds of time passed (the frame clock)
-    Press,           // role
-    Release,         // role
-    Rates,           // value.xy in [-1, 1]: the two parameter axes, held
-    Motion6,         // value = translation, value2 = rotation, [-1, 1], held
-    PointerDown,     // button 0 left, 1 middle, 2 right; point
-    PointerMove,     // point, delta
-    PointerUp,       // button, point
-    Wheel,           // delta.y notches
-    CaseLoaded,      // scene
-    LoadFailed,      // text
-    LoadProgress,    // value.x in [0, 1]
-    PlayRequested,   // the app starts playing a session of the open case
+    Tick,           // dt seconds of time passed (the frame clock)
+    Press,          // role
+    Release,        // role
+    Rates,          // value.xy in [-1, 1]: the two parameter axes, held
+    Motion6,        // value = translation, value2 = rotation, [-1, 1], held
+    PointerDown,    // button 0 left, 1 middle, 2 right; point
+    PointerMove,    // point, delta
+    PointerUp,      // button, point
+    Wheel,          // delta.y notches
+    CaseLoaded,     // scene
+    LoadFailed,     // text
+    LoadProgress,   // value.x in [0, 1]
+    PlayRequested,  // the app starts playing a session of the open case
     PlaybackFinished,
-    OpenRequested,   // the app opens case `text` by itself (command line, resume after a crash)
+    OpenRequested,  // the app opens case `text` by itself (command line, resume after a crash)
 };
 inline constexpr int kEventKindCount = 15;
 const char* toString(EventKind kind);
@@ -85,14 +85,14 @@ struct UiEvent {
 struct CaseTile {
     std::string id;
     std::string patientName, patientId, studyDate, description;
-    bool broken = false;        // cannot be opened; `problem` says why
+    bool broken = false;  // cannot be opened; `problem` says why
     std::string problem;
-    bool hasSession = false;    // a recorded session can be played
-    std::string thumbnail;      // a PNG file, empty when the case has none
+    bool hasSession = false;  // a recorded session can be played
+    std::string thumbnail;    // a PNG file, empty when the case has none
 };
 
 inline constexpr double kHoldSeconds = 1.5;
-inline constexpr double kTapSeconds = 0.6;   // a longer press is not a tap
+inline constexpr double kTapSeconds = 0.6;  // a longer press is not a tap
 inline constexpr double kErrorTimeoutSeconds = 30.0;
 
 class UiMachine {
@@ -128,7 +128,7 @@ public:
     std::optional<double> holdProgress() const;
     const std::string& message() const { return message_; }  // error or last notice
     double loadProgress() const { return progress_; }
-    int windowRamp() const { return mode_ == Mode::Opacity ? 1 : 0; }   // 0 colour, 1 opacity
+    int windowRamp() const { return mode_ == Mode::Opacity ? 1 : 0; }  // 0 colour, 1 opacity
     int cropAxis() const { return cropAxis_; }
     bool focusDepth() const { return focusDepth_; }
     // What the Option button does in the current mode, and the mode's values.
@@ -173,7 +173,7 @@ private:
     std::optional<Hold> hold_;
     glm::dvec2 rates_{0.0};
     glm::dvec3 translation_{0.0}, rotation_{0.0};
-    glm::dvec2 stepCharge_{0.0};   // stepped axes (tiles, panes): time held past the threshold
+    glm::dvec2 stepCharge_{0.0};  // stepped axes (tiles, panes): time held past the threshold
     glm::ivec2 stepSign_{0};
     std::string message_;
     double errorSeconds_ = 0.0;
@@ -196,4 +196,4 @@ struct UiMachine::Transition {
     const char* name;
 };
 
-} // namespace volfocus::ui
+}  // namespace volfocus::ui

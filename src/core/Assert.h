@@ -21,11 +21,11 @@ namespace volfocus::detail {
     std::abort();
 }
 
-} // namespace volfocus::detail
+}  // namespace volfocus::detail
 
 #if !defined(NDEBUG) || defined(VOLFOCUS_ASSERTS)
-#define VOLFOCUS_ASSERT(condition, message)                                                                        \
-    ((condition) ? static_cast<void>(0)                                                                           \
+#define VOLFOCUS_ASSERT(condition, message)                                                                            \
+    ((condition) ? static_cast<void>(0)                                                                                \
                  : ::volfocus::detail::contractViolated(__func__, #condition, message, __FILE__, __LINE__))
 #else
 // Not evaluated, but still compiled, so that it cannot rot.

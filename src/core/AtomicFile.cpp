@@ -22,7 +22,7 @@ struct TemporaryFile {
         if (!path.empty()) ::unlink(path.c_str());
     }
 };
-} // namespace
+}  // namespace
 
 Result<void> writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
     TemporaryFile tmp;
@@ -63,8 +63,8 @@ Result<std::string> readFile(const std::filesystem::path& path, std::size_t maxB
         return Error{format("Cannot read '{}': {}.", path.string(), ec.message())};
     }
     if (size > maxBytes) {
-        return Error{format("'{}' is {} bytes; files of this kind are at most {} bytes.", path.string(),
-                            size, maxBytes)};
+        return Error{
+            format("'{}' is {} bytes; files of this kind are at most {} bytes.", path.string(), size, maxBytes)};
     }
     std::ifstream in(path, std::ios::binary);
     std::string contents(static_cast<std::size_t>(size), '\0');
@@ -74,4 +74,4 @@ Result<std::string> readFile(const std::filesystem::path& path, std::size_t maxB
     return contents;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -17,4 +17,4 @@ Result<void> writeFileAtomically(const std::filesystem::path& path, std::string_
 // they are read.
 Result<std::string> readFile(const std::filesystem::path& path, std::size_t maxBytes);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -31,12 +31,10 @@ Result<void> validateAttenuationParams(const AttenuationParams& p) {
         return Error{format("The attenuation function {} is not linear (1), quadratic (2) or cubic (3).", f)};
     }
     if (!std::isfinite(p.viewpointPower) || p.viewpointPower < 1.0 || p.viewpointPower > 64.0) {
-        return Error{format("The viewpoint attenuation power is {}; it must be between 1 and 64.",
-                            p.viewpointPower)};
+        return Error{format("The viewpoint attenuation power is {}; it must be between 1 and 64.", p.viewpointPower)};
     }
     if (!std::isfinite(p.regionFraction) || p.regionFraction < 0.0 || p.regionFraction > 1.0) {
-        return Error{format("The attenuation region fraction is {}; it must be between 0 and 1.",
-                            p.regionFraction)};
+        return Error{format("The attenuation region fraction is {}; it must be between 0 and 1.", p.regionFraction)};
     }
     return success();
 }
@@ -64,7 +62,7 @@ Real integerPower(Real v, int k) {
     return r;
 }
 
-} // namespace
+}  // namespace
 
 template <typename Real>
 Real attenuation(const AttenuationParams& p, Real focusMin, Real focusMax, Real gaze, Real x) {
@@ -86,11 +84,10 @@ Real attenuation(const AttenuationParams& p, Real focusMin, Real focusMax, Real 
     }
     const Real g = std::min(std::abs(gaze), Real(1));
     const Real v = (Real(1) - g) + r * g;
-    return std::clamp(static_cast<Real>(std::pow(v, static_cast<Real>(p.viewpointPower))), Real(0),
-                      Real(1));
+    return std::clamp(static_cast<Real>(std::pow(v, static_cast<Real>(p.viewpointPower))), Real(0), Real(1));
 }
 
 template float attenuation<float>(const AttenuationParams&, float, float, float, float);
 template double attenuation<double>(const AttenuationParams&, double, double, double, double);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -18,7 +18,7 @@ const char* toString(EffectFunction function);
 struct AttenuationParams {
     AttenuationMode mode = AttenuationMode::Off;
     EffectFunction function = EffectFunction::Quadratic;  // distance-based
-    double viewpointPower = 8.0;                           // eq. 5.4's p, 1 to 64
+    double viewpointPower = 8.0;                          // eq. 5.4's p, 1 to 64
     // dist of eq. 5.3 as a fraction of the distance from each volume edge to
     // the displayed focus edge (the .sna's attendist / 10): 0 gives eq. 5.1,
     // 1 puts the attenuation region's start on the focus edge, which makes
@@ -34,7 +34,6 @@ Result<void> validateAttenuationParams(const AttenuationParams& params);
 // `gaze` this axis' component of the unit vector from the focus centre to
 // the viewer (used by Viewpoint only).
 template <typename Real>
-Real attenuation(const AttenuationParams& params, Real focusMin, Real focusMax, Real gaze,
-                 Real displayed);
+Real attenuation(const AttenuationParams& params, Real focusMin, Real focusMax, Real gaze, Real displayed);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -61,11 +61,14 @@ Real piecewiseLinear(const double (&d)[5], const double (&o)[5], Real x) {
 
 void bifocalKnots(const AxisMapping& m, double (&d)[5], double (&o)[5]) {
     const double c = m.centre;
+    // The knots as (displayed, original) pairs.
+    // clang-format off
     d[0] = 0.0;             o[0] = 0.0;
     d[1] = m.displayedMin;  o[1] = m.focusMin;
     d[2] = c;               o[2] = c;
     d[3] = m.displayedMax;  o[3] = m.focusMax;
     d[4] = 1.0;             o[4] = 1.0;
+    // clang-format on
 }
 
 // Eq. of 5.3.1.2, rewritten so that the fixed points are exact:
@@ -136,22 +139,20 @@ Real lensMagnifiedOffset(const AxisMapping& m, Real x) {
     return (x - c) * (Real(1) - Real(1) / mag);  // x' - (x_f + (x' - x_f) / mag)
 }
 
-} // namespace
+}  // namespace
 
 Result<void> validateMappingParams(const MappingParams& p) {
-    if (!std::isfinite(p.magnification) || p.magnification < 1.0 ||
-        p.magnification > kMaxMagnification) {
-        return Error{format("The magnification is {}; it must be between 1 and {}.", p.magnification,
-                            kMaxMagnification)};
+    if (!std::isfinite(p.magnification) || p.magnification < 1.0 || p.magnification > kMaxMagnification) {
+        return Error{
+            format("The magnification is {}; it must be between 1 and {}.", p.magnification, kMaxMagnification)};
     }
     if (!std::isfinite(p.distortion) || p.distortion < 0.0 || p.distortion > kMaxDistortion) {
-        return Error{format("The fisheye distortion factor is {}; it must be between 0 and {}.",
-                            p.distortion, kMaxDistortion)};
+        return Error{
+            format("The fisheye distortion factor is {}; it must be between 0 and {}.", p.distortion, kMaxDistortion)};
     }
-    if (!std::isfinite(p.lensTransition) || p.lensTransition <= 0.0 ||
-        p.lensTransition > kMaxLensTransition) {
-        return Error{format("The lens transition is {}; it must be more than 0 and at most {}.",
-                            p.lensTransition, kMaxLensTransition)};
+    if (!std::isfinite(p.lensTransition) || p.lensTransition <= 0.0 || p.lensTransition > kMaxLensTransition) {
+        return Error{format("The lens transition is {}; it must be more than 0 and at most {}.", p.lensTransition,
+                            kMaxLensTransition)};
     }
     return success();
 }
@@ -160,8 +161,8 @@ Result<AxisMapping> makeAxisMapping(const MappingParams& params, AxisFocus focus
     if (auto valid = validateMappingParams(params); !valid) {
         return valid.error();
     }
-    if (!std::isfinite(focus.centre) || focus.centre < 0.0 || focus.centre > 1.0 ||
-        !std::isfinite(focus.halfSize) || focus.halfSize < 0.0) {
+    if (!std::isfinite(focus.centre) || focus.centre < 0.0 || focus.centre > 1.0 || !std::isfinite(focus.halfSize) ||
+        focus.halfSize < 0.0) {
         return Error{format("The normalized focus (centre {}, half-size {}) must have its centre in "
                             "[0, 1] and a half-size of 0 or more.",
                             focus.centre, focus.halfSize)};
@@ -177,26 +178,21 @@ Result<AxisMapping> makeAxisMapping(const MappingParams& params, AxisFocus focus
     const double roomPlus = 1.0 - m.centre;
 
     switch (params.kind) {
-    case MappingKind::None:
-        break;
+    case MappingKind::None: break;
     case MappingKind::Bifocal:
         // The context beside the focus keeps kMinContextScale of its length.
-        m.magnificationMinus = fittingMagnification(params.magnification, roomMinus, halfMinus,
-                                                    kMinContextScale * m.focusMin);
-        m.magnificationPlus = fittingMagnification(params.magnification, roomPlus, halfPlus,
-                                                   kMinContextScale * (1.0 - m.focusMax));
+        m.magnificationMinus =
+            fittingMagnification(params.magnification, roomMinus, halfMinus, kMinContextScale * m.focusMin);
+        m.magnificationPlus =
+            fittingMagnification(params.magnification, roomPlus, halfPlus, kMinContextScale * (1.0 - m.focusMax));
         break;
-    case MappingKind::Fisheye:
-        m.distortion = params.distortion;
-        break;
+    case MappingKind::Fisheye: m.distortion = params.distortion; break;
     case MappingKind::VolumeLens: {
         // The whole lens, ring included, must fit inside the volume so that
         // the faces stay fixed: m s (1 + trans) <= room.
         const double ring = 1.0 + params.lensTransition;
-        m.magnificationMinus =
-            fittingMagnification(params.magnification, roomMinus, halfMinus * ring, 0.0);
-        m.magnificationPlus =
-            fittingMagnification(params.magnification, roomPlus, halfPlus * ring, 0.0);
+        m.magnificationMinus = fittingMagnification(params.magnification, roomMinus, halfMinus * ring, 0.0);
+        m.magnificationPlus = fittingMagnification(params.magnification, roomPlus, halfPlus * ring, 0.0);
         m.lensMin = m.centre - m.magnificationMinus * halfMinus * ring;
         m.lensMax = m.centre + m.magnificationPlus * halfPlus * ring;
         break;
@@ -220,8 +216,7 @@ Real inverseMap(const AxisMapping& m, Real x) {
     if (!(x < Real(1))) return Real(1);
     Real result = x;
     switch (m.kind) {
-    case MappingKind::None:
-        break;
+    case MappingKind::None: break;
     case MappingKind::Bifocal: {
         double d[5], o[5];
         bifocalKnots(m, d, o);
@@ -231,9 +226,7 @@ Real inverseMap(const AxisMapping& m, Real x) {
     case MappingKind::Fisheye:
         result = fisheyeInverse(static_cast<Real>(m.centre), static_cast<Real>(m.distortion), x);
         break;
-    case MappingKind::VolumeLens:
-        result = x - mappingOffset(m, x);
-        break;
+    case MappingKind::VolumeLens: result = x - mappingOffset(m, x); break;
     }
     return std::clamp(result, Real(0), Real(1));
 }
@@ -241,15 +234,13 @@ Real inverseMap(const AxisMapping& m, Real x) {
 double forwardMap(const AxisMapping& m, double x) {
     x = std::clamp(x, 0.0, 1.0);
     switch (m.kind) {
-    case MappingKind::None:
-        return x;
+    case MappingKind::None: return x;
     case MappingKind::Bifocal: {
         double d[5], o[5];
         bifocalKnots(m, d, o);
         return std::clamp(piecewiseLinear(o, d, x), 0.0, 1.0);
     }
-    case MappingKind::Fisheye:
-        return std::clamp(fisheyeForward(m.centre, m.distortion, x), 0.0, 1.0);
+    case MappingKind::Fisheye: return std::clamp(fisheyeForward(m.centre, m.distortion, x), 0.0, 1.0);
     case MappingKind::VolumeLens: {
         const double c = m.centre;
         const bool low = x < c;
@@ -300,4 +291,4 @@ template double mappingMask<double>(const AxisMapping&, double);
 template float mappingOffset<float>(const AxisMapping&, float);
 template double mappingOffset<double>(const AxisMapping&, double);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -19,8 +19,8 @@ const char* toString(MappingKind kind);
 
 struct MappingParams {
     MappingKind kind = MappingKind::None;
-    double magnification = 2.5;   // bifocal and lens: >= 1 (5.3.1.1)
-    double distortion = 1.5;      // fisheye d: >= 0, no magnification at 0 (5.3.1.2)
+    double magnification = 2.5;  // bifocal and lens: >= 1 (5.3.1.1)
+    double distortion = 1.5;     // fisheye d: >= 0, no magnification at 0 (5.3.1.2)
     // Lens transition ring, as a fraction of the magnified half-size, laid
     // outside the magnified focus region; > 0, since a zero-width ring would
     // tear the image (see AxisMapping.cpp).
@@ -38,17 +38,17 @@ inline constexpr double kMinContextScale = 0.1;
 // computed once: plain data, evaluated by the free functions below.
 struct AxisMapping {
     MappingKind kind = MappingKind::None;
-    double centre = 0.5;               // x_f, a fixed point of every mapping
-    double focusMin = 0.5;             // original focus interval, clipped to [0,1]
+    double centre = 0.5;    // x_f, a fixed point of every mapping
+    double focusMin = 0.5;  // original focus interval, clipped to [0,1]
     double focusMax = 0.5;
-    double displayedMin = 0.5;         // forward image of the focus interval
+    double displayedMin = 0.5;  // forward image of the focus interval
     double displayedMax = 0.5;
     // Magnification actually applied on the low and high side of the centre;
     // smaller than requested when the magnified region would not fit.
     double magnificationMinus = 1.0;
     double magnificationPlus = 1.0;
-    double distortion = 0.0;           // fisheye d
-    double lensMin = 0.5;              // displayed outer edge of the lens ring
+    double distortion = 0.0;  // fisheye d
+    double lensMin = 0.5;     // displayed outer edge of the lens ring
     double lensMax = 0.5;
 
     bool magnificationClamped(double requested) const;
@@ -81,4 +81,4 @@ Real mappingMask(const AxisMapping& mapping, Real displayed);
 template <typename Real>
 Real mappingOffset(const AxisMapping& mapping, Real displayed);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -98,7 +98,9 @@ void distanceTransform(std::vector<float>& d, const CellGrid& grid) {
                     while (parabolas > 0) {
                         const int q = apex[static_cast<std::size_t>(parabolas - 1)];
                         const double xq = q * w;
-                        s = ((static_cast<double>(f) + xp * xp) - (static_cast<double>(line[static_cast<std::size_t>(q)]) + xq * xq)) / (2.0 * (xp - xq));
+                        s = ((static_cast<double>(f) + xp * xp) -
+                             (static_cast<double>(line[static_cast<std::size_t>(q)]) + xq * xq)) /
+                            (2.0 * (xp - xq));
                         if (s > from[static_cast<std::size_t>(parabolas - 1)]) break;
                         --parabolas;
                     }
@@ -189,8 +191,8 @@ enum Claim : std::uint8_t { kUnclaimed = 0, kBody = 1, kOther = 2 };
 // starts `headStartMm` ahead, so that at a contact the body keeps its own
 // skin and a little of what touches it, and it stops at `reachMm`.
 std::vector<std::uint8_t> claimCells(const std::vector<std::uint8_t>& thresholded,
-                                     const std::vector<std::uint32_t>& labels, std::uint32_t core,
-                                     const CellGrid& grid, double headStartMm, double reachMm) {
+                                     const std::vector<std::uint32_t>& labels, std::uint32_t core, const CellGrid& grid,
+                                     double headStartMm, double reachMm) {
     std::vector<std::uint8_t> claim(thresholded.size(), kUnclaimed);
     std::vector<float> dist(thresholded.size(), kFar);
     using Entry = std::pair<std::pair<float, std::uint8_t>, std::size_t>;
@@ -296,7 +298,8 @@ void fillSliceHoles(const std::vector<std::uint8_t>& body, std::vector<std::uint
 }
 
 Result<void> validate(const BodyMaskParams& p) {
-    if (!std::isfinite(p.thresholdHu)) return Error{format("The body threshold is {} HU; it must be finite.", p.thresholdHu)};
+    if (!std::isfinite(p.thresholdHu))
+        return Error{format("The body threshold is {} HU; it must be finite.", p.thresholdHu)};
     const std::pair<const char*, double> lengths[] = {
         {"separation", p.separationMm}, {"reclaim distance", p.reclaimMm}, {"margin", p.marginMm}};
     for (const auto& [name, mm] : lengths) {
@@ -304,11 +307,12 @@ Result<void> validate(const BodyMaskParams& p) {
             return Error{format("The body mask's {} is {} mm; it must be 0 to 1000 mm.", name, mm)};
     }
     if (!std::isfinite(p.cellMm) || p.cellMm <= 0.0 || p.cellMm > 100.0)
-        return Error{format("The body mask's cell size is {} mm; it must be more than 0 and at most 100 mm.", p.cellMm)};
+        return Error{
+            format("The body mask's cell size is {} mm; it must be more than 0 and at most 100 mm.", p.cellMm)};
     return success();
 }
 
-} // namespace
+}  // namespace
 
 bool BodyMask::insideVoxel(glm::ivec3 v) const {
     const glm::ivec3 c = v / cellVoxels;
@@ -362,8 +366,8 @@ Result<BodyMask> computeBodyMask(const Volume& volume, const BodyMaskParams& par
     core.shrink_to_fit();
 
     // 4. Grow back.
-    std::vector<std::uint8_t> inBody = claimCells(thresholded, labels, body, grid, kContactKeepMm,
-                                                  params.separationMm + params.reclaimMm);
+    std::vector<std::uint8_t> inBody =
+        claimCells(thresholded, labels, body, grid, kContactKeepMm, params.separationMm + params.reclaimMm);
     for (auto& c : inBody) c = c == kBody;
     labels.clear();
     labels.shrink_to_fit();
@@ -407,13 +411,13 @@ std::vector<std::uint8_t> voxelMask(const BodyMask& mask) {
     std::size_t v = 0;
     for (int k = 0; k < n.z; ++k)
         for (int j = 0; j < n.y; ++j) {
-            const std::uint8_t* cellRow =
-                mask.inside.data() + (static_cast<std::size_t>(k / mask.cellVoxels.z) * static_cast<std::size_t>(mask.cells.y) +
-                                      static_cast<std::size_t>(j / mask.cellVoxels.y)) *
-                                         static_cast<std::size_t>(mask.cells.x);
+            const std::uint8_t* cellRow = mask.inside.data() + (static_cast<std::size_t>(k / mask.cellVoxels.z) *
+                                                                    static_cast<std::size_t>(mask.cells.y) +
+                                                                static_cast<std::size_t>(j / mask.cellVoxels.y)) *
+                                                                   static_cast<std::size_t>(mask.cells.x);
             for (int i = 0; i < n.x; ++i) out[v++] = cellRow[i / mask.cellVoxels.x];
         }
     return out;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

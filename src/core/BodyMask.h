@@ -81,4 +81,4 @@ Result<BodyMask> computeBodyMask(const Volume& volume, const BodyMaskParams& par
 // samples the mask at the voxels' own resolution.
 std::vector<std::uint8_t> voxelMask(const BodyMask& mask);
 
-} // namespace volfocus
+}  // namespace volfocus

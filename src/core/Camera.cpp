@@ -96,8 +96,8 @@ Camera frameBox(const Camera& camera, std::span<const glm::dvec3> points, double
         double halfHeight = 0.0;
         for (const glm::dvec3& p : points) {
             const glm::dvec3 d = p - c.target;
-            halfHeight = std::max({halfHeight, std::abs(glm::dot(d, f.right)) / (inner * aspect),
-                                   std::abs(glm::dot(d, f.up)) / inner});
+            halfHeight = std::max(
+                {halfHeight, std::abs(glm::dot(d, f.right)) / (inner * aspect), std::abs(glm::dot(d, f.up)) / inner});
         }
         if (halfHeight > 0.0) c.viewHeightMm = 2.0 * halfHeight;
         return c;
@@ -140,8 +140,8 @@ CameraFrame cameraFrame(const Camera& c) {
 
 glm::dvec2 imagePlaneHalfExtent(const Camera& c, int width, int height) {
     const double aspect = static_cast<double>(width) / static_cast<double>(height);
-    const double halfHeight = c.projection == Projection::Perspective ? std::tan(0.5 * c.fieldOfViewY)
-                                                                      : 0.5 * c.viewHeightMm;
+    const double halfHeight =
+        c.projection == Projection::Perspective ? std::tan(0.5 * c.fieldOfViewY) : 0.5 * c.viewHeightMm;
     return {halfHeight * aspect, halfHeight};
 }
 
@@ -192,7 +192,7 @@ glm::dvec3 arcballPoint(glm::dvec2 p) {
     if (d <= 1.0) return {p.x, p.y, std::sqrt(1.0 - d)};
     return glm::dvec3(p / std::sqrt(d), 0.0);
 }
-} // namespace
+}  // namespace
 
 Camera trackball(const Camera& camera, glm::dvec2 from, glm::dvec2 to) {
     const glm::dvec3 a = arcballPoint(from);
@@ -212,8 +212,7 @@ Camera pan(const Camera& camera, glm::dvec2 delta, double aspect) {
     const CameraFrame f = cameraFrame(camera);
     Camera c = camera;
     // The picture follows the pointer, so the target moves the other way.
-    c.target -= f.right * (0.5 * delta.x * camera.viewHeightMm * aspect) +
-                f.up * (0.5 * delta.y * camera.viewHeightMm);
+    c.target -= f.right * (0.5 * delta.x * camera.viewHeightMm * aspect) + f.up * (0.5 * delta.y * camera.viewHeightMm);
     return c;
 }
 
@@ -227,8 +226,7 @@ Camera roll(const Camera& camera, double angleRadians) {
     Camera c = camera;
     // About the camera's +z (toward the viewer): counter-clockwise turns the
     // picture counter-clockwise, so the camera rolls the other way.
-    c.orientation = glm::normalize(camera.orientation *
-                                   glm::angleAxis(-angleRadians, glm::dvec3(0.0, 0.0, 1.0)));
+    c.orientation = glm::normalize(camera.orientation * glm::angleAxis(-angleRadians, glm::dvec3(0.0, 0.0, 1.0)));
     return c;
 }
 
@@ -300,4 +298,4 @@ EdgeLetters sliceEdgeLetters(SliceOrientation orientation) {
     return edgeLetters(b.right, b.up);
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -30,9 +30,9 @@ struct Camera {
     glm::dvec3 target{0.0};  // LPS mm; rotation orbits it, zoom keeps it still
     // Camera-to-world rotation: the camera looks along its -z, up is its +y.
     glm::dquat orientation{1.0, 0.0, 0.0, 0.0};
-    double viewHeightMm = 250.0;  // height of the visible picture at the target
-    double fieldOfViewY = 0.5;    // radians, perspective only
-    double sceneRadiusMm = 200.0; // bounds what the camera must keep in front of it
+    double viewHeightMm = 250.0;   // height of the visible picture at the target
+    double fieldOfViewY = 0.5;     // radians, perspective only
+    double sceneRadiusMm = 200.0;  // bounds what the camera must keep in front of it
 };
 
 struct CameraFrame {
@@ -57,8 +57,7 @@ double volumeRadiusMm(const VolumeGeometry& geometry);
 // The 8 corners in LPS of the voxels minVoxel..maxVoxel (inclusive indices),
 // out to the voxels' outer faces: a box that is oblique in LPS when the
 // volume is (gantry tilt, oblique slices).
-std::array<glm::dvec3, 8> voxelBoxCornersLps(const VolumeGeometry& geometry, glm::ivec3 minVoxel,
-                                             glm::ivec3 maxVoxel);
+std::array<glm::dvec3, 8> voxelBoxCornersLps(const VolumeGeometry& geometry, glm::ivec3 minVoxel, glm::ivec3 maxVoxel);
 
 // The camera aimed at the centre of the points' bounding box and zoomed so
 // that the points, as projected, fill a pane of width / height `aspect` up
@@ -140,8 +139,7 @@ struct SliceBasis {
 SliceBasis sliceBasis(SliceOrientation orientation);
 
 // The slice through `centreLps`, showing the whole cross-section of the volume.
-SliceView frameSlice(const VolumeGeometry& geometry, SliceOrientation orientation,
-                     glm::dvec3 centreLps);
+SliceView frameSlice(const VolumeGeometry& geometry, SliceOrientation orientation, glm::dvec3 centreLps);
 
 // The patient point under screen point (x, y), pixel centres at +0.5.
 glm::dvec3 slicePoint(const SliceView& view, int width, int height, glm::dvec2 point);
@@ -163,4 +161,4 @@ glm::dvec3 viewerDirectionInVolume(const VolumeGeometry& geometry, const Camera&
 glm::dmat4 textureToLps(const VolumeGeometry& geometry);
 glm::dmat4 lpsToTexture(const VolumeGeometry& geometry);
 
-} // namespace volfocus
+}  // namespace volfocus

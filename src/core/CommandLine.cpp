@@ -33,7 +33,7 @@ std::string alternatives(const std::vector<std::string_view>& names) {
     return out;
 }
 
-} // namespace
+}  // namespace
 
 int usageError(std::string_view program, std::string_view message, std::string_view usage) {
     std::cerr << program << ": " << message << "\n" << usage;
@@ -106,8 +106,8 @@ PixelSize CommandLine::size(PixelSize min, PixelSize max) {
             return {*width, *height};
         }
     }
-    reject(format("{} takes WxH from {}x{} to {}x{}, not \"{}\".", option, min.width, min.height, max.width,
-                  max.height, text));
+    reject(format("{} takes WxH from {}x{} to {}x{}, not \"{}\".", option, min.width, min.height, max.width, max.height,
+                  text));
     return min;
 }
 
@@ -123,12 +123,11 @@ std::size_t CommandLine::chooseAmong(const std::vector<std::string_view>& names)
 }
 
 void CommandLine::unknown() {
-    reject(isOption() ? format("unknown option \"{}\".", current())
-                      : format("unexpected argument \"{}\".", current()));
+    reject(isOption() ? format("unknown option \"{}\".", current()) : format("unexpected argument \"{}\".", current()));
 }
 
 void CommandLine::reject(std::string sentence) {
     if (!mistake_) mistake_ = Error{std::move(sentence)};
 }
 
-} // namespace volfocus
+}  // namespace volfocus

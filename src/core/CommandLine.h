@@ -95,4 +95,4 @@ T CommandLine::choice(const Choice<T> (&choices)[N]) {
     return choices[chosen < N ? chosen : 0].value;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

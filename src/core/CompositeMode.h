@@ -10,4 +10,4 @@ enum class CompositeMode {
 
 inline const char* toString(CompositeMode mode) { return mode == CompositeMode::Mip ? "mip" : "composite"; }
 
-} // namespace volfocus
+}  // namespace volfocus

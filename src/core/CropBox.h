@@ -22,4 +22,4 @@ struct CropBox {
 inline glm::dvec3 toBox(const CropBox& box, glm::dvec3 volume) { return (volume - box.min) / box.size(); }
 inline glm::dvec3 fromBox(const CropBox& box, glm::dvec3 inBox) { return box.min + inBox * box.size(); }
 
-} // namespace volfocus
+}  // namespace volfocus

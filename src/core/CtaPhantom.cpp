@@ -112,8 +112,8 @@ double widthAlong(glm::dvec3 n, glm::dvec3 spacing) {
 }
 
 struct Distance {
-    double d;         // signed, mm, negative inside
-    glm::dvec3 n;     // unit outward normal
+    double d;      // signed, mm, negative inside
+    glm::dvec3 n;  // unit outward normal
 };
 
 // First-order distance to an ellipsoid surface: f / |grad f| for
@@ -139,8 +139,7 @@ double intracranial(glm::dvec3 p, glm::dvec3 spacing) {
     const auto face = static_cast<std::size_t>(std::max_element(faces.begin(), faces.end()) - faces.begin());
     const double floorWidth = face == 2 ? spacing.y : spacing.z;
     // Beneath the floor the soft tissue of the face and neck.
-    const double below = coverage(p.z - kFloorBottom, spacing.z) *
-                         coverage(p.y - kFloorPosteriorY, spacing.y);
+    const double below = coverage(p.z - kFloorBottom, spacing.z) * coverage(p.y - kFloorPosteriorY, spacing.y);
     double value = H::brain + (H::softTissue - H::brain) * below;
     value += (H::skullBase - value) * coverage(faces[face], floorWidth);
 
@@ -191,8 +190,8 @@ constexpr double kNeckFatMm = 6.0;
 Distance neckDistance(glm::dvec3 p) {
     // The ellipse of the cross-section (an ellipsoid at z = 0 in its own
     // frame), capped flat at the top.
-    const Distance side = ellipsoidDistance({p.x, p.y, 0.0}, {0.0, kNeckCentreY, 0.0},
-                                            {kNeckRadii.x, kNeckRadii.y, 1.0});
+    const Distance side =
+        ellipsoidDistance({p.x, p.y, 0.0}, {0.0, kNeckCentreY, 0.0}, {kNeckRadii.x, kNeckRadii.y, 1.0});
     const double cap = p.z - kNeckTopZ;
     return cap > side.d ? Distance{cap, {0.0, 0.0, 1.0}} : side;
 }
@@ -224,9 +223,7 @@ double surroundings(glm::dvec3 p, glm::dvec3 spacing) {
     const double norm = std::sqrt(1.0 + slope * slope);
     const double depth = (p.y - (kCouchTopY - 0.5 * p.x * slope)) / norm;
     const double couchWidth = widthAlong(glm::dvec3(slope, 1.0, 0.0) / norm, spacing);
-    const auto couchLayer = [&](double from, double hu) {
-        value += (hu - value) * coverage(from - depth, couchWidth);
-    };
+    const auto couchLayer = [&](double from, double hu) { value += (hu - value) * coverage(from - depth, couchWidth); };
     couchLayer(0.0, H::couchSkin);
     couchLayer(kCouchSkinMm, H::couchCore);
     couchLayer(kCouchThicknessMm - kCouchSkinMm, H::couchSkin);
@@ -259,9 +256,7 @@ struct Grid {
     glm::ivec3 n;
     glm::dvec3 spacing;
     glm::dvec3 origin;  // LPS of voxel 0's centre
-    glm::dvec3 at(int i, int j, int k) const {
-        return origin + glm::dvec3(i, j, k) * spacing;
-    }
+    glm::dvec3 at(int i, int j, int k) const { return origin + glm::dvec3(i, j, k) * spacing; }
     std::size_t index(int i, int j, int k) const {
         return static_cast<std::size_t>(i) +
                static_cast<std::size_t>(n.x) *
@@ -327,7 +322,7 @@ double unitNoise(std::uint64_t seed, std::size_t index) {
     return (sum - 2.0) * std::sqrt(3.0);  // the sum has variance 4/12
 }
 
-} // namespace
+}  // namespace
 
 CtaPhantomParams ctaPhantomParams(CtaPhantomSize size) {
     CtaPhantomParams p;
@@ -361,12 +356,12 @@ Result<CtaPhantom> makeCtaPhantom(const CtaPhantomParams& params) {
     static constexpr const char* kAxis[] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
         if (params.dimensions[a] < 1 || params.dimensions[a] > kMaxVolumeDimension) {
-            return Error{format("The phantom cannot have {} voxels along {}; it needs 1 to {}.",
-                                params.dimensions[a], kAxis[a], kMaxVolumeDimension)};
+            return Error{format("The phantom cannot have {} voxels along {}; it needs 1 to {}.", params.dimensions[a],
+                                kAxis[a], kMaxVolumeDimension)};
         }
         if (!std::isfinite(params.extentMm[a]) || params.extentMm[a] <= 0.0) {
-            return Error{format("The phantom's extent along {} is {} mm; it must be positive.", kAxis[a],
-                                params.extentMm[a])};
+            return Error{
+                format("The phantom's extent along {} is {} mm; it must be positive.", kAxis[a], params.extentMm[a])};
         }
     }
     if (!std::isfinite(params.noiseHu) || params.noiseHu < 0.0 || params.noiseHu > 500.0) {
@@ -386,13 +381,12 @@ Result<CtaPhantom> makeCtaPhantom(const CtaPhantomParams& params) {
         if (lo < lowEdge[a] || hi > lowEdge[a] + params.extentMm[a]) {
             return Error{format("A phantom extent of {} x {} x {} mm does not contain the aneurysm at "
                                 "{} mm along {}.",
-                                params.extentMm.x, params.extentMm.y, params.extentMm.z, centre[a],
-                                kAxis[a])};
+                                params.extentMm.x, params.extentMm.y, params.extentMm.z, centre[a], kAxis[a])};
         }
     }
 
-    const std::size_t count = static_cast<std::size_t>(grid.n.x) * static_cast<std::size_t>(grid.n.y) *
-                              static_cast<std::size_t>(grid.n.z);
+    const std::size_t count =
+        static_cast<std::size_t>(grid.n.x) * static_cast<std::size_t>(grid.n.y) * static_cast<std::size_t>(grid.n.z);
     std::vector<float> hu(count);
     for (int k = 0; k < grid.n.z; ++k) {
         for (int j = 0; j < grid.n.y; ++j) {
@@ -411,9 +405,7 @@ Result<CtaPhantom> makeCtaPhantom(const CtaPhantomParams& params) {
         rasterize(hu, grid, lo, hi, vessel.hu, [&](glm::dvec3 p) { return tubeDistance(p, vessel); });
     }
     rasterize(hu, grid, centre - kAneurysmRadius, centre + kAneurysmRadius, CtaPhantomHu::aneurysm,
-              [&](glm::dvec3 p) {
-                  return ellipsoidDistance(p, centre, glm::dvec3(kAneurysmRadius));
-              });
+              [&](glm::dvec3 p) { return ellipsoidDistance(p, centre, glm::dvec3(kAneurysmRadius)); });
 
     std::vector<int16_t> voxels(count);
     for (std::size_t v = 0; v < count; ++v) {
@@ -433,4 +425,4 @@ Result<CtaPhantom> makeCtaPhantom(const CtaPhantomParams& params) {
     return phantom;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

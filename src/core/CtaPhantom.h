@@ -91,4 +91,4 @@ struct CtaPhantom {
 // the centre of the circle of Willis.
 Result<CtaPhantom> makeCtaPhantom(const CtaPhantomParams& params);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -52,11 +52,10 @@ float floatAbove(double v) {
     return double(f) < v ? std::nextafter(f, INFINITY) : f;
 }
 
-} // namespace
+}  // namespace
 
-std::optional<DisplayedBlockGrid> displayedBlockGrid(const EffectLut& lut, const CropBox& domain,
-                                                     glm::ivec3 voxels, glm::ivec3 boundaryVoxels,
-                                                     double slackVoxels) {
+std::optional<DisplayedBlockGrid> displayedBlockGrid(const EffectLut& lut, const CropBox& domain, glm::ivec3 voxels,
+                                                     glm::ivec3 boundaryVoxels, double slackVoxels) {
     const int n = lut.size;
     if (n < 2) return std::nullopt;
     const bool interpolated = lut.format != LutFormat::Unorm8;
@@ -89,4 +88,4 @@ std::optional<DisplayedBlockGrid> displayedBlockGrid(const EffectLut& lut, const
     return grid;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

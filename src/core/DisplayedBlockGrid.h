@@ -47,8 +47,7 @@ struct DisplayedBlockGrid {
 // empty space map's sub-blocks, of which every block and cube is made) and
 // `slackVoxels` past each. None where a mask texel is not 1 or a row's
 // original points are not monotone.
-std::optional<DisplayedBlockGrid> displayedBlockGrid(const EffectLut& lut, const CropBox& domain,
-                                                     glm::ivec3 voxels, glm::ivec3 boundaryVoxels,
-                                                     double slackVoxels);
+std::optional<DisplayedBlockGrid> displayedBlockGrid(const EffectLut& lut, const CropBox& domain, glm::ivec3 voxels,
+                                                     glm::ivec3 boundaryVoxels, double slackVoxels);
 
-} // namespace volfocus
+}  // namespace volfocus

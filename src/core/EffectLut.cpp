@@ -49,12 +49,11 @@ void applyFormat(EffectLut& lut, int axis, int firstChannel, int lastChannel) {
     }
 }
 
-} // namespace
+}  // namespace
 
 Result<EffectLut> buildEffectLut(const FocusContext& context, int size, LutFormat lutFormat) {
     if (size < 2 || size > kMaxEffectLutSize) {
-        return Error{format("An effect LUT of {} texels was asked for; it needs 2 to {}.", size,
-                            kMaxEffectLutSize)};
+        return Error{format("An effect LUT of {} texels was asked for; it needs 2 to {}.", size, kMaxEffectLutSize)};
     }
     EffectLut lut;
     lut.size = size;
@@ -84,9 +83,7 @@ void refreshAttenuation(EffectLut& lut, const FocusContext& context) {
     }
 }
 
-double lutTextureCoordinate(int size, double displayed) {
-    return (displayed * (size - 1) + 0.5) / size;
-}
+double lutTextureCoordinate(int size, double displayed) { return (displayed * (size - 1) + 0.5) / size; }
 
 glm::dvec4 sampleLut(const EffectLut& lut, int axis, double u, int subtexelBits) {
     const auto& row = lut.texels[axis];
@@ -109,8 +106,7 @@ glm::dvec4 sampleLut(const EffectLut& lut, int axis, double u, int subtexelBits)
 EffectSample<double> evaluateFromLut(const EffectLut& lut, glm::dvec3 displayed, int subtexelBits) {
     EffectTexel<double> t[3];
     for (int a = 0; a < 3; ++a) {
-        const glm::dvec4 v =
-            sampleLut(lut, a, lutTextureCoordinate(lut.size, displayed[a]), subtexelBits);
+        const glm::dvec4 v = sampleLut(lut, a, lutTextureCoordinate(lut.size, displayed[a]), subtexelBits);
         t[a] = {v.x, v.y, v.z, v.w};
     }
     return combineAxes(t, displayed);
@@ -140,4 +136,4 @@ glm::dmat3 originalSpeedBound(const EffectLut& lut) {
     return bound;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

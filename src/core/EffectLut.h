@@ -57,8 +57,7 @@ struct EffectLut {
     glm::vec4 bias[3]{glm::vec4(0.0f), glm::vec4(0.0f), glm::vec4(0.0f)};
 };
 
-Result<EffectLut> buildEffectLut(const FocusContext& context, int size,
-                                 LutFormat format = kDefaultEffectLutFormat);
+Result<EffectLut> buildEffectLut(const FocusContext& context, int size, LutFormat format = kDefaultEffectLutFormat);
 
 // Rewrites only the attenuation channel: what a camera turn changes under
 // viewpoint attenuation.
@@ -72,8 +71,7 @@ double lutTextureCoordinate(int size, double displayed);
 glm::dvec4 sampleLut(const EffectLut& lut, int axis, double u, int subtexelBits = 0);
 
 // The effect at a displayed point, read from the LUT as the shader does.
-EffectSample<double> evaluateFromLut(const EffectLut& lut, glm::dvec3 displayed,
-                                     int subtexelBits = 0);
+EffectSample<double> evaluateFromLut(const EffectLut& lut, glm::dvec3 displayed, int subtexelBits = 0);
 
 // A bound on how fast the original (sampled) point moves with the displayed
 // one through the LUT: column b, row a bounds |d original_a / d displayed_b|
@@ -86,4 +84,4 @@ EffectSample<double> evaluateFromLut(const EffectLut& lut, glm::dvec3 displayed,
 // into a safe distance along the displayed ray with it.
 glm::dmat3 originalSpeedBound(const EffectLut& lut);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -20,7 +20,7 @@ std::size_t indexOf(glm::ivec3 b, glm::ivec3 n) {
 int firstBlockHolding(int v, int blockVoxels) { return std::max(0, (v + blockVoxels - 1) / blockVoxels - 1); }
 int lastBlockHolding(int v, int blockVoxels, int blocks) { return std::min(blocks - 1, (v + 1) / blockVoxels); }
 
-} // namespace
+}  // namespace
 
 glm::ivec3 emptySpaceBlockVoxels(glm::dvec3 spacingMm) {
     const double finest = std::min({spacingMm.x, spacingMm.y, spacingMm.z});
@@ -46,9 +46,9 @@ BlockRanges computeBlockRanges(const Volume& volume, std::optional<glm::ivec3> b
     std::vector<std::int16_t> rowMax(static_cast<std::size_t>(r.blocks.x));
     for (int z = 0; z < n.z; ++z) {
         for (int y = 0; y < n.y; ++y) {
-            const std::int16_t* row =
-                voxels.data() + (static_cast<std::size_t>(z) * static_cast<std::size_t>(n.y) +
-                                 static_cast<std::size_t>(y)) * static_cast<std::size_t>(n.x);
+            const std::int16_t* row = voxels.data() + (static_cast<std::size_t>(z) * static_cast<std::size_t>(n.y) +
+                                                       static_cast<std::size_t>(y)) *
+                                                          static_cast<std::size_t>(n.x);
             for (int bx = 0; bx < r.blocks.x; ++bx) {
                 const int x0 = std::max(0, bx * bv.x - 1);
                 const int x1 = std::min(n.x - 1, (bx + 1) * bv.x);
@@ -223,7 +223,7 @@ void hideOutsideBody(BlockRanges& r, const BodyMask& mask) {
             }
 }
 
-} // namespace
+}  // namespace
 
 EmptySpaceRanges hideOutsideBody(const EmptySpaceRanges& ranges, const BodyMask& mask) {
     EmptySpaceRanges out = ranges;
@@ -233,4 +233,4 @@ EmptySpaceRanges hideOutsideBody(const EmptySpaceRanges& ranges, const BodyMask&
     return out;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

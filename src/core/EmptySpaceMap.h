@@ -107,4 +107,4 @@ EmptySpaceMap buildEmptySpaceMap(const BlockRanges& ranges, double transparentUp
 // page faults.
 void subBlockLeapCodes(const EmptySpaceMap& map, const BlockRanges& subBlocks, std::vector<std::uint8_t>& codes);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -54,7 +54,7 @@ template <typename Real>
 Real insideVolume(Real x) {
     return x > Real(0) ? std::min(x, Real(1)) : Real(0);
 }
-} // namespace
+}  // namespace
 
 template <typename Real>
 EffectTexel<Real> evaluateAxis(const FocusContext& context, int axis, Real x) {
@@ -65,16 +65,14 @@ EffectTexel<Real> evaluateAxis(const FocusContext& context, int axis, Real x) {
     EffectTexel<Real> t;
     t.offset = mappingOffset(m, x);
     t.mask = mappingMask(m, x);
-    t.attenuation =
-        attenuation(context.params.attenuation, lo, hi, static_cast<Real>(context.gaze[axis]), x);
+    t.attenuation = attenuation(context.params.attenuation, lo, hi, static_cast<Real>(context.gaze[axis]), x);
     t.highlight = highlight(context.params.highlight, static_cast<Real>(m.centre), lo, hi, x);
     return t;
 }
 
 template <typename Real>
 EffectSample<Real> combineAxes(const EffectTexel<Real> (&t)[3], glm::vec<3, Real> displayed) {
-    const glm::vec<3, Real> disp(t[0].offset * t[1].mask * t[2].mask,
-                                 t[1].offset * t[0].mask * t[2].mask,
+    const glm::vec<3, Real> disp(t[0].offset * t[1].mask * t[2].mask, t[1].offset * t[0].mask * t[2].mask,
                                  t[2].offset * t[0].mask * t[1].mask);
     for (int a = 0; a < 3; ++a) displayed[a] = insideVolume(displayed[a]);
     EffectSample<Real> s;
@@ -86,8 +84,7 @@ EffectSample<Real> combineAxes(const EffectTexel<Real> (&t)[3], glm::vec<3, Real
 
 template <typename Real>
 EffectSample<Real> evaluateEffects(const FocusContext& context, glm::vec<3, Real> displayed) {
-    const EffectTexel<Real> t[3] = {evaluateAxis(context, 0, displayed.x),
-                                    evaluateAxis(context, 1, displayed.y),
+    const EffectTexel<Real> t[3] = {evaluateAxis(context, 0, displayed.x), evaluateAxis(context, 1, displayed.y),
                                     evaluateAxis(context, 2, displayed.z)};
     return combineAxes(t, displayed);
 }
@@ -150,4 +147,4 @@ template glm::dmat3 combineJacobian<double>(const EffectTexel<double> (&)[3], co
 template EffectSample<float> evaluateEffects<float>(const FocusContext&, glm::vec3);
 template EffectSample<double> evaluateEffects<double>(const FocusContext&, glm::dvec3);
 
-} // namespace volfocus
+}  // namespace volfocus

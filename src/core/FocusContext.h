@@ -106,4 +106,4 @@ glm::dvec2 axisSlopes(const FocusContext& context, int axis, double displayed);
 // identity outside the domain, where the effects are.
 glm::dmat3 mappingJacobianInVolume(const FocusContext& context, glm::dvec3 displayed);
 
-} // namespace volfocus
+}  // namespace volfocus

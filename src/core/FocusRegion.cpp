@@ -22,17 +22,15 @@ Result<NormalizedFocus> normalizeFocus(const FocusRegion& focus, const VolumeGeo
                                 c, kAxis[a], extent[a])};
         }
         if (!std::isfinite(h) || h < 0.0) {
-            return Error{format("The focus half-size along {} is {} mm; it must be 0 or more.",
-                                kAxis[a], h)};
+            return Error{format("The focus half-size along {} is {} mm; it must be 0 or more.", kAxis[a], h)};
         }
         out.axis[a] = {c / extent[a], h / extent[a]};
     }
     return out;
 }
 
-FocusRegion focusAroundVoxel(const VolumeGeometry& geometry, glm::dvec3 voxelIndex,
-                             double halfSizeMm) {
+FocusRegion focusAroundVoxel(const VolumeGeometry& geometry, glm::dvec3 voxelIndex, double halfSizeMm) {
     return {(voxelIndex + 0.5) * geometry.spacingMm, glm::dvec3(halfSizeMm)};
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -34,7 +34,6 @@ struct NormalizedFocus {
 Result<NormalizedFocus> normalizeFocus(const FocusRegion& focus, const VolumeGeometry& geometry);
 
 // A focus region around the given voxel, `halfSizeMm` in every direction.
-FocusRegion focusAroundVoxel(const VolumeGeometry& geometry, glm::dvec3 voxelIndex,
-                             double halfSizeMm);
+FocusRegion focusAroundVoxel(const VolumeGeometry& geometry, glm::dvec3 voxelIndex, double halfSizeMm);
 
-} // namespace volfocus
+}  // namespace volfocus

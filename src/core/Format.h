@@ -13,8 +13,7 @@ namespace detail {
 inline void formatRest(std::ostringstream& out, std::string_view pattern) { out << pattern; }
 
 template <typename First, typename... Rest>
-void formatRest(std::ostringstream& out, std::string_view pattern, const First& first,
-                const Rest&... rest) {
+void formatRest(std::ostringstream& out, std::string_view pattern, const First& first, const Rest&... rest) {
     const auto slot = pattern.find("{}");
     if (slot == std::string_view::npos) {
         out << pattern;
@@ -23,7 +22,7 @@ void formatRest(std::ostringstream& out, std::string_view pattern, const First& 
     out << pattern.substr(0, slot) << first;
     formatRest(out, pattern.substr(slot + 2), rest...);
 }
-} // namespace detail
+}  // namespace detail
 
 template <typename... Args>
 std::string format(std::string_view pattern, const Args&... args) {
@@ -33,4 +32,4 @@ std::string format(std::string_view pattern, const Args&... args) {
     return out.str();
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -62,4 +62,4 @@ float halfToFloat(uint16_t half) {
     return out;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

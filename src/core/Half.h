@@ -11,4 +11,4 @@ float halfToFloat(uint16_t half);
 
 inline float roundToHalf(float value) { return halfToFloat(floatToHalf(value)); }
 
-} // namespace volfocus
+}  // namespace volfocus

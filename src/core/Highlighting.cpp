@@ -16,8 +16,8 @@ Result<void> validateHighlightParams(const HighlightParams& p) {
     }
     for (int c = 0; c < 3; ++c) {
         if (!std::isfinite(p.colour[c]) || p.colour[c] < 0.0 || p.colour[c] > 1.0) {
-            return Error{format("The highlight colour ({}, {}, {}) must have components between 0 and 1.",
-                                p.colour.r, p.colour.g, p.colour.b)};
+            return Error{format("The highlight colour ({}, {}, {}) must have components between 0 and 1.", p.colour.r,
+                                p.colour.g, p.colour.b)};
         }
     }
     return success();
@@ -44,4 +44,4 @@ glm::dvec3 colourise(glm::dvec3 v, glm::dvec3 h, double amount) {
 template float highlight<float>(const HighlightParams&, float, float, float, float);
 template double highlight<double>(const HighlightParams&, double, double, double, double);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -25,11 +25,10 @@ Result<void> validateHighlightParams(const HighlightParams& params);
 
 // One axis: max(1 - 2 |x_f - x'|, 0)^k, or the focus-region constant.
 template <typename Real>
-Real highlight(const HighlightParams& params, Real centre, Real focusMin, Real focusMax,
-               Real displayed);
+Real highlight(const HighlightParams& params, Real centre, Real focusMin, Real focusMax, Real displayed);
 
 // Eq. 5.5: V = max(V - (1 - H) * h, 0), which keeps the voxel's own shading
 // instead of replacing it by H as a linear blend would.
 glm::dvec3 colourise(glm::dvec3 voxelColour, glm::dvec3 highlightColour, double amount);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -16,16 +16,15 @@ Image Image::blank(int width, int height, int channels) {
     image.width = width;
     image.height = height;
     image.channels = channels;
-    image.pixels.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
-                            static_cast<std::size_t>(channels),
-                        0);
+    image.pixels.assign(
+        static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(channels), 0);
     return image;
 }
 
 RgbaImage toRgbaImage(const Image& image) {
-    RgbaImage out{image.width, image.height,
-                  std::vector<glm::dvec4>(static_cast<std::size_t>(image.width) *
-                                          static_cast<std::size_t>(image.height))};
+    RgbaImage out{
+        image.width, image.height,
+        std::vector<glm::dvec4>(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))};
     for (int y = 0; y < image.height; ++y) {
         const std::uint8_t* row = image.row(y);
         for (int x = 0; x < image.width; ++x) {
@@ -56,8 +55,8 @@ Image toImage(const RgbaImage& image) {
 
 Result<ImageError> compareImages(const RgbaImage& actual, const RgbaImage& reference) {
     if (actual.width != reference.width || actual.height != reference.height) {
-        return Error{format("The image is {} x {} pixels but its reference is {} x {}.", actual.width,
-                            actual.height, reference.width, reference.height)};
+        return Error{format("The image is {} x {} pixels but its reference is {} x {}.", actual.width, actual.height,
+                            reference.width, reference.height)};
     }
     ImageError e;
     double sum = 0.0;
@@ -103,4 +102,4 @@ Result<ImageError> compareImages(const RgbaImage& actual, const RgbaImage& refer
     return e;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -17,17 +17,13 @@ namespace volfocus {
 struct Image {
     int width = 0;
     int height = 0;
-    int channels = 0;  // 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA
+    int channels = 0;                  // 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA
     std::vector<std::uint8_t> pixels;  // width * height * channels
 
     static Image blank(int width, int height, int channels);
     std::uint8_t* row(int y) { return pixels.data() + static_cast<std::size_t>(y) * rowBytes(); }
-    const std::uint8_t* row(int y) const {
-        return pixels.data() + static_cast<std::size_t>(y) * rowBytes();
-    }
-    std::size_t rowBytes() const {
-        return static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
-    }
+    const std::uint8_t* row(int y) const { return pixels.data() + static_cast<std::size_t>(y) * rowBytes(); }
+    std::size_t rowBytes() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(channels); }
 };
 
 // Linear RGBA in [0, 1], row 0 at the top.
@@ -37,12 +33,10 @@ struct RgbaImage {
     std::vector<glm::dvec4> pixels;
 
     glm::dvec4& at(int x, int y) {
-        return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                      static_cast<std::size_t>(x)];
+        return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
     }
     const glm::dvec4& at(int x, int y) const {
-        return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                      static_cast<std::size_t>(x)];
+        return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
     }
 };
 
@@ -67,4 +61,4 @@ struct ImageError {
 
 Result<ImageError> compareImages(const RgbaImage& actual, const RgbaImage& reference);
 
-} // namespace volfocus
+}  // namespace volfocus

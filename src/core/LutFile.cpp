@@ -20,7 +20,7 @@ bool parseInt(std::string_view word, long& value) {
     return ec == std::errc() && end == word.data() + word.size();
 }
 
-} // namespace
+}  // namespace
 
 Result<std::vector<glm::vec4>> parseLut(std::string_view text, std::string_view source) {
     static constexpr const char* kComponent[] = {"red", "green", "blue", "alpha"};
@@ -33,34 +33,34 @@ Result<std::vector<glm::vec4>> parseLut(std::string_view text, std::string_view 
         if (w.empty()) continue;
         if (expected < 0) {
             if (w.size() != 1 || !parseInt(w[0], expected)) {
-                return Error{format("'{}' line {}: expected the number of entries, found '{}'.", source,
-                                    lineNumber, line)};
+                return Error{
+                    format("'{}' line {}: expected the number of entries, found '{}'.", source, lineNumber, line)};
             }
             if (expected < 1 || expected > kMaxLutEntries) {
-                return Error{format("'{}' line {}: a colour map has 1 to {} entries, not {}.", source,
-                                    lineNumber, kMaxLutEntries, expected)};
+                return Error{format("'{}' line {}: a colour map has 1 to {} entries, not {}.", source, lineNumber,
+                                    kMaxLutEntries, expected)};
             }
             entries.reserve(static_cast<std::size_t>(expected));
             continue;
         }
         if (static_cast<long>(entries.size()) == expected) {
-            return Error{format("'{}' line {}: the file declares {} entries but has more.", source,
-                                lineNumber, expected)};
+            return Error{
+                format("'{}' line {}: the file declares {} entries but has more.", source, lineNumber, expected)};
         }
         if (w.size() != 4) {
-            return Error{format("'{}' line {}: an entry has 4 components (R G B A), this line has {}.",
-                                source, lineNumber, w.size())};
+            return Error{format("'{}' line {}: an entry has 4 components (R G B A), this line has {}.", source,
+                                lineNumber, w.size())};
         }
         glm::vec4 entry;
         for (int c = 0; c < 4; ++c) {
             long v = 0;
             if (!parseInt(w[static_cast<std::size_t>(c)], v)) {
-                return Error{format("'{}' line {}: the {} component '{}' is not a whole number.", source,
-                                    lineNumber, kComponent[c], w[static_cast<std::size_t>(c)])};
+                return Error{format("'{}' line {}: the {} component '{}' is not a whole number.", source, lineNumber,
+                                    kComponent[c], w[static_cast<std::size_t>(c)])};
             }
             if (v < 0 || v > 255) {
-                return Error{format("'{}' line {}: the {} component is {}; it must be 0 to 255.", source,
-                                    lineNumber, kComponent[c], v)};
+                return Error{format("'{}' line {}: the {} component is {}; it must be 0 to 255.", source, lineNumber,
+                                    kComponent[c], v)};
             }
             entry[c] = static_cast<float>(v) / 255.0f;
         }
@@ -112,4 +112,4 @@ glm::dvec4 colourMapAt(const std::vector<glm::vec4>& entries, double huMin, doub
     return glm::mix(glm::dvec4(entries[i]), glm::dvec4(entries[j]), p - static_cast<double>(i));
 }
 
-} // namespace volfocus
+}  // namespace volfocus

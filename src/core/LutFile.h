@@ -31,4 +31,4 @@ glm::dvec4 colourMapAt(const std::vector<glm::vec4>& entries, double huMin, doub
 
 Result<void> writeLutFile(const std::filesystem::path& path, const std::vector<glm::vec4>& entries);
 
-} // namespace volfocus
+}  // namespace volfocus

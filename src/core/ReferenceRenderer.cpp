@@ -14,9 +14,7 @@
 
 namespace volfocus {
 
-double opacityUnitMm(const VolumeGeometry& g) {
-    return std::min({g.spacingMm.x, g.spacingMm.y, g.spacingMm.z});
-}
+double opacityUnitMm(const VolumeGeometry& g) { return std::min({g.spacingMm.x, g.spacingMm.y, g.spacingMm.z}); }
 
 double stepMm(const VolumeGeometry& g, double stepVoxels) { return stepVoxels * opacityUnitMm(g); }
 
@@ -121,8 +119,8 @@ Result<void> validateReferenceScene(const Volume& volume, const VolumeRenderPara
     }
     if (params.bodyMask && params.bodyMask->dimensions != volume.dimensions()) {
         const glm::ivec3 m = params.bodyMask->dimensions, v = volume.dimensions();
-        return Error{format("A body mask of {} x {} x {} voxels cannot hide parts of a {} x {} x {} volume.", m.x,
-                            m.y, m.z, v.x, v.y, v.z)};
+        return Error{format("A body mask of {} x {} x {} voxels cannot hide parts of a {} x {} x {} volume.", m.x, m.y,
+                            m.z, v.x, v.y, v.z)};
     }
     if (params.lighting) {
         if (auto v = validateLighting(*params.lighting); !v) return v;
@@ -154,8 +152,8 @@ struct ReferenceScene {
     bool outsideBody(glm::dvec3 t) const {
         if (!params.bodyMask) return false;
         const BodyMask& mask = *params.bodyMask;
-        const glm::ivec3 cell = glm::clamp(glm::ivec3(glm::floor(t * voxels / glm::dvec3(mask.cellVoxels))),
-                                           glm::ivec3(0), mask.cells - 1);
+        const glm::ivec3 cell =
+            glm::clamp(glm::ivec3(glm::floor(t * voxels / glm::dvec3(mask.cellVoxels))), glm::ivec3(0), mask.cells - 1);
         return !mask.insideVoxel(cell * mask.cellVoxels);
     }
 
@@ -258,9 +256,9 @@ void sampleSegment(const ReferenceScene& s, const PixelRay& ray, const Segment& 
         const double a = rgbaJ.a * glm::mix(e0.attenuation, e1.attenuation, f);
         const double aSeg = 1.0 - std::pow(1.0 - a, length / (pieces * s.unit));
         if (aSeg <= 0.0) continue;
-        const glm::dvec3 c = pieceColour(s, ray, glm::dvec3(rgbaJ), glm::mix(e0.highlight, e1.highlight, f),
-                                         atMid ? m : glm::mix(e0.original, e1.original, f),
-                                         glm::mix(segment.t0, segment.t1, f));
+        const glm::dvec3 c =
+            pieceColour(s, ray, glm::dvec3(rgbaJ), glm::mix(e0.highlight, e1.highlight, f),
+                        atMid ? m : glm::mix(e0.original, e1.original, f), glm::mix(segment.t0, segment.t1, f));
         gathered.colour += (1.0 - gathered.alpha) * aSeg * c;
         gathered.alpha += (1.0 - gathered.alpha) * aSeg;
     }
@@ -311,14 +309,14 @@ glm::dvec4 castRay(const ReferenceScene& s, const PixelRay& ray, double jitter) 
     return s.mip ? glm::dvec4(glm::dvec3(gathered.brightest), 1.0) : glm::dvec4(gathered.colour, gathered.alpha);
 }
 
-} // namespace
+}  // namespace
 
-Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRenderParams& params, int width,
-                                        int height, ReferenceQuality quality) {
+Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRenderParams& params, int width, int height,
+                                        ReferenceQuality quality) {
     if (auto v = validateReferenceScene(volume, params, width, height, quality); !v) return v.error();
     const ReferenceScene scene(volume, params, quality);
-    RgbaImage image{width, height, std::vector<glm::dvec4>(static_cast<std::size_t>(width) *
-                                                           static_cast<std::size_t>(height))};
+    RgbaImage image{width, height,
+                    std::vector<glm::dvec4>(static_cast<std::size_t>(width) * static_cast<std::size_t>(height))};
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             const std::optional<PixelRay> ray = rayThroughPixel(scene, x, y, width, height);
@@ -329,20 +327,18 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
     return image;
 }
 
-Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderParams& params, int width,
-                                       int height) {
+Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderParams& params, int width, int height) {
     if (width < 1 || height < 1) {
         return Error{format("A reference slice of {} x {} pixels cannot be rendered.", width, height)};
     }
     if (auto v = validateTransferFunction(params.transfer); !v) return v.error();
     const glm::dmat4 toTexture = lpsToTexture(volume.geometry());
-    const glm::dvec3 highlightColour =
-        params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0);
+    const glm::dvec3 highlightColour = params.effects ? params.effects->params.highlight.colour : glm::dvec3(0.0);
     // The value range the colour map spans (a constant volume: one HU wide).
     const HuRange range = volume.huRange();
     const double huMax = range.max > range.min ? range.max : range.min + 1.0;
-    RgbaImage image{width, height, std::vector<glm::dvec4>(static_cast<std::size_t>(width) *
-                                                           static_cast<std::size_t>(height))};
+    RgbaImage image{width, height,
+                    std::vector<glm::dvec4>(static_cast<std::size_t>(width) * static_cast<std::size_t>(height))};
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             const glm::dvec3 p = slicePoint(params.view, width, height, {x + 0.5, y + 0.5});
@@ -364,4 +360,4 @@ Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderPa
     return image;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -74,7 +74,6 @@ namespace volfocus {
 
 inline constexpr int kAdaptiveSubdivision = 16;
 
-
 // The fraction of a step, in [0, 1), by which the sample grid of the ray
 // through pixel (x, y) starts before the ray's entry; (x, y) counted from
 // the bottom-left pixel, as GL's gl_FragCoord. Interleaved gradient noise
@@ -116,11 +115,10 @@ struct ReferenceQuality {
     double refineOpacity = 0.1;
 };
 
-Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRenderParams& params, int width,
-                                        int height, ReferenceQuality quality = {});
+Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRenderParams& params, int width, int height,
+                                        ReferenceQuality quality = {});
 
-Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderParams& params, int width,
-                                       int height);
+Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderParams& params, int width, int height);
 
 // Trilinear interpolation at a normalized texture coordinate, clamped to the
 // edge texels, as GL_LINEAR with CLAMP_TO_EDGE samples a 3D texture.
@@ -130,5 +128,4 @@ double sampleTrilinear(const Volume& volume, glm::dvec3 texture);
 // differences of sampleTrilinear one voxel either side along each axis.
 glm::dvec3 centralGradient(const Volume& volume, glm::dvec3 texture);
 
-
-} // namespace volfocus
+}  // namespace volfocus

@@ -21,7 +21,7 @@ namespace volfocus {
 
 struct RaycastSettings {
     CompositeMode mode = CompositeMode::Composite;
-    double stepVoxels = 0.5;   // in units of the smallest voxel spacing
+    double stepVoxels = 0.5;  // in units of the smallest voxel spacing
     bool adaptiveStep = true;
     // A segment whose own opacity exceeds refineOpacity is resampled in
     // refinePieces pieces along its original chord (attenuation and highlight
@@ -45,7 +45,7 @@ struct VolumeRenderParams {
     TransferFunction transfer;
     std::optional<FocusContext> effects;  // none: the plain renderer
     RaycastSettings raycast;
-    std::optional<Lighting> lighting;     // none: unshaded, the thesis' "as is"
+    std::optional<Lighting> lighting;  // none: unshaded, the thesis' "as is"
     // Composite: the colour and opacity of a value (classifyVolume), a
     // preset's curves read through `transfer`'s windows (none: its grey and
     // opacity ramps) with a .lut colour map blended in as the slices blend
@@ -72,4 +72,4 @@ struct SliceRenderParams {
     std::vector<glm::vec4> colourMap;
 };
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -24,9 +24,8 @@ std::string at(double value, ValueKind kind) {
 }
 
 std::string nameProblem(std::string_view name) {
-    const bool allowed = std::all_of(name.begin(), name.end(), [](char c) {
-        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
-    });
+    const bool allowed = std::all_of(
+        name.begin(), name.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-'; });
     if (name.empty() || name.size() > 40 || !allowed) {
         return format("the name '{}' needs 1 to 40 of the characters a-z, 0-9 and '-'.", name);
     }
@@ -109,8 +108,8 @@ std::string lightingProblem(const Lighting& lighting) {
 // neighbours, so that a point's own value comes back exactly.
 template <typename Point, typename Value>
 auto piecewise(const std::vector<Point>& points, double hu, Value value) {
-    const auto after = std::upper_bound(points.begin(), points.end(), hu,
-                                        [](double x, const Point& p) { return x < p.hu; });
+    const auto after =
+        std::upper_bound(points.begin(), points.end(), hu, [](double x, const Point& p) { return x < p.hu; });
     if (after == points.begin()) return value(points.front());
     if (after == points.end()) return value(points.back());
     const Point& a = *(after - 1);
@@ -125,12 +124,10 @@ double toNominal(const WindowRamp& nominal, const WindowRamp& current, double hu
     return nominal.centre + (hu - current.centre) * (nominal.width / current.width);
 }
 
-} // namespace
+}  // namespace
 
 Result<void> validateRenderPreset(const RenderPreset& p) {
-    const auto fail = [&](const std::string& problem) {
-        return Error{format("Preset '{}': {}", p.name, problem)};
-    };
+    const auto fail = [&](const std::string& problem) { return Error{format("Preset '{}': {}", p.name, problem)}; };
     if (auto s = nameProblem(p.name); !s.empty()) return fail(s);
     if (auto s = titleProblem(p.title); !s.empty()) return fail(s);
     if (auto s = rampProblem("window", p.window.colour, p.values); !s.empty()) return fail(s);
@@ -204,8 +201,7 @@ glm::dvec4 classifyVolume(const TransferFunction& current, const RenderPreset* p
 }
 
 Result<ColourLut> buildVolumeColourLut(const TransferFunction& current, const RenderPreset* preset,
-                                       const std::vector<glm::vec4>& colourMap, double huMin, double huMax,
-                                       int size) {
+                                       const std::vector<glm::vec4>& colourMap, double huMin, double huMax, int size) {
     if (preset) {
         if (auto v = validateRenderPreset(*preset); !v) return v.error();
     }
@@ -231,8 +227,7 @@ struct Statement {
 
 constexpr std::string_view kSingleKeys[] = {"name",    "title", "values", "mode",
                                             "shading", "gate",  "window", "opacity-window"};
-constexpr std::string_view kRequiredKeys[] = {"name",    "title",  "values",        "mode",
-                                              "shading", "window", "opacity-window"};
+constexpr std::string_view kRequiredKeys[] = {"name", "title", "values", "mode", "shading", "window", "opacity-window"};
 
 bool isKey(std::string_view word) {
     return std::find(std::begin(kSingleKeys), std::end(kSingleKeys), word) != std::end(kSingleKeys) ||
@@ -263,8 +258,7 @@ public:
     // `names` says what the numbers are, for the message: "HU red green blue".
     Result<std::vector<double>> numbers(const Statement& s, std::size_t count, const char* names) const {
         if (s.args.size() != count) {
-            return at(s, format("{} takes {} numbers ({}), this line has {}.", s.key, count, names,
-                                s.args.size()));
+            return at(s, format("{} takes {} numbers ({}), this line has {}.", s.key, count, names, s.args.size()));
         }
         std::vector<double> out(count);
         for (std::size_t i = 0; i < count; ++i) {
@@ -308,16 +302,15 @@ Result<std::vector<Statement>> readStatements(std::string_view text, std::string
         if (s.key != "colour" && s.key != "opacity") {
             for (const auto& earlier : statements) {
                 if (earlier.key == s.key) {
-                    return parser.at(s, format("{} is given again; line {} gave it already.", s.key,
-                                               earlier.line));
+                    return parser.at(s, format("{} is given again; line {} gave it already.", s.key, earlier.line));
                 }
             }
         }
         statements.push_back(std::move(s));
     }
     for (std::string_view key : kRequiredKeys) {
-        const bool present = std::any_of(statements.begin(), statements.end(),
-                                         [&](const Statement& s) { return s.key == key; });
+        const bool present =
+            std::any_of(statements.begin(), statements.end(), [&](const Statement& s) { return s.key == key; });
         if (!present) {
             return Error{format("'{}' has no {} line; a preset gives name, title, values, mode, shading, "
                                 "window and opacity-window.",
@@ -397,7 +390,7 @@ Result<void> readShading(const Statement& s, RenderPreset& preset, const Parser&
     return success();
 }
 
-} // namespace
+}  // namespace
 
 Result<RenderPreset> parseRenderPreset(std::string_view text, std::string_view sourceName) {
     const Parser parser(sourceName);
@@ -474,7 +467,7 @@ std::string number(double v) {
     return ec == std::errc() ? std::string(buffer, end) : std::string("nan");
 }
 
-} // namespace
+}  // namespace
 
 std::string formatRenderPreset(const RenderPreset& p) {
     std::string out;
@@ -511,13 +504,13 @@ namespace {
 Result<RenderPreset> parseBuiltIn(const PresetSource& source) {
     auto preset = parseRenderPreset(source.text, source.fileName);
     if (preset && source.fileName != preset->name + ".preset") {
-        return Error{format("'{}' holds the preset '{}'; a preset file is named after its preset.",
-                            source.fileName, preset->name)};
+        return Error{format("'{}' holds the preset '{}'; a preset file is named after its preset.", source.fileName,
+                            preset->name)};
     }
     return preset;
 }
 
-} // namespace
+}  // namespace
 
 // File names are unique, so the names of the presets are too.
 Result<std::vector<RenderPreset>> loadBuiltInPresets() {
@@ -560,9 +553,9 @@ const RenderPreset& defaultPreset(std::string_view modality, double huMin, doubl
         name = "ct-angio";
     }
     if (const RenderPreset* p = findPreset(name)) return *p;
-    static const RenderPreset plain{"window", "Window", CompositeMode::Composite, Lighting{}, {}, {}, {},
-                                    ValueKind::Hounsfield};
+    static const RenderPreset plain{"window", "Window", CompositeMode::Composite, Lighting{}, {},
+                                    {},       {},       ValueKind::Hounsfield};
     return plain;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -99,8 +99,7 @@ glm::dvec4 classifyVolume(const TransferFunction& current, const RenderPreset* p
 // The layout of buildColourLut(TransferFunction, ...), entries from
 // classifyVolume.
 Result<ColourLut> buildVolumeColourLut(const TransferFunction& current, const RenderPreset* preset,
-                                       const std::vector<glm::vec4>& colourMap, double huMin, double huMax,
-                                       int size);
+                                       const std::vector<glm::vec4>& colourMap, double huMin, double huMax, int size);
 
 // The layout of buildColourLut(TransferFunction, ...), entries from classify.
 Result<ColourLut> buildColourLut(const RenderPreset& preset, const TransferFunction& current, double huMin,
@@ -138,4 +137,4 @@ const RenderPreset* findPreset(std::string_view name);
 // defaults with the default lighting.
 const RenderPreset& defaultPreset(std::string_view modality, double huMin, double huMax);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -53,4 +53,4 @@ private:
 
 inline Result<void> success() { return {}; }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -67,4 +67,4 @@ std::vector<std::uint16_t> packGradients(const Volume& volume) {
     return out;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

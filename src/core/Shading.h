@@ -82,4 +82,4 @@ glm::dvec3 displayedGradient(const glm::dmat3& lpsToTextureLinear, const glm::dm
 // them (31-36 dB against the reference where attenuation opens the skull).
 std::vector<std::uint16_t> packGradients(const Volume& volume);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -30,4 +30,4 @@ std::vector<std::string_view> splitLines(std::string_view text) {
     return lines;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

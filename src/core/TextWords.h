@@ -15,4 +15,4 @@ std::vector<std::string_view> splitWords(std::string_view line);
 // i of the result is line i + 1 of the file.
 std::vector<std::string_view> splitLines(std::string_view text);
 
-} // namespace volfocus
+}  // namespace volfocus

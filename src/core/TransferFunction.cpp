@@ -16,7 +16,7 @@ Result<void> validateRamp(const WindowRamp& r, const char* name) {
     }
     return success();
 }
-} // namespace
+}  // namespace
 
 Result<void> validateTransferFunction(const TransferFunction& tf) {
     if (auto v = validateRamp(tf.colour, "colour"); !v) return v;
@@ -49,4 +49,4 @@ Result<ColourLut> buildColourLut(const TransferFunction& tf, double huMin, doubl
     return lut;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -17,8 +17,8 @@
 namespace volfocus {
 
 struct WindowRamp {
-    double centre = 0.0;   // HU mapped to half grey / half opacity
-    double width = 1.0;    // HU from the ramp's start to its end, >= 1
+    double centre = 0.0;  // HU mapped to half grey / half opacity
+    double width = 1.0;   // HU from the ramp's start to its end, >= 1
 
     bool operator==(const WindowRamp&) const = default;
 };
@@ -46,4 +46,4 @@ struct ColourLut {
 
 Result<ColourLut> buildColourLut(const TransferFunction& tf, double huMin, double huMax, int size);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -17,8 +17,7 @@ std::size_t VolumeGeometry::voxelCount() const {
            static_cast<std::size_t>(dimensions.z);
 }
 
-VolumeGeometry makeAxisAlignedGeometry(glm::ivec3 dimensions, glm::dvec3 spacingMm,
-                                       glm::dvec3 originLps) {
+VolumeGeometry makeAxisAlignedGeometry(glm::ivec3 dimensions, glm::dvec3 spacingMm, glm::dvec3 originLps) {
     VolumeGeometry g;
     g.dimensions = dimensions;
     g.spacingMm = spacingMm;
@@ -35,13 +34,12 @@ Result<void> validateGeometry(const VolumeGeometry& g) {
     for (int a = 0; a < 3; ++a) {
         const int n = g.dimensions[a];
         if (n < 1 || n > kMaxVolumeDimension) {
-            return Error{format("The volume has {} voxels along {}; it must have 1 to {}.", n,
-                                kAxis[a], kMaxVolumeDimension)};
+            return Error{
+                format("The volume has {} voxels along {}; it must have 1 to {}.", n, kAxis[a], kMaxVolumeDimension)};
         }
         const double s = g.spacingMm[a];
         if (!std::isfinite(s) || s <= 0.0) {
-            return Error{format("The voxel spacing along {} is {} mm; it must be a positive number.",
-                                kAxis[a], s)};
+            return Error{format("The voxel spacing along {} is {} mm; it must be a positive number.", kAxis[a], s)};
         }
     }
     for (int c = 0; c < 4; ++c) {
@@ -80,7 +78,7 @@ HuRange scanRange(std::span<const int16_t> v) {
     }
     return {lo, hi};
 }
-} // namespace
+}  // namespace
 
 Result<Volume> Volume::create(const VolumeGeometry& geometry, std::vector<int16_t> voxels) {
     auto owned = std::make_shared<std::vector<int16_t>>(std::move(voxels));
@@ -95,15 +93,13 @@ Result<Volume> Volume::wrap(const VolumeGeometry& geometry, std::span<const int1
     }
     const std::size_t expected = geometry.voxelCount();
     if (voxels.size() != expected) {
-        return Error{format("The volume has {} voxels of data, but its dimensions {} x {} x {} need {}.",
-                            voxels.size(), geometry.dimensions.x, geometry.dimensions.y,
-                            geometry.dimensions.z, expected)};
+        return Error{format("The volume has {} voxels of data, but its dimensions {} x {} x {} need {}.", voxels.size(),
+                            geometry.dimensions.x, geometry.dimensions.y, geometry.dimensions.z, expected)};
     }
     return Volume(geometry, voxels, std::move(owner));
 }
 
-Volume::Volume(const VolumeGeometry& geometry, std::span<const int16_t> voxels,
-               std::shared_ptr<const void> owner)
+Volume::Volume(const VolumeGeometry& geometry, std::span<const int16_t> voxels, std::shared_ptr<const void> owner)
     : geometry_(geometry), owner_(std::move(owner)), voxels_(voxels) {
     range_ = scanRange(voxels_);
 }
@@ -114,8 +110,7 @@ std::size_t Volume::index(int i, int j, int k) const {
                     "the voxel lies outside the volume; callers clamp to the dimensions first");
     const auto nx = static_cast<std::size_t>(geometry_.dimensions.x);
     const auto ny = static_cast<std::size_t>(geometry_.dimensions.y);
-    return static_cast<std::size_t>(i) +
-           nx * (static_cast<std::size_t>(j) + ny * static_cast<std::size_t>(k));
+    return static_cast<std::size_t>(i) + nx * (static_cast<std::size_t>(j) + ny * static_cast<std::size_t>(k));
 }
 
-} // namespace volfocus
+}  // namespace volfocus

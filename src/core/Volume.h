@@ -64,8 +64,7 @@ public:
     int16_t at(int i, int j, int k) const { return voxels_[index(i, j, k)]; }
 
 private:
-    Volume(const VolumeGeometry& geometry, std::span<const int16_t> voxels,
-           std::shared_ptr<const void> owner);
+    Volume(const VolumeGeometry& geometry, std::span<const int16_t> voxels, std::shared_ptr<const void> owner);
 
     VolumeGeometry geometry_;
     std::shared_ptr<const void> owner_;
@@ -73,4 +72,4 @@ private:
     HuRange range_;
 };
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -72,7 +72,7 @@ WindowRamp thumbnailWindow(const Volume& volume, const CaseInfo& info) {
     return {0.5 * (low + high), std::max(1.0, high - low)};
 }
 
-} // namespace
+}  // namespace
 
 std::span<const std::byte> volumeBytes(const Volume& volume) { return std::as_bytes(volume.voxels()); }
 
@@ -88,7 +88,8 @@ Json caseJson(const Volume& volume, const CaseInfo& info, const std::string& che
         rows.push_back(Json::numbers({g.voxelToLps[0][r], g.voxelToLps[1][r], g.voxelToLps[2][r], g.voxelToLps[3][r]}));
     }
     doc["voxel_to_lps"] = std::move(rows);
-    doc["hu_range"] = Json::numbers({static_cast<double>(volume.huRange().min), static_cast<double>(volume.huRange().max)});
+    doc["hu_range"] =
+        Json::numbers({static_cast<double>(volume.huRange().min), static_cast<double>(volume.huRange().max)});
     doc["patient"]["name"] = info.patientName;
     doc["patient"]["id"] = info.patientId;
     doc["study"]["date"] = info.studyDate;
@@ -140,8 +141,8 @@ Result<CaseDestination> checkCaseDestination(const fs::path& caseDir, const Writ
     d.name = target.filename().empty() ? target.parent_path().filename() : target.filename();
     d.parent = target.filename().empty() ? target.parent_path().parent_path() : target.parent_path();
     if (!fs::is_directory(d.parent, ec)) {
-        return Error{format("Cannot write the case '{}': the folder '{}' does not exist.", caseDir.string(),
-                            d.parent.string())};
+        return Error{
+            format("Cannot write the case '{}': the folder '{}' does not exist.", caseDir.string(), d.parent.string())};
     }
     if (::access(d.parent.c_str(), W_OK | X_OK) != 0) {
         return Error{format("Cannot write the case '{}': the folder '{}' is not writable ({}).", caseDir.string(),
@@ -150,8 +151,8 @@ Result<CaseDestination> checkCaseDestination(const fs::path& caseDir, const Writ
     d.finalPath = d.parent / d.name;
     d.exists = fs::exists(d.finalPath, ec);
     if (d.exists && !options.replace) {
-        return Error{format("'{}' already exists; choose another case folder or replace it (--force).",
-                            d.finalPath.string())};
+        return Error{
+            format("'{}' already exists; choose another case folder or replace it (--force).", d.finalPath.string())};
     }
     if (d.exists && !fs::exists(d.finalPath / kCaseJsonName, ec) && !fs::is_empty(d.finalPath, ec)) {
         return Error{format("'{}' exists and is not a case folder; it is left alone.", d.finalPath.string())};
@@ -184,19 +185,22 @@ Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const Case
     const glm::ivec3 n = volume.dimensions();
     double position = 0.5;
     if (info.aneurysmCentreVoxel) position = (info.aneurysmCentreVoxel->z + 0.5) / n.z;
-    const Image thumb = renderThumbnail(volume, SlicePlane::Axial, position, thumbnailWindow(volume, info),
-                                        kThumbnailSide);
+    const Image thumb =
+        renderThumbnail(volume, SlicePlane::Axial, position, thumbnailWindow(volume, info), kThumbnailSide);
     if (auto ok = writePng(tmp.path / kThumbnailName, thumb); !ok) return ok.error();
 
     Json doc = caseJson(volume, info, checksum);
     if (auto ok = writeFileAtomically(tmp.path / kCaseJsonName, doc.dump()); !ok) return ok.error();
     // mkdtemp and mkstemp make private files; a case is read by the kiosk's
     // own user, so it is world-readable like any other installed data.
-    fs::permissions(tmp.path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
-                                  fs::perms::others_read | fs::perms::others_exec, ec);
+    fs::permissions(tmp.path,
+                    fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+                        fs::perms::others_exec,
+                    ec);
     for (const char* file : {kVolumeRawName, kThumbnailName, kCaseJsonName}) {
-        fs::permissions(tmp.path / file, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
-                                             fs::perms::others_read, ec);
+        fs::permissions(tmp.path / file,
+                        fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read,
+                        ec);
     }
     if (auto ok = syncDirectory(tmp.path); !ok) return ok.error();
 
@@ -218,4 +222,4 @@ Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const Case
     return doc;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

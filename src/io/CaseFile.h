@@ -43,7 +43,8 @@ struct CaseDestination {
     std::filesystem::path finalPath;
     bool exists = false;
 };
-Result<CaseDestination> checkCaseDestination(const std::filesystem::path& caseDir, const WriteCaseOptions& options = {});
+Result<CaseDestination> checkCaseDestination(const std::filesystem::path& caseDir,
+                                             const WriteCaseOptions& options = {});
 
 // The summary JSON of what was written (the contents of case.json).
 Result<Json> writeCase(const std::filesystem::path& caseDir, const Volume& volume, const CaseInfo& info,
@@ -52,4 +53,4 @@ Result<Json> writeCase(const std::filesystem::path& caseDir, const Volume& volum
 // The volume's bytes as volume.raw holds them (little endian).
 std::span<const std::byte> volumeBytes(const Volume& volume);
 
-} // namespace volfocus
+}  // namespace volfocus

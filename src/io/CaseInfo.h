@@ -24,15 +24,15 @@ struct WindowPreset {
 };
 
 struct CaseInfo {
-    std::string patientName;       // (0010,0010)
-    std::string patientId;         // (0010,0020)
-    std::string studyDate;         // (0008,0020), YYYYMMDD
-    std::string studyDescription;  // (0008,1030)
-    std::string studyUid;          // (0020,000D)
-    std::string seriesUid;         // (0020,000E)
-    std::string seriesDescription; // (0008,103E)
-    std::string modality;          // (0008,0060)
-    int seriesNumber = 0;          // (0020,0011)
+    std::string patientName;        // (0010,0010)
+    std::string patientId;          // (0010,0020)
+    std::string studyDate;          // (0008,0020), YYYYMMDD
+    std::string studyDescription;   // (0008,1030)
+    std::string studyUid;           // (0020,000D)
+    std::string seriesUid;          // (0020,000E)
+    std::string seriesDescription;  // (0008,103E)
+    std::string modality;           // (0008,0060)
+    int seriesNumber = 0;           // (0020,0011)
     std::vector<WindowPreset> windows;
     // True when the slices were resampled onto a regular grid (gantry tilt,
     // variable spacing).
@@ -55,4 +55,4 @@ struct CaseInfo {
     std::string preset;
 };
 
-} // namespace volfocus
+}  // namespace volfocus

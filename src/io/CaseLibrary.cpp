@@ -86,8 +86,8 @@ void readSummary(CaseSummary& s, const Json& doc, const std::string& source) {
     const double version = r.number("schema_version");
     if (r.ok() && version != kCaseSchemaVersion) {
         s.broken = true;
-        s.problem = format("'{}' has schema version {}; this VolFocus reads version {}.", source, version,
-                           kCaseSchemaVersion);
+        s.problem =
+            format("'{}' has schema version {}; this VolFocus reads version {}.", source, version, kCaseSchemaVersion);
         return;
     }
     const auto dims = r.numbers("dimensions", 3);
@@ -140,8 +140,8 @@ void readSummary(CaseSummary& s, const Json& doc, const std::string& source) {
             const Json* width = p.find("width");
             const Json* name = p.find("name");
             if (centre && centre->isNumber() && width && width->isNumber())
-                info.windows.push_back({name && name->isString() ? name->asString() : "", centre->asNumber(),
-                                        width->asNumber()});
+                info.windows.push_back(
+                    {name && name->isString() ? name->asString() : "", centre->asNumber(), width->asNumber()});
         }
     }
     info.sourceKind = r.text("source.kind");
@@ -176,8 +176,8 @@ void readSummary(CaseSummary& s, const Json& doc, const std::string& source) {
     }
     if (s.volumeBytes != s.geometry.voxelCount() * sizeof(int16_t)) {
         s.broken = true;
-        s.problem = format("'{}' says the volume has {} bytes, but {} x {} x {} voxels need {}.", source,
-                           s.volumeBytes, s.geometry.dimensions.x, s.geometry.dimensions.y, s.geometry.dimensions.z,
+        s.problem = format("'{}' says the volume has {} bytes, but {} x {} x {} voxels need {}.", source, s.volumeBytes,
+                           s.geometry.dimensions.x, s.geometry.dimensions.y, s.geometry.dimensions.z,
                            s.geometry.voxelCount() * sizeof(int16_t));
     }
 }
@@ -223,7 +223,7 @@ std::string printable(std::string_view text) {
     return out;
 }
 
-} // namespace
+}  // namespace
 
 Result<fs::path> caseDirectory(const fs::path& library, std::string_view caseId) {
     const std::string shown = printable(caseId);
@@ -348,8 +348,8 @@ Result<fs::path> saveCaseSnapshot(const fs::path& caseDir, const std::string& na
     if (ec) return Error{format("Cannot create '{}': {}.", folder.string(), ec.message())};
     const fs::path path = folder / (name + ".sna");
     if (auto ok = writeSnapshotFile(path, snapshot); !ok) return ok.error();
-    fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
-                              fs::perms::others_read, ec);
+    fs::permissions(
+        path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read, ec);
     return path;
 }
 
@@ -365,4 +365,4 @@ std::vector<std::string> listCaseSnapshots(const fs::path& caseDir) {
     return names;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -92,4 +92,4 @@ Result<std::filesystem::path> saveCaseSnapshot(const std::filesystem::path& case
 // The saved names, sorted.
 std::vector<std::string> listCaseSnapshots(const std::filesystem::path& caseDir);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -40,7 +40,7 @@ std::uint64_t mergeRound(std::uint64_t acc, std::uint64_t value) {
     return acc * kPrime1 + kPrime4;
 }
 
-} // namespace
+}  // namespace
 
 std::uint64_t xxh64(std::span<const std::byte> data, std::uint64_t seed) {
     const std::byte* p = data.data();
@@ -97,4 +97,4 @@ std::string volumeChecksum(std::span<const std::byte> data) {
     return std::string("xxh64:") + buf;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -16,4 +16,4 @@ std::uint64_t xxh64(std::span<const std::byte> data, std::uint64_t seed = 0);
 // "xxh64:0123456789abcdef"
 std::string volumeChecksum(std::span<const std::byte> data);
 
-} // namespace volfocus
+}  // namespace volfocus

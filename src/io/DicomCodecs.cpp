@@ -37,11 +37,9 @@ bool isSupportedTransferSyntax(const std::string& uid) {
     case EXS_JPEGProcess14:
     case EXS_JPEGProcess14SV1:
     case EXS_JPEGLSLossless:
-    case EXS_JPEGLSLossy:
-        return true;
-    default:
-        return false;
+    case EXS_JPEGLSLossy: return true;
+    default: return false;
     }
 }
 
-} // namespace volfocus
+}  // namespace volfocus

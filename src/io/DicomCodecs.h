@@ -13,4 +13,4 @@ void ensureDicomCodecs();
 // True for the syntaxes the importer can decode.
 bool isSupportedTransferSyntax(const std::string& uid);
 
-} // namespace volfocus
+}  // namespace volfocus

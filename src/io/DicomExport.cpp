@@ -38,7 +38,7 @@ std::string joined(std::initializer_list<double> values) {
     return out;
 }
 
-} // namespace
+}  // namespace
 
 Result<int> writeDicomSeries(const fs::path& dir, const Volume& volume, const CaseInfo& info,
                              const DicomExportOptions& options) {
@@ -107,9 +107,9 @@ Result<int> writeDicomSeries(const fs::path& dir, const Volume& volume, const Ca
         for (std::size_t p = 0; p < slicePixels; ++p) {
             pixels[p] = ctRange ? static_cast<Uint16>(src[p] + 1024) : static_cast<Uint16>(src[p]);
         }
-        ok = ok.good() ? ds.putAndInsertUint16Array(DCM_PixelData, pixels.data(),
-                                                    static_cast<unsigned long>(slicePixels))
-                       : ok;
+        ok = ok.good()
+                 ? ds.putAndInsertUint16Array(DCM_PixelData, pixels.data(), static_cast<unsigned long>(slicePixels))
+                 : ok;
         // Saved under a temporary name and renamed, so that no half file is
         // ever taken for a slice.
         const fs::path path = dir / (options.prefix + std::to_string(k + 1));
@@ -126,4 +126,4 @@ Result<int> writeDicomSeries(const fs::path& dir, const Volume& volume, const Ca
     return g.dimensions.z;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -23,4 +23,4 @@ struct DicomExportOptions {
 Result<int> writeDicomSeries(const std::filesystem::path& dir, const Volume& volume, const CaseInfo& info,
                              const DicomExportOptions& options = {});
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -45,10 +45,9 @@ Result<void> checkPixelFormat(const DicomSeries& series) {
                                 "not a valid layout.",
                                 name, fmt.bitsStored, fmt.highBit, fmt.bitsAllocated)};
         }
-        if (fmt.rows < 1 || fmt.columns < 1 || fmt.rows > kMaxVolumeDimension ||
-            fmt.columns > kMaxVolumeDimension) {
-            return Error{format("'{}' declares {} x {} pixels; each side must be 1 to {}.", name, fmt.columns,
-                                fmt.rows, kMaxVolumeDimension)};
+        if (fmt.rows < 1 || fmt.columns < 1 || fmt.rows > kMaxVolumeDimension || fmt.columns > kMaxVolumeDimension) {
+            return Error{format("'{}' declares {} x {} pixels; each side must be 1 to {}.", name, fmt.columns, fmt.rows,
+                                kMaxVolumeDimension)};
         }
         if (fmt.rows != first.rows || fmt.columns != first.columns) {
             return Error{format("'{}' is {} x {} pixels but '{}' is {} x {}; the slices of a series must "
@@ -113,8 +112,8 @@ Result<long> decodeFile(const fs::path& path, const DicomPixelFormat& fmt, bool 
     }
     const std::size_t pixels = static_cast<std::size_t>(fmt.rows) * static_cast<std::size_t>(fmt.columns);
     const int frames = std::max(1, static_cast<int>(targets.empty() ? 1 : targets.rbegin()->first + 1));
-    const std::size_t needBytes = pixels * static_cast<std::size_t>(frames) *
-                                  static_cast<std::size_t>(fmt.bitsAllocated / 8);
+    const std::size_t needBytes =
+        pixels * static_cast<std::size_t>(frames) * static_cast<std::size_t>(fmt.bitsAllocated / 8);
     const Uint16* words = nullptr;
     const Uint8* bytes = nullptr;
     OFCondition got;
@@ -216,24 +215,25 @@ std::vector<int16_t> resampleStack(const SliceLayout& layout, const std::vector<
         const int16_t* b = source.data() + m1 * slicePixels;
         const glm::dvec2 oa = layout.offsets[m];
         const glm::dvec2 ob = layout.offsets[m1];
-        int16_t* dst = voxels.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(out.x) *
-                                           static_cast<std::size_t>(out.y);
+        int16_t* dst = voxels.data() +
+                       static_cast<std::size_t>(k) * static_cast<std::size_t>(out.x) * static_cast<std::size_t>(out.y);
         for (int j = 0; j < out.y; ++j) {
             std::fill(acc.begin(), acc.end(), 0.0);
             if (t < 1.0) accumulateRow(a, columns, rows, j + oa.y, oa.x, 1.0 - t, outside, acc.data(), out.x);
             if (t > 0.0) accumulateRow(b, columns, rows, j + ob.y, ob.x, t, outside, acc.data(), out.x);
             int16_t* row = dst + static_cast<std::size_t>(j) * static_cast<std::size_t>(out.x);
-            for (int i = 0; i < out.x; ++i) row[i] = static_cast<int16_t>(std::lround(acc[static_cast<std::size_t>(i)]));
+            for (int i = 0; i < out.x; ++i)
+                row[i] = static_cast<int16_t>(std::lround(acc[static_cast<std::size_t>(i)]));
         }
     }
     return voxels;
 }
 
-} // namespace
+}  // namespace
 
 namespace {
 Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const ImportLimits& limits);
-} // namespace
+}  // namespace
 
 // DCMTK may throw on damaged pixel data; nothing escapes the layer.
 Result<ImportedCase> importDicomSeries(const DicomSeries& series, const ImportLimits& limits) {
@@ -281,9 +281,8 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
     const std::size_t needed = layout.resample ? sourceBytes + outputBytes : outputBytes;
     if (needed > limits.maxBytes) {
         return Error{format("The series {} needs {} MB ({} slices of {} x {} pixels{}); the import limit is {} MB.",
-                            series.number, needed >> 20, layout.sourceSize.z, layout.sourceSize.x,
-                            layout.sourceSize.y, layout.resample ? ", and the resampled grid" : "",
-                            limits.maxBytes >> 20)};
+                            series.number, needed >> 20, layout.sourceSize.z, layout.sourceSize.x, layout.sourceSize.y,
+                            layout.resample ? ", and the resampled grid" : "", limits.maxBytes >> 20)};
     }
 
     const bool monochrome1 = series.format.photometric == "MONOCHROME1";
@@ -328,6 +327,6 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
     if (!volume) return volume.error();
     return ImportedCase{std::move(volume).value(), std::move(info)};
 }
-} // namespace
+}  // namespace
 
-} // namespace volfocus
+}  // namespace volfocus

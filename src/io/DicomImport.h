@@ -31,4 +31,4 @@ struct ImportedCase {
 
 Result<ImportedCase> importDicomSeries(const DicomSeries& series, const ImportLimits& limits = {});
 
-} // namespace volfocus
+}  // namespace volfocus

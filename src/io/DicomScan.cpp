@@ -128,8 +128,7 @@ void collectFiles(const fs::path& root, std::vector<fs::path>& files, std::vecto
 Result<std::vector<fs::path>> filesOfDicomDir(const fs::path& dicomdir, DcmDataset& dataset) {
     DcmSequenceOfItems* records = nullptr;
     if (dataset.findAndGetSequence(DCM_DirectoryRecordSequence, records).bad() || !records) {
-        return Error{format("'{}' is a DICOMDIR without a Directory Record Sequence (0004,1220).",
-                            dicomdir.string())};
+        return Error{format("'{}' is a DICOMDIR without a Directory Record Sequence (0004,1220).", dicomdir.string())};
     }
     std::vector<fs::path> files;
     const fs::path base = dicomdir.parent_path();
@@ -196,12 +195,10 @@ struct Scanner {
             ds.findAndGetElement(DCM_WindowCenter, centres).good() && centres ? centres->getVM() : 0;
         for (unsigned long w = 0; w < windows; ++w) {
             WindowPreset preset;
-            if (!getDouble(ds, DCM_WindowCenter, preset.centre, w) ||
-                !getDouble(ds, DCM_WindowWidth, preset.width, w))
+            if (!getDouble(ds, DCM_WindowCenter, preset.centre, w) || !getDouble(ds, DCM_WindowWidth, preset.width, w))
                 continue;
             OFString name;
-            if (ds.findAndGetOFString(DCM_WindowCenterWidthExplanation, name, w).good())
-                preset.name = name.c_str();
+            if (ds.findAndGetOFString(DCM_WindowCenterWidthExplanation, name, w).good()) preset.name = name.c_str();
             const bool duplicate = std::any_of(s.windows.begin(), s.windows.end(), [&](const WindowPreset& p) {
                 return p.centre == preset.centre && p.width == preset.width;
             });
@@ -238,8 +235,7 @@ struct Scanner {
         DcmDataset& ds = *file.getDataset();
         const std::string seriesUid = getString(ds, DCM_SeriesInstanceUID);
         if (loaded.bad()) {
-            const std::string why =
-                format("the file is truncated or damaged (DCMTK: {}).", loaded.text());
+            const std::string why = format("the file is truncated or damaged (DCMTK: {}).", loaded.text());
             if (!seriesUid.empty() && ds.tagExists(DCM_Rows)) {
                 seriesFor(seriesUid, ds).damaged.push_back(format("'{}': {}", name, why));
             }
@@ -248,8 +244,8 @@ struct Scanner {
         }
         if (!ds.tagExists(DCM_PixelData)) {
             const std::string sopClass = getString(*file.getMetaInfo(), DCM_MediaStorageSOPClassUID);
-            const char* what = sopClass == UID_MediaStorageDirectoryStorage ? "a DICOM directory"
-                                                                            : "a DICOM file without pixel data";
+            const char* what =
+                sopClass == UID_MediaStorageDirectoryStorage ? "a DICOM directory" : "a DICOM file without pixel data";
             skip(name, format("it is {}, not an image.", what));
             return;
         }
@@ -294,8 +290,7 @@ struct Scanner {
                                         functionalItem(perFrame, DCM_PixelValueTransformationSequence),
                                         functionalItem(shared, DCM_PlaneOrientationSequence),
                                         functionalItem(shared, DCM_PixelMeasuresSequence),
-                                        functionalItem(shared, DCM_PixelValueTransformationSequence),
-                                        &ds});
+                                        functionalItem(shared, DCM_PixelValueTransformationSequence), &ds});
             if (frames > 1 && !functionalItem(perFrame, DCM_PlanePositionSequence)) {
                 // A classic multi-frame file has one position for all
                 // frames; import spaces the frames by the slice spacing.
@@ -311,11 +306,11 @@ std::string seriesLabel(const DicomSeries& s) {
                   s.description.empty() ? "" : ", ", s.description);
 }
 
-} // namespace
+}  // namespace
 
 namespace {
 Result<DicomScan> scanDicomUnguarded(const fs::path& source);
-} // namespace
+}  // namespace
 
 Result<DicomScan> scanDicom(const fs::path& source) {
     try {
@@ -368,12 +363,11 @@ Result<DicomScan> scanDicomUnguarded(const fs::path& source) {
         scanner.addFile(file);
     }
     if (missing > 0 && missing == files.size()) {
-        return Error{format("The DICOMDIR '{}' refers to {} files, and none of them exists beside it.",
-                            source.string(), missing)};
+        return Error{format("The DICOMDIR '{}' refers to {} files, and none of them exists beside it.", source.string(),
+                            missing)};
     }
     for (DicomSeries& s : scanner.scan.series) {
-        std::sort(s.files.begin(), s.files.end(),
-                  [](const auto& a, const auto& b) { return a.first < b.first; });
+        std::sort(s.files.begin(), s.files.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     }
     // A series whose every file was damaged has no frames.
     std::erase_if(scanner.scan.series, [](const DicomSeries& s) { return s.frames.empty(); });
@@ -382,7 +376,7 @@ Result<DicomScan> scanDicomUnguarded(const fs::path& source) {
     }
     return std::move(scanner.scan);
 }
-} // namespace
+}  // namespace
 
 Result<const DicomSeries*> chooseSeries(const DicomScan& scan, const std::optional<std::string>& choice,
                                         std::vector<std::string>& notes) {
@@ -398,8 +392,8 @@ Result<const DicomSeries*> chooseSeries(const DicomScan& scan, const std::option
                 const auto sameNumber = std::count_if(scan.series.begin(), scan.series.end(),
                                                       [&](const DicomSeries& t) { return t.number == s.number; });
                 if (s.uid != *choice && sameNumber > 1) {
-                    return Error{format("{} series have the number {}; choose one by its UID (see --list).",
-                                        sameNumber, s.number)};
+                    return Error{format("{} series have the number {}; choose one by its UID (see --list).", sameNumber,
+                                        s.number)};
                 }
                 return &s;
             }
@@ -407,8 +401,8 @@ Result<const DicomSeries*> chooseSeries(const DicomScan& scan, const std::option
         return Error{format("There is no series '{}' here; the series are:\n{}", *choice, describeSeries(scan))};
     }
     if (scan.series.size() == 1) return &scan.series.front();
-    const bool anyCt = std::any_of(scan.series.begin(), scan.series.end(),
-                                   [](const DicomSeries& s) { return s.modality == "CT"; });
+    const bool anyCt =
+        std::any_of(scan.series.begin(), scan.series.end(), [](const DicomSeries& s) { return s.modality == "CT"; });
     const DicomSeries* best = nullptr;
     bool tie = false;
     for (const DicomSeries& s : scan.series) {
@@ -435,10 +429,10 @@ std::string describeSeries(const DicomScan& scan) {
     std::string out;
     for (const DicomSeries& s : scan.series) {
         out += format("{}\t{}\t{}\t{} slices\t{} x {}\t{}\n", s.number, s.modality.empty() ? "?" : s.modality,
-                      s.description.empty() ? "-" : s.description, s.frames.size(), s.format.columns,
-                      s.format.rows, s.uid);
+                      s.description.empty() ? "-" : s.description, s.frames.size(), s.format.columns, s.format.rows,
+                      s.uid);
     }
     return out;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -26,12 +26,12 @@ struct DicomFrame {
     std::string sopInstanceUid;
     int instanceNumber = 0;
     bool hasGeometry = false;
-    glm::dvec3 position{0.0};     // Image Position (Patient) (0020,0032), LPS mm
+    glm::dvec3 position{0.0};             // Image Position (Patient) (0020,0032), LPS mm
     glm::dvec3 rowDirection{1, 0, 0};     // first triplet of (0020,0037): along a row
     glm::dvec3 columnDirection{0, 1, 0};  // second triplet: down a column
-    glm::dvec2 pixelSpacing{1.0};  // (0028,0030): [0] between rows, [1] between columns
-    double rescaleSlope = 1.0;     // (0028,1053)
-    double rescaleIntercept = 0.0; // (0028,1052)
+    glm::dvec2 pixelSpacing{1.0};         // (0028,0030): [0] between rows, [1] between columns
+    double rescaleSlope = 1.0;            // (0028,1053)
+    double rescaleIntercept = 0.0;        // (0028,1052)
 };
 
 // What every frame of one file shares: how its pixels are stored.
@@ -88,4 +88,4 @@ Result<const DicomSeries*> chooseSeries(const DicomScan& scan, const std::option
 // dimensions, UID.
 std::string describeSeries(const DicomScan& scan);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -22,7 +22,7 @@ std::string lower(std::string s) {
 
 constexpr int kMaxImages = kMaxVolumeDimension;
 
-} // namespace
+}  // namespace
 
 bool isImageSetFile(const fs::path& path) {
     const std::string ext = lower(path.extension().string());
@@ -103,8 +103,8 @@ Result<ImageSetRead> readImageSet(const fs::path& oneImage, const ImageSetOption
         if (!image) return image.error();
         if (image->width != width || image->height != height) {
             return Error{format("'{}' is {} x {} pixels but '{}' is {} x {}; the images of a set must have one size.",
-                                set.file(n).string(), image->width, image->height, set.file(set.first).string(),
-                                width, height)};
+                                set.file(n).string(), image->width, image->height, set.file(set.first).string(), width,
+                                height)};
         }
         int16_t* out = voxels.data() + static_cast<std::size_t>(n - set.first) * slicePixels;
         for (std::size_t p = 0; p < slicePixels; ++p) out[p] = image->pixels[p];
@@ -121,4 +121,4 @@ Result<ImageSetRead> readImageSet(const fs::path& oneImage, const ImageSetOption
     return ImageSetRead{std::move(volume).value(), set, std::move(warnings)};
 }
 
-} // namespace volfocus
+}  // namespace volfocus

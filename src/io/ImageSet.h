@@ -17,9 +17,9 @@ namespace volfocus {
 
 struct ImageSetTemplate {
     std::filesystem::path folder;
-    std::string base;     // up to the number, e.g. "img_"
-    std::string suffix;   // from the dot, e.g. ".png"
-    int digits = 0;       // zero-padded width; 0 when the numbers are not padded
+    std::string base;    // up to the number, e.g. "img_"
+    std::string suffix;  // from the dot, e.g. ".png"
+    int digits = 0;      // zero-padded width; 0 when the numbers are not padded
     int first = 0;
     int last = 0;
     std::filesystem::path file(int number) const;
@@ -45,4 +45,4 @@ Result<ImageSetRead> readImageSet(const std::filesystem::path& oneImage, const I
 // True for the suffixes an image set may have (.png, .jpg, .jpeg, any case).
 bool isImageSetFile(const std::filesystem::path& path);
 
-} // namespace volfocus
+}  // namespace volfocus

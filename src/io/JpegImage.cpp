@@ -4,12 +4,12 @@
 #include "core/Format.h"
 
 // jpeglib.h needs FILE and size_t declared first.
-#include <cstdio>
 #include <csetjmp>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <memory>
 #include <jpeglib.h>
+#include <memory>
 
 namespace volfocus {
 
@@ -31,7 +31,7 @@ void onError(j_common_ptr info) {
 
 void onMessage(j_common_ptr, int) {}  // warnings: the image decodes regardless
 
-} // namespace
+}  // namespace
 
 Result<Image> decodeJpegGrey(std::string_view bytes, std::string_view source) {
     if (bytes.size() < 3 || static_cast<unsigned char>(bytes[0]) != 0xFF ||
@@ -118,4 +118,4 @@ Result<std::string> encodeJpeg(const Image& image, int quality) {
     return std::string(reinterpret_cast<const char*>(output->buffer), output->size);
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -17,4 +17,4 @@ Result<Image> readJpegGrey(const std::filesystem::path& path);
 // For tests and exports: an 8-bit grey or RGB image at `quality` (1-100).
 Result<std::string> encodeJpeg(const Image& image, int quality);
 
-} // namespace volfocus
+}  // namespace volfocus

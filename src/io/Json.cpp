@@ -73,7 +73,7 @@ void dumpNumber(std::string& out, double d) {
     out += buf;
 }
 
-} // namespace
+}  // namespace
 
 void Json::dumpTo(std::string& out, int indent) const {
     const std::string pad(static_cast<std::size_t>(indent + 2), ' ');
@@ -350,12 +350,10 @@ private:
     std::size_t pos_ = 0;
 };
 
-} // namespace
+}  // namespace
 
-Result<Json> parseJson(std::string_view text, std::string_view source) {
-    return Parser(text, source).parseDocument();
-}
+Result<Json> parseJson(std::string_view text, std::string_view source) { return Parser(text, source).parseDocument(); }
 
 #pragma GCC diagnostic pop
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -52,7 +52,7 @@ Error truncatedWhileRead(const std::filesystem::path& path, std::size_t done, st
                         path.string(), done, bytes)};
 }
 
-} // namespace
+}  // namespace
 
 Result<std::shared_ptr<const MappedFile>> MappedFile::copyOf(const std::filesystem::path& path, std::size_t bytes) {
     if (bytes == 0) return Error{format("'{}' cannot be read as an empty copy.", path.string())};
@@ -92,8 +92,8 @@ Result<std::shared_ptr<const MappedFile>> MappedFile::copyOf(const std::filesyst
     // anonymous memory, populated in one call rather than page by page.
     void* data = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
     if (data == MAP_FAILED) {
-        return Error{format("Cannot reserve {} bytes of memory for '{}': {}.", bytes, path.string(),
-                            std::strerror(errno))};
+        return Error{
+            format("Cannot reserve {} bytes of memory for '{}': {}.", bytes, path.string(), std::strerror(errno))};
     }
     // Owned from here on, so that every error path unmaps it.
     std::shared_ptr<const MappedFile> copy(new MappedFile(static_cast<const std::byte*>(data), bytes));
@@ -110,8 +110,6 @@ Result<std::shared_ptr<const MappedFile>> MappedFile::copyOf(const std::filesyst
     return copy;
 }
 
-MappedFile::~MappedFile() {
-    ::munmap(const_cast<std::byte*>(data_), size_);
-}
+MappedFile::~MappedFile() { ::munmap(const_cast<std::byte*>(data_), size_); }
 
-} // namespace volfocus
+}  // namespace volfocus

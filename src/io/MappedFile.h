@@ -41,4 +41,4 @@ private:
     std::size_t size_;
 };
 
-} // namespace volfocus
+}  // namespace volfocus

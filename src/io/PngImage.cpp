@@ -33,7 +33,7 @@ struct PngImageGuard {
     PngImageGuard& operator=(const PngImageGuard&) = delete;
 };
 
-} // namespace
+}  // namespace
 
 Result<void> validateImage(const Image& image) {
     if (image.channels < 1 || image.channels > 4) {
@@ -47,8 +47,8 @@ Result<void> validateImage(const Image& image) {
     }
     const std::size_t expected = static_cast<std::size_t>(image.height) * image.rowBytes();
     if (image.pixels.size() != expected) {
-        return Error{format("An image of {} x {} pixels with {} channels needs {} bytes but holds {}.",
-                            image.width, image.height, image.channels, expected, image.pixels.size())};
+        return Error{format("An image of {} x {} pixels with {} channels needs {} bytes but holds {}.", image.width,
+                            image.height, image.channels, expected, image.pixels.size())};
     }
     return success();
 }
@@ -61,13 +61,11 @@ Result<std::string> encodePng(const Image& image) {
     guard.image.format = formatFor(image.channels);
     png_alloc_size_t size = 0;
     const auto stride = static_cast<png_int_32>(image.rowBytes());
-    if (!png_image_write_to_memory(&guard.image, nullptr, &size, 0, image.pixels.data(), stride,
-                                   nullptr)) {
+    if (!png_image_write_to_memory(&guard.image, nullptr, &size, 0, image.pixels.data(), stride, nullptr)) {
         return Error{format("Cannot encode a PNG image: {}.", guard.image.message)};
     }
     std::string bytes(size, '\0');
-    if (!png_image_write_to_memory(&guard.image, bytes.data(), &size, 0, image.pixels.data(), stride,
-                                   nullptr)) {
+    if (!png_image_write_to_memory(&guard.image, bytes.data(), &size, 0, image.pixels.data(), stride, nullptr)) {
         return Error{format("Cannot encode a PNG image: {}.", guard.image.message)};
     }
     bytes.resize(size);
@@ -89,15 +87,14 @@ Result<Image> decodePng(std::string_view bytes, std::string_view source, int cha
     const std::size_t pixelCount =
         static_cast<std::size_t>(guard.image.width) * static_cast<std::size_t>(guard.image.height);
     if (pixelCount > kMaxPngPixels) {
-        return Error{format("'{}' declares {} x {} pixels; at most {} pixels are read.", source,
-                            guard.image.width, guard.image.height, kMaxPngPixels)};
+        return Error{format("'{}' declares {} x {} pixels; at most {} pixels are read.", source, guard.image.width,
+                            guard.image.height, kMaxPngPixels)};
     }
     if (channels == 0) {
         channels = static_cast<int>(PNG_IMAGE_SAMPLE_CHANNELS(guard.image.format));
     }
     guard.image.format = formatFor(channels);
-    Image image = Image::blank(static_cast<int>(guard.image.width), static_cast<int>(guard.image.height),
-                               channels);
+    Image image = Image::blank(static_cast<int>(guard.image.width), static_cast<int>(guard.image.height), channels);
     // Composite onto black when alpha is dropped, as the kiosk's background is.
     png_color background{0, 0, 0};
     if (!png_image_finish_read(&guard.image, &background, image.pixels.data(),
@@ -124,4 +121,4 @@ Result<Image> readPng(const std::filesystem::path& path, int channels) {
     return decodePng(*bytes, path.string(), channels);
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -68,7 +68,7 @@ std::uint8_t grey(const WindowRamp& window, int hu) {
 
 int indexAlong(const VolumeAxis& axis, int n, int i) { return axis.flipped ? n - 1 - i : i; }
 
-} // namespace
+}  // namespace
 
 Image renderSlice(const Volume& volume, SlicePlane plane, double position, const WindowRamp& window) {
     const SliceLayout layout = layoutFor(volume, plane);
@@ -76,9 +76,8 @@ Image renderSlice(const Volume& volume, SlicePlane plane, double position, const
     const int width = n[layout.right.axis];
     const int height = n[layout.down.axis];
     const int depth = n[layout.normal.axis];
-    const int slice = indexAlong(
-        layout.normal, depth,
-        std::clamp(static_cast<int>(std::floor(position * depth)), 0, depth - 1));
+    const int slice =
+        indexAlong(layout.normal, depth, std::clamp(static_cast<int>(std::floor(position * depth)), 0, depth - 1));
     Image image = Image::blank(width, height, 1);
     glm::ivec3 voxel;
     voxel[layout.normal.axis] = slice;
@@ -93,8 +92,7 @@ Image renderSlice(const Volume& volume, SlicePlane plane, double position, const
     return image;
 }
 
-Image renderThumbnail(const Volume& volume, SlicePlane plane, double position, const WindowRamp& window,
-                      int maxSide) {
+Image renderThumbnail(const Volume& volume, SlicePlane plane, double position, const WindowRamp& window, int maxSide) {
     const Image full = renderSlice(volume, plane, position, window);
     const SliceLayout layout = layoutFor(volume, plane);
     const double widthMm = full.width * volume.spacingMm()[layout.right.axis];
@@ -118,4 +116,4 @@ Image renderThumbnail(const Volume& volume, SlicePlane plane, double position, c
     return thumb;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -21,7 +21,6 @@ Image renderSlice(const Volume& volume, SlicePlane plane, double position, const
 
 // The same, scaled down (box filter) so that its longer side is at most
 // `maxSide` pixels, with square pixels in millimetres.
-Image renderThumbnail(const Volume& volume, SlicePlane plane, double position, const WindowRamp& window,
-                      int maxSide);
+Image renderThumbnail(const Volume& volume, SlicePlane plane, double position, const WindowRamp& window, int maxSide);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -24,7 +24,7 @@ double median(std::vector<double> v) {
 // or take the rounding of its decimal strings.
 bool nearUnit(double length) { return length > 0.5 && length < 1.5; }
 
-} // namespace
+}  // namespace
 
 std::string describeFrame(const DicomFrame& f) {
     if (f.frame == 0) return format("'{}'", f.file.string());
@@ -87,8 +87,7 @@ void stackByInstanceNumber(const DicomSeries& series, double spacingMm, SliceLay
         if (a.frame->file != b.frame->file) return a.frame->file < b.frame->file;
         return a.frame->frame < b.frame->frame;
     });
-    for (std::size_t m = 0; m < layout.planes.size(); ++m)
-        layout.planes[m].along = static_cast<double>(m) * spacingMm;
+    for (std::size_t m = 0; m < layout.planes.size(); ++m) layout.planes[m].along = static_cast<double>(m) * spacingMm;
 }
 
 Result<void> dropDuplicatePlanes(SliceLayout& layout, std::vector<std::string>& warnings) {
@@ -102,8 +101,8 @@ Result<void> dropDuplicatePlanes(SliceLayout& layout, std::vector<std::string>& 
         }
         if (!a.frame->sopInstanceUid.empty() && a.frame->sopInstanceUid == b.frame->sopInstanceUid &&
             a.frame->frame == b.frame->frame) {
-            warnings.push_back(format("{} is a copy of {}; the copy was ignored.", describeFrame(*b.frame),
-                                      describeFrame(*a.frame)));
+            warnings.push_back(
+                format("{} is a copy of {}; the copy was ignored.", describeFrame(*b.frame), describeFrame(*a.frame)));
             layout.planes.erase(layout.planes.begin() + static_cast<std::ptrdiff_t>(m));
             continue;
         }
@@ -196,7 +195,8 @@ Result<void> placeOutputGrid(SliceLayout& layout, const std::vector<glm::dvec2>&
     g.voxelToLps[1] = glm::dvec4(layout.column * layout.pixelMm.y, 0.0);
     g.voxelToLps[2] = glm::dvec4(layout.normal * layout.sliceMm, 0.0);
     const glm::dvec3 origin0 = layout.planes.front().frame->position;
-    const glm::dvec3 origin = origin0 + low.x * layout.pixelMm.x * layout.row + low.y * layout.pixelMm.y * layout.column;
+    const glm::dvec3 origin =
+        origin0 + low.x * layout.pixelMm.x * layout.row + low.y * layout.pixelMm.y * layout.column;
     g.voxelToLps[3] = glm::dvec4(positioned ? origin : glm::dvec3(0.0), 1.0);
     return validateGeometry(g);
 }
@@ -236,4 +236,4 @@ Result<SliceLayout> layoutFromGeometry(const DicomSeries& series, std::vector<st
     return layout;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -25,15 +25,15 @@ struct SlicePlane {
 };
 
 struct SliceLayout {
-    glm::ivec3 sourceSize{0};  // columns, rows, slices
-    glm::dvec3 row{1, 0, 0};    // unit LPS direction along a row (+i)
-    glm::dvec3 column{0, 1, 0}; // unit direction down a column (+j)
-    glm::dvec3 normal{0, 0, 1}; // row x column (+k)
-    glm::dvec2 pixelMm{1.0};    // along a row, down a column
+    glm::ivec3 sourceSize{0};    // columns, rows, slices
+    glm::dvec3 row{1, 0, 0};     // unit LPS direction along a row (+i)
+    glm::dvec3 column{0, 1, 0};  // unit direction down a column (+j)
+    glm::dvec3 normal{0, 0, 1};  // row x column (+k)
+    glm::dvec2 pixelMm{1.0};     // along a row, down a column
     double sliceMm = 1.0;
     std::vector<SlicePlane> planes;  // sorted along the normal
     bool resample = false;
-    VolumeGeometry geometry;    // of the output grid
+    VolumeGeometry geometry;  // of the output grid
     // Output voxel (0,0,k) in each source plane's pixel coordinates is
     // (offset.x, offset.y): i + offset.x is the source column.
     std::vector<glm::dvec2> offsets;
@@ -77,4 +77,4 @@ std::vector<glm::dvec2> shearShifts(SliceLayout& layout, bool positioned, std::v
 // slice's extent when resampled; without positions at the origin.
 Result<void> placeOutputGrid(SliceLayout& layout, const std::vector<glm::dvec2>& shifts, bool positioned);
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -38,7 +38,8 @@ public:
         const auto w = splitWords(value);
         bool ok = w.size() == count;
         for (std::size_t i = 0; ok && i < count; ++i) ok = toDouble(w[i], v[i]);
-        if (!ok) warn(format("'{}' needs {} number{}, not '{}'; it was ignored.", key, count, count > 1 ? "s" : "", value));
+        if (!ok)
+            warn(format("'{}' needs {} number{}, not '{}'; it was ignored.", key, count, count > 1 ? "s" : "", value));
         return ok;
     }
 
@@ -93,9 +94,9 @@ std::pair<std::string_view, std::string_view> splitKeyValue(std::string_view lin
 // The thesis' effect levels as a snapshot stores them (B.3.3): they become
 // the framework's parameters once every line is read (applyEffectLevels).
 struct EffectLevels {
-    int highlighting = 0;  // 0 off, 1..3 the function
-    int attenuation = 0;   // 0 off, 1..3 the function
-    int attendist = 0;     // 0..9: the focus' share of the distance, in tenths
+    int highlighting = 0;    // 0 off, 1..3 the function
+    int attenuation = 0;     // 0 off, 1..3 the function
+    int attendist = 0;       // 0..9: the focus' share of the distance, in tenths
     double viewatten = 0.0;  // 0: distance attenuation, else the viewpoint power
 };
 
@@ -216,7 +217,7 @@ void applyEffectLevels(const EffectLevels& levels, Snapshot& s) {
     s.effects.mapping.distortion = std::max(0.0, s.effects.mapping.magnification - 1.0);
 }
 
-} // namespace
+}  // namespace
 
 Result<SnapshotRead> parseSnapshot(std::string_view text, std::string_view source) {
     SnapshotRead out;
@@ -279,7 +280,8 @@ std::string formatSnapshot(const Snapshot& s) {
     out << "highlighting = " << highlighting << "\n";
     out << "attenuation = " << attenuation << "\n";
     out << "attendist = " << std::clamp(static_cast<int>(std::lround(a.regionFraction * 10.0)), 0, 9) << "\n";
-    out << "viewatten = " << (a.mode == AttenuationMode::Viewpoint ? number(a.viewpointPower) : std::string("0")) << "\n";
+    out << "viewatten = " << (a.mode == AttenuationMode::Viewpoint ? number(a.viewpointPower) : std::string("0"))
+        << "\n";
     out << "ramps = " << rampLimits(s.transfer.colour) << " " << rampLimits(s.transfer.opacity) << "\n";
     // A name that starts with '=' gets the '=' form, or reading it back
     // would take that '=' for the separator.
@@ -324,4 +326,4 @@ std::array<int, 6> roiFromFocus(const FocusRegion& focus, const VolumeGeometry& 
     return roi;
 }
 
-} // namespace volfocus
+}  // namespace volfocus

@@ -73,4 +73,4 @@ Result<void> writeSnapshotFile(const std::filesystem::path& path, const Snapshot
 FocusRegion focusFromRoi(const std::array<int, 6>& roi, const VolumeGeometry& geometry);
 std::array<int, 6> roiFromFocus(const FocusRegion& focus, const VolumeGeometry& geometry);
 
-} // namespace volfocus
+}  // namespace volfocus

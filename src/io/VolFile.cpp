@@ -17,7 +17,7 @@ namespace {
 
 constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
 
-} // namespace
+}  // namespace
 
 Result<VolRead> readVolFile(const fs::path& header, const VolReadOptions& options) {
     auto text = readFile(header, kMaxHeaderBytes);
@@ -50,17 +50,18 @@ Result<VolRead> readVolFile(const fs::path& header, const VolReadOptions& option
     if (endian != 0 && endian != 1) return bad(format("has endianness {}; it must be 0 (little) or 1 (big)", endian));
     if (headerSize < 0) return bad(format("has a negative header size, {}", headerSize));
 
-    const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
-                              static_cast<std::size_t>(depth);
+    const std::size_t count =
+        static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(depth);
     const std::size_t dataBytes = count * static_cast<std::size_t>(channelSize);
     if (count * sizeof(int16_t) > options.maxBytes) {
-        return bad(format("needs {} MB; the import limit is {} MB", (count * sizeof(int16_t)) >> 20,
-                          options.maxBytes >> 20));
+        return bad(
+            format("needs {} MB; the import limit is {} MB", (count * sizeof(int16_t)) >> 20, options.maxBytes >> 20));
     }
     const fs::path raw = fs::path(rawName).is_absolute() ? fs::path(rawName) : header.parent_path() / rawName;
     std::error_code ec;
     const auto rawSize = fs::file_size(raw, ec);
-    if (ec) return Error{format("Cannot read the raw data '{}' of '{}': {}.", raw.string(), header.string(), ec.message())};
+    if (ec)
+        return Error{format("Cannot read the raw data '{}' of '{}': {}.", raw.string(), header.string(), ec.message())};
     const auto needed = static_cast<std::uintmax_t>(headerSize) + dataBytes;
     if (rawSize < needed) {
         return Error{format("'{}' has {} bytes, but '{}' needs {} ({} header bytes and {} x {} x {} voxels of {} "
@@ -102,10 +103,10 @@ Result<VolRead> readVolFile(const fs::path& header, const VolReadOptions& option
         warnings.push_back("A .vol header carries no voxel spacing; 1 mm was assumed along each axis.");
     }
     warnings.push_back("A .vol header carries no patient orientation; the volume was taken as axial LPS.");
-    auto volume = Volume::create(makeAxisAlignedGeometry({static_cast<int>(width), static_cast<int>(height),
-                                                          static_cast<int>(depth)},
-                                                         options.spacingMm),
-                                 std::move(voxels));
+    auto volume = Volume::create(
+        makeAxisAlignedGeometry({static_cast<int>(width), static_cast<int>(height), static_cast<int>(depth)},
+                                options.spacingMm),
+        std::move(voxels));
     if (!volume) return Error{format("'{}': {}", header.string(), volume.error().message)};
     return VolRead{std::move(volume).value(), std::move(warnings)};
 }
@@ -136,9 +137,8 @@ Result<void> writeVolFile(const fs::path& header, const Volume& volume, const Vo
     if (auto ok = writeFileAtomically(rawPath, raw); !ok) return ok;
     const glm::ivec3 n = volume.dimensions();
     const std::string text = format("\\raw 0 {} {} {} 1 {} {}\n{}\n", n.x, n.y, n.z, options.channelSize,
-                                    options.channelSize == 2 && options.bigEndian ? 1 : 0,
-                                    rawPath.filename().string());
+                                    options.channelSize == 2 && options.bigEndian ? 1 : 0, rawPath.filename().string());
     return writeFileAtomically(header, text);
 }
 
-} // namespace volfocus
+}  // namespace volfocus

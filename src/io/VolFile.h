@@ -32,7 +32,7 @@ struct VolRead {
 Result<VolRead> readVolFile(const std::filesystem::path& header, const VolReadOptions& options = {});
 
 struct VolWriteOptions {
-    int channelSize = 2;      // 1: the value range is mapped linearly onto 0..255 (lossy)
+    int channelSize = 2;  // 1: the value range is mapped linearly onto 0..255 (lossy)
     bool bigEndian = false;
 };
 
@@ -41,4 +41,4 @@ struct VolWriteOptions {
 Result<void> writeVolFile(const std::filesystem::path& header, const Volume& volume,
                           const VolWriteOptions& options = {});
 
-} // namespace volfocus
+}  // namespace volfocus

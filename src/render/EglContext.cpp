@@ -36,7 +36,7 @@ std::string eglErrorText() {
     return out.str();
 }
 
-} // namespace
+}  // namespace
 
 bool GlInfo::hasExtension(const std::string& name) const { return hasWord(extensions.c_str(), name.c_str()); }
 
@@ -86,8 +86,8 @@ Result<Devices> queryDevices() {
     Devices d;
     d.handles.resize(static_cast<std::size_t>(std::max(count, 0)));
     if (count > 0 && f->queryDevices(count, d.handles.data(), &count) != EGL_TRUE) {
-        return Error{format("eglQueryDevicesEXT could not list its {} devices ({}).", d.handles.size(),
-                            eglErrorText())};
+        return Error{
+            format("eglQueryDevicesEXT could not list its {} devices ({}).", d.handles.size(), eglErrorText())};
     }
     d.handles.resize(static_cast<std::size_t>(std::max(count, 0)));
     for (std::size_t i = 0; i < d.handles.size(); ++i) {
@@ -136,8 +136,8 @@ Result<EGLDisplay> deviceDisplay(int index, std::string& where) {
     // EGL_EXT_platform_device: the native display is the EGLDeviceEXT itself,
     // no X server or DRM master needed (how NVIDIA's driver renders headless).
     EGLDisplay display = EGL_NO_DISPLAY;
-    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     EGLDeviceEXT handle = devices->handles[static_cast<std::size_t>(index)];
     if (getPlatformDisplay != nullptr) {
         display = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, handle, nullptr);
@@ -153,15 +153,15 @@ Result<EGLDisplay> deviceDisplay(int index, std::string& where) {
 
 EGLDisplay surfacelessDisplay() {
     // eglGetPlatformDisplay is core in EGL 1.5; the EXT entry point serves 1.4.
-    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (getPlatformDisplay != nullptr) {
         return getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     }
     return eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
 }
 
-} // namespace
+}  // namespace
 
 std::string EglDeviceInfo::describe() const {
     std::string details;
@@ -186,9 +186,8 @@ Result<EglContextOptions> parseEglDeviceSetting(const char* value) {
     if (value == nullptr || *value == '\0') return options;
     const std::string text = value;
     // Nine digits at most keep std::stoi in range; no device list is that long.
-    const bool index = text.size() <= 9 && std::all_of(text.begin(), text.end(), [](char ch) {
-                           return ch >= '0' && ch <= '9';
-                       });
+    const bool index =
+        text.size() <= 9 && std::all_of(text.begin(), text.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
     if (!index) {
         return Error{format("{} is \"{}\"; it takes an EGL device index from 0 (volfocus-render "
                             "--list-gl-devices lists them), or stays unset for the surfaceless platform.",
@@ -244,7 +243,8 @@ Result<void> EglContext::initialize(const EglContextOptions& options) {
     const char* displayExtensions = eglQueryString(display_, EGL_EXTENSIONS);
     if (!hasWord(displayExtensions, "EGL_KHR_surfaceless_context")) {
         return Error{format("The EGL display on {} lacks EGL_KHR_surfaceless_context, so a context cannot be "
-                            "made current without a surface.", where)};
+                            "made current without a surface.",
+                            where)};
     }
     // The bound API is per thread; ES is its default, bound anyway so that a
     // thread that bound desktop GL elsewhere still gets an ES context.
@@ -264,8 +264,7 @@ Result<void> EglContext::initialize(const EglContextOptions& options) {
             return Error{format("The EGL display on {} offers no OpenGL ES 3 config.", where)};
         }
     }
-    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0,
-                                        EGL_NONE};
+    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0, EGL_NONE};
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttributes);
     if (context_ == EGL_NO_CONTEXT) {
         return Error{format("eglCreateContext for OpenGL ES 3.0 on {} failed ({}).", where, eglErrorText())};
@@ -293,8 +292,7 @@ Result<void> EglContext::makeCurrent() const {
 }
 
 EglContext::EglContext(EglContext&& other) noexcept
-    : display_(std::exchange(other.display_, EGL_NO_DISPLAY)),
-      context_(std::exchange(other.context_, EGL_NO_CONTEXT)),
+    : display_(std::exchange(other.display_, EGL_NO_DISPLAY)), context_(std::exchange(other.context_, EGL_NO_CONTEXT)),
       info_(std::move(other.info_)) {}
 
 EglContext& EglContext::operator=(EglContext&& other) noexcept {
@@ -319,4 +317,4 @@ void EglContext::release() {
     display_ = EGL_NO_DISPLAY;
 }
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

@@ -91,4 +91,4 @@ private:
     GlInfo info_;
 };
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

@@ -52,7 +52,7 @@ GlObject<K> generate(void (*glGen)(GLsizei, GLuint*)) {
     return GlObject<K>(id);
 }
 
-} // namespace
+}  // namespace
 
 Texture makeTexture() { return generate<GlKind::Texture>(glGenTextures); }
 Buffer makeBuffer() { return generate<GlKind::Buffer>(glGenBuffers); }
@@ -76,4 +76,4 @@ const char* takeGlError() {
     return first;
 }
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

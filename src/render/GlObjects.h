@@ -72,4 +72,4 @@ VertexArray makeVertexArray();
 // clears every pending error.
 const char* takeGlError();
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

@@ -1,8 +1,8 @@
 #include "render/GpuVolume.h"
 
 #include "core/Format.h"
-#include "core/LutFile.h"
 #include "core/Half.h"
+#include "core/LutFile.h"
 #include "core/ReferenceRenderer.h"
 #include "render/ShaderProgram.h"
 
@@ -22,9 +22,7 @@
 
 namespace volfocus::render {
 
-const char* toString(VolumeEncoding encoding) {
-    return encoding == VolumeEncoding::Snorm16 ? "snorm16" : "half16";
-}
+const char* toString(VolumeEncoding encoding) { return encoding == VolumeEncoding::Snorm16 ? "snorm16" : "half16"; }
 
 VolumeEncoding bestVolumeEncoding(const GlInfo& info) {
     return info.hasExtension("GL_EXT_texture_norm16") ? VolumeEncoding::Snorm16 : VolumeEncoding::Half16;
@@ -65,8 +63,8 @@ void lutParameters() {
 
 // Uploads RGBA texels to an N x 1 texture in the given format; float data
 // goes up as float (GL converts to half for RGBA16F).
-void uploadRgba(GLuint texture, LutFormat format, const std::vector<glm::vec4>& texels,
-                const glm::vec4& scale, const glm::vec4& bias) {
+void uploadRgba(GLuint texture, LutFormat format, const std::vector<glm::vec4>& texels, const glm::vec4& scale,
+                const glm::vec4& bias) {
     const auto n = static_cast<GLsizei>(texels.size());
     glBindTexture(GL_TEXTURE_2D, texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -97,8 +95,8 @@ double transparentUpToHu(const ColourLut& lut) {
     while (run < e.size() && e[run].a == 0.0f) ++run;
     if (run == e.size()) return std::numeric_limits<double>::infinity();
     if (run < 2) return -std::numeric_limits<double>::infinity();
-    const double hu = lut.huMin + (lut.huMax - lut.huMin) * static_cast<double>(run - 2) /
-                                      static_cast<double>(e.size() - 1);
+    const double hu =
+        lut.huMin + (lut.huMax - lut.huMin) * static_cast<double>(run - 2) / static_cast<double>(e.size() - 1);
     return hu - 1.0 - std::abs(hu) / 1024.0;
 }
 
@@ -107,7 +105,7 @@ bool sameExceptGaze(const FocusContext& a, const FocusContext& b) {
     return a.params == b.params && std::equal(std::begin(a.axes), std::end(a.axes), std::begin(b.axes));
 }
 
-} // namespace
+}  // namespace
 
 Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, GpuVolumeOptions options) {
     return create(info, volume, computeEmptySpaceRanges(volume), options);
@@ -123,8 +121,7 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Em
         const glm::ivec3 b = ranges.blocks.blockVoxels;
         return Error{format("The empty space ranges given are of a volume of {} x {} x {} voxels in blocks of "
                             "{} x {} x {}; this volume has {} x {} x {} voxels in blocks of {} x {} x {}.",
-                            v.x, v.y, v.z, b.x, b.y, b.z, n.x, n.y, n.z, blockVoxels.x, blockVoxels.y,
-                            blockVoxels.z)};
+                            v.x, v.y, v.z, b.x, b.y, b.z, n.x, n.y, n.z, blockVoxels.x, blockVoxels.y, blockVoxels.z)};
     }
     GpuVolume g;
     g.volume_ = volume;
@@ -162,8 +159,8 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Em
     }
     voxelTextureParameters();
     if (const char* e = takeGlError()) {
-        return Error{format("Uploading the {} x {} x {} volume as {} raised {}.", n.x, n.y, n.z,
-                            toString(g.encoding_), e)};
+        return Error{
+            format("Uploading the {} x {} x {} volume as {} raised {}.", n.x, n.y, n.z, toString(g.encoding_), e)};
     }
     const HuRange range = volume.huRange();
     g.huMin_ = range.min;
@@ -200,8 +197,8 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
     }
     auto lut = buildColourLut(tf, huMin_, huMax_, kColourLutSize);
     if (!lut) return lut.error();
-    uploadRgba(colourLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut->entries,
-               glm::vec4(1.0f), glm::vec4(0.0f));
+    uploadRgba(colourLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut->entries, glm::vec4(1.0f),
+               glm::vec4(0.0f));
     if (const char* e = takeGlError()) return Error{format("Uploading the colour LUT raised {}.", e)};
     lastTransfer_ = tf;
     return success();
@@ -215,8 +212,8 @@ Result<void> GpuVolume::setClassification(const TransferFunction& tf, const Rend
     }
     auto lut = buildVolumeColourLut(tf, preset, colourMap, huMin_, huMax_, kColourLutSize);
     if (!lut) return lut.error();
-    uploadRgba(volumeLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut->entries,
-               glm::vec4(1.0f), glm::vec4(0.0f));
+    uploadRgba(volumeLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut->entries, glm::vec4(1.0f),
+               glm::vec4(0.0f));
     if (const char* e = takeGlError()) return Error{format("Uploading the 3D view's colour LUT raised {}.", e)};
     // The map depends on the opacity alone: a change of the colour window
     // leaves it as it is.
@@ -276,7 +273,8 @@ Result<void> GpuVolume::prepareBodyMask(const BodyMask& mask, EmptySpaceRanges m
         masked.subBlocks.blocks != ranges_.subBlocks.blocks) {
         const glm::ivec3 m = mask.dimensions, v = volume_->dimensions();
         return Error{format("A body mask of {} x {} x {} voxels or its empty space ranges cannot hide parts of a "
-                            "{} x {} x {} volume.", m.x, m.y, m.z, v.x, v.y, v.z)};
+                            "{} x {} x {} volume.",
+                            m.x, m.y, m.z, v.x, v.y, v.z)};
     }
     return uploadBodyMask(mask, std::move(masked));
 }
@@ -376,8 +374,8 @@ Result<void> GpuVolume::setEffectLutFormat(LutFormat format, int size) {
         return Error{"Float32 effect LUTs need GL_OES_texture_float_linear, which this GL lacks; use float16."};
     }
     if (size < 2 || size > kMaxEffectLutSize) {
-        return Error{volfocus::format("An effect LUT of {} texels was asked for; it needs 2 to {}.", size,
-                                     kMaxEffectLutSize)};
+        return Error{
+            volfocus::format("An effect LUT of {} texels was asked for; it needs 2 to {}.", size, kMaxEffectLutSize)};
     }
     effectFormat_ = format;
     effectLutSize_ = size;
@@ -448,4 +446,4 @@ glm::vec2 GpuVolume::huToLut() const {
     return {static_cast<float>(scale), static_cast<float>(-huMin_ * scale)};
 }
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

@@ -21,12 +21,12 @@
 namespace volfocus::render {
 
 enum class VolumeEncoding {
-    Snorm16,     // R16_SNORM, EXT_texture_norm16: HU / 32767, filterable
-    Half16,      // ES 3.0 core fallback: R16F, filterable everywhere; HU from
-                 // -2048 to 2048 exact, to 4096 within 1 HU (the CT range).
-                 // Splitting HU into two RG8 bytes was measured and dropped:
-                 // llvmpipe rounds filtered 8-bit texels to 8 bits, which puts
-                 // up to 256 HU of error into the high byte.
+    Snorm16,  // R16_SNORM, EXT_texture_norm16: HU / 32767, filterable
+    Half16,   // ES 3.0 core fallback: R16F, filterable everywhere; HU from
+              // -2048 to 2048 exact, to 4096 within 1 HU (the CT range).
+              // Splitting HU into two RG8 bytes was measured and dropped:
+              // llvmpipe rounds filtered 8-bit texels to 8 bits, which puts
+              // up to 256 HU of error into the high byte.
 };
 
 const char* toString(VolumeEncoding encoding);
@@ -186,4 +186,4 @@ private:
     int attenuationRefreshes_ = 0;
 };
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

@@ -11,8 +11,8 @@ Result<RenderTarget> RenderTarget::create(int width, int height) {
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     if (width < 1 || height < 1 || width > maxSize || height > maxSize) {
-        return Error{format("An image of {} x {} pixels was asked for; this GL renders 1 to {} per side.",
-                            width, height, maxSize)};
+        return Error{format("An image of {} x {} pixels was asked for; this GL renders 1 to {} per side.", width,
+                            height, maxSize)};
     }
     RenderTarget t;
     t.width_ = width;
@@ -47,8 +47,8 @@ Result<void> RenderTarget::blitTo(const RenderTarget& to) const {
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, to.width_, to.height_, GL_COLOR_BUFFER_BIT, GL_LINEAR);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (const char* e = takeGlError()) {
-        return Error{format("Scaling a {} x {} picture to {} x {} raised {}.", width_, height_, to.width_,
-                            to.height_, e)};
+        return Error{
+            format("Scaling a {} x {} picture to {} x {} raised {}.", width_, height_, to.width_, to.height_, e)};
     }
     return success();
 }
@@ -65,12 +65,11 @@ Result<Image> RenderTarget::read() const {
     const std::size_t rowBytes = static_cast<std::size_t>(width_) * 4;
     for (int y = 0; y < height_ / 2; ++y) {
         auto top = image.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * rowBytes);
-        auto bottom = image.pixels.begin() +
-                      static_cast<std::ptrdiff_t>(static_cast<std::size_t>(height_ - 1 - y) * rowBytes);
+        auto bottom =
+            image.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(height_ - 1 - y) * rowBytes);
         std::swap_ranges(top, top + static_cast<std::ptrdiff_t>(rowBytes), bottom);
     }
     return image;
 }
 
-
-} // namespace volfocus::render
+}  // namespace volfocus::render

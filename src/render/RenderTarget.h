@@ -32,4 +32,4 @@ private:
     int height_ = 0;
 };
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

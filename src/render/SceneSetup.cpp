@@ -27,4 +27,4 @@ QualityLevel qualityLevel(Quality quality) {
     return {1, 0.5};
 }
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

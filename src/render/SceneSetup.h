@@ -26,10 +26,10 @@ enum class Quality { Full, Interactive };
 const char* toString(Quality quality);
 
 struct QualityLevel {
-    int pixelDivisor = 1;     // render at (width / d) x (height / d), then scale up
+    int pixelDivisor = 1;  // render at (width / d) x (height / d), then scale up
     double stepVoxels = 0.5;
 };
 
 QualityLevel qualityLevel(Quality quality);
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

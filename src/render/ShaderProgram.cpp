@@ -21,7 +21,7 @@ std::string programLog(GLuint program) {
     glGetProgramInfoLog(program, length, nullptr, log.data());
     return log.c_str();
 }
-} // namespace
+}  // namespace
 
 Result<Shader> compileShader(GLenum stage, const std::string& name, const std::string& source) {
     Shader shader(glCreateShader(stage));
@@ -54,8 +54,8 @@ Result<Program> buildProgram(const std::string& vertexName, const std::string& f
     GLint ok = GL_FALSE;
     glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
     if (ok != GL_TRUE) {
-        return Error{format("The program {} + {} does not link: {}", vertexName, fragmentName,
-                            programLog(program.id()))};
+        return Error{
+            format("The program {} + {} does not link: {}", vertexName, fragmentName, programLog(program.id()))};
     }
     return program;
 }
@@ -99,8 +99,8 @@ std::vector<ShaderVariant> allShaderVariants() {
     std::vector<ShaderVariant> v;
     for (int bits = 0; bits < 512; ++bits) {
         if ((bits & 256) && !(bits & 128)) continue;  // the gradient texture is read for shading only
-        if ((bits & 48) && !(bits & 1)) continue;  // direct and no-highlight need effects
-        if ((bits & 128) && (bits & 10)) continue;  // a MIP and the limit shader are never lit
+        if ((bits & 48) && !(bits & 1)) continue;     // direct and no-highlight need effects
+        if ((bits & 128) && (bits & 10)) continue;    // a MIP and the limit shader are never lit
         const RaycastVariant r{.effects = (bits & 1) != 0,
                                .direct = (bits & 16) != 0,
                                .highlight = !(bits & 32),
@@ -120,4 +120,4 @@ std::vector<ShaderVariant> allShaderVariants() {
     return v;
 }
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

@@ -40,15 +40,15 @@ private:
 // The variants the renderers compile, named by their defines; the shader
 // validation test runs glslangValidator on every one of them.
 struct RaycastVariant {
-    bool effects = false;     // read the effect LUTs (VF_EFFECTS)
-    bool direct = false;      // with effects: evaluate their formulas instead
-    bool highlight = true;    // with effects: tint by eq. 5.5; without it the
-                              // highlight channel is known to be 0
+    bool effects = false;   // read the effect LUTs (VF_EFFECTS)
+    bool direct = false;    // with effects: evaluate their formulas instead
+    bool highlight = true;  // with effects: tint by eq. 5.5; without it the
+                            // highlight channel is known to be 0
     bool mip = false;
-    bool halfVolume = false;  // the R16F fallback volume
-    bool limit = false;       // the benchmark's fetch-only shader
-    bool countSamples = false;  // the image holds the samples per ray (tests, bench)
-    bool shading = false;     // composite only: light each sample (core/Shading.h)
+    bool halfVolume = false;       // the R16F fallback volume
+    bool limit = false;            // the benchmark's fetch-only shader
+    bool countSamples = false;     // the image holds the samples per ray (tests, bench)
+    bool shading = false;          // composite only: light each sample (core/Shading.h)
     bool gradientTexture = false;  // with shading: gradients from packGradients' texture
 };
 std::vector<std::string> raycastDefines(const RaycastVariant& variant);
@@ -62,4 +62,4 @@ struct ShaderVariant {
 
 std::vector<ShaderVariant> allShaderVariants();
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

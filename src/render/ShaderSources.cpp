@@ -8,8 +8,7 @@ Result<std::string_view> findShader(std::string_view name) {
     for (const ShaderSource& s : embeddedShaders()) {
         if (s.name == name) return s.text;
     }
-    return Error{format("No shader named {} is embedded; shaders/ holds {} files.", name,
-                        embeddedShaders().size())};
+    return Error{format("No shader named {} is embedded; shaders/ holds {} files.", name, embeddedShaders().size())};
 }
 
 Result<std::string> shaderWithDefines(std::string_view name, const std::vector<std::string>& defines) {
@@ -29,4 +28,4 @@ Result<std::string> shaderWithDefines(std::string_view name, const std::vector<s
     return out;
 }
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

@@ -24,4 +24,4 @@ Result<std::string_view> findShader(std::string_view name);
 // "NAME" or "NAME VALUE" per entry, each becoming "#define NAME VALUE".
 Result<std::string> shaderWithDefines(std::string_view name, const std::vector<std::string>& defines);
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

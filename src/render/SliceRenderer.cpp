@@ -16,7 +16,7 @@ Result<SliceRenderer> SliceRenderer::create() {
 
 namespace {
 GLint at(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
-} // namespace
+}  // namespace
 
 Result<void> SliceRenderer::render(GpuVolume& gpu, const SliceRenderParams& params, const RenderTarget& target) {
     if (!(params.view.viewHeightMm > 0.0)) {
@@ -49,9 +49,9 @@ Result<void> SliceRenderer::render(GpuVolume& gpu, const SliceRenderParams& para
     glBindVertexArray(vertexArray_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
-    if (const char* e = takeGlError()) return Error{format("Drawing the {} slice raised {}.",
-                                                           toString(params.view.orientation), e)};
+    if (const char* e = takeGlError())
+        return Error{format("Drawing the {} slice raised {}.", toString(params.view.orientation), e)};
     return success();
 }
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

@@ -24,4 +24,4 @@ private:
     ProgramCache programs_{"fullscreen.vert.glsl", "slice.frag.glsl"};
 };
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

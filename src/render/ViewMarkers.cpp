@@ -32,7 +32,7 @@ std::vector<std::pair<int, int>> boxEdges() {
             if (!(c & bit)) edges.emplace_back(c, c | bit);
     return edges;
 }
-} // namespace
+}  // namespace
 
 std::vector<ViewMarkerLine> focusBoxLines(const Camera& camera, const VolumeGeometry& geometry,
                                           const FocusContext& context, int width, int height, glm::vec4 colour) {
@@ -41,8 +41,10 @@ std::vector<ViewMarkerLine> focusBoxLines(const Camera& camera, const VolumeGeom
     const glm::dmat4 toLps = textureToLps(geometry);
     std::vector<ViewMarkerLine> lines;
     for (const auto& [a, b] : boxEdges()) {
-        const auto pa = projectToScreen(camera, width, height, glm::dvec3(toLps * glm::dvec4(boxCorner(lo, hi, a), 1.0)));
-        const auto pb = projectToScreen(camera, width, height, glm::dvec3(toLps * glm::dvec4(boxCorner(lo, hi, b), 1.0)));
+        const auto pa =
+            projectToScreen(camera, width, height, glm::dvec3(toLps * glm::dvec4(boxCorner(lo, hi, a), 1.0)));
+        const auto pb =
+            projectToScreen(camera, width, height, glm::dvec3(toLps * glm::dvec4(boxCorner(lo, hi, b), 1.0)));
         if (pa && pb) lines.push_back({*pa, *pb, colour});
     }
     return lines;
@@ -133,4 +135,4 @@ Result<void> ViewMarkerRenderer::draw(const std::vector<ViewMarkerLine>& lines, 
     return success();
 }
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

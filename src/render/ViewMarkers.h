@@ -56,4 +56,4 @@ private:
     Buffer vertices_;
 };
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

@@ -271,15 +271,15 @@ void setLeapUniforms(GLuint p, const GpuVolume& gpu, const EffectPlan& plan, con
     setUniform(p, "uVoxels", glm::dvec3(emptySpace.voxels));
     const glm::mat3 speed(plan.effects ? leapSpeedInVolume(gpu.originalSpeedBound(), domain) : glm::dmat3(1.0));
     glUniformMatrix3fv(at(p, "uLeapSpeed"), 1, GL_FALSE, glm::value_ptr(speed));
-    const bool diagonal = speed[0][1] == 0.0f && speed[0][2] == 0.0f && speed[1][0] == 0.0f &&
-                          speed[1][2] == 0.0f && speed[2][0] == 0.0f && speed[2][1] == 0.0f;
+    const bool diagonal = speed[0][1] == 0.0f && speed[0][2] == 0.0f && speed[1][0] == 0.0f && speed[1][2] == 0.0f &&
+                          speed[2][0] == 0.0f && speed[2][1] == 0.0f;
     glUniform1i(at(p, "uLeapAhead"), diagonal ? 1 : 0);
     // The grid is of the LUTs: the formulas evaluated directly differ by their rounding.
     const bool grid = plan.effects && !plan.direct && displayedBlockGrid && gpu.hasLeapGrid();
     glUniform1i(at(p, "uLeapGrid"), grid ? 1 : 0);
 }
 
-} // namespace
+}  // namespace
 
 Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& params, const RenderTarget& target,
                                     const GpuRaycastOptions& options) {
@@ -303,14 +303,14 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
 
     const EffectPlan plan = planEffects(gpu, params, options);
     auto program = programs_.get(raycastDefines({.effects = plan.effects,
-                                  .direct = plan.direct,
-                                  .highlight = plan.highlight,
-                                  .mip = mip,
-                                  .halfVolume = gpu.encoding() == VolumeEncoding::Half16,
-                                  .limit = options.limitShader,
-                                  .countSamples = options.countSamples,
-                                  .shading = shading,
-                                  .gradientTexture = shading && gpu.hasGradientTexture()}));
+                                                 .direct = plan.direct,
+                                                 .highlight = plan.highlight,
+                                                 .mip = mip,
+                                                 .halfVolume = gpu.encoding() == VolumeEncoding::Half16,
+                                                 .limit = options.limitShader,
+                                                 .countSamples = options.countSamples,
+                                                 .shading = shading,
+                                                 .gradientTexture = shading && gpu.hasGradientTexture()}));
     if (!program) return program.error();
     const GLuint p = *program;
     glUseProgram(p);
@@ -329,4 +329,4 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     return success();
 }
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

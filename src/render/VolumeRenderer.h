@@ -60,7 +60,8 @@ struct EffectSupport {
     SupportBox unattenuated;  // all three attenuation factors are 1
     // Identity everywhere: the plain ray caster gives the same image.
     bool none() const {
-        return mapping.empty() && highlight.empty() && glm::all(glm::lessThanEqual(unattenuated.min, glm::dvec3(0.0))) &&
+        return mapping.empty() && highlight.empty() &&
+               glm::all(glm::lessThanEqual(unattenuated.min, glm::dvec3(0.0))) &&
                glm::all(glm::greaterThanEqual(unattenuated.max, glm::dvec3(1.0)));
     }
 };
@@ -98,4 +99,4 @@ private:
     ProgramCache programs_{"fullscreen.vert.glsl", "raycast.frag.glsl"};
 };
 
-} // namespace volfocus::render
+}  // namespace volfocus::render

@@ -24,7 +24,7 @@ double slicesPerMillimetre(double sliceMm) {
     VOLFOCUS_ASSERT(sliceMm > 0.0, "a slice spacing is positive");
     return 1.0 / sliceMm;
 }
-} // namespace
+}  // namespace
 
 TEST(AssertTest, AKeptContractReturnsNormally) { EXPECT_DOUBLE_EQ(slicesPerMillimetre(0.5), 2.0); }
 

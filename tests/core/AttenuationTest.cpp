@@ -14,7 +14,7 @@ struct Interval {
 
 // Displayed focus intervals: central, touching each edge, degenerate (a
 // fisheye focal point), whole volume.
-const std::vector<Interval> kIntervals = {{0.4, 0.6}, {0.0, 0.2}, {0.8, 1.0}, {0.5, 0.5},
+const std::vector<Interval> kIntervals = {{0.4, 0.6}, {0.0, 0.2},   {0.8, 1.0},  {0.5, 0.5},
                                           {0.0, 1.0}, {1e-4, 0.01}, {0.999, 1.0}};
 const std::vector<double> kFractions = {0.0, 0.5, 0.9, 1.0};
 const std::vector<double> kGaze = {-1.0, -0.7071, -1e-9, 0.0, 1e-9, 0.5, 1.0};
@@ -109,10 +109,9 @@ TEST(AttenuationTest, FloatAgreesWithDouble) {
                     const float x = static_cast<float>(i) / 2000.0f;
                     const double d = attenuation(p, static_cast<double>(static_cast<float>(iv.lo)),
                                                  static_cast<double>(static_cast<float>(iv.hi)),
-                                                 static_cast<double>(static_cast<float>(g)),
-                                                 static_cast<double>(x));
-                    const float f = attenuation(p, static_cast<float>(iv.lo),
-                                                static_cast<float>(iv.hi), static_cast<float>(g), x);
+                                                 static_cast<double>(static_cast<float>(g)), static_cast<double>(x));
+                    const float f =
+                        attenuation(p, static_cast<float>(iv.lo), static_cast<float>(iv.hi), static_cast<float>(g), x);
                     ASSERT_NEAR(static_cast<double>(f), d, 1e-5) << "x = " << x;
                 }
             }
@@ -132,5 +131,5 @@ TEST(AttenuationTest, RejectsBadParameters) {
     EXPECT_EQ(v.error().message, "The viewpoint attenuation power is 100; it must be between 1 and 64.");
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -51,8 +51,8 @@ TEST(AxisMappingTest, FisheyeMatchesTheThesisFormula) {
     const double xf = 0.3, d = 1.5;
     const AxisMapping m = make({MappingKind::Fisheye, 1, d, 0.25}, {xf, 0.0});
     for (double x : {0.05, 0.2, 0.29, 0.31, 0.6, 0.95}) {
-        const double expected = x < xf ? xf - xf * (xf - x) / (xf + d * x)
-                                       : xf + (1 - xf) * (x - xf) / (1 - xf + d * (1 - x));
+        const double expected =
+            x < xf ? xf - xf * (xf - x) / (xf + d * x) : xf + (1 - xf) * (x - xf) / (1 - xf + d * (1 - x));
         EXPECT_NEAR(inverseMap(m, x), expected, 1e-12) << "x' = " << x;
     }
 }
@@ -118,5 +118,5 @@ INSTANTIATE_TEST_SUITE_P(
         BadParams{"InfiniteCentre", {MappingKind::None, 2, 0, 0.25}, {INFINITY, 0.1}, "centre in [0, 1]"}),
     [](const auto& p) { return std::string(p.param.name); });
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -118,9 +118,7 @@ OnTheTable phantomOnTheTable(bool withEar) {
     const glm::dvec3 origin(-115.0 + 0.5 * s.x, -115.0 + 0.5 * s.y, -40.0 + 0.5 * s.z);
     const glm::ivec3 n(n0.x, n0.y + static_cast<int>(std::lround(50.0 / s.y)), n0.z);
     t.original = [=](glm::dvec3 p) { return p.y < 115.0; };
-    t.cushion = [=](glm::dvec3 p) {
-        return std::abs(p.x) <= 60.0 && p.y >= kHeadBackY - 1.5 && p.y < kTableTopY;
-    };
+    t.cushion = [=](glm::dvec3 p) { return std::abs(p.x) <= 60.0 && p.y >= kHeadBackY - 1.5 && p.y < kTableTopY; };
     t.table = [=](glm::dvec3 p) { return p.y >= kTableTopY && p.y < kTableTopY + 10.0; };
     t.ear = [=](glm::dvec3 p) {
         return withEar && p.x >= 60.0 && p.x <= 95.0 && p.y >= 3.0 && p.y <= 6.0 && p.z >= 0.0 && p.z <= 40.0;
@@ -147,7 +145,9 @@ OnTheTable phantomOnTheTable(bool withEar) {
     return t;
 }
 
-glm::dvec3 lpsOf(const Volume& v, glm::ivec3 i) { return glm::dvec3(v.geometry().voxelToLps * glm::dvec4(glm::dvec3(i), 1.0)); }
+glm::dvec3 lpsOf(const Volume& v, glm::ivec3 i) {
+    return glm::dvec3(v.geometry().voxelToLps * glm::dvec4(glm::dvec3(i), 1.0));
+}
 
 TEST(BodyMaskTest, HidesATableAndAHeadHolderThatTouchesTheHeadButKeepsTheHead) {
     const OnTheTable t = phantomOnTheTable(false);
@@ -188,9 +188,9 @@ TEST(BodyMaskTest, KeepsAThinEarThatTheErosionTakesAway) {
     const OnTheTable t = phantomOnTheTable(true);
     const Volume& v = t.volume;
     const BodyMask mask = maskOf(v);
-    EXPECT_EQ(voxelsNot(mask, v, true,
-                        [&](glm::ivec3 i, std::int16_t hu) { return hu >= kThreshold && t.ear(lpsOf(v, i)); }),
-              0);
+    EXPECT_EQ(
+        voxelsNot(mask, v, true, [&](glm::ivec3 i, std::int16_t hu) { return hu >= kThreshold && t.ear(lpsOf(v, i)); }),
+        0);
     EXPECT_EQ(voxelsNot(mask, v, false, [&](glm::ivec3 i, std::int16_t) { return t.table(lpsOf(v, i)); }), 0);
 }
 
@@ -314,5 +314,5 @@ TEST(BodyMaskTest, BadParametersAreRefusedWithTheirValue) {
     }
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

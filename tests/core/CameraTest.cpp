@@ -8,9 +8,7 @@ namespace {
 
 constexpr double kEps = 1e-9;
 
-VolumeGeometry headGeometry() {
-    return makeAxisAlignedGeometry({64, 48, 32}, {0.5, 0.75, 2.0}, {-20.0, 10.0, 5.0});
-}
+VolumeGeometry headGeometry() { return makeAxisAlignedGeometry({64, 48, 32}, {0.5, 0.75, 2.0}, {-20.0, 10.0, 5.0}); }
 
 void expectNear(glm::dvec3 a, glm::dvec3 b, double eps = kEps) {
     EXPECT_NEAR(a.x, b.x, eps);
@@ -92,9 +90,8 @@ TEST(CameraTest, DirectionLettersNameTheDominantPatientDirectionsFirst) {
         const char* letters;
     };
     const Case cases[] = {
-        {{1, 0, 0}, "L"},      {{-1, 0, 0}, "R"},  {{0, 1, 0}, "P"},     {{0, -1, 0}, "A"},
-        {{0, 0, 1}, "S"},      {{0, 0, -1}, "I"},  {{1, -0.5, 0}, "LA"}, {{1, 0.2, 0}, "L"},
-        {{-0.3, 0, 1}, "SR"},  {{0, 0, 0}, ""},
+        {{1, 0, 0}, "L"},  {{-1, 0, 0}, "R"},    {{0, 1, 0}, "P"},   {{0, -1, 0}, "A"},    {{0, 0, 1}, "S"},
+        {{0, 0, -1}, "I"}, {{1, -0.5, 0}, "LA"}, {{1, 0.2, 0}, "L"}, {{-0.3, 0, 1}, "SR"}, {{0, 0, 0}, ""},
     };
     for (const Case& c : cases) EXPECT_EQ(directionLetters(c.direction), c.letters);
 }
@@ -104,9 +101,8 @@ TEST(CameraTest, SliceViewsFollowTheRadiologicalConvention) {
         SliceOrientation orientation;
         const char* letters;  // left, right, top, bottom
     };
-    const Case cases[] = {{SliceOrientation::Axial, "RLAP"},
-                          {SliceOrientation::Coronal, "RLSI"},
-                          {SliceOrientation::Sagittal, "APSI"}};
+    const Case cases[] = {
+        {SliceOrientation::Axial, "RLAP"}, {SliceOrientation::Coronal, "RLSI"}, {SliceOrientation::Sagittal, "APSI"}};
     const VolumeGeometry g = headGeometry();
     for (const Case& c : cases) {
         const EdgeLetters e = sliceEdgeLetters(c.orientation);
@@ -142,8 +138,8 @@ TEST(CameraTest, ViewerDirectionIsInMillimetresAlongTheVolumeAxes) {
     EXPECT_NEAR(glm::length(d), 1.0, 1e-9);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus
 
 namespace volfocus {
 namespace {
@@ -161,8 +157,8 @@ TEST(CameraTest, OrbitTurnsAboutTheWorldAxisThroughTheTarget) {
     EXPECT_EQ(orbit(c, glm::dvec3(0.0), 1.0).orientation, c.orientation);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus
 
 namespace volfocus {
 namespace {
@@ -188,8 +184,8 @@ TEST(CameraTest, ProjectionIsTheInverseOfThePixelRays) {
     EXPECT_NEAR(s.y, 3.5, 1e-9);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus
 
 namespace volfocus {
 namespace {
@@ -263,5 +259,5 @@ TEST(CameraTest, FramingNothingOrInAPaneOfNoSizeKeepsTheCamera) {
     EXPECT_EQ(frameBox(c, one, 1.0, 0.6).viewHeightMm, c.viewHeightMm);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -62,7 +62,8 @@ TEST(CommandLineTest, AWrongCommandLineIsOneSentenceNamingTheOptionAndTheText) {
         {"a size without its x", {"--size", "10"}, "--size takes WxH from 2x2 to 8192x8192, not \"10\"."},
         {"a size too small", {"--size", "1x480"}, "--size takes WxH from 2x2 to 8192x8192, not \"1x480\"."},
         {"a size too large", {"--size", "640x9000"}, "--size takes WxH from 2x2 to 8192x8192, not \"640x9000\"."},
-        {"a size with a fraction", {"--size", "640.5x480"},
+        {"a size with a fraction",
+         {"--size", "640.5x480"},
          "--size takes WxH from 2x2 to 8192x8192, not \"640.5x480\"."},
         {"a word not among four", {"--mapping", "warp"}, "--mapping is none, bifocal, fisheye or lens, not \"warp\"."},
         {"a word not among two", {"--shading", "yes"}, "--shading is on or off, not \"yes\"."},
@@ -134,5 +135,5 @@ TEST(CommandLineTest, ReadsArgvWithoutTheProgramName) {
     EXPECT_TRUE(line.ok());
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

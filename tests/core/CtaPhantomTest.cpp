@@ -319,8 +319,7 @@ TEST(CtaPhantomTest, AneurysmIsContrastFilledAndFiveMillimetresAcross) {
     const Volume& v = phantom.volume;
     EXPECT_GE(2.0 * phantom.aneurysmRadiusMm, 4.0);
     EXPECT_LE(2.0 * phantom.aneurysmRadiusMm, 6.0);
-    const glm::dvec3 fromVoxel =
-        glm::dvec3(v.geometry().voxelToLps * glm::dvec4(phantom.aneurysmCentreVoxel, 1.0));
+    const glm::dvec3 fromVoxel = glm::dvec3(v.geometry().voxelToLps * glm::dvec4(phantom.aneurysmCentreVoxel, 1.0));
     EXPECT_NEAR(glm::length(fromVoxel - phantom.aneurysmCentreLps), 0.0, 1e-9);
 
     const glm::ivec3 c(glm::round(phantom.aneurysmCentreVoxel));
@@ -403,8 +402,7 @@ TEST(CtaPhantomTest, VesselsFormOneConnectedTreeWithTheAneurysm) {
         bool hit = false;
         for (int dk = -1; dk <= 1 && !hit; ++dk)
             for (int dj = -1; dj <= 1 && !hit; ++dj)
-                for (int di = -1; di <= 1 && !hit; ++di)
-                    hit = seen[v.index(p.x + di, p.y + dj, p.z + dk)] != 0;
+                for (int di = -1; di <= 1 && !hit; ++di) hit = seen[v.index(p.x + di, p.y + dj, p.z + dk)] != 0;
         EXPECT_TRUE(hit);
     }
     // A tree, not the whole brain: the contrast is a small part of the head.
@@ -448,5 +446,5 @@ TEST(CtaPhantomTest, RejectsParametersItCannotHonour) {
     }
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

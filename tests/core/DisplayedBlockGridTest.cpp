@@ -135,5 +135,5 @@ TEST(DisplayedBlockGridTest, TheVolumeLensBlendsTheAxesAndHasNoGrid) {
     EXPECT_FALSE(displayedBlockGrid(*lut, {}, kVoxels, kBoundaryVoxels, kLeapSlackVoxels).has_value());
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -7,8 +7,7 @@
 namespace volfocus {
 namespace {
 
-FocusContext context(MappingKind kind, AttenuationMode atten = AttenuationMode::Off,
-                     glm::dvec3 gaze = {0, 0, 1}) {
+FocusContext context(MappingKind kind, AttenuationMode atten = AttenuationMode::Off, glm::dvec3 gaze = {0, 0, 1}) {
     FocusContextParams p;
     p.mapping = {kind, 2.5, 1.5, 0.25};
     p.attenuation = {atten, EffectFunction::Quadratic, 8.0, 0.0};
@@ -170,5 +169,5 @@ TEST(EffectLutTest, OriginalSpeedBoundHoldsBetweenAnyTwoDisplayedPoints) {
     }
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -33,9 +33,9 @@ struct SpotCase {
     glm::dvec3 spacingMm;  // decides the blocks' shape
 };
 
-constexpr glm::dvec3 kIsotropic{0.7, 0.7, 0.7};     // blocks of 4 x 4 x 4 voxels
-constexpr glm::dvec3 kThinSlices{0.5, 0.5, 1.25};   // 4 x 4 x 2
-constexpr glm::dvec3 kThickSlices{0.48, 0.48, 2.37}; // 4 x 4 x 1, as phantom-tilt
+constexpr glm::dvec3 kIsotropic{0.7, 0.7, 0.7};       // blocks of 4 x 4 x 4 voxels
+constexpr glm::dvec3 kThinSlices{0.5, 0.5, 1.25};     // 4 x 4 x 2
+constexpr glm::dvec3 kThickSlices{0.48, 0.48, 2.37};  // 4 x 4 x 1, as phantom-tilt
 
 // Spots spread by a fixed linear congruential sequence.
 std::vector<glm::ivec3> scatteredSpots(glm::ivec3 n, int count) {
@@ -52,7 +52,9 @@ const SpotCase kSpotCases[] = {
     {"spots on the corners", {37, 29, 19}, {{0, 0, 0}, {36, 28, 18}}, kThinSlices},
     {"spot on a block border", {24, 24, 24}, {{8, 15, 16}}, kIsotropic},
     {"one slice", {33, 21, 1}, {{5, 5, 0}}, kThinSlices},
-    {"scattered spots", {61, 47, 33}, {{3, 40, 2}, {30, 5, 30}, {60, 46, 0}, {17, 17, 17}, {45, 30, 9}, {8, 2, 25}},
+    {"scattered spots",
+     {61, 47, 33},
+     {{3, 40, 2}, {30, 5, 30}, {60, 46, 0}, {17, 17, 17}, {45, 30, 9}, {8, 2, 25}},
      kThickSlices},
     {"forty random spots", {83, 71, 52}, scatteredSpots({83, 71, 52}, 40), kIsotropic},
     {"forty random spots, thick slices", {83, 71, 52}, scatteredSpots({83, 71, 52}, 40), kThickSlices},
@@ -92,8 +94,8 @@ TEST(EmptySpaceMapTest, BlockRangesHoldEveryVoxelATrilinearSampleInTheBlockReads
                     const glm::ivec3 lo = glm::max(b * r.blockVoxels - 1, glm::ivec3(0));
                     const glm::ivec3 hi = glm::min((b + 1) * r.blockVoxels, c.dimensions - 1);
                     bool bright = false;
-                    for (const glm::ivec3 s : c.spots) bright |= glm::all(glm::greaterThanEqual(s, lo)) &&
-                                                             glm::all(glm::lessThanEqual(s, hi));
+                    for (const glm::ivec3 s : c.spots)
+                        bright |= glm::all(glm::greaterThanEqual(s, lo)) && glm::all(glm::lessThanEqual(s, hi));
                     const std::size_t i = static_cast<std::size_t>((bz * r.blocks.y + by) * r.blocks.x + bx);
                     EXPECT_EQ(r.max[i], bright ? 1000 : 40) << c.name << " block " << bx << " " << by << " " << bz;
                 }
@@ -156,7 +158,8 @@ TEST(EmptySpaceMapTest, LeapCodesNameTheSubBlockOrTheBlockDistance) {
                     const std::size_t i = static_cast<std::size_t>((z * n.y + y) * n.x + x);
                     // The block holding the sub-block, from voxel positions.
                     const glm::ivec3 b = glm::ivec3(x, y, z) * r.subBlocks.blockVoxels / r.blocks.blockVoxels;
-                    const int d = map.distance[static_cast<std::size_t>((b.z * map.blocks.y + b.y) * map.blocks.x + b.x)];
+                    const int d =
+                        map.distance[static_cast<std::size_t>((b.z * map.blocks.y + b.y) * map.blocks.x + b.x)];
                     const int expected = d > 0 ? d + 1 : (r.subBlocks.max[i] > 500 ? 0 : 1);
                     EXPECT_EQ(codes[i], expected) << c.name << " sub-block " << x << " " << y << " " << z;
                 }
@@ -181,7 +184,8 @@ TEST(EmptySpaceMapTest, NoSampleNearTheEmptyRegionAroundAPointReadsAVisibleValue
         for (int trial = 0; trial < 8000; ++trial) {
             const glm::dvec3 p = glm::dvec3(unit(random), unit(random), unit(random)) * n;
             const glm::ivec3 s = glm::min(glm::ivec3(p / glm::dvec3(r.subBlocks.blockVoxels)), r.subBlocks.blocks - 1);
-            const int code = codes[static_cast<std::size_t>((s.z * r.subBlocks.blocks.y + s.y) * r.subBlocks.blocks.x + s.x)];
+            const int code =
+                codes[static_cast<std::size_t>((s.z * r.subBlocks.blocks.y + s.y) * r.subBlocks.blocks.x + s.x)];
             if (code == 0) continue;
             const bool sub = code == 1;
             const glm::dvec3 size(sub ? r.subBlocks.blockVoxels : r.blocks.blockVoxels);
@@ -208,5 +212,5 @@ TEST(EmptySpaceMapTest, AVolumeWithNothingVisibleHasNoOccupiedBox) {
     EXPECT_TRUE(std::all_of(map.distance.begin(), map.distance.end(), [](std::uint8_t d) { return d == 255; }));
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -1,5 +1,5 @@
-#include "core/EffectLut.h"
 #include "core/FocusContext.h"
+#include "core/EffectLut.h"
 
 #include <gtest/gtest.h>
 
@@ -100,8 +100,8 @@ TEST(FocusContextTest, RejectsBadParametersOfAnyEffect) {
     EXPECT_FALSE(makeFocusContext(q, cubeFocus({0.5, 0.5, 0.5}, 0.1), {NAN, 0, 1}).ok());
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus
 
 namespace volfocus {
 namespace {
@@ -138,8 +138,7 @@ TEST(FocusContextTest, ThinAnisotropicVolumesGiveFiniteMonotonicEffects) {
                         const double z = i / 1000.0;
                         const glm::dvec3 at(0.5, 0.5, z);
                         for (const auto& s : {evaluateEffects(*ctx, at), evaluateFromLut(*lut, at, 8)}) {
-                            for (double v : {s.original.x, s.original.y, s.original.z, s.attenuation,
-                                             s.highlight}) {
+                            for (double v : {s.original.x, s.original.y, s.original.z, s.attenuation, s.highlight}) {
                                 ASSERT_TRUE(std::isfinite(v));
                                 ASSERT_GE(v, 0.0);
                                 ASSERT_LE(v, 1.0);
@@ -178,5 +177,5 @@ TEST(FocusContextTest, NonFiniteCoordinatesGiveFiniteEffects) {
     }
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -29,10 +29,9 @@ TEST(FocusRegionTest, RejectsACentreOutsideTheVolume) {
     const auto g = makeAxisAlignedGeometry({10, 10, 10}, {1, 1, 2});
     const auto f = normalizeFocus({{5, 5, 21}, {1, 1, 1}}, g);
     ASSERT_FALSE(f.ok());
-    EXPECT_EQ(f.error().message,
-              "The focus centre is at 21 mm along z; it must lie inside the volume, 0 to 20 mm.");
+    EXPECT_EQ(f.error().message, "The focus centre is at 21 mm along z; it must lie inside the volume, 0 to 20 mm.");
     EXPECT_FALSE(normalizeFocus({{5, 5, 5}, {1, -1, 1}}, g).ok());
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

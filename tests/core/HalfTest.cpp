@@ -34,5 +34,5 @@ TEST(HalfTest, KnownValuesAndRounding) {
     EXPECT_EQ(roundToHalf(0.5f + 1e-4f), 0.5f) << "half steps by 2^-11 near 0.5";
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

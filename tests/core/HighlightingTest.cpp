@@ -53,5 +53,5 @@ TEST(HighlightingTest, RejectsColoursOutsideUnitRange) {
     EXPECT_EQ(v.error().message, "The highlight colour (0, 2, 0) must have components between 0 and 1.");
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -62,9 +62,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadLut{"CountZero", "0\n", "'bad.lut' line 1: a colour map has 1 to 65536 entries, not 0."},
         BadLut{"CountHuge", "99999999999\n", "'bad.lut' line 1: a colour map has 1 to 65536 entries, not 99999999999."},
         BadLut{"TooFewEntries", "3\n1 2 3 4\n", "'bad.lut' declares 3 entries but has 1."},
-        BadLut{"TooManyEntries", "1\n1 2 3 4\n5 6 7 8\n", "'bad.lut' line 3: the file declares 1 entries but has more."},
-        BadLut{"ThreeComponents", "1\n1 2 3\n", "'bad.lut' line 2: an entry has 4 components (R G B A), this line has 3."},
-        BadLut{"FractionalComponent", "1\n1 2 0.5 4\n", "'bad.lut' line 2: the blue component '0.5' is not a whole number."},
+        BadLut{"TooManyEntries", "1\n1 2 3 4\n5 6 7 8\n",
+               "'bad.lut' line 3: the file declares 1 entries but has more."},
+        BadLut{"ThreeComponents", "1\n1 2 3\n",
+               "'bad.lut' line 2: an entry has 4 components (R G B A), this line has 3."},
+        BadLut{"FractionalComponent", "1\n1 2 0.5 4\n",
+               "'bad.lut' line 2: the blue component '0.5' is not a whole number."},
         BadLut{"OutOfRange", "1\n1 2 3 300\n", "'bad.lut' line 2: the alpha component is 300; it must be 0 to 255."},
         BadLut{"Negative", "1\n-1 2 3 4\n", "'bad.lut' line 2: the red component is -1; it must be 0 to 255."}),
     [](const auto& p) { return std::string(p.param.name); });
@@ -79,5 +82,5 @@ TEST(LutFileTest, RefusesToWriteAnEmptyMap) {
     EXPECT_FALSE(writeLutFile(fs::temp_directory_path() / "empty.lut", {}).ok());
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

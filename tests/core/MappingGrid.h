@@ -33,9 +33,10 @@ inline std::vector<MappingCase> mappingGrid() {
     auto add = [&](MappingParams p, const std::string& what) {
         for (double c : focusCentres()) {
             for (double h : focusHalfSizes()) {
-                cases.push_back({std::string(toString(p.kind)) + " " + what + " centre " +
-                                     std::to_string(c) + " half " + std::to_string(h),
-                                 p, {c, h}});
+                cases.push_back({std::string(toString(p.kind)) + " " + what + " centre " + std::to_string(c) +
+                                     " half " + std::to_string(h),
+                                 p,
+                                 {c, h}});
             }
         }
     };
@@ -43,8 +44,7 @@ inline std::vector<MappingCase> mappingGrid() {
     for (double m : magnifications()) {
         add({MappingKind::Bifocal, m, 0.0, 0.25}, "mag " + std::to_string(m));
         for (double t : lensTransitions()) {
-            add({MappingKind::VolumeLens, m, 0.0, t},
-                "mag " + std::to_string(m) + " trans " + std::to_string(t));
+            add({MappingKind::VolumeLens, m, 0.0, t}, "mag " + std::to_string(m) + " trans " + std::to_string(t));
         }
     }
     for (double d : distortions()) {
@@ -65,4 +65,4 @@ inline double inverseSlopeBound(const MappingParams& p) {
     return 1.0;
 }
 
-} // namespace volfocus::test
+}  // namespace volfocus::test

@@ -128,5 +128,5 @@ TEST(MappingPropertyTest, ContextIsNeverSqueezedBelowTheMinimumScale) {
     });
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -174,5 +174,5 @@ TEST(ReferenceRendererTest, ImageErrorsAreInFullScaleUnits) {
     EXPECT_FALSE(compareImages(a, c).ok());
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

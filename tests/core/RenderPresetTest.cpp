@@ -185,8 +185,12 @@ TEST(RenderPresetTest, WithoutAGateTheLightingKeepsTheDefaultGate) {
 }
 
 // A valid preset of 7 lines; cases replace one line or add lines after it.
-constexpr const char* kHead[] = {"name test",      "title Test",         "values hu",
-                                 "mode composite", "shading 0.1 0.9 0.2 10", "window 300 800",
+constexpr const char* kHead[] = {"name test",
+                                 "title Test",
+                                 "values hu",
+                                 "mode composite",
+                                 "shading 0.1 0.9 0.2 10",
+                                 "window 300 800",
                                  "opacity-window 250 500"};
 
 std::string head(int replacedLine = 0, const char* with = "") {
@@ -221,10 +225,8 @@ TEST_P(RenderPresetRejectsTest, WithTheFileTheLineAndTheBadValue) {
 INSTANTIATE_TEST_SUITE_P(
     RenderPresetBadFiles, RenderPresetRejectsTest,
     ::testing::Values(
-        BadPreset{"Empty", "", 0, {"no name line"}},
-        BadPreset{"NoName", head(1, "# no name"), 0, {"no name line"}},
-        BadPreset{"NoTitle", head(2, ""), 0, {"no title line"}},
-        BadPreset{"NoMode", head(4, ""), 0, {"no mode line"}},
+        BadPreset{"Empty", "", 0, {"no name line"}}, BadPreset{"NoName", head(1, "# no name"), 0, {"no name line"}},
+        BadPreset{"NoTitle", head(2, ""), 0, {"no title line"}}, BadPreset{"NoMode", head(4, ""), 0, {"no mode line"}},
         BadPreset{"NoValues", head(3, ""), 0, {"no values line"}},
         BadPreset{"NoShading", head(5, ""), 0, {"no shading line"}},
         BadPreset{"NoOpacityWindow", head(7, ""), 0, {"no opacity-window line"}},
@@ -233,19 +235,27 @@ INSTANTIATE_TEST_SUITE_P(
         BadPreset{"DuplicateMode", head() + "mode mip\n", 8, {"mode is given again", "line 4"}},
         BadPreset{"DuplicateWindow", head() + "\nwindow 40 400\n", 9, {"window is given again", "line 6"}},
         BadPreset{"OpacityAboveOne", head() + "opacity 300 1.4\n", 8, {"the opacity 1.4 at 300 HU is outside [0, 1]"}},
-        BadPreset{"NegativeGreen", head() + "colour 100 0.5 -0.1 0\n", 8, {"the green -0.1 at 100 HU is outside [0, 1]"}},
-        BadPreset{"OpacityGoingBack", head() + "opacity 150 0\nopacity 100 0.5\n", 9,
+        BadPreset{
+            "NegativeGreen", head() + "colour 100 0.5 -0.1 0\n", 8, {"the green -0.1 at 100 HU is outside [0, 1]"}},
+        BadPreset{"OpacityGoingBack",
+                  head() + "opacity 150 0\nopacity 100 0.5\n",
+                  9,
                   {"opacity point at 100 HU does not come after the one at 150 HU on line 8"}},
-        BadPreset{"ColourTwiceAtOneValue", head() + "colour 150 0 0 0\n\ncolour 150 1 1 1\n", 10,
+        BadPreset{"ColourTwiceAtOneValue",
+                  head() + "colour 150 0 0 0\n\ncolour 150 1 1 1\n",
+                  10,
                   {"colour point at 150 HU does not come after the one at 150 HU on line 8"}},
         BadPreset{"DecimalComma", head() + "opacity 1,5 0\n", 8, {"'1,5' is not a finite number"}},
         BadPreset{"Hexadecimal", head() + "opacity 0x10 0\n", 8, {"'0x10' is not a finite number"}},
         BadPreset{"NotANumber", head() + "opacity nan 0\n", 8, {"'nan' is not a finite number"}},
         BadPreset{"Infinite", head() + "colour inf 0 0 0\n", 8, {"'inf' is not a finite number"}},
-        BadPreset{"OpacityMissingAlpha", head() + "opacity 100\n", 8, {"opacity takes 2 numbers (value alpha)", "has 1"}},
+        BadPreset{
+            "OpacityMissingAlpha", head() + "opacity 100\n", 8, {"opacity takes 2 numbers (value alpha)", "has 1"}},
         BadPreset{"ColourWithAlpha", head() + "colour 100 1 1 1 1\n", 8, {"colour takes 4 numbers", "has 5"}},
         BadPreset{"BeyondInt16", head() + "opacity 40000 0\n", 8, {"opacity point at 40000 HU lies outside"}},
-        BadPreset{"EightBitPointAbove255", head(3, "values u8") + "opacity 300 0.5\n", 8,
+        BadPreset{"EightBitPointAbove255",
+                  head(3, "values u8") + "opacity 300 0.5\n",
+                  8,
                   {"opacity point at value 300 lies outside the 8-bit values 0 to 255"}},
         BadPreset{"EightBitNegativeColour", head(3, "values u8") + "colour -5 0 0 0\n", 8, {"value -5"}},
         BadPreset{"UnknownValues", head(3, "values ct"), 3, {"the values are 'ct'"}},
@@ -259,7 +269,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadPreset{"SpecularPowerZero", head(5, "shading 0.1 0.9 0.2 0"), 5, {"the specular power is 0"}},
         BadPreset{"NegativeAmbient", head(5, "shading -0.1 0.9 0.2 10"), 5, {"ambient -0.1"}},
         BadPreset{"GateBackwards", head() + "gate 80 20\n", 8, {"the shading gate runs from 80 to 20"}},
-        BadPreset{"GateWithoutShading", head(5, "shading off") + "gate 20 80\n", 8,
+        BadPreset{"GateWithoutShading",
+                  head(5, "shading off") + "gate 20 80\n",
+                  8,
                   {"a gate needs shading; line 5 turns it off"}}),
     [](const auto& p) { return std::string(p.param.name); });
 
@@ -443,21 +455,20 @@ TEST_P(RenderPresetDefaultTest, FollowsTheModalityAndTheValueRange) {
     EXPECT_EQ(defaultPreset(c.modality, c.min, c.max).name, c.preset);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    RenderPresetSeries, RenderPresetDefaultTest,
-    ::testing::Values(DefaultCase{"CtAngiography", "CT", -1024.0, 3071.0, "ct-angio"},
-                      DefaultCase{"CtInLowerCase", "ct", -1000.0, 2000.0, "ct-angio"},
-                      DefaultCase{"CtWithPaddingValue", "CT", -3024.0, 2500.0, "ct-angio"},
-                      DefaultCase{"SixteenBitVolInHu", "", -1000.0, 1800.0, "ct-angio"},
-                      DefaultCase{"EightBitVol", "", 0.0, 255.0, "angio-8bit"},
-                      DefaultCase{"EightBitNarrowRange", "", 12.0, 200.0, "angio-8bit"},
-                      DefaultCase{"RotationalAngiogram", "XA", 0.0, 255.0, "angio-8bit"},
-                      DefaultCase{"MrAngiography", "MR", 0.0, 1400.0, "mip"},
-                      DefaultCase{"MrWithNegativeValues", "MR", -500.0, 1000.0, "mip"},
-                      DefaultCase{"CtValuesNotInHu", "CT", 0.0, 4095.0, "mip"},
-                      DefaultCase{"NoModalityNoAir", "", -100.0, 1500.0, "mip"},
-                      DefaultCase{"JustAboveEightBits", "", 0.0, 256.0, "mip"},
-                      DefaultCase{"UnknownModality", "PT", -1000.0, 3000.0, "mip"}),
-    [](const auto& p) { return std::string(p.param.name); });
-} // namespace
-} // namespace volfocus
+INSTANTIATE_TEST_SUITE_P(RenderPresetSeries, RenderPresetDefaultTest,
+                         ::testing::Values(DefaultCase{"CtAngiography", "CT", -1024.0, 3071.0, "ct-angio"},
+                                           DefaultCase{"CtInLowerCase", "ct", -1000.0, 2000.0, "ct-angio"},
+                                           DefaultCase{"CtWithPaddingValue", "CT", -3024.0, 2500.0, "ct-angio"},
+                                           DefaultCase{"SixteenBitVolInHu", "", -1000.0, 1800.0, "ct-angio"},
+                                           DefaultCase{"EightBitVol", "", 0.0, 255.0, "angio-8bit"},
+                                           DefaultCase{"EightBitNarrowRange", "", 12.0, 200.0, "angio-8bit"},
+                                           DefaultCase{"RotationalAngiogram", "XA", 0.0, 255.0, "angio-8bit"},
+                                           DefaultCase{"MrAngiography", "MR", 0.0, 1400.0, "mip"},
+                                           DefaultCase{"MrWithNegativeValues", "MR", -500.0, 1000.0, "mip"},
+                                           DefaultCase{"CtValuesNotInHu", "CT", 0.0, 4095.0, "mip"},
+                                           DefaultCase{"NoModalityNoAir", "", -100.0, 1500.0, "mip"},
+                                           DefaultCase{"JustAboveEightBits", "", 0.0, 256.0, "mip"},
+                                           DefaultCase{"UnknownModality", "PT", -1000.0, 3000.0, "mip"}),
+                         [](const auto& p) { return std::string(p.param.name); });
+}  // namespace
+}  // namespace volfocus

@@ -1,9 +1,9 @@
 // core/Shading.h: the lighting model, the mapping's Jacobian that normals go
 // through, and a magnified sphere lit as the ellipsoid it has become.
+#include "core/Shading.h"
 #include "core/Camera.h"
 #include "core/FocusContext.h"
 #include "core/ReferenceRenderer.h"
-#include "core/Shading.h"
 
 #include <gtest/gtest.h>
 
@@ -243,5 +243,5 @@ TEST(MagnifiedSphereTest, RendersLikeTheEllipsoidItHasBecome) {
     EXPECT_GT(e->psnr, 33.0);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

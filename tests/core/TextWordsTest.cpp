@@ -31,5 +31,5 @@ TEST(TextWordsTest, SplitsOnRunsOfSpacesAndTabsOnly) {
     }
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -43,5 +43,5 @@ TEST(TransferFunctionTest, RejectsBadInput) {
               "The colour ramp (centre nan HU, width 10 HU) needs a finite centre and a width of at least 1 HU.");
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -60,17 +60,17 @@ VolumeGeometry spacingDisagrees() {
 
 INSTANTIATE_TEST_SUITE_P(
     BadInput, VolumeRejectsTest,
-    ::testing::Values(
-        BadGeometry{"ZeroDimension", makeAxisAlignedGeometry({0, 2, 2}, glm::dvec3(1.0)), 0,
-                    "The volume has 0 voxels along x; it must have 1 to 8192."},
-        BadGeometry{"ZeroSpacing", makeAxisAlignedGeometry({2, 2, 2}, {1, 0, 1}), 8,
-                    "The voxel spacing along y is 0 mm; it must be a positive number."},
-        BadGeometry{"WrongVoxelCount", makeAxisAlignedGeometry({2, 2, 2}, glm::dvec3(1.0)), 7,
-                    "The volume has 7 voxels of data, but its dimensions 2 x 2 x 2 need 8."},
-        BadGeometry{"SingularMatrix", sheared(), 8,
-                    "The voxel-to-patient matrix is singular: its axes are (nearly) parallel."},
-        BadGeometry{"MatrixDisagreesWithSpacing", spacingDisagrees(), 8,
-                    "The voxel-to-patient matrix steps 2.5 mm per voxel along z, but the spacing is 1 mm."}),
+    ::testing::Values(BadGeometry{"ZeroDimension", makeAxisAlignedGeometry({0, 2, 2}, glm::dvec3(1.0)), 0,
+                                  "The volume has 0 voxels along x; it must have 1 to 8192."},
+                      BadGeometry{"ZeroSpacing", makeAxisAlignedGeometry({2, 2, 2}, {1, 0, 1}), 8,
+                                  "The voxel spacing along y is 0 mm; it must be a positive number."},
+                      BadGeometry{"WrongVoxelCount", makeAxisAlignedGeometry({2, 2, 2}, glm::dvec3(1.0)), 7,
+                                  "The volume has 7 voxels of data, but its dimensions 2 x 2 x 2 need 8."},
+                      BadGeometry{"SingularMatrix", sheared(), 8,
+                                  "The voxel-to-patient matrix is singular: its axes are (nearly) parallel."},
+                      BadGeometry{
+                          "MatrixDisagreesWithSpacing", spacingDisagrees(), 8,
+                          "The voxel-to-patient matrix steps 2.5 mm per voxel along z, but the spacing is 1 mm."}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST(VolumeTest, SingleVoxelVolumeIsValid) {
@@ -79,5 +79,5 @@ TEST(VolumeTest, SingleVoxelVolumeIsValid) {
     EXPECT_EQ(vol->huRange().min, 42);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -23,7 +23,7 @@ const std::filesystem::path& scratchFile() {
     }();
     return path;
 }
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     {

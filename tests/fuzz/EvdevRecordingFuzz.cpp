@@ -7,8 +7,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace volfocus;
     fuzz::requireStableRoundTrip(
-        fuzz::asText(data, size),
-        [](std::string_view t) { return input::parseEvdevRecording(t, "fuzz.evdev"); },
+        fuzz::asText(data, size), [](std::string_view t) { return input::parseEvdevRecording(t, "fuzz.evdev"); },
         [](const input::EvdevRecording& r) { return input::toText(r); });
     return 0;
 }

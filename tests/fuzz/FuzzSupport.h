@@ -15,9 +15,7 @@
 
 namespace volfocus::fuzz {
 
-inline std::string_view asText(const uint8_t* data, size_t size) {
-    return {reinterpret_cast<const char*>(data), size};
-}
+inline std::string_view asText(const uint8_t* data, size_t size) { return {reinterpret_cast<const char*>(data), size}; }
 
 // A rejection without a message would leave the user with nothing to act on.
 inline void requireMessage(const Error& error) {
@@ -55,4 +53,4 @@ void requireStableRoundTrip(std::string_view text, Parse parse, Format format) {
     if (!second || format(*second) != written) std::abort();
 }
 
-} // namespace volfocus::fuzz
+}  // namespace volfocus::fuzz

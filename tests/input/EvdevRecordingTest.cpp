@@ -59,9 +59,9 @@ TEST_P(EvdevRecordingErrors, NameTheSourceLineAndProblem) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, EvdevRecordingErrors,
-    testing::Values(BadRecording{"NoMagic", "name x\n", "starts with"},
-                    BadRecording{"Empty", "", "is empty"},
-                    BadRecording{"UnknownType", "volfocus-evdev 1\nevent 0 EV_FOO REL_X 1\n", "line 2: unknown event type"},
+    testing::Values(BadRecording{"NoMagic", "name x\n", "starts with"}, BadRecording{"Empty", "", "is empty"},
+                    BadRecording{"UnknownType", "volfocus-evdev 1\nevent 0 EV_FOO REL_X 1\n",
+                                 "line 2: unknown event type"},
                     BadRecording{"UnknownCode", "volfocus-evdev 1\nevent 0 EV_REL BOGUS 1\n", "unknown event code"},
                     BadRecording{"TimeBackwards", "volfocus-evdev 1\nevent 5 EV_REL REL_X 1\nevent 4 EV_REL REL_X 1\n",
                                  "line 3: times must not decrease"},

@@ -28,7 +28,7 @@ std::vector<InputEvent> only(const std::vector<InputEvent>& events, InputType ty
         if (e.type == type) out.push_back(e);
     return out;
 }
-} // namespace
+}  // namespace
 
 TEST_F(SdlJoystick, VirtualJoystickAxesButtonsAndUnplug) {
     SdlInput input(AxisResponse{0.2, 1.0});

@@ -1,5 +1,5 @@
-#include "input/EvdevDevice.h"
 #include "input/SpaceMouse.h"
+#include "input/EvdevDevice.h"
 
 #include <gtest/gtest.h>
 
@@ -38,7 +38,7 @@ std::vector<InputEvent> feed(SpaceMouseTranslator& t, std::initializer_list<RawE
 }
 
 RawEvent syn(std::int64_t t) { return {t, EV_SYN, SYN_REPORT, 0}; }
-} // namespace
+}  // namespace
 
 TEST(SpaceMouseTest, RelativeAxesCarryDisplacementsNormalisedByFullScale) {
     SpaceMouseTranslator t(relativeDevice(), 4, linearSettings());
@@ -96,7 +96,10 @@ TEST(SpaceMouseTest, EventsOfTheOtherKindOrUnknownAxesAreIgnored) {
 
 TEST(SpaceMouseTest, ButtonsAreNumberedByAscendingCodeAndAutorepeatIsIgnored) {
     SpaceMouseTranslator t(relativeDevice(), 1, linearSettings());
-    auto out = feed(t, {{5, EV_KEY, BTN_1, 1}, {6, EV_KEY, BTN_1, 2}, {7, EV_KEY, BTN_0, 1}, {8, EV_KEY, BTN_1, 0},
+    auto out = feed(t, {{5, EV_KEY, BTN_1, 1},
+                        {6, EV_KEY, BTN_1, 2},
+                        {7, EV_KEY, BTN_0, 1},
+                        {8, EV_KEY, BTN_1, 0},
                         {9, EV_KEY, BTN_9, 1}});
     ASSERT_EQ(out.size(), 3u);
     EXPECT_EQ(out[0].button, 1);
@@ -132,17 +135,17 @@ TEST_P(SpaceMouseDetection, SixAxesWithoutGamepadButtons) {
 
 INSTANTIATE_TEST_SUITE_P(
     Devices, SpaceMouseDetection,
-    testing::Values(
-        DeviceKind{"OldSpaceNavigator", relativeDevice(), true},
-        DeviceKind{"NewSpaceMouse", absoluteDevice(-350, 350), true},
-        DeviceKind{"Gamepad",
-                   [] {
-                       auto pad = absoluteDevice(-32768, 32767);
-                       pad.buttons = {BTN_SOUTH, BTN_EAST};
-                       return pad;
-                   }(),
-                   false},
-        DeviceKind{"Mouse", {"mouse", 1, 2, {{EV_REL, REL_X, 0, 0}, {EV_REL, REL_Y, 0, 0}}, {BTN_LEFT}}, false}),
+    testing::Values(DeviceKind{"OldSpaceNavigator", relativeDevice(), true},
+                    DeviceKind{"NewSpaceMouse", absoluteDevice(-350, 350), true},
+                    DeviceKind{"Gamepad",
+                               [] {
+                                   auto pad = absoluteDevice(-32768, 32767);
+                                   pad.buttons = {BTN_SOUTH, BTN_EAST};
+                                   return pad;
+                               }(),
+                               false},
+                    DeviceKind{
+                        "Mouse", {"mouse", 1, 2, {{EV_REL, REL_X, 0, 0}, {EV_REL, REL_Y, 0, 0}}, {BTN_LEFT}}, false}),
     [](const auto& param) { return std::string(param.param.name); });
 
 TEST(SpaceMouseTest, ReplayOfARecordedOldSpaceNavigator) {

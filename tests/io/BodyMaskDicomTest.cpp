@@ -76,8 +76,8 @@ std::vector<std::uint8_t> connectedAbove(const Volume& v, glm::ivec3 seed, int h
     while (!stack.empty()) {
         const glm::ivec3 p = stack.back();
         stack.pop_back();
-        for (const glm::ivec3 d : {glm::ivec3(1, 0, 0), glm::ivec3(-1, 0, 0), glm::ivec3(0, 1, 0),
-                                   glm::ivec3(0, -1, 0), glm::ivec3(0, 0, 1), glm::ivec3(0, 0, -1)}) {
+        for (const glm::ivec3 d : {glm::ivec3(1, 0, 0), glm::ivec3(-1, 0, 0), glm::ivec3(0, 1, 0), glm::ivec3(0, -1, 0),
+                                   glm::ivec3(0, 0, 1), glm::ivec3(0, 0, -1)}) {
             const glm::ivec3 q = p + d;
             if (glm::any(glm::lessThan(q, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(q, n))) continue;
             const std::size_t c = v.index(q.x, q.y, q.z);
@@ -148,5 +148,5 @@ TEST(BodyMaskDicomTest, TheFullPhantomHidesOnlyAir) {
     EXPECT_EQ(hiddenAbove, 0);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

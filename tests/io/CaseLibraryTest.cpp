@@ -65,7 +65,8 @@ TEST(CaseLibraryTest, LibraryFolderComesFromTheOptionThenTheEnvironmentThenTheDe
     EXPECT_EQ(caseLibraryPath(fs::path("/mnt/usb/cases")), fs::path("/mnt/usb/cases"));
     ::setenv(kCaseLibraryEnv, "", 1);
     EXPECT_EQ(caseLibraryPath(std::nullopt), fs::path("/var/lib/volfocus/cases"));
-    if (saved) ::setenv(kCaseLibraryEnv, keep.c_str(), 1); else ::unsetenv(kCaseLibraryEnv);
+    if (saved) ::setenv(kCaseLibraryEnv, keep.c_str(), 1);
+    else ::unsetenv(kCaseLibraryEnv);
 }
 
 TEST(CaseLibraryTest, ListsCasesWithTheirSummariesAndLoadsTheVoxelsAsWritten) {
@@ -291,17 +292,18 @@ TEST(CaseLibraryTest, ALoadedCaseSurvivesItsFilesBeingTruncatedRewrittenOrRemove
     const Row rows[] = {
         {"volume.raw truncated to nothing", truncateTo(0.0)},
         {"volume.raw truncated to half", truncateTo(0.5)},
-        {"volume.raw truncated by one page", [](const fs::path& d) {
-             fs::resize_file(d / kVolumeRawName, fs::file_size(d / kVolumeRawName) - 4096);
-         }},
-        {"volume.raw rewritten in place with zeros", [](const fs::path& d) {
+        {"volume.raw truncated by one page",
+         [](const fs::path& d) { fs::resize_file(d / kVolumeRawName, fs::file_size(d / kVolumeRawName) - 4096); }},
+        {"volume.raw rewritten in place with zeros",
+         [](const fs::path& d) {
              const auto size = fs::file_size(d / kVolumeRawName);
              std::fstream f(d / kVolumeRawName, std::ios::in | std::ios::out | std::ios::binary);
              const std::string zeros(static_cast<std::size_t>(size), '\0');
              f.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
          }},
         {"the case folder removed", [](const fs::path& d) { fs::remove_all(d); }},
-        {"the case folder replaced by another case", [](const fs::path& d) {
+        {"the case folder replaced by another case",
+         [](const fs::path& d) {
              fs::remove_all(d);
              writePhantomCase(d, 7);
          }},
@@ -385,5 +387,5 @@ TEST(MappedFileTest, ReadingAMappingWhoseFileWasTruncatedRaisesSigbus) {
         killedByTheTruncation, report);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -42,5 +42,5 @@ TEST(ChecksumTest, CaseChecksumNamesItsAlgorithmAndChangesWithOneBit) {
     EXPECT_NE(volumeChecksum(bytes(data)), a);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -58,9 +58,12 @@ TEST(DicomImportTest, EveryTransferSyntaxDecodesToThePixelsOfTheUncompressedSlic
         const char* syntax;
     };
     const Row rows[] = {
-        {"ts/2.dcm", "implicit VR little endian"}, {"ts/3.dcm", "explicit VR big endian"},
-        {"ts/4.dcm", "RLE lossless"},              {"ts/5.dcm", "JPEG lossless, first-order prediction"},
-        {"ts/6.dcm", "JPEG lossless"},             {"ts/7.dcm", "JPEG-LS lossless"},
+        {"ts/2.dcm", "implicit VR little endian"},
+        {"ts/3.dcm", "explicit VR big endian"},
+        {"ts/4.dcm", "RLE lossless"},
+        {"ts/5.dcm", "JPEG lossless, first-order prediction"},
+        {"ts/6.dcm", "JPEG lossless"},
+        {"ts/7.dcm", "JPEG-LS lossless"},
         {"ts/8.dcm", "JPEG-LS lossless (dcmcjpls)"},
     };
     for (const Row& row : rows) {
@@ -129,8 +132,10 @@ TEST(DicomImportTest, RescaleAndMonochrome1AreApplied) {
     const Row rows[] = {
         {"rescale", {{DCM_RescaleSlope, "2"}, {DCM_RescaleIntercept, "-100"}}, [](int v) { return 2 * v - 100; }, ""},
         {"MONOCHROME1", {{DCM_PhotometricInterpretation, "MONOCHROME1"}}, [](int v) { return 4095 - v; }, "inverted"},
-        {"overflow", {{DCM_RescaleSlope, "20"}, {DCM_RescaleIntercept, "0"}},
-         [](int v) { return std::min(20 * v, 32767); }, "clamped"},
+        {"overflow",
+         {{DCM_RescaleSlope, "20"}, {DCM_RescaleIntercept, "0"}},
+         [](int v) { return std::min(20 * v, 32767); },
+         "clamped"},
     };
     for (const Row& row : rows) {
         SCOPED_TRACE(row.what);
@@ -280,8 +285,8 @@ TEST(DicomImportTest, ADicomDirLeadsToItsImages) {
     ASSERT_TRUE(writeDicomSeries(dir / "DICOM", phantom->volume, info).ok());
     DicomDirInterface dicomdir;
     dicomdir.enableInventMode(OFTrue);  // invent what the General Purpose profile needs
-    ASSERT_TRUE(dicomdir.createNewDicomDir(DicomDirInterface::AP_GeneralPurpose, (dir / "DICOMDIR").string().c_str())
-                    .good());
+    ASSERT_TRUE(
+        dicomdir.createNewDicomDir(DicomDirInterface::AP_GeneralPurpose, (dir / "DICOMDIR").string().c_str()).good());
     for (int k = 1; k <= 10; ++k) {
         const std::string id = "DICOM/IM" + std::to_string(k);
         ASSERT_TRUE(dicomdir.addDicomFile(id.c_str(), dir.path().string().c_str()).good()) << id;
@@ -416,8 +421,7 @@ TEST_F(BrokenSeriesTest, ACopiedFileIsIgnoredButTwoImagesInOnePlaceAreRefused) {
 TEST_F(BrokenSeriesTest, UnevenSpacingIsResampledAndSaysSo) {
     // Slice 7 moved 1 mm up: gaps of 6 and 4 mm around it.
     const glm::dvec3 p(volume_->geometry().voxelToLps * glm::dvec4(0, 0, 6, 1));
-    testing::editDicom(slice(7), DCM_ImagePositionPatient,
-                       format("{}\\{}\\{}", p.x, p.y, p.z + 1.0));
+    testing::editDicom(slice(7), DCM_ImagePositionPatient, format("{}\\{}\\{}", p.x, p.y, p.z + 1.0));
     auto imported = importPath(series());
     ASSERT_TRUE(imported.ok()) << imported.error().message;
     EXPECT_TRUE(imported->info.resampled);
@@ -497,5 +501,5 @@ TEST_F(BrokenSeriesTest, TwoSeriesAreListedAndTheChoiceIsHonoured) {
     EXPECT_TRUE(mentions(notes.back(), "largest CT series")) << notes.back();
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

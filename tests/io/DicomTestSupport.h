@@ -92,4 +92,4 @@ inline CommandResult runImport(const std::vector<std::string>& args, const TempD
     return result;
 }
 
-} // namespace volfocus::testing
+}  // namespace volfocus::testing

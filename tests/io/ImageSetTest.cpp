@@ -36,8 +36,8 @@ void writePngSet(const fs::path& dir, const std::string& base, int first, int la
 TEST(ImageSetTest, FindsTheUnbrokenRunAroundTheChosenImage) {
     TempDir dir;
     writePngSet(dir.path(), "img_", 0, 11, 3);
-    writePngSet(dir.path(), "img_", 20, 20, 3);    // after a gap: not part of the set
-    writePngSet(dir.path(), "other_", 0, 5, 3);    // another base name
+    writePngSet(dir.path(), "img_", 20, 20, 3);  // after a gap: not part of the set
+    writePngSet(dir.path(), "other_", 0, 5, 3);  // another base name
     auto read = readImageSet(dir / "img_005.png");
     ASSERT_TRUE(read.ok()) << read.error().message;
     EXPECT_EQ(read->set.first, 0);
@@ -116,5 +116,5 @@ TEST(ImageSetTest, BadSetsAreRefusedNamingTheFile) {
     EXPECT_TRUE(mentions(missing.error().message, "does not exist"));
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -104,9 +104,7 @@ TEST(ImportCliTest, BadInputsGiveAClearMessageExitCode65AndNoCase) {
              return d / "two";
          },
          "no single largest one", "1.2.826.0.1.3680043.10.1234.77"},
-        {"JPEG 2000",
-         [](const fs::path&) { return dicomData("ts/9.dcm"); },
-         "unsupported transfer syntax", "9.dcm"},
+        {"JPEG 2000", [](const fs::path&) { return dicomData("ts/9.dcm"); }, "unsupported transfer syntax", "9.dcm"},
     };
     for (const Row& row : rows) {
         SCOPED_TRACE(row.what);
@@ -211,8 +209,7 @@ TEST(ImportCliTest, JsonSummaryAndCaseJsonCarryTheKeysOtherToolsRelyOn) {
     EXPECT_EQ(numbers(s.find("hu_range")).size(), 2u);
     EXPECT_EQ(s.find("patient")->find("name")->asString(), "HEAD");
     EXPECT_EQ(s.find("patient")->find("id")->asString(), "PLASTIC");
-    EXPECT_EQ(s.find("series")->find("uid")->asString(),
-              "1.3.46.670589.33.1.7303547162003802183.31761132431540865648");
+    EXPECT_EQ(s.find("series")->find("uid")->asString(), "1.3.46.670589.33.1.7303547162003802183.31761132431540865648");
     EXPECT_EQ(s.find("series")->find("description")->asString(), "STEREOTAXIS");
     EXPECT_EQ(s.find("series")->find("modality")->asString(), "CT");
     EXPECT_TRUE(s.find("resampled")->asBool());
@@ -275,7 +272,6 @@ TEST(ImportCliTest, PhantomCasesCarryTheAneurysmAndRoundTripThroughDicom) {
     EXPECT_FALSE(via.find("resampled")->asBool());
 }
 
-
 TEST(ImportCliTest, AThesisVolFileBecomesACaseWithTheGivenSpacing) {
     TempDir dir;
     std::string raw;
@@ -301,14 +297,14 @@ TEST(ImportCliTest, AThesisVolFileBecomesACaseWithTheGivenSpacing) {
     EXPECT_EQ(badSpacing.exitCode, 64);
     EXPECT_TRUE(mentions(badSpacing.err, "--spacing takes three positive millimetre values")) << badSpacing.err;
     EXPECT_TRUE(mentions(badSpacing.err, "\"0.5,0\"")) << badSpacing.err;
-    std::ofstream(dir / "broken.vol") << "\\raw 0 4 3 2 1 2 0\nhead.raw\n" << "";
+    std::ofstream(dir / "broken.vol") << "\\raw 0 4 3 2 1 2 0\nhead.raw\n"
+                                      << "";
     std::filesystem::resize_file(dir / "head.raw", 10);
     const auto truncated = runImport({(dir / "broken.vol").string(), (dir / "c3").string()}, dir);
     EXPECT_EQ(truncated.exitCode, 65);
     EXPECT_TRUE(mentions(truncated.err, "head.raw")) << truncated.err;
     expectNoCaseLeft(dir.path(), "c3");
 }
-
 
 TEST(ImportCliTest, ANumberedImageSetBecomesACase) {
     TempDir dir;
@@ -328,7 +324,6 @@ TEST(ImportCliTest, ANumberedImageSetBecomesACase) {
     EXPECT_EQ(summary->find("outside_body_voxels")->asNumber(), 0.0);
     EXPECT_EQ(summary->find("source")->find("files")->asNumber(), 5.0);
 }
-
 
 TEST(ImportCliTest, CasesToolListsTheLibraryAndFlagsABrokenCase) {
     TempDir lib;
@@ -367,5 +362,5 @@ TEST(ImportCliTest, CasesToolListsTheLibraryAndFlagsABrokenCase) {
     EXPECT_TRUE(mentions(cases[1].find("problem")->asString(), "checksum"));
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -60,5 +60,5 @@ TEST(JsonTest, RejectsBrokenTextWithLineAndColumn) {
     EXPECT_FALSE(parseJson(deep, "deep").ok());
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

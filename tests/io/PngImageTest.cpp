@@ -37,8 +37,7 @@ std::uint32_t crc32(const std::string& data) {
 }
 
 std::string bigEndian(std::uint32_t v) {
-    return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
-            static_cast<char>(v)};
+    return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
 }
 
 TEST(PngImageTest, RoundTripsGreyGreyAlphaRgbAndRgbaExactly) {
@@ -97,8 +96,7 @@ TEST(PngImageTest, AnInvalidImageIsRefusedAndTheOldFileKept) {
     broken.pixels.pop_back();
     auto written = writePng(path, broken);
     ASSERT_FALSE(written.ok());
-    EXPECT_NE(written.error().message.find("needs 9 bytes but holds 8"), std::string::npos)
-        << written.error().message;
+    EXPECT_NE(written.error().message.find("needs 9 bytes but holds 8"), std::string::npos) << written.error().message;
     EXPECT_TRUE(readPng(path).ok());
 
     auto unwritable = writePng(dir / "missing-folder" / "x.png", pattern(2, 2, 1));
@@ -114,8 +112,8 @@ TEST(PngImageTest, BadFilesGiveAClearMessageNamingTheFile) {
     std::string ihdr = "IHDR" + bigEndian(100000) + bigEndian(100000) + std::string("\x08\x02\x00\x00\x00", 5);
     // The header is read up to the first image data chunk.
     const std::string idat = std::string("IDAT\x78\x9c\x03\x00", 8);
-    const std::string huge = std::string("\x89PNG\r\n\x1a\n", 8) + bigEndian(13) + ihdr +
-                             bigEndian(crc32(ihdr)) + bigEndian(4) + idat + bigEndian(crc32(idat));
+    const std::string huge = std::string("\x89PNG\r\n\x1a\n", 8) + bigEndian(13) + ihdr + bigEndian(crc32(ihdr)) +
+                             bigEndian(4) + idat + bigEndian(crc32(idat));
     struct Row {
         const char* name;
         std::string bytes;
@@ -141,5 +139,5 @@ TEST(PngImageTest, BadFilesGiveAClearMessageNamingTheFile) {
     EXPECT_NE(missing.error().message.find("nowhere.png"), std::string::npos);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

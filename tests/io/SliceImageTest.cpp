@@ -65,5 +65,5 @@ TEST(SliceImageTest, ThumbnailHasSquarePixelsInMillimetres) {
     EXPECT_EQ(coronal.width, 20);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

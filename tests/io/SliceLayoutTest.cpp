@@ -26,7 +26,7 @@ DicomSeries axial(int n, double gapMm = 2.0, double shiftMm = 0.0) {
     }
     return s;
 }
-} // namespace
+}  // namespace
 
 TEST(SliceLayoutTest, PositionsSortTheSlicesAlongTheNormalWhateverTheirInstanceNumbers) {
     const DicomSeries s = axial(5);

@@ -12,26 +12,25 @@ namespace {
 bool mentions(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // A snapshot as the thesis' VolFocus wrote one (listing B.3).
-constexpr const char* kThesisSnapshot =
-    "SNAPSHOT\n"
-    "volume = datasets/aneurysm/img_000.dcm\n"
-    "multi = 4\n"
-    "focus = 1\n"
-    "rendering = 1\n"
-    "distmode = 2\n"
-    "roi = 100 140 90 130 40 60\n"
-    "mag = 3\n"
-    "axis = 1\n"
-    "planes = 50 120 110\n"
-    "background = 0.1 0.2 0.3\n"
-    "thickness = 0.7\n"
-    "orthocolour = 1\n"
-    "highlighting = 2\n"
-    "attenuation = 3\n"
-    "attendist = 4\n"
-    "viewatten = 8\n"
-    "ramps = 100 300 150 250\n"
-    "colourmap maps/vessels.lut\n";
+constexpr const char* kThesisSnapshot = "SNAPSHOT\n"
+                                        "volume = datasets/aneurysm/img_000.dcm\n"
+                                        "multi = 4\n"
+                                        "focus = 1\n"
+                                        "rendering = 1\n"
+                                        "distmode = 2\n"
+                                        "roi = 100 140 90 130 40 60\n"
+                                        "mag = 3\n"
+                                        "axis = 1\n"
+                                        "planes = 50 120 110\n"
+                                        "background = 0.1 0.2 0.3\n"
+                                        "thickness = 0.7\n"
+                                        "orthocolour = 1\n"
+                                        "highlighting = 2\n"
+                                        "attenuation = 3\n"
+                                        "attendist = 4\n"
+                                        "viewatten = 8\n"
+                                        "ramps = 100 300 150 250\n"
+                                        "colourmap maps/vessels.lut\n";
 
 TEST(SnapshotFileTest, ReadsTheThesisListingOntoTheFrameworkParameters) {
     auto read = parseSnapshot(kThesisSnapshot, "case.sna");
@@ -128,16 +127,19 @@ TEST(SnapshotFileTest, UnknownKeysAndBadValuesAreReportedNotFatal) {
         {"zoom = 2", "the key 'zoom' is not part of a snapshot", [](const Snapshot&) { return true; }},
         {"multi = 7", "clamped to 4", [](const Snapshot& s) { return s.layout == ViewLayout::Volume; }},
         {"mag = 0.5", "clamped to 1", [](const Snapshot& s) { return s.effects.mapping.magnification == 1.0; }},
-        {"mag = huge", "'mag' needs 1 number", [](const Snapshot& s) { return s.effects.mapping.magnification == 2.5; }},
+        {"mag = huge", "'mag' needs 1 number",
+         [](const Snapshot& s) { return s.effects.mapping.magnification == 2.5; }},
         {"attendist = 12", "clamped to 9",
          [](const Snapshot& s) { return s.effects.attenuation.regionFraction == 0.9; }},
         {"viewatten = 100", "clamped to 64",
          [](const Snapshot& s) { return s.effects.attenuation.viewpointPower == 64.0; }},
-        {"distmode = -1", "clamped to 0", [](const Snapshot& s) { return s.effects.mapping.kind == MappingKind::Bifocal; }},
+        {"distmode = -1", "clamped to 0",
+         [](const Snapshot& s) { return s.effects.mapping.kind == MappingKind::Bifocal; }},
         {"roi = 10 5 0 4 0 4", "swapped", [](const Snapshot& s) { return s.roi[0] == 5 && s.roi[1] == 10; }},
         {"ramps = 300 100 0 50", "swapped",
          [](const Snapshot& s) { return s.transfer.colour.centre == 200.0 && s.transfer.colour.width == 200.0; }},
-        {"background = 255 128 0", "", [](const Snapshot& s) { return s.background.x == 1.0 && s.background.z == 0.0; }},
+        {"background = 255 128 0", "",
+         [](const Snapshot& s) { return s.background.x == 1.0 && s.background.z == 0.0; }},
         {"focus = 0.5", "not a whole number", [](const Snapshot&) { return true; }},
         {"planes = 1 2", "'planes' needs 3 numbers", [](const Snapshot& s) { return s.planes == glm::ivec3(0); }},
     };
@@ -186,5 +188,5 @@ TEST(SnapshotFileTest, RoiAndFocusRegionConvertBothWaysOnAnisotropicVoxels) {
     EXPECT_NEAR(clipped.centreMm.x + clipped.halfSizeMm.x, 512 * 0.45, 1e-9);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -31,4 +31,4 @@ private:
     std::filesystem::path path_;
 };
 
-} // namespace volfocus::testing
+}  // namespace volfocus::testing

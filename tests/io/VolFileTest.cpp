@@ -112,5 +112,5 @@ TEST(VolFileTest, BadHeadersAreRefusedWithTheReason) {
     }
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -3,8 +3,8 @@
 // maximised, wide and tall screens.
 #include "UiTestSupport.h"
 
-#include <gtest/gtest.h>
 #include <glm/geometric.hpp>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,7 +35,7 @@ glm::dvec2 extentOnScreen(const Scene& s, double aspect, glm::ivec3 lo, glm::ive
 constexpr double kTolerance = 2e-3;
 constexpr double kEdge = 1.0 - 2.0 * kFrameMargin;
 
-} // namespace
+}  // namespace
 
 TEST(FramingTest, TheBodyFillsThePaneUpToTheMarginAtEveryAspect) {
     const CaseLook look = testLook();
@@ -100,7 +100,8 @@ TEST(FramingTest, ATallScreenFramesTheBodyForItsOwnPane) {
         const Rect pane = *m.layout().panes[static_cast<std::size_t>(Pane::Volume)];
         EXPECT_NEAR(aspect, pane.w / pane.h, 1e-12);
         EXPECT_TRUE(cameraIsFramed(m.scene(), aspect)) << w << "x" << h;
-        const glm::dvec2 most = extentOnScreen(m.scene(), aspect, testLook().bodyBox->first, testLook().bodyBox->second);
+        const glm::dvec2 most =
+            extentOnScreen(m.scene(), aspect, testLook().bodyBox->first, testLook().bodyBox->second);
         EXPECT_NEAR(std::max(most.x, most.y), kEdge, kTolerance) << w << "x" << h;
     }
 }

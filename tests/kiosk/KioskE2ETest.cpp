@@ -7,9 +7,9 @@
 #include "io/CaseFile.h"
 #include "io/PngImage.h"
 
-#include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+#include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
@@ -148,7 +148,7 @@ Status baseline() {
     return status;
 }
 
-} // namespace
+}  // namespace
 
 TEST(KioskE2ETest, VirtualJoystickDrivesEveryModeAndSurvivesUnplugging) {
     const fs::path dir = freshDir("modes");
@@ -167,36 +167,36 @@ TEST(KioskE2ETest, VirtualJoystickDrivesEveryModeAndSurvivesUnplugging) {
     press(1);                // MIP
     press(0);                // -> focus move
     deflect(0, 30000, 500);
-    press(0);                // -> focus size
-    deflect(1, -30000, 400); // stick forward: bigger
-    press(0);                // -> magnify
-    press(1);                // bifocal
+    press(0);                 // -> focus size
+    deflect(1, -30000, 400);  // stick forward: bigger
+    press(0);                 // -> magnify
+    press(1);                 // bifocal
     deflect(1, -30000, 400);
     // Unplugged and plugged back in mid-session.
     script += std::to_string(t) + " detach\n" + std::to_string(t + 300) + " attach\n";
     t += 600;
-    press(0);                // -> attenuate
-    press(1);                // distance linear
-    press(0);                // -> highlight
-    press(1);                // linear highlight
-    press(0);                // -> slice
-    press(1);                // unlock
+    press(0);  // -> attenuate
+    press(1);  // distance linear
+    press(0);  // -> highlight
+    press(1);  // linear highlight
+    press(0);  // -> slice
+    press(1);  // unlock
     deflect(1, -30000, 300);
-    press(0);                // -> window
-    press(1);                // next preset: ct-bone
+    press(0);  // -> window
+    press(1);  // next preset: ct-bone
     deflect(0, 30000, 300);
-    press(0);                // -> opacity
-    press(1);                // table shown
-    press(0);                // -> crop
+    press(0);  // -> opacity
+    press(1);  // table shown
+    press(0);  // -> crop
     deflect(0, 30000, 300);
-    press(0);                // -> view
-    press(3);                // next pane (button 4)
-    press(0);                // -> snapshot
-    press(1);                // save snapshot
+    press(0);  // -> view
+    press(3);  // next pane (button 4)
+    press(0);  // -> snapshot
+    press(1);  // save snapshot
     const int frames = t / 33 + 10;
-    const std::string args = "--joystick-script " + writeScript(dir, script) + " --status " + (dir / "status").string() +
-                             " --state-dir " + (dir / "state").string() + " --frames-out " + (dir / "frames").string() +
-                             " --frames " + std::to_string(frames);
+    const std::string args = "--joystick-script " + writeScript(dir, script) + " --status " +
+                             (dir / "status").string() + " --state-dir " + (dir / "state").string() + " --frames-out " +
+                             (dir / "frames").string() + " --frames " + std::to_string(frames);
     ASSERT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
     const Status s = readStatus(dir / "status");
     ASSERT_EQ(s.word("state"), "explore") << slurp(dir / "status");
@@ -227,15 +227,15 @@ TEST(KioskE2ETest, HighlightColoursTheFocusAndAttenuationRevealsTheAneurysm) {
     std::string script = "0 attach\n";
     int t = 100;
     for (int i = 0; i < 5; ++i, t += 250) script += tap(t, 0);
-    const int beforeHighlight = t / 33;         // frame showing the plain volume
-    script += tap(t + 200, 1);                  // highlight on (linear)
+    const int beforeHighlight = t / 33;  // frame showing the plain volume
+    script += tap(t + 200, 1);           // highlight on (linear)
     t += 700;
     const int highlighted = t / 33;
-    script += tap(t, 2);                        // back to Attenuate
-    script += tap(t + 300, 1);                  // distance linear
-    script += tap(t + 600, 1);                  // quadratic
-    script += tap(t + 900, 1);                  // cubic
-    script += tap(t + 1200, 1);                 // viewpoint
+    script += tap(t, 2);         // back to Attenuate
+    script += tap(t + 300, 1);   // distance linear
+    script += tap(t + 600, 1);   // quadratic
+    script += tap(t + 900, 1);   // cubic
+    script += tap(t + 1200, 1);  // viewpoint
     t += 1800;
     const int attenuated = t / 33;
     const std::string args = "--case phantom-small --joystick-script " + writeScript(dir, script) + " --status " +
@@ -392,7 +392,8 @@ TEST(KioskE2ETest, NotifiesSystemdAndStopsCleanlyOnSigterm) {
     // Two watchdog pings: the loop runs, and the case has had a second to open.
     auto pings = [&] {
         int n = 0;
-        for (auto at = received.find("WATCHDOG=1"); at != std::string::npos; at = received.find("WATCHDOG=1", at + 1)) ++n;
+        for (auto at = received.find("WATCHDOG=1"); at != std::string::npos; at = received.find("WATCHDOG=1", at + 1))
+            ++n;
         return n;
     };
     for (int i = 0; i < 300 && pings() < 2; ++i) {
@@ -454,7 +455,8 @@ TEST(KioskE2ETest, BundledDemoSessionsPlayHeadless) {
         SCOPED_TRACE(session);
         const fs::path dir = freshDir("demo");
         const std::string args = "--play " + (fs::path(VOLFOCUS_SOURCE_DIR) / "kiosk/demo" / session).string() +
-                                 " --status " + (dir / "status").string() + " --frames-out " + (dir / "frames").string();
+                                 " --status " + (dir / "status").string() + " --frames-out " +
+                                 (dir / "frames").string();
         ASSERT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
         const Status s = readStatus(dir / "status");
         EXPECT_EQ(s.values("frame")[0], 419.0);
@@ -471,8 +473,8 @@ TEST(KioskE2ETest, ALivePressTakesOverFromAPlaybackAndTheJoystickThenWorks) {
     const std::string session = (fs::path(VOLFOCUS_SOURCE_DIR) / "kiosk/demo/demo-session.txt").string();
     auto run = [&](const std::string& name, const std::string& script) {
         const std::string args = "--play " + session + " --joystick-script " + writeScript(dir / "", script) +
-                                 " --status " + (dir / name).string() + " --frames-out " + (dir / (name + "-frames")).string() +
-                                 " --frames 120";
+                                 " --status " + (dir / name).string() + " --frames-out " +
+                                 (dir / (name + "-frames")).string() + " --frames 120";
         EXPECT_EQ(runKiosk(args, dir / (name + ".log")), 0) << slurp(dir / (name + ".log"));
         return readStatus(dir / name);
     };

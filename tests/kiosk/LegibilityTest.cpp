@@ -47,7 +47,7 @@ struct Font {
 
 double arcminutes(double mm) { return std::atan(mm / kReadingDistanceMm) * 180.0 / std::numbers::pi * 60.0; }
 
-} // namespace
+}  // namespace
 
 TEST(LegibilityTest, TheMinimumCapHeightIsTwentyArcminutesAtThreeMetresOnA55InchPanel) {
     const double capMm = kReadingDistanceMm * std::tan(kMinCapArcminutes / 60.0 * std::numbers::pi / 180.0);

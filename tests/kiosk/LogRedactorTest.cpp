@@ -22,7 +22,7 @@ LogRedactor withLibrary() {
     r.setLibrary({doe, ok});
     return r;
 }
-} // namespace
+}  // namespace
 
 TEST(LogRedactorTest, AliasIsStablePerCaseAndDiffersBetweenCases) {
     EXPECT_EQ(caseAlias("doe_john"), caseAlias("doe_john"));
@@ -36,7 +36,8 @@ TEST(LogRedactorTest, PatientNameIdAndFolderAreReplacedInEverySpelling) {
     for (const std::string name : {"DOE^JOHN", "DOE JOHN", "doe.john", "Doe-John"})
         EXPECT_EQ(r.redact("Opened " + name + " at 10:02."), "Opened [patient name] at 10:02.") << name;
     EXPECT_EQ(r.redact("Study of MRN-4711 failed."), "Study of [patient ID] failed.");
-    EXPECT_EQ(r.redact("Folder /cases/case-0002/ is broken."), "Folder /cases/" + caseAlias("case-0002") + "/ is broken.");
+    EXPECT_EQ(r.redact("Folder /cases/case-0002/ is broken."),
+              "Folder /cases/" + caseAlias("case-0002") + "/ is broken.");
 }
 
 TEST(LogRedactorTest, ALongerIdHoldingAShorterOneIsReplacedWhole) {

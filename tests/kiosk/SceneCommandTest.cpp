@@ -16,8 +16,10 @@ TEST(SceneCommandTest, AttenuationStepsThroughTheDistanceFunctionsThenTheViewpoi
         seen.emplace_back(s.effects.attenuation.mode, s.effects.attenuation.function);
     }
     const std::vector<std::pair<AttenuationMode, EffectFunction>> expected{
-        {AttenuationMode::Distance, EffectFunction::Linear},   {AttenuationMode::Distance, EffectFunction::Quadratic},
-        {AttenuationMode::Distance, EffectFunction::Cubic},    {AttenuationMode::Viewpoint, EffectFunction::Cubic},
+        {AttenuationMode::Distance, EffectFunction::Linear},
+        {AttenuationMode::Distance, EffectFunction::Quadratic},
+        {AttenuationMode::Distance, EffectFunction::Cubic},
+        {AttenuationMode::Viewpoint, EffectFunction::Cubic},
         {AttenuationMode::Off, EffectFunction::Cubic}};
     EXPECT_EQ(seen, expected);
 }

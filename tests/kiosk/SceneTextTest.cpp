@@ -1,5 +1,5 @@
-#include "UiTestSupport.h"
 #include "kiosk/ui/SceneText.h"
+#include "UiTestSupport.h"
 
 #include <gtest/gtest.h>
 

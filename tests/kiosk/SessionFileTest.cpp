@@ -1,7 +1,7 @@
+#include "kiosk/ui/SessionFile.h"
 #include "UiTestSupport.h"
 #include "kiosk/ui/JoystickScript.h"
 #include "kiosk/ui/SceneText.h"
-#include "kiosk/ui/SessionFile.h"
 
 #include <gtest/gtest.h>
 
@@ -86,8 +86,7 @@ TEST_P(SessionFileErrors, NameTheFileAndLine) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, SessionFileErrors,
-    testing::Values(BadText{"Magic", "volfocus-sessio 1\n", "line 1"},
-                    BadText{"Empty", "", "is empty"},
+    testing::Values(BadText{"Magic", "volfocus-sessio 1\n", "line 1"}, BadText{"Empty", "", "is empty"},
                     BadText{"NoCase", "volfocus-session 1\nview\nend\n", "names no case"},
                     BadText{"NoView", "volfocus-session 1\ncase x\n", "no starting view"},
                     BadText{"OpenView", "volfocus-session 1\ncase x\nview\nfocus 1\n", "no \"end\""},

@@ -20,7 +20,7 @@ SessionLine press(int button) {
     return l;
 }
 SessionLine tick(std::int64_t dtUs) { return {true, dtUs, {}}; }
-} // namespace
+}  // namespace
 
 TEST(SessionPlayerTest, EachFrameReplaysItsInputsThenItsTick) {
     SessionPlayer player(Session{"phantom-tiny", "", {press(1), press(2), tick(0), tick(33'333), press(3)}});

@@ -20,7 +20,7 @@ std::string slurp(const fs::path& p) {
     auto text = volfocus::readFile(p, 1 << 20);
     return text ? *text : std::string();
 }
-} // namespace
+}  // namespace
 
 TEST(SystemdUnitTest, ServiceVerifiesAndCarriesTheKioskPromises) {
     const std::string unit = slurp(kSystemd / "volfocus-kiosk.service");
@@ -59,8 +59,8 @@ TEST(SystemdUnitTest, ExposureIsAtMostTwo) {
 TEST(SystemdUnitTest, SysusersCreatesTheKioskUser) {
     if (std::system("command -v systemd-sysusers > /dev/null") != 0) GTEST_SKIP() << "no systemd-sysusers";
     const fs::path log = fs::temp_directory_path() / "volfocus-sysusers.log";
-    const std::string command = "systemd-sysusers --dry-run " + (kSystemd / "volfocus.sysusers.conf").string() +
-                                " > " + log.string() + " 2>&1";
+    const std::string command =
+        "systemd-sysusers --dry-run " + (kSystemd / "volfocus.sysusers.conf").string() + " > " + log.string() + " 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0) << slurp(log);
     const std::string out = slurp(log);
     // Created, unless this machine already has it.

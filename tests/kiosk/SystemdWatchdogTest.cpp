@@ -16,7 +16,7 @@ struct Sent {
         };
     }
 };
-} // namespace
+}  // namespace
 
 TEST(SystemdWatchdogTest, ReadyOnceAfterTheFirstFrameThenAPingASecond) {
     Sent sent;

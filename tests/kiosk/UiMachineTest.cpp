@@ -36,7 +36,7 @@ UiMachine machineIn(State state) {
     m.takeCommands();
     return m;
 }
-} // namespace
+}  // namespace
 
 TEST(UiMachineTest, StartsInCaseSelect) {
     UiMachine m(testCases());
@@ -73,12 +73,12 @@ TEST_P(UiMachineInvalid, EventsWithoutATransitionChangeNothing) {
         invalid.push_back(loaded(loadedScene()));  // a late load result after cancelling
         break;
     case State::Loading:
-        for (auto k : {EventKind::Rates, EventKind::Motion6, EventKind::PointerMove, EventKind::Wheel,
-                       EventKind::PlayRequested, EventKind::PlaybackFinished, EventKind::PointerUp,
-                       EventKind::OpenRequested})
+        for (auto k :
+             {EventKind::Rates, EventKind::Motion6, EventKind::PointerMove, EventKind::Wheel, EventKind::PlayRequested,
+              EventKind::PlaybackFinished, EventKind::PointerUp, EventKind::OpenRequested})
             add(k);
-        add(EventKind::CaseLoaded);  // without a scene
-        add(EventKind::PointerDown); // not on the Close button
+        add(EventKind::CaseLoaded);   // without a scene
+        add(EventKind::PointerDown);  // not on the Close button
         break;
     case State::Explore:
         for (auto k : {EventKind::CaseLoaded, EventKind::LoadFailed, EventKind::LoadProgress,
@@ -113,9 +113,11 @@ TEST_P(UiMachineInvalid, EventsWithoutATransitionChangeNothing) {
 INSTANTIATE_TEST_SUITE_P(States, UiMachineInvalid,
                          testing::Values(State::CaseSelect, State::Loading, State::Explore, State::Playback,
                                          State::Error),
-                         [](const auto& param) { return std::string(toString(param.param)) == "case-select"
-                                                              ? std::string("CaseSelect")
-                                                              : std::string(toString(param.param)); });
+                         [](const auto& param) {
+                             return std::string(toString(param.param)) == "case-select"
+                                        ? std::string("CaseSelect")
+                                        : std::string(toString(param.param));
+                         });
 
 TEST(UiMachineTest, OpeningACaseRequestsItAndLoadingLeadsToExplore) {
     UiMachine m(testCases());
@@ -136,14 +138,14 @@ TEST(UiMachineTest, OpeningACaseRequestsItAndLoadingLeadsToExplore) {
 }
 
 TEST(UiMachineTest, ErrorsAlwaysLeadBackToCaseSelect) {
-    {   // a broken case
+    {  // a broken case
         UiMachine m = machineIn(State::Error);
         EXPECT_NE(m.message().find("volume.raw is missing"), std::string::npos) << m.message();
         Driver d(m, Device::Joystick);
         d.tapButton(2);  // any button
         EXPECT_EQ(m.state(), State::CaseSelect);
     }
-    {   // a load that fails
+    {  // a load that fails
         UiMachine m = machineIn(State::Loading);
         UiEvent f = event(EventKind::LoadFailed);
         f.text = "cases/phantom/volume.raw is 12 bytes; the case says 3145728.";
@@ -153,7 +155,7 @@ TEST(UiMachineTest, ErrorsAlwaysLeadBackToCaseSelect) {
         Driver(m, Device::Mouse).click({5, 500});
         EXPECT_EQ(m.state(), State::CaseSelect);
     }
-    {   // nobody there: the error times out by itself
+    {  // nobody there: the error times out by itself
         UiMachine m = machineIn(State::Error);
         Driver(m, Device::Joystick).tick(kErrorTimeoutSeconds + 0.1, 0.5);
         EXPECT_EQ(m.state(), State::CaseSelect);
@@ -203,10 +205,10 @@ TEST(UiMachineTest, OnePressResetsViewMagnificationAndEffects) {
     UiMachine m = machineIn(State::Explore);
     Driver d(m, Device::Joystick);
     const Scene fresh = m.scene();
-    d.params(0.8, 0.5);              // rotate
+    d.params(0.8, 0.5);  // rotate
     d.selectMode(Mode::Magnify);
-    d.option();                      // bifocal
-    d.params(0, 1);                  // more magnification
+    d.option();      // bifocal
+    d.params(0, 1);  // more magnification
     d.selectMode(Mode::Attenuate);
     d.option();
     d.selectMode(Mode::Highlight);
@@ -214,9 +216,9 @@ TEST(UiMachineTest, OnePressResetsViewMagnificationAndEffects) {
     d.selectMode(Mode::Crop);
     d.params(0.5, -0.5);
     d.selectMode(Mode::Rotate);
-    d.option();                      // MIP
+    d.option();  // MIP
     d.selectMode(Mode::View);
-    d.option();                      // maximise
+    d.option();  // maximise
     ASSERT_FALSE(sameView(m.scene(), fresh));
     d.holdReset(kHoldSeconds + 0.1);
     const Scene& s = m.scene();

@@ -213,7 +213,9 @@ public:
     }
     void openCase(int index) {
         if (device_ == Device::Mouse) {
-            click(caseTiles(m_.layout(), static_cast<int>(m_.cases().size())).tiles.at(static_cast<std::size_t>(index)).centre());
+            click(caseTiles(m_.layout(), static_cast<int>(m_.cases().size()))
+                      .tiles.at(static_cast<std::size_t>(index))
+                      .centre());
         } else {
             while (m_.selectedCase() < index) {
                 if (device_ == Device::Joystick) axes({1, 0, 0, 0, 0, 0});
@@ -246,4 +248,4 @@ inline UiEvent event(EventKind kind) {
     return e;
 }
 
-} // namespace volfocus::ui::test
+}  // namespace volfocus::ui::test

@@ -18,7 +18,7 @@ fs::path freshDir(const std::string& name) {
     fs::remove_all(d);
     return d;
 }
-} // namespace
+}  // namespace
 
 TEST(ViewStateStoreTest, PersistsAtMostOnceASecondAndResumesTheCase) {
     const fs::path dir = freshDir("debounce");

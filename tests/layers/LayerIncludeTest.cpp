@@ -18,8 +18,8 @@ namespace {
 
 struct Layer {
     std::string_view name;
-    std::string_view folder;          // from the source root; its files are this layer's
-    std::string_view includePrefix;   // how others include its headers ("" for programs nobody includes)
+    std::string_view folder;               // from the source root; its files are this layer's
+    std::string_view includePrefix;        // how others include its headers ("" for programs nobody includes)
     std::vector<std::string_view> mayUse;  // its own name included
 };
 
@@ -150,7 +150,7 @@ fs::path write(const fs::path& root, const std::string& file, const std::string&
     return root / file;
 }
 
-} // namespace
+}  // namespace
 
 TEST(LayerIncludeTest, EveryIncludeOfTheSourceTreeKeepsTheReadmesLayerTable) {
     std::vector<bool> used;
@@ -171,7 +171,8 @@ TEST(LayerIncludeTest, ANewIncludeFromRenderToIoFailsNamingFileLineAndRule) {
     write(root, "src/render/cli/RenderMain.cpp", "#include \"io/PngImage.h\"\n#include \"render/GpuVolume.h\"\n");
     write(root, "src/core/Camera.h", "#include \"render/GpuVolume.h\"\n#include <SDL.h>\n");
     write(root, "kiosk/ui/Scene.h", "#include \"kiosk/Kiosk.h\"\n#include \"input/InputEvent.h\"\n");
-    write(root, "kiosk/Kiosk.h", "#include \"kiosk/ui/Scene.h\"\n#include \"render/GpuVolume.h\"\n#include \"Local.h\"\n");
+    write(root, "kiosk/Kiosk.h",
+          "#include \"kiosk/ui/Scene.h\"\n#include \"render/GpuVolume.h\"\n#include \"Local.h\"\n");
     std::vector<bool> used;
     std::vector<std::string> found;
     for (const Violation& v : checkTree(root, used)) found.push_back(toString(v));

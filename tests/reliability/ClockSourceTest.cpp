@@ -48,5 +48,5 @@ TEST(ClockSourceTest, TheKioskMeasuresTimeOnlyOnTheMonotonicClock) {
     EXPECT_NE(evdev.find("libevdev_set_clock_id(device.device_, CLOCK_MONOTONIC)"), std::string::npos);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -84,9 +84,17 @@ std::string firstDifference(const std::string& a, const std::string& b) {
 }
 
 std::vector<std::string> restartArgs(const fs::path& dir, int cycle) {
-    return {"--windowed", "160x120", "--no-evdev", "--state-dir", (dir / "state").string(), "--status",
-            (dir / "status").string(), "--frames-out", (dir / ("frames-" + std::to_string(cycle))).string(),
-            "--frames", "2"};
+    return {"--windowed",
+            "160x120",
+            "--no-evdev",
+            "--state-dir",
+            (dir / "state").string(),
+            "--status",
+            (dir / "status").string(),
+            "--frames-out",
+            (dir / ("frames-" + std::to_string(cycle))).string(),
+            "--frames",
+            "2"};
 }
 
 // The state file's text and when that version was written (the rename
@@ -201,8 +209,7 @@ TEST_P(CrashRecoveryChainE2ETest, KillsOfAPlayedSessionEachResumeTheLastSavedVie
                 median(restartSeconds), *std::max_element(restartSeconds.begin(), restartSeconds.end()));
     std::printf("temporary files left in the state directory by the kills: %zu\n", leftovers);
     std::printf("restarts whose resumed view text differs from the saved text in the last digits: %d%s%s\n",
-                notVerbatim, roundTripExample.empty() ? "" : "; e.g. saved, then shown:\n  ",
-                roundTripExample.c_str());
+                notVerbatim, roundTripExample.empty() ? "" : "; e.g. saved, then shown:\n  ", roundTripExample.c_str());
     EXPECT_EQ(survived, kKills);
     fs::remove_all(dir);
 }
@@ -257,5 +264,5 @@ TEST(CrashRecoveryE2ETest, ACorruptStateFileNeverStopsTheKiosk) {
     fs::remove_all(dir);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -27,8 +27,8 @@ inline std::string slurp(const std::filesystem::path& p) {
 
 // A fresh folder for one test under the temporary directory.
 inline std::filesystem::path freshDir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("volfocus-reliability-" + name + "-" + std::to_string(::getpid()));
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("volfocus-reliability-" + name + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
@@ -96,4 +96,4 @@ inline int runKiosk(const std::vector<std::string>& args, const std::filesystem:
     return p.wait();
 }
 
-} // namespace volfocus::reliability
+}  // namespace volfocus::reliability

@@ -38,7 +38,7 @@ std::string lower(std::string s) {
 
 // The words that must not show, matched without regard to case.
 const std::vector<std::string> kSecrets{"OKONKWO^ADAEZE", "OKONKWO ADAEZE", "OKONKWO_ADAEZE", "okonkwo-adaeze",
-                                        "MRN-4711-93",   "NIEMINEN^TUULI", "MRN-5150-07"};
+                                        "MRN-4711-93",    "NIEMINEN^TUULI", "MRN-5150-07"};
 
 struct PrivacyRun {
     std::string name;
@@ -81,33 +81,45 @@ TEST(LogPrivacyE2ETest, PatientNamesIdsAndCaseFolderNamesNeverReachTheLog) {
     otherView.replace(otherView.find("case " + caseName), 5 + caseName.size(), "case " + goneName);
 
     const std::vector<PrivacyRun> runs{
-        {"resume", {"--state-dir", stateDir("s1", "volfocus-kiosk-state 1\ncase " + caseName + "\n" + view)},
+        {"resume",
+         {"--state-dir", stateDir("s1", "volfocus-kiosk-state 1\ncase " + caseName + "\n" + view)},
          "Resuming case #"},
         {"resume-other-view",
          {"--state-dir", stateDir("s2", "volfocus-kiosk-state 1\ncase " + caseName + "\n" + otherView)},
          "is the view of case"},
-        {"resume-gone", {"--state-dir", stateDir("s3", "volfocus-kiosk-state 1\ncase " + goneName + "\n" + view)},
+        {"resume-gone",
+         {"--state-dir", stateDir("s3", "volfocus-kiosk-state 1\ncase " + goneName + "\n" + view)},
          "Resuming case #"},
         {"broken", {"--case", brokenName}, "cases in the library"},
         {"play", {"--play", (dir / "session.txt").string()}, "cases in the library"},
     };
     for (const PrivacyRun& run : runs) {
-        std::vector<std::string> args{"--windowed", "160x120", "--no-evdev", "--cases", cases.string(),
-                                      "--frames",   "20",      "--frames-out", (dir / ("frames-" + run.name)).string(),
-                                      "--resource-report", "10"};
+        std::vector<std::string> args{"--windowed",
+                                      "160x120",
+                                      "--no-evdev",
+                                      "--cases",
+                                      cases.string(),
+                                      "--frames",
+                                      "20",
+                                      "--frames-out",
+                                      (dir / ("frames-" + run.name)).string(),
+                                      "--resource-report",
+                                      "10"};
         args.insert(args.end(), run.args.begin(), run.args.end());
         const fs::path log = dir / ("log-" + run.name);
         const int code = runKiosk(args, log);
         const std::string text = slurp(log);
-        std::printf("privacy: run %s exit %d, %zu bytes of log:\n%s", run.name.c_str(), code, text.size(), text.c_str());
+        std::printf("privacy: run %s exit %d, %zu bytes of log:\n%s", run.name.c_str(), code, text.size(),
+                    text.c_str());
         EXPECT_EQ(code, 0) << run.name << ": " << text;
         EXPECT_NE(text.find(run.expectInLog), std::string::npos) << run.name << " did not reach its path: " << text;
         for (const std::string& secret : kSecrets)
             EXPECT_EQ(lower(text).find(lower(secret)), std::string::npos)
-                << run.name << ": \"" << secret << "\" is in the log:\n" << text;
+                << run.name << ": \"" << secret << "\" is in the log:\n"
+                << text;
     }
     fs::remove_all(dir);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -74,17 +74,17 @@ ui::Session soakSession() {
     };
     for (std::int64_t f = 0; f < kFrames; ++f) {
         switch (f % 600) {
-        case 10: axes(f, 0.6, 0.0); break;      // turn
+        case 10: axes(f, 0.6, 0.0); break;  // turn
         case 70: axes(f, 0.0, 0.0); break;
-        case 100: button(f, 0, true); break;    // next mode (a tap, far below the 1.5 s hold)
+        case 100: button(f, 0, true); break;  // next mode (a tap, far below the 1.5 s hold)
         case 103: button(f, 0, false); break;
-        case 130: axes(f, 0.3, -0.4); break;    // deflect in that mode
+        case 130: axes(f, 0.3, -0.4); break;  // deflect in that mode
         case 160: axes(f, 0.0, 0.0); break;
-        case 200: button(f, 1, true); break;    // the mode's option
+        case 200: button(f, 1, true); break;  // the mode's option
         case 203: button(f, 1, false); break;
-        case 260: button(f, 3, true); break;    // next pane
+        case 260: button(f, 3, true); break;  // next pane
         case 263: button(f, 3, false); break;
-        case 400: button(f, 0, true); break;    // held 2 s: reset view, magnification, effects
+        case 400: button(f, 0, true); break;  // held 2 s: reset view, magnification, effects
         case 460: button(f, 0, false); break;
         default: break;
         }
@@ -112,8 +112,7 @@ long rssKb(pid_t pid) {
 long fdCount(pid_t pid) {
     std::error_code ec;
     long n = 0;
-    for (fs::directory_iterator it("/proc/" + std::to_string(pid) + "/fd", ec), end; !ec && it != end;
-         it.increment(ec))
+    for (fs::directory_iterator it("/proc/" + std::to_string(pid) + "/fd", ec), end; !ec && it != end; it.increment(ec))
         ++n;
     return ec ? -1 : n;
 }
@@ -126,7 +125,7 @@ struct Report {
     std::array<long, 7> gl{};  // in the order of render::GlKind
     long texts = 0, fds = 0;
 };
-constexpr std::array<const char*, 7> kGlKinds{"textures", "buffers", "framebuffers", "renderbuffers",
+constexpr std::array<const char*, 7> kGlKinds{"textures",      "buffers", "framebuffers", "renderbuffers",
                                               "vertex arrays", "shaders", "programs"};
 
 std::vector<Report> resourceReports(const std::string& log) {
@@ -258,5 +257,5 @@ TEST(SoakE2ETest, HundredThousandFramesLeakNeitherMemoryNorFileDescriptors) {
     fs::remove_all(dir);
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -167,5 +167,5 @@ TEST(StorageFaultTest, ASnapshotIntoAReadOnlyCaseIsRefusedAndTheCaseStaysIntact)
     EXPECT_FALSE(fs::exists(library / "case" / "snapshots"));
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -33,7 +33,8 @@ public:
         sockaddr_un address{};
         address.sun_family = AF_UNIX;
         std::snprintf(address.sun_path, sizeof address.sun_path, "%s", path.c_str());
-        bound_ = fd_ >= 0 && bind(fd_, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0;  // the sockets API's cast
+        bound_ = fd_ >= 0 &&
+                 bind(fd_, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0;  // the sockets API's cast
     }
     ~NotifySocket() {
         if (fd_ >= 0) close(fd_);
@@ -141,5 +142,5 @@ TEST(WatchdogE2ETest, AShortWatchdogIntervalIsPingedTwicePerIntervalUntilTheHang
     EXPECT_EQ(pingsAfter, 0) << "the kiosk kept pinging the watchdog while its frame hung";
 }
 
-} // namespace
-} // namespace volfocus
+}  // namespace
+}  // namespace volfocus

@@ -83,5 +83,5 @@ TEST(EglContextGLTest, RefusesImpossibleTargetSizes) {
     EXPECT_FALSE(RenderTarget::create(1 << 20, 4).ok());
 }
 
-} // namespace
-} // namespace volfocus::test
+}  // namespace
+}  // namespace volfocus::test

@@ -45,8 +45,8 @@ EglContextOptions onDevice(int index, bool withConfig = false) {
 // The device under the current display (EGL_EXT_device_query), EGL_NO_DEVICE_EXT
 // where the display has none to name.
 EGLDeviceEXT currentDevice() {
-    auto queryDisplay = reinterpret_cast<PFNEGLQUERYDISPLAYATTRIBEXTPROC>(
-        eglGetProcAddress("eglQueryDisplayAttribEXT"));
+    auto queryDisplay =
+        reinterpret_cast<PFNEGLQUERYDISPLAYATTRIBEXTPROC>(eglGetProcAddress("eglQueryDisplayAttribEXT"));
     EGLAttrib device = 0;
     if (queryDisplay == nullptr || queryDisplay(eglGetCurrentDisplay(), EGL_DEVICE_EXT, &device) != EGL_TRUE) {
         return EGL_NO_DEVICE_EXT;
@@ -196,8 +196,9 @@ TEST(EglDeviceGLTest, TheDeviceSettingTakesAWholeIndexOrNothing) {
     for (const std::string bad : {"abc", "-1", "1x", " 1", "1.0", "+1", "9999999999"}) {
         auto refused = parseEglDeviceSetting(bad.c_str());
         ASSERT_FALSE(refused.ok()) << bad;
-        EXPECT_TRUE(contains(refused.error().message, "VOLFOCUS_EGL_DEVICE is \"" + bad + "\"; it takes an EGL "
-                                                      "device index from 0"))
+        EXPECT_TRUE(contains(refused.error().message, "VOLFOCUS_EGL_DEVICE is \"" + bad +
+                                                          "\"; it takes an EGL "
+                                                          "device index from 0"))
             << refused.error().message;
         EXPECT_TRUE(contains(refused.error().message, "--list-gl-devices")) << refused.error().message;
     }
@@ -264,5 +265,5 @@ TEST(EglDeviceGLTest, TheCliRendersOnTheDeviceTheEnvironmentNamesAndRefusesABadN
     EXPECT_TRUE(contains(bad.output, "volfocus-render: VOLFOCUS_EGL_DEVICE is \"-1\"")) << bad.output;
 }
 
-} // namespace
-} // namespace volfocus::test
+}  // namespace
+}  // namespace volfocus::test

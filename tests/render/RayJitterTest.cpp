@@ -55,5 +55,5 @@ TEST(RayJitterTest, LargeScreensDoNotWrapIntoAPattern) {
     EXPECT_NEAR(sum / 1192.0, 0.5, 0.05);
 }
 
-} // namespace
-} // namespace volfocus::test
+}  // namespace
+}  // namespace volfocus::test

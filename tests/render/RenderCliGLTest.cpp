@@ -16,8 +16,10 @@ CommandRun run(const std::string& arguments) { return runCommand(std::string(VOL
 TEST(RenderCliGLTest, RendersTheQuadViewAndReportsRendererTimeAndError) {
     const auto out = outputDirectory() / "cli-quad.png";
     std::filesystem::remove(out);
-    const CommandRun r = run("--phantom tiny --view quad --size 96x64 --frames 1 --mapping bifocal --attenuation viewpoint "
-                      "--overlays --reference --out '" + out.string() + "'");
+    const CommandRun r =
+        run("--phantom tiny --view quad --size 96x64 --frames 1 --mapping bifocal --attenuation viewpoint "
+            "--overlays --reference --out '" +
+            out.string() + "'");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("GL renderer: "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("3d: 48x32, median "), std::string::npos) << r.output;
@@ -37,7 +39,7 @@ TEST(RenderCliGLTest, AppliesASnapshot) {
     ASSERT_TRUE(writeSnapshotFile(snaPath, sna).ok());
     const auto out = outputDirectory() / "cli-snapshot.png";
     const CommandRun r = run("--phantom tiny --snapshot '" + snaPath.string() + "' --size 40x40 --frames 1 --out '" +
-                      out.string() + "'");
+                             out.string() + "'");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     // The snapshot's layout chose the axial view.
     EXPECT_NE(r.output.find("axial: 40x40"), std::string::npos) << r.output;
@@ -64,8 +66,8 @@ TEST(RenderCliGLTest, AWrongCommandLineGetsASentenceTheUsageAndExitCode64) {
     for (const Case& c : cases) {
         const CommandRun r = run(c.arguments);
         EXPECT_EQ(r.exitCode, 64) << c.arguments << "\n" << r.output;
-        EXPECT_NE(r.output.find(std::string("volfocus-render: ") + c.message), std::string::npos)
-            << c.arguments << "\n" << r.output;
+        EXPECT_NE(r.output.find(std::string("volfocus-render: ") + c.message), std::string::npos) << c.arguments << "\n"
+                                                                                                  << r.output;
         EXPECT_NE(r.output.find("usage: volfocus-render"), std::string::npos) << c.arguments << "\n" << r.output;
     }
 }
@@ -82,5 +84,5 @@ TEST(RenderCliGLTest, HelpPrintsTheUsageAndSucceeds) {
     EXPECT_NE(r.output.find("usage: volfocus-render"), std::string::npos) << r.output;
 }
 
-} // namespace
-} // namespace volfocus::test
+}  // namespace
+}  // namespace volfocus::test

@@ -40,14 +40,14 @@ void writeImage(const std::string& name, const Image& image) {
     }
 }
 
-::testing::AssertionResult matchesReference(const std::string& name, const Image& actual,
-                                            const RgbaImage& reference, const Tolerance& tolerance) {
+::testing::AssertionResult matchesReference(const std::string& name, const Image& actual, const RgbaImage& reference,
+                                            const Tolerance& tolerance) {
     const RgbaImage actualLinear = toRgbaImage(actual);
     auto error = compareImages(actualLinear, reference);
     if (!error) return ::testing::AssertionFailure() << error.error().message;
     const bool ok = error->rmse <= tolerance.maxRmse && error->maxAbs <= tolerance.maxAbs;
-    std::cout << name << ": RMSE " << error->rmse << ", max " << error->maxAbs << " at (" << error->worstPixel.x
-              << ", " << error->worstPixel.y << "), PSNR " << error->psnr << " dB\n";
+    std::cout << name << ": RMSE " << error->rmse << ", max " << error->maxAbs << " at (" << error->worstPixel.x << ", "
+              << error->worstPixel.y << "), PSNR " << error->psnr << " dB\n";
     if (ok) return ::testing::AssertionSuccess();
     writeImage(name + "-actual", actual);
     writeImage(name + "-expected", toImage(reference));
@@ -62,11 +62,11 @@ void writeImage(const std::string& name, const Image& image) {
         }
     }
     writeImage(name + "-diff", diff);
-    return ::testing::AssertionFailure()
-           << name << " differs from the CPU reference: RMSE " << error->rmse << " (tolerance "
-           << tolerance.maxRmse << "), max " << error->maxAbs << " at pixel (" << error->worstPixel.x << ", "
-           << error->worstPixel.y << ") (tolerance " << tolerance.maxAbs << ", " << tolerance.reason
-           << "); images in " << outputDirectory().string();
+    return ::testing::AssertionFailure() << name << " differs from the CPU reference: RMSE " << error->rmse
+                                         << " (tolerance " << tolerance.maxRmse << "), max " << error->maxAbs
+                                         << " at pixel (" << error->worstPixel.x << ", " << error->worstPixel.y
+                                         << ") (tolerance " << tolerance.maxAbs << ", " << tolerance.reason
+                                         << "); images in " << outputDirectory().string();
 }
 
 Volume makeOneSliceVolume() {
@@ -99,4 +99,4 @@ CommandRun runCommand(const std::string& command) {
     return r;
 }
 
-} // namespace volfocus::test
+}  // namespace volfocus::test

@@ -33,15 +33,15 @@ CommandRun runCommand(const std::string& command);
 
 // Tolerance against the reference, with the reason for its size.
 struct Tolerance {
-    double maxRmse = 0.0;    // full scale 1
-    double maxAbs = 1.0;     // largest channel difference
+    double maxRmse = 0.0;  // full scale 1
+    double maxAbs = 1.0;   // largest channel difference
     const char* reason = "";
 };
 
 // Compares, and on failure writes NAME-actual.png, NAME-expected.png and
 // NAME-diff.png (absolute difference, times 4) to outputDirectory().
-::testing::AssertionResult matchesReference(const std::string& name, const Image& actual,
-                                            const RgbaImage& reference, const Tolerance& tolerance);
+::testing::AssertionResult matchesReference(const std::string& name, const Image& actual, const RgbaImage& reference,
+                                            const Tolerance& tolerance);
 
 // The reference taking the GPU's samples: same step, same refinement.
 ReferenceQuality sameSamples(const VolumeRenderParams& params);
@@ -49,4 +49,4 @@ ReferenceQuality sameSamples(const VolumeRenderParams& params);
 // A 1-slice volume: a disc of bone in soft tissue.
 Volume makeOneSliceVolume();
 
-} // namespace volfocus::test
+}  // namespace volfocus::test

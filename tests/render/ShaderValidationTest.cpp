@@ -61,8 +61,8 @@ TEST(ShaderValidationTest, EveryVariantIsValidGlslEs300) {
     ASSERT_GE(variants.size(), 20u);
     std::map<std::string, std::vector<std::filesystem::path>> filesByStage;
     for (const ShaderVariant& variant : variants) {
-        for (const auto& [file, stage] : {std::pair{variant.vertex, std::string("vert")},
-                                          std::pair{variant.fragment, std::string("frag")}}) {
+        for (const auto& [file, stage] :
+             {std::pair{variant.vertex, std::string("vert")}, std::pair{variant.fragment, std::string("frag")}}) {
             auto text = shaderWithDefines(file, variant.defines);
             ASSERT_TRUE(text.ok()) << text.error().message;
             EXPECT_EQ(text->rfind("#version 300 es\n", 0), 0u) << file << " must be GLSL ES 3.00";
@@ -90,7 +90,8 @@ TEST(ShaderValidationTest, ValidatorRejectsWhatLlvmpipeWouldForgive) {
 
 TEST(ShaderValidationTest, EveryFileInShadersIsEmbeddedVerbatim) {
     std::set<std::string> onDisk;
-    for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(VOLFOCUS_SOURCE_DIR) / "shaders")) {
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::filesystem::path(VOLFOCUS_SOURCE_DIR) / "shaders")) {
         if (entry.path().extension() != ".glsl") continue;
         const std::string name = entry.path().filename().string();
         onDisk.insert(name);
@@ -111,5 +112,5 @@ TEST(ShaderValidationTest, DefinesFollowTheVersionLineAndKeepLineNumbers) {
     EXPECT_FALSE(shaderWithDefines("missing.frag.glsl", {}).ok());
 }
 
-} // namespace
-} // namespace volfocus::render
+}  // namespace
+}  // namespace volfocus::render

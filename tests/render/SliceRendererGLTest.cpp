@@ -19,7 +19,8 @@ using namespace volfocus::render;
 constexpr int kSize = 64;
 
 const CtaPhantom& phantom() {
-    static const auto p = std::make_unique<CtaPhantom>(std::move(*makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny))));
+    static const auto p =
+        std::make_unique<CtaPhantom>(std::move(*makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny))));
     return *p;
 }
 
@@ -53,8 +54,8 @@ struct SliceCase {
 };
 
 const SliceCase kCases[] = {
-    {"Axial", SliceOrientation::Axial, false},     {"Coronal", SliceOrientation::Coronal, false},
-    {"Sagittal", SliceOrientation::Sagittal, false}, {"AxialBifocal", SliceOrientation::Axial, true},
+    {"Axial", SliceOrientation::Axial, false},           {"Coronal", SliceOrientation::Coronal, false},
+    {"Sagittal", SliceOrientation::Sagittal, false},     {"AxialBifocal", SliceOrientation::Axial, true},
     {"CoronalBifocal", SliceOrientation::Coronal, true}, {"SagittalBifocal", SliceOrientation::Sagittal, true},
 };
 
@@ -113,8 +114,9 @@ TEST(SliceColourMapGLTest, MatchesTheCpuReference) {
         ASSERT_TRUE(reference.ok()) << reference.error().message;
         const std::string name = effects ? "slice-colour-map-bifocal" : "slice-colour-map";
         writeImage(name, *gpu);
-        EXPECT_TRUE(matchesReference(name, *gpu, *reference,
-                                     {0.006, 0.1, "float32 and LUTs against double; the map's edge at 300 HU is sharp"}));
+        EXPECT_TRUE(
+            matchesReference(name, *gpu, *reference,
+                             {0.006, 0.1, "float32 and LUTs against double; the map's edge at 300 HU is sharp"}));
     }
 }
 
@@ -194,5 +196,5 @@ TEST(SliceConventionGLTest, PatientLeftIsOnScreenRightAndAnteriorOnSagittalLeft)
     EXPECT_EQ(sagittal.left + sagittal.right + sagittal.top + sagittal.bottom, "APSI");
 }
 
-} // namespace
-} // namespace volfocus::test
+}  // namespace
+}  // namespace volfocus::test

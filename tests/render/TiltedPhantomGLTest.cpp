@@ -101,8 +101,8 @@ TEST(TiltedPhantomGLTest, MappedVolumeViewsMatchTheReference) {
         params.transfer = {{400.0, 1000.0}, {300.0, 300.0}};
         FocusContextParams fp;
         fp.mapping.kind = c.mapping;
-        auto effects = focusContextForCamera(v.geometry(), {0.5 * v.geometry().extentMm(), glm::dvec3(15.0)}, fp,
-                                             params.camera);
+        auto effects =
+            focusContextForCamera(v.geometry(), {0.5 * v.geometry().extentMm(), glm::dvec3(15.0)}, fp, params.camera);
         ASSERT_TRUE(effects.ok()) << effects.error().message;
         params.effects = *effects;
         ASSERT_TRUE(renderer->render(*gpu, params, *target).ok()) << c.name;
@@ -139,8 +139,8 @@ TEST(TiltedPhantomGLTest, LitWithTheBodyMaskTheHolderIsGoneAndTheGpuMatchesTheRe
     fp.mapping.kind = MappingKind::VolumeLens;
     fp.attenuation.mode = AttenuationMode::Viewpoint;
     fp.highlight.enabled = true;
-    auto effects = focusContextForCamera(v.geometry(), {0.5 * v.geometry().extentMm(), glm::dvec3(20.0)}, fp,
-                                         params.camera);
+    auto effects =
+        focusContextForCamera(v.geometry(), {0.5 * v.geometry().extentMm(), glm::dvec3(20.0)}, fp, params.camera);
     ASSERT_TRUE(effects.ok()) << effects.error().message;
     params.effects = *effects;
     const auto draw = [&](const VolumeRenderParams& p, GpuRaycastOptions options = {}) {
@@ -197,5 +197,5 @@ TEST(TiltedPhantomGLTest, SliceViewsMatchTheReference) {
     }
 }
 
-} // namespace
-} // namespace volfocus::test
+}  // namespace
+}  // namespace volfocus::test

@@ -24,8 +24,7 @@ Scene makeScene(MappingKind kind) {
     Scene s;
     FocusContextParams fp;
     fp.mapping.kind = kind;
-    auto c = focusContextForCamera(s.geometry, s.focus, fp,
-                                   frameVolume(s.geometry, Projection::Orthographic));
+    auto c = focusContextForCamera(s.geometry, s.focus, fp, frameVolume(s.geometry, Projection::Orthographic));
     EXPECT_TRUE(c.ok());
     s.context = *c;
     return s;
@@ -97,5 +96,5 @@ TEST(ViewMarkersGLTest, SliceOutlineIsWhereTheSliceCutsTheDisplayedFocusBox) {
     EXPECT_EQ(sliceMarkerLines(far, s.geometry, s.context, centre, 80, 80).size(), 2u);
 }
 
-} // namespace
-} // namespace volfocus::test
+}  // namespace
+}  // namespace volfocus::test

@@ -26,7 +26,8 @@ constexpr int kWidth = 64;
 constexpr int kHeight = 64;
 
 const CtaPhantom& phantom() {
-    static const auto p = std::make_unique<CtaPhantom>(std::move(*makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny))));
+    static const auto p =
+        std::make_unique<CtaPhantom>(std::move(*makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny))));
     return *p;
 }
 
@@ -49,8 +50,8 @@ Result<VolumeRenderParams> makeParams(const Volume& volume, const FocusRegion& f
     if (s.withEffects) {
         auto normalized = normalizeFocus(focus, volume.geometry());
         if (!normalized) return normalized.error();
-        const glm::dvec3 centreLps =
-            glm::dvec3(textureToLps(volume.geometry()) * glm::dvec4(focus.centreMm / volume.geometry().extentMm(), 1.0));
+        const glm::dvec3 centreLps = glm::dvec3(textureToLps(volume.geometry()) *
+                                                glm::dvec4(focus.centreMm / volume.geometry().extentMm(), 1.0));
         auto context = makeFocusContext(s.effects, *normalized,
                                         viewerDirectionInVolume(volume.geometry(), s.params.camera, centreLps),
                                         s.params.raycast.crop);
@@ -59,7 +60,6 @@ Result<VolumeRenderParams> makeParams(const Volume& volume, const FocusRegion& f
     }
     return s.params;
 }
-
 
 Result<Image> renderGpu(const Volume& volume, const VolumeRenderParams& params, GpuVolumeOptions volumeOptions = {},
                         GpuRaycastOptions options = {}, int width = kWidth, int height = kHeight) {
@@ -91,11 +91,23 @@ const Tolerance kStepTolerance{0.002, 0.04, "same samples; float32 rays and LUT 
 
 const VolumeCase kCases[] = {
     {"NoEffect", [](SceneSetup&) {}, kStepTolerance},
-    {"Bifocal", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Bifocal; },
+    {"Bifocal",
+     [](SceneSetup& s) {
+         s.withEffects = true;
+         s.effects.mapping.kind = MappingKind::Bifocal;
+     },
      kStepTolerance},
-    {"Fisheye", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::Fisheye; },
+    {"Fisheye",
+     [](SceneSetup& s) {
+         s.withEffects = true;
+         s.effects.mapping.kind = MappingKind::Fisheye;
+     },
      kStepTolerance},
-    {"VolumeLens", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::VolumeLens; },
+    {"VolumeLens",
+     [](SceneSetup& s) {
+         s.withEffects = true;
+         s.effects.mapping.kind = MappingKind::VolumeLens;
+     },
      kStepTolerance},
     {"DistanceAttenuation",
      [](SceneSetup& s) {
@@ -232,8 +244,8 @@ struct OptionsComparison {
     long long samplesB = 0;
 };
 
-Result<OptionsComparison> compareOptions(const Volume& volume, const VolumeRenderParams& params,
-                                         GpuRaycastOptions a, GpuRaycastOptions b) {
+Result<OptionsComparison> compareOptions(const Volume& volume, const VolumeRenderParams& params, GpuRaycastOptions a,
+                                         GpuRaycastOptions b) {
     auto imageA = renderGpu(volume, params, {}, a);
     auto imageB = renderGpu(volume, params, {}, b);
     if (!imageA || !imageB) return Error{"A rendering failed."};
@@ -310,9 +322,8 @@ Image opaque(Image image) {
 // rings are wider than the filter, as they are on the kiosk's screen.
 TEST(VolumeOptionsGLTest, RayStartJitterTurnsTheWoodGrainRingsIntoNoise) {
     const CtaPhantom& p = phantom();
-    auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) {
-        s.params.camera = zoom(s.params.camera, 6.0);
-    });
+    auto params =
+        makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) { s.params.camera = zoom(s.params.camera, 6.0); });
     ASSERT_TRUE(params.ok());
     constexpr int kSize = 96;
     auto reference = renderReferenceVolume(p.volume, *params, kSize, kSize, {0.125});
@@ -378,7 +389,11 @@ TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelAndTakesFewerSamples) 
          }},
         {"bifocal", kBifocal},
         {"fisheye", kFisheye},
-        {"volume lens", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::VolumeLens; }},
+        {"volume lens",
+         [](SceneSetup& s) {
+             s.withEffects = true;
+             s.effects.mapping.kind = MappingKind::VolumeLens;
+         }},
         {"all effects", kAllEffects},
         {"MIP", [](SceneSetup& s) { s.params.raycast.mode = CompositeMode::Mip; }},
         {"MIP, bifocal", kMipBifocal},
@@ -459,7 +474,8 @@ TEST(VolumeOptionsGLTest, MappingsKeepTheCropBoxWholeAndWhatIsCroppedAway) {
     const int faceX = static_cast<int>(std::ceil(crop.min.x * n.x));
     for (int k = 0; k < n.z; ++k)
         for (int j = 0; j < n.y; ++j)
-            for (int i = faceX + 1; i < faceX + 3; ++i) walled[static_cast<std::size_t>((k * n.y + j) * n.x + i)] = 1000;
+            for (int i = faceX + 1; i < faceX + 3; ++i)
+                walled[static_cast<std::size_t>((k * n.y + j) * n.x + i)] = 1000;
     auto croppedVolume = Volume::create(p.volume.geometry(), std::move(voxels));
     auto walledVolume = Volume::create(p.volume.geometry(), std::move(walled));
     ASSERT_TRUE(croppedVolume.ok() && walledVolume.ok());
@@ -489,7 +505,9 @@ TEST(VolumeOptionsGLTest, MappingsKeepTheCropBoxWholeAndWhatIsCroppedAway) {
 
 TEST(VolumeOptionsGLTest, ATransferFunctionThatShowsNothingDrawsBlackWithoutSampling) {
     const CtaPhantom& p = phantom();
-    auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) { s.params.transfer.opacity = {30000.0, 10.0}; });
+    auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) {
+        s.params.transfer.opacity = {30000.0, 10.0};
+    });
     ASSERT_TRUE(params.ok());
     auto counts = renderGpu(p.volume, *params, {}, {.countSamples = true});
     ASSERT_TRUE(counts.ok());
@@ -509,11 +527,21 @@ TEST(VolumeOptionsGLTest, SkippingTheIdentityOfTheEffectLutsChangesNoPixel) {
         SceneEdit setup;
     };
     const SupportCase cases[] = {
-        {"volume lens", [](SceneSetup& s) { s.withEffects = true; s.effects.mapping.kind = MappingKind::VolumeLens; }},
+        {"volume lens",
+         [](SceneSetup& s) {
+             s.withEffects = true;
+             s.effects.mapping.kind = MappingKind::VolumeLens;
+         }},
         {"distance attenuation",
-         [](SceneSetup& s) { s.withEffects = true; s.effects.attenuation.mode = AttenuationMode::Distance; }},
+         [](SceneSetup& s) {
+             s.withEffects = true;
+             s.effects.attenuation.mode = AttenuationMode::Distance;
+         }},
         {"viewpoint attenuation",
-         [](SceneSetup& s) { s.withEffects = true; s.effects.attenuation.mode = AttenuationMode::Viewpoint; }},
+         [](SceneSetup& s) {
+             s.withEffects = true;
+             s.effects.attenuation.mode = AttenuationMode::Viewpoint;
+         }},
         {"restricted highlight",
          [](SceneSetup& s) {
              s.withEffects = true;
@@ -536,8 +564,8 @@ TEST(VolumeOptionsGLTest, SkippingTheIdentityOfTheEffectLutsChangesNoPixel) {
         ASSERT_TRUE(skipped.ok() && fetched.ok());
         auto e = compareImages(toRgbaImage(*skipped), toRgbaImage(*fetched));
         ASSERT_TRUE(e.ok());
-        EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9) << c.name << " at pixel (" << e->worstPixel.x << ", "
-                                                 << e->worstPixel.y << ")";
+        EXPECT_LE(e->maxAbs, 1.0 / 255.0 + 1e-9)
+            << c.name << " at pixel (" << e->worstPixel.x << ", " << e->worstPixel.y << ")";
     }
 }
 
@@ -612,7 +640,8 @@ TEST(VolumeOptionsGLTest, TheVisiblePartIsTheCropBoxCutToTheOccupiedBlocks) {
 
 TEST(VolumeOptionsGLTest, HalfFloatFallbackMatchesTheNorm16Volume) {
     const CtaPhantom& p = phantom();
-    if (!glContext().info().hasExtension("GL_EXT_texture_norm16")) GTEST_SKIP() << "no EXT_texture_norm16 to compare with";
+    if (!glContext().info().hasExtension("GL_EXT_texture_norm16"))
+        GTEST_SKIP() << "no EXT_texture_norm16 to compare with";
     auto params = makeParams(p.volume, p.defaultFocus, kAllEffects);
     ASSERT_TRUE(params.ok());
     auto norm16 = renderGpu(p.volume, *params, {.encoding = VolumeEncoding::Snorm16});
@@ -651,8 +680,10 @@ TEST(VolumeOptionsGLTest, EveryEffectLutFormatStaysCloseToTheReference) {
         {LutFormat::Float32, 64, {0.02, 0.3, "64 texels cannot follow the bifocal knee"}},
     };
     for (const FormatCase& c : cases) {
-        auto gpu = renderGpu(p.volume, *params, {.encoding = std::nullopt, .effectFormat = supportedLutFormat(glContext().info(), c.format),
-                                                 .effectLutSize = c.size});
+        auto gpu = renderGpu(p.volume, *params,
+                             {.encoding = std::nullopt,
+                              .effectFormat = supportedLutFormat(glContext().info(), c.format),
+                              .effectLutSize = c.size});
         ASSERT_TRUE(gpu.ok()) << gpu.error().message;
         EXPECT_TRUE(matchesReference(std::string("lut-") + toString(c.format) + "-" + std::to_string(c.size), *gpu,
                                      *reference, c.tolerance));
@@ -689,8 +720,8 @@ TEST(VolumeOptionsGLTest, MagnificationKeepsTheOpacityOfTissue) {
     EXPECT_LT(centre[3], 240) << "and not opaque";
     auto e = compareImages(toRgbaImage(*b), toRgbaImage(*a));
     ASSERT_TRUE(e.ok());
-    EXPECT_LE(e->maxAbs, 2.0 / 255.0 + 1e-9) << "magnification changed the opacity at pixel (" << e->worstPixel.x
-                                             << ", " << e->worstPixel.y << ")";
+    EXPECT_LE(e->maxAbs, 2.0 / 255.0 + 1e-9)
+        << "magnification changed the opacity at pixel (" << e->worstPixel.x << ", " << e->worstPixel.y << ")";
 }
 
 TEST(VolumeOptionsGLTest, EffectLutsAreRebuiltOnlyWhenTheirParametersChange) {
@@ -779,5 +810,5 @@ TEST(VolumeOptionsGLTest, RejectsAnEmptyCropBoxWithAClearMessage) {
     EXPECT_NE(gpu.error().message.find("crop box"), std::string::npos) << gpu.error().message;
 }
 
-} // namespace
-} // namespace volfocus::test
+}  // namespace
+}  // namespace volfocus::test

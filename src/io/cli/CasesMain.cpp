@@ -37,9 +37,9 @@ Json summaryJson(const CaseSummary& c) {
     j["study"]["date"] = c.info.studyDate;
     j["series"]["description"] = c.info.seriesDescription;
     j["series"]["modality"] = c.info.modality;
-    j["dimensions"] = Json::numbers({static_cast<double>(c.geometry.dimensions.x),
-                                     static_cast<double>(c.geometry.dimensions.y),
-                                     static_cast<double>(c.geometry.dimensions.z)});
+    j["dimensions"] =
+        Json::numbers({static_cast<double>(c.geometry.dimensions.x), static_cast<double>(c.geometry.dimensions.y),
+                       static_cast<double>(c.geometry.dimensions.z)});
     j["spacing_mm"] = Json::numbers({c.geometry.spacingMm.x, c.geometry.spacingMm.y, c.geometry.spacingMm.z});
     j["resampled"] = c.info.resampled;
     j["thumbnail"] = c.thumbnail.string();
@@ -99,7 +99,7 @@ int run(int argc, char** argv) {
     return anyBroken ? 1 : 0;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     try {

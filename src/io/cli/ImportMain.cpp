@@ -109,8 +109,8 @@ Result<Options> parseOptions(CommandLine& line) {
             const std::string text = line.value();
             o.spacing = parseSpacing(text);
             if (!o.spacing) {
-                line.reject(format("--spacing takes three positive millimetre values, as 0.5,0.5,1.25; not \"{}\".",
-                                   text));
+                line.reject(
+                    format("--spacing takes three positive millimetre values, as 0.5,0.5,1.25; not \"{}\".", text));
             }
         } else if (line.isOption()) line.unknown();
         else o.positional.push_back(line.current());
@@ -152,8 +152,8 @@ int writeAndReport(const fs::path& caseDir, const Volume& volume, const CaseInfo
         std::cout << summary.dump();
     } else {
         const glm::ivec3 n = volume.dimensions();
-        std::cerr << format("Wrote '{}': {} x {} x {} voxels, values {} to {}{}{}.\n", caseDir.string(), n.x, n.y,
-                            n.z, volume.huRange().min, volume.huRange().max, info.modality == "CT" ? " HU" : "",
+        std::cerr << format("Wrote '{}': {} x {} x {} voxels, values {} to {}{}{}.\n", caseDir.string(), n.x, n.y, n.z,
+                            volume.huRange().min, volume.huRange().max, info.modality == "CT" ? " HU" : "",
                             info.resampled ? ", resampled onto a regular grid" : "");
     }
     return kOk;
@@ -296,7 +296,7 @@ int run(int argc, char** argv) {
     return writeAndReport(o.positional[1], imported->volume, info, o);
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     try {

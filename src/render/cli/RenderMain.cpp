@@ -11,10 +11,10 @@
 #include "io/PngImage.h"
 #include "io/SnapshotFile.h"
 #include "render/EglContext.h"
-#include "render/ViewMarkers.h"
 #include "render/RenderTarget.h"
 #include "render/SceneSetup.h"
 #include "render/SliceRenderer.h"
+#include "render/ViewMarkers.h"
 #include "render/VolumeRenderer.h"
 
 #include <algorithm>
@@ -409,8 +409,8 @@ DrawnPane drawSlicePane(const Scene& scene, const Pane& pane, Renderers& rendere
         glFinish();
     });
     const EdgeLetters letters = sliceEdgeLetters(orientation);
-    std::cout << pane.view << " edges: left " << letters.left << ", right " << letters.right << ", top "
-              << letters.top << ", bottom " << letters.bottom << "\n";
+    std::cout << pane.view << " edges: left " << letters.left << ", right " << letters.right << ", top " << letters.top
+              << ", bottom " << letters.bottom << "\n";
     if (o.reference) result.reference = orFail(renderReferenceSlice(scene.volume, params, pane.width, pane.height));
     if (o.overlays) {
         result.markers =
@@ -506,7 +506,7 @@ int renderPicture(Options& o) {
     return 0;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     CommandLine line(argc, argv);
