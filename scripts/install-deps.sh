@@ -12,7 +12,7 @@ packages=(
   libdcmtk-dev
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri glslang-tools
   libsdl2-dev libsdl2-ttf-dev fonts-dejavu-core libevdev-dev
-  clang libclang-rt-14-dev systemd
+  clang libclang-rt-14-dev clang-format-14 systemd
 )
 if [ "${1:-}" = "--bench" ]; then
   packages+=(python3-vtk9 xvfb xauth xdotool)
