@@ -448,25 +448,32 @@ TEST(KioskE2ETest, BadOptionsAndFilesAreRefusedWithTheirNames) {
     EXPECT_NE(slurp(dir / "log3").find("missing.script"), std::string::npos) << slurp(dir / "log3");
 }
 
-// Both bundled sessions: the tests' (small phantom) and the README main
-// job's (full phantom) end with every effect on.
-TEST(KioskE2ETest, BundledDemoSessionsPlayHeadless) {
-    for (const char* session : {"demo-session.txt", "demo-session-full.txt"}) {
-        SCOPED_TRACE(session);
-        const fs::path dir = freshDir("demo");
-        const std::string args = "--play " + (fs::path(VOLFOCUS_SOURCE_DIR) / "kiosk/demo" / session).string() +
-                                 " --status " + (dir / "status").string() + " --frames-out " +
-                                 (dir / "frames").string();
-        ASSERT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
-        const Status s = readStatus(dir / "status");
-        EXPECT_EQ(s.values("frame")[0], 419.0);
-        EXPECT_EQ(s.word("state"), "explore") << "the playback ended";
-        EXPECT_EQ(s.word("mapping"), "bifocal");
-        EXPECT_EQ(s.word("attenuation"), "viewpoint");
-        EXPECT_TRUE(fs::exists(dir / "frames" / frameName(419)));
-        EXPECT_NE(slurp(dir / "log").find("Frames written to"), std::string::npos);
-    }
+// Both bundled sessions, the tests' (small phantom) and the README main
+// job's (full phantom), end with every effect on; one test each, so that
+// ctest plays them side by side.
+class BundledDemoSessionE2ETest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BundledDemoSessionE2ETest, PlaysHeadless) {
+    const char* session = GetParam();
+    const fs::path dir = freshDir(std::string("demo-") + session);
+    const std::string args = "--play " + (fs::path(VOLFOCUS_SOURCE_DIR) / "kiosk/demo" / session).string() +
+                             " --status " + (dir / "status").string() + " --frames-out " + (dir / "frames").string();
+    ASSERT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
+    const Status s = readStatus(dir / "status");
+    EXPECT_EQ(s.values("frame")[0], 419.0);
+    EXPECT_EQ(s.word("state"), "explore") << "the playback ended";
+    EXPECT_EQ(s.word("mapping"), "bifocal");
+    EXPECT_EQ(s.word("attenuation"), "viewpoint");
+    EXPECT_TRUE(fs::exists(dir / "frames" / frameName(419)));
+    EXPECT_NE(slurp(dir / "log").find("Frames written to"), std::string::npos);
 }
+
+INSTANTIATE_TEST_SUITE_P(KioskDemo, BundledDemoSessionE2ETest,
+                         ::testing::Values("demo-session.txt", "demo-session-full.txt"),
+                         [](const ::testing::TestParamInfo<const char*>& session) {
+                             return std::string(session.param).find("full") == std::string::npos ? "SmallPhantom"
+                                                                                                 : "FullPhantom";
+                         });
 
 TEST(KioskE2ETest, ALivePressTakesOverFromAPlaybackAndTheJoystickThenWorks) {
     const fs::path dir = freshDir("takeover");
