@@ -1,13 +1,17 @@
 include(GoogleTest)
 
-# GoogleTest's header costs more to parse than most test files, so each suite
-# parses it once. With the header precompiled, GCC 12 reports std::string's
-# operator+ as copying out of bounds (-Warray-bounds, -Wstringop-overflow:
-# false positives inside <string>, also seen in canonical/mir#2987); the
-# sanitizer suite checks the tests' bounds.
-function(volfocus_precompile_gtest name)
+# How a test executable's own code compiles.
+# - GoogleTest's header costs more to parse than most test files, so each
+#   suite parses it once. With the header precompiled, GCC 12 reports
+#   std::string's operator+ as copying out of bounds (-Warray-bounds,
+#   -Wstringop-overflow: false positives inside <string>, also seen in
+#   canonical/mir#2987); the sanitizer suite checks the tests' bounds.
+# - In the sanitizer build the tests' code compiles at -O0, two to three
+#   times faster under ASan and UBSan; the libraries they test keep -O2.
+function(volfocus_test_compile_options name)
   target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
-  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-stringop-overflow>)
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-stringop-overflow>
+                                         $<$<BOOL:${VOLFOCUS_SANITIZE}>:-O0>)
 endfunction()
 
 # volfocus_add_test(NAME LABEL SOURCES... LIBS ...): one executable per
@@ -16,7 +20,7 @@ function(volfocus_add_test name label)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main volfocus_warnings)
-  volfocus_precompile_gtest(${name})
+  volfocus_test_compile_options(${name})
   target_compile_definitions(${name} PRIVATE
     VOLFOCUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VOLFOCUS_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -37,7 +37,7 @@ add_dependencies(LogPrivacyE2ETest volfocus-kiosk)
 # (ctest -L soak) or leave it out (ctest -LE soak).
 add_executable(SoakE2ETest SoakE2ETest.cpp)
 target_link_libraries(SoakE2ETest PRIVATE volfocus::ui volfocus::io GTest::gtest_main volfocus_warnings)
-volfocus_precompile_gtest(SoakE2ETest)
+volfocus_test_compile_options(SoakE2ETest)
 target_compile_definitions(SoakE2ETest PRIVATE VOLFOCUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>")
 add_dependencies(SoakE2ETest volfocus-kiosk)
