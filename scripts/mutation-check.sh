@@ -10,7 +10,7 @@ trap 'rm -rf "$work"' EXIT
 src=$work/src; bld=$work/build; pristine=$work/pristine
 mkdir -p $src $pristine
 # The committed tree, so that work in progress elsewhere cannot break it.
-(cd "$root" && git archive HEAD CMakeLists.txt src/core tests/CMakeLists.txt tests/core) | tar -x -C $pristine
+(cd "$root" && git archive HEAD CMakeLists.txt src/core tests/CMakeLists.txt tests/core tests/layers) | tar -x -C $pristine
 cp -a $pristine/. $src/
 cmake -S $src -B $bld -G Ninja -DVOLFOCUS_BUILD_BENCH=OFF >/dev/null
 ninja -C $bld -j2 CoreTest >/dev/null || { echo "baseline build failed"; exit 1; }
