@@ -3,19 +3,16 @@
 #include "core/AtomicFile.h"
 #include "core/Format.h"
 #include "io/CaseLibrary.h"
-#include "io/PngImage.h"
 #include "kiosk/ResourceReport.h"
 #include "kiosk/StatusFile.h"
 #include "kiosk/SystemdNotify.h"
 #include "kiosk/ui/SceneText.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <malloc.h>
-#include <unistd.h>
 
 namespace volfocus::kiosk {
 
