@@ -113,6 +113,148 @@ Result<void> dropDuplicatePlanes(SliceLayout& layout, std::vector<std::string>& 
     return success();
 }
 
+namespace {
+
+// Steps that differ from a run's spacing by up to this fraction of it
+// belong to the run: Image Position (Patient) (0020,0032) is a decimal
+// string, rounded by each scanner, while protocols that change the spacing
+// change it by far more (2.5 to 5 mm, 4 to 7 mm).
+constexpr double kEvenFraction = 0.1;
+// A new spacing takes at least this many even steps in a row; a shorter
+// stretch is a lone step between runs, a transition or a gap.
+constexpr std::size_t kSpacingRunSteps = 3;
+// DICOM's gap rule: a step of more than 1.5 spacings means missing slices.
+constexpr double kGapSpacings = 1.5;
+
+bool evenWith(double stepMm, double spacingMm) { return std::abs(stepMm - spacingMm) <= kEvenFraction * spacingMm; }
+
+// Consecutive steps of one spacing: steps [firstStep, firstStep + steps)
+// of the stack, planes firstStep to firstStep + steps.
+struct SpacingRun {
+    std::size_t firstStep = 0;
+    std::size_t steps = 0;
+    double mm = 0.0;  // the median step
+};
+
+std::vector<SpacingRun> evenSpacingRuns(const std::vector<double>& steps) {
+    std::vector<SpacingRun> runs;
+    double sum = 0.0;
+    for (std::size_t s = 0; s < steps.size(); ++s) {
+        // Against the run's mean so far, so that rounding cannot drift a run
+        // from one spacing into another.
+        if (!runs.empty() && evenWith(steps[s], sum / static_cast<double>(runs.back().steps))) {
+            ++runs.back().steps;
+            sum += steps[s];
+            continue;
+        }
+        runs.push_back({s, 1, 0.0});
+        sum = steps[s];
+    }
+    for (SpacingRun& r : runs) {
+        const auto first = steps.begin() + static_cast<std::ptrdiff_t>(r.firstStep);
+        r.mm = median(std::vector<double>(first, first + static_cast<std::ptrdiff_t>(r.steps)));
+    }
+    return runs;
+}
+
+// Millimetres as messages give them: to a hundredth.
+double roundedMm(double mm) { return std::round(mm * 100.0) / 100.0; }
+
+std::string describePosition(const glm::dvec3& p) {
+    return format("{} \\ {} \\ {} mm", roundedMm(p.x), roundedMm(p.y), roundedMm(p.z));
+}
+
+// Slice m lies a whole number of `spacingMm` past slice m - 1 (the one
+// before it in the sorted stack): the message names both files and where
+// the first missing slice would be, in Image Position (Patient) (0020,0032)
+// and along the stack, so that it can be looked for in the archive.
+Error missingSlicesError(const SliceLayout& layout, std::size_t m, double spacingMm, const std::string& spacing) {
+    const SlicePlane& before = layout.planes[m - 1];
+    const SlicePlane& after = layout.planes[m];
+    const double stepMm = after.along - before.along;
+    const long missing = std::max(1L, std::lround(stepMm / spacingMm) - 1);
+    const double fraction = 1.0 / static_cast<double>(missing + 1);
+    const glm::dvec3 position = glm::mix(before.frame->position, after.frame->position, fraction);
+    const double fromFirstMm = before.along + fraction * stepMm - layout.planes.front().along;
+    const std::string where = missing == 1 ? format("a slice is missing at {}", describePosition(position))
+                                           : format("{} slices are missing, {} mm apart from {}", missing,
+                                                    roundedMm(fraction * stepMm), describePosition(position));
+    return Error{format("Slice {} ({}) is {} mm from slice {} ({}); {}, so {} (Image Position (Patient) "
+                        "(0020,0032)), {} mm along the stack from slice 1.",
+                        m + 1, describeFrame(*after.frame), roundedMm(stepMm), m, describeFrame(*before.frame), spacing,
+                        where, roundedMm(fromFirstMm))};
+}
+
+// One spacing throughout, give or take lone steps and rounding.
+void warnIfUneven(SliceLayout& layout, const std::vector<double>& steps, std::vector<std::string>& warnings) {
+    double worst = 0.0;
+    for (const double step : steps) worst = std::max(worst, std::abs(step - layout.sliceMm));
+    if (worst > 0.01 * layout.sliceMm) {
+        layout.resample = true;
+        warnings.push_back(format("The slice spacing varies by up to {} mm around {} mm; the slices were "
+                                  "resampled onto a regular grid.",
+                                  worst, layout.sliceMm));
+    }
+}
+
+// The slices had no run of even spacing to go by: the median step is the
+// spacing, as before spacing changes were recognised.
+Result<void> measureIrregularSpacing(SliceLayout& layout, const std::vector<double>& steps,
+                                     std::vector<std::string>& warnings) {
+    layout.sliceMm = median(steps);
+    for (std::size_t s = 0; s < steps.size(); ++s) {
+        if (steps[s] > kGapSpacings * layout.sliceMm) {
+            return missingSlicesError(layout, s + 1, layout.sliceMm,
+                                      format("the series spacing is {} mm", roundedMm(layout.sliceMm)));
+        }
+    }
+    warnIfUneven(layout, steps, warnings);
+    return success();
+}
+
+// A lone step (one outside every run) longer than 1.5 spacings of the runs
+// on both sides is a gap: missing slices. Measured against the coarser of
+// the two, so that the step from a fine run into a coarse one is not.
+Result<void> findMissingSlices(const SliceLayout& layout, const std::vector<double>& steps,
+                               const std::vector<SpacingRun>& runs) {
+    std::size_t next = 0;  // the first run that ends after step s
+    for (std::size_t s = 0; s < steps.size(); ++s) {
+        while (next < runs.size() && runs[next].firstStep + runs[next].steps <= s) ++next;
+        if (next < runs.size() && runs[next].firstStep <= s) continue;  // inside a run
+        const SpacingRun* before = next > 0 ? &runs[next - 1] : nullptr;
+        const SpacingRun* after = next < runs.size() ? &runs[next] : nullptr;
+        const double coarserMm = std::max(before ? before->mm : 0.0, after ? after->mm : 0.0);
+        if (steps[s] <= kGapSpacings * coarserMm) continue;
+        const std::string spacing = before && after && !evenWith(before->mm, after->mm)
+                                        ? format("the series spacing is {} mm before it and {} mm after it",
+                                                 roundedMm(before->mm), roundedMm(after->mm))
+                                        : format("the series spacing is {} mm there", roundedMm(coarserMm));
+        return missingSlicesError(layout, s + 1, coarserMm, spacing);
+    }
+    return success();
+}
+
+// "slices 1 to 14 are 4 mm apart, slices 15 to 28 7 mm apart (starting
+// 53.08 mm from slice 1)": each run by its slices, numbered in stack order.
+std::string describeSpacingChanges(const SliceLayout& layout, const std::vector<SpacingRun>& runs) {
+    std::string text = "The slice spacing changes: ";
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+        const SpacingRun& run = runs[r];
+        const std::size_t first = run.firstStep;
+        if (r == 0) {
+            text += format("slices {} to {} are {} mm apart", first + 1, first + run.steps + 1, roundedMm(run.mm));
+        } else {
+            const double startMm = layout.planes[first].along - layout.planes.front().along;
+            text += format(", slices {} to {} {} mm apart (starting {} mm from slice 1)", first + 1,
+                           first + run.steps + 1, roundedMm(run.mm), roundedMm(startMm));
+        }
+    }
+    return text + format("; the slices were resampled onto a regular grid {} mm apart, the finest of them.",
+                         roundedMm(layout.sliceMm));
+}
+
+}  // namespace
+
 Result<void> measureSliceSpacing(SliceLayout& layout, double fallbackMm, std::vector<std::string>& warnings) {
     const std::size_t n = layout.planes.size();
     if (n == 1) {
@@ -120,27 +262,24 @@ Result<void> measureSliceSpacing(SliceLayout& layout, double fallbackMm, std::ve
         warnings.push_back(format("The series has a single slice; it was given a thickness of {} mm.", fallbackMm));
         return success();
     }
-    std::vector<double> gaps;
-    for (std::size_t m = 1; m < n; ++m) gaps.push_back(layout.planes[m].along - layout.planes[m - 1].along);
-    layout.sliceMm = median(gaps);
-    double worst = 0.0;
-    for (std::size_t m = 1; m < n; ++m) {
-        const double gap = gaps[m - 1];
-        // DICOM's gap rule: more than 1.5 spacings means missing slices.
-        if (gap > 1.5 * layout.sliceMm) {
-            return Error{format("Slice {} ({}) is {} mm from slice {} ({}); the series spacing is {} mm, "
-                                "so slices are missing.",
-                                m + 1, describeFrame(*layout.planes[m].frame), gap, m,
-                                describeFrame(*layout.planes[m - 1].frame), layout.sliceMm)};
-        }
-        worst = std::max(worst, std::abs(gap - layout.sliceMm));
-    }
-    if (worst > 0.01 * layout.sliceMm) {
+    std::vector<double> steps;
+    for (std::size_t m = 1; m < n; ++m) steps.push_back(layout.planes[m].along - layout.planes[m - 1].along);
+    std::vector<SpacingRun> runs = evenSpacingRuns(steps);
+    std::erase_if(runs, [&](const SpacingRun& r) { return r.steps < kSpacingRunSteps && r.steps < steps.size(); });
+    if (runs.empty()) return measureIrregularSpacing(layout, steps, warnings);
+    if (auto whole = findMissingSlices(layout, steps, runs); !whole) return whole.error();
+
+    const SpacingRun& finest = *std::min_element(runs.begin(), runs.end(),
+                                                 [](const SpacingRun& a, const SpacingRun& b) { return a.mm < b.mm; });
+    layout.sliceMm = finest.mm;
+    const bool changes =
+        std::any_of(runs.begin(), runs.end(), [&](const SpacingRun& r) { return !evenWith(r.mm, finest.mm); });
+    if (changes) {
         layout.resample = true;
-        warnings.push_back(format("The slice spacing varies by up to {} mm around {} mm; the slices were "
-                                  "resampled onto a regular grid.",
-                                  worst, layout.sliceMm));
+        warnings.push_back(describeSpacingChanges(layout, runs));
+        return success();
     }
+    warnIfUneven(layout, steps, warnings);
     return success();
 }
 
@@ -182,8 +321,10 @@ Result<void> placeOutputGrid(SliceLayout& layout, const std::vector<glm::dvec2>&
         high = glm::ceil(high - 1e-6);
         outSize.x = layout.sourceSize.x + static_cast<int>(high.x - low.x);
         outSize.y = layout.sourceSize.y + static_cast<int>(high.y - low.y);
+        // Every output plane lies between two slices (give or take rounding
+        // of the positions), so none is extrapolated past the last one.
         const double length = layout.planes.back().along - layout.planes.front().along;
-        outSize.z = static_cast<int>(std::lround(length / layout.sliceMm)) + 1;
+        outSize.z = static_cast<int>(std::floor(length / layout.sliceMm + 0.01)) + 1;
     }
     for (const glm::dvec2& s : shifts) layout.offsets.push_back(low - s);
 

@@ -43,8 +43,8 @@ struct SliceLayout {
 std::string describeFrame(const DicomFrame& frame);
 
 // The whole layout of `series` (frames of one size, checkPixelFormat); what
-// was repaired (duplicates dropped, uneven or sheared slices resampled) is
-// added to `warnings`. Its phases, in order, follow.
+// was repaired (duplicates dropped; uneven, changing or sheared slices
+// resampled) is added to `warnings`. Its phases, in order, follow.
 Result<SliceLayout> layoutFromGeometry(const DicomSeries& series, std::vector<std::string>& warnings);
 
 // The spacing of slices that carry no position: Spacing Between Slices
@@ -65,8 +65,13 @@ void stackByInstanceNumber(const DicomSeries& series, double spacingMm, SliceLay
 // different images in one place are refused.
 Result<void> dropDuplicatePlanes(SliceLayout& layout, std::vector<std::string>& warnings);
 
-// The slice spacing, the median gap; a gap over 1.5 spacings means missing
-// slices and is refused, gaps varying by more than 1 % resample the stack.
+// The slice spacing, from runs of at least 3 even steps (within 10 %).
+// Runs of different spacings are a spacing change: the stack is resampled
+// at the finest. A lone step outside the runs that is over 1.5 spacings of
+// the runs on both sides (the coarser) is a gap, missing slices, and is
+// refused with where they would be. Without any run the spacing is the
+// median step, and a step over 1.5 of it is a gap. Steps varying by more
+// than 1 % from the spacing resample the stack.
 Result<void> measureSliceSpacing(SliceLayout& layout, double fallbackMm, std::vector<std::string>& warnings);
 
 // Each plane's sideways shift within the slice plane from the first, in

@@ -436,6 +436,162 @@ TEST_F(BrokenSeriesTest, UnevenSpacingIsResampledAndSaysSo) {
     EXPECT_NEAR(v.at(i, j, 6), expected, 0.5 + 1e-9);
 }
 
+// Series whose spacing changes along the stack, written slice by slice.
+std::vector<double> repeated(std::initializer_list<std::pair<int, double>> runs) {
+    std::vector<double> steps;
+    for (const auto& [count, mm] : runs) steps.insert(steps.end(), static_cast<std::size_t>(count), mm);
+    return steps;
+}
+
+// Slice k holds this plane of HU at column u, row w: distinct between
+// slices and linear within each, so that every resampled voxel can be
+// predicted exactly from the DICOM geometry.
+double planeHu(std::size_t k, double u, double w) { return 100.0 * static_cast<double>(k) + 10.0 * u + 3.0 * w; }
+
+// A head CT as a GE scanner writes one: slices `stepsMm` apart along their
+// normal, the gantry tilted by `tiltDegrees` (the column direction leans
+// out of the axial plane, the table moves along z), Slice Thickness
+// (0018,0050) following the spacing.
+testing::SliceSeries headSeries(const std::vector<double>& stepsMm, double tiltDegrees) {
+    const double tilt = tiltDegrees * 3.14159265358979323846 / 180.0;
+    testing::SliceSeries s;
+    s.column = {0.0, std::cos(tilt), -std::sin(tilt)};
+    double z = 30.0;
+    for (std::size_t k = 0; k <= stepsMm.size(); ++k) {
+        s.positions.push_back({-8.0, -12.0, z});
+        if (k < stepsMm.size()) z += stepsMm[k] / std::cos(tilt);
+        const double before = k > 0 ? stepsMm[k - 1] : 0.0;
+        s.thicknessMm.push_back(std::max(before, k < stepsMm.size() ? stepsMm[k] : 0.0));
+    }
+    s.hu = [](int k, int i, int j) { return static_cast<int>(planeHu(static_cast<std::size_t>(k), i, j)); };
+    return s;
+}
+
+// Each output plane lies between two slices of the series along their
+// normal, and each voxel whose LPS point (voxel-to-LPS of the case) falls
+// on both holds the linear interpolation of the two, each read where the
+// point projects onto it.
+void expectVoxelsInterpolateTheBracketingSlices(const Volume& v, const testing::SliceSeries& s) {
+    const glm::dvec3 normal = glm::normalize(glm::cross(s.row, s.column));
+    std::vector<double> along;
+    for (const glm::dvec3& p : s.positions) along.push_back(glm::dot(p, normal));
+    const auto onSlice = [&](std::size_t m, const glm::dvec3& point, double& hu) {
+        const glm::dvec3 d = point - s.positions[m];
+        const double u = glm::dot(d, s.row) / s.pixelMm;
+        const double w = glm::dot(d, s.column) / s.pixelMm;
+        hu = planeHu(m, u, w);
+        return u >= 0.0 && u <= s.columns - 1 && w >= 0.0 && w <= s.rows - 1;
+    };
+    const glm::ivec3 n = v.dimensions();
+    long checked = 0;
+    double worst = 0.0;
+    for (int k = 0; k < n.z; ++k) {
+        const glm::dvec3 centre(v.geometry().voxelToLps * glm::dvec4(0, 0, k, 1));
+        const double a = glm::dot(centre, normal);
+        const auto above = std::upper_bound(along.begin(), along.end(), a - 1e-6);
+        const std::size_t m =
+            std::clamp<std::size_t>(static_cast<std::size_t>(above - along.begin()), 1, along.size() - 1) - 1;
+        const double t = (a - along[m]) / (along[m + 1] - along[m]);
+        ASSERT_GE(t, -1e-6) << "plane " << k << " lies before the first slice";
+        ASSERT_LE(t, 1.0 + 1e-6) << "plane " << k << " lies past the last slice";
+        for (int j = 0; j < n.y; ++j)
+            for (int i = 0; i < n.x; ++i) {
+                const glm::dvec3 point(v.geometry().voxelToLps * glm::dvec4(i, j, k, 1));
+                double first = 0.0;
+                double second = 0.0;
+                if (!onSlice(m, point, first) || !onSlice(m + 1, point, second)) continue;
+                worst = std::max(worst, std::abs(v.at(i, j, k) - ((1.0 - t) * first + t * second)));
+                ++checked;
+            }
+    }
+    EXPECT_LE(worst, 0.5 + 1e-6);  // rounded to whole HU
+    EXPECT_GT(checked, static_cast<long>(n.z) * s.columns * s.rows / 2);
+}
+
+TEST(DicomImportTest, ASeriesWhoseSpacingChangesIsResampledAtItsFinestSpacingOntoTheDicomGeometry) {
+    struct Case {
+        const char* what;
+        std::vector<double> stepsMm;
+        double tiltDegrees;
+        double finestMm;
+        std::vector<const char*> warnings;  // a part of each warning, in order
+    };
+    const auto geHead = repeated({{13, 4.0}, {1, 1.08}, {13, 7.0}});
+    const char* geChange = "The slice spacing changes: slices 1 to 14 are 4 mm apart, slices 15 to 28 7 mm apart "
+                           "(starting 53.08 mm from slice 1); the slices were resampled onto a regular grid 4 mm "
+                           "apart";
+    const Case cases[] = {
+        {"once: 14 slices 4 mm apart, a 1.08 mm step, 14 slices 7 mm apart", geHead, 0.0, 4.0, {geChange}},
+        {"twice: 2.5, then 5, then 2.5 mm",
+         repeated({{5, 2.5}, {4, 5.0}, {5, 2.5}}),
+         0.0,
+         2.5,
+         {"slices 1 to 6 are 2.5 mm apart, slices 6 to 10 5 mm apart (starting 12.5 mm from slice 1), slices 10 to "
+          "15 2.5 mm apart (starting 32.5 mm from slice 1)"}},
+        {"once, with 18.5 degrees of gantry tilt", geHead, 18.5, 4.0, {geChange, "sheared by 18.5 degrees"}},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.what);
+        TempDir dir;
+        const testing::SliceSeries series = headSeries(c.stepsMm, c.tiltDegrees);
+        testing::writeSliceSeries(dir / "series", series);
+        auto imported = importPath(dir / "series");
+        ASSERT_TRUE(imported.ok()) << imported.error().message;
+        const Volume& v = imported->volume;
+        EXPECT_TRUE(imported->info.resampled);
+        ASSERT_EQ(imported->info.warnings.size(), c.warnings.size());
+        for (std::size_t w = 0; w < c.warnings.size(); ++w)
+            EXPECT_TRUE(mentions(imported->info.warnings[w], c.warnings[w])) << imported->info.warnings[w];
+        EXPECT_NEAR(v.spacingMm().z, c.finestMm, 1e-6);
+        double lengthMm = 0.0;
+        for (const double step : c.stepsMm) lengthMm += step;
+        EXPECT_EQ(v.dimensions().z, static_cast<int>(std::floor(lengthMm / c.finestMm + 0.01)) + 1);
+        // The first slice's position is on plane 0.
+        const glm::dvec3 first(glm::inverse(v.geometry().voxelToLps) * glm::dvec4(series.positions.front(), 1.0));
+        EXPECT_NEAR(first.z, 0.0, 1e-6);
+        expectVoxelsInterpolateTheBracketingSlices(v, series);
+    }
+}
+
+TEST(DicomImportTest, ASliceMissingFromARunOfEvenSpacingIsRefusedWithWhereItBelongs) {
+    TempDir dir;
+    testing::SliceSeries series = headSeries(repeated({{15, 4.0}}), 0.0);
+    series.positions.erase(series.positions.begin() + 6);  // z = 54 mm
+    series.thicknessMm.pop_back();
+    testing::writeSliceSeries(dir / "series", series);
+    auto imported = importPath(dir / "series");
+    ASSERT_FALSE(imported.ok());
+    const std::string& message = imported.error().message;
+    EXPECT_TRUE(mentions(message, "Slice 7 (")) << message;
+    EXPECT_TRUE(mentions(message, "IM7")) << message;
+    EXPECT_TRUE(mentions(message, "is 8 mm from slice 6 (")) << message;
+    EXPECT_TRUE(mentions(message, "the series spacing is 4 mm there, so a slice is missing at -8 \\ -12 \\ 54 mm "
+                                  "(Image Position (Patient) (0020,0032)), 24 mm along the stack from slice 1."))
+        << message;
+}
+
+TEST(DicomImportTest, ACopyInASeriesWhoseSpacingChangesIsIgnoredButAnotherImageInItsPlaceIsRefused) {
+    TempDir dir;
+    testing::writeSliceSeries(dir / "series", headSeries(repeated({{13, 4.0}, {1, 1.08}, {13, 7.0}}), 0.0));
+    std::filesystem::copy_file(dir / "series" / "IM20", dir / "series" / "copy-of-IM20");
+    auto withCopy = importPath(dir / "series");
+    ASSERT_TRUE(withCopy.ok()) << withCopy.error().message;
+    EXPECT_TRUE(withCopy->info.resampled);
+    EXPECT_EQ(withCopy->volume.dimensions().z, 37);
+    const auto& warnings = withCopy->info.warnings;
+    EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+        return mentions(w, "copy-of-IM20") && mentions(w, "the copy was ignored");
+    }));
+    EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(),
+                            [](const std::string& w) { return mentions(w, "The slice spacing changes"); }));
+
+    testing::editDicom(dir / "series" / "copy-of-IM20", DCM_SOPInstanceUID, "1.2.826.0.1.3680043.10.1234.99");
+    auto clash = importPath(dir / "series");
+    ASSERT_FALSE(clash.ok());
+    EXPECT_TRUE(mentions(clash.error().message, "two different slices in one place")) << clash.error().message;
+    EXPECT_TRUE(mentions(clash.error().message, "copy-of-IM20")) << clash.error().message;
+}
+
 TEST_F(BrokenSeriesTest, MixedSizesAndOrientationsAreRefused) {
     testing::editDicom(slice(4), DCM_ImageOrientationPatient, "1\\0\\0\\0\\0.8\\-0.6");
     auto tilted = importPath(series());

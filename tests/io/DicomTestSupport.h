@@ -1,7 +1,8 @@
 #pragma once
 // Helpers for the DICOM tests: the shared test data, reading a DICOM file's
 // raw pixel words independently of the importer, editing an attribute with
-// DCMTK, and running the volfocus-import binary.
+// DCMTK, writing a series slice by slice, and running the volfocus-import
+// binary.
 
 #include "TempDir.h"
 
@@ -10,10 +11,13 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/vec3.hpp>
+
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -56,6 +60,73 @@ inline void editDicomUint16(const std::filesystem::path& file, const DcmTagKey& 
     const std::string tmp = file.string() + ".edit";
     ASSERT_TRUE(ff.saveFile(tmp.c_str(), EXS_LittleEndianExplicit).good());
     std::filesystem::rename(tmp, file);
+}
+
+// A CT series as a scanner writes it, one CT Image Storage file per slice
+// (IM1, IM2, ... in scan order): each slice's Image Position (Patient)
+// (0020,0032) and Slice Thickness (0018,0050) given, so that spacing and
+// tilt are whatever a test needs.
+struct SliceSeries {
+    std::vector<glm::dvec3> positions;
+    std::vector<double> thicknessMm;  // one per slice
+    glm::dvec3 row{1, 0, 0};          // Image Orientation (Patient) (0020,0037)
+    glm::dvec3 column{0, 1, 0};
+    double pixelMm = 1.0;
+    int columns = 16;
+    int rows = 24;
+    std::function<int(int slice, int column, int row)> hu;  // stored as is: 16-bit signed, no rescale
+};
+
+inline std::string decimalStrings(std::initializer_list<double> values) {
+    std::string out;
+    char buf[32];
+    for (const double v : values) {
+        std::snprintf(buf, sizeof buf, "%.10g", v);
+        out += (out.empty() ? "" : "\\") + std::string(buf);
+    }
+    return out;
+}
+
+inline void writeSliceSeries(const std::filesystem::path& dir, const SliceSeries& series) {
+    std::filesystem::create_directories(dir);
+    for (std::size_t k = 0; k < series.positions.size(); ++k) {
+        DcmFileFormat file;
+        DcmDataset& ds = *file.getDataset();
+        const auto put = [&](const DcmTagKey& tag, const std::string& value) {
+            ASSERT_TRUE(ds.putAndInsertString(tag, value.c_str()).good());
+        };
+        const glm::dvec3& p = series.positions[k];
+        put(DCM_SOPClassUID, UID_CTImageStorage);
+        put(DCM_SOPInstanceUID, "1.2.826.0.1.3680043.10.1234.7." + std::to_string(k + 1));
+        put(DCM_SeriesInstanceUID, "1.2.826.0.1.3680043.10.1234.7");
+        put(DCM_StudyInstanceUID, "1.2.826.0.1.3680043.10.1234.8");
+        put(DCM_Modality, "CT");
+        put(DCM_SeriesNumber, "3");
+        put(DCM_InstanceNumber, std::to_string(k + 1));
+        put(DCM_ImagePositionPatient, decimalStrings({p.x, p.y, p.z}));
+        put(DCM_ImageOrientationPatient, decimalStrings({series.row.x, series.row.y, series.row.z, series.column.x,
+                                                         series.column.y, series.column.z}));
+        put(DCM_PixelSpacing, decimalStrings({series.pixelMm, series.pixelMm}));
+        put(DCM_SliceThickness, decimalStrings({series.thicknessMm.at(k)}));
+        put(DCM_PhotometricInterpretation, "MONOCHROME2");
+        put(DCM_RescaleIntercept, "0");
+        put(DCM_RescaleSlope, "1");
+        ds.putAndInsertUint16(DCM_SamplesPerPixel, 1);
+        ds.putAndInsertUint16(DCM_Rows, static_cast<Uint16>(series.rows));
+        ds.putAndInsertUint16(DCM_Columns, static_cast<Uint16>(series.columns));
+        ds.putAndInsertUint16(DCM_BitsAllocated, 16);
+        ds.putAndInsertUint16(DCM_BitsStored, 16);
+        ds.putAndInsertUint16(DCM_HighBit, 15);
+        ds.putAndInsertUint16(DCM_PixelRepresentation, 1);
+        std::vector<Uint16> pixels;
+        for (int j = 0; j < series.rows; ++j)
+            for (int i = 0; i < series.columns; ++i)
+                pixels.push_back(static_cast<Uint16>(static_cast<std::int16_t>(series.hu(static_cast<int>(k), i, j))));
+        ASSERT_TRUE(
+            ds.putAndInsertUint16Array(DCM_PixelData, pixels.data(), static_cast<unsigned long>(pixels.size())).good());
+        const std::string name = (dir / ("IM" + std::to_string(k + 1))).string();
+        ASSERT_TRUE(file.saveFile(name.c_str(), EXS_LittleEndianExplicit).good()) << name;
+    }
 }
 
 struct CommandResult {

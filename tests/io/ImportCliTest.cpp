@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -237,6 +238,40 @@ TEST(ImportCliTest, JsonSummaryAndCaseJsonCarryTheKeysOtherToolsRelyOn) {
     auto thumb = readPng(dir / "tilt" / "thumbnail.png");
     ASSERT_TRUE(thumb.ok()) << thumb.error().message;
     EXPECT_EQ(std::max(thumb->width, thumb->height), 128);
+}
+
+// The GE head protocol of issue 15: 14 slices 4 mm apart over the
+// posterior fossa, a 1.08 mm step, 14 slices 7 mm apart over the cerebrum.
+TEST(ImportCliTest, ASeriesWhoseSpacingChangesImportsResampledWithTheWarning) {
+    TempDir dir;
+    testing::SliceSeries series;
+    double z = 10.0;
+    for (int k = 0; k < 28; ++k) {
+        series.positions.push_back({-8.0, -12.0, z});
+        series.thicknessMm.push_back(k < 14 ? 4.0 : 7.0);
+        z += k < 13 ? 4.0 : k == 13 ? 1.08 : 7.0;
+    }
+    series.hu = [](int k, int i, int j) { return 40 * k + i + j; };
+    testing::writeSliceSeries(dir / "ge-head", series);
+    const auto result = runImport({"--json", (dir / "ge-head").string(), (dir / "case").string()}, dir);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const char* warning = "The slice spacing changes: slices 1 to 14 are 4 mm apart, slices 15 to 28 7 mm apart "
+                          "(starting 53.08 mm from slice 1); the slices were resampled onto a regular grid 4 mm "
+                          "apart, the finest of them.";
+    EXPECT_TRUE(mentions(result.err, std::string("warning: ") + warning)) << result.err;
+    auto summary = parseJson(result.out, "stdout");
+    ASSERT_TRUE(summary.ok()) << summary.error().message;
+    EXPECT_TRUE(summary->find("resampled")->asBool());
+    EXPECT_EQ(summary->find("dimensions")->dump(), "[16, 24, 37]\n");
+    EXPECT_EQ(summary->find("spacing_mm")->asArray()[2].asNumber(), 4.0);
+    ASSERT_TRUE(summary->find("warnings")->isArray());
+    const auto& warnings = summary->find("warnings")->asArray();
+    EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(),
+                            [&](const Json& w) { return w.isString() && w.asString() == warning; }));
+    // case.json, which the kiosk and volfocus-cases read, says the same.
+    const Json onDisk = readJson(dir / "case" / "case.json");
+    EXPECT_TRUE(onDisk.find("resampled")->asBool());
+    EXPECT_EQ(onDisk.find("warnings")->dump(), summary->find("warnings")->dump());
 }
 
 TEST(ImportCliTest, ListPrintsEachSeries) {
