@@ -529,6 +529,11 @@ TEST(DicomImportTest, ASeriesWhoseSpacingChangesIsResampledAtItsFinestSpacingOnt
          {"slices 1 to 6 are 2.5 mm apart, slices 6 to 10 5 mm apart (starting 12.5 mm from slice 1), slices 10 to "
           "15 2.5 mm apart (starting 32.5 mm from slice 1)"}},
         {"once, with 18.5 degrees of gantry tilt", geHead, 18.5, 4.0, {geChange, "sheared by 18.5 degrees"}},
+        {"4 then 5 mm, the last slice three quarters of a plane past the grid's last",
+         repeated({{4, 4.0}, {3, 5.0}}),
+         0.0,
+         4.0,
+         {"slices 1 to 5 are 4 mm apart, slices 5 to 8 5 mm apart (starting 16 mm from slice 1)"}},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.what);
