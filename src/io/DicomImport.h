@@ -3,9 +3,11 @@
 //
 // Slices are ordered by Image Position (Patient) projected on the slice
 // normal (never by file name or Instance Number), spacing comes from those
-// positions (not Slice Thickness), and sheared stacks (gantry tilt) or
-// uneven spacing are resampled onto a regular grid in patient space, which
-// the returned CaseInfo records. Stored values become HU honouring Bits
+// positions (not Slice Thickness), and sheared stacks (gantry tilt), uneven
+// spacing and spacing that changes along the stack are resampled onto a
+// regular grid in patient space at the finest spacing, which the returned
+// CaseInfo records; a stack with slices missing is refused
+// (SliceLayout.h). Stored values become HU honouring Bits
 // Stored, High Bit and Pixel Representation (mask, sign-extend), Rescale
 // Slope and Intercept, MONOCHROME1 and multi-frame images.
 

@@ -120,8 +120,9 @@ namespace {
 // string, rounded by each scanner, while protocols that change the spacing
 // change it by far more (2.5 to 5 mm, 4 to 7 mm).
 constexpr double kEvenFraction = 0.1;
-// A new spacing takes at least this many even steps in a row; a shorter
-// stretch is a lone step between runs, a transition or a gap.
+// A new spacing takes at least this many even steps in a row (or every
+// step of a shorter series); a shorter stretch is lone steps between runs,
+// each a transition or a gap.
 constexpr std::size_t kSpacingRunSteps = 3;
 // DICOM's gap rule: a step of more than 1.5 spacings means missing slices.
 constexpr double kGapSpacings = 1.5;
@@ -164,10 +165,10 @@ std::string describePosition(const glm::dvec3& p) {
     return format("{} \\ {} \\ {} mm", roundedMm(p.x), roundedMm(p.y), roundedMm(p.z));
 }
 
-// Slice m lies a whole number of `spacingMm` past slice m - 1 (the one
-// before it in the sorted stack): the message names both files and where
-// the first missing slice would be, in Image Position (Patient) (0020,0032)
-// and along the stack, so that it can be looked for in the archive.
+// Plane m lies some `spacingMm` steps past plane m - 1 of the sorted stack:
+// the message names both files and where the first missing slice would
+// be, in Image Position (Patient) (0020,0032) and along the stack, so that
+// it can be looked for in the archive.
 Error missingSlicesError(const SliceLayout& layout, std::size_t m, double spacingMm, const std::string& spacing) {
     const SlicePlane& before = layout.planes[m - 1];
     const SlicePlane& after = layout.planes[m];

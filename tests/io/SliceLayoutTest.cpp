@@ -165,6 +165,10 @@ TEST(SliceLayoutTest, ASpacingChangeIsResampledAtTheFinestSpacingAndALoneLongSte
          repeated({{13, 4.0}, {1, 1.08}, {13, 7.0}}), true, 4.0, 37,
          "The slice spacing changes: slices 1 to 14 are 4 mm apart, slices 15 to 28 7 mm apart (starting 53.08 mm "
          "from slice 1); the slices were resampled onto a regular grid 4 mm apart, the finest of them."},
+        {"the same as the GE scanner of issue 15 wrote it", repeated({{13, 4.00193}, {1, 1.08}, {13, 6.99863}}), true,
+         4.00193, 37,
+         "slices 1 to 14 are 4 mm apart, slices 15 to 28 7 mm apart (starting 53.11 mm from slice 1); the slices were "
+         "resampled onto a regular grid 4 mm apart"},
         {"two changes, 2.5 to 5 and back to 2.5 mm", repeated({{5, 2.5}, {4, 5.0}, {5, 2.5}}), true, 2.5, 19,
          "slices 1 to 6 are 2.5 mm apart, slices 6 to 10 5 mm apart (starting 12.5 mm from slice 1), slices 10 to 15 "
          "2.5 mm apart (starting 32.5 mm from slice 1)"},
