@@ -22,6 +22,7 @@ add_library(volfocus_core
   CommandLine.cpp
   CtaPhantom.cpp
   DisplayedBlockGrid.cpp
+  DisplayedPoint.cpp
   EffectLut.cpp
   EmptySpaceMap.cpp
   FocusContext.cpp
@@ -34,6 +35,7 @@ add_library(volfocus_core
   ReferenceRenderer.cpp
   RenderPreset.cpp
   Shading.cpp
+  SliceScreen.cpp
   TransferFunction.cpp
   Volume.cpp
   ${VOLFOCUS_PRESET_CPP}

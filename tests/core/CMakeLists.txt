@@ -19,6 +19,7 @@ volfocus_add_test(CoreTest pure
     ReferenceRendererTest.cpp
     RenderPresetTest.cpp
     ShadingTest.cpp
+    SliceScreenTest.cpp
     TextWordsTest.cpp
     TransferFunctionTest.cpp
     VolumeTest.cpp
