@@ -77,6 +77,26 @@ double CommandLine::number() {
     return v.value_or(0.0);
 }
 
+std::vector<double> CommandLine::numbers(int count, std::string_view form) {
+    const std::string option = current();
+    const std::string text = value();
+    std::vector<double> values(static_cast<std::size_t>(count), 0.0);
+    if (mistake_) return values;
+    std::size_t start = 0;
+    for (int i = 0; i < count; ++i) {
+        const std::size_t comma = i + 1 < count ? text.find(',', start) : text.size();
+        const std::optional<double> v =
+            comma == std::string::npos ? std::nullopt : parseWhole<double>(text.substr(start, comma - start));
+        if (!v || !std::isfinite(*v)) {
+            reject(format("{} needs {} numbers as {}, not \"{}\".", option, count, form, text));
+            return std::vector<double>(static_cast<std::size_t>(count), 0.0);
+        }
+        values[static_cast<std::size_t>(i)] = *v;
+        start = comma + 1;
+    }
+    return values;
+}
+
 long long CommandLine::integer(long long min, long long max) {
     const std::string option = current();
     const std::string text = value();

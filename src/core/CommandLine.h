@@ -66,6 +66,9 @@ public:
     static constexpr long long kNoLimit = std::numeric_limits<long long>::max();
     long long integer(long long min, long long max = kNoLimit);
     PixelSize size(PixelSize min, PixelSize max);  // WxH, such as 640x480
+    // `count` finite numbers separated by commas, such as X,Y,Z; `form`
+    // names them in the message ("--locate needs X,Y,Z, ...").
+    std::vector<double> numbers(int count, std::string_view form);
     template <typename T, std::size_t N>
     T choice(const Choice<T> (&choices)[N]);  // "--view is 3d, axial or quad, not \"top\"."
 

@@ -1,6 +1,9 @@
 #include "core/DisplayedPoint.h"
 
+#include "core/Camera.h"
 #include "core/Format.h"
+
+#include <glm/mat4x4.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -66,6 +69,14 @@ Result<glm::dvec3> displayedPoint(const FocusContext& context, glm::dvec3 origin
                             original.x, original.y, original.z, toString(context.params.mapping.kind), r)};
     }
     return fromBox(context.domain, d);
+}
+
+Result<glm::dvec3> displayedPatientPoint(const VolumeGeometry& geometry, const std::optional<FocusContext>& effects,
+                                         glm::dvec3 lps) {
+    if (!effects) return lps;
+    auto displayed = displayedPoint(*effects, glm::dvec3(lpsToTexture(geometry) * glm::dvec4(lps, 1.0)));
+    if (!displayed) return displayed.error();
+    return glm::dvec3(textureToLps(geometry) * glm::dvec4(*displayed, 1.0));
 }
 
 }  // namespace volfocus

@@ -11,8 +11,11 @@
 
 #include "core/FocusContext.h"
 #include "core/Result.h"
+#include "core/Volume.h"
 
 #include <glm/vec3.hpp>
+
+#include <optional>
 
 namespace volfocus {
 
@@ -25,5 +28,10 @@ inline constexpr double kDisplayedPointTolerance = 1e-9;
 // domain (the crop box) the mapping is the identity. Fails, saying so, only
 // when the lens' solution does not converge.
 Result<glm::dvec3> displayedPoint(const FocusContext& context, glm::dvec3 original);
+
+// The same in patient millimetres: where the patient point `lps` is shown
+// (itself without effects).
+Result<glm::dvec3> displayedPatientPoint(const VolumeGeometry& geometry, const std::optional<FocusContext>& effects,
+                                         glm::dvec3 lps);
 
 }  // namespace volfocus

@@ -2,6 +2,9 @@
 
 #include "core/Format.h"
 
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+
 #include <cmath>
 
 namespace volfocus {
@@ -31,6 +34,21 @@ Result<NormalizedFocus> normalizeFocus(const FocusRegion& focus, const VolumeGeo
 
 FocusRegion focusAroundVoxel(const VolumeGeometry& geometry, glm::dvec3 voxelIndex, double halfSizeMm) {
     return {(voxelIndex + 0.5) * geometry.spacingMm, glm::dvec3(halfSizeMm)};
+}
+
+Result<FocusRegion> focusCentredAt(const FocusRegion& focus, const VolumeGeometry& geometry, glm::dvec3 centreLps) {
+    const glm::dvec3 voxel(glm::inverse(geometry.voxelToLps) * glm::dvec4(centreLps, 1.0));
+    const glm::dvec3 centreMm = (voxel + 0.5) * geometry.spacingMm;
+    const glm::dvec3 extent = geometry.extentMm();
+    for (int a = 0; a < 3; ++a) {
+        if (!(centreMm[a] >= 0.0 && centreMm[a] <= extent[a])) {
+            return Error{format("The focus centre ({}, {}, {}) mm is outside the volume: it falls at voxel ({}, {}, "
+                                "{}) of {} x {} x {}.",
+                                centreLps.x, centreLps.y, centreLps.z, voxel.x, voxel.y, voxel.z, geometry.dimensions.x,
+                                geometry.dimensions.y, geometry.dimensions.z)};
+        }
+    }
+    return FocusRegion{centreMm, focus.halfSizeMm};
 }
 
 }  // namespace volfocus

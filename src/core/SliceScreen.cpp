@@ -27,14 +27,6 @@ glm::dvec3 transformPoint(const glm::dmat4& m, glm::dvec3 p) { return glm::dvec3
 
 std::string lpsText(glm::dvec3 p) { return format("({}, {}, {}) mm", p.x, p.y, p.z); }
 
-// The displayed patient point of an original one (both LPS mm).
-Result<glm::dvec3> displayedLps(const SliceScreen& s, glm::dvec3 lps) {
-    if (!s.effects) return lps;
-    auto displayed = displayedPoint(*s.effects, transformPoint(lpsToTexture(s.geometry), lps));
-    if (!displayed) return displayed.error();
-    return transformPoint(textureToLps(s.geometry), *displayed);
-}
-
 }  // namespace
 
 Result<glm::dvec3> patientPointAt(const SliceScreen& s, glm::dvec2 pixel) {
@@ -65,7 +57,7 @@ Result<glm::dvec2> pixelShowing(const SliceScreen& s, glm::dvec3 lps) {
     if (!insideVolume(transformPoint(lpsToTexture(s.geometry), lps))) {
         return Error{format("The point {} is outside the volume.", lpsText(lps))};
     }
-    auto displayed = displayedLps(s, lps);
+    auto displayed = displayedPatientPoint(s.geometry, s.effects, lps);
     if (!displayed) return displayed.error();
     const glm::dvec3 normal = sliceBasis(s.view.orientation).normal;
     const double off = glm::dot(*displayed - s.view.centreLps, normal);
@@ -89,7 +81,7 @@ std::vector<glm::dvec2> segmentOnSlice(const SliceScreen& s, glm::dvec3 fromLps,
     curve.reserve(static_cast<std::size_t>(segments) + 1);
     for (int i = 0; i <= segments; ++i) {
         const glm::dvec3 p = glm::mix(fromLps, toLps, static_cast<double>(i) / segments);
-        auto displayed = displayedLps(s, p);
+        auto displayed = displayedPatientPoint(s.geometry, s.effects, p);
         curve.push_back(sliceScreenPoint(s.view, s.width, s.height, displayed ? *displayed : p));
     }
     return curve;

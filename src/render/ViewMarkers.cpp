@@ -1,5 +1,6 @@
 #include "render/ViewMarkers.h"
 
+#include "core/DisplayedPoint.h"
 #include "core/Format.h"
 #include "render/ShaderProgram.h"
 
@@ -48,6 +49,44 @@ std::vector<ViewMarkerLine> focusBoxLines(const Camera& camera, const VolumeGeom
         if (pa && pb) lines.push_back({*pa, *pb, colour});
     }
     return lines;
+}
+
+namespace {
+
+constexpr double kTickPixels = 6.0;
+
+std::vector<ViewMarkerLine> polylineWithTicks(const std::vector<glm::dvec2>& curve) {
+    std::vector<ViewMarkerLine> lines;
+    for (std::size_t i = 1; i < curve.size(); ++i) lines.push_back({curve[i - 1], curve[i], kRulerColour});
+    if (curve.size() < 2) return lines;
+    // Ticks square to the chord; a segment shorter than a pixel gets none.
+    const glm::dvec2 chord = curve.back() - curve.front();
+    if (glm::length(chord) < 1.0) return lines;
+    const glm::dvec2 across = kTickPixels * glm::normalize(glm::dvec2(-chord.y, chord.x));
+    for (glm::dvec2 end : {curve.front(), curve.back()}) lines.push_back({end - across, end + across, kRulerColour});
+    return lines;
+}
+
+}  // namespace
+
+std::vector<ViewMarkerLine> sliceRulerLines(const SliceScreen& screen, glm::dvec3 fromLps, glm::dvec3 toLps) {
+    if (!pixelShowing(screen, fromLps) && !pixelShowing(screen, toLps)) return {};
+    return polylineWithTicks(segmentOnSlice(screen, fromLps, toLps));
+}
+
+std::vector<ViewMarkerLine> volumeRulerLines(const Camera& camera, const VolumeGeometry& geometry,
+                                             const std::optional<FocusContext>& context, glm::dvec3 fromLps,
+                                             glm::dvec3 toLps, int width, int height) {
+    constexpr int kSegments = 64;
+    std::vector<glm::dvec2> curve;
+    for (int i = 0; i <= kSegments; ++i) {
+        const glm::dvec3 p = glm::mix(fromLps, toLps, static_cast<double>(i) / kSegments);
+        const auto displayed = displayedPatientPoint(geometry, context, p);
+        const auto pixel = projectToScreen(camera, width, height, displayed ? *displayed : p);
+        if (!pixel) return {};  // an end behind the eye
+        curve.push_back(*pixel);
+    }
+    return polylineWithTicks(curve);
 }
 
 std::vector<ViewMarkerLine> sliceMarkerLines(const SliceView& view, const VolumeGeometry& geometry,

@@ -2,12 +2,14 @@
 // The view markers, lines drawn over a view to mark places in it: the focus
 // region in the 3D view (the edges of the displayed, i.e. magnified, focus
 // box), and in the slice views the focus outline where the slice cuts that
-// box plus the slice axes (where the other two slice planes cross this one).
+// box plus the slice axes (where the other two slice planes cross this one);
+// in every view, the rulers of distance measurements.
 // Geometry is computed on the CPU in pixels and drawn as GL lines.
 
 #include "core/Camera.h"
 #include "core/FocusContext.h"
 #include "core/Result.h"
+#include "core/SliceScreen.h"
 #include "render/GlObjects.h"
 #include "render/RenderTarget.h"
 
@@ -26,6 +28,7 @@ struct ViewMarkerLine {
 };
 
 inline constexpr glm::vec4 kFocusColour{1.0f, 0.85f, 0.0f, 1.0f};
+inline constexpr glm::vec4 kRulerColour{0.25f, 0.9f, 1.0f, 1.0f};
 
 // The displayed focus box: per axis the forward image of the focus interval
 // (AxisMapping::displayedMin/Max), in the volume's texture coordinates.
@@ -42,6 +45,16 @@ std::vector<ViewMarkerLine> focusBoxLines(const Camera& camera, const VolumeGeom
 std::vector<ViewMarkerLine> sliceMarkerLines(const SliceView& view, const VolumeGeometry& geometry,
                                              const std::optional<FocusContext>& context, glm::dvec3 axesCentreLps,
                                              int width, int height);
+
+// A measurement between two patient points as a slice view shows it: the
+// segment through the mapping (a curve where the view is distorted) and a
+// tick across each end. Empty when the slice shows neither point.
+std::vector<ViewMarkerLine> sliceRulerLines(const SliceScreen& screen, glm::dvec3 fromLps, glm::dvec3 toLps);
+
+// The same in the 3D view: the displayed segment, projected.
+std::vector<ViewMarkerLine> volumeRulerLines(const Camera& camera, const VolumeGeometry& geometry,
+                                             const std::optional<FocusContext>& context, glm::dvec3 fromLps,
+                                             glm::dvec3 toLps, int width, int height);
 
 class ViewMarkerRenderer {
 public:

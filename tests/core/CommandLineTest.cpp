@@ -22,6 +22,7 @@ struct Options {
     Mapping mapping = Mapping::None;
     bool shading = true;
     bool help = false;
+    std::vector<double> point{0, 0, 0};
     std::vector<std::string> positional;
 };
 
@@ -34,6 +35,7 @@ Options read(CommandLine& line) {
         else if (line.is("--seed")) line.integer(0);
         else if (line.is("--level")) line.integer(1, 8);
         else if (line.is("--size")) o.size = line.size({2, 2}, {8192, 8192});
+        else if (line.is("--locate")) o.point = line.numbers(3, "X,Y,Z");
         else if (line.is("--mapping")) o.mapping = line.choice(kMappings);
         else if (line.is("--shading")) o.shading = line.choice(kOnOff);
         else if (line.isHelp()) o.help = true;
@@ -65,6 +67,9 @@ TEST(CommandLineTest, AWrongCommandLineIsOneSentenceNamingTheOptionAndTheText) {
         {"a size with a fraction",
          {"--size", "640.5x480"},
          "--size takes WxH from 2x2 to 8192x8192, not \"640.5x480\"."},
+        {"two of three numbers", {"--locate", "1,2"}, "--locate needs 3 numbers as X,Y,Z, not \"1,2\"."},
+        {"four of three numbers", {"--locate", "1,2,3,4"}, "--locate needs 3 numbers as X,Y,Z, not \"1,2,3,4\"."},
+        {"an empty number", {"--locate", "1,,3"}, "--locate needs 3 numbers as X,Y,Z, not \"1,,3\"."},
         {"a word not among four", {"--mapping", "warp"}, "--mapping is none, bifocal, fisheye or lens, not \"warp\"."},
         {"a word not among two", {"--shading", "yes"}, "--shading is on or off, not \"yes\"."},
         {"an unknown option", {"--bogus"}, "unknown option \"--bogus\"."},
@@ -82,7 +87,7 @@ TEST(CommandLineTest, AWrongCommandLineIsOneSentenceNamingTheOptionAndTheText) {
 
 TEST(CommandLineTest, ReadsOptionsTheirValuesAndPositionalsInOrder) {
     CommandLine line({"SRC", "--out", "a.png", "--step", "0.25", "--frames", "3", "--size", "96x64", "--mapping",
-                      "lens", "--shading", "off", "-", "DEST"});
+                      "lens", "--shading", "off", "--locate", "-12.5,3,1e2", "-", "DEST"});
     const Options o = read(line);
     ASSERT_TRUE(line.ok()) << line.error().message;
     EXPECT_EQ(o.out, "a.png");
@@ -92,6 +97,7 @@ TEST(CommandLineTest, ReadsOptionsTheirValuesAndPositionalsInOrder) {
     EXPECT_EQ(o.size.height, 64);
     EXPECT_EQ(o.mapping, Mapping::Lens);
     EXPECT_FALSE(o.shading);
+    EXPECT_EQ(o.point, (std::vector<double>{-12.5, 3.0, 100.0}));
     EXPECT_EQ(o.positional, (std::vector<std::string>{"SRC", "-", "DEST"})) << "\"-\" is a positional (stdin)";
 }
 

@@ -32,3 +32,9 @@ volfocus_add_test(EglDeviceGLTest gl
   LIBS volfocus::render volfocus::io)
 target_compile_definitions(EglDeviceGLTest PRIVATE VOLFOCUS_RENDER_CLI="$<TARGET_FILE:volfocus-render>")
 add_dependencies(EglDeviceGLTest volfocus-render)
+
+volfocus_add_test(MeasureCliGLTest gl
+  SOURCES MeasureCliGLTest.cpp RenderTestSupport.cpp
+  LIBS volfocus::render volfocus::io)
+target_compile_definitions(MeasureCliGLTest PRIVATE VOLFOCUS_RENDER_CLI="$<TARGET_FILE:volfocus-render>")
+add_dependencies(MeasureCliGLTest volfocus-render)

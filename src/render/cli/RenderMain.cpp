@@ -3,10 +3,12 @@
 // against the CPU reference renderer.
 #include "core/CommandLine.h"
 #include "core/CtaPhantom.h"
+#include "core/DisplayedPoint.h"
 #include "core/Format.h"
 #include "core/LutFile.h"
 #include "core/ReferenceRenderer.h"
 #include "core/RenderPreset.h"
+#include "core/SliceScreen.h"
 #include "io/CaseLibrary.h"
 #include "io/PngImage.h"
 #include "io/SnapshotFile.h"
@@ -41,6 +43,7 @@ constexpr const char* kUsage =
     "                       [--quality full|interactive] [--overlays] [--no-jitter]\n"
     "                       [--colour-map FILE.lut] [--shading on|off] [--preset NAME]\n"
     "                       [--body-mask on|off] [--count-samples]\n"
+    "                       [--focus X,Y,Z] [--locate X,Y,Z]... [--measure PX1,PY1,PX2,PY2]...\n"
     "       volfocus-render --list-presets | --list-gl-devices\n"
     "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
     "then compares the picture without them. --no-jitter starts every ray's samples on\n"
@@ -53,6 +56,11 @@ constexpr const char* kUsage =
     "own grey window ramps. --body-mask (on for CT) hides the table and head holder in the\n"
     "3D view; the camera frames the body (or the whole volume) to fill the picture.\n"
     "--count-samples prints how many samples the 3D view's rays took per pixel.\n"
+    "--focus puts the focus centre at a patient point (LPS mm); the slice views are locked\n"
+    "to it. --locate prints the pixel of the picture that shows a patient point in each view,\n"
+    "or why a view does not show it. --measure takes two pixels of the picture on slice\n"
+    "views, prints the patient points they show and the true distance between them, and\n"
+    "draws the ruler in every view that shows it; under a mapping too.\n"
     "--list-gl-devices lists the EGL devices with the GL renderer each gives; VOLFOCUS_EGL_DEVICE=N\n"
     "renders on device N (a GPU through the NVIDIA driver), unset on the surfaceless platform (llvmpipe).\n";
 
@@ -86,6 +94,9 @@ struct Options {
     std::string preset;
     std::optional<bool> bodyMask;
     bool countSamples = false;
+    std::optional<glm::dvec3> focusLps;
+    std::vector<glm::dvec3> locate;
+    std::vector<std::pair<glm::dvec2, glm::dvec2>> measure;  // pairs of picture pixels
 };
 
 constexpr Choice<ViewLayout> kViews[] = {{"3d", ViewLayout::Volume},
@@ -101,6 +112,8 @@ constexpr Choice<AttenuationMode> kAttenuations[] = {
     {"off", AttenuationMode::Off}, {"distance", AttenuationMode::Distance}, {"viewpoint", AttenuationMode::Viewpoint}};
 constexpr Choice<Quality> kQualities[] = {{"full", Quality::Full}, {"interactive", Quality::Interactive}};
 constexpr Choice<bool> kOnOff[] = {{"on", true}, {"off", false}};
+
+glm::dvec3 point3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
 Result<Options> parseOptions(CommandLine& line) {
     Options o;
@@ -138,7 +151,12 @@ Result<Options> parseOptions(CommandLine& line) {
         else if (line.is("--preset")) o.preset = line.value();
         else if (line.is("--body-mask")) o.bodyMask = line.choice(kOnOff);
         else if (line.is("--count-samples")) o.countSamples = true;
-        else if (line.is("--list-presets")) o.action = Action::ListPresets;
+        else if (line.is("--focus")) o.focusLps = point3(line.numbers(3, "X,Y,Z"));
+        else if (line.is("--locate")) o.locate.push_back(point3(line.numbers(3, "X,Y,Z")));
+        else if (line.is("--measure")) {
+            const std::vector<double> v = line.numbers(4, "PX1,PY1,PX2,PY2");
+            o.measure.push_back({{v[0], v[1]}, {v[2], v[3]}});
+        } else if (line.is("--list-presets")) o.action = Action::ListPresets;
         else if (line.is("--list-gl-devices")) o.action = Action::ListGlDevices;
         else if (line.isHelp()) o.action = Action::Help;
         else line.unknown();
@@ -304,6 +322,8 @@ struct Scene {
     const Camera& camera;
     const std::optional<FocusContext>& effects;
     const BodyMask* bodyMask;
+    // --measure's pairs of patient points, once read off the picture.
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> measurements;
 };
 
 struct Renderers {
@@ -383,21 +403,37 @@ DrawnPane drawVolumePane(const Scene& scene, const Pane& pane, Renderers& render
     if (o.overlays && scene.effects) {
         result.markers = focusBoxLines(scene.camera, g, *scene.effects, pane.width, pane.height);
     }
+    for (const auto& [from, to] : scene.measurements) {
+        const auto ruler = volumeRulerLines(scene.camera, g, scene.effects, from, to, pane.width, pane.height);
+        result.markers.insert(result.markers.end(), ruler.begin(), ruler.end());
+    }
     if (const auto c = projectToScreen(scene.camera, pane.width, pane.height, focusCentreLps(g, scene.focus))) {
         std::cout << "3d: the focus centre is at pixel (" << c->x << ", " << c->y << ") of the pane\n";
     }
     return result;
 }
 
+SliceOrientation paneOrientation(const Pane& pane) {
+    return pane.view == "axial"     ? SliceOrientation::Axial
+           : pane.view == "coronal" ? SliceOrientation::Coronal
+                                    : SliceOrientation::Sagittal;
+}
+
+// A slice pane as drawn, slices locked to the focus centre (the thesis
+// users' request).
+SliceScreen paneScreen(const Scene& scene, const Pane& pane) {
+    const VolumeGeometry& g = scene.volume.geometry();
+    return {frameSlice(g, paneOrientation(pane), focusCentreLps(g, scene.focus)), g, scene.effects, pane.width,
+            pane.height};
+}
+
 DrawnPane drawSlicePane(const Scene& scene, const Pane& pane, Renderers& renderers, const RenderTarget& target) {
     const Options& o = scene.options;
     const VolumeGeometry& g = scene.volume.geometry();
-    const SliceOrientation orientation = pane.view == "axial"     ? SliceOrientation::Axial
-                                         : pane.view == "coronal" ? SliceOrientation::Coronal
-                                                                  : SliceOrientation::Sagittal;
+    const SliceOrientation orientation = paneOrientation(pane);
+    const SliceScreen screen = paneScreen(scene, pane);
     SliceRenderParams params;
-    // Slices locked to the focus centre, the thesis users' request.
-    params.view = frameSlice(g, orientation, focusCentreLps(g, scene.focus));
+    params.view = screen.view;
     params.transfer = scene.look.transfer;
     params.effects = scene.effects;
     params.colourMap = scene.look.colourMap;
@@ -415,6 +451,10 @@ DrawnPane drawSlicePane(const Scene& scene, const Pane& pane, Renderers& rendere
     if (o.overlays) {
         result.markers =
             sliceMarkerLines(params.view, g, scene.effects, focusCentreLps(g, scene.focus), pane.width, pane.height);
+    }
+    for (const auto& [from, to] : scene.measurements) {
+        const auto ruler = sliceRulerLines(screen, from, to);
+        result.markers.insert(result.markers.end(), ruler.begin(), ruler.end());
     }
     return result;
 }
@@ -456,12 +496,66 @@ void writeOutputs(const Options& o, Image picture, const RgbaImage* reference) {
     std::cout << "wrote the reference " << o.referenceOut << "\n";
 }
 
+std::string lpsText(glm::dvec3 p) { return format("({}, {}, {}) mm", p.x, p.y, p.z); }
+
+// --locate: in each pane, the picture's pixel that shows the point. The 3D
+// view's is where the displayed point projects; tissue in front may hide it.
+void printLocations(const Scene& scene, const std::vector<Pane>& panes) {
+    const VolumeGeometry& g = scene.volume.geometry();
+    for (const glm::dvec3& lps : scene.options.locate) {
+        for (const Pane& pane : panes) {
+            std::optional<glm::dvec2> pixel;
+            std::string why = "it projects behind the eye";
+            if (pane.view == "3d") {
+                if (auto d = displayedPatientPoint(g, scene.effects, lps)) {
+                    pixel = projectToScreen(scene.camera, pane.width, pane.height, *d);
+                } else {
+                    why = d.error().message;
+                }
+            } else if (auto p = pixelShowing(paneScreen(scene, pane), lps)) {
+                pixel = *p;
+            } else {
+                why = p.error().message;
+            }
+            std::cout << "locate " << lpsText(lps) << ": " << pane.view;
+            if (pixel) std::cout << " at pixel (" << pane.x + pixel->x << ", " << pane.y + pixel->y << ")\n";
+            else std::cout << " does not show it: " << why << "\n";
+        }
+    }
+}
+
+// --measure: the patient points under two pixels of the picture's slice panes.
+std::pair<glm::dvec3, glm::dvec3> measuredPoints(const Scene& scene, const std::vector<Pane>& panes,
+                                                 std::pair<glm::dvec2, glm::dvec2> pixels) {
+    glm::dvec3 points[2];
+    for (int i = 0; i < 2; ++i) {
+        const glm::dvec2 pixel = i == 0 ? pixels.first : pixels.second;
+        const auto pane = std::find_if(panes.begin(), panes.end(), [&](const Pane& p) {
+            return pixel.x >= p.x && pixel.y >= p.y && pixel.x < p.x + p.width && pixel.y < p.y + p.height;
+        });
+        if (pane == panes.end()) fail(format("--measure: the pixel ({}, {}) is off the picture.", pixel.x, pixel.y));
+        if (pane->view == "3d") {
+            fail(format("--measure: the pixel ({}, {}) is on the 3D view, which shows no one depth; measure on a "
+                        "slice view.",
+                        pixel.x, pixel.y));
+        }
+        points[i] = orFail(patientPointAt(paneScreen(scene, *pane), pixel - glm::dvec2(pane->x, pane->y)));
+    }
+    const MappingKind kind = scene.effects ? scene.effects->params.mapping.kind : MappingKind::None;
+    std::cout << "measure " << lpsText(points[0]) << " to " << lpsText(points[1]) << ": "
+              << glm::length(points[1] - points[0]) << " mm"
+              << (kind == MappingKind::None ? "" : format(" (true mm, through the {} mapping)", toString(kind)))
+              << "\n";
+    return {points[0], points[1]};
+}
+
 int renderPicture(Options& o) {
     Subject subject;
     loadSubject(o, subject);
     const Look look = chooseLook(o, subject);
     const Volume& volume = subject.volume();
     const VolumeGeometry& g = volume.geometry();
+    if (o.focusLps) subject.focus = orFail(focusCentredAt(subject.focus, g, *o.focusLps));
 
     EglContext context = orFail(EglContext::createFromEnvironment());
     std::cout << "GL renderer: " << context.info().renderer << " (" << context.info().version << ")\n";
@@ -480,7 +574,9 @@ int renderPicture(Options& o) {
     const Camera camera = chooseCamera(o, g, bodyMask);
     std::optional<FocusContext> effects;
     if (o.anyEffect) effects = orFail(focusContextForCamera(g, subject.focus, o.effects, camera));
-    const Scene scene{o, volume, subject.focus, look, camera, effects, bodyMask ? &*bodyMask : nullptr};
+    Scene scene{o, volume, subject.focus, look, camera, effects, bodyMask ? &*bodyMask : nullptr, {}};
+    printLocations(scene, panes);
+    for (const auto& pixels : o.measure) scene.measurements.push_back(measuredPoints(scene, panes, pixels));
 
     const int width = o.size.width, height = o.size.height;
     Image picture = Image::blank(width, height, 4);
