@@ -15,8 +15,10 @@ target_link_libraries(volfocus_ui PUBLIC volfocus::core volfocus::input_event PR
 
 # The app's parts that need neither SDL nor GL, each tested on its own
 # (tests/kiosk/KioskTest): case loading, log redaction, sessions played and
-# recorded, the state directory, frame timing, the systemd watchdog.
+# recorded, the state directory, frame timing, the systemd watchdog, the
+# case library's watch.
 add_library(volfocus_kiosk
+  CaseLibraryWatcher.cpp
   CaseLoader.cpp
   FrameTiming.cpp
   LogRedactor.cpp

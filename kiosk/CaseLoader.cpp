@@ -15,7 +15,7 @@ std::vector<CaseEntry> builtInCases() {
          {std::tuple{"phantom-small", CtaPhantomSize::Small, "CTA head phantom 128x128x96"},
           std::tuple{"phantom-full", CtaPhantomSize::Full, "CTA head phantom 512x512x183"},
           std::tuple{"phantom-tiny", CtaPhantomSize::Tiny, "CTA head phantom 64x64x48"}}) {
-        ui::CaseTile t{id, "PHANTOM^CTA", "VF-PH-0001", "20260101", description, false, "", false, ""};
+        ui::CaseTile t{id, "PHANTOM^CTA", "VF-PH-0001", "20260101", description, false, "", false, "", false, {}};
         cases.push_back({t, size, {}});
     }
     return cases;
@@ -50,24 +50,28 @@ Result<std::vector<CaseEntry>> libraryCases(const std::filesystem::path& library
     auto listed = listCases(library);
     if (!listed) return listed.error();
     std::vector<CaseEntry> entries;
-    for (const auto& c : *listed) {
-        ui::CaseTile t{c.id,
-                       c.info.patientName,
-                       c.info.patientId,
-                       c.info.studyDate,
-                       c.info.studyDescription.empty() ? c.info.seriesDescription : c.info.studyDescription,
-                       c.broken,
-                       c.problem,
-                       false,
-                       c.thumbnail.string()};
-        entries.push_back({t, std::nullopt, c.dir});
-    }
+    for (const auto& c : *listed) entries.push_back({caseTile(c), std::nullopt, c.dir});
     return entries;
+}
+
+ui::CaseTile caseTile(const CaseSummary& c) {
+    ui::CaseTile t;
+    t.id = c.id;
+    t.patientName = c.info.patientName;
+    t.patientId = c.info.patientId;
+    t.studyDate = c.info.studyDate;
+    t.description = c.info.studyDescription.empty() ? c.info.seriesDescription : c.info.studyDescription;
+    t.broken = c.broken;
+    t.problem = c.problem;
+    t.thumbnail = c.thumbnail.string();
+    t.resampled = c.info.resampled;
+    t.warnings = c.info.warnings;
+    return t;
 }
 
 Result<LoadedVolume> prepareVolume(Volume volume, const FocusRegion& focus, const std::string& modality,
                                    const std::string& casePreset) {
-    LoadedVolume out{std::move(volume), focus, {}, std::nullopt, {}, {}};
+    LoadedVolume out{std::move(volume), focus, {}, std::nullopt, {}, {}, {}};
     out.emptySpace = computeEmptySpaceRanges(out.volume);
     const HuRange range = out.volume.huRange();
     // The importer's choice; a case from before presets chooses the same way.
@@ -99,10 +103,12 @@ void CaseLoader::start(const std::vector<CaseEntry>& cases, const std::string& i
     }
     if (entry->phantom) {
         const CtaPhantomParams params = ctaPhantomParams(*entry->phantom);
-        future_ = std::async(std::launch::async, [params]() -> Result<LoadedVolume> {
+        future_ = std::async(std::launch::async, [params, tile = entry->tile]() -> Result<LoadedVolume> {
             auto phantom = makeCtaPhantom(params);
             if (!phantom) return phantom.error();
-            return prepareVolume(std::move(phantom->volume), phantom->defaultFocus, "CT");  // a CT phantom, in HU
+            auto prepared = prepareVolume(std::move(phantom->volume), phantom->defaultFocus, "CT");  // in HU
+            if (prepared) prepared->tile = tile;
+            return prepared;
         });
         return;
     }
@@ -114,8 +120,10 @@ void CaseLoader::start(const std::vector<CaseEntry>& cases, const std::string& i
         // The case's own focus if its importer knew one, else the middle.
         const FocusRegion focus = loaded->summary.info.defaultFocus.value_or(
             focusAroundVoxel(g, (glm::dvec3(g.dimensions) - 1.0) * 0.5, 20.0));
-        return prepareVolume(std::move(loaded->volume), focus, loaded->summary.info.modality,
-                             loaded->summary.info.preset);
+        auto prepared =
+            prepareVolume(std::move(loaded->volume), focus, loaded->summary.info.modality, loaded->summary.info.preset);
+        if (prepared) prepared->tile = caseTile(loaded->summary);
+        return prepared;
     });
 }
 

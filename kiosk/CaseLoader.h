@@ -19,6 +19,10 @@
 #include <string>
 #include <vector>
 
+namespace volfocus {
+struct CaseSummary;
+}
+
 namespace volfocus::kiosk {
 
 // A case the kiosk can open: from the case library (src/io), or one of the
@@ -44,6 +48,9 @@ struct LoadedVolume {
     std::optional<BodyMask> bodyMask;
     EmptySpaceRanges maskedEmptySpace;  // emptySpace less what bodyMask hides
     std::string preset;                 // the case's (its importer's choice), else defaultPreset of modality and values
+    // Who and what the voxels are, as read with them: the header shows it
+    // while the case is open, even after its folder was removed or replaced.
+    ui::CaseTile tile;
 };
 
 // The body mask, the default preset and the empty space (with and without
@@ -58,6 +65,9 @@ std::vector<std::string> builtInCaseIds();
 // How a loaded case first looks: its preset where one of that name is built
 // in, and its body box framed where the mask found a body.
 ui::CaseLook caseLook(const LoadedVolume& volume);
+
+// A library case as its tile shows it (broken, resampled, warnings too).
+ui::CaseTile caseTile(const CaseSummary& summary);
 
 // The library's cases (each a tile, broken ones too), or the sentence why
 // there is none; the kiosk lists them before the built-in phantoms.

@@ -64,20 +64,11 @@ Result<void> Kiosk::setUp() {
     auto sr = render::SliceRenderer::create();
     if (!sr) return sr.error();
     sliceRenderer_.emplace(std::move(sr.value()));
-    // The case library first, the built-in phantoms after it.
-    const std::filesystem::path library = caseLibraryPath(o_.cases);
-    if (auto listed = libraryCases(library)) {
-        cases_.insert(cases_.begin(), listed->begin(), listed->end());
-        std::vector<CaseTile> libraryTiles;
-        for (const auto& c : *listed) libraryTiles.push_back(c.tile);
-        redactor_.setLibrary(std::move(libraryTiles));
-        log_.push_back(volfocus::format("{} cases in the library {}.", listed->size(), library.string()));
-    } else {
-        log_.push_back(listed.error().message);
-    }
-    std::vector<CaseTile> tiles;
-    for (const auto& c : cases_) tiles.push_back(c.tile);
-    machine_ = UiMachine(tiles, width_, height_);
+    library_ = caseLibraryPath(o_.cases);
+    // Watched before it is listed: a case renamed in meanwhile is listed again.
+    watcher_.emplace(library_, nowUs_);
+    machine_ = UiMachine({}, width_, height_);
+    listCases();
     if (o_.evdev) hub_.emplace("/dev/input", true);
     if (!o_.evdevReplay.empty()) {
         auto rec = input::readEvdevRecording(o_.evdevReplay);
@@ -105,6 +96,31 @@ Result<void> Kiosk::setUp() {
                                         store_.viewStateFile().string()));
     }
     return success();
+}
+
+void Kiosk::listCases() {
+    std::vector<CaseEntry> cases = builtInCases();
+    const auto listed = libraryCases(library_);
+    if (listed) {
+        cases.insert(cases.begin(), listed->begin(), listed->end());
+        std::vector<CaseTile> libraryTiles;
+        for (const auto& c : *listed) libraryTiles.push_back(c.tile);
+        redactor_.addLibrary(std::move(libraryTiles));
+    }
+    std::vector<CaseTile> tiles;
+    for (const auto& c : cases) tiles.push_back(c.tile);
+    if (tiles == machine_.cases()) return;  // a change that shows nothing new (a case rewritten as it was)
+    log_.push_back(listed ? volfocus::format("{} cases in the library {}.", listed->size(), library_.string())
+                          : listed.error().message);
+    cases_ = std::move(cases);
+    UiEvent changed;
+    changed.kind = EventKind::CasesChanged;
+    changed.cases = std::move(tiles);
+    machine_.handle(changed);
+}
+
+void Kiosk::pollLibrary() {
+    if (watcher_ && watcher_->poll(nowUs_)) listCases();
 }
 
 void Kiosk::startLoading(const std::string& id, bool forPlayback) {
@@ -371,6 +387,7 @@ int Kiosk::run() {
         joystick_.drive(nowUs_ / 1000, log_);
         frameInputs(nowUs_);
         pollLoading();
+        pollLibrary();
         handleCommands();
         advanceUi(frame);
         hangIfAsked(frame);

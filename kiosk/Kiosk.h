@@ -4,6 +4,7 @@
 
 #include "input/EvdevDevice.h"
 #include "input/SdlInput.h"
+#include "kiosk/CaseLibraryWatcher.h"
 #include "kiosk/CaseLoader.h"
 #include "kiosk/FrameTiming.h"
 #include "kiosk/KioskOptions.h"
@@ -51,6 +52,7 @@ private:
     void readClock(long frame);
     void frameInputs(std::int64_t nowUs);
     void pollLoading();
+    void pollLibrary();
     void advanceUi(long frame);
     void hangIfAsked(long frame);
     void present();
@@ -58,6 +60,9 @@ private:
     void finish(long framesRun);
 
     Result<void> setUp();
+    // The library's cases before the built-in phantoms; the machine told
+    // when they differ from what it shows.
+    void listCases();
     void startLoading(const std::string& id, bool forPlayback);
     Result<void> showLoaded(LoadedVolume volume);
     void handleCommands();
@@ -69,6 +74,9 @@ private:
     void drawToolbar(const ScreenLayout& l);
     void drawColourEditor(const Rect& r);
     void drawCaseSelect(const ScreenLayout& l);
+    void drawCaseTile(const ScreenLayout& l, const ui::Rect& r, const CaseTile& tile, bool selected);
+    void drawCaseNotes(const ScreenLayout& l, const CaseTile& tile);
+    std::pair<std::string, double> fitText(std::string text, double px, bool bold, double room);
     void drawCentred(const ScreenLayout& l, const std::string& title, const std::string& detail, double progress);
     Result<void> writeFrame(long frame);
     void logLine(const std::string& line) const;  // through redactor_
@@ -82,6 +90,8 @@ private:
     std::optional<render::VolumeRenderer> volumeRenderer_;
     std::optional<render::SliceRenderer> sliceRenderer_;
     std::vector<CaseEntry> cases_ = builtInCases();
+    std::filesystem::path library_;
+    std::optional<CaseLibraryWatcher> watcher_;  // the library, watched while the kiosk runs
     UiMachine machine_;
     DeviceBinding binding_;
     input::SdlInput sdlInput_;

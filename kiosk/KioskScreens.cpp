@@ -4,6 +4,7 @@
 #include "kiosk/Kiosk.h"
 
 #include "core/Format.h"
+#include "core/TextWords.h"
 #include "io/PngImage.h"
 
 #include <algorithm>
@@ -35,9 +36,8 @@ void Kiosk::drawHeader(const ScreenLayout& l) {
     const double y = markY + 0.93 * (l.markPx - px);
     const State s = machine_.state();
     if (s == State::Explore || s == State::Playback) {
-        const CaseTile* tile = nullptr;
-        for (const auto& c : cases_)
-            if (c.tile.id == machine_.scene().caseId) tile = &c.tile;
+        // As read with the voxels: the folder may be gone or replaced since.
+        const CaseTile* tile = loaded_ ? &loaded_->tile : nullptr;
         double markWidth = 0.0;
         if (isDistorted(machine_.scene()))
             markWidth =
@@ -218,49 +218,104 @@ void Kiosk::drawToolbar(const ScreenLayout& l) {
     }
 }
 
-void Kiosk::drawCaseSelect(const ScreenLayout& l) {
+// Text shrunk (to 60 %) and then cut to stay inside `room` pixels.
+std::pair<std::string, double> Kiosk::fitText(std::string text, double px, bool bold, double room) {
     UiPainter& o = *painter_;
-    const TileGrid grid = caseTiles(l, static_cast<int>(machine_.cases().size()));
-    for (std::size_t i = 0; i < grid.tiles.size(); ++i) {
-        const Rect& r = grid.tiles[i];
-        const CaseTile& t = machine_.cases()[i];
-        const bool selected = static_cast<int>(i) == machine_.selectedCase();
-        o.fill(r, selected ? glm::vec4(0.12f, 0.25f, 0.45f, 1) : kButton);
-        o.outline(r, selected ? kYellow : glm::vec4(0.4f, 0.4f, 0.4f, 1), selected ? std::max(2.0, 4 * l.scale) : 1.0);
-        const double px = l.textPx * 0.8;
-        double y = r.y + 0.08 * r.h;
-        // The thumbnail on the right of the tile, the text on the left.
-        if (!t.thumbnail.empty()) o.image(t.thumbnail, {r.x + 0.62 * r.w, r.y + 0.3 * r.h, 0.34 * r.w, 0.64 * r.h});
-        // Text is shrunk (to 60 %) and then cut to stay inside its tile.
-        const double textRoom = t.thumbnail.empty() ? 0.9 : 0.55;
-        auto fit = [&](std::string text, double size, bool bold, double fraction = 0.9) {
-            const double room = fraction * r.w;
-            double w = o.textWidth(text, size, bold);
-            if (w > room) size = std::max(0.6 * size, size * room / w);
-            while (text.size() > 4 && o.textWidth(text, size, bold) > room)
-                text = text.substr(0, text.size() - 4) + "...";
-            return std::pair{text, size};
-        };
-        auto [title, titlePx] = fit(t.patientName.empty() ? t.id : t.patientName, px, true);
-        o.text(title, r.x + 0.05 * r.w, y, titlePx, kWhite, Align::Left, true);
-        y += px * 1.4;
-        auto [idLine, idPx] = fit("ID " + t.patientId + "   " + prettyDate(t.studyDate), px * 0.8, false, textRoom);
-        o.text(idLine, r.x + 0.05 * r.w, y, idPx, kGrey);
-        y += px * 1.2;
-        auto [description, descriptionPx] = fit(t.description, px * 0.8, false, textRoom);
-        o.text(description, r.x + 0.05 * r.w, y, descriptionPx, kGrey);
-        y += px * 1.2;
-        if (t.broken) {
-            // The reason, over as many lines as the tile holds.
-            std::string rest = "BROKEN: " + t.problem;
-            for (int line = 0; line < 4 && !rest.empty(); ++line, y += px * 0.9) {
-                std::size_t n = rest.size();
-                while (n > 8 && o.textWidth(rest.substr(0, n), px * 0.7, true) > 0.9 * r.w) n -= 4;
-                o.text(rest.substr(0, n), r.x + 0.05 * r.w, y, px * 0.7, kRed, Align::Left, true);
-                rest = rest.substr(n);
-            }
-        } else if (t.hasSession) o.text("session recorded", r.x + 0.05 * r.w, y, px * 0.7, kCyan);
+    const double w = o.textWidth(text, px, bold);
+    if (w > room) px = std::max(0.6 * px, px * room / w);
+    while (text.size() > 4 && o.textWidth(text, px, bold) > room) text = text.substr(0, text.size() - 4) + "...";
+    return {text, px};
+}
+
+void Kiosk::drawCaseTile(const ScreenLayout& l, const Rect& r, const CaseTile& t, bool selected) {
+    UiPainter& o = *painter_;
+    o.fill(r, selected ? glm::vec4(0.12f, 0.25f, 0.45f, 1) : kButton);
+    o.outline(r, selected ? kYellow : glm::vec4(0.4f, 0.4f, 0.4f, 1), selected ? std::max(2.0, 4 * l.scale) : 1.0);
+    const double px = l.textPx * 0.8, x = r.x + 0.05 * r.w;
+    double y = r.y + 0.08 * r.h;
+    // The thumbnail on the right of the tile, the text on the left.
+    if (!t.thumbnail.empty()) o.image(t.thumbnail, {r.x + 0.62 * r.w, r.y + 0.3 * r.h, 0.34 * r.w, 0.64 * r.h});
+    const double textRoom = (t.thumbnail.empty() ? 0.9 : 0.55) * r.w;
+    auto [title, titlePx] = fitText(t.patientName.empty() ? t.id : t.patientName, px, true, 0.9 * r.w);
+    o.text(title, x, y, titlePx, kWhite, Align::Left, true);
+    y += px * 1.4;
+    auto [idLine, idPx] = fitText("ID " + t.patientId + "   " + prettyDate(t.studyDate), px * 0.8, false, textRoom);
+    o.text(idLine, x, y, idPx, kGrey);
+    y += px * 1.2;
+    auto [description, descriptionPx] = fitText(t.description, px * 0.8, false, textRoom);
+    o.text(description, x, y, descriptionPx, kGrey);
+    y += px * 1.2;
+    if (t.broken) {
+        // The reason, over as many lines as the tile holds.
+        std::string rest = "BROKEN: " + t.problem;
+        for (int line = 0; line < 4 && !rest.empty(); ++line, y += px * 0.9) {
+            std::size_t n = rest.size();
+            while (n > 8 && o.textWidth(rest.substr(0, n), px * 0.7, true) > 0.9 * r.w) n -= 4;
+            o.text(rest.substr(0, n), x, y, px * 0.7, kRed, Align::Left, true);
+            rest = rest.substr(n);
+        }
+        return;
     }
+    if (t.hasSession) o.text("session recorded", x, y, px * 0.7, kCyan);
+    // Marks read from 3 m (the distortion mark's size), from the tile's foot
+    // up: the surgeon knows before opening it that this is not the scan as
+    // the scanner wrote it.
+    double markY = r.y + r.h - 0.04 * r.h - 1.17 * l.markPx;
+    if (!t.warnings.empty()) {
+        const std::string text = volfocus::format("{} WARNING{}", t.warnings.size(), t.warnings.size() == 1 ? "" : "S");
+        auto [mark, markPx] = fitText(text, l.markPx, true, textRoom);
+        o.text(mark, x, markY, markPx, kYellow, Align::Left, true);
+        markY -= 1.1 * l.markPx;
+    }
+    if (t.resampled) {
+        auto [mark, markPx] = fitText("RESAMPLED", l.markPx, true, textRoom);
+        o.text(mark, x, markY, markPx, kYellow, Align::Left, true);
+    }
+}
+
+// The highlighted case's import warnings, whole sentences wrapped at word
+// boundaries, in the band above the toolbar at the mode line's size.
+void Kiosk::drawCaseNotes(const ScreenLayout& l, const CaseTile& t) {
+    if (t.broken || (!t.resampled && t.warnings.empty())) return;
+    UiPainter& o = *painter_;
+    const double px = l.modeLinePx, lineH = 1.2 * px, margin = l.scale * 16, room = l.width - 2 * margin;
+    const int lines = std::max(1, static_cast<int>(l.caseNotes.h / lineH));
+    std::vector<std::string> out{t.resampled ? "Resampled onto a regular grid on import:" : "Import warnings:"};
+    if (t.warnings.empty()) out.back().pop_back();
+    for (const std::string& sentence : t.warnings) {
+        std::string line;
+        for (std::string_view word : splitWords(sentence)) {
+            const std::string longer = line.empty() ? std::string(word) : line + " " + std::string(word);
+            if (!line.empty() && o.textWidth(longer, px) > room) {
+                out.push_back(line);
+                line = std::string(word);
+            } else {
+                line = longer;
+            }
+        }
+        out.push_back(line);
+    }
+    o.fill(l.caseNotes, kBar);
+    for (int i = 0; i < std::min(lines, static_cast<int>(out.size())); ++i) {
+        const bool cut = i == lines - 1 && static_cast<int>(out.size()) > lines;
+        auto [text, textPx] = fitText(
+            cut ? out[static_cast<std::size_t>(i)] + " ..." : out[static_cast<std::size_t>(i)], px, i == 0, room);
+        o.text(text, margin, l.caseNotes.y + 0.1 * px + i * lineH, textPx, i == 0 ? kYellow : kWhite, Align::Left,
+               i == 0);
+    }
+}
+
+void Kiosk::drawCaseSelect(const ScreenLayout& l) {
+    const TileGrid grid = machine_.caseGrid();
+    const auto& cases = machine_.cases();
+    for (std::size_t i = 0; i < grid.tiles.size(); ++i) {
+        const int index = grid.first + static_cast<int>(i);
+        drawCaseTile(l, grid.tiles[i], cases[static_cast<std::size_t>(index)], index == machine_.selectedCase());
+    }
+    const int selected = machine_.selectedCase();
+    if (selected >= 0 && selected < static_cast<int>(cases.size()))
+        drawCaseNotes(l, cases[static_cast<std::size_t>(selected)]);
+    UiPainter& o = *painter_;
     o.fill(l.toolbar, kBar);
     o.text("Choose a case: joystick or 3D mouse left/right, button 1 (or click) opens it", l.width * 0.5,
            l.toolbar.y + 0.25 * l.toolbar.h, l.textPx * 0.7, kWhite, Align::Centre);

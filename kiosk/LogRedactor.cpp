@@ -22,6 +22,11 @@ std::string LogRedactor::nameOf(const std::string& caseId) {
     return caseAlias(caseId);
 }
 
+void LogRedactor::addLibrary(const std::vector<ui::CaseTile>& cases) {
+    for (const auto& c : cases)
+        if (std::find(library_.begin(), library_.end(), c) == library_.end()) library_.push_back(c);
+}
+
 std::string LogRedactor::redact(std::string line) const {
     // What must not show, and what shows instead; the longest first, so
     // that a name holding an ID is replaced whole.

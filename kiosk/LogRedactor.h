@@ -21,8 +21,10 @@ public:
     explicit LogRedactor(std::vector<std::string> builtInIds = {}) : builtIn_(std::move(builtInIds)) {}
 
     // The library's cases: their ids, patient names (DICOM PN (0010,0010),
-    // "FAMILY^GIVEN") and patient IDs (0010,0020) never reach the log.
-    void setLibrary(std::vector<ui::CaseTile> cases) { library_ = std::move(cases); }
+    // "FAMILY^GIVEN") and patient IDs (0010,0020) never reach the log. Added
+    // to those known before, never forgotten: a case removed from the
+    // library may still be open, or named by a later line.
+    void addLibrary(const std::vector<ui::CaseTile>& cases);
 
     // How the log names `caseId`: an alias unless a built-in phantom. A case
     // met outside the library (resume, command line, sessions) is remembered,

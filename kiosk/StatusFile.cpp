@@ -10,6 +10,21 @@ using namespace volfocus::ui;
 std::string statusText(long frame, const UiMachine& machine) {
     std::string text =
         volfocus::format("frame {}\nstate {}\nmode {}\n", frame, toString(machine.state()), toString(machine.mode()));
+    const auto& cases = machine.cases();
+    text += volfocus::format("cases {}\n", cases.size());
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const CaseTile& t = cases[i];
+        text += volfocus::format("tile-{} {}{}{}", i, t.id, t.broken ? " broken" : "", t.resampled ? " resampled" : "");
+        text += t.warnings.empty() ? "\n" : volfocus::format(" warnings {}\n", t.warnings.size());
+    }
+    const int selected = machine.selectedCase();
+    if (selected >= 0 && selected < static_cast<int>(cases.size())) {
+        const CaseTile& t = cases[static_cast<std::size_t>(selected)];
+        text += volfocus::format("selected {} {}\n", selected, t.id);
+        for (const auto& w : t.warnings) text += "selected-warning " + w + "\n";
+    }
+    const TileGrid grid = machine.caseGrid();
+    text += volfocus::format("tiles-on-screen {} {}\n", grid.first, grid.tiles.size());
     if (machine.state() == State::Explore || machine.state() == State::Playback) {
         // Where the focus region is drawn in each pane, for pixel checks.
         for (int p = 0; p < kPaneCount; ++p) {

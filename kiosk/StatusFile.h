@@ -5,6 +5,11 @@
 //   frame <n>
 //   state <state>
 //   mode <mode>
+//   cases <count>                                          (the case tiles, in order)
+//   tile-<i> <id> [broken] [resampled] [warnings <count>]
+//   selected <i> <id>                                      (the highlighted case)
+//   tiles-on-screen <first> <count>
+//   selected-warning <sentence>                            (one line per warning of the highlighted case)
 //   focus-on-screen-<pane> <centre x y> <half size x y>   (Explore, Playback; window pixels)
 //   volfocus-view 1 ...                                    (Explore, Playback; kiosk/ui/SceneText.h)
 

@@ -28,6 +28,9 @@ ScreenLayout computeLayout(int width, int height, const Layout& layout) {
     s.header = {0, 0, double(width), std::round(std::max(s.textPx * 1.6, s.markPx * 1.3))};
     s.toolbar = {0, height - bar, double(width), bar};
     s.modeLine = {0, s.toolbar.y, double(width), modeRow};
+    // Five lines of the notes' text: a heading and up to four of warnings.
+    const double notesH = std::min(std::round(5 * 1.2 * s.modeLinePx), 0.3 * (s.toolbar.y - s.header.h));
+    s.caseNotes = {0, s.toolbar.y - notesH, double(width), notesH};
     const Rect area{0, s.header.h, double(width), s.toolbar.y - s.header.h};
     if (layout.maximised) {
         s.panes[static_cast<std::size_t>(*layout.maximised)] = area;
@@ -82,15 +85,17 @@ const ScreenButton* buttonAt(const ScreenLayout& layout, glm::dvec2 point) {
     return nullptr;
 }
 
-TileGrid caseTiles(const ScreenLayout& layout, int count) {
+TileGrid caseTiles(const ScreenLayout& layout, int count, int firstRow) {
     TileGrid grid;
     const double margin = 24.0 * layout.scale;
     const double tileW = 560.0 * layout.scale, tileH = 300.0 * layout.scale;
     grid.columns = std::max(1, static_cast<int>((layout.width - margin) / (tileW + margin)));
+    grid.rows = std::max(1, static_cast<int>((layout.caseNotes.y - layout.header.h - margin) / (tileH + margin)));
     const double usedW = grid.columns * (tileW + margin) - margin;
     const double x0 = std::max(margin, 0.5 * (layout.width - usedW));
-    for (int i = 0; i < count; ++i) {
-        const int row = i / grid.columns, col = i % grid.columns;
+    grid.first = std::max(0, firstRow) * grid.columns;
+    for (int i = grid.first; i < std::min(count, grid.first + grid.rows * grid.columns); ++i) {
+        const int row = i / grid.columns - firstRow, col = i % grid.columns;
         grid.tiles.push_back(
             {x0 + col * (tileW + margin), layout.header.h + margin + row * (tileH + margin), tileW, tileH});
     }

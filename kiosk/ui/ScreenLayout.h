@@ -74,6 +74,10 @@ struct ScreenLayout {
     Rect header;                         // patient name, ID, study date, state
     Rect toolbar;                        // buttons, mode and parameter values
     Rect modeLine;                       // the toolbar's upper row: the mode and its values
+    // Case select: the band above the toolbar where the highlighted case's
+    // import warnings are written, read from 3 m like the mode line (at
+    // modeLinePx); the tiles stay above it.
+    Rect caseNotes;
     std::array<std::optional<Rect>, kPaneCount> panes;
     std::vector<ScreenButton> buttons;
 };
@@ -89,12 +93,15 @@ double volumePaneAspect(int width, int height, const Layout& layout);
 std::optional<Pane> paneAt(const ScreenLayout& layout, glm::dvec2 point);
 const ScreenButton* buttonAt(const ScreenLayout& layout, glm::dvec2 point);
 
-// The case select screen: tiles in a grid below the header.
+// The case select screen: tiles in a grid between the header and the case
+// notes, as many rows as fit, from row `firstRow` on.
 struct TileGrid {
     int columns = 1;
+    int rows = 1;   // rows on screen
+    int first = 0;  // the case tiles[0] shows: tiles[i] is case first + i
     std::vector<Rect> tiles;
 };
-TileGrid caseTiles(const ScreenLayout& layout, int count);
+TileGrid caseTiles(const ScreenLayout& layout, int count, int firstRow = 0);
 
 // The focus region as drawn in a pane: centre and half extents on screen,
 // grown by the magnification when a bifocal or lens mapping shows it larger.

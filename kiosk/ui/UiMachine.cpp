@@ -39,10 +39,14 @@ const char* toString(Role role) {
 }
 
 const char* toString(EventKind kind) {
-    constexpr const char* names[] = {
-        "tick",          "press", "release",     "rates",       "motion6",       "pointer-down",   "pointer-move",
-        "pointer-up",    "wheel", "case-loaded", "load-failed", "load-progress", "play-requested", "playback-finished",
-        "open-requested"};
+    constexpr const char* names[] = {"tick",           "press",
+                                     "release",        "rates",
+                                     "motion6",        "pointer-down",
+                                     "pointer-move",   "pointer-up",
+                                     "wheel",          "case-loaded",
+                                     "load-failed",    "load-progress",
+                                     "play-requested", "playback-finished",
+                                     "open-requested", "cases-changed"};
     return names[static_cast<int>(kind)];
 }
 
@@ -94,9 +98,9 @@ struct UiMachine::Impl {
         return tapSecondary(m, e) && selected(m) && !selected(m)->broken && selected(m)->hasSession;
     }
     static std::optional<int> tileAt(const M& m, glm::dvec2 p) {
-        const TileGrid grid = caseTiles(m.layout_, static_cast<int>(m.cases_.size()));
+        const TileGrid grid = m.caseGrid();
         for (std::size_t i = 0; i < grid.tiles.size(); ++i)
-            if (grid.tiles[i].contains(p)) return static_cast<int>(i);
+            if (grid.tiles[i].contains(p)) return grid.first + static_cast<int>(i);
         return std::nullopt;
     }
     static bool clickOpenable(const M& m, const E& e) {
@@ -215,8 +219,9 @@ struct UiMachine::Impl {
         const glm::ivec2 s = steps(m, e, axes);
         const int count = static_cast<int>(m.cases_.size());
         if (count == 0) return;
-        const int columns = caseTiles(m.layout_, count).columns;
+        const int columns = m.caseGrid().columns;
         m.selected_ = std::clamp(m.selected_ + s.x - s.y * columns, 0, count - 1);
+        m.scrollToSelected();
     }
     static void exploreTick(M& m, const E& e) {
         advanceHold(m, e);
@@ -271,9 +276,35 @@ struct UiMachine::Impl {
     static void openRequested(M& m, const E& e) {
         for (std::size_t i = 0; i < m.cases_.size(); ++i)
             if (m.cases_[i].id == e.text) m.selected_ = static_cast<int>(i);
+        m.scrollToSelected();
         m.playAfterLoad_ = false;
         m.progress_ = 0.0;
         m.hold_.reset();
+    }
+    // The highlight stays on its case; a removed one hands it to the case
+    // that slides into its place, else to the one before it. A press held on
+    // a removed case no longer counts: its release must not open the
+    // neighbour, which the user did not choose. The open case (Loading,
+    // Explore, Playback) is not touched: its voxels are a verified copy.
+    static void casesChanged(M& m, const E& e) {
+        const bool had = selected(m) != nullptr;
+        const std::vector<CaseTile> before = std::exchange(m.cases_, e.cases);
+        auto indexOf = [&](const std::string& id) -> std::optional<int> {
+            for (std::size_t i = 0; i < m.cases_.size(); ++i)
+                if (m.cases_[i].id == id) return static_cast<int>(i);
+            return std::nullopt;
+        };
+        const std::size_t at = static_cast<std::size_t>(m.selected_);
+        std::optional<int> next = had ? indexOf(before[at].id) : std::nullopt;
+        const bool removed = had && !next;
+        for (std::size_t i = at + 1; removed && !next && i < before.size(); ++i) next = indexOf(before[i].id);
+        for (std::size_t i = at; removed && !next && i-- > 0;) next = indexOf(before[i].id);
+        m.selected_ = next.value_or(0);
+        if (removed && m.state_ == State::CaseSelect) {
+            m.hold_.reset();
+            m.stepCharge_ = glm::dvec2(0.0);  // a held stick waits a whole repeat before it moves on
+        }
+        m.scrollToSelected();
     }
     static void progress(M& m, const E& e) { m.progress_ = std::clamp(e.value.x, 0.0, 1.0); }
     static void loadFailed(M& m, const E& e) {
@@ -442,6 +473,7 @@ const std::vector<UiMachine::Transition>& UiMachine::transitions() {
         {S::CaseSelect, K::PointerDown, I::clickOpenable, I::clickTile, S::Loading, "open clicked case"},
         {S::CaseSelect, K::PointerDown, I::clickBroken, I::clickBrokenTile, S::Error, "broken clicked case"},
         {S::CaseSelect, K::OpenRequested, nullptr, I::openRequested, S::Loading, "open by the app"},
+        {S::CaseSelect, K::CasesChanged, nullptr, I::casesChanged, S::CaseSelect, "cases changed"},
         // Loading never blocks: progress arrives, a hold on Close cancels.
         {S::Loading, K::LoadProgress, nullptr, I::progress, S::Loading, "progress"},
         {S::Loading, K::CaseLoaded, I::loadedForPlayback, I::adopt, S::Playback, "loaded for playback"},
@@ -453,6 +485,7 @@ const std::vector<UiMachine::Transition>& UiMachine::transitions() {
         {S::Loading, K::PointerUp, I::pointerHoldReleased, I::releasePointerHold, S::Loading, "release close"},
         {S::Loading, K::Tick, I::closeDue, I::cancelLoad, S::CaseSelect, "cancel loading"},
         {S::Loading, K::Tick, nullptr, I::advanceHold, S::Loading, "wait"},
+        {S::Loading, K::CasesChanged, nullptr, I::casesChanged, S::Loading, "cases changed"},
         // Explore.
         {S::Explore, K::Press, nullptr, I::press, S::Explore, "press"},
         {S::Explore, K::Release, I::tapPrimary, I::nextMode, S::Explore, "next mode"},
@@ -471,8 +504,10 @@ const std::vector<UiMachine::Transition>& UiMachine::transitions() {
         {S::Explore, K::PointerUp, nullptr, I::pointerUp, S::Explore, "end drag"},
         {S::Explore, K::Wheel, nullptr, I::wheel, S::Explore, "wheel"},
         {S::Explore, K::PlayRequested, nullptr, I::startPlayback, S::Playback, "play"},
+        {S::Explore, K::CasesChanged, nullptr, I::casesChanged, S::Explore, "cases changed"},
         // Playback: recorded events drive the scene; a live press or click takes over.
         {S::Playback, K::PlaybackFinished, nullptr, I::startPlayback, S::Explore, "playback finished"},
+        {S::Playback, K::CasesChanged, nullptr, I::casesChanged, S::Playback, "cases changed"},
         {S::Playback, K::Press, I::live, I::stopPlayback, S::Explore, "take over"},
         {S::Playback, K::PointerDown, I::live, I::stopPlayback, S::Explore, "take over"},
         {S::Playback, K::Press, I::replayed, I::replay, S::Playback, "replay"},
@@ -491,6 +526,7 @@ const std::vector<UiMachine::Transition>& UiMachine::transitions() {
         {S::Error, K::PointerDown, nullptr, I::leaveError, S::CaseSelect, "acknowledge"},
         {S::Error, K::Tick, I::errorTimedOut, I::leaveError, S::CaseSelect, "time out"},
         {S::Error, K::Tick, nullptr, I::errorTick, S::Error, "wait"},
+        {S::Error, K::CasesChanged, nullptr, I::casesChanged, S::Error, "cases changed"},
     };
     return table;
 }
@@ -499,12 +535,20 @@ UiMachine::UiMachine(std::vector<CaseTile> cases, int width, int height) : cases
     layout_ = computeLayout(width, height, scene_.layout);
 }
 
-void UiMachine::setCases(std::vector<CaseTile> cases) {
-    cases_ = std::move(cases);
-    selected_ = std::clamp(selected_, 0, std::max(0, static_cast<int>(cases_.size()) - 1));
+TileGrid UiMachine::caseGrid() const { return caseTiles(layout_, static_cast<int>(cases_.size()), firstRow_); }
+
+void UiMachine::scrollToSelected() {
+    const TileGrid grid = caseTiles(layout_, static_cast<int>(cases_.size()));
+    const int row = selected_ / grid.columns;
+    const int lastRow = std::max(0, (static_cast<int>(cases_.size()) - 1) / grid.columns);
+    firstRow_ = std::clamp(firstRow_, row - grid.rows + 1, row);
+    firstRow_ = std::clamp(firstRow_, 0, std::max(0, lastRow - grid.rows + 1));
 }
 
-void UiMachine::resize(int width, int height) { layout_ = computeLayout(width, height, scene_.layout); }
+void UiMachine::resize(int width, int height) {
+    layout_ = computeLayout(width, height, scene_.layout);
+    scrollToSelected();
+}
 
 bool UiMachine::handle(const UiEvent& event) {
     const auto& table = transitions();

@@ -21,6 +21,8 @@
 //   Motion6   3D mouse: rotation turns the volume, translation moves the
 //             focus (rotate / focus modes) or drives the two parameters
 //   Pointer   the thesis' mouse scheme (7.2.2, 7.2.3) and the toolbar
+// The case list changes under the machine in every state (CasesChanged: the
+// library is watched while the kiosk runs); the state stays as it is.
 // Destructive or disorienting actions (reset, close case) need the hold:
 // a tap never triggers them, and the toolbar's Reset and Close buttons must
 // be held as well.
@@ -45,6 +47,22 @@ const char* toString(State state);
 enum class Role { Primary, Secondary, Back, Pane, ResetButton, CloseButton };
 const char* toString(Role role);
 
+// A case as the case select screen shows it.
+struct CaseTile {
+    std::string id;
+    std::string patientName, patientId, studyDate, description;
+    bool broken = false;  // cannot be opened; `problem` says why
+    std::string problem;
+    bool hasSession = false;  // a recorded session can be played
+    std::string thumbnail;    // a PNG file, empty when the case has none
+    // The importer made the slices regular (gantry tilt, variable spacing;
+    // io/CaseInfo.h) and what it warned about, in full sentences: the
+    // surgeon is told before opening the case.
+    bool resampled = false;
+    std::vector<std::string> warnings;
+    bool operator==(const CaseTile&) const = default;
+};
+
 enum class EventKind {
     Tick,           // dt seconds of time passed (the frame clock)
     Press,          // role
@@ -61,8 +79,9 @@ enum class EventKind {
     PlayRequested,  // the app starts playing a session of the open case
     PlaybackFinished,
     OpenRequested,  // the app opens case `text` by itself (command line, resume after a crash)
+    CasesChanged,   // cases: the case library changed while the kiosk runs (a case added, removed, replaced)
 };
-inline constexpr int kEventKindCount = 15;
+inline constexpr int kEventKindCount = 16;
 const char* toString(EventKind kind);
 
 struct UiEvent {
@@ -76,19 +95,10 @@ struct UiEvent {
     glm::dvec3 value2{0.0};
     std::string text;
     std::optional<Scene> scene;
+    std::vector<CaseTile> cases;
     // Played back from a session: drives the scene during Playback, while a
     // live press or click stops the playback.
     bool replayed = false;
-};
-
-// A case as the case select screen shows it.
-struct CaseTile {
-    std::string id;
-    std::string patientName, patientId, studyDate, description;
-    bool broken = false;  // cannot be opened; `problem` says why
-    std::string problem;
-    bool hasSession = false;  // a recorded session can be played
-    std::string thumbnail;    // a PNG file, empty when the case has none
 };
 
 inline constexpr double kHoldSeconds = 1.5;
@@ -112,8 +122,13 @@ public:
     const Scene& scene() const { return scene_; }
     Scene& scene() { return scene_; }
     const std::vector<CaseTile>& cases() const { return cases_; }
-    void setCases(std::vector<CaseTile> cases);
+    // The highlighted case. It is the same case (by id) when the list
+    // changes; when it is removed, the one that takes its place (else the
+    // one before it). An open case stays open whatever the list does.
     int selectedCase() const { return selected_; }
+    // The case tiles on screen: the rows that hold the highlighted case,
+    // scrolled only as far as needed to keep it in view.
+    TileGrid caseGrid() const;
     const ScreenLayout& layout() const { return layout_; }
     void resize(int width, int height);
 
@@ -158,6 +173,7 @@ private:
     Command maximiseCommand() const;
     void applyParams(glm::dvec2 amount);
     void applyMotion(glm::dvec3 translation, glm::dvec3 rotation, double dt);
+    void scrollToSelected();
 
     State state_ = State::CaseSelect;
     std::optional<State> redirect_;
@@ -168,6 +184,7 @@ private:
     bool hasScene_ = false;
     std::vector<CaseTile> cases_;
     int selected_ = 0;
+    int firstRow_ = 0;  // of the case tiles, scrolled to keep the highlight in view
     ScreenLayout layout_;
     std::vector<Command> out_;
     std::optional<Hold> hold_;

@@ -19,7 +19,7 @@ LogRedactor withLibrary() {
     ok.id = "case-0002";
     ok.patientName = "OKONKWO^ADAEZE";
     ok.patientId = "MRN-4711-93";  // holds the other's ID
-    r.setLibrary({doe, ok});
+    r.addLibrary({doe, ok});
     return r;
 }
 }  // namespace
@@ -66,6 +66,6 @@ TEST(LogRedactorTest, ShortNamesDoNotHideOrdinaryWords) {
     CaseTile tiny;
     tiny.id = "ct";
     tiny.patientName = "LI";
-    r.setLibrary({tiny});
+    r.addLibrary({tiny});
     EXPECT_EQ(r.redact("CT case listed."), "CT case listed.");
 }

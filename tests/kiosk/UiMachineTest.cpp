@@ -485,9 +485,206 @@ TEST(UiMachineTest, EveryTransitionIsExercised) {
         rd.click({1500, 300});
         collect(rp);
     }
+    for (State s : {State::CaseSelect, State::Loading, State::Explore, State::Playback, State::Error}) {
+        UiMachine m = machineIn(s);
+        UiEvent changed = event(EventKind::CasesChanged);
+        changed.cases = testCases();
+        m.handle(changed);
+        collect(m);
+    }
     for (std::size_t i = 0; i < counts.size(); ++i) {
         const auto& t = UiMachine::transitions()[i];
         EXPECT_GT(counts[i], 0) << "row " << i << " (" << toString(t.from) << ", " << toString(t.on) << ": " << t.name
                                 << ") is never taken";
+    }
+}
+
+// The case list changing under the machine: the library is watched while the
+// kiosk runs (kiosk/CaseLibraryWatcher.h), cases arrive from the inbox and
+// are removed. The highlight stays on its case by id, never on an index;
+// a removed case hands it to the case that slides into its place, else to
+// the one before it.
+namespace {
+struct ListChange {
+    const char* name;
+    std::vector<std::string> before;
+    std::string highlighted;
+    std::vector<std::string> after;
+    std::string expected;  // highlighted afterwards ("": the list is empty)
+};
+
+const ListChange kListChanges[] = {
+    {"ACaseAddedBeforeKeepsTheHighlightedCase", {"b", "c", "d"}, "c", {"a", "b", "c", "d"}, "c"},
+    {"ACaseAddedAfterKeepsTheHighlightedCase", {"a", "b"}, "b", {"a", "b", "c"}, "b"},
+    {"AnotherCaseRemovedKeepsTheHighlightedCase", {"a", "b", "c"}, "c", {"b", "c"}, "c"},
+    {"TheHighlightedCaseRemovedHandsItToTheNextOne", {"a", "b", "c"}, "b", {"a", "c"}, "c"},
+    {"TheLastCaseRemovedHandsItToTheOneBefore", {"a", "b", "c"}, "c", {"a", "b"}, "b"},
+    {"TheHighlightedAndTheNextRemovedHandItToTheOneAfter", {"a", "b", "c", "d"}, "b", {"a", "d"}, "d"},
+    {"TheHighlightedRemovedWhileOthersArriveHandsItToItsNeighbour", {"b", "d"}, "b", {"a", "c", "d"}, "d"},
+    {"EveryCaseRemovedLeavesNoneHighlighted", {"a", "b"}, "a", {}, ""},
+    {"TheFirstCaseInAnEmptyListIsHighlighted", {}, "", {"a"}, "a"},
+    {"AListThatDidNotChangeChangesNothing", {"a", "b", "c"}, "b", {"a", "b", "c"}, "b"},
+};
+
+std::vector<CaseTile> tilesOf(const std::vector<std::string>& ids) {
+    std::vector<CaseTile> tiles;
+    for (const auto& id : ids) {
+        CaseTile t;
+        t.id = id;
+        t.patientName = "DOE^" + id;
+        tiles.push_back(t);
+    }
+    return tiles;
+}
+
+UiEvent casesChanged(std::vector<CaseTile> tiles) {
+    UiEvent e = event(EventKind::CasesChanged);
+    e.cases = std::move(tiles);
+    return e;
+}
+
+std::string highlightedId(const UiMachine& m) {
+    const int i = m.selectedCase();
+    return i >= 0 && i < static_cast<int>(m.cases().size()) ? m.cases()[static_cast<std::size_t>(i)].id : "";
+}
+
+// The joystick moves the highlight one tile to the right until it is on `id`.
+void highlight(UiMachine& m, const std::string& id) {
+    Driver d(m, Device::Joystick);
+    for (std::size_t i = 0; i < m.cases().size() && highlightedId(m) != id; ++i) {
+        d.axes({1, 0, 0, 0, 0, 0});
+        d.tick(0.1);
+        d.axes({});
+        d.tick(0.1);
+    }
+    ASSERT_EQ(highlightedId(m), id);
+}
+}  // namespace
+
+class UiMachineListChange : public testing::TestWithParam<ListChange> {};
+
+TEST_P(UiMachineListChange, TheHighlightStaysOnItsCaseOrGoesToItsNeighbour) {
+    const ListChange& c = GetParam();
+    UiMachine m(tilesOf(c.before), 1920, 1080);
+    if (!c.highlighted.empty()) highlight(m, c.highlighted);
+    EXPECT_TRUE(m.handle(casesChanged(tilesOf(c.after))));
+    EXPECT_EQ(m.state(), State::CaseSelect);
+    EXPECT_EQ(m.cases(), tilesOf(c.after));
+    EXPECT_EQ(highlightedId(m), c.expected);
+    EXPECT_TRUE(m.takeCommands().empty()) << "a changed list opens nothing";
+}
+
+// The same changes while a case is open: it stays open and shown, and the
+// case select screen it closes to highlights the same neighbour.
+TEST_P(UiMachineListChange, AnOpenCaseStaysOpenAndClosesToTheNeighbour) {
+    const ListChange& c = GetParam();
+    if (c.highlighted.empty()) GTEST_SKIP() << "no case to open";
+    UiMachine m(tilesOf(c.before), 1920, 1080);
+    highlight(m, c.highlighted);
+    Driver d(m, Device::Joystick);
+    d.tapButton(0);
+    ASSERT_EQ(m.state(), State::Loading);
+    m.handle(loaded(loadedScene(c.highlighted)));
+    ASSERT_EQ(m.state(), State::Explore);
+    m.takeCommands();
+    const Scene before = m.scene();
+    EXPECT_TRUE(m.handle(casesChanged(tilesOf(c.after))));
+    EXPECT_EQ(m.state(), State::Explore);
+    EXPECT_TRUE(sameView(m.scene(), before));
+    EXPECT_EQ(m.scene().caseId, c.highlighted);
+    EXPECT_TRUE(m.takeCommands().empty()) << "the open case is not closed";
+    d.holdClose(kHoldSeconds + 0.1);
+    EXPECT_EQ(m.state(), State::CaseSelect);
+    EXPECT_EQ(highlightedId(m), c.expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(Changes, UiMachineListChange, testing::ValuesIn(kListChanges),
+                         [](const auto& param) { return std::string(param.param.name); });
+
+TEST(UiMachineTest, AReplacedCaseShowsItsNewTileAndStaysHighlighted) {
+    UiMachine m(tilesOf({"a", "b", "c"}), 1920, 1080);
+    highlight(m, "b");
+    std::vector<CaseTile> replaced = tilesOf({"a", "b", "c"});
+    replaced[1].broken = true;
+    replaced[1].problem = "volume.raw is 10 bytes, case.json says 20.";
+    ASSERT_TRUE(m.handle(casesChanged(replaced)));
+    EXPECT_EQ(highlightedId(m), "b");
+    EXPECT_TRUE(m.cases()[1].broken);
+    Driver(m, Device::Joystick).tapButton(0);
+    EXPECT_EQ(m.state(), State::Error) << "the broken case says why";
+    EXPECT_NE(m.message().find("volume.raw is 10 bytes"), std::string::npos) << m.message();
+}
+
+// The joystick user pressed on a case; it goes away before the release: the
+// release must not open the neighbour, which they never chose.
+TEST(UiMachineTest, APressOnACaseThatIsRemovedOpensNothing) {
+    UiMachine m(tilesOf({"a", "b", "c"}), 1920, 1080);
+    highlight(m, "b");
+    Driver d(m, Device::Joystick);
+    d.button(0, true);
+    d.tick(0.1);
+    m.handle(casesChanged(tilesOf({"a", "c"})));
+    d.button(0, false);
+    EXPECT_EQ(m.state(), State::CaseSelect);
+    EXPECT_FALSE(has(m.takeCommands(), CommandKind::OpenCase));
+    EXPECT_EQ(highlightedId(m), "c");
+    d.tapButton(0);
+    auto commands = m.takeCommands();
+    ASSERT_TRUE(has(commands, CommandKind::OpenCase)) << "the next tap opens the neighbour";
+    EXPECT_EQ(commands.back().text, "c");
+}
+
+TEST(UiMachineTest, APressOnACaseOpensItWhateverArrivesMeanwhile) {
+    UiMachine m(tilesOf({"b", "c"}), 1920, 1080);
+    highlight(m, "c");
+    Driver d(m, Device::Joystick);
+    d.button(0, true);
+    d.tick(0.1);
+    m.handle(casesChanged(tilesOf({"a", "b", "c"})));
+    d.button(0, false);
+    auto commands = m.takeCommands();
+    ASSERT_TRUE(has(commands, CommandKind::OpenCase));
+    EXPECT_EQ(commands.back().text, "c");
+}
+
+// More cases than the screen holds: the rows scroll to keep the highlight
+// in view, and no further; a click opens the tile under the pointer.
+TEST(UiMachineTest, TheCaseTilesScrollToKeepTheHighlightInView) {
+    std::vector<std::string> ids;
+    for (char c = 'a'; c <= 'p'; ++c) ids.push_back(std::string(1, c));  // 16 cases, 3 x 2 on screen
+    UiMachine m(tilesOf(ids), 1920, 1080);
+    const TileGrid start = m.caseGrid();
+    ASSERT_EQ(start.columns, 3);
+    ASSERT_EQ(start.rows, 2);
+    EXPECT_EQ(start.first, 0);
+    highlight(m, "h");  // row 2
+    EXPECT_EQ(m.caseGrid().first, 3) << "scrolled by one row";
+    auto onScreen = [&] {
+        const TileGrid g = m.caseGrid();
+        return m.selectedCase() >= g.first && m.selectedCase() < g.first + static_cast<int>(g.tiles.size());
+    };
+    EXPECT_TRUE(onScreen());
+    m.handle(casesChanged(tilesOf({"0", "1", "2", "3", "4", "5", "a", "b", "c", "d", "e", "f", "g", "h"})));
+    EXPECT_EQ(highlightedId(m), "h");
+    EXPECT_TRUE(onScreen()) << "six cases arrived before it";
+    Driver d(m, Device::Mouse);
+    const TileGrid g = m.caseGrid();
+    d.click(g.tiles.front().centre());
+    auto commands = m.takeCommands();
+    ASSERT_TRUE(has(commands, CommandKind::OpenCase));
+    EXPECT_EQ(commands.back().text, m.cases()[static_cast<std::size_t>(g.first)].id);
+}
+
+// Every state takes a changed list and stays where it is.
+TEST(UiMachineTest, EveryStateTakesAChangedCaseList) {
+    for (State s : {State::CaseSelect, State::Loading, State::Explore, State::Playback, State::Error}) {
+        UiMachine m = machineIn(s);
+        std::vector<CaseTile> cases = testCases();
+        cases.insert(cases.begin(), tilesOf({"arrived"}).front());
+        EXPECT_TRUE(m.handle(casesChanged(cases))) << toString(s);
+        EXPECT_EQ(m.state(), s);
+        EXPECT_EQ(m.cases().size(), 3u);
+        EXPECT_EQ(UiMachine::transitions()[static_cast<std::size_t>(m.lastTransition())].name,
+                  std::string("cases changed"));
     }
 }

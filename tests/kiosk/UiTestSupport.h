@@ -23,8 +23,9 @@ inline FocusRegion testFocus() {
 }
 
 inline std::vector<CaseTile> testCases() {
-    return {{"phantom", "PHANTOM^CTA", "VF0001", "20260101", "CTA head", false, "", true, ""},
-            {"broken", "DOE^JANE", "VF0002", "20260102", "CTA head", true, "volume.raw is missing", false, ""}};
+    return {
+        {"phantom", "PHANTOM^CTA", "VF0001", "20260101", "CTA head", false, "", true, "", false, {}},
+        {"broken", "DOE^JANE", "VF0002", "20260102", "CTA head", true, "volume.raw is missing", false, "", false, {}}};
 }
 
 // A CT case: its preset, a body mask, the body a box inside the volume (the
@@ -213,9 +214,8 @@ public:
     }
     void openCase(int index) {
         if (device_ == Device::Mouse) {
-            click(caseTiles(m_.layout(), static_cast<int>(m_.cases().size()))
-                      .tiles.at(static_cast<std::size_t>(index))
-                      .centre());
+            const TileGrid grid = m_.caseGrid();
+            click(grid.tiles.at(static_cast<std::size_t>(index - grid.first)).centre());
         } else {
             while (m_.selectedCase() < index) {
                 if (device_ == Device::Joystick) axes({1, 0, 0, 0, 0, 0});
