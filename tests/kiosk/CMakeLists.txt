@@ -25,6 +25,6 @@ volfocus_add_test(LegibilityTest pure
 
 # The kiosk's parts without SDL or GL (kiosk/CMakeLists.txt: volfocus_kiosk).
 volfocus_add_test(KioskTest pure
-  SOURCES CaseLoaderTest.cpp FrameTimingTest.cpp LogRedactorTest.cpp SessionPlayerTest.cpp StatusFileTest.cpp
+  SOURCES CaseLibraryWatcherTest.cpp CaseLoaderTest.cpp FrameTimingTest.cpp LogRedactorTest.cpp SessionPlayerTest.cpp StatusFileTest.cpp
           SystemdWatchdogTest.cpp ViewStateStoreTest.cpp
   LIBS volfocus::kiosk)
