@@ -141,7 +141,9 @@ TEST(CaseLibraryWatcherTest, ALibraryRemovedAndMadeAgainIsWatchedAgain) {
     EXPECT_FALSE(watcher.watching());
     fs::create_directories(library);
     writeTestCase(library / "b", "DOE^B");
-    EXPECT_TRUE(watcher.poll(CaseLibraryWatcher::kRescanUs + CaseLibraryWatcher::kQuietUs + 1));
+    // A listing is a look: the next one is due kRescanUs after it.
+    EXPECT_FALSE(watcher.poll(1000 + CaseLibraryWatcher::kQuietUs + CaseLibraryWatcher::kRescanUs - 1));
+    EXPECT_TRUE(watcher.poll(1000 + CaseLibraryWatcher::kQuietUs + CaseLibraryWatcher::kRescanUs));
     EXPECT_TRUE(watcher.watching());
     fs::remove_all(library.parent_path());
 }
