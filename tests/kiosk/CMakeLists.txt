@@ -6,7 +6,7 @@ volfocus_add_test(UiTest pure
 # Runs the real kiosk binary (SDL offscreen driver, EGL, llvmpipe).
 volfocus_add_test(KioskE2ETest e2e
   SOURCES KioskE2ETest.cpp
-  LIBS volfocus::io)
+  LIBS volfocus::io volfocus::ui)
 target_compile_definitions(KioskE2ETest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>")
 add_dependencies(KioskE2ETest volfocus-kiosk)
 

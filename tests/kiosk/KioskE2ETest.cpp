@@ -6,16 +6,19 @@
 #include "core/CtaPhantom.h"
 #include "io/CaseFile.h"
 #include "io/PngImage.h"
+#include "kiosk/ui/ScreenLayout.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -519,4 +522,155 @@ TEST(KioskE2ETest, CasesComeFromTheCaseLibraryAndBrokenOnesLeadToTheErrorScreen)
     ASSERT_EQ(runKiosk("--case bad-case" + common, dir / "log2"), 0) << slurp(dir / "log2");
     s = readStatus(dir / "status");
     EXPECT_EQ(s.word("state"), "error");
+}
+
+namespace {
+
+// The case tiles the status file lists, in order.
+std::vector<std::string> tileIds(const Status& s) {
+    std::vector<std::string> ids;
+    for (std::size_t i = 0; s.lines.count("tile-" + std::to_string(i)); ++i)
+        ids.push_back(s.word("tile-" + std::to_string(i)));
+    return ids;
+}
+
+bool hasTile(const Status& s, const std::string& id) {
+    const auto ids = tileIds(s);
+    return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
+void writeLibraryCase(const fs::path& dir, const std::string& patient, bool resampled = false,
+                      std::vector<std::string> warnings = {}) {
+    static const auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny));
+    ASSERT_TRUE(phantom.ok());
+    CaseInfo info;
+    info.patientName = patient;
+    info.patientId = "LIVE-1";
+    info.studyDate = "20261220";
+    info.studyDescription = "CTA circle of Willis";
+    info.defaultFocus = phantom->defaultFocus;
+    info.resampled = resampled;
+    info.warnings = std::move(warnings);
+    auto written = writeCase(dir, phantom->volume, info);
+    ASSERT_TRUE(written.ok()) << written.error().message;
+}
+
+// The kiosk on the case library, on its own until stopped.
+class RunningKiosk {
+public:
+    RunningKiosk(const fs::path& dir, const fs::path& library) : status_(dir / "status"), log_(dir / "log") {
+        pid_ = fork();
+        if (pid_ == 0) {
+            setenv("SDL_VIDEODRIVER", "offscreen", 1);
+            const std::string status = status_.string(), cases = library.string(), log = log_.string();
+            if (!freopen(log.c_str(), "w", stderr)) _exit(3);
+            execl(kKiosk.c_str(), kKiosk.c_str(), "--windowed", "320x240", "--no-evdev", "--cases", cases.c_str(),
+                  "--status", status.c_str(), static_cast<char*>(nullptr));
+            _exit(127);
+        }
+    }
+    ~RunningKiosk() {
+        if (pid_ <= 0) return;
+        kill(pid_, SIGTERM);
+        int wstatus = 0;
+        waitpid(pid_, &wstatus, 0);
+    }
+    RunningKiosk(const RunningKiosk&) = delete;
+    RunningKiosk& operator=(const RunningKiosk&) = delete;
+
+    // Polls the status file until `shown` holds (a generous minute); the
+    // seconds it took, or a negative number.
+    double waitFor(const std::function<bool(const Status&)>& shown) const {
+        const auto start = std::chrono::steady_clock::now();
+        for (int i = 0; i < 1200; ++i) {
+            if (shown(readStatus(status_)))
+                return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+        return -1.0;
+    }
+    Status status() const { return readStatus(status_); }
+    std::string log() const { return slurp(log_); }
+
+private:
+    fs::path status_, log_;
+    pid_t pid_ = -1;
+};
+
+}  // namespace
+
+// volfocus-inbox writes cases into the library while the kiosk runs: the
+// case select screen shows a new one and drops a removed one without a
+// restart, and the highlight stays on its case.
+TEST(KioskE2ETest, CasesWrittenIntoTheLibraryWhileItRunsAppearAndRemovedOnesGo) {
+    const fs::path dir = freshDir("live");
+    const fs::path library = dir / "cases";
+    fs::create_directories(library);
+    writeLibraryCase(library / "beta", "DOE^BETA");
+    const RunningKiosk kiosk(dir, library);
+    ASSERT_GE(kiosk.waitFor([](const Status& s) { return s.word("state") == "case-select" && hasTile(s, "beta"); }), 0)
+        << kiosk.log();
+    // Highlight the library's case, as a user would have: it is the first tile.
+    ASSERT_EQ(kiosk.status().lines.at("selected"), "0 beta");
+    ASSERT_EQ(tileIds(kiosk.status()).size(), 4u) << "beta and the three phantoms";
+
+    writeLibraryCase(library / "alpha", "DOE^ALPHA");  // a hidden folder renamed into place
+    const double appeared = kiosk.waitFor([](const Status& s) { return hasTile(s, "alpha"); });
+    ASSERT_GE(appeared, 0) << kiosk.log();
+    Status s = kiosk.status();
+    EXPECT_EQ(tileIds(s), (std::vector<std::string>{"alpha", "beta", "phantom-small", "phantom-full", "phantom-tiny"}));
+    EXPECT_EQ(s.lines.at("selected"), "1 beta") << "the highlight stays on its case, not its place";
+    EXPECT_EQ(s.word("state"), "case-select");
+
+    fs::remove_all(library / "beta");
+    const double gone = kiosk.waitFor([](const Status& st) { return !hasTile(st, "beta") && hasTile(st, "alpha"); });
+    ASSERT_GE(gone, 0) << kiosk.log();
+    s = kiosk.status();
+    EXPECT_EQ(tileIds(s), (std::vector<std::string>{"alpha", "phantom-small", "phantom-full", "phantom-tiny"}));
+    EXPECT_EQ(s.lines.at("selected"), "1 phantom-small") << "the case that slid into the removed one's place";
+    std::printf("a case written into the library showed after %.2f s, a removed one went after %.2f s\n", appeared,
+                gone);
+    const std::string log = kiosk.log();
+    EXPECT_NE(log.find("2 cases in the library"), std::string::npos) << log;
+    EXPECT_EQ(log.find("DOE^ALPHA"), std::string::npos) << "the log names no patient";
+    EXPECT_EQ(log.find("alpha"), std::string::npos) << "nor a library case by its folder name";
+}
+
+// A resampled case (gantry tilt, variable spacing) carries the importer's
+// warnings: its tile is marked, and the highlighted case's sentences are
+// written above the toolbar (kiosk/screenshots/case-select.png).
+TEST(KioskE2ETest, AResampledCaseShowsItsMarkAndItsImportWarnings) {
+    const fs::path dir = freshDir("warnings");
+    const fs::path library = dir / "cases";
+    fs::create_directories(library);
+    const std::vector<std::string> warnings = {
+        "The gantry was tilted by 15 degrees: the slices were resampled onto a regular grid.",
+        "The slice spacing changes from 2.5 mm to 1.25 mm at slice 30: the series was resampled at 1.25 mm."};
+    writeLibraryCase(library / "angio-tilted", "DOE^TILT", true, warnings);
+    fs::create_directories(library / "broken-case");
+    std::ofstream(library / "broken-case" / "case.json") << "{";
+    const std::string args = "--windowed 960x540 --cases " + library.string() + " --frames 2 --frames-out " +
+                             (dir / "frames").string() + " --status " + (dir / "status").string();
+    ASSERT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
+    const Status s = readStatus(dir / "status");
+    EXPECT_EQ(s.lines.at("tile-0"), "angio-tilted resampled warnings 2");
+    EXPECT_EQ(s.word("tile-1"), "broken-case");
+    EXPECT_NE(s.lines.at("tile-1").find(" broken"), std::string::npos) << "a broken case stays shown as broken";
+    EXPECT_EQ(s.lines.at("selected"), "0 angio-tilted");
+    const std::string text = slurp(dir / "status");
+    for (const auto& w : warnings) EXPECT_NE(text.find("selected-warning " + w + "\n"), std::string::npos) << text;
+    // The sentences are drawn: white and yellow text in the band above the
+    // toolbar, which is otherwise the bar's dark grey.
+    auto frame = readPng(dir / "frames" / frameName(1), 4);
+    ASSERT_TRUE(frame.ok());
+    const ui::Rect band = ui::computeLayout(960, 540, ui::Layout{}).caseNotes;
+    int yellow = 0, white = 0;
+    for (int y = static_cast<int>(band.y); y < static_cast<int>(band.y + band.h); ++y)
+        for (int x = 0; x < frame->width; ++x) {
+            const std::uint8_t* p = frame->row(y) + 4 * x;
+            if (p[0] > 200 && p[1] > 170 && p[2] < 90) ++yellow;
+            if (p[0] > 200 && p[1] > 200 && p[2] > 200) ++white;
+        }
+    EXPECT_GT(yellow, 500) << "the heading";
+    EXPECT_GT(white, 1500) << "the warnings";
 }
