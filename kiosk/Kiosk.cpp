@@ -68,7 +68,7 @@ Result<void> Kiosk::setUp() {
     // Watched before it is listed: a case renamed in meanwhile is listed again.
     watcher_.emplace(library_, nowUs_);
     machine_ = UiMachine({}, width_, height_);
-    listCases();
+    refreshCases();
     if (o_.evdev) hub_.emplace("/dev/input", true);
     if (!o_.evdevReplay.empty()) {
         auto rec = input::readEvdevRecording(o_.evdevReplay);
@@ -98,7 +98,7 @@ Result<void> Kiosk::setUp() {
     return success();
 }
 
-void Kiosk::listCases() {
+void Kiosk::refreshCases() {
     std::vector<CaseEntry> cases = builtInCases();
     const auto listed = libraryCases(library_);
     if (listed) {
@@ -120,7 +120,7 @@ void Kiosk::listCases() {
 }
 
 void Kiosk::pollLibrary() {
-    if (watcher_ && watcher_->poll(nowUs_)) listCases();
+    if (watcher_ && watcher_->poll(nowUs_)) refreshCases();
 }
 
 void Kiosk::startLoading(const std::string& id, bool forPlayback) {

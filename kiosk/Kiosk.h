@@ -62,7 +62,7 @@ private:
     Result<void> setUp();
     // The library's cases before the built-in phantoms; the machine told
     // when they differ from what it shows.
-    void listCases();
+    void refreshCases();
     void startLoading(const std::string& id, bool forPlayback);
     Result<void> showLoaded(LoadedVolume volume);
     void handleCommands();

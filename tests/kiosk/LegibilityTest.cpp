@@ -96,3 +96,20 @@ TEST(LegibilityTest, TheReadableTextsFitTheirRowsOnEverySupportedScreen) {
         }
     }
 }
+
+// Case select: the highlighted case's import warnings, at the mode line's
+// size, get a heading and at least three lines between the tiles and the
+// toolbar, and at least one row of tiles stays above them.
+TEST(LegibilityTest, TheCaseNotesHoldAHeadingAndThreeLinesBelowTheTiles) {
+    for (auto [w, h] : {std::pair{1920, 1080}, std::pair{3840, 2160}, std::pair{1280, 720}, std::pair{2560, 1440},
+                        std::pair{1920, 1200}, std::pair{1280, 1024}}) {
+        const ScreenLayout l = computeLayout(w, h, Layout{});
+        const Font notes(l.modeLinePx);
+        EXPECT_GE(l.caseNotes.h, 4 * 1.2 * l.modeLinePx) << w << "x" << h;
+        EXPECT_GE(l.caseNotes.h, 4 * notes.lineHeight()) << w << "x" << h;
+        EXPECT_EQ(l.caseNotes.y + l.caseNotes.h, l.toolbar.y);
+        const TileGrid grid = caseTiles(l, 12);
+        ASSERT_FALSE(grid.tiles.empty());
+        for (const Rect& t : grid.tiles) EXPECT_LE(t.y + t.h, l.caseNotes.y) << w << "x" << h;
+    }
+}
