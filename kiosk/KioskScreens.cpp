@@ -312,10 +312,16 @@ void Kiosk::drawCaseSelect(const ScreenLayout& l) {
         const int index = grid.first + static_cast<int>(i);
         drawCaseTile(l, grid.tiles[i], cases[static_cast<std::size_t>(index)], index == machine_.selectedCase());
     }
-    const int selected = machine_.selectedCase();
-    if (selected >= 0 && selected < static_cast<int>(cases.size()))
-        drawCaseNotes(l, cases[static_cast<std::size_t>(selected)]);
     UiPainter& o = *painter_;
+    // More cases than rows: which ones are on screen, so that none is missed.
+    const int count = static_cast<int>(cases.size()), shown = static_cast<int>(grid.tiles.size());
+    if (shown < count) {
+        const double px = l.textPx * 0.7;
+        o.text(volfocus::format("cases {} to {} of {}", grid.first + 1, grid.first + shown, count),
+               l.width - l.scale * 16, l.caseNotes.y - 1.25 * px, px, kGrey, Align::Right);
+    }
+    const int selected = machine_.selectedCase();
+    if (selected >= 0 && selected < count) drawCaseNotes(l, cases[static_cast<std::size_t>(selected)]);
     o.fill(l.toolbar, kBar);
     o.text("Choose a case: joystick or 3D mouse left/right, button 1 (or click) opens it", l.width * 0.5,
            l.toolbar.y + 0.25 * l.toolbar.h, l.textPx * 0.7, kWhite, Align::Centre);
