@@ -63,6 +63,8 @@ const LibraryChange kChanges[] = {
     {"Nothing", [](const fs::path&) {}, false},
 };
 
+void PrintTo(const LibraryChange& c, std::ostream* os) { *os << c.name; }
+
 class CaseLibraryWatcherChange : public testing::TestWithParam<LibraryChange> {};
 
 }  // namespace

@@ -526,6 +526,8 @@ const ListChange kListChanges[] = {
     {"AListThatDidNotChangeChangesNothing", {"a", "b", "c"}, "b", {"a", "b", "c"}, "b"},
 };
 
+void PrintTo(const ListChange& c, std::ostream* os) { *os << c.name; }
+
 std::vector<CaseTile> tilesOf(const std::vector<std::string>& ids) {
     std::vector<CaseTile> tiles;
     for (const auto& id : ids) {
@@ -576,9 +578,10 @@ TEST_P(UiMachineListChange, TheHighlightStaysOnItsCaseOrGoesToItsNeighbour) {
 
 // The same changes while a case is open: it stays open and shown, and the
 // case select screen it closes to highlights the same neighbour.
-TEST_P(UiMachineListChange, AnOpenCaseStaysOpenAndClosesToTheNeighbour) {
+class UiMachineListChangeWhileOpen : public testing::TestWithParam<ListChange> {};
+
+TEST_P(UiMachineListChangeWhileOpen, AnOpenCaseStaysOpenAndClosesToTheNeighbour) {
     const ListChange& c = GetParam();
-    if (c.highlighted.empty()) GTEST_SKIP() << "no case to open";
     UiMachine m(tilesOf(c.before), 1920, 1080);
     highlight(m, c.highlighted);
     Driver d(m, Device::Joystick);
@@ -599,6 +602,16 @@ TEST_P(UiMachineListChange, AnOpenCaseStaysOpenAndClosesToTheNeighbour) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Changes, UiMachineListChange, testing::ValuesIn(kListChanges),
+                         [](const auto& param) { return std::string(param.param.name); });
+
+// The changes with a case to open.
+std::vector<ListChange> withAnOpenCase() {
+    std::vector<ListChange> out;
+    for (const ListChange& c : kListChanges)
+        if (!c.highlighted.empty()) out.push_back(c);
+    return out;
+}
+INSTANTIATE_TEST_SUITE_P(Changes, UiMachineListChangeWhileOpen, testing::ValuesIn(withAnOpenCase()),
                          [](const auto& param) { return std::string(param.param.name); });
 
 TEST(UiMachineTest, AReplacedCaseShowsItsNewTileAndStaysHighlighted) {
