@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cstring>
 
 #include <sys/inotify.h>
 #include <sys/stat.h>
@@ -27,6 +28,10 @@ std::string stamp(const fs::path& p) {
     if (::stat(p.c_str(), &st) != 0) return "-";
     return volfocus::format("{}:{}.{}:{}", st.st_ino, st.st_mtim.tv_sec, st.st_mtim.tv_nsec, st.st_size);
 }
+std::string notWatched(const fs::path& library, int error) {
+    return volfocus::format("The case library {} cannot be watched ({}); it is looked at every {} s instead.",
+                            library.string(), std::strerror(error), CaseLibraryWatcher::kRescanUs / 1'000'000);
+}
 }  // namespace
 
 std::string libraryFingerprint(const fs::path& library) {
@@ -44,6 +49,7 @@ std::string libraryFingerprint(const fs::path& library) {
 
 CaseLibraryWatcher::CaseLibraryWatcher(fs::path library, std::int64_t nowUs)
     : library_(std::move(library)), inotify_(inotify_init1(IN_NONBLOCK | IN_CLOEXEC)), lastLookUs_(nowUs) {
+    if (inotify_ < 0) problem_ = notWatched(library_, errno);
     addWatch();
     fingerprint_ = libraryFingerprint(library_);
 }
@@ -56,6 +62,9 @@ void CaseLibraryWatcher::addWatch() {
     if (inotify_ < 0 || watch_ >= 0) return;
     // IN_ONLYDIR: a library path that is a file is not watched.
     watch_ = inotify_add_watch(inotify_, library_.c_str(), kCaseEvents | IN_DELETE_SELF | IN_MOVE_SELF | IN_ONLYDIR);
+    const int error = errno;
+    problem_.clear();
+    if (watch_ < 0 && error != ENOENT) problem_ = notWatched(library_, error);
 }
 
 bool CaseLibraryWatcher::drainEvents() {

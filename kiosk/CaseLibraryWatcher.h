@@ -38,6 +38,9 @@ public:
     bool poll(std::int64_t nowUs);
     // The kernel watches the library folder (false: only the periodic look).
     bool watching() const { return watch_ >= 0; }
+    // Why it does not, a sentence naming the folder and the system's reason
+    // (a library that does not exist yet is no problem: empty).
+    const std::string& problem() const { return problem_; }
 
 private:
     void addWatch();
@@ -47,6 +50,7 @@ private:
     int inotify_ = -1;
     int watch_ = -1;
     std::string fingerprint_;
+    std::string problem_;
     std::optional<std::int64_t> lastEventUs_;
     std::int64_t lastLookUs_ = 0;
 };

@@ -67,6 +67,7 @@ Result<void> Kiosk::setUp() {
     library_ = caseLibraryPath(o_.cases);
     // Watched before it is listed: a case renamed in meanwhile is listed again.
     watcher_.emplace(library_, nowUs_);
+    if (!watcher_->problem().empty()) log_.push_back(watcher_->problem());
     machine_ = UiMachine({}, width_, height_);
     refreshCases();
     if (o_.evdev) hub_.emplace("/dev/input", true);

@@ -149,3 +149,17 @@ TEST(CaseLibraryWatcherTest, ALibraryRemovedAndMadeAgainIsWatchedAgain) {
     EXPECT_TRUE(watcher.watching());
     fs::remove_all(library.parent_path());
 }
+
+TEST(CaseLibraryWatcherTest, ALibraryThatIsAFileIsNotWatchedAndSaysWhy) {
+    const fs::path library = freshLibrary("file");
+    fs::remove_all(library);
+    std::ofstream(library) << "not a folder";
+    const CaseLibraryWatcher watcher(library, 0);
+    EXPECT_FALSE(watcher.watching());
+    EXPECT_EQ(watcher.problem(), "The case library " + library.string() +
+                                     " cannot be watched (Not a directory); it is looked at every 10 s instead.");
+    const CaseLibraryWatcher missing(library.parent_path() / "missing", 0);
+    EXPECT_FALSE(missing.watching());
+    EXPECT_EQ(missing.problem(), "") << "a library that does not exist yet is no fault";
+    fs::remove_all(library.parent_path());
+}
