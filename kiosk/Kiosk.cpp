@@ -111,7 +111,8 @@ void Kiosk::refreshCases() {
     std::vector<CaseTile> tiles;
     for (const auto& c : cases) tiles.push_back(c.tile);
     if (tiles == machine_.cases()) return;  // a change that shows nothing new (a case rewritten as it was)
-    log_.push_back(listed ? volfocus::format("{} cases in the library {}.", listed->size(), library_.string())
+    log_.push_back(listed ? volfocus::format("{} case{} in the library {}.", listed->size(),
+                                             listed->size() == 1 ? "" : "s", library_.string())
                           : listed.error().message);
     cases_ = std::move(cases);
     UiEvent changed;

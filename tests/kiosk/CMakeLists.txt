@@ -7,8 +7,9 @@ volfocus_add_test(UiTest pure
 volfocus_add_test(KioskE2ETest e2e
   SOURCES KioskE2ETest.cpp
   LIBS volfocus::io volfocus::ui)
-target_compile_definitions(KioskE2ETest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>")
-add_dependencies(KioskE2ETest volfocus-kiosk)
+target_compile_definitions(KioskE2ETest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>"
+  VOLFOCUS_IMPORT_BINARY="$<TARGET_FILE:volfocus-import>")
+add_dependencies(KioskE2ETest volfocus-kiosk volfocus-import)
 
 volfocus_add_test(SystemdUnitTest pure
   SOURCES SystemdUnitTest.cpp

@@ -36,6 +36,7 @@ using namespace volfocus;
 namespace {
 
 const std::string kKiosk = VOLFOCUS_KIOSK_BINARY;
+const std::string kImport = VOLFOCUS_IMPORT_BINARY;
 const fs::path kData = fs::path(VOLFOCUS_SOURCE_DIR) / "tests/kiosk/data";
 
 fs::path freshDir(const std::string& name) {
@@ -628,10 +629,19 @@ TEST(KioskE2ETest, CasesWrittenIntoTheLibraryWhileItRunsAppearAndRemovedOnesGo) 
     s = kiosk.status();
     EXPECT_EQ(tileIds(s), (std::vector<std::string>{"alpha", "phantom-small", "phantom-full", "phantom-tiny"}));
     EXPECT_EQ(s.lines.at("selected"), "1 phantom-small") << "the case that slid into the removed one's place";
-    std::printf("a case written into the library showed after %.2f s, a removed one went after %.2f s\n", appeared,
-                gone);
+    // The importer's own write (what volfocus-inbox runs too).
+    const std::string import =
+        kImport + " --phantom tiny " + (library / "gamma").string() + " > " + (dir / "import.log").string() + " 2>&1";
+    ASSERT_EQ(std::system(import.c_str()), 0) << slurp(dir / "import.log");
+    const double imported = kiosk.waitFor([](const Status& st) { return hasTile(st, "gamma"); });
+    ASSERT_GE(imported, 0) << kiosk.log();
+    EXPECT_EQ(kiosk.status().lines.at("selected"), "2 phantom-small");
+    std::printf("a case written into the library showed after %.2f s, a removed one went after %.2f s, an imported "
+                "one showed %.2f s after volfocus-import returned\n",
+                appeared, gone, imported);
     const std::string log = kiosk.log();
     EXPECT_NE(log.find("2 cases in the library"), std::string::npos) << log;
+    EXPECT_NE(log.find("1 case in the library"), std::string::npos) << log;
     EXPECT_EQ(log.find("DOE^ALPHA"), std::string::npos) << "the log names no patient";
     EXPECT_EQ(log.find("alpha"), std::string::npos) << "nor a library case by its folder name";
 }
