@@ -6,9 +6,10 @@ volfocus_add_test(UiTest pure
 # Runs the real kiosk binary (SDL offscreen driver, EGL, llvmpipe).
 volfocus_add_test(KioskE2ETest e2e
   SOURCES KioskE2ETest.cpp
-  LIBS volfocus::io)
-target_compile_definitions(KioskE2ETest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>")
-add_dependencies(KioskE2ETest volfocus-kiosk)
+  LIBS volfocus::io volfocus::ui)
+target_compile_definitions(KioskE2ETest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>"
+  VOLFOCUS_IMPORT_BINARY="$<TARGET_FILE:volfocus-import>")
+add_dependencies(KioskE2ETest volfocus-kiosk volfocus-import)
 
 volfocus_add_test(SystemdUnitTest pure
   SOURCES SystemdUnitTest.cpp
@@ -25,6 +26,6 @@ volfocus_add_test(LegibilityTest pure
 
 # The kiosk's parts without SDL or GL (kiosk/CMakeLists.txt: volfocus_kiosk).
 volfocus_add_test(KioskTest pure
-  SOURCES CaseLoaderTest.cpp FrameTimingTest.cpp LogRedactorTest.cpp SessionPlayerTest.cpp StatusFileTest.cpp
+  SOURCES CaseLibraryWatcherTest.cpp CaseLoaderTest.cpp FrameTimingTest.cpp LogRedactorTest.cpp SessionPlayerTest.cpp StatusFileTest.cpp
           SystemdWatchdogTest.cpp ViewStateStoreTest.cpp
   LIBS volfocus::kiosk)
