@@ -40,6 +40,7 @@ add_executable(volfocus-kiosk
   Kiosk.cpp
   KioskMain.cpp
   KioskOptions.cpp
+  KioskLibrary.cpp
   KioskScreens.cpp
   PaneRenderer.cpp
   ResourceReport.cpp

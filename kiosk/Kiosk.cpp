@@ -99,32 +99,6 @@ Result<void> Kiosk::setUp() {
     return success();
 }
 
-void Kiosk::refreshCases() {
-    std::vector<CaseEntry> cases = builtInCases();
-    const auto listed = libraryCases(library_);
-    if (listed) {
-        cases.insert(cases.begin(), listed->begin(), listed->end());
-        std::vector<CaseTile> libraryTiles;
-        for (const auto& c : *listed) libraryTiles.push_back(c.tile);
-        redactor_.addLibrary(std::move(libraryTiles));
-    }
-    std::vector<CaseTile> tiles;
-    for (const auto& c : cases) tiles.push_back(c.tile);
-    if (tiles == machine_.cases()) return;  // a change that shows nothing new (a case rewritten as it was)
-    log_.push_back(listed ? volfocus::format("{} case{} in the library {}.", listed->size(),
-                                             listed->size() == 1 ? "" : "s", library_.string())
-                          : listed.error().message);
-    cases_ = std::move(cases);
-    UiEvent changed;
-    changed.kind = EventKind::CasesChanged;
-    changed.cases = std::move(tiles);
-    machine_.handle(changed);
-}
-
-void Kiosk::pollLibrary() {
-    if (watcher_ && watcher_->poll(nowUs_)) refreshCases();
-}
-
 void Kiosk::startLoading(const std::string& id, bool forPlayback) {
     (void)redactor_.nameOf(id);  // hidden from the log from now on
     // A case asked for by the app (command line, resume) enters Loading
