@@ -163,6 +163,8 @@ TEST(MeasureCliGLTest, APointNoViewShowsIsRefusedWithTheReason) {
         {"a measurement on the 3D view", "--view quad --measure 40,30,50,40", 1, "is on the 3D view"},
         {"a measurement off the picture", "--view axial --measure 10,10,500,10", 1, "is off the picture"},
         {"a located point off the slice", "--view axial --locate 0,0,30", 0, "axial does not show it"},
+        {"a located point outside the volume", "--view 3d --locate 0,0,500", 0,
+         "3d does not show it: the point is outside the volume"},
         {"three numbers for four", "--view axial --measure 1,2,3", 64, "--measure needs 4 numbers"},
     };
     for (const RefusalCase& c : cases) {

@@ -507,10 +507,16 @@ void printLocations(const Scene& scene, const std::vector<Pane>& panes) {
             std::optional<glm::dvec2> pixel;
             std::string why = "it projects behind the eye";
             if (pane.view == "3d") {
-                if (auto d = displayedPatientPoint(g, scene.effects, lps)) {
-                    pixel = projectToScreen(scene.camera, pane.width, pane.height, *d);
-                } else {
+                const glm::dvec3 t(lpsToTexture(g) * glm::dvec4(lps, 1.0));
+                const auto d = displayedPatientPoint(g, scene.effects, lps);
+                if (glm::any(glm::lessThan(t, glm::dvec3(0.0))) || glm::any(glm::greaterThan(t, glm::dvec3(1.0)))) {
+                    why = "the point is outside the volume";
+                } else if (!d) {
                     why = d.error().message;
+                } else if ((pixel = projectToScreen(scene.camera, pane.width, pane.height, *d)) &&
+                           (pixel->x < 0 || pixel->y < 0 || pixel->x > pane.width || pixel->y > pane.height)) {
+                    why = format("it projects off the view, at ({}, {})", pixel->x, pixel->y);
+                    pixel.reset();
                 }
             } else if (auto p = pixelShowing(paneScreen(scene, pane), lps)) {
                 pixel = *p;
