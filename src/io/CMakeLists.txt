@@ -3,6 +3,8 @@
 find_package(PNG REQUIRED)
 find_package(DCMTK REQUIRED)
 find_package(JPEG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OPENJPEG REQUIRED IMPORTED_TARGET libopenjp2)
 
 add_library(volfocus_io
   CaseFile.cpp
@@ -12,7 +14,9 @@ add_library(volfocus_io
   DicomExport.cpp
   DicomImport.cpp
   DicomScan.cpp
+  EncapsulatedFrames.cpp
   ImageSet.cpp
+  Jpeg2000Frame.cpp
   JpegImage.cpp
   Json.cpp
   MappedFile.cpp
@@ -23,7 +27,7 @@ add_library(volfocus_io
   VolFile.cpp
 )
 add_library(volfocus::io ALIAS volfocus_io)
-target_link_libraries(volfocus_io PUBLIC volfocus::core PRIVATE PNG::PNG JPEG::JPEG DCMTK::dcmdata DCMTK::dcmimgle DCMTK::dcmjpeg DCMTK::dcmjpls
+target_link_libraries(volfocus_io PUBLIC volfocus::core PRIVATE PNG::PNG JPEG::JPEG DCMTK::dcmdata DCMTK::dcmimgle DCMTK::dcmjpeg DCMTK::dcmjpls PkgConfig::OPENJPEG
   volfocus_warnings)
 
 add_executable(volfocus-import cli/ImportMain.cpp)

@@ -2,6 +2,8 @@
 
 #include "core/Format.h"
 #include "io/DicomCodecs.h"
+#include "io/EncapsulatedFrames.h"
+#include "io/Jpeg2000Frame.h"
 #include "io/SliceLayout.h"
 
 #include <dcmtk/config/osconfig.h>
@@ -27,7 +29,7 @@ Result<void> checkPixelFormat(const DicomSeries& series) {
         const std::string name = file.string();
         if (!isSupportedTransferSyntax(fmt.transferSyntaxUid)) {
             return Error{format("'{}' uses an unsupported transfer syntax, {} ({}); VolFocus decodes "
-                                "uncompressed, RLE, JPEG and JPEG-LS images.",
+                                "uncompressed, RLE, JPEG, JPEG-LS, JPEG 2000 and HTJ2K images.",
                                 name, fmt.transferSyntaxName, fmt.transferSyntaxUid)};
         }
         if (fmt.samplesPerPixel != 1 || (fmt.photometric != "MONOCHROME1" && fmt.photometric != "MONOCHROME2")) {
@@ -89,15 +91,68 @@ ValueTable buildValueTable(const DicomPixelFormat& fmt, double slope, double int
     return table;
 }
 
+using FrameTargets = std::map<int, std::pair<const DicomFrame*, int16_t*>>;
+
+// One frame's stored words to HU in `out`; returns how many were clamped.
+template <typename Word>
+long storeFrame(const Word* stored, std::size_t pixels, const DicomFrame& frame, const DicomPixelFormat& fmt,
+                bool invert, int16_t* out) {
+    const ValueTable table = buildValueTable(fmt, frame.rescaleSlope, frame.rescaleIntercept, invert);
+    for (std::size_t p = 0; p < pixels; ++p) out[p] = table.hu[stored[p]];
+    long clamped = 0;
+    if (std::find(table.clamped.begin(), table.clamped.end(), true) != table.clamped.end()) {
+        for (std::size_t p = 0; p < pixels; ++p) clamped += table.clamped[stored[p]] ? 1 : 0;
+    }
+    return clamped;
+}
+
+// JPEG 2000 and HTJ2K: DCMTK hands over the fragments (it cannot decode
+// them) and OpenJPEG decodes each frame (io/Jpeg2000Frame.h).
+Result<long> decodeJpeg2000File(const std::string& name, DcmDataset& ds, DcmElement& element,
+                                const DicomPixelFormat& fmt, bool invert, const FrameTargets& targets) {
+    auto* pixelData = dynamic_cast<DcmPixelData*>(&element);
+    E_TransferSyntax original = EXS_Unknown;
+    const DcmRepresentationParameter* parameter = nullptr;
+    DcmPixelSequence* sequence = nullptr;
+    if (pixelData) pixelData->getOriginalRepresentationKey(original, parameter);
+    if (!pixelData || pixelData->getEncapsulatedRepresentation(original, parameter, sequence).bad() || !sequence) {
+        return Error{format("'{}' says its images are {} but its pixel data (7FE0,0010) is not encapsulated.", name,
+                            fmt.transferSyntaxName)};
+    }
+    Sint32 frames = 1;
+    if (ds.findAndGetSint32(DCM_NumberOfFrames, frames).bad()) frames = 1;
+    auto ranges = locateFrames(*sequence, static_cast<int>(frames), name);
+    if (!ranges) return ranges.error();
+    const std::size_t pixels = static_cast<std::size_t>(fmt.rows) * static_cast<std::size_t>(fmt.columns);
+    long clamped = 0;
+    for (const auto& [frameIndex, target] : targets) {
+        if (static_cast<std::size_t>(frameIndex) >= ranges->size()) {
+            return Error{
+                format("'{}' holds {} JPEG 2000 frames; frame {} is missing.", name, ranges->size(), frameIndex + 1)};
+        }
+        auto bytes = frameBytes(*sequence, (*ranges)[static_cast<std::size_t>(frameIndex)], name);
+        if (!bytes) return bytes.error();
+        auto words = decodeJpeg2000Frame(*bytes, fmt, name);
+        if (!words) return words.error();
+        clamped += storeFrame(words->data(), pixels, *target.first, fmt, invert, target.second);
+    }
+    return clamped;
+}
+
 // Decodes every frame of one file into the slots `targets` names (frame
 // index -> first voxel of its slice in `out`).
-Result<long> decodeFile(const fs::path& path, const DicomPixelFormat& fmt, bool invert,
-                        const std::map<int, std::pair<const DicomFrame*, int16_t*>>& targets) {
+Result<long> decodeFile(const fs::path& path, const DicomPixelFormat& fmt, bool invert, const FrameTargets& targets) {
     const std::string name = path.string();
     DcmFileFormat file;
     const OFCondition loaded = file.loadFile(name.c_str());
     if (loaded.bad()) return Error{format("Cannot read '{}': {}.", name, loaded.text())};
     DcmDataset& ds = *file.getDataset();
+    DcmElement* element = nullptr;
+    if (ds.findAndGetElement(DCM_PixelData, element).bad() || !element) {
+        return Error{format("'{}' has no pixel data (7FE0,0010).", name)};
+    }
+    if (isJpeg2000TransferSyntax(fmt.transferSyntaxUid))
+        return decodeJpeg2000File(name, ds, *element, fmt, invert, targets);
     const DcmXfer xfer(ds.getOriginalXfer());
     if (xfer.isEncapsulated()) {
         const OFCondition decoded = ds.chooseRepresentation(EXS_LittleEndianExplicit, nullptr);
@@ -105,10 +160,6 @@ Result<long> decodeFile(const fs::path& path, const DicomPixelFormat& fmt, bool 
             return Error{format("Cannot decode '{}' ({}): {}.", name, xfer.getXferName(),
                                 decoded.bad() ? decoded.text() : "no decoder for this transfer syntax")};
         }
-    }
-    DcmElement* element = nullptr;
-    if (ds.findAndGetElement(DCM_PixelData, element).bad() || !element) {
-        return Error{format("'{}' has no pixel data (7FE0,0010).", name)};
     }
     const std::size_t pixels = static_cast<std::size_t>(fmt.rows) * static_cast<std::size_t>(fmt.columns);
     const int frames = std::max(1, static_cast<int>(targets.empty() ? 1 : targets.rbegin()->first + 1));
@@ -137,20 +188,9 @@ Result<long> decodeFile(const fs::path& path, const DicomPixelFormat& fmt, bool 
     }
     long clamped = 0;
     for (const auto& [frameIndex, target] : targets) {
-        const DicomFrame& frame = *target.first;
-        const ValueTable table = buildValueTable(fmt, frame.rescaleSlope, frame.rescaleIntercept, invert);
-        const bool mayClamp = std::find(table.clamped.begin(), table.clamped.end(), true) != table.clamped.end();
-        int16_t* out = target.second;
         const std::size_t start = static_cast<std::size_t>(frameIndex) * pixels;
-        if (words) {
-            for (std::size_t p = 0; p < pixels; ++p) out[p] = table.hu[words[start + p]];
-            if (mayClamp)
-                for (std::size_t p = 0; p < pixels; ++p) clamped += table.clamped[words[start + p]] ? 1 : 0;
-        } else {
-            for (std::size_t p = 0; p < pixels; ++p) out[p] = table.hu[bytes[start + p]];
-            if (mayClamp)
-                for (std::size_t p = 0; p < pixels; ++p) clamped += table.clamped[bytes[start + p]] ? 1 : 0;
-        }
+        clamped += words ? storeFrame(words + start, pixels, *target.first, fmt, invert, target.second)
+                         : storeFrame(bytes + start, pixels, *target.first, fmt, invert, target.second);
     }
     return clamped;
 }
@@ -295,6 +335,13 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
                                        : "The images are MONOCHROME1; their rescaled values are kept as "
                                          "Hounsfield units.");
     }
+    const auto lossy = std::find_if(series.files.begin(), series.files.end(),
+                                    [](const auto& f) { return isLossyTransferSyntax(f.second.transferSyntaxUid); });
+    if (lossy != series.files.end()) {
+        info.warnings.push_back(format("The images were stored with lossy compression ({}, {}): their values may "
+                                       "differ slightly from what the scanner measured.",
+                                       lossy->second.transferSyntaxName, lossy->second.transferSyntaxUid));
+    }
     if (series.modality != "CT") {
         info.warnings.push_back(format("The modality is {}, not CT: the values are not Hounsfield units.",
                                        series.modality.empty() ? "unknown" : series.modality));
@@ -304,7 +351,7 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
     const std::size_t slicePixels =
         static_cast<std::size_t>(layout.sourceSize.x) * static_cast<std::size_t>(layout.sourceSize.y);
     // Group the planes by file so that each file is read and decoded once.
-    std::map<fs::path, std::map<int, std::pair<const DicomFrame*, int16_t*>>> byFile;
+    std::map<fs::path, FrameTargets> byFile;
     for (std::size_t m = 0; m < layout.planes.size(); ++m) {
         const DicomFrame* f = layout.planes[m].frame;
         byFile[f->file][f->frame] = {f, stack.data() + m * slicePixels};

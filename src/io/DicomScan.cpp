@@ -262,9 +262,13 @@ struct Scanner {
         fmt.highBit = getInt(ds, DCM_HighBit, fmt.bitsStored - 1);
         fmt.pixelRepresentation = getInt(ds, DCM_PixelRepresentation, 0);
         fmt.photometric = getString(ds, DCM_PhotometricInterpretation);
-        const DcmXfer xfer(ds.getOriginalXfer());
-        fmt.transferSyntaxUid = xfer.getXferID();
-        fmt.transferSyntaxName = xfer.getXferName();
+        // DCMTK reads the dataset of a syntax it does not know (HTJ2K) as
+        // whichever uncompressed one its bytes resemble; the meta header's
+        // (0002,0010) then names the real one.
+        fmt.transferSyntaxUid = DcmXfer(ds.getOriginalXfer()).getXferID();
+        const std::string declared = getString(*file.getMetaInfo(), DCM_TransferSyntaxUID);
+        if (!declared.empty() && DcmXfer(declared.c_str()).getXfer() == EXS_Unknown) fmt.transferSyntaxUid = declared;
+        fmt.transferSyntaxName = transferSyntaxName(fmt.transferSyntaxUid);
 
         DicomSeries& series = seriesFor(seriesUid, ds);
         if (series.files.empty()) series.format = fmt;

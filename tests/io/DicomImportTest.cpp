@@ -37,9 +37,8 @@ Result<ImportedCase> importPath(const std::filesystem::path& source, std::vector
     return importDicomSeries(*series.value());
 }
 
-// ../shared/data/dicom/ts: one slice in nine transfer syntaxes; 2 to 8 must
-// decode to exactly the pixels of 1 (explicit VR little endian), 9 (JPEG
-// 2000) is refused by name.
+// ../shared/data/dicom/ts: one slice in nine transfer syntaxes; 2 to 9 must
+// decode to exactly the pixels of 1 (explicit VR little endian).
 TEST(DicomImportTest, EveryTransferSyntaxDecodesToThePixelsOfTheUncompressedSlice) {
     auto reference = importPath(dicomData("ts/1.dcm"));
     ASSERT_TRUE(reference.ok()) << reference.error().message;
@@ -65,6 +64,7 @@ TEST(DicomImportTest, EveryTransferSyntaxDecodesToThePixelsOfTheUncompressedSlic
         {"ts/6.dcm", "JPEG lossless"},
         {"ts/7.dcm", "JPEG-LS lossless"},
         {"ts/8.dcm", "JPEG-LS lossless (dcmcjpls)"},
+        {"ts/9.dcm", "JPEG 2000 lossless (OpenJPEG)"},
     };
     for (const Row& row : rows) {
         SCOPED_TRACE(row.syntax);
@@ -74,12 +74,6 @@ TEST(DicomImportTest, EveryTransferSyntaxDecodesToThePixelsOfTheUncompressedSlic
         EXPECT_TRUE(std::ranges::equal(imported->volume.voxels(), ref.voxels()));
         EXPECT_EQ(imported->volume.geometry().voxelToLps, ref.geometry().voxelToLps);
     }
-
-    auto jpeg2000 = importPath(dicomData("ts/9.dcm"));
-    ASSERT_FALSE(jpeg2000.ok());
-    EXPECT_TRUE(mentions(jpeg2000.error().message, "unsupported transfer syntax")) << jpeg2000.error().message;
-    EXPECT_TRUE(mentions(jpeg2000.error().message, "9.dcm"));
-    EXPECT_TRUE(mentions(jpeg2000.error().message, "JPEG 2000"));
 }
 
 // ../shared/data/dicom/12bit (see its README): the unused high bits hold

@@ -62,6 +62,29 @@ inline void editDicomUint16(const std::filesystem::path& file, const DcmTagKey& 
     std::filesystem::rename(tmp, file);
 }
 
+// A copy of `source` whose meta header (0002,0010) names `uid`, the dataset
+// left as it is: how a file of a syntax DCMTK 3.6.7 cannot write (HTJ2K)
+// is made from one it can (JPEG 2000 with the same codestream).
+inline void relabelTransferSyntax(const std::filesystem::path& source, const std::filesystem::path& target,
+                                  const std::string& uid) {
+    DcmFileFormat ff;
+    ASSERT_TRUE(ff.loadFile(source.string().c_str()).good()) << source;
+    DcmMetaInfo& meta = *ff.getMetaInfo();
+    ASSERT_TRUE(meta.putAndInsertString(DCM_TransferSyntaxUID, uid.c_str()).good());
+    // (0002,0000) counts the bytes of the meta elements after it (PS3.10 7.1).
+    Uint32 length = 0;
+    for (unsigned long i = 0; i < meta.card(); ++i) {
+        DcmElement* element = meta.getElement(i);
+        if (element->getTag() != DCM_FileMetaInformationGroupLength)
+            length += element->calcElementLength(EXS_LittleEndianExplicit, EET_ExplicitLength);
+    }
+    ASSERT_TRUE(meta.putAndInsertUint32(DCM_FileMetaInformationGroupLength, length).good());
+    ASSERT_TRUE(ff.saveFile(target.string().c_str(), EXS_Unknown, EET_UndefinedLength, EGL_recalcGL, EPD_noChange, 0, 0,
+                            EWM_dontUpdateMeta)
+                    .good())
+        << target;
+}
+
 // A CT series as a scanner writes it, one CT Image Storage file per slice
 // (IM1, IM2, ... in scan order): each slice's Image Position (Patient)
 // (0020,0032) and Slice Thickness (0018,0050) given, so that spacing and

@@ -105,7 +105,12 @@ TEST(ImportCliTest, BadInputsGiveAClearMessageExitCode65AndNoCase) {
              return d / "two";
          },
          "no single largest one", "1.2.826.0.1.3680043.10.1234.77"},
-        {"JPEG 2000", [](const fs::path&) { return dicomData("ts/9.dcm"); }, "unsupported transfer syntax", "9.dcm"},
+        {"JPEG 2000 Part 2 multi-component",
+         [](const fs::path& d) {
+             testing::relabelTransferSyntax(dicomData("ts/9.dcm"), d / "part2.dcm", "1.2.840.10008.1.2.4.92");
+             return d / "part2.dcm";
+         },
+         "unsupported transfer syntax", "part2.dcm"},
     };
     for (const Row& row : rows) {
         SCOPED_TRACE(row.what);
