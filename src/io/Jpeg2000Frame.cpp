@@ -79,7 +79,7 @@ OPJ_BOOL seekTo(OPJ_OFF_T offset, void* user) {
 void collectMessage(const char* message, void* user) {
     auto& log = *static_cast<std::string*>(user);
     std::string text = message ? message : "";
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ' || text.back() == '.')) text.pop_back();
     if (text.empty()) return;
     log += log.empty() ? text : "; " + text;
 }

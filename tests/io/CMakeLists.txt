@@ -6,6 +6,7 @@ volfocus_add_test(IoTest pure
     DicomImportTest.cpp
     ImageSetTest.cpp
     ImportCliTest.cpp
+    Jpeg2000ImportTest.cpp
     JsonTest.cpp
     PngImageTest.cpp
     SliceImageTest.cpp
@@ -16,7 +17,10 @@ volfocus_add_test(IoTest pure
 
 # The DICOM tests edit files and run the real importer binary.
 find_package(DCMTK REQUIRED)
-target_link_libraries(IoTest PRIVATE DCMTK::dcmdata)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OPENJPEG REQUIRED IMPORTED_TARGET libopenjp2)
+# The JPEG 2000 tests encode their series with OpenJPEG.
+target_link_libraries(IoTest PRIVATE DCMTK::dcmdata PkgConfig::OPENJPEG)
 target_compile_definitions(IoTest PRIVATE VOLFOCUS_IMPORT_EXE="$<TARGET_FILE:volfocus-import>"
   VOLFOCUS_CASES_EXE="$<TARGET_FILE:volfocus-cases>")
 add_dependencies(IoTest volfocus-import volfocus-cases)

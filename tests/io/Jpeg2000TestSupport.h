@@ -90,7 +90,7 @@ inline std::vector<std::uint8_t> encodeJ2k(const J2kSamples& s, OPJ_CODEC_FORMAT
     std::unique_ptr<opj_codec_t, void (*)(opj_codec_t*)> codec(opj_create_compress(kind), opj_destroy_codec);
     detail::OutBuffer out;
     std::unique_ptr<opj_stream_t, void (*)(opj_stream_t*)> stream(opj_stream_create(1 << 16, OPJ_FALSE),
-                                                                   opj_stream_destroy);
+                                                                  opj_stream_destroy);
     opj_stream_set_user_data(stream.get(), &out, nullptr);
     opj_stream_set_write_function(stream.get(), detail::writeOut);
     opj_stream_set_skip_function(stream.get(), detail::skipOut);
@@ -104,7 +104,10 @@ inline std::vector<std::uint8_t> encodeJ2k(const J2kSamples& s, OPJ_CODEC_FORMAT
 
 inline std::vector<std::uint8_t> readBytes(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    return {text.begin(), text.end()};
 }
 
 // A reversible HTJ2K codestream (ISO/IEC 15444-15) from ojph_compress, run
@@ -215,10 +218,13 @@ inline void putEncapsulated(DcmDataset& ds, const Encapsulation& how, int first,
     for (int k = first; k < first + frames; ++k) {
         std::vector<std::uint8_t> bytes = how.frame(k);
         ASSERT_FALSE(bytes.empty()) << "no codestream for slice " << k;
-        ASSERT_TRUE(sequence->storeCompressedFrame(list, bytes.data(), static_cast<Uint32>(bytes.size()), how.fragmentKb)
-                        .good());
+        ASSERT_TRUE(
+            sequence->storeCompressedFrame(list, bytes.data(), static_cast<Uint32>(bytes.size()), how.fragmentKb)
+                .good());
     }
-    if (how.offsetTable) ASSERT_TRUE(offsets->createOffsetTable(list).good());
+    if (how.offsetTable) {
+        ASSERT_TRUE(offsets->createOffsetTable(list).good());
+    }
     auto* pixelData = new DcmPixelData(DCM_PixelData);
     pixelData->putOriginalRepresentation(EXS_JPEG2000LosslessOnly, nullptr, sequence);
     ASSERT_TRUE(ds.insert(pixelData, true).good());
