@@ -28,6 +28,7 @@ if(TARGET volfocus::io)
   volfocus_add_fuzz_target(json JsonFuzz.cpp LIBS volfocus::io)
   volfocus_add_fuzz_target(dicom DicomFuzz.cpp LIBS volfocus::io
                            DATA ${PROJECT_SOURCE_DIR}/../shared/data/dicom)
+  volfocus_add_fuzz_target(jpeg2000 Jpeg2000Fuzz.cpp LIBS volfocus::io)
   volfocus_add_fuzz_target(sna SnapshotFuzz.cpp LIBS volfocus::io)
   volfocus_add_fuzz_target(vol VolFuzz.cpp LIBS volfocus::io)
   volfocus_add_fuzz_target(casejson CaseJsonFuzz.cpp LIBS volfocus::io)
