@@ -99,14 +99,73 @@ using Image = std::unique_ptr<opj_image_t, ImageDeleter>;
 
 std::string because(const std::string& log) { return log.empty() ? "" : format(" (OpenJPEG: {})", log); }
 
+Error componentError(const std::string& name, std::uint64_t components) {
+    return Error{format("'{}' holds a JPEG 2000 image with {} components; a greyscale frame has one, as "
+                        "(0028,0002) Samples per Pixel says.",
+                        name, components)};
+}
+
+Error sizeError(const std::string& name, std::uint64_t columns, std::uint64_t rows, const DicomPixelFormat& fmt) {
+    return Error{format("'{}' is a JPEG 2000 image of {} x {} pixels but (0028,0011) Columns and (0028,0010) Rows "
+                        "say {} x {}.",
+                        name, columns, rows, fmt.columns, fmt.rows)};
+}
+
+std::uint64_t bigEndian(std::span<const std::uint8_t> bytes, std::size_t at, int count) {
+    std::uint64_t v = 0;
+    for (int i = 0; i < count; ++i) v = v << 8 | bytes[at + static_cast<std::size_t>(i)];
+    return v;
+}
+
+// Where the codestream starts: at once, or in a JP2 file inside its
+// Contiguous Codestream box 'jp2c' (ISO/IEC 15444-1 I.4, I.5.4).
+std::span<const std::uint8_t> codestreamOf(std::span<const std::uint8_t> bytes) {
+    if (startsWith(bytes, kCodestreamStart)) return bytes;
+    std::size_t at = 0;
+    while (at + 8 <= bytes.size()) {
+        std::uint64_t length = bigEndian(bytes, at, 4);
+        std::size_t header = 8;
+        if (length == 1 && at + 16 <= bytes.size()) {
+            length = bigEndian(bytes, at + 8, 8);
+            header = 16;
+        }
+        if (bigEndian(bytes, at + 4, 4) == 0x6A703263) return bytes.subspan(at + header);  // 'jp2c'
+        if (length < header || length > bytes.size() - at) break;
+        at += static_cast<std::size_t>(length);
+    }
+    return {};
+}
+
+// The SIZ marker segment (ISO/IEC 15444-1 A.5.1) read before OpenJPEG
+// parses the header, which allocates per tile: the image must be the size
+// the header declares, with one component, and tiles of at least 32 x 32
+// pixels on average, so that a few bytes cannot make it allocate for
+// millions of tiles. A short or odd SIZ is left to OpenJPEG to refuse.
+Result<void> checkSiz(std::span<const std::uint8_t> bytes, const DicomPixelFormat& fmt, const std::string& name) {
+    const std::span<const std::uint8_t> c = codestreamOf(bytes);
+    if (c.size() < 42 || !startsWith(c, kCodestreamStart)) return success();
+    const std::uint64_t x = bigEndian(c, 8, 4), y = bigEndian(c, 12, 4), x0 = bigEndian(c, 16, 4),
+                        y0 = bigEndian(c, 20, 4), tileX = bigEndian(c, 24, 4), tileY = bigEndian(c, 28, 4),
+                        tileX0 = bigEndian(c, 32, 4), tileY0 = bigEndian(c, 36, 4), components = bigEndian(c, 40, 2);
+    if (x <= x0 || y <= y0 || tileX == 0 || tileY == 0 || tileX0 > x0 || tileY0 > y0) return success();
+    if (x - x0 != static_cast<std::uint64_t>(fmt.columns) || y - y0 != static_cast<std::uint64_t>(fmt.rows)) {
+        return sizeError(name, x - x0, y - y0, fmt);
+    }
+    if (components != 1) return componentError(name, components);
+    const std::uint64_t tiles = ((x - tileX0 + tileX - 1) / tileX) * ((y - tileY0 + tileY - 1) / tileY);
+    const std::uint64_t pixels = static_cast<std::uint64_t>(fmt.columns) * static_cast<std::uint64_t>(fmt.rows);
+    if (tiles > pixels / 1024 + 1) {
+        return Error{format("'{}' holds a JPEG 2000 frame of {} x {} pixels cut into {} tiles of {} x {}; VolFocus "
+                            "refuses tiles smaller than 32 x 32 pixels on average.",
+                            name, fmt.columns, fmt.rows, tiles, tileX, tileY)};
+    }
+    return success();
+}
+
 // The codestream's SIZ against the DICOM header, before anything is decoded:
 // this bounds what OpenJPEG allocates by the size the header declares.
 Result<void> checkHeader(const opj_image_t& image, const DicomPixelFormat& fmt, const std::string& name) {
-    if (image.numcomps != 1) {
-        return Error{format("'{}' holds a JPEG 2000 image with {} components; a greyscale frame has one, as "
-                            "(0028,0002) Samples per Pixel says.",
-                            name, image.numcomps)};
-    }
+    if (image.numcomps != 1) return componentError(name, image.numcomps);
     const opj_image_comp_t& c = image.comps[0];
     const std::uint64_t columns = image.x1 - std::min(image.x0, image.x1);
     const std::uint64_t rows = image.y1 - std::min(image.y0, image.y1);
@@ -116,9 +175,7 @@ Result<void> checkHeader(const opj_image_t& image, const DicomPixelFormat& fmt, 
                             name, c.dx, c.dy)};
     }
     if (columns != static_cast<std::uint64_t>(fmt.columns) || rows != static_cast<std::uint64_t>(fmt.rows)) {
-        return Error{format("'{}' is a JPEG 2000 image of {} x {} pixels but (0028,0011) Columns and (0028,0010) "
-                            "Rows say {} x {}.",
-                            name, columns, rows, fmt.columns, fmt.rows)};
+        return sizeError(name, columns, rows, fmt);
     }
     if (c.prec < 1 || c.prec > static_cast<OPJ_UINT32>(fmt.bitsAllocated)) {
         return Error{format("'{}' holds JPEG 2000 samples of {} bits, which do not fit the {} bits allocated "
@@ -188,6 +245,7 @@ Result<std::vector<std::uint16_t>> decodeJpeg2000Frame(std::span<const std::uint
                                       "codestream markers FF 4F FF 51 or a JP2 signature.",
                                       fileName, firstBytes(codestream))};
     }
+    if (auto ok = checkSiz(codestream, format, fileName); !ok) return ok.error();
     MemoryStream memory{codestream};
     Stream stream(opj_stream_create(OPJ_J2K_STREAM_CHUNK_SIZE, OPJ_TRUE));
     Codec codec(opj_create_decompress(*kind));

@@ -141,7 +141,7 @@ TEST(Jpeg2000ImportTest, ThePhantomReencodedAsJpeg2000ImportsToTheSameVolumeChec
         ASSERT_EQ(representation, 0) << entry.path();
         // The stored bits (High Bit = Bits Stored - 1); the importer masks
         // whatever lies above them in the uncompressed original.
-        testing::J2kSamples samples{columns, rows, 1, bitsStored, false, {}};
+        testing::J2kSamples samples{columns, rows, 1, bitsStored, false, {}, 0};
         for (std::size_t p = 0; p < std::size_t{rows} * columns; ++p)
             samples.values.push_back(words[p] & ((1 << bitsStored) - 1));
         const std::vector<std::uint8_t> codestream = testing::encodeJ2k(samples);
@@ -205,6 +205,14 @@ TEST(Jpeg2000ImportTest, DamagedOrInconsistentCodestreamsAreRefusedNamingTheFile
              return testing::encodeJ2k(rgb);
          },
          "with 3 components"},
+        {"tiles of 4 x 4 pixels",
+         {},
+         [&] {
+             testing::J2kSamples tiled = base.samples(0);
+             tiled.tileSide = 4;
+             return testing::encodeJ2k(tiled);
+         },
+         "cut into 80 tiles of 4 x 4"},
         {"values beyond Bits Stored", [](StoredSeries& s) { s.bitsStored = 12; }, [&] { return valid; },
          "that (0028,0101) Bits Stored = 12 allows"},
         {"samples wider than Bits Allocated",

@@ -29,6 +29,7 @@ struct J2kSamples {
     int precision = 16;
     bool isSigned = false;
     std::vector<int> values;
+    int tileSide = 0;  // square tiles of this many pixels; 0: one tile
 };
 
 namespace detail {
@@ -65,9 +66,14 @@ inline std::vector<std::uint8_t> encodeJ2k(const J2kSamples& s, OPJ_CODEC_FORMAT
     parameters.cp_disto_alloc = 1;
     parameters.tcp_mct = 0;
     // Each resolution level halves the image; the smallest must keep a pixel.
+    const int smallest = s.tileSide > 0 ? s.tileSide : std::min(s.columns, s.rows);
     int levels = 1;
-    while (levels < 6 && (std::min(s.columns, s.rows) >> levels) > 0) ++levels;
+    while (levels < 6 && (smallest >> levels) > 0) ++levels;
     parameters.numresolution = levels;
+    if (s.tileSide > 0) {
+        parameters.tile_size_on = OPJ_TRUE;
+        parameters.cp_tdx = parameters.cp_tdy = s.tileSide;
+    }
     std::vector<opj_image_cmptparm_t> planes(static_cast<std::size_t>(s.components));
     for (auto& p : planes) {
         std::memset(&p, 0, sizeof p);
@@ -145,7 +151,7 @@ struct StoredSeries {
     std::function<int(int slice, int column, int row)> value;
 
     J2kSamples samples(int slice) const {
-        J2kSamples s{columns, rows, 1, bitsStored, isSigned, {}};
+        J2kSamples s{columns, rows, 1, bitsStored, isSigned, {}, 0};
         for (int j = 0; j < rows; ++j)
             for (int i = 0; i < columns; ++i) s.values.push_back(value(slice, i, j));
         return s;
