@@ -76,6 +76,27 @@ TEST(DicomImportTest, EveryTransferSyntaxDecodesToThePixelsOfTheUncompressedSlic
     }
 }
 
+// A lossy syntax says so in the case's warnings; a lossless one does not.
+// 1.dcm is compressed here by DCMTK's own dcmcjpeg (JPEG extended, 12 bits).
+TEST(DicomImportTest, ImagesStoredLossyAreWarnedAbout) {
+    TempDir dir;
+    const std::string lossy = (dir / "lossy.dcm").string();
+    const std::string command = "dcmcjpeg +ee " + testing::quoted(dicomData("ts/1.dcm").string()) + " " +
+                                testing::quoted(lossy) + " >/dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const auto stored = [](const Result<ImportedCase>& imported) {
+        return std::count_if(imported->info.warnings.begin(), imported->info.warnings.end(),
+                             [](const std::string& w) { return mentions(w, "lossy compression"); });
+    };
+    auto jpeg = importPath(lossy);
+    auto lossless = importPath(dicomData("ts/9.dcm"));
+    ASSERT_TRUE(jpeg.ok() && lossless.ok());
+    EXPECT_EQ(stored(jpeg), 1);
+    EXPECT_EQ(stored(lossless), 0);
+    EXPECT_TRUE(std::any_of(jpeg->info.warnings.begin(), jpeg->info.warnings.end(),
+                            [](const std::string& w) { return mentions(w, "1.2.840.10008.1.2.4.51"); }));
+}
+
 // ../shared/data/dicom/12bit (see its README): the unused high bits hold
 // junk that must be masked; stripes of 0x0F0F and 0xFFFF read 3855 and 4095
 // unsigned, -241 and -1 signed (sign bit at High Bit 11).
