@@ -138,8 +138,8 @@ std::span<const std::uint8_t> codestreamOf(std::span<const std::uint8_t> bytes) 
 
 // The SIZ marker segment (ISO/IEC 15444-1 A.5.1) read before OpenJPEG
 // parses the header, which allocates per tile: the image must be the size
-// the header declares, with one component, and tiles of at least 32 x 32
-// pixels on average, so that a few bytes cannot make it allocate for
+// the header declares, with one component, and tiles of about 32 x 32
+// pixels or more, so that a few bytes cannot make it allocate for
 // millions of tiles. A short or odd SIZ is left to OpenJPEG to refuse.
 Result<void> checkSiz(std::span<const std::uint8_t> bytes, const DicomPixelFormat& fmt, const std::string& name) {
     const std::span<const std::uint8_t> c = codestreamOf(bytes);
@@ -153,10 +153,12 @@ Result<void> checkSiz(std::span<const std::uint8_t> bytes, const DicomPixelForma
     }
     if (components != 1) return componentError(name, components);
     const std::uint64_t tiles = ((x - tileX0 + tileX - 1) / tileX) * ((y - tileY0 + tileY - 1) / tileY);
-    const std::uint64_t pixels = static_cast<std::uint64_t>(fmt.columns) * static_cast<std::uint64_t>(fmt.rows);
-    if (tiles > pixels / 1024 + 1) {
+    // Tiles of 32 x 32 pixels, and one more row and column for the offsets.
+    const std::uint64_t allowed =
+        (static_cast<std::uint64_t>(fmt.columns) / 32 + 2) * (static_cast<std::uint64_t>(fmt.rows) / 32 + 2);
+    if (tiles > allowed) {
         return Error{format("'{}' holds a JPEG 2000 frame of {} x {} pixels cut into {} tiles of {} x {}; VolFocus "
-                            "refuses tiles smaller than 32 x 32 pixels on average.",
+                            "refuses tiles smaller than 32 x 32 pixels.",
                             name, fmt.columns, fmt.rows, tiles, tileX, tileY)};
     }
     return success();

@@ -121,6 +121,22 @@ TEST(Jpeg2000ImportTest, AFrameWrappedInJp2BoxesDecodesLikeTheBareCodestream) {
     expectSameAsUncompressed(series, how);
 }
 
+// Tiles (ISO/IEC 15444-1 B.3) of a sensible size decode like one tile:
+// 40 x 32 pixels in tiles of 16 x 16 (3 x 2 tiles, the last ones partial).
+TEST(Jpeg2000ImportTest, ATiledFrameDecodesLikeAnUntiledOne) {
+    StoredSeries series;
+    series.slices = 2;
+    series.isSigned = false;
+    series.value = noiseIn(16, false);
+    Encapsulation how;
+    how.frame = [&](int k) {
+        testing::J2kSamples tiled = series.samples(k);
+        tiled.tileSide = 16;
+        return testing::encodeJ2k(tiled);
+    };
+    expectSameAsUncompressed(series, how);
+}
+
 // ../shared/data/dicom/phantom-tilt, every slice re-encoded losslessly with
 // OpenJPEG: the case volfocus-import writes has the original's checksum.
 TEST(Jpeg2000ImportTest, ThePhantomReencodedAsJpeg2000ImportsToTheSameVolumeChecksum) {
