@@ -37,9 +37,8 @@ Result<ImportedCase> importPath(const std::filesystem::path& source, std::vector
     return importDicomSeries(*series.value());
 }
 
-// ../shared/data/dicom/ts: one slice in nine transfer syntaxes; 2 to 8 must
-// decode to exactly the pixels of 1 (explicit VR little endian), 9 (JPEG
-// 2000) is refused by name.
+// ../shared/data/dicom/ts: one slice in nine transfer syntaxes; 2 to 9 must
+// decode to exactly the pixels of 1 (explicit VR little endian).
 TEST(DicomImportTest, EveryTransferSyntaxDecodesToThePixelsOfTheUncompressedSlice) {
     auto reference = importPath(dicomData("ts/1.dcm"));
     ASSERT_TRUE(reference.ok()) << reference.error().message;
@@ -65,6 +64,7 @@ TEST(DicomImportTest, EveryTransferSyntaxDecodesToThePixelsOfTheUncompressedSlic
         {"ts/6.dcm", "JPEG lossless"},
         {"ts/7.dcm", "JPEG-LS lossless"},
         {"ts/8.dcm", "JPEG-LS lossless (dcmcjpls)"},
+        {"ts/9.dcm", "JPEG 2000 lossless (OpenJPEG)"},
     };
     for (const Row& row : rows) {
         SCOPED_TRACE(row.syntax);
@@ -74,12 +74,27 @@ TEST(DicomImportTest, EveryTransferSyntaxDecodesToThePixelsOfTheUncompressedSlic
         EXPECT_TRUE(std::ranges::equal(imported->volume.voxels(), ref.voxels()));
         EXPECT_EQ(imported->volume.geometry().voxelToLps, ref.geometry().voxelToLps);
     }
+}
 
-    auto jpeg2000 = importPath(dicomData("ts/9.dcm"));
-    ASSERT_FALSE(jpeg2000.ok());
-    EXPECT_TRUE(mentions(jpeg2000.error().message, "unsupported transfer syntax")) << jpeg2000.error().message;
-    EXPECT_TRUE(mentions(jpeg2000.error().message, "9.dcm"));
-    EXPECT_TRUE(mentions(jpeg2000.error().message, "JPEG 2000"));
+// A lossy syntax says so in the case's warnings; a lossless one does not.
+// 1.dcm is compressed here by DCMTK's own dcmcjpeg (JPEG extended, 12 bits).
+TEST(DicomImportTest, ImagesStoredLossyAreWarnedAbout) {
+    TempDir dir;
+    const std::string lossy = (dir / "lossy.dcm").string();
+    const std::string command = "dcmcjpeg +ee " + testing::quoted(dicomData("ts/1.dcm").string()) + " " +
+                                testing::quoted(lossy) + " >/dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const auto stored = [](const Result<ImportedCase>& imported) {
+        return std::count_if(imported->info.warnings.begin(), imported->info.warnings.end(),
+                             [](const std::string& w) { return mentions(w, "lossy compression"); });
+    };
+    auto jpeg = importPath(lossy);
+    auto lossless = importPath(dicomData("ts/9.dcm"));
+    ASSERT_TRUE(jpeg.ok() && lossless.ok());
+    EXPECT_EQ(stored(jpeg), 1);
+    EXPECT_EQ(stored(lossless), 0);
+    EXPECT_TRUE(std::any_of(jpeg->info.warnings.begin(), jpeg->info.warnings.end(),
+                            [](const std::string& w) { return mentions(w, "1.2.840.10008.1.2.4.51"); }));
 }
 
 // ../shared/data/dicom/12bit (see its README): the unused high bits hold
