@@ -8,6 +8,7 @@ add_library(volfocus_io
   CaseFile.cpp
   CaseLibrary.cpp
   Checksum.cpp
+  DicomCaseImport.cpp
   DicomCodecs.cpp
   DicomExport.cpp
   DicomImport.cpp

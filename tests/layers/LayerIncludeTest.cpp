@@ -32,6 +32,8 @@ const std::vector<Layer> kLayers{
     {"input", "input", "input/", {"input", "core"}},
     {"render-cli", "src/render/cli", "", {"render", "io", "core"}},
     {"render", "src/render", "render/", {"render", "core"}},
+    {"inbox-cli", "src/inbox/cli", "", {"inbox", "io", "core"}},
+    {"inbox", "src/inbox", "inbox/", {"inbox", "io", "core"}},  // the DICOM node: dcmnet, the spool
     {"io-cli", "src/io/cli", "", {"io", "core"}},
     {"io", "src/io", "io/", {"io", "core"}},
     {"core", "src/core", "core/", {"core"}},

@@ -11,14 +11,12 @@
 // Exit codes (sysexits.h): 0 done, 64 wrong command line, 65 bad input data,
 // 66 SRC missing, 70 internal error, 73 the case cannot be written.
 
-#include "core/BodyMask.h"
 #include "core/CommandLine.h"
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
-#include "core/RenderPreset.h"
 #include "io/CaseFile.h"
+#include "io/DicomCaseImport.h"
 #include "io/DicomExport.h"
-#include "io/DicomImport.h"
 #include "io/DicomScan.h"
 #include "io/ImageSet.h"
 #include "io/VolFile.h"
@@ -128,18 +126,11 @@ void printNotes(const std::vector<std::string>& notes, const char* kind) {
 
 int writeAndReport(const fs::path& caseDir, const Volume& volume, const CaseInfo& given, const Options& o) {
     CaseInfo info = given;
-    // The mask's threshold is in HU, so only CT gets one; the kiosk finds the
-    // same mask again when it loads the case.
-    if (info.modality == "CT") {
-        auto mask = computeBodyMask(volume);
-        if (!mask) {
-            std::cerr << "volfocus-import: " << mask.error().message << "\n";
-            return kSoftware;
-        }
-        info.outsideBodyVoxels = mask->outsideVoxels;
+    auto completed = completeCaseInfo(volume, info);
+    if (!completed) {
+        std::cerr << "volfocus-import: " << completed.error().message << "\n";
+        return kSoftware;
     }
-    const HuRange range = volume.huRange();
-    info.preset = defaultPreset(info.modality, range.min, range.max).name;
     auto written = writeCase(caseDir, volume, info, {o.force});
     if (!written) {
         std::cerr << "volfocus-import: " << written.error().message << "\n";
@@ -266,34 +257,29 @@ int run(int argc, char** argv) {
         info.warnings = read->warnings;
         return writeAndReport(o.positional[1], read->volume, info, o);
     }
-    auto scan = scanDicom(source);
-    if (!scan) {
-        std::cerr << "volfocus-import: " << scan.error().message << "\n";
-        return kDataError;
-    }
-    printNotes(scan->notes, "note");
     if (o.list) {
+        auto scan = scanDicom(source);
+        if (!scan) {
+            std::cerr << "volfocus-import: " << scan.error().message << "\n";
+            return kDataError;
+        }
+        printNotes(scan->notes, "note");
         std::cout << "number\tmodality\tdescription\tslices\tsize\tuid\n" << describeSeries(*scan);
         return scan->series.empty() ? kDataError : kOk;
     }
-    std::vector<std::string> notes;
-    auto chosen = chooseSeries(*scan, o.series, notes);
-    if (!chosen) {
-        std::cerr << "volfocus-import: " << chosen.error().message << "\n";
-        return kDataError;
-    }
-    printNotes(notes, "note");
-    ImportLimits limits;
-    limits.maxBytes = o.maxMemoryMb << 20;
-    auto imported = importDicomSeries(*chosen.value(), limits);
+    DicomCaseRequest request;
+    request.series = o.series;
+    request.limits.maxBytes = o.maxMemoryMb << 20;
+    DicomCaseNotes notes;
+    auto imported = importDicomCase(source, request, notes);
+    // chooseSeries adds its notes only when it succeeds.
+    printNotes(notes.skipped, "note");
+    printNotes(notes.choice, "note");
     if (!imported) {
         std::cerr << "volfocus-import: " << imported.error().message << "\n";
         return kDataError;
     }
-    CaseInfo& info = imported->info;
-    info.source = fs::absolute(source).lexically_normal().string();
-    info.warnings.insert(info.warnings.begin(), notes.begin(), notes.end());
-    return writeAndReport(o.positional[1], imported->volume, info, o);
+    return writeAndReport(o.positional[1], imported->volume, imported->info, o);
 }
 
 }  // namespace

@@ -1,0 +1,206 @@
+#include "inbox/Spool.h"
+
+#include "core/AtomicFile.h"
+#include "core/Format.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace volfocus::inbox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kIncoming = "incoming";
+constexpr const char* kReleased = "released";
+constexpr const char* kSeries = "series";
+constexpr const char* kFailed = "failed";
+constexpr const char* kReceiving = ".receiving.dcm";
+
+// fsync of a file or folder: a rename is durable once the folder holding the
+// new name is flushed (rename(2), fsync(2)).
+bool flush(const fs::path& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return false;
+    const bool flushed = ::fsync(fd) == 0;
+    return ::close(fd) == 0 && flushed;
+}
+
+Result<void> renameDurably(const fs::path& from, const fs::path& to) {
+    std::error_code ec;
+    fs::rename(from, to, ec);
+    if (ec) return Error{format("Cannot rename '{}' to '{}': {}.", from.string(), to.string(), ec.message())};
+    if (!flush(to.parent_path()) || !flush(from.parent_path()))
+        return Error{format("Cannot flush '{}' to disk after renaming it.", to.string())};
+    return success();
+}
+
+std::vector<fs::path> subfolders(const fs::path& dir) {
+    std::vector<fs::path> found;
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+        if (it->is_directory(ec)) found.push_back(it->path());
+    std::sort(found.begin(), found.end());
+    return found;
+}
+
+std::uint64_t bytesUnder(const fs::path& dir) {
+    std::uint64_t total = 0;
+    std::error_code ec;
+    for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+        if (it->is_regular_file(ec)) total += it->file_size(ec);
+    return total;
+}
+
+}  // namespace
+
+Result<Spool> Spool::open(const fs::path& root, std::vector<std::string>& events) {
+    std::error_code ec;
+    for (const char* part : {kIncoming, kReleased, kSeries, kFailed}) {
+        fs::create_directories(root / part, ec);
+        if (ec) return Error{format("Cannot create the spool folder '{}': {}.", (root / part).string(), ec.message())};
+    }
+    fs::permissions(root, fs::perms::owner_all, ec);
+    if (ec) return Error{format("Cannot make the spool '{}' private (0700): {}.", root.string(), ec.message())};
+    Spool spool(root);
+    // An association still incoming was cut off by a kill: it was never
+    // released, so none of it may become a case.
+    for (const fs::path& cut : subfolders(root / kIncoming)) {
+        const std::uint64_t bytes = bytesUnder(cut);
+        fs::remove_all(cut, ec);
+        events.push_back(format("Discarded association {} ({} bytes), cut off before it was released.",
+                                cut.filename().string(), bytes));
+    }
+    // A released association whose filing a kill interrupted is complete.
+    for (const fs::path& released : subfolders(root / kReleased)) {
+        auto filed = spool.fileReleased(released.filename().string());
+        events.push_back(
+            filed ? format("Filed association {}, released before the restart.", released.filename().string())
+                  : filed.error().message);
+    }
+    for (const SpooledSeries& waiting : spool.waitingSeries())
+        events.push_back(format("Series {} is waiting in the spool to be imported.", waiting.key));
+    return spool;
+}
+
+std::string Spool::newAssociationId() const {
+    const auto now = std::chrono::system_clock::now().time_since_epoch();
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
+    char id[40];
+    std::snprintf(id, sizeof id, "a%016llx", static_cast<unsigned long long>(ns));
+    return id;
+}
+
+fs::path Spool::incomingDir(const std::string& association) const { return root_ / kIncoming / association; }
+
+fs::path Spool::receivingPath(const std::string& association) const {
+    std::error_code ec;
+    fs::create_directories(incomingDir(association), ec);
+    return incomingDir(association) / kReceiving;
+}
+
+Result<fs::path> Spool::fileObject(const std::string& association, const std::string& seriesKey,
+                                   const std::string& objectKey) {
+    const fs::path received = receivingPath(association);
+    const fs::path dir = incomingDir(association) / seriesKey;
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return Error{format("Cannot create '{}': {}.", dir.string(), ec.message())};
+    if (!flush(received)) return Error{format("Cannot flush '{}' to disk.", received.string())};
+    // The folder is flushed once, when the association is released (release).
+    const fs::path target = dir / (objectKey + ".dcm");
+    fs::rename(received, target, ec);
+    if (ec) return Error{format("Cannot rename '{}' to '{}': {}.", received.string(), target.string(), ec.message())};
+    return target;
+}
+
+void Spool::discardSeries(const std::string& association, const std::string& seriesKey) {
+    std::error_code ec;
+    fs::remove_all(incomingDir(association) / seriesKey, ec);
+    fs::remove_all(root_ / kSeries / seriesKey, ec);
+}
+
+void Spool::discardAssociation(const std::string& association) {
+    std::error_code ec;
+    fs::remove_all(incomingDir(association), ec);
+}
+
+Result<void> Spool::release(const std::string& association) {
+    std::error_code ec;
+    fs::remove(receivingPath(association), ec);
+    // The folders of the series must be on disk before the commit.
+    for (const fs::path& series : subfolders(incomingDir(association)))
+        if (!flush(series)) return Error{format("Cannot flush '{}' to disk.", series.string())};
+    auto committed = renameDurably(incomingDir(association), root_ / kReleased / association);
+    if (!committed) return committed.error();
+    return fileReleased(association);
+}
+
+Result<void> Spool::fileReleased(const std::string& association) {
+    const fs::path released = root_ / kReleased / association;
+    std::error_code ec;
+    for (const fs::path& series : subfolders(released)) {
+        const fs::path waiting = root_ / kSeries / series.filename();
+        fs::create_directories(waiting, ec);
+        if (ec) return Error{format("Cannot create '{}': {}.", waiting.string(), ec.message())};
+        auto filed = renameDurably(series, waiting / association);
+        if (!filed) return filed.error();
+    }
+    fs::remove_all(released, ec);
+    if (ec) return Error{format("Cannot remove '{}': {}.", released.string(), ec.message())};
+    return success();
+}
+
+std::uint64_t Spool::spooledBytes(const std::string& seriesKey) const {
+    return bytesUnder(root_ / kSeries / seriesKey);
+}
+
+std::vector<SpooledSeries> Spool::waitingSeries() const {
+    std::vector<SpooledSeries> waiting;
+    for (const fs::path& dir : subfolders(root_ / kSeries)) {
+        std::error_code ec;
+        const auto time = fs::last_write_time(dir, ec);
+        if (!ec) waiting.push_back({dir.filename().string(), dir, time});
+    }
+    return waiting;
+}
+
+void Spool::keepLatestDeliveries(const SpooledSeries& series) const {
+    // Deliveries are sorted by association id, which sorts by time: the
+    // latest copy of each object is the last seen.
+    std::map<std::string, fs::path> latest;
+    std::error_code ec;
+    for (const fs::path& delivery : subfolders(series.dir)) {
+        for (fs::directory_iterator it(delivery, ec), end; !ec && it != end; it.increment(ec)) {
+            const std::string name = it->path().filename().string();
+            auto [slot, fresh] = latest.try_emplace(name, it->path());
+            if (!fresh) {
+                fs::remove(slot->second, ec);
+                slot->second = it->path();
+            }
+        }
+    }
+}
+
+void Spool::removeSeries(const std::string& seriesKey) {
+    std::error_code ec;
+    fs::remove_all(root_ / kSeries / seriesKey, ec);
+}
+
+Result<fs::path> Spool::moveToFailed(const SpooledSeries& series, const std::string& reason) {
+    const auto now = std::chrono::system_clock::now().time_since_epoch();
+    const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(now).count();
+    const fs::path failed = root_ / kFailed / format("{}-{}", series.key, seconds);
+    auto moved = renameDurably(series.dir, failed);
+    if (!moved) return moved.error();
+    auto written = writeFileAtomically(failed / "reason.txt", reason + "\n");
+    if (!written) return written.error();
+    return failed;
+}
+
+}  // namespace volfocus::inbox

@@ -1,0 +1,79 @@
+#pragma once
+// The inbox's spool, the only place where objects wait before they become a
+// case. A kill at any moment never lets half a series into the library,
+// because an object only moves on by renames that are each complete or not
+// done at all:
+//
+//   incoming/ASSOC/SERIES/OBJECT.dcm  an association in progress: each object
+//                                     received under a temporary name, fsynced
+//                                     and renamed (receivingPath, fileObject)
+//   released/ASSOC/                   an association released normally: one
+//                                     rename of its incoming folder commits it
+//   series/SERIES/ASSOC/OBJECT.dcm    its series, one folder per delivery, each
+//                                     renamed in whole out of released/
+//   failed/SERIES-TIME/               a series whose import failed; reason.txt
+//                                     says why, an administrator clears it
+//
+// ASSOC is the association's id (sortable by time), SERIES and OBJECT the
+// keys of the Series and SOP Instance UIDs (InboxLog.h). On open, incoming/
+// (associations cut off by a kill) is discarded and released/ is filed
+// into series/; series/ is kept and imported once it has settled.
+
+#include "core/Result.h"
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace volfocus::inbox {
+
+struct SpooledSeries {
+    std::string key;
+    std::filesystem::path dir;
+    std::filesystem::file_time_type lastDelivery;  // the folder's time: when a delivery last arrived
+};
+
+class Spool {
+public:
+    // Creates the layout under `root` (mode 0700: it holds patient data) and
+    // recovers from a kill; `events` gets a sentence per thing done.
+    static Result<Spool> open(const std::filesystem::path& root, std::vector<std::string>& events);
+
+    const std::filesystem::path& root() const { return root_; }
+
+    // A new association's id, unique and later than every earlier one.
+    std::string newAssociationId() const;
+    std::filesystem::path incomingDir(const std::string& association) const;
+    // Where an object is received before it is checked and filed.
+    std::filesystem::path receivingPath(const std::string& association) const;
+    // Moves a received, checked object to its name in the association's
+    // folder, flushed to disk first; replaces a re-sent object.
+    Result<std::filesystem::path> fileObject(const std::string& association, const std::string& seriesKey,
+                                             const std::string& objectKey);
+    // Drops what an association brought of one series, or all of it.
+    void discardSeries(const std::string& association, const std::string& seriesKey);
+    void discardAssociation(const std::string& association);
+
+    // Commits a normally released association and files it into series/.
+    Result<void> release(const std::string& association);
+
+    // Bytes already waiting in series/ for a series.
+    std::uint64_t spooledBytes(const std::string& seriesKey) const;
+    std::vector<SpooledSeries> waitingSeries() const;
+    // Every object of a series once: a re-sent object is kept from its
+    // latest delivery and the older copies removed.
+    void keepLatestDeliveries(const SpooledSeries& series) const;
+    void removeSeries(const std::string& seriesKey);
+    // Moves the series to failed/ with `reason` beside it; the folder.
+    Result<std::filesystem::path> moveToFailed(const SpooledSeries& series, const std::string& reason);
+
+private:
+    explicit Spool(std::filesystem::path root) : root_(std::move(root)) {}
+    Result<void> fileReleased(const std::string& association);
+
+    std::filesystem::path root_;
+};
+
+}  // namespace volfocus::inbox

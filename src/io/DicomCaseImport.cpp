@@ -1,0 +1,37 @@
+#include "io/DicomCaseImport.h"
+
+#include "core/BodyMask.h"
+#include "core/RenderPreset.h"
+#include "io/DicomScan.h"
+
+namespace volfocus {
+
+namespace fs = std::filesystem;
+
+Result<ImportedCase> importDicomCase(const fs::path& source, const DicomCaseRequest& request, DicomCaseNotes& notes) {
+    auto scan = scanDicom(source);
+    if (!scan) return scan.error();
+    notes.skipped = scan->notes;
+    auto chosen = chooseSeries(*scan, request.series, notes.choice);
+    if (!chosen) return chosen.error();
+    auto imported = importDicomSeries(*chosen.value(), request.limits);
+    if (!imported) return imported.error();
+    CaseInfo& info = imported->info;
+    info.source = fs::absolute(source).lexically_normal().string();
+    info.warnings.insert(info.warnings.begin(), notes.choice.begin(), notes.choice.end());
+    return imported;
+}
+
+Result<void> completeCaseInfo(const Volume& volume, CaseInfo& info) {
+    // The kiosk finds the same mask again when it loads the case.
+    if (info.modality == "CT") {
+        auto mask = computeBodyMask(volume);
+        if (!mask) return mask.error();
+        info.outsideBodyVoxels = mask->outsideVoxels;
+    }
+    const HuRange range = volume.huRange();
+    info.preset = defaultPreset(info.modality, range.min, range.max).name;
+    return success();
+}
+
+}  // namespace volfocus

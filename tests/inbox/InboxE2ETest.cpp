@@ -1,0 +1,258 @@
+// volfocus-inbox as a PACS meets it: DCMTK's storescu and echoscu, a sender
+// that tampers with its requests, and kills in the middle of an
+// association. Everything on 127.0.0.1, on ports chosen at run time; every
+// server is started and stopped here.
+#include "InboxProcess.h"
+#include "TamperingScu.h"
+#include "TempDir.h"
+#include "core/Format.h"
+#include "io/CaseLibrary.h"
+
+#include <gtest/gtest.h>
+
+#include <dcmtk/dcmdata/dcfilefo.h>
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace volfocus;
+using namespace volfocus::testing;
+
+namespace {
+
+const fs::path kPhantom = fs::path(VOLFOCUS_SHARED_DATA_DIR) / "dicom" / "phantom-tilt";
+constexpr const char* kInboxAe = "VFINBOX";
+constexpr const char* kPacsAe = "PACS";
+
+// What the library holds: its entries, hidden ones (cases being written) too.
+std::vector<std::string> libraryEntries(const fs::path& library) {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(library)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+int filesUnder(const fs::path& dir) {
+    int n = 0;
+    std::error_code ec;
+    for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+        if (it->is_regular_file(ec) && it->path().extension() == ".dcm") ++n;
+    return n;
+}
+
+// The checksum volfocus-import gives the phantom's series, computed now.
+std::string importedChecksum(const fs::path& work) {
+    const fs::path caseDir = work / "imported";
+    const int code =
+        runTool(std::string(VOLFOCUS_IMPORT_BINARY) + " '" + kPhantom.string() + "' '" + caseDir.string() + "'",
+                work / "import.log");
+    EXPECT_EQ(code, 0) << slurp(work / "import.log");
+    return summarizeCase(caseDir).checksum;
+}
+
+class InboxE2ETest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        fs::create_directories(library());
+        fs::create_directories(work());
+    }
+
+    fs::path library() const { return temp_ / "cases"; }
+    fs::path spool() const { return temp_ / "spool"; }
+    fs::path work() const { return temp_ / "work"; }
+
+    // An inbox on 127.0.0.1 that settles after one second.
+    std::unique_ptr<ChildProcess> startInbox(std::vector<std::string> extra = {}) {
+        std::vector<std::string> args{"--port",        "0",
+                                      "--bind",        "127.0.0.1",
+                                      "--aet",         kInboxAe,
+                                      "--allow",       "PACS,ORTHANC,ECHOSCU",
+                                      "--cases",       library().string(),
+                                      "--spool",       spool().string(),
+                                      "--settle",      "1",
+                                      "--min-free-mb", "1"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        auto inbox = std::make_unique<ChildProcess>(kInbox, args, work() / format("inbox-{}.log", ++started_));
+        port_ = inbox->port();
+        EXPECT_GT(port_, 0) << inbox->log();
+        return inbox;
+    }
+
+    // storescu sending the phantom's folder: +sd +r scan it, -nh goes on past
+    // the DIRFILE (not an image) that the inbox refuses; -v logs each status.
+    int storescu(const std::string& callingAe, const std::string& log = "storescu.log") {
+        return runTool(format("storescu -v -aet {} -aec {} +sd +r -nh 127.0.0.1 {} '{}'", callingAe, kInboxAe, port_,
+                              kPhantom.string()),
+                       work() / log);
+    }
+
+    TempDir temp_;
+    int port_ = 0;
+    int started_ = 0;
+};
+
+}  // namespace
+
+TEST_F(InboxE2ETest, StorescuSeriesBecomesTheCaseVolfocusImportMakes) {
+    const std::string expected = importedChecksum(work());
+    ASSERT_FALSE(expected.empty());
+    auto inbox = startInbox();
+    EXPECT_EQ(storescu(kPacsAe), 0) << slurp(work() / "storescu.log");
+    ASSERT_TRUE(inbox->waitFor("wrote case ")) << inbox->log();
+    const auto cases = listCases(library(), true);
+    ASSERT_TRUE(cases) << cases.error().message;
+    ASSERT_EQ(cases->size(), 1u) << inbox->log();
+    const CaseSummary& received = cases->front();
+    EXPECT_FALSE(received.broken) << received.problem;
+    EXPECT_EQ(received.checksum, expected);
+    EXPECT_EQ(received.geometry.dimensions.z, 54);
+    // The DIRFILE is no image: refused, with the reason in the log.
+    EXPECT_TRUE(inbox->logged("refused object")) << inbox->log();
+    // Sent again: the same series with the same volume is not a second case.
+    EXPECT_EQ(storescu(kPacsAe, "again.log"), 0) << slurp(work() / "again.log");
+    ASSERT_TRUE(inbox->waitFor("already in the library as case " + received.id)) << inbox->log();
+    EXPECT_EQ(libraryEntries(library()), std::vector<std::string>{received.id});
+    // Never a patient's name in the log.
+    ASSERT_FALSE(received.info.patientName.empty());
+    EXPECT_EQ(inbox->log().find(received.info.patientName), std::string::npos) << received.info.patientName;
+    EXPECT_EQ(inbox->stop(SIGTERM), 0) << inbox->log();
+    EXPECT_TRUE(inbox->logged("Stopped.")) << inbox->log();
+}
+
+TEST_F(InboxE2ETest, EchoSucceedsAndAnUnknownCallerIsRefusedAtAssociation) {
+    auto inbox = startInbox();
+    EXPECT_EQ(runTool(format("echoscu -aet ECHOSCU -aec {} 127.0.0.1 {}", kInboxAe, port_), work() / "echo.log"), 0)
+        << slurp(work() / "echo.log");
+    // A-ASSOCIATE-RJ: echoscu and storescu fail, and the inbox logs who tried.
+    EXPECT_NE(runTool(format("echoscu -aet INTRUDER -aec {} 127.0.0.1 {}", kInboxAe, port_), work() / "bad.log"), 0);
+    EXPECT_NE(slurp(work() / "bad.log").find("Calling AE Title Not Recognized"), std::string::npos)
+        << slurp(work() / "bad.log");
+    EXPECT_NE(storescu("INTRUDER"), 0);
+    EXPECT_TRUE(inbox->waitFor("from AE \"INTRUDER\" at 127.0.0.1: calling AE title not recognized")) << inbox->log();
+    EXPECT_EQ(inbox->count("AE \"INTRUDER\""), 2) << inbox->log();
+    // The wrong called AE title is refused too.
+    EXPECT_NE(runTool(format("echoscu -aet ECHOSCU -aec SOMEONE 127.0.0.1 {}", port_), work() / "called.log"), 0);
+    EXPECT_TRUE(inbox->waitFor("called AE title not recognized")) << inbox->log();
+    EXPECT_EQ(inbox->stop(SIGTERM), 0) << inbox->log();
+    EXPECT_TRUE(libraryEntries(library()).empty());
+    EXPECT_EQ(filesUnder(spool()), 0);
+}
+
+// Each limit refuses with 0xA700 (Out of Resources) and leaves nothing.
+struct LimitCase {
+    const char* name;
+    std::vector<std::string> options;
+    const char* logged;
+};
+
+class InboxLimitE2ETest : public InboxE2ETest, public ::testing::WithParamInterface<LimitCase> {};
+
+TEST_P(InboxLimitE2ETest, AnObjectBeyondTheLimitIsRefusedAndTheLibraryIsUnchanged) {
+    auto inbox = startInbox(GetParam().options);
+    EXPECT_EQ(storescu(kPacsAe), 0) << slurp(work() / "storescu.log");
+    const std::string sent = slurp(work() / "storescu.log");
+    EXPECT_NE(sent.find("Received Store Response (Refused: OutOfResources)"), std::string::npos) << sent;
+    ASSERT_TRUE(inbox->waitFor(GetParam().logged)) << inbox->log();
+    // The association's end is logged after its objects: nothing is left to
+    // settle, and nothing reached the library.
+    ASSERT_TRUE(eventually([&] { return inbox->logged(" released: ") || inbox->logged(" discarded ("); }))
+        << inbox->log();
+    EXPECT_EQ(filesUnder(spool()), 0) << inbox->log();
+    EXPECT_EQ(inbox->stop(SIGTERM), 0) << inbox->log();
+    EXPECT_FALSE(inbox->logged("wrote case")) << inbox->log();
+    EXPECT_TRUE(libraryEntries(library()).empty());
+}
+
+// The phantom's series is 54 slices of 512 x 512 x 16 bits, 28 MB.
+INSTANTIATE_TEST_SUITE_P(
+    Limits, InboxLimitE2ETest,
+    ::testing::Values(LimitCase{"series", {"--max-series-mb", "10"}, "over --max-series-mb"},
+                      LimitCase{"association", {"--max-association-mb", "10"}, "more than --max-association-mb 10"},
+                      LimitCase{"freeSpace", {"--min-free-mb", "1000000000"}, "--min-free-mb"}),
+    [](const auto& limit) { return std::string(limit.param.name); });
+
+TEST_F(InboxE2ETest, KilledDuringAnAssociationLeavesTheLibraryUnchanged) {
+    auto inbox = startInbox();
+    // Sent many times over in one association, so that it is still going
+    // when the kill comes.
+    std::vector<std::string> args{"-aet",     kPacsAe, "-aec",      kInboxAe,
+                                  "--repeat", "100",   "127.0.0.1", std::to_string(port_)};
+    for (const auto& entry : fs::directory_iterator(kPhantom))
+        if (entry.path().filename().string().rfind('I', 0) == 0) args.push_back(entry.path().string());
+    ChildProcess sender("storescu", args, work() / "storescu.log");
+    ASSERT_TRUE(eventually([&] { return filesUnder(spool() / "incoming") >= 5; })) << inbox->log();
+    inbox->stop(SIGKILL);
+    sender.wait();
+    EXPECT_TRUE(libraryEntries(library()).empty());
+    EXPECT_GE(filesUnder(spool() / "incoming"), 5);
+    // Restarted on the same spool: the cut-off association is discarded, and
+    // once more than the settle time has passed nothing has been imported.
+    auto restarted = startInbox();
+    EXPECT_TRUE(restarted->logged("cut off before it was released")) << restarted->log();
+    EXPECT_EQ(filesUnder(spool()), 0);
+    const auto settledAt = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+    EXPECT_FALSE(eventually(
+        [&] { return restarted->logged("wrote case"); },
+        std::chrono::duration_cast<std::chrono::milliseconds>(settledAt - std::chrono::steady_clock::now())));
+    EXPECT_EQ(restarted->stop(SIGTERM), 0) << restarted->log();
+    EXPECT_TRUE(libraryEntries(library()).empty());
+}
+
+// What the sender claims and what it sends disagree, or the object is no
+// whole image: refused with a failure status, nothing reaches the library.
+struct TamperCase {
+    const char* name;
+    Uint16 status;
+    // Changes the data set and says which SOP Class and Instance UIDs the request names.
+    void (*tamper)(DcmDataset& data, std::string& sopClass, std::string& sopInstance);
+};
+
+const TamperCase kTamperCases[] = {
+    {"noPixelData", 0xA900, [](DcmDataset& d, std::string&, std::string&) { d.findAndDeleteElement(DCM_PixelData); }},
+    {"instanceDiffers", 0xA900, [](DcmDataset&, std::string&, std::string& i) { i += ".9"; }},
+    {"classDiffers", 0xA900,
+     [](DcmDataset& d, std::string&, std::string&) { d.putAndInsertString(DCM_SOPClassUID, UID_MRImageStorage); }},
+    {"truncatedPixels", 0xA900,
+     [](DcmDataset& d, std::string&, std::string&) {
+         const Uint8 few[64] = {};
+         d.putAndInsertUint8Array(DCM_PixelData, few, sizeof few);
+     }},
+};
+
+TEST_F(InboxE2ETest, TamperedAndNonImageObjectsAreRefusedWithAFailureStatus) {
+    auto inbox = startInbox();
+    TamperingScu sender(kPacsAe, kInboxAe, port_);
+    OFList<OFString> syntaxes;
+    syntaxes.push_back(UID_LittleEndianExplicitTransferSyntax);
+    sender.addPresentationContext(UID_CTImageStorage, syntaxes);
+    sender.addPresentationContext(UID_EncapsulatedPDFStorage, syntaxes);
+    ASSERT_TRUE(sender.initNetwork().good());
+    ASSERT_TRUE(sender.negotiateAssociation().good()) << inbox->log();
+    // A storage class that is no image is not even negotiated.
+    EXPECT_EQ(sender.findPresentationContextID(UID_EncapsulatedPDFStorage, UID_LittleEndianExplicitTransferSyntax), 0);
+    const T_ASC_PresentationContextID ct =
+        sender.findPresentationContextID(UID_CTImageStorage, UID_LittleEndianExplicitTransferSyntax);
+    ASSERT_NE(ct, 0);
+    for (const TamperCase& c : kTamperCases) {
+        DcmFileFormat file;
+        ASSERT_TRUE(file.loadFile((kPhantom / "I10").c_str()).good());
+        DcmDataset& data = *file.getDataset();
+        OFString sopInstance;
+        data.findAndGetOFString(DCM_SOPInstanceUID, sopInstance);
+        std::string requestClass = UID_CTImageStorage;
+        std::string requestInstance = sopInstance.c_str();
+        c.tamper(data, requestClass, requestInstance);
+        EXPECT_EQ(sender.store(ct, requestClass, requestInstance, data), c.status) << c.name << "\n" << inbox->log();
+    }
+    EXPECT_TRUE(sender.releaseAssociation().good());
+    ASSERT_TRUE(inbox->waitFor(format("released: 0 objects stored, {} refused", std::size(kTamperCases))))
+        << inbox->log();
+    EXPECT_EQ(inbox->count("refused object"), static_cast<int>(std::size(kTamperCases))) << inbox->log();
+    EXPECT_EQ(filesUnder(spool()), 0);
+    EXPECT_EQ(inbox->stop(SIGTERM), 0) << inbox->log();
+    EXPECT_TRUE(libraryEntries(library()).empty());
+}
