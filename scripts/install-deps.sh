@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libpng-dev libjpeg-dev
   libdcmtk-dev libopenjp2-7-dev
-  dcmtk orthanc libopenjp2-tools
+  dcmtk orthanc libopenjp2-tools curl
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri glslang-tools
   libsdl2-dev libsdl2-ttf-dev fonts-dejavu-core libevdev-dev
   clang libclang-rt-14-dev clang-format-14 systemd

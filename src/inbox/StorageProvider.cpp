@@ -170,8 +170,6 @@ OFCondition StorageProvider::handleStore(T_DIMSE_C_StoreRQ& request, T_ASC_Prese
         std::error_code ec;
         fs::remove(receiving, ec);
         refuse(request, status, reason);
-    } else {
-        ++a.stored;
     }
     return sendSTOREResponse(presentationId, request, status);
 }
@@ -208,6 +206,9 @@ std::uint16_t StorageProvider::fileReceived(T_DIMSE_C_StoreRQ& request, std::str
     if (seriesBytes->second - resent + object.bytes > config_.limits.maxSeriesBytes) {
         a.refusedSeries.insert(seriesKey);
         spool_.discardSeries(a.id, seriesKey);
+        a.stored -= a.seriesObjects[seriesKey];
+        a.refused += a.seriesObjects[seriesKey];
+        a.seriesObjects[seriesKey] = 0;
         reason = format("series {} brought more than --max-series-mb {}; all of it is discarded.", seriesKey,
                         config_.limits.maxSeriesBytes >> 20);
         return kStatusOutOfResources;
@@ -216,6 +217,10 @@ std::uint16_t StorageProvider::fileReceived(T_DIMSE_C_StoreRQ& request, std::str
     if (!filed) {
         reason = filed.error().message;
         return kStatusOutOfResources;
+    }
+    if (resent == 0) {
+        ++a.seriesObjects[seriesKey];
+        ++a.stored;
     }
     seriesBytes->second = seriesBytes->second - resent + object.bytes;
     a.bytes = a.bytes - resent + object.bytes;

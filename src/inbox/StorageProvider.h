@@ -51,6 +51,7 @@ private:
         std::uint64_t bytes = 0;
         std::map<std::string, std::uint64_t> seriesBytes;  // by series key, spooled before plus this association's
         std::map<std::string, std::uint64_t> objectBytes;  // by spool path, so a re-send is counted once
+        std::map<std::string, int> seriesObjects;          // by series key, objects stored in this association
         std::set<std::string> refusedSeries;               // broke --max-series-mb: every later object refused
         bool overLimit = false;                            // broke --max-association-mb: all of it refused
         int stored = 0;

@@ -10,3 +10,25 @@ target_include_directories(InboxE2ETest PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
 target_compile_definitions(InboxE2ETest PRIVATE VOLFOCUS_INBOX_BINARY="$<TARGET_FILE:volfocus-inbox>"
   VOLFOCUS_IMPORT_BINARY="$<TARGET_FILE:volfocus-import>")
 add_dependencies(InboxE2ETest volfocus-inbox volfocus-import)
+
+# The unit and sysusers file, as systemd-analyze and systemd-sysusers read them.
+volfocus_add_test(InboxSystemdUnitTest pure
+  SOURCES InboxSystemdUnitTest.cpp
+  LIBS volfocus::core)
+target_compile_definitions(InboxSystemdUnitTest PRIVATE VOLFOCUS_INBOX_BINARY="$<TARGET_FILE:volfocus-inbox>")
+add_dependencies(InboxSystemdUnitTest volfocus-inbox)
+
+# Orthanc (Debian's orthanc package) as the PACS, driven over its REST API with curl.
+volfocus_add_test(OrthancE2ETest e2e
+  SOURCES OrthancE2ETest.cpp
+  LIBS volfocus::io)
+target_include_directories(OrthancE2ETest PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
+target_compile_definitions(OrthancE2ETest PRIVATE VOLFOCUS_INBOX_BINARY="$<TARGET_FILE:volfocus-inbox>"
+  VOLFOCUS_IMPORT_BINARY="$<TARGET_FILE:volfocus-import>")
+add_dependencies(OrthancE2ETest volfocus-inbox volfocus-import)
+
+# The object checks alone, on real files that DCMTK edits (no network).
+volfocus_add_test(ReceivedObjectTest pure
+  SOURCES ReceivedObjectTest.cpp
+  LIBS volfocus::inbox DCMTK::dcmdata)
+target_include_directories(ReceivedObjectTest PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)

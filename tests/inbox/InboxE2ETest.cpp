@@ -186,7 +186,8 @@ TEST_F(InboxE2ETest, KilledDuringAnAssociationLeavesTheLibraryUnchanged) {
     ChildProcess sender("storescu", args, work() / "storescu.log");
     ASSERT_TRUE(eventually([&] { return filesUnder(spool() / "incoming") >= 5; })) << inbox->log();
     inbox->stop(SIGKILL);
-    sender.wait();
+    // Whatever storescu makes of the broken association, it is not waited for.
+    sender.stop(SIGKILL);
     EXPECT_TRUE(libraryEntries(library()).empty());
     EXPECT_GE(filesUnder(spool() / "incoming"), 5);
     // Restarted on the same spool: the cut-off association is discarded, and

@@ -1,0 +1,124 @@
+// A real PACS pushes to the inbox: Debian's Orthanc, started here with a
+// temporary configuration, is given the phantom's series over its REST API
+// (POST /instances) and told to send it (POST /modalities/inbox/store). The
+// case that appears must be the one volfocus-import makes of the folder.
+#include "InboxProcess.h"
+#include "TempDir.h"
+#include "core/Format.h"
+#include "io/CaseLibrary.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+namespace fs = std::filesystem;
+using namespace volfocus;
+using namespace volfocus::testing;
+
+namespace {
+
+const fs::path kPhantom = fs::path(VOLFOCUS_SHARED_DATA_DIR) / "dicom" / "phantom-tilt";
+const char* const kOrthanc = "/usr/sbin/Orthanc";
+
+// A port free on 127.0.0.1 now, for Orthanc's HTTP server, which cannot be
+// told to pick one itself; a clash shows as Orthanc not answering.
+int freePort() {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in where{};
+    where.sin_family = AF_INET;
+    where.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t length = sizeof where;
+    int port = 0;
+    if (::bind(fd, reinterpret_cast<sockaddr*>(&where), sizeof where) == 0 &&
+        ::getsockname(fd, reinterpret_cast<sockaddr*>(&where), &length) == 0)
+        port = ntohs(where.sin_port);
+    ::close(fd);
+    return port;
+}
+
+// Orthanc 1.10 has no HTTP bind address: with RemoteAccessAllowed false it
+// answers 127.0.0.1 only. Its own DICOM server is off; it only sends.
+std::string orthancConfig(const fs::path& storage, int httpPort, int inboxPort) {
+    return format(R"({
+  "Name" : "VolFocusTestPacs",
+  "StorageDirectory" : "{}",
+  "IndexDirectory" : "{}",
+  "HttpServerEnabled" : true,
+  "HttpPort" : {},
+  "RemoteAccessAllowed" : false,
+  "AuthenticationEnabled" : false,
+  "DicomServerEnabled" : false,
+  "DicomAet" : "ORTHANC",
+  "DicomModalities" : { "inbox" : [ "VFINBOX", "127.0.0.1", {} ] },
+  "DicomScuTimeout" : 60,
+  "Plugins" : [ ]
+}
+)",
+                  storage.string(), storage.string(), httpPort, inboxPort);
+}
+
+}  // namespace
+
+TEST(OrthancE2ETest, OrthancPushesTheSeriesAndTheCaseAppears) {
+    if (!fs::exists(kOrthanc)) GTEST_SKIP() << "no " << kOrthanc << " (scripts/install-deps.sh installs orthanc)";
+    TempDir temp;
+    const fs::path library = temp / "cases";
+    fs::create_directories(library);
+    fs::create_directories(temp / "orthanc");
+    ASSERT_EQ(runTool(std::string(VOLFOCUS_IMPORT_BINARY) + " '" + kPhantom.string() + "' '" +
+                          (temp / "imported").string() + "'",
+                      temp / "import.log"),
+              0)
+        << slurp(temp / "import.log");
+    const std::string expected = summarizeCase(temp / "imported").checksum;
+    ASSERT_FALSE(expected.empty());
+
+    ChildProcess inbox(kInbox,
+                       {"--port", "0", "--bind", "127.0.0.1", "--aet", "VFINBOX", "--allow", "ORTHANC", "--cases",
+                        library.string(), "--spool", (temp / "spool").string(), "--settle", "1", "--min-free-mb", "1"},
+                       temp / "inbox.log");
+    const int inboxPort = inbox.port();
+    ASSERT_GT(inboxPort, 0) << inbox.log();
+    const int httpPort = freePort();
+    std::ofstream(temp / "orthanc.json") << orthancConfig(temp / "orthanc", httpPort, inboxPort);
+    ChildProcess orthanc(kOrthanc, {(temp / "orthanc.json").string()}, temp / "orthanc.log");
+    const std::string rest = format("http://127.0.0.1:{}", httpPort);
+    ASSERT_TRUE(eventually([&] { return runTool("curl -s -f " + rest + "/system", temp / "system.log") == 0; }))
+        << slurp(temp / "orthanc.log");
+
+    // The image files; the DIRFILE and the LICENSE are not instances.
+    std::string series;
+    int uploaded = 0;
+    for (const auto& entry : fs::directory_iterator(kPhantom)) {
+        if (entry.path().filename().string().rfind('I', 0) != 0) continue;
+        ASSERT_EQ(runTool("curl -s -f --data-binary @'" + entry.path().string() + "' " + rest + "/instances",
+                          temp / "upload.log"),
+                  0)
+            << slurp(temp / "upload.log");
+        std::smatch m;
+        const std::string answer = slurp(temp / "upload.log");
+        ASSERT_TRUE(std::regex_search(answer, m, std::regex("\"ParentSeries\"\\s*:\\s*\"([^\"]+)\""))) << answer;
+        series = m[1];
+        ++uploaded;
+    }
+    EXPECT_EQ(uploaded, 54);
+    ASSERT_EQ(runTool("curl -s -f -X POST -d '" + series + "' " + rest + "/modalities/inbox/store", temp / "store.log"),
+              0)
+        << slurp(temp / "store.log") << slurp(temp / "orthanc.log") << inbox.log();
+
+    ASSERT_TRUE(inbox.waitFor("wrote case ")) << inbox.log();
+    EXPECT_TRUE(inbox.logged("from AE \"ORTHANC\" at 127.0.0.1 accepted")) << inbox.log();
+    const auto cases = listCases(library, true);
+    ASSERT_TRUE(cases) << cases.error().message;
+    ASSERT_EQ(cases->size(), 1u) << inbox.log();
+    EXPECT_FALSE(cases->front().broken) << cases->front().problem;
+    EXPECT_EQ(cases->front().checksum, expected);
+    EXPECT_EQ(orthanc.stop(SIGTERM), 0) << slurp(temp / "orthanc.log");
+    EXPECT_EQ(inbox.stop(SIGTERM), 0) << inbox.log();
+}
