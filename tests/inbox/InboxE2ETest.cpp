@@ -177,12 +177,13 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST_F(InboxE2ETest, KilledDuringAnAssociationLeavesTheLibraryUnchanged) {
     auto inbox = startInbox();
-    // Sent many times over in one association, so that it is still going
-    // when the kill comes.
-    std::vector<std::string> args{"-aet",     kPacsAe, "-aec",      kInboxAe,
-                                  "--repeat", "100",   "127.0.0.1", std::to_string(port_)};
-    for (const auto& entry : fs::directory_iterator(kPhantom))
-        if (entry.path().filename().string().rfind('I', 0) == 0) args.push_back(entry.path().string());
+    // The series listed many times over, all sent in one association, so
+    // that it is still going when the kill comes (storescu's --repeat sends
+    // one object every few seconds).
+    std::vector<std::string> args{"-aet", kPacsAe, "-aec", kInboxAe, "127.0.0.1", std::to_string(port_)};
+    for (int copy = 0; copy < 20; ++copy)
+        for (const auto& entry : fs::directory_iterator(kPhantom))
+            if (entry.path().filename().string().rfind('I', 0) == 0) args.push_back(entry.path().string());
     ChildProcess sender("storescu", args, work() / "storescu.log");
     ASSERT_TRUE(eventually([&] { return filesUnder(spool() / "incoming") >= 5; })) << inbox->log();
     inbox->stop(SIGKILL);
@@ -256,4 +257,29 @@ TEST_F(InboxE2ETest, TamperedAndNonImageObjectsAreRefusedWithAFailureStatus) {
     EXPECT_EQ(filesUnder(spool()), 0);
     EXPECT_EQ(inbox->stop(SIGTERM), 0) << inbox->log();
     EXPECT_TRUE(libraryEntries(library()).empty());
+}
+
+// A series the importer refuses (a slice missing in the middle of the
+// stack) writes nothing to the library; it is kept in failed/ with why.
+TEST_F(InboxE2ETest, ASeriesThatFailsToImportIsMovedToFailedWithItsReason) {
+    auto inbox = startInbox();
+    std::string files;
+    for (const auto& entry : fs::directory_iterator(kPhantom)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind('I', 0) == 0 && name != "I270") files += " '" + entry.path().string() + "'";
+    }
+    ASSERT_EQ(runTool(format("storescu -aet {} -aec {} 127.0.0.1 {}{}", kPacsAe, kInboxAe, port_, files),
+                      work() / "storescu.log"),
+              0)
+        << slurp(work() / "storescu.log");
+    ASSERT_TRUE(inbox->waitFor("import failed, nothing written to the library")) << inbox->log();
+    EXPECT_TRUE(inbox->logged("a slice is missing")) << inbox->log();
+    EXPECT_EQ(inbox->stop(SIGTERM), 0) << inbox->log();
+    EXPECT_TRUE(libraryEntries(library()).empty());
+    std::vector<fs::path> failed;
+    for (const auto& entry : fs::directory_iterator(spool() / "failed")) failed.push_back(entry.path());
+    ASSERT_EQ(failed.size(), 1u);
+    EXPECT_EQ(filesUnder(failed.front()), 53);
+    EXPECT_NE(slurp(failed.front() / "reason.txt").find("a slice is missing"), std::string::npos);
+    EXPECT_EQ(filesUnder(spool() / "series"), 0);
 }
