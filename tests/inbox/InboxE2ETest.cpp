@@ -7,6 +7,7 @@
 #include "TempDir.h"
 #include "core/Format.h"
 #include "io/CaseLibrary.h"
+#include "io/DicomCodecs.h"
 
 #include <gtest/gtest.h>
 
@@ -149,6 +150,8 @@ struct LimitCase {
     const char* logged;
 };
 
+void PrintTo(const LimitCase& c, std::ostream* out) { *out << c.name; }
+
 class InboxLimitE2ETest : public InboxE2ETest, public ::testing::WithParamInterface<LimitCase> {};
 
 TEST_P(InboxLimitE2ETest, AnObjectBeyondTheLimitIsRefusedAndTheLibraryIsUnchanged) {
@@ -282,4 +285,56 @@ TEST_F(InboxE2ETest, ASeriesThatFailsToImportIsMovedToFailedWithItsReason) {
     EXPECT_EQ(filesUnder(failed.front()), 53);
     EXPECT_NE(slurp(failed.front() / "reason.txt").find("a slice is missing"), std::string::npos);
     EXPECT_EQ(filesUnder(spool() / "series"), 0);
+}
+
+// dicom/ts: one slice in nine transfer syntaxes, each sent in its own
+// association in its own syntax (storescu -R and the proposal option). The
+// inbox accepts exactly the syntaxes the importer decodes, and each makes
+// the volume volfocus-import makes of 1.dcm.
+struct SyntaxCase {
+    const char* file;
+    const char* propose;  // storescu's option proposing the file's own syntax
+};
+const SyntaxCase kSyntaxCases[] = {{"1.dcm", "-xe"}, {"2.dcm", "-xi"}, {"3.dcm", "-xb"},
+                                   {"4.dcm", "-xr"}, {"5.dcm", "-xs"}, {"6.dcm", "-xs"},
+                                   {"7.dcm", "-xt"}, {"8.dcm", "-xt"}, {"9.dcm", "-xv"}};
+
+TEST_F(InboxE2ETest, EverySyntaxTheImporterDecodesIsAcceptedAndMakesTheSameCase) {
+    const fs::path ts = fs::path(VOLFOCUS_SHARED_DATA_DIR) / "dicom" / "ts";
+    ASSERT_EQ(runTool(std::string(VOLFOCUS_IMPORT_BINARY) + " '" + (ts / "1.dcm").string() + "' '" +
+                          (work() / "reference").string() + "'",
+                      work() / "import.log"),
+              0)
+        << slurp(work() / "import.log");
+    const std::string expected = summarizeCase(work() / "reference").checksum;
+    auto inbox = startInbox();
+    int imported = 0;
+    for (const SyntaxCase& c : kSyntaxCases) {
+        DcmFileFormat file;
+        ASSERT_TRUE(file.loadFile((ts / c.file).c_str()).good()) << c.file;
+        OFString syntax;
+        file.getMetaInfo()->findAndGetOFString(DCM_TransferSyntaxUID, syntax);
+        const fs::path log = work() / (std::string(c.file) + ".log");
+        runTool(format("storescu -v -R {} -aet {} -aec {} 127.0.0.1 {} '{}'", c.propose, kPacsAe, kInboxAe, port_,
+                       (ts / c.file).string()),
+                log);
+        const bool stored = slurp(log).find("Received Store Response (Success)") != std::string::npos;
+        EXPECT_EQ(stored, isSupportedTransferSyntax(syntax.c_str())) << c.file << " in " << syntax << "\n"
+                                                                     << slurp(log) << inbox->log();
+        if (!stored) continue;
+        ++imported;
+        ASSERT_TRUE(eventually([&] {
+            return inbox->count("wrote case") + inbox->count("already in the library") == imported;
+        })) << c.file
+            << "\n"
+            << inbox->log();
+    }
+    EXPECT_GE(imported, 8);
+    // The files carry different Series Numbers, so the case ids differ; the
+    // voxels do not.
+    const auto cases = listCases(library(), true);
+    ASSERT_TRUE(cases) << cases.error().message;
+    EXPECT_EQ(static_cast<int>(cases->size()), inbox->count("wrote case"));
+    for (const CaseSummary& c : *cases) EXPECT_EQ(c.checksum, expected) << c.id;
+    EXPECT_EQ(inbox->stop(SIGTERM), 0) << inbox->log();
 }
