@@ -100,15 +100,10 @@ int InboxServer::port() const { return boundPort(state_->socket->fd()); }
 Result<void> InboxServer::run(const std::atomic<bool>& stop) {
     const InboxConfig& c = state_->config;
     StorageProvider provider(c, *state_->spool, stop);
-    logEvent(format(
-        "Listening on {}:{} as AE \"{}\" for {}; cases go to '{}', the spool is '{}'.", c.bindAddress, port(),
-        c.aeTitle,
-        [&] {
-            std::string list;
-            for (const std::string& caller : c.allowedCallers) list += (list.empty() ? "" : ", ") + caller;
-            return list;
-        }(),
-        c.cases.string(), c.spool.string()));
+    std::string callers;
+    for (const std::string& caller : c.allowedCallers) callers += (callers.empty() ? "" : ", ") + caller;
+    logEvent(format("Listening on {}:{} as AE \"{}\" for {}; cases go to '{}', the spool is '{}'.", c.bindAddress,
+                    port(), c.aeTitle, callers, c.cases.string(), c.spool.string()));
     while (!stop.load()) {
         pollfd ready{state_->socket->fd(), POLLIN, 0};
         const int polled = ::poll(&ready, 1, 1000);

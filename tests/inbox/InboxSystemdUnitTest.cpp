@@ -30,7 +30,7 @@ TEST(InboxSystemdUnitTest, ServiceVerifiesAndCarriesTheInboxPromises) {
     const std::string unit = slurp(kSystemd / "volfocus-inbox.service");
     for (const char* line :
          {"User=volfocus-inbox", "Group=volfocus-cases", "UMask=0027", "StateDirectory=volfocus-inbox volfocus/cases",
-          "ProtectSystem=strict", "RestrictAddressFamilies=AF_INET AF_INET6\n", "NoNewPrivileges=yes",
+          "ProtectSystem=strict", "RestrictAddressFamilies=AF_INET\n", "NoNewPrivileges=yes",
           "CapabilityBoundingSet=\n", "--cases /var/lib/volfocus/cases", "--spool /var/lib/volfocus-inbox/spool"}) {
         EXPECT_NE(unit.find(line), std::string::npos) << line;
     }

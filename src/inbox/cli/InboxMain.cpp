@@ -15,6 +15,9 @@
 #include "inbox/InboxLog.h"
 #include "inbox/InboxServer.h"
 
+#include <dcmtk/config/osconfig.h>
+#include <dcmtk/oflog/oflog.h>
+
 #include <atomic>
 #include <csignal>
 #include <exception>
@@ -116,6 +119,9 @@ int run(int argc, char** argv) {
         std::cout << kUsageText;
         return kOk;
     }
+    // Every failure reaches the log as the inbox's own sentence; DCMTK's
+    // logger, whose lines may quote a data set, only speaks when fatal.
+    OFLog::configure(OFLogger::FATAL_LOG_LEVEL);
     struct sigaction action {};
     action.sa_handler = requestStop;
     sigemptyset(&action.sa_mask);
