@@ -22,7 +22,7 @@ struct InboxLimits {
 
 struct InboxConfig {
     std::string bindAddress = "0.0.0.0";  // IPv4, as DCMTK 3.6.7 accepts
-    int port = 104;                       // 0: any free port, logged at start (tests)
+    int port = 11112;                     // 0: any free port, logged at start (tests)
     std::string aeTitle;                  // the called AE title the PACS must use
     std::vector<std::string> allowedCallers;
     std::filesystem::path cases;  // the library (io/CaseLibrary.h)

@@ -129,15 +129,16 @@ void InboxServer::importSettledSeries() {
         if (fs::file_time_type::clock::now() - series.lastDelivery < settle) continue;
         spool.keepLatestDeliveries(series);
         const SeriesImportOutcome outcome = importSpooledSeries(series, state_->config.cases);
+        // The spool is tidied before the line is logged: what the log says is done.
         switch (outcome.kind) {
         case SeriesImportOutcome::Kind::written:
-            logEvent(format("Series {}: wrote case {} ({} slices).", series.key, outcome.caseId, outcome.slices));
             spool.removeSeries(series.key);
+            logEvent(format("Series {}: wrote case {} ({} slices).", series.key, outcome.caseId, outcome.slices));
             break;
         case SeriesImportOutcome::Kind::alreadyInLibrary:
+            spool.removeSeries(series.key);
             logEvent(format("Series {}: already in the library as case {} (same volume checksum); not written again.",
                             series.key, outcome.caseId));
-            spool.removeSeries(series.key);
             break;
         case SeriesImportOutcome::Kind::failed: {
             auto failed = spool.moveToFailed(series, outcome.message);

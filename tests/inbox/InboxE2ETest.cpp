@@ -178,10 +178,27 @@ INSTANTIATE_TEST_SUITE_P(
                       LimitCase{"freeSpace", {"--min-free-mb", "1000000000"}, "--min-free-mb"}),
     [](const auto& limit) { return std::string(limit.param.name); });
 
-TEST_F(InboxE2ETest, KilledDuringAnAssociationLeavesTheLibraryUnchanged) {
+// Stopped in the middle of an association: SIGKILL leaves its objects in
+// incoming/, which the next start discards; SIGTERM cuts the association at
+// its next command and discards them at once. Either way nothing of it
+// reaches the library, also once the restarted inbox has settled.
+struct StopCase {
+    const char* name;
+    int signal;
+    int exitCode;             // of the stopped inbox: -signal when killed
+    bool leftInIncoming;      // objects still in incoming/ after the stop
+    const char* restartLogs;  // what the restarted inbox says of them, if anything
+};
+
+void PrintTo(const StopCase& c, std::ostream* out) { *out << c.name; }
+
+class InboxStopE2ETest : public InboxE2ETest, public ::testing::WithParamInterface<StopCase> {};
+
+TEST_P(InboxStopE2ETest, StoppedDuringAnAssociationLeavesTheLibraryUnchanged) {
+    const StopCase& c = GetParam();
     auto inbox = startInbox();
     // The series listed many times over, all sent in one association, so
-    // that it is still going when the kill comes (storescu's --repeat sends
+    // that it is still going when the stop comes (storescu's --repeat sends
     // one object every few seconds).
     std::vector<std::string> args{"-aet", kPacsAe, "-aec", kInboxAe, "127.0.0.1", std::to_string(port_)};
     for (int copy = 0; copy < 20; ++copy)
@@ -189,15 +206,20 @@ TEST_F(InboxE2ETest, KilledDuringAnAssociationLeavesTheLibraryUnchanged) {
             if (entry.path().filename().string().rfind('I', 0) == 0) args.push_back(entry.path().string());
     ChildProcess sender("storescu", args, work() / "storescu.log");
     ASSERT_TRUE(eventually([&] { return filesUnder(spool() / "incoming") >= 5; })) << inbox->log();
-    inbox->stop(SIGKILL);
+    EXPECT_EQ(inbox->stop(c.signal), c.exitCode) << inbox->log();
     // Whatever storescu makes of the broken association, it is not waited for.
     sender.stop(SIGKILL);
     EXPECT_TRUE(libraryEntries(library()).empty());
-    EXPECT_GE(filesUnder(spool() / "incoming"), 5);
-    // Restarted on the same spool: the cut-off association is discarded, and
-    // once more than the settle time has passed nothing has been imported.
+    EXPECT_EQ(filesUnder(spool() / "incoming") >= 5, c.leftInIncoming) << inbox->log();
+    if (!c.leftInIncoming) {
+        EXPECT_TRUE(inbox->logged("the inbox is stopping")) << inbox->log();
+    }
+    // Restarted on the same spool; once more than the settle time has
+    // passed, nothing has been imported.
     auto restarted = startInbox();
-    EXPECT_TRUE(restarted->logged("cut off before it was released")) << restarted->log();
+    if (*c.restartLogs) {
+        EXPECT_TRUE(restarted->logged(c.restartLogs)) << restarted->log();
+    }
     EXPECT_EQ(filesUnder(spool()), 0);
     const auto settledAt = std::chrono::steady_clock::now() + std::chrono::seconds(3);
     EXPECT_FALSE(eventually(
@@ -205,6 +227,33 @@ TEST_F(InboxE2ETest, KilledDuringAnAssociationLeavesTheLibraryUnchanged) {
         std::chrono::duration_cast<std::chrono::milliseconds>(settledAt - std::chrono::steady_clock::now())));
     EXPECT_EQ(restarted->stop(SIGTERM), 0) << restarted->log();
     EXPECT_TRUE(libraryEntries(library()).empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, InboxStopE2ETest,
+                         ::testing::Values(StopCase{"sigkill", SIGKILL, -SIGKILL, true,
+                                                    "cut off before it was released"},
+                                           StopCase{"sigterm", SIGTERM, 0, false, ""}),
+                         [](const auto& stop) { return std::string(stop.param.name); });
+
+// A released series waits in the spool across a restart and is imported
+// by the next inbox once it has settled.
+TEST_F(InboxE2ETest, ASeriesReleasedBeforeARestartIsImportedAfterIt) {
+    const std::string expected = importedChecksum(work());
+    auto first = startInbox({"--settle", "3600"});
+    EXPECT_EQ(storescu(kPacsAe), 0) << slurp(work() / "storescu.log");
+    ASSERT_TRUE(first->waitFor("filed in the spool")) << first->log();
+    EXPECT_EQ(first->stop(SIGKILL), -SIGKILL);
+    EXPECT_TRUE(libraryEntries(library()).empty());
+    EXPECT_EQ(filesUnder(spool() / "series"), 54);
+    auto second = startInbox();
+    EXPECT_TRUE(second->logged("is waiting in the spool to be imported")) << second->log();
+    ASSERT_TRUE(second->waitFor("wrote case ")) << second->log();
+    const auto cases = listCases(library(), true);
+    ASSERT_TRUE(cases) << cases.error().message;
+    ASSERT_EQ(cases->size(), 1u);
+    EXPECT_EQ(cases->front().checksum, expected);
+    EXPECT_EQ(filesUnder(spool()), 0);
+    EXPECT_EQ(second->stop(SIGTERM), 0) << second->log();
 }
 
 // What the sender claims and what it sends disagree, or the object is no

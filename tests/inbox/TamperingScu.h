@@ -8,6 +8,7 @@
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcuid.h>
 #include <dcmtk/dcmnet/scu.h>
+#include <dcmtk/oflog/oflog.h>
 
 #include <cstring>
 #include <string>
@@ -17,6 +18,7 @@ namespace volfocus::testing {
 class TamperingScu : public DcmSCU {
 public:
     TamperingScu(const std::string& callingAe, const std::string& calledAe, int port) {
+        OFLog::configure(OFLogger::WARN_LOG_LEVEL);  // DcmSCU tells each step at INFO
         setAETitle(callingAe.c_str());
         setPeerAETitle(calledAe.c_str());
         setPeerHostName("127.0.0.1");
