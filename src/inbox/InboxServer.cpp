@@ -72,7 +72,6 @@ struct InboxServer::State {
     InboxConfig config;
     std::unique_ptr<ListeningSocket> socket;
     std::unique_ptr<Spool> spool;
-    std::atomic<bool> never{false};
 };
 
 InboxServer::InboxServer(std::unique_ptr<State> state) : state_(std::move(state)) {}

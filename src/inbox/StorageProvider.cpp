@@ -77,16 +77,14 @@ StorageProvider::StorageProvider(const InboxConfig& config, Spool& spool, const 
     setACSETimeout(30);
 }
 
-bool StorageProvider::serve(int socket, const std::string& peer) {
+void StorageProvider::serve(int socket, const std::string& peer) {
     peer_ = peer;
     callingAe_.clear();
-    delivered_ = false;
     dcmExternalSocketHandle.set(socket);
     const OFCondition ended = listen();
     dcmExternalSocketHandle.set(DCMNET_INVALID_SOCKET);
     if (ended.bad() && ended != NET_EC_StopAfterAssociation)
         logEvent(format("The connection from {} ended in DCMTK: {}.", peer, ended.text()));
-    return delivered_;
 }
 
 void StorageProvider::notifyAssociationRequest(const T_ASC_Parameters& params, DcmSCPActionType& /*desiredAction*/) {
@@ -241,7 +239,7 @@ void StorageProvider::notifyReleaseRequest() {
     if (a.stored == 0) {
         spool_.discardAssociation(a.id);
         logEvent(format("Association {} released: {} objects stored, {} refused.", a.id, a.stored, a.refused));
-        a.delivered = true;
+        a.released = true;
         return;
     }
     auto released = spool_.release(a.id);
@@ -249,8 +247,7 @@ void StorageProvider::notifyReleaseRequest() {
         a.ending = released.error().message;
         return;
     }
-    a.delivered = true;
-    delivered_ = true;
+    a.released = true;
     logEvent(format("Association {} released: {} objects stored, {} refused; filed in the spool.", a.id, a.stored,
                     a.refused));
 }
@@ -264,7 +261,7 @@ void StorageProvider::notifyDIMSEError(const OFCondition& cond) {
 }
 
 void StorageProvider::notifyAssociationTermination() {
-    if (association_ && !association_->delivered) {
+    if (association_ && !association_->released) {
         spool_.discardAssociation(association_->id);
         const std::string why = association_->ending.empty() ? "it ended without a release" : association_->ending;
         logEvent(format("Association {} discarded ({} objects it brought): {}.", association_->id, association_->stored,

@@ -29,8 +29,8 @@ public:
     StorageProvider(const InboxConfig& config, Spool& spool, const std::atomic<bool>& stop);
 
     // Serves the association on `socket`, which DCMTK owns (and closes) from
-    // here on. True when it delivered objects to the spool's series.
-    bool serve(int socket, const std::string& peer);
+    // here on; `peer` names it in the log until the association says who.
+    void serve(int socket, const std::string& peer);
 
 protected:
     void notifyAssociationRequest(const T_ASC_Parameters& params, DcmSCPActionType& desiredAction) override;
@@ -56,8 +56,8 @@ private:
         bool overLimit = false;                            // broke --max-association-mb: all of it refused
         int stored = 0;
         int refused = 0;
-        bool delivered = false;
-        std::string ending;  // why it ended, when not by release
+        bool released = false;  // normally, and what it brought is in the spool's series
+        std::string ending;     // why it ended, when not by release
     };
 
     OFCondition handleStore(T_DIMSE_C_StoreRQ& request, T_ASC_PresentationContextID presentationId);
@@ -74,7 +74,6 @@ private:
     std::string peer_;
     std::string callingAe_;
     std::optional<Association> association_;
-    bool delivered_ = false;
 };
 
 }  // namespace volfocus::inbox

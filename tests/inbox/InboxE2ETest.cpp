@@ -2,7 +2,7 @@
 // that tampers with its requests, and kills in the middle of an
 // association. Everything on 127.0.0.1, on ports chosen at run time; every
 // server is started and stopped here.
-#include "InboxProcess.h"
+#include "ChildProcess.h"
 #include "TamperingScu.h"
 #include "TempDir.h"
 #include "core/Format.h"

@@ -2,7 +2,7 @@
 // temporary configuration, is given the phantom's series over its REST API
 // (POST /instances) and told to send it (POST /modalities/inbox/store). The
 // case that appears must be the one volfocus-import makes of the folder.
-#include "InboxProcess.h"
+#include "ChildProcess.h"
 #include "TempDir.h"
 #include "core/Format.h"
 #include "io/CaseLibrary.h"
