@@ -7,7 +7,9 @@
 #include "inbox/StorageProvider.h"
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
+#include <map>
 #include <vector>
 
 #include <arpa/inet.h>
@@ -72,6 +74,10 @@ struct InboxServer::State {
     InboxConfig config;
     std::unique_ptr<ListeningSocket> socket;
     std::unique_ptr<Spool> spool;
+    // When each waiting series last had a delivery, on the monotonic clock:
+    // setting the wall clock never rushes or stalls an import. After a
+    // restart the series waiting in the spool settle anew.
+    std::map<std::string, std::chrono::steady_clock::time_point> lastDelivery;
 };
 
 InboxServer::InboxServer(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -88,6 +94,8 @@ Result<std::unique_ptr<InboxServer>> InboxServer::open(const InboxConfig& config
     if (!spool) return spool.error();
     state->spool = std::make_unique<Spool>(std::move(*spool));
     for (const std::string& event : events) logEvent(event);
+    for (const SpooledSeries& waiting : state->spool->waitingSeries())
+        state->lastDelivery[waiting.key] = std::chrono::steady_clock::now();
     auto socket = listenOn(config.bindAddress, config.port);
     if (!socket) return socket.error();
     state->socket = std::move(*socket);
@@ -113,7 +121,10 @@ Result<void> InboxServer::run(const std::atomic<bool>& stop) {
             socklen_t length = sizeof peer;
             const int connection =
                 ::accept4(state_->socket->fd(), reinterpret_cast<sockaddr*>(&peer), &length, SOCK_CLOEXEC);
-            if (connection >= 0) provider.serve(connection, peerOf(peer));
+            if (connection >= 0) {
+                for (const std::string& series : provider.serve(connection, peerOf(peer)))
+                    state_->lastDelivery[series] = std::chrono::steady_clock::now();
+            }
         }
         if (!stop.load()) importSettledSeries();
     }
@@ -124,8 +135,12 @@ Result<void> InboxServer::run(const std::atomic<bool>& stop) {
 void InboxServer::importSettledSeries() {
     Spool& spool = *state_->spool;
     const auto settle = std::chrono::seconds(state_->config.settleSeconds);
+    const auto now = std::chrono::steady_clock::now();
     for (const SpooledSeries& series : spool.waitingSeries()) {
-        if (fs::file_time_type::clock::now() - series.lastDelivery < settle) continue;
+        // A series the map does not know yet starts settling now.
+        const auto [last, fresh] = state_->lastDelivery.try_emplace(series.key, now);
+        if (fresh || now - last->second < settle) continue;
+        state_->lastDelivery.erase(last);
         spool.keepLatestDeliveries(series);
         const SeriesImportOutcome outcome = importSpooledSeries(series, state_->config.cases);
         // The spool is tidied before the line is logged: what the log says is done.

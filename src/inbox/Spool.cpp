@@ -49,6 +49,18 @@ std::vector<fs::path> subfolders(const fs::path& dir) {
     return found;
 }
 
+// The number in an association's folder name ("a0000000000000042"), 0 for other names.
+std::uint64_t associationNumber(const fs::path& dir) {
+    const std::string name = dir.filename().string();
+    if (name.size() != 17 || name[0] != 'a') return 0;
+    std::uint64_t number = 0;
+    for (const char c : name.substr(1)) {
+        if (c < '0' || c > '9') return 0;
+        number = number * 10 + static_cast<std::uint64_t>(c - '0');
+    }
+    return number;
+}
+
 std::uint64_t bytesUnder(const fs::path& dir) {
     std::uint64_t total = 0;
     std::error_code ec;
@@ -68,6 +80,17 @@ Result<Spool> Spool::open(const fs::path& root, std::vector<std::string>& events
     fs::permissions(root, fs::perms::owner_all, ec);
     if (ec) return Error{format("Cannot make the spool '{}' private (0700): {}.", root.string(), ec.message())};
     Spool spool(root);
+    // Numbers continue after the highest in the spool, so that a series'
+    // deliveries keep sorting in the order they arrived.
+    std::vector<fs::path> named = subfolders(root / kIncoming);
+    const auto committed = subfolders(root / kReleased);
+    named.insert(named.end(), committed.begin(), committed.end());
+    for (const fs::path& series : subfolders(root / kSeries)) {
+        const auto deliveries = subfolders(series);
+        named.insert(named.end(), deliveries.begin(), deliveries.end());
+    }
+    for (const fs::path& dir : named)
+        spool.nextAssociation_ = std::max(spool.nextAssociation_, associationNumber(dir) + 1);
     // An association still incoming was cut off by a kill: it was never
     // released, so none of it may become a case.
     for (const fs::path& cut : subfolders(root / kIncoming)) {
@@ -88,11 +111,9 @@ Result<Spool> Spool::open(const fs::path& root, std::vector<std::string>& events
     return spool;
 }
 
-std::string Spool::newAssociationId() const {
-    const auto now = std::chrono::system_clock::now().time_since_epoch();
-    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
-    char id[40];
-    std::snprintf(id, sizeof id, "a%016llx", static_cast<unsigned long long>(ns));
+std::string Spool::newAssociationId() {
+    char id[24];
+    std::snprintf(id, sizeof id, "a%016llu", static_cast<unsigned long long>(nextAssociation_++));
     return id;
 }
 
@@ -130,7 +151,7 @@ void Spool::discardAssociation(const std::string& association) {
     fs::remove_all(incomingDir(association), ec);
 }
 
-Result<void> Spool::release(const std::string& association) {
+Result<std::vector<std::string>> Spool::release(const std::string& association) {
     std::error_code ec;
     fs::remove(receivingPath(association), ec);
     // The folders of the series must be on disk before the commit.
@@ -141,19 +162,21 @@ Result<void> Spool::release(const std::string& association) {
     return fileReleased(association);
 }
 
-Result<void> Spool::fileReleased(const std::string& association) {
+Result<std::vector<std::string>> Spool::fileReleased(const std::string& association) {
     const fs::path released = root_ / kReleased / association;
     std::error_code ec;
+    std::vector<std::string> filed;
     for (const fs::path& series : subfolders(released)) {
         const fs::path waiting = root_ / kSeries / series.filename();
         fs::create_directories(waiting, ec);
         if (ec) return Error{format("Cannot create '{}': {}.", waiting.string(), ec.message())};
-        auto filed = renameDurably(series, waiting / association);
-        if (!filed) return filed.error();
+        auto renamed = renameDurably(series, waiting / association);
+        if (!renamed) return renamed.error();
+        filed.push_back(series.filename().string());
     }
     fs::remove_all(released, ec);
     if (ec) return Error{format("Cannot remove '{}': {}.", released.string(), ec.message())};
-    return success();
+    return filed;
 }
 
 std::uint64_t Spool::spooledBytes(const std::string& seriesKey) const {
@@ -162,11 +185,7 @@ std::uint64_t Spool::spooledBytes(const std::string& seriesKey) const {
 
 std::vector<SpooledSeries> Spool::waitingSeries() const {
     std::vector<SpooledSeries> waiting;
-    for (const fs::path& dir : subfolders(root_ / kSeries)) {
-        std::error_code ec;
-        const auto time = fs::last_write_time(dir, ec);
-        if (!ec) waiting.push_back({dir.filename().string(), dir, time});
-    }
+    for (const fs::path& dir : subfolders(root_ / kSeries)) waiting.push_back({dir.filename().string(), dir});
     return waiting;
 }
 
@@ -193,9 +212,11 @@ void Spool::removeSeries(const std::string& seriesKey) {
 }
 
 Result<fs::path> Spool::moveToFailed(const SpooledSeries& series, const std::string& reason) {
-    const auto now = std::chrono::system_clock::now().time_since_epoch();
-    const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(now).count();
-    const fs::path failed = root_ / kFailed / format("{}-{}", series.key, seconds);
+    // SERIES-1, SERIES-2 ...: a series sent again and failing again keeps both.
+    fs::path failed;
+    std::error_code ec;
+    for (int n = 1; failed.empty() || fs::exists(failed, ec); ++n)
+        failed = root_ / kFailed / format("{}-{}", series.key, n);
     auto moved = renameDurably(series.dir, failed);
     if (!moved) return moved.error();
     auto written = writeFileAtomically(failed / "reason.txt", reason + "\n");

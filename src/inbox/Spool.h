@@ -11,17 +11,18 @@
 //                                     rename of its incoming folder commits it
 //   series/SERIES/ASSOC/OBJECT.dcm    its series, one folder per delivery, each
 //                                     renamed in whole out of released/
-//   failed/SERIES-TIME/               a series whose import failed; reason.txt
+//   failed/SERIES-N/                  a series whose import failed; reason.txt
 //                                     says why, an administrator clears it
 //
-// ASSOC is the association's id (sortable by time), SERIES and OBJECT the
+// ASSOC is the association's number (16 digits, one more than any in the
+// spool, so that names sort in the order of arrival and no clock is read),
+// SERIES and OBJECT the
 // keys of the Series and SOP Instance UIDs (InboxLog.h). On open, incoming/
 // (associations cut off by a kill) is discarded and released/ is filed
 // into series/; series/ is kept and imported once it has settled.
 
 #include "core/Result.h"
 
-#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -32,7 +33,6 @@ namespace volfocus::inbox {
 struct SpooledSeries {
     std::string key;
     std::filesystem::path dir;
-    std::filesystem::file_time_type lastDelivery;  // the folder's time: when a delivery last arrived
 };
 
 class Spool {
@@ -44,7 +44,7 @@ public:
     const std::filesystem::path& root() const { return root_; }
 
     // A new association's id, unique and later than every earlier one.
-    std::string newAssociationId() const;
+    std::string newAssociationId();
     std::filesystem::path incomingDir(const std::string& association) const;
     // Where an object is received before it is checked and filed.
     std::filesystem::path receivingPath(const std::string& association) const;
@@ -56,8 +56,9 @@ public:
     void discardSeries(const std::string& association, const std::string& seriesKey);
     void discardAssociation(const std::string& association);
 
-    // Commits a normally released association and files it into series/.
-    Result<void> release(const std::string& association);
+    // Commits a normally released association and files it into series/;
+    // the keys of the series it delivered.
+    Result<std::vector<std::string>> release(const std::string& association);
 
     // Bytes already waiting in series/ for a series.
     std::uint64_t spooledBytes(const std::string& seriesKey) const;
@@ -71,9 +72,10 @@ public:
 
 private:
     explicit Spool(std::filesystem::path root) : root_(std::move(root)) {}
-    Result<void> fileReleased(const std::string& association);
+    Result<std::vector<std::string>> fileReleased(const std::string& association);
 
     std::filesystem::path root_;
+    std::uint64_t nextAssociation_ = 1;
 };
 
 }  // namespace volfocus::inbox

@@ -77,14 +77,16 @@ StorageProvider::StorageProvider(const InboxConfig& config, Spool& spool, const 
     setACSETimeout(30);
 }
 
-void StorageProvider::serve(int socket, const std::string& peer) {
+std::vector<std::string> StorageProvider::serve(int socket, const std::string& peer) {
     peer_ = peer;
     callingAe_.clear();
+    filedSeries_.clear();
     dcmExternalSocketHandle.set(socket);
     const OFCondition ended = listen();
     dcmExternalSocketHandle.set(DCMNET_INVALID_SOCKET);
     if (ended.bad() && ended != NET_EC_StopAfterAssociation)
         logEvent(format("The connection from {} ended in DCMTK: {}.", peer, ended.text()));
+    return filedSeries_;
 }
 
 void StorageProvider::notifyAssociationRequest(const T_ASC_Parameters& params, DcmSCPActionType& /*desiredAction*/) {
@@ -248,6 +250,7 @@ void StorageProvider::notifyReleaseRequest() {
         return;
     }
     a.released = true;
+    filedSeries_ = *released;
     logEvent(format("Association {} released: {} objects stored, {} refused; filed in the spool.", a.id, a.stored,
                     a.refused));
 }

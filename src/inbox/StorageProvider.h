@@ -21,6 +21,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace volfocus::inbox {
 
@@ -30,7 +31,8 @@ public:
 
     // Serves the association on `socket`, which DCMTK owns (and closes) from
     // here on; `peer` names it in the log until the association says who.
-    void serve(int socket, const std::string& peer);
+    // The keys of the series it delivered to the spool.
+    std::vector<std::string> serve(int socket, const std::string& peer);
 
 protected:
     void notifyAssociationRequest(const T_ASC_Parameters& params, DcmSCPActionType& desiredAction) override;
@@ -74,6 +76,7 @@ private:
     std::string peer_;
     std::string callingAe_;
     std::optional<Association> association_;
+    std::vector<std::string> filedSeries_;
 };
 
 }  // namespace volfocus::inbox
