@@ -36,7 +36,7 @@ endfunction()
 # The README's layer table, checked on the source tree (reads files only).
 volfocus_add_test(LayerIncludeTest pure SOURCES layers/LayerIncludeTest.cpp)
 
-foreach(suite core io inbox render input kiosk fuzz reliability)
+foreach(suite core io inbox render input kiosk systemd fuzz reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

@@ -11,13 +11,6 @@ target_compile_definitions(InboxE2ETest PRIVATE VOLFOCUS_INBOX_BINARY="$<TARGET_
   VOLFOCUS_IMPORT_BINARY="$<TARGET_FILE:volfocus-import>")
 add_dependencies(InboxE2ETest volfocus-inbox volfocus-import)
 
-# The unit and sysusers file, as systemd-analyze and systemd-sysusers read them.
-volfocus_add_test(InboxSystemdUnitTest pure
-  SOURCES InboxSystemdUnitTest.cpp
-  LIBS volfocus::core)
-target_compile_definitions(InboxSystemdUnitTest PRIVATE VOLFOCUS_INBOX_BINARY="$<TARGET_FILE:volfocus-inbox>")
-add_dependencies(InboxSystemdUnitTest volfocus-inbox)
-
 # Orthanc (Debian's orthanc package) as the PACS, driven over its REST API with curl.
 volfocus_add_test(OrthancE2ETest e2e
   SOURCES OrthancE2ETest.cpp

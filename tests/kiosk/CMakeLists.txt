@@ -11,12 +11,6 @@ target_compile_definitions(KioskE2ETest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_
   VOLFOCUS_IMPORT_BINARY="$<TARGET_FILE:volfocus-import>")
 add_dependencies(KioskE2ETest volfocus-kiosk volfocus-import)
 
-volfocus_add_test(SystemdUnitTest pure
-  SOURCES SystemdUnitTest.cpp
-  LIBS volfocus::core)
-target_compile_definitions(SystemdUnitTest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>")
-add_dependencies(SystemdUnitTest volfocus-kiosk)
-
 # The font the kiosk draws with, measured through SDL_ttf (no window).
 find_package(SDL2 REQUIRED)
 find_package(SDL2_ttf REQUIRED)
