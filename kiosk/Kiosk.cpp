@@ -197,6 +197,7 @@ void Kiosk::handleCommands() {
             }
             break;
         }
+        case CommandKind::ShowNotice: showNotice(c.text); break;
         default: break;
         }
     }

@@ -71,6 +71,8 @@ private:
     void drawHeader(const ScreenLayout& l);
     void drawExplore(const ScreenLayout& l);
     void drawPane(const ScreenLayout& l, ui::Pane pane, const Rect& rect);
+    void drawMeasurements(const ScreenLayout& l, ui::Pane pane, const Rect& rect);
+    void drawMeasureCursor(const ScreenLayout& l, ui::Pane pane, const Rect& rect);
     void drawToolbar(const ScreenLayout& l);
     void drawColourEditor(const Rect& r);
     void drawCaseSelect(const ScreenLayout& l);

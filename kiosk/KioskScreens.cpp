@@ -6,6 +6,9 @@
 #include "core/Format.h"
 #include "core/TextWords.h"
 #include "io/PngImage.h"
+#include "kiosk/ui/PaneScreen.h"
+#include "kiosk/ui/SceneText.h"
+#include "render/ViewMarkers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +26,26 @@ std::string prettyDate(const std::string& d) {
 const glm::vec4 kWhite{1, 1, 1, 1}, kGrey{0.7f, 0.7f, 0.7f, 1}, kYellow{1, 0.85f, 0.1f, 1}, kRed{1, 0.2f, 0.15f, 1},
     kCyan{0.2f, 0.8f, 1, 0.8f}, kBar{0.08f, 0.09f, 0.11f, 0.92f}, kButton{0.2f, 0.22f, 0.26f, 1},
     kActive{0.1f, 0.45f, 0.85f, 1};
+
+// The part of the segment a-b inside `r` (Liang-Barsky), if any: rulers
+// stay in their own pane.
+std::optional<std::pair<glm::dvec2, glm::dvec2>> clipped(glm::dvec2 a, glm::dvec2 b, const Rect& r) {
+    double t0 = 0.0, t1 = 1.0;
+    const glm::dvec2 d = b - a;
+    const double p[4] = {-d.x, d.x, -d.y, d.y};
+    const double q[4] = {a.x - r.x, r.x + r.w - a.x, a.y - r.y, r.y + r.h - a.y};
+    for (int i = 0; i < 4; ++i) {
+        if (p[i] == 0.0) {
+            if (q[i] < 0.0) return std::nullopt;
+            continue;
+        }
+        const double t = q[i] / p[i];
+        if (p[i] < 0.0) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
+    }
+    if (t0 > t1) return std::nullopt;
+    return std::pair{a + t0 * d, a + t1 * d};
+}
 
 }  // namespace
 
@@ -143,6 +166,8 @@ void Kiosk::drawPane(const ScreenLayout& l, Pane pane, const Rect& rect) {
         const double x1 = std::min(fr.x + fr.w, rect.x + rect.w), y1 = std::min(fr.y + fr.h, rect.y + rect.h);
         if (x1 > x0 && y1 > y0) o.outline({x0, y0, x1 - x0, y1 - y0}, kYellow, std::max(1.0, 2 * l.scale));
     }
+    drawMeasurements(l, pane, rect);
+    drawMeasureCursor(l, pane, rect);
     // Orientation letters on every view.
     EdgeLetters letters;
     if (pane == Pane::Volume) {
@@ -163,6 +188,64 @@ void Kiosk::drawPane(const ScreenLayout& l, Pane pane, const Rect& rect) {
               scene.layout.active == pane ? std::max(2.0, 3 * l.scale) : 1.0);
     if (pane == Pane::Volume && (machine_.mode() == Mode::Window || machine_.mode() == Mode::Opacity))
         drawColourEditor(rect);
+}
+
+// Every measurement the pane shows: its ruler drawn through the mapping (a
+// curve where the view is distorted; render/ViewMarkers.h) and its true
+// distance beside it, at the size read from 3 m.
+void Kiosk::drawMeasurements(const ScreenLayout& l, Pane pane, const Rect& rect) {
+    const Scene& scene = machine_.scene();
+    if (scene.measurements.empty()) return;
+    UiPainter& o = *painter_;
+    auto effects = sceneEffects(scene);
+    if (!effects) return;
+    std::optional<SliceScreen> screen;
+    if (pane != Pane::Volume) {
+        auto s = paneSliceScreen(scene, pane, rect);
+        if (!s) return;
+        screen = *s;
+    }
+    const glm::dvec2 origin(rect.x, rect.y);
+    for (const Measurement& m : scene.measurements) {
+        const auto lines = screen ? render::sliceRulerLines(*screen, m.fromLps, m.toLps)
+                                  : render::volumeRulerLines(scene.camera, scene.geometry, *effects, m.fromLps, m.toLps,
+                                                             static_cast<int>(rect.w), static_cast<int>(rect.h));
+        std::optional<glm::dvec2> rightmost;
+        for (const auto& line : lines) {
+            const auto part = clipped(origin + line.from, origin + line.to, rect);
+            if (!part) continue;
+            o.line(part->first, part->second, line.colour, std::max(2.0, 3 * l.scale));
+            for (glm::dvec2 p : {part->first, part->second})
+                if (!rightmost || p.x > rightmost->x) rightmost = p;
+        }
+        if (!rightmost) continue;
+        const std::string label = distanceText(scene, m);
+        const double px = l.markPx, w = o.textWidth(label, px, true);
+        const double x = std::clamp(rightmost->x + 0.3 * px, rect.x + 4, std::max(rect.x + 4, rect.x + rect.w - w - 4));
+        const double y = std::clamp(rightmost->y - 1.3 * px, rect.y + 1.3 * l.letterPx,
+                                    std::max(rect.y + 1.3 * l.letterPx, rect.y + rect.h - 2.6 * px));
+        o.text(label, x, y, px, render::kRulerColour, Align::Left, true, true);
+    }
+}
+
+// Measure mode: the cursor over its pane, and the first point once placed.
+void Kiosk::drawMeasureCursor(const ScreenLayout& l, Pane pane, const Rect& rect) {
+    if (machine_.mode() != Mode::Measure || machine_.measurePane() != pane) return;
+    UiPainter& o = *painter_;
+    const glm::dvec2 c = machine_.measureCursor();
+    const double arm = 14 * l.scale + 4, gap = 3 * l.scale + 1, thick = std::max(2.0, 2 * l.scale);
+    for (glm::dvec2 dir : {glm::dvec2(1, 0), glm::dvec2(-1, 0), glm::dvec2(0, 1), glm::dvec2(0, -1)})
+        if (auto part = clipped(c + dir * gap, c + dir * arm, rect)) o.line(part->first, part->second, kYellow, thick);
+    if (const auto& start = machine_.measureStart()) {
+        auto screen = paneSliceScreen(machine_.scene(), pane, rect);
+        if (!screen) return;
+        if (auto p = pixelShowing(*screen, *start)) {
+            const glm::dvec2 q = glm::dvec2(rect.x, rect.y) + *p;
+            const double r = 6 * l.scale + 3;
+            o.line(q - glm::dvec2(r, r), q + glm::dvec2(r, r), render::kRulerColour, thick);
+            o.line(q - glm::dvec2(r, -r), q + glm::dvec2(r, -r), render::kRulerColour, thick);
+        }
+    }
 }
 
 void Kiosk::drawExplore(const ScreenLayout& l) {

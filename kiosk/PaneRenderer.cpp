@@ -1,6 +1,7 @@
 #include "kiosk/PaneRenderer.h"
 
 #include "core/Format.h"
+#include "kiosk/ui/PaneScreen.h"
 #include "kiosk/ui/SceneText.h"
 #include "render/SceneSetup.h"
 
@@ -16,6 +17,16 @@ namespace {
 bool anyEffect(const Scene& s) {
     return s.effects.mapping.kind != MappingKind::None || s.effects.attenuation.mode != AttenuationMode::Off ||
            s.effects.highlight.enabled;
+}
+
+// The lines of the view state the 3D view depends on: all but the
+// measurements, which are drawn over the panes.
+std::string volumeKeyOf(const std::string& viewState) {
+    std::string key;
+    std::istringstream lines(viewState);
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind("measurements ", 0) != 0) key += line + "\n";
+    return key;
 }
 
 // The lines of the view state the slices depend on: not the camera (nor
@@ -47,14 +58,12 @@ render::RenderTarget* PaneRenderer::target(int pane) {
 Result<void> PaneRenderer::render(render::GpuVolume& gpu, render::VolumeRenderer& volumes,
                                   render::SliceRenderer& slices, const Scene& scene, const ScreenLayout& l, bool moving,
                                   const BodyMask* bodyMask) {
-    const std::string sceneKey = viewStateText(scene);
+    const std::string sceneKey = volumeKeyOf(viewStateText(scene));
     const std::string sliceKey = sliceKeyOf(sceneKey, scene);
-    std::optional<FocusContext> effects;
-    if (anyEffect(scene)) {
-        auto fc = render::focusContextForCamera(scene.geometry, scene.focus, scene.effects, scene.camera, scene.crop);
-        if (!fc) return fc.error();
-        effects = fc.value();
-    }
+    // The same effects a picked point goes back through (kiosk/ui/PaneScreen.h).
+    auto sceneFx = sceneEffects(scene);
+    if (!sceneFx) return sceneFx.error();
+    const std::optional<FocusContext> effects = *sceneFx;
     for (int p = 0; p < kPaneCount; ++p) {
         const auto& rect = l.panes[static_cast<std::size_t>(p)];
         if (!rect) continue;

@@ -34,6 +34,18 @@ std::string statusText(long frame, const UiMachine& machine) {
             text += volfocus::format("focus-on-screen-{} {} {} {} {}\n", p, f.centre.x, f.centre.y, f.halfSize.x,
                                      f.halfSize.y);
         }
+        for (const Measurement& m : machine.scene().measurements)
+            text += volfocus::format("measurement {} {} {} {} {} {} {}\n", m.distanceMm(), m.fromLps.x, m.fromLps.y,
+                                     m.fromLps.z, m.toLps.x, m.toLps.y, m.toLps.z);
+        if (machine.mode() == Mode::Measure) {
+            if (const auto pane = machine.measurePane()) {
+                const glm::dvec2 c = machine.measureCursor();
+                text += volfocus::format("measure-cursor {} {} {}\n", static_cast<int>(*pane), c.x, c.y);
+            }
+            if (const auto& a = machine.measureStart())
+                text += volfocus::format("measure-start {} {} {}\n", a->x, a->y, a->z);
+        }
+        if (!machine.measureRefusal().empty()) text += "measure-refused " + machine.measureRefusal() + "\n";
         text += viewStateText(machine.scene());
     }
     return text;

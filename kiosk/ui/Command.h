@@ -28,22 +28,25 @@ enum class CommandKind {
     CycleHighlight,     // off -> linear -> quadratic -> cubic -> focus only -> off
     MoveSlice,          // pane, value.x millimetres along the pane's normal
     ToggleSliceLock,
-    ZoomSlice,          // pane, value.x factor
-    PanSlice,           // pane, value.xy millimetres
-    AdjustWindow,       // index 0 colour ramp, 1 opacity ramp; value.x centre, value.y width (HU)
-    NextPreset,         // value.x +1 next, -1 previous, of presetChoices (wraps; from none: the case's own)
-    ToggleOutsideBody,  // hide or show what lies outside the body mask (no mask: nothing)
-    AdjustCrop,         // index = axis; value.x added to the minimum, value.y to the maximum
-    ToggleComposite,    // shaded -> as is (unshaded) -> MIP -> shaded
-    SelectPane,         // pane
-    ToggleMaximise,     // the active pane; value.x, value.y the 3D pane's aspect before and after
-                        // (0: unknown): a camera framed for the one is framed again for the other
-    Reset,              // value.x the 3D pane's aspect to frame the body for (0: none in particular)
+    ZoomSlice,           // pane, value.x factor
+    PanSlice,            // pane, value.xy millimetres
+    AdjustWindow,        // index 0 colour ramp, 1 opacity ramp; value.x centre, value.y width (HU)
+    NextPreset,          // value.x +1 next, -1 previous, of presetChoices (wraps; from none: the case's own)
+    ToggleOutsideBody,   // hide or show what lies outside the body mask (no mask: nothing)
+    AdjustCrop,          // index = axis; value.x added to the minimum, value.y to the maximum
+    ToggleComposite,     // shaded -> as is (unshaded) -> MIP -> shaded
+    SelectPane,          // pane
+    ToggleMaximise,      // the active pane; value.x, value.y the 3D pane's aspect before and after
+                         // (0: unknown): a camera framed for the one is framed again for the other
+    Reset,               // value.x the 3D pane's aspect to frame the body for (0: none in particular)
+    AddMeasurement,      // value, value2: its two ends, LPS millimetres
+    MoveMeasurementEnd,  // index = 2 x measurement + end (0 from, 1 to); value = LPS millimetres
     // Requests for the app.
     OpenCase,  // text = case id, index 1 = then play its session
     CloseCase,
     SaveSnapshot,
     RestoreSnapshot,
+    ShowNotice,  // text = a sentence for the screen (a point Measure mode refused, and why)
 };
 
 const char* toString(CommandKind kind);
@@ -59,6 +62,7 @@ struct Command {
     int index = 0;
     glm::dvec3 value{0.0};
     std::string text;
+    glm::dvec3 value2{0.0};  // a second point (AddMeasurement)
 };
 
 // Applies a scene command; requests for the app leave the scene alone.

@@ -178,6 +178,7 @@ void resetView(Scene& scene, double volumeAspect) {
     scene.slicesLockedToFocus = true;
     scene.sliceCentreLps = focusCentreLps(scene);
     scene.layout.maximised.reset();
+    scene.measurements.clear();
 }
 
 const char* toString(CommandKind kind) {
@@ -209,13 +210,16 @@ const char* toString(CommandKind kind) {
     case CommandKind::CloseCase: return "close-case";
     case CommandKind::SaveSnapshot: return "save-snapshot";
     case CommandKind::RestoreSnapshot: return "restore-snapshot";
+    case CommandKind::AddMeasurement: return "add-measurement";
+    case CommandKind::MoveMeasurementEnd: return "move-measurement-end";
+    case CommandKind::ShowNotice: return "show-notice";
     }
     return "?";
 }
 
 bool isSceneCommand(CommandKind kind) {
     return kind != CommandKind::OpenCase && kind != CommandKind::CloseCase && kind != CommandKind::SaveSnapshot &&
-           kind != CommandKind::RestoreSnapshot;
+           kind != CommandKind::RestoreSnapshot && kind != CommandKind::ShowNotice;
 }
 
 namespace {
@@ -379,6 +383,14 @@ void applyCommand(Scene& scene, const Command& c) {
         break;
     }
     case CommandKind::Reset: resetView(scene, c.value.x); break;
+    case CommandKind::AddMeasurement: scene.measurements.push_back({c.value, c.value2}); break;
+    case CommandKind::MoveMeasurementEnd: {
+        const auto i = static_cast<std::size_t>(c.index / 2);
+        if (c.index < 0 || i >= scene.measurements.size()) break;
+        (c.index % 2 == 0 ? scene.measurements[i].fromLps : scene.measurements[i].toLps) = c.value;
+        break;
+    }
+    case CommandKind::ShowNotice:
     case CommandKind::OpenCase:
     case CommandKind::CloseCase:
     case CommandKind::SaveSnapshot:

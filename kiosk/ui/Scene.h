@@ -11,6 +11,7 @@
 #include "core/RenderPreset.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
+#include "kiosk/ui/Measurement.h"
 
 #include <array>
 #include <optional>
@@ -76,6 +77,9 @@ struct Scene {
     std::array<double, 3> sliceViewHeightMm{250.0, 250.0, 250.0};
     std::array<glm::dvec2, 3> slicePanMm{};  // screen right/up offset of each slice view
     Layout layout;
+    // Measure mode's distances, in the order they were placed; the reset
+    // clears them.
+    std::vector<Measurement> measurements;
 };
 
 // The margin, as a fraction of the 3D pane's width and height on each side,
@@ -93,7 +97,8 @@ Scene makeScene(const std::string& caseId, const VolumeGeometry& geometry, const
 
 // The one-press reset the evaluation asked for: view (framed for a 3D pane
 // of `volumeAspect`, as makeScene), magnification and effects back to the
-// start, the case's preset, the table hidden again. The focus region and the
+// start, the case's preset, the table hidden again, the measurements
+// cleared. The focus region and the
 // windows, which the user set up on purpose, stay, unless the preset
 // changes back: its curves come with its own windows.
 void resetView(Scene& scene, double volumeAspect = 0.0);

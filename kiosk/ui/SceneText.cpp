@@ -65,7 +65,20 @@ std::string viewStateText(const Scene& s) {
     out += "\n";
     out += volfocus::format("layout {} {}\n", static_cast<int>(s.layout.active),
                             s.layout.maximised ? static_cast<int>(*s.layout.maximised) : -1);
+    // Written only when there are some, so that a view state from before
+    // Measure mode reads and writes back to the same text.
+    if (!s.measurements.empty()) {
+        out += volfocus::format("measurements {}", s.measurements.size());
+        for (const Measurement& m : s.measurements) out += " " + vec(m.fromLps) + " " + vec(m.toLps);
+        out += "\n";
+    }
     return out;
+}
+
+std::string distanceText(const Scene& scene, const Measurement& m) {
+    char mm[32];
+    std::snprintf(mm, sizeof mm, "%.1f mm", m.distanceMm());
+    return std::string(mm) + (isDistorted(scene) ? ", true mm" : "");
 }
 
 bool sameView(const Scene& a, const Scene& b) { return viewStateText(a) == viewStateText(b); }
@@ -259,6 +272,31 @@ Result<void> applyPanes(Scene& s, const ViewFields& f, const ViewNumbers& v) {
     return success();
 }
 
+// Measure mode's distances; absent before it (and with none): none.
+Result<void> applyMeasurements(Scene& s, const ViewFields& f) {
+    s.measurements.clear();
+    if (!f.has("measurements")) return success();
+    const std::vector<std::string>& words = f.values.at("measurements");
+    std::vector<double> v;
+    for (const std::string& w : words) {
+        char* end = nullptr;
+        v.push_back(std::strtod(w.c_str(), &end));
+        if (*end != '\0' || !std::isfinite(v.back()))
+            return Error{
+                volfocus::format("{} line {}: \"{}\" is not a finite number.", f.source, f.line("measurements"), w)};
+    }
+    const std::size_t count = v.empty() ? 0 : static_cast<std::size_t>(v[0]);
+    if (v.empty() || v[0] != static_cast<double>(count) || v.size() != 1 + 6 * count)
+        return Error{volfocus::format("{} line {}: \"measurements\" holds a count and then six numbers per "
+                                      "measurement (from and to, LPS mm); it has {} numbers.",
+                                      f.source, f.line("measurements"), v.size())};
+    for (std::size_t i = 0; i < count; ++i) {
+        const double* p = &v[1 + 6 * i];
+        s.measurements.push_back({{p[0], p[1], p[2]}, {p[3], p[4], p[5]}});
+    }
+    return success();
+}
+
 // The framework's own checks, and ours, on the scene as read.
 Result<void> checkScene(Scene& s, std::string_view source) {
     if (auto r = validateMappingParams(s.effects.mapping); !r)
@@ -303,6 +341,7 @@ Result<void> applyViewState(Scene& scene, std::string_view text, std::string_vie
     if (auto r = applyEffects(s, *fields, *numbers); !r) return r;
     if (auto r = applyLook(s, *fields, *numbers); !r) return r;
     if (auto r = applyPanes(s, *fields, *numbers); !r) return r;
+    if (auto r = applyMeasurements(s, *fields); !r) return r;
     if (auto r = checkScene(s, source); !r) return r;
     scene = s;
     return success();

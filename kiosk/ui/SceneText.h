@@ -20,6 +20,7 @@
 //   crop <min xyz> <max xyz>
 //   slices <centre xyz LPS> <locked 0|1> <3 view heights> <3 x pan xy>
 //   layout <active pane 0..3> <maximised pane 0..3 or -1>
+//   measurements <count> <count x from xyz LPS, to xyz LPS>   (absent: none)
 
 #include "core/Result.h"
 #include "kiosk/ui/Scene.h"
@@ -35,6 +36,11 @@ std::string viewStateText(const Scene& scene);
 // Refuses, naming `source` and the line, anything malformed, out of range
 // or stored for another case; on error `scene` is unchanged.
 Result<void> applyViewState(Scene& scene, std::string_view text, std::string_view source);
+
+// A measurement's distance as the screen shows it: "12.4 mm", with ", true
+// mm" while a mapping distorts the view (the distance is the patient's,
+// whatever the picture's scale).
+std::string distanceText(const Scene& scene, const Measurement& measurement);
 
 // Same view: equal texts.
 bool sameView(const Scene& a, const Scene& b);

@@ -8,8 +8,8 @@
 namespace volfocus::ui {
 
 const char* toString(Mode mode) {
-    constexpr const char* names[] = {"Rotate", "Focus move", "Focus size", "Magnify", "Attenuate", "Highlight",
-                                     "Slice",  "Window",     "Opacity",    "Crop",    "View",      "Snapshot"};
+    constexpr const char* names[] = {"Rotate", "Focus move", "Focus size", "Magnify", "Attenuate", "Highlight", "Slice",
+                                     "Window", "Opacity",    "Crop",       "View",    "Snapshot",  "Measure"};
     return names[static_cast<int>(mode)];
 }
 

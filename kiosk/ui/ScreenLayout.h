@@ -37,9 +37,10 @@ enum class Mode {
     Opacity,
     Crop,
     View,
-    Snapshot
+    Snapshot,
+    Measure
 };
-inline constexpr int kModeCount = 12;
+inline constexpr int kModeCount = 13;
 const char* toString(Mode mode);
 
 enum class ButtonKind { Mode, Option, Maximise, Reset, Close };

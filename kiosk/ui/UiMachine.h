@@ -9,7 +9,7 @@
 //        \--------- hold Close (close case) ---------/
 //
 // Explore has modes (rotate, focus move and size, magnify, attenuate,
-// highlight, slice, window, opacity, crop, view, snapshot). Window's option
+// highlight, slice, window, opacity, crop, view, snapshot, measure). Window's option
 // steps to the next render preset, Opacity's hides or shows the table (what
 // lies outside the body mask). Every device class reaches
 // every action with the same few logical inputs (DeviceBinding.h):
@@ -21,12 +21,18 @@
 //   Motion6   3D mouse: rotation turns the volume, translation moves the
 //             focus (rotate / focus modes) or drives the two parameters
 //   Pointer   the thesis' mouse scheme (7.2.2, 7.2.3) and the toolbar
+// Measure mode: the rates (stick, puck) move a cursor over a slice pane
+// and the option (Secondary tap) places a point under it; a click places
+// one where it is and a drag moves it, or grabs and moves a placed end. Two
+// points make a measurement (Scene::measurements, LPS mm); a point that
+// shows no tissue is refused and the reason shown (ShowNotice).
 // The case list changes under the machine in every state (CasesChanged: the
 // library is watched while the kiosk runs); the state stays as it is.
 // Destructive or disorienting actions (reset, close case) need the hold:
 // a tap never triggers them, and the toolbar's Reset and Close buttons must
 // be held as well.
 
+#include "core/Result.h"
 #include "kiosk/ui/Command.h"
 #include "kiosk/ui/Scene.h"
 #include "kiosk/ui/ScreenLayout.h"
@@ -153,6 +159,15 @@ public:
     bool moving() const;
     std::string modeValues() const;
 
+    // Measure mode. The slice pane the cursor is on (the active pane, else
+    // the first slice pane on screen; none when only the 3D view is), the
+    // cursor in window pixels, the first point of the measurement being
+    // placed, and why the last point was refused (empty once one is taken).
+    std::optional<Pane> measurePane() const;
+    glm::dvec2 measureCursor() const;
+    const std::optional<glm::dvec3>& measureStart() const { return measureStart_; }
+    const std::string& measureRefusal() const { return measureRefusal_; }
+
     // Index in transitions() of the row the last accepted event took.
     int lastTransition() const { return lastTransition_; }
     // How often each row was taken (replayed events count their Playback
@@ -174,6 +189,13 @@ private:
     void applyParams(glm::dvec2 amount);
     void applyMotion(glm::dvec3 translation, glm::dvec3 rotation, double dt);
     void scrollToSelected();
+    // The tissue under the measure cursor: the machine converts a confirmed
+    // point itself (kiosk/ui/PaneScreen.h is pure arithmetic on the Scene
+    // and the layout it owns), so that a recorded session replays the same
+    // points without the app, and the tests need no GL.
+    Result<glm::dvec3> pointUnderCursor() const;
+    void placePoint();
+    void moveCursor(glm::dvec2 pixels);
 
     State state_ = State::CaseSelect;
     std::optional<State> redirect_;
@@ -198,7 +220,15 @@ private:
     bool playAfterLoad_ = false;
     int cropAxis_ = 0;
     bool focusDepth_ = false;
-    enum class Drag { None, Rotate, Pan, ZoomRoll, Focus, Magnify, Slice, Params, Toolbar };
+    // Measure mode: the cursor in the measure pane's pixels (none: its centre),
+    // the first point placed, and the end a mouse drag moves (2 x measurement
+    // + end; kGrabStart the first point; -1 none).
+    std::optional<glm::dvec2> cursor_;
+    std::optional<glm::dvec3> measureStart_;
+    std::string measureRefusal_;
+    static constexpr int kGrabStart = -2;
+    int grabbed_ = -1;
+    enum class Drag { None, Rotate, Pan, ZoomRoll, Focus, Magnify, Slice, Params, Toolbar, Measure };
     Drag drag_ = Drag::None;
     Pane dragPane_ = Pane::Volume;
     std::optional<Role> pointerHold_;

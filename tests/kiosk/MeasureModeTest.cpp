@@ -1,0 +1,217 @@
+// Measure mode (issue 16): every device class places the two points of a
+// distance on a magnified slice, and the distance is the true one; the mouse
+// drags an end; a point over no tissue is refused and says why; the reset
+// clears; the view state keeps the measurements.
+#include "UiTestSupport.h"
+#include "kiosk/ui/PaneScreen.h"
+#include "kiosk/ui/SceneText.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+using namespace volfocus;
+using namespace volfocus::ui;
+using namespace volfocus::ui::test;
+
+namespace {
+
+constexpr double kMagnification = 3.0;
+
+// Explore with the bifocal mapping at x3 (set the way a user sets it), in
+// Measure mode: the cursor on the axial pane, the focus magnified there.
+struct Measuring {
+    UiMachine m{testCases(), 1920, 1080};
+    Driver d;
+
+    explicit Measuring(Device device) : d(m, device) {
+        d.openCase(0);
+        m.handle(loaded(loadedScene()));
+        d.selectMode(Mode::Magnify);
+        d.option();  // none -> bifocal
+        Command more(CommandKind::AdjustMapping, Pane::Volume, 0,
+                     glm::dvec3(kMagnification - m.scene().effects.mapping.magnification, 0, 0));
+        applyCommand(m.scene(), more);
+        d.selectPane(Pane::Axial);
+        d.selectMode(Mode::Measure);
+        m.takeCommands();
+    }
+    Rect axial() const { return d.pane(Pane::Axial); }
+    // Two window positions inside the displayed (magnified) focus on the
+    // axial pane, where the bifocal mapping is linear with slope x3.
+    std::pair<glm::dvec2, glm::dvec2> targets() const {
+        const FocusOnScreen f = focusOnScreen(m.scene(), Pane::Axial, axial());
+        return {glm::floor(f.centre + glm::dvec2(-0.5, -0.3) * f.halfSize) + 0.5,
+                glm::floor(f.centre + glm::dvec2(0.6, 0.4) * f.halfSize) + 0.5};
+    }
+};
+
+// The stick or the puck pushed towards `target` until the cursor is on it:
+// rate control, as a hand does it.
+void steer(Measuring& s, glm::dvec2 target) {
+    for (int frame = 0; frame < 600; ++frame) {
+        const glm::dvec2 off = target - s.m.measureCursor();
+        if (std::abs(off.x) < 0.5 && std::abs(off.y) < 0.5) break;
+        const glm::dvec2 v = glm::clamp(off / 20.0, -1.0, 1.0);
+        if (s.d.device() == Device::Joystick) s.d.axes({v.x, v.y, 0, 0, 0, 0});  // stick y grows down
+        else s.d.axes({v.x, 0, v.y, 0, 0, 0});                                   // puck: tz > 0 pushes down
+        s.d.tick(1.0 / 30.0);
+    }
+    s.d.axes({});
+}
+
+// One point placed at `target` the device's way.
+void place(Measuring& s, glm::dvec2 target) {
+    if (s.d.device() == Device::Mouse) {
+        s.d.click(target);
+        return;
+    }
+    steer(s, target);
+    s.d.tapButton(1);  // Secondary: the mode's option, "Place point"
+}
+
+class MeasureModeDevices : public testing::TestWithParam<Device> {};
+
+}  // namespace
+
+TEST_P(MeasureModeDevices, PlacesBothPointsAndTheDistanceIsTheTrueOne) {
+    Measuring s(GetParam());
+    const auto [a, b] = s.targets();
+    place(s, a);
+    ASSERT_TRUE(s.m.measureStart().has_value()) << s.m.measureRefusal();
+    EXPECT_TRUE(s.m.scene().measurements.empty());
+    place(s, b);
+    ASSERT_EQ(s.m.scene().measurements.size(), 1u) << s.m.measureRefusal();
+    EXPECT_FALSE(s.m.measureStart().has_value());
+    EXPECT_EQ(s.m.state(), State::Explore);
+    EXPECT_EQ(s.m.mode(), Mode::Measure);
+    // On screen the points are x3 as far apart as in the patient: the
+    // distance is the on-screen one over the magnification, to a pixel.
+    const double mmPerPixel = sliceMmPerPixel(s.m.scene(), Pane::Axial, s.axial());
+    const double onScreenMm = glm::distance(a, b) * mmPerPixel;
+    const Measurement& measured = s.m.scene().measurements[0];
+    EXPECT_NEAR(measured.distanceMm(), onScreenMm / kMagnification, 2.0 * mmPerPixel / kMagnification);
+    // Both ends are on the axial slice, at the tissue the pixels showed.
+    const SliceScreen screen = paneSliceScreen(s.m.scene(), Pane::Axial, s.axial()).value();
+    for (const glm::dvec3& end : {measured.fromLps, measured.toLps}) {
+        auto pixel = pixelShowing(screen, end);
+        ASSERT_TRUE(pixel.ok()) << pixel.error().message;
+    }
+    EXPECT_NEAR(glm::distance(*pixelShowing(screen, measured.fromLps) + glm::dvec2(s.axial().x, s.axial().y), a), 0.0,
+                0.75);
+    EXPECT_NEAR(glm::distance(*pixelShowing(screen, measured.toLps) + glm::dvec2(s.axial().x, s.axial().y), b), 0.0,
+                0.75);
+    EXPECT_NE(s.m.modeValues().find("true mm"), std::string::npos) << s.m.modeValues();
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryDeviceClass, MeasureModeDevices,
+                         testing::Values(Device::Mouse, Device::Joystick, Device::SpaceMouse),
+                         [](const auto& param) { return std::string(toString(param.param)); });
+
+TEST(MeasureModeTest, TheMouseDragsAPlacedEndAndTheDistanceFollows) {
+    Measuring s(Device::Mouse);
+    const auto [a, b] = s.targets();
+    s.d.click(a);
+    s.d.click(b);
+    ASSERT_EQ(s.m.scene().measurements.size(), 1u);
+    const glm::dvec3 from = s.m.scene().measurements[0].fromLps;
+    const double before = s.m.scene().measurements[0].distanceMm();
+    // Grab the second end (a few pixels off it) and pull it 30 pixels further right.
+    s.d.drag(b + glm::dvec2(2, 1), glm::dvec2(30, 0));
+    ASSERT_EQ(s.m.scene().measurements.size(), 1u);
+    const Measurement& after = s.m.scene().measurements[0];
+    EXPECT_EQ(after.fromLps, from);
+    const double mmPerPixel = sliceMmPerPixel(s.m.scene(), Pane::Axial, s.axial());
+    EXPECT_GT(after.distanceMm(), before + 0.5 * 30 * mmPerPixel / kMagnification);
+    EXPECT_FALSE(s.m.measureStart().has_value());
+}
+
+TEST(MeasureModeTest, APointOverNoTissueIsRefusedWithTheReasonOnScreen) {
+    Measuring s(Device::Mouse);
+    // The axial pane is wider than the volume it frames: its left edge shows none.
+    const Rect r = s.axial();
+    s.d.click({r.x + 3, r.y + 0.5 * r.h});
+    EXPECT_FALSE(s.m.measureStart().has_value());
+    EXPECT_TRUE(s.m.scene().measurements.empty());
+    ASSERT_FALSE(s.m.measureRefusal().empty());
+    const auto commands = s.m.takeCommands();
+    bool shown = false;
+    for (const auto& c : commands)
+        shown = shown || (c.kind == CommandKind::ShowNotice && c.text == s.m.measureRefusal());
+    EXPECT_TRUE(shown) << s.m.measureRefusal();
+    // The 3D view has no one depth under a pixel.
+    s.d.click(s.d.pane(Pane::Volume).centre() + glm::dvec2(0.4 * s.d.pane(Pane::Volume).w, 0));
+    EXPECT_NE(s.m.measureRefusal().find("3D view"), std::string::npos) << s.m.measureRefusal();
+    EXPECT_FALSE(s.m.measureStart().has_value());
+    // A point over tissue is taken and the refusal goes.
+    s.d.click(s.targets().first);
+    EXPECT_TRUE(s.m.measureStart().has_value());
+    EXPECT_TRUE(s.m.measureRefusal().empty());
+}
+
+TEST(MeasureModeTest, TheResetClearsTheMeasurementsAndThePointBeingPlaced) {
+    Measuring s(Device::Joystick);
+    const auto [a, b] = s.targets();
+    place(s, a);
+    place(s, b);
+    place(s, a);
+    ASSERT_EQ(s.m.scene().measurements.size(), 1u);
+    ASSERT_TRUE(s.m.measureStart().has_value());
+    s.d.holdReset(kHoldSeconds + 0.2);
+    EXPECT_TRUE(s.m.scene().measurements.empty());
+    EXPECT_FALSE(s.m.measureStart().has_value());
+    EXPECT_FALSE(isDistorted(s.m.scene()));
+}
+
+TEST(MeasureModeTest, MeasurementsSurviveZoomPanAndTheMappingSwitchedOff) {
+    Measuring s(Device::Mouse);
+    const auto [a, b] = s.targets();
+    s.d.click(a);
+    s.d.click(b);
+    ASSERT_EQ(s.m.scene().measurements.size(), 1u);
+    const Measurement kept = s.m.scene().measurements[0];
+    applyCommand(s.m.scene(), Command(CommandKind::ZoomSlice, Pane::Axial, 0, glm::dvec3(1.5, 0, 0)));
+    applyCommand(s.m.scene(), Command(CommandKind::PanSlice, Pane::Axial, 0, glm::dvec3(4, -3, 0)));
+    applyCommand(s.m.scene(), Command(CommandKind::CycleMapping));  // bifocal -> fisheye
+    EXPECT_EQ(s.m.scene().measurements[0], kept);
+}
+
+TEST(MeasureModeTest, ViewStateKeepsTheMeasurementsAndOlderStatesHaveNone) {
+    Scene s = loadedScene();
+    applyCommand(s, Command(CommandKind::CycleMapping));
+    Command add(CommandKind::AddMeasurement, Pane::Axial, 0, glm::dvec3(1.0 / 3.0, -20.25, 4.5));
+    add.value2 = glm::dvec3(12.125, -7.0, 4.5);
+    applyCommand(s, add);
+    applyCommand(s, add);
+    applyCommand(s, Command(CommandKind::MoveMeasurementEnd, Pane::Axial, 3, glm::dvec3(2, 3, 4)));
+    ASSERT_EQ(s.measurements.size(), 2u);
+    EXPECT_EQ(s.measurements[1].toLps, glm::dvec3(2, 3, 4));
+    const std::string text = viewStateText(s);
+    ASSERT_NE(text.find("\nmeasurements 2 "), std::string::npos) << text;
+    Scene restored = loadedScene();
+    ASSERT_TRUE(applyViewState(restored, text, "view.txt").ok());
+    EXPECT_EQ(restored.measurements, s.measurements);
+    EXPECT_EQ(viewStateText(restored), text);
+    // A view state written before Measure mode: none, and the same text back.
+    const std::string old = viewStateText(loadedScene());
+    EXPECT_EQ(old.find("measurements"), std::string::npos);
+    ASSERT_TRUE(applyViewState(restored, old, "old.txt").ok());
+    EXPECT_TRUE(restored.measurements.empty());
+    EXPECT_EQ(viewStateText(restored), old);
+    // A count that does not match the numbers is refused, naming the file.
+    std::string bad = text;
+    bad.replace(bad.find("measurements 2 "), 15, "measurements 3 ");
+    auto r = applyViewState(restored, bad, "state/view.txt");
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("state/view.txt line"), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().message.find("six numbers per measurement"), std::string::npos) << r.error().message;
+}
+
+TEST(MeasureModeTest, DistanceTextSaysTrueMmOnlyWhileAMappingDistorts) {
+    Scene s = loadedScene();
+    const Measurement m{{0, 0, 0}, {3, 4, 12}};
+    EXPECT_EQ(distanceText(s, m), "13.0 mm");
+    applyCommand(s, Command(CommandKind::CycleMapping));
+    applyCommand(s, Command(CommandKind::AdjustMapping, Pane::Volume, 0, glm::dvec3(1.0, 0, 0)));
+    ASSERT_TRUE(isDistorted(s));
+    EXPECT_EQ(distanceText(s, m), "13.0 mm, true mm");
+}
