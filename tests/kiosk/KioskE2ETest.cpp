@@ -368,6 +368,105 @@ TEST(KioskE2ETest, RestartAfterAKillResumesTheSameCaseAndView) {
     EXPECT_EQ(after.view, before.view);
 }
 
+namespace {
+// Pixels of the rulers' and labels' colour (render/ViewMarkers.h kRulerColour)
+// in a box of a frame.
+int rulerPixels(const Image& image, int x0, int y0, int x1, int y1) {
+    int n = 0;
+    for (int y = std::max(0, y0); y < std::min(image.height, y1); ++y)
+        for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x) {
+            const std::uint8_t* p = image.row(y) + 4 * x;
+            n += p[0] < 110 && p[1] > 200 && p[2] > 235 ? 1 : 0;
+        }
+    return n;
+}
+}  // namespace
+
+// Issue 16: a distance measured with the joystick on a magnified slice is
+// kept through a kill and the resume, still shown with its distance, and
+// the held reset clears it.
+TEST(KioskE2ETest, AMeasurementUnderMagnificationSurvivesAKillAndTheResetClearsIt) {
+    const fs::path dir = freshDir("measure");
+    // Open, Magnify, bifocal, stick forward: magnified; then on to Measure.
+    std::string script = "0 attach\n" + tap(100, 0) + tap(600, 0) + tap(900, 0) + tap(1200, 0) + tap(1500, 1) +
+                         "1800 axis 1 -30000\n2200 axis 1 0\n";
+    int t = 2500;
+    for (int i = 0; i < ui::kModeCount - static_cast<int>(ui::Mode::Magnify) - 1; ++i, t += 300) script += tap(t, 0);
+    script += tap(t, 1);  // the first point, under the cursor (the axial pane's centre)
+    t += 400;
+    script += std::to_string(t) + " axis 0 24000\n" + std::to_string(t + 500) + " axis 0 0\n";
+    script += std::to_string(t + 600) + " axis 1 16000\n" + std::to_string(t + 900) + " axis 1 0\n";
+    script += tap(t + 1000, 1);  // the second point
+    const int lastInputFrame = (t + 1100) / 33;
+    const std::string scriptPath = writeScript(dir, script);
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        setenv("SDL_VIDEODRIVER", "offscreen", 1);
+        const std::string status = (dir / "status").string(), state = (dir / "state").string(),
+                          frames = (dir / "frames").string(), log = (dir / "log").string();
+        if (!freopen(log.c_str(), "w", stderr)) _exit(3);
+        execl(kKiosk.c_str(), kKiosk.c_str(), "--windowed", "320x240", "--no-evdev", "--joystick-script",
+              scriptPath.c_str(), "--state-dir", state.c_str(), "--status", status.c_str(), "--frames-out",
+              frames.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // Measured, and shown for more than the second the view state may lag.
+    bool measured = false;
+    for (int i = 0; i < 1200 && !measured; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        const Status s = readStatus(dir / "status");
+        const auto frame = s.values("frame");
+        measured = !frame.empty() && frame[0] > lastInputFrame + 45 && s.lines.count("measurement");
+    }
+    kill(pid, SIGKILL);
+    int wstatus = 0;
+    waitpid(pid, &wstatus, 0);
+    ASSERT_TRUE(measured) << slurp(dir / "log") << slurp(dir / "status");
+    const Status before = readStatus(dir / "status");
+    EXPECT_EQ(before.lines.at("mode"), "Measure");
+    EXPECT_EQ(before.word("mapping"), "bifocal");
+    EXPECT_GT(before.values("mapping")[1], 2.0) << "magnified";
+    const std::vector<double> m = before.values("measurement");
+    ASSERT_EQ(m.size(), 7u) << before.lines.at("measurement");
+    EXPECT_GT(m[0], 0.5) << "the stick moved the cursor between the points";
+    EXPECT_NEAR(m[0], std::hypot(m[4] - m[1], m[5] - m[2], m[6] - m[3]), 1e-3) << "the distance of its ends";
+    EXPECT_NE(slurp(dir / "state/view-state.txt").find("\nmeasurements 1 "), std::string::npos);
+
+    // Resumed with no case named: the same measurement, drawn.
+    const std::string args = "--state-dir " + (dir / "state").string() + " --status " + (dir / "status2").string() +
+                             " --frames-out " + (dir / "frames2").string() + " --frames 2";
+    ASSERT_EQ(runKiosk(args, dir / "log2"), 0) << slurp(dir / "log2");
+    const Status after = readStatus(dir / "status2");
+    EXPECT_EQ(after.word("state"), "explore") << slurp(dir / "log2");
+    EXPECT_EQ(after.lines.count("measurement") ? after.lines.at("measurement") : "", before.lines.at("measurement"));
+    EXPECT_EQ(after.view, before.view);
+    auto resumed = readPng(dir / "frames2" / frameName(1), 4);
+    ASSERT_TRUE(resumed.ok()) << resumed.error().message;
+    const ui::ScreenLayout l = ui::computeLayout(resumed->width, resumed->height, ui::Layout{});
+    const ui::Rect axial = *l.panes[static_cast<std::size_t>(ui::Pane::Axial)];
+    const int ruler = rulerPixels(*resumed, static_cast<int>(axial.x), static_cast<int>(axial.y),
+                                  static_cast<int>(axial.x + axial.w), static_cast<int>(axial.y + axial.h));
+
+    // Held button 1: the reset clears it, and the picture loses its ruler.
+    const std::string reset = writeScript(dir, "0 attach\n300 button 0 1\n2300 button 0 0\n");
+    const std::string args3 = "--joystick-script " + reset + " --state-dir " + (dir / "state").string() + " --status " +
+                              (dir / "status3").string() + " --frames-out " + (dir / "frames3").string() +
+                              " --frames 90";
+    ASSERT_EQ(runKiosk(args3, dir / "log3"), 0) << slurp(dir / "log3");
+    const Status cleared = readStatus(dir / "status3");
+    EXPECT_EQ(cleared.word("state"), "explore") << slurp(dir / "log3");
+    EXPECT_EQ(cleared.lines.count("measurement"), 0u) << slurp(dir / "status3");
+    EXPECT_EQ(cleared.word("mapping"), "none");
+    EXPECT_EQ(slurp(dir / "state/view-state.txt").find("measurements"), std::string::npos);
+    auto resetFrame = readPng(dir / "frames3" / frameName(89), 4);
+    ASSERT_TRUE(resetFrame.ok()) << resetFrame.error().message;
+    const int left = rulerPixels(*resetFrame, static_cast<int>(axial.x), static_cast<int>(axial.y),
+                                 static_cast<int>(axial.x + axial.w), static_cast<int>(axial.y + axial.h));
+    std::printf("ruler-coloured pixels in the axial pane: %d with the measurement, %d after the reset\n", ruler, left);
+    EXPECT_GT(ruler, left + 20);
+}
+
 // What systemd sees (Type=notify): READY=1 after the first frame, WATCHDOG=1
 // from the loop, and on SIGTERM a clean end with STOPPING=1.
 TEST(KioskE2ETest, NotifiesSystemdAndStopsCleanlyOnSigterm) {
