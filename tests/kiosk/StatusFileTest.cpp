@@ -1,6 +1,7 @@
 #include "kiosk/StatusFile.h"
 
 #include "UiTestSupport.h"
+#include "core/Format.h"
 #include "kiosk/ui/SceneText.h"
 
 #include <gtest/gtest.h>
@@ -30,4 +31,34 @@ TEST(StatusFileTest, CaseSelectShowsTheStateAndTheTilesAndExploreWhereTheFocusIs
         }
     }
     EXPECT_NE(text.find(viewStateText(machine.scene())), std::string::npos);
+}
+
+// Measure mode: the cursor, the first point, each measurement with its
+// distance, and why a point was refused.
+TEST(StatusFileTest, MeasureModeShowsTheCursorThePointsAndTheRefusal) {
+    UiMachine machine(testCases());
+    Driver d(machine, Device::Mouse);
+    d.openCase(0);
+    machine.handle(loaded(loadedScene()));
+    d.selectMode(Mode::Measure);
+    const Rect axial = d.pane(Pane::Axial);
+    d.click(axial.centre());
+    std::string text = kiosk::statusText(9, machine);
+    const glm::dvec2 c = machine.measureCursor();
+    EXPECT_NE(text.find(volfocus::format("measure-cursor 0 {} {}\n", c.x, c.y)), std::string::npos) << text;
+    const glm::dvec3 a = machine.measureStart().value();
+    EXPECT_NE(text.find(volfocus::format("measure-start {} {} {}\n", a.x, a.y, a.z)), std::string::npos) << text;
+    d.click(axial.centre() + glm::dvec2(20, 10));
+    ASSERT_EQ(machine.scene().measurements.size(), 1u);
+    const Measurement& m = machine.scene().measurements[0];
+    text = kiosk::statusText(10, machine);
+    EXPECT_NE(text.find(volfocus::format("measurement {} {} {} {} {} {} {}\n", m.distanceMm(), a.x, a.y, a.z, m.toLps.x,
+                                         m.toLps.y, m.toLps.z)),
+              std::string::npos)
+        << text;
+    EXPECT_EQ(text.find("measure-start"), std::string::npos) << text;
+    EXPECT_EQ(text.find("measure-refused"), std::string::npos) << text;
+    d.click({axial.x + 2, axial.y + 0.5 * axial.h});  // beside the volume
+    text = kiosk::statusText(11, machine);
+    EXPECT_NE(text.find("measure-refused " + machine.measureRefusal() + "\n"), std::string::npos) << text;
 }
