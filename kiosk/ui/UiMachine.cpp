@@ -730,9 +730,12 @@ void UiMachine::applyMotion(glm::dvec3 t, glm::dvec3 r, double dt) {
 }
 
 bool UiMachine::moving() const {
+    // In Measure mode the stick, the puck's translation and the left drag
+    // move the cursor or a point, drawn over the views: the 3D view stays as it is.
+    const bool measuring = mode_ == Mode::Measure;
     return (state_ == State::Explore || state_ == State::Playback) &&
-           (rates_ != glm::dvec2(0.0) || translation_ != glm::dvec3(0.0) || rotation_ != glm::dvec3(0.0) ||
-            (drag_ != Drag::None && drag_ != Drag::Toolbar));
+           (((rates_ != glm::dvec2(0.0) || translation_ != glm::dvec3(0.0)) && !measuring) ||
+            rotation_ != glm::dvec3(0.0) || (drag_ != Drag::None && drag_ != Drag::Toolbar && drag_ != Drag::Measure));
 }
 
 std::string UiMachine::optionLabel() const {

@@ -215,3 +215,18 @@ TEST(MeasureModeTest, DistanceTextSaysTrueMmOnlyWhileAMappingDistorts) {
     ASSERT_TRUE(isDistorted(s));
     EXPECT_EQ(distanceText(s, m), "13.0 mm, true mm");
 }
+
+// The stick moves the cursor over the views, not the views: the 3D view is
+// not dropped to its interactive quality meanwhile.
+TEST(MeasureModeTest, MovingTheCursorIsNotMovingTheView) {
+    Measuring s(Device::Joystick);
+    const glm::dvec2 start = s.m.measureCursor();
+    s.d.axes({1, 0, 0, 0, 0, 0});
+    s.d.tick(0.2);
+    EXPECT_GT(s.m.measureCursor().x, start.x);
+    EXPECT_FALSE(s.m.moving());
+    s.d.axes({});
+    s.d.selectMode(Mode::Rotate);
+    s.d.axes({1, 0, 0, 0, 0, 0});
+    EXPECT_TRUE(s.m.moving());
+}
