@@ -77,3 +77,23 @@ TEST(ViewStateStoreTest, TheViewStartsAtItsOwnHeader) {
     EXPECT_EQ(viewStateBody("volfocus-kiosk-state 1\ncase x\nvolfocus-view 1\ncase x\n"), "volfocus-view 1\ncase x\n");
     EXPECT_EQ(viewStateBody("no header\n"), "no header\n");
 }
+
+// Measure mode's distances go where the view goes: into the resume point and
+// the snapshot, and back out of them.
+TEST(ViewStateStoreTest, MeasurementsAreResumedAndKeptInSnapshots) {
+    const fs::path dir = freshDir("measurements");
+    ViewStateStore store(dir);
+    ui::Scene scene = ui::test::loadedScene();
+    ui::Command add(ui::CommandKind::AddMeasurement, ui::Pane::Axial, 0, glm::dvec3(10.5, -3.25, 4.0));
+    add.value2 = glm::dvec3(14.0, -1.0, 4.0);
+    ui::applyCommand(scene, add);
+    (void)store.persist(scene, 2'000'000, true);
+    ASSERT_TRUE(store.saveSnapshot("phantom", scene).ok());
+    for (const std::string& text :
+         {viewStateBody(store.resumePoint().value().text), store.readSnapshot("phantom").value()}) {
+        ui::Scene restored = ui::test::loadedScene();
+        ASSERT_TRUE(ui::applyViewState(restored, text, "stored").ok()) << text;
+        EXPECT_EQ(restored.measurements, scene.measurements) << text;
+    }
+    fs::remove_all(dir);
+}
