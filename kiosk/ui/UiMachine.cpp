@@ -388,14 +388,13 @@ struct UiMachine::Impl {
     static void measureDown(M& m, Pane pane, const Rect& rect, glm::dvec2 point) {
         m.drag_ = Drag::Measure;
         m.grabbed_ = -1;
-        if (pane == Pane::Volume) {
-            m.measureRefusal_ = "The 3D view shows no one depth under a pixel; a point is picked on a slice view.";
+        auto screen = paneSliceScreen(m.scene_, pane, rect);  // refused on the 3D view
+        if (!screen) {
+            m.measureRefusal_ = screen.error().message;
             m.emit({CommandKind::ShowNotice, pane, 0, {}, m.measureRefusal_});
             return;
         }
         m.cursor_ = point - glm::dvec2(rect.x, rect.y);
-        auto screen = paneSliceScreen(m.scene_, pane, rect);
-        if (!screen) return;
         const double grab = kGrabPx * m.layout_.scale;
         double nearest = grab;
         const auto& ms = m.scene_.measurements;
