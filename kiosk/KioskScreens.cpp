@@ -269,8 +269,10 @@ void Kiosk::drawToolbar(const ScreenLayout& l) {
     const double ty = l.modeLine.y + 0.5 * (l.modeLine.h - 1.17 * modePx);
     const double used = o.text(modeLine, margin, ty, modePx, kWhite, Align::Left, true);
     if (nowUs_ < noticeUntilUs_) {
-        // Beside the mode line where it fits, else just above the toolbar.
-        const double noticePx = l.textPx * 0.7;
+        // Beside the mode line where it fits, else just above the toolbar;
+        // read from 3 m like the mode line, since it says why a command
+        // did nothing.
+        const double noticePx = l.noticePx;
         const bool beside = used + margin + o.textWidth(notice_, noticePx) <= room;
         const double ny = beside ? l.modeLine.y + 0.5 * (l.modeLine.h - 1.17 * noticePx) : l.toolbar.y - 1.3 * noticePx;
         o.text(notice_, l.width - margin, ny, noticePx, kYellow, Align::Right, false, !beside);

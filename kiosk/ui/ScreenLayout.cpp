@@ -19,7 +19,7 @@ ScreenLayout computeLayout(int width, int height, const Layout& layout) {
     s.height = height;
     s.scale = std::max(0.2, std::min(height / 1080.0, width / 1440.0));
     s.textPx = std::max(9.0, 34.0 * s.scale);
-    s.modeLinePx = s.letterPx = s.markPx = std::max(9.0, kLegibleTextPx * s.scale);
+    s.modeLinePx = s.letterPx = s.markPx = s.noticePx = std::max(9.0, kLegibleTextPx * s.scale);
     // The toolbar: the mode line (a line of DejaVu is 1.17 em high) over a
     // row of buttons.
     const double modeRow = std::round(1.3 * s.modeLinePx);

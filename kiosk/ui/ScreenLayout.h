@@ -72,6 +72,7 @@ struct ScreenLayout {
     double modeLinePx = kLegibleTextPx;  // the toolbar's mode line
     double letterPx = kLegibleTextPx;    // orientation letters
     double markPx = kLegibleTextPx;      // DISTORTED - NOT TO SCALE
+    double noticePx = kLegibleTextPx;    // why a command was refused (a point outside the volume, ...)
     Rect header;                         // patient name, ID, study date, state
     Rect toolbar;                        // buttons, mode and parameter values
     Rect modeLine;                       // the toolbar's upper row: the mode and its values

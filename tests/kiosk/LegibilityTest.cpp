@@ -56,11 +56,11 @@ TEST(LegibilityTest, TheMinimumCapHeightIsTwentyArcminutesAtThreeMetresOnA55Inch
         EXPECT_NEAR(capMm / (kWallDisplayHeightMm / d.height), d.minCapPx, 0.6) << d.height << " lines";
 }
 
-TEST(LegibilityTest, ModeLineLettersAndDistortionMarkAreReadableFromThreeMetresAt1080pAnd4K) {
+TEST(LegibilityTest, ModeLineLettersDistortionMarkAndNoticesAreReadableFromThreeMetresAt1080pAnd4K) {
     for (const Display& d : kWallDisplays) {
         const ScreenLayout l = computeLayout(d.width, d.height, Layout{});
         for (auto [what, px] : {std::pair{"mode line", l.modeLinePx}, std::pair{"orientation letters", l.letterPx},
-                                std::pair{"distortion mark", l.markPx}}) {
+                                std::pair{"distortion mark", l.markPx}, std::pair{"notice", l.noticePx}}) {
             const Font f(px);
             ASSERT_NE(f.font, nullptr) << kBoldFont << ": " << TTF_GetError();
             const double mm = f.capPx() * kWallDisplayHeightMm / d.height;
