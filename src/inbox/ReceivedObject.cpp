@@ -2,6 +2,7 @@
 
 #include "core/Format.h"
 #include "inbox/InboxLog.h"
+#include "io/DicomAttributes.h"
 
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dcdeftag.h>
@@ -17,29 +18,15 @@ namespace volfocus::inbox {
 
 namespace {
 
-std::string text(DcmItem& item, const DcmTagKey& tag) {
-    OFString value;
-    if (item.findAndGetOFString(tag, value).bad()) return {};
-    return value.c_str();
-}
-
-long integer(DcmItem& item, const DcmTagKey& tag, long fallback) {
-    Sint32 value = 0;
-    if (item.findAndGetSint32(tag, value).good()) return value;
-    Uint16 word = 0;
-    if (item.findAndGetUint16(tag, word).good()) return word;
-    return fallback;
-}
-
 StoreRefusal mismatch(std::string reason) { return {kStatusDataSetMismatch, std::move(reason)}; }
 
 // Native pixels must be all there: rows x columns x samples x bytes x frames.
 std::optional<StoreRefusal> checkNativePixels(DcmDataset& data, DcmElement& pixels) {
-    const long rows = integer(data, DCM_Rows, 0);
-    const long columns = integer(data, DCM_Columns, 0);
-    const long samples = integer(data, DCM_SamplesPerPixel, 1);
-    const long bits = integer(data, DCM_BitsAllocated, 0);
-    const long frames = std::max(1L, integer(data, DCM_NumberOfFrames, 1));
+    const long rows = dicomInteger(data, DCM_Rows, 0);
+    const long columns = dicomInteger(data, DCM_Columns, 0);
+    const long samples = dicomInteger(data, DCM_SamplesPerPixel, 1);
+    const long bits = dicomInteger(data, DCM_BitsAllocated, 0);
+    const long frames = std::max(1, dicomInteger(data, DCM_NumberOfFrames, 1));
     if (rows <= 0 || columns <= 0 || bits <= 0 || samples <= 0)
         return mismatch(format("The image has (0028,0010) Rows {}, (0028,0011) Columns {}, (0028,0100) Bits "
                                "Allocated {} and (0028,0002) Samples per Pixel {}, not an image.",
@@ -82,16 +69,16 @@ std::variant<ReceivedObject, StoreRefusal> inspectReceivedObject(const std::file
     if (loaded.bad())
         return StoreRefusal{kStatusCannotUnderstand, format("The data set does not parse: {}.", loaded.text())};
     DcmDataset& data = *fileFormat.getDataset();
-    const std::string sopClass = text(data, DCM_SOPClassUID);
+    const std::string sopClass = dicomString(data, DCM_SOPClassUID);
     if (sopClass != request.sopClassUid)
         return mismatch(
             format("(0008,0016) SOP Class UID of the data set differs from the request's {}.", request.sopClassUid));
-    const std::string sopInstance = text(data, DCM_SOPInstanceUID);
+    const std::string sopInstance = dicomString(data, DCM_SOPInstanceUID);
     if (sopInstance != request.sopInstanceUid)
         return mismatch(format("(0008,0018) SOP Instance UID of the data set differs from the request's (object {}).",
                                uidKey(request.sopInstanceUid)));
     ReceivedObject object;
-    object.seriesUid = text(data, DCM_SeriesInstanceUID);
+    object.seriesUid = dicomString(data, DCM_SeriesInstanceUID);
     if (object.seriesUid.empty()) return mismatch("The data set has no (0020,000E) Series Instance UID.");
     DcmElement* pixels = nullptr;
     if (data.findAndGetElement(DCM_PixelData, pixels).bad() || pixels == nullptr)

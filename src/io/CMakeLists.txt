@@ -10,6 +10,7 @@ add_library(volfocus_io
   CaseFile.cpp
   CaseLibrary.cpp
   Checksum.cpp
+  DicomAttributes.cpp
   DicomCaseImport.cpp
   DicomCodecs.cpp
   DicomExport.cpp

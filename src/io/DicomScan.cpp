@@ -1,6 +1,7 @@
 #include "io/DicomScan.h"
 
 #include "core/Format.h"
+#include "io/DicomAttributes.h"
 #include "io/DicomCodecs.h"
 
 #include <dcmtk/config/osconfig.h>
@@ -23,30 +24,9 @@ namespace {
 // Values larger than this stay on disk while headers are scanned.
 constexpr Uint32 kHeaderReadLength = 4096;
 
-std::string getString(DcmItem& item, const DcmTagKey& tag) {
-    OFString value;
-    if (item.findAndGetOFStringArray(tag, value).good()) return value.c_str();
-    return {};
-}
-
-bool getDouble(DcmItem& item, const DcmTagKey& tag, double& value, unsigned long pos = 0) {
-    Float64 v = 0.0;
-    if (item.findAndGetFloat64(tag, v, pos).bad()) return false;
-    value = v;
-    return true;
-}
-
-int getInt(DcmItem& item, const DcmTagKey& tag, int fallback) {
-    Sint32 s = 0;
-    if (item.findAndGetSint32(tag, s).good()) return s;
-    Uint16 u = 0;
-    if (item.findAndGetUint16(tag, u).good()) return u;
-    return fallback;
-}
-
 bool getVector(DcmItem& item, const DcmTagKey& tag, double* out, int count) {
     for (int i = 0; i < count; ++i) {
-        if (!getDouble(item, tag, out[i], static_cast<unsigned long>(i))) return false;
+        if (!dicomNumber(item, tag, out[i], static_cast<unsigned long>(i))) return false;
     }
     return true;
 }
@@ -81,8 +61,8 @@ void readFrameAttributes(DicomFrame& frame, std::initializer_list<DcmItem*> sour
             frame.pixelSpacing = {v[0], v[1]};
             haveSpacing = true;
         }
-        if (!haveRescale && getDouble(*source, DCM_RescaleSlope, v[0]) &&
-            getDouble(*source, DCM_RescaleIntercept, v[1])) {
+        if (!haveRescale && dicomNumber(*source, DCM_RescaleSlope, v[0]) &&
+            dicomNumber(*source, DCM_RescaleIntercept, v[1])) {
             frame.rescaleSlope = v[0];
             frame.rescaleIntercept = v[1];
             haveRescale = true;
@@ -180,22 +160,23 @@ struct Scanner {
         if (it != seriesIndex.end()) return scan.series[it->second];
         DicomSeries s;
         s.uid = uid;
-        s.number = getInt(ds, DCM_SeriesNumber, 0);
-        s.modality = getString(ds, DCM_Modality);
-        s.description = getString(ds, DCM_SeriesDescription);
-        s.patientName = getString(ds, DCM_PatientName);
-        s.patientId = getString(ds, DCM_PatientID);
-        s.studyDate = getString(ds, DCM_StudyDate);
-        s.studyDescription = getString(ds, DCM_StudyDescription);
-        s.studyUid = getString(ds, DCM_StudyInstanceUID);
-        getDouble(ds, DCM_SliceThickness, s.sliceThickness);
-        getDouble(ds, DCM_SpacingBetweenSlices, s.spacingBetweenSlices);
+        s.number = dicomInteger(ds, DCM_SeriesNumber, 0);
+        s.modality = dicomString(ds, DCM_Modality);
+        s.description = dicomString(ds, DCM_SeriesDescription);
+        s.patientName = dicomString(ds, DCM_PatientName);
+        s.patientId = dicomString(ds, DCM_PatientID);
+        s.studyDate = dicomString(ds, DCM_StudyDate);
+        s.studyDescription = dicomString(ds, DCM_StudyDescription);
+        s.studyUid = dicomString(ds, DCM_StudyInstanceUID);
+        dicomNumber(ds, DCM_SliceThickness, s.sliceThickness);
+        dicomNumber(ds, DCM_SpacingBetweenSlices, s.spacingBetweenSlices);
         DcmElement* centres = nullptr;
         const unsigned long windows =
             ds.findAndGetElement(DCM_WindowCenter, centres).good() && centres ? centres->getVM() : 0;
         for (unsigned long w = 0; w < windows; ++w) {
             WindowPreset preset;
-            if (!getDouble(ds, DCM_WindowCenter, preset.centre, w) || !getDouble(ds, DCM_WindowWidth, preset.width, w))
+            if (!dicomNumber(ds, DCM_WindowCenter, preset.centre, w) ||
+                !dicomNumber(ds, DCM_WindowWidth, preset.width, w))
                 continue;
             OFString name;
             if (ds.findAndGetOFString(DCM_WindowCenterWidthExplanation, name, w).good()) preset.name = name.c_str();
@@ -233,7 +214,7 @@ struct Scanner {
         DcmFileFormat file;
         const OFCondition loaded = file.loadFile(name.c_str(), EXS_Unknown, EGL_noChange, kHeaderReadLength);
         DcmDataset& ds = *file.getDataset();
-        const std::string seriesUid = getString(ds, DCM_SeriesInstanceUID);
+        const std::string seriesUid = dicomString(ds, DCM_SeriesInstanceUID);
         if (loaded.bad()) {
             const std::string why = format("the file is truncated or damaged (DCMTK: {}).", loaded.text());
             if (!seriesUid.empty() && ds.tagExists(DCM_Rows)) {
@@ -243,7 +224,7 @@ struct Scanner {
             return;
         }
         if (!ds.tagExists(DCM_PixelData)) {
-            const std::string sopClass = getString(*file.getMetaInfo(), DCM_MediaStorageSOPClassUID);
+            const std::string sopClass = dicomString(*file.getMetaInfo(), DCM_MediaStorageSOPClassUID);
             const char* what =
                 sopClass == UID_MediaStorageDirectoryStorage ? "a DICOM directory" : "a DICOM file without pixel data";
             skip(name, format("it is {}, not an image.", what));
@@ -254,19 +235,19 @@ struct Scanner {
             return;
         }
         DicomPixelFormat fmt;
-        fmt.rows = getInt(ds, DCM_Rows, 0);
-        fmt.columns = getInt(ds, DCM_Columns, 0);
-        fmt.samplesPerPixel = getInt(ds, DCM_SamplesPerPixel, 1);
-        fmt.bitsAllocated = getInt(ds, DCM_BitsAllocated, 16);
-        fmt.bitsStored = getInt(ds, DCM_BitsStored, fmt.bitsAllocated);
-        fmt.highBit = getInt(ds, DCM_HighBit, fmt.bitsStored - 1);
-        fmt.pixelRepresentation = getInt(ds, DCM_PixelRepresentation, 0);
-        fmt.photometric = getString(ds, DCM_PhotometricInterpretation);
+        fmt.rows = dicomInteger(ds, DCM_Rows, 0);
+        fmt.columns = dicomInteger(ds, DCM_Columns, 0);
+        fmt.samplesPerPixel = dicomInteger(ds, DCM_SamplesPerPixel, 1);
+        fmt.bitsAllocated = dicomInteger(ds, DCM_BitsAllocated, 16);
+        fmt.bitsStored = dicomInteger(ds, DCM_BitsStored, fmt.bitsAllocated);
+        fmt.highBit = dicomInteger(ds, DCM_HighBit, fmt.bitsStored - 1);
+        fmt.pixelRepresentation = dicomInteger(ds, DCM_PixelRepresentation, 0);
+        fmt.photometric = dicomString(ds, DCM_PhotometricInterpretation);
         // DCMTK reads the dataset of a syntax it does not know (HTJ2K) as
         // whichever uncompressed one its bytes resemble; the meta header's
         // (0002,0010) then names the real one.
         fmt.transferSyntaxUid = DcmXfer(ds.getOriginalXfer()).getXferID();
-        const std::string declared = getString(*file.getMetaInfo(), DCM_TransferSyntaxUID);
+        const std::string declared = dicomString(*file.getMetaInfo(), DCM_TransferSyntaxUID);
         if (!declared.empty() && DcmXfer(declared.c_str()).getXfer() == EXS_Unknown) fmt.transferSyntaxUid = declared;
         fmt.transferSyntaxName = transferSyntaxName(fmt.transferSyntaxUid);
 
@@ -274,15 +255,15 @@ struct Scanner {
         if (series.files.empty()) series.format = fmt;
         series.files.emplace_back(path, fmt);
 
-        const int frames = std::max(1, getInt(ds, DCM_NumberOfFrames, 1));
+        const int frames = std::max(1, dicomInteger(ds, DCM_NumberOfFrames, 1));
         DcmItem* shared = nullptr;
         ds.findAndGetSequenceItem(DCM_SharedFunctionalGroupsSequence, shared, 0);
         for (int f = 0; f < frames; ++f) {
             DicomFrame frame;
             frame.file = path;
             frame.frame = f;
-            frame.sopInstanceUid = getString(ds, DCM_SOPInstanceUID);
-            frame.instanceNumber = getInt(ds, DCM_InstanceNumber, 0);
+            frame.sopInstanceUid = dicomString(ds, DCM_SOPInstanceUID);
+            frame.instanceNumber = dicomInteger(ds, DCM_InstanceNumber, 0);
             DcmItem* perFrame = nullptr;
             if (frames > 1) ds.findAndGetSequenceItem(DCM_PerFrameFunctionalGroupsSequence, perFrame, f);
             // Enhanced multi-frame images keep geometry in functional groups
@@ -344,7 +325,7 @@ Result<DicomScan> scanDicomUnguarded(const fs::path& source) {
         DcmFileFormat probe;
         if (sniff(source) == FileKind::Dicom &&
             probe.loadFile(source.string().c_str(), EXS_Unknown, EGL_noChange, kHeaderReadLength).good() &&
-            getString(*probe.getMetaInfo(), DCM_MediaStorageSOPClassUID) == UID_MediaStorageDirectoryStorage) {
+            dicomString(*probe.getMetaInfo(), DCM_MediaStorageSOPClassUID) == UID_MediaStorageDirectoryStorage) {
             auto listed = filesOfDicomDir(source, *probe.getDataset());
             if (!listed) return listed.error();
             files = std::move(listed).value();
