@@ -18,6 +18,12 @@ struct CropBox {
     bool operator==(const CropBox&) const = default;
 };
 
+// Inside [0,1] on every axis: a point of the box's own coordinates (or of
+// the volume's texture coordinates) that lies in it. NaN is outside.
+inline bool insideUnitBox(glm::dvec3 p) {
+    return p.x >= 0.0 && p.x <= 1.0 && p.y >= 0.0 && p.y <= 1.0 && p.z >= 0.0 && p.z <= 1.0;
+}
+
 // Volume texture coordinates -> [0,1] of the box, and back.
 inline glm::dvec3 toBox(const CropBox& box, glm::dvec3 volume) { return (volume - box.min) / box.size(); }
 inline glm::dvec3 fromBox(const CropBox& box, glm::dvec3 inBox) { return box.min + inBox * box.size(); }

@@ -1,6 +1,7 @@
 #include "core/DisplayedPoint.h"
 
 #include "core/Camera.h"
+#include "core/CropBox.h"
 #include "core/Format.h"
 
 #include <glm/mat4x4.hpp>
@@ -11,12 +12,6 @@
 namespace volfocus {
 
 namespace {
-
-bool insideUnitBox(glm::dvec3 p) {
-    for (int a = 0; a < 3; ++a)
-        if (!(p[a] >= 0.0 && p[a] <= 1.0)) return false;
-    return true;
-}
 
 // Largest component of |inverse(displayed) - original|, in the domain.
 double residual(const FocusContext& context, glm::dvec3 displayed, glm::dvec3 original) {

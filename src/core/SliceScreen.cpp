@@ -1,5 +1,6 @@
 #include "core/SliceScreen.h"
 
+#include "core/CropBox.h"
 #include "core/DisplayedPoint.h"
 #include "core/Format.h"
 
@@ -12,12 +13,6 @@
 namespace volfocus {
 
 namespace {
-
-bool insideVolume(glm::dvec3 texture) {
-    for (int a = 0; a < 3; ++a)
-        if (!(texture[a] >= 0.0 && texture[a] <= 1.0)) return false;
-    return true;
-}
 
 bool onImage(const SliceScreen& s, glm::dvec2 p) {
     return p.x >= 0.0 && p.y >= 0.0 && p.x <= s.width && p.y <= s.height;
@@ -35,7 +30,7 @@ Result<glm::dvec3> patientPointAt(const SliceScreen& s, glm::dvec2 pixel) {
                             toString(s.view.orientation), s.width, s.height)};
     }
     const glm::dvec3 displayed = transformPoint(lpsToTexture(s.geometry), slicePoint(s.view, s.width, s.height, pixel));
-    if (!insideVolume(displayed)) {
+    if (!insideUnitBox(displayed)) {
         return Error{format("The point ({}, {}) of the {} view is outside the volume.", pixel.x, pixel.y,
                             toString(s.view.orientation))};
     }
@@ -54,7 +49,7 @@ double sliceHalfThicknessMm(const SliceScreen& s) {
 }
 
 Result<glm::dvec2> pixelShowing(const SliceScreen& s, glm::dvec3 lps) {
-    if (!insideVolume(transformPoint(lpsToTexture(s.geometry), lps))) {
+    if (!insideUnitBox(transformPoint(lpsToTexture(s.geometry), lps))) {
         return Error{format("The point {} is outside the volume.", lpsText(lps))};
     }
     auto displayed = displayedPatientPoint(s.geometry, s.effects, lps);

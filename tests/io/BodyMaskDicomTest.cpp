@@ -23,15 +23,7 @@ namespace volfocus {
 namespace {
 
 using testing::dicomData;
-
-Result<ImportedCase> importFolder(const std::filesystem::path& source) {
-    auto scan = scanDicom(source);
-    if (!scan) return scan.error();
-    std::vector<std::string> notes;
-    auto series = chooseSeries(*scan, std::nullopt, notes);
-    if (!series) return series.error();
-    return importDicomSeries(*series.value());
-}
+using testing::importFolder;
 
 // Grey from a -1000..1000 HU window; hidden voxels tinted red.
 std::uint8_t grey(std::int16_t hu) { return static_cast<std::uint8_t>(std::clamp((hu + 1000) * 255 / 2000, 0, 255)); }

@@ -5,6 +5,8 @@
 // binary.
 
 #include "TempDir.h"
+#include "io/DicomImport.h"
+#include "io/DicomScan.h"
 
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dctk.h>
@@ -30,6 +32,16 @@ inline std::filesystem::path dicomData(const std::string& relative) {
 
 // The last `count` little-endian words of a file: the pixel data of an
 // uncompressed little-endian DICOM file whose pixel data element comes last.
+// The series scanDicom finds in `source` (chooseSeries' pick), imported.
+inline Result<ImportedCase> importFolder(const std::filesystem::path& source) {
+    auto scan = scanDicom(source);
+    if (!scan) return scan.error();
+    std::vector<std::string> notes;
+    auto series = chooseSeries(*scan, std::nullopt, notes);
+    if (!series) return series.error();
+    return importDicomSeries(*series.value());
+}
+
 inline std::vector<std::uint16_t> trailingWords(const std::filesystem::path& file, std::size_t count) {
     std::ifstream in(file, std::ios::binary | std::ios::ate);
     const auto size = static_cast<std::size_t>(in.tellg());

@@ -19,19 +19,11 @@ namespace {
 namespace fs = std::filesystem;
 using testing::dicomData;
 using testing::Encapsulation;
+using testing::importFolder;
 using testing::StoredSeries;
 using testing::TempDir;
 
 bool mentions(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-Result<ImportedCase> importFolder(const fs::path& source) {
-    auto scan = scanDicom(source);
-    if (!scan) return scan.error();
-    std::vector<std::string> notes;
-    auto series = chooseSeries(*scan, std::nullopt, notes);
-    if (!series) return series.error();
-    return importDicomSeries(*series.value());
-}
 
 // Noise over the whole range Bits Stored allows, its two extremes at the
 // first two pixels of the first slice so that both are always exercised.

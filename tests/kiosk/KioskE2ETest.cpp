@@ -98,6 +98,21 @@ std::string writeScript(const fs::path& dir, const std::string& text) {
     return p.string();
 }
 
+// The kiosk driven by a joystick script, headless: its status, state,
+// frames and log in `dir`. The child's pid, or -1 when fork failed.
+pid_t startScriptedKiosk(const fs::path& dir, const std::string& scriptPath) {
+    const pid_t pid = fork();
+    if (pid != 0) return pid;
+    setenv("SDL_VIDEODRIVER", "offscreen", 1);
+    const std::string status = (dir / "status").string(), state = (dir / "state").string(),
+                      frames = (dir / "frames").string(), log = (dir / "log").string();
+    if (!freopen(log.c_str(), "w", stderr)) _exit(3);
+    execl(kKiosk.c_str(), kKiosk.c_str(), "--windowed", "320x240", "--no-evdev", "--joystick-script",
+          scriptPath.c_str(), "--state-dir", state.c_str(), "--status", status.c_str(), "--frames-out", frames.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+}
+
 // Mean colour of a box of a frame.
 glm::dvec3 meanColour(const Image& image, int x0, int y0, int x1, int y1) {
     glm::dvec3 sum(0.0);
@@ -327,18 +342,8 @@ TEST(KioskE2ETest, RestartAfterAKillResumesTheSameCaseAndView) {
     std::string script = "0 attach\n" + tap(100, 0) + tap(600, 0) + tap(900, 0) + tap(1200, 0) + tap(1500, 1) +
                          "1800 axis 1 -30000\n2200 axis 1 0\n";
     const std::string scriptPath = writeScript(dir, script);
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        setenv("SDL_VIDEODRIVER", "offscreen", 1);
-        const std::string status = (dir / "status").string(), state = (dir / "state").string(),
-                          frames = (dir / "frames").string(), log = (dir / "log").string();
-        if (!freopen(log.c_str(), "w", stderr)) _exit(3);
-        execl(kKiosk.c_str(), kKiosk.c_str(), "--windowed", "320x240", "--no-evdev", "--joystick-script",
-              scriptPath.c_str(), "--state-dir", state.c_str(), "--status", status.c_str(), "--frames-out",
-              frames.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
+    const pid_t pid = startScriptedKiosk(dir, scriptPath);
+    ASSERT_GT(pid, 0);
     // Wait until it has shown the magnified case for a while (the view state
     // is at most a second behind), then pull the plug.
     bool shown = false;
@@ -399,18 +404,8 @@ TEST(KioskE2ETest, AMeasurementUnderMagnificationSurvivesAKillAndTheResetClearsI
     script += tap(t + 1000, 1);  // the second point
     const int lastInputFrame = (t + 1100) / 33;
     const std::string scriptPath = writeScript(dir, script);
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        setenv("SDL_VIDEODRIVER", "offscreen", 1);
-        const std::string status = (dir / "status").string(), state = (dir / "state").string(),
-                          frames = (dir / "frames").string(), log = (dir / "log").string();
-        if (!freopen(log.c_str(), "w", stderr)) _exit(3);
-        execl(kKiosk.c_str(), kKiosk.c_str(), "--windowed", "320x240", "--no-evdev", "--joystick-script",
-              scriptPath.c_str(), "--state-dir", state.c_str(), "--status", status.c_str(), "--frames-out",
-              frames.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
+    const pid_t pid = startScriptedKiosk(dir, scriptPath);
+    ASSERT_GT(pid, 0);
     // Measured, and shown for more than the second the view state may lag.
     bool measured = false;
     for (int i = 0; i < 1200 && !measured; ++i) {

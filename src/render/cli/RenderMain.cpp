@@ -2,6 +2,7 @@
 // prints the GL renderer, the frame time and, with --reference, the error
 // against the CPU reference renderer.
 #include "core/CommandLine.h"
+#include "core/CropBox.h"
 #include "core/CtaPhantom.h"
 #include "core/DisplayedPoint.h"
 #include "core/Format.h"
@@ -509,7 +510,7 @@ void printLocations(const Scene& scene, const std::vector<Pane>& panes) {
             if (pane.view == "3d") {
                 const glm::dvec3 t(lpsToTexture(g) * glm::dvec4(lps, 1.0));
                 const auto d = displayedPatientPoint(g, scene.effects, lps);
-                if (glm::any(glm::lessThan(t, glm::dvec3(0.0))) || glm::any(glm::greaterThan(t, glm::dvec3(1.0)))) {
+                if (!insideUnitBox(t)) {
                     why = "the point is outside the volume";
                 } else if (!d) {
                     why = d.error().message;
