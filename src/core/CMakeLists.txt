@@ -23,6 +23,7 @@ add_library(volfocus_core
   CtaPhantom.cpp
   DisplayedBlockGrid.cpp
   DisplayedPoint.cpp
+  DomeNeckRatio.cpp
   EffectLut.cpp
   EmptySpaceMap.cpp
   FocusContext.cpp

@@ -1,5 +1,6 @@
 #include "core/CtaPhantom.h"
 
+#include "core/Assert.h"
 #include "core/Format.h"
 
 #include <glm/geometric.hpp>
@@ -8,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 namespace volfocus {
@@ -303,6 +305,37 @@ Distance tubeDistance(glm::dvec3 p, const Vessel& vessel) {
     return {len - r, n};
 }
 
+// Where the dome's circle in the axial plane through its centre leaves the
+// arteries (the sign changes of their distance around it, refined by
+// bisection): the neck's two corners. Fixed geometry, so exactly two.
+std::array<glm::dvec3, 2> axialNeck(glm::dvec3 centre) {
+    const std::vector<Vessel> vessels = arteries();
+    auto onCircle = [&](double angle) {
+        return centre + kAneurysmRadius * glm::dvec3(std::cos(angle), std::sin(angle), 0.0);
+    };
+    auto insideBy = [&](double angle) {
+        double d = std::numeric_limits<double>::infinity();
+        for (const Vessel& v : vessels) d = std::min(d, tubeDistance(onCircle(angle), v).d);
+        return d;
+    };
+    constexpr int kSteps = 720;
+    std::array<glm::dvec3, 2> corners{};
+    int found = 0;
+    for (int s = 0; s < kSteps; ++s) {
+        double lo = 2.0 * std::numbers::pi * s / kSteps, hi = 2.0 * std::numbers::pi * (s + 1) / kSteps;
+        const bool loInside = insideBy(lo) < 0.0;
+        if (loInside == (insideBy(hi) < 0.0)) continue;
+        for (int i = 0; i < 60; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            ((insideBy(mid) < 0.0) == loInside ? lo : hi) = mid;
+        }
+        if (found < 2) corners[static_cast<std::size_t>(found)] = onCircle(0.5 * (lo + hi));
+        ++found;
+    }
+    VOLFOCUS_ASSERT(found == 2, "the dome's axial outline meets its parent artery at two corners");
+    return corners;
+}
+
 // splitmix64: a counter-based generator, so every voxel's noise depends only
 // on its index and the seed, in any order of evaluation.
 std::uint64_t mix(std::uint64_t x) {
@@ -419,7 +452,7 @@ Result<CtaPhantom> makeCtaPhantom(const CtaPhantomParams& params) {
     auto volume = Volume::create(geometry, std::move(voxels));
     if (!volume) return volume.error();
 
-    CtaPhantom phantom{std::move(volume).value(), {}, centre, kAneurysmRadius, {}};
+    CtaPhantom phantom{std::move(volume).value(), {}, centre, kAneurysmRadius, axialNeck(centre), {}};
     phantom.aneurysmCentreVoxel = (centre - grid.origin) / grid.spacing;
     phantom.defaultFocus = focusAroundVoxel(geometry, phantom.aneurysmCentreVoxel, 12.0);
     return phantom;

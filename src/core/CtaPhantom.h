@@ -21,6 +21,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <array>
+
 #include <cstdint>
 #include <string_view>
 
@@ -81,6 +83,10 @@ struct CtaPhantom {
     glm::dvec3 aneurysmCentreVoxel{0.0};
     glm::dvec3 aneurysmCentreLps{0.0};
     double aneurysmRadiusMm = 0.0;
+    // The neck as the axial slice through the dome's centre shows it: the
+    // two points where the dome's outline meets its parent artery's, the
+    // corners a neck is measured between.
+    std::array<glm::dvec3, 2> aneurysmNeckLps{};
     // A focus region around the aneurysm, large enough to hold its parent
     // vessel and the nearby bone.
     FocusRegion defaultFocus;

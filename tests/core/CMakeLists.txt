@@ -8,6 +8,7 @@ volfocus_add_test(CoreTest pure
     CommandLineTest.cpp
     CtaPhantomTest.cpp
     DisplayedBlockGridTest.cpp
+    DomeNeckRatioTest.cpp
     EffectLutTest.cpp
     EmptySpaceMapTest.cpp
     FocusContextTest.cpp

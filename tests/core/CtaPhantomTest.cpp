@@ -332,6 +332,30 @@ TEST(CtaPhantomTest, AneurysmIsContrastFilledAndFiveMillimetresAcross) {
     EXPECT_LT(v.at(voxelAtLps(v, beyond).x, voxelAtLps(v, beyond).y, voxelAtLps(v, beyond).z), 120);
 }
 
+// The neck's corners lie on the dome's outline in its axial plane, the
+// neck faces the parent artery (contrast beyond it) and is narrower than the
+// dome, as a saccular aneurysm's is.
+TEST(CtaPhantomTest, AneurysmNeckFacesItsParentArteryInTheAxialSlice) {
+    const CtaPhantom& phantom = smallPhantom();
+    const Volume& v = phantom.volume;
+    const glm::dvec3 c = phantom.aneurysmCentreLps;
+    for (const glm::dvec3& corner : phantom.aneurysmNeckLps) {
+        EXPECT_NEAR(glm::distance(corner, c), phantom.aneurysmRadiusMm, 1e-9);
+        EXPECT_NEAR(corner.z, c.z, 1e-12);
+    }
+    const auto& [a, b] = phantom.aneurysmNeckLps;
+    const double neckMm = glm::distance(a, b);
+    EXPECT_GT(neckMm, 2.0);
+    EXPECT_LT(neckMm, 2.0 * phantom.aneurysmRadiusMm - 1.0);
+    const glm::dvec3 towardNeck = glm::normalize(0.5 * (a + b) - c);
+    auto huAt = [&](glm::dvec3 lps) {
+        const glm::ivec3 i = voxelAtLps(v, lps);
+        return v.at(i.x, i.y, i.z);
+    };
+    EXPECT_GT(huAt(c + (phantom.aneurysmRadiusMm + 0.8) * towardNeck), 300) << "the parent artery beyond the neck";
+    EXPECT_LT(huAt(c - (phantom.aneurysmRadiusMm + 0.8) * towardNeck), 120) << "brain beyond the dome";
+}
+
 TEST(CtaPhantomTest, AneurysmLiesWithinAFewMillimetresOfBone) {
     const CtaPhantom& phantom = smallPhantom();
     const Volume& v = phantom.volume;
