@@ -12,6 +12,9 @@
 
 #include "core/Result.h"
 
+#include <glm/vec3.hpp>
+
+#include <algorithm>
 #include <string>
 
 namespace volfocus {
@@ -31,6 +34,10 @@ struct DomeNeckRatio {
     double highestRatio = 0.0;
     NeckClass neck = NeckClass::Borderline;
 };
+
+// Half of a voxel's longest side: how far from the tissue meant a point
+// placed on a view may be.
+inline double pointToleranceMm(glm::dvec3 spacingMm) { return 0.5 * std::max({spacingMm.x, spacingMm.y, spacingMm.z}); }
 
 // Refused when a width is not finite or the neck is no wider than its own
 // uncertainty (the ratio would have no upper bound).

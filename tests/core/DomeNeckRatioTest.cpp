@@ -72,6 +72,11 @@ TEST(DomeNeckRatioRefusalTest, SaysWhyTheRatioHasNoMeaning) {
     EXPECT_EQ(domeNeckRatio(5.0, 3.0, -1.0).error().message, "A point tolerance of -1 mm is not a distance.");
 }
 
+TEST(DomeNeckRatioToleranceTest, IsHalfTheLongestSideOfAVoxel) {
+    EXPECT_DOUBLE_EQ(pointToleranceMm({0.449, 0.449, 0.449}), 0.2245);
+    EXPECT_DOUBLE_EQ(pointToleranceMm({0.45, 0.45, 2.5}), 1.25) << "thick slices: the neck may lie between them";
+}
+
 TEST(DomeNeckRatioTextTest, GivesTheRatioItsRangeAndTheClass) {
     const auto r = domeNeckRatio(5.0, 3.55, 0.2245);
     ASSERT_TRUE(r.ok());
