@@ -2,6 +2,8 @@
 
 #include "core/Format.h"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,36 +19,44 @@ const char* toString(NeckClass neck) {
     return "";
 }
 
-Result<DomeNeckRatio> domeNeckRatio(double domeMm, double neckMm, double pointToleranceMm) {
-    if (!std::isfinite(domeMm) || !std::isfinite(neckMm) || domeMm < 0.0 || neckMm < 0.0)
-        return Error{format("A dome of {} mm and a neck of {} mm are not widths.", domeMm, neckMm)};
-    if (!std::isfinite(pointToleranceMm) || pointToleranceMm < 0.0)
-        return Error{format("A point tolerance of {} mm is not a distance.", pointToleranceMm)};
-    const double widthTolerance = 2.0 * pointToleranceMm;
-    if (neckMm <= widthTolerance) {
+Width widthBetween(const VolumeGeometry& g, glm::dvec3 fromLps, glm::dvec3 toLps) {
+    const glm::dvec3 d = toLps - fromLps;
+    const double mm = glm::length(d);
+    if (!(mm > 0.0)) return {mm, std::max({g.spacingMm.x, g.spacingMm.y, g.spacingMm.z})};
+    // A voxel's extent along d: the sum of its edges' lengths projected on d.
+    double extent = 0.0;
+    for (int axis = 0; axis < 3; ++axis) extent += std::abs(glm::dot(glm::dvec3(g.voxelToLps[axis]), d / mm));
+    return {mm, extent};
+}
+
+Result<DomeNeckRatio> domeNeckRatio(Width dome, Width neck) {
+    for (const Width& w : {dome, neck})
+        if (!std::isfinite(w.mm) || !std::isfinite(w.toleranceMm) || w.mm < 0.0 || w.toleranceMm < 0.0)
+            return Error{format("A width of {} mm, known to {} mm, is not a width.", w.mm, w.toleranceMm)};
+    if (neck.mm <= neck.toleranceMm) {
         char text[160];
         std::snprintf(text, sizeof text,
                       "The neck's two points are %.2f mm apart, within the %.2f mm that placing them allows; "
                       "place them on either side of the neck.",
-                      neckMm, widthTolerance);
+                      neck.mm, neck.toleranceMm);
         return Error{text};
     }
     DomeNeckRatio r;
-    r.domeMm = domeMm;
-    r.neckMm = neckMm;
-    r.ratio = domeMm / neckMm;
-    r.lowestRatio = std::max(0.0, domeMm - widthTolerance) / (neckMm + widthTolerance);
-    r.highestRatio = (domeMm + widthTolerance) / (neckMm - widthTolerance);
-    const bool surelyWide = neckMm - widthTolerance >= kWideNeckMm || r.highestRatio < kWideNeckRatio;
-    const bool surelyNarrow = neckMm + widthTolerance < kWideNeckMm && r.lowestRatio >= kWideNeckRatio;
-    r.neck = surelyWide ? NeckClass::Wide : surelyNarrow ? NeckClass::Narrow : NeckClass::Borderline;
+    r.dome = dome;
+    r.neck = neck;
+    r.ratio = dome.mm / neck.mm;
+    r.lowestRatio = std::max(0.0, dome.mm - dome.toleranceMm) / (neck.mm + neck.toleranceMm);
+    r.highestRatio = (dome.mm + dome.toleranceMm) / (neck.mm - neck.toleranceMm);
+    const bool surelyWide = neck.mm - neck.toleranceMm >= kWideNeckMm || r.highestRatio < kWideNeckRatio;
+    const bool surelyNarrow = neck.mm + neck.toleranceMm < kWideNeckMm && r.lowestRatio >= kWideNeckRatio;
+    r.neckClass = surelyWide ? NeckClass::Wide : surelyNarrow ? NeckClass::Narrow : NeckClass::Borderline;
     return r;
 }
 
 std::string domeNeckText(const DomeNeckRatio& r) {
     char text[96];
     std::snprintf(text, sizeof text, "dome/neck %.2f (%.2f-%.2f), %s", r.ratio, r.lowestRatio, r.highestRatio,
-                  toString(r.neck));
+                  toString(r.neckClass));
     return text;
 }
 

@@ -1,5 +1,6 @@
 #include "core/DomeNeckRatio.h"
 
+#include <glm/ext/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,34 +11,36 @@ namespace {
 
 struct RatioCase {
     const char* name;
-    double domeMm, neckMm, toleranceMm;
+    Width dome, neck;
     double ratio;
-    NeckClass neck;
+    NeckClass neckClass;
 };
 
 // The class read from the range the ratio may lie in, not from the ratio.
 constexpr RatioCase kRatioCases[] = {
-    // The phantom's 5 mm paraclinoid aneurysm, neck as an axial slice shows it, 0.449 mm voxels.
-    {"PhantomParaclinoid", 5.0, 3.55, 0.2245, 5.0 / 3.55, NeckClass::Wide},
-    {"SmallNeckTallDome", 8.0, 2.5, 0.2, 3.2, NeckClass::Narrow},
-    {"WideByTheNeckAlone", 12.0, 5.0, 0.2, 2.4, NeckClass::Wide},
-    {"RatioOfTwoWithinItsRange", 6.0, 3.0, 0.2, 2.0, NeckClass::Borderline},
-    {"NeckWithinItsToleranceOf4mm", 12.0, 4.1, 0.2, 12.0 / 4.1, NeckClass::Borderline},
+    // The phantom's 5 mm paraclinoid aneurysm, neck as its axial slice shows
+    // it, 0.449 mm voxels.
+    {"PhantomParaclinoid", {5.0, 0.449}, {3.55, 0.449}, 5.0 / 3.55, NeckClass::Wide},
+    {"SmallNeckTallDome", {8.0, 0.4}, {2.5, 0.4}, 3.2, NeckClass::Narrow},
+    {"WideByTheNeckAlone", {12.0, 0.4}, {5.0, 0.4}, 2.4, NeckClass::Wide},
+    {"RatioOfTwoWithinItsRange", {6.0, 0.4}, {3.0, 0.4}, 2.0, NeckClass::Borderline},
+    {"NeckWithinItsToleranceOf4mm", {12.0, 0.4}, {4.1, 0.4}, 12.0 / 4.1, NeckClass::Borderline},
+    // Across 2.5 mm slices the same neck is no longer surely narrow.
+    {"NeckAcrossThickSlices", {8.0, 0.4}, {2.9, 2.5}, 8.0 / 2.9, NeckClass::Borderline},
     // Exactly 2 is not under 2.
-    {"ExactlyTwoWithNoTolerance", 6.0, 3.0, 0.0, 2.0, NeckClass::Narrow},
+    {"ExactlyTwoWithNoTolerance", {6.0, 0.0}, {3.0, 0.0}, 2.0, NeckClass::Narrow},
 };
 
 class DomeNeckRatioTest : public ::testing::TestWithParam<RatioCase> {};
 
 TEST_P(DomeNeckRatioTest, ClassifiesTheNeckFromTheRatiosRange) {
     const RatioCase& c = GetParam();
-    const auto r = domeNeckRatio(c.domeMm, c.neckMm, c.toleranceMm);
+    const auto r = domeNeckRatio(c.dome, c.neck);
     ASSERT_TRUE(r.ok()) << r.error().message;
     EXPECT_NEAR(r->ratio, c.ratio, 1e-12);
-    EXPECT_EQ(r->neck, c.neck) << toString(r->neck);
-    const double w = 2.0 * c.toleranceMm;
-    EXPECT_NEAR(r->lowestRatio, (c.domeMm - w) / (c.neckMm + w), 1e-12);
-    EXPECT_NEAR(r->highestRatio, (c.domeMm + w) / (c.neckMm - w), 1e-12);
+    EXPECT_EQ(r->neckClass, c.neckClass) << toString(r->neckClass);
+    EXPECT_NEAR(r->lowestRatio, (c.dome.mm - c.dome.toleranceMm) / (c.neck.mm + c.neck.toleranceMm), 1e-12);
+    EXPECT_NEAR(r->highestRatio, (c.dome.mm + c.dome.toleranceMm) / (c.neck.mm - c.neck.toleranceMm), 1e-12);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, DomeNeckRatioTest, ::testing::ValuesIn(kRatioCases),
@@ -46,39 +49,54 @@ INSTANTIATE_TEST_SUITE_P(Cases, DomeNeckRatioTest, ::testing::ValuesIn(kRatioCas
 TEST(DomeNeckRatioRangeTest, HoldsTheRatioAndWidensWithTheTolerance) {
     for (double dome = 1.0; dome <= 25.0; dome += 1.7)
         for (double neck = 1.0; neck <= 9.0; neck += 0.9) {
-            const auto tight = domeNeckRatio(dome, neck, 0.1);
-            const auto loose = domeNeckRatio(dome, neck, 0.2);
+            const auto tight = domeNeckRatio({dome, 0.2}, {neck, 0.2});
+            const auto loose = domeNeckRatio({dome, 0.4}, {neck, 0.4});
             ASSERT_TRUE(tight.ok() && loose.ok()) << dome << " " << neck;
             EXPECT_LE(tight->lowestRatio, tight->ratio);
             EXPECT_GE(tight->highestRatio, tight->ratio);
             EXPECT_LE(loose->lowestRatio, tight->lowestRatio);
             EXPECT_GE(loose->highestRatio, tight->highestRatio);
             // A looser placing can only make a sure class borderline.
-            if (loose->neck != NeckClass::Borderline) {
-                EXPECT_EQ(loose->neck, tight->neck);
+            if (loose->neckClass != NeckClass::Borderline) {
+                EXPECT_EQ(loose->neckClass, tight->neckClass);
             }
         }
 }
 
 TEST(DomeNeckRatioRefusalTest, SaysWhyTheRatioHasNoMeaning) {
-    const auto close = domeNeckRatio(5.0, 0.3, 0.2);
+    const auto close = domeNeckRatio({5.0, 0.4}, {0.3, 0.4});
     ASSERT_FALSE(close.ok());
     EXPECT_EQ(close.error().message,
               "The neck's two points are 0.30 mm apart, within the 0.40 mm that placing them allows; place them on "
               "either side of the neck.");
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    EXPECT_EQ(domeNeckRatio(nan, 3.0, 0.2).error().message, "A dome of nan mm and a neck of 3 mm are not widths.");
-    EXPECT_FALSE(domeNeckRatio(5.0, -3.0, 0.2).ok());
-    EXPECT_EQ(domeNeckRatio(5.0, 3.0, -1.0).error().message, "A point tolerance of -1 mm is not a distance.");
+    EXPECT_EQ(domeNeckRatio({nan, 0.4}, {3.0, 0.4}).error().message,
+              "A width of nan mm, known to 0.4 mm, is not a width.");
+    EXPECT_FALSE(domeNeckRatio({5.0, 0.4}, {-3.0, 0.4}).ok());
+    EXPECT_FALSE(domeNeckRatio({5.0, -1.0}, {3.0, 0.4}).ok());
 }
 
-TEST(DomeNeckRatioToleranceTest, IsHalfTheLongestSideOfAVoxel) {
-    EXPECT_DOUBLE_EQ(pointToleranceMm({0.449, 0.449, 0.449}), 0.2245);
-    EXPECT_DOUBLE_EQ(pointToleranceMm({0.45, 0.45, 2.5}), 1.25) << "thick slices: the neck may lie between them";
+// One voxel's extent along the segment, in the volume's own axes, which an
+// oblique (tilt-resampled) series does not share with LPS.
+TEST(DomeNeckWidthTest, IsKnownToAVoxelsExtentAlongIt) {
+    const auto iso = makeAxisAlignedGeometry({64, 64, 64}, {0.5, 0.5, 0.5});
+    EXPECT_DOUBLE_EQ(widthBetween(iso, {0, 0, 0}, {3, 0, 0}).toleranceMm, 0.5);
+    EXPECT_NEAR(widthBetween(iso, {0, 0, 0}, {3, 3, 0}).toleranceMm, 0.5 * std::sqrt(2.0), 1e-12);
+    EXPECT_DOUBLE_EQ(widthBetween(iso, {0, 0, 0}, {3, 4, 0}).mm, 5.0);
+
+    const auto thick = makeAxisAlignedGeometry({512, 512, 40}, {0.45, 0.45, 2.5});
+    EXPECT_DOUBLE_EQ(widthBetween(thick, {0, 0, 0}, {0, 4, 0}).toleranceMm, 0.45);
+    EXPECT_DOUBLE_EQ(widthBetween(thick, {0, 0, 0}, {0, 0, 4}).toleranceMm, 2.5);
+    EXPECT_DOUBLE_EQ(widthBetween(thick, {1, 1, 1}, {1, 1, 1}).toleranceMm, 2.5) << "no direction: the longest side";
+
+    VolumeGeometry tilted = thick;
+    tilted.voxelToLps = glm::rotate(glm::dmat4(1.0), 0.35, glm::dvec3(1, 0, 0)) * thick.voxelToLps;
+    const glm::dvec3 alongSlice(tilted.voxelToLps[1]);
+    EXPECT_NEAR(widthBetween(tilted, {0, 0, 0}, 8.0 * alongSlice).toleranceMm, 0.45, 1e-12);
 }
 
 TEST(DomeNeckRatioTextTest, GivesTheRatioItsRangeAndTheClass) {
-    const auto r = domeNeckRatio(5.0, 3.55, 0.2245);
+    const auto r = domeNeckRatio({5.0, 0.449}, {3.55, 0.449});
     ASSERT_TRUE(r.ok());
     EXPECT_EQ(domeNeckText(*r), "dome/neck 1.41 (1.14-1.76), wide neck");
 }
