@@ -3,6 +3,7 @@
 add_library(volfocus_ui
   ui/DeviceBinding.cpp
   ui/JoystickScript.cpp
+  ui/Measurement.cpp
   ui/PaneScreen.cpp
   ui/SessionFile.cpp
   ui/Scene.cpp

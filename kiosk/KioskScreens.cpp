@@ -47,6 +47,34 @@ std::optional<std::pair<glm::dvec2, glm::dvec2>> clipped(glm::dvec2 a, glm::dvec
     return std::pair{a + t0 * d, a + t1 * d};
 }
 
+// A measurement's label right of its ruler's rightmost point, kept on the
+// pane and moved down past any label it would cover (a dome's and its neck's
+// rulers end close together).
+void drawMeasurementLabel(UiPainter& o, const ScreenLayout& l, const Rect& rect, const std::vector<std::string>& label,
+                          glm::dvec2 anchor, std::vector<Rect>& placed) {
+    const double px = l.markPx, lineH = 1.3 * px;
+    Rect block{0, 0, 0, lineH * static_cast<double>(label.size())};
+    for (const std::string& text : label) block.w = std::max(block.w, o.textWidth(text, px, true));
+    block.x = std::clamp(anchor.x + 0.3 * px, rect.x + 4, std::max(rect.x + 4, rect.x + rect.w - block.w - 4));
+    block.y = std::clamp(anchor.y - lineH, rect.y + 1.3 * l.letterPx,
+                         std::max(rect.y + 1.3 * l.letterPx, rect.y + rect.h - block.h - lineH));
+    auto overlap = [](const Rect& a, const Rect& b) {
+        return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+    };
+    for (bool moved = true; moved;) {
+        moved = false;
+        for (const Rect& r : placed)
+            if (overlap(r, block)) {
+                block.y = r.y + r.h;
+                moved = true;
+            }
+    }
+    placed.push_back(block);
+    for (std::size_t line = 0; line < label.size(); ++line)
+        o.text(label[line], block.x, block.y + lineH * static_cast<double>(line), px, render::kRulerColour, Align::Left,
+               true, true);
+}
+
 }  // namespace
 
 void Kiosk::drawHeader(const ScreenLayout& l) {
@@ -206,7 +234,9 @@ void Kiosk::drawMeasurements(const ScreenLayout& l, Pane pane, const Rect& rect)
         screen = *s;
     }
     const glm::dvec2 origin(rect.x, rect.y);
-    for (const Measurement& m : scene.measurements) {
+    std::vector<Rect> placed;  // the labels drawn so far
+    for (std::size_t i = 0; i < scene.measurements.size(); ++i) {
+        const Measurement& m = scene.measurements[i];
         const auto lines = screen ? render::sliceRulerLines(*screen, m.fromLps, m.toLps)
                                   : render::volumeRulerLines(scene.camera, scene.geometry, *effects, m.fromLps, m.toLps,
                                                              static_cast<int>(rect.w), static_cast<int>(rect.h));
@@ -219,18 +249,19 @@ void Kiosk::drawMeasurements(const ScreenLayout& l, Pane pane, const Rect& rect)
                 if (!rightmost || p.x > rightmost->x) rightmost = p;
         }
         if (!rightmost) continue;
-        const std::string label = distanceText(scene, m);
-        const double px = l.markPx, w = o.textWidth(label, px, true);
-        const double x = std::clamp(rightmost->x + 0.3 * px, rect.x + 4, std::max(rect.x + 4, rect.x + rect.w - w - 4));
-        const double y = std::clamp(rightmost->y - 1.3 * px, rect.y + 1.3 * l.letterPx,
-                                    std::max(rect.y + 1.3 * l.letterPx, rect.y + rect.h - 2.6 * px));
-        o.text(label, x, y, px, render::kRulerColour, Align::Left, true, true);
+        // A neck carries its dome's ratio on a second line.
+        std::vector<std::string> label{distanceText(scene, m)};
+        if (domeOfNeck(scene.measurements, i)) {
+            auto ratio = domeNeckRatioOf(scene, i);
+            label.push_back(ratio ? domeNeckText(*ratio) : "no dome/neck ratio");
+        }
+        drawMeasurementLabel(o, l, rect, label, *rightmost, placed);
     }
 }
 
 // Measure mode: the cursor over its pane, and the first point once placed.
 void Kiosk::drawMeasureCursor(const ScreenLayout& l, Pane pane, const Rect& rect) {
-    if (machine_.mode() != Mode::Measure || machine_.measurePane() != pane) return;
+    if (!placesPoints(machine_.mode()) || machine_.measurePane() != pane) return;
     UiPainter& o = *painter_;
     const glm::dvec2 c = machine_.measureCursor();
     const double arm = 14 * l.scale + 4, gap = 3 * l.scale + 1, thick = std::max(2.0, 2 * l.scale);

@@ -34,10 +34,17 @@ std::string statusText(long frame, const UiMachine& machine) {
             text += volfocus::format("focus-on-screen-{} {} {} {} {}\n", p, f.centre.x, f.centre.y, f.halfSize.x,
                                      f.halfSize.y);
         }
-        for (const Measurement& m : machine.scene().measurements)
-            text += volfocus::format("measurement {} {} {} {} {} {} {}\n", m.distanceMm(), m.fromLps.x, m.fromLps.y,
-                                     m.fromLps.z, m.toLps.x, m.toLps.y, m.toLps.z);
-        if (machine.mode() == Mode::Measure) {
+        const auto& ms = machine.scene().measurements;
+        for (std::size_t i = 0; i < ms.size(); ++i) {
+            const Measurement& m = ms[i];
+            text += volfocus::format("measurement {} {} {} {} {} {} {} {}\n", m.distanceMm(), m.fromLps.x, m.fromLps.y,
+                                     m.fromLps.z, m.toLps.x, m.toLps.y, m.toLps.z, toString(m.kind));
+            if (!domeOfNeck(ms, i)) continue;
+            if (auto r = domeNeckRatioOf(machine.scene(), i))
+                text += volfocus::format("dome-neck {} {} {} {} {} {}\n", r->dome.mm, r->neck.mm, r->ratio,
+                                         r->lowestRatio, r->highestRatio, toString(r->neckClass));
+        }
+        if (placesPoints(machine.mode())) {
             if (const auto pane = machine.measurePane()) {
                 const glm::dvec2 c = machine.measureCursor();
                 text += volfocus::format("measure-cursor {} {} {}\n", static_cast<int>(*pane), c.x, c.y);

@@ -11,9 +11,11 @@
 //   tiles-on-screen <first> <count>
 //   selected-warning <sentence>                            (one line per warning of the highlighted case)
 //   focus-on-screen-<pane> <centre x y> <half size x y>   (Explore, Playback; window pixels)
-//   measurement <mm> <from xyz> <to xyz>                   (one per measurement, LPS mm; the last wins in a map)
-//   measure-cursor <pane> <x y>                            (Measure mode; window pixels)
-//   measure-start <xyz>                                    (Measure mode: the first point placed)
+//   measurement <mm> <from xyz> <to xyz> <kind>            (one per measurement, LPS mm, distance|dome|neck;
+//                                                          the last wins in a map)
+//   dome-neck <dome> <neck> <ratio> <lowest> <highest> <class>  (after each neck read against its dome)
+//   measure-cursor <pane> <x y>                            (Measure, Dome/neck modes; window pixels)
+//   measure-start <xyz>                                    (Measure, Dome/neck modes: the first point placed)
 //   measure-refused <sentence>                             (why the last point was refused)
 //   volfocus-view 1 ...                                    (Explore, Playback; kiosk/ui/SceneText.h)
 

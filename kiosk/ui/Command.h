@@ -39,7 +39,7 @@ enum class CommandKind {
     ToggleMaximise,      // the active pane; value.x, value.y the 3D pane's aspect before and after
                          // (0: unknown): a camera framed for the one is framed again for the other
     Reset,               // value.x the 3D pane's aspect to frame the body for (0: none in particular)
-    AddMeasurement,      // value, value2: its two ends, LPS millimetres
+    AddMeasurement,      // value, value2: its two ends, LPS millimetres; index = its MeasurementKind
     MoveMeasurementEnd,  // index = 2 x measurement + end (0 from, 1 to); value = LPS millimetres
     // Requests for the app.
     OpenCase,  // text = case id, index 1 = then play its session

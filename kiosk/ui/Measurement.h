@@ -1,22 +1,39 @@
 #pragma once
-// A distance measured in Measure mode: two patient points in LPS
+// What Measure and Dome/neck modes place: two patient points in LPS
 // millimetres, each the tissue a picked pixel showed (core/SliceScreen.h:
 // through the inverse mapping). Kept in patient space, not in pixels, so that
 // it survives zoom, pan, a mapping switched on or off and a resume, and so
 // that its length is the true distance however distorted the view it was
 // picked on.
+//
+// Dome/neck mode places an aneurysm's dome width and then its neck width;
+// a neck is read against the dome placed just before it
+// (core/DomeNeckRatio.h), so that the pair needs no bond of its own and a
+// dragged end changes the ratio at once.
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <optional>
+#include <vector>
+
 namespace volfocus::ui {
+
+enum class MeasurementKind { Distance, DomeWidth, NeckWidth };
+inline constexpr int kMeasurementKindCount = 3;
+const char* toString(MeasurementKind kind);  // "distance", "dome", "neck": the view state's words
 
 struct Measurement {
     glm::dvec3 fromLps{0.0};
     glm::dvec3 toLps{0.0};
+    MeasurementKind kind = MeasurementKind::Distance;
 
     double distanceMm() const { return glm::distance(fromLps, toLps); }
     bool operator==(const Measurement&) const = default;
 };
+
+// The dome the neck at `neck` is read against: the dome width right before
+// it. None for a distance, a dome, or a neck with no dome before it.
+std::optional<std::size_t> domeOfNeck(const std::vector<Measurement>& measurements, std::size_t neck);
 
 }  // namespace volfocus::ui

@@ -297,6 +297,18 @@ void moveSlice(Scene& scene, const Command& c) {
     t = glm::clamp(t, glm::dvec3(0.0), glm::dvec3(1.0));
     scene.sliceCentreLps = glm::dvec3(textureToLps(scene.geometry) * glm::dvec4(t, 1.0));
 }
+
+// An index out of range (a kind, an end) changes nothing.
+void applyMeasurementCommand(Scene& scene, const Command& c) {
+    if (c.kind == CommandKind::AddMeasurement) {
+        if (c.index >= 0 && c.index < kMeasurementKindCount)
+            scene.measurements.push_back({c.value, c.value2, static_cast<MeasurementKind>(c.index)});
+        return;
+    }
+    const auto i = static_cast<std::size_t>(c.index / 2);
+    if (c.index < 0 || i >= scene.measurements.size()) return;
+    (c.index % 2 == 0 ? scene.measurements[i].fromLps : scene.measurements[i].toLps) = c.value;
+}
 }  // namespace
 
 void applyCommand(Scene& scene, const Command& c) {
@@ -383,13 +395,8 @@ void applyCommand(Scene& scene, const Command& c) {
         break;
     }
     case CommandKind::Reset: resetView(scene, c.value.x); break;
-    case CommandKind::AddMeasurement: scene.measurements.push_back({c.value, c.value2}); break;
-    case CommandKind::MoveMeasurementEnd: {
-        const auto i = static_cast<std::size_t>(c.index / 2);
-        if (c.index < 0 || i >= scene.measurements.size()) break;
-        (c.index % 2 == 0 ? scene.measurements[i].fromLps : scene.measurements[i].toLps) = c.value;
-        break;
-    }
+    case CommandKind::AddMeasurement:
+    case CommandKind::MoveMeasurementEnd: applyMeasurementCommand(scene, c); break;
     case CommandKind::ShowNotice:
     case CommandKind::OpenCase:
     case CommandKind::CloseCase:

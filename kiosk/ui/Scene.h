@@ -77,8 +77,8 @@ struct Scene {
     std::array<double, 3> sliceViewHeightMm{250.0, 250.0, 250.0};
     std::array<glm::dvec2, 3> slicePanMm{};  // screen right/up offset of each slice view
     Layout layout;
-    // Measure mode's distances, in the order they were placed; the reset
-    // clears them.
+    // Measure mode's distances and Dome/neck mode's widths, in the order
+    // they were placed; the reset clears them.
     std::vector<Measurement> measurements;
 };
 

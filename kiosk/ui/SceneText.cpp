@@ -2,6 +2,7 @@
 
 #include "core/Format.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -71,6 +72,14 @@ std::string viewStateText(const Scene& s) {
         out += volfocus::format("measurements {}", s.measurements.size());
         for (const Measurement& m : s.measurements) out += " " + vec(m.fromLps) + " " + vec(m.toLps);
         out += "\n";
+        // Also written only when needed: a list of distances reads as before.
+        const bool widths = std::any_of(s.measurements.begin(), s.measurements.end(),
+                                        [](const Measurement& m) { return m.kind != MeasurementKind::Distance; });
+        if (widths) {
+            out += "measurement-kinds";
+            for (const Measurement& m : s.measurements) out += std::string(" ") + toString(m.kind);
+            out += "\n";
+        }
     }
     return out;
 }
@@ -78,7 +87,15 @@ std::string viewStateText(const Scene& s) {
 std::string distanceText(const Scene& scene, const Measurement& m) {
     char mm[32];
     std::snprintf(mm, sizeof mm, "%.1f mm", m.distanceMm());
-    return std::string(mm) + (isDistorted(scene) ? ", true mm" : "");
+    const std::string kind = m.kind == MeasurementKind::Distance ? "" : std::string(toString(m.kind)) + " ";
+    return kind + mm + (isDistorted(scene) ? ", true mm" : "");
+}
+
+Result<DomeNeckRatio> domeNeckRatioOf(const Scene& scene, std::size_t neck) {
+    const auto dome = domeOfNeck(scene.measurements, neck);
+    if (!dome) return Error{volfocus::format("Measurement {} is no neck placed after a dome.", neck + 1)};
+    auto width = [&](const Measurement& m) { return widthBetween(scene.geometry, m.fromLps, m.toLps); };
+    return domeNeckRatio(width(scene.measurements[*dome]), width(scene.measurements[neck]));
 }
 
 bool sameView(const Scene& a, const Scene& b) { return viewStateText(a) == viewStateText(b); }
@@ -272,6 +289,25 @@ Result<void> applyPanes(Scene& s, const ViewFields& f, const ViewNumbers& v) {
     return success();
 }
 
+// Dome/neck mode's widths among the measurements; absent before it: all
+// distances.
+Result<void> applyMeasurementKinds(Scene& s, const ViewFields& f) {
+    if (!f.has("measurement-kinds")) return success();
+    const std::vector<std::string>& words = f.values.at("measurement-kinds");
+    if (words.size() != s.measurements.size())
+        return Error{volfocus::format("{} line {}: \"measurement-kinds\" names {} kinds for {} measurements.", f.source,
+                                      f.line("measurement-kinds"), words.size(), s.measurements.size())};
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        int kind = 0;
+        while (kind < kMeasurementKindCount && words[i] != toString(static_cast<MeasurementKind>(kind))) ++kind;
+        if (kind == kMeasurementKindCount)
+            return Error{volfocus::format("{} line {}: \"{}\" is no measurement kind; it is distance, dome or neck.",
+                                          f.source, f.line("measurement-kinds"), words[i])};
+        s.measurements[i].kind = static_cast<MeasurementKind>(kind);
+    }
+    return success();
+}
+
 // Measure mode's distances; absent before it (and with none): none.
 Result<void> applyMeasurements(Scene& s, const ViewFields& f) {
     s.measurements.clear();
@@ -294,7 +330,7 @@ Result<void> applyMeasurements(Scene& s, const ViewFields& f) {
         const double* p = &v[1 + 6 * i];
         s.measurements.push_back({{p[0], p[1], p[2]}, {p[3], p[4], p[5]}});
     }
-    return success();
+    return applyMeasurementKinds(s, f);
 }
 
 // The framework's own checks, and ours, on the scene as read.

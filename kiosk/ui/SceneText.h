@@ -21,7 +21,9 @@
 //   slices <centre xyz LPS> <locked 0|1> <3 view heights> <3 x pan xy>
 //   layout <active pane 0..3> <maximised pane 0..3 or -1>
 //   measurements <count> <count x from xyz LPS, to xyz LPS>   (absent: none)
+//   measurement-kinds <count x distance|dome|neck>            (absent: all distances)
 
+#include "core/DomeNeckRatio.h"
 #include "core/Result.h"
 #include "kiosk/ui/Scene.h"
 
@@ -37,10 +39,15 @@ std::string viewStateText(const Scene& scene);
 // or stored for another case; on error `scene` is unchanged.
 Result<void> applyViewState(Scene& scene, std::string_view text, std::string_view source);
 
-// A measurement's distance as the screen shows it: "12.4 mm", with ", true
-// mm" while a mapping distorts the view (the distance is the patient's,
-// whatever the picture's scale).
+// A measurement's distance as the screen shows it: "12.4 mm" (a dome or a
+// neck width: "dome 5.0 mm"), with ", true mm" while a mapping distorts the
+// view (the distance is the patient's, whatever the picture's scale).
 std::string distanceText(const Scene& scene, const Measurement& measurement);
+
+// The neck at index `neck` of the scene's measurements against its dome
+// (domeOfNeck), each width known to a voxel of the case along it; refused
+// for a neck with no dome before it, or one too narrow to read.
+Result<DomeNeckRatio> domeNeckRatioOf(const Scene& scene, std::size_t neck);
 
 // Same view: equal texts.
 bool sameView(const Scene& a, const Scene& b);

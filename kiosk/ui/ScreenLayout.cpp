@@ -8,8 +8,9 @@
 namespace volfocus::ui {
 
 const char* toString(Mode mode) {
-    constexpr const char* names[] = {"Rotate", "Focus move", "Focus size", "Magnify", "Attenuate", "Highlight", "Slice",
-                                     "Window", "Opacity",    "Crop",       "View",    "Snapshot",  "Measure"};
+    constexpr const char* names[] = {"Rotate",    "Focus move", "Focus size", "Magnify",  "Attenuate",
+                                     "Highlight", "Slice",      "Window",     "Opacity",  "Crop",
+                                     "View",      "Snapshot",   "Measure",    "Dome/neck"};
     return names[static_cast<int>(mode)];
 }
 

@@ -38,9 +38,12 @@ enum class Mode {
     Crop,
     View,
     Snapshot,
-    Measure
+    Measure,
+    DomeNeck
 };
-inline constexpr int kModeCount = 13;
+inline constexpr int kModeCount = 14;
+// Measure and Dome/neck place points with the same cursor, clicks and drags.
+inline bool placesPoints(Mode mode) { return mode == Mode::Measure || mode == Mode::DomeNeck; }
 const char* toString(Mode mode);
 
 enum class ButtonKind { Mode, Option, Maximise, Reset, Close };

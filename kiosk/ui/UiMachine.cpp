@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace volfocus::ui {
@@ -167,7 +168,8 @@ struct UiMachine::Impl {
         case Mode::Crop: m.cropAxis_ = (m.cropAxis_ + 1) % 3; break;
         case Mode::View: m.emit(m.maximiseCommand()); break;
         case Mode::Snapshot: m.emit({CommandKind::SaveSnapshot, Pane::Volume, 0, {}, m.scene_.caseId}); break;
-        case Mode::Measure: m.placePoint(); break;
+        case Mode::Measure:
+        case Mode::DomeNeck: m.placePoint(); break;
         }
     }
     static void reset(M& m, const E& e) {
@@ -371,7 +373,7 @@ struct UiMachine::Impl {
         if (m.scene_.layout.active != *pane) m.emit({CommandKind::SelectPane, *pane});
         m.dragPane_ = *pane;
         const Rect rect = *m.layout_.panes[static_cast<std::size_t>(*pane)];
-        if (m.mode_ == Mode::Measure && e.button == 0) {
+        if (placesPoints(m.mode_) && e.button == 0) {
             measureDown(m, *pane, rect, e.point);
             return;
         }
@@ -703,7 +705,8 @@ void UiMachine::applyParams(glm::dvec2 a) {
               glm::dvec3(a.x * kWindowCentreHu, a.y * kWindowWidthHu, 0)});
         break;
     case Mode::Crop: emit({CommandKind::AdjustCrop, pane, cropAxis_, glm::dvec3(a.x * kCrop, a.y * kCrop, 0)}); break;
-    case Mode::Measure: moveCursor(glm::dvec2(a.x, -a.y)); break;
+    case Mode::Measure:
+    case Mode::DomeNeck: moveCursor(glm::dvec2(a.x, -a.y)); break;
     case Mode::Highlight:
     case Mode::View:
     case Mode::Snapshot: break;
@@ -731,7 +734,7 @@ void UiMachine::applyMotion(glm::dvec3 t, glm::dvec3 r, double dt) {
 bool UiMachine::moving() const {
     // In Measure mode the stick, the puck's translation and the left drag
     // move the cursor or a point, drawn over the views: the 3D view stays as it is.
-    const bool measuring = mode_ == Mode::Measure;
+    const bool measuring = placesPoints(mode_);
     return (state_ == State::Explore || state_ == State::Playback) &&
            (((rates_ != glm::dvec2(0.0) || translation_ != glm::dvec3(0.0)) && !measuring) ||
             rotation_ != glm::dvec3(0.0) || (drag_ != Drag::None && drag_ != Drag::Toolbar && drag_ != Drag::Measure));
@@ -757,6 +760,11 @@ std::string UiMachine::optionLabel() const {
     case Mode::View: return scene_.layout.maximised ? "Show four panes" : "Maximise pane";
     case Mode::Snapshot: return "Save snapshot";
     case Mode::Measure: return measureStart_ ? "Place second point" : "Place first point";
+    case Mode::DomeNeck: {
+        const bool neck = nextMeasurementKind() == MeasurementKind::NeckWidth;
+        if (neck) return measureStart_ ? "Place neck's other edge" : "Place neck edge";
+        return measureStart_ ? "Place dome's other edge" : "Place dome edge";
+    }
     }
     (void)fx;
     return "";
@@ -808,6 +816,7 @@ std::string UiMachine::modeValues() const {
         if (measureStart_) return "first point placed";
         if (scene_.measurements.empty()) return "no distance yet";
         return distanceText(scene_, scene_.measurements.back());
+    case Mode::DomeNeck: return domeNeckValues();
     }
     return "";
 }
@@ -854,15 +863,55 @@ void UiMachine::placePoint() {
         emit({CommandKind::ShowNotice, measurePane().value_or(Pane::Volume), 0, {}, measureRefusal_});
         return;
     }
-    measureRefusal_.clear();
     if (!measureStart_) {
+        measureRefusal_.clear();
         measureStart_ = *lps;
         return;
     }
-    Command add{CommandKind::AddMeasurement, measurePane().value_or(Pane::Volume), 0, *measureStart_};
+    const MeasurementKind kind = nextMeasurementKind();
+    if (kind == MeasurementKind::NeckWidth) {
+        // A neck too narrow to read a ratio from is refused like a point over
+        // no tissue: the first edge stays, for the other to be placed again.
+        Scene tried = scene_;
+        tried.measurements.push_back({*measureStart_, *lps, kind});
+        if (auto ratio = domeNeckRatioOf(tried, tried.measurements.size() - 1); !ratio) {
+            measureRefusal_ = ratio.error().message;
+            emit({CommandKind::ShowNotice, measurePane().value_or(Pane::Volume), 0, {}, measureRefusal_});
+            return;
+        }
+    }
+    measureRefusal_.clear();
+    Command add{CommandKind::AddMeasurement, measurePane().value_or(Pane::Volume), static_cast<int>(kind),
+                *measureStart_};
     add.value2 = *lps;
     emit(add);
     measureStart_.reset();
+}
+
+// Dome/neck mode places a dome width, then the neck read against it.
+MeasurementKind UiMachine::nextMeasurementKind() const {
+    if (mode_ != Mode::DomeNeck) return MeasurementKind::Distance;
+    const auto& ms = scene_.measurements;
+    return !ms.empty() && ms.back().kind == MeasurementKind::DomeWidth ? MeasurementKind::NeckWidth
+                                                                       : MeasurementKind::DomeWidth;
+}
+
+std::string UiMachine::domeNeckValues() const {
+    if (!measurePane()) return "measure on a slice view";
+    const auto& ms = scene_.measurements;
+    const bool neckNext = nextMeasurementKind() == MeasurementKind::NeckWidth;
+    if (neckNext) {
+        const std::string dome = distanceText(scene_, ms.back());
+        return dome + (measureStart_ ? "; neck: one edge placed" : "; now the neck");
+    }
+    if (measureStart_) return "dome: one edge placed";
+    if (ms.empty() || !domeOfNeck(ms, ms.size() - 1)) return "no dome yet";
+    const std::size_t neck = ms.size() - 1;
+    auto ratio = domeNeckRatioOf(scene_, neck);
+    char widths[64];
+    std::snprintf(widths, sizeof widths, "dome %.1f mm, neck %.1f mm%s: ", ms[neck - 1].distanceMm(),
+                  ms[neck].distanceMm(), isDistorted(scene_) ? " (true mm)" : "");
+    return widths + (ratio ? domeNeckText(*ratio) : ratio.error().message);
 }
 
 }  // namespace volfocus::ui

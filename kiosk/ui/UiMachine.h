@@ -9,7 +9,7 @@
 //        \--------- hold Close (close case) ---------/
 //
 // Explore has modes (rotate, focus move and size, magnify, attenuate,
-// highlight, slice, window, opacity, crop, view, snapshot, measure). Window's option
+// highlight, slice, window, opacity, crop, view, snapshot, measure, dome/neck). Window's option
 // steps to the next render preset, Opacity's hides or shows the table (what
 // lies outside the body mask). Every device class reaches
 // every action with the same few logical inputs (DeviceBinding.h):
@@ -25,7 +25,10 @@
 // and the option (Secondary tap) places a point under it; a click places
 // one where it is and a drag moves it, or grabs and moves a placed end. Two
 // points make a measurement (Scene::measurements, LPS mm); a point that
-// shows no tissue is refused and the reason shown (ShowNotice).
+// shows no tissue is refused and the reason shown (ShowNotice). Dome/neck
+// mode places points the same way: the dome's two edges, then the neck's,
+// and shows the dome-to-neck ratio (core/DomeNeckRatio.h); a neck too
+// narrow to read is refused like a point over no tissue.
 // The case list changes under the machine in every state (CasesChanged: the
 // library is watched while the kiosk runs); the state stays as it is.
 // Destructive or disorienting actions (reset, close case) need the hold:
@@ -195,6 +198,8 @@ private:
     // points without the app, and the tests need no GL.
     Result<glm::dvec3> pointUnderCursor() const;
     void placePoint();
+    MeasurementKind nextMeasurementKind() const;
+    std::string domeNeckValues() const;
     void moveCursor(glm::dvec2 pixels);
 
     State state_ = State::CaseSelect;

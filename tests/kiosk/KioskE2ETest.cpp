@@ -396,7 +396,8 @@ TEST(KioskE2ETest, AMeasurementUnderMagnificationSurvivesAKillAndTheResetClearsI
     std::string script = "0 attach\n" + tap(100, 0) + tap(600, 0) + tap(900, 0) + tap(1200, 0) + tap(1500, 1) +
                          "1800 axis 1 -30000\n2200 axis 1 0\n";
     int t = 2500;
-    for (int i = 0; i < ui::kModeCount - static_cast<int>(ui::Mode::Magnify) - 1; ++i, t += 300) script += tap(t, 0);
+    for (int i = 0; i < static_cast<int>(ui::Mode::Measure) - static_cast<int>(ui::Mode::Magnify); ++i, t += 300)
+        script += tap(t, 0);
     script += tap(t, 1);  // the first point, under the cursor (the axial pane's centre)
     t += 400;
     script += std::to_string(t) + " axis 0 24000\n" + std::to_string(t + 500) + " axis 0 0\n";

@@ -1,13 +1,17 @@
 // Measure mode (issue 16): every device class places the two points of a
 // distance on a magnified slice, and the distance is the true one; the mouse
 // drags an end; a point over no tissue is refused and says why; the reset
-// clears; the view state keeps the measurements.
+// clears; the view state keeps the measurements. Dome/neck mode: every
+// device class places a dome width and then its neck, and the ratio shown is
+// the patient's; a neck too narrow to read is refused.
 #include "UiTestSupport.h"
 #include "kiosk/ui/PaneScreen.h"
 #include "kiosk/ui/SceneText.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 using namespace volfocus;
 using namespace volfocus::ui;
@@ -23,7 +27,7 @@ struct Measuring {
     UiMachine m{testCases(), 1920, 1080};
     Driver d;
 
-    explicit Measuring(Device device) : d(m, device) {
+    explicit Measuring(Device device, Mode mode = Mode::Measure) : d(m, device) {
         d.openCase(0);
         m.handle(loaded(loadedScene()));
         d.selectMode(Mode::Magnify);
@@ -32,16 +36,21 @@ struct Measuring {
                      glm::dvec3(kMagnification - m.scene().effects.mapping.magnification, 0, 0));
         applyCommand(m.scene(), more);
         d.selectPane(Pane::Axial);
-        d.selectMode(Mode::Measure);
+        d.selectMode(mode);
         m.takeCommands();
     }
     Rect axial() const { return d.pane(Pane::Axial); }
     // Two window positions inside the displayed (magnified) focus on the
     // axial pane, where the bifocal mapping is linear with slope x3.
-    std::pair<glm::dvec2, glm::dvec2> targets() const {
+    std::pair<glm::dvec2, glm::dvec2> targets() const { return {at({-0.5, -0.3}), at({0.6, 0.4})}; }
+    // The pixel centre at a fraction of the displayed focus' half-size.
+    glm::dvec2 at(glm::dvec2 fraction) const {
         const FocusOnScreen f = focusOnScreen(m.scene(), Pane::Axial, axial());
-        return {glm::floor(f.centre + glm::dvec2(-0.5, -0.3) * f.halfSize) + 0.5,
-                glm::floor(f.centre + glm::dvec2(0.6, 0.4) * f.halfSize) + 0.5};
+        return glm::floor(f.centre + fraction * f.halfSize) + 0.5;
+    }
+    // The patient distance between two pixels inside the magnified focus.
+    double trueMm(glm::dvec2 a, glm::dvec2 b) const {
+        return glm::distance(a, b) * sliceMmPerPixel(m.scene(), Pane::Axial, axial()) / kMagnification;
     }
 };
 
@@ -229,4 +238,134 @@ TEST(MeasureModeTest, MovingTheCursorIsNotMovingTheView) {
     s.d.selectMode(Mode::Rotate);
     s.d.axes({1, 0, 0, 0, 0, 0});
     EXPECT_TRUE(s.m.moving());
+}
+
+namespace {
+
+// A dome across the magnified focus and a neck half as wide below it.
+struct DomeNeckTargets {
+    glm::dvec2 dome[2], neck[2];
+};
+DomeNeckTargets domeNeckTargets(const Measuring& s) {
+    return {{s.at({-0.7, -0.2}), s.at({0.7, -0.2})}, {s.at({-0.35, 0.5}), s.at({0.35, 0.5})}};
+}
+
+class DomeNeckModeDevices : public testing::TestWithParam<Device> {};
+
+}  // namespace
+
+TEST_P(DomeNeckModeDevices, PlacesTheDomeThenTheNeckAndShowsTheirTrueRatio) {
+    Measuring s(GetParam(), Mode::DomeNeck);
+    const DomeNeckTargets t = domeNeckTargets(s);
+    const std::vector<std::string> labels{"Place dome edge", "Place dome's other edge", "Place neck edge",
+                                          "Place neck's other edge"};
+    const glm::dvec2 order[] = {t.dome[0], t.dome[1], t.neck[0], t.neck[1]};
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(s.m.optionLabel(), labels[static_cast<std::size_t>(i)]);
+        place(s, order[i]);
+        EXPECT_TRUE(s.m.measureRefusal().empty()) << s.m.measureRefusal();
+    }
+    EXPECT_EQ(s.m.optionLabel(), "Place dome edge") << "a second aneurysm starts with its dome";
+    const auto& ms = s.m.scene().measurements;
+    ASSERT_EQ(ms.size(), 2u);
+    EXPECT_EQ(ms[0].kind, MeasurementKind::DomeWidth);
+    EXPECT_EQ(ms[1].kind, MeasurementKind::NeckWidth);
+    const double pixelMm = sliceMmPerPixel(s.m.scene(), Pane::Axial, s.axial()) / kMagnification;
+    EXPECT_NEAR(ms[0].distanceMm(), s.trueMm(t.dome[0], t.dome[1]), 2.0 * pixelMm);
+    EXPECT_NEAR(ms[1].distanceMm(), s.trueMm(t.neck[0], t.neck[1]), 2.0 * pixelMm);
+    const auto ratio = domeNeckRatioOf(s.m.scene(), 1);
+    ASSERT_TRUE(ratio.ok()) << ratio.error().message;
+    EXPECT_NEAR(ratio->ratio, 2.0, 4.0 * pixelMm / ms[1].distanceMm()) << "the widths as placed, 1.4 against 0.7";
+    // The screen says both widths, that they are true mm, and the ratio.
+    const std::string values = s.m.modeValues();
+    char widths[64];
+    std::snprintf(widths, sizeof widths, "dome %.1f mm, neck %.1f mm (true mm): ", ms[0].distanceMm(),
+                  ms[1].distanceMm());
+    EXPECT_EQ(values, widths + domeNeckText(*ratio));
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryDeviceClass, DomeNeckModeDevices,
+                         testing::Values(Device::Mouse, Device::Joystick, Device::SpaceMouse),
+                         [](const auto& param) { return std::string(toString(param.param)); });
+
+// The test volume's 1.8 mm voxels: a neck narrower than one voxel along it
+// gives no ratio. Its first edge stays for the other to be placed again.
+TEST(DomeNeckModeTest, ANeckTooNarrowToReadIsRefusedAndItsFirstEdgeKept) {
+    Measuring s(Device::Mouse, Mode::DomeNeck);
+    const DomeNeckTargets t = domeNeckTargets(s);
+    s.d.click(t.dome[0]);
+    s.d.click(t.dome[1]);
+    s.d.click(t.neck[0]);
+    s.d.click(t.neck[0] + glm::dvec2(1, 0));
+    EXPECT_EQ(s.m.scene().measurements.size(), 1u);
+    EXPECT_NE(s.m.measureRefusal().find("The neck's two points are"), std::string::npos) << s.m.measureRefusal();
+    ASSERT_TRUE(s.m.measureStart().has_value());
+    EXPECT_EQ(s.m.optionLabel(), "Place neck's other edge");
+    s.d.click(t.neck[1]);
+    ASSERT_EQ(s.m.scene().measurements.size(), 2u);
+    EXPECT_TRUE(s.m.measureRefusal().empty());
+    EXPECT_EQ(s.m.scene().measurements[1].kind, MeasurementKind::NeckWidth);
+}
+
+// Measure mode's distances stay distances between the widths.
+TEST(DomeNeckModeTest, ADistanceBetweenDomeAndNeckLeavesTheNeckWithoutARatio) {
+    Scene s = loadedScene();
+    auto add = [&](MeasurementKind kind, glm::dvec3 a, glm::dvec3 b) {
+        Command c(CommandKind::AddMeasurement, Pane::Axial, static_cast<int>(kind), a);
+        c.value2 = b;
+        applyCommand(s, c);
+    };
+    add(MeasurementKind::DomeWidth, {0, 0, 0}, {10, 0, 0});
+    add(MeasurementKind::NeckWidth, {0, 5, 0}, {4, 5, 0});
+    add(MeasurementKind::Distance, {0, 0, 0}, {0, 0, 9});
+    add(MeasurementKind::NeckWidth, {0, 5, 0}, {5, 5, 0});
+    EXPECT_EQ(domeOfNeck(s.measurements, 1), std::optional<std::size_t>(0));
+    EXPECT_EQ(domeOfNeck(s.measurements, 3), std::nullopt);
+    EXPECT_EQ(domeOfNeck(s.measurements, 0), std::nullopt);
+    EXPECT_NEAR(domeNeckRatioOf(s, 1)->ratio, 2.5, 1e-12);
+    EXPECT_EQ(domeNeckRatioOf(s, 3).error().message, "Measurement 4 is no neck placed after a dome.");
+    EXPECT_EQ(distanceText(s, s.measurements[0]), "dome 10.0 mm");
+    EXPECT_EQ(distanceText(s, s.measurements[2]), "9.0 mm");
+    // An index beyond the kinds adds nothing.
+    Command bad(CommandKind::AddMeasurement, Pane::Axial, kMeasurementKindCount, glm::dvec3(0));
+    applyCommand(s, bad);
+    EXPECT_EQ(s.measurements.size(), 4u);
+}
+
+TEST(DomeNeckModeTest, ViewStateKeepsTheKindsAndRefusesAnUnknownOne) {
+    Scene s = loadedScene();
+    for (int kind : {1, 2, 0}) {
+        Command c(CommandKind::AddMeasurement, Pane::Axial, kind, glm::dvec3(1.0 / 3.0, -20.25, 4.5));
+        c.value2 = glm::dvec3(12.125, -7.0 + kind, 4.5);
+        applyCommand(s, c);
+    }
+    const std::string text = viewStateText(s);
+    ASSERT_NE(text.find("\nmeasurement-kinds dome neck distance\n"), std::string::npos) << text;
+    Scene restored = loadedScene();
+    ASSERT_TRUE(applyViewState(restored, text, "view.txt").ok());
+    EXPECT_EQ(restored.measurements, s.measurements);
+    EXPECT_EQ(viewStateText(restored), text);
+    // Distances alone are written as before dome/neck mode.
+    Scene distances = loadedScene();
+    distances.measurements = {s.measurements[2]};
+    EXPECT_EQ(viewStateText(distances).find("measurement-kinds"), std::string::npos);
+
+    struct Bad {
+        const char* name;
+        std::string from, to, messagePart;
+    };
+    const Bad bad[] = {
+        {"UnknownKind", "dome neck distance", "dome sac distance",
+         "\"sac\" is no measurement kind; it is distance, dome or neck."},
+        {"TooFewKinds", "dome neck distance", "dome neck", "names 2 kinds for 3 measurements"},
+    };
+    for (const Bad& b : bad) {
+        SCOPED_TRACE(b.name);
+        std::string t = text;
+        t.replace(t.find(b.from), b.from.size(), b.to);
+        const auto r = applyViewState(restored, t, "state/view.txt");
+        ASSERT_FALSE(r.ok());
+        EXPECT_NE(r.error().message.find("state/view.txt line"), std::string::npos) << r.error().message;
+        EXPECT_NE(r.error().message.find(b.messagePart), std::string::npos) << r.error().message;
+    }
 }

@@ -52,8 +52,8 @@ TEST(StatusFileTest, MeasureModeShowsTheCursorThePointsAndTheRefusal) {
     ASSERT_EQ(machine.scene().measurements.size(), 1u);
     const Measurement& m = machine.scene().measurements[0];
     text = kiosk::statusText(10, machine);
-    EXPECT_NE(text.find(volfocus::format("measurement {} {} {} {} {} {} {}\n", m.distanceMm(), a.x, a.y, a.z, m.toLps.x,
-                                         m.toLps.y, m.toLps.z)),
+    EXPECT_NE(text.find(volfocus::format("measurement {} {} {} {} {} {} {} distance\n", m.distanceMm(), a.x, a.y, a.z,
+                                         m.toLps.x, m.toLps.y, m.toLps.z)),
               std::string::npos)
         << text;
     EXPECT_EQ(text.find("measure-start"), std::string::npos) << text;
@@ -61,4 +61,25 @@ TEST(StatusFileTest, MeasureModeShowsTheCursorThePointsAndTheRefusal) {
     d.click({axial.x + 2, axial.y + 0.5 * axial.h});  // beside the volume
     text = kiosk::statusText(11, machine);
     EXPECT_NE(text.find("measure-refused " + machine.measureRefusal() + "\n"), std::string::npos) << text;
+}
+
+// Dome/neck mode: each width with its kind, and the neck's ratio.
+TEST(StatusFileTest, DomeNeckModeShowsBothWidthsAndTheRatio) {
+    UiMachine machine(testCases());
+    Driver d(machine, Device::Mouse);
+    d.openCase(0);
+    machine.handle(loaded(loadedScene()));
+    d.selectMode(Mode::DomeNeck);
+    const glm::dvec2 c = d.pane(Pane::Axial).centre();
+    for (glm::dvec2 at :
+         {c + glm::dvec2(-40, 0), c + glm::dvec2(40, 0), c + glm::dvec2(-15, 20), c + glm::dvec2(15, 20)})
+        d.click(at);
+    ASSERT_EQ(machine.scene().measurements.size(), 2u) << machine.measureRefusal();
+    const std::string text = kiosk::statusText(12, machine);
+    EXPECT_NE(text.find(" dome\nmeasurement "), std::string::npos) << text;
+    const auto r = domeNeckRatioOf(machine.scene(), 1).value();
+    EXPECT_NE(text.find(volfocus::format(" neck\ndome-neck {} {} {} {} {} {}\n", r.dome.mm, r.neck.mm, r.ratio,
+                                         r.lowestRatio, r.highestRatio, toString(r.neckClass))),
+              std::string::npos)
+        << text;
 }
