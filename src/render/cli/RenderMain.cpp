@@ -5,6 +5,7 @@
 #include "core/CropBox.h"
 #include "core/CtaPhantom.h"
 #include "core/DisplayedPoint.h"
+#include "core/DomeNeckRatio.h"
 #include "core/Format.h"
 #include "core/LutFile.h"
 #include "core/ReferenceRenderer.h"
@@ -24,9 +25,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <iomanip>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -45,6 +49,7 @@ constexpr const char* kUsage =
     "                       [--colour-map FILE.lut] [--shading on|off] [--preset NAME]\n"
     "                       [--body-mask on|off] [--count-samples]\n"
     "                       [--focus X,Y,Z] [--locate X,Y,Z]... [--measure PX1,PY1,PX2,PY2]...\n"
+    "                       [--dome PX1,PY1,PX2,PY2] [--neck PX1,PY1,PX2,PY2]\n"
     "       volfocus-render --list-presets | --list-gl-devices\n"
     "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
     "then compares the picture without them. --no-jitter starts every ray's samples on\n"
@@ -61,11 +66,16 @@ constexpr const char* kUsage =
     "to it. --locate prints the pixel of the picture that shows a patient point in each view,\n"
     "or why a view does not show it. --measure takes two pixels of the picture on slice\n"
     "views, prints the patient points they show and the true distance between them, and\n"
-    "draws the ruler in every view that shows it; under a mapping too.\n"
+    "draws the ruler in every view that shows it; under a mapping too. --dome and --neck\n"
+    "measure an aneurysm's dome and neck widths the same way and, given both, print their\n"
+    "ratio with the range a voxel's uncertainty at each end allows and the neck's class.\n"
     "--list-gl-devices lists the EGL devices with the GL renderer each gives; VOLFOCUS_EGL_DEVICE=N\n"
     "renders on device N (a GPU through the NVIDIA driver), unset on the surfaceless platform (llvmpipe).\n";
 
 constexpr const char* kProgram = "volfocus-render";
+
+// Two pixels of the picture, the ends of a measurement.
+using PixelPair = std::pair<glm::dvec2, glm::dvec2>;
 
 enum class Action { Render, ListPresets, ListGlDevices, Help };
 
@@ -97,7 +107,9 @@ struct Options {
     bool countSamples = false;
     std::optional<glm::dvec3> focusLps;
     std::vector<glm::dvec3> locate;
-    std::vector<std::pair<glm::dvec2, glm::dvec2>> measure;  // pairs of picture pixels
+    std::vector<PixelPair> measure;
+    std::optional<PixelPair> dome;  // across the aneurysm's dome
+    std::optional<PixelPair> neck;  // across its neck, corner to corner
 };
 
 constexpr Choice<ViewLayout> kViews[] = {{"3d", ViewLayout::Volume},
@@ -115,6 +127,22 @@ constexpr Choice<Quality> kQualities[] = {{"full", Quality::Full}, {"interactive
 constexpr Choice<bool> kOnOff[] = {{"on", true}, {"off", false}};
 
 glm::dvec3 point3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+PixelPair pixelPair(CommandLine& line) {
+    const std::vector<double> v = line.numbers(4, "PX1,PY1,PX2,PY2");
+    return {{v[0], v[1]}, {v[2], v[3]}};
+}
+
+// --dome and --neck: an aneurysm has one of each, so a second is a mistake
+// rather than a second ruler.
+void readWidthOnce(CommandLine& line, std::optional<PixelPair>& width) {
+    if (width) {
+        line.reject(format("{} is given twice; an aneurysm has one {}, give it once.", line.current(),
+                           line.current().substr(2)));
+        return;
+    }
+    width = pixelPair(line);
+}
 
 Result<Options> parseOptions(CommandLine& line) {
     Options o;
@@ -154,10 +182,10 @@ Result<Options> parseOptions(CommandLine& line) {
         else if (line.is("--count-samples")) o.countSamples = true;
         else if (line.is("--focus")) o.focusLps = point3(line.numbers(3, "X,Y,Z"));
         else if (line.is("--locate")) o.locate.push_back(point3(line.numbers(3, "X,Y,Z")));
-        else if (line.is("--measure")) {
-            const std::vector<double> v = line.numbers(4, "PX1,PY1,PX2,PY2");
-            o.measure.push_back({{v[0], v[1]}, {v[2], v[3]}});
-        } else if (line.is("--list-presets")) o.action = Action::ListPresets;
+        else if (line.is("--measure")) o.measure.push_back(pixelPair(line));
+        else if (line.is("--dome")) readWidthOnce(line, o.dome);
+        else if (line.is("--neck")) readWidthOnce(line, o.neck);
+        else if (line.is("--list-presets")) o.action = Action::ListPresets;
         else if (line.is("--list-gl-devices")) o.action = Action::ListGlDevices;
         else if (line.isHelp()) o.action = Action::Help;
         else line.unknown();
@@ -323,7 +351,8 @@ struct Scene {
     const Camera& camera;
     const std::optional<FocusContext>& effects;
     const BodyMask* bodyMask;
-    // --measure's pairs of patient points, once read off the picture.
+    // --measure's, --dome's and --neck's pairs of patient points, once read
+    // off the picture; each is drawn as a ruler.
     std::vector<std::pair<glm::dvec3, glm::dvec3>> measurements;
 };
 
@@ -531,29 +560,57 @@ void printLocations(const Scene& scene, const std::vector<Pane>& panes) {
     }
 }
 
-// --measure: the patient points under two pixels of the picture's slice panes.
+// --measure, --dome or --neck (`label` without its dashes): the patient
+// points under two pixels of the picture's slice panes, printed with their
+// distance.
 std::pair<glm::dvec3, glm::dvec3> measuredPoints(const Scene& scene, const std::vector<Pane>& panes,
-                                                 std::pair<glm::dvec2, glm::dvec2> pixels) {
+                                                 std::string_view label, PixelPair pixels) {
     glm::dvec3 points[2];
     for (int i = 0; i < 2; ++i) {
         const glm::dvec2 pixel = i == 0 ? pixels.first : pixels.second;
         const auto pane = std::find_if(panes.begin(), panes.end(), [&](const Pane& p) {
             return pixel.x >= p.x && pixel.y >= p.y && pixel.x < p.x + p.width && pixel.y < p.y + p.height;
         });
-        if (pane == panes.end()) fail(format("--measure: the pixel ({}, {}) is off the picture.", pixel.x, pixel.y));
+        if (pane == panes.end()) fail(format("--{}: the pixel ({}, {}) is off the picture.", label, pixel.x, pixel.y));
         if (pane->view == "3d") {
-            fail(format("--measure: the pixel ({}, {}) is on the 3D view, which shows no one depth; measure on a "
+            fail(format("--{}: the pixel ({}, {}) is on the 3D view, which shows no one depth; measure on a "
                         "slice view.",
-                        pixel.x, pixel.y));
+                        label, pixel.x, pixel.y));
         }
         points[i] = orFail(patientPointAt(paneScreen(scene, *pane), pixel - glm::dvec2(pane->x, pane->y)));
     }
     const MappingKind kind = scene.effects ? scene.effects->params.mapping.kind : MappingKind::None;
-    std::cout << "measure " << lpsText(points[0]) << " to " << lpsText(points[1]) << ": "
+    std::cout << label << " " << lpsText(points[0]) << " to " << lpsText(points[1]) << ": "
               << glm::length(points[1] - points[0]) << " mm"
               << (kind == MappingKind::None ? "" : format(" (true mm, through the {} mapping)", toString(kind)))
               << "\n";
     return {points[0], points[1]};
+}
+
+std::string mmText(double mm) {
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(2) << mm << " mm";
+    return out.str();
+}
+
+// --dome and --neck: each width drawn and printed; with both, the ratio the
+// clip choice reads. A ratio refused (a neck no wider than its points'
+// uncertainty) ends the run here, before anything is written.
+void measureAneurysm(Scene& scene, const std::vector<Pane>& panes) {
+    const Options& o = scene.options;
+    auto measuredWidth = [&](std::string_view label, const std::optional<PixelPair>& pixels) -> std::optional<Width> {
+        if (!pixels) return std::nullopt;
+        const auto points = measuredPoints(scene, panes, label, *pixels);
+        scene.measurements.push_back(points);
+        return widthBetween(scene.volume.geometry(), points.first, points.second);
+    };
+    const std::optional<Width> dome = measuredWidth("dome", o.dome);
+    const std::optional<Width> neck = measuredWidth("neck", o.neck);
+    if (!dome || !neck) return;
+    const DomeNeckRatio r = orFail(domeNeckRatio(*dome, *neck));
+    std::cout << domeNeckText(r) << ": each width is known to a voxel's extent along it (dome "
+              << mmText(r.dome.toleranceMm) << ", neck " << mmText(r.neck.toleranceMm) << "); a neck of " << kWideNeckMm
+              << " mm or more, or a ratio under " << kWideNeckRatio << ", is wide\n";
 }
 
 int renderPicture(Options& o) {
@@ -583,7 +640,8 @@ int renderPicture(Options& o) {
     if (o.anyEffect) effects = orFail(focusContextForCamera(g, subject.focus, o.effects, camera));
     Scene scene{o, volume, subject.focus, look, camera, effects, bodyMask ? &*bodyMask : nullptr, {}};
     printLocations(scene, panes);
-    for (const auto& pixels : o.measure) scene.measurements.push_back(measuredPoints(scene, panes, pixels));
+    for (const auto& pixels : o.measure) scene.measurements.push_back(measuredPoints(scene, panes, "measure", pixels));
+    measureAneurysm(scene, panes);
 
     const int width = o.size.width, height = o.size.height;
     Image picture = Image::blank(width, height, 4);
