@@ -424,7 +424,8 @@ TEST(KioskE2ETest, AMeasurementUnderMagnificationSurvivesAKillAndTheResetClearsI
     EXPECT_EQ(before.word("mapping"), "bifocal");
     EXPECT_GT(before.values("mapping")[1], 2.0) << "magnified";
     const std::vector<double> m = before.values("measurement");
-    ASSERT_EQ(m.size(), 7u) << before.lines.at("measurement");
+    ASSERT_EQ(m.size(), 8u) << before.lines.at("measurement");
+    EXPECT_TRUE(before.lines.at("measurement").ends_with(" distance")) << before.lines.at("measurement");
     EXPECT_GT(m[0], 0.5) << "the stick moved the cursor between the points";
     EXPECT_NEAR(m[0], std::hypot(m[4] - m[1], m[5] - m[2], m[6] - m[3]), 1e-3) << "the distance of its ends";
     EXPECT_NE(slurp(dir / "state/view-state.txt").find("\nmeasurements 1 "), std::string::npos);
