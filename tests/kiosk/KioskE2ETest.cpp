@@ -387,10 +387,11 @@ int rulerPixels(const Image& image, int x0, int y0, int x1, int y1) {
 }
 }  // namespace
 
-// Issue 16: a distance measured with the joystick on a magnified slice is
-// kept through a kill and the resume, still shown with its distance, and
-// the held reset clears it.
-TEST(KioskE2ETest, AMeasurementUnderMagnificationSurvivesAKillAndTheResetClearsIt) {
+// Issue 16: a distance and then a dome and its neck measured with the
+// joystick on a magnified slice are kept through a kill and the resume,
+// still shown with the distance and the ratio, and the held reset clears
+// them.
+TEST(KioskE2ETest, MeasurementsUnderMagnificationSurviveAKillAndTheResetClearsThem) {
     const fs::path dir = freshDir("measure");
     // Open, Magnify, bifocal, stick forward: magnified; then on to Measure.
     std::string script = "0 attach\n" + tap(100, 0) + tap(600, 0) + tap(900, 0) + tap(1200, 0) + tap(1500, 1) +
@@ -398,12 +399,28 @@ TEST(KioskE2ETest, AMeasurementUnderMagnificationSurvivesAKillAndTheResetClearsI
     int t = 2500;
     for (int i = 0; i < static_cast<int>(ui::Mode::Measure) - static_cast<int>(ui::Mode::Magnify); ++i, t += 300)
         script += tap(t, 0);
+    // The stick held at `value` on `axis` for `ms`, then the option: a point.
+    auto moveAndPlace = [&](int axis, int value, int ms) {
+        script += std::to_string(t) + " axis " + std::to_string(axis) + " " + std::to_string(value) + "\n" +
+                  std::to_string(t + ms) + " axis " + std::to_string(axis) + " 0\n";
+        script += tap(t + ms + 100, 1);
+        t += ms + 400;
+    };
     script += tap(t, 1);  // the first point, under the cursor (the axial pane's centre)
     t += 400;
     script += std::to_string(t) + " axis 0 24000\n" + std::to_string(t + 500) + " axis 0 0\n";
     script += std::to_string(t + 600) + " axis 1 16000\n" + std::to_string(t + 900) + " axis 1 0\n";
     script += tap(t + 1000, 1);  // the second point
-    const int lastInputFrame = (t + 1100) / 33;
+    t += 1400;
+    // Dome/neck: the dome's edges across, then the neck's below them.
+    script += tap(t, 0);
+    t += 300;
+    script += tap(t, 1);  // the dome's first edge where the distance ended
+    t += 400;
+    moveAndPlace(0, -24000, 500);
+    moveAndPlace(1, 16000, 300);
+    moveAndPlace(0, 24000, 300);
+    const int lastInputFrame = t / 33;
     const std::string scriptPath = writeScript(dir, script);
     const pid_t pid = startScriptedKiosk(dir, scriptPath);
     ASSERT_GT(pid, 0);
@@ -413,22 +430,29 @@ TEST(KioskE2ETest, AMeasurementUnderMagnificationSurvivesAKillAndTheResetClearsI
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
         const Status s = readStatus(dir / "status");
         const auto frame = s.values("frame");
-        measured = !frame.empty() && frame[0] > lastInputFrame + 45 && s.lines.count("measurement");
+        measured = !frame.empty() && frame[0] > lastInputFrame + 45 && s.lines.count("dome-neck");
     }
     kill(pid, SIGKILL);
     int wstatus = 0;
     waitpid(pid, &wstatus, 0);
     ASSERT_TRUE(measured) << slurp(dir / "log") << slurp(dir / "status");
     const Status before = readStatus(dir / "status");
-    EXPECT_EQ(before.lines.at("mode"), "Measure");
+    EXPECT_EQ(before.lines.at("mode"), "Dome/neck");
     EXPECT_EQ(before.word("mapping"), "bifocal");
     EXPECT_GT(before.values("mapping")[1], 2.0) << "magnified";
-    const std::vector<double> m = before.values("measurement");
+    const std::vector<double> m = before.values("measurement");  // the last: the neck
     ASSERT_EQ(m.size(), 8u) << before.lines.at("measurement");
-    EXPECT_TRUE(before.lines.at("measurement").ends_with(" distance")) << before.lines.at("measurement");
-    EXPECT_GT(m[0], 0.5) << "the stick moved the cursor between the points";
-    EXPECT_NEAR(m[0], std::hypot(m[4] - m[1], m[5] - m[2], m[6] - m[3]), 1e-3) << "the distance of its ends";
-    EXPECT_NE(slurp(dir / "state/view-state.txt").find("\nmeasurements 1 "), std::string::npos);
+    EXPECT_TRUE(before.lines.at("measurement").ends_with(" neck")) << before.lines.at("measurement");
+    EXPECT_NEAR(m[0], std::hypot(m[4] - m[1], m[5] - m[2], m[6] - m[3]), 1e-3) << "the width of its ends";
+    const std::vector<double> r = before.values("dome-neck");
+    ASSERT_EQ(r.size(), 7u) << before.lines.at("dome-neck");
+    EXPECT_NEAR(r[1], m[0], 1e-9);
+    EXPECT_NEAR(r[2], r[0] / r[1], 1e-4) << before.lines.at("dome-neck");
+    EXPECT_LE(r[3], r[2]);
+    EXPECT_GE(r[4], r[2]);
+    const std::string state = slurp(dir / "state/view-state.txt");
+    EXPECT_NE(state.find("\nmeasurements 3 "), std::string::npos) << state;
+    EXPECT_NE(state.find("\nmeasurement-kinds distance dome neck\n"), std::string::npos) << state;
 
     // Resumed with no case named: the same measurement, drawn.
     const std::string args = "--state-dir " + (dir / "state").string() + " --status " + (dir / "status2").string() +
@@ -437,6 +461,7 @@ TEST(KioskE2ETest, AMeasurementUnderMagnificationSurvivesAKillAndTheResetClearsI
     const Status after = readStatus(dir / "status2");
     EXPECT_EQ(after.word("state"), "explore") << slurp(dir / "log2");
     EXPECT_EQ(after.lines.count("measurement") ? after.lines.at("measurement") : "", before.lines.at("measurement"));
+    EXPECT_EQ(after.lines.count("dome-neck") ? after.lines.at("dome-neck") : "", before.lines.at("dome-neck"));
     EXPECT_EQ(after.view, before.view);
     auto resumed = readPng(dir / "frames2" / frameName(1), 4);
     ASSERT_TRUE(resumed.ok()) << resumed.error().message;
@@ -454,6 +479,7 @@ TEST(KioskE2ETest, AMeasurementUnderMagnificationSurvivesAKillAndTheResetClearsI
     const Status cleared = readStatus(dir / "status3");
     EXPECT_EQ(cleared.word("state"), "explore") << slurp(dir / "log3");
     EXPECT_EQ(cleared.lines.count("measurement"), 0u) << slurp(dir / "status3");
+    EXPECT_EQ(cleared.lines.count("dome-neck"), 0u) << slurp(dir / "status3");
     EXPECT_EQ(cleared.word("mapping"), "none");
     EXPECT_EQ(slurp(dir / "state/view-state.txt").find("measurements"), std::string::npos);
     auto resetFrame = readPng(dir / "frames3" / frameName(89), 4);
