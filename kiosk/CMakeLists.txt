@@ -4,6 +4,7 @@ add_library(volfocus_ui
   ui/DeviceBinding.cpp
   ui/JoystickScript.cpp
   ui/Measurement.cpp
+  ui/MeasureTool.cpp
   ui/PaneScreen.cpp
   ui/SessionFile.cpp
   ui/Scene.cpp

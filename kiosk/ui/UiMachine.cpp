@@ -2,13 +2,11 @@
 
 #include "core/Format.h"
 #include "kiosk/ui/PaneScreen.h"
-#include "kiosk/ui/SceneText.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 namespace volfocus::ui {
@@ -27,8 +25,6 @@ constexpr double kWindowWidthHu = 600.0;
 constexpr double kCrop = 0.3;
 constexpr double kStepThreshold = 0.5;  // deflection that makes a stepped axis step
 constexpr double kStepRepeatSeconds = 0.4;
-constexpr double kCursorPanes = 0.5;  // the measure cursor: pane heights per second
-constexpr double kGrabPx = 16.0;      // a click this near a measurement's end (at 1080 lines) drags it
 
 bool isSliceMode(Mode m) { return m == Mode::Rotate || m == Mode::FocusMove || m == Mode::Slice; }
 }  // namespace
@@ -169,13 +165,13 @@ struct UiMachine::Impl {
         case Mode::View: m.emit(m.maximiseCommand()); break;
         case Mode::Snapshot: m.emit({CommandKind::SaveSnapshot, Pane::Volume, 0, {}, m.scene_.caseId}); break;
         case Mode::Measure:
-        case Mode::DomeNeck: m.placePoint(); break;
+        case Mode::DomeNeck: m.measure_.place(m.scene_, m.layout_, m.mode_, m.emitter()); break;
         }
     }
     static void reset(M& m, const E& e) {
         advanceHold(m, e);
         m.hold_->fired = true;
-        m.measureStart_.reset();
+        m.measure_.dropStart();
         // Framed for the four panes a reset returns to.
         m.emit({CommandKind::Reset, Pane::Volume, 0,
                 glm::dvec3(volumePaneAspect(m.layout_.width, m.layout_.height, Layout{}), 0, 0)});
@@ -190,13 +186,7 @@ struct UiMachine::Impl {
         m.rates_ = glm::dvec2(0.0);
         m.translation_ = m.rotation_ = glm::dvec3(0.0);
         m.drag_ = Drag::None;
-        forgetMeasuring(m);
-    }
-    static void forgetMeasuring(M& m) {
-        m.cursor_.reset();
-        m.measureStart_.reset();
-        m.measureRefusal_.clear();
-        m.grabbed_ = -1;
+        m.measure_.forget();
     }
     static void setRates(M& m, const E& e) { m.rates_ = glm::clamp(glm::dvec2(e.value), -1.0, 1.0); }
     static void setMotion(M& m, const E& e) {
@@ -286,7 +276,7 @@ struct UiMachine::Impl {
         m.hasScene_ = true;
         m.mode_ = Mode::Rotate;
         m.hold_.reset();
-        forgetMeasuring(m);
+        m.measure_.forget();
         m.layout_ = computeLayout(m.layout_.width, m.layout_.height, m.scene_.layout);
     }
     static void openRequested(M& m, const E& e) {
@@ -374,7 +364,8 @@ struct UiMachine::Impl {
         m.dragPane_ = *pane;
         const Rect rect = *m.layout_.panes[static_cast<std::size_t>(*pane)];
         if (placesPoints(m.mode_) && e.button == 0) {
-            measureDown(m, *pane, rect, e.point);
+            m.drag_ = Drag::Measure;
+            m.measure_.press(m.scene_, m.layout_, m.mode_, *pane, e.point, m.emitter());
             return;
         }
         const bool inFocus = focusOnScreen(m.scene_, *pane, rect).contains(e.point);
@@ -384,53 +375,6 @@ struct UiMachine::Impl {
         else if (e.button == 2) m.drag_ = Drag::ZoomRoll;
         else if (!isSliceMode(m.mode_)) m.drag_ = Drag::Params;
         else m.drag_ = *pane == Pane::Volume ? Drag::Rotate : Drag::Slice;
-    }
-    // A click in Measure mode: grab the end of a measurement under it, else
-    // place a point there and hold it, so that the drag adjusts it.
-    static void measureDown(M& m, Pane pane, const Rect& rect, glm::dvec2 point) {
-        m.drag_ = Drag::Measure;
-        m.grabbed_ = -1;
-        auto screen = paneSliceScreen(m.scene_, pane, rect);  // refused on the 3D view
-        if (!screen) {
-            m.measureRefusal_ = screen.error().message;
-            m.emit({CommandKind::ShowNotice, pane, 0, {}, m.measureRefusal_});
-            return;
-        }
-        m.cursor_ = point - glm::dvec2(rect.x, rect.y);
-        const double grab = kGrabPx * m.layout_.scale;
-        double nearest = grab;
-        const auto& ms = m.scene_.measurements;
-        for (std::size_t i = 0; i < ms.size(); ++i)
-            for (int end = 0; end < 2; ++end)
-                if (auto p = pixelShowing(*screen, end == 0 ? ms[i].fromLps : ms[i].toLps)) {
-                    const double d = glm::distance(*p, *m.cursor_);
-                    if (d < nearest) {
-                        nearest = d;
-                        m.grabbed_ = 2 * static_cast<int>(i) + end;
-                    }
-                }
-        if (m.grabbed_ >= 0) return;
-        const bool second = m.measureStart_.has_value();
-        m.placePoint();
-        if (second && !m.measureStart_) m.grabbed_ = 2 * static_cast<int>(ms.size()) - 1;
-        else if (!second && m.measureStart_) m.grabbed_ = kGrabStart;
-    }
-    // Dragging a grabbed end: it follows the pointer over tissue, and stays
-    // where it was over none.
-    static void measureDrag(M& m, const E& e, const Rect& rect) {
-        if (m.grabbed_ == -1) return;
-        m.cursor_ = e.point - glm::dvec2(rect.x, rect.y);
-        auto lps = m.pointUnderCursor();
-        if (!lps) {
-            if (m.measureRefusal_ != lps.error().message) {
-                m.measureRefusal_ = lps.error().message;
-                m.emit({CommandKind::ShowNotice, m.dragPane_, 0, {}, m.measureRefusal_});
-            }
-            return;
-        }
-        m.measureRefusal_.clear();
-        if (m.grabbed_ == kGrabStart) m.measureStart_ = *lps;
-        else m.emit({CommandKind::MoveMeasurementEnd, m.dragPane_, m.grabbed_, *lps});
     }
     static void pointerMove(M& m, const E& e) {
         if (m.drag_ == Drag::None || m.drag_ == Drag::Toolbar) return;
@@ -484,13 +428,13 @@ struct UiMachine::Impl {
             break;
         }
         case Drag::Params: m.applyParams(glm::dvec2(d.x, -d.y) / (0.5 * rect.h)); break;
-        case Drag::Measure: measureDrag(m, e, rect); break;
+        case Drag::Measure: m.measure_.drag(m.scene_, m.layout_, m.dragPane_, e.point, m.emitter()); break;
         default: break;
         }
     }
     static void pointerUp(M& m, const E&) {
         m.drag_ = Drag::None;
-        m.grabbed_ = -1;
+        m.measure_.release();
     }
     static void wheel(M& m, const E& e) {
         const auto pane = paneAt(m.layout_, e.point);
@@ -706,7 +650,7 @@ void UiMachine::applyParams(glm::dvec2 a) {
         break;
     case Mode::Crop: emit({CommandKind::AdjustCrop, pane, cropAxis_, glm::dvec3(a.x * kCrop, a.y * kCrop, 0)}); break;
     case Mode::Measure:
-    case Mode::DomeNeck: moveCursor(glm::dvec2(a.x, -a.y)); break;
+    case Mode::DomeNeck: measure_.moveCursor(scene_, layout_, glm::dvec2(a.x, -a.y)); break;
     case Mode::Highlight:
     case Mode::View:
     case Mode::Snapshot: break;
@@ -759,12 +703,8 @@ std::string UiMachine::optionLabel() const {
     case Mode::Crop: return volfocus::format("Crop axis {}", "XYZ"[(cropAxis_ + 1) % 3]);
     case Mode::View: return scene_.layout.maximised ? "Show four panes" : "Maximise pane";
     case Mode::Snapshot: return "Save snapshot";
-    case Mode::Measure: return measureStart_ ? "Place second point" : "Place first point";
-    case Mode::DomeNeck: {
-        const bool neck = nextMeasurementKind() == MeasurementKind::NeckWidth;
-        if (neck) return measureStart_ ? "Place neck's other edge" : "Place neck edge";
-        return measureStart_ ? "Place dome's other edge" : "Place dome edge";
-    }
+    case Mode::Measure:
+    case Mode::DomeNeck: return measure_.optionLabel(scene_, mode_);
     }
     (void)fx;
     return "";
@@ -812,106 +752,13 @@ std::string UiMachine::modeValues() const {
     case Mode::View: return volfocus::format("active: {}", toString(scene_.layout.active));
     case Mode::Snapshot: return "pull back: restore snapshot";
     case Mode::Measure:
-        if (!measurePane()) return "measure on a slice view";
-        if (measureStart_) return "first point placed";
-        if (scene_.measurements.empty()) return "no distance yet";
-        return distanceText(scene_, scene_.measurements.back());
-    case Mode::DomeNeck: return domeNeckValues();
+    case Mode::DomeNeck: return measure_.values(scene_, layout_, mode_);
     }
     return "";
 }
 
-std::optional<Pane> UiMachine::measurePane() const {
-    auto shown = [&](Pane p) { return layout_.panes[static_cast<std::size_t>(p)].has_value(); };
-    if (scene_.layout.active != Pane::Volume && shown(scene_.layout.active)) return scene_.layout.active;
-    for (Pane p : {Pane::Axial, Pane::Coronal, Pane::Sagittal})
-        if (shown(p)) return p;
-    return std::nullopt;
-}
-
-glm::dvec2 UiMachine::measureCursor() const {
-    const auto pane = measurePane();
-    if (!pane) return glm::dvec2(0.0);
-    const Rect r = *layout_.panes[static_cast<std::size_t>(*pane)];
-    const glm::dvec2 local = glm::clamp(cursor_.value_or(glm::dvec2(0.5 * r.w, 0.5 * r.h)), glm::dvec2(0.0),
-                                        glm::dvec2(std::max(0.0, r.w - 1), std::max(0.0, r.h - 1)));
-    return glm::dvec2(r.x, r.y) + local;
-}
-
-void UiMachine::moveCursor(glm::dvec2 amount) {
-    const auto pane = measurePane();
-    if (!pane) return;
-    const Rect r = *layout_.panes[static_cast<std::size_t>(*pane)];
-    cursor_ = measureCursor() - glm::dvec2(r.x, r.y) + amount * (kCursorPanes * r.h);
-    cursor_ = measureCursor() - glm::dvec2(r.x, r.y);  // kept on the pane
-}
-
-Result<glm::dvec3> UiMachine::pointUnderCursor() const {
-    const auto pane = measurePane();
-    if (!pane) return Error{"Only the 3D view is on screen; a point is picked on a slice view."};
-    const Rect r = *layout_.panes[static_cast<std::size_t>(*pane)];
-    auto screen = paneSliceScreen(scene_, *pane, r);
-    if (!screen) return screen.error();
-    // The pixel's centre: what the slice renderer samples there.
-    return patientPointAt(*screen, glm::floor(measureCursor() - glm::dvec2(r.x, r.y)) + 0.5);
-}
-
-void UiMachine::placePoint() {
-    auto lps = pointUnderCursor();
-    if (!lps) {
-        measureRefusal_ = lps.error().message;
-        emit({CommandKind::ShowNotice, measurePane().value_or(Pane::Volume), 0, {}, measureRefusal_});
-        return;
-    }
-    if (!measureStart_) {
-        measureRefusal_.clear();
-        measureStart_ = *lps;
-        return;
-    }
-    const MeasurementKind kind = nextMeasurementKind();
-    if (kind == MeasurementKind::NeckWidth) {
-        // A neck too narrow to read a ratio from is refused like a point over
-        // no tissue: the first edge stays, for the other to be placed again.
-        Scene tried = scene_;
-        tried.measurements.push_back({*measureStart_, *lps, kind});
-        if (auto ratio = domeNeckRatioOf(tried, tried.measurements.size() - 1); !ratio) {
-            measureRefusal_ = ratio.error().message;
-            emit({CommandKind::ShowNotice, measurePane().value_or(Pane::Volume), 0, {}, measureRefusal_});
-            return;
-        }
-    }
-    measureRefusal_.clear();
-    Command add{CommandKind::AddMeasurement, measurePane().value_or(Pane::Volume), static_cast<int>(kind),
-                *measureStart_};
-    add.value2 = *lps;
-    emit(add);
-    measureStart_.reset();
-}
-
-// Dome/neck mode places a dome width, then the neck read against it.
-MeasurementKind UiMachine::nextMeasurementKind() const {
-    if (mode_ != Mode::DomeNeck) return MeasurementKind::Distance;
-    const auto& ms = scene_.measurements;
-    return !ms.empty() && ms.back().kind == MeasurementKind::DomeWidth ? MeasurementKind::NeckWidth
-                                                                       : MeasurementKind::DomeWidth;
-}
-
-std::string UiMachine::domeNeckValues() const {
-    if (!measurePane()) return "measure on a slice view";
-    const auto& ms = scene_.measurements;
-    const bool neckNext = nextMeasurementKind() == MeasurementKind::NeckWidth;
-    if (neckNext) {
-        const std::string dome = distanceText(scene_, ms.back());
-        return dome + (measureStart_ ? "; neck: one edge placed" : "; now the neck");
-    }
-    if (measureStart_) return "dome: one edge placed";
-    if (ms.empty() || !domeOfNeck(ms, ms.size() - 1)) return "no dome yet";
-    const std::size_t neck = ms.size() - 1;
-    auto ratio = domeNeckRatioOf(scene_, neck);
-    char widths[64];
-    std::snprintf(widths, sizeof widths, "dome %.1f mm, neck %.1f mm%s: ", ms[neck - 1].distanceMm(),
-                  ms[neck].distanceMm(), isDistorted(scene_) ? " (true mm)" : "");
-    return widths + (ratio ? domeNeckText(*ratio) : ratio.error().message);
+MeasureTool::Emit UiMachine::emitter() {
+    return [this](Command command) { emit(std::move(command)); };
 }
 
 }  // namespace volfocus::ui

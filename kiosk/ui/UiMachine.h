@@ -21,14 +21,7 @@
 //   Motion6   3D mouse: rotation turns the volume, translation moves the
 //             focus (rotate / focus modes) or drives the two parameters
 //   Pointer   the thesis' mouse scheme (7.2.2, 7.2.3) and the toolbar
-// Measure mode: the rates (stick, puck) move a cursor over a slice pane
-// and the option (Secondary tap) places a point under it; a click places
-// one where it is and a drag moves it, or grabs and moves a placed end. Two
-// points make a measurement (Scene::measurements, LPS mm); a point that
-// shows no tissue is refused and the reason shown (ShowNotice). Dome/neck
-// mode places points the same way: the dome's two edges, then the neck's,
-// and shows the dome-to-neck ratio (core/DomeNeckRatio.h); a neck too
-// narrow to read is refused like a point over no tissue.
+// Measure and Dome/neck modes place points with kiosk/ui/MeasureTool.h.
 // The case list changes under the machine in every state (CasesChanged: the
 // library is watched while the kiosk runs); the state stays as it is.
 // Destructive or disorienting actions (reset, close case) need the hold:
@@ -37,6 +30,7 @@
 
 #include "core/Result.h"
 #include "kiosk/ui/Command.h"
+#include "kiosk/ui/MeasureTool.h"
 #include "kiosk/ui/Scene.h"
 #include "kiosk/ui/ScreenLayout.h"
 
@@ -162,14 +156,14 @@ public:
     bool moving() const;
     std::string modeValues() const;
 
-    // Measure mode. The slice pane the cursor is on (the active pane, else
-    // the first slice pane on screen; none when only the 3D view is), the
-    // cursor in window pixels, the first point of the measurement being
-    // placed, and why the last point was refused (empty once one is taken).
-    std::optional<Pane> measurePane() const;
-    glm::dvec2 measureCursor() const;
-    const std::optional<glm::dvec3>& measureStart() const { return measureStart_; }
-    const std::string& measureRefusal() const { return measureRefusal_; }
+    // Measure and Dome/neck modes (MeasureTool): the slice pane the cursor
+    // is on, the cursor in window pixels, the first point of the
+    // measurement being placed, and why the last point was refused (empty
+    // once one is taken).
+    std::optional<Pane> measurePane() const { return MeasureTool::pane(scene_, layout_); }
+    glm::dvec2 measureCursor() const { return measure_.cursor(scene_, layout_); }
+    const std::optional<glm::dvec3>& measureStart() const { return measure_.start(); }
+    const std::string& measureRefusal() const { return measure_.refusal(); }
 
     // Index in transitions() of the row the last accepted event took.
     int lastTransition() const { return lastTransition_; }
@@ -192,15 +186,7 @@ private:
     void applyParams(glm::dvec2 amount);
     void applyMotion(glm::dvec3 translation, glm::dvec3 rotation, double dt);
     void scrollToSelected();
-    // The tissue under the measure cursor: the machine converts a confirmed
-    // point itself (kiosk/ui/PaneScreen.h is pure arithmetic on the Scene
-    // and the layout it owns), so that a recorded session replays the same
-    // points without the app, and the tests need no GL.
-    Result<glm::dvec3> pointUnderCursor() const;
-    void placePoint();
-    MeasurementKind nextMeasurementKind() const;
-    std::string domeNeckValues() const;
-    void moveCursor(glm::dvec2 pixels);
+    MeasureTool::Emit emitter();
 
     State state_ = State::CaseSelect;
     std::optional<State> redirect_;
@@ -225,14 +211,7 @@ private:
     bool playAfterLoad_ = false;
     int cropAxis_ = 0;
     bool focusDepth_ = false;
-    // Measure mode: the cursor in the measure pane's pixels (none: its centre),
-    // the first point placed, and the end a mouse drag moves (2 x measurement
-    // + end; kGrabStart the first point; -1 none).
-    std::optional<glm::dvec2> cursor_;
-    std::optional<glm::dvec3> measureStart_;
-    std::string measureRefusal_;
-    static constexpr int kGrabStart = -2;
-    int grabbed_ = -1;
+    MeasureTool measure_;
     enum class Drag { None, Rotate, Pan, ZoomRoll, Focus, Magnify, Slice, Params, Toolbar, Measure };
     Drag drag_ = Drag::None;
     Pane dragPane_ = Pane::Volume;
