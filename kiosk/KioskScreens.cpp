@@ -437,10 +437,15 @@ void Kiosk::drawCaseSelect(const ScreenLayout& l) {
                l.width - l.scale * 16, l.caseNotes.y - 1.25 * px, px, kGrey, Align::Right);
     }
     const int selected = machine_.selectedCase();
-    if (selected >= 0 && selected < count) drawCaseNotes(l, cases[static_cast<std::size_t>(selected)]);
+    const CaseTile* chosen = selected >= 0 && selected < count ? &cases[static_cast<std::size_t>(selected)] : nullptr;
+    if (chosen) drawCaseNotes(l, *chosen);
     o.fill(l.toolbar, kBar);
-    o.text("Choose a case: joystick or 3D mouse left/right, button 1 (or click) opens it", l.width * 0.5,
-           l.toolbar.y + 0.25 * l.toolbar.h, l.textPx * 0.7, kWhite, Align::Centre);
+    // The stick and the puck step through the grid both ways (UiMachine's caseSelectTick).
+    const bool playable = chosen && chosen->hasSession && !chosen->broken;
+    const std::string hint =
+        std::string("Choose a case with the joystick or the 3D mouse; button 1 (or a click) opens it") +
+        (playable ? ", button 2 plays its recorded session" : "");
+    o.text(hint, l.width * 0.5, l.toolbar.y + 0.25 * l.toolbar.h, l.textPx * 0.7, kWhite, Align::Centre);
 }
 
 void Kiosk::drawCentred(const ScreenLayout& l, const std::string& title, const std::string& detail, double progress) {
