@@ -10,6 +10,8 @@ include(GoogleTest)
 #   times faster under ASan and UBSan; the libraries they test keep -O2.
 function(volfocus_test_compile_options name)
   target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
+  # What several suites share: support/ChildProcess.h (real processes).
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-stringop-overflow>
                                          $<$<BOOL:${VOLFOCUS_SANITIZE}>:-O0>)
 endfunction()

@@ -2,7 +2,7 @@
 // that tampers with its requests, and kills in the middle of an
 // association. Everything on 127.0.0.1, on ports chosen at run time; every
 // server is started and stopped here.
-#include "ChildProcess.h"
+#include "InboxProcess.h"
 #include "TamperingScu.h"
 #include "TempDir.h"
 #include "core/Format.h"
@@ -78,7 +78,7 @@ protected:
                                       "--min-free-mb", "1"};
         args.insert(args.end(), extra.begin(), extra.end());
         auto inbox = std::make_unique<ChildProcess>(kInbox, args, work() / format("inbox-{}.log", ++started_));
-        port_ = inbox->port();
+        port_ = listeningPort(*inbox);
         EXPECT_GT(port_, 0) << inbox->log();
         return inbox;
     }

@@ -2,7 +2,7 @@
 // temporary configuration, is given the phantom's series over its REST API
 // (POST /instances) and told to send it (POST /modalities/inbox/store). The
 // case that appears must be the one volfocus-import makes of the folder.
-#include "ChildProcess.h"
+#include "InboxProcess.h"
 #include "TempDir.h"
 #include "core/Format.h"
 #include "io/CaseLibrary.h"
@@ -83,7 +83,7 @@ TEST(OrthancE2ETest, OrthancPushesTheSeriesAndTheCaseAppears) {
                        {"--port", "0", "--bind", "127.0.0.1", "--aet", "VFINBOX", "--allow", "ORTHANC", "--cases",
                         library.string(), "--spool", (temp / "spool").string(), "--settle", "1", "--min-free-mb", "1"},
                        temp / "inbox.log");
-    const int inboxPort = inbox.port();
+    const int inboxPort = listeningPort(inbox);
     ASSERT_GT(inboxPort, 0) << inbox.log();
     const int httpPort = freePort();
     std::ofstream(temp / "orthanc.json") << orthancConfig(temp / "orthanc", httpPort, inboxPort);

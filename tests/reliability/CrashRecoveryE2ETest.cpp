@@ -151,12 +151,12 @@ TEST_P(CrashRecoveryChainE2ETest, KillsOfAPlayedSessionEachResumeTheLastSavedVie
                                 "--play", kDemoSession.string()},
                                dir / "played.log");
             const auto killAt = Clock::now() + std::chrono::milliseconds(ms);
-            while (Clock::now() < killAt && !kiosk.ended()) {
+            while (Clock::now() < killAt && kiosk.alive()) {
                 if (Saved now = savedState(stateFile); !now.text.empty()) last = now;
                 std::this_thread::sleep_for(std::chrono::milliseconds(5));
             }
             ASSERT_TRUE(kiosk.running()) << "the kiosk ended by itself: " << slurp(dir / "played.log");
-            kiosk.kill(SIGKILL);
+            kiosk.stop(SIGKILL);
         }
         const Saved afterKillSaved = savedState(stateFile);
         const std::string& afterKill = afterKillSaved.text;

@@ -1,29 +1,23 @@
 #pragma once
 // Runs the real volfocus-kiosk binary for the reliability tests: SDL's
 // offscreen video driver (a GLES 3 context through EGL on Mesa llvmpipe),
-// no evdev scan, stdout and stderr into a log file.
+// its stdout and stderr into a log file started afresh.
 
-#include "core/AtomicFile.h"
+#include "support/ChildProcess.h"
 
-#include <chrono>
-#include <csignal>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace volfocus::reliability {
 
-inline const std::string kKiosk = VOLFOCUS_KIOSK_BINARY;
+using testing::ChildProcess;
+using testing::slurp;
 
-inline std::string slurp(const std::filesystem::path& p) {
-    auto text = readFile(p, 1 << 24);
-    return text ? *text : std::string();
-}
+inline const std::string kKiosk = VOLFOCUS_KIOSK_BINARY;
 
 // A fresh folder for one test under the temporary directory.
 inline std::filesystem::path freshDir(const std::string& name) {
@@ -34,60 +28,16 @@ inline std::filesystem::path freshDir(const std::string& name) {
     return dir;
 }
 
-class KioskProcess {
+// Empties `log` (the child appends to it) and gives it back.
+inline std::filesystem::path freshLog(const std::filesystem::path& log) {
+    std::ofstream{log, std::ios::trunc};
+    return log;
+}
+
+class KioskProcess : public ChildProcess {
 public:
-    KioskProcess(const std::vector<std::string>& args, const std::filesystem::path& log) {
-        pid_ = ::fork();
-        if (pid_ != 0) return;
-        ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
-        // Both appending: stdout at its own offset would overwrite what
-        // stderr wrote before it.
-        std::FILE* created = std::fopen(log.c_str(), "w");
-        if (!created || std::fclose(created) != 0) std::_Exit(126);
-        if (!std::freopen(log.c_str(), "a", stdout) || !std::freopen(log.c_str(), "a", stderr)) std::_Exit(126);
-        std::vector<char*> argv{const_cast<char*>(kKiosk.c_str())};
-        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        ::execv(kKiosk.c_str(), argv.data());
-        std::_Exit(127);
-    }
-    ~KioskProcess() {
-        if (running()) kill(SIGKILL);
-    }
-    KioskProcess(const KioskProcess&) = delete;
-    KioskProcess& operator=(const KioskProcess&) = delete;
-
-    pid_t pid() const { return pid_; }
-    bool running() const { return pid_ > 0 && !waited_; }
-
-    void kill(int signal) {
-        if (running()) ::kill(pid_, signal);
-        wait();
-    }
-    // The exit code, or -signal when it was killed.
-    int wait() {
-        if (pid_ > 0 && !waited_) {
-            int status = 0;
-            ::waitpid(pid_, &status, 0);
-            waited_ = true;
-            code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-        }
-        return code_;
-    }
-    // True when the process has ended (and reaps it).
-    bool ended() {
-        if (!running()) return true;
-        int status = 0;
-        if (::waitpid(pid_, &status, WNOHANG) != pid_) return false;
-        waited_ = true;
-        code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-        return true;
-    }
-
-private:
-    pid_t pid_ = -1;
-    bool waited_ = false;
-    int code_ = -1;
+    KioskProcess(const std::vector<std::string>& args, const std::filesystem::path& log)
+        : ChildProcess(kKiosk, args, freshLog(log), {{"SDL_VIDEODRIVER", "offscreen"}}) {}
 };
 
 // Runs to the end: the exit code.

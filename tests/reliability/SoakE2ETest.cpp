@@ -158,7 +158,7 @@ TEST(SoakE2ETest, HundredThousandFramesLeakNeitherMemoryNorFileDescriptors) {
                             "--play", (dir / "soak-session.txt").string(), "--frames", std::to_string(kFrames + 300),
                             "--resource-report", "1000"},
                            dir / "log");
-        while (!kiosk.ended()) {
+        while (kiosk.alive()) {
             const Sample s{std::chrono::duration<double>(Clock::now() - start).count(), rssKb(kiosk.pid()),
                            fdCount(kiosk.pid())};
             if (s.rssKb > 0 && s.fds > 0) samples.push_back(s);

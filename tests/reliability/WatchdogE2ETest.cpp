@@ -93,7 +93,7 @@ HangRun runUntilHung(const std::string& name, double hangAfterSeconds, const cha
 
     // Until the kiosk says its frame hangs: the messages of the live loop.
     const auto start = Clock::now();
-    while (!run.hung && Clock::now() - start < std::chrono::seconds(60) && !kiosk.ended()) {
+    while (!run.hung && Clock::now() - start < std::chrono::seconds(60) && kiosk.alive()) {
         for (auto& m : notify.receive(std::chrono::milliseconds(100))) run.before.push_back(std::move(m));
         run.hung = slurp(dir / "log").find("hangs now, on purpose") != std::string::npos;
     }
@@ -102,9 +102,9 @@ HangRun runUntilHung(const std::string& name, double hangAfterSeconds, const cha
         // A ping sent by the frame before the hang may still be queued.
         for (auto& m : notify.receive(std::chrono::milliseconds(50))) run.before.push_back(std::move(m));
         run.after = notify.receive(std::chrono::milliseconds(quietMs));
-        run.alive = !kiosk.ended();
+        run.alive = kiosk.alive();
     }
-    kiosk.kill(SIGKILL);
+    kiosk.stop(SIGKILL);
     run.log = slurp(dir / "log");
     fs::remove_all(dir);
     return run;

@@ -2,8 +2,6 @@
 
 #include "render/RenderTarget.h"
 
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -86,17 +84,6 @@ Volume makeOneSliceVolume() {
 
 ReferenceQuality sameSamples(const VolumeRenderParams& p) {
     return {p.raycast.stepVoxels, p.raycast.adaptiveStep, p.raycast.refinePieces, p.raycast.refineOpacity};
-}
-
-CommandRun runCommand(const std::string& command) {
-    CommandRun r;
-    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-    if (pipe == nullptr) return r;
-    char buffer[512];
-    while (fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
 }
 
 }  // namespace volfocus::test

@@ -7,6 +7,7 @@
 #include "core/Volume.h"
 #include "io/PngImage.h"
 #include "render/EglContext.h"
+#include "support/ChildProcess.h"
 
 #include <gtest/gtest.h>
 
@@ -23,13 +24,8 @@ std::filesystem::path outputDirectory();
 
 void writeImage(const std::string& name, const Image& image);
 
-// A shell command run to its end, stderr into stdout: its exit code (-1 if it
-// did not exit) and everything it printed.
-struct CommandRun {
-    int exitCode = -1;
-    std::string output;
-};
-CommandRun runCommand(const std::string& command);
+using volfocus::testing::CommandRun;
+using volfocus::testing::runCommand;
 
 // Tolerance against the reference, with the reason for its size.
 struct Tolerance {

@@ -3,7 +3,7 @@
 // exposure score (issues 6 and 15); sysusers makes the users and the group
 // that share the case library; the udev rules give the input devices to the
 // kiosk.
-#include "core/AtomicFile.h"
+#include "support/ChildProcess.h"
 
 #include <gtest/gtest.h>
 
@@ -20,27 +20,14 @@
 
 namespace fs = std::filesystem;
 
+using volfocus::testing::CommandRun;
+using volfocus::testing::runCommand;
+using volfocus::testing::slurp;
+
 namespace {
 const fs::path kSystemd = fs::path(VOLFOCUS_SOURCE_DIR) / "systemd";
 
-std::string slurp(const fs::path& p) {
-    auto text = volfocus::readFile(p, 1 << 20);
-    return text ? *text : std::string();
-}
-
 bool have(const char* tool) { return std::system((std::string("command -v ") + tool + " > /dev/null").c_str()) == 0; }
-
-// A command's exit code and what it printed (stdout and stderr).
-struct ToolRun {
-    int exitCode = -1;
-    std::string output;
-};
-
-ToolRun runTool(const std::string& command, const std::string& logName) {
-    const fs::path log = fs::temp_directory_path() / logName;
-    const int status = std::system((command + " > " + log.string() + " 2>&1").c_str());
-    return {status, slurp(log)};
-}
 
 struct ServiceCase {
     std::string unit;
@@ -81,7 +68,7 @@ TEST(SystemdUnitTest, EveryServiceVerifiesAndCarriesItsPromises) {
         // systemd-analyze checks that ExecStart exists: point it at the build.
         const fs::path copy = fs::temp_directory_path() / s.unit;
         std::ofstream(copy) << std::regex_replace(unit, std::regex(s.installedBinary), s.builtBinary);
-        const ToolRun verified = runTool("systemd-analyze verify " + copy.string(), s.unit + ".log");
+        const CommandRun verified = runCommand("systemd-analyze verify " + copy.string());
         EXPECT_EQ(verified.exitCode, 0) << verified.output;
         EXPECT_EQ(verified.output, "");
     }
@@ -93,8 +80,7 @@ TEST(SystemdUnitTest, EveryServiceIsRatedAtMostTwo) {
     if (!have("systemd-analyze")) GTEST_SKIP() << "no systemd-analyze";
     for (const ServiceCase& s : services()) {
         SCOPED_TRACE(s.unit);
-        const ToolRun rated = runTool("systemd-analyze security --offline=true " + (kSystemd / s.unit).string(),
-                                      s.unit + "-security.log");
+        const CommandRun rated = runCommand("systemd-analyze security --offline=true " + (kSystemd / s.unit).string());
         ASSERT_EQ(rated.exitCode, 0) << rated.output;
         std::smatch m;
         ASSERT_TRUE(std::regex_search(rated.output, m, std::regex("Overall exposure level for [^:]*: ([0-9.]+)")))
@@ -107,8 +93,7 @@ TEST(SystemdUnitTest, EveryServiceIsRatedAtMostTwo) {
 
 TEST(SystemdUnitTest, SysusersCreatesTheUsersAndTheGroupThatSharesTheLibrary) {
     if (!have("systemd-sysusers")) GTEST_SKIP() << "no systemd-sysusers";
-    const ToolRun run = runTool("systemd-sysusers --dry-run " + (kSystemd / "volfocus.sysusers.conf").string(),
-                                "volfocus-sysusers.log");
+    const CommandRun run = runCommand("systemd-sysusers --dry-run " + (kSystemd / "volfocus.sysusers.conf").string());
     ASSERT_EQ(run.exitCode, 0) << run.output;
     // Created, unless this machine already has them.
     for (const char* user : {"volfocus", "volfocus-inbox"}) {

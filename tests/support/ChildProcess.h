@@ -1,20 +1,21 @@
 #pragma once
-// Runs the real volfocus-inbox binary (or a DICOM tool beside it) for the
-// inbox's e2e tests: the inbox on 127.0.0.1, on a port the kernel picks
-// (--port 0; it logs the port), with stdout and stderr in a log file the
-// test polls for event lines. Every wait polls with a generous timeout
-// instead of sleeping a fixed time.
+// Real processes for the e2e tests: the product's binaries and the tools
+// beside them (storescu, Orthanc, curl, systemd-analyze), each started and
+// stopped by the test itself. A child's stdout and stderr go to a log file
+// the test reads; every wait polls with a generous timeout instead of
+// sleeping a fixed time.
 
 #include "core/AtomicFile.h"
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
-#include <regex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <sys/wait.h>
@@ -22,7 +23,6 @@
 
 namespace volfocus::testing {
 
-inline const std::string kInbox = VOLFOCUS_INBOX_BINARY;
 inline constexpr std::chrono::seconds kGenerous{60};
 
 inline std::string slurp(const std::filesystem::path& p) {
@@ -40,20 +40,38 @@ inline bool eventually(const std::function<bool()>& done, std::chrono::milliseco
     return true;
 }
 
-// A command run through the shell to its end, with its output in `log`:
-// the exit status.
-inline int runTool(const std::string& command, const std::filesystem::path& log) {
-    const int status = std::system((command + " > '" + log.string() + "' 2>&1").c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// A shell command run to its end: its exit code (-1 when a signal ended it)
+// and what it wrote to stdout and stderr.
+struct CommandRun {
+    int exitCode = -1;
+    std::string output;
+};
+inline CommandRun runCommand(const std::string& command) {
+    CommandRun r;
+    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+    if (pipe == nullptr) return r;
+    char buffer[512];
+    while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
+    const int status = ::pclose(pipe);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
 }
 
-// A child process, killed (SIGKILL) and reaped if still running when it goes.
+// A child process with its output appended to `log`, killed (SIGKILL) and
+// reaped if still running when it goes. `environment` is set in the child
+// only.
 class ChildProcess {
 public:
-    ChildProcess(const std::string& program, const std::vector<std::string>& args, std::filesystem::path log)
+    using Environment = std::vector<std::pair<std::string, std::string>>;
+
+    ChildProcess(const std::string& program, const std::vector<std::string>& args, std::filesystem::path log,
+                 const Environment& environment = {})
         : log_(std::move(log)) {
         pid_ = ::fork();
         if (pid_ != 0) return;
+        for (const auto& [name, value] : environment) ::setenv(name.c_str(), value.c_str(), 1);
+        // Both appending: stdout at its own offset would overwrite what
+        // stderr wrote before it.
         if (!std::freopen(log_.c_str(), "a", stderr) || !std::freopen(log_.c_str(), "a", stdout)) std::_Exit(126);
         std::vector<char*> argv{const_cast<char*>(program.c_str())};
         for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -67,9 +85,10 @@ public:
     ChildProcess(const ChildProcess&) = delete;
     ChildProcess& operator=(const ChildProcess&) = delete;
 
+    pid_t pid() const { return pid_; }
     std::string log() const { return slurp(log_); }
     bool logged(const std::string& text) const { return log().find(text) != std::string::npos; }
-    // How many lines of the log hold `text`.
+    // How many times the log holds `text`.
     int count(const std::string& text) const {
         const std::string all = log();
         int n = 0;
@@ -79,25 +98,14 @@ public:
     bool waitFor(const std::string& text) const {
         return eventually([&] { return logged(text); });
     }
-    // The port from "Listening on 127.0.0.1:PORT", or 0 if it never came.
-    int port() const {
-        int found = 0;
-        eventually([&] {
-            std::smatch m;
-            const std::string all = log();
-            if (std::regex_search(all, m, std::regex("Listening on 127\\.0\\.0\\.1:([0-9]+)"))) found = std::stoi(m[1]);
-            return found != 0 || !const_cast<ChildProcess*>(this)->alive();
-        });
-        return found;
-    }
 
     bool running() const { return pid_ > 0 && !waited_; }
+    // Still running; reaps it once it has ended.
     bool alive() {
         if (!running()) return false;
         int status = 0;
         if (::waitpid(pid_, &status, WNOHANG) != pid_) return true;
-        waited_ = true;
-        code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+        reaped(status);
         return false;
     }
     // The exit code, or -signal when a signal ended it.
@@ -105,23 +113,22 @@ public:
         if (running()) {
             int status = 0;
             ::waitpid(pid_, &status, 0);
-            waited_ = true;
-            code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+            reaped(status);
         }
         return code_;
     }
+    // Sends `signal` and waits for the end: the exit code, or -signal.
     int stop(int signal = SIGTERM) {
-        if (running()) {
-            ::kill(pid_, signal);
-            int status = 0;
-            ::waitpid(pid_, &status, 0);
-            waited_ = true;
-            code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-        }
-        return code_;
+        if (running()) ::kill(pid_, signal);
+        return wait();
     }
 
 private:
+    void reaped(int status) {
+        waited_ = true;
+        code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+    }
+
     std::filesystem::path log_;
     pid_t pid_ = -1;
     bool waited_ = false;
