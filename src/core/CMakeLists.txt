@@ -20,6 +20,7 @@ add_library(volfocus_core
   BodyMask.cpp
   Camera.cpp
   CommandLine.cpp
+  CropBox.cpp
   CtaPhantom.cpp
   DisplayedBlockGrid.cpp
   DisplayedPoint.cpp

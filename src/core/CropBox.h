@@ -5,6 +5,8 @@
 // never moves cropped-away tissue into view, and magnifying makes room
 // within what is shown.
 
+#include "core/Result.h"
+
 #include <glm/vec3.hpp>
 
 namespace volfocus {
@@ -17,6 +19,10 @@ struct CropBox {
     glm::dvec3 size() const { return max - min; }
     bool operator==(const CropBox&) const = default;
 };
+
+// Refused, with the axis and its bounds, unless 0 <= min < max <= 1 on
+// every axis (NaN is refused).
+Result<void> validateCrop(const CropBox& crop);
 
 // Inside [0,1] on every axis: a point of the box's own coordinates (or of
 // the volume's texture coordinates) that lies in it. NaN is outside.

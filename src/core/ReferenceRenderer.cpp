@@ -97,16 +97,6 @@ Effect effectAt(const std::optional<FocusContext>& effects, glm::dvec3 displayed
     return {s.original, s.attenuation, s.highlight};
 }
 
-Result<void> validateCrop(const CropBox& crop) {
-    for (int a = 0; a < 3; ++a) {
-        if (!(crop.min[a] >= 0.0 && crop.max[a] <= 1.0 && crop.min[a] < crop.max[a])) {
-            return Error{format("The crop box runs from {} to {} along axis {}; it needs 0 <= min < max <= 1.",
-                                crop.min[a], crop.max[a], a)};
-        }
-    }
-    return success();
-}
-
 Result<void> validateReferenceScene(const Volume& volume, const VolumeRenderParams& params, int width, int height,
                                     const ReferenceQuality& quality) {
     if (width < 1 || height < 1) {

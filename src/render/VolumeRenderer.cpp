@@ -108,12 +108,7 @@ GLint at(GLuint program, const char* name) { return glGetUniformLocation(program
 
 Result<void> validateRaycast(const VolumeRenderParams& params) {
     const RaycastSettings& rs = params.raycast;
-    for (int a = 0; a < 3; ++a) {
-        if (!(rs.crop.min[a] >= 0.0 && rs.crop.max[a] <= 1.0 && rs.crop.min[a] < rs.crop.max[a])) {
-            return Error{format("The crop box runs from {} to {} along axis {}; it needs 0 <= min < max <= 1.",
-                                rs.crop.min[a], rs.crop.max[a], a)};
-        }
-    }
+    if (auto v = validateCrop(rs.crop); !v) return v;
     if (!(rs.stepVoxels > 0.0) || !std::isfinite(rs.stepVoxels)) {
         return Error{format("The ray step is {} voxels; it must be a positive number.", rs.stepVoxels)};
     }
