@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -101,6 +102,13 @@ Result<DomeNeckRatio> domeNeckRatioOf(const Scene& scene, std::size_t neck) {
 bool sameView(const Scene& a, const Scene& b) { return viewStateText(a) == viewStateText(b); }
 
 namespace {
+
+// The whole number v from lo to hi (lo >= 0), else -1: a number read from a
+// file may be any double, and one outside int is never cast.
+int wholeIn(double v, int lo, int hi) {
+    if (!(v >= lo && v <= hi) || v != std::floor(v)) return -1;
+    return static_cast<int>(v);
+}
 
 // A view state's lines by key, each with its line number for messages.
 struct ViewFields {
@@ -220,11 +228,11 @@ Result<void> applyEffects(Scene& s, const ViewFields& f, const ViewNumbers& v) {
     int a = -1;
     for (int i = 0; i < 3; ++i)
         if (mode == modes[i]) a = i;
-    const int fn = std::atoi(f.word("attenuation", 1).c_str());
-    const int hfn = static_cast<int>(v.highlight[1]);
-    if (a < 0 || fn < 1 || fn > 3 || hfn < 1 || hfn > 3)
+    const int fn = wholeIn(std::strtod(f.word("attenuation", 1).c_str(), nullptr), 1, 3);
+    const int hfn = wholeIn(v.highlight[1], 1, 3);
+    if (a < 0 || fn < 0 || hfn < 0)
         return Error{volfocus::format("{}: the attenuation \"{} {}\" or highlight function {} is unknown.", f.source,
-                                      mode, fn, hfn)};
+                                      mode, f.word("attenuation", 1), v.highlight[1])};
     s.effects.attenuation.mode = static_cast<AttenuationMode>(a);
     s.effects.attenuation.function = static_cast<EffectFunction>(fn);
     s.effects.attenuation.viewpointPower = v.attenuation[1];
@@ -280,8 +288,9 @@ Result<void> applyPanes(Scene& s, const ViewFields& f, const ViewNumbers& v) {
         s.sliceViewHeightMm[i] = v.slices[4 + i];
         s.slicePanMm[i] = {v.slices[7 + 2 * i], v.slices[8 + 2 * i]};
     }
-    const int active = static_cast<int>(v.layout[0]), maximised = static_cast<int>(v.layout[1]);
-    if (active < 0 || active >= kPaneCount || maximised < -1 || maximised >= kPaneCount)
+    const int active = wholeIn(v.layout[0], 0, kPaneCount - 1);
+    const int maximised = v.layout[1] == -1.0 ? -1 : wholeIn(v.layout[1], 0, kPaneCount - 1);
+    if (active < 0 || (maximised < 0 && v.layout[1] != -1.0))
         return Error{
             volfocus::format("{} line {}: pane numbers are 0 to 3 (and -1 for none).", f.source, f.line("layout"))};
     s.layout.active = static_cast<Pane>(active);
@@ -321,7 +330,9 @@ Result<void> applyMeasurements(Scene& s, const ViewFields& f) {
             return Error{
                 volfocus::format("{} line {}: \"{}\" is not a finite number.", f.source, f.line("measurements"), w)};
     }
-    const std::size_t count = v.empty() ? 0 : static_cast<std::size_t>(v[0]);
+    // The count the numbers make, compared with the one written: a written
+    // count is never cast, since it may be any double.
+    const std::size_t count = v.empty() ? 0 : (v.size() - 1) / 6;
     if (v.empty() || v[0] != static_cast<double>(count) || v.size() != 1 + 6 * count)
         return Error{volfocus::format("{} line {}: \"measurements\" holds a count and then six numbers per "
                                       "measurement (from and to, LPS mm); it has {} numbers.",

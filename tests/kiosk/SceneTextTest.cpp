@@ -127,5 +127,13 @@ INSTANTIATE_TEST_SUITE_P(
                     BadView{"AttenuationMode", "attenuation off", "attenuation fog", "attenuation \"fog 2\""},
                     BadView{"HighlightFunction", "highlight 0 2", "highlight 0 0", "highlight function 0"},
                     BadView{"ZeroOrientation", "camera perspective", "camera perspective 0 0 0 0 0 0 0 100 0.5 100 #",
-                            "zero quaternion"}),
+                            "zero quaternion"},
+                    // Numbers no int holds, as a damaged file may give (found by the `view` fuzz target).
+                    BadView{"PaneBeyondInt", "layout 3 -1", "layout 4e16 -1", "pane numbers"},
+                    BadView{"PaneFraction", "layout 3 -1", "layout 2.5 -1", "pane numbers"},
+                    BadView{"AttenuationFunctionBeyondInt", "attenuation off 2", "attenuation off 99999999999",
+                            "attenuation \"off 99999999999\""},
+                    BadView{"HighlightFunctionBeyondInt", "highlight 0 2", "highlight 0 4e16", "highlight function"},
+                    BadView{"MeasurementCountBeyondSize", "layout 3 -1", "layout 3 -1\nmeasurements 8.9e26 1 2 3 4 5 6",
+                            "six numbers per measurement"}),
     [](const auto& param) { return std::string(param.param.name); });
