@@ -31,9 +31,16 @@ std::optional<StoreRefusal> checkNativePixels(DcmDataset& data, DcmElement& pixe
         return mismatch(format("The image has (0028,0010) Rows {}, (0028,0011) Columns {}, (0028,0100) Bits "
                                "Allocated {} and (0028,0002) Samples per Pixel {}, not an image.",
                                rows, columns, bits, samples));
-    const std::uint64_t expected = static_cast<std::uint64_t>(rows) * static_cast<std::uint64_t>(columns) *
-                                   static_cast<std::uint64_t>(samples) * static_cast<std::uint64_t>(frames) *
-                                   static_cast<std::uint64_t>(bits) / 8;
+    // A hostile header can ask for more bits than 64 bits count: the product
+    // must not wrap around to a size the pixels seem to have.
+    std::uint64_t expected = 1;
+    for (const long factor : {rows, columns, samples, frames, bits})
+        if (__builtin_mul_overflow(expected, static_cast<std::uint64_t>(factor), &expected))
+            return mismatch(format("The image has (0028,0010) Rows {}, (0028,0011) Columns {}, (0028,0002) Samples "
+                                   "per Pixel {}, (0028,0008) Number of Frames {} and (0028,0100) Bits Allocated {}: "
+                                   "more bits than any object holds.",
+                                   rows, columns, samples, frames, bits));
+    expected /= 8;
     if (pixels.getLength() < expected)
         return mismatch(format("(7FE0,0010) Pixel Data holds {} bytes, but {} x {} pixels of {} bits in {} frames "
                                "need {}: the object is truncated.",

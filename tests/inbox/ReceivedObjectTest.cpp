@@ -71,6 +71,17 @@ const ObjectCase kCases[] = {
      [](const fs::path& p) { edited(p, [](DcmDataset& d) { d.findAndDeleteElement(DCM_SeriesInstanceUID); }); }, false,
      kStatusDataSetMismatch},
     {"requestSaysAnotherClass", [](const fs::path& p) { fs::copy_file(kSlice, p); }, true, kStatusDataSetMismatch},
+    // 512 x 512 x 32768 samples x 65536 frames x 32768 bits is 2^64: wrapped
+    // around, it would ask for no pixels at all.
+    {"pixelCountBeyond64Bits",
+     [](const fs::path& p) {
+         edited(p, [](DcmDataset& d) {
+             d.putAndInsertUint16(DCM_SamplesPerPixel, 32768);
+             d.putAndInsertUint16(DCM_BitsAllocated, 32768);
+             d.putAndInsertString(DCM_NumberOfFrames, "65536");
+         });
+     },
+     false, kStatusDataSetMismatch},
 };
 
 }  // namespace
