@@ -65,8 +65,28 @@ const std::vector<std::string>& imageStorageClasses() {
     return classes;
 }
 
+namespace {
+std::variant<ReceivedObject, StoreRefusal> inspectUnguarded(const std::filesystem::path& file,
+                                                            const StoreRequest& request);
+}  // namespace
+
+// DCMTK 3.6.7 throws on some damaged data sets (std::out_of_range from a
+// corrupt directory record, found by tests/fuzz's dicomstore target): one
+// object from the network must not end the inbox, so it is refused.
 std::variant<ReceivedObject, StoreRefusal> inspectReceivedObject(const std::filesystem::path& file,
                                                                  const StoreRequest& request) {
+    try {
+        return inspectUnguarded(file, request);
+    } catch (const std::exception& e) {
+        return StoreRefusal{kStatusCannotUnderstand, format("DCMTK failed while reading the data set ({}).", e.what())};
+    } catch (...) {
+        return StoreRefusal{kStatusCannotUnderstand, "DCMTK failed while reading the data set."};
+    }
+}
+
+namespace {
+std::variant<ReceivedObject, StoreRefusal> inspectUnguarded(const std::filesystem::path& file,
+                                                            const StoreRequest& request) {
     const auto& classes = imageStorageClasses();
     if (std::find(classes.begin(), classes.end(), request.sopClassUid) == classes.end())
         return StoreRefusal{kStatusSopClassNotSupported,
@@ -98,5 +118,6 @@ std::variant<ReceivedObject, StoreRefusal> inspectReceivedObject(const std::file
     object.bytes = std::filesystem::file_size(file, ec);
     return object;
 }
+}  // namespace
 
 }  // namespace volfocus::inbox

@@ -112,7 +112,9 @@ OFBool StorageProvider::checkCallingAETitleAccepted(const OFString& callingAE) {
 }
 
 void StorageProvider::notifyAssociationAcknowledge() {
-    association_.emplace();
+    // Not emplace(): clang judges a nested class not default-constructible
+    // while its enclosing class is incomplete, which emplace() is constrained on.
+    association_ = Association{};
     association_->id = spool_.newAssociationId();
     logEvent(format("Association {} from AE \"{}\" at {} accepted.", association_->id, callingAe_, peer_));
 }

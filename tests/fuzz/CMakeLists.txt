@@ -33,6 +33,10 @@ if(TARGET volfocus::io)
   volfocus_add_fuzz_target(vol VolFuzz.cpp LIBS volfocus::io)
   volfocus_add_fuzz_target(casejson CaseJsonFuzz.cpp LIBS volfocus::io)
 endif()
+if(TARGET volfocus::inbox)
+  volfocus_add_fuzz_target(dicomstore ReceivedObjectFuzz.cpp LIBS volfocus::inbox
+                           DATA ${PROJECT_SOURCE_DIR}/../shared/data/dicom)
+endif()
 if(TARGET volfocus::input)
   volfocus_add_fuzz_target(evdev EvdevRecordingFuzz.cpp LIBS volfocus::input
                            DATA ${PROJECT_SOURCE_DIR}/tests/input/data ${PROJECT_SOURCE_DIR}/tests/kiosk/data)

@@ -71,6 +71,14 @@ const ObjectCase kCases[] = {
      [](const fs::path& p) { edited(p, [](DcmDataset& d) { d.findAndDeleteElement(DCM_SeriesInstanceUID); }); }, false,
      kStatusDataSetMismatch},
     {"requestSaysAnotherClass", [](const fs::path& p) { fs::copy_file(kSlice, p); }, true, kStatusDataSetMismatch},
+    // DCMTK 3.6.7 throws std::out_of_range on this corrupt directory record
+    // (found by the dicomstore fuzz target): refused, the inbox still running.
+    {"dcmtkThrows",
+     [](const fs::path& p) {
+         fs::copy_file(fs::path(VOLFOCUS_SOURCE_DIR) / "tests/fuzz/regressions/dicomstore/dicomdir-record-throws.dcm",
+                       p);
+     },
+     false, kStatusCannotUnderstand},
     // 512 x 512 x 32768 samples x 65536 frames x 32768 bits is 2^64: wrapped
     // around, it would ask for no pixels at all.
     {"pixelCountBeyond64Bits",
