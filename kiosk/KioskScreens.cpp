@@ -252,7 +252,7 @@ void Kiosk::drawMeasurements(const ScreenLayout& l, Pane pane, const Rect& rect)
         // A neck carries its dome's ratio on a second line.
         std::vector<std::string> label{distanceText(scene, m)};
         if (domeOfNeck(scene.measurements, i)) {
-            auto ratio = domeNeckRatioOf(scene, i);
+            auto ratio = domeNeckRatioOf(scene.measurements, i, scene.geometry);
             label.push_back(ratio ? domeNeckText(*ratio) : "no dome/neck ratio");
         }
         drawMeasurementLabel(o, l, rect, label, *rightmost, placed);

@@ -40,7 +40,7 @@ std::string statusText(long frame, const UiMachine& machine) {
             text += volfocus::format("measurement {} {} {} {} {} {} {} {}\n", m.distanceMm(), m.fromLps.x, m.fromLps.y,
                                      m.fromLps.z, m.toLps.x, m.toLps.y, m.toLps.z, toString(m.kind));
             if (!domeOfNeck(ms, i)) continue;
-            if (auto r = domeNeckRatioOf(machine.scene(), i))
+            if (auto r = domeNeckRatioOf(ms, i, machine.scene().geometry))
                 text += volfocus::format("dome-neck {} {} {} {} {} {}\n", r->dome.mm, r->neck.mm, r->ratio,
                                          r->lowestRatio, r->highestRatio, toString(r->neckClass));
         }

@@ -71,10 +71,10 @@ void MeasureTool::place(const Scene& scene, const ScreenLayout& layout, Mode mod
     if (kind == MeasurementKind::NeckWidth) {
         // A neck too narrow to read a ratio from is refused like a point over
         // no tissue: the first edge stays, for the other to be placed again.
-        Scene tried = scene;
-        tried.measurements.push_back({*start_, *lps, kind});
-        if (auto ratio = domeNeckRatioOf(tried, tried.measurements.size() - 1); !ratio)
-            return refuse(ratio.error().message, on, emit);
+        const Measurement& dome = scene.measurements.back();  // nextKind: the last is its dome
+        const auto ratio = domeNeckRatio(widthBetween(scene.geometry, dome.fromLps, dome.toLps),
+                                         widthBetween(scene.geometry, *start_, *lps));
+        if (!ratio) return refuse(ratio.error().message, on, emit);
     }
     refusal_.clear();
     Command add{CommandKind::AddMeasurement, on, static_cast<int>(kind), *start_};
@@ -152,7 +152,7 @@ std::string MeasureTool::domeNeckValues(const Scene& scene) const {
     if (start_) return "dome: one edge placed";
     if (ms.empty() || !domeOfNeck(ms, ms.size() - 1)) return "no dome yet";
     const std::size_t neck = ms.size() - 1;
-    auto ratio = domeNeckRatioOf(scene, neck);
+    auto ratio = domeNeckRatioOf(ms, neck, scene.geometry);
     char widths[64];
     std::snprintf(widths, sizeof widths, "dome %.1f mm, neck %.1f mm%s: ", ms[neck - 1].distanceMm(),
                   ms[neck].distanceMm(), isDistorted(scene) ? " (true mm)" : "");

@@ -1,5 +1,7 @@
 #include "kiosk/ui/Measurement.h"
 
+#include "core/Format.h"
+
 namespace volfocus::ui {
 
 const char* toString(MeasurementKind kind) {
@@ -12,6 +14,14 @@ std::optional<std::size_t> domeOfNeck(const std::vector<Measurement>& measuremen
         return std::nullopt;
     if (measurements[neck - 1].kind != MeasurementKind::DomeWidth) return std::nullopt;
     return neck - 1;
+}
+
+Result<DomeNeckRatio> domeNeckRatioOf(const std::vector<Measurement>& measurements, std::size_t neck,
+                                      const VolumeGeometry& geometry) {
+    const auto dome = domeOfNeck(measurements, neck);
+    if (!dome) return Error{volfocus::format("Measurement {} is no neck placed after a dome.", neck + 1)};
+    auto width = [&](const Measurement& m) { return widthBetween(geometry, m.fromLps, m.toLps); };
+    return domeNeckRatio(width(measurements[*dome]), width(measurements[neck]));
 }
 
 }  // namespace volfocus::ui

@@ -11,6 +11,10 @@
 // (core/DomeNeckRatio.h), so that the pair needs no bond of its own and a
 // dragged end changes the ratio at once.
 
+#include "core/DomeNeckRatio.h"
+#include "core/Result.h"
+#include "core/Volume.h"
+
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
@@ -35,5 +39,11 @@ struct Measurement {
 // The dome the neck at `neck` is read against: the dome width right before
 // it. None for a distance, a dome, or a neck with no dome before it.
 std::optional<std::size_t> domeOfNeck(const std::vector<Measurement>& measurements, std::size_t neck);
+
+// The neck at `neck` against its dome, each width known to a voxel of
+// `geometry` along it; refused for a neck with no dome before it, or one too
+// narrow to read.
+Result<DomeNeckRatio> domeNeckRatioOf(const std::vector<Measurement>& measurements, std::size_t neck,
+                                      const VolumeGeometry& geometry);
 
 }  // namespace volfocus::ui

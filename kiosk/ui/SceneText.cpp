@@ -92,13 +92,6 @@ std::string distanceText(const Scene& scene, const Measurement& m) {
     return kind + mm + (isDistorted(scene) ? ", true mm" : "");
 }
 
-Result<DomeNeckRatio> domeNeckRatioOf(const Scene& scene, std::size_t neck) {
-    const auto dome = domeOfNeck(scene.measurements, neck);
-    if (!dome) return Error{volfocus::format("Measurement {} is no neck placed after a dome.", neck + 1)};
-    auto width = [&](const Measurement& m) { return widthBetween(scene.geometry, m.fromLps, m.toLps); };
-    return domeNeckRatio(width(scene.measurements[*dome]), width(scene.measurements[neck]));
-}
-
 bool sameView(const Scene& a, const Scene& b) { return viewStateText(a) == viewStateText(b); }
 
 namespace {

@@ -23,7 +23,6 @@
 //   measurements <count> <count x from xyz LPS, to xyz LPS>   (absent: none)
 //   measurement-kinds <count x distance|dome|neck>            (absent: all distances)
 
-#include "core/DomeNeckRatio.h"
 #include "core/Result.h"
 #include "kiosk/ui/Scene.h"
 
@@ -43,11 +42,6 @@ Result<void> applyViewState(Scene& scene, std::string_view text, std::string_vie
 // neck width: "dome 5.0 mm"), with ", true mm" while a mapping distorts the
 // view (the distance is the patient's, whatever the picture's scale).
 std::string distanceText(const Scene& scene, const Measurement& measurement);
-
-// The neck at index `neck` of the scene's measurements against its dome
-// (domeOfNeck), each width known to a voxel of the case along it; refused
-// for a neck with no dome before it, or one too narrow to read.
-Result<DomeNeckRatio> domeNeckRatioOf(const Scene& scene, std::size_t neck);
 
 // Same view: equal texts.
 bool sameView(const Scene& a, const Scene& b);

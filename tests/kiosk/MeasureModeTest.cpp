@@ -273,7 +273,7 @@ TEST_P(DomeNeckModeDevices, PlacesTheDomeThenTheNeckAndShowsTheirTrueRatio) {
     const double pixelMm = sliceMmPerPixel(s.m.scene(), Pane::Axial, s.axial()) / kMagnification;
     EXPECT_NEAR(ms[0].distanceMm(), s.trueMm(t.dome[0], t.dome[1]), 2.0 * pixelMm);
     EXPECT_NEAR(ms[1].distanceMm(), s.trueMm(t.neck[0], t.neck[1]), 2.0 * pixelMm);
-    const auto ratio = domeNeckRatioOf(s.m.scene(), 1);
+    const auto ratio = domeNeckRatioOf(s.m.scene().measurements, 1, s.m.scene().geometry);
     ASSERT_TRUE(ratio.ok()) << ratio.error().message;
     EXPECT_NEAR(ratio->ratio, 2.0, 4.0 * pixelMm / ms[1].distanceMm()) << "the widths as placed, 1.4 against 0.7";
     // The screen says both widths, that they are true mm, and the ratio.
@@ -322,8 +322,9 @@ TEST(DomeNeckModeTest, ADistanceBetweenDomeAndNeckLeavesTheNeckWithoutARatio) {
     EXPECT_EQ(domeOfNeck(s.measurements, 1), std::optional<std::size_t>(0));
     EXPECT_EQ(domeOfNeck(s.measurements, 3), std::nullopt);
     EXPECT_EQ(domeOfNeck(s.measurements, 0), std::nullopt);
-    EXPECT_NEAR(domeNeckRatioOf(s, 1)->ratio, 2.5, 1e-12);
-    EXPECT_EQ(domeNeckRatioOf(s, 3).error().message, "Measurement 4 is no neck placed after a dome.");
+    EXPECT_NEAR(domeNeckRatioOf(s.measurements, 1, s.geometry)->ratio, 2.5, 1e-12);
+    EXPECT_EQ(domeNeckRatioOf(s.measurements, 3, s.geometry).error().message,
+              "Measurement 4 is no neck placed after a dome.");
     EXPECT_EQ(distanceText(s, s.measurements[0]), "dome 10.0 mm");
     EXPECT_EQ(distanceText(s, s.measurements[2]), "9.0 mm");
     // An index beyond the kinds adds nothing.

@@ -77,7 +77,7 @@ TEST(StatusFileTest, DomeNeckModeShowsBothWidthsAndTheRatio) {
     ASSERT_EQ(machine.scene().measurements.size(), 2u) << machine.measureRefusal();
     const std::string text = kiosk::statusText(12, machine);
     EXPECT_NE(text.find(" dome\nmeasurement "), std::string::npos) << text;
-    const auto r = domeNeckRatioOf(machine.scene(), 1).value();
+    const auto r = domeNeckRatioOf(machine.scene().measurements, 1, machine.scene().geometry).value();
     EXPECT_NE(text.find(volfocus::format(" neck\ndome-neck {} {} {} {} {} {}\n", r.dome.mm, r.neck.mm, r.ratio,
                                          r.lowestRatio, r.highestRatio, toString(r.neckClass))),
               std::string::npos)
