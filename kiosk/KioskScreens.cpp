@@ -47,17 +47,15 @@ std::optional<std::pair<glm::dvec2, glm::dvec2>> clipped(glm::dvec2 a, glm::dvec
     return std::pair{a + t0 * d, a + t1 * d};
 }
 
-// A measurement's label right of its ruler's rightmost point, kept on the
-// pane and moved down past any label it would cover (a dome's and its neck's
-// rulers end close together).
-void drawMeasurementLabel(UiPainter& o, const ScreenLayout& l, const Rect& rect, const std::vector<std::string>& label,
-                          glm::dvec2 anchor, std::vector<Rect>& placed) {
-    const double px = l.markPx, lineH = 1.3 * px;
-    Rect block{0, 0, 0, lineH * static_cast<double>(label.size())};
-    for (const std::string& text : label) block.w = std::max(block.w, o.textWidth(text, px, true));
-    block.x = std::clamp(anchor.x + 0.3 * px, rect.x + 4, std::max(rect.x + 4, rect.x + rect.w - block.w - 4));
-    block.y = std::clamp(anchor.y - lineH, rect.y + 1.3 * l.letterPx,
-                         std::max(rect.y + 1.3 * l.letterPx, rect.y + rect.h - block.h - lineH));
+// A measurement's number just above its ruler's topmost point, away from
+// the legend below, kept on the pane and moved up past any number it would
+// cover (a dome's and its neck's rulers lie close together).
+void drawMeasurementTag(UiPainter& o, const ScreenLayout& l, const Rect& rect, const std::string& tag,
+                        glm::dvec2 anchor, std::vector<Rect>& placed) {
+    const double px = l.markPx;
+    Rect block{0, 0, o.textWidth(tag, px, true), 1.3 * px};
+    block.x = std::clamp(anchor.x - 0.5 * block.w, rect.x + 4, std::max(rect.x + 4, rect.x + rect.w - block.w - 4));
+    block.y = anchor.y - 1.1 * block.h;
     auto overlap = [](const Rect& a, const Rect& b) {
         return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
     };
@@ -65,14 +63,28 @@ void drawMeasurementLabel(UiPainter& o, const ScreenLayout& l, const Rect& rect,
         moved = false;
         for (const Rect& r : placed)
             if (overlap(r, block)) {
-                block.y = r.y + r.h;
+                block.y = r.y - block.h;
                 moved = true;
             }
     }
+    block.y =
+        std::clamp(block.y, rect.y + 1.3 * l.letterPx, std::max(rect.y + 1.3 * l.letterPx, rect.y + rect.h - block.h));
     placed.push_back(block);
-    for (std::size_t line = 0; line < label.size(); ++line)
-        o.text(label[line], block.x, block.y + lineH * static_cast<double>(line), px, render::kRulerColour, Align::Left,
-               true, true);
+    o.text(tag, block.x, block.y, px, render::kRulerColour, Align::Left, true, true);
+}
+
+// The values of the numbered rulers, at the pane's left edge from just above
+// its lower orientation letter upwards: the slices are centred on the focus,
+// so the legend stays off the aneurysm.
+void drawMeasurementLegend(UiPainter& o, const ScreenLayout& l, const Rect& rect,
+                           const std::vector<std::string>& lines) {
+    const double px = l.markPx, lineH = 1.3 * px;
+    double y = std::max(rect.y + 1.3 * l.letterPx,
+                        rect.y + rect.h - 1.3 * l.letterPx - lineH * static_cast<double>(lines.size()));
+    for (const std::string& line : lines) {
+        o.text(line, rect.x + 4, y, px, render::kRulerColour, Align::Left, true, true);
+        y += lineH;
+    }
 }
 
 }  // namespace
@@ -219,8 +231,8 @@ void Kiosk::drawPane(const ScreenLayout& l, Pane pane, const Rect& rect) {
 }
 
 // Every measurement the pane shows: its ruler drawn through the mapping (a
-// curve where the view is distorted; render/ViewMarkers.h) and its true
-// distance beside it, at the size read from 3 m.
+// curve where the view is distorted; render/ViewMarkers.h), numbered, and
+// its true distance in the pane's legend, at the size read from 3 m.
 void Kiosk::drawMeasurements(const ScreenLayout& l, Pane pane, const Rect& rect) {
     const Scene& scene = machine_.scene();
     if (scene.measurements.empty()) return;
@@ -234,29 +246,32 @@ void Kiosk::drawMeasurements(const ScreenLayout& l, Pane pane, const Rect& rect)
         screen = *s;
     }
     const glm::dvec2 origin(rect.x, rect.y);
-    std::vector<Rect> placed;  // the labels drawn so far
+    std::vector<Rect> placed;         // the numbers drawn so far
+    std::vector<std::string> legend;  // and what they measure
     for (std::size_t i = 0; i < scene.measurements.size(); ++i) {
         const Measurement& m = scene.measurements[i];
         const auto lines = screen ? render::sliceRulerLines(*screen, m.fromLps, m.toLps)
                                   : render::volumeRulerLines(scene.camera, scene.geometry, *effects, m.fromLps, m.toLps,
                                                              static_cast<int>(rect.w), static_cast<int>(rect.h));
-        std::optional<glm::dvec2> rightmost;
+        std::optional<glm::dvec2> topmost;
         for (const auto& line : lines) {
             const auto part = clipped(origin + line.from, origin + line.to, rect);
             if (!part) continue;
             o.line(part->first, part->second, line.colour, std::max(2.0, 3 * l.scale));
             for (glm::dvec2 p : {part->first, part->second})
-                if (!rightmost || p.x > rightmost->x) rightmost = p;
+                if (!topmost || p.y < topmost->y) topmost = p;
         }
-        if (!rightmost) continue;
-        // A neck carries its dome's ratio on a second line.
-        std::vector<std::string> label{distanceText(scene, m)};
+        if (!topmost) continue;
+        const std::string tag = std::to_string(i + 1);
+        drawMeasurementTag(o, l, rect, tag, *topmost, placed);
+        legend.push_back(tag + "  " + distanceText(scene, m));
+        // A neck carries its dome's ratio on a line of its own.
         if (domeOfNeck(scene.measurements, i)) {
             auto ratio = domeNeckRatioOf(scene.measurements, i, scene.geometry);
-            label.push_back(ratio ? domeNeckText(*ratio) : "no dome/neck ratio");
+            legend.push_back("    " + (ratio ? domeNeckText(*ratio) : std::string("no dome/neck ratio")));
         }
-        drawMeasurementLabel(o, l, rect, label, *rightmost, placed);
     }
+    drawMeasurementLegend(o, l, rect, legend);
 }
 
 // Measure mode: the cursor over its pane, and the first point once placed.
