@@ -5,21 +5,12 @@
 
 #include "support/ChildProcess.h"
 
-#include <filesystem>
-#include <fstream>
 #include <regex>
 #include <string>
 
 namespace volfocus::testing {
 
 inline const std::string kInbox = VOLFOCUS_INBOX_BINARY;
-
-// A shell command run to its end, with its output in `log`: the exit code.
-inline int runTool(const std::string& command, const std::filesystem::path& log) {
-    const CommandRun run = runCommand(command);
-    std::ofstream(log) << run.output;
-    return run.exitCode;
-}
 
 // The port from the inbox's "Listening on 127.0.0.1:PORT", or 0 if it never
 // came (or the inbox ended first).

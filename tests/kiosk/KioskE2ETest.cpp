@@ -2,11 +2,11 @@
 // context through EGL on Mesa llvmpipe), driven by virtual SDL joysticks
 // and recorded 3D-mouse streams; the test reads the state it reports after
 // every frame (--status) and the frames it writes (--frames-out).
-#include "core/AtomicFile.h"
 #include "core/CtaPhantom.h"
 #include "io/CaseFile.h"
 #include "io/PngImage.h"
 #include "kiosk/ui/ScreenLayout.h"
+#include "support/ChildProcess.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -27,7 +27,6 @@
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <sys/un.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -46,16 +45,21 @@ fs::path freshDir(const std::string& name) {
     return dir;
 }
 
+using volfocus::testing::ChildProcess;
+using volfocus::testing::runTool;
+using volfocus::testing::slurp;
+
 int runKiosk(const std::string& args, const fs::path& log) {
-    const std::string command = "SDL_VIDEODRIVER=offscreen " + kKiosk + " --windowed 320x240 --no-evdev " + args +
-                                " > " + log.string() + " 2>&1";
-    const int rc = std::system(command.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    return runTool("SDL_VIDEODRIVER=offscreen " + kKiosk + " --windowed 320x240 --no-evdev " + args, log);
 }
 
-std::string slurp(const fs::path& p) {
-    auto text = readFile(p, 1 << 24);
-    return text ? *text : std::string();
+// The kiosk headless (SDL's offscreen driver) at 320 x 240, its output in `log`.
+ChildProcess startKiosk(const std::vector<std::string>& args, const fs::path& log,
+                        ChildProcess::Environment environment = {}) {
+    environment.push_back({"SDL_VIDEODRIVER", "offscreen"});
+    std::vector<std::string> all{"--windowed", "320x240", "--no-evdev"};
+    all.insert(all.end(), args.begin(), args.end());
+    return ChildProcess(kKiosk, all, log, environment);
 }
 
 // The --status file: "frame", "state", "mode" and the view-state lines.
@@ -98,19 +102,12 @@ std::string writeScript(const fs::path& dir, const std::string& text) {
     return p.string();
 }
 
-// The kiosk driven by a joystick script, headless: its status, state,
-// frames and log in `dir`. The child's pid, or -1 when fork failed.
-pid_t startScriptedKiosk(const fs::path& dir, const std::string& scriptPath) {
-    const pid_t pid = fork();
-    if (pid != 0) return pid;
-    setenv("SDL_VIDEODRIVER", "offscreen", 1);
-    const std::string status = (dir / "status").string(), state = (dir / "state").string(),
-                      frames = (dir / "frames").string(), log = (dir / "log").string();
-    if (!freopen(log.c_str(), "w", stderr)) _exit(3);
-    execl(kKiosk.c_str(), kKiosk.c_str(), "--windowed", "320x240", "--no-evdev", "--joystick-script",
-          scriptPath.c_str(), "--state-dir", state.c_str(), "--status", status.c_str(), "--frames-out", frames.c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
+// The kiosk driven by a joystick script: its status, state, frames and log
+// in `dir`.
+ChildProcess startScriptedKiosk(const fs::path& dir, const std::string& scriptPath) {
+    return startKiosk({"--joystick-script", scriptPath, "--state-dir", (dir / "state").string(), "--status",
+                       (dir / "status").string(), "--frames-out", (dir / "frames").string()},
+                      dir / "log");
 }
 
 // Mean colour of a box of a frame.
@@ -342,8 +339,8 @@ TEST(KioskE2ETest, RestartAfterAKillResumesTheSameCaseAndView) {
     std::string script = "0 attach\n" + tap(100, 0) + tap(600, 0) + tap(900, 0) + tap(1200, 0) + tap(1500, 1) +
                          "1800 axis 1 -30000\n2200 axis 1 0\n";
     const std::string scriptPath = writeScript(dir, script);
-    const pid_t pid = startScriptedKiosk(dir, scriptPath);
-    ASSERT_GT(pid, 0);
+    ChildProcess kiosk = startScriptedKiosk(dir, scriptPath);
+    ASSERT_GT(kiosk.pid(), 0);
     // Wait until it has shown the magnified case for a while (the view state
     // is at most a second behind), then pull the plug.
     bool shown = false;
@@ -353,9 +350,7 @@ TEST(KioskE2ETest, RestartAfterAKillResumesTheSameCaseAndView) {
         const auto frame = s.values("frame");
         shown = !frame.empty() && frame[0] > 140 && s.word("mapping") == "bifocal";
     }
-    kill(pid, SIGKILL);
-    int wstatus = 0;
-    waitpid(pid, &wstatus, 0);
+    kiosk.stop(SIGKILL);
     ASSERT_TRUE(shown) << slurp(dir / "log");
     const Status before = readStatus(dir / "status");
     const std::string persisted = slurp(dir / "state/view-state.txt");
@@ -422,8 +417,8 @@ TEST(KioskE2ETest, MeasurementsUnderMagnificationSurviveAKillAndTheResetClearsTh
     moveAndPlace(0, 24000, 300);
     const int lastInputFrame = t / 33;
     const std::string scriptPath = writeScript(dir, script);
-    const pid_t pid = startScriptedKiosk(dir, scriptPath);
-    ASSERT_GT(pid, 0);
+    ChildProcess kiosk = startScriptedKiosk(dir, scriptPath);
+    ASSERT_GT(kiosk.pid(), 0);
     // Measured, and shown for more than the second the view state may lag.
     bool measured = false;
     for (int i = 0; i < 1200 && !measured; ++i) {
@@ -432,9 +427,7 @@ TEST(KioskE2ETest, MeasurementsUnderMagnificationSurviveAKillAndTheResetClearsTh
         const auto frame = s.values("frame");
         measured = !frame.empty() && frame[0] > lastInputFrame + 45 && s.lines.count("dome-neck");
     }
-    kill(pid, SIGKILL);
-    int wstatus = 0;
-    waitpid(pid, &wstatus, 0);
+    kiosk.stop(SIGKILL);
     ASSERT_TRUE(measured) << slurp(dir / "log") << slurp(dir / "status");
     const Status before = readStatus(dir / "status");
     EXPECT_EQ(before.lines.at("mode"), "Dome/neck");
@@ -501,17 +494,10 @@ TEST(KioskE2ETest, NotifiesSystemdAndStopsCleanlyOnSigterm) {
     address.sun_family = AF_UNIX;
     std::snprintf(address.sun_path, sizeof address.sun_path, "%s", socketPath.c_str());
     ASSERT_EQ(bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);  // the sockets API's cast
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        setenv("SDL_VIDEODRIVER", "offscreen", 1);
-        setenv("NOTIFY_SOCKET", socketPath.c_str(), 1);
-        const std::string state = (dir / "state").string(), log = (dir / "log").string();
-        if (!freopen(log.c_str(), "w", stderr)) _exit(3);
-        execl(kKiosk.c_str(), kKiosk.c_str(), "--windowed", "320x240", "--no-evdev", "--kiosk", "--allow-root",
-              "--case", "phantom-tiny", "--state-dir", state.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
+    ChildProcess kiosk =
+        startKiosk({"--kiosk", "--allow-root", "--case", "phantom-tiny", "--state-dir", (dir / "state").string()},
+                   dir / "log", {{"NOTIFY_SOCKET", socketPath}});
+    ASSERT_GT(kiosk.pid(), 0);
     std::string received;
     timeval timeout{0, 200'000};
     setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
@@ -527,9 +513,7 @@ TEST(KioskE2ETest, NotifiesSystemdAndStopsCleanlyOnSigterm) {
         const ssize_t n = recv(fd, buffer, sizeof buffer, 0);
         if (n > 0) received.append(buffer, static_cast<std::size_t>(n)).append("\n");
     }
-    kill(pid, SIGTERM);
-    int wstatus = 0;
-    waitpid(pid, &wstatus, 0);
+    const int code = kiosk.stop(SIGTERM);  // the exit code; -15 had SIGTERM killed it
     for (int i = 0; i < 5; ++i) {
         char buffer[512];
         const ssize_t n = recv(fd, buffer, sizeof buffer, 0);
@@ -539,8 +523,7 @@ TEST(KioskE2ETest, NotifiesSystemdAndStopsCleanlyOnSigterm) {
     EXPECT_NE(received.find("READY=1"), std::string::npos) << received;
     EXPECT_NE(received.find("WATCHDOG=1"), std::string::npos) << received;
     EXPECT_NE(received.find("STOPPING=1"), std::string::npos) << received;
-    ASSERT_TRUE(WIFEXITED(wstatus)) << slurp(dir / "log");
-    EXPECT_EQ(WEXITSTATUS(wstatus), 0) << slurp(dir / "log");
+    EXPECT_EQ(code, 0) << "a clean exit, not killed by the signal: " << slurp(dir / "log");
     // The view was written on the way out.
     EXPECT_NE(slurp(dir / "state/view-state.txt").find("case phantom-tiny"), std::string::npos);
 }
@@ -681,23 +664,10 @@ void writeLibraryCase(const fs::path& dir, const std::string& patient, bool resa
 // The kiosk on the case library, on its own until stopped.
 class RunningKiosk {
 public:
-    RunningKiosk(const fs::path& dir, const fs::path& library) : status_(dir / "status"), log_(dir / "log") {
-        pid_ = fork();
-        if (pid_ == 0) {
-            setenv("SDL_VIDEODRIVER", "offscreen", 1);
-            const std::string status = status_.string(), cases = library.string(), log = log_.string();
-            if (!freopen(log.c_str(), "w", stderr)) _exit(3);
-            execl(kKiosk.c_str(), kKiosk.c_str(), "--windowed", "320x240", "--no-evdev", "--cases", cases.c_str(),
-                  "--status", status.c_str(), static_cast<char*>(nullptr));
-            _exit(127);
-        }
-    }
-    ~RunningKiosk() {
-        if (pid_ <= 0) return;
-        kill(pid_, SIGTERM);
-        int wstatus = 0;
-        waitpid(pid_, &wstatus, 0);
-    }
+    RunningKiosk(const fs::path& dir, const fs::path& library)
+        : status_(dir / "status"),
+          process_(startKiosk({"--cases", library.string(), "--status", status_.string()}, dir / "log")) {}
+    ~RunningKiosk() { process_.stop(SIGTERM); }
     RunningKiosk(const RunningKiosk&) = delete;
     RunningKiosk& operator=(const RunningKiosk&) = delete;
 
@@ -713,11 +683,11 @@ public:
         return -1.0;
     }
     Status status() const { return readStatus(status_); }
-    std::string log() const { return slurp(log_); }
+    std::string log() const { return process_.log(); }
 
 private:
-    fs::path status_, log_;
-    pid_t pid_ = -1;
+    fs::path status_;
+    ChildProcess process_;
 };
 
 }  // namespace
@@ -752,9 +722,8 @@ TEST(KioskE2ETest, CasesWrittenIntoTheLibraryWhileItRunsAppearAndRemovedOnesGo) 
     EXPECT_EQ(tileIds(s), (std::vector<std::string>{"alpha", "phantom-small", "phantom-full", "phantom-tiny"}));
     EXPECT_EQ(s.lines.at("selected"), "1 phantom-small") << "the case that slid into the removed one's place";
     // The importer's own write (what volfocus-inbox runs too).
-    const std::string import =
-        kImport + " --phantom tiny " + (library / "gamma").string() + " > " + (dir / "import.log").string() + " 2>&1";
-    ASSERT_EQ(std::system(import.c_str()), 0) << slurp(dir / "import.log");
+    ASSERT_EQ(runTool(kImport + " --phantom tiny " + (library / "gamma").string(), dir / "import.log"), 0)
+        << slurp(dir / "import.log");
     const double imported = kiosk.waitFor([](const Status& st) { return hasTile(st, "gamma"); });
     ASSERT_GE(imported, 0) << kiosk.log();
     EXPECT_EQ(kiosk.status().lines.at("selected"), "2 phantom-small");

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <thread>
@@ -55,6 +56,14 @@ inline CommandRun runCommand(const std::string& command) {
     const int status = ::pclose(pipe);
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+// A shell command run to its end, with its output in `log` for the test to
+// read or show: the exit code.
+inline int runTool(const std::string& command, const std::filesystem::path& log) {
+    const CommandRun run = runCommand(command);
+    std::ofstream(log) << run.output;
+    return run.exitCode;
 }
 
 // A child process with its output appended to `log`, killed (SIGKILL) and
