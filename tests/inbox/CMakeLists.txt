@@ -3,22 +3,18 @@
 # Orthanc; the importer binary gives the checksum a received case must have.
 find_package(DCMTK REQUIRED)
 
-volfocus_add_test(InboxE2ETest e2e
-  SOURCES InboxE2ETest.cpp
-  LIBS volfocus::io DCMTK::dcmnet DCMTK::dcmdata)
-target_include_directories(InboxE2ETest PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
-target_compile_definitions(InboxE2ETest PRIVATE VOLFOCUS_INBOX_BINARY="$<TARGET_FILE:volfocus-inbox>"
-  VOLFOCUS_IMPORT_BINARY="$<TARGET_FILE:volfocus-import>")
-add_dependencies(InboxE2ETest volfocus-inbox volfocus-import)
+# An e2e suite that runs volfocus-inbox beside the importer.
+function(volfocus_add_inbox_e2e_test name)
+  volfocus_add_test(${name} e2e SOURCES ${name}.cpp ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
+  target_compile_definitions(${name} PRIVATE VOLFOCUS_INBOX_BINARY="$<TARGET_FILE:volfocus-inbox>"
+    VOLFOCUS_IMPORT_BINARY="$<TARGET_FILE:volfocus-import>")
+  add_dependencies(${name} volfocus-inbox volfocus-import)
+endfunction()
 
+volfocus_add_inbox_e2e_test(InboxE2ETest LIBS volfocus::io DCMTK::dcmnet DCMTK::dcmdata)
 # Orthanc (Debian's orthanc package) as the PACS, driven over its REST API with curl.
-volfocus_add_test(OrthancE2ETest e2e
-  SOURCES OrthancE2ETest.cpp
-  LIBS volfocus::io)
-target_include_directories(OrthancE2ETest PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
-target_compile_definitions(OrthancE2ETest PRIVATE VOLFOCUS_INBOX_BINARY="$<TARGET_FILE:volfocus-inbox>"
-  VOLFOCUS_IMPORT_BINARY="$<TARGET_FILE:volfocus-import>")
-add_dependencies(OrthancE2ETest volfocus-inbox volfocus-import)
+volfocus_add_inbox_e2e_test(OrthancE2ETest LIBS volfocus::io)
 
 # The object checks alone, on real files that DCMTK edits (no network).
 volfocus_add_test(ReceivedObjectTest pure
