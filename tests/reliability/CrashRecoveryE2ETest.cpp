@@ -1,9 +1,13 @@
 // Crash recovery of the real kiosk: a played session killed (SIGKILL) at
-// random moments, each kill followed by a restart with nothing but the
-// state directory. Every restart must come back into exactly the view that
-// was last saved (never an older one), and the persisted view state must
-// never be corrupt: each one is parsed and applied as the kiosk would.
-// The moments come from a fixed seed, so a failure is reproducible; the
+// random points of its saves, each kill followed by a restart with nothing
+// but the state directory. A kill is placed by the saves it follows (new
+// versions of the state file seen while the kiosk runs), not by the wall
+// clock, so that a loaded machine, where loading alone can take seconds,
+// still kills between saves and not only before the first. Every restart
+// must come back into exactly the view that was last saved (never an older
+// one), and the persisted view state must never be corrupt: each one is
+// parsed and applied as the kiosk would.
+// The kill points come from a fixed seed, so a failure is reproducible; the
 // test prints the seed, the kills survived and the restart times.
 //
 // A corrupt state file (the second test) must not stop the kiosk either:
@@ -132,17 +136,25 @@ TEST_P(CrashRecoveryChainE2ETest, KillsOfAPlayedSessionEachResumeTheLastSavedVie
     const fs::path dir = freshDir("crash-" + std::to_string(GetParam()));
     const fs::path stateFile = dir / "state" / "view-state.txt";
     std::mt19937 random(kSeed);
-    // Kill moments from the first frame (loading) to after the end of the
-    // played session (the kiosk then explores the case it played).
-    std::uniform_int_distribution<int> killAfterMs(0, 4500);
+    // Each kill follows 0 to 3 saves of this run, then up to a second, the
+    // view's save interval (ViewStateStore::persist): after none it lands in
+    // loading or the play's first second, before any save of this run.
+    std::uniform_int_distribution<int> savesBeforeKill(0, 3);
+    std::uniform_int_distribution<int> killAfterMs(0, 999);
+    // A save is a frame or two after a change of view; this only bounds a
+    // kiosk that stopped saving.
+    constexpr auto kSaveTimeout = std::chrono::seconds(60);
 
     int survived = 0, resumedViews = 0, notVerbatim = 0;
+    int killsAfter[4] = {};        // by the saves seen before the kill
     std::string roundTripExample;  // a saved line the kiosk writes back differently
     std::vector<double> restartSeconds;
     for (int cycle = 0; cycle < kKills; ++cycle) {
+        const int saves = savesBeforeKill(random);
         const int ms = killAfterMs(random);
-        SCOPED_TRACE("kill " + std::to_string(cycle + 1) + " after " + std::to_string(ms) + " ms (seed " +
-                     std::to_string(kSeed) + ")");
+        ++killsAfter[saves];
+        SCOPED_TRACE("kill " + std::to_string(cycle + 1) + " " + std::to_string(ms) + " ms after save " +
+                     std::to_string(saves) + " (seed " + std::to_string(kSeed) + ")");
         // The last version of the state file seen while the kiosk ran: each
         // save is a new file renamed into place, stamped when it was written.
         Saved last = savedState(stateFile);
@@ -150,10 +162,25 @@ TEST_P(CrashRecoveryChainE2ETest, KillsOfAPlayedSessionEachResumeTheLastSavedVie
             KioskProcess kiosk({"--windowed", "160x120", "--no-evdev", "--state-dir", (dir / "state").string(),
                                 "--play", kDemoSession.string()},
                                dir / "played.log");
-            const auto killAt = Clock::now() + std::chrono::milliseconds(ms);
-            while (Clock::now() < killAt && kiosk.alive()) {
-                if (Saved now = savedState(stateFile); !now.text.empty()) last = now;
-                std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            const auto watch = [&] {
+                if (Saved now = savedState(stateFile); !now.text.empty() && now.writtenNs != last.writtenNs) {
+                    last = now;
+                    return true;
+                }
+                return false;
+            };
+            int seen = 0;
+            for (const auto giveUp = Clock::now() + kSaveTimeout; seen < saves && kiosk.alive();) {
+                if (watch()) ++seen;
+                if (Clock::now() > giveUp) break;
+                std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            }
+            ASSERT_EQ(seen, saves) << "the kiosk saved its view " << seen << " times in " << kSaveTimeout.count()
+                                   << " s: " << slurp(dir / "played.log");
+            for (const auto killAt = Clock::now() + std::chrono::milliseconds(ms);
+                 Clock::now() < killAt && kiosk.alive();) {
+                watch();
+                std::this_thread::sleep_for(std::chrono::milliseconds(2));
             }
             ASSERT_TRUE(kiosk.running()) << "the kiosk ended by itself: " << slurp(dir / "played.log");
             kiosk.stop(SIGKILL);
@@ -205,6 +232,8 @@ TEST_P(CrashRecoveryChainE2ETest, KillsOfAPlayedSessionEachResumeTheLastSavedVie
     std::printf("crash recovery (seed %u): %d of %d SIGKILLs survived, %d restarts resumed a saved view, %d came "
                 "back to the case selection (killed before the first save)\n",
                 kSeed, survived, kKills, resumedViews, survived - resumedViews);
+    std::printf("kills after 0, 1, 2 and 3 saves of the run: %d, %d, %d, %d\n", killsAfter[0], killsAfter[1],
+                killsAfter[2], killsAfter[3]);
     std::printf("restart to the first frame (160x120, phantom-small, 2 frames, exit): median %.2f s, max %.2f s\n",
                 median(restartSeconds), *std::max_element(restartSeconds.begin(), restartSeconds.end()));
     std::printf("temporary files left in the state directory by the kills: %zu\n", leftovers);
