@@ -34,6 +34,16 @@ if(VOLFOCUS_SANITIZE OR VOLFOCUS_FUZZ)
   # Contract checks (core/Assert.h) on, as in a debug build.
   add_compile_definitions(VOLFOCUS_ASSERTS)
 endif()
+if(VOLFOCUS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VOLFOCUS_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: configure with CXX=clang++.")
+  endif()
+  # libFuzzer's coverage in every library a target reaches, not only in the
+  # target's own file, so that the fuzzer is steered by the parser's
+  # branches. The sanitizers' runtime answers the hooks in the test
+  # executables, which share the tree (scripts/build.sh --sanitize).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # One place for the warning set, applied to every target of the project.
 add_library(volfocus_warnings INTERFACE)

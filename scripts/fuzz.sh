@@ -1,22 +1,21 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of tests/fuzz with clang (ASan + UBSan) and
-# runs each for SECONDS (default 60), seeded from tests/fuzz/corpus and the
-# real DICOM files of ../shared/data. Prints a markdown table per target:
+# Builds the libFuzzer targets of tests/fuzz in the sanitizer tree
+# (scripts/build.sh --sanitize: clang, ASan + UBSan, build-asan/) and runs
+# each for SECONDS (default 60), seeded from tests/fuzz/corpus and the real
+# DICOM files of ../shared/data. Prints a markdown table per target:
 # executions, corpus size, crashes. Exits 1 if any target crashed; the
-# crashing inputs are left in build-fuzz/artifacts/ to become regressions
-# (tests/fuzz/regressions/<target>/). FUZZ_SEED (default 1) fixes libFuzzer's
-# seed so that a CI run explores the same inputs each time; set it to 0 for
-# a fresh random seed when hunting.
+# crashing inputs are left in build-asan/fuzz/artifacts/ to become
+# regressions (tests/fuzz/regressions/<target>/). FUZZ_SEED (default 1)
+# fixes libFuzzer's seed so that a CI run explores the same inputs each
+# time; set it to 0 for a fresh random seed when hunting.
 set -euo pipefail
 seconds="${1:-60}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
-build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
+tree="${ASAN_BUILD_DIR:-$root/build-asan}"
+build="$tree/fuzz"
 shared="$root/../shared/data"
-"$root/scripts/install-deps.sh"
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DVOLFOCUS_FUZZ=ON -DVOLFOCUS_WERROR=OFF -DVOLFOCUS_BUILD_BENCH=OFF >/dev/null
-targets=$(ninja -C "$build" -t targets all | sed -n 's|^tests/fuzz/\([a-z0-9_]*\)-fuzzer: .*|\1|p' | sort -u)
-ninja -C "$build" $(for t in $targets; do echo "$t-fuzzer"; done) >/dev/null
+"$root/scripts/build.sh" --sanitize fuzzers >/dev/null
+targets=$(cd "$tree/tests/fuzz" && ls -- *-fuzzer | sed 's/-fuzzer$//' | sort)
 
 # One target per core at a time: libFuzzer runs on one thread.
 run_target() {
@@ -27,7 +26,7 @@ run_target() {
   case "$t" in dicom*) [ -d "$shared/dicom" ] && seeds+=("$shared/dicom") ;; esac
   set +e
   ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$root/tests/sanitizer/lsan.supp":print_suppressions=0 \
-    "$build/tests/fuzz/$t-fuzzer" "$corpus" "${seeds[@]}" \
+    "$tree/tests/fuzz/$t-fuzzer" "$corpus" "${seeds[@]}" \
     -max_total_time="$seconds" -seed="${FUZZ_SEED:-1}" -print_final_stats=1 -rss_limit_mb=1536 -timeout=10 \
     -artifact_prefix="$artifacts/" >"$log" 2>&1
   rc=$?

@@ -1,9 +1,13 @@
-# One fuzz target per parser. With VOLFOCUS_FUZZ (clang) each becomes a
-# libFuzzer binary `<name>-fuzzer` for scripts/fuzz.sh. In every other build
-# each becomes `<name>-replay`, which ctest runs over the target's seed corpus
-# and its regressions (every crash the fuzzer found), so they stay fixed.
+# One fuzz target per parser. Each becomes `<name>-replay`, which ctest runs
+# over the target's seed corpus and its regressions (every crash the fuzzer
+# found), so they stay fixed. With VOLFOCUS_FUZZ (clang, the sanitizer tree
+# of scripts/build.sh --sanitize) each also becomes a libFuzzer binary
+# `<name>-fuzzer` for scripts/fuzz.sh; the target `fuzzers` builds them all.
 #
 # volfocus_add_fuzz_target(NAME SOURCE LIBS... [DATA dirs...])
+if(VOLFOCUS_FUZZ)
+  add_custom_target(fuzzers)
+endif()
 function(volfocus_add_fuzz_target name source)
   cmake_parse_arguments(ARG "" "" "LIBS;DATA" ${ARGN})
   if(VOLFOCUS_FUZZ)
@@ -11,15 +15,15 @@ function(volfocus_add_fuzz_target name source)
     target_compile_options(${name}-fuzzer PRIVATE -fsanitize=fuzzer)
     target_link_options(${name}-fuzzer PRIVATE -fsanitize=fuzzer)
     target_link_libraries(${name}-fuzzer PRIVATE ${ARG_LIBS})
-  else()
-    add_executable(${name}-replay ${source} FuzzReplayMain.cpp)
-    target_link_libraries(${name}-replay PRIVATE ${ARG_LIBS} volfocus_warnings)
-    add_test(NAME FuzzReplayTest.${name}
-             COMMAND ${name}-replay
-                     ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
-                     ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} ${ARG_DATA})
-    set_tests_properties(FuzzReplayTest.${name} PROPERTIES LABELS pure)
+    add_dependencies(fuzzers ${name}-fuzzer)
   endif()
+  add_executable(${name}-replay ${source} FuzzReplayMain.cpp)
+  target_link_libraries(${name}-replay PRIVATE ${ARG_LIBS} volfocus_warnings)
+  add_test(NAME FuzzReplayTest.${name}
+           COMMAND ${name}-replay
+                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} ${ARG_DATA})
+  set_tests_properties(FuzzReplayTest.${name} PROPERTIES LABELS pure)
 endfunction()
 
 volfocus_add_fuzz_target(lut LutFuzz.cpp LIBS volfocus::core)

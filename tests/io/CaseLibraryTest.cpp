@@ -20,6 +20,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+// GCC says __SANITIZE_ADDRESS__, clang 14 only __has_feature.
+#if defined(__has_feature)
+#define ADDRESS_SANITIZER_BY_CLANG __has_feature(address_sanitizer)
+#else
+#define ADDRESS_SANITIZER_BY_CLANG 0
+#endif
+
 namespace volfocus {
 namespace {
 
@@ -367,7 +374,7 @@ TEST(MappedFileTest, ReadingAMappingWhoseFileWasTruncatedRaisesSigbus) {
     EXPECT_EQ(static_cast<char>(view[view.size() - 1]), 'v');
     // AddressSanitizer catches the SIGBUS itself, reports it and then exits 1 or, with
     // abort_on_error=1 as scripts/test.sh sets, aborts; its report must name the BUS.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) || ADDRESS_SANITIZER_BY_CLANG
     const auto killedByTheTruncation = [](int status) {
         return (WIFSIGNALED(status) && (WTERMSIG(status) == SIGBUS || WTERMSIG(status) == SIGABRT)) ||
                (WIFEXITED(status) && WEXITSTATUS(status) == 1);
