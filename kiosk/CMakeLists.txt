@@ -1,5 +1,6 @@
-# kiosk/: the app, thin on top of everything. kiosk/ui is the pure part (no
-# SDL, no GL): the Scene, commands, layout and the UI state machine.
+# kiosk/: the app (kiosk/app), thin on top of everything, and its services
+# here, without SDL or GL. kiosk/ui is the pure part (no SDL, no GL): the
+# Scene, commands, layout and the UI state machine.
 add_library(volfocus_ui
   ui/DeviceBinding.cpp
   ui/JoystickScript.cpp
@@ -35,20 +36,22 @@ add_library(volfocus_kiosk
 add_library(volfocus::kiosk ALIAS volfocus_kiosk)
 target_link_libraries(volfocus_kiosk PUBLIC volfocus::ui volfocus::io PRIVATE volfocus_warnings)
 
-# The app. SDL2 with a GLES 3 context, SDL2_ttf for text.
+# The app (kiosk/app): SDL2 with a GLES 3 context, SDL2_ttf for text.
+# Defined here, not in kiosk/app, so that the binary stays
+# build/kiosk/volfocus-kiosk (scripts/demo.sh, bench/kiosk).
 find_package(SDL2 REQUIRED)
 find_package(SDL2_ttf REQUIRED)
 # Its 2D painter's shaders are shaders/ui-painter.*, embedded by src/render.
 add_executable(volfocus-kiosk
-  Kiosk.cpp
-  KioskMain.cpp
-  KioskOptions.cpp
-  KioskLibrary.cpp
-  KioskScreens.cpp
-  PaneRenderer.cpp
-  ResourceReport.cpp
-  UiPainter.cpp
-  VirtualJoystick.cpp)
+  app/Kiosk.cpp
+  app/KioskMain.cpp
+  app/KioskOptions.cpp
+  app/KioskLibrary.cpp
+  app/KioskScreens.cpp
+  app/PaneRenderer.cpp
+  app/ResourceReport.cpp
+  app/UiPainter.cpp
+  app/VirtualJoystick.cpp)
 target_link_libraries(volfocus-kiosk PRIVATE
   volfocus::kiosk volfocus::ui volfocus::input volfocus::render volfocus::io SDL2::SDL2 SDL2_ttf::SDL2_ttf volfocus_warnings)
 install(TARGETS volfocus-kiosk RUNTIME DESTINATION bin)

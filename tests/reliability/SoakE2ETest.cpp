@@ -242,7 +242,7 @@ TEST(SoakE2ETest, HundredThousandFramesLeakNeitherMemoryNorFileDescriptors) {
                 reports.size(), figures.c_str(), texts, warmOther, otherChanges.empty() ? ", unchanged" : "",
                 warmFdsInside, laterFdsInside);
     // Textures: those of text are bounded by the UI painter's cache and its
-    // spares (kiosk/UiPainter.h: 256 + 64); how many strings a frame shows
+    // spares (kiosk/app/UiPainter.h: 256 + 64); how many strings a frame shows
     // depends on timing (a notice stays 3 s of wall time), so their count
     // is held to that bound, and every other texture to an exact count.
     for (std::size_t k = 1; k < kGlKinds.size(); ++k)

@@ -1,7 +1,7 @@
 // The kiosk's screens, drawn with the UiPainter over the rendered panes:
 // case select, loading, error, and the explore view with its overlays; and
 // the window read back for --frames-out.
-#include "kiosk/Kiosk.h"
+#include "kiosk/app/Kiosk.h"
 
 #include "core/Format.h"
 #include "core/TextWords.h"

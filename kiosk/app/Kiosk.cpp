@@ -1,11 +1,11 @@
-#include "kiosk/Kiosk.h"
+#include "kiosk/app/Kiosk.h"
 
 #include "core/AtomicFile.h"
 #include "core/Format.h"
 #include "io/CaseLibrary.h"
-#include "kiosk/ResourceReport.h"
 #include "kiosk/StatusFile.h"
 #include "kiosk/SystemdNotify.h"
+#include "kiosk/app/ResourceReport.h"
 #include "kiosk/ui/SceneText.h"
 
 #include <chrono>

@@ -2,10 +2,10 @@
 // context, the main loop, and the glue between input/, kiosk/ui (the state
 // machine and the Scene), src/render (the panes) and the overlays.
 //
-// Its options: volfocus-kiosk --help (kKioskUsage, kiosk/KioskOptions.cpp).
+// Its options: volfocus-kiosk --help (kKioskUsage, kiosk/app/KioskOptions.cpp).
 
 #include "core/CommandLine.h"
-#include "kiosk/Kiosk.h"
+#include "kiosk/app/Kiosk.h"
 
 #include <SDL_ttf.h>
 

@@ -1,4 +1,4 @@
-#include "kiosk/UiPainter.h"
+#include "kiosk/app/UiPainter.h"
 
 #include "core/Format.h"
 #include "io/PngImage.h"

@@ -1,4 +1,4 @@
-#include "kiosk/VirtualJoystick.h"
+#include "kiosk/app/VirtualJoystick.h"
 
 #include "core/Format.h"
 

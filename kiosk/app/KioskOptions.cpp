@@ -1,4 +1,4 @@
-#include "kiosk/KioskOptions.h"
+#include "kiosk/app/KioskOptions.h"
 
 #include "core/CommandLine.h"
 #include "core/Format.h"

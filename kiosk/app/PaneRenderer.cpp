@@ -1,4 +1,4 @@
-#include "kiosk/PaneRenderer.h"
+#include "kiosk/app/PaneRenderer.h"
 
 #include "core/Format.h"
 #include "kiosk/ui/PaneScreen.h"

@@ -1,4 +1,4 @@
-#include "kiosk/ResourceReport.h"
+#include "kiosk/app/ResourceReport.h"
 
 #include "core/Format.h"
 #include "render/GlObjects.h"

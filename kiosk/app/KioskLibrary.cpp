@@ -1,6 +1,6 @@
 // The kiosk's case list, kept up to date with the case library while it
 // runs (kiosk/CaseLibraryWatcher.h).
-#include "kiosk/Kiosk.h"
+#include "kiosk/app/Kiosk.h"
 
 #include "core/Format.h"
 
