@@ -26,8 +26,9 @@ struct Layer {
 // README.md, "Layers", top down. Programs (cli/) sit above their library
 // and may use what it uses and the library itself.
 const std::vector<Layer> kLayers{
-    {"kiosk", "kiosk", "kiosk/", {"kiosk", "ui", "input", "render", "io", "core"}},
-    {"ui", "kiosk/ui", "kiosk/ui/", {"ui", "input", "core"}},  // the state machine: InputEvent, no devices
+    {"app", "kiosk/app", "kiosk/app/", {"app", "kiosk", "ui", "input", "render", "io", "core"}},  // SDL and GL too
+    {"kiosk", "kiosk", "kiosk/", {"kiosk", "ui", "input", "io", "core"}},  // the app's services, no SDL, no GL
+    {"ui", "kiosk/ui", "kiosk/ui/", {"ui", "input", "core"}},              // the state machine: InputEvent, no devices
     {"input-cli", "input/cli", "", {"input", "core"}},
     {"input", "input", "input/", {"input", "core"}},
     {"render-cli", "src/render/cli", "", {"render", "io", "core"}},
@@ -40,7 +41,8 @@ const std::vector<Layer> kLayers{
 };
 
 // Libraries outside the project that a layer must not reach for: core is
-// "pure C++20 + GLM", kiosk/ui has "no SDL".
+// "pure C++20 + GLM", kiosk/ui has "no SDL", kiosk/'s services neither SDL
+// nor GL (they are tested without a window).
 struct ForeignRule {
     std::string_view layer;
     std::vector<std::string_view> forbidden;  // prefixes of <...> includes
@@ -48,6 +50,7 @@ struct ForeignRule {
 const std::vector<ForeignRule> kForeign{
     {"core", {"SDL", "GLES", "EGL", "GL/", "dcmtk", "png.h", "jpeglib", "libevdev", "gtest"}},
     {"ui", {"SDL", "GLES", "EGL", "GL/", "dcmtk", "png.h", "jpeglib", "libevdev"}},
+    {"kiosk", {"SDL", "GLES", "EGL", "GL/"}},
 };
 
 // Known violations, each to be removed by the work named beside it. An
@@ -131,7 +134,7 @@ std::vector<Violation> checkTree(const fs::path& root, std::vector<bool>& allowe
                 std::string rule;
                 if (!to)
                     rule = "includes are spelled from the source root with their layer's folder (core/, io/, "
-                           "render/, input/, kiosk/ui/, kiosk/)";
+                           "render/, input/, kiosk/ui/, kiosk/app/, kiosk/)";
                 else if (std::find(from->mayUse.begin(), from->mayUse.end(), to->name) == from->mayUse.end())
                     rule = std::string(from->name) + " may not include " + std::string(to->name) +
                            " (README, \"Layers\": dependencies point down only)";
@@ -150,6 +153,15 @@ fs::path write(const fs::path& root, const std::string& file, const std::string&
     fs::create_directories((root / file).parent_path());
     std::ofstream(root / file) << text;
     return root / file;
+}
+
+// checkTree's findings under a test's own tree, as the README's rule words them, sorted.
+std::vector<std::string> violationsIn(const fs::path& root) {
+    std::vector<bool> used;
+    std::vector<std::string> found;
+    for (const Violation& v : checkTree(root, used)) found.push_back(toString(v));
+    std::sort(found.begin(), found.end());
+    return found;
 }
 
 }  // namespace
@@ -172,24 +184,43 @@ TEST(LayerIncludeTest, ANewIncludeFromRenderToIoFailsNamingFileLineAndRule) {
     write(root, "src/render/GpuVolume.h", "#pragma once\n#include \"core/Volume.h\"\n\n#include \"io/PngImage.h\"\n");
     write(root, "src/render/cli/RenderMain.cpp", "#include \"io/PngImage.h\"\n#include \"render/GpuVolume.h\"\n");
     write(root, "src/core/Camera.h", "#include \"render/GpuVolume.h\"\n#include <SDL.h>\n");
-    write(root, "kiosk/ui/Scene.h", "#include \"kiosk/Kiosk.h\"\n#include \"input/InputEvent.h\"\n");
-    write(root, "kiosk/Kiosk.h",
+    write(root, "kiosk/ui/Scene.h", "#include \"kiosk/app/Kiosk.h\"\n#include \"input/InputEvent.h\"\n");
+    write(root, "kiosk/app/Kiosk.h",
           "#include \"kiosk/ui/Scene.h\"\n#include \"render/GpuVolume.h\"\n#include \"Local.h\"\n");
-    std::vector<bool> used;
-    std::vector<std::string> found;
-    for (const Violation& v : checkTree(root, used)) found.push_back(toString(v));
-    std::sort(found.begin(), found.end());
     const std::vector<std::string> expected{
-        "kiosk/Kiosk.h:3: #include \"Local.h\": includes are spelled from the source root with their layer's folder "
-        "(core/, io/, render/, input/, kiosk/ui/, kiosk/)",
-        "kiosk/ui/Scene.h:1: #include \"kiosk/Kiosk.h\": ui may not include kiosk (README, \"Layers\": dependencies "
-        "point down only)",
+        "kiosk/app/Kiosk.h:3: #include \"Local.h\": includes are spelled from the source root with their layer's "
+        "folder (core/, io/, render/, input/, kiosk/ui/, kiosk/app/, kiosk/)",
+        "kiosk/ui/Scene.h:1: #include \"kiosk/app/Kiosk.h\": ui may not include app (README, \"Layers\": "
+        "dependencies point down only)",
         "src/core/Camera.h:1: #include \"render/GpuVolume.h\": core may not include render (README, \"Layers\": "
         "dependencies point down only)",
         "src/core/Camera.h:2: #include <SDL.h>: core may not use <SDL...> (README, \"Layers\")",
         "src/render/GpuVolume.h:4: #include \"io/PngImage.h\": render may not include io (README, \"Layers\": "
         "dependencies point down only)",
     };
-    EXPECT_EQ(found, expected);
+    EXPECT_EQ(violationsIn(root), expected);
+    fs::remove_all(root);
+}
+
+TEST(LayerIncludeTest, AKioskServiceThatUsesSdlOrGlFailsNamingFileLineAndRule) {
+    const fs::path root = fs::path(testing::TempDir()) / "LayerIncludeTest-services";
+    fs::remove_all(root);
+    write(root, "kiosk/StatusFile.h", "#pragma once\n#include <string>\n");
+    write(root, "kiosk/StatusFile.cpp", "#include \"kiosk/StatusFile.h\"\n\n#include <SDL.h>\n#include <string>\n");
+    write(root, "kiosk/FrameTiming.cpp",
+          "#include \"render/GlObjects.h\"\n#include <GLES3/gl3.h>\n#include \"kiosk/app/Kiosk.h\"\n");
+    // The app above the services may use them, the renderer, SDL and GL.
+    write(root, "kiosk/app/Kiosk.h",
+          "#pragma once\n#include \"kiosk/StatusFile.h\"\n#include \"render/GpuVolume.h\"\n\n#include <SDL.h>\n"
+          "#include <GLES3/gl3.h>\n");
+    const std::vector<std::string> expected{
+        "kiosk/FrameTiming.cpp:1: #include \"render/GlObjects.h\": kiosk may not include render (README, \"Layers\": "
+        "dependencies point down only)",
+        "kiosk/FrameTiming.cpp:2: #include <GLES3/gl3.h>: kiosk may not use <GLES...> (README, \"Layers\")",
+        "kiosk/FrameTiming.cpp:3: #include \"kiosk/app/Kiosk.h\": kiosk may not include app (README, \"Layers\": "
+        "dependencies point down only)",
+        "kiosk/StatusFile.cpp:3: #include <SDL.h>: kiosk may not use <SDL...> (README, \"Layers\")",
+    };
+    EXPECT_EQ(violationsIn(root), expected);
     fs::remove_all(root);
 }
