@@ -43,13 +43,16 @@ find_package(SDL2 REQUIRED)
 find_package(SDL2_ttf REQUIRED)
 # Its 2D painter's shaders are shaders/ui-painter.*, embedded by src/render.
 add_executable(volfocus-kiosk
+  app/FrameClock.cpp
   app/Kiosk.cpp
+  app/KioskInputs.cpp
+  app/KioskLibrary.cpp
   app/KioskMain.cpp
   app/KioskOptions.cpp
-  app/KioskLibrary.cpp
   app/KioskScreens.cpp
   app/PaneRenderer.cpp
   app/ResourceReport.cpp
+  app/ShownCase.cpp
   app/UiPainter.cpp
   app/VirtualJoystick.cpp)
 target_link_libraries(volfocus-kiosk PRIVATE

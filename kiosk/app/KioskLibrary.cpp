@@ -1,37 +1,34 @@
-// The kiosk's case list, kept up to date with the case library while it
-// runs (kiosk/CaseLibraryWatcher.h).
-#include "kiosk/app/Kiosk.h"
+#include "kiosk/app/KioskLibrary.h"
 
 #include "core/Format.h"
+#include "kiosk/LogRedactor.h"
 
 namespace volfocus::kiosk {
 
-using namespace volfocus::ui;
+void KioskLibrary::watch(std::filesystem::path library, std::int64_t nowUs, std::vector<std::string>& log) {
+    library_ = std::move(library);
+    watcher_.emplace(library_, nowUs);
+    if (!watcher_->problem().empty()) log.push_back(watcher_->problem());
+}
 
-void Kiosk::refreshCases() {
+std::optional<std::vector<ui::CaseTile>> KioskLibrary::refresh(const std::vector<ui::CaseTile>& shown,
+                                                               LogRedactor& redactor, std::vector<std::string>& log) {
     std::vector<CaseEntry> cases = builtInCases();
     const auto listed = libraryCases(library_);
     if (listed) {
         cases.insert(cases.begin(), listed->begin(), listed->end());
-        std::vector<CaseTile> libraryTiles;
+        std::vector<ui::CaseTile> libraryTiles;
         for (const auto& c : *listed) libraryTiles.push_back(c.tile);
-        redactor_.addLibrary(std::move(libraryTiles));
+        redactor.addLibrary(std::move(libraryTiles));
     }
-    std::vector<CaseTile> tiles;
+    std::vector<ui::CaseTile> tiles;
     for (const auto& c : cases) tiles.push_back(c.tile);
-    if (tiles == machine_.cases()) return;  // a change that shows nothing new (a case rewritten as it was)
-    log_.push_back(listed ? volfocus::format("{} case{} in the library {}.", listed->size(),
-                                             listed->size() == 1 ? "" : "s", library_.string())
-                          : listed.error().message);
+    if (tiles == shown) return std::nullopt;
+    log.push_back(listed ? volfocus::format("{} case{} in the library {}.", listed->size(),
+                                            listed->size() == 1 ? "" : "s", library_.string())
+                         : listed.error().message);
     cases_ = std::move(cases);
-    UiEvent changed;
-    changed.kind = EventKind::CasesChanged;
-    changed.cases = std::move(tiles);
-    machine_.handle(changed);
-}
-
-void Kiosk::pollLibrary() {
-    if (watcher_ && watcher_->poll(nowUs_)) refreshCases();
+    return tiles;
 }
 
 }  // namespace volfocus::kiosk

@@ -1,11 +1,9 @@
-// The kiosk's screens, drawn with the UiPainter over the rendered panes:
-// case select, loading, error, and the explore view with its overlays; and
-// the window read back for --frames-out.
-#include "kiosk/app/Kiosk.h"
+#include "kiosk/app/KioskScreens.h"
 
 #include "core/Format.h"
 #include "core/TextWords.h"
 #include "io/PngImage.h"
+#include "kiosk/app/PaneRenderer.h"
 #include "kiosk/ui/PaneScreen.h"
 #include "kiosk/ui/SceneText.h"
 #include "render/ViewMarkers.h"
@@ -89,20 +87,21 @@ void drawMeasurementLegend(UiPainter& o, const ScreenLayout& l, const Rect& rect
 
 }  // namespace
 
-void Kiosk::drawHeader(const ScreenLayout& l) {
-    UiPainter& o = *painter_;
+void KioskScreens::drawHeader(const Frame& f) {
+    const ScreenLayout& l = f.layout;
+    UiPainter& o = painter_;
     o.fill(l.header, kBar);
     // The mark is read from 3 m (ScreenLayout's markPx), the patient line
     // beside it is smaller; both sit on the mark's baseline (DejaVu's ascent
     // is 0.93 em).
     const double px = l.textPx * 0.8, markY = l.header.y + 0.5 * (l.header.h - l.markPx * 1.17);
     const double y = markY + 0.93 * (l.markPx - px);
-    const State s = machine_.state();
+    const State s = f.machine.state();
     if (s == State::Explore || s == State::Playback) {
         // As read with the voxels: the folder may be gone or replaced since.
-        const CaseTile* tile = loaded_ ? &loaded_->tile : nullptr;
+        const CaseTile* tile = f.app.shownCase;
         double markWidth = 0.0;
-        if (isDistorted(machine_.scene()))
+        if (isDistorted(f.machine.scene()))
             markWidth =
                 o.text("DISTORTED - NOT TO SCALE", l.width - l.scale * 16, markY, l.markPx, kRed, Align::Right, true);
         else if (s == State::Playback)
@@ -121,18 +120,18 @@ void Kiosk::drawHeader(const ScreenLayout& l) {
     }
 }
 
-void Kiosk::drawColourEditor(const Rect& pane) {
+void KioskScreens::drawColourEditor(const Frame& f, const Rect& pane) {
     // 7.2.5: separate colour (top) and opacity (bottom) ramps, each set by
     // window centre and width, shown over the volume view.
-    UiPainter& o = *painter_;
-    const ScreenLayout& l = machine_.layout();
+    UiPainter& o = painter_;
+    const ScreenLayout& l = f.layout;
     // Above the bottom orientation letter, which must stay in sight.
     const double boxH = 0.28 * pane.h;
     const Rect box{pane.x + 0.05 * pane.w, pane.y + pane.h - 1.3 * l.letterPx - boxH, 0.9 * pane.w, boxH};
     o.fill(box, glm::vec4(0, 0, 0, 0.55f));
     const double huMin = -1024, huMax = 3071;
-    const TransferFunction& tf = machine_.scene().transfer;
-    const RenderPreset* preset = currentPreset(machine_.scene());
+    const TransferFunction& tf = f.machine.scene().transfer;
+    const RenderPreset* preset = currentPreset(f.machine.scene());
     for (int ramp = 0; ramp < 2; ++ramp) {
         const WindowRamp& r = ramp == 0 ? tf.colour : tf.opacity;
         const Rect bar{box.x + 0.04 * box.w, box.y + box.h * (0.12 + 0.45 * ramp), 0.92 * box.w, box.h * 0.25};
@@ -156,7 +155,7 @@ void Kiosk::drawColourEditor(const Rect& pane) {
             o.fill(cell, c);
         }
         auto xOf = [&](double hu) { return bar.x + bar.w * (hu - huMin) / (huMax - huMin); };
-        const bool editing = machine_.windowRamp() == ramp;
+        const bool editing = f.machine.windowRamp() == ramp;
         const glm::vec4 mark = editing ? kYellow : kGrey;
         o.line({xOf(r.centre), bar.y - 4}, {xOf(r.centre), bar.y + bar.h + 4}, mark, 3 * l.scale + 1);
         o.line({xOf(r.centre - 0.5 * r.width), bar.y}, {xOf(r.centre - 0.5 * r.width), bar.y + bar.h}, mark,
@@ -171,12 +170,13 @@ void Kiosk::drawColourEditor(const Rect& pane) {
 
 // One pane: its rendered image, the slice axes, the focus region, the
 // orientation letters and its name, and the colour editor over the 3D view.
-void Kiosk::drawPane(const ScreenLayout& l, Pane pane, const Rect& rect) {
-    UiPainter& o = *painter_;
-    const Scene& scene = machine_.scene();
+void KioskScreens::drawPane(const Frame& f, Pane pane, const Rect& rect) {
+    const ScreenLayout& l = f.layout;
+    UiPainter& o = painter_;
+    const Scene& scene = f.machine.scene();
     const double px = l.textPx * 0.7;
     const int p = static_cast<int>(pane);
-    if (render::RenderTarget* target = panes_.target(p)) {
+    if (render::RenderTarget* target = f.panes.target(p)) {
         // The pane's framebuffer, blitted into the window (GL's rows run
         // bottom up) after what is batched above it.
         o.flush();
@@ -185,12 +185,12 @@ void Kiosk::drawPane(const ScreenLayout& l, Pane pane, const Rect& rect) {
         glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fbo);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(fbo));
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-        const GLint x0 = static_cast<GLint>(rect.x), y0 = static_cast<GLint>(height_ - rect.y - rect.h);
+        const GLint x0 = static_cast<GLint>(rect.x), y0 = static_cast<GLint>(f.app.height - rect.y - rect.h);
         const GLint w = static_cast<GLint>(rect.w), h = static_cast<GLint>(rect.h);
         const bool scaled = target->width() != w || target->height() != h;
         glBlitFramebuffer(0, 0, target->width(), target->height(), x0, y0, x0 + w, y0 + h, GL_COLOR_BUFFER_BIT,
                           scaled ? GL_LINEAR : GL_NEAREST);
-        o.begin(width_, height_);
+        o.begin(f.app.width, f.app.height);
     }
     // Slice axes: where the other views cut this one.
     if (pane != Pane::Volume) {
@@ -199,15 +199,16 @@ void Kiosk::drawPane(const ScreenLayout& l, Pane pane, const Rect& rect) {
         if (rect.contains({rect.x + 1, c.y})) o.line({rect.x, c.y}, {rect.x + rect.w, c.y}, kCyan, 1);
     }
     // The focus region, in every view including 3D (9.6.3).
-    const FocusOnScreen f = focusOnScreen(scene, pane, rect);
-    if (f.visible) {
-        Rect fr{f.centre.x - f.halfSize.x, f.centre.y - f.halfSize.y, 2 * f.halfSize.x, 2 * f.halfSize.y};
+    const FocusOnScreen focus = focusOnScreen(scene, pane, rect);
+    if (focus.visible) {
+        Rect fr{focus.centre.x - focus.halfSize.x, focus.centre.y - focus.halfSize.y, 2 * focus.halfSize.x,
+                2 * focus.halfSize.y};
         const double x0 = std::max(fr.x, rect.x), y0 = std::max(fr.y, rect.y);
         const double x1 = std::min(fr.x + fr.w, rect.x + rect.w), y1 = std::min(fr.y + fr.h, rect.y + rect.h);
         if (x1 > x0 && y1 > y0) o.outline({x0, y0, x1 - x0, y1 - y0}, kYellow, std::max(1.0, 2 * l.scale));
     }
-    drawMeasurements(l, pane, rect);
-    drawMeasureCursor(l, pane, rect);
+    drawMeasurements(f, pane, rect);
+    drawMeasureCursor(f, pane, rect);
     // Orientation letters on every view.
     EdgeLetters letters;
     if (pane == Pane::Volume) {
@@ -226,17 +227,18 @@ void Kiosk::drawPane(const ScreenLayout& l, Pane pane, const Rect& rect) {
         o.text("DISTORTED", rect.x + rect.w - 4, rect.y + 2, px * 0.8, kRed, Align::Right, true, true);
     o.outline(rect, scene.layout.active == pane ? kActive : glm::vec4(0.25f, 0.25f, 0.25f, 1),
               scene.layout.active == pane ? std::max(2.0, 3 * l.scale) : 1.0);
-    if (pane == Pane::Volume && (machine_.mode() == Mode::Window || machine_.mode() == Mode::Opacity))
-        drawColourEditor(rect);
+    if (pane == Pane::Volume && (f.machine.mode() == Mode::Window || f.machine.mode() == Mode::Opacity))
+        drawColourEditor(f, rect);
 }
 
 // Every measurement the pane shows: its ruler drawn through the mapping (a
 // curve where the view is distorted; render/ViewMarkers.h), numbered, and
 // its true distance in the pane's legend, at the size read from 3 m.
-void Kiosk::drawMeasurements(const ScreenLayout& l, Pane pane, const Rect& rect) {
-    const Scene& scene = machine_.scene();
+void KioskScreens::drawMeasurements(const Frame& f, Pane pane, const Rect& rect) {
+    const ScreenLayout& l = f.layout;
+    const Scene& scene = f.machine.scene();
     if (scene.measurements.empty()) return;
-    UiPainter& o = *painter_;
+    UiPainter& o = painter_;
     auto effects = sceneEffects(scene);
     if (!effects) return;
     std::optional<SliceScreen> screen;
@@ -275,15 +277,16 @@ void Kiosk::drawMeasurements(const ScreenLayout& l, Pane pane, const Rect& rect)
 }
 
 // Measure mode: the cursor over its pane, and the first point once placed.
-void Kiosk::drawMeasureCursor(const ScreenLayout& l, Pane pane, const Rect& rect) {
-    if (!placesPoints(machine_.mode()) || machine_.measurePane() != pane) return;
-    UiPainter& o = *painter_;
-    const glm::dvec2 c = machine_.measureCursor();
+void KioskScreens::drawMeasureCursor(const Frame& f, Pane pane, const Rect& rect) {
+    const ScreenLayout& l = f.layout;
+    if (!placesPoints(f.machine.mode()) || f.machine.measurePane() != pane) return;
+    UiPainter& o = painter_;
+    const glm::dvec2 c = f.machine.measureCursor();
     const double arm = 14 * l.scale + 4, gap = 3 * l.scale + 1, thick = std::max(2.0, 2 * l.scale);
     for (glm::dvec2 dir : {glm::dvec2(1, 0), glm::dvec2(-1, 0), glm::dvec2(0, 1), glm::dvec2(0, -1)})
         if (auto part = clipped(c + dir * gap, c + dir * arm, rect)) o.line(part->first, part->second, kYellow, thick);
-    if (const auto& start = machine_.measureStart()) {
-        auto screen = paneSliceScreen(machine_.scene(), pane, rect);
+    if (const auto& start = f.machine.measureStart()) {
+        auto screen = paneSliceScreen(f.machine.scene(), pane, rect);
         if (!screen) return;
         if (auto p = pixelShowing(*screen, *start)) {
             const glm::dvec2 q = glm::dvec2(rect.x, rect.y) + *p;
@@ -294,43 +297,44 @@ void Kiosk::drawMeasureCursor(const ScreenLayout& l, Pane pane, const Rect& rect
     }
 }
 
-void Kiosk::drawExplore(const ScreenLayout& l) {
+void KioskScreens::drawExplore(const Frame& f) {
     for (int p = 0; p < kPaneCount; ++p)
-        if (const auto& rect = l.panes[static_cast<std::size_t>(p)]) drawPane(l, static_cast<Pane>(p), *rect);
-    drawToolbar(l);
+        if (const auto& rect = f.layout.panes[static_cast<std::size_t>(p)]) drawPane(f, static_cast<Pane>(p), *rect);
+    drawToolbar(f);
 }
 
 // The mode and its values above, the buttons below, and a hold's progress.
-void Kiosk::drawToolbar(const ScreenLayout& l) {
-    UiPainter& o = *painter_;
-    const Scene& scene = machine_.scene();
+void KioskScreens::drawToolbar(const Frame& f) {
+    const ScreenLayout& l = f.layout;
+    UiPainter& o = painter_;
+    const Scene& scene = f.machine.scene();
     o.fill(l.toolbar, kBar);
     // The mode line is read from 3 m (ScreenLayout's modeLinePx); only a
     // line too long for the screen is made smaller, rather than cut.
-    const std::string modeLine = volfocus::format("{}:  {}", toString(machine_.mode()), machine_.modeValues());
+    const std::string modeLine = volfocus::format("{}:  {}", toString(f.machine.mode()), f.machine.modeValues());
     const double margin = l.scale * 16, room = l.width - 2 * margin;
     double modePx = l.modeLinePx;
     const double modeWidth = o.textWidth(modeLine, modePx, true);
     if (modeWidth > room && modeWidth > 0) modePx *= room / modeWidth;
     const double ty = l.modeLine.y + 0.5 * (l.modeLine.h - 1.17 * modePx);
     const double used = o.text(modeLine, margin, ty, modePx, kWhite, Align::Left, true);
-    if (nowUs_ < noticeUntilUs_) {
+    if (const std::string* notice = f.app.notice) {
         // Beside the mode line where it fits, else just above the toolbar;
         // read from 3 m like the mode line, since it says why a command
         // did nothing.
         const double noticePx = l.noticePx;
-        const bool beside = used + margin + o.textWidth(notice_, noticePx) <= room;
+        const bool beside = used + margin + o.textWidth(*notice, noticePx) <= room;
         const double ny = beside ? l.modeLine.y + 0.5 * (l.modeLine.h - 1.17 * noticePx) : l.toolbar.y - 1.3 * noticePx;
-        o.text(notice_, l.width - margin, ny, noticePx, kYellow, Align::Right, false, !beside);
+        o.text(*notice, l.width - margin, ny, noticePx, kYellow, Align::Right, false, !beside);
     }
     for (const auto& b : l.buttons) {
-        const bool current = b.kind == ButtonKind::Mode && b.mode == machine_.mode();
+        const bool current = b.kind == ButtonKind::Mode && b.mode == f.machine.mode();
         const Rect r{b.rect.x + 1, b.rect.y + 1, b.rect.w - 2, b.rect.h - 2};
         o.fill(r, current ? kActive : kButton);
         std::string label;
         switch (b.kind) {
         case ButtonKind::Mode: label = toString(b.mode); break;
-        case ButtonKind::Option: label = machine_.optionLabel(); break;
+        case ButtonKind::Option: label = f.machine.optionLabel(); break;
         case ButtonKind::Maximise: label = scene.layout.maximised ? "Four panes" : "Maximise"; break;
         case ButtonKind::Reset: label = "Hold: Reset"; break;
         case ButtonKind::Close: label = "Hold: Close"; break;
@@ -340,26 +344,26 @@ void Kiosk::drawToolbar(const ScreenLayout& l) {
         if (w > r.w - 4 && w > 0) lpx *= (r.w - 4) / w;
         o.text(label, r.x + 0.5 * r.w, r.y + 0.5 * r.h - 0.6 * lpx, lpx, kWhite, Align::Centre);
     }
-    if (auto progress = machine_.holdProgress()) {
+    if (auto progress = f.machine.holdProgress()) {
         const Rect bar{0, l.toolbar.y - 10 * l.scale - 2, l.width * *progress, 10 * l.scale + 2};
         o.fill(bar, kRed);
-        const bool close = machine_.hold()->role == Role::Secondary || machine_.hold()->role == Role::CloseButton;
+        const bool close = f.machine.hold()->role == Role::Secondary || f.machine.hold()->role == Role::CloseButton;
         o.text(close ? "Keep holding to close the case" : "Keep holding to reset view and effects", l.width * 0.5,
                bar.y - l.textPx * 1.3, l.textPx, kWhite, Align::Centre, true, true);
     }
 }
 
 // Text shrunk (to 60 %) and then cut to stay inside `room` pixels.
-std::pair<std::string, double> Kiosk::fitText(std::string text, double px, bool bold, double room) {
-    UiPainter& o = *painter_;
+std::pair<std::string, double> KioskScreens::fitText(std::string text, double px, bool bold, double room) {
+    UiPainter& o = painter_;
     const double w = o.textWidth(text, px, bold);
     if (w > room) px = std::max(0.6 * px, px * room / w);
     while (text.size() > 4 && o.textWidth(text, px, bold) > room) text = text.substr(0, text.size() - 4) + "...";
     return {text, px};
 }
 
-void Kiosk::drawCaseTile(const ScreenLayout& l, const Rect& r, const CaseTile& t, bool selected) {
-    UiPainter& o = *painter_;
+void KioskScreens::drawCaseTile(const ScreenLayout& l, const Rect& r, const CaseTile& t, bool selected) {
+    UiPainter& o = painter_;
     o.fill(r, selected ? glm::vec4(0.12f, 0.25f, 0.45f, 1) : kButton);
     o.outline(r, selected ? kYellow : glm::vec4(0.4f, 0.4f, 0.4f, 1), selected ? std::max(2.0, 4 * l.scale) : 1.0);
     const double px = l.textPx * 0.8, x = r.x + 0.05 * r.w;
@@ -406,9 +410,9 @@ void Kiosk::drawCaseTile(const ScreenLayout& l, const Rect& r, const CaseTile& t
 
 // The highlighted case's import warnings, whole sentences wrapped at word
 // boundaries, in the band above the toolbar at the mode line's size.
-void Kiosk::drawCaseNotes(const ScreenLayout& l, const CaseTile& t) {
+void KioskScreens::drawCaseNotes(const ScreenLayout& l, const CaseTile& t) {
     if (t.broken || (!t.resampled && t.warnings.empty())) return;
-    UiPainter& o = *painter_;
+    UiPainter& o = painter_;
     const double px = l.modeLinePx, lineH = 1.2 * px, margin = l.scale * 16, room = l.width - 2 * margin;
     const int lines = std::max(1, static_cast<int>(l.caseNotes.h / lineH));
     std::vector<std::string> out{t.resampled ? "Resampled onto a regular grid on import:" : "Import warnings:"};
@@ -436,14 +440,15 @@ void Kiosk::drawCaseNotes(const ScreenLayout& l, const CaseTile& t) {
     }
 }
 
-void Kiosk::drawCaseSelect(const ScreenLayout& l) {
-    const TileGrid grid = machine_.caseGrid();
-    const auto& cases = machine_.cases();
+void KioskScreens::drawCaseSelect(const Frame& f) {
+    const ScreenLayout& l = f.layout;
+    const TileGrid grid = f.machine.caseGrid();
+    const auto& cases = f.machine.cases();
     for (std::size_t i = 0; i < grid.tiles.size(); ++i) {
         const int index = grid.first + static_cast<int>(i);
-        drawCaseTile(l, grid.tiles[i], cases[static_cast<std::size_t>(index)], index == machine_.selectedCase());
+        drawCaseTile(l, grid.tiles[i], cases[static_cast<std::size_t>(index)], index == f.machine.selectedCase());
     }
-    UiPainter& o = *painter_;
+    UiPainter& o = painter_;
     // More cases than rows: which ones are on screen, so that none is missed.
     const int count = static_cast<int>(cases.size()), shown = static_cast<int>(grid.tiles.size());
     if (shown < count) {
@@ -451,7 +456,7 @@ void Kiosk::drawCaseSelect(const ScreenLayout& l) {
         o.text(volfocus::format("cases {} to {} of {}", grid.first + 1, grid.first + shown, count),
                l.width - l.scale * 16, l.caseNotes.y - 1.25 * px, px, kGrey, Align::Right);
     }
-    const int selected = machine_.selectedCase();
+    const int selected = f.machine.selectedCase();
     const CaseTile* chosen = selected >= 0 && selected < count ? &cases[static_cast<std::size_t>(selected)] : nullptr;
     if (chosen) drawCaseNotes(l, *chosen);
     o.fill(l.toolbar, kBar);
@@ -463,8 +468,9 @@ void Kiosk::drawCaseSelect(const ScreenLayout& l) {
     o.text(hint, l.width * 0.5, l.toolbar.y + 0.25 * l.toolbar.h, l.textPx * 0.7, kWhite, Align::Centre);
 }
 
-void Kiosk::drawCentred(const ScreenLayout& l, const std::string& title, const std::string& detail, double progress) {
-    UiPainter& o = *painter_;
+void KioskScreens::drawCentred(const ScreenLayout& l, const std::string& title, const std::string& detail,
+                               double progress) {
+    UiPainter& o = painter_;
     o.text(title, l.width * 0.5, l.height * 0.35, l.textPx * 1.3, kWhite, Align::Centre, true);
     if (!detail.empty())
         o.text(detail, l.width * 0.5, l.height * 0.35 + l.textPx * 2.0, l.textPx * 0.7, kGrey, Align::Centre);
@@ -475,21 +481,21 @@ void Kiosk::drawCentred(const ScreenLayout& l, const std::string& title, const s
     }
 }
 
-void Kiosk::draw() {
+void KioskScreens::draw(const UiMachine& machine, PaneRenderer& panes, const ScreenFrame& frame) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, width_, height_);
+    glViewport(0, 0, frame.width, frame.height);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    UiPainter& o = *painter_;
-    o.begin(width_, height_);
-    const ScreenLayout& l = machine_.layout();
-    switch (machine_.state()) {
-    case State::CaseSelect: drawCaseSelect(l); break;
+    UiPainter& o = painter_;
+    o.begin(frame.width, frame.height);
+    const Frame f{machine, panes, frame, machine.layout()};
+    const ScreenLayout& l = f.layout;
+    switch (machine.state()) {
+    case State::CaseSelect: drawCaseSelect(f); break;
     case State::Loading: {
         // No progress from the generator: an estimate that never claims done.
-        const double seconds = static_cast<double>(nowUs_ - loader_.startUs()) * 1e-6;
-        drawCentred(l, "Loading " + loader_.caseId(), "Hold button 2 (or Close) to cancel",
-                    1.0 - std::exp(-seconds / 3.0));
+        drawCentred(l, "Loading " + frame.loadingCase, "Hold button 2 (or Close) to cancel",
+                    1.0 - std::exp(-frame.loadingSeconds / 3.0));
         o.fill(l.toolbar, kBar);
         for (const auto& b : l.buttons)
             if (b.kind == ButtonKind::Close) {
@@ -499,25 +505,25 @@ void Kiosk::draw() {
             }
         break;
     }
-    case State::Error: drawCentred(l, "This case cannot be opened", machine_.message(), -1); break;
+    case State::Error: drawCentred(l, "This case cannot be opened", machine.message(), -1); break;
     case State::Explore:
-    case State::Playback: drawExplore(l); break;
+    case State::Playback: drawExplore(f); break;
     }
-    drawHeader(l);
+    drawHeader(f);
     o.endFrame();
 }
 
-Result<void> Kiosk::writeFrame(long frame) {
-    Image image = Image::blank(width_, height_, 4);
+Result<void> writeFrame(const std::filesystem::path& dir, long frame, int width, int height) {
+    Image image = Image::blank(width, height, 4);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
-    Image flipped = Image::blank(width_, height_, 4);
-    for (int y = 0; y < height_; ++y)
-        std::copy(image.row(height_ - 1 - y), image.row(height_ - 1 - y) + image.rowBytes(), flipped.row(y));
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    Image flipped = Image::blank(width, height, 4);
+    for (int y = 0; y < height; ++y)
+        std::copy(image.row(height - 1 - y), image.row(height - 1 - y) + image.rowBytes(), flipped.row(y));
     char name[32];
     std::snprintf(name, sizeof name, "frame-%05ld.png", frame);
-    return writePng(o_.framesOut / name, flipped);
+    return writePng(dir / name, flipped);
 }
 
 }  // namespace volfocus::kiosk
