@@ -2,6 +2,7 @@
 # SDL, no GL): the Scene, commands, layout and the UI state machine.
 add_library(volfocus_ui
   ui/DeviceBinding.cpp
+  ui/ExploreMode.cpp
   ui/JoystickScript.cpp
   ui/Measurement.cpp
   ui/MeasureTool.cpp

@@ -12,17 +12,6 @@
 namespace volfocus::ui {
 
 namespace {
-// Speeds at full deflection (rate control), per second.
-constexpr double kRotateRadians = 0.5 * std::numbers::pi;
-constexpr double kFocusMm = 40.0;
-constexpr double kSliceMm = 30.0;
-constexpr double kMagnification = 2.0;
-constexpr double kDistortion = 3.0;
-constexpr double kPower = 12.0;
-constexpr double kRegionFraction = 0.4;
-constexpr double kWindowCentreHu = 300.0;
-constexpr double kWindowWidthHu = 600.0;
-constexpr double kCrop = 0.3;
 constexpr double kStepThreshold = 0.5;  // deflection that makes a stepped axis step
 constexpr double kStepRepeatSeconds = 0.4;
 
@@ -132,11 +121,11 @@ struct UiMachine::Impl {
         if (m.hold_) m.hold_->seconds += e.dt;
     }
     static void nextMode(M& m, const E& e) {
-        m.mode_ = static_cast<Mode>((static_cast<int>(m.mode_) + 1) % kModeCount);
+        m.modes_.mode = static_cast<Mode>((static_cast<int>(m.modes_.mode) + 1) % kModeCount);
         release(m, e);
     }
     static void previousMode(M& m, const E& e) {
-        m.mode_ = static_cast<Mode>((static_cast<int>(m.mode_) + kModeCount - 1) % kModeCount);
+        m.modes_.mode = static_cast<Mode>((static_cast<int>(m.modes_.mode) + kModeCount - 1) % kModeCount);
         release(m, e);
     }
     static void nextPane(M& m, const E& e) {
@@ -146,32 +135,12 @@ struct UiMachine::Impl {
     }
     static void option(M& m, const E& e) {
         release(m, e);
-        switch (m.mode_) {
-        case Mode::Rotate: m.emit({CommandKind::ToggleComposite}); break;
-        case Mode::FocusMove: m.focusDepth_ = !m.focusDepth_; break;
-        case Mode::FocusSize: {
-            // Back to the case's own focus size, centre kept.
-            const double factor = m.scene_.defaultFocus.halfSizeMm.x / std::max(m.scene_.focus.halfSizeMm.x, 1e-9);
-            m.emit({CommandKind::ScaleFocus, Pane::Volume, 0, glm::dvec3(factor, 0, 0)});
-            break;
-        }
-        case Mode::Magnify: m.emit({CommandKind::CycleMapping}); break;
-        case Mode::Attenuate: m.emit({CommandKind::CycleAttenuation}); break;
-        case Mode::Highlight: m.emit({CommandKind::CycleHighlight}); break;
-        case Mode::Slice: m.emit({CommandKind::ToggleSliceLock}); break;
-        case Mode::Window: m.emit({CommandKind::NextPreset, Pane::Volume, 0, glm::dvec3(1, 0, 0)}); break;
-        case Mode::Opacity: m.emit({CommandKind::ToggleOutsideBody}); break;
-        case Mode::Crop: m.cropAxis_ = (m.cropAxis_ + 1) % 3; break;
-        case Mode::View: m.emit(m.maximiseCommand()); break;
-        case Mode::Snapshot: m.emit({CommandKind::SaveSnapshot, Pane::Volume, 0, {}, m.scene_.caseId}); break;
-        case Mode::Measure:
-        case Mode::DomeNeck: m.measure_.place(m.scene_, m.layout_, m.mode_, m.emitter()); break;
-        }
+        exploreMode(m.modes_.mode).option(m.modes_, m.scene_, m.layout_, m.emitter());
     }
     static void reset(M& m, const E& e) {
         advanceHold(m, e);
         m.hold_->fired = true;
-        m.measure_.dropStart();
+        m.modes_.measure.dropStart();
         // Framed for the four panes a reset returns to.
         m.emit({CommandKind::Reset, Pane::Volume, 0,
                 glm::dvec3(volumePaneAspect(m.layout_.width, m.layout_.height, Layout{}), 0, 0)});
@@ -182,11 +151,11 @@ struct UiMachine::Impl {
         m.pointerHold_.reset();
         m.emit({CommandKind::CloseCase, Pane::Volume, 0, {}, m.scene_.caseId});
         m.hasScene_ = false;
-        m.mode_ = Mode::Rotate;
+        m.modes_.mode = Mode::Rotate;
         m.rates_ = glm::dvec2(0.0);
         m.translation_ = m.rotation_ = glm::dvec3(0.0);
         m.drag_ = Drag::None;
-        m.measure_.forget();
+        m.modes_.measure.forget();
     }
     static void setRates(M& m, const E& e) { m.rates_ = glm::clamp(glm::dvec2(e.value), -1.0, 1.0); }
     static void setMotion(M& m, const E& e) {
@@ -230,19 +199,14 @@ struct UiMachine::Impl {
     }
     static void exploreTick(M& m, const E& e) {
         advanceHold(m, e);
-        if (m.mode_ == Mode::View || m.mode_ == Mode::Snapshot) {
-            const glm::ivec2 s = steps(m, e, m.rates_ + glm::dvec2(m.translation_.x, -m.translation_.z));
-            if (m.mode_ == Mode::View && s.x != 0) {
-                const int p = (static_cast<int>(m.scene_.layout.active) + s.x + kPaneCount) % kPaneCount;
-                m.emit({CommandKind::SelectPane, static_cast<Pane>(p)});
-            }
-            if (m.mode_ == Mode::Snapshot && s.y < 0)
-                m.emit({CommandKind::RestoreSnapshot, Pane::Volume, 0, {}, m.scene_.caseId});
+        const ExploreMode& mode = exploreMode(m.modes_.mode);
+        if (mode.step) {
+            mode.step(m.scene_, steps(m, e, m.rates_ + glm::dvec2(m.translation_.x, -m.translation_.z)), m.emitter());
         } else if (m.rates_ != glm::dvec2(0.0)) {
-            m.applyParams(m.rates_ * e.dt);
+            applyParams(m.modes_, m.scene_, m.layout_, m.rates_ * e.dt, m.emitter());
         }
         if (m.translation_ != glm::dvec3(0.0) || m.rotation_ != glm::dvec3(0.0))
-            m.applyMotion(m.translation_, m.rotation_, e.dt);
+            applyMotion(m.modes_, m.scene_, m.layout_, m.translation_, m.rotation_, e.dt, m.emitter());
     }
     static void openSelected(M& m, const E& e) {
         release(m, e);
@@ -274,9 +238,9 @@ struct UiMachine::Impl {
     static void adopt(M& m, const E& e) {
         m.scene_ = *e.scene;
         m.hasScene_ = true;
-        m.mode_ = Mode::Rotate;
+        m.modes_.mode = Mode::Rotate;
         m.hold_.reset();
-        m.measure_.forget();
+        m.modes_.measure.forget();
         m.layout_ = computeLayout(m.layout_.width, m.layout_.height, m.scene_.layout);
     }
     static void openRequested(M& m, const E& e) {
@@ -344,9 +308,9 @@ struct UiMachine::Impl {
             m.drag_ = Drag::Toolbar;
             if (e.button != 0) return;
             switch (b->kind) {
-            case ButtonKind::Mode: m.mode_ = b->mode; break;
+            case ButtonKind::Mode: m.modes_.mode = b->mode; break;
             case ButtonKind::Option: option(m, e); break;
-            case ButtonKind::Maximise: m.emit(m.maximiseCommand()); break;
+            case ButtonKind::Maximise: m.emit(maximiseCommand(m.scene_, m.layout_)); break;
             case ButtonKind::Reset:
                 m.pointerHold_ = Role::ResetButton;
                 m.hold_ = Hold{Role::ResetButton, 0.0, false};
@@ -363,9 +327,9 @@ struct UiMachine::Impl {
         if (m.scene_.layout.active != *pane) m.emit({CommandKind::SelectPane, *pane});
         m.dragPane_ = *pane;
         const Rect rect = *m.layout_.panes[static_cast<std::size_t>(*pane)];
-        if (placesPoints(m.mode_) && e.button == 0) {
+        if (placesPoints(m.modes_.mode) && e.button == 0) {
             m.drag_ = Drag::Measure;
-            m.measure_.press(m.scene_, m.layout_, m.mode_, *pane, e.point, m.emitter());
+            m.modes_.measure.press(m.scene_, m.layout_, m.modes_.mode, *pane, e.point, m.emitter());
             return;
         }
         const bool inFocus = focusOnScreen(m.scene_, *pane, rect).contains(e.point);
@@ -373,7 +337,7 @@ struct UiMachine::Impl {
         else if (e.button == 2 && inFocus) m.drag_ = Drag::Magnify;
         else if (e.button == 1) m.drag_ = Drag::Pan;
         else if (e.button == 2) m.drag_ = Drag::ZoomRoll;
-        else if (!isSliceMode(m.mode_)) m.drag_ = Drag::Params;
+        else if (!isSliceMode(m.modes_.mode)) m.drag_ = Drag::Params;
         else m.drag_ = *pane == Pane::Volume ? Drag::Rotate : Drag::Slice;
     }
     static void pointerMove(M& m, const E& e) {
@@ -427,14 +391,16 @@ struct UiMachine::Impl {
             m.emit({CommandKind::MoveSlice, m.dragPane_, 0, glm::dvec3(-d.y * mm, 0, 0)});
             break;
         }
-        case Drag::Params: m.applyParams(glm::dvec2(d.x, -d.y) / (0.5 * rect.h)); break;
-        case Drag::Measure: m.measure_.drag(m.scene_, m.layout_, m.dragPane_, e.point, m.emitter()); break;
+        case Drag::Params:
+            applyParams(m.modes_, m.scene_, m.layout_, glm::dvec2(d.x, -d.y) / (0.5 * rect.h), m.emitter());
+            break;
+        case Drag::Measure: m.modes_.measure.drag(m.scene_, m.layout_, m.dragPane_, e.point, m.emitter()); break;
         default: break;
         }
     }
     static void pointerUp(M& m, const E&) {
         m.drag_ = Drag::None;
-        m.measure_.release();
+        m.modes_.measure.release();
     }
     static void wheel(M& m, const E& e) {
         const auto pane = paneAt(m.layout_, e.point);
@@ -599,163 +565,18 @@ std::optional<double> UiMachine::holdProgress() const {
     return std::min(hold_->seconds / kHoldSeconds, 1.0);
 }
 
-Command UiMachine::maximiseCommand() const {
-    Layout next = scene_.layout;
-    if (next.maximised) next.maximised.reset();
-    else next.maximised = next.active;
-    return {CommandKind::ToggleMaximise, Pane::Volume, 0,
-            glm::dvec3(volumePaneAspect(layout_.width, layout_.height, scene_.layout),
-                       volumePaneAspect(layout_.width, layout_.height, next), 0)};
-}
-
-void UiMachine::applyParams(glm::dvec2 a) {
-    const Pane pane = scene_.layout.active;
-    switch (mode_) {
-    case Mode::Rotate:
-        emit({CommandKind::Orbit, pane, 0, glm::dvec3(-a.x * kRotateRadians, a.y * kRotateRadians, 0)});
-        break;
-    case Mode::FocusMove: {
-        glm::dvec3 right, up, toward;
-        if (pane == Pane::Volume) {
-            const CameraFrame f = cameraFrame(scene_.camera);
-            right = f.right;
-            up = f.up;
-            toward = -f.forward;
-        } else {
-            const SliceBasis b = sliceBasis(sliceOrientation(pane));
-            right = b.right;
-            up = b.up;
-            toward = b.normal;
-        }
-        const glm::dvec3 move = right * a.x + (focusDepth_ ? toward : up) * a.y;
-        emit({CommandKind::MoveFocus, pane, 0, move * kFocusMm});
-        break;
-    }
-    case Mode::FocusSize: emit({CommandKind::ScaleFocus, pane, 0, glm::dvec3(std::exp2(a.y), 0, 0)}); break;
-    case Mode::Magnify:
-        emit({CommandKind::AdjustMapping, pane, 0,
-              glm::dvec3(a.y * (scene_.effects.mapping.kind == MappingKind::Fisheye ? kDistortion : kMagnification), 0,
-                         0)});
-        break;
-    case Mode::Attenuate:
-        emit({CommandKind::AdjustAttenuation, pane, 0, glm::dvec3(a.y * kPower, a.x * kRegionFraction, 0)});
-        break;
-    case Mode::Slice:
-        emit({CommandKind::MoveSlice, pane == Pane::Volume ? Pane::Axial : pane, 0, glm::dvec3(a.y * kSliceMm, 0, 0)});
-        break;
-    case Mode::Window:
-    case Mode::Opacity:
-        emit({CommandKind::AdjustWindow, pane, windowRamp(),
-              glm::dvec3(a.x * kWindowCentreHu, a.y * kWindowWidthHu, 0)});
-        break;
-    case Mode::Crop: emit({CommandKind::AdjustCrop, pane, cropAxis_, glm::dvec3(a.x * kCrop, a.y * kCrop, 0)}); break;
-    case Mode::Measure:
-    case Mode::DomeNeck: measure_.moveCursor(scene_, layout_, glm::dvec2(a.x, -a.y)); break;
-    case Mode::Highlight:
-    case Mode::View:
-    case Mode::Snapshot: break;
-    }
-}
-
-void UiMachine::applyMotion(glm::dvec3 t, glm::dvec3 r, double dt) {
-    // Rotation always turns the volume: twist (rz) yaws, tilt (rx) pitches, roll (ry) rolls.
-    if (r != glm::dvec3(0.0)) {
-        emit({CommandKind::Orbit, Pane::Volume, 0, glm::dvec3(-r.z, -r.x, 0) * (kRotateRadians * dt)});
-        if (r.y != 0.0) emit({CommandKind::Roll, Pane::Volume, 0, glm::dvec3(-r.y * kRotateRadians * dt, 0, 0)});
-    }
-    if (t == glm::dvec3(0.0)) return;
-    if (mode_ == Mode::Rotate || mode_ == Mode::FocusMove) {
-        // Translation moves the focus in 3D, in the camera's frame: right,
-        // push away (ty > 0 forward), lift (tz < 0 is up on these devices).
-        const CameraFrame f = cameraFrame(scene_.camera);
-        const glm::dvec3 move = f.right * t.x + f.forward * t.y - f.up * t.z;
-        emit({CommandKind::MoveFocus, Pane::Volume, 0, move * (kFocusMm * dt)});
-    } else {
-        applyParams(glm::dvec2(t.x, -t.z) * dt);
-    }
-}
-
 bool UiMachine::moving() const {
     // In Measure mode the stick, the puck's translation and the left drag
     // move the cursor or a point, drawn over the views: the 3D view stays as it is.
-    const bool measuring = placesPoints(mode_);
+    const bool measuring = placesPoints(modes_.mode);
     return (state_ == State::Explore || state_ == State::Playback) &&
            (((rates_ != glm::dvec2(0.0) || translation_ != glm::dvec3(0.0)) && !measuring) ||
             rotation_ != glm::dvec3(0.0) || (drag_ != Drag::None && drag_ != Drag::Toolbar && drag_ != Drag::Measure));
 }
 
-std::string UiMachine::optionLabel() const {
-    const auto& fx = scene_.effects;
-    switch (mode_) {
-    case Mode::Rotate:
-        if (scene_.compositeMode == CompositeMode::Mip) return "Set shaded";
-        return scene_.shaded ? "Set as is" : "Set MIP";
-    case Mode::FocusMove: return focusDepth_ ? "Move across" : "Move in depth";
-    case Mode::FocusSize: return "Default size";
-    case Mode::Magnify: return "Next mapping";
-    case Mode::Attenuate: return "Next attenuation";
-    case Mode::Highlight: return "Next highlight";
-    case Mode::Slice: return scene_.slicesLockedToFocus ? "Unlock slices" : "Lock slices to focus";
-    case Mode::Window: return "Next preset";
-    case Mode::Opacity:
-        if (!scene_.look.bodyMask) return "No body mask";
-        return scene_.hideOutsideBody ? "Show table" : "Hide table";
-    case Mode::Crop: return volfocus::format("Crop axis {}", "XYZ"[(cropAxis_ + 1) % 3]);
-    case Mode::View: return scene_.layout.maximised ? "Show four panes" : "Maximise pane";
-    case Mode::Snapshot: return "Save snapshot";
-    case Mode::Measure:
-    case Mode::DomeNeck: return measure_.optionLabel(scene_, mode_);
-    }
-    (void)fx;
-    return "";
-}
+std::string UiMachine::optionLabel() const { return exploreMode(modes_.mode).label(modes_, scene_); }
 
-std::string UiMachine::modeValues() const {
-    const auto& fx = scene_.effects;
-    switch (mode_) {
-    case Mode::Rotate: return volfocus::format("{} rendering", renderModeTitle(scene_));
-    case Mode::FocusMove:
-    case Mode::FocusSize:
-        return volfocus::format("focus {} x {} x {} mm", std::round(2 * scene_.focus.halfSizeMm.x),
-                                std::round(2 * scene_.focus.halfSizeMm.y), std::round(2 * scene_.focus.halfSizeMm.z));
-    case Mode::Magnify:
-        if (fx.mapping.kind == MappingKind::Fisheye)
-            return volfocus::format("fisheye d = {}", std::round(fx.mapping.distortion * 10) / 10);
-        return volfocus::format("{} x{}", toString(fx.mapping.kind), std::round(fx.mapping.magnification * 10) / 10);
-    case Mode::Attenuate:
-        if (fx.attenuation.mode == AttenuationMode::Viewpoint)
-            return volfocus::format("viewpoint, power {}", std::round(fx.attenuation.viewpointPower * 10) / 10);
-        if (fx.attenuation.mode == AttenuationMode::Distance)
-            return volfocus::format("distance, {}, region {}%", toString(fx.attenuation.function),
-                                    std::round(fx.attenuation.regionFraction * 100));
-        return "attenuation off";
-    case Mode::Highlight:
-        if (!fx.highlight.enabled) return "highlight off";
-        return fx.highlight.restrictToFocus ? "highlight focus region"
-                                            : volfocus::format("highlight {}", toString(fx.highlight.function));
-    case Mode::Slice: return scene_.slicesLockedToFocus ? "slices locked to focus" : "slices free";
-    case Mode::Window:
-    case Mode::Opacity: {
-        const WindowRamp& r = windowRamp() == 0 ? scene_.transfer.colour : scene_.transfer.opacity;
-        std::string values =
-            volfocus::format("{}, {} C {} W {}", presetTitle(scene_), windowRamp() == 0 ? "colour" : "opacity",
-                             std::round(r.centre), std::round(r.width));
-        if (mode_ == Mode::Opacity)
-            values += !scene_.look.bodyMask    ? ", no body mask"
-                      : scene_.hideOutsideBody ? ", table hidden"
-                                               : ", table shown";
-        return values;
-    }
-    case Mode::Crop:
-        return volfocus::format("crop {}: {}-{}%", "XYZ"[cropAxis_], std::round(scene_.crop.min[cropAxis_] * 100),
-                                std::round(scene_.crop.max[cropAxis_] * 100));
-    case Mode::View: return volfocus::format("active: {}", toString(scene_.layout.active));
-    case Mode::Snapshot: return "pull back: restore snapshot";
-    case Mode::Measure:
-    case Mode::DomeNeck: return measure_.values(scene_, layout_, mode_);
-    }
-    return "";
-}
+std::string UiMachine::modeValues() const { return exploreMode(modes_.mode).values(modes_, scene_, layout_); }
 
 MeasureTool::Emit UiMachine::emitter() {
     return [this](Command command) { emit(std::move(command)); };

@@ -9,9 +9,9 @@
 //        \--------- hold Close (close case) ---------/
 //
 // Explore has modes (rotate, focus move and size, magnify, attenuate,
-// highlight, slice, window, opacity, crop, view, snapshot, measure, dome/neck). Window's option
-// steps to the next render preset, Opacity's hides or shows the table (what
-// lies outside the body mask). Every device class reaches
+// highlight, slice, window, opacity, crop, view, snapshot, measure, dome/neck),
+// one table in kiosk/ui/ExploreMode.h: each mode's option, what its rates
+// drive, its option's label and its values. Every device class reaches
 // every action with the same few logical inputs (DeviceBinding.h):
 //   Primary   tap: next mode (case select: open)     hold 1.5 s: reset view, magnification, effects
 //   Secondary tap: the mode's option (one step)      hold 1.5 s: close the case
@@ -30,6 +30,7 @@
 
 #include "core/Result.h"
 #include "kiosk/ui/Command.h"
+#include "kiosk/ui/ExploreMode.h"
 #include "kiosk/ui/MeasureTool.h"
 #include "kiosk/ui/Scene.h"
 #include "kiosk/ui/ScreenLayout.h"
@@ -121,7 +122,7 @@ public:
     std::vector<Command> takeCommands();
 
     State state() const { return state_; }
-    Mode mode() const { return mode_; }
+    Mode mode() const { return modes_.mode; }
     const Scene& scene() const { return scene_; }
     Scene& scene() { return scene_; }
     const std::vector<CaseTile>& cases() const { return cases_; }
@@ -146,9 +147,9 @@ public:
     std::optional<double> holdProgress() const;
     const std::string& message() const { return message_; }  // error or last notice
     double loadProgress() const { return progress_; }
-    int windowRamp() const { return mode_ == Mode::Opacity ? 1 : 0; }  // 0 colour, 1 opacity
-    int cropAxis() const { return cropAxis_; }
-    bool focusDepth() const { return focusDepth_; }
+    int windowRamp() const { return ui::windowRamp(modes_.mode); }  // 0 colour, 1 opacity
+    int cropAxis() const { return modes_.cropAxis; }
+    bool focusDepth() const { return modes_.focusDepth; }
     // What the Option button does in the current mode, and the mode's values.
     std::string optionLabel() const;
     // Something is being moved right now (stick deflected, puck pushed,
@@ -161,9 +162,9 @@ public:
     // measurement being placed, and why the last point was refused (empty
     // once one is taken).
     std::optional<Pane> measurePane() const { return MeasureTool::pane(scene_, layout_); }
-    glm::dvec2 measureCursor() const { return measure_.cursor(scene_, layout_); }
-    const std::optional<glm::dvec3>& measureStart() const { return measure_.start(); }
-    const std::string& measureRefusal() const { return measure_.refusal(); }
+    glm::dvec2 measureCursor() const { return modes_.measure.cursor(scene_, layout_); }
+    const std::optional<glm::dvec3>& measureStart() const { return modes_.measure.start(); }
+    const std::string& measureRefusal() const { return modes_.measure.refusal(); }
 
     // Index in transitions() of the row the last accepted event took.
     int lastTransition() const { return lastTransition_; }
@@ -181,10 +182,6 @@ public:
 private:
     friend struct Impl;
     void emit(Command command);
-    // Maximise or back to four panes, with the 3D pane's aspects for framing.
-    Command maximiseCommand() const;
-    void applyParams(glm::dvec2 amount);
-    void applyMotion(glm::dvec3 translation, glm::dvec3 rotation, double dt);
     void scrollToSelected();
     MeasureTool::Emit emitter();
 
@@ -192,7 +189,6 @@ private:
     std::optional<State> redirect_;
     int lastTransition_ = -1;
     std::vector<int> rowCounts_;
-    Mode mode_ = Mode::Rotate;
     Scene scene_;
     bool hasScene_ = false;
     std::vector<CaseTile> cases_;
@@ -209,9 +205,7 @@ private:
     double errorSeconds_ = 0.0;
     double progress_ = 0.0;
     bool playAfterLoad_ = false;
-    int cropAxis_ = 0;
-    bool focusDepth_ = false;
-    MeasureTool measure_;
+    ModeState modes_;
     enum class Drag { None, Rotate, Pan, ZoomRoll, Focus, Magnify, Slice, Params, Toolbar, Measure };
     Drag drag_ = Drag::None;
     Pane dragPane_ = Pane::Volume;
