@@ -7,6 +7,7 @@ add_library(volfocus_ui
   ui/Measurement.cpp
   ui/MeasureTool.cpp
   ui/PaneScreen.cpp
+  ui/PointerGesture.cpp
   ui/SessionFile.cpp
   ui/Scene.cpp
   ui/SceneText.cpp

@@ -15,7 +15,6 @@ namespace {
 constexpr double kStepThreshold = 0.5;  // deflection that makes a stepped axis step
 constexpr double kStepRepeatSeconds = 0.4;
 
-bool isSliceMode(Mode m) { return m == Mode::Rotate || m == Mode::FocusMove || m == Mode::Slice; }
 }  // namespace
 
 const char* toString(State state) {
@@ -107,7 +106,7 @@ struct UiMachine::Impl {
         const ScreenButton* b = buttonAt(m.layout_, e.point);
         return e.button == 0 && b && b->kind == ButtonKind::Close;
     }
-    static bool pointerHoldReleased(const M& m, const E&) { return m.pointerHold_.has_value(); }
+    static bool pointerHoldReleased(const M& m, const E&) { return m.pointer_.holdsButton(); }
     static bool replayed(const M&, const E& e) { return e.replayed; }
     static bool live(const M&, const E& e) { return !e.replayed; }
     static bool errorTimedOut(const M& m, const E& e) { return m.errorSeconds_ + e.dt >= kErrorTimeoutSeconds; }
@@ -148,13 +147,12 @@ struct UiMachine::Impl {
     static void closeCase(M& m, const E& e) {
         advanceHold(m, e);
         m.hold_.reset();
-        m.pointerHold_.reset();
+        m.pointer_.releaseButton();
         m.emit({CommandKind::CloseCase, Pane::Volume, 0, {}, m.scene_.caseId});
         m.hasScene_ = false;
         m.modes_.mode = Mode::Rotate;
         m.rates_ = glm::dvec2(0.0);
         m.translation_ = m.rotation_ = glm::dvec3(0.0);
-        m.drag_ = Drag::None;
         m.modes_.measure.forget();
     }
     static void setRates(M& m, const E& e) { m.rates_ = glm::clamp(glm::dvec2(e.value), -1.0, 1.0); }
@@ -294,133 +292,37 @@ struct UiMachine::Impl {
         m.errorSeconds_ += e.dt;
         advanceHold(m, e);
     }
-    static void pressCloseButton(M& m, const E&) {
-        m.pointerHold_ = Role::CloseButton;
-        m.hold_ = Hold{Role::CloseButton, 0.0, false};
+    static void pressCloseButton(M& m, const E&) { pressButton(m, Role::CloseButton); }
+    static void pressButton(M& m, Role role) {
+        m.pointer_.holdButton();
+        m.hold_ = Hold{role, 0.0, false};
     }
     static void releasePointerHold(M& m, const E&) {
-        m.pointerHold_.reset();
+        m.pointer_.releaseButton();
         m.hold_.reset();
-        m.drag_ = Drag::None;
     }
+    // The toolbar's buttons do what the devices' taps and holds do.
     static void pointerDown(M& m, const E& e) {
-        if (const ScreenButton* b = buttonAt(m.layout_, e.point)) {
-            m.drag_ = Drag::Toolbar;
-            if (e.button != 0) return;
-            switch (b->kind) {
-            case ButtonKind::Mode: m.modes_.mode = b->mode; break;
-            case ButtonKind::Option: option(m, e); break;
-            case ButtonKind::Maximise: m.emit(maximiseCommand(m.scene_, m.layout_)); break;
-            case ButtonKind::Reset:
-                m.pointerHold_ = Role::ResetButton;
-                m.hold_ = Hold{Role::ResetButton, 0.0, false};
-                break;
-            case ButtonKind::Close:
-                m.pointerHold_ = Role::CloseButton;
-                m.hold_ = Hold{Role::CloseButton, 0.0, false};
-                break;
-            }
-            return;
+        const auto b = m.pointer_.press(m.scene_, m.layout_, m.modes_, e.button, e.point, m.emitter());
+        if (!b) return;
+        switch (b->kind) {
+        case ButtonKind::Mode: m.modes_.mode = b->mode; break;
+        case ButtonKind::Option: option(m, e); break;
+        case ButtonKind::Maximise: m.emit(maximiseCommand(m.scene_, m.layout_)); break;
+        case ButtonKind::Reset: pressButton(m, Role::ResetButton); break;
+        case ButtonKind::Close: pressButton(m, Role::CloseButton); break;
         }
-        const auto pane = paneAt(m.layout_, e.point);
-        if (!pane) return;
-        if (m.scene_.layout.active != *pane) m.emit({CommandKind::SelectPane, *pane});
-        m.dragPane_ = *pane;
-        const Rect rect = *m.layout_.panes[static_cast<std::size_t>(*pane)];
-        if (placesPoints(m.modes_.mode) && e.button == 0) {
-            m.drag_ = Drag::Measure;
-            m.modes_.measure.press(m.scene_, m.layout_, m.modes_.mode, *pane, e.point, m.emitter());
-            return;
-        }
-        const bool inFocus = focusOnScreen(m.scene_, *pane, rect).contains(e.point);
-        if (e.button == 0 && inFocus) m.drag_ = Drag::Focus;
-        else if (e.button == 2 && inFocus) m.drag_ = Drag::Magnify;
-        else if (e.button == 1) m.drag_ = Drag::Pan;
-        else if (e.button == 2) m.drag_ = Drag::ZoomRoll;
-        else if (!isSliceMode(m.modes_.mode)) m.drag_ = Drag::Params;
-        else m.drag_ = *pane == Pane::Volume ? Drag::Rotate : Drag::Slice;
     }
     static void pointerMove(M& m, const E& e) {
-        if (m.drag_ == Drag::None || m.drag_ == Drag::Toolbar) return;
-        const auto& rectOpt = m.layout_.panes[static_cast<std::size_t>(m.dragPane_)];
-        if (!rectOpt) return;
-        const Rect rect = *rectOpt;
-        const glm::dvec2 d = e.delta;
-        const bool volume = m.dragPane_ == Pane::Volume;
-        switch (m.drag_) {
-        case Drag::Rotate:
-            m.emit({CommandKind::Orbit, m.dragPane_, 0,
-                    glm::dvec3(-d.x / rect.w * std::numbers::pi, -d.y / rect.h * std::numbers::pi, 0)});
-            break;
-        case Drag::Pan:
-            if (volume) m.emit({CommandKind::Pan, m.dragPane_, 0, glm::dvec3(2 * d.x / rect.w, -2 * d.y / rect.h, 0)});
-            else {
-                const double mm = sliceMmPerPixel(m.scene_, m.dragPane_, rect);
-                m.emit({CommandKind::PanSlice, m.dragPane_, 0, glm::dvec3(-d.x * mm, d.y * mm, 0)});
-            }
-            break;
-        case Drag::ZoomRoll: {
-            const double factor = std::exp(-2.0 * d.y / rect.h);
-            m.emit({volume ? CommandKind::Zoom : CommandKind::ZoomSlice, m.dragPane_, 0, glm::dvec3(factor, 0, 0)});
-            if (volume && d.x != 0.0)
-                m.emit({CommandKind::Roll, m.dragPane_, 0, glm::dvec3(-d.x / rect.w * std::numbers::pi, 0, 0)});
-            break;
-        }
-        case Drag::Focus: {
-            glm::dvec3 right, up;
-            double mmPerPx;
-            if (volume) {
-                const CameraFrame f = cameraFrame(m.scene_.camera);
-                right = f.right;
-                up = f.up;
-                mmPerPx = m.scene_.camera.viewHeightMm / rect.h;
-            } else {
-                const SliceBasis b = sliceBasis(sliceOrientation(m.dragPane_));
-                right = b.right;
-                up = b.up;
-                mmPerPx = sliceMmPerPixel(m.scene_, m.dragPane_, rect);
-            }
-            m.emit({CommandKind::MoveFocus, m.dragPane_, 0, (right * d.x - up * d.y) * mmPerPx});
-            break;
-        }
-        case Drag::Magnify:
-            m.emit({CommandKind::AdjustMapping, m.dragPane_, 0, glm::dvec3(-4.0 * d.y / rect.h, 0, 0)});
-            break;
-        case Drag::Slice: {
-            const double mm = sliceMmPerPixel(m.scene_, m.dragPane_, rect);
-            m.emit({CommandKind::MoveSlice, m.dragPane_, 0, glm::dvec3(-d.y * mm, 0, 0)});
-            break;
-        }
-        case Drag::Params:
-            applyParams(m.modes_, m.scene_, m.layout_, glm::dvec2(d.x, -d.y) / (0.5 * rect.h), m.emitter());
-            break;
-        case Drag::Measure: m.modes_.measure.drag(m.scene_, m.layout_, m.dragPane_, e.point, m.emitter()); break;
-        default: break;
-        }
+        m.pointer_.move(m.scene_, m.layout_, m.modes_, e.point, e.delta, m.emitter());
     }
-    static void pointerUp(M& m, const E&) {
-        m.drag_ = Drag::None;
-        m.modes_.measure.release();
-    }
-    static void wheel(M& m, const E& e) {
-        const auto pane = paneAt(m.layout_, e.point);
-        const Pane p = pane.value_or(m.scene_.layout.active);
-        if (p == Pane::Volume) {
-            // 7.2.1: the wheel sets the viewpoint attenuation's power.
-            if (m.scene_.effects.attenuation.mode == AttenuationMode::Viewpoint)
-                m.emit({CommandKind::AdjustAttenuation, p, 0, glm::dvec3(e.delta.y, 0, 0)});
-            else m.emit({CommandKind::Zoom, p, 0, glm::dvec3(std::pow(1.1, e.delta.y), 0, 0)});
-        } else {
-            const double spacing =
-                std::min({m.scene_.geometry.spacingMm.x, m.scene_.geometry.spacingMm.y, m.scene_.geometry.spacingMm.z});
-            m.emit({CommandKind::MoveSlice, p, 0, glm::dvec3(e.delta.y * spacing, 0, 0)});
-        }
-    }
+    static void pointerUp(M& m, const E&) { m.pointer_.release(m.modes_); }
+    static void wheel(M& m, const E& e) { PointerGesture::wheel(m.scene_, m.layout_, e.point, e.delta.y, m.emitter()); }
     static void startPlayback(M& m, const E&) {
         m.hold_.reset();
         m.rates_ = glm::dvec2(0.0);
         m.translation_ = m.rotation_ = glm::dvec3(0.0);
-        m.drag_ = Drag::None;
+        m.pointer_.stop();
     }
     static void stopPlayback(M& m, const E& e) {
         startPlayback(m, e);
@@ -571,7 +473,7 @@ bool UiMachine::moving() const {
     const bool measuring = placesPoints(modes_.mode);
     return (state_ == State::Explore || state_ == State::Playback) &&
            (((rates_ != glm::dvec2(0.0) || translation_ != glm::dvec3(0.0)) && !measuring) ||
-            rotation_ != glm::dvec3(0.0) || (drag_ != Drag::None && drag_ != Drag::Toolbar && drag_ != Drag::Measure));
+            rotation_ != glm::dvec3(0.0) || pointer_.movesView());
 }
 
 std::string UiMachine::optionLabel() const { return exploreMode(modes_.mode).label(modes_, scene_); }

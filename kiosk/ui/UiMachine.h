@@ -20,7 +20,8 @@
 //   Rates     two axes drive the mode's two parameters (rate control)
 //   Motion6   3D mouse: rotation turns the volume, translation moves the
 //             focus (rotate / focus modes) or drives the two parameters
-//   Pointer   the thesis' mouse scheme (7.2.2, 7.2.3) and the toolbar
+//   Pointer   the thesis' mouse scheme (7.2.2, 7.2.3; kiosk/ui/PointerGesture.h)
+//             and the toolbar
 // Measure and Dome/neck modes place points with kiosk/ui/MeasureTool.h.
 // The case list changes under the machine in every state (CasesChanged: the
 // library is watched while the kiosk runs); the state stays as it is.
@@ -32,6 +33,7 @@
 #include "kiosk/ui/Command.h"
 #include "kiosk/ui/ExploreMode.h"
 #include "kiosk/ui/MeasureTool.h"
+#include "kiosk/ui/PointerGesture.h"
 #include "kiosk/ui/Scene.h"
 #include "kiosk/ui/ScreenLayout.h"
 
@@ -206,10 +208,7 @@ private:
     double progress_ = 0.0;
     bool playAfterLoad_ = false;
     ModeState modes_;
-    enum class Drag { None, Rotate, Pan, ZoomRoll, Focus, Magnify, Slice, Params, Toolbar, Measure };
-    Drag drag_ = Drag::None;
-    Pane dragPane_ = Pane::Volume;
-    std::optional<Role> pointerHold_;
+    PointerGesture pointer_;
 };
 
 struct UiMachine::Transition {
