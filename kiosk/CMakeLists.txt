@@ -1,6 +1,7 @@
 # kiosk/: the app, thin on top of everything. kiosk/ui is the pure part (no
 # SDL, no GL): the Scene, commands, layout and the UI state machine.
 add_library(volfocus_ui
+  ui/CaseSelection.cpp
   ui/DeviceBinding.cpp
   ui/ExploreMode.cpp
   ui/JoystickScript.cpp

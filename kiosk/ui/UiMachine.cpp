@@ -73,10 +73,7 @@ struct UiMachine::Impl {
     }
     static bool resetDue(const M& m, const E& e) { return holdDue(m, e, HoldAction::Reset); }
     static bool closeDue(const M& m, const E& e) { return holdDue(m, e, HoldAction::Close); }
-    static const CaseTile* selected(const M& m) {
-        if (m.selected_ < 0 || m.selected_ >= static_cast<int>(m.cases_.size())) return nullptr;
-        return &m.cases_[static_cast<std::size_t>(m.selected_)];
-    }
+    static const CaseTile* selected(const M& m) { return m.selection_.selectedTile(); }
     static bool selectedOpenable(const M& m, const E& e) {
         return tapPrimary(m, e) && selected(m) && !selected(m)->broken;
     }
@@ -86,20 +83,12 @@ struct UiMachine::Impl {
     static bool selectedPlayable(const M& m, const E& e) {
         return tapSecondary(m, e) && selected(m) && !selected(m)->broken && selected(m)->hasSession;
     }
-    static std::optional<int> tileAt(const M& m, glm::dvec2 p) {
-        const TileGrid grid = m.caseGrid();
-        for (std::size_t i = 0; i < grid.tiles.size(); ++i)
-            if (grid.tiles[i].contains(p)) return grid.first + static_cast<int>(i);
-        return std::nullopt;
+    static bool clickOn(const M& m, const E& e, bool broken) {
+        const auto c = m.selection_.caseAt(m.layout_, e.point);
+        return e.button == 0 && c && m.selection_.cases()[static_cast<std::size_t>(*c)].broken == broken;
     }
-    static bool clickOpenable(const M& m, const E& e) {
-        const auto t = tileAt(m, e.point);
-        return e.button == 0 && t && !m.cases_[static_cast<std::size_t>(*t)].broken;
-    }
-    static bool clickBroken(const M& m, const E& e) {
-        const auto t = tileAt(m, e.point);
-        return e.button == 0 && t && m.cases_[static_cast<std::size_t>(*t)].broken;
-    }
+    static bool clickOpenable(const M& m, const E& e) { return clickOn(m, e, false); }
+    static bool clickBroken(const M& m, const E& e) { return clickOn(m, e, true); }
     static bool hasScene(const M&, const E& e) { return e.scene.has_value(); }
     static bool loadedForPlayback(const M& m, const E& e) { return e.scene.has_value() && m.playAfterLoad_; }
     static bool onCloseButton(const M& m, const E& e) {
@@ -189,11 +178,7 @@ struct UiMachine::Impl {
         advanceHold(m, e);
         const glm::dvec2 axes = m.rates_ + glm::dvec2(m.translation_.x, -m.translation_.z);
         const glm::ivec2 s = steps(m, e, axes);
-        const int count = static_cast<int>(m.cases_.size());
-        if (count == 0) return;
-        const int columns = m.caseGrid().columns;
-        m.selected_ = std::clamp(m.selected_ + s.x - s.y * columns, 0, count - 1);
-        m.scrollToSelected();
+        m.selection_.step(s, m.layout_);
     }
     static void exploreTick(M& m, const E& e) {
         advanceHold(m, e);
@@ -208,9 +193,12 @@ struct UiMachine::Impl {
     }
     static void openSelected(M& m, const E& e) {
         release(m, e);
+        open(m);
+    }
+    static void open(M& m) {
         m.playAfterLoad_ = false;
         m.progress_ = 0.0;
-        m.emit({CommandKind::OpenCase, Pane::Volume, 0, {}, m.cases_.at(static_cast<std::size_t>(m.selected_)).id});
+        m.emit({CommandKind::OpenCase, Pane::Volume, 0, {}, selected(m)->id});
     }
     static void playSelected(M& m, const E& e) {
         openSelected(m, e);
@@ -219,18 +207,15 @@ struct UiMachine::Impl {
     }
     static void showBroken(M& m, const E& e) {
         release(m, e);
-        const CaseTile& t = m.cases_.at(static_cast<std::size_t>(m.selected_));
-        m.message_ = volfocus::format("Case {} cannot be opened: {}", t.id, t.problem);
+        m.message_ = volfocus::format("Case {} cannot be opened: {}", selected(m)->id, selected(m)->problem);
         m.errorSeconds_ = 0.0;
     }
     static void clickTile(M& m, const E& e) {
-        m.selected_ = *tileAt(m, e.point);
-        m.playAfterLoad_ = false;
-        m.progress_ = 0.0;
-        m.emit({CommandKind::OpenCase, Pane::Volume, 0, {}, m.cases_.at(static_cast<std::size_t>(m.selected_)).id});
+        m.selection_.select(*m.selection_.caseAt(m.layout_, e.point));
+        open(m);
     }
     static void clickBrokenTile(M& m, const E& e) {
-        m.selected_ = *tileAt(m, e.point);
+        m.selection_.select(*m.selection_.caseAt(m.layout_, e.point));
         showBroken(m, e);
     }
     static void adopt(M& m, const E& e) {
@@ -242,37 +227,21 @@ struct UiMachine::Impl {
         m.layout_ = computeLayout(m.layout_.width, m.layout_.height, m.scene_.layout);
     }
     static void openRequested(M& m, const E& e) {
-        for (std::size_t i = 0; i < m.cases_.size(); ++i)
-            if (m.cases_[i].id == e.text) m.selected_ = static_cast<int>(i);
-        m.scrollToSelected();
+        m.selection_.select(e.text, m.layout_);
         m.playAfterLoad_ = false;
         m.progress_ = 0.0;
         m.hold_.reset();
     }
-    // The highlight stays on its case; a removed one hands it to the case
-    // that slides into its place, else to the one before it. A press held on
-    // a removed case no longer counts: its release must not open the
-    // neighbour, which the user did not choose. The open case (Loading,
-    // Explore, Playback) is not touched: its voxels are a verified copy.
+    // A press held on a removed case no longer counts: its release must not
+    // open the neighbour, which the user did not choose. The open case
+    // (Loading, Explore, Playback) is not touched: its voxels are a verified
+    // copy.
     static void casesChanged(M& m, const E& e) {
-        const bool had = selected(m) != nullptr;
-        const std::vector<CaseTile> before = std::exchange(m.cases_, e.cases);
-        auto indexOf = [&](const std::string& id) -> std::optional<int> {
-            for (std::size_t i = 0; i < m.cases_.size(); ++i)
-                if (m.cases_[i].id == id) return static_cast<int>(i);
-            return std::nullopt;
-        };
-        const std::size_t at = static_cast<std::size_t>(m.selected_);
-        std::optional<int> next = had ? indexOf(before[at].id) : std::nullopt;
-        const bool removed = had && !next;
-        for (std::size_t i = at + 1; removed && !next && i < before.size(); ++i) next = indexOf(before[i].id);
-        for (std::size_t i = at; removed && !next && i-- > 0;) next = indexOf(before[i].id);
-        m.selected_ = next.value_or(0);
+        const bool removed = m.selection_.change(e.cases, m.layout_);
         if (removed && m.state_ == State::CaseSelect) {
             m.hold_.reset();
             m.stepCharge_ = glm::dvec2(0.0);  // a held stick waits a whole repeat before it moves on
         }
-        m.scrollToSelected();
     }
     static void progress(M& m, const E& e) { m.progress_ = std::clamp(e.value.x, 0.0, 1.0); }
     static void loadFailed(M& m, const E& e) {
@@ -414,23 +383,13 @@ const std::vector<UiMachine::Transition>& UiMachine::transitions() {
     return table;
 }
 
-UiMachine::UiMachine(std::vector<CaseTile> cases, int width, int height) : cases_(std::move(cases)) {
+UiMachine::UiMachine(std::vector<CaseTile> cases, int width, int height) : selection_(std::move(cases)) {
     layout_ = computeLayout(width, height, scene_.layout);
-}
-
-TileGrid UiMachine::caseGrid() const { return caseTiles(layout_, static_cast<int>(cases_.size()), firstRow_); }
-
-void UiMachine::scrollToSelected() {
-    const TileGrid grid = caseTiles(layout_, static_cast<int>(cases_.size()));
-    const int row = selected_ / grid.columns;
-    const int lastRow = std::max(0, (static_cast<int>(cases_.size()) - 1) / grid.columns);
-    firstRow_ = std::clamp(firstRow_, row - grid.rows + 1, row);
-    firstRow_ = std::clamp(firstRow_, 0, std::max(0, lastRow - grid.rows + 1));
 }
 
 void UiMachine::resize(int width, int height) {
     layout_ = computeLayout(width, height, scene_.layout);
-    scrollToSelected();
+    selection_.scroll(layout_);
 }
 
 bool UiMachine::handle(const UiEvent& event) {

@@ -24,12 +24,14 @@
 //             and the toolbar
 // Measure and Dome/neck modes place points with kiosk/ui/MeasureTool.h.
 // The case list changes under the machine in every state (CasesChanged: the
-// library is watched while the kiosk runs); the state stays as it is.
+// library is watched while the kiosk runs); the state stays as it is, and
+// the highlight on its case (kiosk/ui/CaseSelection.h).
 // Destructive or disorienting actions (reset, close case) need the hold:
 // a tap never triggers them, and the toolbar's Reset and Close buttons must
 // be held as well.
 
 #include "core/Result.h"
+#include "kiosk/ui/CaseSelection.h"
 #include "kiosk/ui/Command.h"
 #include "kiosk/ui/ExploreMode.h"
 #include "kiosk/ui/MeasureTool.h"
@@ -52,22 +54,6 @@ const char* toString(State state);
 
 enum class Role { Primary, Secondary, Back, Pane, ResetButton, CloseButton };
 const char* toString(Role role);
-
-// A case as the case select screen shows it.
-struct CaseTile {
-    std::string id;
-    std::string patientName, patientId, studyDate, description;
-    bool broken = false;  // cannot be opened; `problem` says why
-    std::string problem;
-    bool hasSession = false;  // a recorded session can be played
-    std::string thumbnail;    // a PNG file, empty when the case has none
-    // The importer made the slices regular (gantry tilt, variable spacing;
-    // io/CaseInfo.h) and what it warned about, in full sentences: the
-    // surgeon is told before opening the case.
-    bool resampled = false;
-    std::vector<std::string> warnings;
-    bool operator==(const CaseTile&) const = default;
-};
 
 enum class EventKind {
     Tick,           // dt seconds of time passed (the frame clock)
@@ -127,14 +113,14 @@ public:
     Mode mode() const { return modes_.mode; }
     const Scene& scene() const { return scene_; }
     Scene& scene() { return scene_; }
-    const std::vector<CaseTile>& cases() const { return cases_; }
+    const std::vector<CaseTile>& cases() const { return selection_.cases(); }
     // The highlighted case. It is the same case (by id) when the list
     // changes; when it is removed, the one that takes its place (else the
     // one before it). An open case stays open whatever the list does.
-    int selectedCase() const { return selected_; }
+    int selectedCase() const { return selection_.selected(); }
     // The case tiles on screen: the rows that hold the highlighted case,
     // scrolled only as far as needed to keep it in view.
-    TileGrid caseGrid() const;
+    TileGrid caseGrid() const { return selection_.grid(layout_); }
     const ScreenLayout& layout() const { return layout_; }
     void resize(int width, int height);
 
@@ -184,7 +170,6 @@ public:
 private:
     friend struct Impl;
     void emit(Command command);
-    void scrollToSelected();
     MeasureTool::Emit emitter();
 
     State state_ = State::CaseSelect;
@@ -193,9 +178,7 @@ private:
     std::vector<int> rowCounts_;
     Scene scene_;
     bool hasScene_ = false;
-    std::vector<CaseTile> cases_;
-    int selected_ = 0;
-    int firstRow_ = 0;  // of the case tiles, scrolled to keep the highlight in view
+    CaseSelection selection_;
     ScreenLayout layout_;
     std::vector<Command> out_;
     std::optional<Hold> hold_;
