@@ -1,20 +1,16 @@
 #include "kiosk/ui/UiMachine.h"
 
 #include "core/Format.h"
-#include "kiosk/ui/PaneScreen.h"
 
-#include <glm/geometric.hpp>
+#include <glm/common.hpp>
 
 #include <algorithm>
-#include <cmath>
-#include <numbers>
 
 namespace volfocus::ui {
 
 namespace {
 constexpr double kStepThreshold = 0.5;  // deflection that makes a stepped axis step
 constexpr double kStepRepeatSeconds = 0.4;
-
 }  // namespace
 
 const char* toString(State state) {
@@ -90,7 +86,7 @@ struct UiMachine::Impl {
     static bool clickOpenable(const M& m, const E& e) { return clickOn(m, e, false); }
     static bool clickBroken(const M& m, const E& e) { return clickOn(m, e, true); }
     static bool hasScene(const M&, const E& e) { return e.scene.has_value(); }
-    static bool loadedForPlayback(const M& m, const E& e) { return e.scene.has_value() && m.playAfterLoad_; }
+    static bool loadedForPlayback(const M& m, const E& e) { return e.scene.has_value() && m.opening_.thenPlay; }
     static bool onCloseButton(const M& m, const E& e) {
         const ScreenButton* b = buttonAt(m.layout_, e.point);
         return e.button == 0 && b && b->kind == ButtonKind::Close;
@@ -138,37 +134,37 @@ struct UiMachine::Impl {
         m.hold_.reset();
         m.pointer_.releaseButton();
         m.emit({CommandKind::CloseCase, Pane::Volume, 0, {}, m.scene_.caseId});
-        m.hasScene_ = false;
         m.modes_.mode = Mode::Rotate;
-        m.rates_ = glm::dvec2(0.0);
-        m.translation_ = m.rotation_ = glm::dvec3(0.0);
+        m.axes_ = {};
         m.modes_.measure.forget();
     }
-    static void setRates(M& m, const E& e) { m.rates_ = glm::clamp(glm::dvec2(e.value), -1.0, 1.0); }
+    static void setRates(M& m, const E& e) { m.axes_.rates = glm::clamp(glm::dvec2(e.value), -1.0, 1.0); }
     static void setMotion(M& m, const E& e) {
-        m.translation_ = glm::clamp(e.value, -1.0, 1.0);
-        m.rotation_ = glm::clamp(e.value2, -1.0, 1.0);
+        m.axes_.translation = glm::clamp(e.value, -1.0, 1.0);
+        m.axes_.rotation = glm::clamp(e.value2, -1.0, 1.0);
     }
     // Stepped axes: one step when the deflection passes the threshold, then
     // one more every kStepRepeatSeconds while it is held.
-    static glm::ivec2 steps(M& m, const E& e, glm::dvec2 axes) {
+    static glm::ivec2 steps(M& m, const E& e) {
+        const glm::dvec2 axes = m.axes_.stepped();
+        Stepping& held = m.stepping_;
         glm::ivec2 out(0);
         for (int a = 0; a < 2; ++a) {
             const int sign = axes[a] > kStepThreshold ? 1 : axes[a] < -kStepThreshold ? -1 : 0;
             if (sign == 0) {
-                m.stepSign_[a] = 0;
-                m.stepCharge_[a] = 0.0;
+                held.sign[a] = 0;
+                held.charge[a] = 0.0;
                 continue;
             }
-            if (sign != m.stepSign_[a]) {
-                m.stepSign_[a] = sign;
-                m.stepCharge_[a] = 0.0;
+            if (sign != held.sign[a]) {
+                held.sign[a] = sign;
+                held.charge[a] = 0.0;
                 out[a] = sign;
                 continue;
             }
-            m.stepCharge_[a] += e.dt;
-            if (m.stepCharge_[a] >= kStepRepeatSeconds) {
-                m.stepCharge_[a] -= kStepRepeatSeconds;
+            held.charge[a] += e.dt;
+            if (held.charge[a] >= kStepRepeatSeconds) {
+                held.charge[a] -= kStepRepeatSeconds;
                 out[a] = sign;
             }
         }
@@ -176,33 +172,28 @@ struct UiMachine::Impl {
     }
     static void caseSelectTick(M& m, const E& e) {
         advanceHold(m, e);
-        const glm::dvec2 axes = m.rates_ + glm::dvec2(m.translation_.x, -m.translation_.z);
-        const glm::ivec2 s = steps(m, e, axes);
-        m.selection_.step(s, m.layout_);
+        m.selection_.step(steps(m, e), m.layout_);
     }
     static void exploreTick(M& m, const E& e) {
         advanceHold(m, e);
         const ExploreMode& mode = exploreMode(m.modes_.mode);
-        if (mode.step) {
-            mode.step(m.scene_, steps(m, e, m.rates_ + glm::dvec2(m.translation_.x, -m.translation_.z)), m.emitter());
-        } else if (m.rates_ != glm::dvec2(0.0)) {
-            applyParams(m.modes_, m.scene_, m.layout_, m.rates_ * e.dt, m.emitter());
-        }
-        if (m.translation_ != glm::dvec3(0.0) || m.rotation_ != glm::dvec3(0.0))
-            applyMotion(m.modes_, m.scene_, m.layout_, m.translation_, m.rotation_, e.dt, m.emitter());
+        const Axes& a = m.axes_;
+        if (mode.step) mode.step(m.scene_, steps(m, e), m.emitter());
+        else if (a.rates != glm::dvec2(0.0)) applyParams(m.modes_, m.scene_, m.layout_, a.rates * e.dt, m.emitter());
+        if (a.translation != glm::dvec3(0.0) || a.rotation != glm::dvec3(0.0))
+            applyMotion(m.modes_, m.scene_, m.layout_, a.translation, a.rotation, e.dt, m.emitter());
     }
     static void openSelected(M& m, const E& e) {
         release(m, e);
         open(m);
     }
     static void open(M& m) {
-        m.playAfterLoad_ = false;
-        m.progress_ = 0.0;
+        m.opening_ = {};
         m.emit({CommandKind::OpenCase, Pane::Volume, 0, {}, selected(m)->id});
     }
     static void playSelected(M& m, const E& e) {
         openSelected(m, e);
-        m.playAfterLoad_ = true;
+        m.opening_.thenPlay = true;
         m.out_.back().index = 1;
     }
     static void showBroken(M& m, const E& e) {
@@ -220,7 +211,6 @@ struct UiMachine::Impl {
     }
     static void adopt(M& m, const E& e) {
         m.scene_ = *e.scene;
-        m.hasScene_ = true;
         m.modes_.mode = Mode::Rotate;
         m.hold_.reset();
         m.modes_.measure.forget();
@@ -228,8 +218,7 @@ struct UiMachine::Impl {
     }
     static void openRequested(M& m, const E& e) {
         m.selection_.select(e.text, m.layout_);
-        m.playAfterLoad_ = false;
-        m.progress_ = 0.0;
+        m.opening_ = {};
         m.hold_.reset();
     }
     // A press held on a removed case no longer counts: its release must not
@@ -240,10 +229,10 @@ struct UiMachine::Impl {
         const bool removed = m.selection_.change(e.cases, m.layout_);
         if (removed && m.state_ == State::CaseSelect) {
             m.hold_.reset();
-            m.stepCharge_ = glm::dvec2(0.0);  // a held stick waits a whole repeat before it moves on
+            m.stepping_.charge = glm::dvec2(0.0);  // a held stick waits a whole repeat before it moves on
         }
     }
-    static void progress(M& m, const E& e) { m.progress_ = std::clamp(e.value.x, 0.0, 1.0); }
+    static void progress(M& m, const E& e) { m.opening_.progress = std::clamp(e.value.x, 0.0, 1.0); }
     static void loadFailed(M& m, const E& e) {
         m.message_ = e.text;
         m.errorSeconds_ = 0.0;
@@ -289,8 +278,7 @@ struct UiMachine::Impl {
     static void wheel(M& m, const E& e) { PointerGesture::wheel(m.scene_, m.layout_, e.point, e.delta.y, m.emitter()); }
     static void startPlayback(M& m, const E&) {
         m.hold_.reset();
-        m.rates_ = glm::dvec2(0.0);
-        m.translation_ = m.rotation_ = glm::dvec3(0.0);
+        m.axes_ = {};
         m.pointer_.stop();
     }
     static void stopPlayback(M& m, const E& e) {
@@ -303,8 +291,8 @@ struct UiMachine::Impl {
         m.state_ = State::Explore;
         E inner = e;
         inner.replayed = false;
-        const bool handled = m.handle(inner);
-        m.redirect_ = (handled && m.state_ != State::Explore) ? m.state_ : State::Playback;
+        m.handle(inner);
+        if (m.state_ == State::Explore) m.state_ = State::Playback;
     }
 };
 
@@ -401,10 +389,9 @@ bool UiMachine::handle(const UiEvent& event) {
         lastTransition_ = static_cast<int>(i);
         rowCounts_.resize(table.size());
         ++rowCounts_[i];
-        redirect_.reset();
+        // Before the action, which may lead elsewhere (replay).
+        state_ = t.to;
         if (t.action) t.action(*this, event);
-        state_ = redirect_.value_or(t.to);
-        redirect_.reset();
         return true;
     }
     return false;
@@ -431,8 +418,8 @@ bool UiMachine::moving() const {
     // move the cursor or a point, drawn over the views: the 3D view stays as it is.
     const bool measuring = placesPoints(modes_.mode);
     return (state_ == State::Explore || state_ == State::Playback) &&
-           (((rates_ != glm::dvec2(0.0) || translation_ != glm::dvec3(0.0)) && !measuring) ||
-            rotation_ != glm::dvec3(0.0) || pointer_.movesView());
+           (((axes_.rates != glm::dvec2(0.0) || axes_.translation != glm::dvec3(0.0)) && !measuring) ||
+            axes_.rotation != glm::dvec3(0.0) || pointer_.movesView());
 }
 
 std::string UiMachine::optionLabel() const { return exploreMode(modes_.mode).label(modes_, scene_); }

@@ -134,7 +134,7 @@ public:
     // 0..1 towards the hold's action, if the held role has one in this state.
     std::optional<double> holdProgress() const;
     const std::string& message() const { return message_; }  // error or last notice
-    double loadProgress() const { return progress_; }
+    double loadProgress() const { return opening_.progress; }
     int windowRamp() const { return ui::windowRamp(modes_.mode); }  // 0 colour, 1 opacity
     int cropAxis() const { return modes_.cropAxis; }
     bool focusDepth() const { return modes_.focusDepth; }
@@ -173,23 +173,34 @@ private:
     MeasureTool::Emit emitter();
 
     State state_ = State::CaseSelect;
-    std::optional<State> redirect_;
     int lastTransition_ = -1;
     std::vector<int> rowCounts_;
     Scene scene_;
-    bool hasScene_ = false;
     CaseSelection selection_;
     ScreenLayout layout_;
     std::vector<Command> out_;
     std::optional<Hold> hold_;
-    glm::dvec2 rates_{0.0};
-    glm::dvec3 translation_{0.0}, rotation_{0.0};
-    glm::dvec2 stepCharge_{0.0};  // stepped axes (tiles, panes): time held past the threshold
-    glm::ivec2 stepSign_{0};
+    // The devices' axes as held (rate control): they act on every Tick.
+    struct Axes {
+        glm::dvec2 rates{0.0};
+        glm::dvec3 translation{0.0}, rotation{0.0};  // the 3D mouse
+        // What steps through tiles, panes and snapshots: the stick, and the
+        // puck pushed sideways or lifted.
+        glm::dvec2 stepped() const { return rates + glm::dvec2(translation.x, -translation.z); }
+    } axes_;
+    // The stepped axes' direction, and the time held since their last step.
+    struct Stepping {
+        glm::ivec2 sign{0};
+        glm::dvec2 charge{0.0};
+    } stepping_;
     std::string message_;
     double errorSeconds_ = 0.0;
-    double progress_ = 0.0;
-    bool playAfterLoad_ = false;
+    // The case being opened: how far it has loaded, and whether its session
+    // plays once it has.
+    struct Opening {
+        double progress = 0.0;
+        bool thenPlay = false;
+    } opening_;
     ModeState modes_;
     PointerGesture pointer_;
 };
