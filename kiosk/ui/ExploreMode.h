@@ -35,11 +35,13 @@ struct ExploreMode {
     using Emit = MeasureTool::Emit;
     Mode mode = Mode::Rotate;
     void (*option)(ModeState&, const Scene&, const ScreenLayout&, const Emit&) = nullptr;
-    // `amount`: the two rates times the seconds they were held; nullptr: the
-    // mode has no parameters (or steps).
+    // `amount`: the two rates times the seconds they were held (a drag: its
+    // pixels over half the pane's height); nullptr: the mode has no
+    // parameters (or steps).
     void (*params)(ModeState&, const Scene&, const ScreenLayout&, glm::dvec2 amount, const Emit&) = nullptr;
-    // The rates as steps (one as a rate passes half way, then one more every
-    // 0.4 s while held); nullptr: the rates drive `params`.
+    // `steps`: -1, 0 or 1 per rate, as the machine steps a held axis (once
+    // when pushed, again while it stays pushed); nullptr: the rates drive
+    // `params`.
     void (*step)(const Scene&, glm::ivec2 steps, const Emit&) = nullptr;
     std::string (*label)(const ModeState&, const Scene&) = nullptr;  // what the option does now
     std::string (*values)(const ModeState&, const Scene&, const ScreenLayout&) = nullptr;
