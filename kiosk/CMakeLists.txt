@@ -2,11 +2,14 @@
 # here, without SDL or GL. kiosk/ui is the pure part (no SDL, no GL): the
 # Scene, commands, layout and the UI state machine.
 add_library(volfocus_ui
+  ui/CaseSelection.cpp
   ui/DeviceBinding.cpp
+  ui/ExploreMode.cpp
   ui/JoystickScript.cpp
   ui/Measurement.cpp
   ui/MeasureTool.cpp
   ui/PaneScreen.cpp
+  ui/PointerGesture.cpp
   ui/SessionFile.cpp
   ui/Scene.cpp
   ui/SceneText.cpp

@@ -1,32 +1,16 @@
 #include "kiosk/ui/UiMachine.h"
 
 #include "core/Format.h"
-#include "kiosk/ui/PaneScreen.h"
 
-#include <glm/geometric.hpp>
+#include <glm/common.hpp>
 
 #include <algorithm>
-#include <cmath>
-#include <numbers>
 
 namespace volfocus::ui {
 
 namespace {
-// Speeds at full deflection (rate control), per second.
-constexpr double kRotateRadians = 0.5 * std::numbers::pi;
-constexpr double kFocusMm = 40.0;
-constexpr double kSliceMm = 30.0;
-constexpr double kMagnification = 2.0;
-constexpr double kDistortion = 3.0;
-constexpr double kPower = 12.0;
-constexpr double kRegionFraction = 0.4;
-constexpr double kWindowCentreHu = 300.0;
-constexpr double kWindowWidthHu = 600.0;
-constexpr double kCrop = 0.3;
 constexpr double kStepThreshold = 0.5;  // deflection that makes a stepped axis step
 constexpr double kStepRepeatSeconds = 0.4;
-
-bool isSliceMode(Mode m) { return m == Mode::Rotate || m == Mode::FocusMove || m == Mode::Slice; }
 }  // namespace
 
 const char* toString(State state) {
@@ -85,10 +69,7 @@ struct UiMachine::Impl {
     }
     static bool resetDue(const M& m, const E& e) { return holdDue(m, e, HoldAction::Reset); }
     static bool closeDue(const M& m, const E& e) { return holdDue(m, e, HoldAction::Close); }
-    static const CaseTile* selected(const M& m) {
-        if (m.selected_ < 0 || m.selected_ >= static_cast<int>(m.cases_.size())) return nullptr;
-        return &m.cases_[static_cast<std::size_t>(m.selected_)];
-    }
+    static const CaseTile* selected(const M& m) { return m.selection_.selectedTile(); }
     static bool selectedOpenable(const M& m, const E& e) {
         return tapPrimary(m, e) && selected(m) && !selected(m)->broken;
     }
@@ -98,27 +79,19 @@ struct UiMachine::Impl {
     static bool selectedPlayable(const M& m, const E& e) {
         return tapSecondary(m, e) && selected(m) && !selected(m)->broken && selected(m)->hasSession;
     }
-    static std::optional<int> tileAt(const M& m, glm::dvec2 p) {
-        const TileGrid grid = m.caseGrid();
-        for (std::size_t i = 0; i < grid.tiles.size(); ++i)
-            if (grid.tiles[i].contains(p)) return grid.first + static_cast<int>(i);
-        return std::nullopt;
+    static bool clickOn(const M& m, const E& e, bool broken) {
+        const auto c = m.selection_.caseAt(m.layout_, e.point);
+        return e.button == 0 && c && m.selection_.cases()[static_cast<std::size_t>(*c)].broken == broken;
     }
-    static bool clickOpenable(const M& m, const E& e) {
-        const auto t = tileAt(m, e.point);
-        return e.button == 0 && t && !m.cases_[static_cast<std::size_t>(*t)].broken;
-    }
-    static bool clickBroken(const M& m, const E& e) {
-        const auto t = tileAt(m, e.point);
-        return e.button == 0 && t && m.cases_[static_cast<std::size_t>(*t)].broken;
-    }
+    static bool clickOpenable(const M& m, const E& e) { return clickOn(m, e, false); }
+    static bool clickBroken(const M& m, const E& e) { return clickOn(m, e, true); }
     static bool hasScene(const M&, const E& e) { return e.scene.has_value(); }
-    static bool loadedForPlayback(const M& m, const E& e) { return e.scene.has_value() && m.playAfterLoad_; }
+    static bool loadedForPlayback(const M& m, const E& e) { return e.scene.has_value() && m.opening_.thenPlay; }
     static bool onCloseButton(const M& m, const E& e) {
         const ScreenButton* b = buttonAt(m.layout_, e.point);
         return e.button == 0 && b && b->kind == ButtonKind::Close;
     }
-    static bool pointerHoldReleased(const M& m, const E&) { return m.pointerHold_.has_value(); }
+    static bool pointerHoldReleased(const M& m, const E&) { return m.pointer_.holdsButton(); }
     static bool replayed(const M&, const E& e) { return e.replayed; }
     static bool live(const M&, const E& e) { return !e.replayed; }
     static bool errorTimedOut(const M& m, const E& e) { return m.errorSeconds_ + e.dt >= kErrorTimeoutSeconds; }
@@ -132,11 +105,11 @@ struct UiMachine::Impl {
         if (m.hold_) m.hold_->seconds += e.dt;
     }
     static void nextMode(M& m, const E& e) {
-        m.mode_ = static_cast<Mode>((static_cast<int>(m.mode_) + 1) % kModeCount);
+        m.modes_.mode = static_cast<Mode>((static_cast<int>(m.modes_.mode) + 1) % kModeCount);
         release(m, e);
     }
     static void previousMode(M& m, const E& e) {
-        m.mode_ = static_cast<Mode>((static_cast<int>(m.mode_) + kModeCount - 1) % kModeCount);
+        m.modes_.mode = static_cast<Mode>((static_cast<int>(m.modes_.mode) + kModeCount - 1) % kModeCount);
         release(m, e);
     }
     static void nextPane(M& m, const E& e) {
@@ -146,32 +119,12 @@ struct UiMachine::Impl {
     }
     static void option(M& m, const E& e) {
         release(m, e);
-        switch (m.mode_) {
-        case Mode::Rotate: m.emit({CommandKind::ToggleComposite}); break;
-        case Mode::FocusMove: m.focusDepth_ = !m.focusDepth_; break;
-        case Mode::FocusSize: {
-            // Back to the case's own focus size, centre kept.
-            const double factor = m.scene_.defaultFocus.halfSizeMm.x / std::max(m.scene_.focus.halfSizeMm.x, 1e-9);
-            m.emit({CommandKind::ScaleFocus, Pane::Volume, 0, glm::dvec3(factor, 0, 0)});
-            break;
-        }
-        case Mode::Magnify: m.emit({CommandKind::CycleMapping}); break;
-        case Mode::Attenuate: m.emit({CommandKind::CycleAttenuation}); break;
-        case Mode::Highlight: m.emit({CommandKind::CycleHighlight}); break;
-        case Mode::Slice: m.emit({CommandKind::ToggleSliceLock}); break;
-        case Mode::Window: m.emit({CommandKind::NextPreset, Pane::Volume, 0, glm::dvec3(1, 0, 0)}); break;
-        case Mode::Opacity: m.emit({CommandKind::ToggleOutsideBody}); break;
-        case Mode::Crop: m.cropAxis_ = (m.cropAxis_ + 1) % 3; break;
-        case Mode::View: m.emit(m.maximiseCommand()); break;
-        case Mode::Snapshot: m.emit({CommandKind::SaveSnapshot, Pane::Volume, 0, {}, m.scene_.caseId}); break;
-        case Mode::Measure:
-        case Mode::DomeNeck: m.measure_.place(m.scene_, m.layout_, m.mode_, m.emitter()); break;
-        }
+        exploreMode(m.modes_.mode).option(m.modes_, m.scene_, m.layout_, m.emitter());
     }
     static void reset(M& m, const E& e) {
         advanceHold(m, e);
         m.hold_->fired = true;
-        m.measure_.dropStart();
+        m.modes_.measure.dropStart();
         // Framed for the four panes a reset returns to.
         m.emit({CommandKind::Reset, Pane::Volume, 0,
                 glm::dvec3(volumePaneAspect(m.layout_.width, m.layout_.height, Layout{}), 0, 0)});
@@ -179,40 +132,39 @@ struct UiMachine::Impl {
     static void closeCase(M& m, const E& e) {
         advanceHold(m, e);
         m.hold_.reset();
-        m.pointerHold_.reset();
+        m.pointer_.releaseButton();
         m.emit({CommandKind::CloseCase, Pane::Volume, 0, {}, m.scene_.caseId});
-        m.hasScene_ = false;
-        m.mode_ = Mode::Rotate;
-        m.rates_ = glm::dvec2(0.0);
-        m.translation_ = m.rotation_ = glm::dvec3(0.0);
-        m.drag_ = Drag::None;
-        m.measure_.forget();
+        m.modes_.mode = Mode::Rotate;
+        m.axes_ = {};
+        m.modes_.measure.forget();
     }
-    static void setRates(M& m, const E& e) { m.rates_ = glm::clamp(glm::dvec2(e.value), -1.0, 1.0); }
+    static void setRates(M& m, const E& e) { m.axes_.rates = glm::clamp(glm::dvec2(e.value), -1.0, 1.0); }
     static void setMotion(M& m, const E& e) {
-        m.translation_ = glm::clamp(e.value, -1.0, 1.0);
-        m.rotation_ = glm::clamp(e.value2, -1.0, 1.0);
+        m.axes_.translation = glm::clamp(e.value, -1.0, 1.0);
+        m.axes_.rotation = glm::clamp(e.value2, -1.0, 1.0);
     }
     // Stepped axes: one step when the deflection passes the threshold, then
     // one more every kStepRepeatSeconds while it is held.
-    static glm::ivec2 steps(M& m, const E& e, glm::dvec2 axes) {
+    static glm::ivec2 steps(M& m, const E& e) {
+        const glm::dvec2 axes = m.axes_.stepped();
+        Stepping& held = m.stepping_;
         glm::ivec2 out(0);
         for (int a = 0; a < 2; ++a) {
             const int sign = axes[a] > kStepThreshold ? 1 : axes[a] < -kStepThreshold ? -1 : 0;
             if (sign == 0) {
-                m.stepSign_[a] = 0;
-                m.stepCharge_[a] = 0.0;
+                held.sign[a] = 0;
+                held.charge[a] = 0.0;
                 continue;
             }
-            if (sign != m.stepSign_[a]) {
-                m.stepSign_[a] = sign;
-                m.stepCharge_[a] = 0.0;
+            if (sign != held.sign[a]) {
+                held.sign[a] = sign;
+                held.charge[a] = 0.0;
                 out[a] = sign;
                 continue;
             }
-            m.stepCharge_[a] += e.dt;
-            if (m.stepCharge_[a] >= kStepRepeatSeconds) {
-                m.stepCharge_[a] -= kStepRepeatSeconds;
+            held.charge[a] += e.dt;
+            if (held.charge[a] >= kStepRepeatSeconds) {
+                held.charge[a] -= kStepRepeatSeconds;
                 out[a] = sign;
             }
         }
@@ -220,99 +172,67 @@ struct UiMachine::Impl {
     }
     static void caseSelectTick(M& m, const E& e) {
         advanceHold(m, e);
-        const glm::dvec2 axes = m.rates_ + glm::dvec2(m.translation_.x, -m.translation_.z);
-        const glm::ivec2 s = steps(m, e, axes);
-        const int count = static_cast<int>(m.cases_.size());
-        if (count == 0) return;
-        const int columns = m.caseGrid().columns;
-        m.selected_ = std::clamp(m.selected_ + s.x - s.y * columns, 0, count - 1);
-        m.scrollToSelected();
+        m.selection_.step(steps(m, e), m.layout_);
     }
     static void exploreTick(M& m, const E& e) {
         advanceHold(m, e);
-        if (m.mode_ == Mode::View || m.mode_ == Mode::Snapshot) {
-            const glm::ivec2 s = steps(m, e, m.rates_ + glm::dvec2(m.translation_.x, -m.translation_.z));
-            if (m.mode_ == Mode::View && s.x != 0) {
-                const int p = (static_cast<int>(m.scene_.layout.active) + s.x + kPaneCount) % kPaneCount;
-                m.emit({CommandKind::SelectPane, static_cast<Pane>(p)});
-            }
-            if (m.mode_ == Mode::Snapshot && s.y < 0)
-                m.emit({CommandKind::RestoreSnapshot, Pane::Volume, 0, {}, m.scene_.caseId});
-        } else if (m.rates_ != glm::dvec2(0.0)) {
-            m.applyParams(m.rates_ * e.dt);
-        }
-        if (m.translation_ != glm::dvec3(0.0) || m.rotation_ != glm::dvec3(0.0))
-            m.applyMotion(m.translation_, m.rotation_, e.dt);
+        const ExploreMode& mode = exploreMode(m.modes_.mode);
+        const Axes& a = m.axes_;
+        if (mode.step) mode.step(m.scene_, steps(m, e), m.emitter());
+        else if (a.rates != glm::dvec2(0.0)) applyParams(m.modes_, m.scene_, m.layout_, a.rates * e.dt, m.emitter());
+        if (a.translation != glm::dvec3(0.0) || a.rotation != glm::dvec3(0.0))
+            applyMotion(m.modes_, m.scene_, m.layout_, a.translation, a.rotation, e.dt, m.emitter());
     }
     static void openSelected(M& m, const E& e) {
         release(m, e);
-        m.playAfterLoad_ = false;
-        m.progress_ = 0.0;
-        m.emit({CommandKind::OpenCase, Pane::Volume, 0, {}, m.cases_.at(static_cast<std::size_t>(m.selected_)).id});
+        open(m);
+    }
+    static void open(M& m) {
+        m.opening_ = {};
+        m.emit({CommandKind::OpenCase, Pane::Volume, 0, {}, selected(m)->id});
     }
     static void playSelected(M& m, const E& e) {
         openSelected(m, e);
-        m.playAfterLoad_ = true;
+        m.opening_.thenPlay = true;
         m.out_.back().index = 1;
     }
     static void showBroken(M& m, const E& e) {
         release(m, e);
-        const CaseTile& t = m.cases_.at(static_cast<std::size_t>(m.selected_));
-        m.message_ = volfocus::format("Case {} cannot be opened: {}", t.id, t.problem);
+        m.message_ = volfocus::format("Case {} cannot be opened: {}", selected(m)->id, selected(m)->problem);
         m.errorSeconds_ = 0.0;
     }
     static void clickTile(M& m, const E& e) {
-        m.selected_ = *tileAt(m, e.point);
-        m.playAfterLoad_ = false;
-        m.progress_ = 0.0;
-        m.emit({CommandKind::OpenCase, Pane::Volume, 0, {}, m.cases_.at(static_cast<std::size_t>(m.selected_)).id});
+        m.selection_.select(*m.selection_.caseAt(m.layout_, e.point));
+        open(m);
     }
     static void clickBrokenTile(M& m, const E& e) {
-        m.selected_ = *tileAt(m, e.point);
+        m.selection_.select(*m.selection_.caseAt(m.layout_, e.point));
         showBroken(m, e);
     }
     static void adopt(M& m, const E& e) {
         m.scene_ = *e.scene;
-        m.hasScene_ = true;
-        m.mode_ = Mode::Rotate;
+        m.modes_.mode = Mode::Rotate;
         m.hold_.reset();
-        m.measure_.forget();
+        m.modes_.measure.forget();
         m.layout_ = computeLayout(m.layout_.width, m.layout_.height, m.scene_.layout);
     }
     static void openRequested(M& m, const E& e) {
-        for (std::size_t i = 0; i < m.cases_.size(); ++i)
-            if (m.cases_[i].id == e.text) m.selected_ = static_cast<int>(i);
-        m.scrollToSelected();
-        m.playAfterLoad_ = false;
-        m.progress_ = 0.0;
+        m.selection_.select(e.text, m.layout_);
+        m.opening_ = {};
         m.hold_.reset();
     }
-    // The highlight stays on its case; a removed one hands it to the case
-    // that slides into its place, else to the one before it. A press held on
-    // a removed case no longer counts: its release must not open the
-    // neighbour, which the user did not choose. The open case (Loading,
-    // Explore, Playback) is not touched: its voxels are a verified copy.
+    // A press held on a removed case no longer counts: its release must not
+    // open the neighbour, which the user did not choose. The open case
+    // (Loading, Explore, Playback) is not touched: its voxels are a verified
+    // copy.
     static void casesChanged(M& m, const E& e) {
-        const bool had = selected(m) != nullptr;
-        const std::vector<CaseTile> before = std::exchange(m.cases_, e.cases);
-        auto indexOf = [&](const std::string& id) -> std::optional<int> {
-            for (std::size_t i = 0; i < m.cases_.size(); ++i)
-                if (m.cases_[i].id == id) return static_cast<int>(i);
-            return std::nullopt;
-        };
-        const std::size_t at = static_cast<std::size_t>(m.selected_);
-        std::optional<int> next = had ? indexOf(before[at].id) : std::nullopt;
-        const bool removed = had && !next;
-        for (std::size_t i = at + 1; removed && !next && i < before.size(); ++i) next = indexOf(before[i].id);
-        for (std::size_t i = at; removed && !next && i-- > 0;) next = indexOf(before[i].id);
-        m.selected_ = next.value_or(0);
+        const bool removed = m.selection_.change(e.cases, m.layout_);
         if (removed && m.state_ == State::CaseSelect) {
             m.hold_.reset();
-            m.stepCharge_ = glm::dvec2(0.0);  // a held stick waits a whole repeat before it moves on
+            m.stepping_.charge = glm::dvec2(0.0);  // a held stick waits a whole repeat before it moves on
         }
-        m.scrollToSelected();
     }
-    static void progress(M& m, const E& e) { m.progress_ = std::clamp(e.value.x, 0.0, 1.0); }
+    static void progress(M& m, const E& e) { m.opening_.progress = std::clamp(e.value.x, 0.0, 1.0); }
     static void loadFailed(M& m, const E& e) {
         m.message_ = e.text;
         m.errorSeconds_ = 0.0;
@@ -330,131 +250,36 @@ struct UiMachine::Impl {
         m.errorSeconds_ += e.dt;
         advanceHold(m, e);
     }
-    static void pressCloseButton(M& m, const E&) {
-        m.pointerHold_ = Role::CloseButton;
-        m.hold_ = Hold{Role::CloseButton, 0.0, false};
+    static void pressCloseButton(M& m, const E&) { pressButton(m, Role::CloseButton); }
+    static void pressButton(M& m, Role role) {
+        m.pointer_.holdButton();
+        m.hold_ = Hold{role, 0.0, false};
     }
     static void releasePointerHold(M& m, const E&) {
-        m.pointerHold_.reset();
+        m.pointer_.releaseButton();
         m.hold_.reset();
-        m.drag_ = Drag::None;
     }
+    // The toolbar's buttons do what the devices' taps and holds do.
     static void pointerDown(M& m, const E& e) {
-        if (const ScreenButton* b = buttonAt(m.layout_, e.point)) {
-            m.drag_ = Drag::Toolbar;
-            if (e.button != 0) return;
-            switch (b->kind) {
-            case ButtonKind::Mode: m.mode_ = b->mode; break;
-            case ButtonKind::Option: option(m, e); break;
-            case ButtonKind::Maximise: m.emit(m.maximiseCommand()); break;
-            case ButtonKind::Reset:
-                m.pointerHold_ = Role::ResetButton;
-                m.hold_ = Hold{Role::ResetButton, 0.0, false};
-                break;
-            case ButtonKind::Close:
-                m.pointerHold_ = Role::CloseButton;
-                m.hold_ = Hold{Role::CloseButton, 0.0, false};
-                break;
-            }
-            return;
+        const auto b = m.pointer_.press(m.scene_, m.layout_, m.modes_, e.button, e.point, m.emitter());
+        if (!b) return;
+        switch (b->kind) {
+        case ButtonKind::Mode: m.modes_.mode = b->mode; break;
+        case ButtonKind::Option: option(m, e); break;
+        case ButtonKind::Maximise: m.emit(maximiseCommand(m.scene_, m.layout_)); break;
+        case ButtonKind::Reset: pressButton(m, Role::ResetButton); break;
+        case ButtonKind::Close: pressButton(m, Role::CloseButton); break;
         }
-        const auto pane = paneAt(m.layout_, e.point);
-        if (!pane) return;
-        if (m.scene_.layout.active != *pane) m.emit({CommandKind::SelectPane, *pane});
-        m.dragPane_ = *pane;
-        const Rect rect = *m.layout_.panes[static_cast<std::size_t>(*pane)];
-        if (placesPoints(m.mode_) && e.button == 0) {
-            m.drag_ = Drag::Measure;
-            m.measure_.press(m.scene_, m.layout_, m.mode_, *pane, e.point, m.emitter());
-            return;
-        }
-        const bool inFocus = focusOnScreen(m.scene_, *pane, rect).contains(e.point);
-        if (e.button == 0 && inFocus) m.drag_ = Drag::Focus;
-        else if (e.button == 2 && inFocus) m.drag_ = Drag::Magnify;
-        else if (e.button == 1) m.drag_ = Drag::Pan;
-        else if (e.button == 2) m.drag_ = Drag::ZoomRoll;
-        else if (!isSliceMode(m.mode_)) m.drag_ = Drag::Params;
-        else m.drag_ = *pane == Pane::Volume ? Drag::Rotate : Drag::Slice;
     }
     static void pointerMove(M& m, const E& e) {
-        if (m.drag_ == Drag::None || m.drag_ == Drag::Toolbar) return;
-        const auto& rectOpt = m.layout_.panes[static_cast<std::size_t>(m.dragPane_)];
-        if (!rectOpt) return;
-        const Rect rect = *rectOpt;
-        const glm::dvec2 d = e.delta;
-        const bool volume = m.dragPane_ == Pane::Volume;
-        switch (m.drag_) {
-        case Drag::Rotate:
-            m.emit({CommandKind::Orbit, m.dragPane_, 0,
-                    glm::dvec3(-d.x / rect.w * std::numbers::pi, -d.y / rect.h * std::numbers::pi, 0)});
-            break;
-        case Drag::Pan:
-            if (volume) m.emit({CommandKind::Pan, m.dragPane_, 0, glm::dvec3(2 * d.x / rect.w, -2 * d.y / rect.h, 0)});
-            else {
-                const double mm = sliceMmPerPixel(m.scene_, m.dragPane_, rect);
-                m.emit({CommandKind::PanSlice, m.dragPane_, 0, glm::dvec3(-d.x * mm, d.y * mm, 0)});
-            }
-            break;
-        case Drag::ZoomRoll: {
-            const double factor = std::exp(-2.0 * d.y / rect.h);
-            m.emit({volume ? CommandKind::Zoom : CommandKind::ZoomSlice, m.dragPane_, 0, glm::dvec3(factor, 0, 0)});
-            if (volume && d.x != 0.0)
-                m.emit({CommandKind::Roll, m.dragPane_, 0, glm::dvec3(-d.x / rect.w * std::numbers::pi, 0, 0)});
-            break;
-        }
-        case Drag::Focus: {
-            glm::dvec3 right, up;
-            double mmPerPx;
-            if (volume) {
-                const CameraFrame f = cameraFrame(m.scene_.camera);
-                right = f.right;
-                up = f.up;
-                mmPerPx = m.scene_.camera.viewHeightMm / rect.h;
-            } else {
-                const SliceBasis b = sliceBasis(sliceOrientation(m.dragPane_));
-                right = b.right;
-                up = b.up;
-                mmPerPx = sliceMmPerPixel(m.scene_, m.dragPane_, rect);
-            }
-            m.emit({CommandKind::MoveFocus, m.dragPane_, 0, (right * d.x - up * d.y) * mmPerPx});
-            break;
-        }
-        case Drag::Magnify:
-            m.emit({CommandKind::AdjustMapping, m.dragPane_, 0, glm::dvec3(-4.0 * d.y / rect.h, 0, 0)});
-            break;
-        case Drag::Slice: {
-            const double mm = sliceMmPerPixel(m.scene_, m.dragPane_, rect);
-            m.emit({CommandKind::MoveSlice, m.dragPane_, 0, glm::dvec3(-d.y * mm, 0, 0)});
-            break;
-        }
-        case Drag::Params: m.applyParams(glm::dvec2(d.x, -d.y) / (0.5 * rect.h)); break;
-        case Drag::Measure: m.measure_.drag(m.scene_, m.layout_, m.dragPane_, e.point, m.emitter()); break;
-        default: break;
-        }
+        m.pointer_.move(m.scene_, m.layout_, m.modes_, e.point, e.delta, m.emitter());
     }
-    static void pointerUp(M& m, const E&) {
-        m.drag_ = Drag::None;
-        m.measure_.release();
-    }
-    static void wheel(M& m, const E& e) {
-        const auto pane = paneAt(m.layout_, e.point);
-        const Pane p = pane.value_or(m.scene_.layout.active);
-        if (p == Pane::Volume) {
-            // 7.2.1: the wheel sets the viewpoint attenuation's power.
-            if (m.scene_.effects.attenuation.mode == AttenuationMode::Viewpoint)
-                m.emit({CommandKind::AdjustAttenuation, p, 0, glm::dvec3(e.delta.y, 0, 0)});
-            else m.emit({CommandKind::Zoom, p, 0, glm::dvec3(std::pow(1.1, e.delta.y), 0, 0)});
-        } else {
-            const double spacing =
-                std::min({m.scene_.geometry.spacingMm.x, m.scene_.geometry.spacingMm.y, m.scene_.geometry.spacingMm.z});
-            m.emit({CommandKind::MoveSlice, p, 0, glm::dvec3(e.delta.y * spacing, 0, 0)});
-        }
-    }
+    static void pointerUp(M& m, const E&) { m.pointer_.release(m.modes_); }
+    static void wheel(M& m, const E& e) { PointerGesture::wheel(m.scene_, m.layout_, e.point, e.delta.y, m.emitter()); }
     static void startPlayback(M& m, const E&) {
         m.hold_.reset();
-        m.rates_ = glm::dvec2(0.0);
-        m.translation_ = m.rotation_ = glm::dvec3(0.0);
-        m.drag_ = Drag::None;
+        m.axes_ = {};
+        m.pointer_.stop();
     }
     static void stopPlayback(M& m, const E& e) {
         startPlayback(m, e);
@@ -466,8 +291,8 @@ struct UiMachine::Impl {
         m.state_ = State::Explore;
         E inner = e;
         inner.replayed = false;
-        const bool handled = m.handle(inner);
-        m.redirect_ = (handled && m.state_ != State::Explore) ? m.state_ : State::Playback;
+        m.handle(inner);
+        if (m.state_ == State::Explore) m.state_ = State::Playback;
     }
 };
 
@@ -546,23 +371,13 @@ const std::vector<UiMachine::Transition>& UiMachine::transitions() {
     return table;
 }
 
-UiMachine::UiMachine(std::vector<CaseTile> cases, int width, int height) : cases_(std::move(cases)) {
+UiMachine::UiMachine(std::vector<CaseTile> cases, int width, int height) : selection_(std::move(cases)) {
     layout_ = computeLayout(width, height, scene_.layout);
-}
-
-TileGrid UiMachine::caseGrid() const { return caseTiles(layout_, static_cast<int>(cases_.size()), firstRow_); }
-
-void UiMachine::scrollToSelected() {
-    const TileGrid grid = caseTiles(layout_, static_cast<int>(cases_.size()));
-    const int row = selected_ / grid.columns;
-    const int lastRow = std::max(0, (static_cast<int>(cases_.size()) - 1) / grid.columns);
-    firstRow_ = std::clamp(firstRow_, row - grid.rows + 1, row);
-    firstRow_ = std::clamp(firstRow_, 0, std::max(0, lastRow - grid.rows + 1));
 }
 
 void UiMachine::resize(int width, int height) {
     layout_ = computeLayout(width, height, scene_.layout);
-    scrollToSelected();
+    selection_.scroll(layout_);
 }
 
 bool UiMachine::handle(const UiEvent& event) {
@@ -574,10 +389,9 @@ bool UiMachine::handle(const UiEvent& event) {
         lastTransition_ = static_cast<int>(i);
         rowCounts_.resize(table.size());
         ++rowCounts_[i];
-        redirect_.reset();
+        // Before the action, which may lead elsewhere (replay).
+        state_ = t.to;
         if (t.action) t.action(*this, event);
-        state_ = redirect_.value_or(t.to);
-        redirect_.reset();
         return true;
     }
     return false;
@@ -599,163 +413,18 @@ std::optional<double> UiMachine::holdProgress() const {
     return std::min(hold_->seconds / kHoldSeconds, 1.0);
 }
 
-Command UiMachine::maximiseCommand() const {
-    Layout next = scene_.layout;
-    if (next.maximised) next.maximised.reset();
-    else next.maximised = next.active;
-    return {CommandKind::ToggleMaximise, Pane::Volume, 0,
-            glm::dvec3(volumePaneAspect(layout_.width, layout_.height, scene_.layout),
-                       volumePaneAspect(layout_.width, layout_.height, next), 0)};
-}
-
-void UiMachine::applyParams(glm::dvec2 a) {
-    const Pane pane = scene_.layout.active;
-    switch (mode_) {
-    case Mode::Rotate:
-        emit({CommandKind::Orbit, pane, 0, glm::dvec3(-a.x * kRotateRadians, a.y * kRotateRadians, 0)});
-        break;
-    case Mode::FocusMove: {
-        glm::dvec3 right, up, toward;
-        if (pane == Pane::Volume) {
-            const CameraFrame f = cameraFrame(scene_.camera);
-            right = f.right;
-            up = f.up;
-            toward = -f.forward;
-        } else {
-            const SliceBasis b = sliceBasis(sliceOrientation(pane));
-            right = b.right;
-            up = b.up;
-            toward = b.normal;
-        }
-        const glm::dvec3 move = right * a.x + (focusDepth_ ? toward : up) * a.y;
-        emit({CommandKind::MoveFocus, pane, 0, move * kFocusMm});
-        break;
-    }
-    case Mode::FocusSize: emit({CommandKind::ScaleFocus, pane, 0, glm::dvec3(std::exp2(a.y), 0, 0)}); break;
-    case Mode::Magnify:
-        emit({CommandKind::AdjustMapping, pane, 0,
-              glm::dvec3(a.y * (scene_.effects.mapping.kind == MappingKind::Fisheye ? kDistortion : kMagnification), 0,
-                         0)});
-        break;
-    case Mode::Attenuate:
-        emit({CommandKind::AdjustAttenuation, pane, 0, glm::dvec3(a.y * kPower, a.x * kRegionFraction, 0)});
-        break;
-    case Mode::Slice:
-        emit({CommandKind::MoveSlice, pane == Pane::Volume ? Pane::Axial : pane, 0, glm::dvec3(a.y * kSliceMm, 0, 0)});
-        break;
-    case Mode::Window:
-    case Mode::Opacity:
-        emit({CommandKind::AdjustWindow, pane, windowRamp(),
-              glm::dvec3(a.x * kWindowCentreHu, a.y * kWindowWidthHu, 0)});
-        break;
-    case Mode::Crop: emit({CommandKind::AdjustCrop, pane, cropAxis_, glm::dvec3(a.x * kCrop, a.y * kCrop, 0)}); break;
-    case Mode::Measure:
-    case Mode::DomeNeck: measure_.moveCursor(scene_, layout_, glm::dvec2(a.x, -a.y)); break;
-    case Mode::Highlight:
-    case Mode::View:
-    case Mode::Snapshot: break;
-    }
-}
-
-void UiMachine::applyMotion(glm::dvec3 t, glm::dvec3 r, double dt) {
-    // Rotation always turns the volume: twist (rz) yaws, tilt (rx) pitches, roll (ry) rolls.
-    if (r != glm::dvec3(0.0)) {
-        emit({CommandKind::Orbit, Pane::Volume, 0, glm::dvec3(-r.z, -r.x, 0) * (kRotateRadians * dt)});
-        if (r.y != 0.0) emit({CommandKind::Roll, Pane::Volume, 0, glm::dvec3(-r.y * kRotateRadians * dt, 0, 0)});
-    }
-    if (t == glm::dvec3(0.0)) return;
-    if (mode_ == Mode::Rotate || mode_ == Mode::FocusMove) {
-        // Translation moves the focus in 3D, in the camera's frame: right,
-        // push away (ty > 0 forward), lift (tz < 0 is up on these devices).
-        const CameraFrame f = cameraFrame(scene_.camera);
-        const glm::dvec3 move = f.right * t.x + f.forward * t.y - f.up * t.z;
-        emit({CommandKind::MoveFocus, Pane::Volume, 0, move * (kFocusMm * dt)});
-    } else {
-        applyParams(glm::dvec2(t.x, -t.z) * dt);
-    }
-}
-
 bool UiMachine::moving() const {
     // In Measure mode the stick, the puck's translation and the left drag
     // move the cursor or a point, drawn over the views: the 3D view stays as it is.
-    const bool measuring = placesPoints(mode_);
+    const bool measuring = placesPoints(modes_.mode);
     return (state_ == State::Explore || state_ == State::Playback) &&
-           (((rates_ != glm::dvec2(0.0) || translation_ != glm::dvec3(0.0)) && !measuring) ||
-            rotation_ != glm::dvec3(0.0) || (drag_ != Drag::None && drag_ != Drag::Toolbar && drag_ != Drag::Measure));
+           (((axes_.rates != glm::dvec2(0.0) || axes_.translation != glm::dvec3(0.0)) && !measuring) ||
+            axes_.rotation != glm::dvec3(0.0) || pointer_.movesView());
 }
 
-std::string UiMachine::optionLabel() const {
-    const auto& fx = scene_.effects;
-    switch (mode_) {
-    case Mode::Rotate:
-        if (scene_.compositeMode == CompositeMode::Mip) return "Set shaded";
-        return scene_.shaded ? "Set as is" : "Set MIP";
-    case Mode::FocusMove: return focusDepth_ ? "Move across" : "Move in depth";
-    case Mode::FocusSize: return "Default size";
-    case Mode::Magnify: return "Next mapping";
-    case Mode::Attenuate: return "Next attenuation";
-    case Mode::Highlight: return "Next highlight";
-    case Mode::Slice: return scene_.slicesLockedToFocus ? "Unlock slices" : "Lock slices to focus";
-    case Mode::Window: return "Next preset";
-    case Mode::Opacity:
-        if (!scene_.look.bodyMask) return "No body mask";
-        return scene_.hideOutsideBody ? "Show table" : "Hide table";
-    case Mode::Crop: return volfocus::format("Crop axis {}", "XYZ"[(cropAxis_ + 1) % 3]);
-    case Mode::View: return scene_.layout.maximised ? "Show four panes" : "Maximise pane";
-    case Mode::Snapshot: return "Save snapshot";
-    case Mode::Measure:
-    case Mode::DomeNeck: return measure_.optionLabel(scene_, mode_);
-    }
-    (void)fx;
-    return "";
-}
+std::string UiMachine::optionLabel() const { return exploreMode(modes_.mode).label(modes_, scene_); }
 
-std::string UiMachine::modeValues() const {
-    const auto& fx = scene_.effects;
-    switch (mode_) {
-    case Mode::Rotate: return volfocus::format("{} rendering", renderModeTitle(scene_));
-    case Mode::FocusMove:
-    case Mode::FocusSize:
-        return volfocus::format("focus {} x {} x {} mm", std::round(2 * scene_.focus.halfSizeMm.x),
-                                std::round(2 * scene_.focus.halfSizeMm.y), std::round(2 * scene_.focus.halfSizeMm.z));
-    case Mode::Magnify:
-        if (fx.mapping.kind == MappingKind::Fisheye)
-            return volfocus::format("fisheye d = {}", std::round(fx.mapping.distortion * 10) / 10);
-        return volfocus::format("{} x{}", toString(fx.mapping.kind), std::round(fx.mapping.magnification * 10) / 10);
-    case Mode::Attenuate:
-        if (fx.attenuation.mode == AttenuationMode::Viewpoint)
-            return volfocus::format("viewpoint, power {}", std::round(fx.attenuation.viewpointPower * 10) / 10);
-        if (fx.attenuation.mode == AttenuationMode::Distance)
-            return volfocus::format("distance, {}, region {}%", toString(fx.attenuation.function),
-                                    std::round(fx.attenuation.regionFraction * 100));
-        return "attenuation off";
-    case Mode::Highlight:
-        if (!fx.highlight.enabled) return "highlight off";
-        return fx.highlight.restrictToFocus ? "highlight focus region"
-                                            : volfocus::format("highlight {}", toString(fx.highlight.function));
-    case Mode::Slice: return scene_.slicesLockedToFocus ? "slices locked to focus" : "slices free";
-    case Mode::Window:
-    case Mode::Opacity: {
-        const WindowRamp& r = windowRamp() == 0 ? scene_.transfer.colour : scene_.transfer.opacity;
-        std::string values =
-            volfocus::format("{}, {} C {} W {}", presetTitle(scene_), windowRamp() == 0 ? "colour" : "opacity",
-                             std::round(r.centre), std::round(r.width));
-        if (mode_ == Mode::Opacity)
-            values += !scene_.look.bodyMask    ? ", no body mask"
-                      : scene_.hideOutsideBody ? ", table hidden"
-                                               : ", table shown";
-        return values;
-    }
-    case Mode::Crop:
-        return volfocus::format("crop {}: {}-{}%", "XYZ"[cropAxis_], std::round(scene_.crop.min[cropAxis_] * 100),
-                                std::round(scene_.crop.max[cropAxis_] * 100));
-    case Mode::View: return volfocus::format("active: {}", toString(scene_.layout.active));
-    case Mode::Snapshot: return "pull back: restore snapshot";
-    case Mode::Measure:
-    case Mode::DomeNeck: return measure_.values(scene_, layout_, mode_);
-    }
-    return "";
-}
+std::string UiMachine::modeValues() const { return exploreMode(modes_.mode).values(modes_, scene_, layout_); }
 
 MeasureTool::Emit UiMachine::emitter() {
     return [this](Command command) { emit(std::move(command)); };

@@ -9,9 +9,9 @@
 //        \--------- hold Close (close case) ---------/
 //
 // Explore has modes (rotate, focus move and size, magnify, attenuate,
-// highlight, slice, window, opacity, crop, view, snapshot, measure, dome/neck). Window's option
-// steps to the next render preset, Opacity's hides or shows the table (what
-// lies outside the body mask). Every device class reaches
+// highlight, slice, window, opacity, crop, view, snapshot, measure, dome/neck),
+// one table in kiosk/ui/ExploreMode.h: each mode's option, what its rates
+// drive, its option's label and its values. Every device class reaches
 // every action with the same few logical inputs (DeviceBinding.h):
 //   Primary   tap: next mode (case select: open)     hold 1.5 s: reset view, magnification, effects
 //   Secondary tap: the mode's option (one step)      hold 1.5 s: close the case
@@ -20,17 +20,22 @@
 //   Rates     two axes drive the mode's two parameters (rate control)
 //   Motion6   3D mouse: rotation turns the volume, translation moves the
 //             focus (rotate / focus modes) or drives the two parameters
-//   Pointer   the thesis' mouse scheme (7.2.2, 7.2.3) and the toolbar
+//   Pointer   the thesis' mouse scheme (7.2.2, 7.2.3; kiosk/ui/PointerGesture.h)
+//             and the toolbar
 // Measure and Dome/neck modes place points with kiosk/ui/MeasureTool.h.
 // The case list changes under the machine in every state (CasesChanged: the
-// library is watched while the kiosk runs); the state stays as it is.
+// library is watched while the kiosk runs); the state stays as it is, and
+// the highlight on its case (kiosk/ui/CaseSelection.h).
 // Destructive or disorienting actions (reset, close case) need the hold:
 // a tap never triggers them, and the toolbar's Reset and Close buttons must
 // be held as well.
 
 #include "core/Result.h"
+#include "kiosk/ui/CaseSelection.h"
 #include "kiosk/ui/Command.h"
+#include "kiosk/ui/ExploreMode.h"
 #include "kiosk/ui/MeasureTool.h"
+#include "kiosk/ui/PointerGesture.h"
 #include "kiosk/ui/Scene.h"
 #include "kiosk/ui/ScreenLayout.h"
 
@@ -49,22 +54,6 @@ const char* toString(State state);
 
 enum class Role { Primary, Secondary, Back, Pane, ResetButton, CloseButton };
 const char* toString(Role role);
-
-// A case as the case select screen shows it.
-struct CaseTile {
-    std::string id;
-    std::string patientName, patientId, studyDate, description;
-    bool broken = false;  // cannot be opened; `problem` says why
-    std::string problem;
-    bool hasSession = false;  // a recorded session can be played
-    std::string thumbnail;    // a PNG file, empty when the case has none
-    // The importer made the slices regular (gantry tilt, variable spacing;
-    // io/CaseInfo.h) and what it warned about, in full sentences: the
-    // surgeon is told before opening the case.
-    bool resampled = false;
-    std::vector<std::string> warnings;
-    bool operator==(const CaseTile&) const = default;
-};
 
 enum class EventKind {
     Tick,           // dt seconds of time passed (the frame clock)
@@ -121,17 +110,17 @@ public:
     std::vector<Command> takeCommands();
 
     State state() const { return state_; }
-    Mode mode() const { return mode_; }
+    Mode mode() const { return modes_.mode; }
     const Scene& scene() const { return scene_; }
     Scene& scene() { return scene_; }
-    const std::vector<CaseTile>& cases() const { return cases_; }
+    const std::vector<CaseTile>& cases() const { return selection_.cases(); }
     // The highlighted case. It is the same case (by id) when the list
     // changes; when it is removed, the one that takes its place (else the
     // one before it). An open case stays open whatever the list does.
-    int selectedCase() const { return selected_; }
+    int selectedCase() const { return selection_.selected(); }
     // The case tiles on screen: the rows that hold the highlighted case,
     // scrolled only as far as needed to keep it in view.
-    TileGrid caseGrid() const;
+    TileGrid caseGrid() const { return selection_.grid(layout_); }
     const ScreenLayout& layout() const { return layout_; }
     void resize(int width, int height);
 
@@ -145,10 +134,10 @@ public:
     // 0..1 towards the hold's action, if the held role has one in this state.
     std::optional<double> holdProgress() const;
     const std::string& message() const { return message_; }  // error or last notice
-    double loadProgress() const { return progress_; }
-    int windowRamp() const { return mode_ == Mode::Opacity ? 1 : 0; }  // 0 colour, 1 opacity
-    int cropAxis() const { return cropAxis_; }
-    bool focusDepth() const { return focusDepth_; }
+    double loadProgress() const { return opening_.progress; }
+    int windowRamp() const { return ui::windowRamp(modes_.mode); }  // 0 colour, 1 opacity
+    int cropAxis() const { return modes_.cropAxis; }
+    bool focusDepth() const { return modes_.focusDepth; }
     // What the Option button does in the current mode, and the mode's values.
     std::string optionLabel() const;
     // Something is being moved right now (stick deflected, puck pushed,
@@ -161,9 +150,9 @@ public:
     // measurement being placed, and why the last point was refused (empty
     // once one is taken).
     std::optional<Pane> measurePane() const { return MeasureTool::pane(scene_, layout_); }
-    glm::dvec2 measureCursor() const { return measure_.cursor(scene_, layout_); }
-    const std::optional<glm::dvec3>& measureStart() const { return measure_.start(); }
-    const std::string& measureRefusal() const { return measure_.refusal(); }
+    glm::dvec2 measureCursor() const { return modes_.measure.cursor(scene_, layout_); }
+    const std::optional<glm::dvec3>& measureStart() const { return modes_.measure.start(); }
+    const std::string& measureRefusal() const { return modes_.measure.refusal(); }
 
     // Index in transitions() of the row the last accepted event took.
     int lastTransition() const { return lastTransition_; }
@@ -181,41 +170,39 @@ public:
 private:
     friend struct Impl;
     void emit(Command command);
-    // Maximise or back to four panes, with the 3D pane's aspects for framing.
-    Command maximiseCommand() const;
-    void applyParams(glm::dvec2 amount);
-    void applyMotion(glm::dvec3 translation, glm::dvec3 rotation, double dt);
-    void scrollToSelected();
     MeasureTool::Emit emitter();
 
     State state_ = State::CaseSelect;
-    std::optional<State> redirect_;
     int lastTransition_ = -1;
     std::vector<int> rowCounts_;
-    Mode mode_ = Mode::Rotate;
     Scene scene_;
-    bool hasScene_ = false;
-    std::vector<CaseTile> cases_;
-    int selected_ = 0;
-    int firstRow_ = 0;  // of the case tiles, scrolled to keep the highlight in view
+    CaseSelection selection_;
     ScreenLayout layout_;
     std::vector<Command> out_;
     std::optional<Hold> hold_;
-    glm::dvec2 rates_{0.0};
-    glm::dvec3 translation_{0.0}, rotation_{0.0};
-    glm::dvec2 stepCharge_{0.0};  // stepped axes (tiles, panes): time held past the threshold
-    glm::ivec2 stepSign_{0};
+    // The devices' axes as held (rate control): they act on every Tick.
+    struct Axes {
+        glm::dvec2 rates{0.0};
+        glm::dvec3 translation{0.0}, rotation{0.0};  // the 3D mouse
+        // What steps through tiles, panes and snapshots: the stick, and the
+        // puck pushed sideways or lifted.
+        glm::dvec2 stepped() const { return rates + glm::dvec2(translation.x, -translation.z); }
+    } axes_;
+    // The stepped axes' direction, and the time held since their last step.
+    struct Stepping {
+        glm::ivec2 sign{0};
+        glm::dvec2 charge{0.0};
+    } stepping_;
     std::string message_;
     double errorSeconds_ = 0.0;
-    double progress_ = 0.0;
-    bool playAfterLoad_ = false;
-    int cropAxis_ = 0;
-    bool focusDepth_ = false;
-    MeasureTool measure_;
-    enum class Drag { None, Rotate, Pan, ZoomRoll, Focus, Magnify, Slice, Params, Toolbar, Measure };
-    Drag drag_ = Drag::None;
-    Pane dragPane_ = Pane::Volume;
-    std::optional<Role> pointerHold_;
+    // The case being opened: how far it has loaded, and whether its session
+    // plays once it has.
+    struct Opening {
+        double progress = 0.0;
+        bool thenPlay = false;
+    } opening_;
+    ModeState modes_;
+    PointerGesture pointer_;
 };
 
 struct UiMachine::Transition {
