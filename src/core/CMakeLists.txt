@@ -33,6 +33,7 @@ add_library(volfocus_core
   Half.cpp
   Highlighting.cpp
   LutFile.cpp
+  ParseNumber.cpp
   TextWords.cpp
   ReferenceRenderer.cpp
   RenderPreset.cpp

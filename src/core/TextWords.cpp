@@ -2,6 +2,12 @@
 
 namespace volfocus {
 
+std::string_view trim(std::string_view text) {
+    const auto first = text.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos) return {};
+    return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
+}
+
 std::vector<std::string_view> splitWords(std::string_view line) {
     const auto isSpace = [](char c) { return c == ' ' || c == '\t'; };
     std::vector<std::string_view> out;

@@ -7,6 +7,10 @@
 
 namespace volfocus {
 
+// `text` without the spaces, tabs and carriage returns (files written on
+// Windows) at its ends.
+std::string_view trim(std::string_view text);
+
 // The fields of `line`, split on runs of spaces and tabs; none are empty.
 std::vector<std::string_view> splitWords(std::string_view line);
 

@@ -17,6 +17,7 @@ volfocus_add_test(CoreTest pure
     HighlightingTest.cpp
     LutFileTest.cpp
     MappingPropertyTest.cpp
+    ParseNumberTest.cpp
     ReferenceRendererTest.cpp
     RenderPresetTest.cpp
     ShadingTest.cpp

@@ -31,5 +31,23 @@ TEST(TextWordsTest, SplitsOnRunsOfSpacesAndTabsOnly) {
     }
 }
 
+TEST(TextWordsTest, TrimDropsSpacesTabsAndCarriageReturnsAtTheEnds) {
+    struct Row {
+        const char* what;
+        std::string text, trimmed;
+    };
+    const std::vector<Row> rows = {
+        {"nothing to drop", "a b", "a b"},
+        {"both ends", " \ta b\t ", "a b"},
+        {"a Windows line end", "value = 1\r", "value = 1"},
+        {"blank", " \t\r ", ""},
+        {"empty", "", ""},
+    };
+    for (const Row& row : rows) {
+        SCOPED_TRACE(row.what);
+        EXPECT_EQ(std::string(trim(row.text)), row.trimmed);
+    }
+}
+
 }  // namespace
 }  // namespace volfocus
