@@ -47,10 +47,9 @@ Result<glm::dvec3> MeasureTool::pointUnderCursor(const Scene& scene, const Scree
     const auto p = pane(scene, layout);
     if (!p) return Error{"Only the 3D view is on screen; a point is picked on a slice view."};
     const Rect r = paneRect(layout, *p);
-    auto screen = paneSliceScreen(scene, *p, r);
-    if (!screen) return screen.error();
+    VOLFOCUS_TRY(auto screen, paneSliceScreen(scene, *p, r));
     // The pixel's centre: what the slice renderer samples there.
-    return patientPointAt(*screen, glm::floor(cursor(scene, layout) - glm::dvec2(r.x, r.y)) + 0.5);
+    return patientPointAt(screen, glm::floor(cursor(scene, layout) - glm::dvec2(r.x, r.y)) + 0.5);
 }
 
 void MeasureTool::refuse(const std::string& why, Pane on, const Emit& emit) {

@@ -21,10 +21,9 @@ Result<std::optional<FocusContext>> sceneEffects(const Scene& s) {
 Result<SliceScreen> paneSliceScreen(const Scene& scene, Pane pane, const Rect& rect) {
     if (pane == Pane::Volume)
         return Error{"The 3D view shows no one depth under a pixel; a point is picked on a slice view."};
-    auto effects = sceneEffects(scene);
-    if (!effects) return effects.error();
+    VOLFOCUS_TRY(auto effects, sceneEffects(scene));
     // The pane's target is rect's whole pixels (PaneRenderer: slices are never coarse).
-    return SliceScreen{sliceView(scene, pane), scene.geometry, *effects, std::max(1, static_cast<int>(rect.w)),
+    return SliceScreen{sliceView(scene, pane), scene.geometry, effects, std::max(1, static_cast<int>(rect.w)),
                        std::max(1, static_cast<int>(rect.h))};
 }
 

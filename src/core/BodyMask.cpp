@@ -322,7 +322,7 @@ bool BodyMask::insideVoxel(glm::ivec3 v) const {
 }
 
 Result<BodyMask> computeBodyMask(const Volume& volume, const BodyMaskParams& params) {
-    if (auto ok = validate(params); !ok) return ok.error();
+    VOLFOCUS_TRY(validate(params));
     BodyMask mask;
     const glm::ivec3 n = volume.dimensions();
     const glm::dvec3 spacing = volume.spacingMm();

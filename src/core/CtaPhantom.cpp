@@ -449,10 +449,9 @@ Result<CtaPhantom> makeCtaPhantom(const CtaPhantomParams& params) {
     }
 
     const VolumeGeometry geometry = makeAxisAlignedGeometry(grid.n, grid.spacing, grid.origin);
-    auto volume = Volume::create(geometry, std::move(voxels));
-    if (!volume) return volume.error();
+    VOLFOCUS_TRY(auto volume, Volume::create(geometry, std::move(voxels)));
 
-    CtaPhantom phantom{std::move(volume).value(), {}, centre, kAneurysmRadius, axialNeck(centre), {}};
+    CtaPhantom phantom{std::move(volume), {}, centre, kAneurysmRadius, axialNeck(centre), {}};
     phantom.aneurysmCentreVoxel = (centre - grid.origin) / grid.spacing;
     phantom.defaultFocus = focusAroundVoxel(geometry, phantom.aneurysmCentreVoxel, 12.0);
     return phantom;

@@ -69,9 +69,8 @@ Result<glm::dvec3> displayedPoint(const FocusContext& context, glm::dvec3 origin
 Result<glm::dvec3> displayedPatientPoint(const VolumeGeometry& geometry, const std::optional<FocusContext>& effects,
                                          glm::dvec3 lps) {
     if (!effects) return lps;
-    auto displayed = displayedPoint(*effects, glm::dvec3(lpsToTexture(geometry) * glm::dvec4(lps, 1.0)));
-    if (!displayed) return displayed.error();
-    return glm::dvec3(textureToLps(geometry) * glm::dvec4(*displayed, 1.0));
+    VOLFOCUS_TRY(auto displayed, displayedPoint(*effects, glm::dvec3(lpsToTexture(geometry) * glm::dvec4(lps, 1.0))));
+    return glm::dvec3(textureToLps(geometry) * glm::dvec4(displayed, 1.0));
 }
 
 }  // namespace volfocus

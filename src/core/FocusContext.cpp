@@ -24,8 +24,8 @@ Result<void> setGaze(FocusContext& context, glm::dvec3 focusToViewerMm) {
 
 Result<FocusContext> makeFocusContext(const FocusContextParams& params, const NormalizedFocus& focus,
                                       glm::dvec3 focusToViewerMm, const CropBox& domain) {
-    if (auto v = validateAttenuationParams(params.attenuation); !v) return v.error();
-    if (auto v = validateHighlightParams(params.highlight); !v) return v.error();
+    VOLFOCUS_TRY(validateAttenuationParams(params.attenuation));
+    VOLFOCUS_TRY(validateHighlightParams(params.highlight));
     for (int a = 0; a < 3; ++a) {
         if (!(domain.min[a] >= 0.0 && domain.max[a] <= 1.0 && domain.min[a] < domain.max[a])) {
             return Error{format("The effects' domain runs from {} to {} along axis {}; it needs 0 <= min < max <= 1.",
@@ -39,11 +39,10 @@ Result<FocusContext> makeFocusContext(const FocusContextParams& params, const No
     for (int a = 0; a < 3; ++a) {
         const AxisFocus inDomain{std::clamp((focus.axis[a].centre - domain.min[a]) / size[a], 0.0, 1.0),
                                  focus.axis[a].halfSize / size[a]};
-        auto mapping = makeAxisMapping(params.mapping, inDomain);
-        if (!mapping) return mapping.error();
-        context.axes[a] = *mapping;
+        VOLFOCUS_TRY(auto mapping, makeAxisMapping(params.mapping, inDomain));
+        context.axes[a] = mapping;
     }
-    if (auto v = setGaze(context, focusToViewerMm); !v) return v.error();
+    VOLFOCUS_TRY(setGaze(context, focusToViewerMm));
     return context;
 }
 

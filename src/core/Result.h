@@ -54,3 +54,26 @@ private:
 inline Result<void> success() { return {}; }
 
 }  // namespace volfocus
+
+// The forward of an error to the caller, in standard C++ (no statement
+// expressions): in a function that returns a Result,
+//
+//     VOLFOCUS_TRY(auto text, readFile(path));  // text: the value; an Error returns
+//     VOLFOCUS_TRY(writeFileAtomically(path, text));  // a Result<void>, or a value not needed
+//
+// A declaring form is a statement of the enclosing block, so it needs one of
+// its own (not the body of an unbraced if). Neither the declaration nor the
+// expression may have a comma outside parentheses.
+#define VOLFOCUS_TRY(...) VOLFOCUS_TRY_PICK_(__VA_ARGS__, VOLFOCUS_TRY_DECLARE_, VOLFOCUS_TRY_CHECK_, )(__VA_ARGS__)
+
+#define VOLFOCUS_TRY_PICK_(first, second, chosen, ...) chosen
+#define VOLFOCUS_TRY_JOIN_(a, b) a##b
+#define VOLFOCUS_TRY_NAME_(line) VOLFOCUS_TRY_JOIN_(volfocusTried_, line)
+#define VOLFOCUS_TRY_DECLARE_(declaration, expression)                                                                 \
+    auto VOLFOCUS_TRY_NAME_(__LINE__) = (expression);                                                                  \
+    if (!VOLFOCUS_TRY_NAME_(__LINE__)) return VOLFOCUS_TRY_NAME_(__LINE__).error();                                    \
+    declaration = std::move(VOLFOCUS_TRY_NAME_(__LINE__)).value()
+#define VOLFOCUS_TRY_CHECK_(expression)                                                                                \
+    do {                                                                                                               \
+        if (auto volfocusTried_ = (expression); !volfocusTried_) return volfocusTried_.error();                        \
+    } while (false)

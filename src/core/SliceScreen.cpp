@@ -52,17 +52,16 @@ Result<glm::dvec2> pixelShowing(const SliceScreen& s, glm::dvec3 lps) {
     if (!insideUnitBox(transformPoint(lpsToTexture(s.geometry), lps))) {
         return Error{format("The point {} is outside the volume.", lpsText(lps))};
     }
-    auto displayed = displayedPatientPoint(s.geometry, s.effects, lps);
-    if (!displayed) return displayed.error();
+    VOLFOCUS_TRY(auto displayed, displayedPatientPoint(s.geometry, s.effects, lps));
     const glm::dvec3 normal = sliceBasis(s.view.orientation).normal;
-    const double off = glm::dot(*displayed - s.view.centreLps, normal);
+    const double off = glm::dot(displayed - s.view.centreLps, normal);
     const double limit = sliceHalfThicknessMm(s);
     if (std::abs(off) > limit) {
         return Error{format("The point {} is not on this {} slice: it is shown {} mm from its plane (at most {} mm "
                             "counts as on it).",
                             lpsText(lps), toString(s.view.orientation), std::abs(off), limit)};
     }
-    const glm::dvec2 pixel = sliceScreenPoint(s.view, s.width, s.height, *displayed);
+    const glm::dvec2 pixel = sliceScreenPoint(s.view, s.width, s.height, displayed);
     if (!onImage(s, pixel)) {
         return Error{format("The point {} is on this {} slice but off the image, at pixel ({}, {}).", lpsText(lps),
                             toString(s.view.orientation), pixel.x, pixel.y)};

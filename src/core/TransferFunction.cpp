@@ -19,7 +19,7 @@ Result<void> validateRamp(const WindowRamp& r, const char* name) {
 }  // namespace
 
 Result<void> validateTransferFunction(const TransferFunction& tf) {
-    if (auto v = validateRamp(tf.colour, "colour"); !v) return v;
+    VOLFOCUS_TRY(validateRamp(tf.colour, "colour"));
     return validateRamp(tf.opacity, "opacity");
 }
 
@@ -32,7 +32,7 @@ double rampValue(const WindowRamp& ramp, double hu) {
 }
 
 Result<ColourLut> buildColourLut(const TransferFunction& tf, double huMin, double huMax, int size) {
-    if (auto v = validateTransferFunction(tf); !v) return v.error();
+    VOLFOCUS_TRY(validateTransferFunction(tf));
     if (!std::isfinite(huMin) || !std::isfinite(huMax) || huMax <= huMin) {
         return Error{format("The colour LUT range {} to {} HU is empty.", huMin, huMax)};
     }

@@ -90,15 +90,13 @@ Result<std::unique_ptr<InboxServer>> InboxServer::open(const InboxConfig& config
     if (!fs::is_directory(config.cases, ec))
         return Error{format("The case library '{}' is not a folder.", config.cases.string())};
     std::vector<std::string> events;
-    auto spool = Spool::open(config.spool, events);
-    if (!spool) return spool.error();
-    state->spool = std::make_unique<Spool>(std::move(*spool));
+    VOLFOCUS_TRY(auto spool, Spool::open(config.spool, events));
+    state->spool = std::make_unique<Spool>(std::move(spool));
     for (const std::string& event : events) logEvent(event);
     for (const SpooledSeries& waiting : state->spool->waitingSeries())
         state->lastDelivery[waiting.key] = std::chrono::steady_clock::now();
-    auto socket = listenOn(config.bindAddress, config.port);
-    if (!socket) return socket.error();
-    state->socket = std::move(*socket);
+    VOLFOCUS_TRY(auto socket, listenOn(config.bindAddress, config.port));
+    state->socket = std::move(socket);
     return std::unique_ptr<InboxServer>(new InboxServer(std::move(state)));
 }
 

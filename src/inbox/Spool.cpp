@@ -157,8 +157,7 @@ Result<std::vector<std::string>> Spool::release(const std::string& association) 
     // The folders of the series must be on disk before the commit.
     for (const fs::path& series : subfolders(incomingDir(association)))
         if (!flush(series)) return Error{format("Cannot flush '{}' to disk.", series.string())};
-    auto committed = renameDurably(incomingDir(association), root_ / kReleased / association);
-    if (!committed) return committed.error();
+    VOLFOCUS_TRY(renameDurably(incomingDir(association), root_ / kReleased / association));
     return fileReleased(association);
 }
 
@@ -170,8 +169,7 @@ Result<std::vector<std::string>> Spool::fileReleased(const std::string& associat
         const fs::path waiting = root_ / kSeries / series.filename();
         fs::create_directories(waiting, ec);
         if (ec) return Error{format("Cannot create '{}': {}.", waiting.string(), ec.message())};
-        auto renamed = renameDurably(series, waiting / association);
-        if (!renamed) return renamed.error();
+        VOLFOCUS_TRY(renameDurably(series, waiting / association));
         filed.push_back(series.filename().string());
     }
     fs::remove_all(released, ec);
@@ -217,10 +215,8 @@ Result<fs::path> Spool::moveToFailed(const SpooledSeries& series, const std::str
     std::error_code ec;
     for (int n = 1; failed.empty() || fs::exists(failed, ec); ++n)
         failed = root_ / kFailed / format("{}-{}", series.key, n);
-    auto moved = renameDurably(series.dir, failed);
-    if (!moved) return moved.error();
-    auto written = writeFileAtomically(failed / "reason.txt", reason + "\n");
-    if (!written) return written.error();
+    VOLFOCUS_TRY(renameDurably(series.dir, failed));
+    VOLFOCUS_TRY(writeFileAtomically(failed / "reason.txt", reason + "\n"));
     return failed;
 }
 

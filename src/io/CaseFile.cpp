@@ -162,9 +162,8 @@ Result<CaseDestination> checkCaseDestination(const fs::path& caseDir, const Writ
 
 Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const CaseInfo& info,
                        const WriteCaseOptions& options) {
-    auto destination = checkCaseDestination(caseDir, options);
-    if (!destination) return destination.error();
-    const auto& [parent, name, finalPath, exists] = destination.value();
+    VOLFOCUS_TRY(auto destination, checkCaseDestination(caseDir, options));
+    const auto& [parent, name, finalPath, exists] = destination;
     std::error_code ec;
 
     TemporaryDir tmp;
@@ -187,10 +186,10 @@ Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const Case
     if (info.aneurysmCentreVoxel) position = (info.aneurysmCentreVoxel->z + 0.5) / n.z;
     const Image thumb =
         renderThumbnail(volume, SlicePlane::Axial, position, thumbnailWindow(volume, info), kThumbnailSide);
-    if (auto ok = writePng(tmp.path / kThumbnailName, thumb); !ok) return ok.error();
+    VOLFOCUS_TRY(writePng(tmp.path / kThumbnailName, thumb));
 
     Json doc = caseJson(volume, info, checksum);
-    if (auto ok = writeFileAtomically(tmp.path / kCaseJsonName, doc.dump()); !ok) return ok.error();
+    VOLFOCUS_TRY(writeFileAtomically(tmp.path / kCaseJsonName, doc.dump()));
     // mkdtemp and mkstemp make private files; a case is read by the kiosk's
     // own user, so it is world-readable like any other installed data.
     fs::permissions(tmp.path,
@@ -202,7 +201,7 @@ Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const Case
                         fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read,
                         ec);
     }
-    if (auto ok = syncDirectory(tmp.path); !ok) return ok.error();
+    VOLFOCUS_TRY(syncDirectory(tmp.path));
 
     TemporaryDir old;
     if (exists) {
@@ -218,7 +217,7 @@ Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const Case
         return Error{format("Cannot move the new case into '{}': {}.", finalPath.string(), why)};
     }
     tmp.path.clear();
-    if (auto ok = syncDirectory(parent); !ok) return ok.error();
+    VOLFOCUS_TRY(syncDirectory(parent));
     return doc;
 }
 

@@ -327,9 +327,8 @@ Result<LoadedCase> loadCase(const fs::path& caseDir) {
 }
 
 Result<LoadedCase> loadCase(const fs::path& library, std::string_view caseId) {
-    auto dir = caseDirectory(library, caseId);
-    if (!dir) return dir.error();
-    return loadCase(*dir);
+    VOLFOCUS_TRY(auto dir, caseDirectory(library, caseId));
+    return loadCase(dir);
 }
 
 Result<fs::path> saveCaseSnapshot(const fs::path& caseDir, const std::string& name, const Snapshot& snapshot) {
@@ -347,7 +346,7 @@ Result<fs::path> saveCaseSnapshot(const fs::path& caseDir, const std::string& na
     fs::create_directory(folder, ec);
     if (ec) return Error{format("Cannot create '{}': {}.", folder.string(), ec.message())};
     const fs::path path = folder / (name + ".sna");
-    if (auto ok = writeSnapshotFile(path, snapshot); !ok) return ok.error();
+    VOLFOCUS_TRY(writeSnapshotFile(path, snapshot));
     fs::permissions(
         path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read, ec);
     return path;

@@ -9,14 +9,11 @@ namespace volfocus {
 namespace fs = std::filesystem;
 
 Result<ImportedCase> importDicomCase(const fs::path& source, const DicomCaseRequest& request, DicomCaseNotes& notes) {
-    auto scan = scanDicom(source);
-    if (!scan) return scan.error();
-    notes.skipped = scan->notes;
-    auto chosen = chooseSeries(*scan, request.series, notes.choice);
-    if (!chosen) return chosen.error();
-    auto imported = importDicomSeries(*chosen.value(), request.limits);
-    if (!imported) return imported.error();
-    CaseInfo& info = imported->info;
+    VOLFOCUS_TRY(auto scan, scanDicom(source));
+    notes.skipped = scan.notes;
+    VOLFOCUS_TRY(auto chosen, chooseSeries(scan, request.series, notes.choice));
+    VOLFOCUS_TRY(auto imported, importDicomSeries(*chosen, request.limits));
+    CaseInfo& info = imported.info;
     info.source = fs::absolute(source).lexically_normal().string();
     info.warnings.insert(info.warnings.begin(), notes.choice.begin(), notes.choice.end());
     return imported;
@@ -25,9 +22,8 @@ Result<ImportedCase> importDicomCase(const fs::path& source, const DicomCaseRequ
 Result<void> completeCaseInfo(const Volume& volume, CaseInfo& info) {
     // The kiosk finds the same mask again when it loads the case.
     if (info.modality == "CT") {
-        auto mask = computeBodyMask(volume);
-        if (!mask) return mask.error();
-        info.outsideBodyVoxels = mask->outsideVoxels;
+        VOLFOCUS_TRY(auto mask, computeBodyMask(volume));
+        info.outsideBodyVoxels = mask.outsideVoxels;
     }
     const HuRange range = volume.huRange();
     info.preset = defaultPreset(info.modality, range.min, range.max).name;

@@ -121,20 +121,17 @@ Result<long> decodeJpeg2000File(const std::string& name, DcmDataset& ds, DcmElem
     }
     Sint32 frames = 1;
     if (ds.findAndGetSint32(DCM_NumberOfFrames, frames).bad()) frames = 1;
-    auto ranges = locateFrames(*sequence, static_cast<int>(frames), name);
-    if (!ranges) return ranges.error();
+    VOLFOCUS_TRY(auto ranges, locateFrames(*sequence, static_cast<int>(frames), name));
     const std::size_t pixels = static_cast<std::size_t>(fmt.rows) * static_cast<std::size_t>(fmt.columns);
     long clamped = 0;
     for (const auto& [frameIndex, target] : targets) {
-        if (static_cast<std::size_t>(frameIndex) >= ranges->size()) {
+        if (static_cast<std::size_t>(frameIndex) >= ranges.size()) {
             return Error{
-                format("'{}' holds {} JPEG 2000 frames; frame {} is missing.", name, ranges->size(), frameIndex + 1)};
+                format("'{}' holds {} JPEG 2000 frames; frame {} is missing.", name, ranges.size(), frameIndex + 1)};
         }
-        auto bytes = frameBytes(*sequence, (*ranges)[static_cast<std::size_t>(frameIndex)], name);
-        if (!bytes) return bytes.error();
-        auto words = decodeJpeg2000Frame(*bytes, fmt, name);
-        if (!words) return words.error();
-        clamped += storeFrame(words->data(), pixels, *target.first, fmt, invert, target.second);
+        VOLFOCUS_TRY(auto bytes, frameBytes(*sequence, ranges[static_cast<std::size_t>(frameIndex)], name));
+        VOLFOCUS_TRY(auto words, decodeJpeg2000Frame(bytes, fmt, name));
+        clamped += storeFrame(words.data(), pixels, *target.first, fmt, invert, target.second);
     }
     return clamped;
 }
@@ -293,7 +290,7 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
     if (!series.damaged.empty()) {
         return Error{format("A file of the series cannot be read: {}", series.damaged.front())};
     }
-    if (auto ok = checkPixelFormat(series); !ok) return ok.error();
+    VOLFOCUS_TRY(checkPixelFormat(series));
 
     CaseInfo info;
     info.patientName = series.patientName;
@@ -309,9 +306,7 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
     info.sourceKind = "dicom";
     info.sourceFiles = static_cast<int>(series.files.size());
 
-    auto layoutResult = layoutFromGeometry(series, info.warnings);
-    if (!layoutResult) return layoutResult.error();
-    const SliceLayout& layout = layoutResult.value();
+    VOLFOCUS_TRY(const SliceLayout& layout, layoutFromGeometry(series, info.warnings));
     info.resampled = layout.resample;
 
     const std::size_t sourceBytes = static_cast<std::size_t>(layout.sourceSize.x) *
@@ -360,9 +355,8 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
     for (const auto& [file, fmt] : series.files) formats[file] = &fmt;
     long clamped = 0;
     for (const auto& [file, targets] : byFile) {
-        auto decoded = decodeFile(file, *formats.at(file), invert, targets);
-        if (!decoded) return decoded.error();
-        clamped += decoded.value();
+        VOLFOCUS_TRY(auto decoded, decodeFile(file, *formats.at(file), invert, targets));
+        clamped += decoded;
     }
     if (clamped > 0) {
         info.warnings.push_back(format("{} voxels had values outside -32768 to 32767 after rescaling and were "
@@ -370,9 +364,8 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
                                        clamped));
     }
     std::vector<int16_t> voxels = layout.resample ? resampleStack(layout, stack) : std::move(stack);
-    auto volume = Volume::create(layout.geometry, std::move(voxels));
-    if (!volume) return volume.error();
-    return ImportedCase{std::move(volume).value(), std::move(info)};
+    VOLFOCUS_TRY(auto volume, Volume::create(layout.geometry, std::move(voxels)));
+    return ImportedCase{std::move(volume), std::move(info)};
 }
 }  // namespace
 

@@ -326,9 +326,8 @@ Result<DicomScan> scanDicomUnguarded(const fs::path& source) {
         if (sniff(source) == FileKind::Dicom &&
             probe.loadFile(source.string().c_str(), EXS_Unknown, EGL_noChange, kHeaderReadLength).good() &&
             dicomString(*probe.getMetaInfo(), DCM_MediaStorageSOPClassUID) == UID_MediaStorageDirectoryStorage) {
-            auto listed = filesOfDicomDir(source, *probe.getDataset());
-            if (!listed) return listed.error();
-            files = std::move(listed).value();
+            VOLFOCUS_TRY(auto listed, filesOfDicomDir(source, *probe.getDataset()));
+            files = std::move(listed);
             if (files.empty()) {
                 return Error{format("The DICOMDIR '{}' refers to no files.", source.string())};
             }

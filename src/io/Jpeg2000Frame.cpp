@@ -240,14 +240,14 @@ Result<void> checkFormat(const DicomPixelFormat& fmt, const std::string& name) {
 
 Result<std::vector<std::uint16_t>> decodeJpeg2000Frame(std::span<const std::uint8_t> codestream,
                                                        const DicomPixelFormat& format, const std::string& fileName) {
-    if (auto ok = checkFormat(format, fileName); !ok) return ok.error();
+    VOLFOCUS_TRY(checkFormat(format, fileName));
     const auto kind = codecFor(codestream);
     if (!kind) {
         return Error{volfocus::format("'{}' holds a frame that is not JPEG 2000: it starts with {}, not the "
                                       "codestream markers FF 4F FF 51 or a JP2 signature.",
                                       fileName, firstBytes(codestream))};
     }
-    if (auto ok = checkSiz(codestream, format, fileName); !ok) return ok.error();
+    VOLFOCUS_TRY(checkSiz(codestream, format, fileName));
     MemoryStream memory{codestream};
     Stream stream(opj_stream_create(OPJ_J2K_STREAM_CHUNK_SIZE, OPJ_TRUE));
     Codec codec(opj_create_decompress(*kind));
@@ -272,7 +272,7 @@ Result<std::vector<std::uint16_t>> decodeJpeg2000Frame(std::span<const std::uint
         return Error{
             volfocus::format("'{}' holds a JPEG 2000 frame whose header cannot be read{}.", fileName, because(log))};
     }
-    if (auto ok = checkHeader(*image, format, fileName); !ok) return ok.error();
+    VOLFOCUS_TRY(checkHeader(*image, format, fileName));
     if (!opj_decode(codec.get(), stream.get(), image.get()) || !opj_end_decompress(codec.get(), stream.get())) {
         return Error{
             volfocus::format("'{}' holds a JPEG 2000 frame that is truncated or damaged{}.", fileName, because(log))};

@@ -75,13 +75,12 @@ Result<Image> decodeJpegGrey(std::string_view bytes, std::string_view source) {
 }
 
 Result<Image> readJpegGrey(const std::filesystem::path& path) {
-    auto bytes = readFile(path, kMaxPngPixels + 65536);
-    if (!bytes) return bytes.error();
-    return decodeJpegGrey(*bytes, path.string());
+    VOLFOCUS_TRY(auto bytes, readFile(path, kMaxPngPixels + 65536));
+    return decodeJpegGrey(bytes, path.string());
 }
 
 Result<std::string> encodeJpeg(const Image& image, int quality) {
-    if (auto valid = validateImage(image); !valid) return valid.error();
+    VOLFOCUS_TRY(validateImage(image));
     if (image.channels != 1 && image.channels != 3) {
         return Error{format("A JPEG image has 1 or 3 channels, not {}.", image.channels)};
     }

@@ -54,7 +54,7 @@ Result<void> validateImage(const Image& image) {
 }
 
 Result<std::string> encodePng(const Image& image) {
-    if (auto valid = validateImage(image); !valid) return valid.error();
+    VOLFOCUS_TRY(validateImage(image));
     PngImageGuard guard;
     guard.image.width = static_cast<png_uint_32>(image.width);
     guard.image.height = static_cast<png_uint_32>(image.height);
@@ -116,9 +116,8 @@ Result<void> writePng(const std::filesystem::path& path, const Image& image) {
 Result<Image> readPng(const std::filesystem::path& path, int channels) {
     // A PNG compresses at best about 1000:1; a larger file than this could
     // not decode within kMaxPngPixels anyway.
-    auto bytes = readFile(path, kMaxPngPixels * 4 + 65536);
-    if (!bytes) return bytes.error();
-    return decodePng(*bytes, path.string(), channels);
+    VOLFOCUS_TRY(auto bytes, readFile(path, kMaxPngPixels * 4 + 65536));
+    return decodePng(bytes, path.string(), channels);
 }
 
 }  // namespace volfocus

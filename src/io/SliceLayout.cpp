@@ -268,7 +268,7 @@ Result<void> measureSliceSpacing(SliceLayout& layout, double fallbackMm, std::ve
     std::vector<SpacingRun> runs = evenSpacingRuns(steps);
     std::erase_if(runs, [&](const SpacingRun& r) { return r.steps < kSpacingRunSteps && r.steps < steps.size(); });
     if (runs.empty()) return measureIrregularSpacing(layout, steps, warnings);
-    if (auto whole = findMissingSlices(layout, steps, runs); !whole) return whole.error();
+    VOLFOCUS_TRY(findMissingSlices(layout, steps, runs));
 
     const SpacingRun& finest = *std::min_element(runs.begin(), runs.end(),
                                                  [](const SpacingRun& a, const SpacingRun& b) { return a.mm < b.mm; });
@@ -363,18 +363,18 @@ Result<SliceLayout> layoutFromGeometry(const DicomSeries& series, std::vector<st
     }
     const double fallbackMm = fallbackSliceSpacing(series);
     if (allGeometry) {
-        if (auto placed = placeByPosition(series, layout); !placed) return placed.error();
+        VOLFOCUS_TRY(placeByPosition(series, layout));
     } else {
         warnings.push_back(format("The images carry no patient position or orientation (0020,0032/0037); "
                                   "they were stacked in Instance Number order, {} mm apart.",
                                   fallbackMm));
         stackByInstanceNumber(series, fallbackMm, layout);
     }
-    if (auto unique = dropDuplicatePlanes(layout, warnings); !unique) return unique.error();
+    VOLFOCUS_TRY(dropDuplicatePlanes(layout, warnings));
     layout.sourceSize = {series.format.columns, series.format.rows, static_cast<int>(layout.planes.size())};
-    if (auto spaced = measureSliceSpacing(layout, fallbackMm, warnings); !spaced) return spaced.error();
+    VOLFOCUS_TRY(measureSliceSpacing(layout, fallbackMm, warnings));
     const std::vector<glm::dvec2> shifts = shearShifts(layout, allGeometry, warnings);
-    if (auto grid = placeOutputGrid(layout, shifts, allGeometry); !grid) return grid.error();
+    VOLFOCUS_TRY(placeOutputGrid(layout, shifts, allGeometry));
     return layout;
 }
 

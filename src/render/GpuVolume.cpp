@@ -187,7 +187,7 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Em
         }
         g.hasGradients_ = true;
     }
-    if (auto r = g.uploadBlockMax(); !r) return r.error();
+    VOLFOCUS_TRY(g.uploadBlockMax());
     return g;
 }
 
@@ -195,9 +195,8 @@ Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {
     if (lastTransfer_ && *lastTransfer_ == tf) {
         return success();
     }
-    auto lut = buildColourLut(tf, huMin_, huMax_, kColourLutSize);
-    if (!lut) return lut.error();
-    uploadRgba(colourLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut->entries, glm::vec4(1.0f),
+    VOLFOCUS_TRY(auto lut, buildColourLut(tf, huMin_, huMax_, kColourLutSize));
+    uploadRgba(colourLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut.entries, glm::vec4(1.0f),
                glm::vec4(0.0f));
     if (const char* e = takeGlError()) return Error{format("Uploading the colour LUT raised {}.", e)};
     lastTransfer_ = tf;
@@ -210,14 +209,13 @@ Result<void> GpuVolume::setClassification(const TransferFunction& tf, const Rend
     if (lastClassification_ && *lastClassification_ == wanted) {
         return success();
     }
-    auto lut = buildVolumeColourLut(tf, preset, colourMap, huMin_, huMax_, kColourLutSize);
-    if (!lut) return lut.error();
-    uploadRgba(volumeLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut->entries, glm::vec4(1.0f),
+    VOLFOCUS_TRY(auto lut, buildVolumeColourLut(tf, preset, colourMap, huMin_, huMax_, kColourLutSize));
+    uploadRgba(volumeLut_.id(), floatLinear_ ? LutFormat::Float32 : LutFormat::Float16, lut.entries, glm::vec4(1.0f),
                glm::vec4(0.0f));
     if (const char* e = takeGlError()) return Error{format("Uploading the 3D view's colour LUT raised {}.", e)};
     // The map depends on the opacity alone: a change of the colour window
     // leaves it as it is.
-    const double transparentUpTo = transparentUpToHu(*lut);
+    const double transparentUpTo = transparentUpToHu(lut);
     if (!leapCodes_.empty() && emptySpace_.transparentUpToHu == transparentUpTo) {
         lastClassification_ = std::move(wanted);
         return success();
@@ -259,7 +257,7 @@ Result<void> GpuVolume::setBodyMask(const BodyMask* mask) {
                             m.z, v.x, v.y, v.z)};
     }
     if (mask && mask != maskedFor_) {
-        if (auto r = uploadBodyMask(*mask, hideOutsideBody(ranges_, *mask)); !r) return r;
+        VOLFOCUS_TRY(uploadBodyMask(*mask, hideOutsideBody(ranges_, *mask)));
     }
     bodyMask_ = mask;
     // The map and the blocks' largest HU follow the ranges now in use.
@@ -329,12 +327,11 @@ Result<void> GpuVolume::setEffects(const std::optional<FocusContext>& effects) {
         refreshAttenuation(effectLut_, *effects);
         ++attenuationRefreshes_;
     } else {
-        auto lut = buildEffectLut(*effects, effectLutSize_, effectFormat_);
-        if (!lut) return lut.error();
-        effectLut_ = std::move(*lut);
+        VOLFOCUS_TRY(auto lut, buildEffectLut(*effects, effectLutSize_, effectFormat_));
+        effectLut_ = std::move(lut);
         // The mapping's channels only: a refreshed attenuation keeps it.
         originalSpeedBound_ = volfocus::originalSpeedBound(effectLut_);
-        if (auto v = uploadLeapGrid(effects->domain); !v) return v;
+        VOLFOCUS_TRY(uploadLeapGrid(effects->domain));
         lastEffects_ = effects;
         ++effectLutBuilds_;
         // RG16F filters everywhere in ES 3.0; 11 bits of slope are plenty

@@ -39,17 +39,13 @@ Result<Shader> compileShader(GLenum stage, const std::string& name, const std::s
 
 Result<Program> buildProgram(const std::string& vertexName, const std::string& fragmentName,
                              const std::vector<std::string>& defines) {
-    auto vertexSource = shaderWithDefines(vertexName, defines);
-    if (!vertexSource) return vertexSource.error();
-    auto fragmentSource = shaderWithDefines(fragmentName, defines);
-    if (!fragmentSource) return fragmentSource.error();
-    auto vertex = compileShader(GL_VERTEX_SHADER, vertexName, *vertexSource);
-    if (!vertex) return vertex.error();
-    auto fragment = compileShader(GL_FRAGMENT_SHADER, fragmentName, *fragmentSource);
-    if (!fragment) return fragment.error();
+    VOLFOCUS_TRY(auto vertexSource, shaderWithDefines(vertexName, defines));
+    VOLFOCUS_TRY(auto fragmentSource, shaderWithDefines(fragmentName, defines));
+    VOLFOCUS_TRY(auto vertex, compileShader(GL_VERTEX_SHADER, vertexName, vertexSource));
+    VOLFOCUS_TRY(auto fragment, compileShader(GL_FRAGMENT_SHADER, fragmentName, fragmentSource));
     Program program(glCreateProgram());
-    glAttachShader(program.id(), vertex->id());
-    glAttachShader(program.id(), fragment->id());
+    glAttachShader(program.id(), vertex.id());
+    glAttachShader(program.id(), fragment.id());
     glLinkProgram(program.id());
     GLint ok = GL_FALSE;
     glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
@@ -67,10 +63,9 @@ void setUniform(GLuint program, const char* name, glm::dvec3 v) {
 
 Result<GLuint> ProgramCache::get(const std::vector<std::string>& defines) {
     if (auto it = programs_.find(defines); it != programs_.end()) return it->second.id();
-    auto p = buildProgram(vertexName_, fragmentName_, defines);
-    if (!p) return p.error();
-    const GLuint id = p->id();
-    programs_.emplace(defines, std::move(*p));
+    VOLFOCUS_TRY(auto p, buildProgram(vertexName_, fragmentName_, defines));
+    const GLuint id = p.id();
+    programs_.emplace(defines, std::move(p));
     return id;
 }
 

@@ -22,15 +22,14 @@ Result<void> SliceRenderer::render(GpuVolume& gpu, const SliceRenderParams& para
     if (!(params.view.viewHeightMm > 0.0)) {
         return Error{format("The slice view is {} mm high; it must be positive.", params.view.viewHeightMm)};
     }
-    if (auto v = gpu.setTransferFunction(params.transfer); !v) return v;
-    if (auto v = gpu.setEffects(params.effects); !v) return v;
+    VOLFOCUS_TRY(gpu.setTransferFunction(params.transfer));
+    VOLFOCUS_TRY(gpu.setEffects(params.effects));
     const bool colourMap = !params.colourMap.empty();
     if (colourMap) {
-        if (auto v = gpu.setColourMap(params.colourMap); !v) return v;
+        VOLFOCUS_TRY(gpu.setColourMap(params.colourMap));
     }
-    auto program = programs_.get(sliceDefines(gpu.hasEffects(), gpu.encoding() == VolumeEncoding::Half16, colourMap));
-    if (!program) return program.error();
-    const GLuint p = *program;
+    VOLFOCUS_TRY(const GLuint p,
+                 programs_.get(sliceDefines(gpu.hasEffects(), gpu.encoding() == VolumeEncoding::Half16, colourMap)));
 
     target.bind();
     glDisable(GL_BLEND);

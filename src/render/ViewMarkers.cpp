@@ -132,9 +132,8 @@ std::vector<ViewMarkerLine> sliceMarkerLines(const SliceView& view, const Volume
 
 Result<ViewMarkerRenderer> ViewMarkerRenderer::create() {
     ViewMarkerRenderer r;
-    auto program = buildProgram("view-markers.vert.glsl", "view-markers.frag.glsl", {});
-    if (!program) return program.error();
-    r.program_ = std::move(*program);
+    VOLFOCUS_TRY(auto program, buildProgram("view-markers.vert.glsl", "view-markers.frag.glsl", {}));
+    r.program_ = std::move(program);
     r.vertexArray_ = makeVertexArray();
     r.vertices_ = makeBuffer();
     return r;

@@ -108,12 +108,12 @@ GLint at(GLuint program, const char* name) { return glGetUniformLocation(program
 
 Result<void> validateRaycast(const VolumeRenderParams& params) {
     const RaycastSettings& rs = params.raycast;
-    if (auto v = validateCrop(rs.crop); !v) return v;
+    VOLFOCUS_TRY(validateCrop(rs.crop));
     if (!(rs.stepVoxels > 0.0) || !std::isfinite(rs.stepVoxels)) {
         return Error{format("The ray step is {} voxels; it must be a positive number.", rs.stepVoxels)};
     }
     if (params.lighting) {
-        if (auto v = validateLighting(*params.lighting); !v) return v;
+        VOLFOCUS_TRY(validateLighting(*params.lighting));
     }
     return success();
 }
@@ -121,9 +121,9 @@ Result<void> validateRaycast(const VolumeRenderParams& params) {
 // The textures the scene reads besides the volume: the body mask, the
 // transfer function, the classification and the effect LUTs.
 Result<void> updateSceneTextures(GpuVolume& gpu, const VolumeRenderParams& params) {
-    if (auto v = gpu.setBodyMask(params.bodyMask); !v) return v;
-    if (auto v = gpu.setTransferFunction(params.transfer); !v) return v;
-    if (auto v = gpu.setClassification(params.transfer, params.preset, params.colourMap); !v) return v;
+    VOLFOCUS_TRY(gpu.setBodyMask(params.bodyMask));
+    VOLFOCUS_TRY(gpu.setTransferFunction(params.transfer));
+    VOLFOCUS_TRY(gpu.setClassification(params.transfer, params.preset, params.colourMap));
     return gpu.setEffects(params.effects);
 }
 
@@ -278,8 +278,8 @@ void setLeapUniforms(GLuint p, const GpuVolume& gpu, const EffectPlan& plan, con
 
 Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& params, const RenderTarget& target,
                                     const GpuRaycastOptions& options) {
-    if (auto v = validateRaycast(params); !v) return v;
-    if (auto v = updateSceneTextures(gpu, params); !v) return v;
+    VOLFOCUS_TRY(validateRaycast(params));
+    VOLFOCUS_TRY(updateSceneTextures(gpu, params));
     const bool mip = params.raycast.mode == CompositeMode::Mip;
     const bool shading = params.lighting && !mip && !options.limitShader;
     // A MIP shows transparent tissue too: no clip to the occupied box, but
@@ -297,17 +297,16 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
     if (!visible) return success();
 
     const EffectPlan plan = planEffects(gpu, params, options);
-    auto program = programs_.get(raycastDefines({.effects = plan.effects,
-                                                 .direct = plan.direct,
-                                                 .highlight = plan.highlight,
-                                                 .mip = mip,
-                                                 .halfVolume = gpu.encoding() == VolumeEncoding::Half16,
-                                                 .limit = options.limitShader,
-                                                 .countSamples = options.countSamples,
-                                                 .shading = shading,
-                                                 .gradientTexture = shading && gpu.hasGradientTexture()}));
-    if (!program) return program.error();
-    const GLuint p = *program;
+    VOLFOCUS_TRY(const GLuint p,
+                 programs_.get(raycastDefines({.effects = plan.effects,
+                                               .direct = plan.direct,
+                                               .highlight = plan.highlight,
+                                               .mip = mip,
+                                               .halfVolume = gpu.encoding() == VolumeEncoding::Half16,
+                                               .limit = options.limitShader,
+                                               .countSamples = options.countSamples,
+                                               .shading = shading,
+                                               .gradientTexture = shading && gpu.hasGradientTexture()})));
     glUseProgram(p);
     gpu.bind(p, params.effects);
     setCameraUniforms(p, params.camera, target);
