@@ -2,11 +2,12 @@
 
 #include "core/AtomicFile.h"
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 
 #include <libevdev/libevdev.h>
 
 #include <algorithm>
-#include <charconv>
+#include <limits>
 #include <sstream>
 
 namespace volfocus::input {
@@ -15,10 +16,13 @@ namespace {
 constexpr std::string_view kMagic = "volfocus-evdev 1";
 constexpr std::size_t kMaxRecordingBytes = 256u << 20;
 
+// The whole word as a T, into `out`; false, with `out` kept, if it is none.
 template <typename T>
-bool parseNumber(const std::string& word, T& out, int base = 10) {
-    auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), out, base);
-    return ec == std::errc() && ptr == word.data() + word.size();
+bool readNumber(std::string_view word, T& out, int base = 10) {
+    const Result<T> number =
+        parseWholeNumber<T>(word, std::numeric_limits<T>::min(), std::numeric_limits<T>::max(), base);
+    if (number) out = *number;
+    return number.ok();
 }
 
 std::vector<std::string> split(std::string_view line) {
@@ -53,7 +57,7 @@ bool parseEventCode(std::uint16_t type, std::string_view name, std::uint16_t& co
         return true;
     }
     // Codes without a kernel name are written as numbers.
-    return parseNumber(std::string(name), code);
+    return readNumber(name, code);
 }
 
 Result<EvdevRecording> parseEvdevRecording(std::string_view text, std::string_view source) {
@@ -85,8 +89,8 @@ Result<EvdevRecording> parseEvdevRecording(std::string_view text, std::string_vi
                    std::isspace(static_cast<unsigned char>(recording.device.name.back())))
                 recording.device.name.pop_back();
         } else if (key == "id") {
-            if (words.size() != 3 || !parseNumber(words[1], recording.device.vendor, 16) ||
-                !parseNumber(words[2], recording.device.product, 16))
+            if (words.size() != 3 || !readNumber(words[1], recording.device.vendor, 16) ||
+                !readNumber(words[2], recording.device.product, 16))
                 return fail("\"id\" takes a hexadecimal vendor and product");
         } else if (key == "axis") {
             EvdevAxis axis;
@@ -95,8 +99,8 @@ Result<EvdevRecording> parseEvdevRecording(std::string_view text, std::string_vi
             axis.type = rel ? EV_REL : EV_ABS;
             if (!parseEventCode(axis.type, words[1], axis.code)) return fail("unknown axis code");
             if (rel && words.size() != 2) return fail("a relative axis has no range");
-            if (!rel && (words.size() != 4 || !parseNumber(words[2], axis.minimum) ||
-                         !parseNumber(words[3], axis.maximum) || axis.minimum >= axis.maximum))
+            if (!rel && (words.size() != 4 || !readNumber(words[2], axis.minimum) ||
+                         !readNumber(words[3], axis.maximum) || axis.minimum >= axis.maximum))
                 return fail("an absolute axis takes its range, minimum below maximum");
             recording.device.axes.push_back(axis);
         } else if (key == "button") {
@@ -109,7 +113,7 @@ Result<EvdevRecording> parseEvdevRecording(std::string_view text, std::string_vi
                           : key == "unplug" ? EvdevRecordLine::Kind::Unplug
                                             : EvdevRecordLine::Kind::Plug;
             const std::size_t expected = key == "event" ? 5 : 2;
-            if (words.size() != expected || !parseNumber(words[1], record.event.timeUs) || record.event.timeUs < 0)
+            if (words.size() != expected || !readNumber(words[1], record.event.timeUs) || record.event.timeUs < 0)
                 return fail(key == "event" ? "an event is \"event <us> <type> <code> <value>\""
                                            : "takes a time in microseconds");
             if (record.event.timeUs < lastTime) return fail("times must not decrease");
@@ -117,7 +121,7 @@ Result<EvdevRecording> parseEvdevRecording(std::string_view text, std::string_vi
             if (key == "event") {
                 if (!parseEventType(words[2], record.event.type)) return fail("unknown event type");
                 if (!parseEventCode(record.event.type, words[3], record.event.code)) return fail("unknown event code");
-                if (!parseNumber(words[4], record.event.value)) return fail("the value is not an integer");
+                if (!readNumber(words[4], record.event.value)) return fail("the value is not an integer");
             }
             recording.lines.push_back(record);
         } else {
@@ -130,9 +134,8 @@ Result<EvdevRecording> parseEvdevRecording(std::string_view text, std::string_vi
 }
 
 Result<EvdevRecording> readEvdevRecording(const std::filesystem::path& path) {
-    auto text = readFile(path, kMaxRecordingBytes);
-    if (!text) return text.error();
-    return parseEvdevRecording(*text, path.string());
+    VOLFOCUS_TRY(auto text, readFile(path, kMaxRecordingBytes));
+    return parseEvdevRecording(text, path.string());
 }
 
 std::string toText(const EvdevRecording& recording) {

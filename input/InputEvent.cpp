@@ -1,10 +1,11 @@
 #include "input/InputEvent.h"
 
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 
-#include <charconv>
 #include <cstdio>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 namespace volfocus::input {
@@ -54,15 +55,14 @@ Result<InputEvent> parseInputEvent(std::string_view line) {
     }
     InputEvent e;
     auto integer = [&](std::size_t i, auto& out) {
-        const auto* begin = words[i].data();
-        const auto* end = begin + words[i].size();
-        auto [ptr, ec] = std::from_chars(begin, end, out);
-        return ec == std::errc() && ptr == end;
+        const auto number = parseWholeNumber<std::remove_reference_t<decltype(out)>>(words[i]);
+        if (number) out = *number;
+        return number.ok();
     };
     auto real = [&](std::size_t i, double& out) {
-        char* end = nullptr;
-        out = std::strtod(words[i].c_str(), &end);
-        return end == words[i].c_str() + words[i].size();
+        const Result<double> number = parseNumber(words[i]);
+        if (number) out = *number;
+        return number.ok();
     };
     int pressed = 0;
     bool ok = integer(0, e.timeUs) && parseName(words[1], kTypeNames, e.type) &&

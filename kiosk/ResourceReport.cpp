@@ -1,6 +1,8 @@
 #include "kiosk/ResourceReport.h"
 
 #include "core/Format.h"
+#include "core/ParseNumber.h"
+#include "core/TextWords.h"
 #include "render/GlObjects.h"
 
 #include <cstdlib>
@@ -22,7 +24,11 @@ long openDescriptors() {
 long residentKb() {
     std::ifstream in("/proc/self/status");
     for (std::string line; std::getline(in, line);)
-        if (line.rfind("VmRSS:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
+        if (line.rfind("VmRSS:", 0) == 0) {
+            const auto words = splitWords(std::string_view(line).substr(6));  // "12345 kB"
+            const Result<long> kb = parseWholeNumber<long>(words.empty() ? std::string_view() : words[0]);
+            return kb ? *kb : -1;
+        }
     return -1;
 }
 }  // namespace

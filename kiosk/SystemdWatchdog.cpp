@@ -1,15 +1,16 @@
 #include "kiosk/SystemdWatchdog.h"
 
+#include "core/ParseNumber.h"
+
 #include <algorithm>
-#include <cstdlib>
 
 namespace volfocus::kiosk {
 
 SystemdWatchdog::SystemdWatchdog(const char* watchdogUsec, Notify notify) : notify_(std::move(notify)) {
     // A ping a second, or twice per WatchdogSec= where systemd asks for a
     // shorter one (sd_watchdog_enabled(3): WATCHDOG_USEC).
-    if (watchdogUsec && std::strtoll(watchdogUsec, nullptr, 10) > 0)
-        everyUs_ = std::min<std::int64_t>(everyUs_, std::strtoll(watchdogUsec, nullptr, 10) / 2);
+    if (const auto us = parseWholeNumber<std::int64_t>(watchdogUsec ? watchdogUsec : "", 1))
+        everyUs_ = std::min<std::int64_t>(everyUs_, *us / 2);
 }
 
 void SystemdWatchdog::frameDone(std::int64_t wallUs) {

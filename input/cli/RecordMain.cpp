@@ -5,6 +5,7 @@
 #include "core/AtomicFile.h"
 #include "core/CommandLine.h"
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 #include "input/EvdevDevice.h"
 
 #include <chrono>
@@ -42,12 +43,12 @@ volfocus::Result<Options> parseOptions(int argc, char** argv) {
     o.device = positional[0];
     o.file = positional[1];
     if (positional.size() == 3) {
-        char* end = nullptr;
-        o.seconds = std::strtod(positional[2].c_str(), &end);
-        if (*end != '\0' || !(o.seconds > 0.0)) {
+        const volfocus::Result<double> seconds = volfocus::parseNumber(positional[2]);
+        if (!seconds || !(*seconds > 0.0)) {
             return volfocus::Error{
                 volfocus::format("The duration \"{}\" is not a positive number of seconds.", positional[2])};
         }
+        o.seconds = *seconds;
     }
     return o;
 }

@@ -1,11 +1,11 @@
 #include "kiosk/ui/SceneText.h"
 
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -173,14 +173,13 @@ Result<ViewNumbers> readViewNumbers(const ViewFields& f) {
             return out;
         }
         for (std::size_t i = first; i < first + count; ++i) {
-            char* end = nullptr;
-            const double v = std::strtod(it->second[i].c_str(), &end);
-            if (*end != '\0' || !std::isfinite(v)) {
+            const Result<double> v = parseNumber(it->second[i]);
+            if (!v) {
                 problem = volfocus::format("{} line {}: \"{}\" is not a finite number.", f.source, f.line(key),
                                            it->second[i]);
                 return {};
             }
-            out.push_back(v);
+            out.push_back(*v);
         }
         return out;
     };
@@ -221,7 +220,7 @@ Result<void> applyEffects(Scene& s, const ViewFields& f, const ViewNumbers& v) {
     int a = -1;
     for (int i = 0; i < 3; ++i)
         if (mode == modes[i]) a = i;
-    const int fn = wholeIn(std::strtod(f.word("attenuation", 1).c_str(), nullptr), 1, 3);
+    const int fn = wholeIn(v.attenuation[0], 1, 3);
     const int hfn = wholeIn(v.highlight[1], 1, 3);
     if (a < 0 || fn < 0 || hfn < 0)
         return Error{volfocus::format("{}: the attenuation \"{} {}\" or highlight function {} is unknown.", f.source,
@@ -317,11 +316,11 @@ Result<void> applyMeasurements(Scene& s, const ViewFields& f) {
     const std::vector<std::string>& words = f.values.at("measurements");
     std::vector<double> v;
     for (const std::string& w : words) {
-        char* end = nullptr;
-        v.push_back(std::strtod(w.c_str(), &end));
-        if (*end != '\0' || !std::isfinite(v.back()))
+        const Result<double> number = parseNumber(w);
+        if (!number)
             return Error{
                 volfocus::format("{} line {}: \"{}\" is not a finite number.", f.source, f.line("measurements"), w)};
+        v.push_back(*number);
     }
     // The count the numbers make, compared with the one written: a written
     // count is never cast, since it may be any double.
@@ -369,20 +368,18 @@ Result<void> checkScene(Scene& s, std::string_view source) {
 }  // namespace
 
 Result<void> applyViewState(Scene& scene, std::string_view text, std::string_view source) {
-    auto fields = readViewFields(text, source);
-    if (!fields) return fields.error();
-    if (fields->word("case", 0) != scene.caseId)
-        return Error{volfocus::format("{} is the view of case \"{}\", not of \"{}\".", source, fields->word("case", 0),
+    VOLFOCUS_TRY(auto fields, readViewFields(text, source));
+    if (fields.word("case", 0) != scene.caseId)
+        return Error{volfocus::format("{} is the view of case \"{}\", not of \"{}\".", source, fields.word("case", 0),
                                       scene.caseId)};
-    auto numbers = readViewNumbers(*fields);
-    if (!numbers) return numbers.error();
+    VOLFOCUS_TRY(auto numbers, readViewNumbers(fields));
     Scene s = scene;
-    applyCameraAndFocus(s, *fields, *numbers);
-    if (auto r = applyEffects(s, *fields, *numbers); !r) return r;
-    if (auto r = applyLook(s, *fields, *numbers); !r) return r;
-    if (auto r = applyPanes(s, *fields, *numbers); !r) return r;
-    if (auto r = applyMeasurements(s, *fields); !r) return r;
-    if (auto r = checkScene(s, source); !r) return r;
+    applyCameraAndFocus(s, fields, numbers);
+    VOLFOCUS_TRY(applyEffects(s, fields, numbers));
+    VOLFOCUS_TRY(applyLook(s, fields, numbers));
+    VOLFOCUS_TRY(applyPanes(s, fields, numbers));
+    VOLFOCUS_TRY(applyMeasurements(s, fields));
+    VOLFOCUS_TRY(checkScene(s, source));
     scene = s;
     return success();
 }

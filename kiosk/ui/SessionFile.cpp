@@ -2,8 +2,8 @@
 
 #include "core/AtomicFile.h"
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 
-#include <charconv>
 #include <sstream>
 
 namespace volfocus::ui {
@@ -52,9 +52,10 @@ Result<Session> parseSession(std::string_view text, std::string_view source) {
             SessionLine l;
             l.tick = true;
             const std::string v = line.substr(5);
-            auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), l.dtUs);
-            if (ec != std::errc() || p != v.data() + v.size() || l.dtUs < 0 || l.dtUs > 10'000'000)
+            const auto dtUs = parseWholeNumber<std::int64_t>(v, 0, 10'000'000);
+            if (!dtUs)
                 return fail(volfocus::format("the tick \"{}\" is not a frame time in microseconds (0 to 10 s)", v));
+            l.dtUs = *dtUs;
             s.lines.push_back(l);
         } else if (line.rfind("input ", 0) == 0) {
             auto e = input::parseInputEvent(line.substr(6));
@@ -74,9 +75,8 @@ Result<Session> parseSession(std::string_view text, std::string_view source) {
 }
 
 Result<Session> readSession(const std::filesystem::path& path) {
-    auto text = readFile(path, std::size_t{512} << 20);
-    if (!text) return text.error();
-    return parseSession(*text, path.string());
+    VOLFOCUS_TRY(auto text, readFile(path, std::size_t{512} << 20));
+    return parseSession(text, path.string());
 }
 
 }  // namespace volfocus::ui

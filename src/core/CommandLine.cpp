@@ -2,26 +2,15 @@
 
 #include "core/Assert.h"
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 
-#include <charconv>
-#include <cmath>
+#include <cstdlib>
 #include <iostream>
-#include <system_error>
 #include <utility>
 
 namespace volfocus {
 
 namespace {
-
-// The whole of `text` as a T, or nothing: no sign, space or suffix around it
-// (std::from_chars, which also ignores the locale).
-template <typename T>
-std::optional<T> parseWhole(std::string_view text) {
-    T v{};
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
-    return v;
-}
 
 // "a", "a or b", "a, b or c".
 std::string alternatives(const std::vector<std::string_view>& names) {
@@ -72,9 +61,9 @@ double CommandLine::number() {
     const std::string option = current();
     const std::string text = value();
     if (mistake_) return 0.0;
-    const std::optional<double> v = parseWhole<double>(text);
-    if (!v || !std::isfinite(*v)) reject(format("{} needs a number, not \"{}\".", option, text));
-    return v.value_or(0.0);
+    const Result<double> v = parseNumber(text);
+    if (!v) reject(format("{} needs a number, not \"{}\".", option, text));
+    return v ? *v : 0.0;
 }
 
 std::vector<double> CommandLine::numbers(int count, std::string_view form) {
@@ -85,9 +74,11 @@ std::vector<double> CommandLine::numbers(int count, std::string_view form) {
     std::size_t start = 0;
     for (int i = 0; i < count; ++i) {
         const std::size_t comma = i + 1 < count ? text.find(',', start) : text.size();
-        const std::optional<double> v =
-            comma == std::string::npos ? std::nullopt : parseWhole<double>(text.substr(start, comma - start));
-        if (!v || !std::isfinite(*v)) {
+        // A missing number reads as the empty text, which is none.
+        const std::string_view part =
+            comma == std::string::npos ? std::string_view() : std::string_view(text).substr(start, comma - start);
+        const Result<double> v = parseNumber(part);
+        if (!v) {
             reject(format("{} needs {} numbers as {}, not \"{}\".", option, count, form, text));
             return std::vector<double>(static_cast<std::size_t>(count), 0.0);
         }
@@ -101,8 +92,7 @@ long long CommandLine::integer(long long min, long long max) {
     const std::string option = current();
     const std::string text = value();
     if (mistake_) return min;
-    const std::optional<long long> v = parseWhole<long long>(text);
-    if (v && *v >= min && *v <= max) return *v;
+    if (const Result<long long> v = parseWholeNumber(std::string_view(text), min, max)) return *v;
     if (max != kNoLimit) {
         reject(format("{} needs a whole number from {} to {}, not \"{}\".", option, min, max, text));
     } else if (min == 1) {
@@ -119,12 +109,9 @@ PixelSize CommandLine::size(PixelSize min, PixelSize max) {
     if (mistake_) return min;
     const std::size_t x = text.find('x');
     if (x != std::string::npos) {
-        const auto width = parseWhole<int>(std::string_view(text).substr(0, x));
-        const auto height = parseWhole<int>(std::string_view(text).substr(x + 1));
-        if (width && height && *width >= min.width && *width <= max.width && *height >= min.height &&
-            *height <= max.height) {
-            return {*width, *height};
-        }
+        const auto width = parseWholeNumber(std::string_view(text).substr(0, x), min.width, max.width);
+        const auto height = parseWholeNumber(std::string_view(text).substr(x + 1), min.height, max.height);
+        if (width && height) return {*width, *height};
     }
     reject(format("{} takes WxH from {}x{} to {}x{}, not \"{}\".", option, min.width, min.height, max.width, max.height,
                   text));

@@ -3,24 +3,15 @@
 #include "core/Assert.h"
 #include "core/AtomicFile.h"
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 #include "core/TextWords.h"
 
 #include <glm/common.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 namespace volfocus {
-
-namespace {
-
-bool parseInt(std::string_view word, long& value) {
-    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
-    return ec == std::errc() && end == word.data() + word.size();
-}
-
-}  // namespace
 
 Result<std::vector<glm::vec4>> parseLut(std::string_view text, std::string_view source) {
     static constexpr const char* kComponent[] = {"red", "green", "blue", "alpha"};
@@ -32,10 +23,12 @@ Result<std::vector<glm::vec4>> parseLut(std::string_view text, std::string_view 
         const auto w = splitWords(line);
         if (w.empty()) continue;
         if (expected < 0) {
-            if (w.size() != 1 || !parseInt(w[0], expected)) {
+            const Result<long> count = parseWholeNumber<long>(w[0]);
+            if (w.size() != 1 || !count) {
                 return Error{
                     format("'{}' line {}: expected the number of entries, found '{}'.", source, lineNumber, line)};
             }
+            expected = *count;
             if (expected < 1 || expected > kMaxLutEntries) {
                 return Error{format("'{}' line {}: a colour map has 1 to {} entries, not {}.", source, lineNumber,
                                     kMaxLutEntries, expected)};
@@ -53,11 +46,12 @@ Result<std::vector<glm::vec4>> parseLut(std::string_view text, std::string_view 
         }
         glm::vec4 entry;
         for (int c = 0; c < 4; ++c) {
-            long v = 0;
-            if (!parseInt(w[static_cast<std::size_t>(c)], v)) {
+            const Result<long> component = parseWholeNumber<long>(w[static_cast<std::size_t>(c)]);
+            if (!component) {
                 return Error{format("'{}' line {}: the {} component '{}' is not a whole number.", source, lineNumber,
                                     kComponent[c], w[static_cast<std::size_t>(c)])};
             }
+            const long v = *component;
             if (v < 0 || v > 255) {
                 return Error{format("'{}' line {}: the {} component is {}; it must be 0 to 255.", source, lineNumber,
                                     kComponent[c], v)};
@@ -89,9 +83,8 @@ std::string formatLut(const std::vector<glm::vec4>& entries) {
 
 Result<std::vector<glm::vec4>> readLutFile(const std::filesystem::path& path) {
     // 65536 lines of "255 255 255 255" with CRLF, with room for spacing.
-    auto text = readFile(path, 4u << 20);
-    if (!text) return text.error();
-    return parseLut(*text, path.string());
+    VOLFOCUS_TRY(auto text, readFile(path, 4u << 20));
+    return parseLut(text, path.string());
 }
 
 Result<void> writeLutFile(const std::filesystem::path& path, const std::vector<glm::vec4>& entries) {

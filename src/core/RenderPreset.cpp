@@ -3,6 +3,7 @@
 #include "core/Assert.h"
 #include "core/Format.h"
 #include "core/LutFile.h"
+#include "core/ParseNumber.h"
 #include "core/TextWords.h"
 
 #include <algorithm>
@@ -178,7 +179,7 @@ glm::dvec4 classify(const RenderPreset& preset, const TransferFunction& current,
 
 Result<ColourLut> buildColourLut(const RenderPreset& preset, const TransferFunction& current, double huMin,
                                  double huMax, int size) {
-    if (auto v = validateRenderPreset(preset); !v) return v.error();
+    VOLFOCUS_TRY(validateRenderPreset(preset));
     // The window ramps' LUT checks the rest and lays the entries out.
     auto lut = buildColourLut(current, huMin, huMax, size);
     if (!lut) return lut;
@@ -203,7 +204,7 @@ glm::dvec4 classifyVolume(const TransferFunction& current, const RenderPreset* p
 Result<ColourLut> buildVolumeColourLut(const TransferFunction& current, const RenderPreset* preset,
                                        const std::vector<glm::vec4>& colourMap, double huMin, double huMax, int size) {
     if (preset) {
-        if (auto v = validateRenderPreset(*preset); !v) return v.error();
+        VOLFOCUS_TRY(validateRenderPreset(*preset));
     }
     auto lut = buildColourLut(current, huMin, huMax, size);
     if (!lut) return lut;
@@ -234,19 +235,6 @@ bool isKey(std::string_view word) {
            word == "colour" || word == "opacity";
 }
 
-std::string_view trim(std::string_view s) {
-    const auto isSpace = [](char c) { return c == ' ' || c == '\t'; };
-    while (!s.empty() && isSpace(s.front())) s.remove_prefix(1);
-    while (!s.empty() && isSpace(s.back())) s.remove_suffix(1);
-    return s;
-}
-
-// from_chars: no locale, no leading '+' or spaces; inf and nan are refused.
-bool parseNumber(std::string_view word, double& value) {
-    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
-    return ec == std::errc() && end == word.data() + word.size() && std::isfinite(value);
-}
-
 class Parser {
 public:
     explicit Parser(std::string_view source) : source_(source) {}
@@ -262,9 +250,9 @@ public:
         }
         std::vector<double> out(count);
         for (std::size_t i = 0; i < count; ++i) {
-            if (!parseNumber(s.args[i], out[i])) {
-                return at(s, format("'{}' is not a finite number.", s.args[i]));
-            }
+            const Result<double> number = parseNumber(s.args[i]);
+            if (!number) return at(s, format("'{}' is not a finite number.", s.args[i]));
+            out[i] = *number;
         }
         return out;
     }
@@ -326,16 +314,15 @@ Result<ValueKind> readValueKind(const std::vector<Statement>& statements, const 
     ValueKind kind = RenderPreset{}.values;
     for (const auto& s : statements) {
         if (s.key != "values") continue;
-        auto word = parser.oneWord(s, "hu or u8");
-        if (!word) return word.error();
-        if (*word == "hu") {
+        VOLFOCUS_TRY(auto word, parser.oneWord(s, "hu or u8"));
+        if (word == "hu") {
             kind = ValueKind::Hounsfield;
-        } else if (*word == "u8") {
+        } else if (word == "u8") {
             kind = ValueKind::Unsigned8;
         } else {
             return parser.at(s, format("the values are '{}'; they are hu (Hounsfield units) or u8 (0 to 255, "
                                        "not HU).",
-                                       *word));
+                                       word));
         }
     }
     return kind;
@@ -368,10 +355,9 @@ Result<void> readGate(const Statement* shadingLine, const Statement* gateLine, R
     if (!preset.lighting) {
         return parser.at(*gateLine, format("a gate needs shading; line {} turns it off.", shadingLine->line));
     }
-    auto n = parser.numbers(*gateLine, 2, "start full, in value per mm");
-    if (!n) return n.error();
-    preset.lighting->gateStartHuPerMm = (*n)[0];
-    preset.lighting->gateFullHuPerMm = (*n)[1];
+    VOLFOCUS_TRY(auto n, parser.numbers(*gateLine, 2, "start full, in value per mm"));
+    preset.lighting->gateStartHuPerMm = n[0];
+    preset.lighting->gateFullHuPerMm = n[1];
     if (auto p = lightingProblem(*preset.lighting); !p.empty()) return parser.at(*gateLine, p);
     return success();
 }
@@ -379,13 +365,12 @@ Result<void> readGate(const Statement* shadingLine, const Statement* gateLine, R
 // "shading off", or its four terms.
 Result<void> readShading(const Statement& s, RenderPreset& preset, const Parser& parser) {
     if (s.args.size() == 1 && s.args[0] == "off") return success();
-    auto n = parser.numbers(s, 4, "ambient diffuse specular power, or off");
-    if (!n) return n.error();
+    VOLFOCUS_TRY(auto n, parser.numbers(s, 4, "ambient diffuse specular power, or off"));
     Lighting lighting;
-    lighting.ambient = (*n)[0];
-    lighting.diffuse = (*n)[1];
-    lighting.specular = (*n)[2];
-    lighting.specularPower = (*n)[3];
+    lighting.ambient = n[0];
+    lighting.diffuse = n[1];
+    lighting.specular = n[2];
+    lighting.specularPower = n[3];
     preset.lighting = lighting;
     return success();
 }
@@ -394,36 +379,32 @@ Result<void> readShading(const Statement& s, RenderPreset& preset, const Parser&
 
 Result<RenderPreset> parseRenderPreset(std::string_view text, std::string_view sourceName) {
     const Parser parser(sourceName);
-    auto statements = readStatements(text, sourceName, parser);
-    if (!statements) return statements.error();
+    VOLFOCUS_TRY(auto statements, readStatements(text, sourceName, parser));
     RenderPreset preset;
-    auto values = readValueKind(*statements, parser);
-    if (!values) return values.error();
-    preset.values = *values;
+    VOLFOCUS_TRY(auto values, readValueKind(statements, parser));
+    preset.values = values;
     const ValueKind kind = preset.values;
     const Statement* shadingLine = nullptr;
     const Statement* gateLine = nullptr;
     const Statement* previousColour = nullptr;
     const Statement* previousOpacity = nullptr;
-    for (const auto& s : *statements) {
+    for (const auto& s : statements) {
         Result<void> read = success();
         if (s.key == "name") {
-            auto word = parser.oneWord(s, "the preset's key");
-            if (!word) return word.error();
-            if (auto p = nameProblem(*word); !p.empty()) return parser.at(s, p);
-            preset.name = std::string(*word);
+            VOLFOCUS_TRY(auto word, parser.oneWord(s, "the preset's key"));
+            if (auto p = nameProblem(word); !p.empty()) return parser.at(s, p);
+            preset.name = std::string(word);
         } else if (s.key == "title") {
             if (auto p = titleProblem(s.rest); !p.empty()) return parser.at(s, p);
             preset.title = std::string(s.rest);
         } else if (s.key == "mode") {
-            auto word = parser.oneWord(s, "composite or mip");
-            if (!word) return word.error();
-            if (*word == toString(CompositeMode::Composite)) {
+            VOLFOCUS_TRY(auto word, parser.oneWord(s, "composite or mip"));
+            if (word == toString(CompositeMode::Composite)) {
                 preset.mode = CompositeMode::Composite;
-            } else if (*word == toString(CompositeMode::Mip)) {
+            } else if (word == toString(CompositeMode::Mip)) {
                 preset.mode = CompositeMode::Mip;
             } else {
-                return parser.at(s, format("the mode is '{}'; it is composite or mip.", *word));
+                return parser.at(s, format("the mode is '{}'; it is composite or mip.", word));
             }
         } else if (s.key == "shading") {
             shadingLine = &s;
@@ -431,30 +412,27 @@ Result<RenderPreset> parseRenderPreset(std::string_view text, std::string_view s
         } else if (s.key == "gate") {
             gateLine = &s;
         } else if (s.key == "window" || s.key == "opacity-window") {
-            auto n = parser.numbers(s, 2, "centre width");
-            if (!n) return n.error();
-            const WindowRamp ramp{(*n)[0], (*n)[1]};
+            VOLFOCUS_TRY(auto n, parser.numbers(s, 2, "centre width"));
+            const WindowRamp ramp{n[0], n[1]};
             const bool colour = s.key == "window";
             if (auto p = rampProblem(colour ? "window" : "opacity window", ramp, kind); !p.empty()) {
                 return parser.at(s, p);
             }
             (colour ? preset.window.colour : preset.window.opacity) = ramp;
         } else if (s.key == "colour") {
-            auto n = parser.numbers(s, 4, "value red green blue");
-            if (!n) return n.error();
-            const ColourPoint point{(*n)[0], {(*n)[1], (*n)[2], (*n)[3]}};
+            VOLFOCUS_TRY(auto n, parser.numbers(s, 4, "value red green blue"));
+            const ColourPoint point{n[0], {n[1], n[2], n[3]}};
             read = addPoint(s, point, colourPointProblem(point, kind), "colour", previousColour, preset.colour, kind,
                             parser);
         } else if (s.key == "opacity") {
-            auto n = parser.numbers(s, 2, "value alpha");
-            if (!n) return n.error();
-            const OpacityPoint point{(*n)[0], (*n)[1]};
+            VOLFOCUS_TRY(auto n, parser.numbers(s, 2, "value alpha"));
+            const OpacityPoint point{n[0], n[1]};
             read = addPoint(s, point, opacityPointProblem(point, kind), "opacity", previousOpacity, preset.opacity,
                             kind, parser);
         }
         if (!read) return read.error();
     }
-    if (auto gate = readGate(shadingLine, gateLine, preset, parser); !gate) return gate.error();
+    VOLFOCUS_TRY(readGate(shadingLine, gateLine, preset, parser));
     return preset;
 }
 
@@ -516,9 +494,8 @@ Result<RenderPreset> parseBuiltIn(const PresetSource& source) {
 Result<std::vector<RenderPreset>> loadBuiltInPresets() {
     std::vector<RenderPreset> presets;
     for (const auto& source : embeddedPresetSources()) {
-        auto preset = parseBuiltIn(source);
-        if (!preset) return preset.error();
-        presets.push_back(std::move(preset).value());
+        VOLFOCUS_TRY(auto preset, parseBuiltIn(source));
+        presets.push_back(std::move(preset));
     }
     return presets;
 }

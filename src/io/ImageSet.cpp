@@ -2,6 +2,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 #include "io/JpegImage.h"
 #include "io/PngImage.h"
 
@@ -56,7 +57,7 @@ Result<ImageSetTemplate> findImageSet(const fs::path& oneImage) {
     // A leading zero marks zero-padded numbers (img_004). Without one the
     // set is padded only if the largest shorter number exists padded
     // (img_099 beside img_123), else the numbers are plain (img_9, img_10).
-    const int chosen = std::stoi(digits);
+    const int chosen = *parseWholeNumber<int>(digits);  // nine digits at most: always an int
     t.digits = static_cast<int>(digits.size());
     std::error_code ec;
     if (digits[0] != '0') {
@@ -75,16 +76,13 @@ Result<ImageSetTemplate> findImageSet(const fs::path& oneImage) {
 }
 
 Result<ImageSetRead> readImageSet(const fs::path& oneImage, const ImageSetOptions& options) {
-    auto found = findImageSet(oneImage);
-    if (!found) return found.error();
-    const ImageSetTemplate set = found.value();
+    VOLFOCUS_TRY(const ImageSetTemplate set, findImageSet(oneImage));
     const bool jpeg = lower(set.suffix) != ".png";
     const auto read = [&](const fs::path& file) { return jpeg ? readJpegGrey(file) : readPng(file, 1); };
 
-    auto first = read(set.file(set.first));
-    if (!first) return first.error();
-    const int width = first->width;
-    const int height = first->height;
+    VOLFOCUS_TRY(auto first, read(set.file(set.first)));
+    const int width = first.width;
+    const int height = first.height;
     const int count = set.last - set.first + 1;
     const std::size_t bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
                               static_cast<std::size_t>(count) * sizeof(int16_t);
@@ -116,9 +114,9 @@ Result<ImageSetRead> readImageSet(const fs::path& oneImage, const ImageSetOption
     if (!options.spacingGiven) warnings.push_back("Images carry no voxel spacing; 1 mm was assumed along each axis.");
     warnings.push_back("Images carry no patient orientation; rows were taken as running to the patient's left, "
                        "columns to posterior and the numbers to superior.");
-    auto volume = Volume::create(makeAxisAlignedGeometry({width, height, count}, options.spacingMm), std::move(voxels));
-    if (!volume) return volume.error();
-    return ImageSetRead{std::move(volume).value(), set, std::move(warnings)};
+    VOLFOCUS_TRY(auto volume,
+                 Volume::create(makeAxisAlignedGeometry({width, height, count}, options.spacingMm), std::move(voxels)));
+    return ImageSetRead{std::move(volume), set, std::move(warnings)};
 }
 
 }  // namespace volfocus

@@ -1,6 +1,7 @@
 #include "io/Json.h"
 
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 
 #include <charconv>
 #include <cmath>
@@ -192,9 +193,8 @@ private:
         if (c == '{') return parseObject(depth);
         if (c == '[') return parseArray(depth);
         if (c == '"') {
-            auto s = parseString();
-            if (!s) return s.error();
-            return Json(std::move(s).value());
+            VOLFOCUS_TRY(auto s, parseString());
+            return Json(std::move(s));
         }
         if (consume("true")) return Json(true);
         if (consume("false")) return Json(false);
@@ -225,13 +225,14 @@ private:
             if (pos_ < text_.size() && (text_[pos_] == '+' || text_[pos_] == '-')) ++pos_;
             if (digits() == 0) return fail("a number without exponent digits");
         }
-        double d = 0.0;
-        const auto [end, ec] = std::from_chars(text_.data() + start, text_.data() + pos_, d);
-        if (ec != std::errc() || end != text_.data() + pos_ || !std::isfinite(d)) {
+        // The grammar is JSON's, checked above; parseNumber refuses only what
+        // a double cannot hold.
+        const Result<double> d = volfocus::parseNumber(text_.substr(start, pos_ - start));
+        if (!d) {
             pos_ = start;
             return fail("a number out of range");
         }
-        return Json(d);
+        return Json(*d);
     }
 
     static void appendUtf8(std::string& out, std::uint32_t cp) {
@@ -330,15 +331,14 @@ private:
         while (true) {
             skipSpace();
             if (pos_ >= text_.size() || text_[pos_] != '"') return fail("expected a quoted key in an object");
-            auto key = parseString();
-            if (!key) return key.error();
+            VOLFOCUS_TRY(auto key, parseString());
             skipSpace();
             if (!consume(":")) return fail("expected ':' after a key");
             skipSpace();
             auto value = parseValue(depth + 1);
             if (!value) return value;
-            if (!object.emplace(key.value(), std::move(value).value()).second)
-                return fail(format("the key '{}' appears twice", key.value()));
+            if (!object.emplace(key, std::move(value).value()).second)
+                return fail(format("the key '{}' appears twice", key));
             skipSpace();
             if (consume("}")) return Json(std::move(object));
             if (!consume(",")) return fail("expected ',' or '}' in an object");

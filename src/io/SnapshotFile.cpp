@@ -2,10 +2,10 @@
 
 #include "core/AtomicFile.h"
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 #include "core/TextWords.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -15,17 +15,6 @@ namespace {
 
 constexpr std::size_t kMaxSnapshotBytes = 1 << 20;
 constexpr double kMaxMagnification = 1000.0;  // validateMappingParams' bound
-
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-    return s;
-}
-
-bool toDouble(std::string_view w, double& v) {
-    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-    return ec == std::errc() && end == w.data() + w.size() && std::isfinite(v);
-}
 
 class Reader {
 public:
@@ -37,7 +26,11 @@ public:
     bool numbers(std::string_view key, std::string_view value, std::size_t count, double* v) {
         const auto w = splitWords(value);
         bool ok = w.size() == count;
-        for (std::size_t i = 0; ok && i < count; ++i) ok = toDouble(w[i], v[i]);
+        for (std::size_t i = 0; ok && i < count; ++i) {
+            const Result<double> number = parseNumber(w[i]);
+            ok = number.ok();
+            if (ok) v[i] = *number;
+        }
         if (!ok)
             warn(format("'{}' needs {} number{}, not '{}'; it was ignored.", key, count, count > 1 ? "s" : "", value));
         return ok;
@@ -290,9 +283,8 @@ std::string formatSnapshot(const Snapshot& s) {
 }
 
 Result<SnapshotRead> readSnapshotFile(const std::filesystem::path& path) {
-    auto text = readFile(path, kMaxSnapshotBytes);
-    if (!text) return text.error();
-    return parseSnapshot(*text, path.string());
+    VOLFOCUS_TRY(auto text, readFile(path, kMaxSnapshotBytes));
+    return parseSnapshot(text, path.string());
 }
 
 Result<void> writeSnapshotFile(const std::filesystem::path& path, const Snapshot& snapshot) {

@@ -2,12 +2,11 @@
 
 #include "core/AtomicFile.h"
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 namespace volfocus {
 
@@ -16,23 +15,37 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
+constexpr std::string_view kSpace = " \t\r\n\v\f";
+
+// The word at the start of `rest`, taken off it; like istream's >>, it may
+// lie lines further on.
+std::string_view takeWord(std::string_view& rest) {
+    rest.remove_prefix(std::min(rest.size(), rest.find_first_not_of(kSpace)));
+    const std::string_view word = rest.substr(0, rest.find_first_of(kSpace));
+    rest.remove_prefix(word.size());
+    return word;
+}
 
 }  // namespace
 
 Result<VolRead> readVolFile(const fs::path& header, const VolReadOptions& options) {
-    auto text = readFile(header, kMaxHeaderBytes);
-    if (!text) return text.error();
-    std::istringstream in(*text);
-    std::string tag;
-    long long headerSize = -1, width = -1, height = -1, depth = -1, channels = -1, channelSize = -1, endian = -1;
-    in >> tag >> headerSize >> width >> height >> depth >> channels >> channelSize >> endian;
-    if (tag != "\\raw" || !in) {
+    VOLFOCUS_TRY(auto text, readFile(header, kMaxHeaderBytes));
+    std::string_view rest = text;
+    bool readable = takeWord(rest) == "\\raw";
+    long long fields[7] = {};
+    for (long long& field : fields) {
+        const Result<long long> number = parseWholeNumber<long long>(takeWord(rest));
+        readable = readable && number.ok();
+        if (number) field = *number;
+    }
+    const auto [headerSize, width, height, depth, channels, channelSize, endian] = fields;
+    if (!readable) {
         return Error{format("'{}' is not a .vol header: it must start with '\\raw' and seven numbers "
                             "(header size, width, height, depth, channels, channel size, endianness).",
                             header.string())};
     }
-    std::string rawName;
-    std::getline(in >> std::ws, rawName);
+    rest.remove_prefix(std::min(rest.size(), rest.find_first_not_of(kSpace)));
+    std::string rawName(rest.substr(0, rest.find('\n')));
     while (!rawName.empty() && (rawName.back() == '\r' || rawName.back() == ' ')) rawName.pop_back();
     if (rawName.empty()) {
         return Error{format("'{}' names no raw data file on its second line.", header.string())};
@@ -134,7 +147,7 @@ Result<void> writeVolFile(const fs::path& header, const Volume& volume, const Vo
     }
     fs::path rawPath = header;
     rawPath.replace_extension(".raw");
-    if (auto ok = writeFileAtomically(rawPath, raw); !ok) return ok;
+    VOLFOCUS_TRY(writeFileAtomically(rawPath, raw));
     const glm::ivec3 n = volume.dimensions();
     const std::string text = format("\\raw 0 {} {} {} 1 {} {}\n{}\n", n.x, n.y, n.z, options.channelSize,
                                     options.channelSize == 2 && options.bigEndian ? 1 : 0, rawPath.filename().string());

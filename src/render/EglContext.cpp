@@ -1,6 +1,7 @@
 #include "render/EglContext.h"
 
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 
 #include <EGL/eglext.h>
 #include <GLES3/gl3.h>
@@ -77,22 +78,21 @@ struct Devices {
 };
 
 Result<Devices> queryDevices() {
-    auto f = deviceFunctions();
-    if (!f) return f.error();
+    VOLFOCUS_TRY(auto f, deviceFunctions());
     EGLint count = 0;
-    if (f->queryDevices(0, nullptr, &count) != EGL_TRUE) {
+    if (f.queryDevices(0, nullptr, &count) != EGL_TRUE) {
         return Error{format("eglQueryDevicesEXT could not count the devices ({}).", eglErrorText())};
     }
     Devices d;
     d.handles.resize(static_cast<std::size_t>(std::max(count, 0)));
-    if (count > 0 && f->queryDevices(count, d.handles.data(), &count) != EGL_TRUE) {
+    if (count > 0 && f.queryDevices(count, d.handles.data(), &count) != EGL_TRUE) {
         return Error{
             format("eglQueryDevicesEXT could not list its {} devices ({}).", d.handles.size(), eglErrorText())};
     }
     d.handles.resize(static_cast<std::size_t>(std::max(count, 0)));
     for (std::size_t i = 0; i < d.handles.size(); ++i) {
         auto text = [&](EGLint name) {
-            const char* s = f->queryString(d.handles[i], name);
+            const char* s = f.queryString(d.handles[i], name);
             return std::string(s != nullptr ? s : "");
         };
         EglDeviceInfo info;
@@ -176,16 +176,15 @@ std::string EglDeviceInfo::describe() const {
 }
 
 Result<std::vector<EglDeviceInfo>> listEglDevices() {
-    auto devices = queryDevices();
-    if (!devices) return devices.error();
-    return std::move(devices->infos);
+    VOLFOCUS_TRY(auto devices, queryDevices());
+    return std::move(devices.infos);
 }
 
 Result<EglContextOptions> parseEglDeviceSetting(const char* value) {
     EglContextOptions options;
     if (value == nullptr || *value == '\0') return options;
     const std::string text = value;
-    // Nine digits at most keep std::stoi in range; no device list is that long.
+    // Nine digits at most are always an int; no device list is that long.
     const bool index =
         text.size() <= 9 && std::all_of(text.begin(), text.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
     if (!index) {
@@ -193,7 +192,7 @@ Result<EglContextOptions> parseEglDeviceSetting(const char* value) {
                             "--list-gl-devices lists them), or stays unset for the surfaceless platform.",
                             kDeviceVariable, text)};
     }
-    options.device = std::stoi(text);
+    options.device = *parseWholeNumber<int>(text);
     return options;
 }
 
@@ -203,17 +202,16 @@ Result<EglContextOptions> eglContextOptionsFromEnvironment() {
 
 Result<EglContext> EglContext::create(const EglContextOptions& options) {
     EglContext c;
-    if (auto done = c.initialize(options); !done) return done.error();
+    VOLFOCUS_TRY(c.initialize(options));
     return c;
 }
 
 Result<EglContext> EglContext::createFromEnvironment() {
-    auto options = eglContextOptionsFromEnvironment();
-    if (!options) return options.error();
-    auto created = create(*options);
-    if (!created && options->device) {
+    VOLFOCUS_TRY(auto options, eglContextOptionsFromEnvironment());
+    auto created = create(options);
+    if (!created && options.device) {
         return Error{format("{} {}={} chose that device; unset, the surfaceless platform renders.",
-                            created.error().message, kDeviceVariable, *options->device)};
+                            created.error().message, kDeviceVariable, *options.device)};
     }
     return created;
 }
@@ -221,9 +219,8 @@ Result<EglContext> EglContext::createFromEnvironment() {
 Result<void> EglContext::initialize(const EglContextOptions& options) {
     std::string where = "the surfaceless platform";
     if (options.device) {
-        auto display = deviceDisplay(*options.device, where);
-        if (!display) return display.error();
-        display_ = *display;
+        VOLFOCUS_TRY(auto display, deviceDisplay(*options.device, where));
+        display_ = display;
     } else {
         const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
         if (!hasWord(clientExtensions, "EGL_MESA_platform_surfaceless")) {
@@ -269,7 +266,7 @@ Result<void> EglContext::initialize(const EglContextOptions& options) {
     if (context_ == EGL_NO_CONTEXT) {
         return Error{format("eglCreateContext for OpenGL ES 3.0 on {} failed ({}).", where, eglErrorText())};
     }
-    if (auto current = makeCurrent(); !current) return current.error();
+    VOLFOCUS_TRY(makeCurrent());
     info_.vendor = glString(GL_VENDOR);
     info_.renderer = glString(GL_RENDERER);
     info_.version = glString(GL_VERSION);

@@ -135,5 +135,13 @@ INSTANTIATE_TEST_SUITE_P(
                             "attenuation \"off 99999999999\""},
                     BadView{"HighlightFunctionBeyondInt", "highlight 0 2", "highlight 0 4e16", "highlight function"},
                     BadView{"MeasurementCountBeyondSize", "layout 3 -1", "layout 3 -1\nmeasurements 8.9e26 1 2 3 4 5 6",
-                            "six numbers per measurement"}),
+                            "six numbers per measurement"},
+                    // Whole words only, and no locale's decimal comma: strtod read "2x" as 2 where
+                    // it was not checked and, under de_DE, "300,5" as 300.5.
+                    BadView{"Suffix", "colour 300", "colour 1.5x", "\"1.5x\" is not a finite number"},
+                    BadView{"DecimalComma", "colour 300", "colour 300,5", "\"300,5\" is not a finite number"},
+                    BadView{"AttenuationFunctionSuffix", "attenuation off 2", "attenuation off 2x",
+                            "line 6: \"2x\" is not a finite number"},
+                    BadView{"MeasurementSuffix", "layout 3 -1", "layout 3 -1\nmeasurements 1 1 2 3 4 5 6x",
+                            "\"6x\" is not a finite number"}),
     [](const auto& param) { return std::string(param.param.name); });

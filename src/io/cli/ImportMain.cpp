@@ -14,6 +14,7 @@
 #include "core/CommandLine.h"
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 #include "io/CaseFile.h"
 #include "io/DicomCaseImport.h"
 #include "io/DicomExport.h"
@@ -21,7 +22,6 @@
 #include "io/ImageSet.h"
 #include "io/VolFile.h"
 
-#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -82,8 +82,9 @@ std::optional<glm::dvec3> parseSpacing(const std::string& text) {
         const std::size_t comma = text.find(',', start);
         if ((comma == std::string::npos) != (axis == 2)) return std::nullopt;
         const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), spacing[axis]);
-        if (ec != std::errc() || end != part.data() + part.size() || !(spacing[axis] > 0.0)) return std::nullopt;
+        const Result<double> millimetres = parseNumber(part);
+        if (!millimetres || !(*millimetres > 0.0)) return std::nullopt;
+        spacing[axis] = *millimetres;
         start = comma + 1;
     }
     return spacing;
