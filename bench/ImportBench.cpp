@@ -6,6 +6,7 @@
 //
 //   volfocus-bench-import [SHARED_DATA_DIR]
 
+#include "core/CommandLine.h"
 #include "core/CtaPhantom.h"
 #include "io/CaseFile.h"
 #include "io/CaseLibrary.h"
@@ -39,11 +40,6 @@ double medianMs(int runs, const std::function<void()>& work) {
     return ms[ms.size() / 2];
 }
 
-[[noreturn]] void fail(const std::string& what) {
-    std::fprintf(stderr, "volfocus-bench-import: %s\n", what.c_str());
-    std::exit(1);
-}
-
 // Scan, choose and import one series; returns its slice count.
 int importSeries(const fs::path& source) {
     auto scan = scanDicom(source);
@@ -66,6 +62,7 @@ void importRow(const char* name, const fs::path& source, int runs) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    reportFailuresAs("volfocus-bench-import");
     const fs::path shared = argc > 1 ? fs::path(argv[1]) : fs::path(VOLFOCUS_SHARED_DATA_DIR);
     const fs::path work = fs::temp_directory_path() / ("volfocus-bench-import-" + std::to_string(::getpid()));
     fs::create_directories(work);

@@ -11,6 +11,7 @@
 #include "core/EffectLut.h"
 #include "core/EmptySpaceMap.h"
 #include "core/Format.h"
+#include "core/ParseNumber.h"
 #include "core/ReferenceRenderer.h"
 #include "io/CaseLibrary.h"
 #include "io/PngImage.h"
@@ -45,20 +46,6 @@ constexpr const char* kUsage =
     "usage: volfocus-bench-render [--cases small,full,noisy,CASE_DIR] [--sizes 640x480,1920x1080] [--frames N>=5]\n"
     "           [--out DIR] [--reference-step VOXELS]\n"
     "           [--groups plain,effects,lut,switches,limit,interaction,mip,neutral,nojitter,shading]\n";
-
-[[noreturn]] void fail(const std::string& message) {
-    std::cerr << kProgram << ": " << message << "\n";
-    std::exit(1);
-}
-
-template <typename T>
-T orFail(Result<T> r) {
-    if (!r) fail(r.error().message);
-    return std::move(r.value());
-}
-void orFail(Result<void> r) {
-    if (!r) fail(r.error().message);
-}
 
 std::vector<std::string> split(const std::string& s, char sep) {
     std::vector<std::string> out;
@@ -200,7 +187,9 @@ Result<Options> parseOptions(CommandLine& line) {
     }
     if (!line.ok()) return line.error();
     for (const std::string& size : split(o.sizes, ',')) {
-        if (size.find('x') == std::string::npos) {
+        const std::size_t x = size.find('x');
+        if (x == std::string::npos || !parseWholeNumber<int>(std::string_view(size).substr(0, x), 1) ||
+            !parseWholeNumber<int>(std::string_view(size).substr(x + 1), 1)) {
             return Error{format("--sizes are WxH, such as 640x480, not \"{}\".", size)};
         }
     }
@@ -527,8 +516,13 @@ private:
     std::vector<bench::PlotPoint> points;
 };
 
-int widthOf(const std::string& size) { return std::atoi(size.substr(0, size.find('x')).c_str()); }
-int heightOf(const std::string& size) { return std::atoi(size.substr(size.find('x') + 1).c_str()); }
+// Of a --sizes entry, which parseOptions has checked.
+int widthOf(const std::string& size) {
+    return *parseWholeNumber<int>(std::string_view(size).substr(0, size.find('x')));
+}
+int heightOf(const std::string& size) {
+    return *parseWholeNumber<int>(std::string_view(size).substr(size.find('x') + 1));
+}
 
 SizeBench::SizeBench(const Options& o, const std::vector<Config>& configs_, const BenchCase& bench, GpuVolume& gpu_,
                      std::optional<GpuVolume>& gpuWithGradients_, VolumeRenderer& vr_, const std::string& size_,
@@ -857,6 +851,7 @@ void benchCase(const Options& o, const GlInfo& gl, const std::vector<Config>& co
 }  // namespace
 
 int main(int argc, char** argv) {
+    reportFailuresAs(kProgram);
     CommandLine line(argc, argv);
     const Result<Options> parsed = parseOptions(line);
     if (!parsed) return usageError(kProgram, parsed.error().message, kUsage);

@@ -44,21 +44,6 @@ constexpr const char* kUsage =
     "           [--shading]           lit (core/Shading.h's default Lighting), the reference too\n"
     "       volfocus-bench-vtk-scene --compare IMAGE.png REFERENCE.png\n";
 
-[[noreturn]] void fail(const std::string& message) {
-    std::cerr << "volfocus-bench-vtk-scene: " << message << "\n";
-    std::exit(1);
-}
-
-template <typename T>
-T orFail(Result<T> r) {
-    if (!r) fail(r.error().message);
-    return std::move(r.value());
-}
-
-void orFail(Result<void> r) {
-    if (!r) fail(r.error().message);
-}
-
 Json vec3(glm::dvec3 v) { return Json::numbers({v.x, v.y, v.z}); }
 
 // The two knots of a DICOM linear ramp (TransferFunction.h): 0 at its start,
@@ -165,6 +150,7 @@ void describeSceneForVtk(Json& scene, const Options& o, const VolumeGeometry& g,
 }  // namespace
 
 int main(int argc, char** argv) {
+    reportFailuresAs("volfocus-bench-vtk-scene");
     CommandLine line(argc, argv);
     const Result<Options> parsed = parseOptions(line);
     if (!parsed) return usageError("volfocus-bench-vtk-scene", parsed.error().message, kUsage);

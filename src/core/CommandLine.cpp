@@ -29,6 +29,20 @@ int usageError(std::string_view program, std::string_view message, std::string_v
     return kExitUsage;
 }
 
+namespace {
+std::string& failingProgram() {
+    static std::string program;
+    return program;
+}
+}  // namespace
+
+void reportFailuresAs(std::string_view program) { failingProgram() = program; }
+
+void fail(std::string_view message) {
+    std::cerr << failingProgram() << ": " << message << "\n";
+    std::exit(1);
+}
+
 CommandLine::CommandLine(int argc, const char* const* argv) {
     for (int i = 1; i < argc; ++i) arguments_.emplace_back(argv[i]);
 }

@@ -21,6 +21,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace volfocus {
@@ -31,6 +32,20 @@ inline constexpr int kExitUsage = 64;
 
 // "PROGRAM: MESSAGE" and then the usage, on stderr; returns kExitUsage.
 int usageError(std::string_view program, std::string_view message, std::string_view usage);
+
+// A program's failure at work, for the mains whose every step must succeed
+// (the CLIs and benchmarks): "PROGRAM: MESSAGE" on stderr, then exit(1).
+// PROGRAM is the name given to reportFailuresAs, first thing in main.
+void reportFailuresAs(std::string_view program);
+[[noreturn]] void fail(std::string_view message);
+template <typename T>
+T orFail(Result<T> result) {
+    if (!result) fail(result.error().message);
+    return std::move(result).value();
+}
+inline void orFail(Result<void> result) {
+    if (!result) fail(result.error().message);
+}
 
 // One of the words an option accepts and what it means.
 template <typename T>

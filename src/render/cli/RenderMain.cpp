@@ -200,21 +200,6 @@ Result<Options> parseOptions(CommandLine& line) {
     return o;
 }
 
-[[noreturn]] void fail(const std::string& message) {
-    std::cerr << kProgram << ": " << message << "\n";
-    std::exit(1);
-}
-
-template <typename T>
-T orFail(Result<T> r) {
-    if (!r) fail(r.error().message);
-    return std::move(r.value());
-}
-
-void orFail(Result<void> r) {
-    if (!r) fail(r.error().message);
-}
-
 int listGlDevices() {
     const auto devices = orFail(listEglDevices());
     for (const EglDeviceInfo& d : devices) {
@@ -670,6 +655,7 @@ int renderPicture(Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    reportFailuresAs(kProgram);
     CommandLine line(argc, argv);
     Result<Options> options = parseOptions(line);
     if (!options) return usageError(kProgram, options.error().message, kUsage);
