@@ -1,17 +1,13 @@
 # src/core: pure C++20 and GLM. No GL, SDL or DCMTK may be included here.
 
-# Every presets/*.preset is embedded as a string, in file name order; the
-# generated file is rebuilt whenever a preset changes.
+# Every presets/*.preset is embedded as a string, in file name order.
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake)
 file(GLOB VOLFOCUS_PRESET_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/presets/*.preset)
 list(SORT VOLFOCUS_PRESET_FILES)
 set(VOLFOCUS_PRESET_CPP ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedPresets.cpp)
-add_custom_command(
-  OUTPUT ${VOLFOCUS_PRESET_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${VOLFOCUS_PRESET_CPP} "-DINPUTS=${VOLFOCUS_PRESET_FILES}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedPresets.cmake
-  DEPENDS ${VOLFOCUS_PRESET_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedPresets.cmake
-  COMMENT "Embedding src/core/presets/*.preset"
-  VERBATIM)
+volfocus_embed_text(OUTPUT ${VOLFOCUS_PRESET_CPP} INPUTS ${VOLFOCUS_PRESET_FILES} FROM "src/core/presets/*.preset"
+                    HEADER core/RenderPreset.h NAMESPACE volfocus TYPE PresetSource ARRAY kPresets
+                    FUNCTION embeddedPresetSources DELIMITER volfocus_preset)
 
 add_library(volfocus_core
   AtomicFile.cpp

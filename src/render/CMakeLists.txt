@@ -4,17 +4,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(VOLFOCUS_EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(VOLFOCUS_GLES REQUIRED IMPORTED_TARGET glesv2)
 
-# Every shaders/*.glsl is embedded as a string; the generated file is rebuilt
-# whenever a shader changes.
+# Every shaders/*.glsl is embedded as a string.
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake)
 file(GLOB VOLFOCUS_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 set(VOLFOCUS_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp)
-add_custom_command(
-  OUTPUT ${VOLFOCUS_SHADER_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${VOLFOCUS_SHADER_CPP} "-DINPUTS=${VOLFOCUS_SHADER_FILES}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedShaders.cmake
-  DEPENDS ${VOLFOCUS_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedShaders.cmake
-  COMMENT "Embedding shaders/*.glsl"
-  VERBATIM)
+volfocus_embed_text(OUTPUT ${VOLFOCUS_SHADER_CPP} INPUTS ${VOLFOCUS_SHADER_FILES} FROM "shaders/*.glsl"
+                    HEADER render/ShaderSources.h NAMESPACE volfocus::render TYPE ShaderSource ARRAY kShaders
+                    FUNCTION embeddedShaders DELIMITER volfocus_glsl)
 
 add_library(volfocus_render
   EglContext.cpp
