@@ -13,24 +13,10 @@
 // fetches the volume along the same rays (the benchmark's "limit" row),
 // VF_COUNT_SAMPLES writes the number of samples each ray took instead of
 // its colour (r + 256 g + 65536 b, for tests and the benchmark).
-//
-// Textures are read with textureLod at level 0: none has mipmaps, and
-// llvmpipe then skips the derivatives that texture() computes per fetch
-// (5 % of the plain renderer's time).
-//
-// Everything that addresses a texture or accumulates is highp: mediump is
-// fp16 on embedded GPUs, 1/1024 of a 512-voxel axis is half a voxel.
-precision highp float;
-precision highp int;
-precision highp sampler2D;
-precision highp sampler3D;
+#include "volume-sampling.glsl"
 
-uniform sampler3D uVolume;
 uniform sampler2D uColourLut;   // N x 1 RGBA: grey of the colour ramp, opacity (MIP)
 uniform sampler2D uVolumeLut;   // N x 1 RGBA: colour and opacity (core/RenderPreset.h, classifyVolume)
-uniform sampler2D uEffectX;     // N x 1 RGBA: offset, mask, attenuation, highlight
-uniform sampler2D uEffectY;
-uniform sampler2D uEffectZ;
 
 uniform vec2 uViewport;
 uniform bool uPerspective;
@@ -59,8 +45,6 @@ uniform float uEffectLutSize;
 // LUTs are read at (x - uEffectMin) / uEffectSize and offsets scale back.
 uniform vec3 uEffectMin;
 uniform vec3 uEffectSize;
-uniform vec4 uEffectScale[3];   // range scaling of 8-bit LUTs; 1 and 0 otherwise
-uniform vec4 uEffectBias[3];
 uniform vec3 uHighlightColour;
 // render/VolumeRenderer.h, EffectSupport: outside the mapping's and the
 // highlight's boxes and inside the unattenuated one the LUTs read the
@@ -159,14 +143,6 @@ vec2 lutCoordinateMap(float n) {
 vec2 gColourLutMap;
 vec2 gEffectLutMap;
 vec3 gEffectInverseSize;
-
-float huAt(vec3 t) {
-#ifdef VF_VOLUME_HALF
-    return textureLod(uVolume, t, 0.0).r;  // R16F holds HU itself
-#else
-    return textureLod(uVolume, t, 0.0).r * 32767.0;
-#endif
-}
 
 struct Effect {
     vec3 original;
@@ -290,9 +266,8 @@ Effect effectAt(vec3 x, float s) {
     }
     // 6.8 steps 1-6.
     vec3 u = (x - uEffectMin) * gEffectInverseSize * gEffectLutMap.x + gEffectLutMap.y;
-    vec4 ex = textureLod(uEffectX, vec2(u.x, 0.5), 0.0) * uEffectScale[0] + uEffectBias[0];
-    vec4 ey = textureLod(uEffectY, vec2(u.y, 0.5), 0.0) * uEffectScale[1] + uEffectBias[1];
-    vec4 ez = textureLod(uEffectZ, vec2(u.z, 0.5), 0.0) * uEffectScale[2] + uEffectBias[2];
+    vec4 ex, ey, ez;
+    effectTexels(u, ex, ey, ez);
     vec3 disp = vec3(ex.r * ey.g * ez.g, ey.r * ex.g * ez.g, ez.r * ex.g * ey.g);
     vec2 attenuationHighlight = ex.ba * ey.ba * ez.ba;
     return Effect(clamp(x - disp * uEffectSize, uEffectMin, uEffectMin + uEffectSize), attenuationHighlight.x,
@@ -392,9 +367,11 @@ mat3 mappingJacobian(vec3 x, float s) {
     if (!inSpan(s, gMappingSpan)) return j;
 #endif
     vec3 u = (x - uEffectMin) * gEffectInverseSize * gEffectLutMap.x + gEffectLutMap.y;
-    vec2 tx = (textureLod(uEffectX, vec2(u.x, 0.5), 0.0) * uEffectScale[0] + uEffectBias[0]).rg;
-    vec2 ty = (textureLod(uEffectY, vec2(u.y, 0.5), 0.0) * uEffectScale[1] + uEffectBias[1]).rg;
-    vec2 tz = (textureLod(uEffectZ, vec2(u.z, 0.5), 0.0) * uEffectScale[2] + uEffectBias[2]).rg;
+    vec4 ex, ey, ez;
+    effectTexels(u, ex, ey, ez);
+    vec2 tx = ex.rg;
+    vec2 ty = ey.rg;
+    vec2 tz = ez.rg;
     vec2 dx = textureLod(uSlopeX, vec2(u.x, 0.5), 0.0).rg;
     vec2 dy = textureLod(uSlopeY, vec2(u.y, 0.5), 0.0).rg;
     vec2 dz = textureLod(uSlopeZ, vec2(u.z, 0.5), 0.0).rg;

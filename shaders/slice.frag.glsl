@@ -7,16 +7,9 @@
 // Variants: VF_EFFECTS, VF_VOLUME_HALF as in raycast.frag.glsl;
 // VF_COLOUR_MAP blends the window's grey toward the colour map
 // (core/ReferenceRenderer.h, SliceRenderParams::colourMap).
-precision highp float;
-precision highp int;
-precision highp sampler2D;
-precision highp sampler3D;
+#include "volume-sampling.glsl"
 
-uniform sampler3D uVolume;
 uniform sampler2D uColourLut;
-uniform sampler2D uEffectX;
-uniform sampler2D uEffectY;
-uniform sampler2D uEffectZ;
 
 uniform vec2 uViewport;
 uniform vec3 uCentre;     // patient point at the image centre
@@ -28,8 +21,6 @@ uniform float uColourLutSize;
 uniform float uEffectLutSize;
 uniform vec3 uEffectMin;   // the effects' domain (raycast.frag.glsl)
 uniform vec3 uEffectSize;
-uniform vec4 uEffectScale[3];
-uniform vec4 uEffectBias[3];
 uniform vec3 uHighlightColour;
 #ifdef VF_COLOUR_MAP
 uniform sampler2D uColourMap;  // N x 1 RGBA over the colour LUT's value range
@@ -40,14 +31,6 @@ out vec4 fragColour;
 
 float lutCoordinate(float x, float n) {
     return (x * (n - 1.0) + 0.5) / n;
-}
-
-float huAt(vec3 t) {
-#ifdef VF_VOLUME_HALF
-    return texture(uVolume, t).r;
-#else
-    return texture(uVolume, t).r * 32767.0;
-#endif
 }
 
 void main() {
@@ -64,9 +47,10 @@ void main() {
     // Outside the effects' domain (the crop box) the effects are the identity.
     vec3 xd = (x - uEffectMin) / uEffectSize;
     if (all(greaterThanEqual(xd, vec3(0.0))) && all(lessThanEqual(xd, vec3(1.0)))) {
-        vec4 ex = texture(uEffectX, vec2(lutCoordinate(xd.x, uEffectLutSize), 0.5)) * uEffectScale[0] + uEffectBias[0];
-        vec4 ey = texture(uEffectY, vec2(lutCoordinate(xd.y, uEffectLutSize), 0.5)) * uEffectScale[1] + uEffectBias[1];
-        vec4 ez = texture(uEffectZ, vec2(lutCoordinate(xd.z, uEffectLutSize), 0.5)) * uEffectScale[2] + uEffectBias[2];
+        vec4 ex, ey, ez;
+        effectTexels(vec3(lutCoordinate(xd.x, uEffectLutSize), lutCoordinate(xd.y, uEffectLutSize),
+                          lutCoordinate(xd.z, uEffectLutSize)),
+                     ex, ey, ez);
         vec3 disp = vec3(ex.r * ey.g * ez.g, ey.r * ex.g * ez.g, ez.r * ex.g * ey.g);
         original = clamp(x - disp * uEffectSize, uEffectMin, uEffectMin + uEffectSize);
         amount = clamp(ex.a * ey.a * ez.a, 0.0, 1.0);

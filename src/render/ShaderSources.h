@@ -1,7 +1,8 @@
 #pragma once
 // The GLSL ES 3.00 sources of shaders/, embedded at build time, and the one
-// way variants are made from them: #defines inserted after the #version line
-// (the same text tests hand to glslangValidator).
+// way variants are made from them: #defines inserted after the #version line,
+// and each `#include "FILE"` line replaced by shaders/FILE, a text the shaders
+// share (the same text tests hand to glslangValidator).
 
 #include "core/Result.h"
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -110,6 +111,20 @@ TEST(ShaderValidationTest, DefinesFollowTheVersionLineAndKeepLineNumbers) {
     ASSERT_TRUE(text.ok());
     EXPECT_EQ(text->rfind("#version 300 es\n#define VF_MIP 1\n#line 2\n", 0), 0u);
     EXPECT_FALSE(shaderWithDefines("missing.frag.glsl", {}).ok());
+}
+
+TEST(ShaderValidationTest, AnIncludeBecomesTheFileAndKeepsLineNumbers) {
+    const std::string_view raw = findShader("slice.frag.glsl").value();
+    const std::string include = "#include \"volume-sampling.glsl\"\n";
+    const auto at = raw.find(include);
+    ASSERT_NE(at, std::string_view::npos);
+    const auto includeLine = 1 + std::count(raw.begin(), raw.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    auto text = shaderWithDefines("slice.frag.glsl", {});
+    ASSERT_TRUE(text.ok()) << text.error().message;
+    const std::string expanded = "#line 1 1\n" + std::string(findShader("volume-sampling.glsl").value()) + "#line " +
+                                 std::to_string(includeLine + 1) + " 0\n";
+    EXPECT_NE(text->find(expanded), std::string::npos);
+    EXPECT_EQ(text->find("\n#include"), std::string::npos);
 }
 
 }  // namespace
