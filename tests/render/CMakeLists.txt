@@ -38,3 +38,9 @@ volfocus_add_test(MeasureCliGLTest gl
   LIBS volfocus::render volfocus::io)
 target_compile_definitions(MeasureCliGLTest PRIVATE VOLFOCUS_RENDER_CLI="$<TARGET_FILE:volfocus-render>")
 add_dependencies(MeasureCliGLTest volfocus-render)
+
+# RenderTestSupport.cpp's outputDirectory().
+foreach(suite RenderGLTest RenderCliGLTest EglDeviceGLTest MeasureCliGLTest)
+  target_compile_definitions(${suite} PRIVATE
+    VOLFOCUS_RENDER_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/render-test-output")
+endforeach()

@@ -26,7 +26,7 @@ render::EglContext& glContext() {
 
 std::filesystem::path outputDirectory() {
     const char* env = std::getenv("VOLFOCUS_TEST_OUTPUT");
-    std::filesystem::path dir = env != nullptr && *env != '\0' ? env : "render-test-output";
+    std::filesystem::path dir = env != nullptr && *env != '\0' ? env : VOLFOCUS_RENDER_TEST_OUTPUT;
     std::filesystem::create_directories(dir);
     return dir;
 }

@@ -19,7 +19,9 @@ namespace volfocus::test {
 // Created on first use; a test fails (not skips) when EGL cannot give one.
 render::EglContext& glContext();
 
-// Where images go: $VOLFOCUS_TEST_OUTPUT or ./render-test-output.
+// Where images go: $VOLFOCUS_TEST_OUTPUT, else render-test-output in the
+// build folder of tests/render (wherever the test runs from: the tests'
+// images are no files of the source tree).
 std::filesystem::path outputDirectory();
 
 void writeImage(const std::string& name, const Image& image);
