@@ -1,9 +1,9 @@
 #include "kiosk/PaneRenderer.h"
 
 #include "core/Format.h"
+#include "core/SceneSetup.h"
 #include "kiosk/ui/PaneScreen.h"
 #include "kiosk/ui/SceneText.h"
-#include "render/SceneSetup.h"
 
 #include <algorithm>
 #include <optional>
@@ -70,8 +70,7 @@ Result<void> PaneRenderer::render(render::GpuVolume& gpu, render::VolumeRenderer
         // While the user moves, the 3D view drops to the interactive level
         // (fewer pixels, larger step) and refines when input stops.
         const bool coarse = static_cast<Pane>(p) == Pane::Volume && moving;
-        const render::QualityLevel quality =
-            render::qualityLevel(coarse ? render::Quality::Interactive : render::Quality::Full);
+        const QualityLevel quality = qualityLevel(coarse ? Quality::Interactive : Quality::Full);
         const int w = std::max(1, static_cast<int>(rect->w) / quality.pixelDivisor);
         const int h = std::max(1, static_cast<int>(rect->h) / quality.pixelDivisor);
         auto it = targets_.find(p);

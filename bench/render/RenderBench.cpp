@@ -12,11 +12,11 @@
 #include "core/EmptySpaceMap.h"
 #include "core/Format.h"
 #include "core/ReferenceRenderer.h"
+#include "core/SceneSetup.h"
 #include "io/CaseLibrary.h"
 #include "io/PngImage.h"
 #include "render/EglContext.h"
 #include "render/RenderTarget.h"
-#include "render/SceneSetup.h"
 #include "render/VolumeRenderer.h"
 
 #include <algorithm>
@@ -312,8 +312,8 @@ void addModeConfigs(std::vector<Config>& configs) {
         p.shaded = p.precomputed = true;
         configs.push_back(p);
         Config c{Shading, format("{}, interaction level, shaded", effects ? "all effects" : "plain"), effects};
-        c.divisor = render::qualityLevel(Quality::Interactive).pixelDivisor;
-        c.step = render::qualityLevel(Quality::Interactive).stepVoxels;
+        c.divisor = qualityLevel(Quality::Interactive).pixelDivisor;
+        c.step = qualityLevel(Quality::Interactive).stepVoxels;
         c.shaded = true;
         configs.push_back(c);
     }
@@ -691,7 +691,7 @@ const Image& SizeBench::frameOf(Group gr, const std::string& name) const {
 void SizeBench::summarizeSpeed() {
     const Row* plain = rowOf(PlainStep, "step 0.5");
     const Row* full = rowOf(EffectsStep, "step 0.5");
-    // The kiosk's own level (render/SceneSetup.h), one of the rows.
+    // The kiosk's own level (core/SceneSetup.h), one of the rows.
     const QualityLevel moving = qualityLevel(Quality::Interactive);
     const std::string movingName = format("1/{} pixels, step {}", moving.pixelDivisor, moving.stepVoxels);
     const Row* interactive = rowOf(Interaction, movingName);

@@ -13,6 +13,7 @@
 #include "core/CommandLine.h"
 #include "core/Format.h"
 #include "core/ReferenceRenderer.h"
+#include "core/SceneSetup.h"
 #include "io/CaseFile.h"
 #include "io/CaseLibrary.h"
 #include "io/Json.h"
@@ -20,7 +21,6 @@
 #include "render/EglContext.h"
 #include "render/GpuVolume.h"
 #include "render/RenderTarget.h"
-#include "render/SceneSetup.h"
 #include "render/VolumeRenderer.h"
 
 #include <algorithm>
@@ -40,7 +40,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: volfocus-bench-vtk-scene --case DIR [--size WxH] [--step VOXELS] [--frames N] --out DIR\n"
-    "           [--interactive-too]   also time the kiosk's interaction level (render/SceneSetup.h)\n"
+    "           [--interactive-too]   also time the kiosk's interaction level (core/SceneSetup.h)\n"
     "           [--shading]           lit (core/Shading.h's default Lighting), the reference too\n"
     "       volfocus-bench-vtk-scene --compare IMAGE.png REFERENCE.png\n";
 

@@ -36,6 +36,7 @@ add_library(volfocus_core
   TextWords.cpp
   ReferenceRenderer.cpp
   RenderPreset.cpp
+  SceneSetup.cpp
   Shading.cpp
   SliceScreen.cpp
   TransferFunction.cpp

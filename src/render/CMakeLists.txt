@@ -25,7 +25,6 @@ add_library(volfocus_render
   VolumeRenderer.cpp
   SliceRenderer.cpp
   RenderTarget.cpp
-  SceneSetup.cpp
   ViewMarkers.cpp
   ${VOLFOCUS_SHADER_CPP}
 )

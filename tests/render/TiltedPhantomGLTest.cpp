@@ -3,10 +3,10 @@
 // and by the CPU reference with the same samples.
 #include "RenderTestSupport.h"
 
+#include "core/SceneSetup.h"
 #include "io/DicomImport.h"
 #include "io/DicomScan.h"
 #include "render/RenderTarget.h"
-#include "render/SceneSetup.h"
 #include "render/SliceRenderer.h"
 #include "render/VolumeRenderer.h"
 

@@ -2,7 +2,7 @@
 // geometry, and that GL draws them where the geometry says.
 #include "RenderTestSupport.h"
 
-#include "render/SceneSetup.h"
+#include "core/SceneSetup.h"
 #include "render/ViewMarkers.h"
 
 #include <gtest/gtest.h>

@@ -4,8 +4,8 @@
 
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
+#include "core/SceneSetup.h"
 #include "render/RenderTarget.h"
-#include "render/SceneSetup.h"
 #include "render/VolumeRenderer.h"
 
 #include <gtest/gtest.h>

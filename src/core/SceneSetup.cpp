@@ -1,6 +1,6 @@
-#include "render/SceneSetup.h"
+#include "core/SceneSetup.h"
 
-namespace volfocus::render {
+namespace volfocus {
 
 glm::dvec3 focusCentreLps(const VolumeGeometry& g, const FocusRegion& focus) {
     return glm::dvec3(textureToLps(g) * glm::dvec4(focus.centreMm / g.extentMm(), 1.0));
@@ -27,4 +27,4 @@ QualityLevel qualityLevel(Quality quality) {
     return {1, 0.5};
 }
 
-}  // namespace volfocus::render
+}  // namespace volfocus

@@ -4,12 +4,13 @@
 // attenuation, eq. 5.4, follows the camera) and the quality levels.
 
 #include "core/Camera.h"
+#include "core/CropBox.h"
 #include "core/FocusContext.h"
 #include "core/FocusRegion.h"
-#include "core/ReferenceRenderer.h"
 #include "core/Result.h"
+#include "core/Volume.h"
 
-namespace volfocus::render {
+namespace volfocus {
 
 glm::dvec3 focusCentreLps(const VolumeGeometry& geometry, const FocusRegion& focus);
 
@@ -32,4 +33,4 @@ struct QualityLevel {
 
 QualityLevel qualityLevel(Quality quality);
 
-}  // namespace volfocus::render
+}  // namespace volfocus
