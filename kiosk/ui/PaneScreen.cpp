@@ -1,6 +1,7 @@
 #include "kiosk/ui/PaneScreen.h"
 
 #include "core/Format.h"
+#include "core/SceneSetup.h"
 
 #include <algorithm>
 
@@ -10,10 +11,7 @@ Result<std::optional<FocusContext>> sceneEffects(const Scene& s) {
     const bool any = s.effects.mapping.kind != MappingKind::None ||
                      s.effects.attenuation.mode != AttenuationMode::Off || s.effects.highlight.enabled;
     if (!any) return std::optional<FocusContext>();
-    auto normalized = normalizeFocus(s.focus, s.geometry);
-    if (!normalized) return normalized.error();
-    auto context = makeFocusContext(s.effects, *normalized,
-                                    viewerDirectionInVolume(s.geometry, s.camera, focusCentreLps(s)), s.crop);
+    auto context = focusContextForCamera(s.geometry, s.focus, s.effects, s.camera, s.crop);
     if (!context) return context.error();
     return std::optional<FocusContext>(std::move(context.value()));
 }

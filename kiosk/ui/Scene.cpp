@@ -55,11 +55,7 @@ SliceOrientation sliceOrientation(Pane pane) {
     }
 }
 
-glm::dvec3 focusCentreLps(const Scene& scene) {
-    // centreMm is measured from the outer edge of voxel 0: voxel index = mm / spacing - 0.5.
-    const glm::dvec3 voxel = scene.focus.centreMm / scene.geometry.spacingMm - 0.5;
-    return glm::dvec3(scene.geometry.voxelToLps * glm::dvec4(voxel, 1.0));
-}
+glm::dvec3 focusCentreLps(const Scene& scene) { return volfocus::focusCentreLps(scene.geometry, scene.focus); }
 
 glm::dvec3 lpsToVolumeDirection(const VolumeGeometry& geometry, glm::dvec3 lps) {
     return {glm::dot(lps, axisDirection(geometry, 0)), glm::dot(lps, axisDirection(geometry, 1)),

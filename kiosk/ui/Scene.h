@@ -122,7 +122,7 @@ void applyPreset(Scene& scene, const RenderPreset& preset);
 // "CT angiography", or "no preset".
 std::string presetTitle(const Scene& scene);
 
-// The focus centre in patient LPS millimetres.
+// The focus centre in patient LPS millimetres (core/FocusRegion.h).
 glm::dvec3 focusCentreLps(const Scene& scene);
 // A direction in LPS as millimetres along the volume's own axes.
 glm::dvec3 lpsToVolumeDirection(const VolumeGeometry& geometry, glm::dvec3 lps);

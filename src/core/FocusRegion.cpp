@@ -36,6 +36,11 @@ FocusRegion focusAroundVoxel(const VolumeGeometry& geometry, glm::dvec3 voxelInd
     return {(voxelIndex + 0.5) * geometry.spacingMm, glm::dvec3(halfSizeMm)};
 }
 
+glm::dvec3 focusCentreLps(const VolumeGeometry& geometry, const FocusRegion& focus) {
+    const glm::dvec3 voxel = focus.centreMm / geometry.spacingMm - 0.5;
+    return glm::dvec3(geometry.voxelToLps * glm::dvec4(voxel, 1.0));
+}
+
 Result<FocusRegion> focusCentredAt(const FocusRegion& focus, const VolumeGeometry& geometry, glm::dvec3 centreLps) {
     const glm::dvec3 voxel(glm::inverse(geometry.voxelToLps) * glm::dvec4(centreLps, 1.0));
     const glm::dvec3 centreMm = (voxel + 0.5) * geometry.spacingMm;

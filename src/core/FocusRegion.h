@@ -36,6 +36,9 @@ Result<NormalizedFocus> normalizeFocus(const FocusRegion& focus, const VolumeGeo
 // A focus region around the given voxel, `halfSizeMm` in every direction.
 FocusRegion focusAroundVoxel(const VolumeGeometry& geometry, glm::dvec3 voxelIndex, double halfSizeMm);
 
+// The focus centre in patient LPS millimetres; focusCentredAt's inverse.
+glm::dvec3 focusCentreLps(const VolumeGeometry& geometry, const FocusRegion& focus);
+
 // `focus` moved so that its centre is the patient point `centreLps` (LPS
 // mm), its size kept; refused when the point is outside the volume.
 Result<FocusRegion> focusCentredAt(const FocusRegion& focus, const VolumeGeometry& geometry, glm::dvec3 centreLps);

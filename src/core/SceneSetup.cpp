@@ -2,10 +2,6 @@
 
 namespace volfocus {
 
-glm::dvec3 focusCentreLps(const VolumeGeometry& g, const FocusRegion& focus) {
-    return glm::dvec3(textureToLps(g) * glm::dvec4(focus.centreMm / g.extentMm(), 1.0));
-}
-
 Result<FocusContext> focusContextForCamera(const VolumeGeometry& geometry, const FocusRegion& focus,
                                            const FocusContextParams& params, const Camera& camera,
                                            const CropBox& crop) {

@@ -12,8 +12,6 @@
 
 namespace volfocus {
 
-glm::dvec3 focusCentreLps(const VolumeGeometry& geometry, const FocusRegion& focus);
-
 // The effects span `crop` (FocusContext::domain): pass the 3D view's crop box.
 Result<FocusContext> focusContextForCamera(const VolumeGeometry& geometry, const FocusRegion& focus,
                                            const FocusContextParams& params, const Camera& camera,
