@@ -5,9 +5,10 @@
 // applyCommand.
 
 #include "core/Camera.h"
+#include "core/CompositeMode.h"
+#include "core/CropBox.h"
 #include "core/FocusContext.h"
 #include "core/FocusRegion.h"
-#include "core/ReferenceRenderer.h"
 #include "core/RenderPreset.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"

@@ -34,6 +34,7 @@ add_library(volfocus_core
   Highlighting.cpp
   LutFile.cpp
   TextWords.cpp
+  RayModel.cpp
   ReferenceRenderer.cpp
   RenderPreset.cpp
   SceneSetup.cpp

@@ -1,7 +1,7 @@
 #pragma once
 // The scene a renderer draws: what the GPU ray caster and slice renderer
-// take, and the CPU reference renders the same from (core/ReferenceRenderer.h,
-// whose image model defines what the settings mean).
+// take, and the CPU reference (core/ReferenceRenderer.h) renders the same
+// from; core/RayModel.h's image model defines what the settings mean.
 
 #include "core/BodyMask.h"
 #include "core/Camera.h"

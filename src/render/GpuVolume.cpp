@@ -3,7 +3,6 @@
 #include "core/Format.h"
 #include "core/Half.h"
 #include "core/LutFile.h"
-#include "core/ReferenceRenderer.h"
 #include "render/ShaderProgram.h"
 
 #include <GLES3/gl3ext.h>

@@ -1,7 +1,6 @@
 #include "render/SliceRenderer.h"
 
 #include "core/Format.h"
-#include "core/ReferenceRenderer.h"
 #include "render/ShaderProgram.h"
 
 #include <glm/gtc/type_ptr.hpp>

@@ -1,7 +1,7 @@
 #include "render/VolumeRenderer.h"
 
 #include "core/Format.h"
-#include "core/ReferenceRenderer.h"
+#include "core/RayModel.h"
 #include "render/ShaderProgram.h"
 
 #include <glm/gtc/type_ptr.hpp>

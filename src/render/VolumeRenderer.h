@@ -1,7 +1,7 @@
 #pragma once
 // The 3D view: the ray caster of shaders/raycast.frag.glsl drawn over a
-// render target, with the scene of core/ReferenceRenderer.h (which defines
-// the image it must approximate).
+// render target. It approximates the image model of core/RayModel.h, which
+// the CPU reference (core/ReferenceRenderer.h) renders exactly.
 
 #include "core/EmptySpaceMap.h"
 #include "core/RenderParams.h"

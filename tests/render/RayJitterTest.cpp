@@ -1,7 +1,7 @@
-// The ray start jitter (core/ReferenceRenderer.h, rayStartJitter): a
+// The ray start jitter (core/RayModel.h, rayStartJitter): a
 // fraction of a step, spread evenly over [0, 1) and between neighbours, so
 // that the wood-grain rings become noise a small neighbourhood averages out.
-#include "core/ReferenceRenderer.h"
+#include "core/RayModel.h"
 
 #include <gtest/gtest.h>
 
