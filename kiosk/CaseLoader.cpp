@@ -1,5 +1,6 @@
 #include "kiosk/CaseLoader.h"
 
+#include "core/CaseDefaults.h"
 #include "core/Format.h"
 #include "core/RenderPreset.h"
 #include "io/CaseLibrary.h"
@@ -31,11 +32,8 @@ ui::CaseLook caseLook(const LoadedVolume& volume) {
     ui::CaseLook look;
     // A preset that is not built in (defaultPreset's fallback) is none.
     if (findPreset(volume.preset)) look.preset = volume.preset;
-    if (volume.bodyMask) {
-        look.bodyMask = true;
-        if (volume.bodyMask->bodyFound)
-            look.bodyBox = std::pair{volume.bodyMask->boundsMin, volume.bodyMask->boundsMax};
-    }
+    look.bodyMask = volume.bodyMask.has_value();
+    look.bodyBox = bodyBox(volume.bodyMask);
     return look;
 }
 
@@ -73,9 +71,8 @@ Result<LoadedVolume> prepareVolume(Volume volume, const FocusRegion& focus, cons
                                    const std::string& casePreset) {
     LoadedVolume out{std::move(volume), focus, {}, std::nullopt, {}, {}, {}};
     out.emptySpace = computeEmptySpaceRanges(out.volume);
-    const HuRange range = out.volume.huRange();
     // The importer's choice; a case from before presets chooses the same way.
-    out.preset = findPreset(casePreset) ? casePreset : defaultPreset(modality, range.min, range.max).name;
+    out.preset = startingPreset(casePreset, modality, out.volume.huRange()).name;
     if (modality == "CT") {
         auto mask = computeBodyMask(out.volume);
         if (!mask) return mask.error();

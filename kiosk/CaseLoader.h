@@ -47,7 +47,7 @@ struct LoadedVolume {
     // its texture by this address.
     std::optional<BodyMask> bodyMask;
     EmptySpaceRanges maskedEmptySpace;  // emptySpace less what bodyMask hides
-    std::string preset;                 // the case's (its importer's choice), else defaultPreset of modality and values
+    std::string preset;                 // startingPreset: the importer's choice, else by modality and values
     // Who and what the voxels are, as read with them: the header shows it
     // while the case is open, even after its folder was removed or replaced.
     ui::CaseTile tile;

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 
 namespace volfocus::ui {
 
@@ -96,12 +95,7 @@ Scene makeScene(const std::string& caseId, const VolumeGeometry& geometry, const
 }
 
 Camera framedCamera(const Scene& scene, double aspect) {
-    const Camera start = frameVolume(scene.geometry, Projection::Perspective);
-    if (!(aspect > 0.0) || !std::isfinite(aspect)) return start;
-    glm::ivec3 lo(0), hi = scene.geometry.dimensions - 1;
-    if (scene.look.bodyBox) std::tie(lo, hi) = *scene.look.bodyBox;
-    const auto corners = voxelBoxCornersLps(scene.geometry, lo, hi);
-    return frameBox(start, corners, aspect, kFrameMargin);
+    return volfocus::framedCamera(scene.geometry, scene.look.bodyBox, {Projection::Perspective, aspect, kFrameMargin});
 }
 
 bool cameraIsFramed(const Scene& scene, double aspect) {

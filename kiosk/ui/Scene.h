@@ -5,6 +5,7 @@
 // applyCommand.
 
 #include "core/Camera.h"
+#include "core/CaseDefaults.h"
 #include "core/CompositeMode.h"
 #include "core/CropBox.h"
 #include "core/FocusContext.h"
@@ -37,15 +38,15 @@ struct Layout {
 // What a case brings besides its geometry, found when it loads; like the
 // default focus it is the case's own, and reset returns to it.
 struct CaseLook {
-    // The preset it starts with (defaultPreset of its modality and value
-    // range); empty: none, the grey ramps of the window alone.
+    // The preset it starts with (core/CaseDefaults.h, startingPreset);
+    // empty: none, the grey ramps of the window alone.
     std::string preset;
     // A body mask was computed (CT only: its threshold is in HU), so the
     // 3D view can hide the table and head holder.
     bool bodyMask = false;
     // The inclusive voxel box the 3D view frames: the body's where the mask
     // found one; none: the whole volume.
-    std::optional<std::pair<glm::ivec3, glm::ivec3>> bodyBox;
+    std::optional<VoxelBox> bodyBox;
 };
 
 struct Scene {
@@ -104,9 +105,9 @@ Scene makeScene(const std::string& caseId, const VolumeGeometry& geometry, const
 // changes back: its curves come with its own windows.
 void resetView(Scene& scene, double volumeAspect = 0.0);
 
-// The camera a reset gives for a 3D pane of width / height `aspect`: from the
-// front, the body's box (CaseLook::bodyBox, else the whole volume) filling
-// the pane up to kFrameMargin. Aspect 0: frameVolume's camera.
+// The camera a reset gives for a 3D pane of width / height `aspect`: core's
+// framedCamera of CaseLook::bodyBox, in perspective, up to kFrameMargin.
+// Aspect 0: frameVolume's camera.
 Camera framedCamera(const Scene& scene, double aspect);
 // The camera is exactly the framed one for `aspect`: untouched since a reset.
 bool cameraIsFramed(const Scene& scene, double aspect);

@@ -19,6 +19,7 @@ add_library(volfocus_core
   AxisMapping.cpp
   BodyMask.cpp
   Camera.cpp
+  CaseDefaults.cpp
   CommandLine.cpp
   CropBox.cpp
   CtaPhantom.cpp

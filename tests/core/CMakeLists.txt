@@ -5,6 +5,7 @@ volfocus_add_test(CoreTest pure
     AxisMappingTest.cpp
     BodyMaskTest.cpp
     CameraTest.cpp
+    CaseDefaultsTest.cpp
     CommandLineTest.cpp
     CtaPhantomTest.cpp
     DisplayedBlockGridTest.cpp

@@ -1,6 +1,7 @@
 // volfocus-render: renders a case headless (EGL surfaceless) to a PNG and
 // prints the GL renderer, the frame time and, with --reference, the error
 // against the CPU reference renderer.
+#include "core/CaseDefaults.h"
 #include "core/CommandLine.h"
 #include "core/CropBox.h"
 #include "core/CtaPhantom.h"
@@ -244,8 +245,10 @@ struct Subject {
     FocusRegion focus;
 
     const Volume& volume() const { return phantom ? phantom->volume : loaded->volume; }
-    // The body mask is for CT: a phantom is one, a case says so.
-    bool isCt() const { return !loaded || loaded->summary.info.modality == "CT"; }
+    // A phantom is a CT, in HU; a case says what it is.
+    std::string_view modality() const { return loaded ? std::string_view(loaded->summary.info.modality) : "CT"; }
+    // The body mask is for CT.
+    bool isCt() const { return modality() == "CT"; }
 };
 
 void loadSubject(const Options& o, Subject& s) {
@@ -278,10 +281,7 @@ const RenderPreset* choosePreset(const Options& o, const Subject& s) {
         return named;
     }
     if (!o.snapshot.empty()) return nullptr;
-    const RenderPreset* stored = s.loaded ? findPreset(s.loaded->summary.info.preset) : nullptr;
-    if (stored) return stored;
-    const HuRange range = s.volume().huRange();
-    return &defaultPreset(s.loaded ? s.loaded->summary.info.modality : "CT", range.min, range.max);
+    return &startingPreset(s.loaded ? s.loaded->summary.info.preset : "", s.modality(), s.volume().huRange());
 }
 
 // A snapshot (.sna, B.3.3) sets the window, the mode, the effects, the focus
@@ -334,11 +334,9 @@ std::vector<Pane> choosePanes(ViewLayout layout, PixelSize size) {
 // Framed on the body (or the whole volume) to fill the picture, then turned
 // about the patient's superior axis and zoomed.
 Camera chooseCamera(const Options& o, const VolumeGeometry& g, const std::optional<BodyMask>& bodyMask) {
-    Camera camera = frameVolume(g, o.orthographic ? Projection::Orthographic : Projection::Perspective);
-    const bool body = bodyMask && bodyMask->bodyFound;
-    const auto corners = voxelBoxCornersLps(g, body ? bodyMask->boundsMin : glm::ivec3(0),
-                                            body ? bodyMask->boundsMax : g.dimensions - 1);
-    camera = frameBox(camera, corners, static_cast<double>(o.size.width) / o.size.height);
+    const Framing framing{o.orthographic ? Projection::Orthographic : Projection::Perspective,
+                          static_cast<double>(o.size.width) / o.size.height};
+    const Camera camera = framedCamera(g, bodyBox(bodyMask), framing);
     return zoom(orbit(camera, {0.0, 0.0, 1.0}, o.turnDegrees * 3.14159265358979323846 / 180.0), o.zoom);
 }
 
