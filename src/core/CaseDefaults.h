@@ -19,7 +19,8 @@ namespace volfocus {
 
 // The preset a case starts with: the one its importer stored (CaseInfo's
 // preset) where one of that name is built in, else defaultPreset of its
-// DICOM modality and value range, whose fallback is not built in.
+// DICOM modality and value range (whose fallback, for a missing preset
+// file, is not built in).
 const RenderPreset& startingPreset(std::string_view storedPreset, std::string_view modality, HuRange values);
 
 // An inclusive box of voxel indices, lowest corner first.
