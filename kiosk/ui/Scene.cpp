@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 
 namespace volfocus::ui {
 
@@ -55,11 +54,7 @@ SliceOrientation sliceOrientation(Pane pane) {
     }
 }
 
-glm::dvec3 focusCentreLps(const Scene& scene) {
-    // centreMm is measured from the outer edge of voxel 0: voxel index = mm / spacing - 0.5.
-    const glm::dvec3 voxel = scene.focus.centreMm / scene.geometry.spacingMm - 0.5;
-    return glm::dvec3(scene.geometry.voxelToLps * glm::dvec4(voxel, 1.0));
-}
+glm::dvec3 focusCentreLps(const Scene& scene) { return volfocus::focusCentreLps(scene.geometry, scene.focus); }
 
 glm::dvec3 lpsToVolumeDirection(const VolumeGeometry& geometry, glm::dvec3 lps) {
     return {glm::dot(lps, axisDirection(geometry, 0)), glm::dot(lps, axisDirection(geometry, 1)),
@@ -100,12 +95,7 @@ Scene makeScene(const std::string& caseId, const VolumeGeometry& geometry, const
 }
 
 Camera framedCamera(const Scene& scene, double aspect) {
-    const Camera start = frameVolume(scene.geometry, Projection::Perspective);
-    if (!(aspect > 0.0) || !std::isfinite(aspect)) return start;
-    glm::ivec3 lo(0), hi = scene.geometry.dimensions - 1;
-    if (scene.look.bodyBox) std::tie(lo, hi) = *scene.look.bodyBox;
-    const auto corners = voxelBoxCornersLps(scene.geometry, lo, hi);
-    return frameBox(start, corners, aspect, kFrameMargin);
+    return volfocus::framedCamera(scene.geometry, scene.look.bodyBox, {Projection::Perspective, aspect, kFrameMargin});
 }
 
 bool cameraIsFramed(const Scene& scene, double aspect) {

@@ -15,6 +15,7 @@ add_library(volfocus_core
   AxisMapping.cpp
   BodyMask.cpp
   Camera.cpp
+  CaseDefaults.cpp
   CommandLine.cpp
   CropBox.cpp
   CtaPhantom.cpp
@@ -31,8 +32,10 @@ add_library(volfocus_core
   LutFile.cpp
   ParseNumber.cpp
   TextWords.cpp
+  RayModel.cpp
   ReferenceRenderer.cpp
   RenderPreset.cpp
+  SceneSetup.cpp
   Shading.cpp
   SliceScreen.cpp
   TransferFunction.cpp
