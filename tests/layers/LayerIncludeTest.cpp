@@ -53,6 +53,24 @@ const std::vector<ForeignRule> kForeign{
     {"kiosk", {"SDL", "GLES", "EGL", "GL/"}},
 };
 
+// Headers of a layer below that a layer still may not include. The CPU
+// oracle is for the tests and volfocus-render's --reference: the GPU
+// renderer and the kiosk share its ray model through core/RayModel.h, so
+// that a change to the oracle cannot change what the kiosk draws.
+struct HeaderRule {
+    std::string_view layer;
+    std::string_view header;
+    std::string_view why;
+};
+constexpr std::string_view kOracleRule =
+    "the CPU oracle is the tests' and --reference's; the ray model is core/RayModel.h";
+const std::vector<HeaderRule> kHeaderRules{
+    {"render", "core/ReferenceRenderer.h", kOracleRule},
+    {"ui", "core/ReferenceRenderer.h", kOracleRule},
+    {"kiosk", "core/ReferenceRenderer.h", kOracleRule},
+    {"app", "core/ReferenceRenderer.h", kOracleRule},
+};
+
 // Known violations, each to be removed by the work named beside it. An
 // entry that no longer matches an include fails too, so that the list only
 // shrinks.
@@ -138,6 +156,9 @@ std::vector<Violation> checkTree(const fs::path& root, std::vector<bool>& allowe
                 else if (std::find(from->mayUse.begin(), from->mayUse.end(), to->name) == from->mayUse.end())
                     rule = std::string(from->name) + " may not include " + std::string(to->name) +
                            " (README, \"Layers\": dependencies point down only)";
+                for (const HeaderRule& h : kHeaderRules)
+                    if (rule.empty() && h.layer == from->name && h.header == include)
+                        rule = std::string(from->name) + " may not include it: " + std::string(h.why);
                 if (rule.empty()) continue;
                 bool allowed = false;
                 for (std::size_t i = 0; i < kAllowed.size(); ++i)
@@ -182,7 +203,10 @@ TEST(LayerIncludeTest, ANewIncludeFromRenderToIoFailsNamingFileLineAndRule) {
     write(root, "src/core/Volume.h", "#pragma once\n#include <vector>\n");
     write(root, "src/io/PngImage.h", "#pragma once\n#include \"core/Volume.h\"\n");
     write(root, "src/render/GpuVolume.h", "#pragma once\n#include \"core/Volume.h\"\n\n#include \"io/PngImage.h\"\n");
-    write(root, "src/render/cli/RenderMain.cpp", "#include \"io/PngImage.h\"\n#include \"render/GpuVolume.h\"\n");
+    write(root, "src/render/cli/RenderMain.cpp",
+          "#include \"io/PngImage.h\"\n#include \"render/GpuVolume.h\"\n#include \"core/ReferenceRenderer.h\"\n");
+    write(root, "src/render/VolumeRenderer.cpp",
+          "#include \"core/RayModel.h\"\n#include \"core/ReferenceRenderer.h\"\n");
     write(root, "src/core/Camera.h", "#include \"render/GpuVolume.h\"\n#include <SDL.h>\n");
     write(root, "kiosk/ui/Scene.h", "#include \"kiosk/app/Kiosk.h\"\n#include \"input/InputEvent.h\"\n");
     write(root, "kiosk/app/Kiosk.h",
@@ -197,6 +221,8 @@ TEST(LayerIncludeTest, ANewIncludeFromRenderToIoFailsNamingFileLineAndRule) {
         "src/core/Camera.h:2: #include <SDL.h>: core may not use <SDL...> (README, \"Layers\")",
         "src/render/GpuVolume.h:4: #include \"io/PngImage.h\": render may not include io (README, \"Layers\": "
         "dependencies point down only)",
+        "src/render/VolumeRenderer.cpp:2: #include \"core/ReferenceRenderer.h\": render may not include it: the CPU "
+        "oracle is the tests' and --reference's; the ray model is core/RayModel.h",
     };
     EXPECT_EQ(violationsIn(root), expected);
     fs::remove_all(root);
