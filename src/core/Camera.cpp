@@ -15,15 +15,6 @@ const char* toString(Projection projection) {
     return projection == Projection::Orthographic ? "orthographic" : "perspective";
 }
 
-const char* toString(SliceOrientation orientation) {
-    switch (orientation) {
-    case SliceOrientation::Axial: return "axial";
-    case SliceOrientation::Coronal: return "coronal";
-    case SliceOrientation::Sagittal: return "sagittal";
-    }
-    return "unknown";
-}
-
 glm::dmat4 textureToLps(const VolumeGeometry& g) {
     glm::dmat4 m = glm::scale(glm::dmat4(1.0), glm::dvec3(g.dimensions));
     m = glm::translate(glm::dmat4(1.0), glm::dvec3(-0.5)) * m;

@@ -8,6 +8,7 @@
 // World space is patient LPS millimetres (DICOM's patient coordinate system:
 // +x to the patient's left, +y posterior, +z superior).
 
+#include "core/SliceOrientation.h"
 #include "core/Volume.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -115,14 +116,6 @@ struct EdgeLetters {
 };
 
 EdgeLetters edgeLetters(glm::dvec3 screenRightLps, glm::dvec3 screenUpLps);
-
-// The slice (MPR) views in the radiological convention: axial seen from the
-// feet (patient's left on screen right, anterior up), coronal seen from the
-// front (left on the right, superior up), sagittal seen from the patient's
-// left (anterior on screen left, superior up).
-enum class SliceOrientation { Axial, Coronal, Sagittal };
-
-const char* toString(SliceOrientation orientation);
 
 struct SliceView {
     SliceOrientation orientation = SliceOrientation::Axial;

@@ -185,7 +185,7 @@ Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const Case
     double position = 0.5;
     if (info.aneurysmCentreVoxel) position = (info.aneurysmCentreVoxel->z + 0.5) / n.z;
     const Image thumb =
-        renderThumbnail(volume, SlicePlane::Axial, position, thumbnailWindow(volume, info), kThumbnailSide);
+        renderThumbnail(volume, SliceOrientation::Axial, position, thumbnailWindow(volume, info), kThumbnailSide);
     VOLFOCUS_TRY(writePng(tmp.path / kThumbnailName, thumb));
 
     Json doc = caseJson(volume, info, checksum);

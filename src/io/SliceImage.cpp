@@ -16,11 +16,11 @@ struct PlaneAxes {
     glm::dvec3 normal;
 };
 
-PlaneAxes planeAxes(SlicePlane plane) {
-    switch (plane) {
-    case SlicePlane::Axial: return {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    case SlicePlane::Coronal: return {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}};
-    case SlicePlane::Sagittal: return {{0, 1, 0}, {0, 0, -1}, {1, 0, 0}};
+PlaneAxes planeAxes(SliceOrientation orientation) {
+    switch (orientation) {
+    case SliceOrientation::Axial: return {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    case SliceOrientation::Coronal: return {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}};
+    case SliceOrientation::Sagittal: return {{0, 1, 0}, {0, 0, -1}, {1, 0, 0}};
     }
     return {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 }
@@ -46,20 +46,21 @@ VolumeAxis closestAxis(const glm::dmat3& linear, glm::dvec3 direction, int exclu
     return best;
 }
 
-struct SliceLayout {
+// The volume axes closest to an orientation's PlaneAxes.
+struct ScreenAxes {
     VolumeAxis right;
     VolumeAxis down;
     VolumeAxis normal;
 };
 
-SliceLayout layoutFor(const Volume& volume, SlicePlane plane) {
+ScreenAxes screenAxes(const Volume& volume, SliceOrientation orientation) {
     const glm::dmat3 linear(volume.geometry().voxelToLps);
-    const PlaneAxes p = planeAxes(plane);
-    SliceLayout layout;
-    layout.normal = closestAxis(linear, p.normal, -1, -1);
-    layout.right = closestAxis(linear, p.right, layout.normal.axis, -1);
-    layout.down = closestAxis(linear, p.down, layout.normal.axis, layout.right.axis);
-    return layout;
+    const PlaneAxes p = planeAxes(orientation);
+    ScreenAxes axes;
+    axes.normal = closestAxis(linear, p.normal, -1, -1);
+    axes.right = closestAxis(linear, p.right, axes.normal.axis, -1);
+    axes.down = closestAxis(linear, p.down, axes.normal.axis, axes.right.axis);
+    return axes;
 }
 
 std::uint8_t grey(const WindowRamp& window, int hu) {
@@ -70,33 +71,34 @@ int indexAlong(const VolumeAxis& axis, int n, int i) { return axis.flipped ? n -
 
 }  // namespace
 
-Image renderSlice(const Volume& volume, SlicePlane plane, double position, const WindowRamp& window) {
-    const SliceLayout layout = layoutFor(volume, plane);
+Image renderSlice(const Volume& volume, SliceOrientation orientation, double position, const WindowRamp& window) {
+    const ScreenAxes axes = screenAxes(volume, orientation);
     const glm::ivec3 n = volume.dimensions();
-    const int width = n[layout.right.axis];
-    const int height = n[layout.down.axis];
-    const int depth = n[layout.normal.axis];
+    const int width = n[axes.right.axis];
+    const int height = n[axes.down.axis];
+    const int depth = n[axes.normal.axis];
     const int slice =
-        indexAlong(layout.normal, depth, std::clamp(static_cast<int>(std::floor(position * depth)), 0, depth - 1));
+        indexAlong(axes.normal, depth, std::clamp(static_cast<int>(std::floor(position * depth)), 0, depth - 1));
     Image image = Image::blank(width, height, 1);
     glm::ivec3 voxel;
-    voxel[layout.normal.axis] = slice;
+    voxel[axes.normal.axis] = slice;
     for (int y = 0; y < height; ++y) {
-        voxel[layout.down.axis] = indexAlong(layout.down, height, y);
+        voxel[axes.down.axis] = indexAlong(axes.down, height, y);
         std::uint8_t* row = image.row(y);
         for (int x = 0; x < width; ++x) {
-            voxel[layout.right.axis] = indexAlong(layout.right, width, x);
+            voxel[axes.right.axis] = indexAlong(axes.right, width, x);
             row[x] = grey(window, volume.at(voxel.x, voxel.y, voxel.z));
         }
     }
     return image;
 }
 
-Image renderThumbnail(const Volume& volume, SlicePlane plane, double position, const WindowRamp& window, int maxSide) {
-    const Image full = renderSlice(volume, plane, position, window);
-    const SliceLayout layout = layoutFor(volume, plane);
-    const double widthMm = full.width * volume.spacingMm()[layout.right.axis];
-    const double heightMm = full.height * volume.spacingMm()[layout.down.axis];
+Image renderThumbnail(const Volume& volume, SliceOrientation orientation, double position, const WindowRamp& window,
+                      int maxSide) {
+    const Image full = renderSlice(volume, orientation, position, window);
+    const ScreenAxes axes = screenAxes(volume, orientation);
+    const double widthMm = full.width * volume.spacingMm()[axes.right.axis];
+    const double heightMm = full.height * volume.spacingMm()[axes.down.axis];
     const double scale = static_cast<double>(std::max(maxSide, 1)) / std::max(widthMm, heightMm);
     const int w = std::max(1, static_cast<int>(std::lround(widthMm * scale)));
     const int h = std::max(1, static_cast<int>(std::lround(heightMm * scale)));

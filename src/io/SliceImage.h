@@ -7,20 +7,20 @@
 // The volume's axes are matched to the patient axes they are closest to, so
 // any axial, coronal or sagittal acquisition is shown the same way.
 
+#include "core/SliceOrientation.h"
 #include "core/TransferFunction.h"
 #include "core/Volume.h"
 #include "io/PngImage.h"
 
 namespace volfocus {
 
-enum class SlicePlane { Axial, Coronal, Sagittal };
-
-// `position` in [0,1] along the plane's normal (0.5: the middle slice);
+// `position` in [0,1] along the slice normal (0.5: the middle slice);
 // grey = the DICOM VOI ramp of `window` (core/TransferFunction.h).
-Image renderSlice(const Volume& volume, SlicePlane plane, double position, const WindowRamp& window);
+Image renderSlice(const Volume& volume, SliceOrientation orientation, double position, const WindowRamp& window);
 
 // The same, scaled down (box filter) so that its longer side is at most
 // `maxSide` pixels, with square pixels in millimetres.
-Image renderThumbnail(const Volume& volume, SlicePlane plane, double position, const WindowRamp& window, int maxSide);
+Image renderThumbnail(const Volume& volume, SliceOrientation orientation, double position, const WindowRamp& window,
+                      int maxSide);
 
 }  // namespace volfocus

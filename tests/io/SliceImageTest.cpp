@@ -35,14 +35,14 @@ const WindowRamp kWindow{0.0, 400.0};
 
 TEST(SliceImageTest, AxialShowsPatientLeftOnScreenRightAndAnteriorAtTheTop) {
     const Volume v = markerVolume(makeAxisAlignedGeometry({10, 8, 6}, {1, 1, 2}).voxelToLps, {1, 1, 2});
-    const Image axial = renderSlice(v, SlicePlane::Axial, 4.5 / 6.0, kWindow);
+    const Image axial = renderSlice(v, SliceOrientation::Axial, 4.5 / 6.0, kWindow);
     EXPECT_EQ(axial.width, 10);
     EXPECT_EQ(axial.height, 8);
     EXPECT_EQ(brightest(axial), (std::pair{8, 1}));
-    const Image coronal = renderSlice(v, SlicePlane::Coronal, 1.5 / 8.0, kWindow);
+    const Image coronal = renderSlice(v, SliceOrientation::Coronal, 1.5 / 8.0, kWindow);
     EXPECT_EQ(coronal.height, 6);
     EXPECT_EQ(brightest(coronal), (std::pair{8, 6 - 1 - 4}));  // superior at the top
-    const Image sagittal = renderSlice(v, SlicePlane::Sagittal, 8.5 / 10.0, kWindow);
+    const Image sagittal = renderSlice(v, SliceOrientation::Sagittal, 8.5 / 10.0, kWindow);
     EXPECT_EQ(brightest(sagittal), (std::pair{1, 1}));  // anterior on the left
 }
 
@@ -53,13 +53,13 @@ TEST(SliceImageTest, AVolumeStoredRightToLeftIsShownTheSameWay) {
     m[1] = {0, -1, 0, 0};
     m[2] = {0, 0, 2, 0};
     const Volume v = markerVolume(m, {1, 1, 2});
-    const Image axial = renderSlice(v, SlicePlane::Axial, 4.5 / 6.0, kWindow);
+    const Image axial = renderSlice(v, SliceOrientation::Axial, 4.5 / 6.0, kWindow);
     EXPECT_EQ(brightest(axial), (std::pair{10 - 1 - 8, 8 - 1 - 1}));
 }
 
 TEST(SliceImageTest, ThumbnailHasSquarePixelsInMillimetres) {
     const Volume v = markerVolume(makeAxisAlignedGeometry({10, 8, 6}, {1, 1, 4}).voxelToLps, {1, 1, 4});
-    const Image coronal = renderThumbnail(v, SlicePlane::Coronal, 0.5, kWindow, 48);
+    const Image coronal = renderThumbnail(v, SliceOrientation::Coronal, 0.5, kWindow, 48);
     // 10 mm wide, 24 mm high.
     EXPECT_EQ(coronal.height, 48);
     EXPECT_EQ(coronal.width, 20);
