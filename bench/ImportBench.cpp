@@ -25,6 +25,8 @@
 #include <vector>
 
 using namespace volfocus;
+using io::CaseInfo, io::chooseSeries, io::importDicomSeries, io::loadCase, io::scanDicom, io::writeCase,
+    io::writeDicomSeries;
 namespace fs = std::filesystem;
 
 namespace {

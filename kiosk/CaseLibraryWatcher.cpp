@@ -41,8 +41,8 @@ std::string libraryFingerprint(const fs::path& library) {
         const fs::path& dir = it->path();
         const std::string name = dir.filename().string();
         if (name.empty() || name[0] == '.') continue;  // a case being written (io/CaseLibrary.h)
-        out += volfocus::format("{} {} {} {} {}\n", name, stamp(dir), stamp(dir / kCaseJsonName),
-                                stamp(dir / kVolumeRawName), stamp(dir / kThumbnailName));
+        out += volfocus::format("{} {} {} {} {}\n", name, stamp(dir), stamp(dir / io::kCaseJsonName),
+                                stamp(dir / io::kVolumeRawName), stamp(dir / io::kThumbnailName));
     }
     return out;
 }

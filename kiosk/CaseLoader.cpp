@@ -45,14 +45,14 @@ Result<std::vector<CaseEntry>> libraryCases(const std::filesystem::path& library
                             "puts prepared cases there.",
                             library.string())};
     }
-    auto listed = listCases(library);
+    auto listed = io::listCases(library);
     if (!listed) return listed.error();
     std::vector<CaseEntry> entries;
     for (const auto& c : *listed) entries.push_back({caseTile(c), std::nullopt, c.dir});
     return entries;
 }
 
-ui::CaseTile caseTile(const CaseSummary& c) {
+ui::CaseTile caseTile(const io::CaseSummary& c) {
     ui::CaseTile t;
     t.id = c.id;
     t.patientName = c.info.patientName;
@@ -111,7 +111,7 @@ void CaseLoader::start(const std::vector<CaseEntry>& cases, const std::string& i
     }
     const std::filesystem::path dir = entry->dir;
     future_ = std::async(std::launch::async, [dir]() -> Result<LoadedVolume> {
-        auto loaded = loadCase(dir);
+        auto loaded = io::loadCase(dir);
         if (!loaded) return loaded.error();
         const VolumeGeometry& g = loaded->volume.geometry();
         // The case's own focus if its importer knew one, else the middle.

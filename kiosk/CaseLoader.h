@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 struct CaseSummary;
 }
 
@@ -67,7 +67,7 @@ std::vector<std::string> builtInCaseIds();
 ui::CaseLook caseLook(const LoadedVolume& volume);
 
 // A library case as its tile shows it (broken, resampled, warnings too).
-ui::CaseTile caseTile(const CaseSummary& summary);
+ui::CaseTile caseTile(const io::CaseSummary& summary);
 
 // The library's cases (each a tile, broken ones too), or the sentence why
 // there is none; the kiosk lists them before the built-in phantoms.

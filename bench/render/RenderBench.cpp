@@ -39,6 +39,7 @@
 namespace {
 
 using namespace volfocus;
+using io::LoadedCase, io::loadCase, io::writePng;
 using namespace volfocus::render;
 
 constexpr const char* kProgram = "volfocus-bench-render";

@@ -33,6 +33,7 @@
 #include <vector>
 
 using namespace volfocus;
+using io::Json, io::LoadedCase, io::kVolumeRawName, io::loadCase, io::readPng, io::writePng;
 using namespace volfocus::render;
 namespace fs = std::filesystem;
 

@@ -41,7 +41,7 @@ Result<void> Kiosk::setUp() {
     auto shown = ShownCase::create();
     if (!shown) return shown.error();
     shown_.emplace(std::move(shown.value()));
-    library_.watch(caseLibraryPath(o_.cases), clock_.nowUs(), log_);
+    library_.watch(io::caseLibraryPath(o_.cases), clock_.nowUs(), log_);
     machine_ = UiMachine({}, width_, height_);
     refreshCases();
     if (auto r = inputs_.open(o_, clock_.nowUs()); !r) return r;
@@ -87,7 +87,7 @@ void Kiosk::startLoading(const std::string& id, bool forPlayback) {
         open.text = id;
         machine_.handle(open);
     }
-    shown_->loader().start(library_.cases(), id, caseLibraryPath(o_.cases), forPlayback, clock_.nowUs());
+    shown_->loader().start(library_.cases(), id, io::caseLibraryPath(o_.cases), forPlayback, clock_.nowUs());
 }
 
 void Kiosk::pollLoading() {

@@ -523,7 +523,7 @@ Result<void> writeFrame(const std::filesystem::path& dir, long frame, int width,
         std::copy(image.row(height - 1 - y), image.row(height - 1 - y) + image.rowBytes(), flipped.row(y));
     char name[32];
     std::snprintf(name, sizeof name, "frame-%05ld.png", frame);
-    return writePng(dir / name, flipped);
+    return io::writePng(dir / name, flipped);
 }
 
 }  // namespace volfocus::kiosk

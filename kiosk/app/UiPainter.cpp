@@ -169,7 +169,7 @@ bool UiPainter::image(const std::string& path, const Rect& r) {
     auto it = images_.find(path);
     if (it == images_.end()) {
         CachedText t;
-        if (auto png = readPng(path, 4)) {
+        if (auto png = io::readPng(path, 4)) {
             t.texture = render::makeTexture();
             t.width = png->width;
             t.height = png->height;

@@ -17,7 +17,7 @@ void logEvent(std::string_view sentence) {
 }
 
 std::string uidKey(std::string_view uid) {
-    const std::uint64_t hash = xxh64(std::as_bytes(std::span(uid.data(), uid.size())));
+    const std::uint64_t hash = io::xxh64(std::as_bytes(std::span(uid.data(), uid.size())));
     char text[17];
     std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
     return text;

@@ -22,11 +22,11 @@ StoreRefusal mismatch(std::string reason) { return {kStatusDataSetMismatch, std:
 
 // Native pixels must be all there: rows x columns x samples x bytes x frames.
 std::optional<StoreRefusal> checkNativePixels(DcmDataset& data, DcmElement& pixels) {
-    const long rows = dicomInteger(data, DCM_Rows, 0);
-    const long columns = dicomInteger(data, DCM_Columns, 0);
-    const long samples = dicomInteger(data, DCM_SamplesPerPixel, 1);
-    const long bits = dicomInteger(data, DCM_BitsAllocated, 0);
-    const long frames = std::max(1, dicomInteger(data, DCM_NumberOfFrames, 1));
+    const long rows = io::dicomInteger(data, DCM_Rows, 0);
+    const long columns = io::dicomInteger(data, DCM_Columns, 0);
+    const long samples = io::dicomInteger(data, DCM_SamplesPerPixel, 1);
+    const long bits = io::dicomInteger(data, DCM_BitsAllocated, 0);
+    const long frames = std::max(1, io::dicomInteger(data, DCM_NumberOfFrames, 1));
     if (rows <= 0 || columns <= 0 || bits <= 0 || samples <= 0)
         return mismatch(format("The image has (0028,0010) Rows {}, (0028,0011) Columns {}, (0028,0100) Bits "
                                "Allocated {} and (0028,0002) Samples per Pixel {}, not an image.",
@@ -96,16 +96,16 @@ std::variant<ReceivedObject, StoreRefusal> inspectUnguarded(const std::filesyste
     if (loaded.bad())
         return StoreRefusal{kStatusCannotUnderstand, format("The data set does not parse: {}.", loaded.text())};
     DcmDataset& data = *fileFormat.getDataset();
-    const std::string sopClass = dicomString(data, DCM_SOPClassUID);
+    const std::string sopClass = io::dicomString(data, DCM_SOPClassUID);
     if (sopClass != request.sopClassUid)
         return mismatch(
             format("(0008,0016) SOP Class UID of the data set differs from the request's {}.", request.sopClassUid));
-    const std::string sopInstance = dicomString(data, DCM_SOPInstanceUID);
+    const std::string sopInstance = io::dicomString(data, DCM_SOPInstanceUID);
     if (sopInstance != request.sopInstanceUid)
         return mismatch(format("(0008,0018) SOP Instance UID of the data set differs from the request's (object {}).",
                                uidKey(request.sopInstanceUid)));
     ReceivedObject object;
-    object.seriesUid = dicomString(data, DCM_SeriesInstanceUID);
+    object.seriesUid = io::dicomString(data, DCM_SeriesInstanceUID);
     if (object.seriesUid.empty()) return mismatch("The data set has no (0020,000E) Series Instance UID.");
     DcmElement* pixels = nullptr;
     if (data.findAndGetElement(DCM_PixelData, pixels).bad() || pixels == nullptr)

@@ -26,7 +26,7 @@ std::string plain(const std::string& text, std::size_t limit, const char* fallba
     return kept.empty() ? fallback : kept;
 }
 
-std::string baseCaseId(const CaseInfo& info, const std::string& seriesKey) {
+std::string baseCaseId(const io::CaseInfo& info, const std::string& seriesKey) {
     return format("{}-{}-{}-{}", plain(info.studyDate, 8, "undated"), plain(info.modality, 8, "OT"), info.seriesNumber,
                   seriesKey.substr(0, 8));
 }
@@ -34,37 +34,37 @@ std::string baseCaseId(const CaseInfo& info, const std::string& seriesKey) {
 }  // namespace
 
 SeriesImportOutcome importSpooledSeries(const SpooledSeries& series, const fs::path& library,
-                                        const ImportLimits& limits) {
+                                        const io::ImportLimits& limits) {
     SeriesImportOutcome outcome;
-    DicomCaseRequest request;
+    io::DicomCaseRequest request;
     request.limits = limits;
-    DicomCaseNotes notes;
-    auto imported = importDicomCase(series.dir, request, notes);
+    io::DicomCaseNotes notes;
+    auto imported = io::importDicomCase(series.dir, request, notes);
     if (!imported) {
         outcome.message = imported.error().message;
         return outcome;
     }
-    CaseInfo& info = imported->info;
+    io::CaseInfo& info = imported->info;
     // The spool folder is gone once the case is written: say where it came from.
     info.source = format("volfocus-inbox, series {}", series.key);
-    auto completed = completeCaseInfo(imported->volume, info);
+    auto completed = io::completeCaseInfo(imported->volume, info);
     if (!completed) {
         outcome.message = completed.error().message;
         return outcome;
     }
     outcome.slices = imported->volume.dimensions().z;
-    const std::string checksum = volumeChecksum(volumeBytes(imported->volume));
+    const std::string checksum = io::volumeChecksum(io::volumeBytes(imported->volume));
     const std::string base = baseCaseId(info, series.key);
     for (int suffix = 1; suffix <= kMaxSuffix; ++suffix) {
         const std::string id = suffix == 1 ? base : format("{}-{}", base, suffix);
-        auto dir = caseDirectory(library, id);
+        auto dir = io::caseDirectory(library, id);
         if (!dir) {
             outcome.message = dir.error().message;
             return outcome;
         }
         std::error_code ec;
         if (fs::exists(*dir, ec)) {
-            const CaseSummary existing = summarizeCase(*dir);
+            const io::CaseSummary existing = io::summarizeCase(*dir);
             if (!existing.broken && existing.checksum == checksum && existing.info.seriesUid == info.seriesUid) {
                 outcome.kind = SeriesImportOutcome::Kind::alreadyInLibrary;
                 outcome.caseId = id;
@@ -72,7 +72,7 @@ SeriesImportOutcome importSpooledSeries(const SpooledSeries& series, const fs::p
             }
             continue;
         }
-        auto written = writeCase(*dir, imported->volume, info);
+        auto written = io::writeCase(*dir, imported->volume, info);
         if (!written) {
             outcome.message = written.error().message;
             return outcome;

@@ -29,6 +29,6 @@ struct SeriesImportOutcome {
 };
 
 SeriesImportOutcome importSpooledSeries(const SpooledSeries& series, const std::filesystem::path& library,
-                                        const ImportLimits& limits = {});
+                                        const io::ImportLimits& limits = {});
 
 }  // namespace volfocus::inbox

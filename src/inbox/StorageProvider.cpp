@@ -56,10 +56,10 @@ std::string hex4(std::uint16_t status) {
 
 StorageProvider::StorageProvider(const InboxConfig& config, Spool& spool, const std::atomic<bool>& stop)
     : config_(config), spool_(spool), stop_(stop) {
-    ensureDicomCodecs();
+    io::ensureDicomCodecs();
     OFList<OFString> syntaxes;
     for (const char* uid : kCandidateSyntaxes)
-        if (isSupportedTransferSyntax(uid)) syntaxes.push_back(uid);
+        if (io::isSupportedTransferSyntax(uid)) syntaxes.push_back(uid);
     OFList<OFString> uncompressed;
     uncompressed.push_back(UID_LittleEndianExplicitTransferSyntax);
     uncompressed.push_back(UID_LittleEndianImplicitTransferSyntax);

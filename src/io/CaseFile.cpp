@@ -15,7 +15,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace fs = std::filesystem;
 
@@ -221,4 +221,4 @@ Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const Case
     return doc;
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -19,7 +19,7 @@
 
 #include <filesystem>
 
-namespace volfocus {
+namespace volfocus::io {
 
 inline constexpr const char* kCaseJsonName = "case.json";
 inline constexpr const char* kVolumeRawName = "volume.raw";
@@ -53,4 +53,4 @@ Result<Json> writeCase(const std::filesystem::path& caseDir, const Volume& volum
 // The volume's bytes as volume.raw holds them (little endian).
 std::span<const std::byte> volumeBytes(const Volume& volume);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 
 inline constexpr int kCaseSchemaVersion = 1;
 
@@ -55,4 +55,4 @@ struct CaseInfo {
     std::string preset;
 };
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace fs = std::filesystem;
 
@@ -364,4 +364,4 @@ std::vector<std::string> listCaseSnapshots(const fs::path& caseDir) {
     return names;
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -19,7 +19,7 @@
 #include <string_view>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 
 inline constexpr const char* kDefaultCaseLibrary = "/var/lib/volfocus/cases";
 inline constexpr const char* kCaseLibraryEnv = "VOLFOCUS_CASES";
@@ -92,4 +92,4 @@ Result<std::filesystem::path> saveCaseSnapshot(const std::filesystem::path& case
 // The saved names, sorted.
 std::vector<std::string> listCaseSnapshots(const std::filesystem::path& caseDir);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <cstring>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace {
 
@@ -97,4 +97,4 @@ std::string volumeChecksum(std::span<const std::byte> data) {
     return std::string("xxh64:") + buf;
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -9,11 +9,11 @@
 #include <span>
 #include <string>
 
-namespace volfocus {
+namespace volfocus::io {
 
 std::uint64_t xxh64(std::span<const std::byte> data, std::uint64_t seed = 0);
 
 // "xxh64:0123456789abcdef"
 std::string volumeChecksum(std::span<const std::byte> data);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

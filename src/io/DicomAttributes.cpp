@@ -1,6 +1,6 @@
 #include "io/DicomAttributes.h"
 
-namespace volfocus {
+namespace volfocus::io {
 
 std::string dicomString(DcmItem& item, const DcmTagKey& tag) {
     OFString value;
@@ -23,4 +23,4 @@ bool dicomNumber(DcmItem& item, const DcmTagKey& tag, double& value, unsigned lo
     return true;
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

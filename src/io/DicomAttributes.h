@@ -8,7 +8,7 @@
 
 #include <string>
 
-namespace volfocus {
+namespace volfocus::io {
 
 // Every value, separated by backslashes as stored; empty when absent.
 std::string dicomString(DcmItem& item, const DcmTagKey& tag);
@@ -20,4 +20,4 @@ int dicomInteger(DcmItem& item, const DcmTagKey& tag, int fallback);
 // Value `position` of a DS or FD attribute; false when there is none.
 bool dicomNumber(DcmItem& item, const DcmTagKey& tag, double& value, unsigned long position = 0);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

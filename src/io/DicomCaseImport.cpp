@@ -4,7 +4,7 @@
 #include "core/RenderPreset.h"
 #include "io/DicomScan.h"
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace fs = std::filesystem;
 
@@ -30,4 +30,4 @@ Result<void> completeCaseInfo(const Volume& volume, CaseInfo& info) {
     return success();
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

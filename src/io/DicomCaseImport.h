@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 
 struct DicomCaseRequest {
     std::optional<std::string> series;  // a Series Instance UID or Series Number; none: chooseSeries picks
@@ -39,4 +39,4 @@ Result<ImportedCase> importDicomCase(const std::filesystem::path& source, const 
 // modality and value range.
 Result<void> completeCaseInfo(const Volume& volume, CaseInfo& info);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

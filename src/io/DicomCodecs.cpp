@@ -10,7 +10,7 @@
 
 #include <mutex>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace {
 
@@ -71,4 +71,4 @@ std::string transferSyntaxName(const std::string& uid) {
     return DcmXfer(uid.c_str()).getXferName();
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

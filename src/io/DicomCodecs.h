@@ -8,7 +8,7 @@
 
 #include <string>
 
-namespace volfocus {
+namespace volfocus::io {
 
 // Registers the decoders once per process; safe to call from any thread.
 void ensureDicomCodecs();
@@ -28,4 +28,4 @@ bool isLossyTransferSyntax(const std::string& uid);
 // 3.6.7 does not know.
 std::string transferSyntaxName(const std::string& uid);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace fs = std::filesystem;
 
@@ -126,4 +126,4 @@ Result<int> writeDicomSeries(const fs::path& dir, const Volume& volume, const Ca
     return g.dimensions.z;
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -11,7 +11,7 @@
 
 #include <filesystem>
 
-namespace volfocus {
+namespace volfocus::io {
 
 struct DicomExportOptions {
     // File names IM1, IM2, ... IM10: their name order is not their slice
@@ -23,4 +23,4 @@ struct DicomExportOptions {
 Result<int> writeDicomSeries(const std::filesystem::path& dir, const Volume& volume, const CaseInfo& info,
                              const DicomExportOptions& options = {});
 
-}  // namespace volfocus
+}  // namespace volfocus::io

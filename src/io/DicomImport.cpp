@@ -17,7 +17,7 @@
 #include <map>
 #include <numeric>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace fs = std::filesystem;
 
@@ -369,4 +369,4 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
 }
 }  // namespace
 
-}  // namespace volfocus
+}  // namespace volfocus::io

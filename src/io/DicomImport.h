@@ -18,7 +18,7 @@
 
 #include <cstddef>
 
-namespace volfocus {
+namespace volfocus::io {
 
 struct ImportLimits {
     // A series needing more memory than this (source slices plus the
@@ -33,4 +33,4 @@ struct ImportedCase {
 
 Result<ImportedCase> importDicomSeries(const DicomSeries& series, const ImportLimits& limits = {});
 
-}  // namespace volfocus
+}  // namespace volfocus::io

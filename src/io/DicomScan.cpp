@@ -15,7 +15,7 @@
 #include <sstream>
 #include <system_error>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace fs = std::filesystem;
 
@@ -419,4 +419,4 @@ std::string describeSeries(const DicomScan& scan) {
     return out;
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 
 // One image plane: a single-frame file or one frame of a multi-frame file.
 struct DicomFrame {
@@ -88,4 +88,4 @@ Result<const DicomSeries*> chooseSeries(const DicomScan& scan, const std::option
 // dimensions, UID.
 std::string describeSeries(const DicomScan& scan);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <map>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace {
 
@@ -124,4 +124,4 @@ Result<std::vector<std::uint8_t>> frameBytes(DcmPixelSequence& sequence, Fragmen
     return bytes;
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -15,7 +15,7 @@
 
 class DcmPixelSequence;
 
-namespace volfocus {
+namespace volfocus::io {
 
 // Items `first` to `first + count - 1` of the pixel sequence (item 0 is the
 // offset table, so `first` >= 1).
@@ -31,4 +31,4 @@ Result<std::vector<FragmentRange>> locateFrames(DcmPixelSequence& sequence, int 
 Result<std::vector<std::uint8_t>> frameBytes(DcmPixelSequence& sequence, FragmentRange range,
                                              const std::string& fileName);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -10,7 +10,7 @@
 #include <cctype>
 #include <cstdio>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace fs = std::filesystem;
 
@@ -119,4 +119,4 @@ Result<ImageSetRead> readImageSet(const fs::path& oneImage, const ImageSetOption
     return ImageSetRead{std::move(volume), set, std::move(warnings)};
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

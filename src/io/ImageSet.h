@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 
 struct ImageSetTemplate {
     std::filesystem::path folder;
@@ -45,4 +45,4 @@ Result<ImageSetRead> readImageSet(const std::filesystem::path& oneImage, const I
 // True for the suffixes an image set may have (.png, .jpg, .jpeg, any case).
 bool isImageSetFile(const std::filesystem::path& path);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

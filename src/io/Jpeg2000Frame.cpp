@@ -10,7 +10,7 @@
 #include <memory>
 #include <optional>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace {
 
@@ -280,4 +280,4 @@ Result<std::vector<std::uint16_t>> decodeJpeg2000Frame(std::span<const std::uint
     return storedWords(*image, format, fileName);
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

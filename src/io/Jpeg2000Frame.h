@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 
 // The frame's Rows x Columns stored words (row by row) as the uncompressed
 // transfer syntaxes hold them: the value in the Bits Stored (0028,0101) bits
@@ -28,4 +28,4 @@ namespace volfocus {
 Result<std::vector<std::uint16_t>> decodeJpeg2000Frame(std::span<const std::uint8_t> codestream,
                                                        const DicomPixelFormat& format, const std::string& fileName);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

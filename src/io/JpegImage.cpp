@@ -11,7 +11,7 @@
 #include <jpeglib.h>
 #include <memory>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace {
 
@@ -117,4 +117,4 @@ Result<std::string> encodeJpeg(const Image& image, int quality) {
     return std::string(reinterpret_cast<const char*>(output->buffer), output->size);
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

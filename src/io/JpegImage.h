@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string_view>
 
-namespace volfocus {
+namespace volfocus::io {
 
 // Decodes to one grey channel; `source` names the data in error messages.
 Result<Image> decodeJpegGrey(std::string_view bytes, std::string_view source);
@@ -17,4 +17,4 @@ Result<Image> readJpegGrey(const std::filesystem::path& path);
 // For tests and exports: an 8-bit grey or RGB image at `quality` (1-100).
 Result<std::string> encodeJpeg(const Image& image, int quality);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace volfocus {
+namespace volfocus::io {
 
 Json& Json::operator[](std::string_view key) {
     if (isNull()) value_ = Object{};
@@ -356,4 +356,4 @@ Result<Json> parseJson(std::string_view text, std::string_view source) { return 
 
 #pragma GCC diagnostic pop
 
-}  // namespace volfocus
+}  // namespace volfocus::io

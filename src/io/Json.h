@@ -14,7 +14,7 @@
 #include <variant>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 
 class Json {
 public:
@@ -72,4 +72,4 @@ private:
 // `source` names the text in error messages ("case.json line 3, column 7").
 Result<Json> parseJson(std::string_view text, std::string_view source);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -10,7 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-namespace volfocus {
+namespace volfocus::io {
 
 Result<std::shared_ptr<const MappedFile>> MappedFile::open(const std::filesystem::path& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -112,4 +112,4 @@ Result<std::shared_ptr<const MappedFile>> MappedFile::copyOf(const std::filesyst
 
 MappedFile::~MappedFile() { ::munmap(const_cast<std::byte*>(data_), size_); }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

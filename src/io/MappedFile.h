@@ -16,7 +16,7 @@
 #include <memory>
 #include <span>
 
-namespace volfocus {
+namespace volfocus::io {
 
 class MappedFile {
 public:
@@ -41,4 +41,4 @@ private:
     std::size_t size_;
 };
 
-}  // namespace volfocus
+}  // namespace volfocus::io

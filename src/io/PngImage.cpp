@@ -7,7 +7,7 @@
 
 #include <cstring>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace {
 
@@ -120,4 +120,4 @@ Result<Image> readPng(const std::filesystem::path& path, int channels) {
     return decodePng(bytes, path.string(), channels);
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

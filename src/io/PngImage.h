@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 
 // Refuses images whose declared size exceeds this before decoding them.
 inline constexpr std::size_t kMaxPngPixels = std::size_t{1} << 28;
@@ -32,4 +32,4 @@ Result<Image> decodePng(std::string_view bytes, std::string_view source, int cha
 Result<void> writePng(const std::filesystem::path& path, const Image& image);
 Result<Image> readPng(const std::filesystem::path& path, int channels = 0);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

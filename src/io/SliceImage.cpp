@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace {
 
@@ -118,4 +118,4 @@ Image renderThumbnail(const Volume& volume, SliceOrientation orientation, double
     return thumb;
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -12,7 +12,7 @@
 #include "core/Volume.h"
 #include "io/PngImage.h"
 
-namespace volfocus {
+namespace volfocus::io {
 
 // `position` in [0,1] along the slice normal (0.5: the middle slice);
 // grey = the DICOM VOI ramp of `window` (core/TransferFunction.h).
@@ -23,4 +23,4 @@ Image renderSlice(const Volume& volume, SliceOrientation orientation, double pos
 Image renderThumbnail(const Volume& volume, SliceOrientation orientation, double position, const WindowRamp& window,
                       int maxSide);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace {
 
@@ -378,4 +378,4 @@ Result<SliceLayout> layoutFromGeometry(const DicomSeries& series, std::vector<st
     return layout;
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

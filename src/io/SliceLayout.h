@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 
 // One slice of the output stack before any resampling: where it is, and
 // which frame of which file holds its pixels.
@@ -82,4 +82,4 @@ std::vector<glm::dvec2> shearShifts(SliceLayout& layout, bool positioned, std::v
 // slice's extent when resampled; without positions at the origin.
 Result<void> placeOutputGrid(SliceLayout& layout, const std::vector<glm::dvec2>& shifts, bool positioned);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

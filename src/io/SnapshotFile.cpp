@@ -9,7 +9,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace {
 
@@ -318,4 +318,4 @@ std::array<int, 6> roiFromFocus(const FocusRegion& focus, const VolumeGeometry& 
     return roi;
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

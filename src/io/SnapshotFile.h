@@ -33,7 +33,7 @@
 #include <string_view>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 
 enum class ViewLayout { FourViews = 0, Axial = 1, Sagittal = 2, Coronal = 3, Volume = 4 };
 enum class RenderMode { Mip = 0, Composite = 1 };
@@ -73,4 +73,4 @@ Result<void> writeSnapshotFile(const std::filesystem::path& path, const Snapshot
 FocusRegion focusFromRoi(const std::array<int, 6>& roi, const VolumeGeometry& geometry);
 std::array<int, 6> roiFromFocus(const FocusRegion& focus, const VolumeGeometry& geometry);
 
-}  // namespace volfocus
+}  // namespace volfocus::io

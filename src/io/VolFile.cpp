@@ -8,7 +8,7 @@
 #include <cmath>
 #include <fstream>
 
-namespace volfocus {
+namespace volfocus::io {
 
 namespace fs = std::filesystem;
 
@@ -154,4 +154,4 @@ Result<void> writeVolFile(const fs::path& header, const Volume& volume, const Vo
     return writeFileAtomically(header, text);
 }
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace volfocus {
+namespace volfocus::io {
 
 struct VolReadOptions {
     glm::dvec3 spacingMm{1.0};
@@ -41,4 +41,4 @@ struct VolWriteOptions {
 Result<void> writeVolFile(const std::filesystem::path& header, const Volume& volume,
                           const VolWriteOptions& options = {});
 
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -10,6 +10,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace volfocus;
+    using namespace volfocus::io;
     const auto dir = fuzz::scratchDir() / "case";
     static const bool made = std::filesystem::create_directories(dir);
     (void)made;

@@ -30,14 +30,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         std::ofstream out(scratchFile(), std::ios::binary | std::ios::trunc);
         out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
     }
-    const auto scan = volfocus::scanDicom(scratchFile());
+    const auto scan = volfocus::io::scanDicom(scratchFile());
     if (scan) {
         std::vector<std::string> notes;
-        const auto series = volfocus::chooseSeries(*scan, std::nullopt, notes);
+        const auto series = volfocus::io::chooseSeries(*scan, std::nullopt, notes);
         if (series) {
-            volfocus::ImportLimits limits;
+            volfocus::io::ImportLimits limits;
             limits.maxBytes = std::size_t{64} << 20;  // a fuzzer must not be able to exhaust memory
-            const auto imported = volfocus::importDicomSeries(**series, limits);
+            const auto imported = volfocus::io::importDicomSeries(**series, limits);
             if (!imported && imported.error().message.empty()) std::abort();
         }
     } else if (scan.error().message.empty()) {

@@ -14,7 +14,7 @@
 
 namespace {
 
-using volfocus::DicomPixelFormat;
+using volfocus::io::DicomPixelFormat;
 
 std::uint32_t bigEndian32(const uint8_t* p) {
     return static_cast<std::uint32_t>(p[0]) << 24 | static_cast<std::uint32_t>(p[1]) << 16 |
@@ -49,7 +49,7 @@ DicomPixelFormat declaredBySiz(const uint8_t* data, size_t size) {
 }
 
 void decodeAs(std::span<const std::uint8_t> bytes, const DicomPixelFormat& format) {
-    const auto words = volfocus::decodeJpeg2000Frame(bytes, format, "fuzz.j2k");
+    const auto words = volfocus::io::decodeJpeg2000Frame(bytes, format, "fuzz.j2k");
     if (!words) {
         volfocus::fuzz::requireMessage(words.error());
         return;

@@ -7,6 +7,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace volfocus;
+    using namespace volfocus::io;
     fuzz::requireStableRoundTrip(
         fuzz::asText(data, size), [](std::string_view t) { return parseSnapshot(t, "fuzz.sna"); },
         [](const SnapshotRead& r) { return formatSnapshot(r.snapshot); });

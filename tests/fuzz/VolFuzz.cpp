@@ -9,6 +9,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace volfocus;
+    using namespace volfocus::io;
     static const bool rawWritten = [] {
         fuzz::writeFile(fuzz::scratchDir() / "data.raw", std::string(65536, '\x5a'));
         return true;

@@ -21,6 +21,7 @@
 
 namespace fs = std::filesystem;
 using namespace volfocus;
+using io::CaseSummary, io::isSupportedTransferSyntax, io::listCases, io::summarizeCase;
 using namespace volfocus::testing;
 
 namespace {

@@ -19,6 +19,7 @@
 
 namespace fs = std::filesystem;
 using namespace volfocus;
+using io::listCases, io::summarizeCase;
 using namespace volfocus::testing;
 
 namespace {

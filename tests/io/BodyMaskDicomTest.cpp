@@ -19,7 +19,7 @@
 #include <cstdlib>
 #include <iostream>
 
-namespace volfocus {
+namespace volfocus::io {
 namespace {
 
 using testing::dicomData;
@@ -141,4 +141,4 @@ TEST(BodyMaskDicomTest, TheFullPhantomHidesOnlyAir) {
 }
 
 }  // namespace
-}  // namespace volfocus
+}  // namespace volfocus::io

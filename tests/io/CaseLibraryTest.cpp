@@ -27,7 +27,7 @@
 #define ADDRESS_SANITIZER_BY_CLANG 0
 #endif
 
-namespace volfocus {
+namespace volfocus::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -395,4 +395,4 @@ TEST(MappedFileTest, ReadingAMappingWhoseFileWasTruncatedRaisesSigbus) {
 }
 
 }  // namespace
-}  // namespace volfocus
+}  // namespace volfocus::io

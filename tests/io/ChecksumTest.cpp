@@ -4,7 +4,7 @@
 
 #include <string_view>
 
-namespace volfocus {
+namespace volfocus::io {
 namespace {
 
 std::span<const std::byte> bytes(std::string_view s) { return std::as_bytes(std::span(s.data(), s.size())); }
@@ -43,4 +43,4 @@ TEST(ChecksumTest, CaseChecksumNamesItsAlgorithmAndChangesWithOneBit) {
 }
 
 }  // namespace
-}  // namespace volfocus
+}  // namespace volfocus::io

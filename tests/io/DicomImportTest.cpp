@@ -15,7 +15,7 @@
 #include <cmath>
 #include <functional>
 
-namespace volfocus {
+namespace volfocus::io {
 namespace {
 
 using testing::dicomData;
@@ -678,4 +678,4 @@ TEST_F(BrokenSeriesTest, TwoSeriesAreListedAndTheChoiceIsHonoured) {
 }
 
 }  // namespace
-}  // namespace volfocus
+}  // namespace volfocus::io

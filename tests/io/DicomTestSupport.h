@@ -33,13 +33,13 @@ inline std::filesystem::path dicomData(const std::string& relative) {
 // The last `count` little-endian words of a file: the pixel data of an
 // uncompressed little-endian DICOM file whose pixel data element comes last.
 // The series scanDicom finds in `source` (chooseSeries' pick), imported.
-inline Result<ImportedCase> importFolder(const std::filesystem::path& source) {
-    auto scan = scanDicom(source);
+inline Result<io::ImportedCase> importFolder(const std::filesystem::path& source) {
+    auto scan = io::scanDicom(source);
     if (!scan) return scan.error();
     std::vector<std::string> notes;
-    auto series = chooseSeries(*scan, std::nullopt, notes);
+    auto series = io::chooseSeries(*scan, std::nullopt, notes);
     if (!series) return series.error();
-    return importDicomSeries(*series.value());
+    return io::importDicomSeries(*series.value());
 }
 
 inline std::vector<std::uint16_t> trailingWords(const std::filesystem::path& file, std::size_t count) {

@@ -8,7 +8,7 @@
 
 #include <fstream>
 
-namespace volfocus {
+namespace volfocus::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -117,4 +117,4 @@ TEST(ImageSetTest, BadSetsAreRefusedNamingTheFile) {
 }
 
 }  // namespace
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <functional>
 
-namespace volfocus {
+namespace volfocus::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -403,4 +403,4 @@ TEST(ImportCliTest, CasesToolListsTheLibraryAndFlagsABrokenCase) {
 }
 
 }  // namespace
-}  // namespace volfocus
+}  // namespace volfocus::io

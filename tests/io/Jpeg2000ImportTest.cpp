@@ -13,7 +13,7 @@
 #include <algorithm>
 #include <random>
 
-namespace volfocus {
+namespace volfocus::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -320,4 +320,4 @@ TEST(Jpeg2000ImportTest, Htj2kSeriesImportToTheVoxelsOfTheUncompressedSeries) {
 }
 
 }  // namespace
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace volfocus {
+namespace volfocus::io {
 namespace {
 
 TEST(JsonTest, WritesSortedIndentedAndReadsBack) {
@@ -61,4 +61,4 @@ TEST(JsonTest, RejectsBrokenTextWithLineAndColumn) {
 }
 
 }  // namespace
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <fstream>
 
-namespace volfocus {
+namespace volfocus::io {
 namespace {
 
 using testing::TempDir;
@@ -140,4 +140,4 @@ TEST(PngImageTest, BadFilesGiveAClearMessageNamingTheFile) {
 }
 
 }  // namespace
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace volfocus {
+namespace volfocus::io {
 namespace {
 
 // A 10 x 8 x 6 volume at -1000 HU with one bright voxel at i = 8 (patient
@@ -66,4 +66,4 @@ TEST(SliceImageTest, ThumbnailHasSquarePixelsInMillimetres) {
 }
 
 }  // namespace
-}  // namespace volfocus
+}  // namespace volfocus::io

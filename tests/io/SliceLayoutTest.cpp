@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 using namespace volfocus;
+using namespace volfocus::io;
 
 namespace {
 // An axial series of `n` 64 x 64 slices, 0.5 mm pixels, `gapMm` apart,

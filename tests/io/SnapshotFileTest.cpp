@@ -6,7 +6,7 @@
 
 #include <functional>
 
-namespace volfocus {
+namespace volfocus::io {
 namespace {
 
 bool mentions(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
@@ -189,4 +189,4 @@ TEST(SnapshotFileTest, RoiAndFocusRegionConvertBothWaysOnAnisotropicVoxels) {
 }
 
 }  // namespace
-}  // namespace volfocus
+}  // namespace volfocus::io

@@ -8,7 +8,7 @@
 
 #include <fstream>
 
-namespace volfocus {
+namespace volfocus::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -113,4 +113,4 @@ TEST(VolFileTest, BadHeadersAreRefusedWithTheReason) {
 }
 
 }  // namespace
-}  // namespace volfocus
+}  // namespace volfocus::io

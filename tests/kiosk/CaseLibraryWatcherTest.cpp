@@ -18,6 +18,7 @@
 
 namespace fs = std::filesystem;
 using namespace volfocus;
+using io::CaseInfo, io::WriteCaseOptions, io::kCaseJsonName, io::writeCase;
 using kiosk::CaseLibraryWatcher;
 
 namespace {

@@ -31,6 +31,7 @@
 
 namespace fs = std::filesystem;
 using namespace volfocus;
+using io::CaseInfo, io::readPng, io::writeCase;
 
 namespace {
 

@@ -52,7 +52,7 @@ TEST(LogPrivacyE2ETest, PatientNamesIdsAndCaseFolderNamesNeverReachTheLog) {
     fs::create_directories(cases);
     auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny));
     ASSERT_TRUE(phantom.ok());
-    CaseInfo info;
+    io::CaseInfo info;
     info.patientName = "OKONKWO^ADAEZE";
     info.patientId = "MRN-4711-93";
     info.studyDate = "20260301";
@@ -60,7 +60,7 @@ TEST(LogPrivacyE2ETest, PatientNamesIdsAndCaseFolderNamesNeverReachTheLog) {
     info.defaultFocus = phantom->defaultFocus;
     // Folders named as a busy radiographer names them.
     const std::string caseName = "okonkwo_adaeze", brokenName = "MRN-5150-07", goneName = "nieminen^tuuli";
-    ASSERT_TRUE(writeCase(cases / caseName, phantom->volume, info).ok());
+    ASSERT_TRUE(io::writeCase(cases / caseName, phantom->volume, info).ok());
     fs::create_directories(cases / brokenName);
     std::ofstream(cases / brokenName / "case.json") << "{\"patient\": {\"name\": \"NIEMINEN^TUULI\"";
 

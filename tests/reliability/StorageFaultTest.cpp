@@ -91,14 +91,14 @@ TEST(StorageFaultTest, AFullCaseLibraryLeavesNoHalfCase) {
     TempDir library;
     auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny));
     ASSERT_TRUE(phantom.ok());
-    CaseInfo info;
+    io::CaseInfo info;
     info.patientName = "PHANTOM^CTA";
     info.sourceKind = "phantom";
-    ASSERT_GT(volumeBytes(phantom->volume).size(), 100u * 1024);
+    ASSERT_GT(io::volumeBytes(phantom->volume).size(), 100u * 1024);
     EXPECT_EXIT(
         {
             limitFileSize(100 * 1024);
-            auto written = writeCase(library / "case", phantom->volume, info);
+            auto written = io::writeCase(library / "case", phantom->volume, info);
             const bool nothingLeft = entries(library.path()).empty();
             verdict(written ? success() : Result<void>(written.error()), nothingLeft);
         },
@@ -149,20 +149,20 @@ TEST(StorageFaultTest, ASnapshotIntoAReadOnlyCaseIsRefusedAndTheCaseStaysIntact)
     TempDir library;
     auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny));
     ASSERT_TRUE(phantom.ok());
-    CaseInfo info;
+    io::CaseInfo info;
     info.sourceKind = "phantom";
-    ASSERT_TRUE(writeCase(library / "case", phantom->volume, info).ok());
+    ASSERT_TRUE(io::writeCase(library / "case", phantom->volume, info).ok());
     fs::permissions(library.path(), fs::perms::others_read | fs::perms::others_exec, fs::perm_options::add);
     if (::geteuid() != 0) fs::permissions(library / "case", fs::perms::owner_write, fs::perm_options::remove);
     EXPECT_EXIT(
         {
             becomeKioskUser();
-            auto saved = saveCaseSnapshot(library / "case", "approach", Snapshot{});
+            auto saved = io::saveCaseSnapshot(library / "case", "approach", io::Snapshot{});
             verdict(saved ? success() : Result<void>(saved.error()), true);
         },
         ::testing::ExitedWithCode(0), "Cannot create '.*case/snapshots': Permission denied\\.");
     if (::geteuid() != 0) fs::permissions(library / "case", fs::perms::owner_write, fs::perm_options::add);
-    const CaseSummary after = summarizeCase(library / "case", true);
+    const io::CaseSummary after = io::summarizeCase(library / "case", true);
     EXPECT_FALSE(after.broken) << after.problem;
     EXPECT_FALSE(fs::exists(library / "case" / "snapshots"));
 }

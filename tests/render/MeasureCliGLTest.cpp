@@ -163,7 +163,7 @@ TEST(MeasureCliGLTest, ThePhantomsFiveMillimetreAneurysmMeasuresWithinHalfAMilli
         ASSERT_EQ(located.exitCode, 0) << located.output;
         const std::vector<glm::dvec2> centre = locatedPixels(located.output, "axial");
         ASSERT_EQ(centre.size(), 1u) << located.output;
-        auto image = readPng(out);
+        auto image = io::readPng(out);
         ASSERT_TRUE(image.ok()) << image.error().message;
         const glm::ivec2 c(glm::floor(centre[0]));
         const auto level = domeEdgeLevel(*image, c);
@@ -214,7 +214,7 @@ TEST(MeasureCliGLTest, ThePhantomsAneurysmHasAWideNeckByItsDomeAndNeckInEveryMap
         ASSERT_EQ(located.exitCode, 0) << located.output;
         const std::vector<glm::dvec2> pixels = locatedPixels(located.output, "axial");
         ASSERT_EQ(pixels.size(), 3u) << located.output;
-        auto image = readPng(out);
+        auto image = io::readPng(out);
         ASSERT_TRUE(image.ok()) << image.error().message;
         const auto level = domeEdgeLevel(*image, glm::ivec2(glm::floor(pixels[0])));
         ASSERT_TRUE(level.has_value()) << "the dome is not bright at the located centre";

@@ -25,18 +25,18 @@ TEST(RenderCliGLTest, RendersTheQuadViewAndReportsRendererTimeAndError) {
     EXPECT_NE(r.output.find("3d: 48x32, median "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("axial edges: left R, right L, top A, bottom P"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("error against the CPU reference: RMSE "), std::string::npos) << r.output;
-    auto image = readPng(out);
+    auto image = io::readPng(out);
     ASSERT_TRUE(image.ok()) << image.error().message;
     EXPECT_EQ(image->width, 96);
     EXPECT_EQ(image->height, 64);
 }
 
 TEST(RenderCliGLTest, AppliesASnapshot) {
-    Snapshot sna;
-    sna.layout = ViewLayout::Axial;
-    sna.rendering = RenderMode::Mip;
+    io::Snapshot sna;
+    sna.layout = io::ViewLayout::Axial;
+    sna.rendering = io::RenderMode::Mip;
     const auto snaPath = outputDirectory() / "cli.sna";
-    ASSERT_TRUE(writeSnapshotFile(snaPath, sna).ok());
+    ASSERT_TRUE(io::writeSnapshotFile(snaPath, sna).ok());
     const auto out = outputDirectory() / "cli-snapshot.png";
     const CommandRun r = run("--phantom tiny --snapshot '" + snaPath.string() + "' --size 40x40 --frames 1 --out '" +
                              out.string() + "'");

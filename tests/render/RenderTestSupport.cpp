@@ -33,7 +33,7 @@ std::filesystem::path outputDirectory() {
 
 void writeImage(const std::string& name, const Image& image) {
     const auto path = outputDirectory() / (name + ".png");
-    if (auto written = writePng(path, image); !written) {
+    if (auto written = io::writePng(path, image); !written) {
         ADD_FAILURE() << written.error().message;
     }
 }

@@ -25,18 +25,18 @@ using namespace volfocus::render;
 const Volume& tiltedPhantom() {
     static std::unique_ptr<Volume> volume;
     if (!volume) {
-        auto scan = scanDicom(std::filesystem::path(VOLFOCUS_SHARED_DATA_DIR) / "dicom" / "phantom-tilt");
+        auto scan = io::scanDicom(std::filesystem::path(VOLFOCUS_SHARED_DATA_DIR) / "dicom" / "phantom-tilt");
         if (!scan) {
             ADD_FAILURE() << scan.error().message;
             std::abort();
         }
         std::vector<std::string> notes;
-        auto series = chooseSeries(*scan, std::nullopt, notes);
+        auto series = io::chooseSeries(*scan, std::nullopt, notes);
         if (!series) {
             ADD_FAILURE() << series.error().message;
             std::abort();
         }
-        auto imported = importDicomSeries(**series);
+        auto imported = io::importDicomSeries(**series);
         if (!imported) {
             ADD_FAILURE() << imported.error().message;
             std::abort();

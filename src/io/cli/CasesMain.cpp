@@ -20,6 +20,7 @@
 namespace {
 
 using namespace volfocus;
+using namespace volfocus::io;
 
 constexpr const char* kUsage = "usage: volfocus-cases [--cases DIR] [--verify] [--json]\n";
 

@@ -34,6 +34,7 @@
 namespace {
 
 using namespace volfocus;
+using namespace volfocus::io;
 namespace fs = std::filesystem;
 
 enum Exit : int {

@@ -37,6 +37,8 @@
 namespace {
 
 using namespace volfocus;
+using io::CaseInfo, io::LoadedCase, io::RenderMode, io::Snapshot, io::SnapshotRead, io::ViewLayout, io::focusFromRoi,
+    io::loadCase, io::readSnapshotFile, io::writePng;
 using namespace volfocus::render;
 
 constexpr const char* kUsage =
