@@ -495,21 +495,23 @@ TEST(KioskE2ETest, NotifiesSystemdAndStopsCleanlyOnSigterm) {
     address.sun_family = AF_UNIX;
     std::snprintf(address.sun_path, sizeof address.sun_path, "%s", socketPath.c_str());
     ASSERT_EQ(bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);  // the sockets API's cast
-    ChildProcess kiosk =
-        startKiosk({"--kiosk", "--allow-root", "--case", "phantom-tiny", "--state-dir", (dir / "state").string()},
-                   dir / "log", {{"NOTIFY_SOCKET", socketPath}});
+    ChildProcess kiosk = startKiosk({"--kiosk", "--allow-root", "--case", "phantom-tiny", "--state-dir",
+                                     (dir / "state").string(), "--status", (dir / "status").string()},
+                                    dir / "log", {{"NOTIFY_SOCKET", socketPath}});
     ASSERT_GT(kiosk.pid(), 0);
     std::string received;
     timeval timeout{0, 200'000};
     setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
-    // Two watchdog pings: the loop runs, and the case has had a second to open.
+    // Two watchdog pings (the loop runs) and the case open, as its status
+    // says: under load the case can take longer than the pings.
     auto pings = [&] {
         int n = 0;
         for (auto at = received.find("WATCHDOG=1"); at != std::string::npos; at = received.find("WATCHDOG=1", at + 1))
             ++n;
         return n;
     };
-    for (int i = 0; i < 300 && pings() < 2; ++i) {
+    const auto caseOpen = [&] { return readStatus(dir / "status").word("state") == "explore"; };
+    for (int i = 0; i < 600 && (pings() < 2 || !caseOpen()); ++i) {
         char buffer[512];
         const ssize_t n = recv(fd, buffer, sizeof buffer, 0);
         if (n > 0) received.append(buffer, static_cast<std::size_t>(n)).append("\n");
