@@ -281,7 +281,9 @@ Result<std::vector<Statement>> readStatements(std::string_view text, std::string
         auto words = splitWords(line);
         if (words.empty()) continue;
         Statement s{lineNumber, words[0], {words.begin() + 1, words.end()}, {}};
-        s.rest = trim(trim(line).substr(s.key.size()));
+        // After the key where splitWords found it: trim's spaces are not
+        // splitWords' (a carriage return starts a word but is trimmed).
+        s.rest = trim(line.substr(static_cast<std::size_t>(s.key.data() - line.data()) + s.key.size()));
         if (!isKey(s.key)) {
             return parser.at(s, format("'{}' is not a preset key; the keys are name, title, values, mode, "
                                        "shading, gate, window, opacity-window, colour and opacity.",
