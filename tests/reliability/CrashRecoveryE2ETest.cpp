@@ -136,17 +136,20 @@ TEST_P(CrashRecoveryChainE2ETest, KillsOfAPlayedSessionEachResumeTheLastSavedVie
     const fs::path dir = freshDir("crash-" + std::to_string(GetParam()));
     const fs::path stateFile = dir / "state" / "view-state.txt";
     std::mt19937 random(kSeed);
-    // Each kill follows 0 to 3 saves of this run, then up to a second, the
+    // Each kill follows 0 to 2 saves of this run, then up to a second, the
     // view's save interval (ViewStateStore::persist): after none it lands in
-    // loading or the play's first second, before any save of this run.
-    std::uniform_int_distribution<int> savesBeforeKill(0, 3);
+    // loading or the play's first second, before any save of this run. The
+    // demo session's view changes for about two seconds after it opens, so
+    // an idle machine saves it twice (at 1.2 and 2.1 s here) and a loaded
+    // one, whose frames spread the changes out, more often.
+    std::uniform_int_distribution<int> savesBeforeKill(0, 2);
     std::uniform_int_distribution<int> killAfterMs(0, 999);
     // A save is a frame or two after a change of view; this only bounds a
     // kiosk that stopped saving.
     constexpr auto kSaveTimeout = std::chrono::seconds(60);
 
     int survived = 0, resumedViews = 0, notVerbatim = 0;
-    int killsAfter[4] = {};        // by the saves seen before the kill
+    int killsAfter[3] = {};        // by the saves seen before the kill
     std::string roundTripExample;  // a saved line the kiosk writes back differently
     std::vector<double> restartSeconds;
     for (int cycle = 0; cycle < kKills; ++cycle) {
@@ -232,8 +235,7 @@ TEST_P(CrashRecoveryChainE2ETest, KillsOfAPlayedSessionEachResumeTheLastSavedVie
     std::printf("crash recovery (seed %u): %d of %d SIGKILLs survived, %d restarts resumed a saved view, %d came "
                 "back to the case selection (killed before the first save)\n",
                 kSeed, survived, kKills, resumedViews, survived - resumedViews);
-    std::printf("kills after 0, 1, 2 and 3 saves of the run: %d, %d, %d, %d\n", killsAfter[0], killsAfter[1],
-                killsAfter[2], killsAfter[3]);
+    std::printf("kills after 0, 1 and 2 saves of the run: %d, %d, %d\n", killsAfter[0], killsAfter[1], killsAfter[2]);
     std::printf("restart to the first frame (160x120, phantom-small, 2 frames, exit): median %.2f s, max %.2f s\n",
                 median(restartSeconds), *std::max_element(restartSeconds.begin(), restartSeconds.end()));
     std::printf("temporary files left in the state directory by the kills: %zu\n", leftovers);
