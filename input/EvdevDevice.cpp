@@ -38,8 +38,8 @@ EvdevDeviceInfo describe(const libevdev* device) {
     EvdevDeviceInfo info;
     const char* name = libevdev_get_name(device);
     info.name = name ? name : "";
-    info.vendor = libevdev_get_id_vendor(device);
-    info.product = libevdev_get_id_product(device);
+    info.vendor = static_cast<std::uint16_t>(libevdev_get_id_vendor(device));
+    info.product = static_cast<std::uint16_t>(libevdev_get_id_product(device));
     for (unsigned code = 0; code < kMaxAxes; ++code) {
         if (libevdev_has_event_code(device, EV_REL, code))
             info.axes.push_back({EV_REL, static_cast<std::uint16_t>(code), 0, 0});

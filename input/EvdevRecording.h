@@ -47,8 +47,8 @@ struct EvdevAxis {
 // What a device declares about itself (from libevdev, or a recording header).
 struct EvdevDeviceInfo {
     std::string name;
-    int vendor = 0;
-    int product = 0;
+    std::uint16_t vendor = 0;  // struct input_id's 16-bit USB vendor and product
+    std::uint16_t product = 0;
     std::vector<EvdevAxis> axes;
     std::vector<std::uint16_t> buttons;  // EV_KEY codes, ascending
 

@@ -67,5 +67,7 @@ INSTANTIATE_TEST_SUITE_P(
                                  "line 3: times must not decrease"},
                     BadRecording{"AbsWithoutRange", "volfocus-evdev 1\naxis ABS_X\n", "range"},
                     BadRecording{"EmptyRange", "volfocus-evdev 1\naxis ABS_X 5 5\n", "range"},
+                    BadRecording{"NegativeVendor", "volfocus-evdev 1\nid 04 -350\n", "hexadecimal vendor"},
+                    BadRecording{"VendorOver16Bits", "volfocus-evdev 1\nid 1046d c626\n", "hexadecimal vendor"},
                     BadRecording{"Keyword", "volfocus-evdev 1\nwobble 3\n", "unknown keyword"}),
     [](const auto& param) { return std::string(param.param.name); });
