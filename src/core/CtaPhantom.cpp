@@ -3,6 +3,7 @@
 #include "core/Assert.h"
 #include "core/Format.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 namespace volfocus {
@@ -131,6 +133,20 @@ Distance ellipsoidDistance(glm::dvec3 p, glm::dvec3 centre, glm::dvec3 radii) {
     return {k0 * (k0 - 1.0) / k1, g / k1};
 }
 
+// Whether p can lie in the partial-volume band of an ellipsoid's surface or
+// inside it. Beyond, the first-order distance above is at least (k0 - 1)
+// r_min for k0 = |q / r| > 1 (since |q / r^2| <= k0 / r_min), and a voxel's
+// width along any normal at most |spacing|_1; the band is taken twice that
+// wide, so a voxel refused here has coverage 0 and skipping it changes no bit.
+double ellipsoidMargin(glm::dvec3 radii, glm::dvec3 spacing) {
+    return (spacing.x + spacing.y + spacing.z) / std::min({radii.x, radii.y, radii.z});
+}
+bool nearEllipsoid(glm::dvec3 p, glm::dvec3 centre, glm::dvec3 radii, glm::dvec3 spacing) {
+    const glm::dvec3 reach = radii * (1.0 + ellipsoidMargin(radii, spacing));
+    const glm::dvec3 q = glm::abs(p - centre);
+    return q.x < reach.x && q.y < reach.y && q.z < reach.z;
+}
+
 // The skull's contents below the inner table: brain, skull base, sinus and
 // the clinoid process.
 double intracranial(glm::dvec3 p, glm::dvec3 spacing) {
@@ -145,10 +161,14 @@ double intracranial(glm::dvec3 p, glm::dvec3 spacing) {
     double value = H::brain + (H::softTissue - H::brain) * below;
     value += (H::skullBase - value) * coverage(faces[face], floorWidth);
 
-    const Distance sinus = ellipsoidDistance(p, kSinusCentre, kSinusRadii);
-    value += (H::sinusAir - value) * coverage(sinus.d, widthAlong(sinus.n, spacing));
-    const Distance clinoid = ellipsoidDistance(p, kClinoidCentre, kClinoidRadii);
-    value += (H::skullBase - value) * coverage(clinoid.d, widthAlong(clinoid.n, spacing));
+    if (nearEllipsoid(p, kSinusCentre, kSinusRadii, spacing)) {
+        const Distance sinus = ellipsoidDistance(p, kSinusCentre, kSinusRadii);
+        value += (H::sinusAir - value) * coverage(sinus.d, widthAlong(sinus.n, spacing));
+    }
+    if (nearEllipsoid(p, kClinoidCentre, kClinoidRadii, spacing)) {
+        const Distance clinoid = ellipsoidDistance(p, kClinoidCentre, kClinoidRadii);
+        value += (H::skullBase - value) * coverage(clinoid.d, widthAlong(clinoid.n, spacing));
+    }
     return value;
 }
 
@@ -232,11 +252,12 @@ double surroundings(glm::dvec3 p, glm::dvec3 spacing) {
     couchLayer(kCouchThicknessMm, H::air);
 
     // The cup follows the body, head or neck, whichever is nearer.
+    const double cup = coverage(kHolderRimY - p.y, spacing.y);
+    if (cup == 0.0) return value;
     const Distance head = ellipsoidDistance(p, kHeadCentre, kHeadRadii);
     const Distance neck = neckDistance(p);
     const Distance body = head.d < neck.d ? head : neck;
     const double w = widthAlong(body.n, spacing);
-    const double cup = coverage(kHolderRimY - p.y, spacing.y);
     value += (H::holderShell - value) * cup * coverage(body.d - kHolderPadMm - kHolderShellMm, w);
     value += (H::holderFoam - value) * cup * coverage(body.d - kHolderPadMm, w);
     return value;
@@ -245,6 +266,9 @@ double surroundings(glm::dvec3 p, glm::dvec3 spacing) {
 // The neck's fat under the skin and its muscle, over the surroundings.
 double neck(glm::dvec3 p, glm::dvec3 spacing, double outside) {
     using H = CtaPhantomHu;
+    // Above its cap by more than a voxel's widest extent (the distance is at
+    // least the cap's), the neck's coverage is 0.
+    if (p.z - kNeckTopZ >= spacing.x + spacing.y + spacing.z) return outside;
     const Distance skin = neckDistance(p);
     const double w = widthAlong(skin.n, spacing);
     double value = outside;
@@ -265,6 +289,23 @@ struct Grid {
                    (static_cast<std::size_t>(j) + static_cast<std::size_t>(n.y) * static_cast<std::size_t>(k));
     }
 };
+
+// The voxels [first, last] of row (j, k) that can be near the skin or inside
+// it (nearEllipsoid's band, solved for x); head() gives the others what lies
+// outside the head unchanged. Empty (first > last) where the row misses it.
+std::pair<int, int> headColumns(const Grid& grid, int j, int k) {
+    const glm::dvec3 p = grid.at(0, j, k);
+    const double reach = 1.0 + ellipsoidMargin(kHeadRadii, grid.spacing);
+    const double y = (p.y - kHeadCentre.y) / kHeadRadii.y;
+    const double z = (p.z - kHeadCentre.z) / kHeadRadii.z;
+    const double left = reach * reach - y * y - z * z;
+    if (left <= 0.0) return {0, -1};
+    const double half = kHeadRadii.x * std::sqrt(left);
+    const double first = std::floor((kHeadCentre.x - half - grid.origin.x) / grid.spacing.x) - 1.0;
+    const double last = std::ceil((kHeadCentre.x + half - grid.origin.x) / grid.spacing.x) + 1.0;
+    return {static_cast<int>(std::clamp(first, 0.0, static_cast<double>(grid.n.x))),
+            static_cast<int>(std::clamp(last, -1.0, static_cast<double>(grid.n.x - 1)))};
+}
 
 // Blends a structure with signed distance `distance(p)` into the voxels of
 // the axis-aligned box [lo, hi] (LPS mm), visiting only those voxels.
@@ -423,11 +464,13 @@ Result<CtaPhantom> makeCtaPhantom(const CtaPhantomParams& params) {
     std::vector<float> hu(count);
     for (int k = 0; k < grid.n.z; ++k) {
         for (int j = 0; j < grid.n.y; ++j) {
+            const auto [first, last] = headColumns(grid, j, k);
             for (int i = 0; i < grid.n.x; ++i) {
                 const glm::dvec3 p = grid.at(i, j, k);
                 const double outside =
                     params.onCouch ? neck(p, grid.spacing, surroundings(p, grid.spacing)) : CtaPhantomHu::air;
-                hu[grid.index(i, j, k)] = static_cast<float>(head(p, grid.spacing, outside));
+                const bool inHead = i >= first && i <= last;
+                hu[grid.index(i, j, k)] = static_cast<float>(inHead ? head(p, grid.spacing, outside) : outside);
             }
         }
     }
