@@ -10,7 +10,7 @@ namespace volfocus::kiosk {
 
 std::string caseAlias(const std::string& caseId) {
     std::uint32_t h = 2166136261u;  // FNV-1a
-    for (unsigned char c : caseId) h = (h ^ c) * 16777619u;
+    for (const char c : caseId) h = (h ^ static_cast<unsigned char>(c)) * 16777619u;
     char text[16];
     std::snprintf(text, sizeof text, "case #%08x", h);
     return text;

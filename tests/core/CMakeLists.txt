@@ -3,11 +3,9 @@ volfocus_add_test(CoreTest pure
     AssertTest.cpp
     AttenuationTest.cpp
     AxisMappingTest.cpp
-    BodyMaskTest.cpp
     CameraTest.cpp
     CaseDefaultsTest.cpp
     CommandLineTest.cpp
-    CtaPhantomTest.cpp
     DisplayedBlockGridTest.cpp
     DomeNeckRatioTest.cpp
     EffectLutTest.cpp
@@ -17,7 +15,6 @@ volfocus_add_test(CoreTest pure
     HalfTest.cpp
     HighlightingTest.cpp
     LutFileTest.cpp
-    MappingPropertyTest.cpp
     ParseNumberTest.cpp
     ReferenceRendererTest.cpp
     RenderPresetTest.cpp
@@ -26,4 +23,8 @@ volfocus_add_test(CoreTest pure
     TextWordsTest.cpp
     TransferFunctionTest.cpp
     VolumeTest.cpp
+  PER_VOXEL_SOURCES
+    BodyMaskTest.cpp
+    CtaPhantomTest.cpp
+    MappingPropertyTest.cpp
   LIBS volfocus::core)

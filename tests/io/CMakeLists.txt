@@ -1,6 +1,5 @@
 volfocus_add_test(IoTest pure
   SOURCES
-    BodyMaskDicomTest.cpp
     CaseLibraryTest.cpp
     ChecksumTest.cpp
     DicomImportTest.cpp
@@ -13,6 +12,7 @@ volfocus_add_test(IoTest pure
     SliceLayoutTest.cpp
     SnapshotFileTest.cpp
     VolFileTest.cpp
+  PER_VOXEL_SOURCES BodyMaskDicomTest.cpp
   LIBS volfocus::io)
 
 # The DICOM tests edit files and run the real importer binary.

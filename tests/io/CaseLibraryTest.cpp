@@ -7,6 +7,7 @@
 #include "io/Checksum.h"
 #include "io/MappedFile.h"
 #include "io/SnapshotFile.h"
+#include "support/Sanitizers.h"
 
 #include <gtest/gtest.h>
 
@@ -19,13 +20,6 @@
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-// GCC says __SANITIZE_ADDRESS__, clang 14 only __has_feature.
-#if defined(__has_feature)
-#define ADDRESS_SANITIZER_BY_CLANG __has_feature(address_sanitizer)
-#else
-#define ADDRESS_SANITIZER_BY_CLANG 0
-#endif
 
 namespace volfocus::io {
 namespace {
@@ -374,7 +368,7 @@ TEST(MappedFileTest, ReadingAMappingWhoseFileWasTruncatedRaisesSigbus) {
     EXPECT_EQ(static_cast<char>(view[view.size() - 1]), 'v');
     // AddressSanitizer catches the SIGBUS itself, reports it and then exits 1 or, with
     // abort_on_error=1 as scripts/test.sh sets, aborts; its report must name the BUS.
-#if defined(__SANITIZE_ADDRESS__) || ADDRESS_SANITIZER_BY_CLANG
+#if VOLFOCUS_ADDRESS_SANITIZER
     const auto killedByTheTruncation = [](int status) {
         return (WIFSIGNALED(status) && (WTERMSIG(status) == SIGBUS || WTERMSIG(status) == SIGABRT)) ||
                (WIFEXITED(status) && WEXITSTATUS(status) == 1);

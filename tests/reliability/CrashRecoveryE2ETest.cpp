@@ -18,6 +18,7 @@
 #include "core/CtaPhantom.h"
 #include "kiosk/ui/Scene.h"
 #include "kiosk/ui/SceneText.h"
+#include "support/Sanitizers.h"
 
 #include <gtest/gtest.h>
 
@@ -124,8 +125,10 @@ double median(std::vector<double> v) {
 }
 
 // Fifty kills in five chains of ten, each chain with its own state directory
-// and seed, so that ctest runs the chains side by side.
-constexpr int kChains = 5;
+// and seed, so that ctest runs the chains side by side. Under AddressSanitizer
+// one chain: ten kills prove the resume path free of memory errors, and a
+// chain there takes 70 to 110 s on two cores where the normal build's takes 20.
+constexpr int kChains = test::kUnderAddressSanitizer ? 1 : 5;
 constexpr int kKillsPerChain = 10;
 
 class CrashRecoveryChainE2ETest : public ::testing::TestWithParam<int> {};
@@ -245,7 +248,7 @@ TEST_P(CrashRecoveryChainE2ETest, KillsOfAPlayedSessionEachResumeTheLastSavedVie
     fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(FiftyKills, CrashRecoveryChainE2ETest, ::testing::Range(0, kChains),
+INSTANTIATE_TEST_SUITE_P(KillChains, CrashRecoveryChainE2ETest, ::testing::Range(0, kChains),
                          [](const ::testing::TestParamInfo<int>& chain) {
                              return "Chain" + std::to_string(chain.param + 1) + "Of" + std::to_string(kChains);
                          });

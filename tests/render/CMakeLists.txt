@@ -35,7 +35,8 @@ add_dependencies(EglDeviceGLTest volfocus-render)
 
 volfocus_add_test(MeasureCliGLTest gl
   SOURCES MeasureCliGLTest.cpp RenderTestSupport.cpp
-  LIBS volfocus::render volfocus::io)
+  LIBS volfocus::render volfocus::io
+  COST 30)
 target_compile_definitions(MeasureCliGLTest PRIVATE VOLFOCUS_RENDER_CLI="$<TARGET_FILE:volfocus-render>")
 add_dependencies(MeasureCliGLTest volfocus-render)
 
