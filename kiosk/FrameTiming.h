@@ -1,6 +1,8 @@
 #pragma once
 // --timing: per frame the work time, and for frames that consumed input the
-// time from the input's arrival to the end of the swap.
+// time from the input's arrival to the end of the swap (also apart for
+// input that came while the 3D view refined); and how long the 3D view took
+// to refine to full quality once the scene came to rest.
 
 #include <cstdint>
 #include <optional>
@@ -38,8 +40,12 @@ public:
     void inputArrived(std::int64_t arrivalUs) {
         inputArrivalUs_ = std::min(inputArrivalUs_.value_or(arrivalUs), arrivalUs);
     }
-    // A frame showing the case, from its start to the end of its swap.
-    void frameShown(std::int64_t frameStartUs, std::int64_t swappedUs);
+    // A frame showing the case, from its start to the end of its swap;
+    // `refining`: the 3D view was refining when the frame began.
+    void frameShown(std::int64_t frameStartUs, std::int64_t swappedUs, bool refining = false);
+    // The 3D view's full-quality picture was finished `ms` after the scene
+    // came to rest (the first frame without a change).
+    void refined(double ms) { refinedMs_.add(ms); }
 
     // The lines printed at exit: every frame showing the case, the frames
     // with new input (the frame pacing a moving user sees) and their
@@ -49,10 +55,12 @@ public:
     const DurationHistogram& frames() const { return frameMs_; }
     const DurationHistogram& inputFrames() const { return inputFrameMs_; }
     const DurationHistogram& latency() const { return latencyMs_; }
+    const DurationHistogram& refiningLatency() const { return refiningLatencyMs_; }
+    const DurationHistogram& refinedAfterRest() const { return refinedMs_; }
 
 private:
     std::optional<std::int64_t> inputArrivalUs_;
-    DurationHistogram frameMs_, inputFrameMs_, latencyMs_;
+    DurationHistogram frameMs_, inputFrameMs_, latencyMs_, refiningLatencyMs_, refinedMs_;
 };
 
 }  // namespace volfocus::kiosk

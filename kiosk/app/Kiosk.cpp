@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <malloc.h>
 
 namespace volfocus::kiosk {
@@ -203,6 +204,10 @@ bool Kiosk::start() {
         logLine(r.error().message);
         return false;
     }
+    // Headless frames are the same on any machine: the fixed interactive
+    // level, and the full-quality picture in the frame after the motion.
+    if (clock_.fixed() || o_.oneShot)
+        shown_->panes().setPacing({.adaptive = false, .budget = {.rowsPerFrame = std::numeric_limits<int>::max()}});
     if (clock_.fixed()) {
         std::error_code ec;
         fs::create_directories(o_.framesOut, ec);
@@ -310,6 +315,7 @@ int Kiosk::run() {
     for (long frame = 0; !stopRequested(); ++frame) {
         framesRun = frame + 1;
         const std::int64_t frameStartUs = steadyUs();
+        const bool refining = shown_->panes().refining().has_value();
         clock_.beginFrame(frame);
         frameInputs();
         pollLoading();
@@ -324,7 +330,8 @@ int Kiosk::run() {
         present();
         if (o_.timing && (machine_.state() == State::Explore || machine_.state() == State::Playback)) {
             glFinish();
-            clock_.timing().frameShown(frameStartUs, steadyUs());
+            clock_.timing().frameShown(frameStartUs, steadyUs(), refining);
+            if (const auto ms = shown_->panes().takeRefinedMs()) clock_.timing().refined(*ms);
         }
         if (!housekeeping(frame)) return 1;
         if (o_.frames > 0 && frame + 1 >= o_.frames) break;

@@ -24,6 +24,7 @@ const char* const kKioskUsage =
     "  --allow-root           ... unless this is given (desks, tests)\n"
     "  --status FILE          write the machine state and scene after every frame (tests)\n"
     "  --timing               print frame times and input-to-swap latency (median, p95, max) at exit\n"
+    "  --one-shot             draw the 3D view's full quality in one frame, not refined over frames (a baseline)\n"
     "  --resource-report N    every N frames (and at exit) log the live GL objects per kind, open file\n"
     "                         descriptors and resident memory: leaks show in the journal (soak test)\n"
     "  --debug-hang-after S   TEST ONLY: the render loop hangs for good S seconds after the start, so that\n"
@@ -57,6 +58,7 @@ Result<Options> parseOptions(int argc, char** argv) {
         } else if (line.is("--no-evdev")) o.evdev = false;
         else if (line.is("--kiosk")) o.kioskMode = true;
         else if (line.is("--timing")) o.timing = true;
+        else if (line.is("--one-shot")) o.oneShot = true;
         else if (line.is("--allow-root")) o.allowRoot = true;
         else if (line.isHelp()) o.help = true;
         else line.unknown();

@@ -18,6 +18,10 @@ struct Options {
     std::filesystem::path record, play, framesOut, joystickScript, evdevReplay, status;
     bool evdev = true;
     bool kioskMode = false, allowRoot = false, timing = false;
+    // Benchmark baseline (bench/kiosk): the 3D view as before progressive
+    // refinement, the full-quality picture in the one frame after the
+    // motion and the fixed interactive level while moving.
+    bool oneShot = false;
     long frames = -1;
     // Test only (tests/reliability/WatchdogE2ETest.cpp): after this many
     // seconds the render loop hangs for good, as a driver that never

@@ -176,7 +176,7 @@ void KioskScreens::drawPane(const Frame& f, Pane pane, const Rect& rect) {
     const Scene& scene = f.machine.scene();
     const double px = l.textPx * 0.7;
     const int p = static_cast<int>(pane);
-    if (render::RenderTarget* target = f.panes.target(p)) {
+    if (const render::RenderTarget* target = f.panes.target(p)) {
         // The pane's framebuffer, blitted into the window (GL's rows run
         // bottom up) after what is batched above it.
         o.flush();
@@ -229,6 +229,14 @@ void KioskScreens::drawPane(const Frame& f, Pane pane, const Rect& rect) {
               scene.layout.active == pane ? std::max(2.0, 3 * l.scale) : 1.0);
     if (pane == Pane::Volume && (f.machine.mode() == Mode::Window || f.machine.mode() == Mode::Opacity))
         drawColourEditor(f, rect);
+    // While the full-quality picture is being built behind the coarse one:
+    // a thin bar along the pane's foot, filled as far as it has come.
+    if (const auto share = f.panes.refining(); pane == Pane::Volume && share) {
+        const double barH = std::max(3.0, 4.0 * l.scale);
+        const Rect bar{rect.x + 1, rect.y + rect.h - barH - 1, rect.w - 2, barH};
+        o.fill(bar, glm::vec4(0.15f, 0.15f, 0.15f, 0.8f));
+        o.fill({bar.x, bar.y, bar.w * *share, bar.h}, glm::vec4(0.55f, 0.75f, 1.0f, 0.9f));
+    }
 }
 
 // Every measurement the pane shows: its ruler drawn through the mapping (a

@@ -2,12 +2,14 @@
 
 #include "core/Format.h"
 #include "core/SceneSetup.h"
+#include "kiosk/app/FrameClock.h"
 #include "kiosk/ui/PaneScreen.h"
 #include "kiosk/ui/SceneText.h"
 
 #include <algorithm>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 namespace volfocus::kiosk {
 
@@ -46,14 +48,20 @@ std::string sliceKeyOf(const std::string& sceneKey, const Scene& scene) {
 }  // namespace
 
 void PaneRenderer::clear() {
-    targets_.clear();
-    renderedKey_.clear();
+    volume_.clear();
+    volumeKey_.clear();
+    restSinceUs_.reset();
+    slices_.clear();
+    sliceKey_.clear();
 }
 
-render::RenderTarget* PaneRenderer::target(int pane) {
-    auto it = targets_.find(pane);
-    return it == targets_.end() ? nullptr : &it->second;
+const render::RenderTarget* PaneRenderer::target(int pane) const {
+    if (static_cast<Pane>(pane) == Pane::Volume) return volume_.shown();
+    auto it = slices_.find(pane);
+    return it == slices_.end() ? nullptr : &it->second;
 }
+
+std::optional<double> PaneRenderer::takeRefinedMs() { return std::exchange(refinedMs_, std::nullopt); }
 
 Result<void> PaneRenderer::render(render::GpuVolume& gpu, render::VolumeRenderer& volumes,
                                   render::SliceRenderer& slices, const Scene& scene, const ScreenLayout& l, bool moving,
@@ -61,33 +69,24 @@ Result<void> PaneRenderer::render(render::GpuVolume& gpu, render::VolumeRenderer
     const std::string sceneKey = volumeKeyOf(viewStateText(scene));
     const std::string sliceKey = sliceKeyOf(sceneKey, scene);
     // The same effects a picked point goes back through (kiosk/ui/PaneScreen.h).
-    auto sceneFx = sceneEffects(scene);
-    if (!sceneFx) return sceneFx.error();
-    const std::optional<FocusContext> effects = *sceneFx;
+    VOLFOCUS_TRY(const std::optional<FocusContext> effects, sceneEffects(scene));
     for (int p = 0; p < kPaneCount; ++p) {
         const auto& rect = l.panes[static_cast<std::size_t>(p)];
         if (!rect) continue;
-        // While the user moves, the 3D view drops to the interactive level
-        // (fewer pixels, larger step) and refines when input stops.
-        const bool coarse = static_cast<Pane>(p) == Pane::Volume && moving;
-        const QualityLevel quality = qualityLevel(coarse ? Quality::Interactive : Quality::Full);
-        const int w = std::max(1, static_cast<int>(rect->w) / quality.pixelDivisor);
-        const int h = std::max(1, static_cast<int>(rect->h) / quality.pixelDivisor);
-        auto it = targets_.find(p);
-        if (it == targets_.end() || it->second.width() != w || it->second.height() != h) {
-            auto t = render::RenderTarget::create(w, h);
-            if (!t) return t.error();
-            targets_.erase(p);
-            it = targets_.emplace(p, std::move(t.value())).first;
-            renderedKey_.erase(p);
-        }
-        // Panes are re-rendered only when what they show changed.
-        const std::string key =
-            volfocus::format("{}x{}\n", w, h) + (static_cast<Pane>(p) == Pane::Volume ? sceneKey : sliceKey);
-        if (renderedKey_[p] == key) continue;
-        if (auto r = gpu.setTransferFunction(scene.transfer); !r) return r;
-        if (auto r = gpu.setEffects(effects); !r) return r;
+        const int w = std::max(1, static_cast<int>(rect->w));
+        const int h = std::max(1, static_cast<int>(rect->h));
         if (static_cast<Pane>(p) == Pane::Volume) {
+            const std::string key = volfocus::format("{}x{}\n", w, h) + sceneKey;
+            const render::ViewFrame frame{.width = w,
+                                          .height = h,
+                                          .changed = key != volumeKey_,
+                                          .moving = moving,
+                                          .interaction =
+                                              pacing_.adaptive ? level_.level() : qualityLevel(Quality::Interactive),
+                                          .budget = pacing_.budget};
+            if (!volume_.needsDraw(frame)) continue;
+            VOLFOCUS_TRY(gpu.setTransferFunction(scene.transfer));
+            VOLFOCUS_TRY(gpu.setEffects(effects));
             VolumeRenderParams params;
             params.camera = scene.camera;
             params.transfer = scene.transfer;
@@ -101,16 +100,33 @@ Result<void> PaneRenderer::render(render::GpuVolume& gpu, render::VolumeRenderer
             // The 3D view only: the slices always show everything.
             params.bodyMask = scene.hideOutsideBody ? bodyMask : nullptr;
             params.raycast.crop = scene.crop;
-            params.raycast.stepVoxels = quality.stepVoxels;
-            if (auto r = volumes.render(gpu, params, it->second); !r) return r;
-        } else {
-            SliceRenderParams params;
-            params.view = sliceView(scene, static_cast<Pane>(p));
-            params.transfer = scene.transfer;
-            params.effects = effects;
-            if (auto r = slices.render(gpu, params, it->second); !r) return r;
+            const std::int64_t startUs = steadyUs();
+            VOLFOCUS_TRY(const render::ViewFrameWork work, volume_.draw(gpu, volumes, params, frame));
+            volumeKey_ = key;
+            if (moving && pacing_.adaptive && work.interactionMs) level_.rendered(*work.interactionMs);
+            if (moving || frame.changed) restSinceUs_.reset();
+            if (!moving && !restSinceUs_) restSinceUs_ = startUs;
+            if (work.finished && restSinceUs_) refinedMs_ = static_cast<double>(steadyUs() - *restSinceUs_) * 1e-3;
+            continue;
         }
-        renderedKey_[p] = key;
+        auto it = slices_.find(p);
+        if (it == slices_.end() || it->second.width() != w || it->second.height() != h) {
+            slices_.erase(p);
+            VOLFOCUS_TRY(auto t, render::RenderTarget::create(w, h));
+            it = slices_.emplace(p, std::move(t)).first;
+            sliceKey_.erase(p);
+        }
+        // Slices are re-rendered only when what they show changed.
+        const std::string key = volfocus::format("{}x{}\n", w, h) + sliceKey;
+        if (sliceKey_[p] == key) continue;
+        VOLFOCUS_TRY(gpu.setTransferFunction(scene.transfer));
+        VOLFOCUS_TRY(gpu.setEffects(effects));
+        SliceRenderParams params;
+        params.view = sliceView(scene, static_cast<Pane>(p));
+        params.transfer = scene.transfer;
+        params.effects = effects;
+        VOLFOCUS_TRY(slices.render(gpu, params, it->second));
+        sliceKey_[p] = key;
     }
     return success();
 }

@@ -32,7 +32,9 @@ add_library(volfocus_core
   LutFile.cpp
   ParseNumber.cpp
   TextWords.cpp
+  InteractionLevel.cpp
   RayModel.cpp
+  RefinementBands.cpp
   ReferenceRenderer.cpp
   RenderPreset.cpp
   SceneSetup.cpp

@@ -18,6 +18,7 @@ add_library(volfocus_render
   ShaderProgram.cpp
   ShaderSources.cpp
   GpuVolume.cpp
+  ProgressiveView.cpp
   VolumeRenderer.cpp
   SliceRenderer.cpp
   RenderTarget.cpp

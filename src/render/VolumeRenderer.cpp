@@ -276,8 +276,28 @@ void setLeapUniforms(GLuint p, const GpuVolume& gpu, const EffectPlan& plan, con
 
 }  // namespace
 
+namespace {
+// The scissor test on for a band of rows while it lives.
+class RowScissor {
+public:
+    RowScissor(const RenderTarget& target, std::optional<RowBand> rows) : on_(rows.has_value()) {
+        if (!on_) return;
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, rows->first, target.width(), rows->count);
+    }
+    ~RowScissor() {
+        if (on_) glDisable(GL_SCISSOR_TEST);
+    }
+    RowScissor(const RowScissor&) = delete;
+    RowScissor& operator=(const RowScissor&) = delete;
+
+private:
+    bool on_;
+};
+}  // namespace
+
 Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& params, const RenderTarget& target,
-                                    const GpuRaycastOptions& options) {
+                                    const GpuRaycastOptions& options, std::optional<RowBand> rows) {
     VOLFOCUS_TRY(validateRaycast(params));
     VOLFOCUS_TRY(updateSceneTextures(gpu, params));
     const bool mip = params.raycast.mode == CompositeMode::Mip;
@@ -290,6 +310,7 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
         skipping ? visibleCropBox(params.raycast.crop, gpu.emptySpace(), params.effects) : params.raycast.crop;
 
     target.bind();
+    const RowScissor scissor(target, rows);
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);

@@ -4,6 +4,7 @@
 // the CPU reference (core/ReferenceRenderer.h) renders exactly.
 
 #include "core/EmptySpaceMap.h"
+#include "core/RefinementBands.h"
 #include "core/RenderParams.h"
 #include "core/Result.h"
 #include "render/GpuVolume.h"
@@ -88,9 +89,11 @@ class VolumeRenderer {
 public:
     static Result<VolumeRenderer> create();
 
-    // Sets the LUTs of `gpu` from `params` and draws into `target`.
+    // Sets the LUTs of `gpu` from `params` and draws into `target`; with
+    // `rows`, into those rows only (the scissor), leaving the others as they
+    // are: a pixel's ray does not depend on the rows drawn with it.
     Result<void> render(GpuVolume& gpu, const VolumeRenderParams& params, const RenderTarget& target,
-                        const GpuRaycastOptions& options = {});
+                        const GpuRaycastOptions& options = {}, std::optional<RowBand> rows = std::nullopt);
 
 private:
     VolumeRenderer() = default;

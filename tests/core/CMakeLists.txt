@@ -14,8 +14,10 @@ volfocus_add_test(CoreTest pure
     FocusRegionTest.cpp
     HalfTest.cpp
     HighlightingTest.cpp
+    InteractionLevelTest.cpp
     LutFileTest.cpp
     ParseNumberTest.cpp
+    RefinementBandsTest.cpp
     ReferenceRendererTest.cpp
     RenderPresetTest.cpp
     ShadingTest.cpp

@@ -40,3 +40,23 @@ TEST(FrameTimingTest, LatencyRunsFromTheEarliestInputOfTheFrameToItsSwap) {
     EXPECT_NE(s.find("1 frames with new input: median input-to-swap 30."), std::string::npos) << s;
     EXPECT_NE(s.find("Frame pacing with new input: median frame 20."), std::string::npos) << s;
 }
+
+TEST(FrameTimingTest, InputWhileRefiningAndTheTimeToFullQualityHaveTheirOwnLine) {
+    FrameTiming t;
+    t.beginFrame();
+    t.inputArrived(0);
+    t.frameShown(0, 40'000, false);  // moving
+    t.beginFrame();
+    t.inputArrived(100'000);
+    t.frameShown(100'000, 160'000, true);  // a nudge while the picture refined
+    t.refined(1500.0);
+    EXPECT_EQ(t.refiningLatency().count(), 1);
+    EXPECT_NEAR(t.refiningLatency().median(), 60.0, 0.6);
+    const std::string s = t.summary(1920, 1080, "llvmpipe");
+    EXPECT_NE(s.find("Refinement: 1 pictures refined to full quality, median 15"), std::string::npos) << s;
+    // The median within the histogram's 1 % bins, the max exact.
+    EXPECT_NE(s.find("1 frames with input while refining: median input-to-swap 59.9 ms, max 60.0 ms"),
+              std::string::npos)
+        << s;
+    EXPECT_NE(s.find("2 frames with new input"), std::string::npos) << s;
+}

@@ -7,6 +7,7 @@ volfocus_add_test(RenderGLTest gl
     EglContextGLTest.cpp
     VolumeRendererGLTest.cpp
     SliceRendererGLTest.cpp
+    ProgressiveViewGLTest.cpp
     TiltedPhantomGLTest.cpp
     ViewMarkersGLTest.cpp
     RenderTestSupport.cpp

@@ -1,5 +1,7 @@
 #include "RenderTestSupport.h"
 
+#include "io/DicomImport.h"
+#include "io/DicomScan.h"
 #include "render/RenderTarget.h"
 
 #include <cmath>
@@ -84,6 +86,30 @@ Volume makeOneSliceVolume() {
 
 ReferenceQuality sameSamples(const VolumeRenderParams& p) {
     return {p.raycast.stepVoxels, p.raycast.adaptiveStep, p.raycast.refinePieces, p.raycast.refineOpacity};
+}
+
+const Volume& tiltedPhantom() {
+    static std::unique_ptr<Volume> volume;
+    if (!volume) {
+        auto scan = io::scanDicom(std::filesystem::path(VOLFOCUS_SHARED_DATA_DIR) / "dicom" / "phantom-tilt");
+        if (!scan) {
+            ADD_FAILURE() << scan.error().message;
+            std::abort();
+        }
+        std::vector<std::string> notes;
+        auto series = io::chooseSeries(*scan, std::nullopt, notes);
+        if (!series) {
+            ADD_FAILURE() << series.error().message;
+            std::abort();
+        }
+        auto imported = io::importDicomSeries(**series);
+        if (!imported) {
+            ADD_FAILURE() << imported.error().message;
+            std::abort();
+        }
+        volume = std::make_unique<Volume>(std::move(imported->volume));
+    }
+    return *volume;
 }
 
 }  // namespace volfocus::test

@@ -47,4 +47,9 @@ ReferenceQuality sameSamples(const VolumeRenderParams& params);
 // A 1-slice volume: a disc of bone in soft tissue.
 Volume makeOneSliceVolume();
 
+// The real CT of ../shared/data/dicom/phantom-tilt (gantry tilt, resampled
+// by the importer onto a regular grid) through DCMTK, imported once per
+// process; a failed import fails the test and aborts.
+const Volume& tiltedPhantom();
+
 }  // namespace volfocus::test

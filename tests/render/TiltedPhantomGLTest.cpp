@@ -4,8 +4,6 @@
 #include "RenderTestSupport.h"
 
 #include "core/SceneSetup.h"
-#include "io/DicomImport.h"
-#include "io/DicomScan.h"
 #include "render/RenderTarget.h"
 #include "render/SliceRenderer.h"
 #include "render/VolumeRenderer.h"
@@ -21,30 +19,6 @@ namespace volfocus::test {
 namespace {
 
 using namespace volfocus::render;
-
-const Volume& tiltedPhantom() {
-    static std::unique_ptr<Volume> volume;
-    if (!volume) {
-        auto scan = io::scanDicom(std::filesystem::path(VOLFOCUS_SHARED_DATA_DIR) / "dicom" / "phantom-tilt");
-        if (!scan) {
-            ADD_FAILURE() << scan.error().message;
-            std::abort();
-        }
-        std::vector<std::string> notes;
-        auto series = io::chooseSeries(*scan, std::nullopt, notes);
-        if (!series) {
-            ADD_FAILURE() << series.error().message;
-            std::abort();
-        }
-        auto imported = io::importDicomSeries(**series);
-        if (!imported) {
-            ADD_FAILURE() << imported.error().message;
-            std::abort();
-        }
-        volume = std::make_unique<Volume>(std::move(imported->volume));
-    }
-    return *volume;
-}
 
 TEST(TiltedPhantomGLTest, VolumeViewMatchesTheReference) {
     const Volume& v = tiltedPhantom();

@@ -1,0 +1,110 @@
+// The moving 3D view's level follows the frame times it is fed (synthetic:
+// no wall clock), within its bounds and without flickering.
+
+#include "core/InteractionLevel.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace volfocus {
+namespace {
+
+// A scene whose 3D view costs `fullPaneMs` at divisor 1: a frame at
+// divisor d costs fullPaneMs / d^2 plus a fixed `overheadMs`.
+double frameMs(double fullPaneMs, double overheadMs, int divisor) {
+    return fullPaneMs / (divisor * divisor) + overheadMs;
+}
+
+// The divisors of `frames` moving frames of a scene, one per frame.
+std::vector<int> drive(InteractionLevel& level, double fullPaneMs, double overheadMs, int frames) {
+    std::vector<int> divisors;
+    for (int f = 0; f < frames; ++f) {
+        divisors.push_back(level.divisor());
+        level.rendered(frameMs(fullPaneMs, overheadMs, level.divisor()));
+    }
+    return divisors;
+}
+
+struct SceneCase {
+    const char* name;
+    double fullPaneMs;  // the 3D view at full size
+    double overheadMs;
+    int settles;  // the divisor it must settle on
+};
+
+// Bounds 2 to 8, target 40 ms.
+const SceneCase kScenes[] = {
+    // 200 ms at full size: 50 ms at 1/2 is over, 22 ms at 1/3 fits.
+    {"ALightSceneAtAThird", 200.0, 0.0, 3},
+    // 100 ms: 25 ms at 1/2 fits and 1/2 is the finest.
+    {"ALighterOneAtTheFinestLevel", 100.0, 0.0, 2},
+    // llvmpipe's lens at 1920x1080: 4 s at full size needs 1/8 (62 ms; the
+    // coarsest, over the target: resolution gives way only so far).
+    {"AHeavySceneAtTheCoarsest", 4000.0, 0.0, 8},
+    // 1 s: 1/5 is 40 ms (not under), 1/6 is 28 ms.
+    {"AMidSceneBetween", 1000.0, 0.0, 6},
+    // 10 ms of fixed cost per frame that no divisor removes.
+    {"AFixedCostPerFrame", 600.0, 10.0, 5},
+};
+
+class InteractionLevelScenes : public testing::TestWithParam<SceneCase> {};
+
+TEST_P(InteractionLevelScenes, SettleOnTheFinestLevelThatHoldsTheTargetAndStay) {
+    const SceneCase& c = GetParam();
+    InteractionLevel level;
+    const std::vector<int> divisors = drive(level, c.fullPaneMs, c.overheadMs, 60);
+    // Settled within 12 frames, and no change in the 48 after: no flicker.
+    for (std::size_t f = 12; f < divisors.size(); ++f) EXPECT_EQ(divisors[f], c.settles) << "frame " << f;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, InteractionLevelScenes, testing::ValuesIn(kScenes),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+TEST(InteractionLevelTest, StartsAtTheInteractiveLevelWithItsStep) {
+    const InteractionLevel level;
+    EXPECT_EQ(level.divisor(), qualityLevel(Quality::Interactive).pixelDivisor);
+    EXPECT_EQ(level.level().stepVoxels, qualityLevel(Quality::Interactive).stepVoxels);
+}
+
+TEST(InteractionLevelTest, StepsDownWhenFramesGetSlowAndBackUpWhenFast) {
+    InteractionLevel level;
+    drive(level, 200.0, 0.0, 20);
+    ASSERT_EQ(level.divisor(), 3);
+    // The lens goes on: 2 s at full size. One frame over twice the target
+    // coarsens at once, not after three.
+    EXPECT_TRUE(level.rendered(frameMs(2000.0, 0.0, 3)));
+    EXPECT_GT(level.divisor(), 3);
+    drive(level, 2000.0, 0.0, 20);
+    EXPECT_EQ(level.divisor(), 8);
+    // And off: back to a third, a step at a time.
+    const std::vector<int> back = drive(level, 200.0, 0.0, 40);
+    for (std::size_t f = 1; f < back.size(); ++f) EXPECT_GE(back[f - 1], back[f]) << "frame " << f;
+    EXPECT_EQ(level.divisor(), 3);
+}
+
+TEST(InteractionLevelTest, OneSlowFrameAmongFastOnesDoesNotCoarsen) {
+    InteractionLevel level;
+    drive(level, 200.0, 0.0, 20);
+    ASSERT_EQ(level.divisor(), 3);
+    for (int i = 0; i < 10; ++i) {
+        // Every third frame 70 ms (a hiccup under twice the target): the
+        // median of three stays at 22 ms.
+        EXPECT_FALSE(level.rendered(i % 3 == 0 ? 70.0 : frameMs(200.0, 0.0, 3))) << "frame " << i;
+    }
+}
+
+TEST(InteractionLevelTest, KeepsItsBounds) {
+    InteractionBounds bounds;
+    bounds.finestDivisor = 4;
+    bounds.coarsestDivisor = 5;
+    InteractionLevel level(bounds);
+    EXPECT_EQ(level.divisor(), 4);  // the interactive 3 is below the finest
+    drive(level, 1.0, 0.0, 20);
+    EXPECT_EQ(level.divisor(), 4);
+    drive(level, 1e6, 0.0, 20);
+    EXPECT_EQ(level.divisor(), 5);
+}
+
+}  // namespace
+}  // namespace volfocus
