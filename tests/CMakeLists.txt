@@ -9,7 +9,11 @@ include(GoogleTest)
 # - In the sanitizer build the tests' code compiles at -O0, two to three
 #   times faster under ASan and UBSan; the libraries they test keep -O2.
 function(volfocus_test_compile_options name)
-  target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
+  if(name STREQUAL "volfocus_gtest_pch")
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
+  else()
+    target_precompile_headers(${name} REUSE_FROM volfocus_gtest_pch)
+  endif()
   # What several suites share: support/ChildProcess.h (real processes),
   # support/Sanitizers.h (whether the tree is the sanitizer one).
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -49,6 +53,12 @@ function(volfocus_add_test name label)
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${cost} DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# GoogleTest's precompiled header, compiled once and reused by every suite
+# (REUSE_FROM): 24 suites compiled it each, 3 to 6 s of GCC apiece.
+add_library(volfocus_gtest_pch OBJECT support/GtestPch.cpp)
+target_link_libraries(volfocus_gtest_pch PRIVATE GTest::gtest volfocus_warnings)
+volfocus_test_compile_options(volfocus_gtest_pch)
 
 # The README's layer table, checked on the source tree (reads files only).
 volfocus_add_test(LayerIncludeTest pure SOURCES layers/LayerIncludeTest.cpp)

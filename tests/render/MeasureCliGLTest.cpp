@@ -5,6 +5,7 @@
 
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
+#include "support/Sanitizers.h"
 
 #include <gtest/gtest.h>
 
@@ -72,7 +73,13 @@ std::string measureArgument(glm::dvec2 a, glm::dvec2 b, const std::string& optio
            std::to_string(b.y);
 }
 
-const std::vector<std::string> kMappings{"none", "bifocal", "fisheye", "lens"};
+// Under AddressSanitizer the two mappings whose inverse is hardest (the
+// bifocal's pieces and the lens' blend): each run of volfocus-render
+// builds the full phantom, 8 s there, and the accuracy of every mapping is
+// the normal suite's to prove.
+const std::vector<std::string> kMappings = test::kUnderAddressSanitizer
+                                               ? std::vector<std::string>{"bifocal", "lens"}
+                                               : std::vector<std::string>{"none", "bifocal", "fisheye", "lens"};
 
 TEST(MeasureCliGLTest, TwoPointsMoveUnderEveryMappingAndMeasureTheirTrueDistanceInEach) {
     const Aneurysm a = phantomAneurysm();
