@@ -12,8 +12,35 @@
 // VF_VOLUME_HALF reads the R16F fallback volume, VF_LIMIT only
 // fetches the volume along the same rays (the benchmark's "limit" row),
 // VF_COUNT_SAMPLES writes the number of samples each ray took instead of
-// its colour (r + 256 g + 65536 b, for tests and the benchmark).
+// its colour (r + 256 g + 65536 b, for tests and the benchmark), and
+// VF_COUNT_FETCHES=VF_FETCH_<KIND> the number of that kind's texture fetches
+// (below; render/ShaderProgram.h, FetchKind), one kind per pass so that the
+// 24 bits hold it.
 #include "volume-sampling.glsl"
+
+// The kinds of texture fetch, by what the fetch is for (DESIGN.md: work is
+// counted in samples and fetches per pixel). Every texture(), texelFetch()
+// and textureLod() of the 3D view is counted at its call site by
+// countFetches(KIND, N), where it executes: a fetch a branch skips is not
+// counted, though llvmpipe's SIMD lanes may run it masked.
+#define VF_FETCH_VOLUME 1      // a sample's own voxel read (huAt of classifiedSample, the limit shader)
+#define VF_FETCH_GRADIENT 2    // shading's gradient: six neighbours' huAt, or the gradient texture
+#define VF_FETCH_EFFECT_LUT 3  // uEffectX/Y/Z: at segment ends (effectAt) and for the Jacobian
+#define VF_FETCH_JACOBIAN 4    // uSlopeX/Y/Z, the slopes the Jacobian reads
+#define VF_FETCH_TRANSFER 5    // uVolumeLut or uColourLut (classify), a MIP's leap test included
+#define VF_FETCH_BODY_MASK 6   // uBody
+#define VF_FETCH_LEAP_GRID 7   // uEmptySpace, uBlockMax, uLeapGridBounds
+#ifdef VF_COUNT_FETCHES
+#ifdef VF_COUNT_SAMPLES
+#error "VF_COUNT_SAMPLES and VF_COUNT_FETCHES both write the colour; count one per pass."
+#endif
+int gFetches = 0;
+// The kind is a constant, so each call folds to the addition or to nothing.
+#define countFetches(kind, n) if ((kind) == VF_COUNT_FETCHES) gFetches += (n)
+#else
+// Off, the product's shader: nothing is added.
+#define countFetches(kind, n)
+#endif
 
 uniform sampler2D uColourLut;   // N x 1 RGBA: grey of the colour ramp, opacity (MIP)
 uniform sampler2D uVolumeLut;   // N x 1 RGBA: colour and opacity (core/RenderPreset.h, classifyVolume)
@@ -267,6 +294,7 @@ Effect effectAt(vec3 x, float s) {
     // 6.8 steps 1-6.
     vec3 u = (x - uEffectMin) * gEffectInverseSize * gEffectLutMap.x + gEffectLutMap.y;
     vec4 ex, ey, ez;
+    countFetches(VF_FETCH_EFFECT_LUT, 3);
     effectTexels(u, ex, ey, ez);
     vec3 disp = vec3(ex.r * ey.g * ez.g, ey.r * ex.g * ez.g, ez.r * ex.g * ey.g);
     vec2 attenuationHighlight = ex.ba * ey.ba * ez.ba;
@@ -280,11 +308,13 @@ Effect effectAt(vec3 x, float s) {
 bool outsideBody(vec3 t) {
     ivec3 cell = ivec3(floor(t * uVoxels / uBodyCellVoxels));
     // R8 of the mask's bytes 0 and 1: 1 reads 1 / 255.
+    countFetches(VF_FETCH_BODY_MASK, 1);
     return texelFetch(uBody, clamp(cell, ivec3(0), textureSize(uBody, 0) - 1), 0).r < 0.5 / 255.0;
 }
 
 vec4 classify(float hu) {
     float u = clamp(hu * uHuToLut.x + uHuToLut.y, 0.0, 1.0);
+    countFetches(VF_FETCH_TRANSFER, 1);
 #ifdef VF_MIP
     return textureLod(uColourLut, vec2(u * gColourLutMap.x + gColourLutMap.y, 0.5), 0.0);
 #else
@@ -325,6 +355,7 @@ vec2 boxSpan(vec3 o, vec3 inverse, vec3 lo, vec3 hi) {
 float gridReach(vec3 lo, vec3 hi, vec3 x, vec3 d) {
     vec3 ahead = step(0.0, d);
     ivec3 k = clamp(ivec3(round(mix(lo, hi, ahead) / uSubBlockVoxels)), ivec3(0), uSubBlocks);
+    countFetches(VF_FETCH_LEAP_GRID, 3);
     vec2 bx = texelFetch(uLeapGridBounds, ivec2(k.x, 0), 0).rg;
     vec2 by = texelFetch(uLeapGridBounds, ivec2(k.y, 1), 0).rg;
     vec2 bz = texelFetch(uLeapGridBounds, ivec2(k.z, 2), 0).rg;
@@ -349,8 +380,10 @@ mat3 gTextureToLpsT;  // A^T: a texture-space gradient to HU per mm
 // its filtered voxel values from the precomputed texture.
 vec3 centralGradient(vec3 t) {
 #ifdef VF_GRADIENT_TEXTURE
+    countFetches(VF_FETCH_GRADIENT, 1);
     return textureLod(uGradient, t, 0.0).rgb * uVoxels;
 #else
+    countFetches(VF_FETCH_GRADIENT, 6);
     vec3 h = 1.0 / uVoxels;
     vec3 g = vec3(huAt(t + vec3(h.x, 0.0, 0.0)) - huAt(t - vec3(h.x, 0.0, 0.0)),
                   huAt(t + vec3(0.0, h.y, 0.0)) - huAt(t - vec3(0.0, h.y, 0.0)),
@@ -368,10 +401,12 @@ mat3 mappingJacobian(vec3 x, float s) {
 #endif
     vec3 u = (x - uEffectMin) * gEffectInverseSize * gEffectLutMap.x + gEffectLutMap.y;
     vec4 ex, ey, ez;
+    countFetches(VF_FETCH_EFFECT_LUT, 3);
     effectTexels(u, ex, ey, ez);
     vec2 tx = ex.rg;
     vec2 ty = ey.rg;
     vec2 tz = ez.rg;
+    countFetches(VF_FETCH_JACOBIAN, 3);
     vec2 dx = textureLod(uSlopeX, vec2(u.x, 0.5), 0.0).rg;
     vec2 dy = textureLod(uSlopeY, vec2(u.y, 0.5), 0.0).rg;
     vec2 dz = textureLod(uSlopeZ, vec2(u.z, 0.5), 0.0).rg;
@@ -482,6 +517,7 @@ vec4 limitColour(float sStart) {
     for (int i = 0; i < 65536; ++i) {
         float s = sStart + (float(i) + 0.5) * uStepMm;
         if (s >= gSExit) break;
+        countFetches(VF_FETCH_VOLUME, 1);
         sum += huAt(gO + gD * s);
     }
     return vec4(vec3(fract(sum * 1e-3)), 1.0);
@@ -513,9 +549,11 @@ int leapLanding(vec3 p, float s, int n, float brightest) {
 #ifdef VF_MIP
     // Trilinear samples stay within the block's range; the margin covers
     // the R16F fallback's rounding.
+    countFetches(VF_FETCH_LEAP_GRID, 1);
     float top = float(texelFetch(uBlockMax, b, 0).r);
     float dist = classify(top + 1.0 + abs(top) / 1024.0).r <= brightest ? 1.0 : 0.0;
 #else
+    countFetches(VF_FETCH_LEAP_GRID, 1);
     float dist = float(texelFetch(uEmptySpace, checking, 0).r) - 1.0;
     if (dist == 0.0) {
         dist = 1.0;
@@ -563,6 +601,7 @@ int segmentUnits(float chord, float length) {
 // The colour and opacity of the original point x: classified, and nothing
 // outside the body where the body mask is on.
 vec4 classifiedSample(vec3 x) {
+    countFetches(VF_FETCH_VOLUME, 1);
     vec4 c = classify(huAt(x));
     if (uBodyMask && (c.a > 0.0 || c.r > 0.0) && outsideBody(x)) c = vec4(0.0);
     return c;
@@ -735,5 +774,8 @@ void main() {
 #ifdef VF_COUNT_SAMPLES
     fragColour = vec4(vec3(ivec3(samples, samples >> 8, samples >> 16) & 255) / 255.0, 1.0);
 #endif
+#endif
+#ifdef VF_COUNT_FETCHES
+    fragColour = vec4(vec3(ivec3(gFetches, gFetches >> 8, gFetches >> 16) & 255) / 255.0, 1.0);
 #endif
 }

@@ -21,6 +21,21 @@ std::string programLog(GLuint program) {
     glGetProgramInfoLog(program, length, nullptr, log.data());
     return log.c_str();
 }
+
+// The shader's name of the kind: a name, not a number, so that a kind the
+// shader lacks fails to compile instead of counting another.
+const char* fetchKindMacro(FetchKind kind) {
+    switch (kind) {
+    case FetchKind::Volume: return "VF_FETCH_VOLUME";
+    case FetchKind::Gradient: return "VF_FETCH_GRADIENT";
+    case FetchKind::EffectLut: return "VF_FETCH_EFFECT_LUT";
+    case FetchKind::Jacobian: return "VF_FETCH_JACOBIAN";
+    case FetchKind::Transfer: return "VF_FETCH_TRANSFER";
+    case FetchKind::BodyMask: return "VF_FETCH_BODY_MASK";
+    case FetchKind::LeapGrid: return "VF_FETCH_LEAP_GRID";
+    }
+    return "VF_FETCH_UNKNOWN";
+}
 }  // namespace
 
 Result<Shader> compileShader(GLenum stage, const std::string& name, const std::string& source) {
@@ -69,6 +84,19 @@ Result<GLuint> ProgramCache::get(const std::vector<std::string>& defines) {
     return id;
 }
 
+std::string_view toString(FetchKind kind) {
+    switch (kind) {
+    case FetchKind::Volume: return "volume";
+    case FetchKind::Gradient: return "gradient";
+    case FetchKind::EffectLut: return "effect-lut";
+    case FetchKind::Jacobian: return "jacobian";
+    case FetchKind::Transfer: return "transfer";
+    case FetchKind::BodyMask: return "body-mask";
+    case FetchKind::LeapGrid: return "leap-grid";
+    }
+    return "?";
+}
+
 std::vector<std::string> raycastDefines(const RaycastVariant& v) {
     std::vector<std::string> d;
     if (v.effects) d.emplace_back(v.direct ? "VF_EFFECTS_DIRECT 1" : "VF_EFFECTS 1");
@@ -77,6 +105,7 @@ std::vector<std::string> raycastDefines(const RaycastVariant& v) {
     if (v.halfVolume) d.emplace_back("VF_VOLUME_HALF 1");
     if (v.limit) d.emplace_back("VF_LIMIT 1");
     if (v.countSamples) d.emplace_back("VF_COUNT_SAMPLES 1");
+    if (v.countFetches) d.emplace_back(std::string("VF_COUNT_FETCHES ") + fetchKindMacro(*v.countFetches));
     if (v.shading) d.emplace_back("VF_SHADING 1");
     if (v.shading && v.gradientTexture) d.emplace_back("VF_GRADIENT_TEXTURE 1");
     return d;
@@ -106,6 +135,13 @@ std::vector<ShaderVariant> allShaderVariants() {
                                .shading = (bits & 128) != 0,
                                .gradientTexture = (bits & 256) != 0};
         v.push_back({"fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(r)});
+        // Each kind's fetches are counted in a pass of their own, never with the samples.
+        if (r.countSamples) continue;
+        for (const FetchKind kind : kFetchKinds) {
+            RaycastVariant counted = r;
+            counted.countFetches = kind;
+            v.push_back({"fullscreen.vert.glsl", "raycast.frag.glsl", raycastDefines(counted)});
+        }
     }
     for (int bits = 0; bits < 8; ++bits) {
         v.push_back({"fullscreen.vert.glsl", "slice.frag.glsl", sliceDefines(bits & 1, bits & 2, bits & 4)});

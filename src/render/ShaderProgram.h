@@ -8,7 +8,9 @@
 #include <glm/vec3.hpp>
 
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace volfocus::render {
@@ -37,6 +39,24 @@ private:
     std::map<std::vector<std::string>, Program> programs_;
 };
 
+// What a texture fetch of the 3D view is for (shaders/raycast.frag.glsl,
+// VF_FETCH_*): the work of a picture counted per kind, which carries from
+// llvmpipe to any GPU (DESIGN.md, "Rendering").
+enum class FetchKind {
+    Volume,     // a sample's own voxel read
+    Gradient,   // shading's gradient: 6 neighbours' voxels, or 1 gradient texel
+    EffectLut,  // the effect LUTs' texels (mapping, attenuation, highlight), 3 each time they are read
+    Jacobian,   // the slope texels the mapping's Jacobian reads, 3 a shaded sample
+    Transfer,   // the colour and opacity LUT (classification)
+    BodyMask,   // the body mask's cell
+    LeapGrid,   // empty space skipping's maps: the leap codes, block maxima, displayed grid
+};
+inline constexpr FetchKind kFetchKinds[] = {FetchKind::Volume,   FetchKind::Gradient, FetchKind::EffectLut,
+                                            FetchKind::Jacobian, FetchKind::Transfer, FetchKind::BodyMask,
+                                            FetchKind::LeapGrid};
+// "volume", "gradient", "effect-lut", "jacobian", "transfer", "body-mask", "leap-grid".
+std::string_view toString(FetchKind kind);
+
 // The variants the renderers compile, named by their defines; the shader
 // validation test runs glslangValidator on every one of them.
 struct RaycastVariant {
@@ -45,9 +65,12 @@ struct RaycastVariant {
     bool highlight = true;  // with effects: tint by eq. 5.5; without it the
                             // highlight channel is known to be 0
     bool mip = false;
-    bool halfVolume = false;       // the R16F fallback volume
-    bool limit = false;            // the benchmark's fetch-only shader
-    bool countSamples = false;     // the image holds the samples per ray (tests, bench)
+    bool halfVolume = false;    // the R16F fallback volume
+    bool limit = false;         // the benchmark's fetch-only shader
+    bool countSamples = false;  // the image holds the samples per ray (tests, bench)
+    // The image holds the fetches of this kind per ray; not with countSamples
+    // (each writes the colour).
+    std::optional<FetchKind> countFetches = std::nullopt;
     bool shading = false;          // composite only: light each sample (core/Shading.h)
     bool gradientTexture = false;  // with shading: gradients from packGradients' texture
 };

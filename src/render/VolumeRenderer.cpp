@@ -21,6 +21,8 @@ long long samplesPerImage(const Image& counts) {
     return total;
 }
 
+long long fetchesPerImage(const Image& counts) { return samplesPerImage(counts); }
+
 CropBox displayedBox(const CropBox& original, const std::optional<FocusContext>& effects) {
     if (!effects || effects->params.mapping.kind == MappingKind::None) return original;
     const CropBox& domain = effects->domain;
@@ -279,6 +281,11 @@ void setLeapUniforms(GLuint p, const GpuVolume& gpu, const EffectPlan& plan, con
 Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& params, const RenderTarget& target,
                                     const GpuRaycastOptions& options) {
     VOLFOCUS_TRY(validateRaycast(params));
+    if (options.countSamples && options.countFetches) {
+        return Error{format("The options count the samples and the {} fetches in one pass; a pass's colour holds one "
+                            "count, so render one pass for each.",
+                            toString(*options.countFetches))};
+    }
     VOLFOCUS_TRY(updateSceneTextures(gpu, params));
     const bool mip = params.raycast.mode == CompositeMode::Mip;
     const bool shading = params.lighting && !mip && !options.limitShader;
@@ -305,6 +312,7 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
                                                .halfVolume = gpu.encoding() == VolumeEncoding::Half16,
                                                .limit = options.limitShader,
                                                .countSamples = options.countSamples,
+                                               .countFetches = options.countFetches,
                                                .shading = shading,
                                                .gradientTexture = shading && gpu.hasGradientTexture()})));
     glUseProgram(p);

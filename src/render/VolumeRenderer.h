@@ -38,6 +38,10 @@ struct GpuRaycastOptions {
     // Tests and benchmark: each pixel holds the number of samples its ray
     // took, r + 256 g + 65536 b of the 8-bit image (samplesPerRay).
     bool countSamples = false;
+    // Tests and benchmark: each pixel holds the number of texture fetches of
+    // this kind that its ray made, encoded as countSamples' samples
+    // (fetchesPerImage); one kind per pass, and not with countSamples.
+    std::optional<FetchKind> countFetches = std::nullopt;
 };
 
 // A box in displayed texture coordinates; min > max on an axis: empty.
@@ -83,6 +87,10 @@ std::optional<CropBox> visibleCropBox(const CropBox& crop, const EmptySpaceMap& 
 // The total of the samples that the rays of an image rendered with
 // GpuRaycastOptions::countSamples took (r + 256 g + 65536 b per pixel).
 long long samplesPerImage(const Image& counts);
+
+// The same total of an image rendered with GpuRaycastOptions::countFetches:
+// the fetches of its kind that all its rays made.
+long long fetchesPerImage(const Image& counts);
 
 class VolumeRenderer {
 public:

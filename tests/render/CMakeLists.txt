@@ -6,6 +6,7 @@ volfocus_add_test(RenderGLTest gl
   SOURCES
     EglContextGLTest.cpp
     VolumeRendererGLTest.cpp
+    FetchCountGLTest.cpp
     SliceRendererGLTest.cpp
     TiltedPhantomGLTest.cpp
     ViewMarkersGLTest.cpp

@@ -51,9 +51,15 @@ Validation validate(const std::string& text, const std::string& stage, const std
     return validate({writeShader(text, stage, label)}, stage);
 }
 
+// A define's value is in the label where it is not 1: the fetch kinds
+// (VF_COUNT_FETCHES VF_FETCH_...) are variants of one name.
 std::string variantLabel(const std::string& file, const std::vector<std::string>& defines) {
     std::string label = file;
-    for (const auto& d : defines) label += "-" + d.substr(0, d.find(' '));
+    for (const auto& d : defines) {
+        const auto space = d.find(' ');
+        label += "-" + d.substr(0, space);
+        if (space != std::string::npos && d.substr(space + 1) != "1") label += "-" + d.substr(space + 1);
+    }
     return label;
 }
 
@@ -61,7 +67,11 @@ TEST(ShaderValidationTest, EveryVariantIsValidGlslEs300) {
     const auto variants = allShaderVariants();
     ASSERT_GE(variants.size(), 20u);
     std::map<std::string, std::vector<std::filesystem::path>> filesByStage;
+    std::set<std::string> fragmentLabels;
     for (const ShaderVariant& variant : variants) {
+        // One file per variant: two of one name would validate one of them twice.
+        EXPECT_TRUE(fragmentLabels.insert(variantLabel(variant.fragment, variant.defines)).second)
+            << variantLabel(variant.fragment, variant.defines) << " is listed twice";
         for (const auto& [file, stage] :
              {std::pair{variant.vertex, std::string("vert")}, std::pair{variant.fragment, std::string("frag")}}) {
             auto text = shaderWithDefines(file, variant.defines);
