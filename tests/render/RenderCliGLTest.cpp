@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -76,6 +77,42 @@ TEST(RenderCliGLTest, ACaseThatCannotBeReadGetsASentenceNamingItAndExitCodeOne) 
     const CommandRun r = run("--case /nonexistent/case --out x.png");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("/nonexistent/case"), std::string::npos) << r.output;
+}
+
+// The number N of the output's line "3d: N LINE"; NaN without that line.
+double perPixel(const std::string& output, const std::string& line) {
+    const auto end = output.find(" " + line + "\n");
+    const auto start = end == std::string::npos ? end : output.rfind("3d: ", end);
+    if (start == std::string::npos) return std::nan("");
+    return std::stod(output.substr(start + 4, end - start - 4));
+}
+
+TEST(RenderCliGLTest, CountsTheFetchesPerPixelByKindBesideTheSamples) {
+    const auto out = outputDirectory() / "cli-count-fetches.png";
+    const CommandRun r = run("--phantom tiny --size 64x48 --frames 1 --shading off --body-mask off --count-samples "
+                             "--count-fetches --out '" +
+                             out.string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const double samples = perPixel(r.output, "samples per pixel");
+    EXPECT_GT(samples, 1.0) << r.output;
+    // Unshaded, no effects, no body mask: each sample reads its voxel and
+    // classifies it, and the leaps over empty space read their map.
+    struct KindLine {
+        const char* kind;
+        double expected;  // NaN: some, more than none
+    };
+    const KindLine kPlainPicture[] = {
+        {"volume", samples},   {"gradient", 0.0},  {"effect-lut", 0.0},         {"jacobian", 0.0},
+        {"transfer", samples}, {"body-mask", 0.0}, {"leap-grid", std::nan("")},
+    };
+    double sum = 0.0;
+    for (const KindLine& k : kPlainPicture) {
+        const double n = perPixel(r.output, std::string(k.kind) + " fetches per pixel");
+        sum += n;
+        if (std::isnan(k.expected)) EXPECT_GT(n, 0.0) << k.kind << ":\n" << r.output;
+        else EXPECT_EQ(n, k.expected) << k.kind << ":\n" << r.output;
+    }
+    EXPECT_NEAR(perPixel(r.output, "fetches per pixel in all"), sum, 1e-4 * sum) << r.output;
 }
 
 TEST(RenderCliGLTest, HelpPrintsTheUsageAndSucceeds) {

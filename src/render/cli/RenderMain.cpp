@@ -50,7 +50,7 @@ constexpr const char* kUsage =
     "                       [--mip] [--step VOXELS] [--orthographic] [--turn DEGREES] [--zoom F]\n"
     "                       [--quality full|interactive] [--overlays] [--no-jitter]\n"
     "                       [--colour-map FILE.lut] [--shading on|off] [--preset NAME]\n"
-    "                       [--body-mask on|off] [--count-samples]\n"
+    "                       [--body-mask on|off] [--count-samples] [--count-fetches]\n"
     "                       [--focus X,Y,Z] [--locate X,Y,Z]... [--measure PX1,PY1,PX2,PY2]...\n"
     "                       [--dome PX1,PY1,PX2,PY2] [--neck PX1,PY1,PX2,PY2]\n"
     "       volfocus-render --list-presets | --list-gl-devices\n"
@@ -64,7 +64,9 @@ constexpr const char* kUsage =
     "without it the case's modality and value range choose one, and a snapshot keeps its\n"
     "own grey window ramps. --body-mask (on for CT) hides the table and head holder in the\n"
     "3D view; the camera frames the body (or the whole volume) to fill the picture.\n"
-    "--count-samples prints how many samples the 3D view's rays took per pixel.\n"
+    "--count-samples prints how many samples the 3D view's rays took per pixel, --count-fetches\n"
+    "how many texture fetches they made per pixel, by kind (volume, gradient, effect-lut,\n"
+    "jacobian, transfer, body-mask, leap-grid) and in all; both average over the pane's pixels.\n"
     "--focus puts the focus centre at a patient point (LPS mm); the slice views are locked\n"
     "to it. --locate prints the pixel of the picture that shows a patient point in each view,\n"
     "or why a view does not show it. --measure takes two pixels of the picture on slice\n"
@@ -108,6 +110,7 @@ struct Options {
     std::string preset;
     std::optional<bool> bodyMask;
     bool countSamples = false;
+    bool countFetches = false;
     std::optional<glm::dvec3> focusLps;
     std::vector<glm::dvec3> locate;
     std::vector<PixelPair> measure;
@@ -183,6 +186,7 @@ Result<Options> parseOptions(CommandLine& line) {
         else if (line.is("--preset")) o.preset = line.value();
         else if (line.is("--body-mask")) o.bodyMask = line.choice(kOnOff);
         else if (line.is("--count-samples")) o.countSamples = true;
+        else if (line.is("--count-fetches")) o.countFetches = true;
         else if (line.is("--focus")) o.focusLps = point3(line.numbers(3, "X,Y,Z"));
         else if (line.is("--locate")) o.locate.push_back(point3(line.numbers(3, "X,Y,Z")));
         else if (line.is("--measure")) o.measure.push_back(pixelPair(line));
@@ -373,6 +377,32 @@ std::vector<double> timeFrames(int frames, const Draw& draw) {
     return times;
 }
 
+// A counting pass (GpuRaycastOptions::countSamples or countFetches) of the
+// pane's rays: its count (both are encoded alike) averaged over the pixels drawn.
+double countPerPixel(Renderers& renderers, const VolumeRenderParams& params, const RenderTarget& drawn,
+                     const GpuRaycastOptions& counting) {
+    orFail(renderers.volume.render(renderers.gpu, params, drawn, counting));
+    const double pixels = static_cast<double>(drawn.width()) * drawn.height();
+    return static_cast<double>(fetchesPerImage(orFail(drawn.read()))) / pixels;
+}
+
+// --count-samples and --count-fetches: one pass per count, since each pass's
+// 24-bit colour holds one.
+void printCounts(const Options& o, Renderers& renderers, const VolumeRenderParams& params, const RenderTarget& drawn) {
+    if (o.countSamples) {
+        std::cout << "3d: " << countPerPixel(renderers, params, drawn, {.countSamples = true})
+                  << " samples per pixel\n";
+    }
+    if (!o.countFetches) return;
+    double total = 0.0;
+    for (const FetchKind kind : kFetchKinds) {
+        const double fetches = countPerPixel(renderers, params, drawn, {.countFetches = kind});
+        std::cout << "3d: " << fetches << " " << toString(kind) << " fetches per pixel\n";
+        total += fetches;
+    }
+    std::cout << "3d: " << total << " fetches per pixel in all\n";
+}
+
 DrawnPane drawVolumePane(const Scene& scene, const Pane& pane, Renderers& renderers, const RenderTarget& target) {
     const Options& o = scene.options;
     const VolumeGeometry& g = scene.volume.geometry();
@@ -394,12 +424,7 @@ DrawnPane drawVolumePane(const Scene& scene, const Pane& pane, Renderers& render
     const int d = level.pixelDivisor;
     RenderTarget small = orFail(RenderTarget::create(std::max(1, pane.width / d), std::max(1, pane.height / d)));
     const RenderTarget& drawn = d > 1 ? small : target;
-    if (o.countSamples) {
-        orFail(renderers.volume.render(renderers.gpu, params, drawn, GpuRaycastOptions{.countSamples = true}));
-        const double pixels = static_cast<double>(drawn.width()) * drawn.height();
-        std::cout << "3d: " << static_cast<double>(samplesPerImage(orFail(drawn.read()))) / pixels
-                  << " samples per pixel\n";
-    }
+    printCounts(o, renderers, params, drawn);
     // The first frame compiles the program; it is not timed.
     orFail(renderers.volume.render(renderers.gpu, params, drawn));
     glFinish();
