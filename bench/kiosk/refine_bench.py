@@ -6,7 +6,8 @@ Runs the real volfocus-kiosk with --timing, the 3D pane maximised, on a
 case with the volume lens at 2.5x, viewpoint attenuation, the highlight,
 shading and the body mask on, and SDL's virtual joystick turning the head
 the way a surgeon does: three times a turn of 2 s, a rest of 1 s, a nudge
-of 0.1 s (which arrives while the picture refines), and a rest of 5 s. Each
+of 0.1 s (which arrives while the picture refines), and a rest of 5 s; after
+the last, a rest of 45 s, in which the full-quality picture finishes. Each
 case runs twice in the same session: as the kiosk draws it (the
 interaction level following the frame times, full quality refined in bands
 between the frames) and with --one-shot (the fixed interactive level and
@@ -49,6 +50,10 @@ SHARED = pathlib.Path(__file__).resolve().parents[2].parent / "shared" / "data" 
 LOAD_SECONDS = 12.0
 CYCLES = 3
 TURN, REST, NUDGE, SETTLE = 2.0, 1.0, 0.1, 5.0
+# After the last turn the head rests until the full-quality picture is
+# finished (the one-shot frame of the noisy phantom with every effect takes
+# 17 s on llvmpipe at 1920x1080).
+FINAL_REST = 45.0
 
 
 def joystick_script(path):
@@ -68,7 +73,7 @@ def joystick_script(path):
         lines.append(f"{int(t * 1000)} axis 0 0")
         t += SETTLE
     path.write_text("\n".join(lines) + "\n")
-    return t
+    return t - SETTLE + FINAL_REST
 
 
 def import_case(build, library, name):
@@ -94,10 +99,17 @@ def kiosk_env():
 def effects_state(kiosk, library, case, size, state):
     """The case's own view as the kiosk opens it, then every effect on and
     the 3D pane maximised: the state the kiosk resumes."""
-    subprocess.run([str(kiosk), "--windowed", size, "--no-evdev", "--allow-root", "--cases", str(library), "--case",
-                    case, "--state-dir", str(state), "--frames", "3"], check=True, capture_output=True,
-                   env=kiosk_env(), timeout=300)
     path = state / "view-state.txt"
+    process = subprocess.Popen([str(kiosk), "--windowed", size, "--no-evdev", "--allow-root", "--cases", str(library),
+                                "--case", case, "--state-dir", str(state)], stdout=subprocess.DEVNULL,
+                               stderr=subprocess.PIPE, env=kiosk_env())
+    deadline = time.monotonic() + 120
+    while not path.exists() and process.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.2)
+    process.send_signal(signal.SIGTERM)
+    _, err = process.communicate(timeout=120)
+    if not path.exists():
+        sys.exit(f"refine_bench.py: the kiosk saved no view of {case}:\n{err.decode()}")
     text = path.read_text()
     edits = [(r"^mapping \S+ \S+", "mapping lens 2.5"), (r"^attenuation \S+", "attenuation viewpoint"),
              (r"^highlight \S+", "highlight 1"), (r"^render .*$", "render shaded"),
@@ -124,6 +136,7 @@ def run_kiosk(kiosk, library, case, size, state_text, one_shot, work):
         process.send_signal(signal.SIGTERM)
         process.wait(timeout=300)
     text = (work / "out.txt").read_text()
+    (work.parent / f"{case}-{'one-shot' if one_shot else 'refined'}.txt").write_text(text)
     match = TIMING.search(text)
     if not match:
         sys.exit(f"refine_bench.py: the kiosk printed no timing lines for {case}:\n{text}\n"
@@ -151,7 +164,7 @@ def main():
             state_text = effects_state(kiosk, library, case, args.size, pathlib.Path(work) / "state")
         for one_shot in (True, False):
             print(f"{name}, {'one shot' if one_shot else 'refined'}", flush=True)
-            with tempfile.TemporaryDirectory() as work:
+            with tempfile.TemporaryDirectory(dir=out) as work:
                 row = run_kiosk(kiosk, library, case, args.size, state_text, one_shot, pathlib.Path(work))
             row.update(case=name, way="one shot (baseline)" if one_shot else "refined")
             rows.append(row)

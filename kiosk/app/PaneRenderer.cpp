@@ -103,7 +103,9 @@ Result<void> PaneRenderer::render(render::GpuVolume& gpu, render::VolumeRenderer
             const std::int64_t startUs = steadyUs();
             VOLFOCUS_TRY(const render::ViewFrameWork work, volume_.draw(gpu, volumes, params, frame));
             volumeKey_ = key;
-            if (moving && pacing_.adaptive && work.interactionMs) level_.rendered(*work.interactionMs);
+            // Every interaction-level picture, moving or the first at rest (a
+            // case opened, a toggle), tells the level what it costs.
+            if (pacing_.adaptive && work.interactionMs) level_.rendered(*work.interactionMs);
             if (moving || frame.changed) restSinceUs_.reset();
             if (!moving && !restSinceUs_) restSinceUs_ = startUs;
             if (work.finished && restSinceUs_) refinedMs_ = static_cast<double>(steadyUs() - *restSinceUs_) * 1e-3;

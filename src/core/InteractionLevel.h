@@ -15,7 +15,9 @@ namespace volfocus {
 
 struct InteractionBounds {
     int finestDivisor = 2;    // a half of the pane per axis at most
-    int coarsestDivisor = 8;  // an eighth at least
+    // A sixteenth at least: with every effect on, llvmpipe's picture of
+    // phantom-tilt at 1920x1080 costs 10 s at full quality, 80 ms at an eighth.
+    int coarsestDivisor = 16;
     // The 3D view's share of a moving frame: with the slices, the overlay
     // and the swap, a frame of at most 66 ms (15 frames per second).
     double targetMs = 40.0;

@@ -14,7 +14,11 @@ struct RowBand {
 
 // How much of the picture a frame may draw.
 struct RefineBudget {
-    double ms = 25.0;  // live: the frame's time for the bands
+    // Live: the frame's time for the bands. An input waits for them, the
+    // rest of the frame and its own frame at the interaction level (40 ms):
+    // within 100 ms where the rest takes 15 ms; and the picture finishes
+    // in (45 + 15) / 45 = 1.33 times its one-shot time.
+    double ms = 45.0;
     // > 0: exactly this many rows a frame, whatever they take, so that
     // headless runs (the fixed clock) and tests draw the same frames on any
     // machine; a picture's row count or more finishes it in one frame.

@@ -33,15 +33,17 @@ struct SceneCase {
     int settles;  // the divisor it must settle on
 };
 
-// Bounds 2 to 8, target 40 ms.
+// Bounds 2 to 16, target 40 ms.
 const SceneCase kScenes[] = {
     // 200 ms at full size: 50 ms at 1/2 is over, 22 ms at 1/3 fits.
     {"ALightSceneAtAThird", 200.0, 0.0, 3},
     // 100 ms: 25 ms at 1/2 fits and 1/2 is the finest.
     {"ALighterOneAtTheFinestLevel", 100.0, 0.0, 2},
-    // llvmpipe's lens at 1920x1080: 4 s at full size needs 1/8 (62 ms; the
-    // coarsest, over the target: resolution gives way only so far).
-    {"AHeavySceneAtTheCoarsest", 4000.0, 0.0, 8},
+    // 4 s at full size: 1/12 is 28 ms; 1/11 would be 33 ms, too near.
+    {"AHeavySceneAtATwelfth", 4000.0, 0.0, 12},
+    // 40 s: 156 ms even at the coarsest, where it stays (resolution gives
+    // way only so far).
+    {"AVeryHeavySceneAtTheCoarsest", 40000.0, 0.0, 16},
     // 1 s: 1/5 is 40 ms (not under), 1/6 is 28 ms.
     {"AMidSceneBetween", 1000.0, 0.0, 6},
     // 10 ms of fixed cost per frame that no divisor removes.
