@@ -206,8 +206,10 @@ bool Kiosk::start() {
     }
     // Headless frames are the same on any machine: the fixed interactive
     // level, and the full-quality picture in the frame after the motion.
-    if (clock_.fixed() || o_.oneShot)
-        shown_->panes().setPacing({.adaptive = false, .budget = {.rowsPerFrame = std::numeric_limits<int>::max()}});
+    if (clock_.fixed() || o_.oneShot) {
+        const int rows = clock_.fixed() && o_.refineRows > 0 ? o_.refineRows : std::numeric_limits<int>::max();
+        shown_->panes().setPacing({.adaptive = false, .budget = {.rowsPerFrame = rows}});
+    }
     if (clock_.fixed()) {
         std::error_code ec;
         fs::create_directories(o_.framesOut, ec);

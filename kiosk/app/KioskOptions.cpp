@@ -25,6 +25,7 @@ const char* const kKioskUsage =
     "  --status FILE          write the machine state and scene after every frame (tests)\n"
     "  --timing               print frame times and input-to-swap latency (median, p95, max) at exit\n"
     "  --one-shot             draw the 3D view's full quality in one frame, not refined over frames (a baseline)\n"
+    "  --refine-rows N        headless: refine the 3D view N rows a frame, to look at the frames while it refines\n"
     "  --resource-report N    every N frames (and at exit) log the live GL objects per kind, open file\n"
     "                         descriptors and resident memory: leaks show in the journal (soak test)\n"
     "  --debug-hang-after S   TEST ONLY: the render loop hangs for good S seconds after the start, so that\n"
@@ -59,6 +60,7 @@ Result<Options> parseOptions(int argc, char** argv) {
         else if (line.is("--kiosk")) o.kioskMode = true;
         else if (line.is("--timing")) o.timing = true;
         else if (line.is("--one-shot")) o.oneShot = true;
+        else if (line.is("--refine-rows")) o.refineRows = static_cast<int>(line.integer(1, 1 << 16));
         else if (line.is("--allow-root")) o.allowRoot = true;
         else if (line.isHelp()) o.help = true;
         else line.unknown();

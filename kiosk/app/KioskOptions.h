@@ -22,6 +22,10 @@ struct Options {
     // refinement, the full-quality picture in the one frame after the
     // motion and the fixed interactive level while moving.
     bool oneShot = false;
+    // Headless (--frames-out): refine the 3D view this many rows a frame
+    // instead of in the one frame after the motion, so that the frames
+    // while it refines can be looked at; 0: in one frame.
+    int refineRows = 0;
     long frames = -1;
     // Test only (tests/reliability/WatchdogE2ETest.cpp): after this many
     // seconds the render loop hangs for good, as a driver that never
