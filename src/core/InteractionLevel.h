@@ -14,7 +14,7 @@
 namespace volfocus {
 
 struct InteractionBounds {
-    int finestDivisor = 2;    // a half of the pane per axis at most
+    int finestDivisor = 2;  // a half of the pane per axis at most
     // A sixteenth at least: with every effect on, llvmpipe's picture of
     // phantom-tilt at 1920x1080 costs 10 s at full quality, 80 ms at an eighth.
     int coarsestDivisor = 16;
