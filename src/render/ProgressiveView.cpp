@@ -84,7 +84,6 @@ Result<ViewFrameWork> ProgressiveView::draw(GpuVolume& gpu, VolumeRenderer& rend
                      timedDraw([&] { return renderer.render(gpu, *refining_, *full_, GpuRaycastOptions{}, band); }));
         bands_.rendered(band, ms);
         ++work.bandsDrawn;
-        work.bandsMs += ms;
         left -= ms;
     }
     if (bands_.done()) {

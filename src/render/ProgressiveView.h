@@ -36,7 +36,6 @@ struct ViewFrame {
 struct ViewFrameWork {
     std::optional<double> interactionMs;  // the interaction-level picture, drawn and finished
     int bandsDrawn = 0;
-    double bandsMs = 0.0;
     bool finished = false;  // the full-quality picture was completed this frame
 };
 

@@ -73,12 +73,12 @@ std::string measureArgument(glm::dvec2 a, glm::dvec2 b, const std::string& optio
            std::to_string(b.y);
 }
 
-// Under AddressSanitizer the two mappings whose inverse is hardest (the
-// bifocal's pieces and the lens' blend): each run of volfocus-render
-// builds the full phantom, 8 s there, and the accuracy of every mapping is
-// the normal suite's to prove.
+// Under AddressSanitizer the plain view (what the first test compares the
+// others with) and the lens, the hardest inverse (its blend): each run of
+// volfocus-render builds the full phantom, 8 s there, and the accuracy of
+// every mapping is the normal suite's to prove.
 const std::vector<std::string> kMappings = test::kUnderAddressSanitizer
-                                               ? std::vector<std::string>{"bifocal", "lens"}
+                                               ? std::vector<std::string>{"none", "lens"}
                                                : std::vector<std::string>{"none", "bifocal", "fisheye", "lens"};
 
 TEST(MeasureCliGLTest, TwoPointsMoveUnderEveryMappingAndMeasureTheirTrueDistanceInEach) {
