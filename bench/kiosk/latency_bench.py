@@ -134,6 +134,13 @@ def run_kiosk(kiosk, library, case, size, seconds, device, work):
     return row
 
 
+def write_report(out, lines):
+    """out/report.md, written to a temporary name and renamed; and printed."""
+    (out / "report.md.tmp").write_text("\n".join(lines) + "\n")
+    os.replace(out / "report.md.tmp", out / "report.md")
+    print("\n".join(lines))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--build", default="build")
@@ -174,9 +181,7 @@ def main():
         lines.append(f"| {r['device']} | {r['case']} | {r['input_frames']} | {r['latency_ms']} | "
                      f"{r['latency_p95']} | {r['latency_max']} | {ratio:.2f} | {r['frame_ms']} | {r['frame_p95']} | "
                      f"{r['frame_max']} |")
-    (out / "report.md.tmp").write_text("\n".join(lines) + "\n")
-    os.replace(out / "report.md.tmp", out / "report.md")
-    print("\n".join(lines))
+    write_report(out, lines)
 
 
 if __name__ == "__main__":

@@ -33,13 +33,10 @@ import sys
 import tempfile
 import time
 
-TIMING = re.compile(
-    r"(?P<frames>\d+) frames showing the case at (?P<size>\d+x\d+) on (?P<renderer>.+?): "
-    r"median frame (?P<all_frame_ms>[\d.]+) ms; "
-    r"(?P<input_frames>\d+) frames with new input: median input-to-swap (?P<latency_ms>[\d.]+) ms, "
-    r"p95 (?P<latency_p95>[\d.]+) ms, max (?P<latency_max>[\d.]+) ms\n"
-    r"Frame pacing with new input: median frame (?P<frame_ms>[\d.]+) ms, p95 (?P<frame_p95>[\d.]+) ms, "
-    r"max (?P<frame_max>[\d.]+) ms\n"
+from latency_bench import TIMING as LATENCY_TIMING, write_report
+
+# latency_bench's two lines, and the refinement line after them.
+TIMING = re.compile(LATENCY_TIMING.pattern + r"\n"
     r"Refinement: (?P<refined>\d+) pictures refined to full quality, median (?P<refine_ms>[\d.]+) ms after the "
     r"scene came to rest, max (?P<refine_max>[\d.]+) ms; (?P<refining_frames>\d+) frames with input while "
     r"refining: median input-to-swap (?P<refining_latency>[\d.]+) ms, max (?P<refining_max>[\d.]+) ms")
@@ -189,9 +186,7 @@ def main():
         ratio = lambda key: float(new[key]) / max(float(base[key]), 1e-9)
         lines.append(f"| {name} | {ratio('latency_max'):.2f} | {float(base['frame_ms']) / max(float(new['frame_ms']), 1e-9):.2f} | "
                      f"{ratio('refine_ms'):.2f} |")
-    (out / "report.md.tmp").write_text("\n".join(lines) + "\n")
-    os.replace(out / "report.md.tmp", out / "report.md")
-    print("\n".join(lines))
+    write_report(out, lines)
 
 
 if __name__ == "__main__":

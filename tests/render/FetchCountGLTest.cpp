@@ -28,14 +28,8 @@ using namespace volfocus::render;
 constexpr int kWidth = 64;
 constexpr int kHeight = 64;
 
-const CtaPhantom& phantom() {
-    static const auto p =
-        std::make_unique<CtaPhantom>(std::move(*makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny))));
-    return *p;
-}
-
 const BodyMask& phantomBodyMask() {
-    static const auto m = std::make_unique<BodyMask>(std::move(*computeBodyMask(phantom().volume)));
+    static const auto m = std::make_unique<BodyMask>(std::move(*computeBodyMask(tinyPhantom().volume)));
     return *m;
 }
 
@@ -70,7 +64,7 @@ struct Scene {
 
 // The scene rendered once per count: the samples, then each kind.
 Result<std::vector<Pixel>> countPixels(const Scene& scene) {
-    VOLFOCUS_TRY(auto gpu, GpuVolume::create(glContext().info(), phantom().volume, scene.volumeOptions));
+    VOLFOCUS_TRY(auto gpu, GpuVolume::create(glContext().info(), tinyPhantom().volume, scene.volumeOptions));
     VOLFOCUS_TRY(auto renderer, VolumeRenderer::create());
     VOLFOCUS_TRY(auto target, RenderTarget::create(kWidth, kHeight));
     auto pass = [&](GpuRaycastOptions counting) -> Result<std::vector<long long>> {
@@ -94,7 +88,7 @@ Result<std::vector<Pixel>> countPixels(const Scene& scene) {
 
 Scene plainScene() {
     Scene s;
-    s.params.camera = frameVolume(phantom().volume.geometry(), Projection::Perspective);
+    s.params.camera = frameVolume(tinyPhantom().volume.geometry(), Projection::Perspective);
     s.params.transfer = angioTransfer();
     return s;
 }
@@ -104,8 +98,8 @@ void addEffects(Scene& s, MappingKind mapping) {
     effects.mapping.kind = mapping;
     effects.attenuation.mode = AttenuationMode::Viewpoint;
     effects.highlight.enabled = true;
-    const VolumeGeometry& g = phantom().volume.geometry();
-    const FocusRegion& focus = phantom().defaultFocus;
+    const VolumeGeometry& g = tinyPhantom().volume.geometry();
+    const FocusRegion& focus = tinyPhantom().defaultFocus;
     const glm::dvec3 centreLps = glm::dvec3(textureToLps(g) * glm::dvec4(focus.centreMm / g.extentMm(), 1.0));
     s.params.effects = *makeFocusContext(effects, *normalizeFocus(focus, g),
                                          viewerDirectionInVolume(g, s.params.camera, centreLps), s.params.raycast.crop);
@@ -314,7 +308,7 @@ TEST(FetchCountGLTest, TheGradientTextureReadsOneTexelWhereTheNeighboursReadSix)
 }
 
 TEST(FetchCountGLTest, CountingSamplesAndFetchesInOnePassIsRefusedNamingTheKind) {
-    auto gpu = GpuVolume::create(glContext().info(), phantom().volume);
+    auto gpu = GpuVolume::create(glContext().info(), tinyPhantom().volume);
     auto renderer = VolumeRenderer::create();
     auto target = RenderTarget::create(8, 8);
     ASSERT_TRUE(gpu.ok() && renderer.ok() && target.ok());

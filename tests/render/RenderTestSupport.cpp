@@ -88,6 +88,12 @@ ReferenceQuality sameSamples(const VolumeRenderParams& p) {
     return {p.raycast.stepVoxels, p.raycast.adaptiveStep, p.raycast.refinePieces, p.raycast.refineOpacity};
 }
 
+const CtaPhantom& tinyPhantom() {
+    static const auto p =
+        std::make_unique<CtaPhantom>(std::move(*makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny))));
+    return *p;
+}
+
 const Volume& tiltedPhantom() {
     static std::unique_ptr<Volume> volume;
     if (!volume) {

@@ -3,6 +3,7 @@
 // volumes, and the comparison with the CPU reference that writes the
 // actual, expected and difference PNGs when it fails.
 
+#include "core/CtaPhantom.h"
 #include "core/ReferenceRenderer.h"
 #include "core/Volume.h"
 #include "io/PngImage.h"
@@ -46,6 +47,9 @@ ReferenceQuality sameSamples(const VolumeRenderParams& params);
 
 // A 1-slice volume: a disc of bone in soft tissue.
 Volume makeOneSliceVolume();
+
+// The tiny CTA phantom (64 x 64 x 48), generated once per process.
+const CtaPhantom& tinyPhantom();
 
 // The real CT of ../shared/data/dicom/phantom-tilt (gantry tilt, resampled
 // by the importer onto a regular grid) through DCMTK, imported once per

@@ -18,12 +18,6 @@ using namespace volfocus::render;
 
 constexpr int kSize = 64;
 
-const CtaPhantom& phantom() {
-    static const auto p =
-        std::make_unique<CtaPhantom>(std::move(*makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny))));
-    return *p;
-}
-
 Result<Image> renderGpu(const Volume& volume, const SliceRenderParams& params) {
     auto gpu = GpuVolume::create(glContext().info(), volume);
     if (!gpu) return gpu.error();
@@ -36,7 +30,7 @@ Result<Image> renderGpu(const Volume& volume, const SliceRenderParams& params) {
 }
 
 std::optional<FocusContext> lensAroundAneurysm(bool highlight) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     FocusContextParams fp;
     fp.mapping.kind = MappingKind::Bifocal;
     fp.highlight.enabled = highlight;
@@ -63,7 +57,7 @@ class SliceRendererGLTest : public ::testing::TestWithParam<SliceCase> {};
 
 TEST_P(SliceRendererGLTest, MatchesTheCpuReference) {
     const SliceCase& c = GetParam();
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     SliceRenderParams params;
     params.view = frameSlice(p.volume.geometry(), c.orientation, p.aneurysmCentreLps);
     params.transfer.colour = {100.0, 700.0};
@@ -98,7 +92,7 @@ std::vector<glm::vec4> redAbove300Hu(const Volume& volume) {
 }
 
 TEST(SliceColourMapGLTest, MatchesTheCpuReference) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     for (const bool effects : {false, true}) {
         SliceRenderParams params;
         params.view = frameSlice(p.volume.geometry(), SliceOrientation::Axial, p.aneurysmCentreLps);
@@ -123,7 +117,7 @@ TEST(SliceColourMapGLTest, MatchesTheCpuReference) {
 // What a user checks: bone turns the map's red, the soft tissue the map
 // leaves transparent keeps the grey of the window.
 TEST(SliceColourMapGLTest, ColoursWhatTheMapShowsAndLeavesTheRestGrey) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     SliceRenderParams params;
     params.view = frameSlice(p.volume.geometry(), SliceOrientation::Axial, p.aneurysmCentreLps);
     params.transfer.colour = {100.0, 700.0};  // 300 HU shows as grey 0.79

@@ -25,12 +25,6 @@ using namespace volfocus::render;
 constexpr int kWidth = 64;
 constexpr int kHeight = 64;
 
-const CtaPhantom& phantom() {
-    static const auto p =
-        std::make_unique<CtaPhantom>(std::move(*makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny))));
-    return *p;
-}
-
 // Vessels and bone: brain and scalp (about 40 HU) are transparent.
 TransferFunction angioTransfer() { return {{400.0, 1000.0}, {300.0, 300.0}}; }
 
@@ -170,7 +164,7 @@ class VolumeRendererGLTest : public ::testing::TestWithParam<VolumeCase> {};
 
 TEST_P(VolumeRendererGLTest, MatchesTheCpuReference) {
     const VolumeCase& c = GetParam();
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     auto params = makeParams(p.volume, p.defaultFocus, c.setup);
     ASSERT_TRUE(params.ok()) << params.error().message;
     params->raycast.stepVoxels = kStepVoxels;
@@ -192,7 +186,7 @@ TEST_P(VolumeRendererGLTest, MatchesTheCpuReference) {
 const Tolerance kShadedTolerance{0.003, 0.06, "same samples lit; float32 gradients and LUT slopes against double"};
 
 void expectLitLikeTheReference(const VolumeCase& c, bool precomputed) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     auto params = makeParams(p.volume, p.defaultFocus, c.setup);
     ASSERT_TRUE(params.ok()) << params.error().message;
     params->raycast.stepVoxels = kStepVoxels;
@@ -266,7 +260,7 @@ const SceneEdit kAllEffects = [](SceneSetup& s) {
 };
 
 TEST(VolumeOptionsGLTest, FullQualityStepConvergesOnTheFineReference) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     auto params = makeParams(p.volume, p.defaultFocus, kAllEffects);
     ASSERT_TRUE(params.ok()) << params.error().message;
     auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, {0.125});
@@ -291,7 +285,7 @@ TEST(VolumeOptionsGLTest, FullQualityStepConvergesOnTheFineReference) {
 // The effects' formulas evaluated in the shader (the benchmark's "direct"
 // rows) match the reference as closely as the LUTs do.
 TEST(VolumeOptionsGLTest, DirectEffectsMatchTheCpuReference) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     for (const VolumeCase& c : kCases) {
         auto params = makeParams(p.volume, p.defaultFocus, c.setup);
         ASSERT_TRUE(params.ok());
@@ -321,7 +315,7 @@ Image opaque(Image image) {
 // drops, and the plain RMSE does not grow by much. Zoomed in so that the
 // rings are wider than the filter, as they are on the kiosk's screen.
 TEST(VolumeOptionsGLTest, RayStartJitterTurnsTheWoodGrainRingsIntoNoise) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     auto params =
         makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) { s.params.camera = zoom(s.params.camera, 6.0); });
     ASSERT_TRUE(params.ok());
@@ -352,7 +346,7 @@ TEST(VolumeOptionsGLTest, RayStartJitterTurnsTheWoodGrainRingsIntoNoise) {
 }
 
 TEST(VolumeOptionsGLTest, RefiningOpaqueSegmentsBringsACoarseStepCloserToTheFineReference) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup&) {});
     ASSERT_TRUE(params.ok());
     params->raycast.stepVoxels = 0.5;
@@ -378,7 +372,7 @@ TEST(VolumeOptionsGLTest, RefiningOpaqueSegmentsBringsACoarseStepCloserToTheFine
 // samples, for every kind of ray: unmapped, through each mapping (the
 // volume lens moves original points across axes), cropped, MIP.
 TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelAndTakesFewerSamples) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     const std::pair<const char*, SceneEdit> scenes[] = {
         {"plain", [](SceneSetup&) {}},
         {"orthographic", [](SceneSetup& s) { s.params.camera.projection = Projection::Orthographic; }},
@@ -417,7 +411,7 @@ TEST(VolumeOptionsGLTest, EmptySpaceSkippingChangesNoPixelAndTakesFewerSamples) 
 // is displayed; the speed bound leaps 1 / max|dG/dx'| of that everywhere
 // (0.4x in a 2.5x focus). Same picture, fewer samples.
 TEST(VolumeOptionsGLTest, LeapingOnTheDisplayedBlockGridTakesFewerSamplesThanTheSpeedBound) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     const std::pair<const char*, SceneEdit> scenes[] = {
         {"bifocal", kBifocal},
         {"fisheye", kFisheye},
@@ -449,7 +443,7 @@ TEST(VolumeOptionsGLTest, LeapingOnTheDisplayedBlockGridTakesFewerSamplesThanThe
 // effects spanning the whole volume the magnification pushed it out of the
 // box, where the crop cut it away).
 TEST(VolumeOptionsGLTest, MappingsKeepTheCropBoxWholeAndWhatIsCroppedAway) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     const CropBox crop{{0.25, 0.0, 0.2}, {0.8, 0.7, 1.0}};
     const glm::ivec3 n = p.volume.dimensions();
     std::vector<std::int16_t> voxels(p.volume.voxels().begin(), p.volume.voxels().end());
@@ -504,7 +498,7 @@ TEST(VolumeOptionsGLTest, MappingsKeepTheCropBoxWholeAndWhatIsCroppedAway) {
 }
 
 TEST(VolumeOptionsGLTest, ATransferFunctionThatShowsNothingDrawsBlackWithoutSampling) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) {
         s.params.transfer.opacity = {30000.0, 10.0};
     });
@@ -521,7 +515,7 @@ TEST(VolumeOptionsGLTest, ATransferFunctionThatShowsNothingDrawsBlackWithoutSamp
 // (EffectSupport); the image must not change, for every effect whose support
 // leaves part of the volume alone, and the boxes must really leave it.
 TEST(VolumeOptionsGLTest, SkippingTheIdentityOfTheEffectLutsChangesNoPixel) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     struct SupportCase {
         const char* name;
         SceneEdit setup;
@@ -570,7 +564,7 @@ TEST(VolumeOptionsGLTest, SkippingTheIdentityOfTheEffectLutsChangesNoPixel) {
 }
 
 TEST(VolumeOptionsGLTest, EffectSupportCoversWhereTheLutsDifferFromTheIdentity) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     auto supportOf = [&](const SceneEdit& setup) {
         auto params = makeParams(p.volume, p.defaultFocus, setup);
         EXPECT_TRUE(params.ok());
@@ -639,7 +633,7 @@ TEST(VolumeOptionsGLTest, TheVisiblePartIsTheCropBoxCutToTheOccupiedBlocks) {
 }
 
 TEST(VolumeOptionsGLTest, HalfFloatFallbackMatchesTheNorm16Volume) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     if (!glContext().info().hasExtension("GL_EXT_texture_norm16"))
         GTEST_SKIP() << "no EXT_texture_norm16 to compare with";
     auto params = makeParams(p.volume, p.defaultFocus, kAllEffects);
@@ -655,7 +649,7 @@ TEST(VolumeOptionsGLTest, HalfFloatFallbackMatchesTheNorm16Volume) {
 }
 
 TEST(VolumeOptionsGLTest, EveryEffectLutFormatStaysCloseToTheReference) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) {
         s.withEffects = true;
         s.effects.mapping.kind = MappingKind::Bifocal;
@@ -725,7 +719,7 @@ TEST(VolumeOptionsGLTest, MagnificationKeepsTheOpacityOfTissue) {
 }
 
 TEST(VolumeOptionsGLTest, EffectLutsAreRebuiltOnlyWhenTheirParametersChange) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     auto params = makeParams(p.volume, p.defaultFocus, kAllEffects);
     ASSERT_TRUE(params.ok());
     auto gpu = GpuVolume::create(glContext().info(), p.volume);
@@ -761,7 +755,7 @@ TEST(VolumeOptionsGLTest, EffectLutsAreRebuiltOnlyWhenTheirParametersChange) {
 
 TEST(VolumeOptionsGLTest, EmptySpaceRangesComputedBeforehandDrawTheSameImage) {
     // The kiosk computes the ranges on its loading thread.
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     auto params = makeParams(p.volume, p.defaultFocus, kAllEffects);
     ASSERT_TRUE(params.ok());
     auto gpu = GpuVolume::create(glContext().info(), p.volume, computeEmptySpaceRanges(p.volume));
@@ -799,7 +793,7 @@ TEST(VolumeOptionsGLTest, OneSliceVolumeMatchesTheReference) {
 }
 
 TEST(VolumeOptionsGLTest, RejectsAnEmptyCropBoxWithAClearMessage) {
-    const CtaPhantom& p = phantom();
+    const CtaPhantom& p = tinyPhantom();
     auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) {
         s.params.raycast.crop.min = {0.5, 0.0, 0.0};
         s.params.raycast.crop.max = {0.5, 1.0, 1.0};
