@@ -70,21 +70,21 @@ Result<ViewFrameWork> ProgressiveView::draw(GpuVolume& gpu, VolumeRenderer& rend
     if (frame.changed || resized || !refining_) pending(params);
     if (!started_) {
         VOLFOCUS_TRY(ensureTarget(full_, width, height));
-        bands_.start(height);
+        bands_.start(width, height);
         started_ = true;
     }
     if (bands_.done()) return work;
-    double left = frame.budget.ms;
+    double spent = 0.0;
     for (;;) {
-        RowBand band;
-        if (frame.budget.rowsPerFrame <= 0) band = bands_.next(left, work.bandsDrawn);
-        else if (work.bandsDrawn == 0) band = bands_.nextRows(frame.budget.rowsPerFrame);
-        if (band.count == 0) break;
+        RefinePiece piece;
+        if (frame.budget.rowsPerFrame <= 0) piece = bands_.next(frame.budget, spent, work.piecesDrawn);
+        else if (work.piecesDrawn == 0) piece = bands_.nextRows(frame.budget.rowsPerFrame);
+        if (piece.pixels() == 0) break;
         VOLFOCUS_TRY(const double ms,
-                     timedDraw([&] { return renderer.render(gpu, *refining_, *full_, GpuRaycastOptions{}, band); }));
-        bands_.rendered(band, ms);
-        ++work.bandsDrawn;
-        left -= ms;
+                     timedDraw([&] { return renderer.render(gpu, *refining_, *full_, GpuRaycastOptions{}, piece); }));
+        bands_.rendered(piece, ms);
+        ++work.piecesDrawn;
+        spent += ms;
     }
     if (bands_.done()) {
         fullShown_ = true;
@@ -107,8 +107,8 @@ const RenderTarget* ProgressiveView::shown() const {
 
 std::optional<double> ProgressiveView::refining() const {
     if (fullShown_ || !refining_ || moving_) return std::nullopt;
-    if (!started_ || bands_.rows() == 0) return 0.0;
-    return static_cast<double>(bands_.rowsDone()) / static_cast<double>(bands_.rows());
+    if (!started_ || bands_.pixels() == 0) return 0.0;
+    return static_cast<double>(bands_.pixelsDone()) / static_cast<double>(bands_.pixels());
 }
 
 void ProgressiveView::clear() { *this = ProgressiveView(); }

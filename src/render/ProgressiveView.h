@@ -2,8 +2,8 @@
 // The 3D view as the kiosk shows it, so that no input waits behind a long
 // frame: a changed or moving scene is drawn at once at the interaction
 // level (fewer pixels, a larger step), and the full-quality picture is then
-// built over the following frames in bands of rows that fit each frame's
-// budget (core/RefinementBands.h), the devices read between frames. It is
+// built over the following frames in pieces that fit each frame's budget
+// (core/RefinementBands.h), the devices read between frames. It is
 // shown when finished, whole: no band seams, no half-refined picture. Any
 // change drops the refinement, and the next frame is at the interaction
 // level again.
@@ -35,7 +35,7 @@ struct ViewFrame {
 // What a frame drew, for the frame budget and --timing.
 struct ViewFrameWork {
     std::optional<double> interactionMs;  // the interaction-level picture, drawn and finished
-    int bandsDrawn = 0;
+    int piecesDrawn = 0;
     bool finished = false;  // the full-quality picture was completed this frame
 };
 
@@ -47,13 +47,13 @@ public:
                                const ViewFrame& frame);
 
     // Whether draw() has anything to draw for `frame`: a change, a coarser
-    // or finer interaction level while moving, or bands left at rest.
+    // or finer interaction level while moving, or pieces left at rest.
     bool needsDraw(const ViewFrame& frame) const;
 
     // The picture to show: the full-quality one once finished, else the
     // interaction level's. Null before the first draw.
     const RenderTarget* shown() const;
-    // Refining: the fraction of the full picture's rows drawn; none when
+    // Refining: the fraction of the full picture's pixels drawn; none when
     // the shown picture is final (or the user moves).
     std::optional<double> refining() const;
     // A new case: every target drawn anew.
@@ -68,7 +68,7 @@ private:
 
     std::optional<RenderTarget> interaction_, full_;
     std::optional<VolumeRenderParams> refining_;  // the scene shown, at full quality's step
-    bool started_ = false;                        // its bands begun
+    bool started_ = false;                        // its pieces begun
     RefinementBands bands_;
     bool fullShown_ = false;
     bool moving_ = false;  // at the last draw

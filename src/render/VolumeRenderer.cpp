@@ -279,19 +279,19 @@ void setLeapUniforms(GLuint p, const GpuVolume& gpu, const EffectPlan& plan, con
 }  // namespace
 
 namespace {
-// The scissor test on for a band of rows while it lives.
-class RowScissor {
+// The scissor test on for a piece of the picture while it lives.
+class PieceScissor {
 public:
-    RowScissor(const RenderTarget& target, std::optional<RowBand> rows) : on_(rows.has_value()) {
+    explicit PieceScissor(std::optional<RefinePiece> piece) : on_(piece.has_value()) {
         if (!on_) return;
         glEnable(GL_SCISSOR_TEST);
-        glScissor(0, rows->first, target.width(), rows->count);
+        glScissor(piece->x, piece->y, piece->width, piece->height);
     }
-    ~RowScissor() {
+    ~PieceScissor() {
         if (on_) glDisable(GL_SCISSOR_TEST);
     }
-    RowScissor(const RowScissor&) = delete;
-    RowScissor& operator=(const RowScissor&) = delete;
+    PieceScissor(const PieceScissor&) = delete;
+    PieceScissor& operator=(const PieceScissor&) = delete;
 
 private:
     bool on_;
@@ -299,7 +299,7 @@ private:
 }  // namespace
 
 Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& params, const RenderTarget& target,
-                                    const GpuRaycastOptions& options, std::optional<RowBand> rows) {
+                                    const GpuRaycastOptions& options, std::optional<RefinePiece> piece) {
     VOLFOCUS_TRY(validateRaycast(params));
     if (options.countSamples && options.countFetches) {
         return Error{format("The options count the samples and the {} fetches in one pass; a pass's colour holds one "
@@ -317,7 +317,7 @@ Result<void> VolumeRenderer::render(GpuVolume& gpu, const VolumeRenderParams& pa
         skipping ? visibleCropBox(params.raycast.crop, gpu.emptySpace(), params.effects) : params.raycast.crop;
 
     target.bind();
-    const RowScissor scissor(target, rows);
+    const PieceScissor scissor(piece);
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);

@@ -98,10 +98,10 @@ public:
     static Result<VolumeRenderer> create();
 
     // Sets the LUTs of `gpu` from `params` and draws into `target`; with
-    // `rows`, into those rows only (the scissor), leaving the others as they
-    // are: a pixel's ray does not depend on the rows drawn with it.
+    // `piece`, into its pixels only (the scissor), leaving the others as
+    // they are: a pixel's ray does not depend on the pixels drawn with it.
     Result<void> render(GpuVolume& gpu, const VolumeRenderParams& params, const RenderTarget& target,
-                        const GpuRaycastOptions& options = {}, std::optional<RowBand> rows = std::nullopt);
+                        const GpuRaycastOptions& options = {}, std::optional<RefinePiece> piece = std::nullopt);
 
 private:
     VolumeRenderer() = default;

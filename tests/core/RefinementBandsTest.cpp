@@ -1,102 +1,192 @@
-// The bands a refinement draws per frame (synthetic times: no wall clock).
+// The pieces a refinement draws per frame (synthetic times: no wall clock).
 
 #include "core/RefinementBands.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 namespace volfocus {
 namespace {
 
-// Draws frames until done with `budgetMs` each, where a row costs
-// `msOfRow(row)`; returns the rows drawn in each frame and checks that the
-// bands tile the picture in order.
-std::vector<int> refine(RefinementBands& bands, int rows, double budgetMs, double (*msOfRow)(int)) {
-    bands.start(rows);
-    std::vector<int> perFrame;
-    int expectedFirst = 0;
-    for (int frame = 0; !bands.done() && frame < 10000; ++frame) {
-        double left = budgetMs;
-        int drawn = 0;
-        for (int n = 0;; ++n) {
-            const RowBand band = bands.next(left, n);
-            if (band.count == 0) break;
-            EXPECT_EQ(band.first, expectedFirst);
-            double ms = 0.0;
-            for (int r = band.first; r < band.first + band.count; ++r) ms += msOfRow(r);
-            bands.rendered(band, ms);
-            expectedFirst += band.count;
-            drawn += band.count;
-            left -= ms;
-        }
-        perFrame.push_back(drawn);
-    }
-    EXPECT_EQ(expectedFirst, rows);
-    return perFrame;
+constexpr int kWidth = 1920, kHeight = 1080;
+constexpr int kBand = RefinementBands::kBandRows, kSpan = RefinementBands::kSpanColumns;
+
+using PixelMs = double (*)(int x, int y);
+
+double msOf(RefinePiece p, PixelMs msOfPixel) {
+    double ms = 0.0;
+    for (int y = p.y; y < p.y + p.height; ++y)
+        for (int x = p.x; x < p.x + p.width; ++x) ms += msOfPixel(x, y);
+    return ms;
 }
 
-TEST(RefinementBandsTest, EvenRowsFillEachFrameToItsBudget) {
-    RefinementBands bands;
-    // 1080 rows of 4 ms (4.3 s in one shot), 25 ms a frame: 6 rows a frame
-    // once timed, and no frame over its budget but the first (a 64th,
-    // untimed): 16 rows, 64 ms.
-    const std::vector<int> frames = refine(bands, 1080, 25.0, [](int) { return 4.0; });
-    EXPECT_EQ(frames.front(), 16);
-    for (std::size_t f = 1; f + 1 < frames.size(); ++f) EXPECT_EQ(frames[f], 6) << "frame " << f;
-    // A second picture starts from the time per row it measured.
-    const std::vector<int> again = refine(bands, 1080, 25.0, [](int) { return 4.0; });
-    EXPECT_EQ(again.front(), 6);
+// Rows of `ms` each, their pixels alike.
+constexpr double rowOf(double ms) { return ms / kWidth; }
+
+struct Frame {
+    int firstRow = 0;
+    std::int64_t pixels = 0;
+    double ms = 0.0;
+};
+
+// Draws frames of `budgetMs` until done and checks that the pieces tile the
+// picture once, in order, cut on the bands and spans (the pixel blocks a
+// GPU shades together): whole bands, or a span of one band.
+std::vector<Frame> refine(RefinementBands& bands, double budgetMs, PixelMs msOfPixel) {
+    bands.start(kWidth, kHeight);
+    std::vector<int> drawn(static_cast<std::size_t>(kWidth) * kHeight, 0);
+    std::vector<Frame> frames;
+    std::int64_t before = 0;
+    for (int f = 0; !bands.done() && f < 100000; ++f) {
+        Frame frame;
+        for (int n = 0;; ++n) {
+            const RefinePiece p = bands.next({.ms = budgetMs}, frame.ms, n);
+            if (p.pixels() == 0) break;
+            if (n == 0) frame.firstRow = p.y;
+            EXPECT_EQ(p.y % kBand, 0);
+            EXPECT_EQ(p.x % kSpan, 0);
+            EXPECT_TRUE(p.width == kWidth || p.height == std::min(kBand, kHeight - p.y)) << p.x << "," << p.y;
+            EXPECT_TRUE(p.x + p.width == kWidth || p.width % kSpan == 0) << p.x << "," << p.y;
+            for (int y = p.y; y < p.y + p.height; ++y)
+                for (int x = p.x; x < p.x + p.width; ++x) ++drawn[static_cast<std::size_t>(y) * kWidth + x];
+            const double ms = msOf(p, msOfPixel);
+            bands.rendered(p, ms);
+            EXPECT_EQ(bands.pixelsDone(), before + p.pixels()) << "in order, from the bottom left";
+            before = bands.pixelsDone();
+            frame.pixels += p.pixels();
+            frame.ms += ms;
+        }
+        frames.push_back(frame);
+    }
+    EXPECT_EQ(std::count(drawn.begin(), drawn.end(), 1), static_cast<std::ptrdiff_t>(drawn.size()))
+        << "every pixel drawn once";
+    return frames;
 }
 
-TEST(RefinementBandsTest, CheapRowsBeforeDearOnesGrowTheBandsOnlyTwofold) {
+TEST(RefinementBandsTest, EvenPixelsFillEachFrameToItsBudget) {
     RefinementBands bands;
-    // Empty sky (0.01 ms a row) above a head (4 ms a row) from row 300.
-    bands.start(1080);
-    double worstFrameMs = 0.0;
-    while (!bands.done()) {
-        double left = 25.0, spent = 0.0;
-        for (int n = 0;; ++n) {
-            const RowBand band = bands.next(left, n);
-            if (band.count == 0) break;
-            double ms = 0.0;
-            for (int r = band.first; r < band.first + band.count; ++r) ms += r < 300 ? 0.01 : 4.0;
-            bands.rendered(band, ms);
-            left -= ms;
-            spent += ms;
-        }
-        worstFrameMs = std::max(worstFrameMs, spent);
+    // Rows of 4 ms (4.3 s in one shot), 25 ms a frame. The first piece, not
+    // yet timed, is a 64th of the picture: 16 rows, 64 ms.
+    const std::vector<Frame> frames = refine(bands, 25.0, [](int, int) { return rowOf(4.0); });
+    EXPECT_EQ(frames.front().pixels, 16 * kWidth);
+    // Then each frame fills its budget to within a span of a band.
+    const double spanMs = 4.0 * kBand * kSpan / kWidth;
+    for (std::size_t f = 1; f + 1 < frames.size(); ++f) {
+        EXPECT_LE(frames[f].ms, 25.0 + 1e-9) << "frame " << f;
+        EXPECT_GT(frames[f].ms, 25.0 - 2 * spanMs) << "frame " << f;
     }
-    // The band that crosses into the head holds at most a 64th of the
-    // picture, 16 rows; by the sky's time per row it would be thousands.
-    EXPECT_LE(worstFrameMs, 25.0 + 1080 / RefinementBands::kBandShare * 4.0) << worstFrameMs;
+    // A second picture starts from the time per pixel it measured.
+    const std::vector<Frame> again = refine(bands, 25.0, [](int, int) { return rowOf(4.0); });
+    EXPECT_LE(again.front().ms, 25.0 + 1e-9);
+}
+
+TEST(RefinementBandsTest, CheapSkyBelowTheHeadDoesNotTakeAllTheHeadInOnePiece) {
+    RefinementBands bands;
+    // Empty sky (0.01 ms a row) below a head (4 ms a row) from row 300.
+    const std::vector<Frame> frames =
+        refine(bands, 25.0, [](int, int y) { return y < 300 ? rowOf(0.01) : rowOf(4.0); });
+    // The piece that crosses into the head holds at most a 64th of the
+    // picture, 16 rows; by the sky's time per pixel it would be all.
+    double worst = 0.0;
+    for (const Frame& f : frames) worst = std::max(worst, f.ms);
+    EXPECT_LE(worst, 25.0 + kHeight / RefinementBands::kPieceShare * 4.0) << worst;
+}
+
+TEST(RefinementBandsTest, TheSkyBesideTheHeadIsNotTakenForIt) {
+    RefinementBands bands;
+    // The left half sky (a span of a band 0.1 ms), the right half the head
+    // (4 ms). Each span is predicted by the band below, and a piece that
+    // spans both is timed as a whole: the head's spans then look cheaper
+    // than they are. Once the profile has seen two bands, a frame overruns
+    // by its last piece's error only, at most a kPiecesPerFrame-th of the
+    // budget (pieces of the whole budget overran to 35.6 ms).
+    const std::vector<Frame> frames = refine(bands, 25.0, [](int x, int) { return x < 960 ? 1e-4 : 4e-3; });
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+        if (frames[f].firstRow < 16 + 2 * kBand) continue;
+        EXPECT_LE(frames[f].ms, 25.0 * (1.0 + 1.0 / RefinementBands::kPiecesPerFrame)) << "frame " << f;
+    }
+}
+
+struct DearRowsCase {
+    const char* name;
+    double rowMs;
+};
+
+// Rows of 40 ms: a band of 4 rows would take 160 ms, a span of 256 columns
+// 21.3 ms, and a frame of 25 ms holds one. Rows of 400 ms: a span takes
+// 213 ms, and still each frame draws one, not none.
+const DearRowsCase kDearRows[] = {{"ASpanFits", 40.0}, {"NoSpanFits", 400.0}};
+
+TEST(RefinementBandsTest, WhereNoBandFitsEachFrameDrawsOneSpan) {
+    for (const DearRowsCase& c : kDearRows) {
+        static double rowMs;
+        rowMs = c.rowMs;
+        RefinementBands bands;
+        const std::vector<Frame> frames = refine(bands, 25.0, [](int, int) { return rowOf(rowMs); });
+        // The first piece, untimed, is 16 rows; then 8 spans a band (7 of
+        // 256 columns and the 128 left).
+        const int spansPerBand = (kWidth + kSpan - 1) / kSpan;
+        EXPECT_EQ(frames.size(), 1u + static_cast<std::size_t>((kHeight - 16) / kBand * spansPerBand)) << c.name;
+        for (std::size_t f = 1; f < frames.size(); ++f) {
+            EXPECT_TRUE(frames[f].pixels == kBand * kSpan || frames[f].pixels == kBand * (kWidth % kSpan))
+                << c.name << " frame " << f << ": " << frames[f].pixels;
+        }
+    }
 }
 
 TEST(RefinementBandsTest, AFastGpuFinishesInOneFrame) {
     RefinementBands bands;
-    const std::vector<int> frames = refine(bands, 1080, 25.0, [](int) { return 0.0; });
-    EXPECT_EQ(frames.size(), 1u);
+    EXPECT_EQ(refine(bands, 25.0, [](int, int) { return 0.0; }).size(), 1u);
 }
 
+struct FixedRowsCase {
+    const char* name;
+    int width, height, rows;
+    std::vector<RefinePiece> pieces;
+};
+
+const FixedRowsCase kFixedRows[] = {
+    // Whole bands: 30 rows' pixels are 7 bands, and the 16 rows left one piece.
+    {"WholeBands", 64, 100, 30, {{0, 0, 64, 28}, {0, 28, 64, 28}, {0, 56, 64, 28}, {0, 84, 64, 16}}},
+    // A row's pixels fit no band of 4: spans of 256 columns, then the 88
+    // left; the last band has 2 rows.
+    {"SpansOfABand",
+     600,
+     6,
+     1,
+     {{0, 0, 256, 4}, {256, 0, 256, 4}, {512, 0, 88, 4}, {0, 4, 256, 2}, {256, 4, 256, 2}, {512, 4, 88, 2}}},
+};
+
 TEST(RefinementBandsTest, AFixedRowCountIsTheSameOnAnyMachine) {
-    RefinementBands bands;
-    bands.start(100);
-    std::vector<RowBand> drawn;
-    while (!bands.done()) {
-        const RowBand band = bands.nextRows(30);
-        bands.rendered(band, 1e3 * static_cast<double>(drawn.size()));  // any time
-        drawn.push_back(band);
+    for (const FixedRowsCase& c : kFixedRows) {
+        RefinementBands bands;
+        bands.start(c.width, c.height);
+        std::vector<RefinePiece> drawn;
+        while (!bands.done() && drawn.size() < 100) {
+            const RefinePiece p = bands.nextRows(c.rows);
+            bands.rendered(p, 1e3 * static_cast<double>(drawn.size()));  // any time
+            drawn.push_back(p);
+        }
+        ASSERT_EQ(drawn.size(), c.pieces.size()) << c.name;
+        for (std::size_t i = 0; i < drawn.size(); ++i) {
+            const RefinePiece& a = drawn[i];
+            const RefinePiece& e = c.pieces[i];
+            EXPECT_TRUE(a.x == e.x && a.y == e.y && a.width == e.width && a.height == e.height)
+                << c.name << " piece " << i << ": " << a.x << "," << a.y << " " << a.width << "x" << a.height;
+        }
     }
-    ASSERT_EQ(drawn.size(), 4u);
-    EXPECT_EQ(drawn[3].first, 90);
-    EXPECT_EQ(drawn[3].count, 10);
 }
 
 TEST(RefinementBandsTest, AnEmptyPictureIsDone) {
     RefinementBands bands;
-    bands.start(0);
+    bands.start(kWidth, 0);
     EXPECT_TRUE(bands.done());
-    EXPECT_EQ(bands.next(25.0, 0).count, 0);
+    EXPECT_EQ(bands.next({}, 0.0, 0).pixels(), 0);
+    bands.start(0, kHeight);
+    EXPECT_TRUE(bands.done());
 }
 
 }  // namespace

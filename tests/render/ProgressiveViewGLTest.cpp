@@ -1,6 +1,6 @@
 // The kiosk's 3D view built over frames (render/ProgressiveView.h) on the
 // real tilted CT with its body mask, shading and every effect: the picture
-// refined in bands is the one-shot full-quality picture, and a change in the
+// refined in pieces is the one-shot full-quality picture, and a change in the
 // middle of a refinement is drawn by the very next frame.
 #include "RenderTestSupport.h"
 
@@ -20,8 +20,13 @@ namespace {
 
 using namespace volfocus::render;
 
-constexpr int kWidth = 96, kHeight = 72;
-constexpr int kRowsPerFrame = 7;  // does not divide kHeight: the last band is short
+// 3 rows' pixels a frame: a band of 4 rows in two frames (a span of 256
+// columns, then the 32 left), 48 frames.
+constexpr int kWidth = 288, kHeight = 96;
+constexpr int kRowsPerFrame = 3;
+constexpr int kRefineFrames = 48;
+// What the first three frames draw: the first band and a span of the second.
+constexpr double kThreeFramesShare = (4.0 * kWidth + 256.0 * 4.0) / (kWidth * kHeight);
 
 const BodyMask& tiltedMask() {
     static const BodyMask mask = [] {
@@ -140,12 +145,11 @@ TEST_P(ProgressiveViewMappings, TheRefinedPictureIsTheOneShotPicture) {
     while (view.refining()) {
         auto work = view.draw(f.gpu, f.renderer, params, frameAt(false, false));
         ASSERT_TRUE(work.ok()) << work.error().message;
-        EXPECT_EQ(work->bandsDrawn, 1);
+        EXPECT_EQ(work->piecesDrawn, 1);
         ++frames;
         ASSERT_LT(frames, 100);
     }
-    // ceil(72 / 7) frames of one band each, then the full picture shown.
-    EXPECT_EQ(frames, (kHeight + kRowsPerFrame - 1) / kRowsPerFrame);
+    EXPECT_EQ(frames, kRefineFrames);
     ASSERT_NE(view.shown(), nullptr);
     ASSERT_EQ(view.shown()->width(), kWidth);
     const Image refined = read(*view.shown());
@@ -153,16 +157,17 @@ TEST_P(ProgressiveViewMappings, TheRefinedPictureIsTheOneShotPicture) {
     const std::string name = std::string("progressive-") + GetParam().name;
     writeImage(name + "-refined", refined);
     writeImage(name + "-one-shot", expected);
-    // The skull, framed with the table's room around it: 5 % of the picture or more.
-    EXPECT_GT(opaquePixels(expected), kWidth * kHeight / 20) << "the head is missing";
+    // The skull, framed by the height with the table's room around it: 5 %
+    // of a square of the picture's height or more.
+    EXPECT_GT(opaquePixels(expected), kHeight * kHeight / 20) << "the head is missing";
     const double psnr = psnrOf(refined, expected);
-    std::printf("%s: refined in %d bands of %d rows vs one shot: %.1f dB\n", GetParam().name, frames, kRowsPerFrame,
-                psnr);
+    std::printf("%s: refined in %d pieces of %d rows' pixels vs one shot: %.1f dB\n", GetParam().name, frames,
+                kRowsPerFrame, psnr);
     EXPECT_GE(psnr, 50.0);
     // Nothing more to draw until the scene changes.
     auto idle = view.draw(f.gpu, f.renderer, params, frameAt(false, false));
     ASSERT_TRUE(idle.ok());
-    EXPECT_EQ(idle->bandsDrawn, 0);
+    EXPECT_EQ(idle->piecesDrawn, 0);
     EXPECT_FALSE(idle->interactionMs);
 }
 
@@ -177,12 +182,12 @@ TEST(ProgressiveViewGLTest, AChangeInTheMiddleOfARefinementIsDrawnByTheNextFrame
     ASSERT_TRUE(view.draw(f.gpu, f.renderer, before, frameAt(true, false)).ok());
     for (int i = 0; i < 3; ++i) ASSERT_TRUE(view.draw(f.gpu, f.renderer, before, frameAt(false, false)).ok());
     ASSERT_TRUE(view.refining());
-    EXPECT_NEAR(*view.refining(), 3.0 * kRowsPerFrame / kHeight, 1e-9);
+    EXPECT_NEAR(*view.refining(), kThreeFramesShare, 1e-9);
     // The stick moves: this frame, the turned head at the interaction level.
     auto moved = view.draw(f.gpu, f.renderer, turned, frameAt(true, true));
     ASSERT_TRUE(moved.ok()) << moved.error().message;
     EXPECT_TRUE(moved->interactionMs.has_value());
-    EXPECT_EQ(moved->bandsDrawn, 0);
+    EXPECT_EQ(moved->piecesDrawn, 0);
     EXPECT_FALSE(view.refining()) << "no refinement while the user moves";
     const QualityLevel interaction = qualityLevel(Quality::Interactive);
     const int w = kWidth / interaction.pixelDivisor, h = kHeight / interaction.pixelDivisor;
@@ -190,9 +195,9 @@ TEST(ProgressiveViewGLTest, AChangeInTheMiddleOfARefinementIsDrawnByTheNextFrame
     const Image expected = oneShot(turned, interaction, w, h);
     writeImage("progressive-interrupted-shown", shown);
     EXPECT_TRUE(std::isinf(psnrOf(shown, expected))) << "the next frame shows the turned head";
-    // Let go: refining the turned head starts over, from its first row.
+    // Let go: refining the turned head starts over, from its first piece.
     ASSERT_TRUE(view.draw(f.gpu, f.renderer, turned, frameAt(false, false)).ok());
-    EXPECT_NEAR(view.refining().value_or(-1.0), static_cast<double>(kRowsPerFrame) / kHeight, 1e-9);
+    EXPECT_NEAR(view.refining().value_or(-1.0), 256.0 * 4.0 / (kWidth * kHeight), 1e-9);
 }
 
 TEST(ProgressiveViewGLTest, ABudgetOfThePicturesRowsFinishesItInOneFrame) {
