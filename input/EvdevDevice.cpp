@@ -134,6 +134,12 @@ Result<void> EvdevDevice::read(std::vector<RawEvent>& out) {
     }
 }
 
+bool EvdevDevice::hasEvents() const {
+    // libevdev's own queue, or the file's (a poll(2) that does not wait); an
+    // error counts as events, so that read() reports it.
+    return libevdev_has_event_pending(device_) != 0;
+}
+
 SpaceMouseHub::SpaceMouseHub(std::filesystem::path directory, bool grab, SpaceMouseSettings settings,
                              std::int64_t rescanIntervalUs)
     : directory_(std::move(directory)), grab_(grab), settings_(settings), rescanIntervalUs_(rescanIntervalUs) {}
@@ -176,6 +182,10 @@ void SpaceMouseHub::rescan(std::int64_t nowUs, std::vector<InputEvent>& out, std
     }
 }
 
+bool SpaceMouseHub::hasEvents() const {
+    return std::any_of(devices_.begin(), devices_.end(), [](const auto& d) { return d.second.device.hasEvents(); });
+}
+
 void SpaceMouseHub::poll(std::int64_t nowUs, std::vector<InputEvent>& out, std::vector<std::string>& log) {
     if (!lastScanUs_ || nowUs - *lastScanUs_ >= rescanIntervalUs_) {
         lastScanUs_ = nowUs;
@@ -201,6 +211,10 @@ void SpaceMouseHub::poll(std::int64_t nowUs, std::vector<InputEvent>& out, std::
 EvdevReplay::EvdevReplay(EvdevRecording recording, int deviceId, std::int64_t startUs, SpaceMouseSettings settings)
     : recording_(std::move(recording)), deviceId_(deviceId), startUs_(startUs), settings_(settings) {
     translator_.emplace(recording_.device, deviceId_, settings_);
+}
+
+bool EvdevReplay::due(std::int64_t nowUs) const {
+    return !announced_ || (next_ < recording_.lines.size() && startUs_ + recording_.lines[next_].event.timeUs <= nowUs);
 }
 
 void EvdevReplay::poll(std::int64_t nowUs, std::vector<InputEvent>& out) {

@@ -43,6 +43,8 @@ public:
     // differences arrive as ordinary events. An Error means the device is
     // gone (unplugged) or broken; the caller drops it.
     Result<void> read(std::vector<RawEvent>& out);
+    // Whether read() would return anything (or an Error), without reading.
+    bool hasEvents() const;
 
 private:
     EvdevDevice() = default;
@@ -68,6 +70,8 @@ public:
 
     // `log` receives one sentence per device found, refused or lost.
     void poll(std::int64_t nowUs, std::vector<InputEvent>& out, std::vector<std::string>& log);
+    // Whether a device has events poll() would read, without reading them.
+    bool hasEvents() const;
     std::size_t deviceCount() const { return devices_.size(); }
 
 private:
@@ -95,6 +99,8 @@ public:
     EvdevReplay(EvdevRecording recording, int deviceId, std::int64_t startUs, SpaceMouseSettings settings = {});
 
     void poll(std::int64_t nowUs, std::vector<InputEvent>& out);
+    // Whether poll(nowUs) would play anything.
+    bool due(std::int64_t nowUs) const;
     bool finished() const { return next_ >= recording_.lines.size(); }
     bool plugged() const { return translator_.has_value(); }
 

@@ -185,6 +185,7 @@ void Kiosk::feed(const input::InputEvent& e, bool replayed) {
 
 void Kiosk::frameInputs() {
     const FrameInputs in = inputs_.poll(clock_.nowUs(), clock_.timing(), log_);
+    frameTookInput_ = !in.events.empty();
     if (in.quit) stopRequested() = true;
     if (in.resized) {
         SDL_GL_GetDrawableSize(window_, &width_, &height_);
@@ -208,7 +209,11 @@ bool Kiosk::start() {
     // level, and the full-quality picture in the frame after the motion.
     if (clock_.fixed() || o_.oneShot) {
         const int rows = clock_.fixed() && o_.refineRows > 0 ? o_.refineRows : std::numeric_limits<int>::max();
-        shown_->panes().setPacing({.adaptive = false, .budget = {.rowsPerFrame = rows}});
+        shown_->panes().setPacing({.adaptive = false, .budget = {.rowsPerFrame = rows}, .inputWaiting = {}});
+    } else {
+        shown_->panes().setPacing({.adaptive = true, .budget = {}, .inputWaiting = [this] {
+                                       return frameTookInput_ || inputs_.waiting(clock_.runningUs());
+                                   }});
     }
     if (clock_.fixed()) {
         std::error_code ec;

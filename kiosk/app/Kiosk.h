@@ -66,6 +66,9 @@ private:
     KioskLibrary library_;
     ui::UiMachine machine_;
     KioskInputs inputs_;
+    // This frame took input: it is answered by its swap, so the 3D view's
+    // refinement draws one piece in it, not its whole budget.
+    bool frameTookInput_ = false;
     std::vector<std::string> log_;
     LogRedactor redactor_;
     std::optional<std::string> pendingView_;  // to apply when the case is loaded

@@ -6,6 +6,7 @@
 namespace volfocus::kiosk {
 
 Result<void> KioskInputs::open(const Options& options, std::int64_t nowUs) {
+    liveClock_ = options.framesOut.empty();
     if (options.evdev) hub_.emplace("/dev/input", true);
     if (!options.evdevReplay.empty()) {
         auto rec = input::readEvdevRecording(options.evdevReplay);
@@ -21,10 +22,14 @@ Result<void> KioskInputs::open(const Options& options, std::int64_t nowUs) {
 }
 
 FrameInputs KioskInputs::poll(std::int64_t nowUs, FrameTiming& timing, std::vector<std::string>& log) {
-    joystick_.drive(nowUs / 1000, log);
+    const std::optional<std::int64_t> scriptDueMs = joystick_.drive(nowUs / 1000, log);
     FrameInputs in;
     std::vector<input::InputEvent>& events = in.events;
     const std::int64_t pollUs = steadyUs();
+    // A step of the script arrives when it was due, though SDL sees it only
+    // now: the frame it waited behind counts in its latency. (nowUs is the
+    // frame clock at this frame's start, about pollUs on the steady clock.)
+    if (scriptDueMs && liveClock_) timing.inputArrived(pollUs - (nowUs - *scriptDueMs * 1000));
     SDL_PumpEvents();
     SDL_Event ev;
     while (SDL_PollEvent(&ev)) {
@@ -45,6 +50,13 @@ FrameInputs KioskInputs::poll(std::int64_t nowUs, FrameTiming& timing, std::vect
         if (events.size() > before) timing.inputArrived(pollUs);
     }
     return in;
+}
+
+bool KioskInputs::waiting(std::int64_t nowUs) {
+    if (joystick_.due(nowUs / 1000) || (evdevReplay_ && evdevReplay_->due(nowUs)) || (hub_ && hub_->hasEvents()))
+        return true;
+    SDL_PumpEvents();
+    return SDL_HasEvents(SDL_FIRSTEVENT, SDL_LASTEVENT) == SDL_TRUE;
 }
 
 }  // namespace volfocus::kiosk

@@ -37,6 +37,10 @@ public:
     // when it arrived (steady clock) goes to `timing`, devices plugged or
     // refused to `log`.
     FrameInputs poll(std::int64_t nowUs, FrameTiming& timing, std::vector<std::string>& log);
+    // Whether any device has input that poll() would take at `nowUs` (the
+    // frame clock), without taking it: the 3D view's refinement ends its
+    // frame for it (render/ProgressiveView.h). Any SDL event counts.
+    bool waiting(std::int64_t nowUs);
     // The UI events a device event means (`replayed`: from a played session).
     void bind(const input::InputEvent& e, bool replayed, std::vector<ui::UiEvent>& out) {
         binding_.translate(e, replayed, out);
@@ -47,6 +51,9 @@ private:
     std::optional<input::SpaceMouseHub> hub_;
     std::optional<input::EvdevReplay> evdevReplay_;
     VirtualJoystick joystick_;
+    // The frame clock is the steady clock since the start (not the fixed
+    // clock of headless runs): a script step arrives when it was due.
+    bool liveClock_ = true;
     ui::DeviceBinding binding_;
 };
 

@@ -83,7 +83,8 @@ Result<void> PaneRenderer::render(render::GpuVolume& gpu, render::VolumeRenderer
                                           .moving = moving,
                                           .interaction =
                                               pacing_.adaptive ? level_.level() : qualityLevel(Quality::Interactive),
-                                          .budget = pacing_.budget};
+                                          .budget = pacing_.budget,
+                                          .inputWaiting = pacing_.inputWaiting};
             if (!volume_.needsDraw(frame)) continue;
             VOLFOCUS_TRY(gpu.setTransferFunction(scene.transfer));
             VOLFOCUS_TRY(gpu.setEffects(effects));

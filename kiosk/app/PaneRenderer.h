@@ -18,9 +18,11 @@
 #include "render/VolumeRenderer.h"
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace volfocus::kiosk {
 
@@ -30,13 +32,14 @@ struct PanePacing {
     // clock of headless runs): the fixed interactive level, so that frames
     // are the same on any machine.
     bool adaptive = true;
-    RefineBudget budget;  // headless: rowsPerFrame set, the picture in one frame
+    RefineBudget budget;                 // headless: rowsPerFrame set, the picture in one frame
+    std::function<bool()> inputWaiting;  // live: the devices, asked between the refinement's pieces
 };
 
 class PaneRenderer {
 public:
-    explicit PaneRenderer(PanePacing pacing = {}) : pacing_(pacing) {}
-    void setPacing(PanePacing pacing) { pacing_ = pacing; }
+    explicit PaneRenderer(PanePacing pacing = {}) : pacing_(std::move(pacing)) {}
+    void setPacing(PanePacing pacing) { pacing_ = std::move(pacing); }
 
     // `moving`: the user moves the view, so the 3D view drops to the
     // interaction level. `bodyMask`: the case's, when it has one.

@@ -4,10 +4,12 @@
 
 namespace volfocus::kiosk {
 
-void VirtualJoystick::drive(std::int64_t nowMs, std::vector<std::string>& log) {
+std::optional<std::int64_t> VirtualJoystick::drive(std::int64_t nowMs, std::vector<std::string>& log) {
     using Kind = ui::JoystickScriptStep::Kind;
-    while (cursor_ < script_.size() && script_[cursor_].timeMs <= nowMs) {
+    std::optional<std::int64_t> earliest;
+    while (due(nowMs)) {
         const auto& s = script_[cursor_++];
+        if (!earliest) earliest = s.timeMs;
         switch (s.kind) {
         case Kind::Attach:
             if (!stick_) {
@@ -33,6 +35,7 @@ void VirtualJoystick::drive(std::int64_t nowMs, std::vector<std::string>& log) {
             break;
         }
     }
+    return earliest;
 }
 
 }  // namespace volfocus::kiosk

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,10 @@ class VirtualJoystick {
 public:
     void setScript(std::vector<ui::JoystickScriptStep> script) { script_ = std::move(script); }
     // Carries out the steps due at `nowMs`; SDL's refusals go to `log`.
-    void drive(std::int64_t nowMs, std::vector<std::string>& log);
+    // Returns when the earliest of them was due (ms), none if none was.
+    std::optional<std::int64_t> drive(std::int64_t nowMs, std::vector<std::string>& log);
+    // Whether a step is due at `nowMs`.
+    bool due(std::int64_t nowMs) const { return cursor_ < script_.size() && script_[cursor_].timeMs <= nowMs; }
 
 private:
     std::vector<ui::JoystickScriptStep> script_;

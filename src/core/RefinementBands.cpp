@@ -43,11 +43,12 @@ double RefinementBands::predictedMs(int x, int width, int rows) const {
 }
 
 RefinePiece RefinementBands::next(const RefineBudget& budget, double spentMs, int piecesThisFrame) const {
-    const std::int64_t largest = std::max<std::int64_t>(1, pixels() / kPieceShare);
+    // A 64th of the picture, or a span of a band in a small one.
+    const std::int64_t largest = std::max<std::int64_t>(kBandRows * kSpanColumns, pixels() / kPieceShare);
     if (spanMsPerPixel_.size() != spanCount(width_)) return shaped(largest, true);
     if (done()) return {0, y_, 0, 0};
     const double left = std::max(budget.ms - spentMs, 0.0);
-    const double cap = std::min(left, budget.ms / kPiecesPerFrame);
+    const double cap = std::min(left, budget.pieceMs);
     // Grows a piece by `add` of predicted `ms` while it fits: the first
     // addition within what the frame has left, the others within the cap.
     const auto fits = [&](double sum, double ms, bool first, std::int64_t pixelsThen) {

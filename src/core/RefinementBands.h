@@ -15,10 +15,10 @@
 // row of phantom-tilt with every effect, against 7.7 ms), and refinement
 // then took 2.3 times the one-shot picture. The shape was chosen on that
 // scene (llvmpipe, 2 cores, 1920 x 938, a second process loading the
-// machine; one shot 8.5 s): pieces of a quarter of the budget in bands of 8
-// rows and spans of 64 columns took 21.2 s; half the budget in bands of 4
-// rows and spans of 64, 128 or 256 columns 15.7, 13.4-17.7 and 13.7 s;
-// the whole budget, 4 x 256, 12.5 s, but a piece of 79 ms.
+// machine; one shot 8.5 s; frames of 45 ms): pieces of 11 ms in bands of 8
+// rows and spans of 64 columns took 21.2 s; of 22 ms in bands of 4 rows and
+// spans of 64, 128 or 256 columns 15.7, 13.4-17.7 and 13.7 s; of 45 ms,
+// 4 x 256, 12.5 s, but a piece took 79 ms.
 
 #include <cstdint>
 #include <vector>
@@ -35,11 +35,18 @@ struct RefinePiece {
 
 // How much of the picture a frame may draw.
 struct RefineBudget {
-    // Live: the frame's time for the pieces. An input waits for them, the
-    // rest of the frame and its own frame at the interaction level (40 ms):
-    // within 100 ms where the rest takes 15 ms; and the picture finishes
-    // in (45 + 15) / 45 = 1.33 times its one-shot time.
-    double ms = 45.0;
+    // Live: the frame's time for the pieces, and a piece's. The devices are
+    // asked between the pieces, and input ends the frame
+    // (render/ProgressiveView.h, ViewFrame::inputWaiting), so an input waits
+    // for the piece in flight, the rest of its frame (the other panes and
+    // the swap: 7 ms at 1920 x 1080 on llvmpipe) and its own frame at the
+    // interaction level (40 ms): 72 ms, within 100 ms even where the piece
+    // takes twice its prediction (a frame that took input draws one piece:
+    // its swap answers it). The frame's budget only sets how often the rest
+    // of the frame is paid while nothing moves: 4 % of the time at 200 ms
+    // (where the progress bar moves five times a second).
+    double ms = 200.0;
+    double pieceMs = 25.0;
     // > 0: this many rows' worth of pixels a frame, whatever they take, so
     // that headless runs (the fixed clock) and tests draw the same frames on
     // any machine; a picture's row count or more finishes it in one frame.
@@ -56,17 +63,17 @@ public:
 
     // The piece to draw next in a frame of `budget` that has drawn
     // `piecesThisFrame` pieces in `spentMs`: as many pixels as are
-    // predicted to take a kPiecesPerFrame-th of the budget (a span more
-    // where that is all the frame draws), at most a kPieceShare-th of the
-    // picture (the first piece, untimed, is that); at least one span in a
-    // frame's first piece, and none when not one span fits and the frame has
-    // drawn a piece already. A pixel is predicted to cost what the pixels of
-    // its span (its kSpanColumns columns) cost in the last piece that covered them: a
-    // pixel costs about what the one below it did, and two columns of one
-    // row differ by far more (sky beside the head: 0.3 ms against 35 ms a
-    // span of phantom-tilt with every effect, llvmpipe). A piece that costs
-    // more than predicted overruns the frame by its own error only, so the
-    // pieces are small beside the budget.
+    // predicted to take the budget's pieceMs (a span more where the frame
+    // has that left), at most a kPieceShare-th of the picture or one span
+    // (the first piece, untimed, is that); at least one span in a frame's
+    // first piece, and none when not one span fits and the frame has drawn
+    // a piece already. A pixel is predicted to cost what the pixels of its
+    // span (its kSpanColumns columns) cost in the last piece that covered
+    // them: a pixel costs about what the one below it did, and two columns
+    // of one row differ by far more (sky beside the head: 0.3 ms against
+    // 35 ms a span of phantom-tilt with every effect, llvmpipe). A piece
+    // that costs more than predicted overruns the frame by its own error
+    // only.
     RefinePiece next(const RefineBudget& budget, double spentMs, int piecesThisFrame) const;
     // By the count, whatever the time (RefineBudget::rowsPerFrame).
     RefinePiece nextRows(int rows) const;
@@ -80,7 +87,6 @@ public:
     // one-shot picture takes 8.3 s, llvmpipe's lens with every effect),
     // which a GPU draws in well under a millisecond.
     static constexpr int kPieceShare = 64;
-    static constexpr int kPiecesPerFrame = 2;
 
 private:
     // The piece of at most `pixels` pixels from where the last one ended:

@@ -85,6 +85,10 @@ Result<ViewFrameWork> ProgressiveView::draw(GpuVolume& gpu, VolumeRenderer& rend
         bands_.rendered(piece, ms);
         ++work.piecesDrawn;
         spent += ms;
+        if (!bands_.done() && frame.inputWaiting && frame.inputWaiting()) {
+            work.interrupted = true;
+            break;
+        }
     }
     if (bands_.done()) {
         fullShown_ = true;

@@ -18,6 +18,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <functional>
 #include <optional>
 
 namespace volfocus::render {
@@ -30,13 +31,17 @@ struct ViewFrame {
     bool moving = false;
     QualityLevel interaction = qualityLevel(Quality::Interactive);
     RefineBudget budget;
+    // Asked after each piece of the refinement: true ends the frame, so that
+    // the input is read and answered by the next one.
+    std::function<bool()> inputWaiting;
 };
 
 // What a frame drew, for the frame budget and --timing.
 struct ViewFrameWork {
     std::optional<double> interactionMs;  // the interaction-level picture, drawn and finished
     int piecesDrawn = 0;
-    bool finished = false;  // the full-quality picture was completed this frame
+    bool interrupted = false;  // input waited, and the frame ended before its budget
+    bool finished = false;     // the full-quality picture was completed this frame
 };
 
 class ProgressiveView {

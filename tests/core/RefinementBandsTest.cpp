@@ -32,10 +32,14 @@ struct Frame {
     double ms = 0.0;
 };
 
-// Draws frames of `budgetMs` until done and checks that the pieces tile the
+// Frames of 25 ms with pieces of up to the whole frame, and of 12.5 ms.
+constexpr RefineBudget kFrame{.ms = 25.0, .pieceMs = 25.0};
+constexpr RefineBudget kHalves{.ms = 25.0, .pieceMs = 12.5};
+
+// Draws frames of `budget` until done and checks that the pieces tile the
 // picture once, in order, cut on the bands and spans (the pixel blocks a
 // GPU shades together): whole bands, or a span of one band.
-std::vector<Frame> refine(RefinementBands& bands, double budgetMs, PixelMs msOfPixel) {
+std::vector<Frame> refine(RefinementBands& bands, RefineBudget budget, PixelMs msOfPixel) {
     bands.start(kWidth, kHeight);
     std::vector<int> drawn(static_cast<std::size_t>(kWidth) * kHeight, 0);
     std::vector<Frame> frames;
@@ -43,7 +47,7 @@ std::vector<Frame> refine(RefinementBands& bands, double budgetMs, PixelMs msOfP
     for (int f = 0; !bands.done() && f < 100000; ++f) {
         Frame frame;
         for (int n = 0;; ++n) {
-            const RefinePiece p = bands.next({.ms = budgetMs}, frame.ms, n);
+            const RefinePiece p = bands.next(budget, frame.ms, n);
             if (p.pixels() == 0) break;
             if (n == 0) frame.firstRow = p.y;
             EXPECT_EQ(p.y % kBand, 0);
@@ -70,7 +74,7 @@ TEST(RefinementBandsTest, EvenPixelsFillEachFrameToItsBudget) {
     RefinementBands bands;
     // Rows of 4 ms (4.3 s in one shot), 25 ms a frame. The first piece, not
     // yet timed, is a 64th of the picture: 16 rows, 64 ms.
-    const std::vector<Frame> frames = refine(bands, 25.0, [](int, int) { return rowOf(4.0); });
+    const std::vector<Frame> frames = refine(bands, kFrame, [](int, int) { return rowOf(4.0); });
     EXPECT_EQ(frames.front().pixels, 16 * kWidth);
     // Then each frame fills its budget to within a span of a band.
     const double spanMs = 4.0 * kBand * kSpan / kWidth;
@@ -79,7 +83,7 @@ TEST(RefinementBandsTest, EvenPixelsFillEachFrameToItsBudget) {
         EXPECT_GT(frames[f].ms, 25.0 - 2 * spanMs) << "frame " << f;
     }
     // A second picture starts from the time per pixel it measured.
-    const std::vector<Frame> again = refine(bands, 25.0, [](int, int) { return rowOf(4.0); });
+    const std::vector<Frame> again = refine(bands, kFrame, [](int, int) { return rowOf(4.0); });
     EXPECT_LE(again.front().ms, 25.0 + 1e-9);
 }
 
@@ -87,7 +91,7 @@ TEST(RefinementBandsTest, CheapSkyBelowTheHeadDoesNotTakeAllTheHeadInOnePiece) {
     RefinementBands bands;
     // Empty sky (0.01 ms a row) below a head (4 ms a row) from row 300.
     const std::vector<Frame> frames =
-        refine(bands, 25.0, [](int, int y) { return y < 300 ? rowOf(0.01) : rowOf(4.0); });
+        refine(bands, kFrame, [](int, int y) { return y < 300 ? rowOf(0.01) : rowOf(4.0); });
     // The piece that crosses into the head holds at most a 64th of the
     // picture, 16 rows; by the sky's time per pixel it would be all.
     double worst = 0.0;
@@ -101,12 +105,12 @@ TEST(RefinementBandsTest, TheSkyBesideTheHeadIsNotTakenForIt) {
     // (4 ms). Each span is predicted by the band below, and a piece that
     // spans both is timed as a whole: the head's spans then look cheaper
     // than they are. Once the profile has seen two bands, a frame overruns
-    // by its last piece's error only, at most a kPiecesPerFrame-th of the
-    // budget (pieces of the whole budget overran to 35.6 ms).
-    const std::vector<Frame> frames = refine(bands, 25.0, [](int x, int) { return x < 960 ? 1e-4 : 4e-3; });
+    // by its last piece's error only: here within 15 % with pieces of half
+    // the frame (27.4 ms); pieces of the whole frame overran by 26 %.
+    const std::vector<Frame> frames = refine(bands, kHalves, [](int x, int) { return x < 960 ? 1e-4 : 4e-3; });
     for (std::size_t f = 0; f < frames.size(); ++f) {
         if (frames[f].firstRow < 16 + 2 * kBand) continue;
-        EXPECT_LE(frames[f].ms, 25.0 * (1.0 + 1.0 / RefinementBands::kPiecesPerFrame)) << "frame " << f;
+        EXPECT_LE(frames[f].ms, 1.15 * kHalves.ms) << "frame " << f;
     }
 }
 
@@ -125,7 +129,7 @@ TEST(RefinementBandsTest, WhereNoBandFitsEachFrameDrawsOneSpan) {
         static double rowMs;
         rowMs = c.rowMs;
         RefinementBands bands;
-        const std::vector<Frame> frames = refine(bands, 25.0, [](int, int) { return rowOf(rowMs); });
+        const std::vector<Frame> frames = refine(bands, kFrame, [](int, int) { return rowOf(rowMs); });
         // The first piece, untimed, is 16 rows; then 8 spans a band (7 of
         // 256 columns and the 128 left).
         const int spansPerBand = (kWidth + kSpan - 1) / kSpan;
@@ -139,7 +143,7 @@ TEST(RefinementBandsTest, WhereNoBandFitsEachFrameDrawsOneSpan) {
 
 TEST(RefinementBandsTest, AFastGpuFinishesInOneFrame) {
     RefinementBands bands;
-    EXPECT_EQ(refine(bands, 25.0, [](int, int) { return 0.0; }).size(), 1u);
+    EXPECT_EQ(refine(bands, kFrame, [](int, int) { return 0.0; }).size(), 1u);
 }
 
 struct FixedRowsCase {

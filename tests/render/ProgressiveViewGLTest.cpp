@@ -200,6 +200,29 @@ TEST(ProgressiveViewGLTest, AChangeInTheMiddleOfARefinementIsDrawnByTheNextFrame
     EXPECT_NEAR(view.refining().value_or(-1.0), 256.0 * 4.0 / (kWidth * kHeight), 1e-9);
 }
 
+TEST(ProgressiveViewGLTest, InputWaitingEndsTheFrameAfterThePieceInFlight) {
+    Fixture& f = fixture();
+    const VolumeRenderParams params = sceneWith(MappingKind::VolumeLens);
+    ProgressiveView view;
+    ASSERT_TRUE(view.draw(f.gpu, f.renderer, params, frameAt(true, false)).ok());
+    // Live pacing: a frame with all the time there is, in pieces of a span.
+    ViewFrame frame = frameAt(false, false);
+    frame.budget = {.ms = 1e9, .pieceMs = 1e-9, .rowsPerFrame = 0};
+    frame.inputWaiting = [] { return true; };
+    auto interrupted = view.draw(f.gpu, f.renderer, params, frame);
+    ASSERT_TRUE(interrupted.ok()) << interrupted.error().message;
+    EXPECT_EQ(interrupted->piecesDrawn, 1);
+    EXPECT_TRUE(interrupted->interrupted);
+    ASSERT_TRUE(view.refining());
+    // Nothing waits: the frame draws every piece left.
+    frame.inputWaiting = [] { return false; };
+    auto rest = view.draw(f.gpu, f.renderer, params, frame);
+    ASSERT_TRUE(rest.ok()) << rest.error().message;
+    EXPECT_GT(rest->piecesDrawn, 1);
+    EXPECT_FALSE(rest->interrupted);
+    EXPECT_TRUE(rest->finished);
+}
+
 TEST(ProgressiveViewGLTest, ABudgetOfThePicturesRowsFinishesItInOneFrame) {
     Fixture& f = fixture();
     const VolumeRenderParams params = sceneWith(MappingKind::VolumeLens);
