@@ -7,23 +7,32 @@
 
 namespace volfocus {
 
-namespace {
-// A frame's time at divisor `to`, from one at `from`: the rays are the
-// pixels, (1 / d)^2 of the pane's. The fixed cost of a frame makes the true
-// time fall slower than this, so a finer level is predicted dearer than it
-// is (refining is cautious) and a coarser one cheaper (the next frames at it
-// coarsen again if need be).
-double scaledMs(double ms, int from, int to) {
-    const double r = static_cast<double>(from) / static_cast<double>(to);
-    return ms * r * r;
+// A frame's time at another level: the rays are the pixels, (1 / d)^2 of
+// the pane's, and each takes samples in proportion to 1 / step. The fixed
+// cost of a frame makes the true time fall slower than this, so a finer
+// level is predicted dearer than it is (refining is cautious) and a coarser
+// one cheaper (the next frames at it coarsen again if need be).
+double InteractionLevel::scaledMs(double ms, int from, int to) const {
+    const auto at = [this](int rung) {
+        const double d = std::min(bounds_.finestDivisor + rung, bounds_.coarsestDivisor);
+        const int doublings = std::max(0, bounds_.finestDivisor + rung - bounds_.coarsestDivisor);
+        return d * d * static_cast<double>(1 << doublings);
+    };
+    return ms * at(from) / at(to);
 }
-}  // namespace
+
+double InteractionLevel::stepVoxels() const {
+    const int doublings = std::max(0, bounds_.finestDivisor + rung_ - bounds_.coarsestDivisor);
+    return qualityLevel(Quality::Interactive).stepVoxels * static_cast<double>(1 << doublings);
+}
 
 InteractionLevel::InteractionLevel(InteractionBounds bounds)
-    : bounds_(bounds), divisor_(std::clamp(qualityLevel(Quality::Interactive).pixelDivisor, bounds.finestDivisor,
-                                           bounds.coarsestDivisor)) {
+    : bounds_(bounds),
+      rung_(std::clamp(qualityLevel(Quality::Interactive).pixelDivisor, bounds.finestDivisor, bounds.coarsestDivisor) -
+            bounds.finestDivisor) {
     VOLFOCUS_ASSERT(bounds.finestDivisor >= 1 && bounds.finestDivisor <= bounds.coarsestDivisor,
                     "the finest divisor is 1 or more and at most the coarsest");
+    VOLFOCUS_ASSERT(bounds.stepDoublings >= 0 && bounds.stepDoublings <= 4, "the step doubles 0 to 4 times");
     VOLFOCUS_ASSERT(bounds.targetMs > 0.0, "the target frame time is positive");
 }
 
@@ -32,23 +41,22 @@ bool InteractionLevel::rendered(double ms) {
     ++recentCount_;
     const double target = bounds_.targetMs;
     std::optional<double> coarsenFor;  // the time the coarser level is chosen for
-    int next = divisor_;
+    int next = rung_;
     if (ms > 2.0 * target) coarsenFor = ms;
     if (recentCount_ >= kWindow) {
         std::array<double, kWindow> sorted = recentMs_;
         std::sort(sorted.begin(), sorted.end());
         if (!coarsenFor && sorted[kWindow / 2] > target) coarsenFor = sorted[kWindow / 2];
-        if (!coarsenFor && divisor_ > bounds_.finestDivisor &&
-            scaledMs(sorted.back(), divisor_, divisor_ - 1) <= kFinerShare * target)
-            next = divisor_ - 1;
+        if (!coarsenFor && rung_ > 0 && scaledMs(sorted.back(), rung_, rung_ - 1) <= kFinerShare * target)
+            next = rung_ - 1;
     }
     if (coarsenFor) {
-        next = divisor_ + 1;
-        while (next < bounds_.coarsestDivisor && scaledMs(*coarsenFor, divisor_, next) > kCoarserShare * target) ++next;
+        next = rung_ + 1;
+        while (next < topRung() && scaledMs(*coarsenFor, rung_, next) > kCoarserShare * target) ++next;
     }
-    next = std::clamp(next, bounds_.finestDivisor, bounds_.coarsestDivisor);
-    if (next == divisor_) return false;
-    divisor_ = next;
+    next = std::clamp(next, 0, topRung());
+    if (next == rung_) return false;
+    rung_ = next;
     recentCount_ = 0;  // the next decision on frames at the new level only
     return true;
 }

@@ -49,10 +49,8 @@ RefinePiece RefinementBands::next(const RefineBudget& budget, double spentMs, in
     if (done()) return {0, y_, 0, 0};
     const double left = std::max(budget.ms - spentMs, 0.0);
     const double cap = std::min(left, budget.pieceMs);
-    // Grows a piece by `add` of predicted `ms` while it fits: the first
-    // addition within what the frame has left, the others within the cap.
-    const auto fits = [&](double sum, double ms, bool first, std::int64_t pixelsThen) {
-        return sum + ms <= (first ? left : cap) && pixelsThen <= largest;
+    const auto fits = [&](double sum, double ms, std::int64_t pixelsThen) {
+        return sum + ms <= cap && pixelsThen <= largest;
     };
     if (x_ == 0) {
         int rows = 0;
@@ -60,7 +58,7 @@ RefinePiece RefinementBands::next(const RefineBudget& budget, double spentMs, in
         while (y_ + rows < height_) {
             const int h = std::min(kBandRows, height_ - y_ - rows);
             const double band = predictedMs(0, width_, h);
-            if (!fits(ms, band, false, static_cast<std::int64_t>(rows + h) * width_)) break;
+            if (!fits(ms, band, static_cast<std::int64_t>(rows + h) * width_)) break;
             ms += band;
             rows += h;
         }
@@ -72,7 +70,7 @@ RefinePiece RefinementBands::next(const RefineBudget& budget, double spentMs, in
     while (x_ + columns < width_) {
         const int w = std::min(kSpanColumns, width_ - x_ - columns);
         const double span = predictedMs(x_ + columns, w, bandHeight);
-        if (!fits(ms, span, columns == 0, static_cast<std::int64_t>(columns + w) * bandHeight)) break;
+        if (!fits(ms, span, static_cast<std::int64_t>(columns + w) * bandHeight)) break;
         ms += span;
         columns += w;
     }

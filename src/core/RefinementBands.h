@@ -18,7 +18,11 @@
 // machine; one shot 8.5 s; frames of 45 ms): pieces of 11 ms in bands of 8
 // rows and spans of 64 columns took 21.2 s; of 22 ms in bands of 4 rows and
 // spans of 64, 128 or 256 columns 15.7, 13.4-17.7 and 13.7 s; of 45 ms,
-// 4 x 256, 12.5 s, but a piece took 79 ms.
+// 4 x 256, 12.5 s, but a piece took 79 ms. With frames of 200 ms that end
+// for input (RefineBudget), spans of 256 columns kept the noisy phantom's
+// picture to 1.15 times its one-shot time but a span in its centre took
+// 60 ms, past the latency; of 64 columns (one tile, one thread) 1.66
+// times; of 128, 1.21 times, no input waiting over 86 ms.
 
 #include <cstdint>
 #include <vector>
@@ -63,8 +67,8 @@ public:
 
     // The piece to draw next in a frame of `budget` that has drawn
     // `piecesThisFrame` pieces in `spentMs`: as many pixels as are
-    // predicted to take the budget's pieceMs (a span more where the frame
-    // has that left), at most a kPieceShare-th of the picture or one span
+    // predicted to take the budget's pieceMs and the frame has left, at
+    // most a kPieceShare-th of the picture or one span
     // (the first piece, untimed, is that); at least one span in a frame's
     // first piece, and none when not one span fits and the frame has drawn
     // a piece already. A pixel is predicted to cost what the pixels of its
@@ -81,7 +85,7 @@ public:
     void rendered(RefinePiece piece, double ms);
 
     static constexpr int kBandRows = 4;
-    static constexpr int kSpanColumns = 256;
+    static constexpr int kSpanColumns = 128;
     // The largest piece, and the first when none has been timed yet: a 64th
     // of the picture, 32,400 pixels at 1920 x 1080 (about 130 ms where the
     // one-shot picture takes 8.3 s, llvmpipe's lens with every effect),

@@ -10,10 +10,16 @@
 namespace volfocus {
 namespace {
 
-// A scene whose 3D view costs `fullPaneMs` at divisor 1: a frame at
-// divisor d costs fullPaneMs / d^2 plus a fixed `overheadMs`.
+// A scene whose 3D view costs `fullPaneMs` at divisor 1 and the
+// interactive step: a frame at divisor d and step s costs fullPaneMs / d^2,
+// in proportion to the samples (1 / s), plus a fixed `overheadMs`.
+double frameMs(double fullPaneMs, double overheadMs, QualityLevel at) {
+    const double samples = qualityLevel(Quality::Interactive).stepVoxels / at.stepVoxels;
+    return fullPaneMs / (at.pixelDivisor * at.pixelDivisor) * samples + overheadMs;
+}
+
 double frameMs(double fullPaneMs, double overheadMs, int divisor) {
-    return fullPaneMs / (divisor * divisor) + overheadMs;
+    return frameMs(fullPaneMs, overheadMs, {divisor, qualityLevel(Quality::Interactive).stepVoxels});
 }
 
 // The divisors of `frames` moving frames of a scene, one per frame.
@@ -21,7 +27,7 @@ std::vector<int> drive(InteractionLevel& level, double fullPaneMs, double overhe
     std::vector<int> divisors;
     for (int f = 0; f < frames; ++f) {
         divisors.push_back(level.divisor());
-        level.rendered(frameMs(fullPaneMs, overheadMs, level.divisor()));
+        level.rendered(frameMs(fullPaneMs, overheadMs, level.level()));
     }
     return divisors;
 }
@@ -31,9 +37,10 @@ struct SceneCase {
     double fullPaneMs;  // the 3D view at full size
     double overheadMs;
     int settles;  // the divisor it must settle on
+    double settlesStep = 1.0;
 };
 
-// Bounds 2 to 16, target 40 ms.
+// Bounds 2 to 16 and two doublings of the step of 1 voxel, target 40 ms.
 const SceneCase kScenes[] = {
     // 200 ms at full size: 50 ms at 1/2 is over, 22 ms at 1/3 fits.
     {"ALightSceneAtAThird", 200.0, 0.0, 3},
@@ -41,9 +48,13 @@ const SceneCase kScenes[] = {
     {"ALighterOneAtTheFinestLevel", 100.0, 0.0, 2},
     // 4 s at full size: 1/12 is 28 ms; 1/11 would be 33 ms, too near.
     {"AHeavySceneAtATwelfth", 4000.0, 0.0, 12},
-    // 40 s: 156 ms even at the coarsest, where it stays (resolution gives
-    // way only so far).
-    {"AVeryHeavySceneAtTheCoarsest", 40000.0, 0.0, 16},
+    // 15 s: 59 ms at 1/16, 29 ms with the step doubled there.
+    {"AHeavierSceneAtTheCoarsestWithTheStepDoubled", 15000.0, 0.0, 16, 2.0},
+    // 40 s: 78 ms at 1/16 and step 2, 39 ms at step 4.
+    {"AVeryHeavySceneAtStep4", 40000.0, 0.0, 16, 4.0},
+    // 100 s: 98 ms even at the coarsest rung, where it stays (resolution
+    // gives way only so far).
+    {"AnImpossibleSceneAtTheCoarsest", 100000.0, 0.0, 16, 4.0},
     // 1 s: 1/5 is 40 ms (not under), 1/6 is 28 ms.
     {"AMidSceneBetween", 1000.0, 0.0, 6},
     // 10 ms of fixed cost per frame that no divisor removes.
@@ -58,6 +69,7 @@ TEST_P(InteractionLevelScenes, SettleOnTheFinestLevelThatHoldsTheTargetAndStay) 
     const std::vector<int> divisors = drive(level, c.fullPaneMs, c.overheadMs, 60);
     // Settled within 12 frames, and no change in the 48 after: no flicker.
     for (std::size_t f = 12; f < divisors.size(); ++f) EXPECT_EQ(divisors[f], c.settles) << "frame " << f;
+    EXPECT_EQ(level.stepVoxels(), c.settlesStep);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, InteractionLevelScenes, testing::ValuesIn(kScenes),
@@ -106,6 +118,25 @@ TEST(InteractionLevelTest, KeepsItsBounds) {
     EXPECT_EQ(level.divisor(), 4);
     drive(level, 1e6, 0.0, 20);
     EXPECT_EQ(level.divisor(), 5);
+    EXPECT_EQ(level.stepVoxels(), 4.0);
+    bounds.stepDoublings = 0;
+    InteractionLevel fixedStep(bounds);
+    drive(fixedStep, 1e6, 0.0, 20);
+    EXPECT_EQ(fixedStep.level().stepVoxels, qualityLevel(Quality::Interactive).stepVoxels);
+}
+
+TEST(InteractionLevelTest, TheStepComesBackBeforeTheResolution) {
+    InteractionLevel level;
+    drive(level, 15000.0, 0.0, 20);
+    ASSERT_EQ(level.level().stepVoxels, 2.0);
+    // The effects go off: back to a finer step first, then finer pixels.
+    level.rendered(frameMs(1000.0, 0.0, level.level()));
+    level.rendered(frameMs(1000.0, 0.0, level.level()));
+    level.rendered(frameMs(1000.0, 0.0, level.level()));
+    EXPECT_EQ(level.divisor(), 16);
+    EXPECT_EQ(level.stepVoxels(), 1.0);
+    drive(level, 1000.0, 0.0, 60);
+    EXPECT_EQ(level.divisor(), 6);
 }
 
 }  // namespace

@@ -101,16 +101,17 @@ TEST(RefinementBandsTest, CheapSkyBelowTheHeadDoesNotTakeAllTheHeadInOnePiece) {
 
 TEST(RefinementBandsTest, TheSkyBesideTheHeadIsNotTakenForIt) {
     RefinementBands bands;
-    // The left half sky (a span of a band 0.1 ms), the right half the head
-    // (4 ms). Each span is predicted by the band below, and a piece that
+    // The left half sky (a span of a band 0.03 ms), the right half the head
+    // (1 ms). Each span is predicted by the band below, and a piece that
     // spans both is timed as a whole: the head's spans then look cheaper
     // than they are. Once the profile has seen two bands, a frame overruns
-    // by its last piece's error only: here within 15 % with pieces of half
-    // the frame (27.4 ms); pieces of the whole frame overran by 26 %.
+    // by its last piece's error only, here at most half a piece (30.5 ms).
+    // By the last piece's time per pixel alone, a piece begun in the sky
+    // would run on into the head: up to a 64th of the picture, 130 ms.
     const std::vector<Frame> frames = refine(bands, kHalves, [](int x, int) { return x < 960 ? 1e-4 : 4e-3; });
     for (std::size_t f = 0; f < frames.size(); ++f) {
         if (frames[f].firstRow < 16 + 2 * kBand) continue;
-        EXPECT_LE(frames[f].ms, 1.15 * kHalves.ms) << "frame " << f;
+        EXPECT_LE(frames[f].ms, kHalves.ms + kHalves.pieceMs / 2) << "frame " << f;
     }
 }
 
@@ -119,10 +120,10 @@ struct DearRowsCase {
     double rowMs;
 };
 
-// Rows of 40 ms: a band of 4 rows would take 160 ms, a span of 256 columns
-// 21.3 ms, and a frame of 25 ms holds one. Rows of 400 ms: a span takes
+// Rows of 80 ms: a band of 4 rows would take 320 ms, a span of 128 columns
+// 21.3 ms, and a frame of 25 ms holds one. Rows of 800 ms: a span takes
 // 213 ms, and still each frame draws one, not none.
-const DearRowsCase kDearRows[] = {{"ASpanFits", 40.0}, {"NoSpanFits", 400.0}};
+const DearRowsCase kDearRows[] = {{"ASpanFits", 80.0}, {"NoSpanFits", 800.0}};
 
 TEST(RefinementBandsTest, WhereNoBandFitsEachFrameDrawsOneSpan) {
     for (const DearRowsCase& c : kDearRows) {
@@ -130,8 +131,7 @@ TEST(RefinementBandsTest, WhereNoBandFitsEachFrameDrawsOneSpan) {
         rowMs = c.rowMs;
         RefinementBands bands;
         const std::vector<Frame> frames = refine(bands, kFrame, [](int, int) { return rowOf(rowMs); });
-        // The first piece, untimed, is 16 rows; then 8 spans a band (7 of
-        // 256 columns and the 128 left).
+        // The first piece, untimed, is 16 rows; then 15 spans a band.
         const int spansPerBand = (kWidth + kSpan - 1) / kSpan;
         EXPECT_EQ(frames.size(), 1u + static_cast<std::size_t>((kHeight - 16) / kBand * spansPerBand)) << c.name;
         for (std::size_t f = 1; f < frames.size(); ++f) {
@@ -155,13 +155,13 @@ struct FixedRowsCase {
 const FixedRowsCase kFixedRows[] = {
     // Whole bands: 30 rows' pixels are 7 bands, and the 16 rows left one piece.
     {"WholeBands", 64, 100, 30, {{0, 0, 64, 28}, {0, 28, 64, 28}, {0, 56, 64, 28}, {0, 84, 64, 16}}},
-    // A row's pixels fit no band of 4: spans of 256 columns, then the 88
-    // left; the last band has 2 rows.
+    // A row's pixels fit no band of 4, nor a span of it: a span of 128
+    // columns a frame, then the 44 left; the last band has 2 rows.
     {"SpansOfABand",
-     600,
+     300,
      6,
      1,
-     {{0, 0, 256, 4}, {256, 0, 256, 4}, {512, 0, 88, 4}, {0, 4, 256, 2}, {256, 4, 256, 2}, {512, 4, 88, 2}}},
+     {{0, 0, 128, 4}, {128, 0, 128, 4}, {256, 0, 44, 4}, {0, 4, 128, 2}, {128, 4, 128, 2}, {256, 4, 44, 2}}},
 };
 
 TEST(RefinementBandsTest, AFixedRowCountIsTheSameOnAnyMachine) {

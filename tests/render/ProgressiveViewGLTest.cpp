@@ -20,13 +20,13 @@ namespace {
 
 using namespace volfocus::render;
 
-// 3 rows' pixels a frame: a band of 4 rows in two frames (a span of 256
+// 3 rows' pixels a frame: a band of 4 rows in two frames (a span of 128
 // columns, then the 32 left), 48 frames.
-constexpr int kWidth = 288, kHeight = 96;
+constexpr int kWidth = 160, kHeight = 96;
 constexpr int kRowsPerFrame = 3;
 constexpr int kRefineFrames = 48;
 // What the first three frames draw: the first band and a span of the second.
-constexpr double kThreeFramesShare = (4.0 * kWidth + 256.0 * 4.0) / (kWidth * kHeight);
+constexpr double kThreeFramesShare = (4.0 * kWidth + 128.0 * 4.0) / (kWidth * kHeight);
 
 const BodyMask& tiltedMask() {
     static const BodyMask mask = [] {
@@ -197,7 +197,7 @@ TEST(ProgressiveViewGLTest, AChangeInTheMiddleOfARefinementIsDrawnByTheNextFrame
     EXPECT_TRUE(std::isinf(psnrOf(shown, expected))) << "the next frame shows the turned head";
     // Let go: refining the turned head starts over, from its first piece.
     ASSERT_TRUE(view.draw(f.gpu, f.renderer, turned, frameAt(false, false)).ok());
-    EXPECT_NEAR(view.refining().value_or(-1.0), 256.0 * 4.0 / (kWidth * kHeight), 1e-9);
+    EXPECT_NEAR(view.refining().value_or(-1.0), 128.0 * 4.0 / (kWidth * kHeight), 1e-9);
 }
 
 TEST(ProgressiveViewGLTest, InputWaitingEndsTheFrameAfterThePieceInFlight) {
@@ -205,9 +205,10 @@ TEST(ProgressiveViewGLTest, InputWaitingEndsTheFrameAfterThePieceInFlight) {
     const VolumeRenderParams params = sceneWith(MappingKind::VolumeLens);
     ProgressiveView view;
     ASSERT_TRUE(view.draw(f.gpu, f.renderer, params, frameAt(true, false)).ok());
-    // Live pacing: a frame with all the time there is, in pieces of a span.
+    // Live pacing: a frame with all the time there is, in pieces of at most
+    // a 64th of the picture.
     ViewFrame frame = frameAt(false, false);
-    frame.budget = {.ms = 1e9, .pieceMs = 1e-9, .rowsPerFrame = 0};
+    frame.budget = {.ms = 1e9, .pieceMs = 1e9, .rowsPerFrame = 0};
     frame.inputWaiting = [] { return true; };
     auto interrupted = view.draw(f.gpu, f.renderer, params, frame);
     ASSERT_TRUE(interrupted.ok()) << interrupted.error().message;
