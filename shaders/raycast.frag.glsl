@@ -84,9 +84,10 @@ uniform vec3 uHighlightMax;
 uniform vec3 uUnattenuatedMin;
 uniform vec3 uUnattenuatedMax;
 // core/EmptySpaceMap.h, subBlockLeapCodes: per sub-block of uSubBlockVoxels
-// voxels, 0 if it can show anything, 1 if it cannot but its block (of
-// uBlockVoxels) can, 1 + D if its block is D >= 1 blocks (Chebyshev) from
-// the nearest block that can. The ray leaps over the full steps whose
+// voxels, 0 if it can show anything (kInsideBody if it can and no point in
+// it reads a body-mask cell outside the body), 1 if it cannot but its block
+// (of uBlockVoxels) can, 1 + D if its block is D >= 1 blocks (Chebyshev)
+// from the nearest block that can. The ray leaps over the full steps whose
 // samples stay in the sub-block, or in the cube of blocks within D - 1 of
 // its block, which are all transparent.
 // A MIP leaps over a block (D = 1) whose largest HU (uBlockMax) classifies
@@ -115,6 +116,7 @@ uniform highp sampler2D uLeapGridBounds;
 uniform bool uBodyMask;
 uniform highp sampler3D uBody;
 uniform vec3 uBodyCellVoxels;
+const uint kInsideBody = 255u;  // core/EmptySpaceMap.h, kLeapCodeInsideBody
 uniform bool uLeapAhead;
 const float kLeapSlackVoxels = 0.5 - 1.0 / 64.0;
 #if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
@@ -305,11 +307,29 @@ Effect effectAt(vec3 x, float s) {
 #endif
 }
 
+// The body-mask cell the original point t looks up.
+ivec3 bodyCell(vec3 t) {
+    return clamp(ivec3(floor(t * uVoxels / uBodyCellVoxels)), ivec3(0), textureSize(uBody, 0) - 1);
+}
+
+// The voxels (inclusive) of the sub-block whose leap code leapLanding read
+// last, when that code is kInsideBody; otherwise none (max < 0): a MIP reads
+// no codes. Every cell
+// overlapping them is inside (core/EmptySpaceMap.h, BlockRanges::insideBody),
+// so the test is on the sample's cell itself, not on which sub-block its
+// point rounds into.
+ivec3 gInsideVoxelsMin = ivec3(0);
+ivec3 gInsideVoxelsMax = ivec3(-1);
+
 bool outsideBody(vec3 t) {
-    ivec3 cell = ivec3(floor(t * uVoxels / uBodyCellVoxels));
+    ivec3 cell = bodyCell(t);
+    ivec3 cellVoxels = ivec3(uBodyCellVoxels);
+    ivec3 first = cell * cellVoxels;
+    if (all(lessThanEqual(first, gInsideVoxelsMax)) && all(greaterThanEqual(first + cellVoxels - 1, gInsideVoxelsMin)))
+        return false;
     // R8 of the mask's bytes 0 and 1: 1 reads 1 / 255.
     countFetches(VF_FETCH_BODY_MASK, 1);
-    return texelFetch(uBody, clamp(cell, ivec3(0), textureSize(uBody, 0) - 1), 0).r < 0.5 / 255.0;
+    return texelFetch(uBody, cell, 0).r < 0.5 / 255.0;
 }
 
 vec4 classify(float hu) {
@@ -554,7 +574,11 @@ int leapLanding(vec3 p, float s, int n, float brightest) {
     float dist = classify(top + 1.0 + abs(top) / 1024.0).r <= brightest ? 1.0 : 0.0;
 #else
     countFetches(VF_FETCH_LEAP_GRID, 1);
-    float dist = float(texelFetch(uEmptySpace, checking, 0).r) - 1.0;
+    uint code = texelFetch(uEmptySpace, checking, 0).r;
+    ivec3 subBlockVoxels = ivec3(uSubBlockVoxels);
+    gInsideVoxelsMin = checking * subBlockVoxels;
+    gInsideVoxelsMax = code == kInsideBody ? gInsideVoxelsMin + subBlockVoxels - 1 : ivec3(-1);
+    float dist = code == kInsideBody ? -1.0 : float(code) - 1.0;
     if (dist == 0.0) {
         dist = 1.0;
         corner = vec3(checking);

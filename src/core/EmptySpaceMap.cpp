@@ -102,6 +102,7 @@ void subBlockLeapCodes(const EmptySpaceMap& map, const BlockRanges& subBlocks, s
     const glm::ivec3 factor = map.blockVoxels / subBlocks.blockVoxels;
     const glm::ivec3 n = subBlocks.blocks;
     codes.resize(subBlocks.max.size());
+    const std::uint8_t* inside = subBlocks.insideBody.size() == codes.size() ? subBlocks.insideBody.data() : nullptr;
     std::vector<int> blockOfX(static_cast<std::size_t>(n.x));
     for (int x = 0; x < n.x; ++x) blockOfX[static_cast<std::size_t>(x)] = x / factor.x;
     for (int z = 0; z < n.z; ++z)
@@ -111,8 +112,13 @@ void subBlockLeapCodes(const EmptySpaceMap& map, const BlockRanges& subBlocks, s
             for (int x = 0; x < n.x; ++x) {
                 const std::size_t i = row + static_cast<std::size_t>(x);
                 const int d = distances[blockOfX[static_cast<std::size_t>(x)]];
-                codes[i] = d > 0 ? static_cast<std::uint8_t>(std::min(d + 1, 255))
-                                 : static_cast<std::uint8_t>(subBlocks.max[i] > map.transparentUpToHu ? 0 : 1);
+                if (d > 0) {
+                    codes[i] = static_cast<std::uint8_t>(std::min(d + 1, kLeapCodeInsideBody - 1));
+                } else if (subBlocks.max[i] <= map.transparentUpToHu) {
+                    codes[i] = 1;
+                } else {
+                    codes[i] = inside && inside[i] ? kLeapCodeInsideBody : 0;
+                }
             }
         }
 }
@@ -223,6 +229,30 @@ void hideOutsideBody(BlockRanges& r, const BodyMask& mask) {
             }
 }
 
+// A point p (voxels) reads the cell floor(p / cellVoxels) clamped to the
+// mask (shaders/raycast.frag.glsl, bodyCell); for a point of block b the
+// cells from b * B / C to ((b + 1) * B - 1) / C, the last of the mask at
+// most. The ray caster tests a sample's cell against the block's voxels the
+// same way, so a rounding that puts a sample's point in the next block
+// cannot read a cell that was not checked here.
+void markInsideBody(BlockRanges& r, const BodyMask& mask) {
+    const glm::ivec3 cells = mask.cells;
+    r.insideBody.assign(r.max.size(), 0);
+    for (int bz = 0; bz < r.blocks.z; ++bz)
+        for (int by = 0; by < r.blocks.y; ++by)
+            for (int bx = 0; bx < r.blocks.x; ++bx) {
+                const glm::ivec3 b(bx, by, bz);
+                const glm::ivec3 c0 = b * r.blockVoxels / mask.cellVoxels;
+                const glm::ivec3 c1 = glm::min(((b + 1) * r.blockVoxels - 1) / mask.cellVoxels, cells - 1);
+                bool inside = true;
+                for (int z = c0.z; z <= c1.z && inside; ++z)
+                    for (int y = c0.y; y <= c1.y && inside; ++y)
+                        for (int x = c0.x; x <= c1.x && inside; ++x)
+                            inside = mask.inside[indexOf({x, y, z}, cells)] != 0;
+                r.insideBody[indexOf(b, r.blocks)] = inside ? 1 : 0;
+            }
+}
+
 }  // namespace
 
 EmptySpaceRanges hideOutsideBody(const EmptySpaceRanges& ranges, const BodyMask& mask) {
@@ -230,6 +260,8 @@ EmptySpaceRanges hideOutsideBody(const EmptySpaceRanges& ranges, const BodyMask&
     if (mask.dimensions != ranges.blocks.voxels || !mask.bodyFound) return out;
     hideOutsideBody(out.blocks, mask);
     hideOutsideBody(out.subBlocks, mask);
+    markInsideBody(out.blocks, mask);
+    markInsideBody(out.subBlocks, mask);
     return out;
 }
 

@@ -48,6 +48,12 @@ struct BlockRanges {
     // and one more on each side (the opacity ramps rise with HU, so the
     // largest value decides whether a block can show anything).
     std::vector<std::int16_t> max;
+    // Per block after hideOutsideBody, x fastest: 1 where every body-mask
+    // cell that a point in the block looks up is inside the body, so the ray
+    // caster needs no mask fetch for the block's samples; empty without a
+    // mask. The lookup is of the point's own cell, clamped to the mask, so
+    // these are the cells overlapping the block's voxels.
+    std::vector<std::uint8_t> insideBody;
 };
 
 // Blocks of emptySpaceBlockVoxels(volume's spacing) unless given.
@@ -75,7 +81,8 @@ EmptySpaceRanges computeEmptySpaceRanges(const Volume& volume);
 // The ranges with what the body mask hides taken out: a block whose
 // trilinear neighbourhood (its voxels and one more on each side) lies in
 // hidden cells only reads nothing the 3D view shows, and its largest HU
-// becomes INT16_MIN. Once per case and mask, on the loading thread.
+// becomes INT16_MIN; and the blocks wholly inside the body marked
+// (BlockRanges::insideBody). Once per case and mask, on the loading thread.
 EmptySpaceRanges hideOutsideBody(const EmptySpaceRanges& ranges, const BodyMask& mask);
 
 struct EmptySpaceMap {
@@ -99,12 +106,15 @@ EmptySpaceMap buildEmptySpaceMap(const BlockRanges& ranges, double transparentUp
 
 // What the ray caster reads, one code per sub-block (`subBlocks`, the ranges
 // of subBlockVoxels(map.blockVoxels)), x fastest: 0 where the sub-block can
-// show something; 1 where it cannot but its block can (leap over the
-// sub-block); 1 + D where its block is at distance D >= 1 (leap over the
-// cube of blocks), at most 255. One texture fetch per sub-block then serves
-// both levels. `codes` is resized and keeps its storage: at every opacity
-// change a fresh 12 MB buffer (full phantom) cost 3x the codes themselves in
-// page faults.
+// show something; kLeapCodeInsideBody where it can and is wholly inside the
+// body (subBlocks.insideBody: its samples need no mask fetch); 1 where it
+// cannot but its block can (leap over the sub-block); 1 + D where its block
+// is at distance D >= 1 (leap over the cube of blocks), at most 254: a
+// shorter leap than D allows skips only transparent samples too. One texture
+// fetch per sub-block then serves both levels and the mask. `codes` is
+// resized and keeps its storage: at every opacity change a fresh 12 MB
+// buffer (full phantom) cost 3x the codes themselves in page faults.
+inline constexpr std::uint8_t kLeapCodeInsideBody = 255;
 void subBlockLeapCodes(const EmptySpaceMap& map, const BlockRanges& subBlocks, std::vector<std::uint8_t>& codes);
 
 }  // namespace volfocus

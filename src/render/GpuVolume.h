@@ -121,7 +121,8 @@ public:
     // axis) on kLeapGridUnit; false for the volume lens, which has none.
     bool hasLeapGrid() const { return hasLeapGrid_; }
     // For the last transfer function, as the colour LUT filters it; bound
-    // as an R8UI 3D texture of its subBlockLeapCodes to kEmptySpaceUnit.
+    // as an R8UI 3D texture of its subBlockLeapCodes (with the body mask's
+    // kLeapCodeInsideBody while it is on) to kEmptySpaceUnit.
     const EmptySpaceMap& emptySpace() const { return emptySpace_; }
     // Computed at upload (less what the body mask hides while it is on). The
     // largest HU of every block as an R16I 3D texture on kBlockMaxUnit, for

@@ -6,6 +6,7 @@
 
 #include "core/BodyMask.h"
 #include "core/CtaPhantom.h"
+#include "core/EmptySpaceMap.h"
 #include "core/Format.h"
 #include "core/SceneSetup.h"
 #include "render/RenderTarget.h"
@@ -18,6 +19,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace volfocus::test {
@@ -63,8 +65,7 @@ struct Scene {
 };
 
 // The scene rendered once per count: the samples, then each kind.
-Result<std::vector<Pixel>> countPixels(const Scene& scene) {
-    VOLFOCUS_TRY(auto gpu, GpuVolume::create(glContext().info(), tinyPhantom().volume, scene.volumeOptions));
+Result<std::vector<Pixel>> countPixels(GpuVolume& gpu, const Scene& scene) {
     VOLFOCUS_TRY(auto renderer, VolumeRenderer::create());
     VOLFOCUS_TRY(auto target, RenderTarget::create(kWidth, kHeight));
     auto pass = [&](GpuRaycastOptions counting) -> Result<std::vector<long long>> {
@@ -84,6 +85,11 @@ Result<std::vector<Pixel>> countPixels(const Scene& scene) {
         for (std::size_t i = 0; i < fetches.size(); ++i) pixels[i].fetches[kind] = fetches[i];
     }
     return pixels;
+}
+
+Result<std::vector<Pixel>> countPixels(const Scene& scene) {
+    VOLFOCUS_TRY(auto gpu, GpuVolume::create(glContext().info(), tinyPhantom().volume, scene.volumeOptions));
+    return countPixels(gpu, scene);
 }
 
 Scene plainScene() {
@@ -183,12 +189,27 @@ const FetchCase kFetchCases[] = {
        }}},
      {FetchKind::Gradient}},
     // The body mask is read for each sample whose classification shows
-    // anything (opacity or colour), here every sample.
+    // anything (opacity or colour), here every sample, unless the sub-block
+    // whose leap code the ray read last is wholly inside the body and the
+    // sample's cell overlaps it (TheSubBlocksInsideTheBody... below).
     {"BodyMaskEverythingVisible",
      [] {
          Scene s = plainScene();
          s.params.transfer = everythingFaintlyVisible();
          s.params.bodyMask = &phantomBodyMask();
+         return s;
+     },
+     {kOneVoxelReadPerSample,
+      kOneClassificationPerSample,
+      {"body-mask <= samples", [](const Pixel& p) { return p[FetchKind::BodyMask] <= p.samples; }}},
+     {FetchKind::BodyMask}},
+    // Without leaps no leap code is read: every sample reads the mask.
+    {"BodyMaskEverythingVisibleWithoutLeaps",
+     [] {
+         Scene s = plainScene();
+         s.params.transfer = everythingFaintlyVisible();
+         s.params.bodyMask = &phantomBodyMask();
+         s.options.blockLeaping = false;
          return s;
      },
      {kOneVoxelReadPerSample,
@@ -305,6 +326,65 @@ TEST(FetchCountGLTest, TheGradientTextureReadsOneTexelWhereTheNeighboursReadSix)
     EXPECT_GT(lit, 0);
     // Transparent samples (brain, scalp) in occupied blocks are not lit.
     EXPECT_LT(lit, samples);
+}
+
+// core/EmptySpaceMap.h, BlockRanges::insideBody: the same mask with and
+// without its sub-blocks wholly inside the body marked. Marked, the rays take
+// the same samples and draw the same picture to the bit, and read the mask
+// less.
+TEST(FetchCountGLTest, TheSubBlocksInsideTheBodySkipTheirMaskReadsAndChangeNoPixel) {
+    const BodyMask& mask = phantomBodyMask();
+    const EmptySpaceRanges marked = hideOutsideBody(computeEmptySpaceRanges(tinyPhantom().volume), mask);
+    ASSERT_FALSE(marked.subBlocks.insideBody.empty());
+    EmptySpaceRanges unmarked = marked;
+    unmarked.blocks.insideBody.clear();
+    unmarked.subBlocks.insideBody.clear();
+    Scene lens = plainScene();
+    addEffects(lens, MappingKind::VolumeLens);
+    lens.params.lighting = Lighting{};
+    Scene everything = plainScene();
+    everything.params.transfer = everythingFaintlyVisible();
+    Scene mip = plainScene();
+    mip.params.raycast.mode = CompositeMode::Mip;
+    const std::pair<const char*, Scene> scenes[] = {
+        {"angiography", plainScene()}, {"everything visible", everything}, {"lens, all effects", lens}, {"MIP", mip}};
+    for (auto [name, scene] : scenes) {
+        scene.params.bodyMask = &mask;
+        auto withMarks = GpuVolume::create(glContext().info(), tinyPhantom().volume);
+        auto withoutMarks = GpuVolume::create(glContext().info(), tinyPhantom().volume);
+        auto renderer = VolumeRenderer::create();
+        auto target = RenderTarget::create(kWidth, kHeight);
+        ASSERT_TRUE(withMarks.ok() && withoutMarks.ok() && renderer.ok() && target.ok());
+        ASSERT_TRUE(withMarks->prepareBodyMask(mask, marked).ok());
+        ASSERT_TRUE(withoutMarks->prepareBodyMask(mask, unmarked).ok());
+        const auto picture = [&](GpuVolume& gpu) {
+            EXPECT_TRUE(renderer->render(gpu, scene.params, *target, scene.options).ok());
+            auto image = target->read();
+            EXPECT_TRUE(image.ok());
+            return image.ok() ? image->pixels : std::vector<std::uint8_t>{};
+        };
+        EXPECT_EQ(picture(*withMarks), picture(*withoutMarks)) << name << ": the marks changed a pixel";
+        auto fewer = countPixels(*withMarks, scene);
+        auto all = countPixels(*withoutMarks, scene);
+        ASSERT_TRUE(fewer.ok() && all.ok()) << name;
+        long long readsMarked = 0, readsUnmarked = 0;
+        int differing = 0;
+        for (std::size_t i = 0; i < all->size(); ++i) {
+            const Pixel& a = (*all)[i];
+            const Pixel& f = (*fewer)[i];
+            readsUnmarked += a[FetchKind::BodyMask];
+            readsMarked += f[FetchKind::BodyMask];
+            if (a.samples != f.samples || f[FetchKind::BodyMask] > a[FetchKind::BodyMask]) ++differing;
+        }
+        EXPECT_EQ(differing, 0) << name << ": pixels whose samples differ or that read the mask more";
+        EXPECT_GT(readsUnmarked, 0) << name;
+        if (scene.params.raycast.mode == CompositeMode::Mip) {
+            // A MIP's leaps read the blocks' largest values, not the codes.
+            EXPECT_EQ(readsMarked, readsUnmarked) << name;
+        } else {
+            EXPECT_LT(readsMarked, readsUnmarked) << name;
+        }
+    }
 }
 
 TEST(FetchCountGLTest, CountingSamplesAndFetchesInOnePassIsRefusedNamingTheKind) {
