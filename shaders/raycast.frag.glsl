@@ -90,8 +90,9 @@ uniform vec3 uUnattenuatedMax;
 // from the nearest block that can. The ray leaps over the full steps whose
 // samples stay in the sub-block, or in the cube of blocks within D - 1 of
 // its block, which are all transparent.
-// A MIP leaps over a block (D = 1) whose largest HU (uBlockMax) classifies
-// no brighter than the brightest sample so far.
+// A MIP leaps over a block (D = 1) whose largest HU (uBlockMax.r) classifies
+// no brighter than the brightest sample so far; uBlockMax.g is 1 where no
+// point in the block reads a body-mask cell outside the body.
 uniform bool uLeap;
 uniform highp usampler3D uEmptySpace;
 uniform highp isampler3D uBlockMax;
@@ -313,11 +314,10 @@ ivec3 bodyCell(vec3 t) {
 }
 
 // The voxels (inclusive) of the sub-block whose leap code leapLanding read
-// last, when that code is kInsideBody; otherwise none (max < 0): a MIP reads
-// no codes. Every cell
-// overlapping them is inside (core/EmptySpaceMap.h, BlockRanges::insideBody),
-// so the test is on the sample's cell itself, not on which sub-block its
-// point rounds into.
+// last, when that code is kInsideBody (MIP: of the block it read, when that
+// is marked inside); otherwise none (max < 0). Every cell overlapping them
+// is inside (core/EmptySpaceMap.h, BlockRanges::insideBody), so the test is
+// on the sample's cell itself, not on which sub-block its point rounds into.
 ivec3 gInsideVoxelsMin = ivec3(0);
 ivec3 gInsideVoxelsMax = ivec3(-1);
 
@@ -570,7 +570,11 @@ int leapLanding(vec3 p, float s, int n, float brightest) {
     // Trilinear samples stay within the block's range; the margin covers
     // the R16F fallback's rounding.
     countFetches(VF_FETCH_LEAP_GRID, 1);
-    float top = float(texelFetch(uBlockMax, b, 0).r);
+    ivec2 block = texelFetch(uBlockMax, b, 0).rg;
+    ivec3 blockVoxels = ivec3(uBlockVoxels);
+    gInsideVoxelsMin = b * blockVoxels;
+    gInsideVoxelsMax = block.g == 1 ? gInsideVoxelsMin + blockVoxels - 1 : ivec3(-1);
+    float top = float(block.r);
     float dist = classify(top + 1.0 + abs(top) / 1024.0).r <= brightest ? 1.0 : 0.0;
 #else
     countFetches(VF_FETCH_LEAP_GRID, 1);

@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <iterator>
 #include <limits>
 #include <utility>
@@ -238,9 +240,15 @@ Result<void> GpuVolume::setClassification(const TransferFunction& tf, const Rend
 Result<void> GpuVolume::uploadBlockMax() {
     const BlockRanges& blocks = emptySpaceRanges().blocks;
     const glm::ivec3 b = blocks.blocks;
+    const bool marked = blocks.insideBody.size() == blocks.max.size();
+    std::vector<std::int16_t> texels(2 * blocks.max.size());
+    for (std::size_t i = 0; i < blocks.max.size(); ++i) {
+        texels[2 * i] = blocks.max[i];
+        texels[2 * i + 1] = marked ? blocks.insideBody[i] : 0;
+    }
     glBindTexture(GL_TEXTURE_3D, blockMaxTexture_.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
-    glTexImage3D(GL_TEXTURE_3D, 0, GL_R16I, b.x, b.y, b.z, 0, GL_RED_INTEGER, GL_SHORT, blocks.max.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RG16I, b.x, b.y, b.z, 0, GL_RG_INTEGER, GL_SHORT, texels.data());
     nearestParameters();
     if (const char* e = takeGlError()) {
         return Error{format("Uploading the largest HU of {} x {} x {} blocks raised {}.", b.x, b.y, b.z, e)};

@@ -125,8 +125,9 @@ public:
     // kLeapCodeInsideBody while it is on) to kEmptySpaceUnit.
     const EmptySpaceMap& emptySpace() const { return emptySpace_; }
     // Computed at upload (less what the body mask hides while it is on). The
-    // largest HU of every block as an R16I 3D texture on kBlockMaxUnit, for
-    // MIP's skipping.
+    // largest HU of every block and its BlockRanges::insideBody (0 without
+    // the mask) as an RG16I 3D texture on kBlockMaxUnit, for MIP's skipping
+    // and its mask reads.
     const EmptySpaceRanges& emptySpaceRanges() const { return bodyMask_ ? maskedRanges_ : ranges_; }
     bool hasEffects() const { return hasEffects_; }
     // How often the effect LUTs were built whole, and how often only their

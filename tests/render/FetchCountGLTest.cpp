@@ -190,8 +190,9 @@ const FetchCase kFetchCases[] = {
      {FetchKind::Gradient}},
     // The body mask is read for each sample whose classification shows
     // anything (opacity or colour), here every sample, unless the sub-block
-    // whose leap code the ray read last is wholly inside the body and the
-    // sample's cell overlaps it (TheSubBlocksInsideTheBody... below).
+    // (MIP: block) whose leap code the ray read last is wholly inside the
+    // body and the sample's cell overlaps it (TheSubBlocksInsideTheBody...
+    // below).
     {"BodyMaskEverythingVisible",
      [] {
          Scene s = plainScene();
@@ -329,9 +330,9 @@ TEST(FetchCountGLTest, TheGradientTextureReadsOneTexelWhereTheNeighboursReadSix)
 }
 
 // core/EmptySpaceMap.h, BlockRanges::insideBody: the same mask with and
-// without its sub-blocks wholly inside the body marked. Marked, the rays take
-// the same samples and draw the same picture to the bit, and read the mask
-// less.
+// without its sub-blocks (MIP: blocks) wholly inside the body marked. Marked,
+// the rays take the same samples and draw the same picture to the bit, and
+// read the mask less.
 TEST(FetchCountGLTest, TheSubBlocksInsideTheBodySkipTheirMaskReadsAndChangeNoPixel) {
     const BodyMask& mask = phantomBodyMask();
     const EmptySpaceRanges marked = hideOutsideBody(computeEmptySpaceRanges(tinyPhantom().volume), mask);
@@ -378,12 +379,7 @@ TEST(FetchCountGLTest, TheSubBlocksInsideTheBodySkipTheirMaskReadsAndChangeNoPix
         }
         EXPECT_EQ(differing, 0) << name << ": pixels whose samples differ or that read the mask more";
         EXPECT_GT(readsUnmarked, 0) << name;
-        if (scene.params.raycast.mode == CompositeMode::Mip) {
-            // A MIP's leaps read the blocks' largest values, not the codes.
-            EXPECT_EQ(readsMarked, readsUnmarked) << name;
-        } else {
-            EXPECT_LT(readsMarked, readsUnmarked) << name;
-        }
+        EXPECT_LT(readsMarked, readsUnmarked) << name;
     }
 }
 
