@@ -349,7 +349,9 @@ TEST(FetchCountGLTest, TheSubBlocksInsideTheBodySkipTheirMaskReadsAndChangeNoPix
     mip.params.raycast.mode = CompositeMode::Mip;
     const std::pair<const char*, Scene> scenes[] = {
         {"angiography", plainScene()}, {"everything visible", everything}, {"lens, all effects", lens}, {"MIP", mip}};
-    for (auto [name, scene] : scenes) {
+    for (const auto& [name, sceneOfName] : scenes) {
+        // A copy the lambda below captures (clang refuses a structured binding there).
+        Scene scene = sceneOfName;
         scene.params.bodyMask = &mask;
         auto withMarks = GpuVolume::create(glContext().info(), tinyPhantom().volume);
         auto withoutMarks = GpuVolume::create(glContext().info(), tinyPhantom().volume);
