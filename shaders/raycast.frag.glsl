@@ -631,7 +631,13 @@ int segmentUnits(float chord, float length) {
 vec4 classifiedSample(vec3 x) {
     countFetches(VF_FETCH_VOLUME, 1);
     vec4 c = classify(huAt(x));
-    if (uBodyMask && (c.a > 0.0 || c.r > 0.0) && outsideBody(x)) c = vec4(0.0);
+#ifdef VF_MIP
+    bool shows = c.r > 0.0;
+#else
+    // Without opacity a sample adds nothing (eq. 2.3), whatever its colour.
+    bool shows = c.a > 0.0;
+#endif
+    if (uBodyMask && shows && outsideBody(x)) c = vec4(0.0);
     return c;
 }
 
