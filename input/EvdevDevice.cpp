@@ -213,16 +213,18 @@ EvdevReplay::EvdevReplay(EvdevRecording recording, int deviceId, std::int64_t st
     translator_.emplace(recording_.device, deviceId_, settings_);
 }
 
-bool EvdevReplay::due(std::int64_t nowUs) const {
-    return !announced_ || (next_ < recording_.lines.size() && startUs_ + recording_.lines[next_].event.timeUs <= nowUs);
+bool EvdevReplay::lineDue(std::int64_t nowUs) const {
+    return next_ < recording_.lines.size() && startUs_ + recording_.lines[next_].event.timeUs <= nowUs;
 }
+
+bool EvdevReplay::due(std::int64_t nowUs) const { return !announced_ || lineDue(nowUs); }
 
 void EvdevReplay::poll(std::int64_t nowUs, std::vector<InputEvent>& out) {
     if (!announced_) {
         announced_ = true;
         out.push_back(deviceEvent(InputType::DeviceAdded, deviceId_, startUs_));
     }
-    while (next_ < recording_.lines.size() && startUs_ + recording_.lines[next_].event.timeUs <= nowUs) {
+    while (lineDue(nowUs)) {
         const auto& line = recording_.lines[next_++];
         RawEvent event = line.event;
         event.timeUs += startUs_;

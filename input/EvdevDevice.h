@@ -105,6 +105,8 @@ public:
     bool plugged() const { return translator_.has_value(); }
 
 private:
+    bool lineDue(std::int64_t nowUs) const;  // the next recorded line's time has come
+
     EvdevRecording recording_;
     int deviceId_;
     std::int64_t startUs_;

@@ -3,7 +3,7 @@
 // frame: a changed or moving scene is drawn at once at the interaction
 // level (fewer pixels, a larger step), and the full-quality picture is then
 // built over the following frames in pieces that fit each frame's budget
-// (core/RefinementBands.h), the devices read between frames. It is
+// (core/RefinementBands.h), the devices asked between the pieces. It is
 // shown when finished, whole: no band seams, no half-refined picture. Any
 // change drops the refinement, and the next frame is at the interaction
 // level again.
