@@ -181,11 +181,15 @@ struct Effect {
 };
 
 #ifdef VF_EFFECTS_DIRECT
-float segmentMap(float x, float d0, float d1, float o0, float o1) {
-    return o0 + clamp((x - d0) / (d1 - d0), 0.0, 1.0) * (o1 - o0);
+// A segment of a piecewise linear map: its value at x and its slope.
+vec2 segmentMap(float x, float d0, float d1, float o0, float o1) {
+    float slope = (o1 - o0) / (d1 - d0);
+    float f = clamp((x - d0) / (d1 - d0), 0.0, 1.0);
+    return vec2(o0 + f * (o1 - o0), f > 0.0 && f < 1.0 ? slope : 0.0);
 }
 
-float bifocalInverse(int a, float x) {
+// core/AxisMapping.cpp: the bifocal's inverse and its slope.
+vec2 bifocalInverse(int a, float x) {
     float c = uAxisFocus[a].x;
     float dMin = uAxisDisplayed[a].x;
     float dMax = uAxisDisplayed[a].y;
@@ -194,45 +198,54 @@ float bifocalInverse(int a, float x) {
     if (x <= c && c > dMin) return segmentMap(x, dMin, c, uAxisFocus[a].y, c);
     if (x <= dMax && dMax > c) return segmentMap(x, c, dMax, c, uAxisFocus[a].z);
     if (1.0 > dMax) return segmentMap(x, dMax, 1.0, uAxisFocus[a].z, 1.0);
-    return 1.0;
+    return vec2(1.0, 0.0);
 }
 
-float fisheyeInverse(int a, float x) {
+// The fisheye's inverse (eq. 5.2 solved for the original) and its slope.
+vec2 fisheyeInverse(int a, float x) {
     float xf = uAxisFocus[a].x;
     float d = uAxisFocus[a].w;
     if (x <= xf) {
         float den = xf + d * x;
-        return den > 0.0 ? xf * x * (1.0 + d) / den : x;
+        return den > 0.0 ? vec2(xf * x * (1.0 + d) / den, xf * xf * (1.0 + d) / (den * den)) : vec2(x, 1.0);
     }
     float u = 1.0 - x;
     float uf = 1.0 - xf;
     float den = uf + d * u;
-    return den > 0.0 ? 1.0 - uf * u * (1.0 + d) / den : x;
+    return den > 0.0 ? vec2(1.0 - uf * u * (1.0 + d) / den, uf * uf * (1.0 + d) / (den * den)) : vec2(x, 1.0);
 }
 
-float lensWeight(int a, float x) {
+// The lens weight (core/AxisMapping.h, mappingMask) and its slope.
+vec2 lensWeight(int a, float x) {
     bool low = x < uAxisFocus[a].x;
     float inner = low ? uAxisDisplayed[a].x : uAxisDisplayed[a].y;
     float outer = low ? uAxisLens[a].x : uAxisLens[a].y;
     float fromInner = low ? inner - x : x - inner;
-    if (fromInner <= 0.0) return 1.0;
+    if (fromInner <= 0.0) return vec2(1.0, 0.0);
     float ring = low ? inner - outer : outer - inner;
-    if (fromInner >= ring) return 0.0;
+    if (fromInner >= ring) return vec2(0.0);
     float lambda = fromInner / ring;
     float w = 1.0 - lambda * lambda;
-    return w * w;
+    // dw/dx = -4 lambda (1 - lambda^2) dlambda/dx, dlambda/dx = -+1 / ring.
+    return vec2(w * w, 4.0 * lambda * w / ring * (low ? 1.0 : -1.0));
 }
 
-vec2 offsetAndMask(int a, float x) {
-    if (uMappingKind == 0 || !(x > 0.0 && x < 1.0)) return vec2(0.0, uMappingKind == 3 ? lensWeight(a, x) : 1.0);
+// 6.8's offset and mask channels of axis a at displayed x (domain [0, 1]),
+// and their slopes d/dx (core/FocusContext.h, axisSlopes): what the LUTs'
+// two textures hold, from the formulas.
+vec4 offsetAndMask(int a, float x) {
+    bool inside = x > 0.0 && x < 1.0;
     if (uMappingKind == 3) {
+        vec2 w = lensWeight(a, x);
+        if (!inside) return vec4(0.0, w.x, 0.0, w.y);
         float c = uAxisFocus[a].x;
-        float mag = x < c ? uAxisDisplayed[a].z : uAxisDisplayed[a].w;
-        float w = lensWeight(a, x);
-        return vec2(w * (x - c) * (1.0 - 1.0 / mag), w);
+        float k = 1.0 - 1.0 / (x < c ? uAxisDisplayed[a].z : uAxisDisplayed[a].w);
+        return vec4(w.x * (x - c) * k, w.x, (w.y * (x - c) + w.x) * k, w.y);
     }
-    float inverse = uMappingKind == 1 ? bifocalInverse(a, x) : fisheyeInverse(a, x);
-    return vec2(x - clamp(inverse, 0.0, 1.0), 1.0);
+    if (uMappingKind == 0 || !inside) return vec4(0.0, 1.0, 0.0, 0.0);
+    vec2 inverse = uMappingKind == 1 ? bifocalInverse(a, x) : fisheyeInverse(a, x);
+    bool clamped = inverse.x <= 0.0 || inverse.x >= 1.0;
+    return vec4(x - clamp(inverse.x, 0.0, 1.0), 1.0, clamped ? 0.0 : 1.0 - inverse.y, 0.0);
 }
 
 float attenuationRamp(float fromEdge, float edgeToFocus) {
@@ -281,19 +294,21 @@ bool inSpan(float s, vec2 span) {
 }
 
 Effect effectAt(vec3 x, float s) {
+#if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
+    if (!inSpan(s, gMappingSpan) && !inSpan(s, gHighlightSpan) && inSpan(s, gUnattenuatedSpan)) {
+        return Effect(clamp(x, 0.0, 1.0), 1.0, 0.0);
+    }
+#endif
 #if defined(VF_EFFECTS_DIRECT)
-    vec3 xd = (x - uEffectMin) / uEffectSize;
-    vec2 mx = offsetAndMask(0, xd.x);
-    vec2 my = offsetAndMask(1, xd.y);
-    vec2 mz = offsetAndMask(2, xd.z);
+    vec3 xd = (x - uEffectMin) * gEffectInverseSize;
+    vec2 mx = offsetAndMask(0, xd.x).xy;
+    vec2 my = offsetAndMask(1, xd.y).xy;
+    vec2 mz = offsetAndMask(2, xd.z).xy;
     vec3 disp = vec3(mx.x * my.y * mz.y, my.x * mx.y * mz.y, mz.x * mx.y * my.y);
     float attenuation = axisAttenuation(0, xd.x) * axisAttenuation(1, xd.y) * axisAttenuation(2, xd.z);
     float highlight = axisHighlight(0, xd.x) * axisHighlight(1, xd.y) * axisHighlight(2, xd.z);
     return Effect(clamp(x - disp * uEffectSize, uEffectMin, uEffectMin + uEffectSize), attenuation, highlight);
 #elif defined(VF_EFFECTS)
-    if (!inSpan(s, gMappingSpan) && !inSpan(s, gHighlightSpan) && inSpan(s, gUnattenuatedSpan)) {
-        return Effect(clamp(x, 0.0, 1.0), 1.0, 0.0);
-    }
     // 6.8 steps 1-6.
     vec3 u = (x - uEffectMin) * gEffectInverseSize * gEffectLutMap.x + gEffectLutMap.y;
     vec4 ex, ey, ez;
@@ -412,28 +427,35 @@ vec3 centralGradient(vec3 t) {
 #endif
 }
 
-// core/FocusContext.h, combineJacobian, read from the LUTs at displayed x.
+// core/FocusContext.h, combineJacobian at displayed x: from the formulas,
+// or read from the LUTs.
 mat3 mappingJacobian(vec3 x, float s) {
     mat3 j = mat3(1.0);
 #if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
-#ifdef VF_EFFECTS
     if (!inSpan(s, gMappingSpan)) return j;
-#endif
+#ifdef VF_EFFECTS_DIRECT
+    vec3 xd = (x - uEffectMin) * gEffectInverseSize;
+    vec4 mx = offsetAndMask(0, xd.x);
+    vec4 my = offsetAndMask(1, xd.y);
+    vec4 mz = offsetAndMask(2, xd.z);
+    vec3 offset = vec3(mx.x, my.x, mz.x);
+    vec3 mask = vec3(mx.y, my.y, mz.y);
+    vec3 offsetSlope = vec3(mx.z, my.z, mz.z);
+    vec3 maskSlope = vec3(mx.w, my.w, mz.w);
+#else
     vec3 u = (x - uEffectMin) * gEffectInverseSize * gEffectLutMap.x + gEffectLutMap.y;
     vec4 ex, ey, ez;
     countFetches(VF_FETCH_EFFECT_LUT, 3);
     effectTexels(u, ex, ey, ez);
-    vec2 tx = ex.rg;
-    vec2 ty = ey.rg;
-    vec2 tz = ez.rg;
     countFetches(VF_FETCH_JACOBIAN, 3);
     vec2 dx = textureLod(uSlopeX, vec2(u.x, 0.5), 0.0).rg;
     vec2 dy = textureLod(uSlopeY, vec2(u.y, 0.5), 0.0).rg;
     vec2 dz = textureLod(uSlopeZ, vec2(u.z, 0.5), 0.0).rg;
-    vec3 offset = vec3(tx.x, ty.x, tz.x);
-    vec3 mask = vec3(tx.y, ty.y, tz.y);
+    vec3 offset = vec3(ex.r, ey.r, ez.r);
+    vec3 mask = vec3(ex.g, ey.g, ez.g);
     vec3 offsetSlope = vec3(dx.x, dy.x, dz.x);
     vec3 maskSlope = vec3(dx.y, dy.y, dz.y);
+#endif
     vec3 size = uEffectSize;
     for (int a = 0; a < 3; ++a) {
         int b = a == 2 ? 0 : a + 1;
@@ -666,7 +688,7 @@ void main() {
     int units = uGridUnits;
     int n = nStart > 0 ? nStart : int(floor(gJitter * float(units)));
     float s = sStart;
-#ifdef VF_EFFECTS
+#if defined(VF_EFFECTS) || defined(VF_EFFECTS_DIRECT)
     gMappingSpan = boxSpan(gO, gInverseD, uMappingMin, uMappingMax);
     gHighlightSpan = boxSpan(gO, gInverseD, uHighlightMin, uHighlightMax);
     gUnattenuatedSpan = boxSpan(gO, gInverseD, uUnattenuatedMin, uUnattenuatedMax);

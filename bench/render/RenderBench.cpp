@@ -108,7 +108,7 @@ struct Config {
     int lutSize = kDefaultEffectLutSize;
     int divisor = 1;
     bool neutral = false;         // the effects shader with identity effects
-    bool direct = false;          // the effects' formulas in the shader, no LUTs
+    bool direct = true;           // the effects' formulas in the shader (the product); false: the LUTs
     bool jitter = true;           // the ray start jitter (RaycastSettings::jitter)
     bool supportSkipping = true;  // GpuRaycastOptions::effectSupportSkipping
     bool displayedGrid = true;    // GpuRaycastOptions::displayedBlockGrid
@@ -210,6 +210,7 @@ void addStepAndLutConfigs(std::vector<Config>& configs, const GlInfo& gl) {
     for (LutFormat f : {LutFormat::Float32, LutFormat::Float16, LutFormat::Unorm8})
         for (int n : {64, 256, 1024, 4096}) {
             Config c{LutChoice, format("{} x {}", toString(f), n)};
+            c.direct = false;
             c.lutFormat = supportedLutFormat(gl, f);
             c.lutSize = n;
             configs.push_back(c);

@@ -54,10 +54,11 @@ float floatAbove(double v) {
 
 }  // namespace
 
-std::optional<DisplayedBlockGrid> displayedBlockGrid(const EffectLut& lut, const CropBox& domain, glm::ivec3 voxels,
-                                                     glm::ivec3 boundaryVoxels, double slackVoxels) {
+std::optional<DisplayedBlockGrid> displayedBlockGrid(const FocusContext& effects, const EffectLut& lut,
+                                                     glm::ivec3 voxels, glm::ivec3 boundaryVoxels, double slackVoxels) {
     const int n = lut.size;
-    if (n < 2) return std::nullopt;
+    if (n < 2 || effects.params.mapping.kind == MappingKind::VolumeLens) return std::nullopt;
+    const CropBox& domain = effects.domain;
     const bool interpolated = lut.format != LutFormat::Unorm8;
     DisplayedBlockGrid grid;
     grid.boundaryVoxels = boundaryVoxels;
@@ -74,14 +75,22 @@ std::optional<DisplayedBlockGrid> displayedBlockGrid(const EffectLut& lut, const
         const double size = domain.max[a] - domain.min[a];
         grid.boundaries[a] = (voxels[a] + boundaryVoxels[a] - 1) / boundaryVoxels[a] + 1;
         grid.bounds[a].resize(static_cast<std::size_t>(grid.boundaries[a]));
+        const double margin = kFormulaMarginVoxels / voxels[a] / size;
+        const AxisMapping& formulas = effects.axes[a];
         for (int k = 0; k < grid.boundaries[a]; ++k) {
             const double above = (k * boundaryVoxels[a] + slackVoxels) / voxels[a];
             const double below = (k * boundaryVoxels[a] - slackVoxels) / voxels[a];
             // Outside the domain the mapping is the identity.
             const bool upInside = above > lo && above < lo + size;
             const bool downInside = below > lo && below < lo + size;
-            const double up = upInside ? lo + size * upTo(g, (above - lo) / size, interpolated) : above;
-            const double down = downInside ? lo + size * downTo(g, (below - lo) / size, interpolated) : below;
+            // G is strictly increasing: G(x') <= o exactly where x' <= forwardMap(o).
+            const double oUp = (above - lo) / size;
+            const double oDown = (below - lo) / size;
+            const double up =
+                upInside ? lo + size * std::min(upTo(g, oUp, interpolated), forwardMap(formulas, oUp - margin)) : above;
+            const double down =
+                downInside ? lo + size * std::max(downTo(g, oDown, interpolated), forwardMap(formulas, oDown + margin))
+                           : below;
             grid.bounds[a][static_cast<std::size_t>(k)] = glm::vec2(floatBelow(up), floatAbove(down));
         }
     }

@@ -10,6 +10,10 @@
 //
 // The volume lens is not separable (its masks blend the axes), so it has no
 // grid; its leaps keep the speed bound.
+//
+// One grid serves both ways the shader finds G: each bound is the nearer of
+// the LUT's (its texels filtered) and the formulas' (forwardMap, less a
+// margin for a shader's float evaluation of them).
 
 #include "core/CropBox.h"
 #include "core/EffectLut.h"
@@ -36,18 +40,24 @@ struct DisplayedBlockGrid {
     // bounds[a][k] = (up, down) in volume texture coordinates of axis a:
     // every displayed point whose coordinate x' satisfies x' <= up samples an
     // original point at most slack voxels above boundary k, every one with
-    // x' >= down one at most slack voxels below it, as the GPU filters the
-    // LUT (the texels' linear interpolation, its weights rounded to 1/64 of
-    // a texel or better).
+    // x' >= down one at most slack voxels below it, whether the GPU filters
+    // the LUT (the texels' linear interpolation, its weights rounded to 1/64
+    // of a texel or better) or evaluates the formulas in float.
     std::vector<glm::vec2> bounds[3];
 };
 
-// The grid of `lut` (built over `domain`, outside which nothing moves) for
-// a volume of `voxels`, with boundaries every `boundaryVoxels` (the
-// empty space map's sub-blocks, of which every block and cube is made) and
-// `slackVoxels` past each. None where a mask texel is not 1 or a row's
-// original points are not monotone.
-std::optional<DisplayedBlockGrid> displayedBlockGrid(const EffectLut& lut, const CropBox& domain, glm::ivec3 voxels,
-                                                     glm::ivec3 boundaryVoxels, double slackVoxels);
+// How much of the slack the formulas' bound leaves to a shader's float
+// evaluation of G: float32 holds a point of the domain to 2^-24, 1/64 voxel
+// of any axis under 2^18 voxels.
+inline constexpr double kFormulaMarginVoxels = 1.0 / 64.0;
+
+// The grid of `effects` and its `lut` (built over effects.domain, outside
+// which nothing moves) for a volume of `voxels`, with boundaries every
+// `boundaryVoxels` (the empty space map's sub-blocks, of which every block
+// and cube is made) and `slackVoxels` past each. None for the volume lens,
+// where a mask texel is not 1, or where a row's original points are not
+// monotone.
+std::optional<DisplayedBlockGrid> displayedBlockGrid(const FocusContext& effects, const EffectLut& lut,
+                                                     glm::ivec3 voxels, glm::ivec3 boundaryVoxels, double slackVoxels);
 
 }  // namespace volfocus

@@ -123,6 +123,21 @@ glm::dmat3 originalSpeedBound(const EffectLut& lut) {
         for (std::size_t i = 0; i < row.size(); ++i) {
             offsetMax[a] = std::max(offsetMax[a], std::abs(double(row[i].x)));
             if (i == 0) continue;
+            // The formulas' own slopes: what a shader evaluating them moves
+            // by, where the chords are what the filter does. Between texels
+            // a slope can rise above both ends'; a parabola through three
+            // texels' slopes rises at most half their second difference
+            // above the middle one.
+            if (i + 1 < row.size()) {
+                const auto& s = lut.slopes[a];
+                auto rise = [&](double before, double at, double after) {
+                    return at + 0.5 * std::abs(after - 2.0 * at + before);
+                };
+                auto diagonal = [](glm::vec2 slope) { return std::abs(1.0 - double(slope.x)); };
+                auto mask = [](glm::vec2 slope) { return std::abs(double(slope.y)); };
+                bound[a][a] = std::max(bound[a][a], rise(diagonal(s[i - 1]), diagonal(s[i]), diagonal(s[i + 1])));
+                maskSlope[a] = std::max(maskSlope[a], rise(mask(s[i - 1]), mask(s[i]), mask(s[i + 1])));
+            }
             const double offsetSlope = (double(row[i].x) - double(row[i - 1].x)) * perX;
             bound[a][a] = std::max(bound[a][a], std::abs(1.0 - offsetSlope));
             maskSlope[a] = std::max(maskSlope[a], std::abs(double(row[i].y) - double(row[i - 1].y)) * perX);
@@ -133,7 +148,9 @@ glm::dmat3 originalSpeedBound(const EffectLut& lut) {
             if (b != a) bound[b][a] = offsetMax[a] * maskSlope[b];
         }
     }
-    return bound;
+    // The parabola is a model of the slope, not a bound on it
+    // (EffectLutTest checks the product at 64 points a texel).
+    return bound * kSpeedBoundMargin;
 }
 
 }  // namespace volfocus

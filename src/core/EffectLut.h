@@ -79,9 +79,12 @@ EffectSample<double> evaluateFromLut(const EffectLut& lut, glm::dvec3 displayed,
 // mask_b(x'_b) mask_c(x'_c) with masks in [0, 1], so the diagonal is
 // max(1, |1 - offset_a'|) and the rest max|offset_a| |mask_b'|, with the
 // slopes taken between neighbouring texels (the filter is linear between
-// them). Only the volume lens has masks that vary, so only it has terms off
-// the diagonal. Empty space skipping turns a distance in the original volume
+// them), and with the formulas' slopes (EffectLut::slopes), times
+// kSpeedBoundMargin, so that it bounds a shader evaluating the formulas too.
+// Only the volume lens has masks that vary, so only it has terms off the
+// diagonal. Empty space skipping turns a distance in the original volume
 // into a safe distance along the displayed ray with it.
+inline constexpr double kSpeedBoundMargin = 1.0 + 1.0 / 32.0;
 glm::dmat3 originalSpeedBound(const EffectLut& lut);
 
 }  // namespace volfocus

@@ -338,7 +338,7 @@ Result<void> GpuVolume::setEffects(const std::optional<FocusContext>& effects) {
         effectLut_ = std::move(lut);
         // The mapping's channels only: a refreshed attenuation keeps it.
         originalSpeedBound_ = volfocus::originalSpeedBound(effectLut_);
-        VOLFOCUS_TRY(uploadLeapGrid(effects->domain));
+        VOLFOCUS_TRY(uploadLeapGrid(*effects));
         lastEffects_ = effects;
         ++effectLutBuilds_;
         // RG16F filters everywhere in ES 3.0; 11 bits of slope are plenty
@@ -358,9 +358,9 @@ Result<void> GpuVolume::setEffects(const std::optional<FocusContext>& effects) {
     return success();
 }
 
-Result<void> GpuVolume::uploadLeapGrid(const CropBox& domain) {
+Result<void> GpuVolume::uploadLeapGrid(const FocusContext& effects) {
     const glm::ivec3 subBlockVoxels = ranges_.subBlocks.blockVoxels;
-    const auto grid = displayedBlockGrid(effectLut_, domain, volume_->dimensions(), subBlockVoxels, kLeapSlackVoxels);
+    const auto grid = displayedBlockGrid(effects, effectLut_, volume_->dimensions(), subBlockVoxels, kLeapSlackVoxels);
     hasLeapGrid_ = grid.has_value();
     if (!grid) return success();
     const int width = std::max({grid->boundaries.x, grid->boundaries.y, grid->boundaries.z});

@@ -116,7 +116,7 @@ public:
     const EffectLut& effectLut() const { return effectLut_; }
     // core/EffectLut.h's originalSpeedBound of effectLut(), kept with it.
     const glm::dmat3& originalSpeedBound() const { return originalSpeedBound_; }
-    // core/DisplayedBlockGrid.h of effectLut() over the empty space map's
+    // core/DisplayedBlockGrid.h of the effects and effectLut() over the empty space map's
     // sub-blocks, as an RG32F texture (bounds per boundary, one row per
     // axis) on kLeapGridUnit; false for the volume lens, which has none.
     bool hasLeapGrid() const { return hasLeapGrid_; }
@@ -141,7 +141,7 @@ public:
 private:
     GpuVolume() = default;
     Result<void> uploadBlockMax();
-    Result<void> uploadLeapGrid(const CropBox& domain);
+    Result<void> uploadLeapGrid(const FocusContext& effects);
     Result<void> uploadBodyMask(const BodyMask& mask, EmptySpaceRanges masked);
 
     std::optional<Volume> volume_;

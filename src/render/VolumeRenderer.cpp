@@ -271,8 +271,7 @@ void setLeapUniforms(GLuint p, const GpuVolume& gpu, const EffectPlan& plan, con
     const bool diagonal = speed[0][1] == 0.0f && speed[0][2] == 0.0f && speed[1][0] == 0.0f && speed[1][2] == 0.0f &&
                           speed[2][0] == 0.0f && speed[2][1] == 0.0f;
     glUniform1i(at(p, "uLeapAhead"), diagonal ? 1 : 0);
-    // The grid is of the LUTs: the formulas evaluated directly differ by their rounding.
-    const bool grid = plan.effects && !plan.direct && displayedBlockGrid && gpu.hasLeapGrid();
+    const bool grid = plan.effects && displayedBlockGrid && gpu.hasLeapGrid();
     glUniform1i(at(p, "uLeapGrid"), grid ? 1 : 0);
 }
 

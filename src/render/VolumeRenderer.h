@@ -30,9 +30,11 @@ struct GpuRaycastOptions {
     bool displayedBlockGrid = true;
     // Benchmark only: the same rays fetching the volume and nothing else.
     bool limitShader = false;
-    // Evaluate the effects' formulas per sample instead of reading the LUTs
-    // (the benchmark's comparison; the LUTs are the product's path).
-    bool directEffects = false;
+    // Evaluate the effects' formulas per sample, the mapping's Jacobian
+    // included, instead of reading the LUTs: no texture fetches for them
+    // (bench/render/README.md, fetches per pixel). Off: the LUTs, the
+    // benchmark's comparison and what the slices read.
+    bool directEffects = true;
     // Skip the LUT fetches of samples where the LUTs read the identity
     // (effectSupport); off only to measure what the fetches cost.
     bool effectSupportSkipping = true;

@@ -45,16 +45,26 @@ double sampledOriginal(const EffectLut& lut, const CropBox& domain, int a, doubl
     return lo + size * std::clamp(x - offset, 0.0, 1.0);
 }
 
+// The same as a shader evaluating the formulas in float does.
+double evaluatedOriginal(const FocusContext& effects, int a, double displayed) {
+    const CropBox& domain = effects.domain;
+    const double lo = domain.min[a], size = domain.max[a] - domain.min[a];
+    if (displayed <= lo || displayed >= lo + size) return displayed;
+    const float x = static_cast<float>((displayed - lo) / size);
+    return lo + size * double(inverseMap(effects.axes[a], x));
+}
+
 // A leap that stops at a boundary's `up` (or, the other way, at its `down`)
-// must never reach a sample past the boundary's slack: that sample could
-// read a voxel of a block that shows something.
+// must never reach a sample past the boundary's slack, whether the shader
+// reads the LUT or evaluates the formulas: that sample could read a voxel
+// of a block that shows something.
 TEST(DisplayedBlockGridTest, NoDisplayedPointWithinABoundSamplesPastTheBoundary) {
     for (const GridCase& c : kSeparableMappings) {
         FocusContext ctx = context(c.kind);
         ctx.domain = c.domain;
         auto lut = buildEffectLut(ctx, 1024, c.format);
         ASSERT_TRUE(lut.ok());
-        const auto grid = displayedBlockGrid(*lut, c.domain, kVoxels, kBoundaryVoxels, kLeapSlackVoxels);
+        const auto grid = displayedBlockGrid(ctx, *lut, kVoxels, kBoundaryVoxels, kLeapSlackVoxels);
         ASSERT_TRUE(grid.has_value()) << c.name;
         for (int a = 0; a < 3; ++a) {
             ASSERT_EQ(grid->boundaries[a], kVoxels[a] / kBoundaryVoxels[a] + 1) << c.name;
@@ -71,6 +81,10 @@ TEST(DisplayedBlockGridTest, NoDisplayedPointWithinABoundSamplesPastTheBoundary)
                         << c.name << ", axis " << a << ", boundary " << k << ", displayed " << belowUp;
                     ASSERT_GE(sampledOriginal(*lut, c.domain, a, aboveDown), boundary - slack - 1e-9)
                         << c.name << ", axis " << a << ", boundary " << k << ", displayed " << aboveDown;
+                    ASSERT_LE(evaluatedOriginal(ctx, a, belowUp), boundary + slack + 1e-9)
+                        << c.name << ", formulas, axis " << a << ", boundary " << k << ", displayed " << belowUp;
+                    ASSERT_GE(evaluatedOriginal(ctx, a, aboveDown), boundary - slack - 1e-9)
+                        << c.name << ", formulas, axis " << a << ", boundary " << k << ", displayed " << aboveDown;
                 }
             }
         }
@@ -84,7 +98,7 @@ TEST(DisplayedBlockGridTest, BoundsFollowTheForwardMapToWithinATexel) {
     const FocusContext ctx = context(MappingKind::Bifocal);
     auto lut = buildEffectLut(ctx, 1024);
     ASSERT_TRUE(lut.ok());
-    const auto grid = displayedBlockGrid(*lut, {}, kVoxels, kBoundaryVoxels, kLeapSlackVoxels);
+    const auto grid = displayedBlockGrid(ctx, *lut, kVoxels, kBoundaryVoxels, kLeapSlackVoxels);
     ASSERT_TRUE(grid.has_value());
     const double texel = 1.0 / 1023.0;
     for (int a = 0; a < 3; ++a) {
@@ -112,15 +126,16 @@ TEST(DisplayedBlockGridTest, WithoutAMappingTheGridIsTheBlockGridPlusTheSlack) {
     FocusContext ctx = context(MappingKind::None);
     auto lut = buildEffectLut(ctx, 1024);
     ASSERT_TRUE(lut.ok());
-    const auto grid = displayedBlockGrid(*lut, {}, kVoxels, kBoundaryVoxels, kLeapSlackVoxels);
+    const auto grid = displayedBlockGrid(ctx, *lut, kVoxels, kBoundaryVoxels, kLeapSlackVoxels);
     ASSERT_TRUE(grid.has_value());
     for (int a = 0; a < 3; ++a) {
         for (int k = 0; k < grid->boundaries[a]; ++k) {
             const double boundary = double(k * kBoundaryVoxels[a]) / kVoxels[a];
             const double slack = kLeapSlackVoxels / kVoxels[a];
             const glm::vec2 b = grid->bounds[a][static_cast<std::size_t>(k)];
-            // Less the margin for a GPU's rounded filter weights, 1/64 texel.
-            const double margin = 1.0 / 1023.0 / 64.0 + 1e-7;
+            // Less the larger margin: for a GPU's rounded filter weights (1/64
+            // texel) or for the formulas' float evaluation (1/64 voxel).
+            const double margin = std::max(1.0 / 1023.0 / 64.0, kFormulaMarginVoxels / kVoxels[a]) + 1e-7;
             EXPECT_LE(b.x, boundary + slack) << "axis " << a << ", boundary " << k;
             EXPECT_GE(b.x, boundary + slack - margin) << "axis " << a << ", boundary " << k;
             EXPECT_GE(b.y, boundary - slack) << "axis " << a << ", boundary " << k;
@@ -130,9 +145,10 @@ TEST(DisplayedBlockGridTest, WithoutAMappingTheGridIsTheBlockGridPlusTheSlack) {
 }
 
 TEST(DisplayedBlockGridTest, TheVolumeLensBlendsTheAxesAndHasNoGrid) {
-    auto lut = buildEffectLut(context(MappingKind::VolumeLens), 1024);
+    const FocusContext ctx = context(MappingKind::VolumeLens);
+    auto lut = buildEffectLut(ctx, 1024);
     ASSERT_TRUE(lut.ok());
-    EXPECT_FALSE(displayedBlockGrid(*lut, {}, kVoxels, kBoundaryVoxels, kLeapSlackVoxels).has_value());
+    EXPECT_FALSE(displayedBlockGrid(ctx, *lut, kVoxels, kBoundaryVoxels, kLeapSlackVoxels).has_value());
 }
 
 }  // namespace

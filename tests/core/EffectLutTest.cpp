@@ -131,7 +131,8 @@ TEST(EffectLutTest, RejectsSizesOutsideTheSupportedRange) {
 
 // Empty space skipping leaps along a ray by a distance in the original volume
 // divided by this bound: it must hold between any two displayed points, for
-// every mapping and format, as the GPU's 8-bit filter weights read the LUT.
+// every mapping and format, as the GPU's 8-bit filter weights read the LUT
+// and as a shader evaluating the formulas does.
 TEST(EffectLutTest, OriginalSpeedBoundHoldsBetweenAnyTwoDisplayedPoints) {
     struct Case {
         const char* name;
@@ -147,7 +148,8 @@ TEST(EffectLutTest, OriginalSpeedBoundHoldsBetweenAnyTwoDisplayedPoints) {
         {"volume lens, 8-bit", MappingKind::VolumeLens, LutFormat::Unorm8, false},
     };
     for (const Case& c : cases) {
-        const EffectLut lut = build(context(c.kind), 1024, c.format);
+        const FocusContext ctx = context(c.kind);
+        const EffectLut lut = build(ctx, 1024, c.format);
         const glm::dmat3 bound = originalSpeedBound(lut);
         EXPECT_EQ(bound[0][1] == 0.0 && bound[1][0] == 0.0 && bound[2][0] == 0.0, c.diagonal) << c.name;
         if (c.kind == MappingKind::Bifocal) {
@@ -163,9 +165,43 @@ TEST(EffectLutTest, OriginalSpeedBoundHoldsBetweenAnyTwoDisplayedPoints) {
                 glm::abs(evaluateFromLut(lut, p, 8).original - evaluateFromLut(lut, q, 8).original);
             const glm::dvec3 allowed = bound * glm::abs(p - q);
             for (int a = 0; a < 3; ++a) worstExcess = std::max(worstExcess, moved[a] - allowed[a]);
+            // And as a shader evaluating the formulas in float moves it.
+            const glm::dvec3 evaluated = glm::abs(
+                glm::dvec3(evaluateEffects(ctx, glm::vec3(p)).original - evaluateEffects(ctx, glm::vec3(q)).original));
+            for (int a = 0; a < 3; ++a) worstExcess = std::max(worstExcess, evaluated[a] - allowed[a]);
         }
         // What the 8-bit weights add: a step of 1/256 texel at the steepest slope.
         EXPECT_LT(worstExcess, 12.0 / (256.0 * 1023.0)) << c.name;
+    }
+}
+
+// Between two texels the formulas' slopes can exceed those at the texels;
+// kSpeedBoundMargin covers it, checked at 64 points a texel on lenses whose
+// rings are 2 to 40 texels wide (the narrowest a focus of a few voxels gets).
+TEST(EffectLutTest, OriginalSpeedBoundHoldsForTheFormulasBetweenTexels) {
+    for (double halfSize : {0.004, 0.01, 0.05, 0.15}) {
+        FocusContextParams p;
+        p.mapping = {MappingKind::VolumeLens, 2.5, 1.5, 0.25};
+        NormalizedFocus f;
+        for (int a = 0; a < 3; ++a) f.axis[a] = {0.45 + 0.05 * a, halfSize};
+        auto ctx = makeFocusContext(p, f, {0, 0, 1});
+        ASSERT_TRUE(ctx.ok());
+        const EffectLut lut = build(*ctx, 1024);
+        const glm::dmat3 bound = originalSpeedBound(lut);
+        for (int a = 0; a < 3; ++a) {
+            double diagonal = 1.0, maskSlope = 0.0, offset = 0.0;
+            for (int i = 0; i <= 1023 * 64; ++i) {
+                const double x = i / (1023.0 * 64.0);
+                const glm::dvec2 slope = axisSlopes(*ctx, a, x);
+                diagonal = std::max(diagonal, std::abs(1.0 - slope.x));
+                maskSlope = std::max(maskSlope, std::abs(slope.y));
+                offset = std::max(offset, std::abs(evaluateAxis(*ctx, a, x).offset));
+            }
+            EXPECT_LE(diagonal, bound[a][a]) << "half size " << halfSize << ", axis " << a;
+            const int b = (a + 1) % 3;
+            EXPECT_LE(offset * maskSlope, bound[a][b] * (1.0 + 1e-12))
+                << "half size " << halfSize << ", axes " << a << ", " << b;
+        }
     }
 }
 

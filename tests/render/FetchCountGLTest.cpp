@@ -240,11 +240,22 @@ const FetchCase kFetchCases[] = {
        [](const Pixel& p) { return p[FetchKind::Transfer] == p.samples + p[FetchKind::LeapGrid]; }},
       none(FetchKind::Gradient)},
      {FetchKind::LeapGrid}},
-    // All effects under the volume lens, lit, with the LUTs read at every
-    // point (no support skipping), one segment per step (no adaptive step,
-    // no refinement) and no leaps: the LUTs are read at the ray's entry and
-    // at each sample's segment end, 3 texels each, and again with the 3
-    // slopes for each lit sample's Jacobian, where the gradient reads 6.
+    // All effects under the volume lens, lit, as the product draws them:
+    // the formulas evaluated, the mapping's Jacobian included, read nothing.
+    {"LensEffectsShadedFromTheFormulas",
+     [] {
+         Scene s = plainScene();
+         addEffects(s, MappingKind::VolumeLens);
+         s.params.lighting = Lighting{};
+         return s;
+     },
+     {kOneVoxelReadPerSample, kOneClassificationPerSample, none(FetchKind::EffectLut), none(FetchKind::Jacobian)},
+     {FetchKind::Gradient, FetchKind::LeapGrid}},
+    // The same read from the LUTs (GpuRaycastOptions::directEffects off) at
+    // every point (no support skipping), one segment per step (no adaptive
+    // step, no refinement) and no leaps: the LUTs are read at the ray's
+    // entry and at each sample's segment end, 3 texels each, and again with
+    // the 3 slopes for each lit sample's Jacobian, where the gradient reads 6.
     {"LensEffectsShadedEveryLutRead",
      [] {
          Scene s = plainScene();
@@ -252,6 +263,7 @@ const FetchCase kFetchCases[] = {
          s.params.lighting = Lighting{};
          s.params.raycast.adaptiveStep = false;
          s.params.raycast.refinePieces = 1;
+         s.options.directEffects = false;
          s.options.emptySpaceSkipping = false;
          s.options.effectSupportSkipping = false;
          return s;

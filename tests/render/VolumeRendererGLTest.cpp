@@ -282,9 +282,10 @@ TEST(VolumeOptionsGLTest, FullQualityStepConvergesOnTheFineReference) {
     }
 }
 
-// The effects' formulas evaluated in the shader (the benchmark's "direct"
-// rows) match the reference as closely as the LUTs do.
-TEST(VolumeOptionsGLTest, DirectEffectsMatchTheCpuReference) {
+// The effects read from their LUTs (the benchmark's comparison, and what
+// the slices read) match the reference as closely as the formulas the
+// product evaluates do.
+TEST(VolumeOptionsGLTest, EffectLutsMatchTheCpuReference) {
     const CtaPhantom& p = tinyPhantom();
     for (const VolumeCase& c : kCases) {
         auto params = makeParams(p.volume, p.defaultFocus, c.setup);
@@ -292,12 +293,12 @@ TEST(VolumeOptionsGLTest, DirectEffectsMatchTheCpuReference) {
         if (!params->effects) continue;
         params->raycast.stepVoxels = kStepVoxels;
         GpuRaycastOptions options;
-        options.directEffects = true;
+        options.directEffects = false;
         auto gpu = renderGpu(p.volume, *params, {}, options);
         ASSERT_TRUE(gpu.ok()) << gpu.error().message;
         auto reference = renderReferenceVolume(p.volume, *params, kWidth, kHeight, sameSamples(*params));
         ASSERT_TRUE(reference.ok());
-        EXPECT_TRUE(matchesReference(std::string("direct-") + c.name, *gpu, *reference, kStepTolerance));
+        EXPECT_TRUE(matchesReference(std::string("lut-") + c.name, *gpu, *reference, kStepTolerance));
     }
 }
 
