@@ -3,6 +3,7 @@
 #include "core/CaseDefaults.h"
 #include "core/Format.h"
 #include "core/RenderPreset.h"
+#include "core/Shading.h"
 #include "io/CaseLibrary.h"
 
 #include <chrono>
@@ -69,8 +70,9 @@ ui::CaseTile caseTile(const io::CaseSummary& c) {
 
 Result<LoadedVolume> prepareVolume(Volume volume, const FocusRegion& focus, const std::string& modality,
                                    const std::string& casePreset) {
-    LoadedVolume out{std::move(volume), focus, {}, std::nullopt, {}, {}, {}};
+    LoadedVolume out{std::move(volume), focus, {}, std::nullopt, {}, {}, {}, {}};
     out.emptySpace = computeEmptySpaceRanges(out.volume);
+    if (gradientTextureFits(out.volume.dimensions())) out.gradients = packGradients(out.volume);
     // The importer's choice; a case from before presets chooses the same way.
     out.preset = startingPreset(casePreset, modality, out.volume.huRange()).name;
     if (modality == "CT") {

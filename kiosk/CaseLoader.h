@@ -48,6 +48,9 @@ struct LoadedVolume {
     std::optional<BodyMask> bodyMask;
     EmptySpaceRanges maskedEmptySpace;  // emptySpace less what bodyMask hides
     std::string preset;                 // startingPreset: the importer's choice, else by modality and values
+    // core/Shading.h's packGradients where gradientTextureFits:
+    // uploaded a slab a frame (GpuVolume::startGradients); empty otherwise.
+    std::vector<std::uint16_t> gradients;
     // Who and what the voxels are, as read with them: the header shows it
     // while the case is open, even after its folder was removed or replaced.
     ui::CaseTile tile;

@@ -34,6 +34,10 @@ Result<void> ShownCase::upload(LoadedVolume volume) {
         if (auto r = gpu->prepareBodyMask(*loaded_->bodyMask, std::move(loaded_->maskedEmptySpace)); !r)
             return Error{volfocus::format("Case {} cannot be shown: {}", loader_.caseId(), r.error().message)};
     }
+    if (!loaded_->gradients.empty()) {
+        if (auto r = gpu->startGradients(std::move(loaded_->gradients)); !r)
+            return Error{volfocus::format("Case {} cannot be shown: {}", loader_.caseId(), r.error().message)};
+    }
     gpu_.emplace(std::move(gpu.value()));
     panes_.clear();
     return success();
@@ -47,6 +51,13 @@ void ShownCase::close() {
 
 Result<void> ShownCase::renderPanes(const ui::UiMachine& machine) {
     if (!gpu_) return success();
+    if (gpu_->gradientsPending()) {
+        auto done = gpu_->continueGradients(kGradientSlabBytes);
+        if (!done) return Error{volfocus::format("Case {}: {}", loader_.caseId(), done.error().message)};
+        // Lit from the texture from now on: the 3D view refines anew, so that
+        // no part of the picture keeps the neighbours' lighting.
+        if (*done) panes_.clear();
+    }
     return panes_.render(*gpu_, volumeRenderer_, sliceRenderer_, machine.scene(), machine.layout(), machine.moving(),
                          loaded_->bodyMask ? &*loaded_->bodyMask : nullptr);
 }

@@ -13,9 +13,15 @@
 #include "render/SliceRenderer.h"
 #include "render/VolumeRenderer.h"
 
+#include <cstddef>
 #include <optional>
 
 namespace volfocus::kiosk {
+
+// The gradient texture's share of one frame: 4 MiB of slices, about 15 ms
+// of llvmpipe's upload (the full phantom's 288 MB in 72 frames) and well
+// under a millisecond of a GPU's.
+inline constexpr std::size_t kGradientSlabBytes = std::size_t{4} << 20;
 
 class ShownCase {
 public:

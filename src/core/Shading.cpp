@@ -48,19 +48,40 @@ glm::dvec3 displayedGradient(const glm::dmat3& lpsToTextureLinear, const glm::dm
     return glm::transpose(lpsToTextureLinear) * (glm::transpose(jacobian) * originalGradientTexture);
 }
 
+bool gradientTextureFits(glm::ivec3 voxels) {
+    const auto count =
+        static_cast<std::size_t>(voxels.x) * static_cast<std::size_t>(voxels.y) * static_cast<std::size_t>(voxels.z);
+    return count * 3 * sizeof(std::uint16_t) <= kGradientTextureBudgetBytes;
+}
+
 std::vector<std::uint16_t> packGradients(const Volume& volume) {
     const glm::ivec3 n = volume.dimensions();
+    // Half a difference of two int16 voxels takes 2^17 - 1 values: their
+    // halves from a table, not converted per component (half the time).
+    constexpr int kLargest = 65535;
+    std::vector<std::uint16_t> halfOf(2 * kLargest + 1);
+    for (int d = -kLargest; d <= kLargest; ++d) halfOf[d + kLargest] = floatToHalf(0.5f * static_cast<float>(d));
+    const std::uint16_t* half = halfOf.data() + kLargest;
+    const std::span<const std::int16_t> v = volume.voxels();
+    const std::size_t row = static_cast<std::size_t>(n.x);
+    const std::size_t slice = row * static_cast<std::size_t>(n.y);
     std::vector<std::uint16_t> out(volume.geometry().voxelCount() * 3);
-    std::size_t o = 0;
+    std::uint16_t* o = out.data();
     for (int k = 0; k < n.z; ++k) {
-        const int k0 = std::max(k - 1, 0), k1 = std::min(k + 1, n.z - 1);
-        for (int j = 0; j < n.y; ++j) {
-            const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, n.y - 1);
-            for (int i = 0; i < n.x; ++i, o += 3) {
-                const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, n.x - 1);
-                out[o] = floatToHalf(0.5f * static_cast<float>(volume.at(i1, j, k) - volume.at(i0, j, k)));
-                out[o + 1] = floatToHalf(0.5f * static_cast<float>(volume.at(i, j1, k) - volume.at(i, j0, k)));
-                out[o + 2] = floatToHalf(0.5f * static_cast<float>(volume.at(i, j, k1) - volume.at(i, j, k0)));
+        const std::size_t k0 = std::max(k - 1, 0) * slice, k1 = std::min(k + 1, n.z - 1) * slice;
+        for (int j = 0; j < n.y; ++j, o += 3 * row) {
+            const std::size_t j0 = std::max(j - 1, 0) * row, j1 = std::min(j + 1, n.y - 1) * row;
+            const std::size_t here = k * slice + j * row;
+            const std::int16_t* x = v.data() + here;
+            const std::int16_t* y0 = v.data() + k * slice + j0;
+            const std::int16_t* y1 = v.data() + k * slice + j1;
+            const std::int16_t* z0 = v.data() + k0 + j * row;
+            const std::int16_t* z1 = v.data() + k1 + j * row;
+            for (std::size_t i = 0; i < row; ++i) {
+                const std::size_t i0 = i > 0 ? i - 1 : 0, i1 = std::min(i + 1, row - 1);
+                o[3 * i] = half[x[i1] - x[i0]];
+                o[3 * i + 1] = half[y1[i] - y0[i]];
+                o[3 * i + 2] = half[z1[i] - z0[i]];
             }
         }
     }

@@ -24,6 +24,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -81,5 +82,13 @@ glm::dvec3 displayedGradient(const glm::dmat3& lpsToTextureLinear, const glm::dm
 // dropped, since filtering unit directions of a vessel's two sides cancels
 // them (31-36 dB against the reference where attenuation opens the skull).
 std::vector<std::uint16_t> packGradients(const Volume& volume);
+
+// The gradient texture is made where its 6 bytes a voxel stay within this:
+// the full phantom's 48 M voxels (288 MB) fit, a 512 x 512 x 600 CTA's
+// 157 M (900 MB) do not and are lit from the neighbours. GL cannot tell how
+// much memory a GPU has left, so the budget is fixed; an upload the driver
+// refuses falls back to the neighbours as well (render/GpuVolume.h).
+inline constexpr std::size_t kGradientTextureBudgetBytes = std::size_t{512} << 20;
+bool gradientTextureFits(glm::ivec3 voxels);
 
 }  // namespace volfocus

@@ -178,18 +178,51 @@ Result<GpuVolume> GpuVolume::create(const GlInfo& info, const Volume& volume, Em
     g.gradientTexture_ = makeTexture();
     g.leapGridTexture_ = makeTexture();
     if (options.precomputedGradients) {
-        const std::vector<std::uint16_t> packed = packGradients(volume);
-        glBindTexture(GL_TEXTURE_3D, g.gradientTexture_.id());
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
-        glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB16F, n.x, n.y, n.z, 0, GL_RGB, GL_HALF_FLOAT, packed.data());
-        voxelTextureParameters();
-        if (const char* e = takeGlError()) {
-            return Error{format("Uploading the gradients of {} x {} x {} voxels raised {}.", n.x, n.y, n.z, e)};
-        }
-        g.hasGradients_ = true;
+        VOLFOCUS_TRY(g.startGradients(packGradients(volume)));
+        VOLFOCUS_TRY(g.continueGradients(std::numeric_limits<std::size_t>::max()));
     }
     VOLFOCUS_TRY(g.uploadBlockMax());
     return g;
+}
+
+Result<void> GpuVolume::startGradients(std::vector<std::uint16_t> packed) {
+    const glm::ivec3 n = volume_->dimensions();
+    if (packed.size() != volume_->geometry().voxelCount() * 3) {
+        return Error{format("The gradients hold {} values; the {} x {} x {} volume needs 3 a voxel.", packed.size(),
+                            n.x, n.y, n.z)};
+    }
+    hasGradients_ = false;
+    gradientSlicesDone_ = 0;
+    glBindTexture(GL_TEXTURE_3D, gradientTexture_.id());
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB16F, n.x, n.y, n.z, 0, GL_RGB, GL_HALF_FLOAT, nullptr);
+    voxelTextureParameters();
+    // GL_OUT_OF_MEMORY: no texture, and the neighbours light as before.
+    if (takeGlError()) return success();
+    pendingGradients_ = std::move(packed);
+    return success();
+}
+
+Result<bool> GpuVolume::continueGradients(std::size_t bytes) {
+    if (pendingGradients_.empty()) return hasGradients_;
+    const glm::ivec3 n = volume_->dimensions();
+    const std::size_t sliceValues = static_cast<std::size_t>(n.x) * static_cast<std::size_t>(n.y) * 3;
+    const auto fit =
+        static_cast<int>(std::min<std::size_t>(bytes / (sliceValues * 2), std::numeric_limits<int>::max()));
+    const int slices = std::clamp(fit, 1, n.z - gradientSlicesDone_);
+    glBindTexture(GL_TEXTURE_3D, gradientTexture_.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, gradientSlicesDone_, n.x, n.y, slices, GL_RGB, GL_HALF_FLOAT,
+                    pendingGradients_.data() + static_cast<std::size_t>(gradientSlicesDone_) * sliceValues);
+    if (const char* e = takeGlError()) {
+        pendingGradients_ = {};
+        return Error{format("Uploading slices {} to {} of the gradients of {} x {} x {} voxels raised {}.",
+                            gradientSlicesDone_, gradientSlicesDone_ + slices - 1, n.x, n.y, n.z, e)};
+    }
+    gradientSlicesDone_ += slices;
+    if (gradientSlicesDone_ < n.z) return false;
+    pendingGradients_ = {};
+    hasGradients_ = true;
+    return true;
 }
 
 Result<void> GpuVolume::setTransferFunction(const TransferFunction& tf) {

@@ -15,6 +15,8 @@
 #include "render/EglContext.h"
 #include "render/GlObjects.h"
 
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -59,8 +61,9 @@ struct GpuVolumeOptions {
     int effectLutSize = kDefaultEffectLutSize;
     // Lighting reads the gradients from an RGB16F 3D texture of
     // core/Shading.h's packGradients (6 bytes a voxel beside the volume's 2)
-    // instead of 6 volume fetches per lit sample; the benchmark's
-    // "precomputed" rows (bench/render/README.md).
+    // instead of 6 volume fetches per lit sample, packed and uploaded whole
+    // at creation (the CLI, the benchmark, tests; the kiosk packs them on
+    // its loading thread and uploads them a slab a frame, startGradients).
     bool precomputedGradients = false;
 };
 
@@ -99,6 +102,15 @@ public:
     Result<void> prepareBodyMask(const BodyMask& mask, EmptySpaceRanges masked);
     bool bodyMaskOn() const { return bodyMask_ != nullptr; }
     bool hasGradientTexture() const { return hasGradients_; }
+    // The gradient texture from packGradients' halves, uploaded by
+    // continueGradients a slab of whole slices at a time, so that no frame
+    // waits for all of it; lighting reads the neighbours until the last slab
+    // is in. A texture the driver cannot allocate leaves them to it.
+    Result<void> startGradients(std::vector<std::uint16_t> packed);
+    // Uploads slices of at most `bytes` (at least one); true once the
+    // texture is complete and lighting reads it.
+    Result<bool> continueGradients(std::size_t bytes);
+    bool gradientsPending() const { return !pendingGradients_.empty(); }
 
     // Changes the effect LUTs' storage; they are rebuilt at the next setEffects.
     Result<void> setEffectLutFormat(LutFormat format, int size);
@@ -162,6 +174,8 @@ private:
     Texture bodyTexture_;
     Texture gradientTexture_;
     bool hasGradients_ = false;
+    std::vector<std::uint16_t> pendingGradients_;
+    int gradientSlicesDone_ = 0;
     std::vector<std::uint8_t> leapCodes_;
     EmptySpaceMap emptySpace_;
     Texture emptySpaceTexture_;

@@ -5,6 +5,7 @@
 #include "core/CtaPhantom.h"
 #include "core/Format.h"
 #include "core/SceneSetup.h"
+#include "core/Shading.h"
 #include "render/RenderTarget.h"
 #include "render/VolumeRenderer.h"
 
@@ -177,12 +178,12 @@ TEST_P(VolumeRendererGLTest, MatchesTheCpuReference) {
 }
 
 // Lit (core/Shading.h): the same samples, each lit by its gradient through
-// the mapping's Jacobian, read from the slope LUTs on the GPU and taken
+// the mapping's Jacobian, evaluated from the formulas on the GPU and taken
 // exactly by the reference; at least 40 dB, with the gradients of either
-// source: on the fly (the product) or the benchmark's precomputed texture
-// (GpuVolumeOptions::precomputedGradients, halves of the voxels' central
-// differences, filtered). Measured: on the fly 60-79 dB, RMSE <= 0.001, max
-// <= 0.028 (the bifocal's knots); precomputed 45.7-79 dB.
+// source: the six neighbours, or the texture the kiosk and the CLI make
+// where it fits (GpuVolumeOptions::precomputedGradients, halves of the
+// voxels' central differences, filtered). Measured: neighbours 60-79 dB,
+// RMSE <= 0.001, max <= 0.028 (the bifocal's knots); texture 45.7-79 dB.
 const Tolerance kShadedTolerance{0.003, 0.06, "same samples lit; float32 gradients and LUT slopes against double"};
 
 void expectLitLikeTheReference(const VolumeCase& c, bool precomputed) {
@@ -212,6 +213,57 @@ TEST_P(VolumeRendererGLTest, ShadedMatchesTheShadedCpuReference) { expectLitLike
 
 TEST_P(VolumeRendererGLTest, PrecomputedGradientsLightAsTheShadedCpuReference) {
     expectLitLikeTheReference(GetParam(), true);
+}
+
+// The kiosk uploads the gradient texture a slab of slices a frame
+// (GpuVolume::startGradients); lighting reads the neighbours until the last
+// slab is in, and then draws what the texture uploaded whole draws.
+TEST(GradientUploadGLTest, ASlabAtATimeLightsAsTheWholeUpload) {
+    const CtaPhantom& p = tinyPhantom();
+    auto params = makeParams(p.volume, p.defaultFocus, [](SceneSetup& s) { s.withEffects = true; });
+    ASSERT_TRUE(params.ok()) << params.error().message;
+    params->lighting = Lighting{};
+    GpuVolumeOptions whole;
+    whole.precomputedGradients = true;
+    auto expected = renderGpu(p.volume, *params, whole);
+    auto neighbours = renderGpu(p.volume, *params);
+    ASSERT_TRUE(expected.ok() && neighbours.ok());
+
+    auto gpu = GpuVolume::create(glContext().info(), p.volume);
+    auto renderer = VolumeRenderer::create();
+    auto target = RenderTarget::create(kWidth, kHeight);
+    ASSERT_TRUE(gpu.ok() && renderer.ok() && target.ok());
+    const glm::ivec3 n = p.volume.dimensions();
+    ASSERT_TRUE(gpu->startGradients(packGradients(p.volume)).ok());
+    const std::size_t twoSlices = 2 * static_cast<std::size_t>(n.x) * static_cast<std::size_t>(n.y) * 6;
+    int slabs = 0;
+    for (bool done = false; !done; ++slabs) {
+        // Until the last slab the picture is the neighbours'.
+        ASSERT_TRUE(renderer->render(*gpu, *params, *target).ok());
+        auto during = target->read();
+        ASSERT_TRUE(during.ok());
+        EXPECT_EQ(during->pixels, neighbours->pixels) << "after " << slabs << " slabs";
+        auto next = gpu->continueGradients(twoSlices);
+        ASSERT_TRUE(next.ok()) << next.error().message;
+        done = *next;
+    }
+    EXPECT_EQ(slabs, (n.z + 1) / 2);
+    EXPECT_FALSE(gpu->gradientsPending());
+    ASSERT_TRUE(renderer->render(*gpu, *params, *target).ok());
+    auto after = target->read();
+    ASSERT_TRUE(after.ok());
+    EXPECT_EQ(after->pixels, expected->pixels);
+    EXPECT_NE(after->pixels, neighbours->pixels) << "the texture's halves light a little differently";
+}
+
+TEST(GradientUploadGLTest, GradientsOfTheWrongSizeAreRefusedWithTheirCount) {
+    auto gpu = GpuVolume::create(glContext().info(), tinyPhantom().volume);
+    ASSERT_TRUE(gpu.ok());
+    auto r = gpu->startGradients(std::vector<std::uint16_t>(30));
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("hold 30 values"), std::string::npos) << r.error().message;
+    EXPECT_FALSE(gpu->gradientsPending());
+    EXPECT_FALSE(gpu->hasGradientTexture());
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, VolumeRendererGLTest, ::testing::ValuesIn(kCases),

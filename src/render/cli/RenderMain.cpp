@@ -12,6 +12,7 @@
 #include "core/ReferenceRenderer.h"
 #include "core/RenderPreset.h"
 #include "core/SceneSetup.h"
+#include "core/Shading.h"
 #include "core/SliceScreen.h"
 #include "io/CaseLibrary.h"
 #include "io/PngImage.h"
@@ -51,6 +52,7 @@ constexpr const char* kUsage =
     "                       [--quality full|interactive] [--overlays] [--no-jitter]\n"
     "                       [--colour-map FILE.lut] [--shading on|off] [--preset NAME]\n"
     "                       [--body-mask on|off] [--count-samples] [--count-fetches]\n"
+    "                       [--gradients texture|neighbours]\n"
     "                       [--focus X,Y,Z] [--locate X,Y,Z]... [--measure PX1,PY1,PX2,PY2]...\n"
     "                       [--dome PX1,PY1,PX2,PY2] [--neck PX1,PY1,PX2,PY2]\n"
     "       volfocus-render --list-presets | --list-gl-devices\n"
@@ -67,6 +69,8 @@ constexpr const char* kUsage =
     "--count-samples prints how many samples the 3D view's rays took per pixel, --count-fetches\n"
     "how many texture fetches they made per pixel, by kind (volume, gradient, effect-lut,\n"
     "jacobian, transfer, body-mask, leap-grid) and in all; both average over the pane's pixels.\n"
+    "--gradients: where shading reads the gradient, from a texture of 6 bytes a voxel (the\n"
+    "default where it takes at most 512 MiB, as the kiosk does) or from 6 neighbours per sample.\n"
     "--focus puts the focus centre at a patient point (LPS mm); the slice views are locked\n"
     "to it. --locate prints the pixel of the picture that shows a patient point in each view,\n"
     "or why a view does not show it. --measure takes two pixels of the picture on slice\n"
@@ -111,6 +115,7 @@ struct Options {
     std::optional<bool> bodyMask;
     bool countSamples = false;
     bool countFetches = false;
+    std::optional<bool> gradientTexture;
     std::optional<glm::dvec3> focusLps;
     std::vector<glm::dvec3> locate;
     std::vector<PixelPair> measure;
@@ -131,6 +136,7 @@ constexpr Choice<AttenuationMode> kAttenuations[] = {
     {"off", AttenuationMode::Off}, {"distance", AttenuationMode::Distance}, {"viewpoint", AttenuationMode::Viewpoint}};
 constexpr Choice<Quality> kQualities[] = {{"full", Quality::Full}, {"interactive", Quality::Interactive}};
 constexpr Choice<bool> kOnOff[] = {{"on", true}, {"off", false}};
+constexpr Choice<bool> kGradientSources[] = {{"texture", true}, {"neighbours", false}};
 
 glm::dvec3 point3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
@@ -185,6 +191,7 @@ Result<Options> parseOptions(CommandLine& line) {
         else if (line.is("--shading")) o.shading = line.choice(kOnOff);
         else if (line.is("--preset")) o.preset = line.value();
         else if (line.is("--body-mask")) o.bodyMask = line.choice(kOnOff);
+        else if (line.is("--gradients")) o.gradientTexture = line.choice(kGradientSources);
         else if (line.is("--count-samples")) o.countSamples = true;
         else if (line.is("--count-fetches")) o.countFetches = true;
         else if (line.is("--focus")) o.focusLps = point3(line.numbers(3, "X,Y,Z"));
@@ -633,7 +640,9 @@ int renderPicture(Options& o) {
 
     EglContext context = orFail(EglContext::createFromEnvironment());
     std::cout << "GL renderer: " << context.info().renderer << " (" << context.info().version << ")\n";
-    GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume));
+    GpuVolumeOptions volumeOptions;
+    volumeOptions.precomputedGradients = o.gradientTexture.value_or(gradientTextureFits(volume.dimensions()));
+    GpuVolume gpu = orFail(GpuVolume::create(context.info(), volume, volumeOptions));
     VolumeRenderer volumeRenderer = orFail(VolumeRenderer::create());
     SliceRenderer sliceRenderer = orFail(SliceRenderer::create());
     ViewMarkerRenderer markerRenderer = orFail(ViewMarkerRenderer::create());
