@@ -1,11 +1,12 @@
 #version 300 es
 // The volume ray caster: one ray per fragment, front to back with early ray
 // termination (eq. 2.3), or MIP (2.6.3), with the focus+context effects
-// read per sample from the three effect LUTs (6.8). The image model is the
-// one of src/core/ReferenceRenderer.h, which renders the same in double.
+// evaluated per sample from their formulas, or read from the three effect
+// LUTs of 6.8. The image model is the one of src/core/ReferenceRenderer.h,
+// which renders the same in double.
 //
-// Variants (#defines): VF_EFFECTS reads the effect LUTs, VF_EFFECTS_DIRECT
-// evaluates the effects' formulas per sample instead, VF_HIGHLIGHT (with
+// Variants (#defines): VF_EFFECTS_DIRECT evaluates the effects' formulas
+// (the product: no fetches), VF_EFFECTS reads the effect LUTs, VF_HIGHLIGHT (with
 // either) tints by the highlight, VF_SHADING lights every composited sample
 // (core/Shading.h, through the mapping's Jacobian; VF_GRADIENT_TEXTURE with
 // it reads the gradients from packGradients' texture), VF_MIP makes a MIP,
@@ -131,8 +132,8 @@ const float kLeapMidpoint = 0.5;
 
 #ifdef VF_EFFECTS_DIRECT
 // The effects evaluated per sample from their formulas (core/AxisMapping.cpp,
-// Attenuation.cpp, Highlighting.cpp) instead of the LUTs: the benchmark's
-// "direct" rows, and the LUTs' accuracy check. Per axis:
+// Attenuation.cpp, Highlighting.cpp) instead of the LUTs: ALU for the three
+// fetches per point and the six more per lit sample. Per axis:
 uniform int uMappingKind;        // 0 none, 1 bifocal, 2 fisheye, 3 volume lens
 uniform vec4 uAxisFocus[3];      // centre, focusMin, focusMax, fisheye distortion
 uniform vec4 uAxisDisplayed[3];  // displayedMin, displayedMax, magnificationMinus, magnificationPlus
@@ -147,8 +148,9 @@ uniform int uHighlightPower;
 #endif
 
 #ifdef VF_SHADING
-// core/Shading.h: the slopes of the effect LUTs' offset and mask channels
-// (EffectLut::slopes) give the mapping's Jacobian, the lighting the rest.
+// core/Shading.h: under VF_EFFECTS the slopes of the effect LUTs' offset and
+// mask channels (EffectLut::slopes) give the mapping's Jacobian, the
+// lighting the rest.
 uniform sampler2D uSlopeX;
 uniform sampler2D uSlopeY;
 uniform sampler2D uSlopeZ;

@@ -269,6 +269,11 @@ void addModeConfigs(std::vector<Config>& configs) {
         // what evaluating the effects costs per sample.
         c = {Neutral, "step 0.5, LUTs read at every sample"};
         c.neutral = true;
+        c.direct = false;
+        c.supportSkipping = false;
+        configs.push_back(c);
+        c = {Neutral, "step 0.5, formulas evaluated at every sample"};
+        c.neutral = true;
         c.supportSkipping = false;
         configs.push_back(c);
     }

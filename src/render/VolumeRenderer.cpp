@@ -146,10 +146,8 @@ EffectPlan planEffects(const GpuVolume& gpu, const VolumeRenderParams& params, c
     plan.direct = options.directEffects && params.effects.has_value();
     if (!options.effectSupportSkipping) plan.support.mapping = {glm::dvec3(-1.0), glm::dvec3(2.0)};
     else if (gpu.hasEffects()) plan.support = effectSupport(gpu.effectLut());
-    plan.effects = gpu.hasEffects() && (plan.direct || !plan.support.none());
-    const bool highlight = plan.direct ? params.effects && params.effects->params.highlight.enabled
-                                       : !options.effectSupportSkipping || !plan.support.highlight.empty();
-    plan.highlight = plan.effects && highlight;
+    plan.effects = gpu.hasEffects() && !plan.support.none();
+    plan.highlight = plan.effects && (!options.effectSupportSkipping || !plan.support.highlight.empty());
     return plan;
 }
 

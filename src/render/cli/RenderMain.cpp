@@ -52,7 +52,7 @@ constexpr const char* kUsage =
     "                       [--quality full|interactive] [--overlays] [--no-jitter]\n"
     "                       [--colour-map FILE.lut] [--shading on|off] [--preset NAME]\n"
     "                       [--body-mask on|off] [--count-samples] [--count-fetches]\n"
-    "                       [--gradients texture|neighbours]\n"
+    "                       [--gradients texture|neighbours] [--effects-from formulas|luts]\n"
     "                       [--focus X,Y,Z] [--locate X,Y,Z]... [--measure PX1,PY1,PX2,PY2]...\n"
     "                       [--dome PX1,PY1,PX2,PY2] [--neck PX1,PY1,PX2,PY2]\n"
     "       volfocus-render --list-presets | --list-gl-devices\n"
@@ -71,6 +71,8 @@ constexpr const char* kUsage =
     "jacobian, transfer, body-mask, leap-grid) and in all; both average over the pane's pixels.\n"
     "--gradients: where shading reads the gradient, from a texture of 6 bytes a voxel (the\n"
     "default where it takes at most 512 MiB, as the kiosk does) or from 6 neighbours per sample.\n"
+    "--effects-from: the 3D view evaluates the effects' formulas per sample (the default) or\n"
+    "reads them from their LUTs (three fetches per point, and six more per lit sample).\n"
     "--focus puts the focus centre at a patient point (LPS mm); the slice views are locked\n"
     "to it. --locate prints the pixel of the picture that shows a patient point in each view,\n"
     "or why a view does not show it. --measure takes two pixels of the picture on slice\n"
@@ -116,6 +118,7 @@ struct Options {
     bool countSamples = false;
     bool countFetches = false;
     std::optional<bool> gradientTexture;
+    bool effectsFromFormulas = true;
     std::optional<glm::dvec3> focusLps;
     std::vector<glm::dvec3> locate;
     std::vector<PixelPair> measure;
@@ -137,6 +140,7 @@ constexpr Choice<AttenuationMode> kAttenuations[] = {
 constexpr Choice<Quality> kQualities[] = {{"full", Quality::Full}, {"interactive", Quality::Interactive}};
 constexpr Choice<bool> kOnOff[] = {{"on", true}, {"off", false}};
 constexpr Choice<bool> kGradientSources[] = {{"texture", true}, {"neighbours", false}};
+constexpr Choice<bool> kEffectSources[] = {{"formulas", true}, {"luts", false}};
 
 glm::dvec3 point3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
@@ -192,6 +196,7 @@ Result<Options> parseOptions(CommandLine& line) {
         else if (line.is("--preset")) o.preset = line.value();
         else if (line.is("--body-mask")) o.bodyMask = line.choice(kOnOff);
         else if (line.is("--gradients")) o.gradientTexture = line.choice(kGradientSources);
+        else if (line.is("--effects-from")) o.effectsFromFormulas = line.choice(kEffectSources);
         else if (line.is("--count-samples")) o.countSamples = true;
         else if (line.is("--count-fetches")) o.countFetches = true;
         else if (line.is("--focus")) o.focusLps = point3(line.numbers(3, "X,Y,Z"));
@@ -357,6 +362,7 @@ struct Renderers {
     VolumeRenderer& volume;
     SliceRenderer& slice;
     ViewMarkerRenderer& markers;
+    GpuRaycastOptions raycast;  // --effects-from
 };
 
 // A pane as drawn: its frame times, the CPU reference of its picture and the
@@ -387,7 +393,10 @@ std::vector<double> timeFrames(int frames, const Draw& draw) {
 // A counting pass (GpuRaycastOptions::countSamples or countFetches) of the
 // pane's rays: its count (both are encoded alike) averaged over the pixels drawn.
 double countPerPixel(Renderers& renderers, const VolumeRenderParams& params, const RenderTarget& drawn,
-                     const GpuRaycastOptions& counting) {
+                     std::optional<FetchKind> kind) {
+    GpuRaycastOptions counting = renderers.raycast;
+    counting.countSamples = !kind;
+    counting.countFetches = kind;
     orFail(renderers.volume.render(renderers.gpu, params, drawn, counting));
     const double pixels = static_cast<double>(drawn.width()) * drawn.height();
     return static_cast<double>(fetchesPerImage(orFail(drawn.read()))) / pixels;
@@ -397,13 +406,12 @@ double countPerPixel(Renderers& renderers, const VolumeRenderParams& params, con
 // 24-bit colour holds one.
 void printCounts(const Options& o, Renderers& renderers, const VolumeRenderParams& params, const RenderTarget& drawn) {
     if (o.countSamples) {
-        std::cout << "3d: " << countPerPixel(renderers, params, drawn, {.countSamples = true})
-                  << " samples per pixel\n";
+        std::cout << "3d: " << countPerPixel(renderers, params, drawn, std::nullopt) << " samples per pixel\n";
     }
     if (!o.countFetches) return;
     double total = 0.0;
     for (const FetchKind kind : kFetchKinds) {
-        const double fetches = countPerPixel(renderers, params, drawn, {.countFetches = kind});
+        const double fetches = countPerPixel(renderers, params, drawn, kind);
         std::cout << "3d: " << fetches << " " << toString(kind) << " fetches per pixel\n";
         total += fetches;
     }
@@ -433,11 +441,11 @@ DrawnPane drawVolumePane(const Scene& scene, const Pane& pane, Renderers& render
     const RenderTarget& drawn = d > 1 ? small : target;
     printCounts(o, renderers, params, drawn);
     // The first frame compiles the program; it is not timed.
-    orFail(renderers.volume.render(renderers.gpu, params, drawn));
+    orFail(renderers.volume.render(renderers.gpu, params, drawn, renderers.raycast));
     glFinish();
     DrawnPane result;
     result.times = timeFrames(o.frames, [&] {
-        orFail(renderers.volume.render(renderers.gpu, params, drawn));
+        orFail(renderers.volume.render(renderers.gpu, params, drawn, renderers.raycast));
         if (d > 1) orFail(small.blitTo(target));
         glFinish();
     });
@@ -646,7 +654,7 @@ int renderPicture(Options& o) {
     VolumeRenderer volumeRenderer = orFail(VolumeRenderer::create());
     SliceRenderer sliceRenderer = orFail(SliceRenderer::create());
     ViewMarkerRenderer markerRenderer = orFail(ViewMarkerRenderer::create());
-    Renderers renderers{gpu, volumeRenderer, sliceRenderer, markerRenderer};
+    Renderers renderers{gpu, volumeRenderer, sliceRenderer, markerRenderer, {.directEffects = o.effectsFromFormulas}};
 
     const std::vector<Pane> panes = choosePanes(o.layout.value_or(ViewLayout::Volume), o.size);
     std::optional<BodyMask> bodyMask;
