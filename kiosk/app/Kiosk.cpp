@@ -330,6 +330,7 @@ int Kiosk::run() {
         handleCommands();
         advanceUi();
         hangIfAsked(frame);
+        if (auto r = shown_->uploadGradientSlab(); !r) log_.push_back(r.error().message);
         if (auto r = shown_->renderPanes(machine_); !r) {
             logLine(r.error().message);
             return 1;

@@ -49,15 +49,21 @@ void ShownCase::close() {
     loader_.cancel();
 }
 
+Result<void> ShownCase::uploadGradientSlab() {
+    if (!gpu_ || !gpu_->gradientsPending()) return success();
+    auto done = gpu_->continueGradients(kGradientSlabBytes);
+    if (!done) {
+        return Error{volfocus::format("Case {} is lit from the neighbours of each sample: {}", loader_.caseId(),
+                                      done.error().message)};
+    }
+    // Lit from the texture from now on: the 3D view refines anew, so that
+    // no part of the picture keeps the neighbours' lighting.
+    if (*done) panes_.clear();
+    return success();
+}
+
 Result<void> ShownCase::renderPanes(const ui::UiMachine& machine) {
     if (!gpu_) return success();
-    if (gpu_->gradientsPending()) {
-        auto done = gpu_->continueGradients(kGradientSlabBytes);
-        if (!done) return Error{volfocus::format("Case {}: {}", loader_.caseId(), done.error().message)};
-        // Lit from the texture from now on: the 3D view refines anew, so that
-        // no part of the picture keeps the neighbours' lighting.
-        if (*done) panes_.clear();
-    }
     return panes_.render(*gpu_, volumeRenderer_, sliceRenderer_, machine.scene(), machine.layout(), machine.moving(),
                          loaded_->bodyMask ? &*loaded_->bodyMask : nullptr);
 }

@@ -38,6 +38,9 @@ public:
     // The load dropped, the case's textures freed.
     void close();
 
+    // The next slab of the gradient texture (kGradientSlabBytes), once a
+    // frame until it is in; an Error leaves the case lit from the neighbours.
+    Result<void> uploadGradientSlab();
     // The machine's scene into the panes; nothing until a case is uploaded.
     Result<void> renderPanes(const ui::UiMachine& machine);
     PaneRenderer& panes() { return panes_; }
