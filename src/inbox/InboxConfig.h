@@ -29,6 +29,17 @@ struct InboxConfig {
     std::filesystem::path spool;
     int settleSeconds = 30;
     InboxLimits limits;
+    // Associations served at once, in all and from one IPv4 address; a
+    // connection beyond either is closed at once, never queued. A theatre
+    // has a PACS and a scanner or two; 4 lets one of them push a CTA and its
+    // follow-ups side by side.
+    int maxAssociations = 8;
+    int maxAssociationsPerAddress = 4;
+    // Seconds a connection has to send its A-ASSOCIATE-RQ, and an accepted
+    // association to send the next part of a message (PS3.8 9.1.4, ARTIM;
+    // the PACS's own DIMSE timeout is usually 30 to 60 s).
+    int requestSeconds = 5;
+    int dimseSeconds = 60;
 };
 
 }  // namespace volfocus::inbox

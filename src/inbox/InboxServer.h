@@ -1,15 +1,29 @@
 #pragma once
-// volfocus-inbox at work: listens on --bind:--port, serves one association
-// at a time (StorageProvider.h; a PACS that opens a second one waits in the
-// TCP backlog), and between associations imports every series that has had
-// no delivery for --settle seconds (SeriesImport.h). A series whose import
+// volfocus-inbox at work: listens on --bind:--port and serves each
+// association in a process of its own (StorageProvider.h), several side by
+// side, each filing into its own spool folder (Spool.h). Every series that
+// has had no delivery for --settle seconds is imported (SeriesImport.h) in
+// a process of its own too, one at a time, from the spool's importing/
+// folder, so that a delivery of the same series arriving meanwhile waits
+// for the next import instead of racing this one. A series whose import
 // fails is moved to the spool's failed/ folder with its reason; nothing of
 // it reaches the library.
 //
-// Imports run between associations on the same thread, so an import never
-// races a delivery of the same series; an incoming association waits for
-// the import in progress (seconds for a CTA), well within a PACS's
-// association timeout.
+// The limits (InboxConfig.h): at most --max-associations at once, and
+// --max-per-address from one IPv4 address; a connection beyond either is
+// closed at once and logged with its address, never queued, so that
+// connections that never speak cannot keep the theatre's case out. A
+// connection that sends no A-ASSOCIATE-RQ within --request-timeout, and an
+// association that stops within a message for --dimse-timeout, end.
+//
+// Why processes rather than threads: DCMTK's network layer hands an
+// accepted socket to DcmSCP through a process-wide global
+// (dcmExternalSocketHandle), and whatever goes wrong inside DCMTK (an
+// exception, an abort, a bad pointer) then ends only its own association's
+// process. The listening process runs no DCMTK code at all; when a child
+// ends any other way than by finishing, the listener discards what the
+// child left in the spool (Spool::recoverAssociation) and logs why. Only a
+// signal ends the listener.
 
 #include "core/Result.h"
 #include "inbox/InboxConfig.h"
@@ -28,14 +42,18 @@ public:
     InboxServer& operator=(const InboxServer&) = delete;
 
     int port() const;
-    // Until `stop` is set (SIGTERM); an association in progress is cut at
-    // its next command, and so discarded.
+    // Until `stop` is set (SIGTERM): the associations in progress are told
+    // to stop (SIGTERM), cut at their next command and so discarded.
     Result<void> run(const std::atomic<bool>& stop);
 
 private:
     struct State;
     explicit InboxServer(std::unique_ptr<State> state);
-    void importSettledSeries();
+    void acceptConnections();
+    void startAssociation(int connection, const std::string& address, const std::string& peer);
+    void reapChildren();
+    void startSettledImport();
+    void stopChildren();
 
     std::unique_ptr<State> state_;
 };

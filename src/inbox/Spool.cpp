@@ -4,10 +4,12 @@
 #include "core/Format.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <map>
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 namespace volfocus::inbox {
@@ -20,6 +22,8 @@ constexpr const char* kIncoming = "incoming";
 constexpr const char* kReleased = "released";
 constexpr const char* kSeries = "series";
 constexpr const char* kFailed = "failed";
+constexpr const char* kImporting = "importing";
+constexpr const char* kLock = ".lock";
 constexpr const char* kReceiving = ".receiving.dcm";
 
 // fsync of a file or folder: a rename is durable once the folder holding the
@@ -39,6 +43,24 @@ Result<void> renameDurably(const fs::path& from, const fs::path& to) {
         return Error{format("Cannot flush '{}' to disk after renaming it.", to.string())};
     return success();
 }
+
+// The spool's lock, held while it lives: flock(2) on a descriptor of its
+// own, so that it excludes other processes and other threads alike.
+class SpoolLock {
+public:
+    explicit SpoolLock(const fs::path& root) : fd_(::open((root / kLock).c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600)) {
+        if (fd_ >= 0)
+            while (::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {}
+    }
+    ~SpoolLock() {
+        if (fd_ >= 0) ::close(fd_);
+    }
+    SpoolLock(const SpoolLock&) = delete;
+    SpoolLock& operator=(const SpoolLock&) = delete;
+
+private:
+    int fd_;
+};
 
 std::vector<fs::path> subfolders(const fs::path& dir) {
     std::vector<fs::path> found;
@@ -73,7 +95,7 @@ std::uint64_t bytesUnder(const fs::path& dir) {
 
 Result<Spool> Spool::open(const fs::path& root, std::vector<std::string>& events) {
     std::error_code ec;
-    for (const char* part : {kIncoming, kReleased, kSeries, kFailed}) {
+    for (const char* part : {kIncoming, kReleased, kSeries, kImporting, kFailed}) {
         fs::create_directories(root / part, ec);
         if (ec) return Error{format("Cannot create the spool folder '{}': {}.", (root / part).string(), ec.message())};
     }
@@ -85,10 +107,11 @@ Result<Spool> Spool::open(const fs::path& root, std::vector<std::string>& events
     std::vector<fs::path> named = subfolders(root / kIncoming);
     const auto committed = subfolders(root / kReleased);
     named.insert(named.end(), committed.begin(), committed.end());
-    for (const fs::path& series : subfolders(root / kSeries)) {
-        const auto deliveries = subfolders(series);
-        named.insert(named.end(), deliveries.begin(), deliveries.end());
-    }
+    for (const char* part : {kSeries, kImporting})
+        for (const fs::path& series : subfolders(root / part)) {
+            const auto deliveries = subfolders(series);
+            named.insert(named.end(), deliveries.begin(), deliveries.end());
+        }
     for (const fs::path& dir : named)
         spool.nextAssociation_ = std::max(spool.nextAssociation_, associationNumber(dir) + 1);
     // An association still incoming was cut off by a kill: it was never
@@ -105,6 +128,13 @@ Result<Spool> Spool::open(const fs::path& root, std::vector<std::string>& events
         events.push_back(
             filed ? format("Filed association {}, released before the restart.", released.filename().string())
                   : filed.error().message);
+    }
+    // A series whose import a kill interrupted was not imported: it waits again.
+    for (const fs::path& importing : subfolders(root / kImporting)) {
+        auto put = spool.putBack(importing);
+        events.push_back(put ? format("Series {} was being imported before the restart; it waits again.",
+                                      importing.filename().string())
+                             : put.error().message);
     }
     for (const SpooledSeries& waiting : spool.waitingSeries())
         events.push_back(format("Series {} is waiting in the spool to be imported.", waiting.key));
@@ -161,8 +191,35 @@ Result<std::vector<std::string>> Spool::release(const std::string& association) 
     return fileReleased(association);
 }
 
+std::string Spool::recoverAssociation(const std::string& association) {
+    std::error_code ec;
+    const std::uint64_t bytes = bytesUnder(incomingDir(association));
+    const bool incoming = fs::exists(incomingDir(association), ec);
+    fs::remove_all(incomingDir(association), ec);
+    if (fs::exists(root_ / kReleased / association, ec)) {
+        auto filed = fileReleased(association);
+        return filed ? format("Filed association {}, released before its process ended.", association)
+                     : filed.error().message;
+    }
+    return incoming ? format("Discarded association {} ({} bytes), cut off before it was released.", association, bytes)
+                    : std::string();
+}
+
+Result<void> Spool::putBack(const fs::path& importing) {
+    const fs::path waiting = root_ / kSeries / importing.filename();
+    std::error_code ec;
+    fs::create_directories(waiting, ec);
+    if (ec) return Error{format("Cannot create '{}': {}.", waiting.string(), ec.message())};
+    for (const fs::path& delivery : subfolders(importing))
+        VOLFOCUS_TRY(renameDurably(delivery, waiting / delivery.filename()));
+    fs::remove_all(importing, ec);
+    if (ec) return Error{format("Cannot remove '{}': {}.", importing.string(), ec.message())};
+    return success();
+}
+
 Result<std::vector<std::string>> Spool::fileReleased(const std::string& association) {
     const fs::path released = root_ / kReleased / association;
+    const SpoolLock lock(root_);
     std::error_code ec;
     std::vector<std::string> filed;
     for (const fs::path& series : subfolders(released)) {
@@ -187,6 +244,21 @@ std::vector<SpooledSeries> Spool::waitingSeries() const {
     return waiting;
 }
 
+std::string Spool::latestDelivery(const SpooledSeries& series) const {
+    const auto deliveries = subfolders(series.dir);
+    return deliveries.empty() ? std::string() : deliveries.back().filename().string();
+}
+
+Result<SpooledSeries> Spool::takeForImport(const SpooledSeries& series) {
+    const fs::path importing = root_ / kImporting / series.key;
+    const SpoolLock lock(root_);
+    std::error_code ec;
+    // Left by an import whose process ended: its deliveries join this one.
+    if (fs::exists(importing, ec)) VOLFOCUS_TRY(putBack(importing));
+    VOLFOCUS_TRY(renameDurably(series.dir, importing));
+    return SpooledSeries{series.key, importing};
+}
+
 void Spool::keepLatestDeliveries(const SpooledSeries& series) const {
     // Deliveries are sorted by association id, which sorts by time: the
     // latest copy of each object is the last seen.
@@ -207,6 +279,11 @@ void Spool::keepLatestDeliveries(const SpooledSeries& series) const {
 void Spool::removeSeries(const std::string& seriesKey) {
     std::error_code ec;
     fs::remove_all(root_ / kSeries / seriesKey, ec);
+}
+
+void Spool::removeSeries(const SpooledSeries& series) {
+    std::error_code ec;
+    fs::remove_all(series.dir, ec);
 }
 
 Result<fs::path> Spool::moveToFailed(const SpooledSeries& series, const std::string& reason) {

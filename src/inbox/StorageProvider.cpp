@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <variant>
 
+#include <unistd.h>
+
 namespace volfocus::inbox {
 
 namespace fs = std::filesystem;
@@ -71,25 +73,38 @@ StorageProvider::StorageProvider(const InboxConfig& config, Spool& spool, const 
     // port against the privileged range.
     setPort(0);
     setHostLookupEnabled(OFFalse);
-    // A peer that goes silent ends its association instead of the inbox.
+    // A peer that goes silent ends its own association: one that sends no
+    // association request within --request-timeout (the ACSE timeout also
+    // bounds reading the A-ASSOCIATE-RQ), one that stops in a message
+    // within --dimse-timeout.
     setDIMSEBlockingMode(DIMSE_NONBLOCKING);
-    setDIMSETimeout(60);
-    setACSETimeout(30);
+    setDIMSETimeout(static_cast<Uint32>(config.dimseSeconds));
+    setACSETimeout(static_cast<Uint32>(config.requestSeconds));
 }
 
-std::vector<std::string> StorageProvider::serve(int socket, const std::string& peer) {
+std::vector<std::string> StorageProvider::serve(int socket, const std::string& peer, const std::string& associationId) {
     peer_ = peer;
+    associationId_ = associationId;
     callingAe_.clear();
     filedSeries_.clear();
     dcmExternalSocketHandle.set(socket);
+    requested_ = false;
     const OFCondition ended = listen();
     dcmExternalSocketHandle.set(DCMNET_INVALID_SOCKET);
-    if (ended.bad() && ended != NET_EC_StopAfterAssociation)
+    if (!requested_)
+        logEvent(format("The connection from {} sent no association request within --request-timeout {} s; closed "
+                        "({}).",
+                        peer, config_.requestSeconds, ended.text()));
+    else if (ended.bad() && ended != NET_EC_StopAfterAssociation)
         logEvent(format("The connection from {} ended in DCMTK: {}.", peer, ended.text()));
     return filedSeries_;
 }
 
 void StorageProvider::notifyAssociationRequest(const T_ASC_Parameters& params, DcmSCPActionType& /*desiredAction*/) {
+    // The whole request has arrived: the process's --request-timeout alarm
+    // (InboxServer.cpp) has done its work.
+    ::alarm(0);
+    requested_ = true;
     callingAe_ = trimmed(params.DULparams.callingAPTitle);
     peer_ = params.DULparams.callingPresentationAddress;
 }
@@ -115,8 +130,9 @@ void StorageProvider::notifyAssociationAcknowledge() {
     // Not emplace(): clang judges a nested class not default-constructible
     // while its enclosing class is incomplete, which emplace() is constrained on.
     association_ = Association{};
-    association_->id = spool_.newAssociationId();
-    logEvent(format("Association {} from AE \"{}\" at {} accepted.", association_->id, callingAe_, peer_));
+    association_->id = associationId_;
+    logEvent(format("Association {} from AE \"{}\" at {} accepted (process {}).", association_->id, callingAe_, peer_,
+                    ::getpid()));
 }
 
 OFCondition StorageProvider::handleIncomingCommand(T_DIMSE_Message* incomingMsg,

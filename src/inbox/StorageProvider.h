@@ -1,6 +1,7 @@
 #pragma once
-// The DICOM side of the inbox: a DCMTK DcmSCP that serves one association at
-// a time on a TCP connection the InboxServer accepted. It negotiates
+// The DICOM side of the inbox: a DCMTK DcmSCP that serves one association
+// on a TCP connection the InboxServer accepted, in a process of its own
+// (InboxServer.h). It negotiates
 // Verification and the image storage classes (ReceivedObject.h) in the
 // transfer syntaxes the importer decodes (io/DicomCodecs.h), refuses callers
 // that are not on the allow-list (A-ASSOCIATE-RJ, PS3.8 9.3.4: "calling AE
@@ -30,9 +31,10 @@ public:
     StorageProvider(const InboxConfig& config, Spool& spool, const std::atomic<bool>& stop);
 
     // Serves the association on `socket`, which DCMTK owns (and closes) from
-    // here on; `peer` names it in the log until the association says who.
-    // The keys of the series it delivered to the spool.
-    std::vector<std::string> serve(int socket, const std::string& peer);
+    // here on, as association `associationId` (Spool::newAssociationId);
+    // `peer` names it in the log until the association says who. The keys
+    // of the series it delivered to the spool.
+    std::vector<std::string> serve(int socket, const std::string& peer, const std::string& associationId);
 
 protected:
     void notifyAssociationRequest(const T_ASC_Parameters& params, DcmSCPActionType& desiredAction) override;
@@ -74,6 +76,8 @@ private:
     Spool& spool_;
     const std::atomic<bool>& stop_;
     std::string peer_;
+    std::string associationId_;
+    bool requested_ = false;  // an A-ASSOCIATE-RQ arrived whole
     std::string callingAe_;
     std::optional<Association> association_;
     std::vector<std::string> filedSeries_;

@@ -21,3 +21,5 @@ volfocus_add_test(ReceivedObjectTest pure
   SOURCES ReceivedObjectTest.cpp
   LIBS volfocus::inbox DCMTK::dcmdata)
 target_include_directories(ReceivedObjectTest PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
+# Under load and attack (issue 28): held connections, floods, crashes, concurrent pushes.
+volfocus_add_inbox_e2e_test(InboxLoadE2ETest LIBS volfocus::io DCMTK::dcmdata)

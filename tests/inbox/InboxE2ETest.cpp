@@ -2,7 +2,7 @@
 // that tampers with its requests, and kills in the middle of an
 // association. Everything on 127.0.0.1, on ports chosen at run time; every
 // server is started and stopped here.
-#include "InboxProcess.h"
+#include "InboxFixture.h"
 #include "TamperingScu.h"
 #include "TempDir.h"
 #include "core/Format.h"
@@ -26,76 +26,7 @@ using namespace volfocus::testing;
 
 namespace {
 
-const fs::path kPhantom = fs::path(VOLFOCUS_SHARED_DATA_DIR) / "dicom" / "phantom-tilt";
-constexpr const char* kInboxAe = "VFINBOX";
-constexpr const char* kPacsAe = "PACS";
-
-// What the library holds: its entries, hidden ones (cases being written) too.
-std::vector<std::string> libraryEntries(const fs::path& library) {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(library)) names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
-
-int filesUnder(const fs::path& dir) {
-    int n = 0;
-    std::error_code ec;
-    for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-        if (it->is_regular_file(ec) && it->path().extension() == ".dcm") ++n;
-    return n;
-}
-
-// The checksum volfocus-import gives the phantom's series, computed now.
-std::string importedChecksum(const fs::path& work) {
-    const fs::path caseDir = work / "imported";
-    const int code =
-        runTool(std::string(VOLFOCUS_IMPORT_BINARY) + " '" + kPhantom.string() + "' '" + caseDir.string() + "'",
-                work / "import.log");
-    EXPECT_EQ(code, 0) << slurp(work / "import.log");
-    return summarizeCase(caseDir).checksum;
-}
-
-class InboxE2ETest : public ::testing::Test {
-protected:
-    void SetUp() override {
-        fs::create_directories(library());
-        fs::create_directories(work());
-    }
-
-    fs::path library() const { return temp_ / "cases"; }
-    fs::path spool() const { return temp_ / "spool"; }
-    fs::path work() const { return temp_ / "work"; }
-
-    // An inbox on 127.0.0.1 that settles after one second.
-    std::unique_ptr<ChildProcess> startInbox(std::vector<std::string> extra = {}) {
-        std::vector<std::string> args{"--port",        "0",
-                                      "--bind",        "127.0.0.1",
-                                      "--aet",         kInboxAe,
-                                      "--allow",       "PACS,ORTHANC,ECHOSCU",
-                                      "--cases",       library().string(),
-                                      "--spool",       spool().string(),
-                                      "--settle",      "1",
-                                      "--min-free-mb", "1"};
-        args.insert(args.end(), extra.begin(), extra.end());
-        auto inbox = std::make_unique<ChildProcess>(kInbox, args, work() / format("inbox-{}.log", ++started_));
-        port_ = listeningPort(*inbox);
-        EXPECT_GT(port_, 0) << inbox->log();
-        return inbox;
-    }
-
-    // storescu sending the phantom's folder: +sd +r scan it, -nh goes on past
-    // the DIRFILE (not an image) that the inbox refuses; -v logs each status.
-    int storescu(const std::string& callingAe, const std::string& log = "storescu.log") {
-        return runTool(format("storescu -v -aet {} -aec {} +sd +r -nh 127.0.0.1 {} '{}'", callingAe, kInboxAe, port_,
-                              kPhantom.string()),
-                       work() / log);
-    }
-
-    TempDir temp_;
-    int port_ = 0;
-    int started_ = 0;
-};
+class InboxE2ETest : public InboxFixture {};
 
 }  // namespace
 

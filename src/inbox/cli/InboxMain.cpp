@@ -4,7 +4,8 @@
 //
 //   volfocus-inbox --port N --aet TITLE --allow CALLER[,CALLER...] --cases DIR --spool DIR
 //                  [--settle SECONDS] [--max-association-mb N] [--max-series-mb N]
-//                  [--min-free-mb N] [--bind ADDRESS]
+//                  [--min-free-mb N] [--bind ADDRESS] [--max-associations N]
+//                  [--max-per-address N] [--request-timeout SECONDS] [--dimse-timeout SECONDS]
 //
 // Exit codes (sysexits.h): 0 stopped by SIGTERM or SIGINT, 64 wrong command
 // line, 69 the port or the spool cannot be opened, 70 internal error.
@@ -39,7 +40,8 @@ enum Exit : int {
 constexpr const char* kUsageText =
     "usage: volfocus-inbox --port N --aet TITLE --allow CALLER[,CALLER...] --cases DIR --spool DIR\n"
     "                      [--settle SECONDS] [--max-association-mb N] [--max-series-mb N]\n"
-    "                      [--min-free-mb N] [--bind ADDRESS]\n"
+    "                      [--min-free-mb N] [--bind ADDRESS] [--max-associations N]\n"
+    "                      [--max-per-address N] [--request-timeout SECONDS] [--dimse-timeout SECONDS]\n"
     "A DICOM storage receiver (C-ECHO, C-STORE of CT, MR and secondary capture images).\n"
     "  --port N               TCP port (DICOM's registered 104 needs privileges; 11112 is usual; 0 any)\n"
     "  --aet TITLE            the called AE title the senders use (1 to 16 characters)\n"
@@ -51,6 +53,10 @@ constexpr const char* kUsageText =
     "  --max-series-mb N      a series beyond N MB is refused and discarded (4096)\n"
     "  --min-free-mb N        objects are refused while the spool or library has less free (2048)\n"
     "  --bind ADDRESS         the IPv4 address to listen on (0.0.0.0: all)\n"
+    "  --max-associations N   associations served at once; a connection beyond is closed at once (8)\n"
+    "  --max-per-address N    associations at once from one IPv4 address (4)\n"
+    "  --request-timeout S    seconds a connection has to send its association request (5)\n"
+    "  --dimse-timeout S      seconds an association may stop in the middle of a message (60)\n"
     "Exit codes: 0 stopped by SIGTERM, 64 wrong command line, 69 port or spool unavailable,\n"
     "70 internal error.\n";
 
@@ -93,6 +99,10 @@ Result<InboxConfig> parseOptions(CommandLine& line, bool& help) {
         else if (line.is("--max-series-mb")) c.limits.maxSeriesBytes = std::uint64_t(line.integer(1)) << 20;
         else if (line.is("--min-free-mb")) c.limits.minFreeBytes = std::uint64_t(line.integer(0)) << 20;
         else if (line.is("--bind")) c.bindAddress = line.value();
+        else if (line.is("--max-associations")) c.maxAssociations = static_cast<int>(line.integer(1, 1000));
+        else if (line.is("--max-per-address")) c.maxAssociationsPerAddress = static_cast<int>(line.integer(1, 1000));
+        else if (line.is("--request-timeout")) c.requestSeconds = static_cast<int>(line.integer(1, 3600));
+        else if (line.is("--dimse-timeout")) c.dimseSeconds = static_cast<int>(line.integer(1, 3600));
         else line.unknown();
     }
     if (!line.ok()) return line.error();
@@ -127,6 +137,9 @@ int run(int argc, char** argv) {
     sigemptyset(&action.sa_mask);
     ::sigaction(SIGTERM, &action, nullptr);
     ::sigaction(SIGINT, &action, nullptr);
+    // A sender that goes away while its association writes to it ends that
+    // association with EPIPE, not its process with SIGPIPE.
+    std::signal(SIGPIPE, SIG_IGN);
     auto server = InboxServer::open(*config);
     if (!server) {
         logEvent(server.error().message);
