@@ -109,11 +109,11 @@ void writeSeriesCopy(const fs::path& dir, int seriesNumber) {
 
 // storescu pushing a folder, as a process the test holds.
 std::unique_ptr<ChildProcess> startPush(int port, const fs::path& folder, const fs::path& log) {
-    return std::make_unique<ChildProcess>(
-        "storescu",
-        std::vector<std::string>{"-v", "-aet", kPacsAe, "-aec", kInboxAe, "+sd", "+r", "-nh", "127.0.0.1",
-                                 std::to_string(port), folder.string()},
-        log);
+    return std::make_unique<ChildProcess>("storescu",
+                                          std::vector<std::string>{"-v", "-aet", kPacsAe, "-aec", kInboxAe, "+sd", "+r",
+                                                                   "-nh", "127.0.0.1", std::to_string(port),
+                                                                   folder.string()},
+                                          log);
 }
 
 class InboxLoadE2ETest : public InboxFixture {
@@ -201,41 +201,41 @@ TEST_P(InboxHeldE2ETest, HeldConnectionsNeverKeepAnAllowedPushOut) {
 // bytes, the protocol version, and then the sender stops.
 const std::string kHalfAssociateRq{"\x01\x00\x00\x00\x01\x00\x00\x01\x00\x00", 10};
 
-INSTANTIATE_TEST_SUITE_P(
-    Held, InboxHeldE2ETest,
-    ::testing::Values(
-        // --request-timeout 60: the held connections outlast the push.
-        HeldCase{"perAddressLimitHeld",
-                 {"--request-timeout", "60"},
-                 {"127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2"},
-                 "",
-                 0,
-                 "",
-                 false},
-        HeldCase{"beyondThePerAddressLimit",
-                 {"--request-timeout", "60"},
-                 {"127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2"},
-                 "",
-                 2,
-                 "as many as --max-per-address allows",
-                 false},
-        HeldCase{"stoppedInTheMiddleOfTheAssociationRequest",
-                 {"--request-timeout", "60"},
-                 {"127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2"},
-                 kHalfAssociateRq,
-                 1,
-                 "as many as --max-per-address allows",
-                 false},
-        // Beyond every limit: from three addresses, more than
-        // --max-associations, freed by the default --request-timeout (5 s).
-        HeldCase{"beyondTheTotalLimit",
-                 {"--max-associations", "6", "--max-per-address", "3"},
-                 {"127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.3", "127.0.0.3", "127.0.0.3", "127.0.0.4"},
-                 kHalfAssociateRq,
-                 1,
-                 "as many as --max-associations allows",
-                 true}),
-    [](const auto& held) { return std::string(held.param.name); });
+INSTANTIATE_TEST_SUITE_P(Held, InboxHeldE2ETest,
+                         ::testing::Values(
+                             // --request-timeout 60: the held connections outlast the push.
+                             HeldCase{"perAddressLimitHeld",
+                                      {"--request-timeout", "60"},
+                                      {"127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2"},
+                                      "",
+                                      0,
+                                      "",
+                                      false},
+                             HeldCase{"beyondThePerAddressLimit",
+                                      {"--request-timeout", "60"},
+                                      {"127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2"},
+                                      "",
+                                      2,
+                                      "as many as --max-per-address allows",
+                                      false},
+                             HeldCase{"stoppedInTheMiddleOfTheAssociationRequest",
+                                      {"--request-timeout", "60"},
+                                      {"127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2"},
+                                      kHalfAssociateRq,
+                                      1,
+                                      "as many as --max-per-address allows",
+                                      false},
+                             // Beyond every limit: from three addresses, more than
+                             // --max-associations, freed by the default --request-timeout (5 s).
+                             HeldCase{"beyondTheTotalLimit",
+                                      {"--max-associations", "6", "--max-per-address", "3"},
+                                      {"127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.3", "127.0.0.3", "127.0.0.3",
+                                       "127.0.0.4"},
+                                      kHalfAssociateRq,
+                                      1,
+                                      "as many as --max-associations allows",
+                                      true}),
+                         [](const auto& held) { return std::string(held.param.name); });
 
 // A sender that stops in the middle of its push (SIGSTOP: its connection
 // stays open, in the middle of a PDU or between two) ends its own
@@ -357,7 +357,8 @@ TEST_P(InboxConcurrentE2ETest, ConcurrentPushesOfDifferentSeriesEachLandOnce) {
     for (int n = 0; n < c.pushes; ++n)
         pushes.push_back(startPush(port_, work() / format("series-{}", n), work() / format("push-{}.log", n)));
     for (int n = 0; n < c.pushes; ++n)
-        EXPECT_EQ(pushes[static_cast<std::size_t>(n)]->wait(), 0) << slurp(work() / format("push-{}.log", n)) << inbox->log();
+        EXPECT_EQ(pushes[static_cast<std::size_t>(n)]->wait(), 0)
+            << slurp(work() / format("push-{}.log", n)) << inbox->log();
     // Side by side: every push's association was accepted before the first ended.
     const std::string log = inbox->log();
     const auto firstEnd = log.find(" released: ");
