@@ -1,6 +1,7 @@
 #include "core/BodyMask.h"
 
 #include "core/Format.h"
+#include "core/ParallelFor.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,45 +44,51 @@ struct CellGrid {
 // largest value first: that reduction vectorizes, and rows of air (most of
 // them) end there.
 std::vector<std::uint8_t> thresholdCells(const Volume& volume, const CellGrid& grid, glm::ivec3 cellVoxels,
-                                         double thresholdHu) {
+                                         double thresholdHu, int threads) {
     const glm::ivec3 n = volume.dimensions();
     const auto threshold = static_cast<std::int16_t>(std::clamp(std::ceil(thresholdHu), -32768.0, 32767.0));
     std::vector<std::uint8_t> cells(grid.count(), 0);
     const auto voxels = volume.voxels();
-    for (int k = 0; k < n.z; ++k) {
-        for (int j = 0; j < n.y; ++j) {
-            const std::int16_t* row = voxels.data() + volume.index(0, j, k);
-            std::int16_t hi = row[0];
-            for (int i = 1; i < n.x; ++i) hi = std::max(hi, row[i]);
-            if (hi < threshold) continue;
-            std::uint8_t* out = cells.data() + grid.index(0, j / cellVoxels.y, k / cellVoxels.z);
-            for (int x = 0, i = 0; x < grid.n.x; ++x) {
-                const int end = std::min(n.x, i + cellVoxels.x);
-                std::int16_t cellHi = row[i];
-                for (++i; i < end; ++i) cellHi = std::max(cellHi, row[i]);
-                out[x] = static_cast<std::uint8_t>(out[x] | (cellHi >= threshold));
+    // One layer of cells per part: the slices of a layer write only its cells.
+    parallelFor(static_cast<std::size_t>(grid.n.z), threads, [&](std::size_t layer) {
+        const int kEnd = std::min(n.z, (static_cast<int>(layer) + 1) * cellVoxels.z);
+        for (int k = static_cast<int>(layer) * cellVoxels.z; k < kEnd; ++k) {
+            for (int j = 0; j < n.y; ++j) {
+                const std::int16_t* row = voxels.data() + volume.index(0, j, k);
+                std::int16_t hi = row[0];
+                for (int i = 1; i < n.x; ++i) hi = std::max(hi, row[i]);
+                if (hi < threshold) continue;
+                std::uint8_t* out = cells.data() + grid.index(0, j / cellVoxels.y, k / cellVoxels.z);
+                for (int x = 0, i = 0; x < grid.n.x; ++x) {
+                    const int end = std::min(n.x, i + cellVoxels.x);
+                    std::int16_t cellHi = row[i];
+                    for (++i; i < end; ++i) cellHi = std::max(cellHi, row[i]);
+                    out[x] = static_cast<std::uint8_t>(out[x] | (cellHi >= threshold));
+                }
             }
         }
-    }
+    });
     return cells;
 }
 
 // Squared Euclidean distance in mm to the nearest cell whose value is 0 (the
 // others start at kFar), exact and separable (Felzenszwalb and Huttenlocher's
 // lower envelope of parabolas, one axis at a time, with that axis' cell size).
-void distanceTransform(std::vector<float>& d, const CellGrid& grid) {
+void distanceTransform(std::vector<float>& d, const CellGrid& grid, int threads) {
     const int longest = std::max({grid.n.x, grid.n.y, grid.n.z});
-    std::vector<float> line(static_cast<std::size_t>(longest));
-    std::vector<float> out(static_cast<std::size_t>(longest));
-    std::vector<int> apex(static_cast<std::size_t>(longest));
-    std::vector<double> from(static_cast<std::size_t>(longest) + 1);
     for (int axis = 0; axis < 3; ++axis) {
         const int length = grid.n[axis];
         const auto w = grid.sizeMm[axis];
         const std::size_t stride = grid.stride(axis);
         const int a1 = axis == 0 ? 1 : 0;
         const int a2 = axis == 2 ? 1 : 2;
-        for (int u = 0; u < grid.n[a2]; ++u) {
+        // One plane of lines per part: lines along one axis share no cell.
+        parallelFor(static_cast<std::size_t>(grid.n[a2]), threads, [&](std::size_t plane) {
+            const int u = static_cast<int>(plane);
+            std::vector<float> line(static_cast<std::size_t>(longest));
+            std::vector<float> out(static_cast<std::size_t>(longest));
+            std::vector<int> apex(static_cast<std::size_t>(longest));
+            std::vector<double> from(static_cast<std::size_t>(longest) + 1);
             for (int t = 0; t < grid.n[a1]; ++t) {
                 glm::ivec3 start(0);
                 start[a1] = t;
@@ -123,15 +130,15 @@ void distanceTransform(std::vector<float>& d, const CellGrid& grid) {
                     d[base + static_cast<std::size_t>(p) * stride] = out[static_cast<std::size_t>(p)];
                 }
             }
-        }
+        });
     }
 }
 
 // Squared distance from every cell to the nearest cell where `is` is set.
-std::vector<float> distanceTo(const std::vector<std::uint8_t>& is, const CellGrid& grid) {
+std::vector<float> distanceTo(const std::vector<std::uint8_t>& is, const CellGrid& grid, int threads) {
     std::vector<float> d(is.size());
     for (std::size_t c = 0; c < is.size(); ++c) d[c] = is[c] ? 0.0f : kFar;
-    distanceTransform(d, grid);
+    distanceTransform(d, grid, threads);
     return d;
 }
 
@@ -250,16 +257,18 @@ std::vector<std::uint8_t> claimCells(const std::vector<std::uint8_t>& thresholde
 // Step 5: in every slice across `axis`, the cells outside `body` that the
 // slice's border cannot reach without crossing it become body.
 void fillSliceHoles(const std::vector<std::uint8_t>& body, std::vector<std::uint8_t>& filled, const CellGrid& grid,
-                    int axis) {
+                    int axis, int threads) {
     const int a1 = axis == 0 ? 1 : 0;
     const int a2 = axis == 2 ? 1 : 2;
     const int n1 = grid.n[a1];
     const int n2 = grid.n[a2];
     const std::size_t s1 = grid.stride(a1);
     const std::size_t s2 = grid.stride(a2);
-    std::vector<std::uint8_t> reached(static_cast<std::size_t>(n1) * static_cast<std::size_t>(n2));
-    std::vector<std::pair<int, int>> stack;
-    for (int s = 0; s < grid.n[axis]; ++s) {
+    // One slice per part: a slice writes only its own cells.
+    parallelFor(static_cast<std::size_t>(grid.n[axis]), threads, [&](std::size_t slice) {
+        const int s = static_cast<int>(slice);
+        std::vector<std::uint8_t> reached(static_cast<std::size_t>(n1) * static_cast<std::size_t>(n2));
+        std::vector<std::pair<int, int>> stack;
         glm::ivec3 origin(0);
         origin[axis] = s;
         const std::size_t base = grid.index(origin.x, origin.y, origin.z);
@@ -269,7 +278,6 @@ void fillSliceHoles(const std::vector<std::uint8_t>& body, std::vector<std::uint
         const auto at = [&](int u, int v) {
             return static_cast<std::size_t>(v) * static_cast<std::size_t>(n1) + static_cast<std::size_t>(u);
         };
-        std::fill(reached.begin(), reached.end(), std::uint8_t{0});
         const auto enter = [&](int u, int v) {
             if (u < 0 || v < 0 || u >= n1 || v >= n2 || reached[at(u, v)] || body[cell(u, v)]) return;
             reached[at(u, v)] = 1;
@@ -294,7 +302,7 @@ void fillSliceHoles(const std::vector<std::uint8_t>& body, std::vector<std::uint
         for (int v = 0; v < n2; ++v)
             for (int u = 0; u < n1; ++u)
                 if (!reached[at(u, v)]) filled[cell(u, v)] = 1;
-    }
+    });
 }
 
 Result<void> validate(const BodyMaskParams& p) {
@@ -340,10 +348,11 @@ Result<BodyMask> computeBodyMask(const Volume& volume, const BodyMaskParams& par
     // 1. Threshold, with the holes filled: air inside the body (a sinus, the
     // airway) would otherwise erode the body into pieces that compete with
     // the body's core for the tissue between them.
-    std::vector<std::uint8_t> thresholded = thresholdCells(volume, grid, mask.cellVoxels, params.thresholdHu);
+    std::vector<std::uint8_t> thresholded =
+        thresholdCells(volume, grid, mask.cellVoxels, params.thresholdHu, params.threads);
     {
         const std::vector<std::uint8_t> solid = thresholded;
-        for (int axis = 0; axis < 3; ++axis) fillSliceHoles(solid, thresholded, grid, axis);
+        for (int axis = 0; axis < 3; ++axis) fillSliceHoles(solid, thresholded, grid, axis, params.threads);
     }
 
     // 2. Erosion: the distance to the nearest cell below the threshold. The
@@ -353,7 +362,7 @@ Result<BodyMask> computeBodyMask(const Volume& volume, const BodyMaskParams& par
     {
         std::vector<std::uint8_t> below(grid.count());
         for (std::size_t c = 0; c < below.size(); ++c) below[c] = !thresholded[c];
-        const std::vector<float> toAir = distanceTo(below, grid);
+        const std::vector<float> toAir = distanceTo(below, grid, params.threads);
         const auto r2 = static_cast<float>(params.separationMm * params.separationMm);
         for (std::size_t c = 0; c < core.size(); ++c) core[c] = thresholded[c] && toAir[c] > r2;
     }
@@ -374,7 +383,7 @@ Result<BodyMask> computeBodyMask(const Volume& volume, const BodyMaskParams& par
 
     // 5. Holes.
     std::vector<std::uint8_t> filled = inBody;
-    for (int axis = 0; axis < 3; ++axis) fillSliceHoles(inBody, filled, grid, axis);
+    for (int axis = 0; axis < 3; ++axis) fillSliceHoles(inBody, filled, grid, axis, params.threads);
 
     glm::ivec3 lo(std::numeric_limits<int>::max());
     glm::ivec3 hi(std::numeric_limits<int>::min());
@@ -390,7 +399,7 @@ Result<BodyMask> computeBodyMask(const Volume& volume, const BodyMaskParams& par
     mask.boundsMax = glm::min((hi + 1) * mask.cellVoxels, n) - 1;
 
     // 6. Margin.
-    const std::vector<float> toBody = distanceTo(filled, grid);
+    const std::vector<float> toBody = distanceTo(filled, grid, params.threads);
     const auto m2 = static_cast<float>(params.marginMm * params.marginMm);
     for (std::size_t c = 0; c < toBody.size(); ++c) mask.inside[c] = toBody[c] <= m2;
 

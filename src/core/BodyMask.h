@@ -53,6 +53,11 @@ struct BodyMaskParams {
     // The mask's resolution: the largest whole number of voxels per axis that
     // fits in cellMm (at least one). 2 mm: 1.5 M cells for 512 x 512 x 183.
     double cellMm = 2.0;
+    // Threads for the steps done slice by slice or line by line (1, 5, 6
+    // and the erosion's distances; 0: every available core,
+    // core/ParallelFor.h); the regrowth (4) runs on one. The mask is the
+    // same, byte for byte, for any number.
+    int threads = 0;
 };
 
 struct BodyMask {

@@ -30,6 +30,7 @@ add_library(volfocus_core
   Half.cpp
   Highlighting.cpp
   LutFile.cpp
+  ParallelFor.cpp
   ParseNumber.cpp
   TextWords.cpp
   InteractionLevel.cpp
@@ -46,7 +47,8 @@ add_library(volfocus_core
 )
 add_library(volfocus::core ALIAS volfocus_core)
 target_include_directories(volfocus_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(volfocus_core PUBLIC glm::glm PRIVATE volfocus_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(volfocus_core PUBLIC glm::glm Threads::Threads PRIVATE volfocus_warnings)
 # GCC's -O2 vectorizes only loops whose trip count needs no epilogue; the
 # value-range scan of Volume.cpp is 25x faster with the full cost model.
 # Integer and exact code only: float reductions are never reordered.

@@ -19,10 +19,12 @@ Result<ImportedCase> importDicomCase(const fs::path& source, const DicomCaseRequ
     return imported;
 }
 
-Result<void> completeCaseInfo(const Volume& volume, CaseInfo& info) {
+Result<void> completeCaseInfo(const Volume& volume, CaseInfo& info, int threads) {
     // The kiosk finds the same mask again when it loads the case.
     if (info.modality == "CT") {
-        VOLFOCUS_TRY(auto mask, computeBodyMask(volume));
+        BodyMaskParams params;
+        params.threads = threads;
+        VOLFOCUS_TRY(auto mask, computeBodyMask(volume, params));
         info.outsideBodyVoxels = mask.outsideVoxels;
     }
     const HuRange range = volume.huRange();

@@ -36,7 +36,7 @@ Result<ImportedCase> importDicomCase(const std::filesystem::path& source, const 
 
 // What a case needs besides the import: the body mask's count of hidden
 // voxels (CT only, its threshold is in HU) and the render preset for the
-// modality and value range.
-Result<void> completeCaseInfo(const Volume& volume, CaseInfo& info);
+// modality and value range. `threads` as ImportLimits::threads.
+Result<void> completeCaseInfo(const Volume& volume, CaseInfo& info, int threads = 0);
 
 }  // namespace volfocus::io

@@ -1,6 +1,7 @@
 #include "io/DicomImport.h"
 
 #include "core/Format.h"
+#include "core/ParallelFor.h"
 #include "io/DicomCodecs.h"
 #include "io/EncapsulatedFrames.h"
 #include "io/Jpeg2000Frame.h"
@@ -16,6 +17,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 
 namespace volfocus::io {
 
@@ -109,7 +111,7 @@ long storeFrame(const Word* stored, std::size_t pixels, const DicomFrame& frame,
 // JPEG 2000 and HTJ2K: DCMTK hands over the fragments (it cannot decode
 // them) and OpenJPEG decodes each frame (io/Jpeg2000Frame.h).
 Result<long> decodeJpeg2000File(const std::string& name, DcmDataset& ds, DcmElement& element,
-                                const DicomPixelFormat& fmt, bool invert, const FrameTargets& targets) {
+                                const DicomPixelFormat& fmt, bool invert, const FrameTargets& targets, int threads) {
     auto* pixelData = dynamic_cast<DcmPixelData*>(&element);
     E_TransferSyntax original = EXS_Unknown;
     const DcmRepresentationParameter* parameter = nullptr;
@@ -123,22 +125,49 @@ Result<long> decodeJpeg2000File(const std::string& name, DcmDataset& ds, DcmElem
     if (ds.findAndGetSint32(DCM_NumberOfFrames, frames).bad()) frames = 1;
     VOLFOCUS_TRY(auto ranges, locateFrames(*sequence, static_cast<int>(frames), name));
     const std::size_t pixels = static_cast<std::size_t>(fmt.rows) * static_cast<std::size_t>(fmt.columns);
-    long clamped = 0;
+    // The codestreams are copied out first, on this thread (DCMTK may read
+    // an item's value from the file on first use, which is no work for
+    // several threads); then decoded side by side, each into its own slice.
+    struct Job {
+        std::vector<std::uint8_t> bytes;
+        const DicomFrame* frame;
+        int16_t* out;
+    };
+    std::vector<Job> jobs;
     for (const auto& [frameIndex, target] : targets) {
         if (static_cast<std::size_t>(frameIndex) >= ranges.size()) {
             return Error{
                 format("'{}' holds {} JPEG 2000 frames; frame {} is missing.", name, ranges.size(), frameIndex + 1)};
         }
         VOLFOCUS_TRY(auto bytes, frameBytes(*sequence, ranges[static_cast<std::size_t>(frameIndex)], name));
-        VOLFOCUS_TRY(auto words, decodeJpeg2000Frame(bytes, fmt, name));
-        clamped += storeFrame(words.data(), pixels, *target.first, fmt, invert, target.second);
+        jobs.push_back({std::move(bytes), target.first, target.second});
+    }
+    std::vector<std::optional<Result<long>>> decoded(jobs.size());
+    parallelFor(jobs.size(), threads, [&](std::size_t j) {
+        try {
+            auto words = decodeJpeg2000Frame(jobs[j].bytes, fmt, name);
+            if (!words) {
+                decoded[j] = Error{words.error()};
+                return;
+            }
+            decoded[j] = storeFrame(words->data(), pixels, *jobs[j].frame, fmt, invert, jobs[j].out);
+        } catch (const std::bad_alloc&) {
+            decoded[j] = Error{format("Decoding a JPEG 2000 frame of '{}' ran out of memory.", name)};
+        }
+    });
+    // The first failing frame, as one thread would have found it.
+    long clamped = 0;
+    for (auto& frame : decoded) {
+        if (!*frame) return Error{frame->error()};
+        clamped += **frame;
     }
     return clamped;
 }
 
 // Decodes every frame of one file into the slots `targets` names (frame
 // index -> first voxel of its slice in `out`).
-Result<long> decodeFile(const fs::path& path, const DicomPixelFormat& fmt, bool invert, const FrameTargets& targets) {
+Result<long> decodeFile(const fs::path& path, const DicomPixelFormat& fmt, bool invert, const FrameTargets& targets,
+                        int threads) {
     const std::string name = path.string();
     DcmFileFormat file;
     const OFCondition loaded = file.loadFile(name.c_str());
@@ -149,7 +178,7 @@ Result<long> decodeFile(const fs::path& path, const DicomPixelFormat& fmt, bool 
         return Error{format("'{}' has no pixel data (7FE0,0010).", name)};
     }
     if (isJpeg2000TransferSyntax(fmt.transferSyntaxUid))
-        return decodeJpeg2000File(name, ds, *element, fmt, invert, targets);
+        return decodeJpeg2000File(name, ds, *element, fmt, invert, targets, threads);
     const DcmXfer xfer(ds.getOriginalXfer());
     if (xfer.isEncapsulated()) {
         const OFCondition decoded = ds.chooseRepresentation(EXS_LittleEndianExplicit, nullptr);
@@ -228,7 +257,7 @@ void accumulateRow(const int16_t* slice, int columns, int rows, double y, double
     }
 }
 
-std::vector<int16_t> resampleStack(const SliceLayout& layout, const std::vector<int16_t>& source) {
+std::vector<int16_t> resampleStack(const SliceLayout& layout, const std::vector<int16_t>& source, int threads) {
     const glm::ivec3 out = layout.geometry.dimensions;
     const int columns = layout.sourceSize.x;
     const int rows = layout.sourceSize.y;
@@ -236,12 +265,19 @@ std::vector<int16_t> resampleStack(const SliceLayout& layout, const std::vector<
     const double outside = static_cast<double>(*std::min_element(source.begin(), source.end()));
     std::vector<int16_t> voxels(static_cast<std::size_t>(out.x) * static_cast<std::size_t>(out.y) *
                                 static_cast<std::size_t>(out.z));
-    std::vector<double> acc(static_cast<std::size_t>(out.x));
     const double first = layout.planes.front().along;
-    std::size_t m = 0;
-    for (int k = 0; k < out.z; ++k) {
-        const double along = first + k * layout.sliceMm;
+    // The source plane below each output slice, found in order once, so
+    // that the slices can then be resampled in any order.
+    std::vector<std::size_t> below(static_cast<std::size_t>(out.z));
+    for (std::size_t k = 0, m = 0; k < below.size(); ++k) {
+        const double along = first + static_cast<double>(k) * layout.sliceMm;
         while (m + 2 < layout.planes.size() && layout.planes[m + 1].along <= along) ++m;
+        below[k] = m;
+    }
+    parallelFor(below.size(), threads, [&](std::size_t slice) {
+        const int k = static_cast<int>(slice);
+        const std::size_t m = below[slice];
+        const double along = first + k * layout.sliceMm;
         const std::size_t m1 = std::min(m + 1, layout.planes.size() - 1);
         const double span = layout.planes[m1].along - layout.planes[m].along;
         double t = span > 0.0 ? std::clamp((along - layout.planes[m].along) / span, 0.0, 1.0) : 0.0;
@@ -254,6 +290,7 @@ std::vector<int16_t> resampleStack(const SliceLayout& layout, const std::vector<
         const glm::dvec2 ob = layout.offsets[m1];
         int16_t* dst = voxels.data() +
                        static_cast<std::size_t>(k) * static_cast<std::size_t>(out.x) * static_cast<std::size_t>(out.y);
+        std::vector<double> acc(static_cast<std::size_t>(out.x));
         for (int j = 0; j < out.y; ++j) {
             std::fill(acc.begin(), acc.end(), 0.0);
             if (t < 1.0) accumulateRow(a, columns, rows, j + oa.y, oa.x, 1.0 - t, outside, acc.data(), out.x);
@@ -262,8 +299,22 @@ std::vector<int16_t> resampleStack(const SliceLayout& layout, const std::vector<
             for (int i = 0; i < out.x; ++i)
                 row[i] = static_cast<int16_t>(std::lround(acc[static_cast<std::size_t>(i)]));
         }
-    }
+    });
     return voxels;
+}
+
+// Files decoded at once: `wanted` threads, fewer when that many files' data
+// (read, and a decoded copy beside a compressed one: three times the
+// largest file, counted generously) would not fit in the import's limit
+// beside the `needed` bytes of the volume itself. At least one.
+int decodingThreads(int wanted, const DicomSeries& series, std::size_t needed, const ImportLimits& limits) {
+    const int threads = wanted > 0 ? wanted : availableCores();
+    std::uintmax_t largest = 0;
+    std::error_code ec;
+    for (const auto& file : series.files) largest = std::max(largest, fs::file_size(file.first, ec));
+    const std::size_t perFile = std::max<std::size_t>(3 * static_cast<std::size_t>(largest), 1);
+    const std::size_t room = limits.maxBytes > needed ? limits.maxBytes - needed : 0;
+    return static_cast<int>(std::clamp<std::size_t>(room / perFile, 1, static_cast<std::size_t>(threads)));
 }
 
 }  // namespace
@@ -353,17 +404,38 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
     }
     std::map<fs::path, const DicomPixelFormat*> formats;
     for (const auto& [file, fmt] : series.files) formats[file] = &fmt;
+    // Each file on a thread of its own, or, for a single multi-frame file,
+    // each frame; every one writes only its own slices of the stack.
+    const int threads = decodingThreads(limits.threads, series, needed, limits);
+    std::vector<std::pair<const fs::path*, const FrameTargets*>> files;
+    for (const auto& [file, targets] : byFile) files.push_back({&file, &targets});
+    const int framesThreads = files.size() == 1 ? threads : 1;
+    std::vector<std::optional<Result<long>>> decoded(files.size());
+    parallelFor(files.size(), threads, [&](std::size_t f) {
+        const std::string& uid = series.uid;
+        // An exception must not leave its thread (importDicomSeries catches
+        // those of this one).
+        try {
+            decoded[f] =
+                decodeFile(*files[f].first, *formats.at(*files[f].first), invert, *files[f].second, framesThreads);
+        } catch (const std::exception& e) {
+            decoded[f] = Error{format("Importing the series {} failed inside DCMTK: {}.", uid, e.what())};
+        } catch (...) {
+            decoded[f] = Error{format("Importing the series {} failed inside DCMTK.", uid)};
+        }
+    });
+    // The first file that failed, in the order one thread reads them.
     long clamped = 0;
-    for (const auto& [file, targets] : byFile) {
-        VOLFOCUS_TRY(auto decoded, decodeFile(file, *formats.at(file), invert, targets));
-        clamped += decoded;
+    for (auto& file : decoded) {
+        if (!*file) return Error{file->error()};
+        clamped += **file;
     }
     if (clamped > 0) {
         info.warnings.push_back(format("{} voxels had values outside -32768 to 32767 after rescaling and were "
                                        "clamped.",
                                        clamped));
     }
-    std::vector<int16_t> voxels = layout.resample ? resampleStack(layout, stack) : std::move(stack);
+    std::vector<int16_t> voxels = layout.resample ? resampleStack(layout, stack, limits.threads) : std::move(stack);
     VOLFOCUS_TRY(auto volume, Volume::create(layout.geometry, std::move(voxels)));
     return ImportedCase{std::move(volume), std::move(info)};
 }

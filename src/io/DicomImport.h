@@ -24,6 +24,11 @@ struct ImportLimits {
     // A series needing more memory than this (source slices plus the
     // resampled grid) is refused before anything is allocated.
     std::size_t maxBytes = std::size_t{4} << 30;
+    // Threads that decode files and frames and resample slices at once (0:
+    // every available core, core/ParallelFor.h). Fewer run when the files
+    // being decoded at once would not fit in maxBytes beside the volume.
+    // The volume is the same, byte for byte, for any number.
+    int threads = 0;
 };
 
 struct ImportedCase {

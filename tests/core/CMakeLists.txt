@@ -17,6 +17,7 @@ volfocus_add_test(CoreTest pure
     InsideBodyLeapCodeTest.cpp
     InteractionLevelTest.cpp
     LutFileTest.cpp
+    ParallelForTest.cpp
     ParseNumberTest.cpp
     RefinementBandsTest.cpp
     ReferenceRendererTest.cpp

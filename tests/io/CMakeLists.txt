@@ -6,6 +6,7 @@ volfocus_add_test(IoTest pure
     ImageSetTest.cpp
     ImportCliTest.cpp
     Jpeg2000ImportTest.cpp
+    ParallelImportTest.cpp
     JsonTest.cpp
     PngImageTest.cpp
     SliceImageTest.cpp

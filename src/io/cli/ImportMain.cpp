@@ -47,13 +47,14 @@ enum Exit : int {
 };
 
 constexpr const char* kUsageText =
-    "usage: volfocus-import [--series UID|NUMBER] [--json] [--force] [--max-memory-mb N] SRC CASE_DIR\n"
+    "usage: volfocus-import [--series UID|NUMBER] [--json] [--force] [--max-memory-mb N] [--threads N] SRC CASE_DIR\n"
     "       volfocus-import [--spacing SX,SY,SZ] [--unsigned] VOLUME.vol CASE_DIR\n"
     "       volfocus-import [--spacing SX,SY,SZ] IMAGE_000.png|.jpg CASE_DIR   (a numbered image set)\n"
     "       volfocus-import --list SRC\n"
     "       volfocus-import --phantom tiny|small|full|noisy [--seed N] [--noise HU] [--json] [--force] CASE_DIR\n"
     "       volfocus-import --phantom tiny|small|full|noisy [--seed N] [--noise HU] --export-dicom DIR\n"
     "SRC: a folder of DICOM files (searched recursively), a DICOMDIR, or one DICOM file.\n"
+    "--threads N: decode, resample and find the body mask on N threads (0, the default: every core).\n"
     "Exit codes: 0 done, 64 wrong command line, 65 bad input, 66 SRC missing, 70 internal error,\n"
     "73 the case cannot be written.\n";
 
@@ -65,6 +66,7 @@ struct Options {
     std::uint64_t seed = 1;
     std::optional<double> noise;
     std::size_t maxMemoryMb = 4096;
+    int threads = 0;
     std::optional<glm::dvec3> spacing;
     bool unsignedData = false;
     bool list = false;
@@ -105,6 +107,7 @@ Result<Options> parseOptions(CommandLine& line) {
         else if (line.is("--seed")) o.seed = static_cast<std::uint64_t>(line.integer(0));
         else if (line.is("--noise")) o.noise = line.number();
         else if (line.is("--max-memory-mb")) o.maxMemoryMb = static_cast<std::size_t>(line.integer(1));
+        else if (line.is("--threads")) o.threads = static_cast<int>(line.integer(0, 1024));
         else if (line.is("--spacing")) {
             const std::string text = line.value();
             o.spacing = parseSpacing(text);
@@ -128,7 +131,7 @@ void printNotes(const std::vector<std::string>& notes, const char* kind) {
 
 int writeAndReport(const fs::path& caseDir, const Volume& volume, const CaseInfo& given, const Options& o) {
     CaseInfo info = given;
-    auto completed = completeCaseInfo(volume, info);
+    auto completed = completeCaseInfo(volume, info, o.threads);
     if (!completed) {
         std::cerr << "volfocus-import: " << completed.error().message << "\n";
         return kSoftware;
@@ -272,6 +275,7 @@ int run(int argc, char** argv) {
     DicomCaseRequest request;
     request.series = o.series;
     request.limits.maxBytes = o.maxMemoryMb << 20;
+    request.limits.threads = o.threads;
     DicomCaseNotes notes;
     auto imported = importDicomCase(source, request, notes);
     // chooseSeries adds its notes only when it succeeds.
