@@ -2,17 +2,29 @@
 // 54-slice tilted head phantom of ../shared/data and for the full-size CTA
 // phantom exported as DICOM, and opening the full phantom's case folder
 // (copy into sealed memory + checksum + Volume) against a plain read of its volume.raw measured
-// in the same run. Medians; prints markdown.
+// in the same run. Then (issue 28) the whole volfocus-import command on the
+// full phantom's 183 slices, uncompressed and as JPEG 2000 lossless, on one
+// thread and on every core, beside dcm2niix on the same files when it is
+// installed. Medians; prints markdown.
 //
 //   volfocus-bench-import [SHARED_DATA_DIR]
 
 #include "core/CommandLine.h"
 #include "core/CtaPhantom.h"
+#include "core/Format.h"
+#include "core/ParallelFor.h"
 #include "io/CaseFile.h"
 #include "io/CaseLibrary.h"
 #include "io/DicomExport.h"
 #include "io/DicomImport.h"
 #include "io/DicomScan.h"
+
+#include <dcmtk/config/osconfig.h>
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcpixel.h>
+#include <dcmtk/dcmdata/dcpixseq.h>
+#include <dcmtk/dcmdata/dcpxitem.h>
 
 #include <algorithm>
 #include <chrono>
@@ -20,7 +32,12 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
+#include <map>
 #include <string>
+#include <sys/resource.h>
+#include <sys/time.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
@@ -52,6 +69,122 @@ int importSeries(const fs::path& source) {
     auto imported = importDicomSeries(**series);
     if (!imported) fail(imported.error().message);
     return static_cast<int>((*series)->frames.size());
+}
+
+// A shell command's median wall time, and in `cpuMs` the median of the
+// processor time (user and system) its processes took; fails the bench
+// when it fails. On a shared machine the wall time also holds waits for
+// the cores and for the disk (volfocus-import flushes its case, fsync).
+double commandMs(int runs, const std::string& command, double& cpuMs) {
+    std::vector<double> cpu;
+    const double wall = medianMs(runs, [&] {
+        rusage before{};
+        ::getrusage(RUSAGE_CHILDREN, &before);
+        const int status = std::system((command + " > /dev/null 2>&1").c_str());
+        if (status != 0) fail(format("'{}' failed ({}).", command, status));
+        rusage after{};
+        ::getrusage(RUSAGE_CHILDREN, &after);
+        const auto ms = [](const timeval& t) {
+            return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_usec) / 1e3;
+        };
+        cpu.push_back(ms(after.ru_utime) - ms(before.ru_utime) + ms(after.ru_stime) - ms(before.ru_stime));
+    });
+    std::sort(cpu.begin(), cpu.end());
+    cpuMs = cpu[cpu.size() / 2];
+    return wall;
+}
+
+std::string fixed(double value, int digits) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*f", digits, value);
+    return text;
+}
+
+bool installed(const std::string& tool) {
+    return std::system(("command -v " + tool + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+// The uncompressed series in `from` again as JPEG 2000 lossless (PS3.5
+// A.4.4, 1.2.840.10008.1.2.4.90) in `to`: each slice's words encoded by
+// opj_compress (OpenJPEG, the library the importer decodes with), one
+// fragment per frame.
+void writeJpeg2000Copy(const fs::path& from, const fs::path& to, const fs::path& scratch) {
+    fs::create_directories(to);
+    fs::create_directories(scratch);
+    for (const auto& entry : fs::directory_iterator(from)) {
+        DcmFileFormat file;
+        if (file.loadFile(entry.path().c_str()).bad()) continue;
+        DcmDataset& ds = *file.getDataset();
+        Uint16 rows = 0, columns = 0, pixelRepresentation = 0;
+        const Uint16* words = nullptr;
+        unsigned long count = 0;
+        ds.findAndGetUint16(DCM_Rows, rows);
+        ds.findAndGetUint16(DCM_Columns, columns);
+        ds.findAndGetUint16(DCM_PixelRepresentation, pixelRepresentation);
+        if (ds.findAndGetUint16Array(DCM_PixelData, words, &count).bad() ||
+            count != std::size_t{rows} * std::size_t{columns})
+            fail(format("'{}' holds no 16-bit pixel data of {} x {}.", entry.path().string(), columns, rows));
+        const fs::path raw = scratch / "slice.rawl";
+        const fs::path j2k = scratch / "slice.j2k";
+        std::ofstream(raw, std::ios::binary)
+            .write(reinterpret_cast<const char*>(words), static_cast<std::streamsize>(count * 2));
+        const std::string command = format("opj_compress -i '{}' -o '{}' -F {},{},1,16,{} > /dev/null 2>&1",
+                                           raw.string(), j2k.string(), columns, rows, pixelRepresentation ? "s" : "u");
+        if (std::system(command.c_str()) != 0) fail(format("'{}' failed.", command));
+        std::ifstream in(j2k, std::ios::binary);
+        std::vector<Uint8> codestream((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (codestream.size() % 2) codestream.push_back(0);  // items have even lengths
+        auto* sequence = new DcmPixelSequence(DCM_PixelSequenceTag);
+        auto* offsets = new DcmPixelItem(DCM_PixelItemTag);
+        sequence->insert(offsets);
+        DcmOffsetList list;
+        sequence->storeCompressedFrame(list, codestream.data(), static_cast<Uint32>(codestream.size()), 0);
+        offsets->createOffsetTable(list);
+        auto* pixelData = new DcmPixelData(DCM_PixelData);
+        pixelData->putOriginalRepresentation(EXS_JPEG2000LosslessOnly, nullptr, sequence);
+        ds.insert(pixelData, true);
+        if (file.saveFile((to / entry.path().filename()).c_str(), EXS_JPEG2000LosslessOnly).bad())
+            fail(format("Cannot write '{}'.", (to / entry.path().filename()).string()));
+    }
+}
+
+// The whole volfocus-import command (scan, decode, resample, body mask,
+// checksum, case written) on one thread and on every core, beside dcm2niix
+// on the same files; the JPEG 2000 rows also against the uncompressed
+// import with the same threads. One table, one run.
+void commandRows(const fs::path& uncompressed, const fs::path& jpeg2000, const fs::path& work, int runs) {
+    const bool dcm2niix = installed("dcm2niix");
+    const int cores = availableCores();
+    std::printf("\n| series (183 slices, 512 x 512) | threads | volfocus-import (CPU) | dcm2niix (CPU) | x dcm2niix | "
+                "x uncompressed, same threads |\n|---|---:|---:|---:|---:|---:|\n");
+    std::map<int, double> plain;
+    for (const auto& [name, source] :
+         {std::pair{"uncompressed", uncompressed}, std::pair{"JPEG 2000 lossless", jpeg2000}}) {
+        double niiMs = 0;
+        double niiCpuMs = 0;
+        if (dcm2niix) {
+            const fs::path out = work / "nii";
+            fs::create_directories(out);
+            niiMs = commandMs(
+                runs, format("dcm2niix -z n -b n -f bench -w 1 -o '{}' '{}'", out.string(), source.string()), niiCpuMs);
+        }
+        for (const int threads : {1, 0}) {
+            double cpuMs = 0;
+            const double ms = commandMs(runs,
+                                        format("'{}' --force --threads {} '{}' '{}'", VOLFOCUS_IMPORT_BINARY, threads,
+                                               source.string(), (work / "case-cli").string()),
+                                        cpuMs);
+            const bool isPlain = source == uncompressed;
+            if (isPlain) plain[threads] = ms;
+            const std::string threadsText = threads == 0 ? format("all ({})", cores) : "1";
+            const std::string niiText =
+                dcm2niix ? fixed(niiMs, 0) + " ms (" + fixed(niiCpuMs, 0) + ")" : std::string("not installed");
+            const std::string niiRatio = dcm2niix ? fixed(ms / niiMs, 2) : std::string();
+            const std::string plainRatio = isPlain ? std::string("1.00") : fixed(ms / plain[threads], 2);
+            std::printf("| %s | %s | %.0f ms (%.0f) | %s | %s | %s |\n", name, threadsText.c_str(), ms, cpuMs,
+                        niiText.c_str(), niiRatio.c_str(), plainRatio.c_str());
+        }
+    }
 }
 
 void importRow(const char* name, const fs::path& source, int runs) {
@@ -97,6 +230,8 @@ int main(int argc, char** argv) {
     std::printf("| plain read of volume.raw (baseline) | %.0f MB | %.0f ms | 1.00 | |\n", mb, plainMs);
     std::printf("| open case (copy into sealed memory, checksum, Volume) | %.0f MB | %.0f ms | %.2f | < 150 ms |\n", mb,
                 loadMs, loadMs / plainMs);
+    writeJpeg2000Copy(work / "dicom", work / "dicom-j2k", work / "scratch");
+    commandRows(work / "dicom", work / "dicom-j2k", work, 5);
     fs::remove_all(work);
     return 0;
 }

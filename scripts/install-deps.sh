@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages VolFocus builds and tests with.
 # Idempotent: does nothing when every package is already installed.
 #   scripts/install-deps.sh          what the build, the tests and the demo need
-#   scripts/install-deps.sh --bench  also VTK 9, Xvfb and xdotool for bench/vtk and bench/kiosk (not CI)
+#   scripts/install-deps.sh --bench  also VTK 9, Xvfb and xdotool for bench/vtk and bench/kiosk, dcm2niix
+#                                    for volfocus-bench-import (not CI)
 set -euo pipefail
 
 packages=(
@@ -16,7 +17,7 @@ packages=(
   clang libclang-rt-14-dev clang-format-14 systemd
 )
 if [ "${1:-}" = "--bench" ]; then
-  packages+=(python3-vtk9 xvfb xauth xdotool)
+  packages+=(python3-vtk9 xvfb xauth xdotool dcm2niix)
 elif [ $# -gt 0 ]; then
   echo "install-deps: the only option is --bench, not '$1'." >&2
   exit 64
