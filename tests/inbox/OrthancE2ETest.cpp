@@ -1,7 +1,9 @@
 // A real PACS pushes to the inbox: Debian's Orthanc, started here with a
 // temporary configuration, is given the phantom's series over its REST API
 // (POST /instances) and told to send it (POST /modalities/inbox/store). The
-// case that appears must be the one volfocus-import makes of the folder.
+// case that appears must be the one volfocus-import makes of the folder,
+// also while connections that never speak are held against the inbox.
+#include "HeldConnection.h"
 #include "InboxProcess.h"
 #include "TempDir.h"
 #include "core/Format.h"
@@ -11,8 +13,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -64,9 +68,20 @@ std::string orthancConfig(const fs::path& storage, int httpPort, int inboxPort) 
                   storage.string(), storage.string(), httpPort, inboxPort);
 }
 
+// Connections held open, silent, from another address than Orthanc's,
+// for longer than the push takes (--request-timeout 60).
+struct OrthancCase {
+    const char* name;
+    std::vector<std::string> heldFrom;
+};
+
+void PrintTo(const OrthancCase& c, std::ostream* out) { *out << c.name; }
+
+class OrthancE2ETest : public ::testing::TestWithParam<OrthancCase> {};
+
 }  // namespace
 
-TEST(OrthancE2ETest, OrthancPushesTheSeriesAndTheCaseAppears) {
+TEST_P(OrthancE2ETest, OrthancPushesTheSeriesAndTheCaseAppears) {
     if (!fs::exists(kOrthanc)) GTEST_SKIP() << "no " << kOrthanc << " (scripts/install-deps.sh installs orthanc)";
     TempDir temp;
     const fs::path library = temp / "cases";
@@ -82,10 +97,16 @@ TEST(OrthancE2ETest, OrthancPushesTheSeriesAndTheCaseAppears) {
 
     ChildProcess inbox(kInbox,
                        {"--port", "0", "--bind", "127.0.0.1", "--aet", "VFINBOX", "--allow", "ORTHANC", "--cases",
-                        library.string(), "--spool", (temp / "spool").string(), "--settle", "1", "--min-free-mb", "1"},
+                        library.string(), "--spool", (temp / "spool").string(), "--settle", "1", "--min-free-mb", "1",
+                        "--request-timeout", "60"},
                        temp / "inbox.log");
     const int inboxPort = listeningPort(inbox);
     ASSERT_GT(inboxPort, 0) << inbox.log();
+    std::vector<std::unique_ptr<HeldConnection>> held;
+    for (const std::string& source : GetParam().heldFrom) {
+        held.push_back(std::make_unique<HeldConnection>(source, inboxPort));
+        ASSERT_TRUE(held.back()->connected()) << source;
+    }
     const int httpPort = freePort();
     std::ofstream(temp / "orthanc.json") << orthancConfig(temp / "orthanc", httpPort, inboxPort);
     ChildProcess orthanc(kOrthanc, {(temp / "orthanc.json").string()}, temp / "orthanc.log");
@@ -120,6 +141,16 @@ TEST(OrthancE2ETest, OrthancPushesTheSeriesAndTheCaseAppears) {
     ASSERT_EQ(cases->size(), 1u) << inbox.log();
     EXPECT_FALSE(cases->front().broken) << cases->front().problem;
     EXPECT_EQ(cases->front().checksum, expected);
+    // The held ones were never closed: the push did not need their places.
+    for (auto& connection : held) EXPECT_FALSE(connection->closedByInbox(std::chrono::milliseconds(0)));
     EXPECT_EQ(orthanc.stop(SIGTERM), 0) << slurp(temp / "orthanc.log");
     EXPECT_EQ(inbox.stop(SIGTERM), 0) << inbox.log();
 }
+
+INSTANTIATE_TEST_SUITE_P(Pacs, OrthancE2ETest,
+                         ::testing::Values(OrthancCase{"alone", {}},
+                                           // The default --max-per-address from one address, and more from others.
+                                           OrthancCase{"besideHeldConnections",
+                                                       {"127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.3",
+                                                        "127.0.0.3"}}),
+                         [](const auto& c) { return std::string(c.param.name); });
