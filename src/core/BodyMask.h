@@ -56,8 +56,10 @@ struct BodyMaskParams {
     // Threads for the steps done slice by slice or line by line (1, 5, 6
     // and the erosion's distances; 0: every available core,
     // core/ParallelFor.h); the regrowth (4) runs on one. The mask is the
-    // same, byte for byte, for any number.
-    int threads = 0;
+    // same, byte for byte, for any number. 1 by default: the kiosk finds
+    // the mask on its loading thread beside the render thread; the importer
+    // (io/DicomCaseImport.h) asks for every core.
+    int threads = 1;
 };
 
 struct BodyMask {

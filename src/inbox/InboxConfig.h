@@ -35,9 +35,10 @@ struct InboxConfig {
     // follow-ups side by side.
     int maxAssociations = 8;
     int maxAssociationsPerAddress = 4;
-    // Seconds a connection has to send its A-ASSOCIATE-RQ, and an accepted
-    // association to send the next part of a message (PS3.8 9.1.4, ARTIM;
-    // the PACS's own DIMSE timeout is usually 30 to 60 s).
+    // Seconds a connection has to send its whole A-ASSOCIATE-RQ (what the
+    // ARTIM timer of PS3.8 bounds), and an accepted association to send the
+    // next part of a message (a PACS's own DIMSE timeout is usually 30 to
+    // 60 s).
     int requestSeconds = 5;
     int dimseSeconds = 60;
 };
