@@ -56,13 +56,13 @@ void writeSeriesCopy(const fs::path& dir, int seriesNumber) {
     }
 }
 
-// storescu pushing a folder, as a process the test holds.
-std::unique_ptr<ChildProcess> startPush(int port, const fs::path& folder, const fs::path& log) {
-    return std::make_unique<ChildProcess>("storescu",
-                                          std::vector<std::string>{"-v", "-aet", kPacsAe, "-aec", kInboxAe, "+sd", "+r",
-                                                                   "-nh", "127.0.0.1", std::to_string(port),
-                                                                   folder.string()},
-                                          log);
+// storescu pushing a folder, as a process the test holds; `times` over in
+// one association (each object sent again replaces itself in the spool).
+std::unique_ptr<ChildProcess> startPush(int port, const fs::path& folder, const fs::path& log, int times = 1) {
+    std::vector<std::string> args{"-v",  "-aet", kPacsAe, "-aec",      kInboxAe,
+                                  "+sd", "+r",   "-nh",   "127.0.0.1", std::to_string(port)};
+    for (int n = 0; n < times; ++n) args.push_back(folder.string());
+    return std::make_unique<ChildProcess>("storescu", args, log);
 }
 
 class InboxLoadE2ETest : public InboxFixture {
@@ -175,9 +175,10 @@ INSTANTIATE_TEST_SUITE_P(Held, InboxHeldE2ETest,
                                       "as many as --max-per-address allows",
                                       false},
                              // Beyond every limit: from three addresses, more than
-                             // --max-associations, freed by the default --request-timeout (5 s).
+                             // --max-associations, freed by --request-timeout (10 s here, so
+                             // that the first push surely meets them held on a loaded machine).
                              HeldCase{"beyondTheTotalLimit",
-                                      {"--max-associations", "6", "--max-per-address", "3"},
+                                      {"--max-associations", "6", "--max-per-address", "3", "--request-timeout", "10"},
                                       {"127.0.0.2", "127.0.0.2", "127.0.0.2", "127.0.0.3", "127.0.0.3", "127.0.0.3",
                                        "127.0.0.4"},
                                       kHalfAssociateRq,
@@ -260,7 +261,8 @@ TEST_F(InboxLoadE2ETest, AnAssociationWhoseProcessCrashesIsDiscardedAndTheOthers
     writeSeriesCopy(work() / "crashed", 903);
     writeSeriesCopy(work() / "other", 904);
     auto inbox = startInbox();
-    auto crashed = startPush(port_, work() / "crashed", work() / "crashed.log");
+    // Three times over: still going when the signal comes.
+    auto crashed = startPush(port_, work() / "crashed", work() / "crashed.log", 3);
     pid_t process = 0;
     ASSERT_TRUE(eventually([&] {
         std::smatch m;
