@@ -126,6 +126,10 @@ TEST_P(InboxHeldE2ETest, HeldConnectionsNeverKeepAnAllowedPushOut) {
         EXPECT_TRUE(held[n]->closedByInbox(kGenerous)) << n << "\n" << inbox->log();
     for (std::size_t n = 0; n < kept; ++n)
         EXPECT_FALSE(held[n]->closedByInbox(std::chrono::milliseconds(0))) << n << "\n" << inbox->log();
+    // The inbox closes a refused connection, then logs it: the line may
+    // come a moment after the test sees the close.
+    EXPECT_TRUE(eventually([&] { return inbox->count("Refused the connection from 127.0.0.") >= c.refused; }))
+        << inbox->log();
     EXPECT_EQ(inbox->count("Refused the connection from 127.0.0."), c.refused) << inbox->log();
     if (c.refused > 0) {
         EXPECT_TRUE(inbox->logged(c.refusedBecause)) << inbox->log();
@@ -310,6 +314,8 @@ TEST_P(InboxConcurrentE2ETest, ConcurrentPushesOfDifferentSeriesEachLandOnce) {
     for (int n = 0; n < c.pushes; ++n)
         EXPECT_EQ(pushes[static_cast<std::size_t>(n)]->wait(), 0)
             << slurp(work() / format("push-{}.log", n)) << inbox->log();
+    // Each association's process logs its release after the sender has its answer.
+    ASSERT_TRUE(eventually([&] { return inbox->count(" released: ") >= c.pushes; })) << inbox->log();
     // Side by side: every push's association was accepted before the first ended.
     const std::string log = inbox->log();
     const auto firstEnd = log.find(" released: ");
