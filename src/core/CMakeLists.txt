@@ -42,6 +42,7 @@ add_library(volfocus_core
   SliceScreen.cpp
   TransferFunction.cpp
   Volume.cpp
+  VolumePick.cpp
   ${VOLFOCUS_PRESET_CPP}
 )
 add_library(volfocus::core ALIAS volfocus_core)

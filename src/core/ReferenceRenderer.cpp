@@ -141,14 +141,18 @@ struct PixelRay {
     glm::dvec3 displayedAt(double t) const { return glm::clamp(origin + direction * t, crop.min, crop.max); }
 };
 
-std::optional<PixelRay> rayThroughPixel(const ReferenceScene& scene, int x, int y, int width, int height) {
-    const Ray ray = pixelRay(scene.params.camera, width, height, {x + 0.5, y + 0.5});
+std::optional<PixelRay> rayThroughPoint(const ReferenceScene& scene, glm::dvec2 point, int width, int height) {
+    const Ray ray = pixelRay(scene.params.camera, width, height, point);
     const glm::dvec3 o = glm::dvec3(scene.toTexture * glm::dvec4(ray.origin, 1.0));
     const glm::dvec3 d = glm::dmat3(scene.toTexture) * ray.direction;
     const CropBox& crop = scene.params.raycast.crop;
     const std::optional<RayInterval> inCrop = clipRayToBox(o, d, crop);
     if (!inCrop) return std::nullopt;
     return PixelRay{o, d, -glm::normalize(ray.direction), *inCrop, crop};
+}
+
+std::optional<PixelRay> rayThroughPixel(const ReferenceScene& scene, int x, int y, int width, int height) {
+    return rayThroughPoint(scene, {x + 0.5, y + 0.5}, width, height);
 }
 
 // A segment of the ray between parameters t0 and t1, with the effects at its ends.
@@ -163,6 +167,13 @@ struct RayColour {
     glm::dvec3 colour{0.0};
     double alpha = 0.0;
     double brightest = 0.0;
+    // A pick's walk (walkReferenceRay) gathers no colour and stops at the
+    // ray parameter where the accumulated opacity first reaches pickLevel
+    // (a MIP: where its brightest sample lies).
+    bool picking = false;
+    double pickLevel = 1.0;
+    std::optional<double> pickedAt;
+    double brightestAt = 0.0;
 };
 
 // The colour of a piece sampled at `original`, displayed at ray parameter
@@ -190,8 +201,10 @@ void sampleSegment(const ReferenceScene& s, const PixelRay& ray, const Segment& 
     const double hu = sampleTrilinear(s.volume, m);
     const bool hiddenMid = s.outsideBody(m);
     if (s.mip) {
-        if (!hiddenMid) {
-            gathered.brightest = std::max(gathered.brightest, rampValue(s.params.transfer.colour, hu) * att);
+        const double grey = hiddenMid ? 0.0 : rampValue(s.params.transfer.colour, hu) * att;
+        if (grey > gathered.brightest) {
+            gathered.brightest = grey;
+            gathered.brightestAt = 0.5 * (segment.t0 + segment.t1);
         }
         return;
     }
@@ -208,6 +221,21 @@ void sampleSegment(const ReferenceScene& s, const PixelRay& ray, const Segment& 
         const double a = rgbaJ.a * glm::mix(e0.attenuation, e1.attenuation, f);
         const double aSeg = 1.0 - std::pow(1.0 - a, length / (pieces * s.unit));
         if (aSeg <= 0.0) continue;
+        if (gathered.picking) {
+            const double reached = gathered.alpha + (1.0 - gathered.alpha) * aSeg;
+            if (reached >= gathered.pickLevel) {
+                // Within the piece the opacity gathers as through uniform
+                // tissue: 1 - (1 - a)^(u length / (pieces unit)) after a
+                // share u of it, solved for the u that reaches the level.
+                const double left = (1.0 - gathered.pickLevel) / (1.0 - gathered.alpha);
+                const double u = aSeg >= 1.0 ? 0.0 : std::clamp(std::log(left) / std::log(1.0 - aSeg), 0.0, 1.0);
+                gathered.pickedAt = glm::mix(segment.t0, segment.t1, (j + u) / pieces);
+                gathered.alpha = gathered.pickLevel;
+                return;
+            }
+            gathered.alpha = reached;
+            continue;
+        }
         const glm::dvec3 c =
             pieceColour(s, ray, glm::dvec3(rgbaJ), glm::mix(e0.highlight, e1.highlight, f),
                         atMid ? m : glm::mix(e0.original, e1.original, f), glm::mix(segment.t0, segment.t1, f));
@@ -220,7 +248,7 @@ void sampleSegment(const ReferenceScene& s, const PixelRay& ray, const Segment& 
 // step / kAdaptiveSubdivision that starts `jitter` of a step before the
 // entry, kept as integers so that two renderers with equal steps take equal
 // samples whenever they choose equal levels.
-glm::dvec4 castRay(const ReferenceScene& s, const PixelRay& ray, double jitter) {
+RayColour walkRay(const ReferenceScene& s, const PixelRay& ray, double jitter, RayColour gathered) {
     const auto effectOnRay = [&](double at) { return effectAt(s.params.effects, ray.displayedAt(at)); };
     const double tEnter = ray.inCrop.enter, tExit = ray.inCrop.exit;
     const double unitLength = s.step / kAdaptiveSubdivision;
@@ -234,7 +262,6 @@ glm::dvec4 castRay(const ReferenceScene& s, const PixelRay& ray, double jitter) 
     double t = tEnter;
     Effect e0 = effectOnRay(t);
     Effect eFull = e0;
-    RayColour gathered;
     while (t < tExit) {
         if (n >= nFull) {
             // A full step starts: its level comes from its own chord, so the
@@ -253,11 +280,16 @@ glm::dvec4 castRay(const ReferenceScene& s, const PixelRay& ray, double jitter) 
         const double t1 = n1 == nFull ? tFull : std::min(tGrid + static_cast<double>(n1) * unitLength, tExit);
         const Effect e1 = n1 == nFull ? eFull : effectOnRay(t1);
         sampleSegment(s, ray, {t, t1, e0, e1}, gathered);
-        if (gathered.alpha >= 1.0) break;
+        if (gathered.alpha >= 1.0 || gathered.pickedAt) break;
         e0 = e1;
         t = t1;
         n = n1;
     }
+    return gathered;
+}
+
+glm::dvec4 castRay(const ReferenceScene& s, const PixelRay& ray, double jitter) {
+    const RayColour gathered = walkRay(s, ray, jitter, {});
     return s.mip ? glm::dvec4(glm::dvec3(gathered.brightest), 1.0) : glm::dvec4(gathered.colour, gathered.alpha);
 }
 
@@ -277,6 +309,35 @@ Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRender
         }
     }
     return image;
+}
+
+Result<ReferenceRayStop> walkReferenceRay(const Volume& volume, const VolumeRenderParams& params, int width, int height,
+                                          glm::dvec2 point, double level, ReferenceQuality quality) {
+    if (auto v = validateReferenceScene(volume, params, width, height, quality); !v) return v.error();
+    if (!(level > 0.0 && level < 1.0)) {
+        return Error{format("An accumulated opacity of {} cannot stop a ray; it must lie between 0 and 1.", level)};
+    }
+    const ReferenceScene scene(volume, params, quality);
+    const std::optional<PixelRay> ray = rayThroughPoint(scene, point, width, height);
+    ReferenceRayStop stop;
+    if (!ray) return stop;
+    stop.crossesCrop = true;
+    // The jitter of the pixel the point lies in, as renderReferenceVolume gives it.
+    const int x = std::clamp(static_cast<int>(std::floor(point.x)), 0, width - 1);
+    const int y = std::clamp(static_cast<int>(std::floor(point.y)), 0, height - 1);
+    const double jitter = params.raycast.jitter ? rayStartJitter(x, height - 1 - y) : 0.0;
+    RayColour walk;
+    walk.picking = true;
+    walk.pickLevel = level;
+    walk = walkRay(scene, *ray, jitter, walk);
+    const std::optional<double> at =
+        scene.mip ? (walk.brightest > 0.0 ? std::optional(walk.brightestAt) : std::nullopt) : walk.pickedAt;
+    stop.opacity = scene.mip ? walk.brightest : walk.alpha;
+    if (!at) return stop;
+    stop.reached = true;
+    stop.displayed = ray->displayedAt(*at);
+    stop.original = effectAt(params.effects, stop.displayed).original;
+    return stop;
 }
 
 Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderParams& params, int width, int height) {

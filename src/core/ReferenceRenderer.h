@@ -39,6 +39,23 @@ struct ReferenceQuality {
 Result<RgbaImage> renderReferenceVolume(const Volume& volume, const VolumeRenderParams& params, int width, int height,
                                         ReferenceQuality quality = {});
 
+// Where one ray of renderReferenceVolume's picture stops when it stops at
+// an accumulated opacity of `level` (a MIP: at its brightest sample), the
+// walk core/VolumePick.h picks with.
+struct ReferenceRayStop {
+    bool crossesCrop = false;  // the ray meets the crop box at all
+    bool reached = false;      // the opacity reached the level (a MIP: some sample shows)
+    // Reached: the level; otherwise what the whole ray gathered (a MIP: the grey).
+    double opacity = 0.0;
+    glm::dvec3 displayed{0.0};  // texture coordinates, on the ray
+    glm::dvec3 original{0.0};   // the inverse mapping of `displayed`
+};
+
+// The ray through the screen point `point` ((0, 0) the top-left corner, as
+// pixelRay), jittered as the pixel holding it.
+Result<ReferenceRayStop> walkReferenceRay(const Volume& volume, const VolumeRenderParams& params, int width, int height,
+                                          glm::dvec2 point, double level, ReferenceQuality quality = {});
+
 Result<RgbaImage> renderReferenceSlice(const Volume& volume, const SliceRenderParams& params, int width, int height);
 
 // Trilinear interpolation at a normalized texture coordinate, clamped to the

@@ -25,6 +25,7 @@ volfocus_add_test(CoreTest pure
     SliceScreenTest.cpp
     TextWordsTest.cpp
     TransferFunctionTest.cpp
+    VolumePickTest.cpp
     VolumeTest.cpp
   PER_VOXEL_SOURCES
     BodyMaskTest.cpp
