@@ -53,4 +53,44 @@ Result<DomeNeckRatio> domeNeckRatio(Width dome, Width neck);
 // "dome/neck 1.41 (1.14-1.76), wide neck".
 std::string domeNeckText(const DomeNeckRatio& r);
 
+// The aspect ratio, the measure of rupture risk that no single slice shows:
+// the dome's height, from the neck's centre (the middle of the neck's two
+// points) to a point on the dome's far wall, over the neck's width (the
+// "depth / neck" of Nader-Sepahi et al., Neurosurgery 2004). The neck's
+// centre is known as well as either end (half a voxel), so the height too is
+// known to one voxel's extent along it: domeHeight is widthBetween from the
+// centre.
+Width domeHeight(const VolumeGeometry& g, glm::dvec3 neckFromLps, glm::dvec3 neckToLps, glm::dvec3 farWallLps);
+
+struct AspectRatio {
+    Width height;
+    Width neck;
+    double ratio = 0.0;  // height / neck
+    double lowestRatio = 0.0;
+    double highestRatio = 0.0;
+};
+
+// Refused as domeNeckRatio refuses.
+Result<AspectRatio> aspectRatio(Width height, Width neck);
+
+// The published figure shown beside the ratio, as information and never as
+// a verdict: in Weir et al., "The aspect ratio (dome/neck) of ruptured and
+// unruptured aneurysms" (J Neurosurg 2003; 774 aneurysms in 532 patients),
+// an aspect ratio of 1.38 or less was found in 45 % of the unruptured
+// aneurysms and 7 % of the ruptured ones, and the odds of rupture above 3.47
+// were 20 times those at 1.38 or less. (Weir measured the dome's largest
+// dimension where this measures its height from the neck's centre; for a
+// saccular dome over its neck the two are close.)
+inline constexpr double kLowAspectRatio = 1.38;
+inline constexpr double kHighAspectRatio = 3.47;
+inline constexpr const char* kAspectRatioSource = "Weir et al., J Neurosurg 2003";
+
+// "aspect ratio 1.05 (0.87-1.27)".
+std::string aspectRatioText(const AspectRatio& r);
+// Where the ratio's range lies against Weir's figures, as information:
+// "<= 1.38: found in 45 % of unruptured and 7 % of ruptured aneurysms
+// (Weir et al., J Neurosurg 2003)", and the like for the range above 3.47
+// and between.
+std::string aspectRatioReference(const AspectRatio& r);
+
 }  // namespace volfocus

@@ -101,5 +101,54 @@ TEST(DomeNeckRatioTextTest, GivesTheRatioItsRangeAndTheClass) {
     EXPECT_EQ(domeNeckText(*r), "dome/neck 1.41 (1.14-1.76), wide neck");
 }
 
+TEST(AspectRatioTest, TheHeightRunsFromTheNecksCentreAndIsKnownToAVoxel) {
+    const auto iso = makeAxisAlignedGeometry({64, 64, 64}, {0.5, 0.5, 0.5});
+    // A neck from (-2, 0, 0) to (2, 0, 0), the far wall 6 mm above its centre.
+    const Width h = domeHeight(iso, {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, {0.0, 0.0, 6.0});
+    EXPECT_DOUBLE_EQ(h.mm, 6.0);
+    EXPECT_DOUBLE_EQ(h.toleranceMm, 0.5);
+}
+
+struct AspectCase {
+    const char* name;
+    Width height, neck;
+    double ratio;
+    const char* reference;  // a part of what is shown beside it
+};
+
+constexpr AspectCase kAspectCases[] = {
+    // The phantom's dome: 5 mm across on a 3.55 mm neck, its height a little under 5 mm.
+    {"PhantomParaclinoid", {4.2, 0.449}, {3.55, 0.449}, 4.2 / 3.55, "J Neurosurg 2003: <= 1.38"},
+    {"SurelyLow", {3.0, 0.4}, {3.5, 0.4}, 3.0 / 3.5, "<= 1.38: found in 45 % of unruptured"},
+    {"SurelyHigh", {12.0, 0.4}, {2.5, 0.4}, 12.0 / 2.5, "> 3.47: 20 times the odds"},
+    {"HighButNotSurely", {9.0, 0.4}, {2.5, 0.4}, 9.0 / 2.5, "J Neurosurg 2003: <= 1.38"},
+};
+
+class AspectRatioCaseTest : public ::testing::TestWithParam<AspectCase> {};
+
+TEST_P(AspectRatioCaseTest, GivesTheRatioItsRangeAndWhereTheRangeLiesAgainstWeir) {
+    const AspectCase& c = GetParam();
+    const auto r = aspectRatio(c.height, c.neck);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_NEAR(r->ratio, c.ratio, 1e-12);
+    EXPECT_NEAR(r->lowestRatio, (c.height.mm - c.height.toleranceMm) / (c.neck.mm + c.neck.toleranceMm), 1e-12);
+    EXPECT_NEAR(r->highestRatio, (c.height.mm + c.height.toleranceMm) / (c.neck.mm - c.neck.toleranceMm), 1e-12);
+    EXPECT_NE(aspectRatioReference(*r).find(c.reference), std::string::npos) << aspectRatioReference(*r);
+    EXPECT_NE(aspectRatioReference(*r).find(kAspectRatioSource), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, AspectRatioCaseTest, ::testing::ValuesIn(kAspectCases),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+TEST(AspectRatioTest, IsRefusedForANeckNoWiderThanItsTolerance) {
+    const auto r = aspectRatio({5.0, 0.45}, {0.3, 0.45});
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("0.30 mm apart"), std::string::npos) << r.error().message;
+    EXPECT_FALSE(aspectRatio({std::nan(""), 0.4}, {3.0, 0.4}).ok());
+    const auto shown = aspectRatio({4.2, 0.449}, {3.55, 0.449});
+    ASSERT_TRUE(shown.ok());
+    EXPECT_EQ(aspectRatioText(*shown), "aspect ratio 1.18 (0.94-1.50)");
+}
+
 }  // namespace
 }  // namespace volfocus

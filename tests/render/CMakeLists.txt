@@ -10,6 +10,7 @@ volfocus_add_test(RenderGLTest gl
     SliceRendererGLTest.cpp
     ProgressiveViewGLTest.cpp
     TiltedPhantomGLTest.cpp
+    PickGLTest.cpp
     ViewMarkersGLTest.cpp
     RenderTestSupport.cpp
   LIBS volfocus::render volfocus::io)
@@ -36,7 +37,7 @@ target_compile_definitions(EglDeviceGLTest PRIVATE VOLFOCUS_RENDER_CLI="$<TARGET
 add_dependencies(EglDeviceGLTest volfocus-render)
 
 volfocus_add_test(MeasureCliGLTest gl
-  SOURCES MeasureCliGLTest.cpp RenderTestSupport.cpp
+  SOURCES MeasureCliGLTest.cpp PickCliGLTest.cpp RenderTestSupport.cpp
   LIBS volfocus::render volfocus::io
   COST 30)
 target_compile_definitions(MeasureCliGLTest PRIVATE VOLFOCUS_RENDER_CLI="$<TARGET_FILE:volfocus-render>")

@@ -13,6 +13,7 @@
 #include "core/RenderPreset.h"
 #include "core/SceneSetup.h"
 #include "core/SliceScreen.h"
+#include "core/VolumePick.h"
 #include "io/CaseLibrary.h"
 #include "io/PngImage.h"
 #include "io/SnapshotFile.h"
@@ -52,7 +53,8 @@ constexpr const char* kUsage =
     "                       [--colour-map FILE.lut] [--shading on|off] [--preset NAME]\n"
     "                       [--body-mask on|off] [--count-samples] [--count-fetches]\n"
     "                       [--focus X,Y,Z] [--locate X,Y,Z]... [--measure PX1,PY1,PX2,PY2]...\n"
-    "                       [--dome PX1,PY1,PX2,PY2] [--neck PX1,PY1,PX2,PY2]\n"
+    "                       [--dome PX1,PY1,PX2,PY2] [--neck PX1,PY1,PX2,PY2] [--height PX,PY]\n"
+    "                       [--pick PX,PY]...\n"
     "       volfocus-render --list-presets | --list-gl-devices\n"
     "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
     "then compares the picture without them. --no-jitter starts every ray's samples on\n"
@@ -69,11 +71,17 @@ constexpr const char* kUsage =
     "jacobian, transfer, body-mask, leap-grid) and in all; both average over the pane's pixels.\n"
     "--focus puts the focus centre at a patient point (LPS mm); the slice views are locked\n"
     "to it. --locate prints the pixel of the picture that shows a patient point in each view,\n"
-    "or why a view does not show it. --measure takes two pixels of the picture on slice\n"
-    "views, prints the patient points they show and the true distance between them, and\n"
-    "draws the ruler in every view that shows it; under a mapping too. --dome and --neck\n"
-    "measure an aneurysm's dome and neck widths the same way and, given both, print their\n"
-    "ratio with the range a voxel's uncertainty at each end allows and the neck's class.\n"
+    "or why a view does not show it. --pick prints the patient point a pixel of the 3D view\n"
+    "shows: along its ray, through the picture's own mapping, attenuation, crop and body mask,\n"
+    "the first point where the accumulated opacity reaches 0.5, and marks it; or why it picks\n"
+    "nothing. --measure takes two pixels of the picture (a slice's, or the 3D view's as\n"
+    "--pick picks them), prints the patient points they show and the true distance between\n"
+    "them, and draws the ruler in every view that shows it; under a mapping too. --dome and\n"
+    "--neck measure an aneurysm's dome and neck widths the same way and, given both, print\n"
+    "their ratio with the range a voxel's uncertainty at each end allows and the neck's class.\n"
+    "--height takes a pixel on the dome's far wall and, with --neck, prints the dome's height\n"
+    "from the neck's centre and the aspect ratio (height / neck) with its range, beside a\n"
+    "published figure (Weir et al., J Neurosurg 2003) given as information.\n"
     "--list-gl-devices lists the EGL devices with the GL renderer each gives; VOLFOCUS_EGL_DEVICE=N\n"
     "renders on device N (a GPU through the NVIDIA driver), unset on the surfaceless platform (llvmpipe).\n";
 
@@ -114,8 +122,10 @@ struct Options {
     std::optional<glm::dvec3> focusLps;
     std::vector<glm::dvec3> locate;
     std::vector<PixelPair> measure;
-    std::optional<PixelPair> dome;  // across the aneurysm's dome
-    std::optional<PixelPair> neck;  // across its neck, corner to corner
+    std::optional<PixelPair> dome;     // across the aneurysm's dome
+    std::optional<PixelPair> neck;     // across its neck, corner to corner
+    std::optional<glm::dvec2> height;  // on the dome's far wall
+    std::vector<glm::dvec2> pick;      // pixels of the 3D view
 };
 
 constexpr Choice<ViewLayout> kViews[] = {{"3d", ViewLayout::Volume},
@@ -133,6 +143,7 @@ constexpr Choice<Quality> kQualities[] = {{"full", Quality::Full}, {"interactive
 constexpr Choice<bool> kOnOff[] = {{"on", true}, {"off", false}};
 
 glm::dvec3 point3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+glm::dvec2 point2(const std::vector<double>& v) { return {v[0], v[1]}; }
 
 PixelPair pixelPair(CommandLine& line) {
     const std::vector<double> v = line.numbers(4, "PX1,PY1,PX2,PY2");
@@ -192,6 +203,10 @@ Result<Options> parseOptions(CommandLine& line) {
         else if (line.is("--measure")) o.measure.push_back(pixelPair(line));
         else if (line.is("--dome")) readWidthOnce(line, o.dome);
         else if (line.is("--neck")) readWidthOnce(line, o.neck);
+        else if (line.is("--height")) {
+            if (o.height) line.reject("--height is given twice; an aneurysm has one height, give it once.");
+            else o.height = point2(line.numbers(2, "PX,PY"));
+        } else if (line.is("--pick")) o.pick.push_back(point2(line.numbers(2, "PX,PY")));
         else if (line.is("--list-presets")) o.action = Action::ListPresets;
         else if (line.is("--list-gl-devices")) o.action = Action::ListGlDevices;
         else if (line.isHelp()) o.action = Action::Help;
@@ -343,6 +358,9 @@ struct Scene {
     // --measure's, --dome's and --neck's pairs of patient points, once read
     // off the picture; each is drawn as a ruler.
     std::vector<std::pair<glm::dvec3, glm::dvec3>> measurements;
+    // --pick's points (and the 3D view's ends of the others), each marked:
+    // the patient point, and where the 3D view shows it.
+    std::vector<VolumePick> picks;
 };
 
 struct Renderers {
@@ -403,9 +421,9 @@ void printCounts(const Options& o, Renderers& renderers, const VolumeRenderParam
     std::cout << "3d: " << total << " fetches per pixel in all\n";
 }
 
-DrawnPane drawVolumePane(const Scene& scene, const Pane& pane, Renderers& renderers, const RenderTarget& target) {
+// The 3D view's scene, as drawn and as picked.
+VolumeRenderParams volumeParams(const Scene& scene) {
     const Options& o = scene.options;
-    const VolumeGeometry& g = scene.volume.geometry();
     const QualityLevel level = qualityLevel(o.quality);
     VolumeRenderParams params;
     params.camera = scene.camera;
@@ -420,6 +438,22 @@ DrawnPane drawVolumePane(const Scene& scene, const Pane& pane, Renderers& render
     params.preset = scene.look.preset;
     params.colourMap = scene.look.colourMap;
     params.bodyMask = scene.bodyMask;
+    return params;
+}
+
+// A cross of `size` pixels around `at`.
+void addCross(std::vector<ViewMarkerLine>& lines, glm::dvec2 at, double size, glm::vec4 colour) {
+    lines.push_back({at - glm::dvec2(size, 0.0), at + glm::dvec2(size, 0.0), colour});
+    lines.push_back({at - glm::dvec2(0.0, size), at + glm::dvec2(0.0, size), colour});
+}
+
+constexpr glm::vec4 kPickColour{1.0f, 0.3f, 0.8f, 1.0f};
+
+DrawnPane drawVolumePane(const Scene& scene, const Pane& pane, Renderers& renderers, const RenderTarget& target) {
+    const Options& o = scene.options;
+    const VolumeGeometry& g = scene.volume.geometry();
+    const QualityLevel level = qualityLevel(o.quality);
+    const VolumeRenderParams params = volumeParams(scene);
     // The interaction level draws fewer pixels into a target of their own and scales them up.
     const int d = level.pixelDivisor;
     RenderTarget small = orFail(RenderTarget::create(std::max(1, pane.width / d), std::max(1, pane.height / d)));
@@ -446,6 +480,11 @@ DrawnPane drawVolumePane(const Scene& scene, const Pane& pane, Renderers& render
     for (const auto& [from, to] : scene.measurements) {
         const auto ruler = volumeRulerLines(scene.camera, g, scene.effects, from, to, pane.width, pane.height);
         result.markers.insert(result.markers.end(), ruler.begin(), ruler.end());
+    }
+    for (const VolumePick& pick : scene.picks) {
+        if (const auto at = projectToScreen(scene.camera, pane.width, pane.height, pick.displayedLps)) {
+            addCross(result.markers, *at, 6.0, kPickColour);
+        }
     }
     if (const auto c = projectToScreen(scene.camera, pane.width, pane.height, focusCentreLps(g, scene.focus))) {
         std::cout << "3d: the focus centre is at pixel (" << c->x << ", " << c->y << ") of the pane\n";
@@ -495,6 +534,9 @@ DrawnPane drawSlicePane(const Scene& scene, const Pane& pane, Renderers& rendere
     for (const auto& [from, to] : scene.measurements) {
         const auto ruler = sliceRulerLines(screen, from, to);
         result.markers.insert(result.markers.end(), ruler.begin(), ruler.end());
+    }
+    for (const VolumePick& pick : scene.picks) {
+        if (const auto at = pixelShowing(screen, *pick.lps)) addCross(result.markers, *at, 6.0, kPickColour);
     }
     return result;
 }
@@ -570,25 +612,59 @@ void printLocations(const Scene& scene, const std::vector<Pane>& panes) {
     }
 }
 
-// --measure, --dome or --neck (`label` without its dashes): the patient
-// points under two pixels of the picture's slice panes, printed with their
-// distance.
-std::pair<glm::dvec3, glm::dvec3> measuredPoints(const Scene& scene, const std::vector<Pane>& panes,
-                                                 std::string_view label, PixelPair pixels) {
-    glm::dvec3 points[2];
-    for (int i = 0; i < 2; ++i) {
-        const glm::dvec2 pixel = i == 0 ? pixels.first : pixels.second;
-        const auto pane = std::find_if(panes.begin(), panes.end(), [&](const Pane& p) {
-            return pixel.x >= p.x && pixel.y >= p.y && pixel.x < p.x + p.width && pixel.y < p.y + p.height;
-        });
-        if (pane == panes.end()) fail(format("--{}: the pixel ({}, {}) is off the picture.", label, pixel.x, pixel.y));
-        if (pane->view == "3d") {
-            fail(format("--{}: the pixel ({}, {}) is on the 3D view, which shows no one depth; measure on a "
-                        "slice view.",
-                        label, pixel.x, pixel.y));
+// The pane of the picture that holds `pixel`; --`label` fails off the picture.
+const Pane& paneAt(const std::vector<Pane>& panes, std::string_view label, glm::dvec2 pixel) {
+    const auto pane = std::find_if(panes.begin(), panes.end(), [&](const Pane& p) {
+        return pixel.x >= p.x && pixel.y >= p.y && pixel.x < p.x + p.width && pixel.y < p.y + p.height;
+    });
+    if (pane == panes.end()) fail(format("--{}: the pixel ({}, {}) is off the picture.", label, pixel.x, pixel.y));
+    return *pane;
+}
+
+// The pick at a pixel of the picture (its centre for a whole pixel), on
+// the 3D pane, marked in every view.
+VolumePick pickAt(Scene& scene, const Pane& pane, glm::dvec2 pixel) {
+    VolumePick pick = orFail(
+        pickVolume(scene.volume, volumeParams(scene), pane.width, pane.height, pixel - glm::dvec2(pane.x, pane.y)));
+    if (pick.lps) scene.picks.push_back(pick);
+    return pick;
+}
+
+// The patient point a pixel of any pane shows: a slice's, or the 3D view's pick.
+glm::dvec3 pointAt(Scene& scene, const std::vector<Pane>& panes, std::string_view label, glm::dvec2 pixel) {
+    const Pane& pane = paneAt(panes, label, pixel);
+    if (pane.view != "3d") return orFail(patientPointAt(paneScreen(scene, pane), pixel - glm::dvec2(pane.x, pane.y)));
+    const VolumePick pick = pickAt(scene, pane, pixel);
+    if (!pick.lps)
+        fail(format("--{}: the pixel ({}, {}) of the 3D view picks nothing. {}", label, pixel.x, pixel.y, pick.missed));
+    return *pick.lps;
+}
+
+std::string lpsText(glm::dvec3 p);
+
+// --pick: each pixel's point on the 3D view, or why it picks nothing.
+void printPicks(Scene& scene, const std::vector<Pane>& panes) {
+    for (const glm::dvec2 pixel : scene.options.pick) {
+        const Pane& pane = paneAt(panes, "pick", pixel);
+        if (pane.view != "3d") {
+            fail(format("--pick: the pixel ({}, {}) is on the {} view; --pick picks on the 3D view (--measure "
+                        "reads a slice's pixel).",
+                        pixel.x, pixel.y, pane.view));
         }
-        points[i] = orFail(patientPointAt(paneScreen(scene, *pane), pixel - glm::dvec2(pane->x, pane->y)));
+        const VolumePick pick = pickAt(scene, pane, pixel);
+        std::cout << "pick (" << pixel.x << ", " << pixel.y << "): ";
+        if (pick.lps) std::cout << lpsText(*pick.lps) << ", accumulated opacity " << pick.opacity << "\n";
+        else std::cout << "nothing: " << pick.missed << "\n";
     }
+}
+
+// --measure, --dome or --neck (`label` without its dashes): the patient
+// points under two pixels of the picture (slices, or picks on the 3D view),
+// printed with their distance.
+std::pair<glm::dvec3, glm::dvec3> measuredPoints(Scene& scene, const std::vector<Pane>& panes, std::string_view label,
+                                                 PixelPair pixels) {
+    const glm::dvec3 points[2] = {pointAt(scene, panes, label, pixels.first),
+                                  pointAt(scene, panes, label, pixels.second)};
     const MappingKind kind = scene.effects ? scene.effects->params.mapping.kind : MappingKind::None;
     std::cout << label << " " << lpsText(points[0]) << " to " << lpsText(points[1]) << ": "
               << glm::length(points[1] - points[0]) << " mm"
@@ -606,6 +682,8 @@ std::string mmText(double mm) {
 // --dome and --neck: each width drawn and printed; with both, the ratio the
 // clip choice reads. A ratio refused (a neck no wider than its points'
 // uncertainty) ends the run here, before anything is written.
+std::string mmText(double mm);
+
 void measureAneurysm(Scene& scene, const std::vector<Pane>& panes) {
     const Options& o = scene.options;
     auto measuredWidth = [&](std::string_view label, const std::optional<PixelPair>& pixels) -> std::optional<Width> {
@@ -616,6 +694,20 @@ void measureAneurysm(Scene& scene, const std::vector<Pane>& panes) {
     };
     const std::optional<Width> dome = measuredWidth("dome", o.dome);
     const std::optional<Width> neck = measuredWidth("neck", o.neck);
+    if (o.height) {
+        if (!o.neck) fail("--height needs --neck: the dome's height runs from the neck's centre.");
+        const auto [from, to] = scene.measurements.back();  // the neck, just read
+        const glm::dvec3 centre = 0.5 * (from + to);
+        const glm::dvec3 wall = pointAt(scene, panes, "height", *o.height);
+        scene.measurements.push_back({centre, wall});
+        const Width height = domeHeight(scene.volume.geometry(), from, to, wall);
+        const AspectRatio r = orFail(aspectRatio(height, *neck));
+        std::cout << "height " << lpsText(centre) << " (the neck's centre) to " << lpsText(wall) << ": "
+                  << glm::length(wall - centre) << " mm\n"
+                  << aspectRatioText(r) << ": the height is known to " << mmText(r.height.toleranceMm)
+                  << ", the neck to " << mmText(r.neck.toleranceMm) << "; for information, " << aspectRatioReference(r)
+                  << "\n";
+    }
     if (!dome || !neck) return;
     const DomeNeckRatio r = orFail(domeNeckRatio(*dome, *neck));
     std::cout << domeNeckText(r) << ": each width is known to a voxel's extent along it (dome "
@@ -648,8 +740,9 @@ int renderPicture(Options& o) {
     const Camera camera = chooseCamera(o, g, bodyMask);
     std::optional<FocusContext> effects;
     if (o.anyEffect) effects = orFail(focusContextForCamera(g, subject.focus, o.effects, camera));
-    Scene scene{o, volume, subject.focus, look, camera, effects, bodyMask ? &*bodyMask : nullptr, {}};
+    Scene scene{o, volume, subject.focus, look, camera, effects, bodyMask ? &*bodyMask : nullptr, {}, {}};
     printLocations(scene, panes);
+    printPicks(scene, panes);
     for (const auto& pixels : o.measure) scene.measurements.push_back(measuredPoints(scene, panes, "measure", pixels));
     measureAneurysm(scene, panes);
 
