@@ -7,6 +7,7 @@ add_library(volfocus_ui
   ui/ExploreMode.cpp
   ui/JoystickScript.cpp
   ui/Measurement.cpp
+  ui/FocusHereTool.cpp
   ui/MeasureTool.cpp
   ui/PaneScreen.cpp
   ui/PointerGesture.cpp

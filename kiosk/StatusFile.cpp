@@ -44,6 +44,12 @@ std::string statusText(long frame, const UiMachine& machine) {
                 text += volfocus::format("dome-neck {} {} {} {} {} {}\n", r->dome.mm, r->neck.mm, r->ratio,
                                          r->lowestRatio, r->highestRatio, toString(r->neckClass));
         }
+        for (std::size_t i = 0; i < ms.size(); ++i) {
+            if (!neckOfHeight(ms, i)) continue;
+            if (auto r = aspectRatioOf(ms, i, machine.scene().geometry))
+                text += volfocus::format("aspect-ratio {} {} {} {} {}\n", r->height.mm, r->neck.mm, r->ratio,
+                                         r->lowestRatio, r->highestRatio);
+        }
         if (placesPoints(machine.mode())) {
             if (const auto pane = machine.measurePane()) {
                 const glm::dvec2 c = machine.measureCursor();
@@ -53,6 +59,8 @@ std::string statusText(long frame, const UiMachine& machine) {
                 text += volfocus::format("measure-start {} {} {}\n", a->x, a->y, a->z);
         }
         if (!machine.measureRefusal().empty()) text += "measure-refused " + machine.measureRefusal() + "\n";
+        if (machine.mode() == Mode::FocusHere)
+            if (const auto c = machine.focusCursor()) text += volfocus::format("focus-cursor {} {}\n", c->x, c->y);
         text += viewStateText(machine.scene());
     }
     return text;

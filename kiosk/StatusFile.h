@@ -11,9 +11,11 @@
 //   tiles-on-screen <first> <count>
 //   selected-warning <sentence>                            (one line per warning of the highlighted case)
 //   focus-on-screen-<pane> <centre x y> <half size x y>   (Explore, Playback; window pixels)
-//   measurement <mm> <from xyz> <to xyz> <kind>            (one per measurement, LPS mm, distance|dome|neck;
+//   measurement <mm> <from xyz> <to xyz> <kind>            (one per measurement, LPS mm, distance|dome|neck|height;
 //                                                          the last wins in a map)
 //   dome-neck <dome> <neck> <ratio> <lowest> <highest> <class>  (after each neck read against its dome)
+//   aspect-ratio <height> <neck> <ratio> <lowest> <highest>     (each dome height read against its neck)
+//   focus-cursor <x y>                                     (Focus here mode: the cursor, window pixels)
 //   measure-cursor <pane> <x y>                            (Measure, Dome/neck modes; window pixels)
 //   measure-start <xyz>                                    (Measure, Dome/neck modes: the first point placed)
 //   measure-refused <sentence>                             (why the last point was refused)

@@ -6,6 +6,7 @@
 #include "kiosk/StatusFile.h"
 #include "kiosk/SystemdNotify.h"
 #include "kiosk/app/ResourceReport.h"
+#include "kiosk/ui/PaneScreen.h"
 #include "kiosk/ui/SceneText.h"
 
 #include <cstdint>
@@ -130,6 +131,8 @@ Result<void> Kiosk::showLoaded(LoadedVolume volume) {
             log_.push_back(r.error().message);
         pendingView_.reset();
     }
+    // Points on the 3D view are picked in these voxels, kept in place while shown.
+    machine_.setVolumePicker(volumePicker(opened.volume, opened.bodyMask ? &*opened.bodyMask : nullptr));
     UiEvent loaded;
     loaded.kind = EventKind::CaseLoaded;
     loaded.scene = scene;
@@ -143,6 +146,7 @@ void Kiosk::handleCommands() {
         case CommandKind::OpenCase: startLoading(c.text, c.index == 1); break;
         case CommandKind::CloseCase:
             (void)recorder_.finish();
+            machine_.setVolumePicker({});
             shown_->close();
             store_.forget();
             break;

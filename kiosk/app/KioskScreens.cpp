@@ -1,5 +1,6 @@
 #include "kiosk/app/KioskScreens.h"
 
+#include "core/DisplayedPoint.h"
 #include "core/Format.h"
 #include "core/TextWords.h"
 #include "io/PngImage.h"
@@ -209,6 +210,7 @@ void KioskScreens::drawPane(const Frame& f, Pane pane, const Rect& rect) {
     }
     drawMeasurements(f, pane, rect);
     drawMeasureCursor(f, pane, rect);
+    drawFocusPick(f, pane, rect);
     // Orientation letters on every view.
     EdgeLetters letters;
     if (pane == Pane::Volume) {
@@ -280,6 +282,11 @@ void KioskScreens::drawMeasurements(const Frame& f, Pane pane, const Rect& rect)
             auto ratio = domeNeckRatioOf(scene.measurements, i, scene.geometry);
             legend.push_back("    " + (ratio ? domeNeckText(*ratio) : std::string("no dome/neck ratio")));
         }
+        // A height, its aspect ratio.
+        if (neckOfHeight(scene.measurements, i)) {
+            auto ratio = aspectRatioOf(scene.measurements, i, scene.geometry);
+            legend.push_back("    " + (ratio ? aspectRatioText(*ratio) : std::string("no aspect ratio")));
+        }
     }
     drawMeasurementLegend(o, l, rect, legend);
 }
@@ -303,6 +310,42 @@ void KioskScreens::drawMeasureCursor(const Frame& f, Pane pane, const Rect& rect
             o.line(q - glm::dvec2(r, -r), q + glm::dvec2(r, -r), render::kRulerColour, thick);
         }
     }
+}
+
+// Focus here: the point it picked, marked in every view that shows it, and
+// in its mode the cursor over the 3D view.
+void KioskScreens::drawFocusPick(const Frame& f, Pane pane, const Rect& rect) {
+    const ScreenLayout& l = f.layout;
+    const Scene& scene = f.machine.scene();
+    UiPainter& o = painter_;
+    const double thick = std::max(2.0, 2 * l.scale);
+    if (pane == Pane::Volume && f.machine.mode() == Mode::FocusHere) {
+        if (const auto c = f.machine.focusCursor()) {
+            const double arm = 14 * l.scale + 4, gap = 3 * l.scale + 1;
+            for (glm::dvec2 dir : {glm::dvec2(1, 0), glm::dvec2(-1, 0), glm::dvec2(0, 1), glm::dvec2(0, -1)})
+                if (auto part = clipped(*c + dir * gap, *c + dir * arm, rect))
+                    o.line(part->first, part->second, kYellow, thick);
+        }
+    }
+    if (!scene.focusPickLps) return;
+    std::optional<glm::dvec2> at;
+    if (pane == Pane::Volume) {
+        auto effects = sceneEffects(scene);
+        if (!effects) return;
+        auto shown = displayedPatientPoint(scene.geometry, *effects, *scene.focusPickLps);
+        if (!shown) return;
+        at = projectToScreen(scene.camera, static_cast<int>(rect.w), static_cast<int>(rect.h), *shown);
+    } else if (auto screen = paneSliceScreen(scene, pane, rect)) {
+        if (auto p = pixelShowing(*screen, *scene.focusPickLps)) at = *p;
+    }
+    if (!at) return;
+    const glm::dvec2 q = glm::dvec2(rect.x, rect.y) + *at;
+    const double r = 5 * l.scale + 3;
+    const glm::vec4 mark(1.0f, 0.3f, 0.8f, 1.0f);
+    const glm::dvec2 corners[] = {q + glm::dvec2(0, -r), q + glm::dvec2(r, 0), q + glm::dvec2(0, r),
+                                  q + glm::dvec2(-r, 0)};
+    for (int i = 0; i < 4; ++i)
+        if (auto part = clipped(corners[i], corners[(i + 1) % 4], rect)) o.line(part->first, part->second, mark, thick);
 }
 
 void KioskScreens::drawExplore(const Frame& f) {

@@ -59,6 +59,7 @@ private:
     void drawExplore(const Frame& f);
     void drawPane(const Frame& f, ui::Pane pane, const Rect& rect);
     void drawMeasurements(const Frame& f, ui::Pane pane, const Rect& rect);
+    void drawFocusPick(const Frame& f, ui::Pane pane, const Rect& rect);
     void drawMeasureCursor(const Frame& f, ui::Pane pane, const Rect& rect);
     void drawToolbar(const Frame& f);
     void drawColourEditor(const Frame& f, const Rect& pane);

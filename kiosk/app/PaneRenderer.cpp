@@ -88,19 +88,8 @@ Result<void> PaneRenderer::render(render::GpuVolume& gpu, render::VolumeRenderer
             if (!volume_.needsDraw(frame)) continue;
             VOLFOCUS_TRY(gpu.setTransferFunction(scene.transfer));
             VOLFOCUS_TRY(gpu.setEffects(effects));
-            VolumeRenderParams params;
-            params.camera = scene.camera;
-            params.transfer = scene.transfer;
-            params.effects = effects;
-            params.raycast.mode = scene.compositeMode;
-            params.preset = currentPreset(scene);
-            // The preset's lighting; "shaded" asked for on a preset without
-            // any (the user's choice in Rotate mode) gets the default one.
-            if (scene.shaded)
-                params.lighting = params.preset && params.preset->lighting ? *params.preset->lighting : Lighting{};
-            // The 3D view only: the slices always show everything.
-            params.bodyMask = scene.hideOutsideBody ? bodyMask : nullptr;
-            params.raycast.crop = scene.crop;
+            // The scene a pick walks too (kiosk/ui/PaneScreen.h).
+            const VolumeRenderParams params = volumeRenderParams(scene, effects, bodyMask);
             const std::int64_t startUs = steadyUs();
             VOLFOCUS_TRY(const render::ViewFrameWork work, volume_.draw(gpu, volumes, params, frame));
             volumeKey_ = key;

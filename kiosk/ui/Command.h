@@ -41,6 +41,7 @@ enum class CommandKind {
     Reset,               // value.x the 3D pane's aspect to frame the body for (0: none in particular)
     AddMeasurement,      // value, value2: its two ends, LPS millimetres; index = its MeasurementKind
     MoveMeasurementEnd,  // index = 2 x measurement + end (0 from, 1 to); value = LPS millimetres
+    FocusHere,           // value = the point picked on the 3D view, LPS mm: the focus centre goes there, marked
     // Requests for the app.
     OpenCase,  // text = case id, index 1 = then play its session
     CloseCase,

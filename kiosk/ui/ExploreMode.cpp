@@ -246,6 +246,19 @@ constexpr std::array<ExploreMode, kModeCount> kModes = {{
      .params = measureParams,
      .label = measureLabel,
      .values = measureValues},
+    {.mode = Mode::FocusHere,
+     .option = [](ModeState& s, const Scene& scene, const ScreenLayout& layout,
+                  const Emit& emit) { s.focusHere.pickAtCursor(s.picker, scene, layout, emit); },
+     .params = [](ModeState& s, const Scene&, const ScreenLayout& layout, glm::dvec2 a,
+                  const Emit&) { s.focusHere.moveCursor(layout, a); },
+     .label = [](const ModeState&, const Scene&) -> std::string { return "Focus here"; },
+     .values = [](const ModeState& s, const Scene& scene, const ScreenLayout&) -> std::string {
+         if (!s.focusHere.refusal().empty()) return s.focusHere.refusal();
+         if (!scene.focusPickLps) return "point at the 3D view";
+         const glm::dvec3 p = *scene.focusPickLps;
+         return volfocus::format("focus at ({}, {}, {}) mm", std::round(p.x * 10) / 10, std::round(p.y * 10) / 10,
+                                 std::round(p.z * 10) / 10);
+     }},
 }};
 }  // namespace
 

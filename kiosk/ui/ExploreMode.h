@@ -11,7 +11,9 @@
 // outside the slice modes (kiosk/ui/PointerGesture.h).
 
 #include "kiosk/ui/Command.h"
+#include "kiosk/ui/FocusHereTool.h"
 #include "kiosk/ui/MeasureTool.h"
+#include "kiosk/ui/PaneScreen.h"
 #include "kiosk/ui/Scene.h"
 #include "kiosk/ui/ScreenLayout.h"
 
@@ -29,6 +31,10 @@ struct ModeState {
     int cropAxis = 0;         // Crop: the axis whose faces the rates move
     bool focusDepth = false;  // Focus move: the vertical rate moves the focus in depth
     MeasureTool measure;      // Measure and Dome/neck
+    FocusHereTool focusHere;  // Focus here
+    // The case's picker (kiosk/ui/PaneScreen.h), set by the app; the
+    // measure tool holds the same one.
+    VolumePicker picker;
 };
 
 struct ExploreMode {

@@ -23,6 +23,7 @@ std::optional<Pane> MeasureTool::pane(const Scene& scene, const ScreenLayout& la
     if (scene.layout.active != Pane::Volume && shown(scene.layout.active)) return scene.layout.active;
     for (Pane p : {Pane::Axial, Pane::Coronal, Pane::Sagittal})
         if (shown(p)) return p;
+    if (shown(Pane::Volume)) return Pane::Volume;
     return std::nullopt;
 }
 
@@ -45,11 +46,20 @@ void MeasureTool::moveCursor(const Scene& scene, const ScreenLayout& layout, glm
 
 Result<glm::dvec3> MeasureTool::pointUnderCursor(const Scene& scene, const ScreenLayout& layout) const {
     const auto p = pane(scene, layout);
-    if (!p) return Error{"Only the 3D view is on screen; a point is picked on a slice view."};
-    const Rect r = paneRect(layout, *p);
-    VOLFOCUS_TRY(auto screen, paneSliceScreen(scene, *p, r));
+    if (!p) return Error{"No view is on screen; a point is picked on a view."};
+    return pointAt(scene, layout, *p, cursor(scene, layout));
+}
+
+Result<glm::dvec3> MeasureTool::pointAt(const Scene& scene, const ScreenLayout& layout, Pane on,
+                                        glm::dvec2 point) const {
+    const Rect r = paneRect(layout, on);
+    if (on == Pane::Volume) {
+        VOLFOCUS_TRY(auto pick, pickOnVolumePane(picker_, scene, r, point));
+        return *pick.lps;
+    }
+    VOLFOCUS_TRY(auto screen, paneSliceScreen(scene, on, r));
     // The pixel's centre: what the slice renderer samples there.
-    return patientPointAt(screen, glm::floor(cursor(scene, layout) - glm::dvec2(r.x, r.y)) + 0.5);
+    return patientPointAt(screen, glm::floor(point - glm::dvec2(r.x, r.y)) + 0.5);
 }
 
 void MeasureTool::refuse(const std::string& why, Pane on, const Emit& emit) {
@@ -59,8 +69,22 @@ void MeasureTool::refuse(const std::string& why, Pane on, const Emit& emit) {
 
 void MeasureTool::place(const Scene& scene, const ScreenLayout& layout, Mode mode, const Emit& emit) {
     const Pane on = pane(scene, layout).value_or(Pane::Volume);
-    auto lps = pointUnderCursor(scene, layout);
+    placePoint(scene, mode, on, pointUnderCursor(scene, layout), emit);
+}
+
+void MeasureTool::placePoint(const Scene& scene, Mode mode, Pane on, const Result<glm::dvec3>& lps, const Emit& emit) {
     if (!lps) return refuse(lps.error().message, on, emit);
+    const MeasurementKind next = nextKind(scene, mode);
+    if (next == MeasurementKind::DomeHeight) {
+        // One point: the height runs from the neck's centre.
+        const Measurement& neck = scene.measurements.back();  // nextKind: the last is the neck
+        refusal_.clear();
+        Command add{CommandKind::AddMeasurement, on, static_cast<int>(next), 0.5 * (neck.fromLps + neck.toLps)};
+        add.value2 = *lps;
+        start_.reset();
+        emit(add);
+        return;
+    }
     if (!start_) {
         refusal_.clear();
         start_ = *lps;
@@ -86,7 +110,15 @@ void MeasureTool::press(const Scene& scene, const ScreenLayout& layout, Mode mod
                         const Emit& emit) {
     grabbed_ = -1;
     const Rect rect = paneRect(layout, on);
-    auto screen = paneSliceScreen(scene, on, rect);  // refused on the 3D view
+    if (on == Pane::Volume) {
+        // A new point at the pick (the ends on the 3D view are not grabbed).
+        const bool second = start_.has_value() || nextKind(scene, mode) == MeasurementKind::DomeHeight;
+        placePoint(scene, mode, on, pointAt(scene, layout, on, point), emit);
+        if (second && !start_ && refusal_.empty()) grabbed_ = 2 * static_cast<int>(scene.measurements.size()) - 1;
+        else if (!second && start_) grabbed_ = kGrabStart;
+        return;
+    }
+    auto screen = paneSliceScreen(scene, on, rect);
     if (!screen) return refuse(screen.error().message, on, emit);
     cursor_ = point - glm::dvec2(rect.x, rect.y);
     double nearest = kGrabPx * layout.scale;
@@ -110,8 +142,8 @@ void MeasureTool::press(const Scene& scene, const ScreenLayout& layout, Mode mod
 void MeasureTool::drag(const Scene& scene, const ScreenLayout& layout, Pane on, glm::dvec2 point, const Emit& emit) {
     if (grabbed_ == -1) return;
     const Rect rect = paneRect(layout, on);
-    cursor_ = point - glm::dvec2(rect.x, rect.y);
-    auto lps = pointUnderCursor(scene, layout);
+    if (on != Pane::Volume) cursor_ = point - glm::dvec2(rect.x, rect.y);
+    auto lps = pointAt(scene, layout, on, point);
     if (!lps) {
         if (refusal_ != lps.error().message) refuse(lps.error().message, on, emit);
         return;
@@ -125,19 +157,23 @@ void MeasureTool::drag(const Scene& scene, const ScreenLayout& layout, Pane on, 
 MeasurementKind MeasureTool::nextKind(const Scene& scene, Mode mode) const {
     if (mode != Mode::DomeNeck) return MeasurementKind::Distance;
     const auto& ms = scene.measurements;
-    return !ms.empty() && ms.back().kind == MeasurementKind::DomeWidth ? MeasurementKind::NeckWidth
-                                                                       : MeasurementKind::DomeWidth;
+    if (ms.empty()) return MeasurementKind::DomeWidth;
+    if (ms.back().kind == MeasurementKind::DomeWidth) return MeasurementKind::NeckWidth;
+    if (ms.back().kind == MeasurementKind::NeckWidth && domeOfNeck(ms, ms.size() - 1))
+        return MeasurementKind::DomeHeight;
+    return MeasurementKind::DomeWidth;
 }
 
 std::string MeasureTool::optionLabel(const Scene& scene, Mode mode) const {
     if (mode == Mode::Measure) return start_ ? "Place second point" : "Place first point";
     if (nextKind(scene, mode) == MeasurementKind::NeckWidth)
         return start_ ? "Place neck's other edge" : "Place neck edge";
+    if (nextKind(scene, mode) == MeasurementKind::DomeHeight) return "Place dome's far wall";
     return start_ ? "Place dome's other edge" : "Place dome edge";
 }
 
 std::string MeasureTool::values(const Scene& scene, const ScreenLayout& layout, Mode mode) const {
-    if (!pane(scene, layout)) return "measure on a slice view";
+    if (!pane(scene, layout)) return "measure on a view";
     if (mode == Mode::DomeNeck) return domeNeckValues(scene);
     if (start_) return "first point placed";
     if (scene.measurements.empty()) return "no distance yet";
@@ -149,13 +185,21 @@ std::string MeasureTool::domeNeckValues(const Scene& scene) const {
     if (nextKind(scene, Mode::DomeNeck) == MeasurementKind::NeckWidth)
         return distanceText(scene, ms.back()) + (start_ ? "; neck: one edge placed" : "; now the neck");
     if (start_) return "dome: one edge placed";
+    if (!ms.empty() && neckOfHeight(ms, ms.size() - 1)) {
+        const std::size_t height = ms.size() - 1;
+        auto r = aspectRatioOf(ms, height, scene.geometry);
+        char text[64];
+        std::snprintf(text, sizeof text, "height %.1f mm%s: ", ms[height].distanceMm(),
+                      isDistorted(scene) ? " (true mm)" : "");
+        return text + (r ? aspectRatioText(*r) + "; " + aspectRatioReference(*r) : r.error().message);
+    }
     if (ms.empty() || !domeOfNeck(ms, ms.size() - 1)) return "no dome yet";
     const std::size_t neck = ms.size() - 1;
     auto ratio = domeNeckRatioOf(ms, neck, scene.geometry);
     char widths[64];
     std::snprintf(widths, sizeof widths, "dome %.1f mm, neck %.1f mm%s: ", ms[neck - 1].distanceMm(),
                   ms[neck].distanceMm(), isDistorted(scene) ? " (true mm)" : "");
-    return widths + (ratio ? domeNeckText(*ratio) : ratio.error().message);
+    return widths + (ratio ? domeNeckText(*ratio) : ratio.error().message) + "; now the dome's far wall";
 }
 
 }  // namespace volfocus::ui

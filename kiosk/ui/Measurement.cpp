@@ -5,7 +5,7 @@
 namespace volfocus::ui {
 
 const char* toString(MeasurementKind kind) {
-    constexpr const char* names[] = {"distance", "dome", "neck"};
+    constexpr const char* names[] = {"distance", "dome", "neck", "height"};
     return names[static_cast<int>(kind)];
 }
 
@@ -22,6 +22,22 @@ Result<DomeNeckRatio> domeNeckRatioOf(const std::vector<Measurement>& measuremen
     if (!dome) return Error{volfocus::format("Measurement {} is no neck placed after a dome.", neck + 1)};
     auto width = [&](const Measurement& m) { return widthBetween(geometry, m.fromLps, m.toLps); };
     return domeNeckRatio(width(measurements[*dome]), width(measurements[neck]));
+}
+
+std::optional<std::size_t> neckOfHeight(const std::vector<Measurement>& measurements, std::size_t height) {
+    if (height == 0 || height >= measurements.size() || measurements[height].kind != MeasurementKind::DomeHeight)
+        return std::nullopt;
+    if (measurements[height - 1].kind != MeasurementKind::NeckWidth) return std::nullopt;
+    return height - 1;
+}
+
+Result<AspectRatio> aspectRatioOf(const std::vector<Measurement>& measurements, std::size_t height,
+                                  const VolumeGeometry& geometry) {
+    const auto neck = neckOfHeight(measurements, height);
+    if (!neck) return Error{volfocus::format("Measurement {} is no height placed after a neck.", height + 1)};
+    const Measurement& n = measurements[*neck];
+    const Measurement& h = measurements[height];
+    return aspectRatio(widthBetween(geometry, h.fromLps, h.toLps), widthBetween(geometry, n.fromLps, n.toLps));
 }
 
 }  // namespace volfocus::ui

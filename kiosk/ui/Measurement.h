@@ -6,10 +6,12 @@
 // that its length is the true distance however distorted the view it was
 // picked on.
 //
-// Dome/neck mode places an aneurysm's dome width and then its neck width;
-// a neck is read against the dome placed just before it
-// (core/DomeNeckRatio.h), so that the pair needs no bond of its own and a
-// dragged end changes the ratio at once.
+// Dome/neck mode places an aneurysm's dome width, then its neck width, then
+// the dome's height: from the neck's centre (its from end, placed by the
+// tool) to a point on the dome's far wall. A neck is read against the dome
+// placed just before it, a height against the neck before it
+// (core/DomeNeckRatio.h: the dome/neck ratio, the aspect ratio), so that
+// they need no bond of their own and a dragged end changes a ratio at once.
 
 #include "core/DomeNeckRatio.h"
 #include "core/Result.h"
@@ -23,9 +25,9 @@
 
 namespace volfocus::ui {
 
-enum class MeasurementKind { Distance, DomeWidth, NeckWidth };
-inline constexpr int kMeasurementKindCount = 3;
-const char* toString(MeasurementKind kind);  // "distance", "dome", "neck": the view state's words
+enum class MeasurementKind { Distance, DomeWidth, NeckWidth, DomeHeight };
+inline constexpr int kMeasurementKindCount = 4;
+const char* toString(MeasurementKind kind);  // "distance", "dome", "neck", "height": the view state's words
 
 struct Measurement {
     glm::dvec3 fromLps{0.0};
@@ -45,5 +47,14 @@ std::optional<std::size_t> domeOfNeck(const std::vector<Measurement>& measuremen
 // narrow to read.
 Result<DomeNeckRatio> domeNeckRatioOf(const std::vector<Measurement>& measurements, std::size_t neck,
                                       const VolumeGeometry& geometry);
+
+// The neck the height at `height` is read against: the neck width right
+// before it. None for anything else.
+std::optional<std::size_t> neckOfHeight(const std::vector<Measurement>& measurements, std::size_t height);
+
+// The height at `height` over its neck (core/DomeNeckRatio.h, aspectRatio),
+// the height known to a voxel of `geometry` along it.
+Result<AspectRatio> aspectRatioOf(const std::vector<Measurement>& measurements, std::size_t height,
+                                  const VolumeGeometry& geometry);
 
 }  // namespace volfocus::ui

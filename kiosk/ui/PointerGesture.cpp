@@ -43,6 +43,11 @@ std::optional<ScreenButton> PointerGesture::press(const Scene& scene, const Scre
     if (scene.layout.active != *pane) emit({CommandKind::SelectPane, *pane});
     pane_ = *pane;
     const Rect rect = *layout.panes[static_cast<std::size_t>(*pane)];
+    if (modes.mode == Mode::FocusHere && button == 0 && *pane == Pane::Volume) {
+        drag_ = Drag::None;  // one action: the drag after it moves nothing
+        modes.focusHere.click(modes.picker, scene, layout, point, emit);
+        return std::nullopt;
+    }
     if (placesPoints(modes.mode) && button == 0) {
         drag_ = Drag::Measure;
         modes.measure.press(scene, layout, modes.mode, *pane, point, emit);

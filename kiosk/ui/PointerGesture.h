@@ -7,6 +7,7 @@
 //   left elsewhere: rotate (3D view) or page the slice, in the rotate, focus
 //   move and slice modes; else the mode's two parameters (ExploreMode.h)
 //   left in Measure and Dome/neck modes: place or move a point (MeasureTool.h)
+//   left on the 3D view in Focus here mode: the focus onto the point (FocusHereTool.h)
 // A press on the toolbar drags nothing; the toolbar's Reset and Close
 // buttons are held like the devices' buttons, until the pointer's release.
 // Like the measure tool, the gesture changes the Scene only through

@@ -169,6 +169,7 @@ void resetView(Scene& scene, double volumeAspect) {
     scene.sliceCentreLps = focusCentreLps(scene);
     scene.layout.maximised.reset();
     scene.measurements.clear();
+    scene.focusPickLps.reset();
 }
 
 const char* toString(CommandKind kind) {
@@ -202,6 +203,7 @@ const char* toString(CommandKind kind) {
     case CommandKind::RestoreSnapshot: return "restore-snapshot";
     case CommandKind::AddMeasurement: return "add-measurement";
     case CommandKind::MoveMeasurementEnd: return "move-measurement-end";
+    case CommandKind::FocusHere: return "focus-here";
     case CommandKind::ShowNotice: return "show-notice";
     }
     return "?";
@@ -326,6 +328,15 @@ void applyCommand(Scene& scene, const Command& c) {
         scene.focus.centreMm += lpsToVolumeDirection(scene.geometry, c.value);
         clampFocus(scene);
         followFocus(scene);
+        break;
+    case CommandKind::FocusHere:
+        // A point outside the volume (none is picked there) changes nothing.
+        if (auto moved = focusCentredAt(scene.focus, scene.geometry, c.value)) {
+            scene.focus = *moved;
+            clampFocus(scene);
+            followFocus(scene);
+            scene.focusPickLps = c.value;
+        }
         break;
     case CommandKind::ScaleFocus:
         if (c.value.x > 0.0 && std::isfinite(c.value.x)) scene.focus.halfSizeMm *= c.value.x;

@@ -82,6 +82,9 @@ struct Scene {
     // Measure mode's distances and Dome/neck mode's widths, in the order
     // they were placed; the reset clears them.
     std::vector<Measurement> measurements;
+    // The point "focus here" last picked on the 3D view (LPS mm), marked
+    // in the views; the reset clears it.
+    std::optional<glm::dvec3> focusPickLps;
 };
 
 // The margin, as a fraction of the 3D pane's width and height on each side,

@@ -82,6 +82,7 @@ std::string viewStateText(const Scene& s) {
             out += "\n";
         }
     }
+    if (s.focusPickLps) out += "focus-pick " + vec(*s.focusPickLps) + "\n";
     return out;
 }
 
@@ -302,8 +303,9 @@ Result<void> applyMeasurementKinds(Scene& s, const ViewFields& f) {
         int kind = 0;
         while (kind < kMeasurementKindCount && words[i] != toString(static_cast<MeasurementKind>(kind))) ++kind;
         if (kind == kMeasurementKindCount)
-            return Error{volfocus::format("{} line {}: \"{}\" is no measurement kind; it is distance, dome or neck.",
-                                          f.source, f.line("measurement-kinds"), words[i])};
+            return Error{
+                volfocus::format("{} line {}: \"{}\" is no measurement kind; it is distance, dome, neck or height.",
+                                 f.source, f.line("measurement-kinds"), words[i])};
         s.measurements[i].kind = static_cast<MeasurementKind>(kind);
     }
     return success();
@@ -334,6 +336,23 @@ Result<void> applyMeasurements(Scene& s, const ViewFields& f) {
         s.measurements.push_back({{p[0], p[1], p[2]}, {p[3], p[4], p[5]}});
     }
     return applyMeasurementKinds(s, f);
+}
+
+// "Focus here"'s mark; absent before it.
+Result<void> applyFocusPick(Scene& s, const ViewFields& f) {
+    s.focusPickLps.reset();
+    if (!f.has("focus-pick")) return success();
+    const std::vector<std::string>& words = f.values.at("focus-pick");
+    glm::dvec3 p(0.0);
+    for (std::size_t i = 0; i < 3; ++i) {
+        const Result<double> number = i < words.size() ? parseNumber(words[i]) : Result<double>(Error{""});
+        if (!number || words.size() != 3)
+            return Error{volfocus::format("{} line {}: \"focus-pick\" holds three finite numbers (LPS mm).", f.source,
+                                          f.line("focus-pick"))};
+        p[static_cast<int>(i)] = *number;
+    }
+    s.focusPickLps = p;
+    return success();
 }
 
 // The framework's own checks, and ours, on the scene as read.
@@ -379,6 +398,7 @@ Result<void> applyViewState(Scene& scene, std::string_view text, std::string_vie
     VOLFOCUS_TRY(applyLook(s, fields, numbers));
     VOLFOCUS_TRY(applyPanes(s, fields, numbers));
     VOLFOCUS_TRY(applyMeasurements(s, fields));
+    VOLFOCUS_TRY(applyFocusPick(s, fields));
     VOLFOCUS_TRY(checkScene(s, source));
     scene = s;
     return success();

@@ -39,9 +39,13 @@ enum class Mode {
     View,
     Snapshot,
     Measure,
-    DomeNeck
+    DomeNeck,
+    // Last, so that the modes before keep their places in the cycle (and
+    // one Back from Rotate reaches it): a cursor over the 3D view, and the
+    // option moves the focus onto what it shows (core/VolumePick.h).
+    FocusHere
 };
-inline constexpr int kModeCount = 14;
+inline constexpr int kModeCount = 15;
 // Measure and Dome/neck place points with the same cursor, clicks and drags.
 inline bool placesPoints(Mode mode) { return mode == Mode::Measure || mode == Mode::DomeNeck; }
 const char* toString(Mode mode);

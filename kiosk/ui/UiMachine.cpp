@@ -137,6 +137,7 @@ struct UiMachine::Impl {
         m.modes_.mode = Mode::Rotate;
         m.axes_ = {};
         m.modes_.measure.forget();
+        m.modes_.focusHere.forget();
     }
     static void setRates(M& m, const E& e) { m.axes_.rates = glm::clamp(glm::dvec2(e.value), -1.0, 1.0); }
     static void setMotion(M& m, const E& e) {
@@ -214,6 +215,7 @@ struct UiMachine::Impl {
         m.modes_.mode = Mode::Rotate;
         m.hold_.reset();
         m.modes_.measure.forget();
+        m.modes_.focusHere.forget();
         m.layout_ = computeLayout(m.layout_.width, m.layout_.height, m.scene_.layout);
     }
     static void openRequested(M& m, const E& e) {

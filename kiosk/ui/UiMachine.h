@@ -153,6 +153,17 @@ public:
     glm::dvec2 measureCursor() const { return modes_.measure.cursor(scene_, layout_); }
     const std::optional<glm::dvec3>& measureStart() const { return modes_.measure.start(); }
     const std::string& measureRefusal() const { return modes_.measure.refusal(); }
+    // Focus here mode's cursor over the 3D view (window pixels); none when
+    // the 3D view is not on screen.
+    std::optional<glm::dvec2> focusCursor() const { return modes_.focusHere.cursor(layout_); }
+
+    // The shown case's picker (kiosk/ui/PaneScreen.h, volumePicker), for
+    // points on the 3D view; the app sets it when a case is shown and
+    // clears it when it closes.
+    void setVolumePicker(VolumePicker picker) {
+        modes_.measure.setPicker(picker);
+        modes_.picker = std::move(picker);
+    }
 
     // Index in transitions() of the row the last accepted event took.
     int lastTransition() const { return lastTransition_; }

@@ -34,12 +34,16 @@ struct Exploring {
         };
     }
     // What the user sees: the views, the toolbar's option label and mode
-    // line, the measure cursor and first point, and the requests' effects.
+    // line, the measure and focus here cursors and the first point, and the
+    // requests' effects.
     std::string screen() const {
         const glm::dvec2 cursor = state.measure.cursor(scene, layout);
+        const glm::dvec2 focusCursor = state.focusHere.cursor(layout).value_or(glm::dvec2(-1.0));
         std::string text = viewStateText(scene) + "\noption " + row().label(state, scene) + "\nvalues " +
                            row().values(state, scene, layout) + "\ncursor " + std::to_string(cursor.x) + " " +
-                           std::to_string(cursor.y) + "\nfirst point " + (state.measure.start() ? "placed" : "none");
+                           std::to_string(cursor.y) + "\nfocus cursor " + std::to_string(focusCursor.x) + " " +
+                           std::to_string(focusCursor.y) + "\nfirst point " +
+                           (state.measure.start() ? "placed" : "none");
         for (const auto& r : requests) text += std::string("\nrequest ") + toString(r.kind);
         return text;
     }

@@ -147,7 +147,7 @@ TEST(MeasureModeTest, APointOverNoTissueIsRefusedWithTheReasonOnScreen) {
     for (const auto& c : commands)
         shown = shown || (c.kind == CommandKind::ShowNotice && c.text == s.m.measureRefusal());
     EXPECT_TRUE(shown) << s.m.measureRefusal();
-    // The 3D view has no one depth under a pixel.
+    // With no voxels to pick in (this machine has no picker), the 3D view refuses.
     s.d.click(s.d.pane(Pane::Volume).centre() + glm::dvec2(0.4 * s.d.pane(Pane::Volume).w, 0));
     EXPECT_NE(s.m.measureRefusal().find("3D view"), std::string::npos) << s.m.measureRefusal();
     EXPECT_FALSE(s.m.measureStart().has_value());
@@ -254,7 +254,7 @@ class DomeNeckModeDevices : public testing::TestWithParam<Device> {};
 
 }  // namespace
 
-TEST_P(DomeNeckModeDevices, PlacesTheDomeThenTheNeckAndShowsTheirTrueRatio) {
+TEST_P(DomeNeckModeDevices, PlacesTheDomeThenTheNeckThenTheHeightAndShowsTheirTrueRatios) {
     Measuring s(GetParam(), Mode::DomeNeck);
     const DomeNeckTargets t = domeNeckTargets(s);
     const std::vector<std::string> labels{"Place dome edge", "Place dome's other edge", "Place neck edge",
@@ -265,7 +265,7 @@ TEST_P(DomeNeckModeDevices, PlacesTheDomeThenTheNeckAndShowsTheirTrueRatio) {
         place(s, order[i]);
         EXPECT_TRUE(s.m.measureRefusal().empty()) << s.m.measureRefusal();
     }
-    EXPECT_EQ(s.m.optionLabel(), "Place dome edge") << "a second aneurysm starts with its dome";
+    EXPECT_EQ(s.m.optionLabel(), "Place dome's far wall") << "the height follows the neck";
     const auto& ms = s.m.scene().measurements;
     ASSERT_EQ(ms.size(), 2u);
     EXPECT_EQ(ms[0].kind, MeasurementKind::DomeWidth);
@@ -281,7 +281,22 @@ TEST_P(DomeNeckModeDevices, PlacesTheDomeThenTheNeckAndShowsTheirTrueRatio) {
     char widths[64];
     std::snprintf(widths, sizeof widths, "dome %.1f mm, neck %.1f mm (true mm): ", ms[0].distanceMm(),
                   ms[1].distanceMm());
-    EXPECT_EQ(values, widths + domeNeckText(*ratio));
+    EXPECT_EQ(values, widths + domeNeckText(*ratio) + "; now the dome's far wall");
+    // One point on the far wall: the height runs from the neck's centre.
+    const glm::dvec2 wall = s.at({0.0, -0.8});
+    place(s, wall);
+    EXPECT_TRUE(s.m.measureRefusal().empty()) << s.m.measureRefusal();
+    ASSERT_EQ(ms.size(), 3u);
+    EXPECT_EQ(ms[2].kind, MeasurementKind::DomeHeight);
+    EXPECT_NEAR(glm::distance(ms[2].fromLps, 0.5 * (ms[1].fromLps + ms[1].toLps)), 0.0, 1e-9);
+    EXPECT_NEAR(ms[2].distanceMm(), s.trueMm(0.5 * (t.neck[0] + t.neck[1]), wall), 2.0 * pixelMm);
+    const auto aspect = aspectRatioOf(ms, 2, s.m.scene().geometry);
+    ASSERT_TRUE(aspect.ok()) << aspect.error().message;
+    EXPECT_NEAR(aspect->ratio, ms[2].distanceMm() / ms[1].distanceMm(), 1e-12);
+    const std::string shown = s.m.modeValues();
+    EXPECT_NE(shown.find(aspectRatioText(*aspect)), std::string::npos) << shown;
+    EXPECT_NE(shown.find(kAspectRatioSource), std::string::npos) << shown;
+    EXPECT_EQ(s.m.optionLabel(), "Place dome edge") << "a second aneurysm starts with its dome";
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryDeviceClass, DomeNeckModeDevices,
@@ -357,7 +372,7 @@ TEST(DomeNeckModeTest, ViewStateKeepsTheKindsAndRefusesAnUnknownOne) {
     };
     const Bad bad[] = {
         {"UnknownKind", "dome neck distance", "dome sac distance",
-         "\"sac\" is no measurement kind; it is distance, dome or neck."},
+         "\"sac\" is no measurement kind; it is distance, dome, neck or height."},
         {"TooFewKinds", "dome neck distance", "dome neck", "names 2 kinds for 3 measurements"},
     };
     for (const Bad& b : bad) {

@@ -85,8 +85,7 @@ TEST(PickCliGLTest, ThePixelLocatingTheAneurysmPicksItsDomeUnderEveryMapping) {
         const auto points = pickedPoints(picked.output);
         ASSERT_EQ(points.size(), 2u) << picked.output;
         ASSERT_TRUE(points[0].has_value()) << picked.output;
-        EXPECT_NEAR(glm::distance(*points[0], p.aneurysmCentreLps), p.aneurysmRadiusMm, kFullVoxelMm)
-            << picked.output;
+        EXPECT_NEAR(glm::distance(*points[0], p.aneurysmCentreLps), p.aneurysmRadiusMm, kFullVoxelMm) << picked.output;
         EXPECT_FALSE(points[1].has_value()) << "the corner is background: " << picked.output;
     }
 }
@@ -147,9 +146,9 @@ TEST(PickCliGLTest, TheHeightFromTheNecksCentreGivesTheAspectRatio) {
     const std::vector<glm::dvec2> volume = locatedPixels(located.output, "3d");
     ASSERT_EQ(axial.size(), 3u) << located.output;
     ASSERT_EQ(volume.size(), 3u) << located.output;
-    const CommandRun measured =
-        run(view + " --neck " + pairArgument(axial[0].x, axial[0].y) + "," + pairArgument(axial[1].x, axial[1].y) +
-            " --height " + pairArgument(volume[2].x, volume[2].y) + " --pick " + pairArgument(volume[2].x, volume[2].y));
+    const CommandRun measured = run(
+        view + " --neck " + pairArgument(axial[0].x, axial[0].y) + "," + pairArgument(axial[1].x, axial[1].y) +
+        " --height " + pairArgument(volume[2].x, volume[2].y) + " --pick " + pairArgument(volume[2].x, volume[2].y));
     ASSERT_EQ(measured.exitCode, 0) << measured.output;
     const auto points = pickedPoints(measured.output);
     ASSERT_EQ(points.size(), 1u) << measured.output;
