@@ -201,8 +201,8 @@ TEST(PickedMeasureTest, TheDomesHeightIsPickedOnTheThreeDViewFromTheNecksCentre)
     // The dome and the neck: clicked on the axial slice through the focus
     // centre (put on the dome's centre), where it shows the phantom's points.
     // Zoomed in, so that the points lie further apart than a grab's reach.
-    applyCommand(s.m.scene(), Command{CommandKind::MoveFocus, Pane::Volume, 0,
-                                      p.aneurysmCentreLps - focusCentreLps(s.m.scene())});
+    applyCommand(s.m.scene(),
+                 Command{CommandKind::MoveFocus, Pane::Volume, 0, p.aneurysmCentreLps - focusCentreLps(s.m.scene())});
     applyCommand(s.m.scene(), Command{CommandKind::ZoomSlice, Pane::Axial, 0, glm::dvec3(8.0, 0, 0)});
     const Rect a = s.d.pane(Pane::Axial);
     auto screen = paneSliceScreen(s.m.scene(), Pane::Axial, a);
@@ -214,8 +214,8 @@ TEST(PickedMeasureTest, TheDomesHeightIsPickedOnTheThreeDViewFromTheNecksCentre)
     };
     // Across the dome diagonally: its ends clear of the neck's corners.
     const glm::dvec3 across = p.aneurysmRadiusMm * glm::normalize(glm::dvec3(1.0, 1.0, 0.0));
-    for (const glm::dvec3& lps : {p.aneurysmCentreLps - across, p.aneurysmCentreLps + across, p.aneurysmNeckLps[0],
-                                  p.aneurysmNeckLps[1]})
+    for (const glm::dvec3& lps :
+         {p.aneurysmCentreLps - across, p.aneurysmCentreLps + across, p.aneurysmNeckLps[0], p.aneurysmNeckLps[1]})
         s.d.click(onAxial(lps));
     ASSERT_EQ(s.m.scene().measurements.size(), 2u) << s.m.measureRefusal();
     EXPECT_EQ(s.m.optionLabel(), "Place dome's far wall");

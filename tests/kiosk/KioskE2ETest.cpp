@@ -484,6 +484,150 @@ TEST(KioskE2ETest, MeasurementsUnderMagnificationSurviveAKillAndTheResetClearsTh
     EXPECT_GT(ruler, left + 20);
 }
 
+// Issue 25, with the joystick alone: "focus here" on the maximised 3D view
+// puts the focus on the phantom's aneurysm (its centre within 2 mm), then a
+// distance and a dome, its neck and its height are placed on the 3D view as
+// picks; they, the aspect ratio and the mark survive a kill and the resume.
+// A first run finds where the cursor starts and where the view shows the
+// aneurysm (the case's default focus is centred on it: focus-on-screen);
+// the second steers there open-loop, as the stick's rate control and the
+// fixed 30 Hz clock make exact.
+TEST(KioskE2ETest, FocusHereWithTheJoystickAndThreeDMeasurementsSurviveAKill) {
+    const fs::path dir = freshDir("focus-here");
+    auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Small));
+    ASSERT_TRUE(phantom.ok());
+    int t = 0;
+    std::string script;
+    auto press = [&](int b) {
+        script += tap(t, b);
+        t += 300;
+    };
+    auto deflect = [&](int axis, int value, int ms) {
+        script += std::to_string(t) + " axis " + std::to_string(axis) + " " + std::to_string(value) + "\n" +
+                  std::to_string(t + ms) + " axis " + std::to_string(axis) + " 0\n";
+        t += ms + 200;
+    };
+    // Open; viewpoint attenuation (Attenuate's option: off, linear,
+    // quadratic, cubic, viewpoint); the 3D view maximised (View's option);
+    // on to Focus here, the last mode. `away`: first the focus moved off
+    // the aneurysm (Focus move, stick right).
+    auto setUp = [&](bool away) {
+        script = "0 attach\n" + tap(100, 0);
+        t = 1500;
+        if (away) {
+            press(0);  // -> focus move
+            deflect(0, 32767, 500);
+            press(2);  // back -> rotate
+        }
+        for (int i = 0; i < 4; ++i) press(0);  // -> attenuate
+        for (int i = 0; i < 4; ++i) press(1);  // viewpoint
+        for (int i = 0; i < 6; ++i) press(0);  // -> view
+        press(1);                              // maximise the 3D view
+        for (int i = 0; i < 4; ++i) press(0);  // -> focus here
+    };
+    setUp(false);
+    const std::string first = "--joystick-script " + writeScript(dir, script) + " --status " +
+                              (dir / "status0").string() + " --state-dir " + (dir / "state0").string() +
+                              " --frames-out " + (dir / "frames0").string() + " --frames " +
+                              std::to_string(t / 33 + 20);
+    ASSERT_EQ(runKiosk(first, dir / "log0"), 0) << slurp(dir / "log0");
+    const Status found = readStatus(dir / "status0");
+    ASSERT_EQ(found.lines.count("mode") ? found.lines.at("mode") : "", "Focus here") << slurp(dir / "status0");
+    ASSERT_EQ(found.word("attenuation"), "viewpoint");
+    const std::vector<double> cursor = found.values("focus-cursor");
+    const std::vector<double> aneurysm = found.values("focus-on-screen-3");
+    ASSERT_EQ(cursor.size(), 2u) << slurp(dir / "status0");
+    ASSERT_EQ(aneurysm.size(), 4u) << slurp(dir / "status0");
+    EXPECT_NEAR(glm::distance(glm::dvec3(found.values("focus")[0], found.values("focus")[1], found.values("focus")[2]),
+                              phantom->defaultFocus.centreMm),
+                0.0, 1e-3)
+        << "the case's focus is the phantom's, on its aneurysm";
+    const ui::ScreenLayout l = ui::computeLayout(320, 240, ui::Layout{ui::Pane::Volume, ui::Pane::Volume});
+    const double paneHeight = l.panes[static_cast<std::size_t>(ui::Pane::Volume)]->h;
+
+    // The stick at half deflection: the rate ((0.5 - 0.15) / 0.85)^2
+    // (input/AxisResponse.h), half a pane height per second at full rate
+    // (FocusHereTool), so many 30 Hz ticks per pixel.
+    constexpr int kHalf = 16384;
+    const double rate = std::pow((kHalf / 32767.0 - 0.15) / 0.85, 2.0);
+    const double pixelsPerTick = rate * 0.5 * paneHeight / 30.0;
+    auto steer = [&](int axis, double pixels) {
+        const int ticks = static_cast<int>(std::lround(std::abs(pixels) / pixelsPerTick));
+        if (ticks == 0) return;
+        const int start = t;
+        script += std::to_string(start) + " axis " + std::to_string(axis) + " " +
+                  std::to_string(pixels > 0 ? kHalf : -kHalf) + "\n" +
+                  std::to_string(start + (ticks * 1000 + 15) / 30) + " axis " + std::to_string(axis) + " 0\n";
+        t = start + (ticks * 1000 + 15) / 30 + 300;
+    };
+    setUp(true);
+    const glm::dvec2 target = glm::floor(glm::dvec2(aneurysm[0], aneurysm[1])) + 0.5;
+    steer(0, target.x - cursor[0]);
+    steer(1, target.y - cursor[1]);
+    press(1);  // focus here
+    // Measure (two back): a distance from the pane's centre, 60 pixels up;
+    // then Dome/neck: a dome across, its neck below, its far wall above.
+    press(2);
+    press(2);
+    press(1);
+    deflect(1, -32767, 400);
+    press(1);
+    press(0);  // -> dome/neck
+    press(1);
+    deflect(0, 32767, 200);
+    press(1);
+    deflect(1, 32767, 300);
+    press(1);
+    deflect(0, -32767, 200);
+    press(1);
+    deflect(1, -32767, 500);
+    press(1);  // the far wall: the height
+    const int lastInputFrame = t / 33;
+    ChildProcess kiosk = startScriptedKiosk(dir, writeScript(dir, script));
+    ASSERT_GT(kiosk.pid(), 0);
+    // Measured, and shown for more than the second the view state may lag.
+    bool measured = false;
+    for (int i = 0; i < 1500 && !measured; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        const auto frame = readStatus(dir / "status").values("frame");
+        measured = !frame.empty() && frame[0] > lastInputFrame + 45;
+    }
+    kiosk.stop(SIGKILL);
+    ASSERT_TRUE(measured) << slurp(dir / "log") << slurp(dir / "status");
+    const Status before = readStatus(dir / "status");
+    const std::vector<double> f = before.values("focus");
+    ASSERT_EQ(f.size(), 6u);
+    const glm::dvec3 centre =
+        focusCentreLps(phantom->volume.geometry(), FocusRegion{{f[0], f[1], f[2]}, {f[3], f[4], f[5]}});
+    std::printf("focus here: the focus centre %.2f mm from the aneurysm's centre (its radius %.1f mm)\n",
+                glm::distance(centre, phantom->aneurysmCentreLps), phantom->aneurysmRadiusMm);
+    EXPECT_LT(glm::distance(centre, phantom->aneurysmCentreLps), 2.0) << before.lines.at("focus");
+    const std::vector<double> mark = before.values("focus-pick");
+    ASSERT_EQ(mark.size(), 3u) << slurp(dir / "status");
+    EXPECT_NEAR(glm::distance(glm::dvec3(mark[0], mark[1], mark[2]), centre), 0.0, 1e-3)
+        << "the picked point is marked";
+    const std::string state = slurp(dir / "state/view-state.txt");
+    EXPECT_NE(state.find("\nmeasurements 4 "), std::string::npos) << slurp(dir / "log") << state;
+    EXPECT_NE(state.find("\nmeasurement-kinds distance dome neck height\n"), std::string::npos) << state;
+    EXPECT_NE(state.find("\nfocus-pick "), std::string::npos) << state;
+    ASSERT_EQ(before.lines.count("aspect-ratio"), 1u) << slurp(dir / "status");
+    const std::vector<double> r = before.values("aspect-ratio");
+    ASSERT_EQ(r.size(), 5u);
+    EXPECT_NEAR(r[2], r[0] / r[1], 1e-4);
+    EXPECT_LE(r[3], r[2]);
+    EXPECT_GE(r[4], r[2]);
+
+    // Resumed with no case named: the same view, measurements, ratio and mark.
+    const std::string args = "--state-dir " + (dir / "state").string() + " --status " + (dir / "status2").string() +
+                             " --frames-out " + (dir / "frames2").string() + " --frames 2";
+    ASSERT_EQ(runKiosk(args, dir / "log2"), 0) << slurp(dir / "log2");
+    const Status after = readStatus(dir / "status2");
+    EXPECT_EQ(after.word("state"), "explore") << slurp(dir / "log2");
+    EXPECT_EQ(after.lines.count("aspect-ratio") ? after.lines.at("aspect-ratio") : "", before.lines.at("aspect-ratio"));
+    EXPECT_EQ(after.lines.count("measurement") ? after.lines.at("measurement") : "", before.lines.at("measurement"));
+    EXPECT_EQ(after.view, before.view);
+}
+
 // What systemd sees (Type=notify): READY=1 after the first frame, WATCHDOG=1
 // from the loop, and on SIGTERM a clean end with STOPPING=1.
 TEST(KioskE2ETest, NotifiesSystemdAndStopsCleanlyOnSigterm) {
