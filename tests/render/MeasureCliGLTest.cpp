@@ -263,7 +263,8 @@ TEST(MeasureCliGLTest, APointNoViewShowsIsRefusedWithTheReason) {
     const std::vector<RefusalCase> cases{
         {"a focus outside the volume", "--view axial --focus 0,0,500", 1, "outside the volume"},
         {"a measurement over the 3D view's background", "--view quad --measure 40,30,50,40", 1,
-         "--measure: the pixel (40, 30) of the 3D view picks nothing. The ray through (8, 6) gathers an opacity of 0"},
+         "--measure: the pixel (40, 30) of the picture, (8, 6) of the 3D view, picks nothing. The ray through (8, 6) "
+         "gathers an opacity of 0"},
         {"a measurement off the picture", "--view axial --measure 10,10,500,10", 1, "is off the picture"},
         {"a located point off the slice", "--view axial --locate 0,0,30", 0, "axial does not show it"},
         {"a located point outside the volume", "--view 3d --locate 0,0,500", 0,
@@ -274,7 +275,7 @@ TEST(MeasureCliGLTest, APointNoViewShowsIsRefusedWithTheReason) {
         {"a second neck", "--view axial --neck 20,20,40,30 --neck 20,20,40,31", 64, "--neck is given twice"},
         {"a second dome", "--view axial --dome 20,20,40,30 --dome 20,20,40,31", 64, "--dome is given twice"},
         {"a dome over the 3D view's background", "--view quad --dome 40,30,50,40", 1,
-         "--dome: the pixel (40, 30) of the 3D view picks nothing."},
+         "--dome: the pixel (40, 30) of the picture, (8, 6) of the 3D view, picks nothing."},
         {"a pick on a slice", "--view quad --pick 5,5", 1, "--pick: the pixel (5, 5) is on the axial view"},
         {"a pick off the picture", "--view 3d --pick 64,10", 1, "--pick: the pixel (64, 10) is off the picture"},
         {"a pick of background", "--view 3d --pick 1,1", 0, "pick (1, 1): nothing: The ray through (1, 1)"},

@@ -635,8 +635,10 @@ glm::dvec3 pointAt(Scene& scene, const std::vector<Pane>& panes, std::string_vie
     const Pane& pane = paneAt(panes, label, pixel);
     if (pane.view != "3d") return orFail(patientPointAt(paneScreen(scene, pane), pixel - glm::dvec2(pane.x, pane.y)));
     const VolumePick pick = pickAt(scene, pane, pixel);
-    if (!pick.lps)
-        fail(format("--{}: the pixel ({}, {}) of the 3D view picks nothing. {}", label, pixel.x, pixel.y, pick.missed));
+    if (!pick.lps) {
+        fail(format("--{}: the pixel ({}, {}) of the picture, ({}, {}) of the 3D view, picks nothing. {}", label,
+                    pixel.x, pixel.y, pixel.x - pane.x, pixel.y - pane.y, pick.missed));
+    }
     return *pick.lps;
 }
 
@@ -654,7 +656,11 @@ void printPicks(Scene& scene, const std::vector<Pane>& panes) {
         const VolumePick pick = pickAt(scene, pane, pixel);
         std::cout << "pick (" << pixel.x << ", " << pixel.y << "): ";
         if (pick.lps) std::cout << lpsText(*pick.lps) << ", accumulated opacity " << pick.opacity << "\n";
-        else std::cout << "nothing: " << pick.missed << "\n";
+        else if (pane.x == 0 && pane.y == 0) std::cout << "nothing: " << pick.missed << "\n";
+        else {
+            std::cout << "nothing, at (" << pixel.x - pane.x << ", " << pixel.y - pane.y
+                      << ") of the 3D pane: " << pick.missed << "\n";
+        }
     }
 }
 
