@@ -258,13 +258,31 @@ void KioskScreens::drawMeasurements(const Frame& f, Pane pane, const Rect& rect)
         screen = *s;
     }
     const glm::dvec2 origin(rect.x, rect.y);
+    const int w = static_cast<int>(rect.w), h = static_cast<int>(rect.h);
+    if (!screen && f.machine.volumePicker() && !f.machine.moving()) {
+        // Depth-tested at rest: a pick per piece is too much for every frame of a turn.
+        const std::string key = volfocus::format("{}x{}\n", w, h) + viewStateText(scene);
+        if (key != rulerKey_) {
+            rulerKey_ = key;
+            rulerHidden_.clear();
+            const VolumePicker& picker = f.machine.volumePicker();
+            const PickAt pickAt = [&](glm::dvec2 point) { return picker(scene, point, w, h); };
+            for (const Measurement& m : scene.measurements) {
+                auto hidden = hiddenRulerPieces(scene.geometry, scene.camera, *effects, w, h, m.fromLps, m.toLps,
+                                                render::kRulerSegments, pickAt);
+                rulerHidden_.push_back(hidden ? *hidden : std::vector<bool>());
+            }
+        }
+    }
+    const bool tested = !screen && rulerHidden_.size() == scene.measurements.size() && !f.machine.moving() &&
+                        rulerKey_ == volfocus::format("{}x{}\n", w, h) + viewStateText(scene);
     std::vector<Rect> placed;         // the numbers drawn so far
     std::vector<std::string> legend;  // and what they measure
     for (std::size_t i = 0; i < scene.measurements.size(); ++i) {
         const Measurement& m = scene.measurements[i];
         const auto lines = screen ? render::sliceRulerLines(*screen, m.fromLps, m.toLps)
                                   : render::volumeRulerLines(scene.camera, scene.geometry, *effects, m.fromLps, m.toLps,
-                                                             static_cast<int>(rect.w), static_cast<int>(rect.h));
+                                                             w, h, tested ? &rulerHidden_[i] : nullptr);
         std::optional<glm::dvec2> topmost;
         for (const auto& line : lines) {
             const auto part = clipped(origin + line.from, origin + line.to, rect);

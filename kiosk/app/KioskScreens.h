@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace volfocus::kiosk {
 
@@ -70,6 +71,11 @@ private:
     void drawCentred(const ui::ScreenLayout& l, const std::string& title, const std::string& detail, double progress);
 
     UiPainter painter_;
+    // The 3D view's rulers depth-tested (core/VolumePick.h,
+    // hiddenRulerPieces) for the view state and pane size in the key: picked
+    // again only when either changes and the view is at rest.
+    std::string rulerKey_;
+    std::vector<std::vector<bool>> rulerHidden_;
 };
 
 // The window's pixels as `dir`/frame-NNNNN.png, top row first.

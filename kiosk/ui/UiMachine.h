@@ -160,6 +160,7 @@ public:
     // The shown case's picker (kiosk/ui/PaneScreen.h, volumePicker), for
     // points on the 3D view; the app sets it when a case is shown and
     // clears it when it closes.
+    const VolumePicker& volumePicker() const { return modes_.picker; }
     void setVolumePicker(VolumePicker picker) {
         modes_.measure.setPicker(picker);
         modes_.picker = std::move(picker);

@@ -1,9 +1,13 @@
 #include "core/VolumePick.h"
 
 #include "core/Camera.h"
+#include "core/DisplayedPoint.h"
 #include "core/Format.h"
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
+
+#include <algorithm>
 
 #include <cstdio>
 
@@ -38,6 +42,24 @@ Result<VolumePick> pickVolume(const Volume& volume, const VolumeRenderParams& pa
     pick.lps = glm::dvec3(toLps * glm::dvec4(stop.original, 1.0));
     pick.displayedLps = glm::dvec3(toLps * glm::dvec4(stop.displayed, 1.0));
     return pick;
+}
+
+Result<std::vector<bool>> hiddenRulerPieces(const VolumeGeometry& g, const Camera& camera,
+                                            const std::optional<FocusContext>& effects, int width, int height,
+                                            glm::dvec3 fromLps, glm::dvec3 toLps, int segments, const PickAt& pickAt) {
+    const CameraFrame frame = cameraFrame(camera);
+    const auto depth = [&](glm::dvec3 p) { return glm::dot(p - frame.eye, frame.forward); };
+    const double tolerance = std::max({g.spacingMm.x, g.spacingMm.y, g.spacingMm.z});
+    std::vector<bool> hidden(static_cast<std::size_t>(std::max(segments, 0)), false);
+    for (int i = 0; i < segments; ++i) {
+        const glm::dvec3 p = glm::mix(fromLps, toLps, (i + 0.5) / segments);
+        VOLFOCUS_TRY(const glm::dvec3 shown, displayedPatientPoint(g, effects, p));
+        const auto pixel = projectToScreen(camera, width, height, shown);
+        if (!pixel || pixel->x < 0.0 || pixel->y < 0.0 || pixel->x >= width || pixel->y >= height) continue;
+        VOLFOCUS_TRY(const VolumePick pick, pickAt(*pixel));
+        hidden[static_cast<std::size_t>(i)] = pick.lps && depth(pick.displayedLps) < depth(shown) - tolerance;
+    }
+    return hidden;
 }
 
 std::string pickText(const VolumePick& pick) {

@@ -29,8 +29,10 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace volfocus {
 
@@ -57,5 +59,19 @@ Result<VolumePick> pickVolume(const Volume& volume, const VolumeRenderParams& pa
 
 // "(12.3, -4.5, 6.7) mm, opacity 0.50" or the sentence saying why not.
 std::string pickText(const VolumePick& pick);
+
+// A ruler in the 3D view, depth-tested against the picture: the straight
+// segment fromLps-toLps cut into `segments` pieces, each hidden where the
+// picture shows a surface in front of its middle (displayed through the
+// mapping): the pick at the pixel it projects to lies nearer the eye by more
+// than a voxel's largest side. A ruler between two picked points is seen at
+// its ends and hidden where it passes behind tissue.
+// `pickAt` picks at a screen point of the width x height view (pickVolume
+// with the picture's params, or the kiosk's picker); `toleranceMm` is the
+// volume's largest voxel side.
+using PickAt = std::function<Result<VolumePick>(glm::dvec2 point)>;
+Result<std::vector<bool>> hiddenRulerPieces(const VolumeGeometry& geometry, const Camera& camera,
+                                            const std::optional<FocusContext>& effects, int width, int height,
+                                            glm::dvec3 fromLps, glm::dvec3 toLps, int segments, const PickAt& pickAt);
 
 }  // namespace volfocus

@@ -76,17 +76,31 @@ std::vector<ViewMarkerLine> sliceRulerLines(const SliceScreen& screen, glm::dvec
 
 std::vector<ViewMarkerLine> volumeRulerLines(const Camera& camera, const VolumeGeometry& geometry,
                                              const std::optional<FocusContext>& context, glm::dvec3 fromLps,
-                                             glm::dvec3 toLps, int width, int height) {
-    constexpr int kSegments = 64;
+                                             glm::dvec3 toLps, int width, int height, const std::vector<bool>* hidden) {
     std::vector<glm::dvec2> curve;
-    for (int i = 0; i <= kSegments; ++i) {
-        const glm::dvec3 p = glm::mix(fromLps, toLps, static_cast<double>(i) / kSegments);
+    for (int i = 0; i <= kRulerSegments; ++i) {
+        const glm::dvec3 p = glm::mix(fromLps, toLps, static_cast<double>(i) / kRulerSegments);
         const auto displayed = displayedPatientPoint(geometry, context, p);
         const auto pixel = projectToScreen(camera, width, height, displayed ? *displayed : p);
         if (!pixel) return {};  // an end behind the eye
         curve.push_back(*pixel);
     }
-    return polylineWithTicks(curve);
+    std::vector<ViewMarkerLine> lines = polylineWithTicks(curve);
+    if (!hidden || hidden->size() != static_cast<std::size_t>(kRulerSegments)) return lines;
+    // The pieces come first, in order: a hidden one is dimmed, and every
+    // other one of a hidden run left out (dashes).
+    std::vector<ViewMarkerLine> tested;
+    int run = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const bool piece = i < static_cast<std::size_t>(kRulerSegments);
+        if (!piece || !(*hidden)[i]) {
+            run = 0;
+            tested.push_back(lines[i]);
+            continue;
+        }
+        if (run++ % 2 == 0) tested.push_back({lines[i].from, lines[i].to, kHiddenRulerColour});
+    }
+    return tested;
 }
 
 std::vector<ViewMarkerLine> sliceMarkerLines(const SliceView& view, const VolumeGeometry& geometry,

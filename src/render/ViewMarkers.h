@@ -51,10 +51,16 @@ std::vector<ViewMarkerLine> sliceMarkerLines(const SliceView& view, const Volume
 // tick across each end. Empty when the slice shows neither point.
 std::vector<ViewMarkerLine> sliceRulerLines(const SliceScreen& screen, glm::dvec3 fromLps, glm::dvec3 toLps);
 
-// The same in the 3D view: the displayed segment, projected.
+// The same in the 3D view: the displayed segment, projected, in
+// kRulerSegments pieces. With `hidden` (core/VolumePick.h,
+// hiddenRulerPieces, for kRulerSegments): a piece behind a surface the
+// picture shows is dashed and dimmed, not drawn over it.
+inline constexpr int kRulerSegments = 64;
+inline constexpr glm::vec4 kHiddenRulerColour{0.25f, 0.9f, 1.0f, 0.45f};
 std::vector<ViewMarkerLine> volumeRulerLines(const Camera& camera, const VolumeGeometry& geometry,
                                              const std::optional<FocusContext>& context, glm::dvec3 fromLps,
-                                             glm::dvec3 toLps, int width, int height);
+                                             glm::dvec3 toLps, int width, int height,
+                                             const std::vector<bool>* hidden = nullptr);
 
 class ViewMarkerRenderer {
 public:

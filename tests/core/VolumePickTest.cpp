@@ -248,3 +248,33 @@ TEST(VolumePickTest, AMipPicksItsBrightestSample) {
 
 }  // namespace
 }  // namespace volfocus
+
+namespace volfocus {
+namespace {
+
+TEST(VolumePickTest, ARulerIsHiddenWhereItPassesBehindTheSurfaceThePictureShows) {
+    // A dense slab seen from the front: the pick at the centre pixel is on
+    // its face, a little into it; a ruler from there on along the ray lies
+    // behind that face, one back toward the viewer in front of it.
+    const Volume v = uniformVolume({16, 40, 16}, 300);
+    VolumeRenderParams p;
+    p.camera = frameVolume(v.geometry(), Projection::Orthographic);
+    p.transfer = transferWithOpacity(0.4);
+    const PickAt pickAt = [&](glm::dvec2 point) { return pickVolume(v, p, 8, 8, point); };
+    auto pick = pickAt({4.5, 4.5});
+    ASSERT_TRUE(pick.ok() && pick->lps.has_value());
+    const glm::dvec3 forward = cameraFrame(p.camera).forward;
+    constexpr int kPieces = 16;
+    auto behind = hiddenRulerPieces(v.geometry(), p.camera, p.effects, 8, 8, *pick->lps, *pick->lps + 16.0 * forward,
+                                    kPieces, pickAt);
+    auto before = hiddenRulerPieces(v.geometry(), p.camera, p.effects, 8, 8, *pick->lps, *pick->lps - 16.0 * forward,
+                                    kPieces, pickAt);
+    ASSERT_TRUE(behind.ok() && before.ok());
+    // A piece's middle within a voxel (1 mm) of the face is not hidden.
+    EXPECT_FALSE((*behind)[0]) << "0.5 mm behind the pick";
+    for (int i = 2; i < kPieces; ++i) EXPECT_TRUE((*behind)[static_cast<std::size_t>(i)]) << "piece " << i;
+    for (int i = 0; i < kPieces; ++i) EXPECT_FALSE((*before)[static_cast<std::size_t>(i)]) << "piece " << i;
+}
+
+}  // namespace
+}  // namespace volfocus

@@ -477,8 +477,14 @@ DrawnPane drawVolumePane(const Scene& scene, const Pane& pane, Renderers& render
     if (o.overlays && scene.effects) {
         result.markers = focusBoxLines(scene.camera, g, *scene.effects, pane.width, pane.height);
     }
+    // Each ruler depth-tested against the picture: dashed where it passes behind a surface.
+    const PickAt pickAt = [&](glm::dvec2 point) {
+        return pickVolume(scene.volume, params, pane.width, pane.height, point);
+    };
     for (const auto& [from, to] : scene.measurements) {
-        const auto ruler = volumeRulerLines(scene.camera, g, scene.effects, from, to, pane.width, pane.height);
+        const std::vector<bool> hidden = orFail(hiddenRulerPieces(g, scene.camera, scene.effects, pane.width,
+                                                                  pane.height, from, to, kRulerSegments, pickAt));
+        const auto ruler = volumeRulerLines(scene.camera, g, scene.effects, from, to, pane.width, pane.height, &hidden);
         result.markers.insert(result.markers.end(), ruler.begin(), ruler.end());
     }
     for (const VolumePick& pick : scene.picks) {
