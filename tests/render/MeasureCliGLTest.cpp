@@ -262,7 +262,9 @@ struct RefusalCase {
 TEST(MeasureCliGLTest, APointNoViewShowsIsRefusedWithTheReason) {
     const std::vector<RefusalCase> cases{
         {"a focus outside the volume", "--view axial --focus 0,0,500", 1, "outside the volume"},
-        {"a measurement on the 3D view", "--view quad --measure 40,30,50,40", 1, "is on the 3D view"},
+        {"a measurement over the 3D view's background", "--view quad --measure 40,30,50,40", 1,
+         "--measure: the pixel (40, 30) of the picture, (8, 6) of the 3D view, picks nothing. The ray through (8, 6) "
+         "gathers an opacity of 0"},
         {"a measurement off the picture", "--view axial --measure 10,10,500,10", 1, "is off the picture"},
         {"a located point off the slice", "--view axial --locate 0,0,30", 0, "axial does not show it"},
         {"a located point outside the volume", "--view 3d --locate 0,0,500", 0,
@@ -272,7 +274,13 @@ TEST(MeasureCliGLTest, APointNoViewShowsIsRefusedWithTheReason) {
          "The neck's two points are 0.00 mm apart, within the"},
         {"a second neck", "--view axial --neck 20,20,40,30 --neck 20,20,40,31", 64, "--neck is given twice"},
         {"a second dome", "--view axial --dome 20,20,40,30 --dome 20,20,40,31", 64, "--dome is given twice"},
-        {"a dome on the 3D view", "--view quad --dome 40,30,50,40", 1, "--dome: the pixel (40, 30) is on the 3D view"},
+        {"a dome over the 3D view's background", "--view quad --dome 40,30,50,40", 1,
+         "--dome: the pixel (40, 30) of the picture, (8, 6) of the 3D view, picks nothing."},
+        {"a pick on a slice", "--view quad --pick 5,5", 1, "--pick: the pixel (5, 5) is on the axial view"},
+        {"a pick off the picture", "--view 3d --pick 64,10", 1, "--pick: the pixel (64, 10) is off the picture"},
+        {"a pick of background", "--view 3d --pick 1,1", 0, "pick (1, 1): nothing: The ray through (1, 1)"},
+        {"a height with no neck", "--view axial --height 20,20", 1, "--height needs --neck"},
+        {"a second height", "--view axial --height 20,20 --height 21,20", 64, "--height is given twice"},
         {"a neck off the picture", "--view axial --neck 10,10,10,60", 1,
          "--neck: the pixel (10, 60) is off the picture"},
         {"a neck alone", "--view axial --neck 20,20,40,30", 0, "\nneck ("},
