@@ -183,11 +183,11 @@ struct Effect {
 };
 
 #ifdef VF_EFFECTS_DIRECT
-// A segment of a piecewise linear map: its value at x and its slope.
+// The segment [d0, d1] -> [o0, o1] of a piecewise linear map that holds x:
+// its value at x and its slope (a knot takes the slope of the segment that
+// ends there).
 vec2 segmentMap(float x, float d0, float d1, float o0, float o1) {
-    float slope = (o1 - o0) / (d1 - d0);
-    float f = clamp((x - d0) / (d1 - d0), 0.0, 1.0);
-    return vec2(o0 + f * (o1 - o0), f > 0.0 && f < 1.0 ? slope : 0.0);
+    return vec2(o0 + clamp((x - d0) / (d1 - d0), 0.0, 1.0) * (o1 - o0), (o1 - o0) / (d1 - d0));
 }
 
 // core/AxisMapping.cpp: the bifocal's inverse and its slope.
