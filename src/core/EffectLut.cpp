@@ -130,7 +130,7 @@ glm::dmat3 originalSpeedBound(const EffectLut& lut) {
             // above the middle one.
             if (i + 1 < row.size()) {
                 const auto& s = lut.slopes[a];
-                auto rise = [&](double before, double at, double after) {
+                auto rise = [](double before, double at, double after) {
                     return at + 0.5 * std::abs(after - 2.0 * at + before);
                 };
                 auto diagonal = [](glm::vec2 slope) { return std::abs(1.0 - double(slope.x)); };
