@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libpng-dev libjpeg-dev
   libdcmtk-dev libopenjp2-7-dev
-  dcmtk orthanc libopenjp2-tools openjph-tools curl
+  dcmtk dicom3tools orthanc libopenjp2-tools openjph-tools curl
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri glslang-tools
   libsdl2-dev libsdl2-ttf-dev fonts-dejavu-core libevdev-dev
   clang libclang-rt-14-dev clang-format-14 systemd

@@ -11,6 +11,7 @@ volfocus_embed_text(OUTPUT ${VOLFOCUS_PRESET_CPP} INPUTS ${VOLFOCUS_PRESET_FILES
 
 add_library(volfocus_core
   AtomicFile.cpp
+  BurnedInText.cpp
   Attenuation.cpp
   AxisMapping.cpp
   BodyMask.cpp

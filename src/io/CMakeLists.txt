@@ -22,14 +22,17 @@ add_library(volfocus_io
   JpegImage.cpp
   Json.cpp
   MappedFile.cpp
+  MeasurementReport.cpp
+  Outbox.cpp
   PngImage.cpp
+  SecondaryCapture.cpp
   SliceImage.cpp
   SliceLayout.cpp
   SnapshotFile.cpp
   VolFile.cpp
 )
 add_library(volfocus::io ALIAS volfocus_io)
-target_link_libraries(volfocus_io PUBLIC volfocus::core PRIVATE PNG::PNG JPEG::JPEG DCMTK::dcmdata DCMTK::dcmimgle DCMTK::dcmjpeg DCMTK::dcmjpls PkgConfig::OPENJPEG
+target_link_libraries(volfocus_io PUBLIC volfocus::core PRIVATE PNG::PNG JPEG::JPEG DCMTK::dcmdata DCMTK::dcmsr DCMTK::cmr DCMTK::dcmimgle DCMTK::dcmjpeg DCMTK::dcmjpls PkgConfig::OPENJPEG
   volfocus_warnings)
 
 add_executable(volfocus-import cli/ImportMain.cpp)

@@ -99,6 +99,18 @@ Json caseJson(const Volume& volume, const CaseInfo& info, const std::string& che
     doc["series"]["description"] = info.seriesDescription;
     doc["series"]["modality"] = info.modality;
     doc["series"]["number"] = info.seriesNumber;
+    doc["patient"]["birth_date"] = info.patientBirthDate;
+    doc["patient"]["sex"] = info.patientSex;
+    doc["study"]["time"] = info.studyTime;
+    doc["study"]["id"] = info.studyId;
+    doc["study"]["accession_number"] = info.accessionNumber;
+    doc["study"]["referring_physician"] = info.referringPhysician;
+    doc["series"]["frame_of_reference_uid"] = info.frameOfReferenceUid;
+    doc["series"]["sop_class_uid"] = info.sopClassUid;
+    doc["series"]["character_set"] = info.characterSet;
+    Json::Array instances;
+    for (const std::string& uid : info.sopInstanceUids) instances.push_back(Json(uid));
+    doc["series"]["sop_instance_uids"] = std::move(instances);
     Json::Array windows;
     for (const WindowPreset& w : info.windows) {
         Json preset;

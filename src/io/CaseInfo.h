@@ -33,6 +33,19 @@ struct CaseInfo {
     std::string seriesDescription;  // (0008,103E)
     std::string modality;           // (0008,0060)
     int seriesNumber = 0;           // (0020,0011)
+    // The rest of the source's DICOM identity, kept so that results sent
+    // back to the PACS land in its study and refer to its images (issue 27).
+    // Empty in cases imported before they were kept.
+    std::string patientBirthDate;              // (0010,0030)
+    std::string patientSex;                    // (0010,0040)
+    std::string studyTime;                     // (0008,0030)
+    std::string studyId;                       // (0020,0010)
+    std::string accessionNumber;               // (0008,0050)
+    std::string referringPhysician;            // (0008,0090)
+    std::string frameOfReferenceUid;           // (0020,0052)
+    std::string sopClassUid;                   // (0008,0016) of the series' images
+    std::string characterSet;                  // (0008,0005): the names above are in it, as read
+    std::vector<std::string> sopInstanceUids;  // (0008,0018) of each image
     std::vector<WindowPreset> windows;
     // True when the slices were resampled onto a regular grid (gantry tilt,
     // variable spacing).

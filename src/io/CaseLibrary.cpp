@@ -123,6 +123,20 @@ void readSummary(CaseSummary& s, const Json& doc, const std::string& source) {
     info.seriesUid = r.text("series.uid");
     info.seriesDescription = r.text("series.description");
     info.modality = r.text("series.modality");
+    // Absent in cases imported before issue 27: they read as empty.
+    info.patientBirthDate = r.text("patient.birth_date");
+    info.patientSex = r.text("patient.sex");
+    info.studyTime = r.text("study.time");
+    info.studyId = r.text("study.id");
+    info.accessionNumber = r.text("study.accession_number");
+    info.referringPhysician = r.text("study.referring_physician");
+    info.frameOfReferenceUid = r.text("series.frame_of_reference_uid");
+    info.sopClassUid = r.text("series.sop_class_uid");
+    info.characterSet = r.text("series.character_set");
+    if (const Json* uids = r.at("series.sop_instance_uids"); uids && uids->isArray()) {
+        for (const Json& u : uids->asArray())
+            if (u.isString()) info.sopInstanceUids.push_back(u.asString());
+    }
     info.seriesNumber = static_cast<int>(std::clamp(r.number("series.number", false), -2147483648.0, 2147483647.0));
     if (const Json* resampled = r.at("resampled"); resampled && resampled->isBool()) {
         info.resampled = resampled->asBool();

@@ -351,6 +351,21 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
     info.studyUid = series.studyUid;
     info.seriesUid = series.uid;
     info.seriesDescription = series.description;
+    info.patientBirthDate = series.patientBirthDate;
+    info.patientSex = series.patientSex;
+    info.studyTime = series.studyTime;
+    info.studyId = series.studyId;
+    info.accessionNumber = series.accessionNumber;
+    info.referringPhysician = series.referringPhysician;
+    info.frameOfReferenceUid = series.frameOfReferenceUid;
+    info.sopClassUid = series.sopClassUid;
+    info.characterSet = series.characterSet;
+    for (const DicomFrame& f : series.frames) {
+        // A multi-frame file is one instance however many frames it holds.
+        if (!f.sopInstanceUid.empty() && std::find(info.sopInstanceUids.begin(), info.sopInstanceUids.end(),
+                                                   f.sopInstanceUid) == info.sopInstanceUids.end())
+            info.sopInstanceUids.push_back(f.sopInstanceUid);
+    }
     info.modality = series.modality;
     info.seriesNumber = series.number;
     info.windows = series.windows;

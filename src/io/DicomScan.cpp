@@ -168,6 +168,15 @@ struct Scanner {
         s.studyDate = dicomString(ds, DCM_StudyDate);
         s.studyDescription = dicomString(ds, DCM_StudyDescription);
         s.studyUid = dicomString(ds, DCM_StudyInstanceUID);
+        s.patientBirthDate = dicomString(ds, DCM_PatientBirthDate);
+        s.patientSex = dicomString(ds, DCM_PatientSex);
+        s.studyTime = dicomString(ds, DCM_StudyTime);
+        s.studyId = dicomString(ds, DCM_StudyID);
+        s.accessionNumber = dicomString(ds, DCM_AccessionNumber);
+        s.referringPhysician = dicomString(ds, DCM_ReferringPhysicianName);
+        s.frameOfReferenceUid = dicomString(ds, DCM_FrameOfReferenceUID);
+        s.sopClassUid = dicomString(ds, DCM_SOPClassUID);
+        s.characterSet = dicomString(ds, DCM_SpecificCharacterSet);
         dicomNumber(ds, DCM_SliceThickness, s.sliceThickness);
         dicomNumber(ds, DCM_SpacingBetweenSlices, s.spacingBetweenSlices);
         DcmElement* centres = nullptr;

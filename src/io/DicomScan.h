@@ -58,6 +58,17 @@ struct DicomSeries {
     std::string studyDate;         // (0008,0020)
     std::string studyDescription;  // (0008,1030)
     std::string studyUid;          // (0020,000D)
+    // The rest of the study's identity, which results sent back to the PACS
+    // copy (issue 27).
+    std::string patientBirthDate;     // (0010,0030)
+    std::string patientSex;           // (0010,0040)
+    std::string studyTime;            // (0008,0030)
+    std::string studyId;              // (0020,0010)
+    std::string accessionNumber;      // (0008,0050)
+    std::string referringPhysician;   // (0008,0090)
+    std::string frameOfReferenceUid;  // (0020,0052)
+    std::string sopClassUid;          // (0008,0016) of the series' images
+    std::string characterSet;         // (0008,0005), how its names are encoded
     std::vector<WindowPreset> windows;
     double sliceThickness = 0.0;        // (0018,0050), only as a fallback
     double spacingBetweenSlices = 0.0;  // (0018,0088), only as a fallback

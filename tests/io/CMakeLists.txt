@@ -25,3 +25,10 @@ target_link_libraries(IoTest PRIVATE DCMTK::dcmdata PkgConfig::OPENJPEG)
 target_compile_definitions(IoTest PRIVATE VOLFOCUS_IMPORT_EXE="$<TARGET_FILE:volfocus-import>"
   VOLFOCUS_CASES_EXE="$<TARGET_FILE:volfocus-cases>")
 add_dependencies(IoTest volfocus-import volfocus-cases)
+
+# What goes back to the PACS (issue 27): the secondary capture and the
+# measurement report, checked with dicom3tools' dciodvfy and DCMTK's dsrdump.
+volfocus_add_test(DicomResultsTest pure
+  SOURCES DicomResultsTest.cpp
+  LIBS volfocus::io DCMTK::dcmdata)
+target_compile_definitions(DicomResultsTest PRIVATE VOLFOCUS_IMPORT_EXE="$<TARGET_FILE:volfocus-import>")
