@@ -57,7 +57,7 @@ find_package(glm REQUIRED)
 # Layers, bottom up. Each folder is one library; dependencies point down only
 # (README.md, "Layers").
 add_subdirectory(src/core)
-foreach(layer src/io src/inbox src/render input kiosk)
+foreach(layer src/io src/inbox src/outbox src/render input kiosk)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

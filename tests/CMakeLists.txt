@@ -63,7 +63,7 @@ volfocus_test_compile_options(volfocus_gtest_pch)
 # The README's layer table, checked on the source tree (reads files only).
 volfocus_add_test(LayerIncludeTest pure SOURCES layers/LayerIncludeTest.cpp)
 
-foreach(suite core io inbox render input kiosk systemd fuzz reliability)
+foreach(suite core io inbox outbox render input kiosk systemd fuzz reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

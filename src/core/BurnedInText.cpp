@@ -80,8 +80,8 @@ int burnedInTextHeight(int scale) { return (kGlyphHeight + 2) * scale; }
 
 Result<void> burnInText(Image& picture, std::string_view text, int x, int y, int scale) {
     if (picture.channels != 3 && picture.channels != 4) {
-        return Error{format("Text can be burned into RGB or RGBA pictures only, not one of {} channels.",
-                            picture.channels)};
+        return Error{
+            format("Text can be burned into RGB or RGBA pictures only, not one of {} channels.", picture.channels)};
     }
     if (scale < 1) return Error{format("The text's scale must be 1 or more, not {}.", scale)};
     for (char c : text) {

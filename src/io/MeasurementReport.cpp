@@ -82,11 +82,13 @@ Result<void> addEndPoints(DSRDocumentTree& tree, const MeasurementReport& report
                             report.lengths.size())};
     }
     for (const MeasuredLength& length : report.lengths) {
-        if (tree.gotoNode(lengthNodes[next++]) == 0) return Error{"Cannot make the measurement report: a length is lost."};
+        if (tree.gotoNode(lengthNodes[next++]) == 0)
+            return Error{"Cannot make the measurement report: a length is lost."};
         if (tree.addContentItem(DSRTypes::RT_inferredFrom, DSRTypes::VT_SCoord3D, DSRTypes::AM_belowCurrent) == 0)
             return Error{"Cannot make the measurement report: DCMTK refused a SCOORD3D item."};
         DSRSpatialCoordinates3DValue points(DSRTypes::GT3_Polyline);
-        points.getGraphicDataList().addItem(static_cast<Float32>(length.fromLps.x), static_cast<Float32>(length.fromLps.y),
+        points.getGraphicDataList().addItem(static_cast<Float32>(length.fromLps.x),
+                                            static_cast<Float32>(length.fromLps.y),
                                             static_cast<Float32>(length.fromLps.z));
         points.getGraphicDataList().addItem(static_cast<Float32>(length.toLps.x), static_cast<Float32>(length.toLps.y),
                                             static_cast<Float32>(length.toLps.z));
@@ -112,15 +114,15 @@ Result<WrittenObject> writeMeasurementReport(const std::filesystem::path& outbox
     TID1500_MeasurementReport tid1500(CID7021_MeasurementReportDocumentTitles::ImagingMeasurementReport);
     VOLFOCUS_TRY(check(tid1500.setLanguage(CID5000_Languages::English_US), "language"));
     const std::string device = newDicomUid();
-    VOLFOCUS_TRY(check(tid1500.getObservationContext().addDeviceObserver(device.c_str(), "VolFocus", "VolFocus"),
-                       "observer"));
+    VOLFOCUS_TRY(
+        check(tid1500.getObservationContext().addDeviceObserver(device.c_str(), "VolFocus", "VolFocus"), "observer"));
     VOLFOCUS_TRY(check(tid1500.addProcedureReported(CID100_QuantitativeDiagnosticImagingProcedures(kCtAngiography)),
                        "procedure"));
-    const std::string note =
-        report.distortion ? format("Measured in true mm through the {} mapping; the view it was read off is "
-                                   "distorted, not to scale.",
-                                   *report.distortion)
-                          : std::string();
+    const std::string note = report.distortion
+                                 ? format("Measured in true mm through the {} mapping; the view it was read off is "
+                                          "distorted, not to scale.",
+                                          *report.distortion)
+                                 : std::string();
     for (const MeasuredLength& length : report.lengths) {
         VOLFOCUS_TRY(check(tid1500.addIndividualMeasurements(OFFalse), "group"));
         Group& group = tid1500.getIndividualMeasurements();
@@ -153,9 +155,10 @@ Result<WrittenObject> writeMeasurementReport(const std::filesystem::path& outbox
     // SR Document General: the evidence is the source series' images.
     for (const std::string& uid : source.sopInstanceUids) {
         if (source.sopClassUid.empty()) break;
-        VOLFOCUS_TRY(check(document.getCurrentRequestedProcedureEvidence().addItem(
-                               source.studyUid.c_str(), source.seriesUid.c_str(), source.sopClassUid.c_str(), uid.c_str()),
-                           "evidence"));
+        VOLFOCUS_TRY(
+            check(document.getCurrentRequestedProcedureEvidence().addItem(
+                      source.studyUid.c_str(), source.seriesUid.c_str(), source.sopClassUid.c_str(), uid.c_str()),
+                  "evidence"));
     }
     DcmFileFormat file;
     DcmDataset& ds = *file.getDataset();

@@ -58,8 +58,8 @@ Result<void> putSourceStudy(DcmItem& item, const CaseInfo& s) {
         {DCM_StudyDescription, &s.studyDescription},
     };
     // The names are the source's bytes, in its character set.
-    OFCondition c = s.characterSet.empty() ? EC_Normal
-                                           : item.putAndInsertString(DCM_SpecificCharacterSet, s.characterSet.c_str());
+    OFCondition c =
+        s.characterSet.empty() ? EC_Normal : item.putAndInsertString(DCM_SpecificCharacterSet, s.characterSet.c_str());
     for (const auto& [tag, value] : values) {
         if (c.good()) c = item.putAndInsertString(tag, value->c_str());
     }

@@ -23,16 +23,15 @@ namespace {
 // bottom left where a mapping is on.
 Result<std::vector<Uint8>> rgbPixels(Image picture, bool distorted) {
     if (picture.channels != 3 && picture.channels != 4) {
-        return Error{format("A secondary capture is made of an RGB or RGBA picture, not one of {} channels.",
-                            picture.channels)};
+        return Error{
+            format("A secondary capture is made of an RGB or RGBA picture, not one of {} channels.", picture.channels)};
     }
     if (picture.width < 1 || picture.height < 1) {
-        return Error{format("A secondary capture of an empty picture ({}x{}) is refused.", picture.width,
-                            picture.height)};
+        return Error{
+            format("A secondary capture of an empty picture ({}x{}) is refused.", picture.width, picture.height)};
     }
     if (distorted) {
-        const int scale =
-            std::clamp(picture.width / 2 / std::max(1, burnedInTextWidth(kDistortedNotToScale, 1)), 1, 4);
+        const int scale = std::clamp(picture.width / 2 / std::max(1, burnedInTextWidth(kDistortedNotToScale, 1)), 1, 4);
         const int margin = 2 * scale;
         VOLFOCUS_TRY(burnInText(picture, kDistortedNotToScale, margin,
                                 picture.height - burnedInTextHeight(scale) - margin, scale));
@@ -106,10 +105,14 @@ Result<WrittenObject> writeSecondaryCapture(const std::filesystem::path& outbox,
         c = ds.putAndInsertString(DCM_ImageComments, comment.c_str());
     }
     const std::pair<DcmTagKey, Uint16> numbers[] = {
-        {DCM_SamplesPerPixel, 3}, {DCM_PlanarConfiguration, 0},
-        {DCM_Rows, static_cast<Uint16>(height)}, {DCM_Columns, static_cast<Uint16>(width)},
-        {DCM_BitsAllocated, 8}, {DCM_BitsStored, 8},
-        {DCM_HighBit, 7}, {DCM_PixelRepresentation, 0},
+        {DCM_SamplesPerPixel, 3},
+        {DCM_PlanarConfiguration, 0},
+        {DCM_Rows, static_cast<Uint16>(height)},
+        {DCM_Columns, static_cast<Uint16>(width)},
+        {DCM_BitsAllocated, 8},
+        {DCM_BitsStored, 8},
+        {DCM_HighBit, 7},
+        {DCM_PixelRepresentation, 0},
     };
     for (const auto& [tag, value] : numbers) {
         if (c.good()) c = ds.putAndInsertUint16(tag, value);

@@ -8,6 +8,7 @@
 #include "TempDir.h"
 #include "core/Format.h"
 #include "io/CaseLibrary.h"
+#include "support/Orthanc.h"
 
 #include <gtest/gtest.h>
 
@@ -18,9 +19,6 @@
 #include <string>
 #include <vector>
 
-#include <netinet/in.h>
-#include <sys/socket.h>
-
 namespace fs = std::filesystem;
 using namespace volfocus;
 using io::listCases, io::summarizeCase;
@@ -29,45 +27,6 @@ using namespace volfocus::testing;
 namespace {
 
 const fs::path kPhantom = fs::path(VOLFOCUS_SHARED_DATA_DIR) / "dicom" / "phantom-tilt";
-const char* const kOrthanc = "/usr/sbin/Orthanc";
-
-// A port free on 127.0.0.1 now, for Orthanc's HTTP server, which cannot be
-// told to pick one itself; a clash shows as Orthanc not answering.
-int freePort() {
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in where{};
-    where.sin_family = AF_INET;
-    where.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t length = sizeof where;
-    int port = 0;
-    if (::bind(fd, reinterpret_cast<sockaddr*>(&where), sizeof where) == 0 &&
-        ::getsockname(fd, reinterpret_cast<sockaddr*>(&where), &length) == 0)
-        port = ntohs(where.sin_port);
-    ::close(fd);
-    return port;
-}
-
-// Orthanc 1.10 has no HTTP bind address: with RemoteAccessAllowed false it
-// answers 127.0.0.1 only. Its own DICOM server is off; it only sends.
-std::string orthancConfig(const fs::path& storage, int httpPort, int inboxPort) {
-    return format(R"({
-  "Name" : "VolFocusTestPacs",
-  "StorageDirectory" : "{}",
-  "IndexDirectory" : "{}",
-  "HttpServerEnabled" : true,
-  "HttpPort" : {},
-  "RemoteAccessAllowed" : false,
-  "AuthenticationEnabled" : false,
-  "DicomServerEnabled" : false,
-  "DicomAet" : "ORTHANC",
-  "DicomModalities" : { "inbox" : [ "VFINBOX", "127.0.0.1", {} ] },
-  "DicomScuTimeout" : 60,
-  "Plugins" : [ ]
-}
-)",
-                  storage.string(), storage.string(), httpPort, inboxPort);
-}
-
 // Connections held open, silent, from another address than Orthanc's,
 // for longer than the push takes (--request-timeout 60).
 struct OrthancCase {
@@ -108,7 +67,8 @@ TEST_P(OrthancE2ETest, OrthancPushesTheSeriesAndTheCaseAppears) {
         ASSERT_TRUE(held.back()->connected()) << source;
     }
     const int httpPort = freePort();
-    std::ofstream(temp / "orthanc.json") << orthancConfig(temp / "orthanc", httpPort, inboxPort);
+    std::ofstream(temp / "orthanc.json")
+        << orthancConfig({temp / "orthanc", httpPort, 0, format(R"("inbox" : [ "VFINBOX", "127.0.0.1", {} ])", inboxPort)});
     ChildProcess orthanc(kOrthanc, {(temp / "orthanc.json").string()}, temp / "orthanc.log");
     const std::string rest = format("http://127.0.0.1:{}", httpPort);
     ASSERT_TRUE(eventually([&] { return runTool("curl -s -f " + rest + "/system", temp / "system.log") == 0; }))

@@ -132,8 +132,7 @@ TEST(DicomResultsTest, SecondaryCaptureIsValidAndInTheSourceStudy) {
         int changed = 0;
         for (int y = 0; y < 200; ++y)
             for (int x = 0; x < 321; ++x)
-                for (int ch = 0; ch < 3; ++ch)
-                    changed += pixels[(y * 321 + x) * 3 + ch] != picture.row(y)[x * 4 + ch];
+                for (int ch = 0; ch < 3; ++ch) changed += pixels[(y * 321 + x) * 3 + ch] != picture.row(y)[x * 4 + ch];
         const std::string comments = attribute(written->file, DCM_ImageComments);
         if (c.distortion) {
             EXPECT_GT(changed, 300) << "the words are not burned in";

@@ -35,6 +35,8 @@ const std::vector<Layer> kLayers{
     {"render", "src/render", "render/", {"render", "core"}},
     {"inbox-cli", "src/inbox/cli", "", {"inbox", "io", "core"}},
     {"inbox", "src/inbox", "inbox/", {"inbox", "io", "core"}},  // the DICOM node: dcmnet, the spool
+    {"outbox-cli", "src/outbox/cli", "", {"outbox", "io", "core"}},
+    {"outbox", "src/outbox", "outbox/", {"outbox", "io", "core"}},  // the sender: dcmnet, the outbox
     {"io-cli", "src/io/cli", "", {"io", "core"}},
     {"io", "src/io", "io/", {"io", "core"}},
     {"core", "src/core", "core/", {"core"}},

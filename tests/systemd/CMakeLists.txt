@@ -4,5 +4,5 @@ volfocus_add_test(SystemdUnitTest pure
   SOURCES SystemdUnitTest.cpp
   LIBS volfocus::core)
 target_compile_definitions(SystemdUnitTest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>"
-  VOLFOCUS_INBOX_BINARY="$<TARGET_FILE:volfocus-inbox>")
-add_dependencies(SystemdUnitTest volfocus-kiosk volfocus-inbox)
+  VOLFOCUS_INBOX_BINARY="$<TARGET_FILE:volfocus-inbox>" VOLFOCUS_OUTBOX_BINARY="$<TARGET_FILE:volfocus-outbox>")
+add_dependencies(SystemdUnitTest volfocus-kiosk volfocus-inbox volfocus-outbox)

@@ -54,6 +54,14 @@ std::vector<ServiceCase> services() {
           "CapabilityBoundingSet=\n", "--cases /var/lib/volfocus/cases", "--spool /var/lib/volfocus-inbox/spool"},
          // The network is the inbox's only way in.
          {"PrivateNetwork=yes"}},
+        {"volfocus-outbox.service",
+         "/usr/bin/volfocus-outbox",
+         VOLFOCUS_OUTBOX_BINARY,
+         {"User=volfocus-outbox", "Group=volfocus-outbox", "StateDirectory=volfocus/outbox\n", "ProtectSystem=strict",
+          "RestrictAddressFamilies=AF_INET AF_INET6\n", "NoNewPrivileges=yes", "CapabilityBoundingSet=\n",
+          "--outbox /var/lib/volfocus/outbox"},
+         // The network is the outbox's only way out.
+         {"PrivateNetwork=yes"}},
     };
 }
 }  // namespace
@@ -96,7 +104,7 @@ TEST(SystemdUnitTest, SysusersCreatesTheUsersAndTheGroupThatSharesTheLibrary) {
     const CommandRun run = runCommand("systemd-sysusers --dry-run " + (kSystemd / "volfocus.sysusers.conf").string());
     ASSERT_EQ(run.exitCode, 0) << run.output;
     // Created, unless this machine already has them.
-    for (const char* user : {"volfocus", "volfocus-inbox"}) {
+    for (const char* user : {"volfocus", "volfocus-inbox", "volfocus-outbox"}) {
         if (getpwnam(user) == nullptr) {
             EXPECT_NE(run.output.find(std::string("Creating user '") + user + "'"), std::string::npos) << run.output;
         }
