@@ -46,7 +46,8 @@ Attempt store(const SenderConfig& c, const fs::path& file) {
     DcmFileFormat object;
     // Only a Part 10 file (preamble, "DICM", meta header): what the writers
     // make, and what tells a DICOM object from any other file.
-    const OFCondition loaded = object.loadFile(file.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_fileOnly);
+    const OFCondition loaded =
+        object.loadFile(file.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_fileOnly);
     if (loaded.bad()) return {Outcome::Refused, format("it is not a DICOM file ({})", loaded.text())};
     OFString sopClass, sopInstance;
     object.getDataset()->findAndGetOFString(DCM_SOPClassUID, sopClass);
@@ -98,16 +99,15 @@ Attempt store(const SenderConfig& c, const fs::path& file) {
 Result<PacsAddress> parsePacsAddress(std::string_view text) {
     const auto at = text.find('@');
     const auto colon = text.rfind(':');
-    if (at == std::string_view::npos || colon == std::string_view::npos || colon < at || at == 0 ||
-        colon == at + 1 || at > 16) {
+    if (at == std::string_view::npos || colon == std::string_view::npos || colon < at || at == 0 || colon == at + 1 ||
+        at > 16) {
         return Error{format("The PACS is given as TITLE@HOST:PORT, not \"{}\".", text)};
     }
     PacsAddress a;
     a.aeTitle = std::string(text.substr(0, at));
     a.host = std::string(text.substr(at + 1, colon - at - 1));
     const auto port = parseWholeNumber<int>(text.substr(colon + 1), 1, 65535);
-    if (!port)
-        return Error{format("The PACS's port in \"{}\" is not a number from 1 to 65535.", text)};
+    if (!port) return Error{format("The PACS's port in \"{}\" is not a number from 1 to 65535.", text)};
     a.port = static_cast<int>(*port);
     return a;
 }

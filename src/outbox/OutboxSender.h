@@ -30,7 +30,7 @@ Result<PacsAddress> parsePacsAddress(std::string_view text);
 struct SenderConfig {
     std::filesystem::path outbox;
     PacsAddress pacs;
-    std::string aeTitle;  // ours, the calling AE title
+    std::string aeTitle;      // ours, the calling AE title
     int timeoutSeconds = 30;  // connection, association and each answer
 };
 

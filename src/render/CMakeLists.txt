@@ -31,5 +31,5 @@ target_link_libraries(volfocus_render
   PUBLIC volfocus::core PkgConfig::VOLFOCUS_EGL PkgConfig::VOLFOCUS_GLES
   PRIVATE volfocus_warnings)
 
-add_executable(volfocus-render cli/RenderMain.cpp)
+add_executable(volfocus-render cli/RenderMain.cpp cli/ResultExport.cpp)
 target_link_libraries(volfocus-render PRIVATE volfocus::render volfocus::io volfocus_warnings)

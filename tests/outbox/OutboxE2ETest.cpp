@@ -103,10 +103,10 @@ struct Pacs {
     void uploadSource() {
         for (const auto& entry : fs::directory_iterator(kPhantom)) {
             if (entry.path().filename().string().rfind('I', 0) != 0) continue;
-            ASSERT_EQ(runTool("curl -s -f --data-binary @'" + entry.path().string() + "' " + orthanc->rest() +
-                                  "/instances",
-                              temp / "upload.log"),
-                      0)
+            ASSERT_EQ(
+                runTool("curl -s -f --data-binary @'" + entry.path().string() + "' " + orthanc->rest() + "/instances",
+                        temp / "upload.log"),
+                0)
                 << slurp(temp / "upload.log");
         }
     }

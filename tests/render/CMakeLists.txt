@@ -43,8 +43,17 @@ volfocus_add_test(MeasureCliGLTest gl
 target_compile_definitions(MeasureCliGLTest PRIVATE VOLFOCUS_RENDER_CLI="$<TARGET_FILE:volfocus-render>")
 add_dependencies(MeasureCliGLTest volfocus-render)
 
+# --export-dicom (issue 27) on a case the real importer made of phantom-tilt.
+volfocus_add_test(ExportDicomCliGLTest gl
+  SOURCES ExportDicomCliGLTest.cpp RenderTestSupport.cpp
+  LIBS volfocus::render volfocus::io
+  COST 10)
+target_compile_definitions(ExportDicomCliGLTest PRIVATE VOLFOCUS_RENDER_CLI="$<TARGET_FILE:volfocus-render>"
+  VOLFOCUS_IMPORT_EXE="$<TARGET_FILE:volfocus-import>")
+add_dependencies(ExportDicomCliGLTest volfocus-render volfocus-import)
+
 # RenderTestSupport.cpp's outputDirectory().
-foreach(suite RenderGLTest RenderCliGLTest EglDeviceGLTest MeasureCliGLTest)
+foreach(suite RenderGLTest RenderCliGLTest EglDeviceGLTest MeasureCliGLTest ExportDicomCliGLTest)
   target_compile_definitions(${suite} PRIVATE
     VOLFOCUS_RENDER_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/render-test-output")
 endforeach()

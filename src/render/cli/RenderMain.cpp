@@ -1,6 +1,7 @@
 // volfocus-render: renders a case headless (EGL surfaceless) to a PNG and
 // prints the GL renderer, the frame time and, with --reference, the error
 // against the CPU reference renderer.
+#include "ResultExport.h"
 #include "core/CaseDefaults.h"
 #include "core/CommandLine.h"
 #include "core/CropBox.h"
@@ -56,7 +57,7 @@ constexpr const char* kUsage =
     "                       [--gradients texture|neighbours] [--effects-from formulas|luts]\n"
     "                       [--focus X,Y,Z] [--locate X,Y,Z]... [--measure PX1,PY1,PX2,PY2]...\n"
     "                       [--dome PX1,PY1,PX2,PY2] [--neck PX1,PY1,PX2,PY2] [--height PX,PY]\n"
-    "                       [--pick PX,PY]...\n"
+    "                       [--pick PX,PY]... [--export-dicom DIR]\n"
     "       volfocus-render --list-presets | --list-gl-devices\n"
     "--overlays draws the focus region (3D and slices) and the slice axes; --reference\n"
     "then compares the picture without them. --no-jitter starts every ray's samples on\n"
@@ -88,6 +89,8 @@ constexpr const char* kUsage =
     "--height takes a pixel on the dome's far wall and, with --neck, prints the dome's height\n"
     "from the neck's centre and the aspect ratio (height / neck) with its range, beside a\n"
     "published figure (Weir et al., J Neurosurg 2003) given as information.\n"
+    "--export-dicom writes the picture as a DICOM secondary capture in the case's study and\n"
+    "the measurements as a structured report into DIR, an outbox volfocus-outbox sends.\n"
     "--list-gl-devices lists the EGL devices with the GL renderer each gives; VOLFOCUS_EGL_DEVICE=N\n"
     "renders on device N (a GPU through the NVIDIA driver), unset on the surfaceless platform (llvmpipe).\n";
 
@@ -130,10 +133,11 @@ struct Options {
     std::optional<glm::dvec3> focusLps;
     std::vector<glm::dvec3> locate;
     std::vector<PixelPair> measure;
-    std::optional<PixelPair> dome;     // across the aneurysm's dome
-    std::optional<PixelPair> neck;     // across its neck, corner to corner
-    std::optional<glm::dvec2> height;  // on the dome's far wall
-    std::vector<glm::dvec2> pick;      // pixels of the 3D view
+    std::optional<PixelPair> dome;           // across the aneurysm's dome
+    std::optional<PixelPair> neck;           // across its neck, corner to corner
+    std::optional<glm::dvec2> height;        // on the dome's far wall
+    std::vector<glm::dvec2> pick;            // pixels of the 3D view
+    std::optional<std::string> exportDicom;  // an outbox (src/render/cli/ResultExport.h)
 };
 
 constexpr Choice<ViewLayout> kViews[] = {{"3d", ViewLayout::Volume},
@@ -214,6 +218,7 @@ Result<Options> parseOptions(CommandLine& line) {
         else if (line.is("--locate")) o.locate.push_back(point3(line.numbers(3, "X,Y,Z")));
         else if (line.is("--measure")) o.measure.push_back(pixelPair(line));
         else if (line.is("--dome")) readWidthOnce(line, o.dome);
+        else if (line.is("--export-dicom")) o.exportDicom = line.value();
         else if (line.is("--neck")) readWidthOnce(line, o.neck);
         else if (line.is("--height")) {
             if (o.height) line.reject("--height is given twice; an aneurysm has one height, give it once.");
@@ -745,6 +750,7 @@ void measureAneurysm(Scene& scene, const std::vector<Pane>& panes) {
 int renderPicture(Options& o) {
     Subject subject;
     loadSubject(o, subject);
+    if (o.exportDicom) orFail(checkDicomExport(subject.loaded ? &subject.loaded->summary.info : nullptr));
     const Look look = chooseLook(o, subject);
     const Volume& volume = subject.volume();
     const VolumeGeometry& g = volume.geometry();
@@ -794,6 +800,20 @@ int renderPicture(Options& o) {
         anyReference = anyReference || drawn.reference.has_value();
         std::cout << pane.view << ": " << pane.width << "x" << pane.height << ", median " << median(drawn.times)
                   << " ms over " << drawn.times.size() << " frames (" << toString(o.quality) << " quality)\n";
+    }
+    if (o.exportDicom) {
+        const MappingKind kind = effects ? effects->params.mapping.kind : MappingKind::None;
+        std::string shown;
+        for (const Pane& pane : panes) shown += (shown.empty() ? "" : ", ") + std::string(pane.view);
+        const auto files =
+            orFail(exportView(*o.exportDicom, subject.loaded->summary.info,
+                              {picture,
+                               "VolFocus view: " + shown,
+                               kind == MappingKind::None ? std::nullopt : std::optional<std::string>(toString(kind)),
+                               g,
+                               scene.measurements,
+                               {o.measure.size(), o.dome.has_value(), o.neck.has_value(), o.height.has_value()}}));
+        for (const auto& file : files) std::cout << "wrote " << file.string() << "\n";
     }
     writeOutputs(o, std::move(picture), anyReference ? &reference : nullptr);
     return 0;
