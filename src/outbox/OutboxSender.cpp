@@ -130,7 +130,8 @@ Result<PassResult> sendOutbox(const SenderConfig& c, const Log& log) {
         const Attempt attempt = store(c, file);
         if (attempt.outcome == Outcome::Waiting) {
             r.waiting += static_cast<int>(waiting.size() - i);
-            log(format("'{}' waits: {}; {} objects wait for the next try.", name, attempt.why, r.waiting));
+            log(format("'{}' waits: {}; {} for the next try.", name, attempt.why,
+                       r.waiting == 1 ? std::string("it waits") : format("{} objects wait", r.waiting)));
             break;
         }
         const bool sent = attempt.outcome == Outcome::Sent;

@@ -35,9 +35,10 @@ protected:
         dir_ = fs::temp_directory_path() / format("volfocus-export-dicom-{}", ::getpid());
         fs::remove_all(dir_);
         fs::create_directories(dir_);
-        const CommandRun imported = runCommand(std::string(VOLFOCUS_IMPORT_EXE) + " '" +
-                                               (fs::path(VOLFOCUS_SHARED_DATA_DIR) / "dicom" / "phantom-tilt").string() +
-                                               "' '" + (dir_ / "tilt").string() + "'");
+        const CommandRun imported =
+            runCommand(std::string(VOLFOCUS_IMPORT_EXE) + " '" +
+                       (fs::path(VOLFOCUS_SHARED_DATA_DIR) / "dicom" / "phantom-tilt").string() + "' '" +
+                       (dir_ / "tilt").string() + "'");
         ASSERT_EQ(imported.exitCode, 0) << imported.output;
     }
     static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -47,11 +48,10 @@ fs::path ExportDicomCliGLTest::dir_;
 
 TEST_F(ExportDicomCliGLTest, WritesTheCaptureAndTheReportOfWhatItPrinted) {
     const fs::path outbox = dir_ / "outbox";
-    const CommandRun run = render("--case '" + (dir_ / "tilt").string() +
-                                  "' --view axial --size 256x256 --frames 1 --mapping fisheye --out '" +
-                                  (dir_ / "axial.png").string() +
-                                  "' --measure 70,50,110,90 --dome 75,55,100,60 --neck 75,70,85,73 --export-dicom '" +
-                                  outbox.string() + "'");
+    const CommandRun run = render(
+        "--case '" + (dir_ / "tilt").string() + "' --view axial --size 256x256 --frames 1 --mapping fisheye --out '" +
+        (dir_ / "axial.png").string() +
+        "' --measure 70,50,110,90 --dome 75,55,100,60 --neck 75,70,85,73 --export-dicom '" + outbox.string() + "'");
     ASSERT_EQ(run.exitCode, 0) << run.output;
     std::smatch sc, sr;
     ASSERT_TRUE(std::regex_search(run.output, sc, std::regex("wrote (\\S+/SC-[0-9.]+\\.dcm)\n"))) << run.output;
