@@ -1,7 +1,6 @@
 // volfocus-render: renders a case headless (EGL surfaceless) to a PNG and
 // prints the GL renderer, the frame time and, with --reference, the error
 // against the CPU reference renderer.
-#include "ResultExport.h"
 #include "core/CaseDefaults.h"
 #include "core/CommandLine.h"
 #include "core/CropBox.h"
@@ -24,6 +23,7 @@
 #include "render/SliceRenderer.h"
 #include "render/ViewMarkers.h"
 #include "render/VolumeRenderer.h"
+#include "render/cli/ResultExport.h"
 
 #include <algorithm>
 #include <chrono>

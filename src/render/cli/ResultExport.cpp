@@ -1,4 +1,4 @@
-#include "ResultExport.h"
+#include "render/cli/ResultExport.h"
 
 #include "core/DomeNeckRatio.h"
 #include "core/Format.h"
