@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <regex>
 #include <set>
 #include <thread>
@@ -208,6 +209,10 @@ TEST(OutboxE2ETest, AKilledSenderLosesNothingAndStoresNothingTwice) {
                             temp / format("sender-{}.log", round));
         std::this_thread::sleep_for(std::chrono::milliseconds(40 + 60 * round));
         sender.stop(SIGKILL);
+        // Where the kill fell, for the reader: the objects sent by then.
+        std::printf("round %d: SIGKILL after %d ms, %d of 7 sent\n", round, 40 + 60 * round,
+                    filesIn(temp / "outbox" / kOutboxSent));
+        std::fflush(stdout);  // before the next fork copies the buffer
         EXPECT_EQ(filesIn(temp / "outbox") + filesIn(temp / "outbox" / kOutboxSent), 7) << "round " << round;
         EXPECT_EQ(filesIn(temp / "outbox" / kOutboxFailed), 0);
     }
