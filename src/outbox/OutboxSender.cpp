@@ -8,6 +8,7 @@
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
 #include <dcmtk/dcmdata/dcuid.h>
+#include <dcmtk/dcmnet/cond.h>
 #include <dcmtk/dcmnet/diutil.h>
 #include <dcmtk/dcmnet/scu.h>
 
@@ -74,12 +75,18 @@ Attempt store(const SenderConfig& c, const fs::path& file) {
     if (cond.good()) cond = scu.initNetwork();
     if (cond.good()) cond = scu.negotiateAssociation();
     const std::string pacs = format("{}@{}:{}", c.pacs.aeTitle, c.pacs.host, c.pacs.port);
+    // The one presentation context proposed refused: the PACS takes no
+    // objects of this SOP class (or transfer syntax), now or later.
+    const auto refusedClass = [&] {
+        return format("the PACS {} accepts no {} objects (SOP class {})", pacs,
+                      dcmFindNameOfUID(sopClass.c_str(), "unknown"), sopClass.c_str());
+    };
+    if (cond == NET_EC_NoAcceptablePresentationContexts) return {Outcome::Refused, refusedClass()};
     if (cond.bad()) return {Outcome::Waiting, format("the PACS {} takes no association now ({})", pacs, cond.text())};
     const T_ASC_PresentationContextID context = scu.findPresentationContextID(sopClass, "");
     if (context == 0) {
         scu.releaseAssociation();
-        return {Outcome::Refused, format("the PACS {} accepts no {} objects (SOP class {})", pacs,
-                                         dcmFindNameOfUID(sopClass.c_str(), "unknown"), sopClass.c_str())};
+        return {Outcome::Refused, refusedClass()};
     }
     Uint16 status = 0;
     cond = scu.sendSTORERequest(context, OFFilename(), object.getDataset(), status);

@@ -249,5 +249,37 @@ TEST(OutboxE2ETest, AFileThatIsNotDicomIsSetAsideAndBlocksNothing) {
     EXPECT_EQ(pacs.orthanc->stop(), 0);
 }
 
+// A SOP class the PACS does not take (Orthanc 1.10 refuses unknown ones:
+// UnknownSopClassAccepted is false) is a final refusal: the object moves to
+// failed/ with the reason, and the next one is sent.
+TEST(OutboxE2ETest, AnObjectThePacsRefusesForGoodIsSetAsideWithTheReason) {
+    if (!orthancInstalled()) GTEST_SKIP() << "no " << kOrthanc;
+    TempDir temp;
+    Pacs pacs(temp);
+    ASSERT_NO_FATAL_FAILURE(pacs.start());
+    auto refused = writeSecondaryCapture(temp / "outbox", tiltInfo(), {gradient(32, 32), "3D view", std::nullopt});
+    ASSERT_TRUE(refused) << refused.error().message;
+    {
+        const char* const kPrivateClass = "1.2.826.0.1.3680043.9.7433.27.1";
+        DcmFileFormat f;
+        ASSERT_TRUE(f.loadFile(refused->file.c_str()).good());
+        ASSERT_TRUE(f.getDataset()->putAndInsertString(DCM_SOPClassUID, kPrivateClass).good());
+        ASSERT_TRUE(f.getMetaInfo()->putAndInsertString(DCM_MediaStorageSOPClassUID, kPrivateClass).good());
+        ASSERT_TRUE(f.saveFile(refused->file.c_str(), EXS_LittleEndianExplicit).good());
+    }
+    const std::set<std::string> written = fillOutbox(temp / "outbox", 1, 32);
+    ChildProcess sender(kSender, senderArgs(temp / "outbox", pacs, {"--once"}), temp / "sender.log");
+    EXPECT_EQ(sender.wait(), 0) << sender.log();
+    const fs::path failed = temp / "outbox" / kOutboxFailed / refused->file.filename();
+    EXPECT_TRUE(fs::exists(failed)) << sender.log();
+    const std::string reason = slurp(fs::path(failed.string() + kOutboxReasonSuffix));
+    EXPECT_NE(reason.find("accepts no"), std::string::npos) << reason;
+    EXPECT_TRUE(sender.logged("moved '" + refused->file.filename().string() + "' to failed/")) << sender.log();
+    EXPECT_EQ(filesIn(temp / "outbox" / kOutboxSent), 2) << sender.log();
+    const auto stored = pacs.resultUids();
+    EXPECT_EQ(std::set<std::string>(stored.begin(), stored.end()), written);
+    EXPECT_EQ(pacs.orthanc->stop(), 0);
+}
+
 }  // namespace
 }  // namespace volfocus::io
