@@ -67,8 +67,8 @@ TEST_P(OrthancE2ETest, OrthancPushesTheSeriesAndTheCaseAppears) {
         ASSERT_TRUE(held.back()->connected()) << source;
     }
     const int httpPort = freePort();
-    std::ofstream(temp / "orthanc.json")
-        << orthancConfig({temp / "orthanc", httpPort, 0, format(R"("inbox" : [ "VFINBOX", "127.0.0.1", {} ])", inboxPort)});
+    std::ofstream(temp / "orthanc.json") << orthancConfig(
+        {temp / "orthanc", httpPort, 0, format(R"("inbox" : [ "VFINBOX", "127.0.0.1", {} ])", inboxPort)});
     ChildProcess orthanc(kOrthanc, {(temp / "orthanc.json").string()}, temp / "orthanc.log");
     const std::string rest = format("http://127.0.0.1:{}", httpPort);
     ASSERT_TRUE(eventually([&] { return runTool("curl -s -f " + rest + "/system", temp / "system.log") == 0; }))

@@ -28,8 +28,8 @@ Result<std::vector<std::filesystem::path>> exportView(const std::filesystem::pat
     if (view.order.neck) labels.push_back("neck");
     if (view.order.height) labels.push_back("height");
     if (view.measurements.size() != labels.size()) {
-        return Error{format("--export-dicom: {} measurements were made, {} expected.", view.measurements.size(),
-                            labels.size())};
+        return Error{
+            format("--export-dicom: {} measurements were made, {} expected.", view.measurements.size(), labels.size())};
     }
     for (std::size_t i = 0; i < view.measurements.size(); ++i) {
         const auto& [from, to] = view.measurements[i];
