@@ -48,10 +48,11 @@ fs::path ExportDicomCliGLTest::dir_;
 
 TEST_F(ExportDicomCliGLTest, WritesTheCaptureAndTheReportOfWhatItPrinted) {
     const fs::path outbox = dir_ / "outbox";
-    const CommandRun run = render(
-        "--case '" + (dir_ / "tilt").string() + "' --view axial --size 256x256 --frames 1 --mapping fisheye --out '" +
-        (dir_ / "axial.png").string() +
-        "' --measure 70,50,110,90 --dome 75,55,100,60 --neck 75,70,85,73 --export-dicom '" + outbox.string() + "'");
+    const CommandRun run =
+        render("--case '" + (dir_ / "tilt").string() +
+               "' --view axial --size 256x256 --frames 1 --mapping fisheye --out '" + (dir_ / "axial.png").string() +
+               "' --measure 70,50,110,90 --dome 75,55,100,60 --neck 75,70,85,73 --height 82,50 --export-dicom '" +
+               outbox.string() + "'");
     ASSERT_EQ(run.exitCode, 0) << run.output;
     std::smatch sc, sr;
     ASSERT_TRUE(std::regex_search(run.output, sc, std::regex("wrote (\\S+/SC-[0-9.]+\\.dcm)\n"))) << run.output;
@@ -60,15 +61,17 @@ TEST_F(ExportDicomCliGLTest, WritesTheCaptureAndTheReportOfWhatItPrinted) {
     EXPECT_TRUE(fs::is_directory(outbox / "sent"));
 
     const std::vector<double> printed =
-        numbersAfter(run.output, "\n(?:measure|dome|neck) \\([^)]*\\) mm to \\([^)]*\\) mm: ([0-9.e+-]+) mm");
-    ASSERT_EQ(printed.size(), 3u) << run.output;
+        numbersAfter(run.output, "\n(?:measure|dome|neck|height) \\([^)]*\\) mm(?: \\(the neck's centre\\))? to "
+                                 "\\([^)]*\\) mm: ([0-9.e+-]+) mm");
+    ASSERT_EQ(printed.size(), 4u) << run.output;
     const CommandRun dump = runCommand("dsrdump +Pl +Pc '" + sr[1].str() + "'");
     ASSERT_EQ(dump.exitCode, 0) << dump.output;
     const std::vector<double> reported =
         numbersAfter(dump.output, "NUM:\\(410668003,SCT,\"Length\"\\)=\"([0-9.]+)\" \\(mm,UCUM");
     ASSERT_EQ(reported.size(), printed.size()) << dump.output;
     for (std::size_t i = 0; i < printed.size(); ++i) EXPECT_NEAR(reported[i], printed[i], 0.01) << i;
-    EXPECT_EQ(numbersAfter(dump.output, "SCOORD3D:=\\(POLYLINE,[0-9.]*,([-0-9.e+]+)/").size(), 3u) << dump.output;
+    EXPECT_EQ(numbersAfter(dump.output, "SCOORD3D:=\\(POLYLINE,[0-9.]*,([-0-9.e+]+)/").size(), 4u) << dump.output;
+    EXPECT_NE(dump.output.find("\"Tracking Identifier\")=\"height\""), std::string::npos) << dump.output;
     EXPECT_NE(dump.output.find("Dome to neck ratio"), std::string::npos) << dump.output;
     EXPECT_NE(dump.output.find("through the fisheye mapping"), std::string::npos) << dump.output;
     const CommandRun comments = runCommand("dcmdump +P ImageComments +P BurnedInAnnotation '" + sc[1].str() + "'");
