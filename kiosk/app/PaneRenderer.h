@@ -47,6 +47,10 @@ public:
                         const ui::Scene& scene, const ui::ScreenLayout& layout, bool moving, const BodyMask* bodyMask);
     // A new case (or none): every target is drawn anew.
     void clear();
+    // The same case drawn otherwise (its gradient texture came in): the 3D
+    // view is drawn anew, keeping what it learnt of its pixels' cost and
+    // its interaction level.
+    void redrawVolume() { volumeKey_.clear(); }
     const render::RenderTarget* target(int pane) const;  // null before its first render
 
     // The 3D view refines: the share of its rows drawn; none when final.

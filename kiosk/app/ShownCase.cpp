@@ -58,7 +58,7 @@ Result<void> ShownCase::uploadGradientSlab() {
     }
     // Lit from the texture from now on: the 3D view refines anew, so that
     // no part of the picture keeps the neighbours' lighting.
-    if (*done) panes_.clear();
+    if (*done) panes_.redrawVolume();
     return success();
 }
 

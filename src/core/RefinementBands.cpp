@@ -45,7 +45,9 @@ double RefinementBands::predictedMs(int x, int width, int rows) const {
 RefinePiece RefinementBands::next(const RefineBudget& budget, double spentMs, int piecesThisFrame) const {
     // A 64th of the picture, or a span of a band in a small one.
     const std::int64_t largest = std::max<std::int64_t>(kBandRows * kSpanColumns, pixels() / kPieceShare);
-    if (spanMsPerPixel_.size() != spanCount(width_)) return shaped(largest, true);
+    // Untimed: the smallest piece, one span of a band, which tells the
+    // profile what a pixel costs here.
+    if (spanMsPerPixel_.size() != spanCount(width_)) return shaped(kBandRows * kSpanColumns, true);
     if (done()) return {0, y_, 0, 0};
     const double left = std::max(budget.ms - spentMs, 0.0);
     const double cap = std::min(left, budget.pieceMs);

@@ -68,8 +68,8 @@ public:
     // The piece to draw next in a frame of `budget` that has drawn
     // `piecesThisFrame` pieces in `spentMs`: as many pixels as are
     // predicted to take the budget's pieceMs and the frame has left, at
-    // most a kPieceShare-th of the picture or one span
-    // (the first piece, untimed, is that); at least one span in a frame's
+    // most a kPieceShare-th of the picture or one span (the first piece,
+    // untimed, is one span of a band); at least one span in a frame's
     // first piece, and none when not one span fits and the frame has drawn
     // a piece already. A pixel is predicted to cost what the pixels of its
     // span (its kSpanColumns columns) cost in the last piece that covered
@@ -86,10 +86,11 @@ public:
 
     static constexpr int kBandRows = 4;
     static constexpr int kSpanColumns = 128;
-    // The largest piece, and the first when none has been timed yet: a 64th
-    // of the picture, 32,400 pixels at 1920 x 1080 (about 130 ms where the
-    // one-shot picture takes 8.3 s, llvmpipe's lens with every effect),
-    // which a GPU draws in well under a millisecond.
+    // The largest piece: a 64th of the picture, 32,400 pixels at 1920 x
+    // 1080 (about 130 ms where the one-shot picture takes 8.3 s, llvmpipe's
+    // lens with every effect), which a GPU draws in well under a
+    // millisecond. Not the first: untimed, a 64th of the noisy phantom's
+    // head took 1.4 s (bench/kiosk/README.md).
     static constexpr int kPieceShare = 64;
 
 private:

@@ -73,18 +73,31 @@ std::vector<Frame> refine(RefinementBands& bands, RefineBudget budget, PixelMs m
 TEST(RefinementBandsTest, EvenPixelsFillEachFrameToItsBudget) {
     RefinementBands bands;
     // Rows of 4 ms (4.3 s in one shot), 25 ms a frame. The first piece, not
-    // yet timed, is a 64th of the picture: 16 rows, 64 ms.
+    // yet timed, is one span of a band; the frame goes on by its time.
     const std::vector<Frame> frames = refine(bands, kFrame, [](int, int) { return rowOf(4.0); });
-    EXPECT_EQ(frames.front().pixels, 16 * kWidth);
-    // Then each frame fills its budget to within a span of a band.
+    // Each frame fills its budget to within a span of a band.
     const double spanMs = 4.0 * kBand * kSpan / kWidth;
-    for (std::size_t f = 1; f + 1 < frames.size(); ++f) {
+    for (std::size_t f = 0; f + 1 < frames.size(); ++f) {
         EXPECT_LE(frames[f].ms, 25.0 + 1e-9) << "frame " << f;
         EXPECT_GT(frames[f].ms, 25.0 - 2 * spanMs) << "frame " << f;
     }
     // A second picture starts from the time per pixel it measured.
     const std::vector<Frame> again = refine(bands, kFrame, [](int, int) { return rowOf(4.0); });
     EXPECT_LE(again.front().ms, 25.0 + 1e-9);
+}
+
+// A new view (a case shown, the kiosk's panes drawn anew) knows nothing of
+// its pixels: its first piece is the smallest, so that a head that fills
+// the top of the picture is not taken a 64th at a time untimed.
+TEST(RefinementBandsTest, TheFirstPieceUntimedIsOneSpanOfABand) {
+    RefinementBands bands;
+    bands.start(kWidth, kHeight);
+    const RefinePiece first = bands.next(kFrame, 0.0, 0);
+    EXPECT_EQ(first.pixels(), kBand * kSpan);
+    // Rows of 800 ms: the span takes 213 ms, then the frame has no room left.
+    const double spanMs = rowOf(800.0) * kBand * kSpan;
+    bands.rendered(first, spanMs);
+    EXPECT_EQ(bands.next(kFrame, spanMs, 1).pixels(), 0);
 }
 
 TEST(RefinementBandsTest, CheapSkyBelowTheHeadDoesNotTakeAllTheHeadInOnePiece) {
@@ -131,10 +144,10 @@ TEST(RefinementBandsTest, WhereNoBandFitsEachFrameDrawsOneSpan) {
         rowMs = c.rowMs;
         RefinementBands bands;
         const std::vector<Frame> frames = refine(bands, kFrame, [](int, int) { return rowOf(rowMs); });
-        // The first piece, untimed, is 16 rows; then 15 spans a band.
+        // The first piece, untimed, is a span too: 15 spans a band.
         const int spansPerBand = (kWidth + kSpan - 1) / kSpan;
-        EXPECT_EQ(frames.size(), 1u + static_cast<std::size_t>((kHeight - 16) / kBand * spansPerBand)) << c.name;
-        for (std::size_t f = 1; f < frames.size(); ++f) {
+        EXPECT_EQ(frames.size(), static_cast<std::size_t>(kHeight / kBand * spansPerBand)) << c.name;
+        for (std::size_t f = 0; f < frames.size(); ++f) {
             EXPECT_TRUE(frames[f].pixels == kBand * kSpan || frames[f].pixels == kBand * (kWidth % kSpan))
                 << c.name << " frame " << f << ": " << frames[f].pixels;
         }
