@@ -279,7 +279,8 @@ TEST_F(InboxLoadE2ETest, AnAssociationWhoseProcessCrashesIsDiscardedAndTheOthers
     ASSERT_EQ(::kill(process, SIGSEGV), 0);
     EXPECT_NE(crashed->wait(), 0) << slurp(work() / "crashed.log");
     EXPECT_EQ(other->wait(), 0) << slurp(work() / "other.log");
-    ASSERT_TRUE(inbox->waitFor("was ended by signal 11")) << inbox->log();
+    // By SIGSEGV (11), or under AddressSanitizer, which takes the signal, by its abort (6).
+    ASSERT_TRUE(inbox->waitFor("was ended by signal ")) << inbox->log();
     ASSERT_TRUE(inbox->waitFor("wrote case ")) << inbox->log();
     EXPECT_TRUE(inbox->logged("cut off before it was released")) << inbox->log();
     // Sent again, whole.
