@@ -5,6 +5,7 @@ add_library(volfocus_ui
   ui/CaseSelection.cpp
   ui/DeviceBinding.cpp
   ui/ExploreMode.cpp
+  ui/ModeMenu.cpp
   ui/JoystickScript.cpp
   ui/Measurement.cpp
   ui/FocusHereTool.cpp

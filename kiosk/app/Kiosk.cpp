@@ -51,6 +51,7 @@ Result<void> Kiosk::setUp() {
         auto session = readSession(o_.play);
         if (!session) return session.error();
         player_.emplace(std::move(session.value()));
+        machine_.setReplayedUiVersion(player_->session().uiVersion);
         pendingView_ = player_->session().initialView;
         startLoading(player_->session().caseId, true);
     } else if (!o_.openCase.empty()) {

@@ -370,6 +370,49 @@ void KioskScreens::drawExplore(const Frame& f) {
     for (int p = 0; p < kPaneCount; ++p)
         if (const auto& rect = f.layout.panes[static_cast<std::size_t>(p)]) drawPane(f, static_cast<Pane>(p), *rect);
     drawToolbar(f);
+    if (f.machine.modeMenu().open) drawModeMenu(f);
+}
+
+// The mode menu over the panes: the groups (or the chosen group's modes)
+// around the centre, each on the side its direction points to, read from
+// 3 m like the mode line.
+void KioskScreens::drawModeMenu(const Frame& f) {
+    UiPainter& o = painter_;
+    const MenuLayout menu = f.machine.modeMenuLayout();
+    const double px = menu.px, line = 1.25 * px, pad = 0.25 * px;
+    constexpr const char* arrows[] = {"\u25B2", "\u25B6", "\u25BC", "\u25C0"};
+    o.fill(menu.area, glm::vec4(0.0f, 0.0f, 0.0f, 0.55f));
+    for (const MenuItem& item : menu.items) {
+        const Rect& r = item.rect;
+        if (item.title.empty()) {
+            o.outline(r, kGrey, 1.0);
+            continue;
+        }
+        o.fill(r, item.current ? kActive : kButton);
+        o.outline(r, kYellow, std::max(2.0, 3 * f.layout.scale));
+        const std::string title = std::string(arrows[static_cast<int>(item.direction)]) + " " + item.title;
+        const bool group = !item.modes[0].empty() || !item.modes[1].empty();
+        const double top = group ? r.y + pad : r.y + 0.5 * (r.h - 1.17 * px);
+        o.text(fitText(title, px, true, r.w - 2 * pad).first, r.x + 0.5 * r.w, top, px, kWhite, Align::Centre, true);
+        for (int i = 0; i < kDirectionCount; ++i) {
+            const std::string& mode = item.modes[static_cast<std::size_t>(i)];
+            if (mode.empty()) continue;
+            const auto [text, mpx] = fitText(std::string(arrows[i]) + " " + mode, px, false, r.w - 2 * pad);
+            o.text(text, r.x + 2 * pad, top + (i + 1) * line, mpx, kGrey, Align::Left);
+        }
+    }
+    // The centre: the group, then what the two buttons do. Button 1 and 2
+    // are the joystick's and the 3D mouse's own numbers (Primary, Option).
+    const Rect& c = menu.centre;
+    o.fill(c, glm::vec4(glm::vec3(kBar), 1.0f));
+    const double x = c.x + 0.5 * c.w, room = c.w - 2 * pad, small = 0.85 * px;
+    o.text(menu.heading, x, c.y + pad, px, kYellow, Align::Centre, true);
+    if (!menu.optionLabel.empty()) {
+        o.text("Button 2:", x, c.y + 1.6 * px, small, kGrey, Align::Centre);
+        o.text(fitText(menu.optionLabel, px, true, room).first, x, c.y + 2.6 * px, px, kWhite, Align::Centre, true);
+    }
+    o.text("Button 1:", x, c.y + 4.0 * px, small, kGrey, Align::Centre);
+    o.text(fitText(menu.backLabel, px, true, room).first, x, c.y + 5.0 * px, px, kWhite, Align::Centre, true);
 }
 
 // The mode and its values above, the buttons below, and a hold's progress.
@@ -380,7 +423,12 @@ void KioskScreens::drawToolbar(const Frame& f) {
     o.fill(l.toolbar, kBar);
     // The mode line is read from 3 m (ScreenLayout's modeLinePx); only a
     // line too long for the screen is made smaller, rather than cut.
-    const std::string modeLine = volfocus::format("{}:  {}", toString(f.machine.mode()), f.machine.modeValues());
+    const ModeMenu& menu = f.machine.modeMenu();
+    const std::string modeLine =
+        !menu.open   ? volfocus::format("{}:  {}", toString(f.machine.mode()), f.machine.modeValues())
+        : menu.group ? volfocus::format("Mode menu:  push towards a mode of {}",
+                                        modeGroups()[static_cast<std::size_t>(*menu.group)].name)
+                     : std::string("Mode menu:  push towards a group");
     const double margin = l.scale * 16, room = l.width - 2 * margin;
     double modePx = l.modeLinePx;
     const double modeWidth = o.textWidth(modeLine, modePx, true);
@@ -404,6 +452,7 @@ void KioskScreens::drawToolbar(const Frame& f) {
         switch (b.kind) {
         case ButtonKind::Mode: label = toString(b.mode); break;
         case ButtonKind::Option: label = f.machine.optionLabel(); break;
+        case ButtonKind::Effects: label = menuActionLabel(MenuAction::ToggleEffects, scene); break;
         case ButtonKind::Maximise: label = scene.layout.maximised ? "Four panes" : "Maximise"; break;
         case ButtonKind::Reset: label = "Hold: Reset"; break;
         case ButtonKind::Close: label = "Hold: Close"; break;

@@ -63,6 +63,7 @@ private:
     void drawFocusPick(const Frame& f, ui::Pane pane, const Rect& rect);
     void drawMeasureCursor(const Frame& f, ui::Pane pane, const Rect& rect);
     void drawToolbar(const Frame& f);
+    void drawModeMenu(const Frame& f);
     void drawColourEditor(const Frame& f, const Rect& pane);
     void drawCaseSelect(const Frame& f);
     void drawCaseTile(const ui::ScreenLayout& l, const Rect& r, const ui::CaseTile& tile, bool selected);

@@ -26,6 +26,7 @@ enum class CommandKind {
     CycleAttenuation,   // off -> linear -> quadratic -> cubic -> viewpoint -> off: effect and function in one step
     AdjustAttenuation,  // value.x viewpoint power, value.y region fraction
     CycleHighlight,     // off -> linear -> quadratic -> cubic -> focus only -> off
+    ToggleEffects,      // every effect off, their kinds set aside; again: back on (Scene::effectsSetAside)
     MoveSlice,          // pane, value.x millimetres along the pane's normal
     ToggleSliceLock,
     ZoomSlice,           // pane, value.x factor

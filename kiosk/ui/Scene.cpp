@@ -145,6 +145,7 @@ void resetView(Scene& scene, double volumeAspect) {
     scene.effects.attenuation = AttenuationParams{};
     scene.effects.highlight.enabled = false;
     scene.effects.highlight.restrictToFocus = false;
+    scene.effectsSetAside.reset();
     if (const RenderPreset* own = findPreset(scene.look.preset)) {
         // The edited windows stay on the case's own preset; another preset's
         // windows would stretch its curves where nobody asked for it.
@@ -185,6 +186,7 @@ const char* toString(CommandKind kind) {
     case CommandKind::CycleAttenuation: return "cycle-attenuation";
     case CommandKind::AdjustAttenuation: return "adjust-attenuation";
     case CommandKind::CycleHighlight: return "cycle-highlight";
+    case CommandKind::ToggleEffects: return "toggle-effects";
     case CommandKind::MoveSlice: return "move-slice";
     case CommandKind::ToggleSliceLock: return "toggle-slice-lock";
     case CommandKind::ZoomSlice: return "zoom-slice";
@@ -209,6 +211,11 @@ const char* toString(CommandKind kind) {
     return "?";
 }
 
+bool effectsOn(const Scene& scene) {
+    const auto& fx = scene.effects;
+    return fx.mapping.kind != MappingKind::None || fx.attenuation.mode != AttenuationMode::Off || fx.highlight.enabled;
+}
+
 bool isSceneCommand(CommandKind kind) {
     return kind != CommandKind::OpenCase && kind != CommandKind::CloseCase && kind != CommandKind::SaveSnapshot &&
            kind != CommandKind::RestoreSnapshot && kind != CommandKind::ShowNotice;
@@ -228,6 +235,23 @@ void cycleAttenuation(AttenuationParams& attenuation) {
     } else {
         attenuation.mode = AttenuationMode::Off;
     }
+}
+
+// Every effect off, their kinds kept; again: back as they were. With none
+// on and none set aside there is nothing to switch.
+void toggleEffects(Scene& scene) {
+    auto& fx = scene.effects;
+    if (const auto aside = std::exchange(scene.effectsSetAside, std::nullopt)) {
+        fx.mapping.kind = aside->mapping;
+        fx.attenuation.mode = aside->attenuation;
+        fx.highlight.enabled = aside->highlight;
+        return;
+    }
+    if (!effectsOn(scene)) return;
+    scene.effectsSetAside = EffectsSetAside{fx.mapping.kind, fx.attenuation.mode, fx.highlight.enabled};
+    fx.mapping.kind = MappingKind::None;
+    fx.attenuation.mode = AttenuationMode::Off;
+    fx.highlight.enabled = false;
 }
 
 // Off, then linear, quadratic, cubic (5.3.3), then cubic restricted to the
@@ -347,13 +371,23 @@ void applyCommand(Scene& scene, const Command& c) {
             mapping.distortion = std::clamp(mapping.distortion + c.value.x, 0.0, kMaxDistortion);
         else mapping.magnification = std::clamp(mapping.magnification + c.value.x, 1.0, kMaxMagnification);
         break;
-    case CommandKind::CycleMapping: mapping.kind = next(mapping.kind, 4); break;
-    case CommandKind::CycleAttenuation: cycleAttenuation(attenuation); break;
+    case CommandKind::CycleMapping:
+        mapping.kind = next(mapping.kind, 4);
+        scene.effectsSetAside.reset();
+        break;
+    case CommandKind::CycleAttenuation:
+        cycleAttenuation(attenuation);
+        scene.effectsSetAside.reset();
+        break;
     case CommandKind::AdjustAttenuation:
         attenuation.viewpointPower = std::clamp(attenuation.viewpointPower + c.value.x, 1.0, 64.0);
         attenuation.regionFraction = std::clamp(attenuation.regionFraction + c.value.y, 0.0, 0.95);
         break;
-    case CommandKind::CycleHighlight: cycleHighlight(highlight); break;
+    case CommandKind::CycleHighlight:
+        cycleHighlight(highlight);
+        scene.effectsSetAside.reset();
+        break;
+    case CommandKind::ToggleEffects: toggleEffects(scene); break;
     case CommandKind::MoveSlice: moveSlice(scene, c); break;
     case CommandKind::ToggleSliceLock:
         scene.slicesLockedToFocus = !scene.slicesLockedToFocus;

@@ -49,6 +49,16 @@ struct CaseLook {
     std::optional<VoxelBox> bodyBox;
 };
 
+// Which effects were on when the focus and context effects were switched
+// off in one step (the F+C toggle of 7.2.2 and 7.2.3); their parameters
+// stay in the scene, so switching back on gives the same picture.
+struct EffectsSetAside {
+    MappingKind mapping = MappingKind::None;
+    AttenuationMode attenuation = AttenuationMode::Off;
+    bool highlight = false;
+    bool operator==(const EffectsSetAside&) const = default;
+};
+
 struct Scene {
     std::string caseId;
     VolumeGeometry geometry;
@@ -58,6 +68,9 @@ struct Scene {
     Camera camera;
     FocusRegion focus;
     FocusContextParams effects;
+    // Set while the effects are switched off (ToggleEffects); any effect
+    // switched on by hand, and the reset, drop it.
+    std::optional<EffectsSetAside> effectsSetAside;
     TransferFunction transfer;
     CompositeMode compositeMode = CompositeMode::Composite;
     // Composite only: lit (core/Shading.h, the default) or the thesis'
@@ -134,6 +147,9 @@ glm::dvec3 lpsToVolumeDirection(const VolumeGeometry& geometry, glm::dvec3 lps);
 
 // The slice view a pane shows (Volume has none).
 SliceView sliceView(const Scene& scene, Pane pane);
+
+// A mapping, an attenuation or the highlight is on.
+bool effectsOn(const Scene& scene);
 
 // True when a mapping distorts the picture ("DISTORTED - NOT TO SCALE").
 bool isDistorted(const Scene& scene);

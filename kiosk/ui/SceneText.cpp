@@ -53,6 +53,11 @@ std::string viewStateText(const Scene& s) {
     out += volfocus::format("highlight {} {} {} {}\n", fx.highlight.enabled ? 1 : 0,
                             static_cast<int>(fx.highlight.function), fx.highlight.restrictToFocus ? 1 : 0,
                             vec(fx.highlight.colour));
+    // Written only while the effects are switched off, so that a view state
+    // from before the switch reads and writes back to the same text.
+    if (const auto& aside = s.effectsSetAside)
+        out += volfocus::format("effects-off {} {} {}\n", mappingName(aside->mapping),
+                                attenuationName(aside->attenuation), aside->highlight ? 1 : 0);
     out += "colour " + num(s.transfer.colour.centre) + " " + num(s.transfer.colour.width) + "\n";
     out += "opacity " + num(s.transfer.opacity.centre) + " " + num(s.transfer.opacity.width) + "\n";
     out += std::string("render ") + renderModeName(s) + "\n";
@@ -234,6 +239,21 @@ Result<void> applyEffects(Scene& s, const ViewFields& f, const ViewNumbers& v) {
     s.effects.highlight.function = static_cast<EffectFunction>(hfn);
     s.effects.highlight.restrictToFocus = v.highlight[2] != 0.0;
     s.effects.highlight.colour = {v.highlight[3], v.highlight[4], v.highlight[5]};
+    s.effectsSetAside.reset();
+    if (f.has("effects-off")) {
+        const auto& w = f.values.at("effects-off");
+        int am = -1, aa = -1;
+        for (int i = 0; i < 4 && w.size() == 3; ++i) {
+            if (w[0] == kinds[i]) am = i;
+            if (i < 3 && w[1] == modes[i]) aa = i;
+        }
+        if (am < 0 || aa < 0 || (w[2] != "0" && w[2] != "1"))
+            return Error{volfocus::format(
+                "{} line {}: \"effects-off\" needs a mapping, an attenuation and 0 or 1 for the highlight.", f.source,
+                f.line("effects-off"))};
+        s.effectsSetAside =
+            EffectsSetAside{static_cast<MappingKind>(am), static_cast<AttenuationMode>(aa), w[2] == "1"};
+    }
     return success();
 }
 

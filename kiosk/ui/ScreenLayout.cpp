@@ -1,5 +1,7 @@
 #include "kiosk/ui/ScreenLayout.h"
 
+#include "kiosk/ui/ModeMenu.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -44,22 +46,21 @@ ScreenLayout computeLayout(int width, int height, const Layout& layout) {
         s.panes[static_cast<std::size_t>(Pane::Coronal)] = Rect{area.x, area.y + hh, hw, area.h - hh};
         s.panes[static_cast<std::size_t>(Pane::Sagittal)] = Rect{area.x + hw, area.y + hh, area.w - hw, area.h - hh};
     }
-    // Buttons in the lower row of the toolbar, below the mode line.
-    const int count = kModeCount + 4;
-    const double bw = double(width) / count;
+    // Buttons in the lower row of the toolbar, below the mode line: the
+    // modes group by group, as the mode menu holds them (ModeMenu.h).
+    std::vector<ScreenButton> row;
+    for (const ModeGroup& group : modeGroups())
+        for (const auto& mode : group.modes)
+            if (mode) row.push_back({ButtonKind::Mode, *mode, {}});
+    for (ButtonKind kind :
+         {ButtonKind::Option, ButtonKind::Effects, ButtonKind::Maximise, ButtonKind::Reset, ButtonKind::Close})
+        row.push_back({kind, Mode::Rotate, {}});
+    const double bw = double(width) / double(row.size());
     const double by = s.toolbar.y + modeRow, bh = buttonRow;
-    for (int i = 0; i < count; ++i) {
-        ScreenButton b;
-        if (i < kModeCount) {
-            b.kind = ButtonKind::Mode;
-            b.mode = static_cast<Mode>(i);
-        } else {
-            constexpr ButtonKind extra[] = {ButtonKind::Option, ButtonKind::Maximise, ButtonKind::Reset,
-                                            ButtonKind::Close};
-            b.kind = extra[i - kModeCount];
-        }
-        b.rect = {std::floor(i * bw), by, std::floor((i + 1) * bw) - std::floor(i * bw), bh};
-        s.buttons.push_back(b);
+    for (std::size_t i = 0; i < row.size(); ++i) {
+        const double x0 = std::floor(double(i) * bw), x1 = std::floor(double(i + 1) * bw);
+        row[i].rect = {x0, by, x1 - x0, bh};
+        s.buttons.push_back(row[i]);
     }
     return s;
 }

@@ -50,7 +50,7 @@ inline constexpr int kModeCount = 15;
 inline bool placesPoints(Mode mode) { return mode == Mode::Measure || mode == Mode::DomeNeck; }
 const char* toString(Mode mode);
 
-enum class ButtonKind { Mode, Option, Maximise, Reset, Close };
+enum class ButtonKind { Mode, Option, Effects, Maximise, Reset, Close };
 
 struct ScreenButton {
     ButtonKind kind = ButtonKind::Mode;

@@ -15,7 +15,8 @@ int Session::frameCount() const {
 }
 
 std::string toText(const Session& session) {
-    std::string out = "volfocus-session 1\ncase " + session.caseId + "\nview\n" + session.initialView;
+    std::string out = volfocus::format("volfocus-session {}\ncase ", session.uiVersion) + session.caseId + "\nview\n" +
+                      session.initialView;
     if (!session.initialView.empty() && session.initialView.back() != '\n') out += "\n";
     out += "end\n";
     for (const auto& l : session.lines) {
@@ -35,7 +36,13 @@ Result<Session> parseSession(std::string_view text, std::string_view source) {
     while (std::getline(in, line)) {
         ++n;
         if (n == 1) {
-            if (line != "volfocus-session 1") return fail("a session starts with \"volfocus-session 1\"");
+            const bool header = line.rfind("volfocus-session ", 0) == 0;
+            const auto version = parseWholeNumber<int>(header ? line.substr(17) : "", 1, kUiVersion);
+            if (!version)
+                return fail(volfocus::format(
+                    "a session starts with \"volfocus-session N\", N the UI version it was recorded with (1 to {})",
+                    kUiVersion));
+            s.uiVersion = *version;
             continue;
         }
         if (inView) {
@@ -67,7 +74,9 @@ Result<Session> parseSession(std::string_view text, std::string_view source) {
             return fail(volfocus::format("\"{}\" is not a session line (case, view, tick, input)", line));
         }
     }
-    if (n == 0) return Error{volfocus::format("{} is empty; a session starts with \"volfocus-session 1\".", source)};
+    if (n == 0)
+        return Error{
+            volfocus::format("{} is empty; a session starts with \"volfocus-session {}\".", source, kUiVersion)};
     if (inView) return fail("the view has no \"end\"");
     if (s.caseId.empty()) return Error{volfocus::format("{} names no case (\"case <id>\").", source)};
     if (!sawView) return Error{volfocus::format("{} has no starting view (\"view\" ... \"end\").", source)};

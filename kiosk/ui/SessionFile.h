@@ -5,7 +5,8 @@
 // the same lines through the same state machine gives the same scenes, so
 // a replay is exact frame for frame.
 //
-//   volfocus-session 1
+//   volfocus-session 2        the UI version it was recorded with (UiMachine.h):
+//                             1 before the mode menu, replayed with the ring
 //   case phantom-small
 //   view                      the view state (SceneText.h) follows, up to "end"
 //   ...
@@ -15,6 +16,7 @@
 
 #include "core/Result.h"
 #include "input/InputEvent.h"
+#include "kiosk/ui/UiMachine.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -34,6 +36,7 @@ struct Session {
     std::string caseId;
     std::string initialView;  // SceneText
     std::vector<SessionLine> lines;
+    int uiVersion = kUiVersion;  // the one it was recorded with
 
     int frameCount() const;
 };

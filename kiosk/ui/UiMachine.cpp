@@ -5,6 +5,7 @@
 #include <glm/common.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace volfocus::ui {
 
@@ -60,6 +61,12 @@ struct UiMachine::Impl {
     static bool tapSecondary(const M& m, const E& e) { return tapOf(m, e, Role::Secondary); }
     static bool tapBack(const M& m, const E& e) { return tapOf(m, e, Role::Back); }
     static bool tapPane(const M& m, const E& e) { return tapOf(m, e, Role::Pane); }
+    static bool menuOpen(const M& m, const E&) { return m.menu_.open; }
+    static bool ringPrimary(const M& m, const E& e) { return m.ringModes_ && tapPrimary(m, e); }
+    static bool ringBack(const M& m, const E& e) { return m.ringModes_ && tapBack(m, e); }
+    static bool menuPrimary(const M& m, const E& e) { return m.menu_.open && tapPrimary(m, e); }
+    static bool menuSecondary(const M& m, const E& e) { return m.menu_.open && tapSecondary(m, e); }
+    static bool menuBack(const M& m, const E& e) { return m.menu_.open && tapBack(m, e); }
     static bool anyTap(const M& m, const E& e) {
         return m.hold_ && m.hold_->role == e.role && !m.hold_->fired && m.hold_->seconds < kTapSeconds;
     }
@@ -112,6 +119,79 @@ struct UiMachine::Impl {
         m.modes_.mode = static_cast<Mode>((static_cast<int>(m.modes_.mode) + kModeCount - 1) % kModeCount);
         release(m, e);
     }
+    // The mode menu (kiosk/ui/ModeMenu.h).
+    static void openMenu(M& m, const E& e) {
+        release(m, e);
+        m.menu_ = {.open = true, .group = std::nullopt, .armed = steppedAtRest(m)};
+    }
+    static void menuUp(M& m, const E& e) {
+        release(m, e);
+        if (m.menu_.group) m.menu_.group.reset();
+        else m.menu_ = {};
+    }
+    static void menuOption(M& m, const E& e) {
+        release(m, e);
+        const MenuAction action =
+            m.menu_.group ? modeGroups()[static_cast<std::size_t>(*m.menu_.group)].action : kTopMenuAction;
+        switch (action) {
+        case MenuAction::None: return;
+        case MenuAction::ToggleEffects: m.emit({CommandKind::ToggleEffects}); break;
+        case MenuAction::FocusHere:
+            // Where the cursor is, and the mode stays for another point.
+            m.modes_.mode = Mode::FocusHere;
+            m.modes_.focusHere.pickAtCursor(m.modes_.picker, m.scene_, m.layout_, m.emitter());
+            break;
+        }
+        closeMenu(m);
+    }
+    static void closeMenu(M& m) {
+        m.menu_ = {};
+        m.axesWaitForRest_ = true;
+    }
+    static void chooseInMenu(M& m, Direction d) {
+        if (!m.menu_.group) {
+            m.menu_.group = d;
+            m.menu_.armed = false;
+            return;
+        }
+        if (const auto mode =
+                modeGroups()[static_cast<std::size_t>(*m.menu_.group)].modes[static_cast<std::size_t>(d)]) {
+            m.modes_.mode = *mode;
+            closeMenu(m);
+        }
+        m.menu_.armed = false;
+    }
+    static bool steppedAtRest(const M& m) {
+        const glm::dvec2 stepped = m.axes_.stepped();
+        return std::max(std::abs(stepped.x), std::abs(stepped.y)) < kRestDeflection;
+    }
+    static bool axesAtRest(const M& m) {
+        const Axes& a = m.axes_;
+        const double most = std::max({std::abs(a.rates.x), std::abs(a.rates.y), std::abs(a.translation.x),
+                                      std::abs(a.translation.y), std::abs(a.translation.z), std::abs(a.rotation.x),
+                                      std::abs(a.rotation.y), std::abs(a.rotation.z)});
+        return most < kRestDeflection;
+    }
+    // The stick or the puck chooses once it has been at rest; nothing else moves.
+    static void menuTick(M& m, const E& e) {
+        advanceHold(m, e);
+        if (!m.menu_.armed) {
+            m.menu_.armed = steppedAtRest(m);
+            return;
+        }
+        if (const auto d = pointedDirection(m.axes_.stepped())) chooseInMenu(m, *d);
+    }
+    static void menuClick(M& m, const E& e) {
+        if (const auto d = menuItemAt(m.modeMenuLayout(), e.point)) {
+            chooseInMenu(m, *d);
+            return;
+        }
+        m.menu_ = {};
+    }
+    static void toggleEffects(M& m, const E& e) {
+        release(m, e);
+        m.emit({CommandKind::ToggleEffects});
+    }
     static void nextPane(M& m, const E& e) {
         m.emit(
             {CommandKind::SelectPane, static_cast<Pane>((static_cast<int>(m.scene_.layout.active) + 1) % kPaneCount)});
@@ -124,6 +204,7 @@ struct UiMachine::Impl {
     static void reset(M& m, const E& e) {
         advanceHold(m, e);
         m.hold_->fired = true;
+        m.menu_ = {};
         m.modes_.measure.dropStart();
         // Framed for the four panes a reset returns to.
         m.emit({CommandKind::Reset, Pane::Volume, 0,
@@ -135,6 +216,7 @@ struct UiMachine::Impl {
         m.pointer_.releaseButton();
         m.emit({CommandKind::CloseCase, Pane::Volume, 0, {}, m.scene_.caseId});
         m.modes_.mode = Mode::Rotate;
+        m.menu_ = {};
         m.axes_ = {};
         m.modes_.measure.forget();
         m.modes_.focusHere.forget();
@@ -177,6 +259,10 @@ struct UiMachine::Impl {
     }
     static void exploreTick(M& m, const E& e) {
         advanceHold(m, e);
+        if (m.axesWaitForRest_) {
+            if (!axesAtRest(m)) return;
+            m.axesWaitForRest_ = false;
+        }
         const ExploreMode& mode = exploreMode(m.modes_.mode);
         const Axes& a = m.axes_;
         if (mode.step) mode.step(m.scene_, steps(m, e), m.emitter());
@@ -213,6 +299,7 @@ struct UiMachine::Impl {
     static void adopt(M& m, const E& e) {
         m.scene_ = *e.scene;
         m.modes_.mode = Mode::Rotate;
+        m.menu_ = {};
         m.hold_.reset();
         m.modes_.measure.forget();
         m.modes_.focusHere.forget();
@@ -268,6 +355,7 @@ struct UiMachine::Impl {
         switch (b->kind) {
         case ButtonKind::Mode: m.modes_.mode = b->mode; break;
         case ButtonKind::Option: option(m, e); break;
+        case ButtonKind::Effects: m.emit({CommandKind::ToggleEffects}); break;
         case ButtonKind::Maximise: m.emit(maximiseCommand(m.scene_, m.layout_)); break;
         case ButtonKind::Reset: pressButton(m, Role::ResetButton); break;
         case ButtonKind::Close: pressButton(m, Role::CloseButton); break;
@@ -280,6 +368,7 @@ struct UiMachine::Impl {
     static void wheel(M& m, const E& e) { PointerGesture::wheel(m.scene_, m.layout_, e.point, e.delta.y, m.emitter()); }
     static void startPlayback(M& m, const E&) {
         m.hold_.reset();
+        m.menu_ = {};
         m.axes_ = {};
         m.pointer_.stop();
     }
@@ -293,7 +382,9 @@ struct UiMachine::Impl {
         m.state_ = State::Explore;
         E inner = e;
         inner.replayed = false;
+        m.ringModes_ = m.replayedUiVersion_ == 1;
         m.handle(inner);
+        m.ringModes_ = false;
         if (m.state_ == State::Explore) m.state_ = State::Playback;
     }
 };
@@ -330,20 +421,28 @@ const std::vector<UiMachine::Transition>& UiMachine::transitions() {
         {S::Loading, K::CasesChanged, nullptr, I::casesChanged, S::Loading, "cases changed"},
         // Explore.
         {S::Explore, K::Press, nullptr, I::press, S::Explore, "press"},
-        {S::Explore, K::Release, I::tapPrimary, I::nextMode, S::Explore, "next mode"},
+        {S::Explore, K::Release, I::ringPrimary, I::nextMode, S::Explore, "next mode (UI 1)"},
+        {S::Explore, K::Release, I::ringBack, I::previousMode, S::Explore, "previous mode (UI 1)"},
+        {S::Explore, K::Release, I::menuPrimary, I::menuUp, S::Explore, "menu back"},
+        {S::Explore, K::Release, I::tapPrimary, I::openMenu, S::Explore, "open mode menu"},
+        {S::Explore, K::Release, I::menuSecondary, I::menuOption, S::Explore, "menu option"},
         {S::Explore, K::Release, I::tapSecondary, I::option, S::Explore, "mode option"},
-        {S::Explore, K::Release, I::tapBack, I::previousMode, S::Explore, "previous mode"},
+        {S::Explore, K::Release, I::menuBack, I::menuUp, S::Explore, "menu back"},
+        {S::Explore, K::Release, I::tapBack, I::toggleEffects, S::Explore, "effects on/off"},
         {S::Explore, K::Release, I::tapPane, I::nextPane, S::Explore, "next pane"},
         {S::Explore, K::Release, nullptr, I::release, S::Explore, "release"},
         {S::Explore, K::Tick, I::resetDue, I::reset, S::Explore, "reset (held)"},
         {S::Explore, K::Tick, I::closeDue, I::closeCase, S::CaseSelect, "close case (held)"},
+        {S::Explore, K::Tick, I::menuOpen, I::menuTick, S::Explore, "choose in menu"},
         {S::Explore, K::Tick, nullptr, I::exploreTick, S::Explore, "rates"},
         {S::Explore, K::Rates, nullptr, I::setRates, S::Explore, "set rates"},
         {S::Explore, K::Motion6, nullptr, I::setMotion, S::Explore, "set motion"},
         {S::Explore, K::PointerUp, I::pointerHoldReleased, I::releasePointerHold, S::Explore, "release button"},
+        {S::Explore, K::PointerDown, I::menuOpen, I::menuClick, S::Explore, "click in menu"},
         {S::Explore, K::PointerDown, nullptr, I::pointerDown, S::Explore, "click or drag"},
         {S::Explore, K::PointerMove, nullptr, I::pointerMove, S::Explore, "drag"},
         {S::Explore, K::PointerUp, nullptr, I::pointerUp, S::Explore, "end drag"},
+        {S::Explore, K::Wheel, I::menuOpen, nullptr, S::Explore, "wheel (menu open)"},
         {S::Explore, K::Wheel, nullptr, I::wheel, S::Explore, "wheel"},
         {S::Explore, K::PlayRequested, nullptr, I::startPlayback, S::Playback, "play"},
         {S::Explore, K::CasesChanged, nullptr, I::casesChanged, S::Explore, "cases changed"},
@@ -419,6 +518,7 @@ bool UiMachine::moving() const {
     // In Measure mode the stick, the puck's translation and the left drag
     // move the cursor or a point, drawn over the views: the 3D view stays as it is.
     const bool measuring = placesPoints(modes_.mode);
+    if (menu_.open || axesWaitForRest_) return false;
     return (state_ == State::Explore || state_ == State::Playback) &&
            (((axes_.rates != glm::dvec2(0.0) || axes_.translation != glm::dvec3(0.0)) && !measuring) ||
             axes_.rotation != glm::dvec3(0.0) || pointer_.movesView());

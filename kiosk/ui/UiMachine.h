@@ -8,20 +8,29 @@
 //        |                  \--hold Close (cancel)--> CaseSelect
 //        \--------- hold Close (close case) ---------/
 //
-// Explore has modes (rotate, focus move and size, magnify, attenuate,
-// highlight, slice, window, opacity, crop, view, snapshot, measure, dome/neck),
-// one table in kiosk/ui/ExploreMode.h: each mode's option, what its rates
-// drive, its option's label and its values. Every device class reaches
-// every action with the same few logical inputs (DeviceBinding.h):
-//   Primary   tap: next mode (case select: open)     hold 1.5 s: reset view, magnification, effects
+// Explore has modes (one table in kiosk/ui/ExploreMode.h: each mode's
+// option, what its rates drive, its option's label and its values), in four
+// groups (kiosk/ui/ModeMenu.h). Every device class reaches every action
+// with the same few logical inputs (DeviceBinding.h), every mode within
+// three presses (tests/kiosk/ModeReachTest.cpp):
+//   Primary   tap: the mode menu (case select: open)  hold 1.5 s: reset view, magnification, effects
+//             in the menu, tap: back a level
 //   Secondary tap: the mode's option (one step)      hold 1.5 s: close the case
-//   Back      tap: previous mode                     (joystick button 3)
+//             in the menu, tap: the step at its centre (effects off and on; focus here)
+//   Back      tap: effects off and on; in the menu, back a level (joystick button 3)
 //   Pane      tap: next pane                         (joystick button 4)
-//   Rates     two axes drive the mode's two parameters (rate control)
+//   Rates     two axes drive the mode's two parameters (rate control);
+//             in the menu a direction chooses a group, then a mode
 //   Motion6   3D mouse: rotation turns the volume, translation moves the
-//             focus (rotate / focus modes) or drives the two parameters
+//             focus (rotate / focus modes) or drives the two parameters;
+//             in the menu the puck pushed sideways or lifted chooses
 //   Pointer   the thesis' mouse scheme (7.2.2, 7.2.3; kiosk/ui/PointerGesture.h)
-//             and the toolbar
+//             and the toolbar, a button per mode
+// While the menu is open the axes choose and move nothing else; once it
+// closes they act again only after coming back to rest, so that the push
+// that chose a mode does not also drive it. Sessions recorded before the
+// menu (UI version 1) replay with the ring they were recorded with: Primary
+// the next mode, Back the previous one.
 // Measure and Dome/neck modes place points with kiosk/ui/MeasureTool.h.
 // The case list changes under the machine in every state (CasesChanged: the
 // library is watched while the kiosk runs); the state stays as it is, and
@@ -35,6 +44,7 @@
 #include "kiosk/ui/Command.h"
 #include "kiosk/ui/ExploreMode.h"
 #include "kiosk/ui/MeasureTool.h"
+#include "kiosk/ui/ModeMenu.h"
 #include "kiosk/ui/PointerGesture.h"
 #include "kiosk/ui/Scene.h"
 #include "kiosk/ui/ScreenLayout.h"
@@ -93,6 +103,10 @@ struct UiEvent {
     bool replayed = false;
 };
 
+// The UI's version as sessions record it (kiosk/ui/SessionFile.h): 1 the
+// ring of modes, 2 the mode menu.
+inline constexpr int kUiVersion = 2;
+
 inline constexpr double kHoldSeconds = 1.5;
 inline constexpr double kTapSeconds = 0.6;  // a longer press is not a tap
 inline constexpr double kErrorTimeoutSeconds = 30.0;
@@ -144,6 +158,11 @@ public:
     // mouse dragging): the renderer may draw coarser until it stops.
     bool moving() const;
     std::string modeValues() const;
+    // The mode menu, and where it is on screen.
+    const ModeMenu& modeMenu() const { return menu_; }
+    MenuLayout modeMenuLayout() const { return menuLayout(layout_, menu_, modes_.mode, scene_); }
+    // The UI version replayed events were recorded with (the session's).
+    void setReplayedUiVersion(int version) { replayedUiVersion_ = version; }
 
     // Measure and Dome/neck modes (MeasureTool): the slice pane the cursor
     // is on, the cursor in window pixels, the first point of the
@@ -214,6 +233,11 @@ private:
         bool thenPlay = false;
     } opening_;
     ModeState modes_;
+    ModeMenu menu_;
+    // The axes were held when the menu closed: they drive nothing until at rest.
+    bool axesWaitForRest_ = false;
+    int replayedUiVersion_ = kUiVersion;
+    bool ringModes_ = false;  // replaying a UI version 1 session
     PointerGesture pointer_;
 };
 

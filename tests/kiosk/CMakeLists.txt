@@ -1,6 +1,6 @@
 volfocus_add_test(UiTest pure
   SOURCES UiMachineTest.cpp DeviceReachabilityTest.cpp SceneCommandTest.cpp SceneTextTest.cpp SessionFileTest.cpp
-          FramingTest.cpp MeasureModeTest.cpp ExploreModeTest.cpp FocusHereTest.cpp
+          FramingTest.cpp MeasureModeTest.cpp ExploreModeTest.cpp FocusHereTest.cpp ModeReachTest.cpp ModeMenuTest.cpp
   LIBS volfocus::ui)
 
 # Runs the real kiosk binary (SDL offscreen driver, EGL, llvmpipe).

@@ -1,6 +1,6 @@
 // Every action of the kiosk is reachable from each device class: a mouse,
-// a 2-axis joystick with 4 buttons, a 6-DOF 3D mouse with 2 buttons. The
-// walk goes through real InputEvents of that class only.
+// a 2-axis joystick with 4 buttons, a 6-DOF 3D mouse with 2 buttons, the
+// desk keyboard. The walk goes through real InputEvents of that class only.
 #include "UiTestSupport.h"
 #include "kiosk/ui/SceneText.h"
 
@@ -172,7 +172,7 @@ TEST_P(DeviceReachability, EveryActionFromThisDeviceAlone) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Devices, DeviceReachability,
-                         testing::Values(Device::Mouse, Device::Joystick, Device::SpaceMouse),
+                         testing::Values(Device::Mouse, Device::Joystick, Device::SpaceMouse, Device::Keyboard),
                          [](const auto& param) { return std::string(toString(param.param)); });
 
 TEST(DeviceReachabilityTest, SpaceMouseTranslationMovesTheFocusAndRotationTurnsTheVolume) {

@@ -3,6 +3,7 @@
 // here" by every device class puts the focus centre on the aneurysm's dome,
 // the slices follow and the point is marked; Measure and Dome/neck modes
 // take points picked on the 3D view.
+#include "SmallPhantomCase.h"
 #include "UiTestSupport.h"
 
 #include "core/CtaPhantom.h"
@@ -21,22 +22,6 @@ using namespace volfocus::ui::test;
 
 namespace {
 
-struct SmallPhantom {
-    CtaPhantom phantom;
-    BodyMask bodyMask;
-};
-
-const SmallPhantom& smallPhantom() {
-    static const SmallPhantom p = [] {
-        auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Small));
-        EXPECT_TRUE(phantom.ok());
-        auto mask = computeBodyMask(phantom->volume);
-        EXPECT_TRUE(mask.ok());
-        return SmallPhantom{std::move(*phantom), std::move(*mask)};
-    }();
-    return p;
-}
-
 // The largest voxel side of the small phantom: 1.8 mm.
 double voxelMm() {
     const glm::dvec3 s = smallPhantom().phantom.volume.geometry().spacingMm;
@@ -52,14 +37,7 @@ struct Pointing {
 
     explicit Pointing(Device device, Mode mode = Mode::FocusHere) : d(m, device) {
         const bool away = mode == Mode::FocusHere;
-        const SmallPhantom& s = smallPhantom();
-        d.openCase(0);
-        CaseLook look = testLook();
-        look.bodyBox = bodyBox(std::optional<BodyMask>(s.bodyMask));
-        Scene scene = makeScene("phantom", s.phantom.volume.geometry(), s.phantom.defaultFocus, look,
-                                volumePaneAspect(1920, 1080, Layout{}));
-        m.handle(loaded(scene));
-        m.setVolumePicker(volumePicker(s.phantom.volume, &s.bodyMask));
+        openSmallPhantom(m, d);
         m.scene().effects.attenuation.mode = AttenuationMode::Viewpoint;
         // The focus elsewhere, for focus here to bring it back.
         if (away) m.scene().focus.centreMm += glm::dvec3(30.0, 20.0, 10.0);

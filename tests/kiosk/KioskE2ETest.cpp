@@ -5,6 +5,7 @@
 #include "core/CtaPhantom.h"
 #include "io/CaseFile.h"
 #include "io/PngImage.h"
+#include "kiosk/ui/ModeMenu.h"
 #include "kiosk/ui/ScreenLayout.h"
 #include "support/ChildProcess.h"
 
@@ -153,6 +154,24 @@ std::string tap(int t, int b) {
            std::to_string(b) + " 0\n";
 }
 
+// The joystick choosing `mode` in the mode menu from time t ms: a tap of
+// button 0 opens it, then the group's direction and the mode's
+// (ui::menuPlace), each pushed for 150 ms and let go for 150 ms. Returns
+// the time after it.
+int chooseMode(std::string& script, int t, ui::Mode mode) {
+    script += tap(t, 0);
+    t += 250;
+    const ui::MenuPlace place = ui::menuPlace(mode);
+    for (const ui::Direction d : {place.group, place.slot}) {
+        const int axis = d == ui::Direction::Right || d == ui::Direction::Left ? 0 : 1;
+        const int value = d == ui::Direction::Right || d == ui::Direction::Down ? 32767 : -32767;  // SDL's y grows down
+        script += std::to_string(t) + " axis " + std::to_string(axis) + " " + std::to_string(value) + "\n" +
+                  std::to_string(t + 150) + " axis " + std::to_string(axis) + " 0\n";
+        t += 300;
+    }
+    return t;
+}
+
 // The state right after opening phantom-small, nothing touched.
 Status baseline() {
     static const Status status = [] {
@@ -180,35 +199,36 @@ TEST(KioskE2ETest, VirtualJoystickDrivesEveryModeAndSurvivesUnplugging) {
         script += tap(t, b);
         t += 250;
     };
+    auto choose = [&](ui::Mode mode) { t = chooseMode(script, t, mode); };
     deflect(0, 20000, 400);  // rotate
     press(1);                // MIP
-    press(0);                // -> focus move
+    choose(ui::Mode::FocusMove);
     deflect(0, 30000, 500);
-    press(0);                 // -> focus size
+    choose(ui::Mode::FocusSize);
     deflect(1, -30000, 400);  // stick forward: bigger
-    press(0);                 // -> magnify
-    press(1);                 // bifocal
+    choose(ui::Mode::Magnify);
+    press(1);  // bifocal
     deflect(1, -30000, 400);
     // Unplugged and plugged back in mid-session.
     script += std::to_string(t) + " detach\n" + std::to_string(t + 300) + " attach\n";
     t += 600;
-    press(0);  // -> attenuate
+    choose(ui::Mode::Attenuate);
     press(1);  // distance linear
-    press(0);  // -> highlight
+    choose(ui::Mode::Highlight);
     press(1);  // linear highlight
-    press(0);  // -> slice
+    choose(ui::Mode::Slice);
     press(1);  // unlock
     deflect(1, -30000, 300);
-    press(0);  // -> window
+    choose(ui::Mode::Window);
     press(1);  // next preset: ct-bone
     deflect(0, 30000, 300);
-    press(0);  // -> opacity
+    choose(ui::Mode::Opacity);
     press(1);  // table shown
-    press(0);  // -> crop
+    choose(ui::Mode::Crop);
     deflect(0, 30000, 300);
-    press(0);  // -> view
+    choose(ui::Mode::View);
     press(3);  // next pane (button 4)
-    press(0);  // -> snapshot
+    choose(ui::Mode::Snapshot);
     press(1);  // save snapshot
     const int frames = t / 33 + 10;
     const std::string args = "--joystick-script " + writeScript(dir, script) + " --status " +
@@ -240,15 +260,14 @@ TEST(KioskE2ETest, VirtualJoystickDrivesEveryModeAndSurvivesUnplugging) {
 
 TEST(KioskE2ETest, HighlightColoursTheFocusAndAttenuationRevealsTheAneurysm) {
     const fs::path dir = freshDir("pixels");
-    // Rotate -> ... -> Highlight is five taps of button 1; Attenuate is one back (button 3).
+    // Highlight and Attenuate through the mode menu.
     std::string script = "0 attach\n";
-    int t = 100;
-    for (int i = 0; i < 5; ++i, t += 250) script += tap(t, 0);
+    int t = chooseMode(script, 100, ui::Mode::Highlight);
     const int beforeHighlight = t / 33;  // frame showing the plain volume
     script += tap(t + 200, 1);           // highlight on (linear)
     t += 700;
     const int highlighted = t / 33;
-    script += tap(t, 2);         // back to Attenuate
+    t = chooseMode(script, t, ui::Mode::Attenuate) - 300;
     script += tap(t + 300, 1);   // distance linear
     script += tap(t + 600, 1);   // quadratic
     script += tap(t + 900, 1);   // cubic
@@ -312,10 +331,92 @@ TEST(KioskE2ETest, RecordedSpaceMouseStreamMovesTheFocusRegion) {
     EXPECT_NE(s.values("slices")[0], fresh.values("slices")[0]);
 }
 
+// The README's reach table: the presses it says `target` takes with the
+// 3D mouse from any mode.
+int spaceMousePresses(const std::string& target) {
+    const std::string readme = slurp(fs::path(VOLFOCUS_SOURCE_DIR) / "README.md");
+    const auto row = readme.find("| " + target + " |");
+    if (row == std::string::npos) return -1;
+    std::istringstream cells(readme.substr(row, readme.find('\n', row) - row));
+    std::vector<std::string> cell;
+    for (std::string c; std::getline(cells, c, '|');) cell.push_back(c);
+    return cell.size() > 4 ? std::atoi(cell[4].c_str()) : -1;  // "", target, mouse, joystick, 3D mouse
+}
+
+// The 3D mouse alone, as a recorded evdev stream: Rotate to Dome/neck through
+// the mode menu, a dome and its neck placed under the puck's cursor, and back
+// to Rotate, each way in the presses the README's table says.
+TEST(KioskE2ETest, TheThreeDMouseAloneReachesDomeNeckPlacesADomeAndANeckAndComesBack) {
+    const fs::path dir = freshDir("spacemouse-dome");
+    std::string stream =
+        "volfocus-evdev 1\nname 3Dconnexion SpaceMouse Compact\nid 256f c635\n"
+        "axis ABS_X -350 350\naxis ABS_Y -350 350\naxis ABS_Z -350 350\n"
+        "axis ABS_RX -350 350\naxis ABS_RY -350 350\naxis ABS_RZ -350 350\nbutton BTN_0\nbutton BTN_1\n";
+    long t = 1'000'000;  // microseconds
+    int presses = 0;
+    auto report = [&](long at, const std::string& what) {
+        stream +=
+            "event " + std::to_string(at) + " " + what + "\nevent " + std::to_string(at) + " EV_SYN SYN_REPORT 0\n";
+    };
+    auto tapButton = [&](int b) {
+        report(t, "EV_KEY BTN_" + std::to_string(b) + " 1");
+        report(t + 100'000, "EV_KEY BTN_" + std::to_string(b) + " 0");
+        t += 300'000;
+        ++presses;
+    };
+    // The puck pushed on an axis (ABS_X right, ABS_Z down) for `ms`, and let go.
+    auto pushPuck = [&](const char* axis, int value, int ms) {
+        report(t, std::string("EV_ABS ") + axis + " " + std::to_string(value));
+        report(t + ms * 1000L, std::string("EV_ABS ") + axis + " 0");
+        t += ms * 1000L + 200'000;
+    };
+    auto choose = [&](ui::Mode mode) {
+        const int before = presses;
+        tapButton(0);
+        const ui::MenuPlace place = ui::menuPlace(mode);
+        for (const ui::Direction d : {place.group, place.slot}) {
+            const bool across = d == ui::Direction::Right || d == ui::Direction::Left;
+            pushPuck(across ? "ABS_X" : "ABS_Z", d == ui::Direction::Right || d == ui::Direction::Down ? 350 : -350,
+                     150);
+            ++presses;
+        }
+        return presses - before;
+    };
+    const int toDomeNeck = choose(ui::Mode::DomeNeck);
+    tapButton(1);                  // the dome's first edge, at the cursor (the axial pane's centre: the focus)
+    pushPuck("ABS_X", 350, 250);   // across
+    tapButton(1);                  // its other edge
+    pushPuck("ABS_Z", 350, 300);   // down, below the dome
+    tapButton(1);                  // the neck's first edge
+    pushPuck("ABS_X", -350, 200);  // back across
+    tapButton(1);                  // its other edge
+    const int toRotate = choose(ui::Mode::Rotate);
+    const long end = t;
+    std::ofstream(dir / "puck.evdev") << stream;
+    const std::string args = "--case phantom-small --evdev-replay " + (dir / "puck.evdev").string() + " --status " +
+                             (dir / "status").string() + " --state-dir " + (dir / "state").string() + " --frames-out " +
+                             (dir / "frames").string() + " --frames " + std::to_string(end / 33'333 + 30);
+    ASSERT_EQ(runKiosk(args, dir / "log"), 0) << slurp(dir / "log");
+    const Status s = readStatus(dir / "status");
+    EXPECT_EQ(s.lines.at("mode"), "Rotate") << slurp(dir / "status");
+    const std::string state = slurp(dir / "state/view-state.txt");
+    EXPECT_NE(state.find("\nmeasurement-kinds dome neck\n"), std::string::npos) << state << slurp(dir / "log");
+    const std::vector<double> r = s.values("dome-neck");
+    ASSERT_EQ(r.size(), 7u) << slurp(dir / "status");
+    EXPECT_GT(r[0], r[1]) << "the dome wider than its neck, as placed";
+    EXPECT_NEAR(r[2], r[0] / r[1], 1e-4);
+    // The table the README prints (ModeReachTest finds it) for the 3D mouse.
+    EXPECT_EQ(toDomeNeck, spaceMousePresses("Tools: Dome/neck"));
+    EXPECT_EQ(toRotate, spaceMousePresses("View: Rotate"));
+    std::printf("3D mouse alone: Rotate to Dome/neck in %d presses, back in %d; dome %.2f mm, neck %.2f mm\n",
+                toDomeNeck, toRotate, r[0], r[1]);
+}
+
 TEST(KioskE2ETest, RecordedSessionPlaysBackToTheSameViewAndFrames) {
     const fs::path dir = freshDir("session");
-    std::string script = "0 attach\n300 axis 0 25000\n800 axis 0 0\n" + tap(1000, 0) + tap(1300, 0) + tap(1600, 0) +
-                         tap(1900, 1) + "2200 axis 1 -30000\n2600 axis 1 0\n";
+    std::string script = "0 attach\n300 axis 0 25000\n800 axis 0 0\n";
+    const int t = chooseMode(script, 1000, ui::Mode::Magnify);
+    script += tap(t, 1) + std::to_string(t + 300) + " axis 1 -30000\n" + std::to_string(t + 700) + " axis 1 0\n";
     const std::string record = "--case phantom-small --joystick-script " + writeScript(dir, script) + " --record " +
                                (dir / "session.txt").string() + " --status " + (dir / "status1").string() +
                                " --frames-out " + (dir / "frames1").string() + " --frames 100";
@@ -337,8 +438,9 @@ TEST(KioskE2ETest, RecordedSessionPlaysBackToTheSameViewAndFrames) {
 
 TEST(KioskE2ETest, RestartAfterAKillResumesTheSameCaseAndView) {
     const fs::path dir = freshDir("restart");
-    std::string script = "0 attach\n" + tap(100, 0) + tap(600, 0) + tap(900, 0) + tap(1200, 0) + tap(1500, 1) +
-                         "1800 axis 1 -30000\n2200 axis 1 0\n";
+    std::string script = "0 attach\n" + tap(100, 0);
+    chooseMode(script, 600, ui::Mode::Magnify);  // until 1450
+    script += tap(1500, 1) + "1800 axis 1 -30000\n2200 axis 1 0\n";
     const std::string scriptPath = writeScript(dir, script);
     ChildProcess kiosk = startScriptedKiosk(dir, scriptPath);
     ASSERT_GT(kiosk.pid(), 0);
@@ -390,11 +492,10 @@ int rulerPixels(const Image& image, int x0, int y0, int x1, int y1) {
 TEST(KioskE2ETest, MeasurementsUnderMagnificationSurviveAKillAndTheResetClearsThem) {
     const fs::path dir = freshDir("measure");
     // Open, Magnify, bifocal, stick forward: magnified; then on to Measure.
-    std::string script = "0 attach\n" + tap(100, 0) + tap(600, 0) + tap(900, 0) + tap(1200, 0) + tap(1500, 1) +
-                         "1800 axis 1 -30000\n2200 axis 1 0\n";
-    int t = 2500;
-    for (int i = 0; i < static_cast<int>(ui::Mode::Measure) - static_cast<int>(ui::Mode::Magnify); ++i, t += 300)
-        script += tap(t, 0);
+    std::string script = "0 attach\n" + tap(100, 0);
+    chooseMode(script, 600, ui::Mode::Magnify);  // until 1450
+    script += tap(1500, 1) + "1800 axis 1 -30000\n2200 axis 1 0\n";
+    int t = chooseMode(script, 2500, ui::Mode::Measure);
     // The stick held at `value` on `axis` for `ms`, then the option: a point.
     auto moveAndPlace = [&](int axis, int value, int ms) {
         script += std::to_string(t) + " axis " + std::to_string(axis) + " " + std::to_string(value) + "\n" +
@@ -409,8 +510,7 @@ TEST(KioskE2ETest, MeasurementsUnderMagnificationSurviveAKillAndTheResetClearsTh
     script += tap(t + 1000, 1);  // the second point
     t += 1400;
     // Dome/neck: the dome's edges across, then the neck's below them.
-    script += tap(t, 0);
-    t += 300;
+    t = chooseMode(script, t, ui::Mode::DomeNeck);
     script += tap(t, 1);  // the dome's first edge where the distance ended
     t += 400;
     moveAndPlace(0, -24000, 500);
@@ -509,21 +609,20 @@ TEST(KioskE2ETest, FocusHereWithTheJoystickAndThreeDMeasurementsSurviveAKill) {
     };
     // Open; viewpoint attenuation (Attenuate's option: off, linear,
     // quadratic, cubic, viewpoint); the 3D view maximised (View's option);
-    // on to Focus here, the last mode. `away`: first the focus moved off
+    // then Focus here, each mode through the menu. `away`: first the focus moved off
     // the aneurysm (Focus move, stick right).
     auto setUp = [&](bool away) {
         script = "0 attach\n" + tap(100, 0);
         t = 1500;
         if (away) {
-            press(0);  // -> focus move
+            t = chooseMode(script, t, ui::Mode::FocusMove);
             deflect(0, 32767, 500);
-            press(2);  // back -> rotate
         }
-        for (int i = 0; i < 4; ++i) press(0);  // -> attenuate
+        t = chooseMode(script, t, ui::Mode::Attenuate);
         for (int i = 0; i < 4; ++i) press(1);  // viewpoint
-        for (int i = 0; i < 6; ++i) press(0);  // -> view
-        press(1);                              // maximise the 3D view
-        for (int i = 0; i < 4; ++i) press(0);  // -> focus here
+        t = chooseMode(script, t, ui::Mode::View);
+        press(1);  // maximise the 3D view
+        t = chooseMode(script, t, ui::Mode::FocusHere);
     };
     setUp(false);
     const std::string first = "--joystick-script " + writeScript(dir, script) + " --status " +
@@ -565,14 +664,13 @@ TEST(KioskE2ETest, FocusHereWithTheJoystickAndThreeDMeasurementsSurviveAKill) {
     steer(0, target.x - cursor[0]);
     steer(1, target.y - cursor[1]);
     press(1);  // focus here
-    // Measure (two back): a distance from the pane's centre, 60 pixels up;
-    // then Dome/neck: a dome across, its neck below, its far wall above.
-    press(2);
-    press(2);
+    // Measure: a distance from the pane's centre, 60 pixels up; then
+    // Dome/neck: a dome across, its neck below, its far wall above.
+    t = chooseMode(script, t, ui::Mode::Measure);
     press(1);
     deflect(1, -32767, 400);
     press(1);
-    press(0);  // -> dome/neck
+    t = chooseMode(script, t, ui::Mode::DomeNeck);
     press(1);
     deflect(0, 32767, 200);
     press(1);

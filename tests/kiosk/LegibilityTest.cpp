@@ -4,6 +4,7 @@
 // at 1080 lines, 55 px at 2160. Measured on the font the kiosk draws with
 // (SDL_ttf, DejaVu Sans Bold: the cap height of 'H' as FreeType renders it at
 // the layout's size), and checked to fit the rows the layout gives it.
+#include "kiosk/ui/ModeMenu.h"
 #include "kiosk/ui/ScreenLayout.h"
 
 #include <SDL_ttf.h>
@@ -70,6 +71,42 @@ TEST(LegibilityTest, ModeLineLettersDistortionMarkAndNoticesAreReadableFromThree
             std::printf("%dx%d %s: font %d px, cap %d px, %.1f mm, %.1f arcminutes at 3 m on 55 inches\n", d.width,
                         d.height, what, f.size, f.capPx(), mm, arcminutes(mm));
         }
+    }
+}
+
+// The mode menu is read from 3 m like the mode line, and every title and
+// mode fits its item at that size, so the painter need not shrink any
+// (kiosk/app/KioskScreens.cpp: the arrow, a space, the name; titles bold,
+// a group's modes regular and indented by half an em).
+TEST(LegibilityTest, TheModeMenuIsReadFromThreeMetresAndEveryNameFitsItsItem) {
+    constexpr const char* kRegularFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    for (const Display& d : kWallDisplays) {
+        const ScreenLayout l = computeLayout(d.width, d.height, Layout{});
+        const MenuLayout menu =
+            menuLayout(l, ModeMenu{.open = true, .group = std::nullopt, .armed = true}, Mode::Rotate, Scene{});
+        const Font bold(menu.px);
+        EXPECT_GE(bold.capPx(), d.minCapPx) << d.width << "x" << d.height;
+        TTF_Font* regular = TTF_OpenFont(kRegularFont, bold.size);
+        ASSERT_NE(regular, nullptr) << kRegularFont << ": " << TTF_GetError();
+        const double room = menu.items[0].rect.w - 0.5 * menu.px;
+        auto width = [](TTF_Font* font, const std::string& text) {
+            int w = 0, h = 0;
+            TTF_SizeUTF8(font, text.c_str(), &w, &h);
+            return w;
+        };
+        for (const ModeGroup& group : modeGroups()) {
+            EXPECT_LE(width(bold.font, std::string("\u25B2 ") + group.name), room) << group.name;
+            for (const auto& mode : group.modes) {
+                if (!mode) continue;
+                EXPECT_LE(width(bold.font, std::string("\u25B2 ") + toString(*mode)), room) << toString(*mode);
+                EXPECT_LE(width(regular, std::string("\u25B2 ") + toString(*mode)), room - 0.5 * menu.px)
+                    << toString(*mode) << " in its group's list";
+            }
+        }
+        for (const char* label :
+             {"Effects off", "Effects on", "No effects on", "Focus here", "Close menu", "Back to groups"})
+            EXPECT_LE(width(bold.font, label), menu.centre.w - 0.5 * menu.px) << label;
+        TTF_CloseFont(regular);
     }
 }
 

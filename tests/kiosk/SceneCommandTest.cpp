@@ -37,6 +37,31 @@ TEST(SceneCommandTest, HighlightStepsThroughItsFunctionsThenRestrictsToTheFocusT
     EXPECT_EQ(seen, (std::vector<std::string>{"1", "2", "3", "3 focus", "off"}));
 }
 
+// The F+C toggle of 7.2.2 and 7.2.3: every effect off in one step and back
+// as it was; with none on it does nothing; an effect switched on by hand or
+// the reset drops what was set aside.
+TEST(SceneCommandTest, EffectsGoOffAndBackAsTheyWereInOneStep) {
+    Scene s = loadedScene();
+    applyCommand(s, Command(CommandKind::ToggleEffects));
+    EXPECT_FALSE(s.effectsSetAside) << "nothing on, nothing to set aside";
+    applyCommand(s, Command(CommandKind::CycleMapping));
+    applyCommand(s, Command(CommandKind::AdjustMapping, Pane::Volume, 0, glm::dvec3(1.0, 0, 0)));
+    applyCommand(s, Command(CommandKind::CycleHighlight));
+    const FocusContextParams on = s.effects;
+    applyCommand(s, Command(CommandKind::ToggleEffects));
+    EXPECT_FALSE(effectsOn(s));
+    EXPECT_EQ(s.effects.mapping.magnification, on.mapping.magnification) << "the parameters stay";
+    applyCommand(s, Command(CommandKind::ToggleEffects));
+    EXPECT_EQ(s.effects, on);
+    EXPECT_FALSE(s.effectsSetAside);
+    applyCommand(s, Command(CommandKind::ToggleEffects));
+    applyCommand(s, Command(CommandKind::CycleAttenuation));
+    EXPECT_FALSE(s.effectsSetAside) << "an effect switched on by hand";
+    applyCommand(s, Command(CommandKind::ToggleEffects));
+    applyCommand(s, Command(CommandKind::Reset));
+    EXPECT_FALSE(s.effectsSetAside) << "the reset";
+}
+
 TEST(SceneCommandTest, RenderingGoesShadedAsIsMipAndBack) {
     Scene s = loadedScene();
     ASSERT_TRUE(s.shaded);

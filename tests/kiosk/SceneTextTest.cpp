@@ -28,6 +28,24 @@ TEST(SceneTextTest, ViewStateRoundTripsExactly) {
     EXPECT_EQ(restored.layout.maximised, Pane::Sagittal);
 }
 
+// Effects switched off in one step come back after a restart as they were;
+// a view state without the line has none set aside.
+TEST(SceneTextTest, EffectsSwitchedOffRoundTripAndSwitchBackOn) {
+    Scene s = loadedScene();
+    applyCommand(s, Command(CommandKind::CycleMapping));
+    applyCommand(s, Command(CommandKind::CycleAttenuation));
+    const FocusContextParams on = s.effects;
+    applyCommand(s, Command(CommandKind::ToggleEffects));
+    ASSERT_TRUE(s.effectsSetAside);
+    EXPECT_NE(viewStateText(s).find("\neffects-off bifocal distance 0\n"), std::string::npos) << viewStateText(s);
+    Scene restored = loadedScene();
+    ASSERT_TRUE(applyViewState(restored, viewStateText(s), "view.txt").ok());
+    EXPECT_EQ(restored.effectsSetAside, s.effectsSetAside);
+    applyCommand(restored, Command(CommandKind::ToggleEffects));
+    EXPECT_EQ(restored.effects, on);
+    EXPECT_EQ(viewStateText(loadedScene()).find("effects-off"), std::string::npos);
+}
+
 // The three renderings round-trip, and a view state written before shading
 // existed ("render composite") shows what it showed then: unshaded.
 TEST(SceneTextTest, EachRenderingRoundTripsAndOldCompositeStatesStayUnshaded) {
@@ -120,6 +138,8 @@ INSTANTIATE_TEST_SUITE_P(
                     BadView{"Preset", "preset ct-angio", "preset ct-glow", "line 11: unknown preset \"ct-glow\""},
                     BadView{"PresetWords", "preset ct-angio", "preset ct angio", "line 11: unknown preset"},
                     BadView{"OutsideBody", "outside-body hidden", "outside-body maybe", "line 12: outside-body"},
+                    BadView{"EffectsOff", "colour 300", "effects-off bifocal fog 1\ncolour 300",
+                            "line 8: \"effects-off\" needs"},
                     BadView{"Twice", "render shaded\n", "render shaded\ncrop 0 0 0 1 1 1\n", "appears twice"},
                     BadView{"Missing", "opacity ", "opaque ", "has no \"opacity\" line"},
                     BadView{"Projection", "camera perspective", "camera fisheye", "camera projection \"fisheye\""},

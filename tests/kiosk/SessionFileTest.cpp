@@ -46,6 +46,9 @@ TEST(SessionFileTest, RoundTripsAndReplaysToTheSameScene) {
     EXPECT_EQ(parsed->caseId, "phantom");
     EXPECT_EQ(parsed->frameCount(), 21);
     EXPECT_EQ(toText(*parsed), toText(session));
+    EXPECT_EQ(parsed->uiVersion, kUiVersion);
+    EXPECT_EQ(toText(*parsed).rfind("volfocus-session 2\n", 0), 0u)
+        << "new sessions say the UI they were recorded with";
 
     UiMachine replay(testCases());
     Driver(replay, Device::Joystick).openCase(0);
@@ -87,6 +90,7 @@ TEST_P(SessionFileErrors, NameTheFileAndLine) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, SessionFileErrors,
     testing::Values(BadText{"Magic", "volfocus-sessio 1\n", "line 1"}, BadText{"Empty", "", "is empty"},
+                    BadText{"FutureUi", "volfocus-session 3\ncase x\nview\nend\n", "the UI version"},
                     BadText{"NoCase", "volfocus-session 1\nview\nend\n", "names no case"},
                     BadText{"NoView", "volfocus-session 1\ncase x\n", "no starting view"},
                     BadText{"OpenView", "volfocus-session 1\ncase x\nview\nfocus 1\n", "no \"end\""},

@@ -484,6 +484,33 @@ TEST(UiMachineTest, EveryTransitionIsExercised) {
         }
         rd.click({1500, 300});
         collect(rp);
+        // The mode menu: opened, the wheel ignored, closed; a group, back, the option.
+        UiMachine mm = machineIn(State::Explore);
+        Driver md(mm, Device::Joystick);
+        md.tapButton(0);
+        input::InputEvent wheel;
+        wheel.type = input::InputType::Wheel;
+        wheel.x = 1500;
+        wheel.y = 300;
+        wheel.dy = 1;
+        md.input(wheel);
+        md.tapButton(0);
+        md.tapButton(0);
+        md.push(Direction::Right);
+        md.tapButton(2);
+        md.tapButton(1);
+        collect(mm);
+        // A session recorded with the ring.
+        UiMachine ring = machineIn(State::Playback);
+        ring.setReplayedUiVersion(1);
+        for (Role role : {Role::Primary, Role::Back})
+            for (auto k : {EventKind::Press, EventKind::Release}) {
+                UiEvent e = event(k);
+                e.role = role;
+                e.replayed = true;
+                ring.handle(e);
+            }
+        collect(ring);
     }
     for (State s : {State::CaseSelect, State::Loading, State::Explore, State::Playback, State::Error}) {
         UiMachine m = machineIn(s);

@@ -8,6 +8,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <cmath>
+
 namespace volfocus::ui::test {
 
 inline VolumeGeometry testGeometry() {
@@ -42,10 +44,16 @@ inline Scene loadedScene(const std::string& id = "phantom", int width = 1920, in
     return makeScene(id, testGeometry(), testFocus(), testLook(), volumePaneAspect(width, height, Layout{}));
 }
 
-enum class Device { Mouse, Joystick, SpaceMouse };
+enum class Device { Mouse, Joystick, SpaceMouse, Keyboard };
 inline const char* toString(Device d) {
-    return d == Device::Mouse ? "mouse" : d == Device::Joystick ? "joystick" : "spacemouse";
+    constexpr const char* names[] = {"mouse", "joystick", "spacemouse", "keyboard"};
+    return names[static_cast<int>(d)];
 }
+
+// The desk keyboard's keys (SDL keycodes, as kiosk/ui/DeviceBinding.cpp):
+// Return, Tab, Backspace and 'p' are the joystick's buttons 0 to 3.
+inline constexpr int kKeyOfButton[] = {'\r', '\t', '\b', 'p'};
+inline constexpr int kKeyRight = 0x4000004F, kKeyLeft = 0x40000050, kKeyDown = 0x40000051, kKeyUp = 0x40000052;
 
 class Driver {
 public:
@@ -67,10 +75,22 @@ public:
         }
     }
     void button(int index, bool pressed) {
+        if (device_ == Device::Keyboard) {
+            key(kKeyOfButton[index], pressed);
+            return;
+        }
         input::InputEvent e;
         e.type = input::InputType::Button;
         e.device = device_ == Device::SpaceMouse ? input::DeviceClass::SpaceMouse : input::DeviceClass::Joystick;
         e.button = index;
+        e.pressed = pressed;
+        input(e);
+    }
+    void key(int code, bool pressed) {
+        input::InputEvent e;
+        e.type = input::InputType::Key;
+        e.device = input::DeviceClass::Keyboard;
+        e.button = code;
         e.pressed = pressed;
         input(e);
     }
@@ -133,7 +153,38 @@ public:
             click(toolbarButton(ButtonKind::Mode, mode).rect.centre());
             return;
         }
-        for (int i = 0; i < kModeCount && m_.mode() != mode; ++i) tapButton(0);
+        if (m_.mode() == mode) return;
+        const MenuPlace place = menuPlace(mode);
+        tapButton(0);  // the mode menu
+        push(place.group);
+        push(place.slot);
+    }
+    // One choice in the mode menu: the stick, the puck or an arrow key
+    // pushed that way and let go, or a click on the item.
+    void push(Direction d) {
+        const glm::dvec2 v = d == Direction::Up      ? glm::dvec2(0, 1)
+                             : d == Direction::Right ? glm::dvec2(1, 0)
+                             : d == Direction::Down  ? glm::dvec2(0, -1)
+                                                     : glm::dvec2(-1, 0);
+        switch (device_) {
+        case Device::Mouse:
+            for (const MenuItem& item : m_.modeMenuLayout().items)
+                if (item.direction == d) click(item.rect.centre());
+            return;
+        case Device::Joystick: axes({v.x, -v.y, 0, 0, 0, 0}); break;    // SDL's stick y grows downwards
+        case Device::SpaceMouse: axes({v.x, 0, -v.y, 0, 0, 0}); break;  // lifted is tz < 0
+        case Device::Keyboard: {
+            constexpr int arrows[] = {kKeyUp, kKeyRight, kKeyDown, kKeyLeft};
+            key(arrows[static_cast<int>(d)], true);
+            tick(0.1);
+            key(arrows[static_cast<int>(d)], false);
+            tick(0.1);
+            return;
+        }
+        }
+        tick(0.1);
+        axes({});
+        tick(0.1);
     }
     void option() {
         if (device_ == Device::Mouse) click(toolbarButton(ButtonKind::Option).rect.centre());
@@ -166,6 +217,22 @@ public:
             tick(1.0);
             axes({});
             break;
+        case Device::Keyboard: {
+            // The arrows are full deflections: held for the share of the
+            // second that gives the same amount.
+            const int horizontal = x > 0 ? kKeyRight : kKeyLeft, vertical = y > 0 ? kKeyUp : kKeyDown;
+            if (x != 0) {
+                key(horizontal, true);
+                tick(std::abs(x));
+                key(horizontal, false);
+            }
+            if (y != 0) {
+                key(vertical, true);
+                tick(std::abs(y));
+                key(vertical, false);
+            }
+            break;
+        }
         case Device::SpaceMouse:
             // Rotation turns the volume; translation moves the focus or drives the parameters.
             if (m_.mode() == Mode::Rotate) axes({0, 0, 0, -y, 0, -x});
@@ -178,7 +245,7 @@ public:
     void selectPane(Pane target) {
         if (device_ == Device::Mouse) {
             click(pane(target).centre() + glm::dvec2(0.45 * pane(target).w, 0.45 * pane(target).h));
-        } else if (device_ == Device::Joystick) {
+        } else if (device_ == Device::Joystick || device_ == Device::Keyboard) {
             for (int i = 0; i < kPaneCount && m_.scene().layout.active != target; ++i) tapButton(3);
         } else {
             const Mode before = m_.mode();
@@ -217,13 +284,7 @@ public:
             const TileGrid grid = m_.caseGrid();
             click(grid.tiles.at(static_cast<std::size_t>(index - grid.first)).centre());
         } else {
-            while (m_.selectedCase() < index) {
-                if (device_ == Device::Joystick) axes({1, 0, 0, 0, 0, 0});
-                else axes({1, 0, 0, 0, 0, 0});
-                tick(0.1);
-                axes({});
-                tick(0.1);
-            }
+            while (m_.selectedCase() < index) push(Direction::Right);
             tapButton(0);
         }
     }
