@@ -68,13 +68,13 @@ MenuLayout menuLayout(const ScreenLayout& layout, const ModeMenu& menu, Mode cur
     out.area = {c.x - 0.5 * kCrossWidthEm * em, c.y - 0.5 * kCrossHeightEm * em, kCrossWidthEm * em,
                 kCrossHeightEm * em};
     out.centre = {c.x - 0.5 * w, c.y - 0.5 * h, w, h};
-    const std::array<glm::dvec2, kDirectionCount> offsets = {
-        glm::dvec2(0, -(h + gap)), glm::dvec2(w + gap, 0), glm::dvec2(0, h + gap), glm::dvec2(-(w + gap), 0)};
+    const std::array<glm::dvec2, kDirectionCount> offsets = {glm::dvec2(0, -(h + gap)), glm::dvec2(w + gap, 0),
+                                                             glm::dvec2(0, h + gap), glm::dvec2(-(w + gap), 0)};
     const MenuPlace place = menuPlace(current);
     const ModeGroup* group = menu.group ? &kGroups[static_cast<std::size_t>(*menu.group)] : nullptr;
     out.heading = group ? group->name : "Modes";
     out.optionLabel = menuActionLabel(group ? group->action : kTopMenuAction, scene);
-    out.backLabel = group ? "Back to groups" : "Close menu";
+    out.backLabel = group ? "All groups" : "Close menu";
     for (int d = 0; d < kDirectionCount; ++d) {
         MenuItem& item = out.items[static_cast<std::size_t>(d)];
         item.direction = static_cast<D>(d);

@@ -70,9 +70,9 @@ std::optional<Direction> pointedDirection(glm::dvec2 axes);
 struct MenuItem {
     Rect rect;
     Direction direction = Direction::Up;
-    std::string title;               // the group's or the mode's name; empty: a free slot
+    std::string title;                 // the group's or the mode's name; empty: a free slot
     std::array<std::string, 4> modes;  // a group's modes, top level only
-    bool current = false;            // holds the current mode
+    bool current = false;              // holds the current mode
 };
 struct MenuLayout {
     Rect area;    // everything the menu covers

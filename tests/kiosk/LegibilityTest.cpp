@@ -104,7 +104,7 @@ TEST(LegibilityTest, TheModeMenuIsReadFromThreeMetresAndEveryNameFitsItsItem) {
             }
         }
         for (const char* label :
-             {"Effects off", "Effects on", "No effects on", "Focus here", "Close menu", "Back to groups"})
+             {"Effects off", "Effects on", "No effects on", "Focus here", "Close menu", "All groups"})
             EXPECT_LE(width(bold.font, label), menu.centre.w - 0.5 * menu.px) << label;
         TTF_CloseFont(regular);
     }

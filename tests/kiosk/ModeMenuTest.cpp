@@ -219,7 +219,8 @@ TEST(ModeMenuTest, ASessionOfUiVersionOneReplaysWithTheRing) {
 TEST(ModeMenuTest, TheCrossFitsThePanesAndIsReadFromThreeMetres) {
     for (const auto& [w, h] : {std::pair{1920, 1080}, std::pair{3840, 2160}, std::pair{1280, 1024}}) {
         const ScreenLayout l = computeLayout(w, h, Layout{});
-        const MenuLayout menu = menuLayout(l, ModeMenu{.open = true, .group = std::nullopt, .armed = true}, Mode::Rotate, loadedScene());
+        const MenuLayout menu =
+            menuLayout(l, ModeMenu{.open = true, .group = std::nullopt, .armed = true}, Mode::Rotate, loadedScene());
         const Rect panes{0, l.header.h, double(w), l.toolbar.y - l.header.h};
         EXPECT_GE(menu.area.x, panes.x);
         EXPECT_GE(menu.area.y, panes.y);

@@ -41,7 +41,9 @@ constexpr std::array kActions = {Action{"Effects off and on", CommandKind::Toggl
                                  Action{"Reset (held)", CommandKind::Reset},
                                  Action{"Focus here", CommandKind::FocusHere}};
 constexpr int kTargetCount = kModeCount + static_cast<int>(kActions.size());
-std::string targetName(int t) { return t < kModeCount ? toString(static_cast<Mode>(t)) : kActions[t - kModeCount].name; }
+std::string targetName(int t) {
+    return t < kModeCount ? toString(static_cast<Mode>(t)) : kActions[t - kModeCount].name;
+}
 
 struct Press {
     std::string name;
@@ -69,8 +71,7 @@ std::vector<Press> pressesOf(Device device, const UiMachine& m) {
         return out;
     }
     const int buttons = device == Device::SpaceMouse ? 2 : 4;
-    for (int b = 0; b < buttons; ++b)
-        out.push_back({"tap " + std::to_string(b), [b](Driver& d) { d.tapButton(b); }});
+    for (int b = 0; b < buttons; ++b) out.push_back({"tap " + std::to_string(b), [b](Driver& d) { d.tapButton(b); }});
     out.push_back({"hold 0", [](Driver& d) { d.holdReset(kHoldSeconds + 0.1); }});
     for (int dir = 0; dir < kDirectionCount; ++dir)
         out.push_back({std::string("push ") + toString(static_cast<Direction>(dir)),
