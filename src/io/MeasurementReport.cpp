@@ -27,6 +27,9 @@ const DSRCodedEntryValue kTolerance("VF-TOLERANCE", kScheme, "Length tolerance, 
 const DSRCodedEntryValue kRatio("VF-DOMENECK", kScheme, "Dome to neck ratio");
 const DSRCodedEntryValue kLowestRatio("VF-DOMENECK-LOW", kScheme, "Dome to neck ratio, lowest");
 const DSRCodedEntryValue kHighestRatio("VF-DOMENECK-HIGH", kScheme, "Dome to neck ratio, highest");
+const DSRCodedEntryValue kAspectRatio("VF-ASPECT", kScheme, "Aneurysm aspect ratio, height to neck");
+const DSRCodedEntryValue kLowestAspect("VF-ASPECT-LOW", kScheme, "Aneurysm aspect ratio, lowest");
+const DSRCodedEntryValue kHighestAspect("VF-ASPECT-HIGH", kScheme, "Aneurysm aspect ratio, highest");
 const DSRCodedEntryValue kNeckClass("VF-NECKCLASS", kScheme, "Aneurysm neck class");
 const DSRCodedEntryValue kDistortionNote("VF-DISTORTION", kScheme, "Measured through a distortion");
 const DSRCodedEntryValue kCtAngiography("418272005", "SCT", "CT angiography");
@@ -98,10 +101,8 @@ Result<void> addEndPoints(DSRDocumentTree& tree, const MeasurementReport& report
     return success();
 }
 
-}  // namespace
-
-Result<WrittenObject> writeMeasurementReport(const std::filesystem::path& outbox, const CaseInfo& source,
-                                             const MeasurementReport& report) {
+// What writeMeasurementReport refuses before it writes anything.
+Result<void> checkReport(const CaseInfo& source, const MeasurementReport& report) {
     VOLFOCUS_TRY(checkResultsStudy(source));
     if (source.frameOfReferenceUid.empty()) {
         return Error{format("The case of series {} was imported before VolFocus kept the Frame of Reference UID "
@@ -110,6 +111,14 @@ Result<WrittenObject> writeMeasurementReport(const std::filesystem::path& outbox
                             source.seriesUid)};
     }
     if (report.lengths.empty()) return Error{"There are no measurements to report; nothing is written."};
+    return success();
+}
+
+}  // namespace
+
+Result<WrittenObject> writeMeasurementReport(const std::filesystem::path& outbox, const CaseInfo& source,
+                                             const MeasurementReport& report) {
+    VOLFOCUS_TRY(checkReport(source, report));
 
     TID1500_MeasurementReport tid1500(CID7021_MeasurementReportDocumentTitles::ImagingMeasurementReport);
     VOLFOCUS_TRY(check(tid1500.setLanguage(CID5000_Languages::English_US), "language"));
@@ -143,6 +152,16 @@ Result<WrittenObject> writeMeasurementReport(const std::filesystem::path& outbox
         VOLFOCUS_TRY(check(addNumber(group, kHighestRatio, r.highestRatio, kNoUnits), "ratio"));
         VOLFOCUS_TRY(check(group.addQualitativeEvaluation(kNeckClass, neckClassCode(r.neckClass)), "neck class"));
     }
+    if (report.aspect) {
+        const AspectRatio& r = *report.aspect;
+        VOLFOCUS_TRY(check(tid1500.addIndividualMeasurements(OFFalse), "group"));
+        Group& group = tid1500.getIndividualMeasurements();
+        VOLFOCUS_TRY(check(group.setTrackingIdentifier("height/neck"), "tracking identifier"));
+        VOLFOCUS_TRY(check(group.setTrackingUniqueIdentifier(newDicomUid().c_str()), "tracking UID"));
+        VOLFOCUS_TRY(check(addNumber(group, kAspectRatio, r.ratio, kNoUnits), "aspect ratio"));
+        VOLFOCUS_TRY(check(addNumber(group, kLowestAspect, r.lowestRatio, kNoUnits), "aspect ratio"));
+        VOLFOCUS_TRY(check(addNumber(group, kHighestAspect, r.highestRatio, kNoUnits), "aspect ratio"));
+    }
 
     DSRDocument document(DSRTypes::DT_Comprehensive3DSR);
     VOLFOCUS_TRY(check(document.setTreeFromRootTemplate(tid1500), "template"));
@@ -173,6 +192,20 @@ Result<WrittenObject> writeMeasurementReport(const std::filesystem::path& outbox
     ds.findAndGetOFString(DCM_SeriesInstanceUID, uid);
     written.seriesUid = uid.c_str();
     VOLFOCUS_TRY(written.file, writeToOutbox(outbox, file, "SR-" + written.sopInstanceUid + ".dcm"));
+    return written;
+}
+
+Result<std::vector<WrittenObject>> writeViewResults(const std::filesystem::path& outbox, const CaseInfo& source,
+                                                    SecondaryCapture capture, const MeasurementReport& report) {
+    VOLFOCUS_TRY(checkResultsStudy(source));
+    if (!report.lengths.empty()) VOLFOCUS_TRY(checkReport(source, report));
+    std::vector<WrittenObject> written;
+    VOLFOCUS_TRY(auto sc, writeSecondaryCapture(outbox, source, std::move(capture)));
+    written.push_back(std::move(sc));
+    if (!report.lengths.empty()) {
+        VOLFOCUS_TRY(auto sr, writeMeasurementReport(outbox, source, report));
+        written.push_back(std::move(sr));
+    }
     return written;
 }
 

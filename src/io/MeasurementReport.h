@@ -6,7 +6,8 @@
 // end points as a SCOORD3D polyline in the source series' Frame of
 // Reference (0020,0052), so that a viewer can place it on the source
 // images. The dome/neck ratio, its range and the neck's class
-// (core/DomeNeckRatio.h) make one more group. A measurement made through a
+// (core/DomeNeckRatio.h) make one more group, the aspect ratio (height over
+// neck) and its range another. A measurement made through a
 // distortion carries a note saying so: the value is in true mm, the
 // picture it was read off is not to scale.
 
@@ -34,6 +35,7 @@ struct MeasuredLength {
 struct MeasurementReport {
     std::vector<MeasuredLength> lengths;
     std::optional<DomeNeckRatio> domeNeck;
+    std::optional<AspectRatio> aspect;      // the height over the neck
     std::optional<std::string> distortion;  // the mapping's name where one was on
 };
 
@@ -42,5 +44,14 @@ struct MeasurementReport {
 // (its points would have no frame), or a report without measurements.
 Result<WrittenObject> writeMeasurementReport(const std::filesystem::path& outbox, const CaseInfo& source,
                                              const MeasurementReport& report);
+
+// A view's results, as the kiosk's Send to PACS and volfocus-render
+// --export-dicom write them: the capture and, where the view has
+// measurements, their report. Both are checked before either is written, so
+// that a report refused (a case imported before the Frame of Reference was
+// kept) leaves no lone capture behind. The objects written, the capture
+// first.
+Result<std::vector<WrittenObject>> writeViewResults(const std::filesystem::path& outbox, const CaseInfo& source,
+                                                    SecondaryCapture capture, const MeasurementReport& report);
 
 }  // namespace volfocus::io

@@ -149,10 +149,16 @@ MeasurementReport tiltReport(bool distorted) {
     const glm::dvec3 a{-12.25, 30.5, 101.75}, b{-4.125, 33.0, 99.5}, c{10.0, -20.0, 80.0}, d{13.5, -18.25, 80.0};
     r.lengths.push_back({"dome", a, b, {glm::length(b - a), 0.45}});
     r.lengths.push_back({"neck", c, d, {glm::length(d - c), 0.5}});
+    // The height from the neck's centre to the dome's far wall.
+    const glm::dvec3 centre = 0.5 * (c + d), wall{14.0, -9.5, 84.25};
+    r.lengths.push_back({"height", centre, wall, {glm::length(wall - centre), 0.55}});
     r.lengths.push_back({"distance 1", a, d, {glm::length(d - a), 0.6}});
     auto ratio = domeNeckRatio(r.lengths[0].width, r.lengths[1].width);
     EXPECT_TRUE(ratio);
     if (ratio) r.domeNeck = *ratio;
+    auto aspect = aspectRatio(r.lengths[2].width, r.lengths[1].width);
+    EXPECT_TRUE(aspect);
+    if (aspect) r.aspect = *aspect;
     if (distorted) r.distortion = "fisheye";
     return r;
 }
@@ -212,6 +218,17 @@ TEST(DicomResultsTest, MeasurementReportIsValidAndReadsBackItsLengthsAndPoints) 
         std::string lower = dump.output;
         std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char ch) { return std::tolower(ch); });
         EXPECT_NE(lower.find(std::string("\"") + toString(report.domeNeck->neckClass) + "\""), std::string::npos);
+        // The ratios with their ranges, as the kiosk shows them (to 0.001).
+        auto ratioNamed = [&](const std::string& name) {
+            std::smatch m;
+            const std::regex named("NUM:\\([-A-Z]+,99VOLFOCUS,\"" + name + "\"\\)=\"([0-9.]+)\" \\(1,UCUM");
+            return std::regex_search(dump.output, m, named) ? std::stod(m[1]) : -1.0;
+        };
+        EXPECT_NEAR(ratioNamed("Dome to neck ratio"), report.domeNeck->ratio, 0.001) << dump.output;
+        EXPECT_NEAR(ratioNamed("Aneurysm aspect ratio, height to neck"), report.aspect->ratio, 0.001) << dump.output;
+        EXPECT_NEAR(ratioNamed("Aneurysm aspect ratio, lowest"), report.aspect->lowestRatio, 0.001) << dump.output;
+        EXPECT_NEAR(ratioNamed("Aneurysm aspect ratio, highest"), report.aspect->highestRatio, 0.001) << dump.output;
+        EXPECT_NE(dump.output.find("\"Tracking Identifier\")=\"height/neck\""), std::string::npos) << dump.output;
     }
 }
 

@@ -37,28 +37,18 @@ Result<std::vector<std::filesystem::path>> exportView(const std::filesystem::pat
         // domeHeight (core/DomeNeckRatio.h).
         report.lengths.push_back({labels[i], from, to, widthBetween(view.geometry, from, to)});
     }
+    const std::size_t neckAt = view.order.distances + (view.order.dome ? 1 : 0);
     if (view.order.dome && view.order.neck) {
         const io::MeasuredLength& dome = report.lengths[view.order.distances];
-        const io::MeasuredLength& neck = report.lengths[view.order.distances + 1];
-        VOLFOCUS_TRY(report.domeNeck, domeNeckRatio(dome.width, neck.width));
+        VOLFOCUS_TRY(report.domeNeck, domeNeckRatio(dome.width, report.lengths[neckAt].width));
     }
-    // Both checked before either is written: a report refused (a case
-    // imported before the Frame of Reference was kept) leaves no lone
-    // capture behind.
-    if (!report.lengths.empty() && source.frameOfReferenceUid.empty()) {
-        return Error{format("--export-dicom: the case of series {} was imported before VolFocus kept the Frame of "
-                            "Reference UID (0020,0052), so its measurements' points have no frame; import the series "
-                            "again. Nothing is written.",
-                            source.seriesUid)};
+    if (view.order.neck && view.order.height) {
+        VOLFOCUS_TRY(report.aspect, aspectRatio(report.lengths[neckAt + 1].width, report.lengths[neckAt].width));
     }
+    auto written = io::writeViewResults(outbox, source, {view.picture, view.description, view.distortion}, report);
+    if (!written) return Error{"--export-dicom: " + written.error().message};
     std::vector<std::filesystem::path> files;
-    VOLFOCUS_TRY(auto capture,
-                 io::writeSecondaryCapture(outbox, source, {view.picture, view.description, view.distortion}));
-    files.push_back(capture.file);
-    if (!report.lengths.empty()) {
-        VOLFOCUS_TRY(auto sr, io::writeMeasurementReport(outbox, source, report));
-        files.push_back(sr.file);
-    }
+    for (const io::WrittenObject& object : *written) files.push_back(object.file);
     return files;
 }
 
