@@ -30,6 +30,7 @@ add_library(volfocus_kiosk
   CaseLoader.cpp
   FrameTiming.cpp
   LogRedactor.cpp
+  PacsSend.cpp
   SessionPlayer.cpp
   SessionRecorder.cpp
   StatusFile.cpp

@@ -70,7 +70,7 @@ ui::CaseTile caseTile(const io::CaseSummary& c) {
 
 Result<LoadedVolume> prepareVolume(Volume volume, const FocusRegion& focus, const std::string& modality,
                                    const std::string& casePreset) {
-    LoadedVolume out{std::move(volume), focus, {}, std::nullopt, {}, {}, {}, {}};
+    LoadedVolume out{std::move(volume), focus, {}, std::nullopt, {}, {}, {}, {}, std::nullopt};
     out.emptySpace = computeEmptySpaceRanges(out.volume);
     if (gradientTextureFits(out.volume.dimensions())) out.gradients = packGradients(out.volume);
     // The importer's choice; a case from before presets chooses the same way.
@@ -121,7 +121,10 @@ void CaseLoader::start(const std::vector<CaseEntry>& cases, const std::string& i
             focusAroundVoxel(g, (glm::dvec3(g.dimensions) - 1.0) * 0.5, 20.0));
         auto prepared =
             prepareVolume(std::move(loaded->volume), focus, loaded->summary.info.modality, loaded->summary.info.preset);
-        if (prepared) prepared->tile = caseTile(loaded->summary);
+        if (prepared) {
+            prepared->tile = caseTile(loaded->summary);
+            prepared->source = loaded->summary.info;
+        }
         return prepared;
     });
 }

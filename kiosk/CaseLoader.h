@@ -9,6 +9,7 @@
 #include "core/FocusRegion.h"
 #include "core/Result.h"
 #include "core/Volume.h"
+#include "io/CaseInfo.h"
 #include "kiosk/ui/Scene.h"
 #include "kiosk/ui/UiMachine.h"
 
@@ -54,6 +55,10 @@ struct LoadedVolume {
     // Who and what the voxels are, as read with them: the header shows it
     // while the case is open, even after its folder was removed or replaced.
     ui::CaseTile tile;
+    // Where a library case came from (its study, series and patient), for
+    // the results sent to the PACS (kiosk/PacsSend.h); none for a built-in
+    // phantom.
+    std::optional<io::CaseInfo> source;
 };
 
 // The body mask, the default preset and the empty space (with and without

@@ -59,6 +59,7 @@ std::string statusText(long frame, const UiMachine& machine) {
                 text += volfocus::format("measure-start {} {} {}\n", a->x, a->y, a->z);
         }
         if (!machine.measureRefusal().empty()) text += "measure-refused " + machine.measureRefusal() + "\n";
+        if (machine.mode() == Mode::Send) text += "send-state " + machine.modeValues() + "\n";
         if (machine.mode() == Mode::FocusHere)
             if (const auto c = machine.focusCursor()) text += volfocus::format("focus-cursor {} {}\n", c->x, c->y);
         text += viewStateText(machine.scene());

@@ -9,6 +9,7 @@
 #include "kiosk/ui/PaneScreen.h"
 #include "kiosk/ui/SceneText.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -147,6 +148,9 @@ void Kiosk::handleCommands() {
         case CommandKind::CloseCase:
             (void)recorder_.finish();
             machine_.setVolumePicker({});
+            sendPending_ = false;
+            queued_.reset();
+            machine_.setSendState({});
             shown_->close();
             store_.forget();
             break;
@@ -172,9 +176,65 @@ void Kiosk::handleCommands() {
             break;
         }
         case CommandKind::ShowNotice: showNotice(c.text); break;
+        case CommandKind::SendToPacs: requestSend(); break;
         default: break;
         }
     }
+}
+
+void Kiosk::requestSend() {
+    const LoadedVolume* loaded = shown_->loaded();
+    if (!loaded) return;
+    const std::string alias = redactor_.nameOf(shown_->loader().caseId());
+    auto refused = [&](const std::string& why, const std::string& logged) {
+        showNotice(why);
+        machine_.setSendState(why);
+        log_.push_back(volfocus::format("Send to PACS: nothing written for {}: {}", alias, logged));
+    };
+    if (o_.outbox.empty()) {
+        const std::string why = "No outbox: the kiosk was started without --outbox, so nothing is sent.";
+        refused(why, why);
+    } else if (auto ok = checkSendable(loaded->source ? &*loaded->source : nullptr); !ok) {
+        // The sentence names the source (a .vol's path): the log says less.
+        refused(ok.error().message, "its case comes from no DICOM study.");
+    } else {
+        sendPending_ = true;
+    }
+}
+
+// The frame just drawn, before its swap (after it the back buffer's content
+// is undefined): what the surgeon sees, less the toolbar below it.
+void Kiosk::sendDrawnView() {
+    sendPending_ = false;
+    const LoadedVolume* loaded = shown_->loaded();
+    if (!loaded || !loaded->source) return;
+    const int shownRows = std::clamp(static_cast<int>(machine_.layout().toolbar.y), 1, height_);
+    Image image = Image::blank(width_, shownRows, 4);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    // GL's rows go bottom up: the toolbar's are the first height - shownRows.
+    glReadPixels(0, height_ - shownRows, width_, shownRows, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    Image picture = Image::blank(width_, shownRows, 4);
+    for (int y = 0; y < shownRows; ++y)
+        std::copy(image.row(shownRows - 1 - y), image.row(shownRows - 1 - y) + image.rowBytes(), picture.row(y));
+    auto queued = sendView(o_.outbox, &*loaded->source, std::move(picture), machine_.scene());
+    if (!queued) {
+        showNotice(queued.error().message);
+        machine_.setSendState(queued.error().message);
+        log_.push_back("Send to PACS: " + queued.error().message);
+        return;
+    }
+    queued_ = std::move(*queued);
+    showNotice(queuedNotice(*queued_));
+    std::string names;
+    for (const auto* list : {&queued_->captures, &queued_->reports})
+        for (const std::string& name : *list) names += " " + name;
+    log_.push_back(volfocus::format("Send to PACS: queued{} in {}.", names, o_.outbox.string()));
+    pollSendState();
+}
+
+void Kiosk::pollSendState() {
+    if (queued_) machine_.setSendState(sendState(*queued_));
 }
 
 void Kiosk::feed(const input::InputEvent& e, bool replayed) {
@@ -281,6 +341,7 @@ void Kiosk::present() {
                             .loadingCase = loader.caseId(),
                             .loadingSeconds = static_cast<double>(clock_.nowUs() - loader.startUs()) * 1e-6};
     screens_->draw(machine_, shown_->panes(), frame);
+    if (sendPending_) sendDrawnView();
     SDL_GL_SwapWindow(window_);
 }
 
@@ -291,6 +352,8 @@ bool Kiosk::housekeeping(long frame) {
             return false;
         }
     }
+    // The sender's progress, read from the outbox while its mode shows it.
+    if (machine_.mode() == Mode::Send) pollSendState();
     if (!o_.status.empty()) (void)writeFileAtomically(o_.status, statusText(frame, machine_));
     if (machine_.state() == State::Explore || machine_.state() == State::Playback)
         if (auto failed = store_.persist(machine_.scene(), clock_.nowUs(), false)) log_.push_back(*failed);

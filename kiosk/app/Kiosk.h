@@ -5,6 +5,7 @@
 // directory and systemd's watchdog.
 
 #include "kiosk/LogRedactor.h"
+#include "kiosk/PacsSend.h"
 #include "kiosk/SessionPlayer.h"
 #include "kiosk/SessionRecorder.h"
 #include "kiosk/SystemdWatchdog.h"
@@ -57,6 +58,11 @@ private:
     void feed(const input::InputEvent& e, bool replayed);
     void logLine(const std::string& line) const;  // through redactor_
     void showNotice(std::string text);
+    // Send to PACS: refused at once for a case without a study, else the
+    // frame drawn next is read back before its swap and queued.
+    void requestSend();
+    void sendDrawnView();
+    void pollSendState();
 
     Options o_;
     SDL_Window* window_;
@@ -79,6 +85,8 @@ private:
     ViewStateStore store_;
     SystemdWatchdog watchdog_;
     Notice notice_;
+    bool sendPending_ = false;
+    std::optional<QueuedSend> queued_;  // the last send of the shown case
     FrameClock clock_;
 };
 

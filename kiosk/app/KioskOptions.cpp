@@ -13,6 +13,7 @@ const char* const kKioskUsage =
     "  --cases DIR            the case library (default $VOLFOCUS_CASES, else /var/lib/volfocus/cases)\n"
     "  --case ID              open this case at start (a library case, or phantom-tiny, -small, -full)\n"
     "  --state-dir DIR        persist the view (resume after a crash) and snapshots here\n"
+    "  --outbox DIR           Send to PACS queues the view and its measurements here, for volfocus-outbox\n"
     "  --record FILE          record the session of the opened case\n"
     "  --play FILE            play a recorded session\n"
     "  --frames-out DIR       write every frame as PNG (headless; fixed 30 Hz clock)\n"
@@ -44,6 +45,7 @@ Result<Options> parseOptions(int argc, char** argv) {
         } else if (line.is("--case")) o.openCase = line.value();
         else if (line.is("--cases")) o.cases = line.value();
         else if (line.is("--state-dir")) o.stateDir = line.value();
+        else if (line.is("--outbox")) o.outbox = line.value();
         else if (line.is("--record")) o.record = line.value();
         else if (line.is("--play")) o.play = line.value();
         else if (line.is("--frames-out")) o.framesOut = line.value();

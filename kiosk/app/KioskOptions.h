@@ -15,6 +15,9 @@ struct Options {
     int width = 1280, height = 720;
     std::string openCase;
     std::filesystem::path stateDir;
+    // Send to PACS writes here (io/Outbox.h); volfocus-outbox sends from it.
+    // Empty: the kiosk sends nothing, and says so.
+    std::filesystem::path outbox;
     std::filesystem::path record, play, framesOut, joystickScript, evdevReplay, status;
     bool evdev = true;
     bool kioskMode = false, allowRoot = false, timing = false;

@@ -48,6 +48,7 @@ enum class CommandKind {
     SaveSnapshot,
     RestoreSnapshot,
     ShowNotice,  // text = a sentence for the screen (a point Measure mode refused, and why)
+    SendToPacs,  // text = case id: the view on screen and its measurements into the outbox (issue 27)
 };
 
 const char* toString(CommandKind kind);

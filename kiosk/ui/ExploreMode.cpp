@@ -259,6 +259,19 @@ constexpr std::array<ExploreMode, kModeCount> kModes = {{
          return volfocus::format("focus at ({}, {}, {}) mm", std::round(p.x * 10) / 10, std::round(p.y * 10) / 10,
                                  std::round(p.z * 10) / 10);
      }},
+    // The app writes the objects and says what it queued (a notice), then
+    // what became of them (sendState); the joystick's stick does nothing here.
+    {.mode = Mode::Send,
+     .option =
+         [](ModeState&, const Scene& scene, const ScreenLayout&, const Emit& emit) {
+             emit({CommandKind::SendToPacs, Pane::Volume, 0, {}, scene.caseId});
+         },
+     .label = [](const ModeState&, const Scene& scene) -> std::string {
+         return scene.measurements.empty() ? "Send view" : "Send view and measurements";
+     },
+     .values = [](const ModeState& s, const Scene&, const ScreenLayout&) -> std::string {
+         return s.sendState.empty() ? "nothing sent yet: the option queues the view and its measurements" : s.sendState;
+     }},
 }};
 }  // namespace
 

@@ -35,6 +35,9 @@ struct ModeState {
     // The case's picker (kiosk/ui/PaneScreen.h), set by the app; the
     // measure tool holds the same one.
     VolumePicker picker;
+    // Send to PACS: what the app last read of its outbox about the objects
+    // it queued (waiting, sent, refused and why); empty before a send.
+    std::string sendState;
 };
 
 struct ExploreMode {

@@ -205,13 +205,14 @@ const char* toString(CommandKind kind) {
     case CommandKind::MoveMeasurementEnd: return "move-measurement-end";
     case CommandKind::FocusHere: return "focus-here";
     case CommandKind::ShowNotice: return "show-notice";
+    case CommandKind::SendToPacs: return "send-to-pacs";
     }
     return "?";
 }
 
 bool isSceneCommand(CommandKind kind) {
     return kind != CommandKind::OpenCase && kind != CommandKind::CloseCase && kind != CommandKind::SaveSnapshot &&
-           kind != CommandKind::RestoreSnapshot && kind != CommandKind::ShowNotice;
+           kind != CommandKind::RestoreSnapshot && kind != CommandKind::ShowNotice && kind != CommandKind::SendToPacs;
 }
 
 namespace {
@@ -402,7 +403,8 @@ void applyCommand(Scene& scene, const Command& c) {
     case CommandKind::OpenCase:
     case CommandKind::CloseCase:
     case CommandKind::SaveSnapshot:
-    case CommandKind::RestoreSnapshot: break;
+    case CommandKind::RestoreSnapshot:
+    case CommandKind::SendToPacs: break;
     }
 }
 

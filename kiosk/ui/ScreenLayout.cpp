@@ -8,9 +8,9 @@
 namespace volfocus::ui {
 
 const char* toString(Mode mode) {
-    constexpr const char* names[] = {"Rotate",    "Focus move", "Focus size", "Magnify",   "Attenuate",
-                                     "Highlight", "Slice",      "Window",     "Opacity",   "Crop",
-                                     "View",      "Snapshot",   "Measure",    "Dome/neck", "Focus here"};
+    constexpr const char* names[] = {"Rotate",  "Focus move", "Focus size", "Magnify",     "Attenuate", "Highlight",
+                                     "Slice",   "Window",     "Opacity",    "Crop",        "View",      "Snapshot",
+                                     "Measure", "Dome/neck",  "Focus here", "Send to PACS"};
     return names[static_cast<int>(mode)];
 }
 

@@ -43,9 +43,13 @@ enum class Mode {
     // Last, so that the modes before keep their places in the cycle (and
     // one Back from Rotate reaches it): a cursor over the 3D view, and the
     // option moves the focus onto what it shows (core/VolumePick.h).
-    FocusHere
+    FocusHere,
+    // Send to PACS: the option queues the view as a secondary capture and
+    // its measurements as a TID 1500 report into the outbox (issue 27; the
+    // app writes them, kiosk/app/PacsSend.h).
+    Send
 };
-inline constexpr int kModeCount = 15;
+inline constexpr int kModeCount = 16;
 // Measure and Dome/neck place points with the same cursor, clicks and drags.
 inline bool placesPoints(Mode mode) { return mode == Mode::Measure || mode == Mode::DomeNeck; }
 const char* toString(Mode mode);

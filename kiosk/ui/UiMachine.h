@@ -165,6 +165,8 @@ public:
         modes_.measure.setPicker(picker);
         modes_.picker = std::move(picker);
     }
+    // Send to PACS mode's values: the app's reading of its outbox.
+    void setSendState(std::string state) { modes_.sendState = std::move(state); }
 
     // Index in transitions() of the row the last accepted event took.
     int lastTransition() const { return lastTransition_; }

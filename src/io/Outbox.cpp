@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -103,8 +104,16 @@ Result<fs::path> writeToOutbox(const fs::path& dir, DcmFileFormat& file, const s
     std::string temporary = target.string() + ".tmp-XXXXXX";
     const int fd = ::mkstemp(temporary.data());
     if (fd < 0) return Error{format("Cannot create a temporary file beside '{}': {}.", target.string(), reason())};
-    ::close(fd);
     auto discard = [&] { ::unlink(temporary.c_str()); };
+    // mkstemp's 0600, whatever the umask: the sender is another user, in
+    // the outbox's group (systemd/volfocus.sysusers.conf), and reads it.
+    const bool shared = ::fchmod(fd, 0640) == 0;
+    const std::string chmodWhy = shared ? std::string() : reason();
+    ::close(fd);
+    if (!shared) {
+        discard();
+        return Error{format("Cannot make '{}' readable to the sender's group: {}.", temporary, chmodWhy)};
+    }
     const OFCondition saved = file.saveFile(temporary.c_str(), EXS_LittleEndianExplicit);
     if (saved.bad()) {
         discard();

@@ -8,8 +8,8 @@ volfocus_add_test(KioskE2ETest e2e
   SOURCES KioskE2ETest.cpp
   LIBS volfocus::io volfocus::ui)
 target_compile_definitions(KioskE2ETest PRIVATE VOLFOCUS_KIOSK_BINARY="$<TARGET_FILE:volfocus-kiosk>"
-  VOLFOCUS_IMPORT_BINARY="$<TARGET_FILE:volfocus-import>")
-add_dependencies(KioskE2ETest volfocus-kiosk volfocus-import)
+  VOLFOCUS_IMPORT_BINARY="$<TARGET_FILE:volfocus-import>" VOLFOCUS_OUTBOX_BINARY="$<TARGET_FILE:volfocus-outbox>")
+add_dependencies(KioskE2ETest volfocus-kiosk volfocus-import volfocus-outbox)
 
 # The font the kiosk draws with, measured through SDL_ttf (no window).
 find_package(SDL2 REQUIRED)
@@ -20,6 +20,6 @@ volfocus_add_test(LegibilityTest pure
 
 # The kiosk's parts without SDL or GL (kiosk/CMakeLists.txt: volfocus_kiosk).
 volfocus_add_test(KioskTest pure
-  SOURCES CaseLibraryWatcherTest.cpp CaseLoaderTest.cpp FrameTimingTest.cpp LogRedactorTest.cpp SessionPlayerTest.cpp StatusFileTest.cpp
+  SOURCES CaseLibraryWatcherTest.cpp CaseLoaderTest.cpp FrameTimingTest.cpp LogRedactorTest.cpp PacsSendTest.cpp SessionPlayerTest.cpp StatusFileTest.cpp
           SystemdWatchdogTest.cpp ViewStateStoreTest.cpp
   LIBS volfocus::kiosk)

@@ -157,6 +157,12 @@ TEST_P(DeviceReachability, EveryActionFromThisDeviceAlone) {
     d.option();
     EXPECT_TRUE(requested(CommandKind::SaveSnapshot)) << "snapshot";
 
+    // Send to PACS (issue 27): the app writes the view and its measurements.
+    d.selectMode(Mode::Send);
+    EXPECT_EQ(m.mode(), Mode::Send);
+    d.option();
+    EXPECT_TRUE(requested(CommandKind::SendToPacs)) << "send to PACS";
+
     d.holdReset(kHoldSeconds + 0.1);
     EXPECT_EQ(m.scene().effects.mapping.kind, MappingKind::None) << "reset";
     EXPECT_EQ(m.scene().effects.attenuation.mode, AttenuationMode::Off);

@@ -71,7 +71,7 @@ void PrintTo(const CaseOnScreen& c, std::ostream* os) { *os << c.name; }
 const std::map<Mode, std::string> kOptionsSayingTheyDoNothing = {{Mode::Opacity, "No body mask"}};
 
 // The modes whose rates do nothing (their option is all they do).
-const Mode kModesWithoutRates[] = {Mode::Highlight};
+const Mode kModesWithoutRates[] = {Mode::Highlight, Mode::Send};
 
 }  // namespace
 
@@ -126,6 +126,24 @@ TEST_P(ExploreModeRows, EachRowsRatesChangeTheScreen) {
         EXPECT_NE(x.screen(), before) << toString(row.mode) << "'s rates did nothing";
         EXPECT_FALSE(row.params && row.step) << toString(row.mode) << ": the rates either step or drive params";
     }
+}
+
+// Send to PACS: its option asks the app to queue the view of this case,
+// and its values say what the app last read of the outbox.
+TEST(ExploreModeTest, SendAsksTheAppToQueueTheViewAndShowsWhatBecameOfIt) {
+    Exploring x(Mode::Send, loadedScene());
+    EXPECT_EQ(x.row().label(x.state, x.scene), "Send view");
+    const std::string before = x.row().values(x.state, x.scene, x.layout);
+    EXPECT_NE(before.find("nothing sent yet"), std::string::npos) << before;
+    x.row().option(x.state, x.scene, x.layout, x.emit());
+    ASSERT_EQ(x.requests.size(), 1u);
+    EXPECT_EQ(x.requests[0].kind, CommandKind::SendToPacs);
+    EXPECT_EQ(x.requests[0].text, x.scene.caseId);
+    EXPECT_FALSE(isSceneCommand(CommandKind::SendToPacs));
+    x.state.sendState = "view sent, measurements waiting for the sender";
+    EXPECT_EQ(x.row().values(x.state, x.scene, x.layout), x.state.sendState);
+    x.scene.measurements.push_back({glm::dvec3(0.0), glm::dvec3(10.0, 0.0, 0.0), MeasurementKind::Distance});
+    EXPECT_EQ(x.row().label(x.state, x.scene), "Send view and measurements");
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, ExploreModeRows, testing::ValuesIn(kCases),

@@ -4,9 +4,11 @@
 // every frame (--status) and the frames it writes (--frames-out).
 #include "core/CtaPhantom.h"
 #include "io/CaseFile.h"
+#include "io/CaseLibrary.h"
 #include "io/PngImage.h"
 #include "kiosk/ui/ScreenLayout.h"
 #include "support/ChildProcess.h"
+#include "support/Orthanc.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -20,6 +22,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -37,6 +40,7 @@ namespace {
 
 const std::string kKiosk = VOLFOCUS_KIOSK_BINARY;
 const std::string kImport = VOLFOCUS_IMPORT_BINARY;
+const std::string kSender = VOLFOCUS_OUTBOX_BINARY;
 const fs::path kData = fs::path(VOLFOCUS_SOURCE_DIR) / "tests/kiosk/data";
 
 fs::path freshDir(const std::string& name) {
@@ -921,4 +925,193 @@ TEST(KioskE2ETest, AResampledCaseShowsItsMarkAndItsImportWarnings) {
         }
     EXPECT_GT(yellow, 500) << "the heading";
     EXPECT_GT(white, 1500) << "the warnings";
+}
+
+namespace {
+
+// dciodvfy's error lines ("Error - ..."); its warnings are its opinions.
+std::string dciodvfyErrors(const fs::path& file) {
+    const std::string all = volfocus::testing::runCommand("/usr/bin/dciodvfy '" + file.string() + "'").output;
+    std::string errors;
+    std::istringstream lines(all);
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind("Error", 0) == 0) errors += line + "\n";
+    return errors;
+}
+
+// One attribute's value as dcmdump prints it: "(0020,000d) UI [1.2.3]".
+std::string dicomValue(const fs::path& file, const std::string& tag) {
+    const std::string out = volfocus::testing::runCommand("dcmdump +P " + tag + " '" + file.string() + "'").output;
+    const auto open = out.find('['), close = out.find(']');
+    return open == std::string::npos || close == std::string::npos ? "" : out.substr(open + 1, close - open - 1);
+}
+
+std::vector<fs::path> outboxFiles(const fs::path& dir, const std::string& prefix) {
+    std::vector<fs::path> files;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+        if (e.is_regular_file() && e.path().filename().string().rfind(prefix, 0) == 0) files.push_back(e.path());
+    return files;
+}
+
+// Mean absolute difference of R, G and B over rows [0, rows) of two
+// pictures; `flipped`: b upside down.
+double meanDifference(const Image& a, const Image& b, int rows, bool flipped) {
+    double sum = 0.0;
+    long n = 0;
+    for (int y = 0; y < rows; ++y)
+        for (int x = 0; x < std::min(a.width, b.width); ++x) {
+            const std::uint8_t* p = a.row(y) + a.channels * x;
+            const std::uint8_t* q = b.row(flipped ? b.height - 1 - y : y) + b.channels * x;
+            for (int c = 0; c < 3; ++c) sum += std::abs(int(p[c]) - int(q[c]));
+            n += 3;
+        }
+    return n ? sum / double(n) : 0.0;
+}
+
+}  // namespace
+
+// Issue 27, with the joystick alone: on an imported study (phantom-tilt, a
+// real scanner's) a distance is placed in Measure mode, then Send to PACS's
+// option queues the view as a secondary capture and the distance as a
+// TID 1500 report into the outbox: valid for dciodvfy, in the source's
+// study, the length the kiosk showed, the picture the screen showed (right
+// way up, the toolbar left out). The mode's values line says they wait,
+// and, once the real volfocus-outbox has given them to a real PACS (Orthanc,
+// where installed), that they were sent. On a built-in phantom nothing is
+// written and the values line says why.
+TEST(KioskE2ETest, SendToPacsQueuesTheViewAndItsMeasurementOfAStudyAndNothingOfAPhantom) {
+    const fs::path dir = freshDir("send");
+    const fs::path library = dir / "cases", outbox = dir / "outbox";
+    fs::create_directories(library);
+    ASSERT_EQ(runTool(kImport + " " + (fs::path(VOLFOCUS_SHARED_DATA_DIR) / "dicom/phantom-tilt").string() + " " +
+                          (library / "tilt").string(),
+                      dir / "import.log"),
+              0)
+        << slurp(dir / "import.log");
+    // Rotate -> Measure, a point at the cursor (the axial pane's centre),
+    // the stick right, the second point; on to Send to PACS, its option.
+    std::string script = "0 attach\n";
+    int t = 1500;
+    auto press = [&](int b) {
+        script += tap(t, b);
+        t += 300;
+    };
+    for (int i = 0; i < static_cast<int>(ui::Mode::Measure); ++i) press(0);
+    press(1);
+    script += std::to_string(t) + " axis 0 24000\n" + std::to_string(t + 500) + " axis 0 0\n";
+    t += 700;
+    press(1);
+    for (int i = static_cast<int>(ui::Mode::Measure); i < static_cast<int>(ui::Mode::Send); ++i) press(0);
+    press(1);
+    const int sendFrame = t / 33;
+    ChildProcess kiosk = startKiosk({"--cases", library.string(), "--case", "tilt", "--outbox", outbox.string(),
+                                     "--joystick-script", writeScript(dir, script), "--status",
+                                     (dir / "status").string(), "--frames-out", (dir / "frames").string()},
+                                    dir / "log");
+    ASSERT_GT(kiosk.pid(), 0);
+    Status s;
+    const bool queued = volfocus::testing::eventually([&] {
+        s = readStatus(dir / "status");
+        const auto frame = s.values("frame");
+        return !frame.empty() && frame[0] > sendFrame + 30 && s.lines.count("send-state");
+    });
+    ASSERT_TRUE(queued) << slurp(dir / "log") << slurp(dir / "status");
+    EXPECT_EQ(s.lines.at("mode"), "Send to PACS");
+    EXPECT_EQ(s.lines.at("send-state"), "view waiting for the sender, measurements waiting for the sender");
+    const std::vector<double> m = s.values("measurement");
+    ASSERT_EQ(m.size(), 8u) << slurp(dir / "status");
+    EXPECT_GT(m[0], 5.0) << "a distance across the pane";
+    const long lastFrame = static_cast<long>(s.values("frame")[0]);
+
+    const std::vector<fs::path> captures = outboxFiles(outbox, "SC-"), reports = outboxFiles(outbox, "SR-");
+    ASSERT_EQ(captures.size(), 1u) << slurp(dir / "log");
+    ASSERT_EQ(reports.size(), 1u) << slurp(dir / "log");
+    EXPECT_NE(slurp(dir / "log").find("Send to PACS: queued " + captures[0].filename().string()), std::string::npos)
+        << slurp(dir / "log");
+    auto tilt = io::loadCase(library / "tilt");
+    ASSERT_TRUE(tilt) << tilt.error().message;
+    const std::string study = tilt->summary.info.studyUid;
+    ASSERT_FALSE(study.empty());
+    for (const fs::path& file : {captures[0], reports[0]}) {
+        SCOPED_TRACE(file.filename().string());
+        EXPECT_EQ(dciodvfyErrors(file), "");
+        EXPECT_EQ(dicomValue(file, "0020,000d"), study) << "the source's study";
+        EXPECT_EQ(dicomValue(file, "0010,0020"), tilt->summary.info.patientId);
+    }
+    // The report's length is the one the kiosk showed.
+    const auto dump = volfocus::testing::runCommand("dsrdump +Pl +Pc '" + reports[0].string() + "'");
+    std::smatch length;
+    ASSERT_TRUE(std::regex_search(dump.output, length, std::regex(R"re(\(410668003,SCT,"Length"\)="([0-9.]+)")re")))
+        << dump.output;
+    EXPECT_NEAR(std::stod(length[1]), m[0], 0.01) << dump.output;
+    EXPECT_NE(dump.output.find("SCOORD3D"), std::string::npos) << dump.output;
+
+    // The capture is the screen above the toolbar, right way up: against
+    // the last frame (the same view; the notice, drawn just above the
+    // toolbar at this size, left out), and against it upside down.
+    const ui::ScreenLayout l = ui::computeLayout(320, 240, ui::Layout{});
+    const fs::path png = dir / "capture.png";
+    ASSERT_EQ(runTool("dcmj2pnm +on '" + captures[0].string() + "' '" + png.string() + "'", dir / "dcmj2pnm.log"), 0)
+        << slurp(dir / "dcmj2pnm.log");
+    auto capture = readPng(png, 4);
+    ASSERT_TRUE(capture.ok()) << capture.error().message;
+    EXPECT_EQ(capture->width, 320);
+    EXPECT_EQ(capture->height, static_cast<int>(l.toolbar.y));
+    auto frame = readPng(dir / "frames" / frameName(lastFrame), 4);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    const int rows = static_cast<int>(l.toolbar.y - 2.5 * l.noticePx);
+    const double same = meanDifference(*capture, *frame, rows, false);
+    Image shown = Image::blank(320, capture->height, 4);  // the frame's rows the capture holds
+    for (int y = 0; y < shown.height; ++y) std::copy(frame->row(y), frame->row(y) + shown.rowBytes(), shown.row(y));
+    const double upsideDown = meanDifference(*capture, shown, rows, true);
+    std::printf("the capture against the screen: mean difference %.3f, upside down %.1f (of 255)\n", same, upsideDown);
+    std::fflush(stdout);  // before the sender's fork copies the buffer
+    EXPECT_LT(same, 1.0);
+    EXPECT_GT(upsideDown, 10.0 * std::max(same, 0.5));
+
+    // The real sender gives them to a real PACS; the kiosk reads that off
+    // the outbox.
+    if (fs::exists(volfocus::testing::kOrthanc)) {
+        const fs::path pacsDir = dir / "pacs";
+        fs::create_directories(pacsDir);
+        const int dicomPort = volfocus::testing::freePort();
+        volfocus::testing::Orthanc pacs(pacsDir, {pacsDir / "storage", volfocus::testing::freePort(), dicomPort, ""});
+        ASSERT_TRUE(pacs.waitUntilUp()) << pacs.log();
+        ChildProcess sender(kSender,
+                            {"--outbox", outbox.string(), "--pacs", "ORTHANC@127.0.0.1:" + std::to_string(dicomPort),
+                             "--aet", "VOLFOCUS", "--once"},
+                            dir / "sender.log");
+        EXPECT_EQ(sender.wait(), 0) << sender.log();
+        const bool sent = volfocus::testing::eventually([&] {
+            s = readStatus(dir / "status");
+            return s.lines.count("send-state") && s.lines.at("send-state") == "view sent, measurements sent";
+        });
+        EXPECT_TRUE(sent) << slurp(dir / "status") << sender.log();
+        EXPECT_NE(pacs.get("/studies").find("\""), std::string::npos) << "the PACS holds a study";
+        pacs.stop();
+    } else {
+        std::printf("no %s (scripts/install-deps.sh installs orthanc): the send itself is not tried\n",
+                    volfocus::testing::kOrthanc);
+    }
+    kiosk.stop(SIGTERM);
+
+    // A built-in phantom: nothing is written, and the values line says why.
+    const fs::path phantomDir = dir / "phantom";
+    fs::create_directories(phantomDir);
+    script = "0 attach\n";
+    t = 1500;
+    for (int i = 0; i < static_cast<int>(ui::Mode::Send); ++i) press(0);
+    press(1);
+    const std::string args = "--case phantom-tiny --outbox " + (phantomDir / "outbox").string() +
+                             " --joystick-script " + writeScript(phantomDir, script) + " --status " +
+                             (phantomDir / "status").string() + " --frames-out " + (phantomDir / "frames").string() +
+                             " --frames " + std::to_string(t / 33 + 20);
+    ASSERT_EQ(runKiosk(args, phantomDir / "log"), 0) << slurp(phantomDir / "log");
+    const Status p = readStatus(phantomDir / "status");
+    EXPECT_EQ(p.lines.count("mode") ? p.lines.at("mode") : "", "Send to PACS") << slurp(phantomDir / "status");
+    const std::string why = p.lines.count("send-state") ? p.lines.at("send-state") : "";
+    EXPECT_NE(why.find("no DICOM study"), std::string::npos) << why;
+    EXPECT_NE(why.find("nothing is written"), std::string::npos) << why;
+    EXPECT_FALSE(fs::exists(phantomDir / "outbox")) << "nothing written";
 }
