@@ -73,6 +73,13 @@ TEST_F(ExportDicomCliGLTest, WritesTheCaptureAndTheReportOfWhatItPrinted) {
     EXPECT_EQ(numbersAfter(dump.output, "SCOORD3D:=\\(POLYLINE,[0-9.]*,([-0-9.e+]+)/").size(), 4u) << dump.output;
     EXPECT_NE(dump.output.find("\"Tracking Identifier\")=\"height\""), std::string::npos) << dump.output;
     EXPECT_NE(dump.output.find("Dome to neck ratio"), std::string::npos) << dump.output;
+    // The aspect ratio it printed (to 0.01) is the report's.
+    const std::vector<double> aspect = numbersAfter(run.output, "\naspect ratio ([0-9.]+) \\(");
+    const std::vector<double> reportedAspect =
+        numbersAfter(dump.output, "\"Aneurysm aspect ratio, height to neck\"\\)=\"([0-9.]+)\"");
+    ASSERT_EQ(aspect.size(), 1u) << run.output;
+    ASSERT_EQ(reportedAspect.size(), 1u) << dump.output;
+    EXPECT_NEAR(reportedAspect[0], aspect[0], 0.005);
     EXPECT_NE(dump.output.find("through the fisheye mapping"), std::string::npos) << dump.output;
     const CommandRun comments = runCommand("dcmdump +P ImageComments +P BurnedInAnnotation '" + sc[1].str() + "'");
     EXPECT_NE(comments.output.find("DISTORTED - NOT TO SCALE"), std::string::npos) << comments.output;
