@@ -114,10 +114,14 @@ Result<fs::path> writeToOutbox(const fs::path& dir, DcmFileFormat& file, const s
         discard();
         return Error{format("Cannot make '{}' readable to the sender's group: {}.", temporary, chmodWhy)};
     }
+    // DCMTK's condition says only that the stream ended ("I/O suspension or
+    // premature end of stream"); the system's reason (a full disk) is errno.
+    errno = 0;
     const OFCondition saved = file.saveFile(temporary.c_str(), EXS_LittleEndianExplicit);
     if (saved.bad()) {
+        const std::string why = errno != 0 ? format("{} ({})", reason(), saved.text()) : std::string(saved.text());
         discard();
-        return Error{format("Cannot write '{}': {}.", target.string(), saved.text())};
+        return Error{format("Cannot write '{}': {}.", target.string(), why)};
     }
     if (auto synced = syncPath(temporary, O_RDONLY); !synced) {
         discard();

@@ -1,5 +1,6 @@
 // Faults of the storage the kiosk writes (its state directory: the
-// persisted view, snapshots) and the importer writes (the case library).
+// persisted view, snapshots; its outbox: Send to PACS) and the importer
+// writes (the case library).
 //
 // Defined behaviour, for every row: the write fails with a sentence that
 // names the file and the system's reason, the file it would have replaced
@@ -17,6 +18,9 @@
 #include "core/Format.h"
 #include "io/CaseFile.h"
 #include "io/CaseLibrary.h"
+#include "io/MeasurementReport.h"
+#include "io/Outbox.h"
+#include "io/SecondaryCapture.h"
 #include "io/SnapshotFile.h"
 
 #include <gtest/gtest.h>
@@ -103,6 +107,41 @@ TEST(StorageFaultTest, AFullCaseLibraryLeavesNoHalfCase) {
             verdict(written ? success() : Result<void>(written.error()), nothingLeft);
         },
         ::testing::ExitedWithCode(0), "Cannot write '.*volume.raw': File too large\\.");
+}
+
+// The outbox (issue 27) full while Send to PACS writes a view: the write
+// fails with the file's name and the reason, what the outbox held before is
+// there as it was, and no half object or temporary file is left for the
+// sender.
+TEST(StorageFaultTest, AFullOutboxFailsTheSendAndKeepsWhatItHeld) {
+    TempDir temp;
+    const fs::path outbox = temp / "outbox";
+    io::CaseInfo source;
+    source.sourceKind = "dicom";
+    source.source = "/data/study";
+    source.patientName = "DOE^JANE";
+    source.patientId = "12345";
+    source.studyUid = "1.2.826.0.1.3680043.2.1125.1";
+    source.seriesUid = "1.2.826.0.1.3680043.2.1125.1.2";
+    source.frameOfReferenceUid = "1.2.826.0.1.3680043.2.1125.1.3";
+    auto waiting = io::writeSecondaryCapture(outbox, source, {Image::blank(16, 16, 3), "3D view", std::nullopt});
+    ASSERT_TRUE(waiting) << waiting.error().message;
+    const std::string before = *readFile(waiting->file, 1 << 20);
+    io::MeasurementReport report;
+    report.lengths.push_back({"distance 1", glm::dvec3(0.0), glm::dvec3(10.0, 0.0, 0.0), {10.0, 0.5}});
+    // 256 x 256 RGB: 192 KiB of pixels.
+    const io::SecondaryCapture big{Image::blank(256, 256, 3), "3D view", std::nullopt};
+    const std::vector<std::string> expected = {waiting->file.filename().string(), io::kOutboxFailed, io::kOutboxSent};
+    EXPECT_EXIT(
+        {
+            limitFileSize(64 * 1024);
+            auto written = io::writeViewResults(outbox, source, big, report);
+            const auto now = readFile(waiting->file, 1 << 20);
+            verdict(written ? success() : Result<void>(written.error()),
+                    now.ok() && *now == before && entries(outbox) == expected &&
+                        entries(outbox / io::kOutboxSent).empty() && entries(outbox / io::kOutboxFailed).empty());
+        },
+        ::testing::ExitedWithCode(0), "Cannot write '.*/outbox/SC-[0-9.]+\\.dcm': File too large \\(.*\\)\\.");
 }
 
 TEST(StorageFaultTest, AReadOnlyStateDirectoryFailsTheWriteWithItsReason) {
