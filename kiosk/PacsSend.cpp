@@ -65,9 +65,9 @@ std::string viewDescription(const Scene& scene) {
 Result<QueuedSend> sendView(const fs::path& outbox, const io::CaseInfo* source, Image picture, const Scene& scene) {
     VOLFOCUS_TRY(checkSendable(source));
     const io::MeasurementReport report = sceneReport(scene);
-    VOLFOCUS_TRY(auto written, io::writeViewResults(outbox, *source,
-                                                    {std::move(picture), viewDescription(scene), report.distortion},
-                                                    report));
+    VOLFOCUS_TRY(
+        auto written,
+        io::writeViewResults(outbox, *source, {std::move(picture), viewDescription(scene), report.distortion}, report));
     QueuedSend queued{outbox, {}, {}};
     for (std::size_t i = 0; i < written.size(); ++i)
         (i == 0 ? queued.captures : queued.reports).push_back(written[i].file.filename().string());

@@ -191,7 +191,12 @@ void Kiosk::requestSend() {
         machine_.setSendState(why);
         log_.push_back(volfocus::format("Send to PACS: nothing written for {}: {}", alias, logged));
     };
-    if (o_.outbox.empty()) {
+    if (machine_.state() == State::Playback) {
+        // A session played for teaching must not store the case's results
+        // in the PACS again, under new UIDs.
+        const std::string why = "A session played back sends nothing to the PACS.";
+        refused(why, why);
+    } else if (o_.outbox.empty()) {
         const std::string why = "No outbox: the kiosk was started without --outbox, so nothing is sent.";
         refused(why, why);
     } else if (auto ok = checkSendable(loaded->source ? &*loaded->source : nullptr); !ok) {

@@ -978,8 +978,9 @@ double meanDifference(const Image& a, const Image& b, int rows, bool flipped) {
 // study, the length the kiosk showed, the picture the screen showed (right
 // way up, the toolbar left out). The mode's values line says they wait,
 // and, once the real volfocus-outbox has given them to a real PACS (Orthanc,
-// where installed), that they were sent. On a built-in phantom nothing is
-// written and the values line says why.
+// where installed), that they were sent. The session played back sends
+// nothing again; on a built-in phantom nothing is written and the values
+// line says why.
 TEST(KioskE2ETest, SendToPacsQueuesTheViewAndItsMeasurementOfAStudyAndNothingOfAPhantom) {
     const fs::path dir = freshDir("send");
     const fs::path library = dir / "cases", outbox = dir / "outbox";
@@ -1005,10 +1006,11 @@ TEST(KioskE2ETest, SendToPacsQueuesTheViewAndItsMeasurementOfAStudyAndNothingOfA
     for (int i = static_cast<int>(ui::Mode::Measure); i < static_cast<int>(ui::Mode::Send); ++i) press(0);
     press(1);
     const int sendFrame = t / 33;
-    ChildProcess kiosk = startKiosk({"--cases", library.string(), "--case", "tilt", "--outbox", outbox.string(),
-                                     "--joystick-script", writeScript(dir, script), "--status",
-                                     (dir / "status").string(), "--frames-out", (dir / "frames").string()},
-                                    dir / "log");
+    ChildProcess kiosk =
+        startKiosk({"--cases", library.string(), "--case", "tilt", "--outbox", outbox.string(), "--joystick-script",
+                    writeScript(dir, script), "--status", (dir / "status").string(), "--frames-out",
+                    (dir / "frames").string(), "--record", (dir / "session.txt").string()},
+                   dir / "log");
     ASSERT_GT(kiosk.pid(), 0);
     Status s;
     const bool queued = volfocus::testing::eventually([&] {
@@ -1095,6 +1097,15 @@ TEST(KioskE2ETest, SendToPacsQueuesTheViewAndItsMeasurementOfAStudyAndNothingOfA
                     volfocus::testing::kOrthanc);
     }
     kiosk.stop(SIGTERM);
+
+    // The session played back (teaching) sends nothing again.
+    const std::string replay = "--cases " + library.string() + " --play " + (dir / "session.txt").string() +
+                               " --outbox " + (dir / "replayed-outbox").string() + " --frames-out " +
+                               (dir / "frames-replayed").string();
+    ASSERT_EQ(runKiosk(replay, dir / "replay.log"), 0) << slurp(dir / "replay.log");
+    EXPECT_NE(slurp(dir / "replay.log").find("A session played back sends nothing to the PACS."), std::string::npos)
+        << slurp(dir / "replay.log");
+    EXPECT_FALSE(fs::exists(dir / "replayed-outbox"));
 
     // A built-in phantom: nothing is written, and the values line says why.
     const fs::path phantomDir = dir / "phantom";

@@ -38,8 +38,8 @@ TEST(PacsSendTest, TheReportNamesEachMeasurementAndReadsTheRatiosOfTheLastPair) 
     Scene scene = loadedScene();
     const glm::dvec3 o{0.0};
     scene.measurements = {
-        {o, {30, 0, 0}, MeasurementKind::Distance},  {o, {10, 0, 0}, MeasurementKind::DomeWidth},
-        {o, {5, 0, 0}, MeasurementKind::NeckWidth},  {{2.5, 0, 0}, {2.5, 8, 0}, MeasurementKind::DomeHeight},
+        {o, {30, 0, 0}, MeasurementKind::Distance}, {o, {10, 0, 0}, MeasurementKind::DomeWidth},
+        {o, {5, 0, 0}, MeasurementKind::NeckWidth}, {{2.5, 0, 0}, {2.5, 8, 0}, MeasurementKind::DomeHeight},
         {o, {0, 12, 0}, MeasurementKind::Distance},
     };
     const io::MeasurementReport r = kiosk::sceneReport(scene);
