@@ -357,8 +357,6 @@ bool Kiosk::housekeeping(long frame) {
             return false;
         }
     }
-    // The sender's progress, read from the outbox while its mode shows it.
-    if (machine_.mode() == Mode::Send) pollSendState();
     if (!o_.status.empty()) (void)writeFileAtomically(o_.status, statusText(frame, machine_));
     if (machine_.state() == State::Explore || machine_.state() == State::Playback)
         if (auto failed = store_.persist(machine_.scene(), clock_.nowUs(), false)) log_.push_back(*failed);
@@ -401,6 +399,8 @@ int Kiosk::run() {
         pollLibrary();
         handleCommands();
         advanceUi();
+        // The sender's progress, read off the outbox while its mode shows it.
+        if (machine_.mode() == Mode::Send) pollSendState();
         hangIfAsked(frame);
         if (auto r = shown_->uploadGradientSlab(); !r) log_.push_back(r.error().message);
         if (auto r = shown_->renderPanes(machine_); !r) {
