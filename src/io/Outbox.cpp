@@ -71,8 +71,16 @@ Result<void> putSourceStudy(DcmItem& item, const CaseInfo& s) {
 Result<void> prepareOutbox(const fs::path& dir) {
     for (const fs::path& p : {dir, dir / kOutboxSent, dir / kOutboxFailed}) {
         std::error_code ec;
-        fs::create_directories(p, ec);
+        const bool created = fs::create_directories(p, ec);
         if (ec) return Error{format("Cannot create the outbox folder '{}': {}.", p.string(), ec.message())};
+        if (!created || p == dir) continue;
+        // The writer (the kiosk, UMask=0077) and the sender are two users in
+        // the outbox's group: sent/ and failed/, made by either, give the
+        // group what the outbox itself gives it, so the sender can move into
+        // them (systemd/volfocus.sysusers.conf).
+        const fs::perms group = fs::status(dir, ec).permissions() & fs::perms::group_all;
+        if (!ec) fs::permissions(p, group, fs::perm_options::add, ec);
+        if (ec) return Error{format("Cannot open the outbox folder '{}' to its group: {}.", p.string(), ec.message())};
     }
     return success();
 }

@@ -36,6 +36,7 @@
 
 #include <grp.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace volfocus {
@@ -142,6 +143,35 @@ TEST(StorageFaultTest, AFullOutboxFailsTheSendAndKeepsWhatItHeld) {
                         entries(outbox / io::kOutboxSent).empty() && entries(outbox / io::kOutboxFailed).empty());
         },
         ::testing::ExitedWithCode(0), "Cannot write '.*/outbox/SC-[0-9.]+\\.dcm': File too large \\(.*\\)\\.");
+}
+
+// The kiosk writes with UMask=0077, the sender is another user in the
+// outbox's group: the folders the kiosk makes in the outbox (sent/,
+// failed/) give the group what the outbox gives it, and its objects are
+// group-readable.
+TEST(StorageFaultTest, WhatTheKioskWritesIntoTheOutboxTheSendersGroupMayMove) {
+    TempDir temp;
+    const fs::path outbox = temp / "outbox";
+    fs::create_directory(outbox);
+    fs::permissions(outbox, fs::perms::owner_all | fs::perms::group_all | fs::perms::set_gid);
+    io::CaseInfo source;
+    source.sourceKind = "dicom";
+    source.studyUid = "1.2.826.0.1.3680043.2.1125.1";
+    source.seriesUid = "1.2.826.0.1.3680043.2.1125.1.2";
+    const io::SecondaryCapture small{Image::blank(16, 16, 3), "3D view", std::nullopt};
+    EXPECT_EXIT(
+        {
+            ::umask(0077);
+            auto written = io::writeSecondaryCapture(outbox, source, small);
+            const auto groupOf = [](const fs::path& p) { return fs::status(p).permissions() & fs::perms::group_all; };
+            std::fprintf(stderr, "%s\n", written ? "written" : written.error().message.c_str());
+            std::_Exit(written && groupOf(outbox / io::kOutboxSent) == fs::perms::group_all &&
+                               groupOf(outbox / io::kOutboxFailed) == fs::perms::group_all &&
+                               groupOf(written->file) == fs::perms::group_read
+                           ? 0
+                           : 1);
+        },
+        ::testing::ExitedWithCode(0), "written");
 }
 
 TEST(StorageFaultTest, AReadOnlyStateDirectoryFailsTheWriteWithItsReason) {
