@@ -14,7 +14,7 @@ using D = Direction;
 constexpr std::array<ModeGroup, kDirectionCount> kGroups = {{
     {"View", {Mode::Rotate, Mode::View, Mode::Slice, Mode::Crop}, MenuAction::None},
     {"Focus", {Mode::FocusMove, Mode::FocusHere, Mode::FocusSize, Mode::Magnify}, MenuAction::FocusHere},
-    {"Tools", {Mode::Measure, Mode::DomeNeck, Mode::Snapshot, std::nullopt}, MenuAction::None},
+    {"Tools", {Mode::Measure, Mode::DomeNeck, Mode::Snapshot, Mode::Send}, MenuAction::None},
     {"Image", {Mode::Window, Mode::Opacity, Mode::Highlight, Mode::Attenuate}, MenuAction::None},
 }};
 

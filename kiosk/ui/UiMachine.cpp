@@ -111,12 +111,16 @@ struct UiMachine::Impl {
     static void advanceHold(M& m, const E& e) {
         if (m.hold_) m.hold_->seconds += e.dt;
     }
+    // The ring of UI version 1: the modes up to Focus here, as they were
+    // when sessions of that version were recorded.
+    static constexpr int kRingModeCount = static_cast<int>(Mode::FocusHere) + 1;
     static void nextMode(M& m, const E& e) {
-        m.modes_.mode = static_cast<Mode>((static_cast<int>(m.modes_.mode) + 1) % kModeCount);
+        m.modes_.mode = static_cast<Mode>((static_cast<int>(m.modes_.mode) + 1) % kRingModeCount);
         release(m, e);
     }
     static void previousMode(M& m, const E& e) {
-        m.modes_.mode = static_cast<Mode>((static_cast<int>(m.modes_.mode) + kModeCount - 1) % kModeCount);
+        const int at = std::min(static_cast<int>(m.modes_.mode), kRingModeCount);
+        m.modes_.mode = static_cast<Mode>((at + kRingModeCount - 1) % kRingModeCount);
         release(m, e);
     }
     // The mode menu (kiosk/ui/ModeMenu.h).

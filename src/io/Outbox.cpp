@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -70,8 +71,16 @@ Result<void> putSourceStudy(DcmItem& item, const CaseInfo& s) {
 Result<void> prepareOutbox(const fs::path& dir) {
     for (const fs::path& p : {dir, dir / kOutboxSent, dir / kOutboxFailed}) {
         std::error_code ec;
-        fs::create_directories(p, ec);
+        const bool created = fs::create_directories(p, ec);
         if (ec) return Error{format("Cannot create the outbox folder '{}': {}.", p.string(), ec.message())};
+        if (!created || p == dir) continue;
+        // The writer (the kiosk, UMask=0077) and the sender are two users in
+        // the outbox's group: sent/ and failed/, made by either, give the
+        // group what the outbox itself gives it, so the sender can move into
+        // them (systemd/volfocus.sysusers.conf).
+        const fs::perms group = fs::status(dir, ec).permissions() & fs::perms::group_all;
+        if (!ec) fs::permissions(p, group, fs::perm_options::add, ec);
+        if (ec) return Error{format("Cannot open the outbox folder '{}' to its group: {}.", p.string(), ec.message())};
     }
     return success();
 }
@@ -103,12 +112,24 @@ Result<fs::path> writeToOutbox(const fs::path& dir, DcmFileFormat& file, const s
     std::string temporary = target.string() + ".tmp-XXXXXX";
     const int fd = ::mkstemp(temporary.data());
     if (fd < 0) return Error{format("Cannot create a temporary file beside '{}': {}.", target.string(), reason())};
-    ::close(fd);
     auto discard = [&] { ::unlink(temporary.c_str()); };
+    // mkstemp's 0600, whatever the umask: the sender is another user, in
+    // the outbox's group (systemd/volfocus.sysusers.conf), and reads it.
+    const bool shared = ::fchmod(fd, 0640) == 0;
+    const std::string chmodWhy = shared ? std::string() : reason();
+    ::close(fd);
+    if (!shared) {
+        discard();
+        return Error{format("Cannot make '{}' readable to the sender's group: {}.", temporary, chmodWhy)};
+    }
+    // DCMTK's condition says only that the stream ended ("I/O suspension or
+    // premature end of stream"); the system's reason (a full disk) is errno.
+    errno = 0;
     const OFCondition saved = file.saveFile(temporary.c_str(), EXS_LittleEndianExplicit);
     if (saved.bad()) {
+        const std::string why = errno != 0 ? format("{} ({})", reason(), saved.text()) : std::string(saved.text());
         discard();
-        return Error{format("Cannot write '{}': {}.", target.string(), saved.text())};
+        return Error{format("Cannot write '{}': {}.", target.string(), why)};
     }
     if (auto synced = syncPath(temporary, O_RDONLY); !synced) {
         discard();

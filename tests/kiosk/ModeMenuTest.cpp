@@ -93,7 +93,7 @@ TEST(ModeMenuTest, AStickHeldWhenTheMenuOpensChoosesNothingUntilAtRest) {
     EXPECT_EQ(m.modeMenu().group, Direction::Right);
 }
 
-TEST(ModeMenuTest, PrimaryAndBackGoUpALevelAndAFreeSlotChoosesNothing) {
+TEST(ModeMenuTest, PrimaryAndBackGoUpALevel) {
     UiMachine m = exploring();
     Driver d(m, Device::Joystick);
     d.tapButton(0);
@@ -110,18 +110,6 @@ TEST(ModeMenuTest, PrimaryAndBackGoUpALevelAndAFreeSlotChoosesNothing) {
     d.tapButton(2);
     EXPECT_FALSE(m.modeMenu().open);
     EXPECT_EQ(m.mode(), Mode::Rotate);
-    // A slot of a group with no mode in it leaves the menu open.
-    for (const ModeGroup& group : modeGroups())
-        for (int s = 0; s < kDirectionCount; ++s)
-            if (!group.modes[static_cast<std::size_t>(s)]) {
-                d.tapButton(0);
-                d.push(menuPlace(group.modes[0].value()).group);
-                d.push(static_cast<Direction>(s));
-                EXPECT_TRUE(m.modeMenu().open) << group.name;
-                EXPECT_EQ(m.mode(), Mode::Rotate);
-                d.tapButton(2);
-                d.tapButton(2);
-            }
 }
 
 TEST(ModeMenuTest, TheOptionInTheMenuSwitchesTheEffectsOffAndBackAsTheyWere) {
