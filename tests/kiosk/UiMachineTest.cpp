@@ -324,12 +324,7 @@ TEST(UiMachineTest, TheThesisMouseSchemeInThe3DView) {
     for (int i = 0; i < 4; ++i) d.option();
     ASSERT_EQ(m.scene().effects.attenuation.mode, AttenuationMode::Viewpoint);
     const double power = m.scene().effects.attenuation.viewpointPower;
-    input::InputEvent wheel;
-    wheel.type = input::InputType::Wheel;
-    wheel.x = corner.x;
-    wheel.y = corner.y;
-    wheel.dy = 2;
-    d.input(wheel);
+    d.wheel(corner, 2);
     EXPECT_DOUBLE_EQ(m.scene().effects.attenuation.viewpointPower, power + 2);
 }
 
@@ -412,14 +407,8 @@ TEST(UiMachineTest, EveryTransitionIsExercised) {
             d.axes({});
             d.drag({100, 700}, {20, 20}, 0);
             d.drag({1500, 300}, {20, 20}, 2);
-            input::InputEvent w;
-            w.type = input::InputType::Wheel;
-            w.x = 200;
-            w.y = 300;
-            w.dy = 1;
-            d.input(w);
-            w.x = 1500;
-            d.input(w);
+            d.wheel({200, 300}, 1);
+            d.wheel({1500, 300}, 1);
             collect(m);
         }
     }
@@ -488,12 +477,7 @@ TEST(UiMachineTest, EveryTransitionIsExercised) {
         UiMachine mm = machineIn(State::Explore);
         Driver md(mm, Device::Joystick);
         md.tapButton(0);
-        input::InputEvent wheel;
-        wheel.type = input::InputType::Wheel;
-        wheel.x = 1500;
-        wheel.y = 300;
-        wheel.dy = 1;
-        md.input(wheel);
+        md.wheel({1500, 300}, 1);
         md.tapButton(0);
         md.tapButton(0);
         md.push(Direction::Right);

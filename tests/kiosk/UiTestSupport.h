@@ -132,6 +132,14 @@ public:
         }
         pointer(p, which, false);
     }
+    void wheel(glm::dvec2 p, double notches) {
+        input::InputEvent e;
+        e.type = input::InputType::Wheel;
+        e.x = p.x;
+        e.y = p.y;
+        e.dy = notches;
+        input(e);
+    }
     void axes(const std::array<double, 6>& values) {
         input::InputEvent e;
         e.type = input::InputType::Axes;
