@@ -19,7 +19,7 @@ constexpr std::array<ModeGroup, kDirectionCount> kGroups = {{
 }};
 
 // Sizes in units of the menu's font size.
-constexpr double kItemWidthEm = 8.5;
+constexpr double kItemWidthEm = 9.5;
 constexpr double kLineEm = 1.25;
 constexpr double kItemHeightEm = 5 * kLineEm + 0.5;  // a group's name over its four modes
 constexpr double kGapEm = 0.4;
