@@ -1,6 +1,7 @@
 #include "core/BodyMask.h"
 
 #include "core/Format.h"
+#include "core/HugePages.h"
 #include "core/ParallelFor.h"
 
 #include <algorithm>
@@ -136,7 +137,7 @@ void distanceTransform(std::vector<float>& d, const CellGrid& grid, int threads)
 
 // Squared distance from every cell to the nearest cell where `is` is set.
 std::vector<float> distanceTo(const std::vector<std::uint8_t>& is, const CellGrid& grid, int threads) {
-    std::vector<float> d(is.size());
+    auto d = zeroedVector<float>(is.size());
     for (std::size_t c = 0; c < is.size(); ++c) d[c] = is[c] ? 0.0f : kFar;
     distanceTransform(d, grid, threads);
     return d;
@@ -161,7 +162,7 @@ void forEachFaceNeighbour(const CellGrid& grid, std::size_t c, Visit visit) {
 // the label of the largest, 0 when there are none.
 std::uint32_t largestComponent(const std::vector<std::uint8_t>& set, const CellGrid& grid,
                                std::vector<std::uint32_t>& labels) {
-    labels.assign(set.size(), 0);
+    labels = zeroedVector<std::uint32_t>(set.size());
     std::vector<std::size_t> stack;
     std::uint32_t next = 0;
     std::uint32_t best = 0;
@@ -201,7 +202,7 @@ std::vector<std::uint8_t> claimCells(const std::vector<std::uint8_t>& thresholde
                                      const std::vector<std::uint32_t>& labels, std::uint32_t core, const CellGrid& grid,
                                      double headStartMm, double reachMm) {
     std::vector<std::uint8_t> claim(thresholded.size(), kUnclaimed);
-    std::vector<float> dist(thresholded.size(), kFar);
+    auto dist = filledVector<float>(thresholded.size(), kFar);
     using Entry = std::pair<std::pair<float, std::uint8_t>, std::size_t>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
     const auto headStart = static_cast<float>(headStartMm);

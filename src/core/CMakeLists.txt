@@ -30,6 +30,7 @@ add_library(volfocus_core
   Image.cpp
   Half.cpp
   Highlighting.cpp
+  HugePages.cpp
   LutFile.cpp
   ParallelFor.cpp
   ParseNumber.cpp

@@ -1,6 +1,7 @@
 #include "io/DicomImport.h"
 
 #include "core/Format.h"
+#include "core/HugePages.h"
 #include "core/ParallelFor.h"
 #include "io/DicomCodecs.h"
 #include "io/EncapsulatedFrames.h"
@@ -65,15 +66,39 @@ Result<void> checkPixelFormat(const DicomSeries& series) {
 
 // Stored word -> HU for every word the file can hold: the mask and sign
 // extension of (0028,0101-0103), MONOCHROME1 inversion and the rescale of
-// (0028,1052/1053) in one table.
+// (0028,1052/1053) in one table. The slices of a series nearly always share
+// their layout and rescale, so each thread keeps the last table it built:
+// 65,536 roundings for each of 183 slices were 3 % of an import (issue 28).
 struct ValueTable {
+    int bitsAllocated = 0;
+    int bitsStored = 0;
+    int highBit = 0;
+    int pixelRepresentation = 0;
+    double slope = 0.0;
+    double intercept = 0.0;
+    bool invert = false;
     std::vector<int16_t> hu;
     std::vector<bool> clamped;
+    bool anyClamped = false;
+
+    bool buildsFrom(const DicomPixelFormat& fmt, double s, double i, bool inv) const {
+        return !hu.empty() && bitsAllocated == fmt.bitsAllocated && bitsStored == fmt.bitsStored &&
+               highBit == fmt.highBit && pixelRepresentation == fmt.pixelRepresentation && slope == s &&
+               intercept == i && invert == inv;
+    }
 };
 
 ValueTable buildValueTable(const DicomPixelFormat& fmt, double slope, double intercept, bool invert) {
     const std::size_t size = std::size_t{1} << fmt.bitsAllocated;
-    ValueTable table{std::vector<int16_t>(size), std::vector<bool>(size, false)};
+    ValueTable table{fmt.bitsAllocated,
+                     fmt.bitsStored,
+                     fmt.highBit,
+                     fmt.pixelRepresentation,
+                     slope,
+                     intercept,
+                     invert,
+                     std::vector<int16_t>(size),
+                     std::vector<bool>(size, false)};
     const int shift = fmt.highBit + 1 - fmt.bitsStored;
     const std::uint32_t mask = fmt.bitsStored >= 32 ? 0xFFFFFFFFu : (1u << fmt.bitsStored) - 1u;
     const bool isSigned = fmt.pixelRepresentation == 1;
@@ -89,8 +114,15 @@ ValueTable buildValueTable(const DicomPixelFormat& fmt, double slope, double int
         const double limited = std::clamp(hu, -32768.0, 32767.0);
         table.hu[word] = static_cast<int16_t>(limited);
         table.clamped[word] = limited != hu;
+        table.anyClamped = table.anyClamped || limited != hu;
     }
     return table;
+}
+
+const ValueTable& valueTable(const DicomPixelFormat& fmt, double slope, double intercept, bool invert) {
+    thread_local ValueTable last;
+    if (!last.buildsFrom(fmt, slope, intercept, invert)) last = buildValueTable(fmt, slope, intercept, invert);
+    return last;
 }
 
 using FrameTargets = std::map<int, std::pair<const DicomFrame*, int16_t*>>;
@@ -99,10 +131,11 @@ using FrameTargets = std::map<int, std::pair<const DicomFrame*, int16_t*>>;
 template <typename Word>
 long storeFrame(const Word* stored, std::size_t pixels, const DicomFrame& frame, const DicomPixelFormat& fmt,
                 bool invert, int16_t* out) {
-    const ValueTable table = buildValueTable(fmt, frame.rescaleSlope, frame.rescaleIntercept, invert);
-    for (std::size_t p = 0; p < pixels; ++p) out[p] = table.hu[stored[p]];
+    const ValueTable& table = valueTable(fmt, frame.rescaleSlope, frame.rescaleIntercept, invert);
+    const int16_t* hu = table.hu.data();
+    for (std::size_t p = 0; p < pixels; ++p) out[p] = hu[stored[p]];
     long clamped = 0;
-    if (std::find(table.clamped.begin(), table.clamped.end(), true) != table.clamped.end()) {
+    if (table.anyClamped) {
         for (std::size_t p = 0; p < pixels; ++p) clamped += table.clamped[stored[p]] ? 1 : 0;
     }
     return clamped;
@@ -263,8 +296,8 @@ std::vector<int16_t> resampleStack(const SliceLayout& layout, const std::vector<
     const int rows = layout.sourceSize.y;
     const std::size_t slicePixels = static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows);
     const double outside = static_cast<double>(*std::min_element(source.begin(), source.end()));
-    std::vector<int16_t> voxels(static_cast<std::size_t>(out.x) * static_cast<std::size_t>(out.y) *
-                                static_cast<std::size_t>(out.z));
+    auto voxels = zeroedVector<int16_t>(static_cast<std::size_t>(out.x) * static_cast<std::size_t>(out.y) *
+                                        static_cast<std::size_t>(out.z));
     const double first = layout.planes.front().along;
     // The source plane below each output slice, found in order once, so
     // that the slices can then be resampled in any order.
@@ -408,7 +441,7 @@ Result<ImportedCase> importDicomSeriesUnguarded(const DicomSeries& series, const
                                        series.modality.empty() ? "unknown" : series.modality));
     }
 
-    std::vector<int16_t> stack(sourceBytes / sizeof(int16_t));
+    auto stack = zeroedVector<int16_t>(sourceBytes / sizeof(int16_t));
     const std::size_t slicePixels =
         static_cast<std::size_t>(layout.sourceSize.x) * static_cast<std::size_t>(layout.sourceSize.y);
     // Group the planes by file so that each file is read and decoded once.

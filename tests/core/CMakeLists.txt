@@ -14,6 +14,7 @@ volfocus_add_test(CoreTest pure
     FocusRegionTest.cpp
     HalfTest.cpp
     HighlightingTest.cpp
+    HugePagesTest.cpp
     InsideBodyLeapCodeTest.cpp
     InteractionLevelTest.cpp
     LutFileTest.cpp
