@@ -76,6 +76,12 @@ std::vector<std::uint8_t> thresholdCells(const Volume& volume, const CellGrid& g
 // others start at kFar), exact and separable (Felzenszwalb and Huttenlocher's
 // lower envelope of parabolas, one axis at a time, with that axis' cell size).
 void distanceTransform(std::vector<float>& d, const CellGrid& grid, int threads) {
+    // Lines are taken kGroup at a time, neighbours across the line, and
+    // copied into a tile whose rows are each one cache line of `d`: lines
+    // along z, read one cell at a time, stride 64 KB apart for the full
+    // phantom, which put every cell of a line in one cache set (a third of
+    // the transform's time went on those loads; issue 28).
+    constexpr int kGroup = 16;
     const int longest = std::max({grid.n.x, grid.n.y, grid.n.z});
     for (int axis = 0; axis < 3; ++axis) {
         const int length = grid.n[axis];
@@ -83,52 +89,75 @@ void distanceTransform(std::vector<float>& d, const CellGrid& grid, int threads)
         const std::size_t stride = grid.stride(axis);
         const int a1 = axis == 0 ? 1 : 0;
         const int a2 = axis == 2 ? 1 : 2;
+        const std::size_t across = grid.stride(a1);
         // One plane of lines per part: lines along one axis share no cell.
         parallelFor(static_cast<std::size_t>(grid.n[a2]), threads, [&](std::size_t plane) {
             const int u = static_cast<int>(plane);
+            std::vector<float> tile(static_cast<std::size_t>(longest) * kGroup);
             std::vector<float> line(static_cast<std::size_t>(longest));
-            std::vector<float> out(static_cast<std::size_t>(longest));
             std::vector<int> apex(static_cast<std::size_t>(longest));
             std::vector<double> from(static_cast<std::size_t>(longest) + 1);
-            for (int t = 0; t < grid.n[a1]; ++t) {
+            for (int t0 = 0; t0 < grid.n[a1]; t0 += kGroup) {
+                const int group = std::min(kGroup, grid.n[a1] - t0);
                 glm::ivec3 start(0);
-                start[a1] = t;
+                start[a1] = t0;
                 start[a2] = u;
                 const std::size_t base = grid.index(start.x, start.y, start.z);
-                int parabolas = 0;
                 for (int p = 0; p < length; ++p) {
-                    const float f = d[base + static_cast<std::size_t>(p) * stride];
-                    line[static_cast<std::size_t>(p)] = f;
-                    if (f == kFar) continue;
-                    // The crossing of p's parabola with the envelope's last.
-                    const double xp = p * w;
-                    double s = -std::numeric_limits<double>::infinity();
-                    while (parabolas > 0) {
-                        const int q = apex[static_cast<std::size_t>(parabolas - 1)];
-                        const double xq = q * w;
-                        s = ((static_cast<double>(f) + xp * xp) -
-                             (static_cast<double>(line[static_cast<std::size_t>(q)]) + xq * xq)) /
-                            (2.0 * (xp - xq));
-                        if (s > from[static_cast<std::size_t>(parabolas - 1)]) break;
-                        --parabolas;
+                    const float* in = d.data() + base + static_cast<std::size_t>(p) * stride;
+                    float* row = tile.data() + static_cast<std::size_t>(p) * kGroup;
+                    for (int g = 0; g < group; ++g) row[g] = in[static_cast<std::size_t>(g) * across];
+                }
+                bool changed = false;
+                for (int g = 0; g < group; ++g) {
+                    bool allZero = true;
+                    for (int p = 0; p < length; ++p) {
+                        const float f = tile[static_cast<std::size_t>(p) * kGroup + static_cast<std::size_t>(g)];
+                        line[static_cast<std::size_t>(p)] = f;
+                        allZero = allZero && f == 0.0f;
                     }
-                    if (parabolas == 0) s = -std::numeric_limits<double>::infinity();
-                    apex[static_cast<std::size_t>(parabolas)] = p;
-                    from[static_cast<std::size_t>(parabolas)] = s;
-                    ++parabolas;
+                    // Every cell its own nearest: the line stays 0 (the
+                    // envelope below gives exactly that, more slowly). Most
+                    // lines of the erosion's distances lie in air.
+                    if (allZero) continue;
+                    int parabolas = 0;
+                    for (int p = 0; p < length; ++p) {
+                        const float f = line[static_cast<std::size_t>(p)];
+                        if (f == kFar) continue;
+                        // The crossing of p's parabola with the envelope's last.
+                        const double xp = p * w;
+                        double s = -std::numeric_limits<double>::infinity();
+                        while (parabolas > 0) {
+                            const int q = apex[static_cast<std::size_t>(parabolas - 1)];
+                            const double xq = q * w;
+                            s = ((static_cast<double>(f) + xp * xp) -
+                                 (static_cast<double>(line[static_cast<std::size_t>(q)]) + xq * xq)) /
+                                (2.0 * (xp - xq));
+                            if (s > from[static_cast<std::size_t>(parabolas - 1)]) break;
+                            --parabolas;
+                        }
+                        if (parabolas == 0) s = -std::numeric_limits<double>::infinity();
+                        apex[static_cast<std::size_t>(parabolas)] = p;
+                        from[static_cast<std::size_t>(parabolas)] = s;
+                        ++parabolas;
+                    }
+                    if (parabolas == 0) continue;  // nothing along this line; stays far
+                    changed = true;
+                    int current = 0;
+                    for (int p = 0; p < length; ++p) {
+                        const double xp = p * w;
+                        while (current + 1 < parabolas && from[static_cast<std::size_t>(current + 1)] < xp) ++current;
+                        const int q = apex[static_cast<std::size_t>(current)];
+                        const double dx = xp - q * w;
+                        tile[static_cast<std::size_t>(p) * kGroup + static_cast<std::size_t>(g)] =
+                            static_cast<float>(dx * dx + static_cast<double>(line[static_cast<std::size_t>(q)]));
+                    }
                 }
-                if (parabolas == 0) continue;  // nothing along this line; stays far
-                int current = 0;
+                if (!changed) continue;
                 for (int p = 0; p < length; ++p) {
-                    const double xp = p * w;
-                    while (current + 1 < parabolas && from[static_cast<std::size_t>(current + 1)] < xp) ++current;
-                    const int q = apex[static_cast<std::size_t>(current)];
-                    const double dx = xp - q * w;
-                    out[static_cast<std::size_t>(p)] =
-                        static_cast<float>(dx * dx + static_cast<double>(line[static_cast<std::size_t>(q)]));
-                }
-                for (int p = 0; p < length; ++p) {
-                    d[base + static_cast<std::size_t>(p) * stride] = out[static_cast<std::size_t>(p)];
+                    float* out = d.data() + base + static_cast<std::size_t>(p) * stride;
+                    const float* row = tile.data() + static_cast<std::size_t>(p) * kGroup;
+                    for (int g = 0; g < group; ++g) out[static_cast<std::size_t>(g) * across] = row[g];
                 }
             }
         });
@@ -256,7 +285,12 @@ std::vector<std::uint8_t> claimCells(const std::vector<std::uint8_t>& thresholde
 }
 
 // Step 5: in every slice across `axis`, the cells outside `body` that the
-// slice's border cannot reach without crossing it become body.
+// slice's border cannot reach without crossing it become body. The slice is
+// copied once into a frame of two rings: an outer one of body, so that no
+// step needs a bounds check, and an inner one of open cells, joined all
+// round, from whose corner one flood reaches every open cell that the
+// slice's border reaches. (Reading the neighbours in place, at the strides
+// of slices across x and y, was 12 % of an import; issue 28.)
 void fillSliceHoles(const std::vector<std::uint8_t>& body, std::vector<std::uint8_t>& filled, const CellGrid& grid,
                     int axis, int threads) {
     const int a1 = axis == 0 ? 1 : 0;
@@ -265,44 +299,39 @@ void fillSliceHoles(const std::vector<std::uint8_t>& body, std::vector<std::uint
     const int n2 = grid.n[a2];
     const std::size_t s1 = grid.stride(a1);
     const std::size_t s2 = grid.stride(a2);
+    const std::size_t width = static_cast<std::size_t>(n1) + 4;
+    const std::size_t height = static_cast<std::size_t>(n2) + 4;
+    enum State : std::uint8_t { kOpen = 0, kWall = 1, kReached = 2 };
     // One slice per part: a slice writes only its own cells.
     parallelFor(static_cast<std::size_t>(grid.n[axis]), threads, [&](std::size_t slice) {
-        const int s = static_cast<int>(slice);
-        std::vector<std::uint8_t> reached(static_cast<std::size_t>(n1) * static_cast<std::size_t>(n2));
-        std::vector<std::pair<int, int>> stack;
         glm::ivec3 origin(0);
-        origin[axis] = s;
+        origin[axis] = static_cast<int>(slice);
         const std::size_t base = grid.index(origin.x, origin.y, origin.z);
-        const auto cell = [&](int u, int v) {
-            return base + static_cast<std::size_t>(u) * s1 + static_cast<std::size_t>(v) * s2;
-        };
-        const auto at = [&](int u, int v) {
-            return static_cast<std::size_t>(v) * static_cast<std::size_t>(n1) + static_cast<std::size_t>(u);
-        };
-        const auto enter = [&](int u, int v) {
-            if (u < 0 || v < 0 || u >= n1 || v >= n2 || reached[at(u, v)] || body[cell(u, v)]) return;
-            reached[at(u, v)] = 1;
-            stack.emplace_back(u, v);
-        };
-        for (int u = 0; u < n1; ++u) {
-            enter(u, 0);
-            enter(u, n2 - 1);
+        std::vector<std::uint8_t> state(width * height, kOpen);
+        for (std::size_t u = 0; u < width; ++u) state[u] = state[(height - 1) * width + u] = kWall;
+        for (std::size_t v = 0; v < height; ++v) state[v * width] = state[v * width + width - 1] = kWall;
+        for (int v = 0; v < n2; ++v) {
+            const std::uint8_t* in = body.data() + base + static_cast<std::size_t>(v) * s2;
+            std::uint8_t* row = state.data() + (static_cast<std::size_t>(v) + 2) * width + 2;
+            for (int u = 0; u < n1; ++u) row[u] = in[static_cast<std::size_t>(u) * s1] ? kWall : kOpen;
+        }
+        std::vector<std::size_t> stack{width + 1};
+        state[width + 1] = kReached;
+        while (!stack.empty()) {
+            const std::size_t c = stack.back();
+            stack.pop_back();
+            for (const std::size_t m : {c - 1, c + 1, c - width, c + width}) {
+                if (state[m] != kOpen) continue;
+                state[m] = kReached;
+                stack.push_back(m);
+            }
         }
         for (int v = 0; v < n2; ++v) {
-            enter(0, v);
-            enter(n1 - 1, v);
-        }
-        while (!stack.empty()) {
-            const auto [u, v] = stack.back();
-            stack.pop_back();
-            enter(u - 1, v);
-            enter(u + 1, v);
-            enter(u, v - 1);
-            enter(u, v + 1);
-        }
-        for (int v = 0; v < n2; ++v)
+            const std::uint8_t* row = state.data() + (static_cast<std::size_t>(v) + 2) * width + 2;
+            std::uint8_t* out = filled.data() + base + static_cast<std::size_t>(v) * s2;
             for (int u = 0; u < n1; ++u)
-                if (!reached[at(u, v)]) filled[cell(u, v)] = 1;
+                if (row[u] != kReached) out[static_cast<std::size_t>(u) * s1] = 1;
+        }
     });
 }
 

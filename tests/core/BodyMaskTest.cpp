@@ -194,6 +194,53 @@ TEST(BodyMaskTest, KeepsAThinEarThatTheErosionTakesAway) {
     EXPECT_EQ(voxelsNot(mask, v, false, [&](glm::ivec3 i, std::int16_t) { return t.table(lpsOf(v, i)); }), 0);
 }
 
+// A block of tissue, 120 mm on a side in a 160 mm cube of air, with air
+// where step 5 fills it (a cavity, and a tunnel through the block along each
+// axis: enclosed in the slices across it) and where it does not (a groove on
+// one face, running the block's length: open in every slice).
+bool inBlock(glm::dvec3 p) {
+    return glm::all(glm::greaterThanEqual(p, glm::dvec3(20.0))) && glm::all(glm::lessThan(p, glm::dvec3(140.0)));
+}
+bool cavity(glm::dvec3 p) { return glm::length(p - glm::dvec3(80.0)) < 12.0; }
+bool tunnelAlongX(glm::dvec3 p) { return glm::length(glm::dvec2(p.y - 110.0, p.z - 50.0)) < 5.0; }
+bool tunnelAlongY(glm::dvec3 p) { return glm::length(glm::dvec2(p.x - 110.0, p.z - 110.0)) < 5.0; }
+bool tunnelAlongZ(glm::dvec3 p) { return glm::length(glm::dvec2(p.x - 50.0, p.y - 50.0)) < 5.0; }
+bool groove(glm::dvec3 p) { return p.x >= 116.0 && p.z >= 60.0 && p.z < 86.0; }
+
+struct HolePoint {
+    const char* name;
+    glm::dvec3 mm;
+    bool inside;
+};
+
+const HolePoint kHolePoints[] = {
+    {"the block's tissue", {30.0, 30.0, 30.0}, true},
+    {"the enclosed cavity's centre", {80.0, 80.0, 80.0}, true},
+    {"the tunnel along x, mid-block", {80.0, 110.0, 50.0}, true},
+    {"the tunnel along y, mid-block", {110.0, 80.0, 110.0}, true},
+    {"the tunnel along z, mid-block", {50.0, 50.0, 80.0}, true},
+    {"the open groove's middle", {130.0, 80.0, 73.0}, false},
+    {"the air beyond the block", {150.0, 150.0, 150.0}, false},
+};
+
+TEST(BodyMaskTest, CavitiesAndTunnelsAreFilledButAGrooveOpenInEverySliceIsNot) {
+    const Volume v = volumeOf({80, 80, 80}, {2.0, 2.0, 2.0}, [](glm::dvec3 p) {
+        const bool air = !inBlock(p) || cavity(p) || tunnelAlongX(p) || tunnelAlongY(p) || tunnelAlongZ(p) || groove(p);
+        return air ? -1000.0 : 40.0;
+    });
+    for (const int threads : {1, 3}) {
+        BodyMaskParams params;
+        params.threads = threads;
+        const BodyMask mask = maskOf(v, params);
+        ASSERT_TRUE(mask.bodyFound);
+        for (const HolePoint& point : kHolePoints) {
+            SCOPED_TRACE(point.name);
+            const glm::ivec3 voxel(point.mm / 2.0);
+            EXPECT_EQ(mask.insideVoxel(voxel), point.inside) << "threads " << threads;
+        }
+    }
+}
+
 // A scan with nothing outside the body: a crop inside the patient.
 struct NothingOutsideCase {
     const char* name;
