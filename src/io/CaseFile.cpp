@@ -37,6 +37,28 @@ struct TemporaryDir {
     }
 };
 
+struct OpenFile {
+    int fd = -1;
+    ~OpenFile() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
+Result<void> writeAll(int fd, std::span<const std::byte> bytes, const fs::path& path) {
+    const std::byte* data = bytes.data();
+    std::size_t left = bytes.size();
+    while (left > 0) {
+        const ssize_t n = ::write(fd, data, left);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            return Error{format("Cannot write '{}': {}.", path.string(), std::strerror(errno))};
+        }
+        data += n;
+        left -= static_cast<std::size_t>(n);
+    }
+    return success();
+}
+
 Result<void> syncDirectory(const fs::path& dir) {
     const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
     if (fd < 0) return Error{format("Cannot open '{}' to flush it: {}.", dir.string(), std::strerror(errno))};
@@ -188,19 +210,27 @@ Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const Case
 
     const auto bytes = volumeBytes(volume);
     const std::string checksum = volumeChecksum(bytes);
-    if (auto ok = writeFileAtomically(tmp.path / kVolumeRawName,
-                                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
-        !ok)
-        return ok.error();
-
+    // volume.raw needs no name of its own to be atomic: the folder is
+    // renamed into the library only once everything in it is on disk.
+    const fs::path rawPath = tmp.path / kVolumeRawName;
+    OpenFile raw{::open(rawPath.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600)};
+    if (raw.fd < 0) return Error{format("Cannot create '{}': {}.", rawPath.string(), std::strerror(errno))};
+    VOLFOCUS_TRY(writeAll(raw.fd, bytes, rawPath));
+    // Start the writeback now, so that the disk works while the caller's
+    // work and the thumbnail run; the fsync after them then waits for less.
+    (void)::sync_file_range(raw.fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+    CaseInfo completed = info;
+    if (options.whileFlushing) VOLFOCUS_TRY(options.whileFlushing(completed));
     const glm::ivec3 n = volume.dimensions();
     double position = 0.5;
-    if (info.aneurysmCentreVoxel) position = (info.aneurysmCentreVoxel->z + 0.5) / n.z;
+    if (completed.aneurysmCentreVoxel) position = (completed.aneurysmCentreVoxel->z + 0.5) / n.z;
     const Image thumb =
-        renderThumbnail(volume, SliceOrientation::Axial, position, thumbnailWindow(volume, info), kThumbnailSide);
+        renderThumbnail(volume, SliceOrientation::Axial, position, thumbnailWindow(volume, completed), kThumbnailSide);
     VOLFOCUS_TRY(writePng(tmp.path / kThumbnailName, thumb));
+    if (::fsync(raw.fd) != 0)
+        return Error{format("Cannot flush '{}' to disk: {}.", rawPath.string(), std::strerror(errno))};
 
-    Json doc = caseJson(volume, info, checksum);
+    Json doc = caseJson(volume, completed, checksum);
     VOLFOCUS_TRY(writeFileAtomically(tmp.path / kCaseJsonName, doc.dump()));
     // mkdtemp and mkstemp make private files; a case is read by the kiosk's
     // own user, so it is world-readable like any other installed data.

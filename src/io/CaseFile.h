@@ -18,6 +18,7 @@
 #include "io/Json.h"
 
 #include <filesystem>
+#include <functional>
 
 namespace volfocus::io {
 
@@ -31,6 +32,11 @@ Json caseJson(const Volume& volume, const CaseInfo& info, const std::string& che
 
 struct WriteCaseOptions {
     bool replace = false;  // replace an existing case folder of that name
+    // Work on the case's description that may run while volume.raw goes to
+    // disk (the importer's body mask, which only case.json needs): called
+    // with a copy of `info` once volume.raw is written and its flush begun,
+    // before the flush is awaited. Its error ends the write, leaving nothing.
+    std::function<Result<void>(CaseInfo&)> whileFlushing = nullptr;
 };
 
 // Where writeCase will put a case, checked before any work is done: the

@@ -189,6 +189,56 @@ TEST(CaseLibraryTest, SnapshotsAreSavedIntoTheCaseAndLeaveItIntact) {
     EXPECT_FALSE(saveCaseSnapshot(lib.path(), "x", s).ok());  // not a case folder
 }
 
+// The importer finds the body mask while volume.raw goes to disk
+// (WriteCaseOptions::whileFlushing): what that work adds to the case's
+// description is in case.json, and its failure leaves no case and no
+// temporary folder behind, nor touches the case it was to replace.
+TEST(CaseLibraryTest, WorkWhileTheVolumeFlushesCompletesTheCaseOrLeavesNothing) {
+    TempDir lib;
+    auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny));
+    ASSERT_TRUE(phantom.ok());
+    CaseInfo info;
+    info.modality = "CT";
+    info.sourceKind = "phantom";
+    WriteCaseOptions completing;
+    const std::uintmax_t volumeBytesWritten = phantom->volume.voxels().size_bytes();
+    completing.whileFlushing = [&](CaseInfo& writing) -> Result<void> {
+        // volume.raw is already whole in the temporary folder.
+        std::uintmax_t rawBytes = 0;
+        for (const auto& entry : fs::directory_iterator(lib.path()))
+            if (entry.path().filename().string().starts_with(".complete.tmp-"))
+                rawBytes = fs::file_size(entry.path() / kVolumeRawName);
+        EXPECT_EQ(rawBytes, volumeBytesWritten);
+        EXPECT_EQ(writing.modality, "CT");
+        writing.outsideBodyVoxels = 1234;
+        writing.preset = "ct-angiography";
+        return success();
+    };
+    auto written = writeCase(lib / "complete", phantom->volume, info, completing);
+    ASSERT_TRUE(written.ok()) << written.error().message;
+    auto json = readFile(lib / "complete" / kCaseJsonName, 1 << 20);
+    ASSERT_TRUE(json.ok());
+    EXPECT_TRUE(mentions(*json, "\"outside_body_voxels\": 1234")) << *json;
+    EXPECT_TRUE(mentions(*json, "\"preset\": \"ct-angiography\"")) << *json;
+    EXPECT_TRUE(loadCase(lib / "complete").ok());
+
+    const auto before = readFile(lib / "complete" / kCaseJsonName, 1 << 20);
+    WriteCaseOptions failing;
+    failing.replace = true;
+    failing.whileFlushing = [](CaseInfo&) -> Result<void> { return Error{"The body mask failed on purpose."}; };
+    for (const char* name : {"complete", "fresh"}) {
+        SCOPED_TRACE(name);
+        auto refused = writeCase(lib / name, phantom->volume, info, failing);
+        ASSERT_FALSE(refused.ok());
+        EXPECT_EQ(refused.error().message, "The body mask failed on purpose.");
+    }
+    EXPECT_FALSE(fs::exists(lib / "fresh"));
+    EXPECT_EQ(readFile(lib / "complete" / kCaseJsonName, 1 << 20).value(), before.value());
+    std::vector<std::string> left;
+    for (const auto& entry : fs::directory_iterator(lib.path())) left.push_back(entry.path().filename().string());
+    EXPECT_EQ(left, std::vector<std::string>{"complete"});
+}
+
 TEST(CaseLibraryTest, AMissingLibraryIsAnErrorNamingIt) {
     auto cases = listCases("/nonexistent/volfocus/cases");
     ASSERT_FALSE(cases.ok());

@@ -130,16 +130,25 @@ void printNotes(const std::vector<std::string>& notes, const char* kind) {
 }
 
 int writeAndReport(const fs::path& caseDir, const Volume& volume, const CaseInfo& given, const Options& o) {
+    // The body mask is found while volume.raw goes to disk; `info` is then
+    // what case.json says.
     CaseInfo info = given;
-    auto completed = completeCaseInfo(volume, info, o.threads);
-    if (!completed) {
-        std::cerr << "volfocus-import: " << completed.error().message << "\n";
-        return kSoftware;
-    }
-    auto written = writeCase(caseDir, volume, info, {o.force});
+    bool maskFailed = false;
+    WriteCaseOptions options;
+    options.replace = o.force;
+    options.whileFlushing = [&](CaseInfo& writing) -> Result<void> {
+        auto done = completeCaseInfo(volume, writing, o.threads);
+        if (!done) {
+            maskFailed = true;
+            return done;
+        }
+        info = writing;
+        return success();
+    };
+    auto written = writeCase(caseDir, volume, given, options);
     if (!written) {
         std::cerr << "volfocus-import: " << written.error().message << "\n";
-        return kCannotCreate;
+        return maskFailed ? kSoftware : kCannotCreate;
     }
     printNotes(info.warnings, "warning");
     if (o.json) {
