@@ -5,7 +5,10 @@
 // in the same run. Then (issue 28) the whole volfocus-import command on the
 // full phantom's 183 slices, uncompressed and as JPEG 2000 lossless, on one
 // thread and on every core, beside dcm2niix on the same files when it is
-// installed. Medians; prints markdown.
+// installed, and (when eatmydata is installed) once more with its flushes
+// made no-ops, the work dcm2niix does; then the import's stages timed in
+// this process. Prints the load average at the start and the end. Medians;
+// prints markdown.
 //
 //   volfocus-bench-import [SHARED_DATA_DIR]
 
@@ -15,6 +18,7 @@
 #include "core/ParallelFor.h"
 #include "io/CaseFile.h"
 #include "io/CaseLibrary.h"
+#include "io/DicomCaseImport.h"
 #include "io/DicomExport.h"
 #include "io/DicomImport.h"
 #include "io/DicomScan.h"
@@ -29,6 +33,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -42,8 +47,8 @@
 #include <vector>
 
 using namespace volfocus;
-using io::CaseInfo, io::chooseSeries, io::importDicomSeries, io::loadCase, io::scanDicom, io::writeCase,
-    io::writeDicomSeries;
+using io::CaseInfo, io::chooseSeries, io::completeCaseInfo, io::importDicomSeries, io::loadCase, io::scanDicom,
+    io::writeCase, io::writeDicomSeries;
 namespace fs = std::filesystem;
 
 namespace {
@@ -100,6 +105,12 @@ std::string fixed(double value, int digits) {
     return text;
 }
 
+std::string loadAverage() {
+    double load[3] = {0, 0, 0};
+    if (::getloadavg(load, 3) != 3) return "unknown";
+    return fixed(load[0], 2) + " " + fixed(load[1], 2) + " " + fixed(load[2], 2);
+}
+
 bool installed(const std::string& tool) {
     return std::system(("command -v " + tool + " > /dev/null 2>&1").c_str()) == 0;
 }
@@ -151,38 +162,101 @@ void writeJpeg2000Copy(const fs::path& from, const fs::path& to, const fs::path&
 // The whole volfocus-import command (scan, decode, resample, body mask,
 // checksum, case written) on one thread and on every core, beside dcm2niix
 // on the same files; the JPEG 2000 rows also against the uncompressed
-// import with the same threads. One table, one run.
+// import with the same threads. Then, where eatmydata is installed, the
+// uncompressed import with fsync a no-op: dcm2niix flushes nothing, so that
+// row is the like-for-like comparison (volfocus-import itself always
+// flushes, core/AtomicFile.h). One table, one run.
 void commandRows(const fs::path& uncompressed, const fs::path& jpeg2000, const fs::path& work, int runs) {
     const bool dcm2niix = installed("dcm2niix");
     const int cores = availableCores();
     std::printf("\n| series (183 slices, 512 x 512) | threads | volfocus-import (CPU) | dcm2niix (CPU) | x dcm2niix | "
                 "x uncompressed, same threads |\n|---|---:|---:|---:|---:|---:|\n");
     std::map<int, double> plain;
-    for (const auto& [name, source] :
-         {std::pair{"uncompressed", uncompressed}, std::pair{"JPEG 2000 lossless", jpeg2000}}) {
-        double niiMs = 0;
-        double niiCpuMs = 0;
-        if (dcm2niix) {
+    struct Row {
+        const char* name;
+        fs::path source;
+        const char* wrapper;
+    };
+    std::vector<Row> rows{{"uncompressed", uncompressed, ""}, {"JPEG 2000 lossless", jpeg2000, ""}};
+    if (installed("eatmydata")) rows.push_back({"uncompressed, not flushed (eatmydata)", uncompressed, "eatmydata "});
+    std::map<fs::path, std::pair<double, double>> nii;
+    for (const Row& row : rows) {
+        if (dcm2niix && !nii.count(row.source)) {
             const fs::path out = work / "nii";
             fs::create_directories(out);
-            niiMs = commandMs(
-                runs, format("dcm2niix -z n -b n -f bench -w 1 -o '{}' '{}'", out.string(), source.string()), niiCpuMs);
+            double niiCpuMs = 0;
+            const double niiMs = commandMs(
+                runs, format("dcm2niix -z n -b n -f bench -w 1 -o '{}' '{}'", out.string(), row.source.string()),
+                niiCpuMs);
+            nii[row.source] = {niiMs, niiCpuMs};
         }
+        const auto [niiMs, niiCpuMs] = dcm2niix ? nii[row.source] : std::pair{0.0, 0.0};
         for (const int threads : {1, 0}) {
             double cpuMs = 0;
-            const double ms = commandMs(runs,
-                                        format("'{}' --force --threads {} '{}' '{}'", VOLFOCUS_IMPORT_BINARY, threads,
-                                               source.string(), (work / "case-cli").string()),
-                                        cpuMs);
-            const bool isPlain = source == uncompressed;
-            if (isPlain) plain[threads] = ms;
+            const double ms =
+                commandMs(runs,
+                          format("{}'{}' --force --threads {} '{}' '{}'", row.wrapper, VOLFOCUS_IMPORT_BINARY, threads,
+                                 row.source.string(), (work / "case-cli").string()),
+                          cpuMs);
+            const bool isPlain = row.source == uncompressed;
+            if (isPlain && !*row.wrapper) plain[threads] = ms;
             const std::string threadsText = threads == 0 ? format("all ({})", cores) : "1";
             const std::string niiText =
                 dcm2niix ? fixed(niiMs, 0) + " ms (" + fixed(niiCpuMs, 0) + ")" : std::string("not installed");
             const std::string niiRatio = dcm2niix ? fixed(ms / niiMs, 2) : std::string();
-            const std::string plainRatio = isPlain ? std::string("1.00") : fixed(ms / plain[threads], 2);
-            std::printf("| %s | %s | %.0f ms (%.0f) | %s | %s | %s |\n", name, threadsText.c_str(), ms, cpuMs,
+            const std::string plainRatio = fixed(ms / plain[threads], 2);
+            std::printf("| %s | %s | %.0f ms (%.0f) | %s | %s | %s |\n", row.name, threadsText.c_str(), ms, cpuMs,
                         niiText.c_str(), niiRatio.c_str(), plainRatio.c_str());
+        }
+    }
+}
+
+// volfocus-import's stages in this process, medians: scan the headers and
+// choose the series; decode, sort and resample (importDicomSeries); the
+// body mask and preset (completeCaseInfo); the case written and flushed
+// (writeCase: checksum, volume.raw, thumbnail, case.json, fsync each).
+void stageRows(const std::vector<std::pair<const char*, fs::path>>& sources, const fs::path& work, int runs) {
+    std::printf("\n| series (in this process) | threads | scan | decode | body mask | write + flush | total |\n"
+                "|---|---:|---:|---:|---:|---:|---:|\n");
+    for (const auto& source : sources) {
+        for (const int threads : {1, 0}) {
+            std::vector<double> scanMs, decodeMs, maskMs, writeMs, totalMs;
+            for (int r = 0; r < runs; ++r) {
+                using Clock = std::chrono::steady_clock;
+                const auto since = [](Clock::time_point t) {
+                    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+                };
+                const auto t0 = Clock::now();
+                auto scan = scanDicom(source.second);
+                if (!scan) fail(scan.error().message);
+                std::vector<std::string> notes;
+                auto series = chooseSeries(*scan, std::nullopt, notes);
+                if (!series) fail(series.error().message);
+                scanMs.push_back(since(t0));
+                const auto t1 = Clock::now();
+                io::ImportLimits limits;
+                limits.threads = threads;
+                auto imported = importDicomSeries(**series, limits);
+                if (!imported) fail(imported.error().message);
+                decodeMs.push_back(since(t1));
+                const auto t2 = Clock::now();
+                if (auto done = completeCaseInfo(imported->volume, imported->info, threads); !done)
+                    fail(done.error().message);
+                maskMs.push_back(since(t2));
+                const auto t3 = Clock::now();
+                if (auto written = writeCase(work / "case-stages", imported->volume, imported->info, {true}); !written)
+                    fail(written.error().message);
+                writeMs.push_back(since(t3));
+                totalMs.push_back(since(t0));
+            }
+            const auto median = [](std::vector<double> ms) {
+                std::sort(ms.begin(), ms.end());
+                return ms[ms.size() / 2];
+            };
+            const std::string threadsText = threads == 0 ? format("all ({})", availableCores()) : "1";
+            std::printf("| %s | %s | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n", source.first,
+                        threadsText.c_str(), median(scanMs), median(decodeMs), median(maskMs), median(writeMs),
+                        median(totalMs));
         }
     }
 }
@@ -202,6 +276,7 @@ int main(int argc, char** argv) {
     const fs::path work = fs::temp_directory_path() / ("volfocus-bench-import-" + std::to_string(::getpid()));
     fs::create_directories(work);
 
+    std::printf("Load average at the start: %s\n\n", loadAverage().c_str());
     std::printf("| what | size | median | rate or ratio | target |\n|---|---|---:|---:|---|\n");
     importRow("phantom-tilt (DICOM, tilted, resampled)", shared / "dicom" / "phantom-tilt", 5);
 
@@ -232,6 +307,8 @@ int main(int argc, char** argv) {
                 loadMs, loadMs / plainMs);
     writeJpeg2000Copy(work / "dicom", work / "dicom-j2k", work / "scratch");
     commandRows(work / "dicom", work / "dicom-j2k", work, 5);
+    stageRows({{"uncompressed", work / "dicom"}, {"JPEG 2000 lossless", work / "dicom-j2k"}}, work, 5);
+    std::printf("\nLoad average at the end: %s\n", loadAverage().c_str());
     fs::remove_all(work);
     return 0;
 }

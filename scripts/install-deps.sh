@@ -3,6 +3,7 @@
 # Idempotent: does nothing when every package is already installed.
 #   scripts/install-deps.sh          what the build, the tests and the demo need
 #   scripts/install-deps.sh --bench  also VTK 9, Xvfb and xdotool for bench/vtk and bench/kiosk, dcm2niix
+#                                    and eatmydata
 #                                    for volfocus-bench-import (not CI)
 set -euo pipefail
 
@@ -17,7 +18,7 @@ packages=(
   clang libclang-rt-14-dev clang-format-14 systemd
 )
 if [ "${1:-}" = "--bench" ]; then
-  packages+=(python3-vtk9 xvfb xauth xdotool dcm2niix)
+  packages+=(python3-vtk9 xvfb xauth xdotool dcm2niix eatmydata)
 elif [ $# -gt 0 ]; then
   echo "install-deps: the only option is --bench, not '$1'." >&2
   exit 64
