@@ -12,7 +12,10 @@
 #include <bit>
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <fcntl.h>
+#include <optional>
+#include <thread>
 #include <unistd.h>
 
 namespace volfocus::io {
@@ -57,6 +60,15 @@ Result<void> writeAll(int fd, std::span<const std::byte> bytes, const fs::path& 
         left -= static_cast<std::size_t>(n);
     }
     return success();
+}
+
+// The caller's work, with nothing thrown escaping the thread it runs on.
+Result<void> guarded(const std::function<Result<void>(CaseInfo&)>& work, CaseInfo& info) {
+    try {
+        return work(info);
+    } catch (const std::exception& e) {
+        return Error{format("Completing the case's description failed: {}.", e.what())};
+    }
 }
 
 Result<void> syncDirectory(const fs::path& dir) {
@@ -215,12 +227,21 @@ Result<Json> writeCase(const fs::path& caseDir, const Volume& volume, const Case
     const fs::path rawPath = tmp.path / kVolumeRawName;
     OpenFile raw{::open(rawPath.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600)};
     if (raw.fd < 0) return Error{format("Cannot create '{}': {}.", rawPath.string(), std::strerror(errno))};
-    VOLFOCUS_TRY(writeAll(raw.fd, bytes, rawPath));
-    // Start the writeback now, so that the disk works while the caller's
-    // work and the thumbnail run; the fsync after them then waits for less.
-    (void)::sync_file_range(raw.fd, 0, 0, SYNC_FILE_RANGE_WRITE);
     CaseInfo completed = info;
-    if (options.whileFlushing) VOLFOCUS_TRY(options.whileFlushing(completed));
+    std::optional<Result<void>> worked;
+    {
+        std::jthread beside;
+        if (options.whileFlushing && options.besideTheWrite)
+            beside = std::jthread([&] { worked = guarded(options.whileFlushing, completed); });
+        const Result<void> wrote = writeAll(raw.fd, bytes, rawPath);
+        // Start the writeback now, so that the disk works while the caller's
+        // work and the thumbnail run; the fsync after them then waits for less.
+        if (wrote) (void)::sync_file_range(raw.fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+        if (beside.joinable()) beside.join();
+        VOLFOCUS_TRY(wrote);
+    }
+    if (options.whileFlushing && !worked) worked = guarded(options.whileFlushing, completed);
+    if (worked) VOLFOCUS_TRY(*worked);
     const glm::ivec3 n = volume.dimensions();
     double position = 0.5;
     if (completed.aneurysmCentreVoxel) position = (completed.aneurysmCentreVoxel->z + 0.5) / n.z;

@@ -37,6 +37,10 @@ struct WriteCaseOptions {
     // with a copy of `info` once volume.raw is written and its flush begun,
     // before the flush is awaited. Its error ends the write, leaving nothing.
     std::function<Result<void>(CaseInfo&)> whileFlushing = nullptr;
+    // Run whileFlushing on a thread of its own from the start, beside the
+    // write of volume.raw (the kernel's copy of 96 MB into the page cache
+    // takes a core for 0.1 to 0.2 s): for a caller allowed two cores.
+    bool besideTheWrite = false;
 };
 
 // Where writeCase will put a case, checked before any work is done: the

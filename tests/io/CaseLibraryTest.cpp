@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <stdexcept>
 #include <string_view>
 
 #include <fcntl.h>
@@ -190,53 +191,75 @@ TEST(CaseLibraryTest, SnapshotsAreSavedIntoTheCaseAndLeaveItIntact) {
 }
 
 // The importer finds the body mask while volume.raw goes to disk
-// (WriteCaseOptions::whileFlushing): what that work adds to the case's
-// description is in case.json, and its failure leaves no case and no
+// (WriteCaseOptions::whileFlushing), after its write or, on two cores,
+// beside it: what that work adds to the case's description is in case.json,
+// and its failure (an error or an exception) leaves no case and no
 // temporary folder behind, nor touches the case it was to replace.
+struct BesideCase {
+    const char* name;
+    bool besideTheWrite;
+};
+const BesideCase kBeside[] = {{"afterTheWrite", false}, {"besideTheWrite", true}};
+
 TEST(CaseLibraryTest, WorkWhileTheVolumeFlushesCompletesTheCaseOrLeavesNothing) {
-    TempDir lib;
     auto phantom = makeCtaPhantom(ctaPhantomParams(CtaPhantomSize::Tiny));
     ASSERT_TRUE(phantom.ok());
     CaseInfo info;
     info.modality = "CT";
     info.sourceKind = "phantom";
-    WriteCaseOptions completing;
     const std::uintmax_t volumeBytesWritten = phantom->volume.voxels().size_bytes();
-    completing.whileFlushing = [&](CaseInfo& writing) -> Result<void> {
-        // volume.raw is already whole in the temporary folder.
-        std::uintmax_t rawBytes = 0;
-        for (const auto& entry : fs::directory_iterator(lib.path()))
-            if (entry.path().filename().string().starts_with(".complete.tmp-"))
-                rawBytes = fs::file_size(entry.path() / kVolumeRawName);
-        EXPECT_EQ(rawBytes, volumeBytesWritten);
-        EXPECT_EQ(writing.modality, "CT");
-        writing.outsideBodyVoxels = 1234;
-        writing.preset = "ct-angiography";
-        return success();
-    };
-    auto written = writeCase(lib / "complete", phantom->volume, info, completing);
-    ASSERT_TRUE(written.ok()) << written.error().message;
-    auto json = readFile(lib / "complete" / kCaseJsonName, 1 << 20);
-    ASSERT_TRUE(json.ok());
-    EXPECT_TRUE(mentions(*json, "\"outside_body_voxels\": 1234")) << *json;
-    EXPECT_TRUE(mentions(*json, "\"preset\": \"ct-angiography\"")) << *json;
-    EXPECT_TRUE(loadCase(lib / "complete").ok());
+    for (const BesideCase& c : kBeside) {
+        SCOPED_TRACE(c.name);
+        TempDir lib;
+        WriteCaseOptions completing;
+        completing.besideTheWrite = c.besideTheWrite;
+        completing.whileFlushing = [&](CaseInfo& writing) -> Result<void> {
+            // After the write, volume.raw is already whole in the temporary folder.
+            std::uintmax_t rawBytes = 0;
+            for (const auto& entry : fs::directory_iterator(lib.path()))
+                if (entry.path().filename().string().starts_with(".complete.tmp-"))
+                    rawBytes = fs::file_size(entry.path() / kVolumeRawName);
+            if (!c.besideTheWrite) {
+                EXPECT_EQ(rawBytes, volumeBytesWritten);
+            }
+            EXPECT_EQ(writing.modality, "CT");
+            writing.outsideBodyVoxels = 1234;
+            writing.preset = "ct-angiography";
+            return success();
+        };
+        auto written = writeCase(lib / "complete", phantom->volume, info, completing);
+        ASSERT_TRUE(written.ok()) << written.error().message;
+        auto json = readFile(lib / "complete" / kCaseJsonName, 1 << 20);
+        ASSERT_TRUE(json.ok());
+        EXPECT_TRUE(mentions(*json, "\"outside_body_voxels\": 1234")) << *json;
+        EXPECT_TRUE(mentions(*json, "\"preset\": \"ct-angiography\"")) << *json;
+        EXPECT_TRUE(loadCase(lib / "complete").ok());
 
-    const auto before = readFile(lib / "complete" / kCaseJsonName, 1 << 20);
-    WriteCaseOptions failing;
-    failing.replace = true;
-    failing.whileFlushing = [](CaseInfo&) -> Result<void> { return Error{"The body mask failed on purpose."}; };
-    for (const char* name : {"complete", "fresh"}) {
-        SCOPED_TRACE(name);
-        auto refused = writeCase(lib / name, phantom->volume, info, failing);
-        ASSERT_FALSE(refused.ok());
-        EXPECT_EQ(refused.error().message, "The body mask failed on purpose.");
+        const auto before = readFile(lib / "complete" / kCaseJsonName, 1 << 20);
+        const std::pair<std::function<Result<void>(CaseInfo&)>, const char*> failures[] = {
+            {[](CaseInfo&) -> Result<void> { return Error{"The body mask failed on purpose."}; },
+             "The body mask failed on purpose."},
+            {[](CaseInfo&) -> Result<void> { throw std::runtime_error("thrown on purpose"); },
+             "Completing the case's description failed: thrown on purpose."},
+        };
+        for (const auto& [work, message] : failures) {
+            WriteCaseOptions failing;
+            failing.replace = true;
+            failing.besideTheWrite = c.besideTheWrite;
+            failing.whileFlushing = work;
+            for (const char* name : {"complete", "fresh"}) {
+                SCOPED_TRACE(name);
+                auto refused = writeCase(lib / name, phantom->volume, info, failing);
+                ASSERT_FALSE(refused.ok());
+                EXPECT_EQ(refused.error().message, message);
+            }
+        }
+        EXPECT_FALSE(fs::exists(lib / "fresh"));
+        EXPECT_EQ(readFile(lib / "complete" / kCaseJsonName, 1 << 20).value(), before.value());
+        std::vector<std::string> left;
+        for (const auto& entry : fs::directory_iterator(lib.path())) left.push_back(entry.path().filename().string());
+        EXPECT_EQ(left, std::vector<std::string>{"complete"});
     }
-    EXPECT_FALSE(fs::exists(lib / "fresh"));
-    EXPECT_EQ(readFile(lib / "complete" / kCaseJsonName, 1 << 20).value(), before.value());
-    std::vector<std::string> left;
-    for (const auto& entry : fs::directory_iterator(lib.path())) left.push_back(entry.path().filename().string());
-    EXPECT_EQ(left, std::vector<std::string>{"complete"});
 }
 
 TEST(CaseLibraryTest, AMissingLibraryIsAnErrorNamingIt) {

@@ -130,12 +130,14 @@ void printNotes(const std::vector<std::string>& notes, const char* kind) {
 }
 
 int writeAndReport(const fs::path& caseDir, const Volume& volume, const CaseInfo& given, const Options& o) {
-    // The body mask is found while volume.raw goes to disk; `info` is then
-    // what case.json says.
+    // The body mask is found while volume.raw goes to disk (and, on more
+    // than one thread, while it is written); `info` is then what case.json
+    // says.
     CaseInfo info = given;
     bool maskFailed = false;
     WriteCaseOptions options;
     options.replace = o.force;
+    options.besideTheWrite = o.threads != 1;
     options.whileFlushing = [&](CaseInfo& writing) -> Result<void> {
         auto done = completeCaseInfo(volume, writing, o.threads);
         if (!done) {
