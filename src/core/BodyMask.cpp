@@ -5,6 +5,7 @@
 #include "core/ParallelFor.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -232,7 +233,18 @@ std::vector<std::uint8_t> claimCells(const std::vector<std::uint8_t>& thresholde
                                      double headStartMm, double reachMm) {
     std::vector<std::uint8_t> claim(thresholded.size(), kUnclaimed);
     auto dist = filledVector<float>(thresholded.size(), kFar);
-    using Entry = std::pair<std::pair<float, std::uint8_t>, std::size_t>;
+    // The queue's order is (distance, claimant, cell), the least first, kept
+    // as two integers: no distance is negative, and the bits of non-negative
+    // floats order as their values do (the float pair's compares were a third
+    // of the regrowth; issue 28).
+    struct Entry {
+        std::uint64_t key;  // the distance's bits, then the claimant
+        std::size_t cell;
+        bool operator>(const Entry& other) const { return key != other.key ? key > other.key : cell > other.cell; }
+    };
+    const auto keyOf = [](float d, std::uint8_t who) {
+        return (std::uint64_t{std::bit_cast<std::uint32_t>(d)} << 8) | who;
+    };
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
     const auto headStart = static_cast<float>(headStartMm);
     for (std::size_t c = 0; c < labels.size(); ++c) {
@@ -243,33 +255,47 @@ std::vector<std::uint8_t> claimCells(const std::vector<std::uint8_t>& thresholde
         // Only the cores' rims can reach anything.
         bool rim = false;
         forEachFaceNeighbour(grid, c, [&](std::size_t m) { rim = rim || !labels[m]; });
-        if (rim) queue.push({{dist[c], claim[c]}, c});
+        if (rim) queue.push({keyOf(dist[c], claim[c]), c});
     }
     struct Step {
         glm::ivec3 d;
         float mm;
+        std::ptrdiff_t offset;  // from a cell to this neighbour
     };
     std::vector<Step> steps;
+    const auto planeCells = static_cast<std::ptrdiff_t>(grid.stride(2));
+    const auto rowCells = static_cast<std::ptrdiff_t>(grid.stride(1));
     for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) {
                 if (dx == 0 && dy == 0 && dz == 0) continue;
                 const glm::dvec3 mm = glm::dvec3(dx, dy, dz) * grid.sizeMm;
-                steps.push_back({{dx, dy, dz}, static_cast<float>(std::sqrt(mm.x * mm.x + mm.y * mm.y + mm.z * mm.z))});
+                steps.push_back({{dx, dy, dz},
+                                 static_cast<float>(std::sqrt(mm.x * mm.x + mm.y * mm.y + mm.z * mm.z)),
+                                 dz * planeCells + dy * rowCells + dx});
             }
     const auto reach = static_cast<float>(reachMm);
     const auto nx = static_cast<std::size_t>(grid.n.x);
     const auto ny = static_cast<std::size_t>(grid.n.y);
     while (!queue.empty()) {
-        const auto [key, c] = queue.top();
+        const Entry top = queue.top();
         queue.pop();
-        const auto [d, who] = key;
+        const std::size_t c = top.cell;
+        const float d = std::bit_cast<float>(static_cast<std::uint32_t>(top.key >> 8));
+        const auto who = static_cast<std::uint8_t>(top.key & 0xFF);
         if (d > dist[c] || who != claim[c]) continue;  // superseded
         const glm::ivec3 p(static_cast<int>(c % nx), static_cast<int>((c / nx) % ny), static_cast<int>(c / (nx * ny)));
+        // A cell off the grid's faces has all 26 neighbours on the grid.
+        const bool inner = glm::all(glm::greaterThan(p, glm::ivec3(0))) && glm::all(glm::lessThan(p, grid.n - 1));
         for (const Step& s : steps) {
-            const glm::ivec3 q = p + s.d;
-            if (q.x < 0 || q.y < 0 || q.z < 0 || q.x >= grid.n.x || q.y >= grid.n.y || q.z >= grid.n.z) continue;
-            const std::size_t m = grid.index(q.x, q.y, q.z);
+            std::size_t m = 0;
+            if (inner) {
+                m = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + s.offset);
+            } else {
+                const glm::ivec3 q = p + s.d;
+                if (q.x < 0 || q.y < 0 || q.z < 0 || q.x >= grid.n.x || q.y >= grid.n.y || q.z >= grid.n.z) continue;
+                m = grid.index(q.x, q.y, q.z);
+            }
             if (!thresholded[m] || labels[m]) continue;
             const float nd = d + s.mm;
             if (who == kBody && nd > reach) continue;
@@ -277,7 +303,7 @@ std::vector<std::uint8_t> claimCells(const std::vector<std::uint8_t>& thresholde
             if (nd < dist[m] || (nd == dist[m] && who == kBody && claim[m] != kBody)) {
                 dist[m] = nd;
                 claim[m] = who;
-                queue.push({{nd, who}, m});
+                queue.push({keyOf(nd, who), m});
             }
         }
     }
