@@ -59,27 +59,8 @@ struct Pointing {
     }
 };
 
-// The stick or the puck pushed towards `target` until the focus here
-// cursor is on it, as a hand does it.
-void steer(Pointing& s, glm::dvec2 target) {
-    for (int frame = 0; frame < 600; ++frame) {
-        const glm::dvec2 off = target - s.m.focusCursor().value();
-        if (std::abs(off.x) < 0.5 && std::abs(off.y) < 0.5) break;
-        const glm::dvec2 v = glm::clamp(off / 20.0, -1.0, 1.0);
-        if (s.d.device() == Device::Joystick) s.d.axes({v.x, v.y, 0, 0, 0, 0});
-        else s.d.axes({v.x, 0, v.y, 0, 0, 0});
-        s.d.tick(1.0 / 30.0);
-    }
-    s.d.axes({});
-}
-
 void focusHereAt(Pointing& s, glm::dvec2 target) {
-    if (s.d.device() == Device::Mouse) {
-        s.d.click(target);
-        return;
-    }
-    steer(s, target);
-    s.d.tapButton(1);  // Secondary: the mode's option, "Focus here"
+    s.d.pointAt([&] { return s.m.focusCursor().value(); }, target);
 }
 
 class FocusHereDevices : public testing::TestWithParam<Device> {};

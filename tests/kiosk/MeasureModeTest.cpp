@@ -54,28 +54,9 @@ struct Measuring {
     }
 };
 
-// The stick or the puck pushed towards `target` until the cursor is on it:
-// rate control, as a hand does it.
-void steer(Measuring& s, glm::dvec2 target) {
-    for (int frame = 0; frame < 600; ++frame) {
-        const glm::dvec2 off = target - s.m.measureCursor();
-        if (std::abs(off.x) < 0.5 && std::abs(off.y) < 0.5) break;
-        const glm::dvec2 v = glm::clamp(off / 20.0, -1.0, 1.0);
-        if (s.d.device() == Device::Joystick) s.d.axes({v.x, v.y, 0, 0, 0, 0});  // stick y grows down
-        else s.d.axes({v.x, 0, v.y, 0, 0, 0});                                   // puck: tz > 0 pushes down
-        s.d.tick(1.0 / 30.0);
-    }
-    s.d.axes({});
-}
-
 // One point placed at `target` the device's way.
 void place(Measuring& s, glm::dvec2 target) {
-    if (s.d.device() == Device::Mouse) {
-        s.d.click(target);
-        return;
-    }
-    steer(s, target);
-    s.d.tapButton(1);  // Secondary: the mode's option, "Place point"
+    s.d.pointAt([&] { return s.m.measureCursor(); }, target);
 }
 
 class MeasureModeDevices : public testing::TestWithParam<Device> {};

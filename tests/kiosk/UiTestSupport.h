@@ -8,7 +8,10 @@
 
 #include <glm/vec3.hpp>
 
+#include <glm/common.hpp>
+
 #include <cmath>
+#include <functional>
 
 namespace volfocus::ui::test {
 
@@ -146,6 +149,30 @@ public:
         e.device = device_ == Device::SpaceMouse ? input::DeviceClass::SpaceMouse : input::DeviceClass::Joystick;
         e.axes = values;
         input(e);
+    }
+
+    // The stick or the puck pushed towards `target` until `cursor()` (window
+    // pixels) is on it: rate control, slower as it comes near, as a hand does it.
+    void steer(const std::function<glm::dvec2()>& cursor, glm::dvec2 target) {
+        for (int frame = 0; frame < 600; ++frame) {
+            const glm::dvec2 off = target - cursor();
+            if (std::abs(off.x) < 0.5 && std::abs(off.y) < 0.5) break;
+            const glm::dvec2 v = glm::clamp(off / 20.0, -1.0, 1.0);
+            if (device_ == Device::Joystick) axes({v.x, v.y, 0, 0, 0, 0});  // stick y grows down
+            else axes({v.x, 0, v.y, 0, 0, 0});                              // puck: tz > 0 pushes down
+            tick(1.0 / 30.0);
+        }
+        axes({});
+    }
+    // A point given at `target` the device's way: the mouse clicks there;
+    // the stick or the puck steers the cursor there and the option takes it.
+    void pointAt(const std::function<glm::dvec2()>& cursor, glm::dvec2 target) {
+        if (device_ == Device::Mouse) {
+            click(target);
+            return;
+        }
+        steer(cursor, target);
+        tapButton(1);
     }
 
     const ScreenButton& toolbarButton(ButtonKind kind, Mode mode = Mode::Rotate) const {
