@@ -1,4 +1,5 @@
 #include "core/ReferenceRenderer.h"
+#include "UniformVolume.h"
 
 #include <gtest/gtest.h>
 
@@ -7,20 +8,8 @@
 namespace volfocus {
 namespace {
 
-Volume uniformVolume(glm::ivec3 n, int16_t hu, glm::dvec3 spacing = glm::dvec3(1.0)) {
-    auto v = Volume::create(makeAxisAlignedGeometry(n, spacing),
-                            std::vector<int16_t>(static_cast<std::size_t>(n.x) * static_cast<std::size_t>(n.y) *
-                                                     static_cast<std::size_t>(n.z),
-                                                 hu));
-    EXPECT_TRUE(v.ok());
-    return std::move(*v);
-}
-
-// Opacity `a` per opacity unit at 300 HU: ramp value (300 - (c - 0.5)) / (w - 1) + 0.5.
-TransferFunction transferWithOpacity(double a) {
-    const double w = 1001.0;
-    return {{300.0, 200.0}, {300.5 - (a - 0.5) * (w - 1.0), w}};
-}
+using test::transferWithOpacity;
+using test::uniformVolume;
 
 VolumeRenderParams orthographicFront(const Volume& v, double opacity) {
     VolumeRenderParams p;

@@ -4,6 +4,7 @@
 // ray and goes back through the mapping; background picks nothing.
 #include "core/VolumePick.h"
 
+#include "UniformVolume.h"
 #include "core/CaseDefaults.h"
 #include "core/CtaPhantom.h"
 #include "core/DisplayedPoint.h"
@@ -173,20 +174,8 @@ TEST(VolumePickTest, BackgroundAndPixelsBesideTheCropPickNothingAndSayWhy) {
     EXPECT_NE(off->missed.find("off the 3D view"), std::string::npos) << off->missed;
 }
 
-Volume uniformVolume(glm::ivec3 n, int16_t hu) {
-    auto v = Volume::create(makeAxisAlignedGeometry(n, glm::dvec3(1.0)),
-                            std::vector<int16_t>(static_cast<std::size_t>(n.x) * static_cast<std::size_t>(n.y) *
-                                                     static_cast<std::size_t>(n.z),
-                                                 hu));
-    EXPECT_TRUE(v.ok());
-    return std::move(*v);
-}
-
-// Opacity `a` per opacity unit at 300 HU, as ReferenceRendererTest's.
-TransferFunction transferWithOpacity(double a) {
-    const double w = 1001.0;
-    return {{300.0, 200.0}, {300.5 - (a - 0.5) * (w - 1.0), w}};
-}
+using test::transferWithOpacity;
+using test::uniformVolume;
 
 struct SlabDepth {
     const char* name;
