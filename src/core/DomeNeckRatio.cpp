@@ -20,6 +20,16 @@ const char* toString(NeckClass neck) {
 }
 
 namespace {
+// A width over the neck's, and the range it may lie in with each known to
+// its tolerance (validateWidths keeps the neck wider than its own).
+struct RatioRange {
+    double ratio, lowest, highest;
+};
+RatioRange ratioRange(Width a, Width neck) {
+    return {a.mm / neck.mm, std::max(0.0, a.mm - a.toleranceMm) / (neck.mm + neck.toleranceMm),
+            (a.mm + a.toleranceMm) / (neck.mm - neck.toleranceMm)};
+}
+
 Result<void> validateWidths(Width a, Width neck) {
     for (const Width& w : {a, neck})
         if (!std::isfinite(w.mm) || !std::isfinite(w.toleranceMm) || w.mm < 0.0 || w.toleranceMm < 0.0)
@@ -51,9 +61,10 @@ Result<DomeNeckRatio> domeNeckRatio(Width dome, Width neck) {
     DomeNeckRatio r;
     r.dome = dome;
     r.neck = neck;
-    r.ratio = dome.mm / neck.mm;
-    r.lowestRatio = std::max(0.0, dome.mm - dome.toleranceMm) / (neck.mm + neck.toleranceMm);
-    r.highestRatio = (dome.mm + dome.toleranceMm) / (neck.mm - neck.toleranceMm);
+    const RatioRange range = ratioRange(dome, neck);
+    r.ratio = range.ratio;
+    r.lowestRatio = range.lowest;
+    r.highestRatio = range.highest;
     const bool surelyWide = neck.mm - neck.toleranceMm >= kWideNeckMm || r.highestRatio < kWideNeckRatio;
     const bool surelyNarrow = neck.mm + neck.toleranceMm < kWideNeckMm && r.lowestRatio >= kWideNeckRatio;
     r.neckClass = surelyWide ? NeckClass::Wide : surelyNarrow ? NeckClass::Narrow : NeckClass::Borderline;
@@ -69,9 +80,10 @@ Result<AspectRatio> aspectRatio(Width height, Width neck) {
     AspectRatio r;
     r.height = height;
     r.neck = neck;
-    r.ratio = height.mm / neck.mm;
-    r.lowestRatio = std::max(0.0, height.mm - height.toleranceMm) / (neck.mm + neck.toleranceMm);
-    r.highestRatio = (height.mm + height.toleranceMm) / (neck.mm - neck.toleranceMm);
+    const RatioRange range = ratioRange(height, neck);
+    r.ratio = range.ratio;
+    r.lowestRatio = range.lowest;
+    r.highestRatio = range.highest;
     return r;
 }
 
