@@ -18,6 +18,7 @@ add_library(volfocus_core
   Camera.cpp
   CaseDefaults.cpp
   CommandLine.cpp
+  ServiceProcess.cpp
   CropBox.cpp
   CtaPhantom.cpp
   DisplayedBlockGrid.cpp

@@ -22,6 +22,7 @@ volfocus_add_test(CoreTest pure
     ParseNumberTest.cpp
     RefinementBandsTest.cpp
     ReferenceRendererTest.cpp
+    ServiceProcessTest.cpp
     RenderPresetTest.cpp
     ShadingTest.cpp
     SliceScreenTest.cpp

@@ -12,6 +12,7 @@
 
 #include "core/CommandLine.h"
 #include "core/Format.h"
+#include "core/ServiceProcess.h"
 #include "inbox/InboxConfig.h"
 #include "inbox/InboxLog.h"
 #include "inbox/InboxServer.h"
@@ -20,10 +21,7 @@
 #include <dcmtk/oflog/oflog.h>
 
 #include <atomic>
-#include <csignal>
-#include <exception>
 #include <iostream>
-#include <new>
 #include <string>
 
 namespace {
@@ -34,7 +32,7 @@ using namespace volfocus::inbox;
 enum Exit : int {
     kOk = 0,
     kUnavailable = 69,
-    kSoftware = 70,
+    kSoftware = kExitSoftware,
 };
 
 constexpr const char* kUsageText =
@@ -60,10 +58,6 @@ constexpr const char* kUsageText =
     "Exit codes: 0 stopped by SIGTERM, 64 wrong command line, 69 port or spool unavailable,\n"
     "70 internal error.\n";
 
-std::atomic<bool> gStop{false};
-
-extern "C" void requestStop(int) { gStop.store(true); }
-
 std::vector<std::string> splitCallers(const std::string& text) {
     std::vector<std::string> callers;
     std::size_t start = 0;
@@ -73,14 +67,6 @@ std::vector<std::string> splitCallers(const std::string& text) {
         start = comma + 1;
     }
     return callers;
-}
-
-// PS3.5 6.2: an AE title is 1 to 16 characters, no backslash or control ones.
-bool isAeTitle(const std::string& title) {
-    if (title.empty() || title.size() > 16 || title.front() == ' ' || title.back() == ' ') return false;
-    for (const char c : title)
-        if (c < 0x20 || c > 0x7e || c == '\\') return false;
-    return true;
 }
 
 Result<InboxConfig> parseOptions(CommandLine& line, bool& help) {
@@ -132,20 +118,13 @@ int run(int argc, char** argv) {
     // Every failure reaches the log as the inbox's own sentence; DCMTK's
     // logger, whose lines may quote a data set, only speaks when fatal.
     OFLog::configure(OFLogger::FATAL_LOG_LEVEL);
-    struct sigaction action {};
-    action.sa_handler = requestStop;
-    sigemptyset(&action.sa_mask);
-    ::sigaction(SIGTERM, &action, nullptr);
-    ::sigaction(SIGINT, &action, nullptr);
-    // A sender that goes away while its association writes to it ends that
-    // association with EPIPE, not its process with SIGPIPE.
-    std::signal(SIGPIPE, SIG_IGN);
+    const std::atomic<bool>& stop = stopOnTermOrInt();
     auto server = InboxServer::open(*config);
     if (!server) {
         logEvent(server.error().message);
         return kUnavailable;
     }
-    auto ran = (*server)->run(gStop);
+    auto ran = (*server)->run(stop);
     if (!ran) {
         logEvent(ran.error().message);
         return kSoftware;
@@ -156,13 +135,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const std::bad_alloc&) {
-        logEvent("Out of memory.");
-        return kSoftware;
-    } catch (const std::exception& e) {
-        logEvent(format("Internal error: {}.", e.what()));
-        return kSoftware;
-    }
+    return runLogged([&] { return run(argc, argv); }, logEvent);
 }

@@ -13,6 +13,7 @@
 
 #include "core/CommandLine.h"
 #include "core/Format.h"
+#include "core/ServiceProcess.h"
 #include "outbox/OutboxSender.h"
 
 #include <dcmtk/config/osconfig.h>
@@ -21,10 +22,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <csignal>
-#include <exception>
 #include <iostream>
-#include <new>
 #include <string>
 #include <thread>
 
@@ -35,7 +33,6 @@ using namespace volfocus::outbox;
 
 enum Exit : int {
     kOk = 0,
-    kSoftware = 70,
     kCantCreate = 73,
     kTempFail = 75,
 };
@@ -56,19 +53,7 @@ constexpr const char* kUsageText =
     "Exit codes: 0 stopped by SIGTERM, or with --once everything sent; 64 wrong command line;\n"
     "73 outbox unusable; 75 with --once, objects still waiting; 70 internal error.\n";
 
-std::atomic<bool> gStop{false};
-
-extern "C" void requestStop(int) { gStop.store(true); }
-
 void logEvent(std::string_view sentence) { std::cerr << "volfocus-outbox: " << sentence << std::endl; }
-
-// PS3.5 6.2: an AE title is 1 to 16 characters, no backslash or control ones.
-bool isAeTitle(const std::string& title) {
-    if (title.empty() || title.size() > 16 || title.front() == ' ' || title.back() == ' ') return false;
-    for (const char c : title)
-        if (c < 0x20 || c > 0x7e || c == '\\') return false;
-    return true;
-}
 
 struct Options {
     SenderConfig sender;
@@ -102,9 +87,9 @@ Result<Options> parseOptions(CommandLine& line) {
 }
 
 // Sleeps `seconds`, waking at once for SIGTERM.
-void pause(int seconds) {
+void pause(const std::atomic<bool>& stop, int seconds) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
-    while (!gStop.load() && std::chrono::steady_clock::now() < end)
+    while (!stop.load() && std::chrono::steady_clock::now() < end)
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
 }
 
@@ -117,33 +102,27 @@ int run(int argc, char** argv) {
         return kOk;
     }
     OFLog::configure(OFLogger::FATAL_LOG_LEVEL);
-    struct sigaction action {};
-    action.sa_handler = requestStop;
-    sigemptyset(&action.sa_mask);
-    ::sigaction(SIGTERM, &action, nullptr);
-    ::sigaction(SIGINT, &action, nullptr);
-    // A PACS that closes the connection must not end the sender.
-    ::signal(SIGPIPE, SIG_IGN);
+    const std::atomic<bool>& stop = stopOnTermOrInt();
     const Options& o = *options;
     logEvent(format("sending '{}' to {}@{}:{} as {}.", o.sender.outbox.string(), o.sender.pacs.aeTitle,
                     o.sender.pacs.host, o.sender.pacs.port, o.sender.aeTitle));
     int wait = o.retrySeconds;
-    while (!gStop.load()) {
+    while (!stop.load()) {
         auto pass = sendOutbox(o.sender, logEvent);
         if (!pass) {
             logEvent(pass.error().message);
             if (o.once) return kCantCreate;
-            pause(wait);
+            pause(stop, wait);
             continue;
         }
         if (o.once) return pass->waiting > 0 ? kTempFail : kOk;
         if (pass->waiting > 0) {
             logEvent(format("next try in {} s.", wait));
-            pause(wait);
+            pause(stop, wait);
             wait = std::min(wait * 2, o.retrySeconds * 32);
         } else {
             wait = o.retrySeconds;
-            pause(1);  // new objects are looked for every second
+            pause(stop, 1);  // new objects are looked for every second
         }
     }
     logEvent("stopped.");
@@ -153,13 +132,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const std::bad_alloc&) {
-        logEvent("Out of memory.");
-        return kSoftware;
-    } catch (const std::exception& e) {
-        logEvent(format("Internal error: {}.", e.what()));
-        return kSoftware;
-    }
+    return runLogged([&] { return run(argc, argv); }, logEvent);
 }
