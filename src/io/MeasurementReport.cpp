@@ -132,21 +132,25 @@ Result<WrittenObject> writeMeasurementReport(const std::filesystem::path& outbox
                                           "distorted, not to scale.",
                                           *report.distortion)
                                  : std::string();
-    for (const MeasuredLength& length : report.lengths) {
+    // A new measurement group, its tracking identifier and a fresh UID.
+    auto newGroup = [&](const std::string& identifier) -> Result<Group*> {
         VOLFOCUS_TRY(check(tid1500.addIndividualMeasurements(OFFalse), "group"));
         Group& group = tid1500.getIndividualMeasurements();
-        VOLFOCUS_TRY(check(group.setTrackingIdentifier(length.label.substr(0, 64).c_str()), "tracking identifier"));
+        VOLFOCUS_TRY(check(group.setTrackingIdentifier(identifier.substr(0, 64).c_str()), "tracking identifier"));
         VOLFOCUS_TRY(check(group.setTrackingUniqueIdentifier(newDicomUid().c_str()), "tracking UID"));
+        return &group;
+    };
+    for (const MeasuredLength& length : report.lengths) {
+        VOLFOCUS_TRY(Group * added, newGroup(length.label));
+        Group& group = *added;
         VOLFOCUS_TRY(check(addNumber(group, kLength, length.width.mm, kMillimetre), "length"));
         VOLFOCUS_TRY(check(addNumber(group, kTolerance, length.width.toleranceMm, kMillimetre), "tolerance"));
         if (!note.empty()) VOLFOCUS_TRY(check(group.addQualitativeEvaluation(kDistortionNote, note.c_str()), "note"));
     }
     if (report.domeNeck) {
         const DomeNeckRatio& r = *report.domeNeck;
-        VOLFOCUS_TRY(check(tid1500.addIndividualMeasurements(OFFalse), "group"));
-        Group& group = tid1500.getIndividualMeasurements();
-        VOLFOCUS_TRY(check(group.setTrackingIdentifier("dome/neck"), "tracking identifier"));
-        VOLFOCUS_TRY(check(group.setTrackingUniqueIdentifier(newDicomUid().c_str()), "tracking UID"));
+        VOLFOCUS_TRY(Group * added, newGroup("dome/neck"));
+        Group& group = *added;
         VOLFOCUS_TRY(check(addNumber(group, kRatio, r.ratio, kNoUnits), "ratio"));
         VOLFOCUS_TRY(check(addNumber(group, kLowestRatio, r.lowestRatio, kNoUnits), "ratio"));
         VOLFOCUS_TRY(check(addNumber(group, kHighestRatio, r.highestRatio, kNoUnits), "ratio"));
@@ -154,10 +158,8 @@ Result<WrittenObject> writeMeasurementReport(const std::filesystem::path& outbox
     }
     if (report.aspect) {
         const AspectRatio& r = *report.aspect;
-        VOLFOCUS_TRY(check(tid1500.addIndividualMeasurements(OFFalse), "group"));
-        Group& group = tid1500.getIndividualMeasurements();
-        VOLFOCUS_TRY(check(group.setTrackingIdentifier("height/neck"), "tracking identifier"));
-        VOLFOCUS_TRY(check(group.setTrackingUniqueIdentifier(newDicomUid().c_str()), "tracking UID"));
+        VOLFOCUS_TRY(Group * added, newGroup("height/neck"));
+        Group& group = *added;
         VOLFOCUS_TRY(check(addNumber(group, kAspectRatio, r.ratio, kNoUnits), "aspect ratio"));
         VOLFOCUS_TRY(check(addNumber(group, kLowestAspect, r.lowestRatio, kNoUnits), "aspect ratio"));
         VOLFOCUS_TRY(check(addNumber(group, kHighestAspect, r.highestRatio, kNoUnits), "aspect ratio"));
